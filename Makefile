@@ -1,0 +1,105 @@
+# rockphoto — developer tasks.  Everything runs with the venv's python
+# (.venv, made from Debian's /usr/bin/python3 with --system-site-packages, so
+# that PyQGIS, numpy, scipy and opencv come from Debian).
+SHELL := /bin/bash
+
+PLUGIN    := rockphoto_plugin
+VENV      := .venv
+PY        := $(VENV)/bin/python
+SYS_PY    := /usr/bin/python3
+STAMP     := $(VENV)/.requirements-dev.stamp
+VERSION   := $(shell sed -n 's/^version[[:space:]]*=[[:space:]]*//p' $(PLUGIN)/metadata.txt)
+DIST_ZIP  := dist/$(PLUGIN)-$(VERSION).zip
+BUILD_DIR := build/package
+
+DEB_PACKAGES := qgis python3-qgis python3-numpy python3-scipy python3-opencv \
+                python3-pyproj python3-venv poppler-utils fonts-noto-cjk \
+                pyqt5-dev-tools qttools5-dev-tools
+
+# Qt 5 tools (the /usr/bin wrappers go through qtchooser)
+LRELEASE  := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease) lrelease)
+PYLUPDATE := pylupdate5
+TS_FILES  := $(wildcard $(PLUGIN)/i18n/*.ts)
+QM_FILES  := $(TS_FILES:.ts=.qm)
+# sources scanned for translatable strings (self.tr / translate)
+I18N_SOURCES := $(PLUGIN)/plugin.py $(wildcard $(PLUGIN)/processing/*.py) \
+                $(wildcard $(PLUGIN)/gui/*.py)
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+export QT_QPA_PLATFORM ?= offscreen
+
+.PHONY: setup system-deps translations test demo bench package lint i18n-update clean
+
+## setup: Debian packages (only the missing ones), .venv, pinned dev deps, .qm files
+setup: system-deps $(STAMP) translations
+
+system-deps:
+	@missing=""; \
+	for p in $(DEB_PACKAGES); do \
+	  [ "$$(dpkg-query -W -f='$${db:Status-Status}' $$p 2>/dev/null)" = installed ] \
+	    || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "setup: installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y $$missing; \
+	else \
+	  echo "setup: Debian packages present"; \
+	fi
+
+$(PY): | system-deps
+	$(SYS_PY) -m venv --system-site-packages $(VENV)
+
+$(STAMP): requirements-dev.txt | $(PY)
+	$(PY) -m pip install --disable-pip-version-check -q -r requirements-dev.txt
+	touch $@
+
+translations: $(QM_FILES)
+
+$(PLUGIN)/i18n/%.qm: $(PLUGIN)/i18n/%.ts | system-deps
+	QT_SELECT=5 $(LRELEASE) -silent $< -qm $@
+
+## i18n-update: refresh the .ts files from the sources (keeps existing translations)
+i18n-update: | system-deps
+	QT_SELECT=5 $(PYLUPDATE) -noobsolete $(I18N_SOURCES) -ts $(TS_FILES)
+
+## test: engine tests without QGIS, then QGIS tests (pytest exit 5 = no tests is fine)
+test: setup
+	@rc_core=0; rc_qgis=0; \
+	$(PY) -m pytest -p no:qgis tests/core || rc_core=$$?; \
+	[ $$rc_core -eq 5 ] && rc_core=0; \
+	$(PY) -m pytest tests/qgis || rc_qgis=$$?; \
+	[ $$rc_qgis -eq 5 ] && rc_qgis=0; \
+	echo "make test: tests/core exit $$rc_core, tests/qgis exit $$rc_qgis"; \
+	[ $$rc_core -eq 0 ] && [ $$rc_qgis -eq 0 ]
+
+demo: setup
+	$(PY) -m $(PLUGIN).demo
+
+bench: setup
+	$(PY) bench/run_bench.py
+
+## package: dist/rockphoto_plugin-<version>.zip with one top folder rockphoto_plugin/
+package: translations
+	@test -n "$(VERSION)" || { echo "package: no version in $(PLUGIN)/metadata.txt"; exit 1; }
+	rm -rf $(BUILD_DIR) $(DIST_ZIP)
+	mkdir -p $(BUILD_DIR) dist
+	tar -C . --exclude='__pycache__' --exclude='*.py[cod]' --exclude='*.ts' \
+	    --exclude='tests' --exclude='test_*.py' --exclude='.*' \
+	    -cf - $(PLUGIN) | tar -C $(BUILD_DIR) -xf -
+	cp LICENSE $(BUILD_DIR)/$(PLUGIN)/LICENSE
+	@for f in metadata.txt __init__.py LICENSE resources/icon.png; do \
+	  test -f $(BUILD_DIR)/$(PLUGIN)/$$f || { echo "package: missing $$f"; exit 1; }; \
+	done
+	@ls $(BUILD_DIR)/$(PLUGIN)/i18n/*.qm >/dev/null 2>&1 || { echo "package: no .qm"; exit 1; }
+	cd $(BUILD_DIR) && $(SYS_PY) -m zipfile -c $(CURDIR)/$(DIST_ZIP) $(PLUGIN)
+	@echo "package: $(DIST_ZIP)"
+
+lint: $(STAMP)
+	$(PY) -m ruff check $(PLUGIN) tests bench
+
+clean:
+	rm -rf build dist .pytest_cache .ruff_cache .hypothesis .qgis-settings bench/out
+	rm -f $(QM_FILES)
+	find . -path ./$(VENV) -prune -o -name __pycache__ -type d -prune -exec rm -rf {} +

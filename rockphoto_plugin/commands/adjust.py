@@ -1,0 +1,68 @@
+"""``adjust``: self-calibrating bundle adjustment of one survey."""
+import sys
+
+from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
+from rockphoto_plugin.core.datum import DATUMS
+from rockphoto_plugin.core.errors import AdjustmentError
+
+
+def add_parser(sub):
+    p = sub.add_parser("adjust", help="bundle adjustment of one survey",
+                       description="Self-calibrating free-network bundle adjustment "
+                                   "(seed ch. 2-4).")
+    p.add_argument("--cameras", required=True, help="cameras CSV")
+    p.add_argument("--images", required=True, help="images CSV")
+    p.add_argument("--observations", required=True, help="image observations CSV")
+    p.add_argument("--scalebars", help="scale bars CSV (from,to,length_m,sigma_m)")
+    p.add_argument("--control", help="control points CSV (target,X,Y,Z,sX,sY,sZ)")
+    p.add_argument("--datum", choices=DATUMS,
+                   help="inner-points (G3, default without control), inner-all (G1G3) or "
+                        "control (default with --control)")
+    p.add_argument("--calib", default=DEFAULT_CALIB,
+                   help="free interior parameters, e.g. c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for "
+                        "affinity; name=sigma weights one; 'none' for a calibrated camera)")
+    p.add_argument("--sigma-px", type=float, default=0.1,
+                   help="a-priori image sigma where observations give none (default 0.1)")
+    p.add_argument("--no-reject", action="store_true",
+                   help="report blunders but do not reject them")
+    p.add_argument("--critical-value", type=float, default=4.0,
+                   help="data-snooping critical value of the normalised residual (default 4)")
+    p.add_argument("--out", required=True, help="output folder")
+    p.set_defaults(func=run)
+
+
+def run(args):
+    from rockphoto_plugin.core.jobs import run_adjust
+    try:
+        s = run_adjust(args.cameras, args.images, args.observations, args.out,
+                       scalebars=args.scalebars, control=args.control, datum=args.datum,
+                       calib=args.calib, sigma_px=args.sigma_px, reject=not args.no_reject,
+                       critical_value=args.critical_value)
+    except AdjustmentError as exc:
+        print("rockphoto: adjustment failed: %s" % exc, file=sys.stderr)
+        return 3
+    print_summary(s)
+    return 0
+
+
+def print_summary(s, stream=None):
+    out = stream or sys.stdout
+    scale = "" if s["scale_defined"] else "  (scale arbitrary: no scale bar or control)"
+    print("datum %s, %d observations, %d unknowns, %d constraints, redundancy %d"
+          % (s["datum"], s["observations"], s["unknowns"], s["constraints"], s["redundancy"]),
+          file=out)
+    print("sigma0 %.4f (%.4f px), RMS %.4f px, %d iterations%s"
+          % (s["sigma0"], s["sigma0_px"], s["rms_px"], s["iterations"],
+             "" if s["converged"] else " (NOT converged)"), file=out)
+    print("internal precision  sX %.2f  sY %.2f  sZ %.2f  sXYZ %.2f mm%s"
+          % (s["sigma_X"] * 1e3, s["sigma_Y"] * 1e3, s["sigma_Z"] * 1e3, s["sigma_XYZ"] * 1e3,
+             scale), file=out)
+    for r in s["rejected"]:
+        print("rejected: photo %s target %s (w = %.1f)" % (r["image"], r["target"], r["w"]),
+              file=out)
+    for w in s["warnings"]:
+        print("warning: %s" % w, file=out)
+    if s.get("seconds") is not None:
+        print("%.2f s" % s["seconds"], file=out)
+
+

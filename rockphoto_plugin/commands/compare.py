@@ -1,0 +1,103 @@
+"""``compare``: deformation between adjust output folders (issue 4)."""
+import csv
+import os
+
+from rockphoto_plugin.core.deformation import analysis, rules
+from rockphoto_plugin.core.deformation.epochs import read_epoch
+from rockphoto_plugin.core.errors import InputError
+
+
+def add_parser(subparsers):
+    p = subparsers.add_parser(
+        "compare", help="displacements, strain and management levels between epochs",
+        description="Align epochs on stable points (seed 5.3), test displacements, "
+                    "compute strain (seed 5.2) and management levels (Tables 5.1.1/5.1.2).")
+    p.add_argument("--reference", required=True, metavar="DIR", help="reference epoch folder")
+    p.add_argument("--epoch", required=True, action="append", metavar="DIR",
+                   help="later epoch folder (repeat, in time order)")
+    p.add_argument("--stable", default="auto", metavar="auto|T1,T2,...",
+                   help="reference points; auto = all common points, unstable ones removed")
+    p.add_argument("--rules", metavar="FILE", help="rule JSON (default: seed Table 5.1.2)")
+    p.add_argument("--write-default-rules", metavar="FILE",
+                   help="write the default rule file for editing, then continue")
+    p.add_argument("--alpha", type=float, default=0.05, help="significance level")
+    p.add_argument("--power", type=float, default=0.80, help="power for the MDD")
+    p.add_argument("--test", choices=["F", "chi2"], default="F",
+                   help="a-posteriori F (default) or a-priori chi^2")
+    p.add_argument("--transform", choices=["auto", "rigid", "similarity"], default="auto")
+    p.add_argument("--north-azimuth", type=float, default=0.0,
+                   help="true azimuth of -Z (into the face), deg; trends become compass "
+                        "azimuths")
+    p.add_argument("--min-angle", type=float, default=15.0,
+                   help="strain: exclude triangles with a smaller angle (deg)")
+    p.add_argument("--max-edge", type=float, default=None,
+                   help="strain: exclude triangles with a longer edge (m)")
+    p.add_argument("--lines", metavar="T1-T2,T3-T4", help="line strain between pairs")
+    p.add_argument("--joints", metavar="FILE",
+                   help="joint sets CSV name,dip,dip_direction for kinematic hints")
+    p.add_argument("--friction", type=float, default=30.0, help="friction angle (deg)")
+    p.add_argument("--slope", metavar="DIP,DIPDIR",
+                   help="face orientation (default: fitted plane of the targets)")
+    p.add_argument("--out", required=True, metavar="DIR")
+    p.set_defaults(func=run)
+    return p
+
+
+def _read_joints(path):
+    if not os.path.isfile(path):
+        raise InputError("file missing", path=path)
+    out = {}
+    with open(path, newline="", encoding="utf-8-sig") as fh:
+        r = csv.DictReader(fh)
+        for f in ("name", "dip", "dip_direction"):
+            if f not in (r.fieldnames or []):
+                raise InputError("header lacks column %s" % f, path=path, line=1, field=f)
+        for line, row in enumerate(r, start=2):
+            try:
+                dip, dd = float(row["dip"]), float(row["dip_direction"])
+            except ValueError:
+                raise InputError("dip/dip_direction not a number", path=path, line=line)
+            if not 0 <= dip <= 90:
+                raise InputError("dip must be 0..90", path=path, line=line, field="dip")
+            out[row["name"]] = (dip, dd % 360.0)
+    return out
+
+
+def run(args):
+    if args.write_default_rules:
+        analysis.write_json(args.write_default_rules, rules.default_rules())
+    ruleset = rules.load_rules(args.rules)
+    ref = read_epoch(args.reference)
+    eps = [read_epoch(p) for p in args.epoch]
+    stable = "auto" if args.stable.strip() == "auto" else \
+        [t.strip() for t in args.stable.split(",") if t.strip()]
+    lines = None
+    if args.lines:
+        lines = []
+        for item in args.lines.split(","):
+            parts = item.strip().split("-")
+            if len(parts) != 2 or not all(parts):
+                raise InputError("line pairs are given as A-B,C-D (got %r)" % item,
+                                 field="lines")
+            lines.append(tuple(parts))
+    slope = None
+    if args.slope:
+        try:
+            slope = tuple(float(v) for v in args.slope.split(","))
+            assert len(slope) == 2
+        except (ValueError, AssertionError):
+            raise InputError("--slope is DIP,DIPDIR in degrees", field="slope")
+    joints = _read_joints(args.joints) if args.joints else None
+    res = analysis.compare(ref, eps, stable, ruleset, args.alpha, args.test, args.power,
+                           args.transform, args.north_azimuth, args.min_angle,
+                           args.max_edge, lines, joints, args.friction, slope)
+    analysis.write_outputs(args.out, res)
+    al = res["alerts"]
+    n_sig = sum(1 for r in res["displacements"] if r["significant"]
+                and r["epoch"] == al["epoch"])
+    print("compare: %d epoch(s); latest %s: %d significant target(s); overall level %s "
+          "(%s); written to %s" % (len(eps), al["epoch"], n_sig, al["overall"]["level"],
+                                   al["overall"].get("state_en", ""), args.out))
+    for w in al["warnings"]:
+        print("warning: " + w)
+    return 0

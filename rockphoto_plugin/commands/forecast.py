@@ -1,0 +1,109 @@
+"""``forecast``: failure time by the inverse-velocity method (Fukuzono 1985)."""
+import csv
+import os
+
+from rockphoto_plugin.core.deformation import analysis, forecast as fc
+from rockphoto_plugin.core.deformation.epochs import format_time, parse_time
+from rockphoto_plugin.core.errors import InputError
+import datetime as _dt
+
+
+def add_parser(subparsers):
+    p = subparsers.add_parser(
+        "forecast", help="failure-time forecast from one target's displacement series",
+        description="Inverse-velocity (Fukuzono) forecast with a bootstrap prediction "
+                    "interval; refuses with a reason when the series is not accelerating.")
+    p.add_argument("--series", required=True, metavar="FILE",
+                   help="CSV time,displacement_m (time ISO 8601 or days)")
+    p.add_argument("--smooth", type=int, default=2, help="velocity over this many intervals")
+    p.add_argument("--min-points", type=int, default=4)
+    p.add_argument("--level", type=float, default=0.90, help="prediction interval level")
+    p.add_argument("--bootstrap", type=int, default=1000)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True, metavar="FILE")
+    p.set_defaults(func=run)
+    return p
+
+
+def read_series(path):
+    if not os.path.isfile(path):
+        raise InputError("file missing", path=path)
+    times, disp, iso = [], [], None
+    with open(path, newline="", encoding="utf-8-sig") as fh:
+        r = csv.reader(fh)
+        header = [h.strip() for h in next(r, [])]
+        for f in ("time", "displacement_m"):
+            if f not in header:
+                raise InputError("header lacks column %s" % f, path=path, line=1, field=f)
+        it, idp = header.index("time"), header.index("displacement_m")
+        for line, rec in enumerate(r, start=2):
+            if not rec or not "".join(rec).strip():
+                continue
+            ts = rec[it].strip()
+            try:
+                t = float(ts)
+                is_iso = False
+            except ValueError:
+                t = parse_time(ts, path=path, field_name="time")
+                is_iso = True
+            if iso is None:
+                iso = is_iso
+            elif iso != is_iso:
+                raise InputError("mixed time formats (ISO and days)", path=path, line=line,
+                                 field="time")
+            try:
+                d = float(rec[idp])
+            except ValueError:
+                raise InputError("not a number: %r" % rec[idp], path=path, line=line,
+                                 field="displacement_m")
+            if times and t <= times[-1]:
+                raise InputError("times out of order or repeated", path=path, line=line,
+                                 field="time")
+            times.append(t)
+            disp.append(d)
+    if not times:
+        raise InputError("no data rows", path=path)
+    if iso:
+        t0 = times[0]
+        days = [(t - t0).total_seconds() / 86400.0 for t in times]
+        return days, disp, t0
+    return times, disp, None
+
+
+def _conv(v, t0):
+    if v is None:
+        return None
+    if t0 is None:
+        return v if v != float("inf") else None
+    if v == float("inf"):
+        return None
+    return format_time(t0 + _dt.timedelta(days=v))
+
+
+def run(args):
+    days, disp, t0 = read_series(args.series)
+    kw = dict(smooth=args.smooth, min_points=args.min_points, level=args.level,
+              n_boot=args.bootstrap, seed=args.seed)
+    res = fc.forecast(days, disp, **kw)
+    out = {"accelerating": res["accelerating"],
+           "failure_time": _conv(res["failure_time"], t0),
+           "lower": _conv(res["lower"], t0), "upper": _conv(res["upper"], t0),
+           "points_used": res["points_used"], "reason": res["reason"],
+           "level": args.level, "time_unit": "ISO 8601" if t0 else "days",
+           "fit": res.get("fit")}
+    if res["accelerating"] and res["upper"] == float("inf"):
+        out["upper_note"] = "unbounded: some bootstrap series are not accelerating"
+    hist = []
+    for tl, r in fc.forecast_history(days, disp, **dict(kw, n_boot=min(args.bootstrap, 200))):
+        hist.append({"last_epoch": _conv(tl, t0), "accelerating": r["accelerating"],
+                     "failure_time": _conv(r["failure_time"], t0),
+                     "lower": _conv(r["lower"], t0), "upper": _conv(r["upper"], t0),
+                     "reason": r["reason"]})
+    out["history"] = hist
+    analysis.write_json(args.out, out)
+    if res["accelerating"]:
+        print("forecast: failure %s (%g%% interval %s .. %s)" % (
+            out["failure_time"], 100 * args.level, out["lower"], out["upper"] or "unbounded"))
+    else:
+        print("forecast: refused: " + res["reason"])
+    return 0

@@ -1,0 +1,233 @@
+"""The whole adjustment of one survey: checks, approximate values, bundle,
+data snooping, datum and precision — the engine's main entry point."""
+import time
+from dataclasses import dataclass, field
+from typing import List
+
+import numpy as np
+
+from . import datum as datum_mod
+from . import precision as precision_mod
+from .approximations import initial_state
+from .blunders import snoop
+from .camera_model import DEFAULT_CALIB, parse_calib
+from .errors import AdjustmentError
+from .solver import Bundle, Options, State
+
+MIN_POINTS_PER_PHOTO = 6
+
+
+@dataclass
+class AdjustmentResult:
+    network: object
+    state: State
+    precision: object
+    active: np.ndarray               # observations used
+    rejected: list                   # [(image, target, w)]
+    residual_px: np.ndarray          # (n_obs, 2) observed − computed, pixels (NaN if unused)
+    datum: str
+    scale_defined: bool
+    iterations: int
+    converged: bool
+    n_unknowns: int
+    n_equations: int
+    defect: int
+    seconds: float
+    point_used: np.ndarray
+    image_used: np.ndarray
+    free_params: list
+    warnings: List[str] = field(default_factory=list)
+
+    def summary(self):
+        pr = self.precision
+        res = self.residual_px[self.active]
+        rms = float(np.sqrt(np.mean(res ** 2))) if len(res) else float("nan")
+        sig_px = self.network.obs_sigma_px[self.active]
+        sx, sy, sz, sxyz = pr.sigma_xyz
+        return {
+            "sigma0": pr.sigma0,
+            "sigma0_px": float(pr.sigma0 * np.sqrt(np.mean(sig_px ** 2))),
+            "iterations": self.iterations,
+            "converged": bool(self.converged),
+            "observations": int(2 * self.active.sum()),
+            "unknowns": self.n_unknowns,
+            "constraints": self.defect,
+            "redundancy": pr.redundancy,
+            "sigma_X": sx, "sigma_Y": sy, "sigma_Z": sz, "sigma_XYZ": sxyz,
+            "rms_px": rms,
+            "datum": self.datum,
+            "scale_defined": self.scale_defined,
+            "epoch": self.network.epoch(),
+            "rejected": [{"image": i, "target": t, "w": round(float(w), 2)}
+                         for i, t, w in self.rejected],
+            "warnings": list(self.warnings),
+            "seconds": round(self.seconds, 3),
+        }
+
+    def rms_per_photo(self):
+        out = {}
+        net = self.network
+        for j, name in enumerate(net.image_names):
+            sel = self.active & (net.obs_image == j)
+            if sel.any():
+                out[name] = float(np.sqrt(np.mean(self.residual_px[sel] ** 2)))
+        return out
+
+
+def prune(net, active, warnings, keep_targets=()):
+    """Drop photos with fewer than 6 observations and targets with fewer than
+    two rays (repeatedly, since one removal can cause another), with a
+    warning naming each."""
+    keep_targets = set(keep_targets)
+    while True:
+        changed = False
+        per_img = np.bincount(net.obs_image[active], minlength=net.n_images)
+        for j in np.flatnonzero((per_img > 0) & (per_img < MIN_POINTS_PER_PHOTO)):
+            warnings.append("photo '%s' has only %d target(s) (at least %d needed) and was "
+                            "left out" % (net.image_names[j], per_img[j], MIN_POINTS_PER_PHOTO))
+            active &= net.obs_image != j
+            changed = True
+        per_t = np.bincount(net.obs_target[active], minlength=net.n_targets)
+        for t in np.flatnonzero(per_t == 1):
+            if t in keep_targets:
+                continue
+            warnings.append("target '%s' is seen in one photo only and was left out"
+                            % net.target_names[t])
+            active &= net.obs_target != t
+            changed = True
+        if not changed:
+            return active
+
+
+def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0,
+           feedback=None, initial=None, max_rounds=20):
+    """Adjust one survey.  ``datum``: inner-points (G3, default without
+    control), inner-all (G1G3) or control (default with control); ``calib``:
+    the free interior parameters (see :func:`camera_model.parse_calib`)."""
+    t0 = time.perf_counter()
+    warnings = []
+    has_control = len(net.control_target) > 0
+    if datum is None:
+        datum = datum_mod.DATUM_CONTROL if has_control else datum_mod.DATUM_INNER_POINTS
+    if datum not in datum_mod.DATUMS:
+        raise AdjustmentError("unknown datum '%s' (use %s)" % (datum, ", ".join(datum_mod.DATUMS)))
+    if datum == datum_mod.DATUM_CONTROL and not has_control:
+        raise AdjustmentError("the control datum needs control points (--control)")
+    if has_control and datum != datum_mod.DATUM_CONTROL:
+        warnings.append("control points only place the free network; they do not constrain it "
+                        "with datum '%s'" % datum)
+    calib_d = parse_calib(calib) if isinstance(calib, str) else dict(calib)
+    active = prune(net, np.ones(net.n_obs, bool), warnings,
+                   keep_targets=net.control_target if datum == datum_mod.DATUM_CONTROL else ())
+    if not active.any():
+        raise AdjustmentError("no usable observation is left (every photo has fewer than %d "
+                              "targets or every target fewer than two rays)"
+                              % MIN_POINTS_PER_PHOTO)
+    if feedback is not None:
+        feedback.progress(0.02, "approximate values")
+    if initial is None:
+        sub = net.subset(active)
+        interior, eo, points, w = initial_state(sub)
+        warnings.extend(w)
+    else:
+        interior, eo, points = (np.array(a, float) for a in initial)
+    bad_img = np.isnan(eo[:, 0])
+    bad_pt = np.isnan(points[:, 0])
+    active &= ~bad_img[net.obs_image] & ~bad_pt[net.obs_target]
+    for t in np.flatnonzero(bad_pt & (np.bincount(net.obs_target, minlength=net.n_targets) > 0)):
+        if np.any(net.obs_target[active] == t):
+            continue
+        warnings.append("target '%s' could not be intersected and was left out"
+                        % net.target_names[t])
+    active = prune(net, active, warnings)
+    eo[np.isnan(eo)] = 0.0
+    points[np.isnan(points)] = 0.0
+    opt = Options(datum=datum, calib=calib_d)
+    state = State(interior, eo, points)
+    ref_points, ref_eo = points.copy(), eo.copy()
+    rejected = []
+    iterations = 0
+    for _ in range(max_rounds):
+        bundle = Bundle(net, opt, active=active.copy())
+        sol = bundle.run(state, feedback)
+        iterations += sol.iterations
+        state = sol.state
+        pr = precision_mod.compute(bundle, sol)
+        if not reject:
+            break
+        new = snoop(bundle, sol, pr, critical_value)
+        if not new:
+            break
+        for o, w in new:
+            active[o] = False
+            rejected.append((net.image_names[net.obs_image[o]],
+                             net.target_names[net.obs_target[o]], w))
+        active = prune(net, active, warnings)
+    used_pt = np.zeros(net.n_targets, bool)
+    used_pt[net.obs_target[active]] = True
+    used_img = np.zeros(net.n_images, bool)
+    used_img[net.obs_image[active]] = True
+    if datum != datum_mod.DATUM_CONTROL:
+        # the inner constraints: no similarity between approximations and result
+        pts, eo2 = datum_mod.restore_inner_datum(state.points, state.eo, ref_points, ref_eo,
+                                                 datum, bundle.defect == 7, used_pt)
+        state = State(state.interior, eo2, pts)
+        bundle = Bundle(net, Options(datum=datum, calib=calib_d, max_iterations=2),
+                        active=active.copy())
+        sol = bundle.run(state)
+        state = sol.state
+        pr = precision_mod.compute(bundle, sol)
+    warnings.extend(sol.warnings)
+    if not sol.converged:
+        warnings.append("the adjustment did not converge in %d iterations" % iterations)
+    for cam, p, q, rho in pr.correlations:
+        warnings.append("camera '%s': parameters %s and %s are correlated (%.3f)"
+                        % (cam, p, q, rho))
+    _geometry_warnings(net, state, active, warnings)
+    residual = _residuals_px(net, state, active)
+    return AdjustmentResult(net, state, pr, active, rejected, residual, datum,
+                            bool(net.scalebars) or datum == datum_mod.DATUM_CONTROL,
+                            iterations, sol.converged, bundle.n_unknowns,
+                            sol.n_equations, bundle.defect, time.perf_counter() - t0,
+                            used_pt, used_img, bundle.layout.free_names(), warnings)
+
+
+def _residuals_px(net, state, active):
+    """Observed minus computed pixel coordinates (the model projected and
+    distorted back into the photo)."""
+    from .camera_model import distort
+    from .collinearity import project
+    out = np.full((net.n_obs, 2), np.nan)
+    img, pt = net.obs_image, net.obs_target
+    cams = net.image_camera[img]
+    for k, cam in enumerate(net.cameras):
+        sel = active & (cams == k)
+        if not sel.any():
+            continue
+        p = state.interior[k]
+        x, y, _ = project(state.points[pt[sel]], state.eo[img[sel]], np.full(sel.sum(), p[0]))
+        xm, ym = distort(x, y, p)
+        col, row = cam.image_to_pixel(xm, ym)
+        out[sel, 0] = net.obs_px[sel, 0] - col
+        out[sel, 1] = net.obs_px[sel, 1] - row
+    return out
+
+
+def _geometry_warnings(net, state, active, warnings, min_angle_deg=3.0):
+    """Name targets whose rays intersect at a small angle (weak geometry)."""
+    img, pt = net.obs_image[active], net.obs_target[active]
+    d = state.points[pt] - state.eo[img, :3]
+    d /= np.linalg.norm(d, axis=1)[:, None]
+    mean = np.zeros((net.n_targets, 3))
+    np.add.at(mean, pt, d)
+    mean /= np.maximum(np.linalg.norm(mean, axis=1), 1e-12)[:, None]
+    ang = np.degrees(np.arccos(np.clip(np.sum(d * mean[pt], axis=1), -1, 1)))
+    amax = np.zeros(net.n_targets)
+    np.maximum.at(amax, pt, ang)
+    weak = np.flatnonzero((np.bincount(pt, minlength=net.n_targets) > 0) &
+                          (2 * amax < min_angle_deg))
+    if len(weak):
+        names = ", ".join(net.target_names[t] for t in weak[:10])
+        more = " and %d more" % (len(weak) - 10) if len(weak) > 10 else ""
+        warnings.append("%d target(s) are seen under an intersection angle below %.0f° "
+                        "(weak geometry): %s%s" % (len(weak), min_angle_deg, names, more))

@@ -1,0 +1,71 @@
+"""Collinearity equations (seed eq. 2.3.6 with the correction of 2.4.8) and
+their analytic linearisation (section 2.5).
+
+For an observation of point X in a photo with exterior orientation
+(X0, Y0, Z0, ω, φ, κ) the misclosure is (eq. 2.5.1)::
+
+    F = corrected(x_measured) − (−c q1/q3, −c q2/q3),   q = M (X − X0)
+
+All functions are vectorised over observations.
+"""
+import numpy as np
+
+from .camera_model import correction_jacobians
+from .rotation import rotation_and_derivatives, rotation_matrix
+
+
+def camera_coordinates(points, eo):
+    """q = M (X − X0) (eq. 2.2.3) for points (n, 3) and per-point EO (n, 6)."""
+    m = rotation_matrix(eo[:, 3], eo[:, 4], eo[:, 5])
+    return np.einsum("nij,nj->ni", m, points - eo[:, :3])
+
+
+def project(points, eo, c):
+    """Ideal (corrected) image coordinates of points (n, 3) seen with per-point
+    EO (n, 6) and camera constants c (n,) — eq. 2.3.6."""
+    q = camera_coordinates(points, eo)
+    return -c * q[:, 0] / q[:, 2], -c * q[:, 1] / q[:, 2], q[:, 2]
+
+
+def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, interior):
+    """Misclosures F (n, 2) and the Jacobians of F with respect to the point
+    (n, 2, 3), the exterior orientation (n, 2, 6) and the interior parameters
+    (n, 2, 10) — the coefficients of eq. 2.5.5–2.5.8.
+
+    Also returns q3 (n,), the depth along the camera axis: a point in front of
+    the camera has q3 < 0.
+    """
+    m, dmo, dmp, dmk = rotation_and_derivatives(eo[:, 3], eo[:, 4], eo[:, 5])
+    mi, doi, dpi, dki = m[obs_img], dmo[obs_img], dmp[obs_img], dmk[obs_img]
+    d = points[obs_pt] - eo[obs_img, :3]
+    q = np.einsum("nij,nj->ni", mi, d)
+    par = interior[obs_cam]
+    c = par[:, 0]
+    inv3 = 1.0 / q[:, 2]
+    px = -c * q[:, 0] * inv3
+    py = -c * q[:, 1] * inv3
+    # derivatives of the projection with respect to q
+    dp_dq = np.zeros((len(c), 2, 3))
+    dp_dq[:, 0, 0] = -c * inv3
+    dp_dq[:, 0, 2] = c * q[:, 0] * inv3 * inv3
+    dp_dq[:, 1, 1] = -c * inv3
+    dp_dq[:, 1, 2] = c * q[:, 1] * inv3 * inv3
+
+    j_pt = -np.einsum("nai,nij->naj", dp_dq, mi)
+    j_eo = np.empty((len(c), 2, 6))
+    j_eo[:, :, :3] = -j_pt
+    j_eo[:, :, 3] = -np.einsum("nai,ni->na", dp_dq, np.einsum("nij,nj->ni", doi, d))
+    j_eo[:, :, 4] = -np.einsum("nai,ni->na", dp_dq, np.einsum("nij,nj->ni", dpi, d))
+    j_eo[:, :, 5] = -np.einsum("nai,ni->na", dp_dq, np.einsum("nij,nj->ni", dki, d))
+
+    xc = np.empty(len(c))
+    yc = np.empty(len(c))
+    j_int = np.empty((len(c), 2, 10))
+    for cam in np.unique(obs_cam):
+        sel = obs_cam == cam
+        xc[sel], yc[sel], j_int[sel], _ = correction_jacobians(
+            obs_xy[sel, 0], obs_xy[sel, 1], interior[cam])
+    j_int[:, 0, 0] = q[:, 0] * inv3
+    j_int[:, 1, 0] = q[:, 1] * inv3
+    f = np.stack([xc - px, yc - py], axis=1)
+    return f, j_pt, j_eo, j_int, q[:, 2]

@@ -1,0 +1,88 @@
+"""Datum of a free network (seed 3.4.6–3.4.9, 4.3.3, 4.3.4).
+
+Without control the normal matrix has a rank defect of 7 (3 translations,
+3 rotations, scale) or 6 when scale bars fix the scale.  ``null_space``
+builds H, the motions of every unknown under an infinitesimal similarity
+transformation, so that ``N H = 0``.  The inner constraints are ``G = Hᵀ``
+restricted to the object points ("G3", eq. 4.3.3) or to the photos and the
+points ("G1G3", eq. 4.3.4).  Any solution is brought into the datum of G by
+the S-transformation ``S = I − H (G H)⁻¹ G``, and so is its covariance:
+``Q_G = S Q Sᵀ`` for any generalised inverse Q of N — the covariance of the
+constrained solution, eq. 3.6.15.
+"""
+import numpy as np
+
+from .rotation import (angle_rates_for_object_rotation, angles_from_matrix,
+                       rotation_matrix, small_rotation)
+
+DATUM_INNER_POINTS = "inner-points"
+DATUM_INNER_ALL = "inner-all"
+DATUM_CONTROL = "control"
+DATUMS = (DATUM_INNER_POINTS, DATUM_INNER_ALL, DATUM_CONTROL)
+
+
+def null_space_blocks(points, eo, with_scale):
+    """The similarity motions (7 or 6 columns) of points (n, 3, d) and of the
+    exterior orientations (m, 6, d).  Coordinates are taken relative to the
+    centroid of the points, which keeps H well conditioned."""
+    d = 7 if with_scale else 6
+    centre = points.mean(axis=0)
+    p = points - centre
+    c = eo[:, :3] - centre
+    hp = np.zeros((len(points), 3, d))
+    he = np.zeros((len(eo), 6, d))
+    for k in range(3):
+        e = np.zeros(3)
+        e[k] = 1.0
+        hp[:, k, k] = 1.0
+        he[:, k, k] = 1.0
+        hp[:, :, 3 + k] = np.cross(e, p)
+        he[:, :3, 3 + k] = np.cross(e, c)
+    for j in range(len(eo)):
+        he[j, 3:, 3:6] = angle_rates_for_object_rotation(*eo[j, 3:])
+    if with_scale:
+        hp[:, :, 6] = p
+        he[:, :3, 6] = c
+    return hp, he
+
+
+def apply_similarity(params7, points, eo, centre):
+    """Apply X' = s R (X − centre) + centre + t with params7 =
+    (tx, ty, tz, θx, θy, θz, ln s) (the last may be absent) to points and to
+    the exterior orientations (M' = M Rᵀ)."""
+    t = params7[:3]
+    r = small_rotation(params7[3:6])
+    s = np.exp(params7[6]) if len(params7) > 6 else 1.0
+    new_pts = s * (points - centre) @ r.T + centre + t
+    new_eo = eo.copy()
+    new_eo[:, :3] = s * (eo[:, :3] - centre) @ r.T + centre + t
+    m = rotation_matrix(eo[:, 3], eo[:, 4], eo[:, 5]) @ r.T
+    new_eo[:, 3], new_eo[:, 4], new_eo[:, 5] = angles_from_matrix(m)
+    return new_pts, new_eo
+
+
+def restore_inner_datum(points, eo, points_ref, eo_ref, datum, with_scale, point_mask=None):
+    """Move a converged solution by a similarity transformation until its
+    departure from the approximate values (points_ref, eo_ref) satisfies the
+    inner constraints G·Δ = 0 — the non-linear counterpart of solving with
+    (AᵀWA + GᵀG) at every iteration (eq. 3.5.6)."""
+    if point_mask is None:
+        point_mask = np.ones(len(points), bool)
+    for _ in range(6):
+        hp, he = null_space_blocks(points, eo, with_scale)
+        hp = hp[point_mask]
+        dp = (points[point_mask] - points_ref[point_mask])
+        gh = np.einsum("nkd,nke->de", hp, hp)
+        gd = np.einsum("nkd,nk->d", hp, dp)
+        if datum == DATUM_INNER_ALL:
+            de = eo - eo_ref
+            de[:, 3:] = (de[:, 3:] + np.pi) % (2 * np.pi) - np.pi
+            gh += np.einsum("nkd,nke->de", he, he)
+            gd += np.einsum("nkd,nk->d", he, de)
+        step = -np.linalg.solve(gh, gd)
+        # H's columns are motions about the centroid of the current points
+        cur_centre = points.mean(axis=0)
+        points, eo = apply_similarity(step, points, eo, cur_centre)
+        if np.max(np.abs(step)) < 1e-13:
+            break
+    return points, eo

@@ -1,0 +1,251 @@
+"""The ``compare`` pipeline: epochs -> alignment, displacements, strain,
+velocities, management levels (and optional kinematic hints).
+
+Every epoch is aligned onto the reference (seed 5.3.1-5.3.11) on its stable
+set; displacements epoch - reference are S-transformed to that datum.  Rule
+windows use the displacement between two epochs j < k, both in the
+reference frame, S-transformed to the datum of the points stable in both.
+"""
+import csv
+import json
+import os
+
+import numpy as np
+
+from rockphoto_plugin.core.deformation import (alignment, displacement, kinematics,
+                                               rules as rules_mod, strain, timeseries)
+from rockphoto_plugin.core.deformation.epochs import check_order, format_time
+from rockphoto_plugin.core.errors import InputError
+
+
+def _common_all(epochs):
+    names = list(epochs[0].targets)
+    for ep in epochs[1:]:
+        s = set(ep.targets)
+        names = [t for t in names if t in s]
+    return names
+
+
+def face_orientation(xyz, north_azimuth=0.0):
+    """(dip, dip direction) of the face plane (Y up, see displacement doc)."""
+    _c, _h, _v, n = strain.face_plane(xyz)
+    dip = float(np.degrees(np.arccos(np.clip(abs(n[1]), 0, 1))))
+    tr, _pl = displacement.trend_plunge(n * np.sign(n[2] or 1), north_azimuth)
+    return dip, float(tr[0])
+
+
+def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", power=0.80,
+            transform="auto", north_azimuth=0.0, min_angle=15.0, max_edge=None,
+            lines=None, joints=None, friction=30.0, slope=None):
+    if not epochs:
+        raise InputError("give at least one --epoch to compare with the reference")
+    labels = [ref.label] + [e.label for e in epochs]
+    if len(set(labels)) != len(labels):
+        for i, e in enumerate(epochs):
+            e.label = "%s#%d" % (e.label, i + 1)
+    check_order([ref] + list(epochs))
+    ruleset = ruleset or rules_mod.load_rules(None)
+    als = [alignment.align(ref, ep, stable, transform, alpha, test) for ep in epochs]
+    allep = [ref] + [a.epoch for a in als]
+    stab = [None] + [set(a.stable) for a in als]
+    disps = [displacement.displacements(ref, a.epoch, a.stable, a.u, alpha, test, power,
+                                        north_azimuth) for a in als]
+    dated = all(e.time is not None for e in allep)
+    times = [timeseries.days_between(ref.time, e.time) for e in allep] if dated else None
+    cache = {}
+
+    def pair(j, k):
+        if j == 0:
+            return disps[k - 1]
+        if (j, k) not in cache:
+            st = sorted(stab[j] & stab[k])
+            u = max(als[j - 1].u, als[k - 1].u)
+            if len(st) < 4:
+                cache[(j, k)] = None
+            else:
+                cache[(j, k)] = displacement.displacements(allep[j], allep[k], st, u, alpha,
+                                                           test, power, north_azimuth)
+        return cache[(j, k)]
+
+    def window_fn(target, k):
+        def stats(window):
+            if times is None:
+                return None
+            j, span, scale = timeseries.window_base(times, k, window)
+            D = pair(j, k)
+            if D is None or target not in D.index():
+                return None
+            i = D.index()[target]
+            return {"disp_m": float(D.magnitude[i]), "significant": bool(D.significant[i]),
+                    "mdd_m": float(D.mdd_max[i]), "span_days": span, "scale": scale,
+                    "p_value": float(D.p_value[i]), "base": allep[j].label}
+        return stats
+
+    rows, levels = [], {}
+    for k, D in enumerate(disps, start=1):
+        for i, t in enumerate(D.targets):
+            lvl, fired, det = rules_mod.evaluate_target(ruleset, window_fn(t, k))
+            levels[(k, t)] = (lvl, fired, det)
+            rows.append({"target": t, "epoch": allep[k].label,
+                         "dX": D.d[i, 0], "dY": D.d[i, 1], "dZ": D.d[i, 2],
+                         "d_m": D.magnitude[i], "sigma_d_m": D.sigma_magnitude[i],
+                         "test_value": D.test_value[i], "significant": bool(D.significant[i]),
+                         "trend_deg": D.trend[i], "plunge_deg": D.plunge[i], "level": lvl,
+                         "p_value": D.p_value[i], "mdd_m": D.mdd_max[i],
+                         "mdd_along_m": D.mdd_dir[i], "in_datum": t in set(D.stable),
+                         "test": D.test, "critical_value": D.critical})
+    # strain on targets common to all epochs, one triangulation
+    common = _common_all(allep)
+    strain_rows, excluded = [], []
+    if len(common) >= 3:
+        iref = ref.index()
+        p0 = ref.xyz[[iref[t] for t in common]]
+        tris, excl = strain.triangulate(p0, min_angle, max_edge)
+        excluded = [{"a": common[a], "b": common[b], "c": common[c], "reason": r}
+                    for (a, b, c), r in excl]
+        for k, D in enumerate(disps, start=1):
+            di = D.index()
+            sel = [di[t] for t in common]
+            ix = np.concatenate([np.arange(3 * s, 3 * s + 3) for s in sel])
+            res = strain.strain_field(p0, D.d[sel], D.C[np.ix_(ix, ix)], tris)
+            for m, r in enumerate(res):
+                a, b, c = r.pop("vertices")
+                strain_rows.append(dict({"triangle": "tri%03d" % (m + 1), "a": common[a],
+                                         "b": common[b], "c": common[c],
+                                         "epoch": allep[k].label}, **r))
+    line_rows = []
+    for (ta, tb) in (lines or []):
+        for k, D in enumerate(disps, start=1):
+            di = D.index()
+            if ta not in di or tb not in di:
+                raise InputError("line %s-%s: target not in both epochs" % (ta, tb),
+                                 field="lines")
+            ia, ib = di[ta], di[tb]
+            ix = np.r_[3 * ia:3 * ia + 3, 3 * ib:3 * ib + 3]
+            r = strain.line_strain(ref.xyz[ref.index()[ta]], ref.xyz[ref.index()[tb]],
+                                   D.d[ia], D.d[ib], D.C[np.ix_(ix, ix)])
+            line_rows.append(dict({"a": ta, "b": tb, "epoch": allep[k].label}, **r))
+    vel_rows = []
+    if times is not None and len(allep) >= 2:
+        for t in common:
+            xs = np.array([e.xyz[e.index()[t]] for e in allep])
+            cs = np.array([e.cov[e.index()[t]] for e in allep])
+            v = timeseries.velocity(times, xs, cs)
+            vel_rows.append({"target": t, "vX_mm_d": v["v"][0] * 1e3,
+                             "vY_mm_d": v["v"][1] * 1e3, "vZ_mm_d": v["v"][2] * 1e3,
+                             "speed_mm_d": v["speed"] * 1e3,
+                             "sigma_speed_mm_d": v["sigma_speed"] * 1e3,
+                             "epochs": len(allep)})
+    # alerts for the latest epoch
+    K = len(allep) - 1
+    targets_alert, overall = {}, "I"
+    for t in disps[-1].targets:
+        lvl, fired, det = levels[(K, t)]
+        unsupported = sorted({d["rule"] for d in det for c in d["conditions"]
+                              if c.get("cannot_support")})
+        targets_alert[t] = {"level": lvl, "fired": fired,
+                            "rules": [d for d in det if d["fires"]] or None,
+                            "cannot_support_rules": unsupported}
+        if rules_mod.LEVELS.index(lvl) > rules_mod.LEVELS.index(overall):
+            overall = lvl
+    unsupported_all = sorted({r for v in targets_alert.values()
+                              for r in v["cannot_support_rules"]})
+    warnings = [w for a in als for w in a.warnings]
+    if times is None:
+        warnings.append("epoch dates missing: time-window rules and velocities not evaluated")
+    for r in unsupported_all:
+        warnings.append("rule %r: the survey cannot support this alarm for some targets "
+                        "(minimal detectable displacement larger than the threshold)" % r)
+    alerts = {"epoch": allep[K].label, "time": format_time(allep[K].time),
+              "overall": dict(rules_mod.level_info(ruleset, overall),
+                              targets_at_level=[t for t, v in targets_alert.items()
+                                                if v["level"] == overall]),
+              "alpha": alpha, "test": disps[-1].test, "targets": targets_alert,
+              "rules_cannot_be_supported": unsupported_all, "warnings": warnings,
+              "levels": ruleset["levels"]}
+    kin = None
+    if joints:
+        if slope is None:
+            slope = face_orientation(ref.xyz, north_azimuth)
+        modes = kinematics.kinematic_checks(slope[0], slope[1], joints, friction)
+        sig = {}
+        D = disps[-1]
+        for i, t in enumerate(D.targets):
+            if D.significant[i]:
+                sig[t] = (float(D.trend[i]), float(D.plunge[i]))
+        kin = {"slope_dip": slope[0], "slope_dipdir": slope[1], "friction": friction,
+               "north_azimuth": north_azimuth, "feasible_modes": modes,
+               "targets": kinematics.compare_directions(modes, sig)}
+    align_json = {"reference": ref.label, "reference_path": ref.path, "alpha": alpha,
+                  "test": test, "covariance_model": "per-point 3x3 blocks (cross-point "
+                  "covariance not available: block-diagonal)",
+                  "epochs": [a.to_dict() for a in als],
+                  "strain_triangles_excluded": excluded}
+    return {"displacements": rows, "alignment": align_json, "strain": strain_rows,
+            "alerts": alerts, "velocity": vel_rows, "lines": line_rows, "kinematics": kin}
+
+
+DISP_FIELDS = ["target", "epoch", "dX", "dY", "dZ", "d_m", "sigma_d_m", "test_value",
+               "significant", "trend_deg", "plunge_deg", "level", "p_value", "mdd_m",
+               "mdd_along_m", "in_datum", "test", "critical_value"]
+STRAIN_FIELDS = ["triangle", "a", "b", "c", "epoch", "area_strain", "e1", "e2", "gamma_max",
+                 "dilatation", "sigma_area_strain", "sigma_e1", "sigma_e2",
+                 "sigma_gamma_max", "sigma_dilatation", "theta_deg", "normal_disp_m",
+                 "sigma_normal_disp_m"]
+
+
+def _fmt(v):
+    if isinstance(v, (bool, np.bool_)):
+        return "true" if v else "false"
+    if isinstance(v, (float, np.floating)):
+        return "" if not np.isfinite(v) else "%.6g" % v
+    return v
+
+
+def write_csv(path, fields, rows):
+    with open(path, "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(fields)
+        for r in rows:
+            w.writerow([_fmt(r.get(f, "")) for f in fields])
+
+
+def _json_default(o):
+    if isinstance(o, (np.floating,)):
+        return float(o)
+    if isinstance(o, (np.integer,)):
+        return int(o)
+    if isinstance(o, np.bool_):
+        return bool(o)
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    raise TypeError(type(o))
+
+
+def write_json(path, data):
+    def clean(o):
+        if isinstance(o, float) and not np.isfinite(o):
+            return None
+        if isinstance(o, dict):
+            return {k: clean(v) for k, v in o.items()}
+        if isinstance(o, (list, tuple)):
+            return [clean(v) for v in o]
+        return o
+    with open(path, "w", encoding="utf-8") as fh:
+        json.dump(clean(json.loads(json.dumps(data, default=_json_default))), fh,
+                  indent=2, ensure_ascii=False)
+
+
+def write_outputs(out_dir, res):
+    os.makedirs(out_dir, exist_ok=True)
+    write_csv(os.path.join(out_dir, "displacements.csv"), DISP_FIELDS, res["displacements"])
+    write_json(os.path.join(out_dir, "alignment.json"), res["alignment"])
+    write_csv(os.path.join(out_dir, "strain.csv"), STRAIN_FIELDS, res["strain"])
+    write_json(os.path.join(out_dir, "alerts.json"), res["alerts"])
+    if res["velocity"]:
+        write_csv(os.path.join(out_dir, "velocity.csv"), list(res["velocity"][0]),
+                  res["velocity"])
+    if res["lines"]:
+        write_csv(os.path.join(out_dir, "lines.csv"), list(res["lines"][0]), res["lines"])
+    if res["kinematics"] is not None:
+        write_json(os.path.join(out_dir, "kinematics.json"), res["kinematics"])

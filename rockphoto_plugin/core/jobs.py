@@ -1,0 +1,40 @@
+"""File-level jobs shared by the command line and the Processing
+algorithms: read the input files, run the engine, write the output folder."""
+import json
+
+from .adjustment import adjust
+from .camera_model import DEFAULT_CALIB, parse_calib
+from .errors import InputError
+from .preanalysis import plan_from_design, read_design
+from .project_files import read_network
+from .results_files import adjustment_files, write_folder
+
+
+def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
+               datum=None, calib=DEFAULT_CALIB, sigma_px=0.1, feedback=None, reject=True,
+               critical_value=4.0):
+    """``adjust``: returns the summary (the content of summary.json)."""
+    try:
+        parse_calib(calib)
+    except ValueError as exc:
+        raise InputError(str(exc), field="--calib") from None
+    if not sigma_px > 0:
+        raise InputError("must be positive", field="--sigma-px")
+    net = read_network(cameras, images, observations, scalebars, control, sigma_px)
+    result = adjust(net, datum=datum, calib=calib, reject=reject,
+                    critical_value=critical_value, feedback=feedback)
+    write_folder(out_dir, adjustment_files(result))
+    if feedback is not None:
+        feedback.progress(1.0, "done")
+    return result.summary()
+
+
+def run_plan(design, out_dir, feedback=None):
+    """``plan``: network pre-analysis of a design file (JSON)."""
+    d = read_design(design)
+    files, summary = plan_from_design(d, design)
+    files["summary.json"] = json.dumps(summary, indent=2, ensure_ascii=False) + "\n"
+    write_folder(out_dir, files)
+    if feedback is not None:
+        feedback.progress(1.0, "done")
+    return summary

@@ -1,0 +1,237 @@
+"""Readers of the engine's CSV input files (UTF-8, one header row, extra
+columns ignored).  Every problem raises :class:`InputError` naming the file,
+the line and the field."""
+import csv
+import math
+
+import numpy as np
+
+from .camera_model import PARAM_COLUMNS, Camera
+from .errors import InputError
+from .network import Network, ScaleBar
+
+
+def read_table(path, required, optional=()):
+    """Rows of a CSV file as dicts, with the line number of each row.
+
+    Column names are matched without case and surrounding blanks."""
+    try:
+        with open(path, newline="", encoding="utf-8-sig") as fh:
+            text = fh.read()
+    except FileNotFoundError:
+        raise InputError("file not found", path=path) from None
+    except UnicodeDecodeError as exc:
+        raise InputError("not UTF-8 text (%s)" % exc.reason, path=path) from None
+    except OSError as exc:
+        raise InputError("cannot read: %s" % exc.strerror, path=path) from None
+    reader = csv.reader(text.splitlines())
+    header = None
+    rows = []
+    for lineno, row in enumerate(reader, start=1):
+        if not row or all(not c.strip() for c in row) or row[0].lstrip().startswith("#"):
+            continue
+        if header is None:
+            header = [h.strip().lower() for h in row]
+            missing = [c for c in required if c not in header]
+            if missing:
+                raise InputError("missing column(s) %s in the header (found: %s)"
+                                 % (", ".join(missing), ", ".join(header)),
+                                 path=path, line=lineno, field=missing[0])
+            continue
+        rec = {}
+        for name in list(required) + list(optional):
+            if name in header:
+                i = header.index(name)
+                rec[name] = row[i].strip() if i < len(row) else ""
+        rows.append((lineno, rec))
+    if header is None:
+        raise InputError("the file is empty (no header row)", path=path)
+    return rows
+
+
+def _number(rec, name, path, line, default=None, positive=False, integer=False):
+    text = rec.get(name, "")
+    if text == "":
+        if default is not None:
+            return default
+        raise InputError("value missing", path=path, line=line, field=name)
+    try:
+        value = int(text) if integer else float(text)
+    except ValueError:
+        raise InputError("'%s' is not a number" % text, path=path, line=line,
+                         field=name) from None
+    if not math.isfinite(value):
+        raise InputError("'%s' is not a finite number" % text, path=path, line=line, field=name)
+    if positive and value <= 0:
+        raise InputError("must be positive, got %s" % text, path=path, line=line, field=name)
+    return value
+
+
+def _name(rec, name, path, line):
+    text = rec.get(name, "")
+    if not text:
+        raise InputError("value missing", path=path, line=line, field=name)
+    return text
+
+
+def read_cameras(path):
+    rows = read_table(path, ["camera", "width_px", "height_px", "pixel_size_mm", "c_mm"],
+                      PARAM_COLUMNS[1:])
+    cams, seen = [], {}
+    for line, rec in rows:
+        name = _name(rec, "camera", path, line)
+        if name in seen:
+            raise InputError("camera '%s' listed twice (first on line %d)" % (name, seen[name]),
+                             path=path, line=line, field="camera")
+        seen[name] = line
+        params = np.zeros(10)
+        params[0] = _number(rec, "c_mm", path, line, positive=True)
+        for k, col in enumerate(PARAM_COLUMNS[1:], start=1):
+            params[k] = _number(rec, col, path, line, default=0.0)
+        cams.append(Camera(name,
+                           _number(rec, "width_px", path, line, positive=True, integer=True),
+                           _number(rec, "height_px", path, line, positive=True, integer=True),
+                           _number(rec, "pixel_size_mm", path, line, positive=True),
+                           params))
+    if not cams:
+        raise InputError("no camera listed", path=path)
+    return cams
+
+
+def read_images(path, cameras):
+    rows = read_table(path, ["image", "camera"], ["path", "epoch"])
+    by_name = {c.name: k for k, c in enumerate(cameras)}
+    names, cam_idx, epochs, paths, seen = [], [], [], [], {}
+    for line, rec in rows:
+        name = _name(rec, "image", path, line)
+        if name in seen:
+            raise InputError("image '%s' listed twice (first on line %d)" % (name, seen[name]),
+                             path=path, line=line, field="image")
+        seen[name] = line
+        cam = _name(rec, "camera", path, line)
+        if cam not in by_name:
+            raise InputError("camera '%s' is not in the cameras file" % cam,
+                             path=path, line=line, field="camera")
+        epoch = rec.get("epoch") or None
+        if epoch:
+            from datetime import datetime
+            try:
+                datetime.fromisoformat(epoch.replace("Z", "+00:00"))
+            except ValueError:
+                raise InputError("'%s' is not an ISO 8601 date/time" % epoch,
+                                 path=path, line=line, field="epoch") from None
+        names.append(name)
+        cam_idx.append(by_name[cam])
+        epochs.append(epoch)
+        paths.append(rec.get("path") or None)
+    if not names:
+        raise InputError("no image listed", path=path)
+    return names, np.array(cam_idx, int), epochs, paths
+
+
+def read_observations(path, image_names, cameras, image_camera, default_sigma_px):
+    rows = read_table(path, ["image", "target", "col_px", "row_px"], ["sigma_px"])
+    img_index = {n: k for k, n in enumerate(image_names)}
+    targets, t_index = [], {}
+    oi, ot, px, sg = [], [], [], []
+    seen = {}
+    for line, rec in rows:
+        img = _name(rec, "image", path, line)
+        if img not in img_index:
+            raise InputError("image '%s' is not in the images file" % img,
+                             path=path, line=line, field="image")
+        tgt = _name(rec, "target", path, line)
+        col = _number(rec, "col_px", path, line)
+        row = _number(rec, "row_px", path, line)
+        sig = _number(rec, "sigma_px", path, line, default=default_sigma_px, positive=True)
+        j = img_index[img]
+        cam = cameras[image_camera[j]]
+        if not (-0.5 <= col <= cam.width_px - 0.5):
+            raise InputError("column %.2f is outside photo '%s' (0 … %d)"
+                             % (col, img, cam.width_px - 1), path=path, line=line,
+                             field="col_px")
+        if not (-0.5 <= row <= cam.height_px - 0.5):
+            raise InputError("row %.2f is outside photo '%s' (0 … %d)"
+                             % (row, img, cam.height_px - 1), path=path, line=line,
+                             field="row_px")
+        if tgt not in t_index:
+            t_index[tgt] = len(targets)
+            targets.append(tgt)
+        key = (j, t_index[tgt])
+        if key in seen:
+            raise InputError("target '%s' measured twice in photo '%s' (first on line %d)"
+                             % (tgt, img, seen[key]), path=path, line=line, field="target")
+        seen[key] = line
+        oi.append(j)
+        ot.append(t_index[tgt])
+        px.append((col, row))
+        sg.append(sig)
+    if not oi:
+        raise InputError("no observation listed", path=path)
+    return (targets, np.array(oi, int), np.array(ot, int),
+            np.array(px, float).reshape(-1, 2), np.array(sg, float))
+
+
+def _add_target(name, targets):
+    if name not in targets:
+        targets.append(name)
+    return targets.index(name)
+
+
+def read_scalebars(path, targets):
+    bars = []
+    known = set(targets)
+    for line, rec in read_table(path, ["from", "to", "length_m", "sigma_m"]):
+        a = _name(rec, "from", path, line)
+        b = _name(rec, "to", path, line)
+        for fld, t in (("from", a), ("to", b)):
+            if t not in known:
+                raise InputError("target '%s' has no image observation" % t,
+                                 path=path, line=line, field=fld)
+        if a == b:
+            raise InputError("a scale bar needs two different targets", path=path,
+                             line=line, field="to")
+        bars.append(ScaleBar(targets.index(a), targets.index(b),
+                             _number(rec, "length_m", path, line, positive=True),
+                             _number(rec, "sigma_m", path, line, positive=True)))
+    return bars
+
+
+def read_control(path, targets):
+    idx, xyz, sig = [], [], []
+    known = set(targets)
+    seen = {}
+    for line, rec in read_table(path, ["target", "x", "y", "z"], ["sx", "sy", "sz"]):
+        t = _name(rec, "target", path, line)
+        if t in seen:
+            raise InputError("control target '%s' listed twice (first on line %d)"
+                             % (t, seen[t]), path=path, line=line, field="target")
+        seen[t] = line
+        if t not in known:
+            raise InputError("control target '%s' has no image observation" % t,
+                             path=path, line=line, field="target")
+        xyz.append([_number(rec, c, path, line) for c in ("x", "y", "z")])
+        s = []
+        for c in ("sx", "sy", "sz"):
+            v = _number(rec, c, path, line, default=0.0)
+            if v < 0:
+                raise InputError("a sigma cannot be negative", path=path, line=line, field=c)
+            s.append(v)
+        sig.append(s)
+        idx.append(targets.index(t))
+    if not idx:
+        raise InputError("no control point listed", path=path)
+    return np.array(idx, int), np.array(xyz, float), np.array(sig, float)
+
+
+def read_network(cameras, images, observations, scalebars=None, control=None, sigma_px=0.1):
+    """Read every input file into a :class:`Network`."""
+    cams = read_cameras(cameras)
+    names, cam_idx, epochs, paths = read_images(images, cams)
+    targets, oi, ot, px, sg = read_observations(observations, names, cams, cam_idx, sigma_px)
+    net = Network(cams, names, cam_idx, targets, oi, ot, px, sg, epochs, paths)
+    if scalebars:
+        net.scalebars = read_scalebars(scalebars, targets)
+    if control:
+        net.control_target, net.control_xyz, net.control_sigma = read_control(control, targets)
+    return net

@@ -1,0 +1,179 @@
+"""Simulated networks with known truth: the seed's slope, a room, a tunnel.
+
+Used by the tests, the benchmark, the demo and the pre-analysis
+(seed 4.1.2, 4.1.4, Table 4.1.3)."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .camera_model import Camera, distort
+from .collinearity import project
+from .network import Network, ScaleBar
+from .rotation import angles_from_matrix
+
+
+def look_at(centre, target, up=(0.0, 1.0, 0.0), roll=0.0):
+    """EO (X0, Y0, Z0, ω, φ, κ) of a camera at ``centre`` looking at
+    ``target``.  The camera's z axis points backwards (seed 2.2)."""
+    centre = np.asarray(centre, float)
+    zc = centre - np.asarray(target, float)
+    zc /= np.linalg.norm(zc)
+    xc = np.cross(np.asarray(up, float), zc)
+    xc /= np.linalg.norm(xc)
+    yc = np.cross(zc, xc)
+    m = np.stack([xc, yc, zc])          # rows: camera axes in object space
+    if roll:
+        c, s = np.cos(roll), np.sin(roll)
+        m = np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]]) @ m
+    om, ph, ka = angles_from_matrix(m)
+    return np.array([*centre, om, ph, ka])
+
+
+@dataclass
+class Simulation:
+    network: Network
+    true_points: np.ndarray
+    true_eo: np.ndarray
+    true_interior: np.ndarray
+
+
+def observe(cameras, image_camera, eo, points, sigma_px, rng, image_names=None,
+            target_names=None, min_rays=2, scalebars=(), epoch=None):
+    """Project every point into every photo, distort, add noise and keep what
+    falls inside the frame in front of the camera."""
+    n_img = len(eo)
+    oi, ot, px = [], [], []
+    for j in range(n_img):
+        cam = cameras[image_camera[j]]
+        e = np.repeat(eo[j][None], len(points), axis=0)
+        x, y, q3 = project(points, e, np.full(len(points), cam.params[0]))
+        xm, ym = distort(x, y, cam.params)
+        col, row = cam.image_to_pixel(xm, ym)
+        col = col + rng.normal(0, sigma_px, len(col))
+        row = row + rng.normal(0, sigma_px, len(row))
+        ok = (q3 < 0) & (col > 5) & (col < cam.width_px - 6) & (row > 5) & (row < cam.height_px - 6)
+        idx = np.flatnonzero(ok)
+        oi.append(np.full(len(idx), j))
+        ot.append(idx)
+        px.append(np.stack([col[idx], row[idx]], axis=1))
+    oi = np.concatenate(oi)
+    ot = np.concatenate(ot)
+    px = np.concatenate(px)
+    counts = np.bincount(ot, minlength=len(points))
+    keep = counts[ot] >= min_rays
+    oi, ot, px = oi[keep], ot[keep], px[keep]
+    # renumber targets densely, keep the names
+    used = np.unique(ot)
+    remap = -np.ones(len(points), int)
+    remap[used] = np.arange(len(used))
+    tnames = target_names or ["T%04d" % (i + 1) for i in range(len(points))]
+    inames = image_names or ["IMG_%03d" % (j + 1) for j in range(n_img)]
+    net = Network(list(cameras), inames, np.asarray(image_camera, int),
+                  [tnames[i] for i in used], oi, remap[ot], px, np.full(len(oi), sigma_px),
+                  [epoch] * n_img, [None] * n_img)
+    if scalebars:
+        n_bars, sigma = scalebars
+        for a, b in _bar_pairs(points[used], n_bars):
+            true_length = float(np.linalg.norm(points[used[a]] - points[used[b]]))
+            net.scalebars.append(ScaleBar(a, b, true_length + rng.normal(0, sigma), sigma))
+    return net, used
+
+
+def _camera(name="sim", width=6000, height=4000, pixel=0.0039, c=18.0, distortion=True):
+    params = np.zeros(10)
+    params[0] = c
+    if distortion:
+        params[1:3] = (0.05, -0.03)
+        params[3:8] = (-2.5e-4, 6e-7, 0.0, 1.5e-5, -1.0e-5)
+    return Camera(name, width, height, pixel, params)
+
+
+def slope(seed=0, n_targets=60, distance=50.0, n_stations=5, photos_per_station=3,
+          sigma_px=0.1, c=18.0, distortion=True, scalebar_sigma=0.001, n_scalebars=2,
+          width=60.0, height=40.0):
+    """A rock face ~60 m wide, 40 m high, photographed from ``n_stations``
+    stations 45–60 m away along a road (seed 5.2–5.3), with rolled photos at
+    each station (needed for self-calibration)."""
+    rng = np.random.default_rng(seed)
+    x = rng.uniform(-width / 2, width / 2, n_targets)
+    y = rng.uniform(-height / 2, height / 2, n_targets)
+    z = 3.0 * np.sin(x / 9.0) * np.cos(y / 7.0) + rng.normal(0, 1.0, n_targets)
+    pts = np.stack([x, y, z], axis=1)
+    cam = _camera(c=c, distortion=distortion)
+    eo = []
+    xs = np.linspace(-0.6 * width, 0.6 * width, n_stations)
+    for k, xs_k in enumerate(xs):
+        for r in range(photos_per_station):
+            centre = (xs_k + rng.normal(0, 1.0), -height / 2 - 2 + rng.normal(0, 0.5),
+                      distance + rng.uniform(-5, 10))
+            aim = (xs_k * 0.3 + rng.normal(0, 3), rng.normal(0, 3), 0.0)
+            roll = (0.0, np.pi / 2, -np.pi / 2, np.pi)[r % 4]
+            eo.append(look_at(centre, aim, roll=roll))
+    eo = np.array(eo)
+    net, used = observe([cam], np.zeros(len(eo), int), eo, pts, sigma_px, rng,
+                       scalebars=(n_scalebars, scalebar_sigma) if n_scalebars else ())
+    return Simulation(net, pts[used], eo, np.array([cam.params]))
+
+
+def room(seed=0, n_targets=80, sigma_px=0.1, n_photos=16, c=5.0, distortion=True,
+         scalebar_sigma=0.0002, n_scalebars=2):
+    """Targets on three walls of a 3 m room, photographed convergently from
+    near the fourth: strong geometry (seed 4.2, laboratory test)."""
+    rng = np.random.default_rng(seed)
+    pts = []
+    for _ in range(n_targets):
+        wall = rng.integers(0, 3)
+        u, v = rng.uniform(-1.4, 1.4), rng.uniform(-1.2, 1.2)
+        pts.append([(u, v, -1.5), (-1.5, v, u), (1.5, v, u)][wall])
+    pts = np.array(pts) + rng.normal(0, 0.01, (n_targets, 3))
+    cam = _camera(width=4000, height=3000, pixel=0.0015, c=c, distortion=distortion)
+    eo = []
+    for k in range(n_photos):
+        a = 2 * np.pi * k / n_photos
+        centre = (1.1 * np.cos(a), 0.5 * np.sin(a), 1.3 + 0.1 * np.sin(2 * a))
+        aim = (-0.3 * np.cos(a), -0.2 * np.sin(a), -0.6)
+        eo.append(look_at(centre, aim, roll=(k % 4) * np.pi / 2))
+    eo = np.array(eo)
+    net, used = observe([cam], np.zeros(len(eo), int), eo, pts, sigma_px, rng,
+                       scalebars=(n_scalebars, scalebar_sigma) if n_scalebars else ())
+    return Simulation(net, pts[used], eo, np.array([cam.params]))
+
+
+def tunnel(seed=0, n_targets=60, radius=5.0, length=12.0, sigma_px=0.1, n_photos=14, c=18.0,
+           distortion=True, scalebar_sigma=0.0005, n_scalebars=2):
+    """Targets on the lining of a horseshoe tunnel section (radius ~5 m),
+    photographed from the invert along the axis (seed 4.3, tunnel survey).
+    Tunnel axis along −Z (the viewer looks into the tunnel)."""
+    rng = np.random.default_rng(seed)
+    ang = rng.uniform(np.radians(-80), np.radians(260), n_targets)
+    zz = rng.uniform(-length, 0.0, n_targets)
+    pts = np.stack([radius * np.cos(ang), radius * np.sin(ang) + 1.0, zz], axis=1)
+    cam = _camera(c=c, distortion=distortion)
+    eo = []
+    for k in range(n_photos):
+        centre = (rng.uniform(-2.5, 2.5), rng.uniform(0.0, 2.0), 6.0 + rng.uniform(-1.5, 1.5))
+        aim = (rng.uniform(-1.5, 1.5), 1.0 + rng.uniform(-1, 1), -length * 0.55)
+        eo.append(look_at(centre, aim, roll=(k % 4) * np.pi / 2))
+    eo = np.array(eo)
+    net, used = observe([cam], np.zeros(len(eo), int), eo, pts, sigma_px, rng,
+                       scalebars=(n_scalebars, scalebar_sigma) if n_scalebars else ())
+    return Simulation(net, pts[used], eo, np.array([cam.params]))
+
+
+def _bar_pairs(pts, n):
+    """Pairs of targets spanning the field in X, as scale bars would."""
+    order = np.argsort(pts[:, 0])
+    return [(order[k * len(order) // (2 * n)], order[-1 - k * len(order) // (2 * n)])
+            for k in range(n)]
+
+
+def similarity_fit(src, dst, with_scale=True):
+    """Least-squares similarity dst ≈ s R src + t (seed 5.3.1–5.3.11, SVD
+    with reflection guard).  Returns the transformed src."""
+    cs, cd = src.mean(axis=0), dst.mean(axis=0)
+    a, b = src - cs, dst - cd
+    u, sv, vt = np.linalg.svd(b.T @ a)
+    dd = np.diag([1.0, 1.0, np.sign(np.linalg.det(u @ vt))])
+    r = u @ dd @ vt
+    s = np.trace(np.diag(sv) @ dd) / np.sum(a * a) if with_scale else 1.0
+    return s * a @ r.T + cd

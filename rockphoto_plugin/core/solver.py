@@ -1,0 +1,302 @@
+"""Damped Gauss–Newton (Levenberg–Marquardt) bundle adjustment with
+self-calibration (seed 2.5–2.6, 3.1, 3.5).
+
+Each iteration linearises the collinearity equations (2.5.x), forms the
+weighted normal equations (3.1.x), eliminates the points by the Schur
+complement and solves the reduced system with the datum held by inner
+constraints on the photos (a constraint that never changes the shape);
+at the end the solution is moved into the datum the user asked for
+(:mod:`datum`).  Damping follows Marquardt (λ·diag N), so that weak points or
+poor starts do not diverge.
+"""
+from dataclasses import dataclass, field
+from typing import List
+
+import numpy as np
+import scipy.linalg as sla
+
+from . import datum as datum_mod
+from .camera_model import INTERIOR_PARAMS
+from .collinearity import misclosures_and_jacobians
+from .errors import AdjustmentError
+from .normal_equations import Layout, assemble, invert_blocks, schur
+
+
+@dataclass
+class Options:
+    datum: str = datum_mod.DATUM_INNER_POINTS
+    calib: dict = field(default_factory=dict)       # {param: sigma or None}
+    max_iterations: int = 60
+    tolerance: float = 1e-10                        # relative change of the cost
+    lambda0: float = 1e-4
+
+
+@dataclass
+class State:
+    interior: np.ndarray      # (n_cam, 10)
+    eo: np.ndarray            # (n_img, 6)
+    points: np.ndarray        # (n_pt, 3)
+
+    def copy(self):
+        return State(self.interior.copy(), self.eo.copy(), self.points.copy())
+
+
+@dataclass
+class Solution:
+    state: State
+    layout: Layout
+    iterations: int
+    converged: bool
+    cost: float
+    n_equations: int
+    defect: int
+    f: np.ndarray             # final misclosures (n_obs, 2), mm
+    normals: object = None
+    binv: object = None
+    e_t: object = None
+    q_cc: object = None
+    gc: object = None
+    warnings: List[str] = field(default_factory=list)
+
+
+class Bundle:
+    """One bundle problem: the network, what is free, the datum."""
+
+    def __init__(self, net, options, active=None):
+        self.net = net
+        self.opt = options
+        self.active = np.ones(net.n_obs, bool) if active is None else active
+        self.obs_xy, self.obs_sigma = net.obs_image_mm()
+        nt = net.n_targets
+        self.fixed = np.zeros((nt, 3), bool)
+        self.ctrl_weighted = []
+        if options.datum == datum_mod.DATUM_CONTROL:
+            for t, xyz, s in zip(net.control_target, net.control_xyz, net.control_sigma):
+                for k in range(3):
+                    if s[k] == 0:
+                        self.fixed[t, k] = True
+                    else:
+                        self.ctrl_weighted.append((t, k, xyz[k], s[k]))
+        bar_pts = sorted({b.start for b in net.scalebars} | {b.end for b in net.scalebars})
+        free = [INTERIOR_PARAMS.index(p) for p in INTERIOR_PARAMS if p in options.calib]
+        self.layout = Layout.build(len(net.cameras), net.n_images, nt, free, bar_pts,
+                                   self.fixed)
+        if options.datum == datum_mod.DATUM_CONTROL:
+            self.defect = 0
+        else:
+            self.defect = 6 if net.scalebars else 7
+        self.prior_interior = np.array([c.params for c in net.cameras])
+        self.int_scale = self.interior_scale()
+
+    # ------------------------------------------------------------------
+    def _obs(self):
+        a = self.active
+        img = self.net.obs_image[a]
+        return img, self.net.obs_target[a], self.net.image_camera[img]
+
+    def misclosures(self, st):
+        """Misclosures and Jacobians; the interior columns are in the scaled
+        units of :meth:`interior_scale`."""
+        a = self.active
+        img, pt, cam = self._obs()
+        f, jp, je, ji, q3 = misclosures_and_jacobians(self.obs_xy[a], img, pt, cam, st.points,
+                                                      st.eo, st.interior)
+        return f, jp, je, ji * self.int_scale[cam][:, None, :], q3
+
+    def interior_scale(self):
+        """Unit of each interior parameter in the solver: k1 in r0⁻², k2 in r0⁻⁴,
+        k3 in r0⁻⁶, p1 p2 in r0⁻¹ with r0 the half diagonal of the sensor, so that
+        every column of the normal equations has a like magnitude and the Schur
+        complement loses no digits."""
+        out = np.ones((len(self.net.cameras), 10))
+        for k, cam in enumerate(self.net.cameras):
+            r0 = cam.half_diagonal_mm()
+            out[k, 3:8] = (r0 ** -2, r0 ** -4, r0 ** -6, r0 ** -1, r0 ** -1)
+        return out
+
+    def _extra(self, st):
+        """Pseudo-observations: weighted interior parameters, weighted control,
+        scale bars (seed 3.4.1–3.4.5)."""
+        lay = self.layout
+        extra = []
+        rows_i, vals_i, w_i, f_i = [], [], [], []
+        for name, sigma in self.opt.calib.items():
+            if sigma is None:
+                continue
+            k = INTERIOR_PARAMS.index(name)
+            kk = list(lay.free_interior).index(k)
+            for cam in range(len(self.net.cameras)):
+                rows_i.append([lay.cam_cols[cam, kk]])
+                vals_i.append([self.int_scale[cam, k]])
+                w_i.append(1.0 / sigma ** 2)
+                f_i.append(st.interior[cam, k] - self.prior_interior[cam, k])
+        for t, k, value, sigma in self.ctrl_weighted:
+            e = np.zeros(3)
+            e[k] = 1.0
+            if lay.pt_block[t] >= 0:
+                extra.append(("blk", np.array([lay.pt_block[t]]), e[None, :],
+                              np.array([sigma ** -2.0]), np.array([st.points[t, k] - value])))
+            else:
+                rows_i.append([lay.pt_red_cols[t, k]])
+                vals_i.append([1.0])
+                w_i.append(sigma ** -2.0)
+                f_i.append(st.points[t, k] - value)
+        if rows_i:
+            extra.append(("red", np.array(rows_i), np.array(vals_i), np.array(w_i),
+                          np.array(f_i)))
+        if self.net.scalebars:
+            idx, vals, w, f = [], [], [], []
+            for b in self.net.scalebars:
+                d = st.points[b.start] - st.points[b.end]
+                dist = np.linalg.norm(d)
+                u = d / dist
+                mask_a = ~self.fixed[b.start]
+                mask_b = ~self.fixed[b.end]
+                idx.append(np.concatenate([lay.pt_red_cols[b.start], lay.pt_red_cols[b.end]]))
+                vals.append(np.concatenate([u * mask_a, -u * mask_b]))
+                w.append(b.sigma_m ** -2.0)
+                f.append(dist - b.length_m)
+            extra.append(("red", np.array(idx), np.array(vals), np.array(w), np.array(f)))
+        return extra
+
+    def normals(self, st):
+        f, jp, je, ji, q3 = self.misclosures(st)
+        w = 1.0 / self.obs_sigma[self.active] ** 2
+        nrm = assemble(self.layout, self._obs(), f, jp, je, ji, w, self._extra(st))
+        # unknowns of photos/cameras without any active observation stay put
+        idle = np.flatnonzero(np.diag(nrm.n_cc) == 0.0)
+        nrm.n_cc[idle, idle] = 1.0
+        self.n_idle = len(idle) + 3 * int(np.sum(~self._points_seen() & ~self.fixed.all(axis=1)))
+        return nrm, f, q3
+
+    def _points_seen(self):
+        seen = np.zeros(self.net.n_targets, bool)
+        seen[self.net.obs_target[self.active]] = True
+        return seen
+
+    @property
+    def n_unknowns(self):
+        """Unknowns that the active observations actually involve."""
+        return self.layout.n_unknowns - getattr(self, "n_idle", 0)
+
+    def datum_constraints(self, st):
+        """Gc: inner constraints on the reduced block (photos and scale-bar
+        points), used while iterating; None for a control datum."""
+        if self.defect == 0:
+            return None
+        hp, he = datum_mod.null_space_blocks(st.points, st.eo, self.defect == 7)
+        lay = self.layout
+        g = np.zeros((self.defect, lay.n_red))
+        g[:, lay.eo_cols.ravel()] = he.reshape(-1, self.defect).T
+        red = lay.pt_red_cols[:, 0] >= 0
+        if red.any():
+            g[:, lay.pt_red_cols[red].ravel()] = hp[red].reshape(-1, self.defect).T
+        return g
+
+    # ------------------------------------------------------------------
+    def solve_step(self, nrm, st, lam):
+        lay = self.layout
+        n_pp = nrm.n_pp.copy()
+        n_cc = nrm.n_cc.copy()
+        if lam > 0:
+            n_pp += lam * np.einsum("nii->ni", n_pp)[:, :, None] * np.eye(3)[None]
+            n_cc[np.diag_indices_from(n_cc)] *= (1 + lam)
+        binv, bad = invert_blocks(n_pp)
+        s, rhs, e_t = schur(_with_cc(nrm, n_cc), binv)
+        gc = self.datum_constraints(st)
+        if gc is not None:
+            scale = np.mean(np.abs(np.diag(s))) / max(np.mean(np.sum(gc * gc, axis=0)), 1e-300)
+            s = s + scale * gc.T @ gc
+        d = np.sqrt(np.maximum(np.diag(s), 1e-300))
+        try:
+            cf = sla.cho_factor(s / d[:, None] / d[None, :], lower=False, check_finite=False)
+        except np.linalg.LinAlgError:
+            raise AdjustmentError(self.describe_singular(s)) from None
+        dc = sla.cho_solve(cf, rhs / d, check_finite=False) / d
+        dp = np.einsum("nij,nj->ni", binv, nrm.b_p - (nrm.n_cp.T @ dc).reshape(-1, 3))
+        return dc, dp, bad, (cf, d, binv, e_t, gc, scale if gc is not None else 0.0)
+
+    def apply(self, st, dc, dp):
+        lay = self.layout
+        new = st.copy()
+        if len(lay.free_interior):
+            new.interior[:, lay.free_interior] += (dc[lay.cam_cols] *
+                                                   self.int_scale[:, lay.free_interior])
+        new.eo += dc[lay.eo_cols]
+        red = lay.pt_red_cols[:, 0] >= 0
+        new.points[red] += dc[lay.pt_red_cols[red]]
+        elim = ~red
+        new.points[elim] += dp[lay.pt_block[elim]] * (~self.fixed[elim])
+        return new
+
+    def describe_singular(self, s):
+        """Name what makes the reduced system singular."""
+        lay = self.layout
+        diag = np.diag(s)
+        names = []
+        for cam, c in enumerate(self.net.cameras):
+            for kk, k in enumerate(lay.free_interior):
+                names.append("camera '%s' parameter %s" % (c.name, INTERIOR_PARAMS[k]))
+        for j, n in enumerate(self.net.image_names):
+            for p in ("X0", "Y0", "Z0", "omega", "phi", "kappa"):
+                names.append("photo '%s' %s" % (n, p))
+        for t in np.flatnonzero(lay.pt_red_cols[:, 0] >= 0):
+            for p in "XYZ":
+                names.append("target '%s' %s" % (self.net.target_names[t], p))
+        try:
+            w, v = np.linalg.eigh(s / np.sqrt(np.outer(diag, diag) + 1e-300))
+            k = np.argsort(-np.abs(v[:, 0]))[:3]
+            worst = ", ".join(names[i] for i in k)
+        except np.linalg.LinAlgError:
+            worst = "unknown"
+        return ("the normal equations are singular (the network does not determine every "
+                "unknown); weakest: %s. Check the datum (control points or scale bars), "
+                "fix camera parameters the photos cannot determine, or add photos" % worst)
+
+    # ------------------------------------------------------------------
+    def run(self, st, feedback=None):
+        lam = self.opt.lambda0
+        nrm, f, q3 = self.normals(st)
+        cost = nrm.cost
+        converged = False
+        it = 0
+        for it in range(1, self.opt.max_iterations + 1):
+            if feedback is not None and feedback.is_canceled():
+                raise AdjustmentError("cancelled by the user")
+            accepted = False
+            for _ in range(12):
+                dc, dp, bad, _ = self.solve_step(nrm, st, lam)
+                trial = self.apply(st, dc, dp)
+                nrm_t, f_t, q3_t = self.normals(trial)
+                if np.isfinite(nrm_t.cost) and nrm_t.cost <= cost * (1 + 1e-12):
+                    accepted = True
+                    break
+                lam *= 10.0
+            if not accepted:
+                break
+            rel = (cost - nrm_t.cost) / max(cost, 1e-300)
+            st, nrm, f, q3, cost = trial, nrm_t, f_t, q3_t, nrm_t.cost
+            lam = max(lam / 10.0, 1e-12)
+            if feedback is not None:
+                feedback.progress(min(0.9, it / 15.0), "iteration %d" % it)
+            if rel < self.opt.tolerance:
+                converged = True
+                break
+        sol = Solution(st, self.layout, it, converged, cost, nrm.n_equations, self.defect, f)
+        if (q3 >= 0).any():
+            a = np.flatnonzero(self.active)[q3 >= 0]
+            k = a[0]
+            sol.warnings.append(
+                "%d observation(s) lie behind their photo, e.g. target '%s' in photo '%s'"
+                % (len(a), self.net.target_names[self.net.obs_target[k]],
+                   self.net.image_names[self.net.obs_image[k]]))
+        # final undamped factorisation, kept for the precision
+        dc, dp, bad, fact = self.solve_step(nrm, st, 0.0)
+        sol.normals = nrm
+        sol.factor = fact
+        return sol
+
+
+def _with_cc(nrm, n_cc):
+    from dataclasses import replace
+    return replace(nrm, n_cc=n_cc)

@@ -1,0 +1,235 @@
+"""Ring-coded circular targets of the Schneider type (n = 12 or 14 sectors).
+
+Geometry, in units of the centre dot's radius R: the dot (ρ ≤ 1), a dark
+gap, the code ring RING_INNER < ρ ≤ RING_OUTER divided into n equal
+sectors (bright = 1), a dark surround to SURROUND.
+
+Code table: a code is the set of n-bit words equal up to rotation (the
+target may be photographed at any roll); its canonical form is the smallest
+of its n rotations.  Only aperiodic words (n distinct rotations) of even
+weight between 2 and n − 2 are used: even parity makes any two codes differ
+in at least two sectors in every relative rotation, so a single misread
+sector can never turn one valid code into another — it fails the check and
+the target is dropped, never guessed.
+
+The decoder samples the ring along ellipses derived from the dot's fitted
+ellipse (affine approximation of the perspective) and drops anything that
+fails one of its checks.
+"""
+import math
+
+import cv2
+import numpy as np
+
+from ..render import RING_INNER, RING_OUTER, SURROUND
+
+KINDS = {"ring12": 12, "ring14": 14}
+
+
+def rotations(word, n):
+    mask = (1 << n) - 1
+    return [((word >> k) | (word << (n - k))) & mask for k in range(n)]
+
+
+def canonical(word, n):
+    """Rotation-invariant form: the smallest rotation of the n-bit word."""
+    return min(rotations(word, n))
+
+
+_TABLES = {}
+
+
+def code_table(n):
+    """Sorted canonical codes of the n-sector family; id = index + 1."""
+    if n not in _TABLES:
+        out = []
+        for w in range(1 << n):
+            wt = bin(w).count("1")
+            if wt % 2 or wt < 2 or wt > n - 2:
+                continue
+            rots = rotations(w, n)
+            if w != min(rots) or len(set(rots)) != n:
+                continue
+            out.append(w)
+        _TABLES[n] = out
+    return _TABLES[n]
+
+
+def code_of_id(n, ident):
+    table = code_table(n)
+    if not 1 <= ident <= len(table):
+        raise ValueError("ring%d ids run from 1 to %d, not %s" % (n, len(table), ident))
+    return table[ident - 1]
+
+
+def id_of_code(n, word):
+    """Id of a word read in any rotation, or None when not in the table."""
+    c = canonical(word, n)
+    table = code_table(n)
+    i = int(np.searchsorted(table, c))
+    return i + 1 if i < len(table) and table[i] == c else None
+
+
+# ------------------------------------------------------------------- sheet generator
+
+def _sector_path(cx, cy, r1, r2, a0, a1):
+    """SVG path of an annular sector (angles counter-clockwise, y down on paper
+    so they are negated)."""
+    p = []
+    for r, a in ((r2, a0), (r2, a1), (r1, a1), (r1, a0)):
+        p.append((cx + r * math.cos(a), cy - r * math.sin(a)))
+    large = 1 if (a1 - a0) > math.pi else 0
+    return ("M %.4f %.4f A %.4f %.4f 0 %d 0 %.4f %.4f L %.4f %.4f "
+            "A %.4f %.4f 0 %d 1 %.4f %.4f Z"
+            % (p[0][0], p[0][1], r2, r2, large, p[1][0], p[1][1], p[2][0], p[2][1],
+               r1, r1, large, p[3][0], p[3][1]))
+
+
+def target_svg_elements(cx, cy, kind, ident, dot_diameter_mm, label=True, ink="#000",
+                        paper="#fff"):
+    """SVG elements of one target centred at (cx, cy) mm: a dark surround disc,
+    a bright dot and bright code sectors (for retro film: cut or print the
+    bright parts)."""
+    n = KINDS[kind]
+    word = code_of_id(n, ident)
+    r = dot_diameter_mm / 2.0
+    el = ['<circle cx="%.4f" cy="%.4f" r="%.4f" fill="%s"/>' % (cx, cy, SURROUND * r, ink),
+          '<circle cx="%.4f" cy="%.4f" r="%.4f" fill="%s"/>' % (cx, cy, r, paper)]
+    step = 2 * math.pi / n
+    for k in range(n):
+        if (word >> k) & 1:
+            el.append('<path d="%s" fill="%s"/>'
+                      % (_sector_path(cx, cy, RING_INNER * r, RING_OUTER * r, k * step,
+                                      (k + 1) * step), paper))
+    if label:
+        el.append('<text x="%.3f" y="%.3f" font-family="sans-serif" font-size="%.2f" '
+                  'fill="#000">%s %d</text>'
+                  % (cx + SURROUND * r + 1.0, cy + 1.2, max(2.5, 0.6 * r), kind, ident))
+    return el
+
+
+def sheet_svg(path, kind, ids, dot_diameter_mm=10.0, page_mm=(210.0, 297.0), margin_mm=10.0):
+    """Write a printable true-size SVG sheet (page in mm, viewBox in mm) of
+    ring-coded targets with the id printed beside each.  Returns the number
+    of targets placed; raises ValueError when they do not fit."""
+    cell_w = 2 * SURROUND * dot_diameter_mm / 2 + 18.0
+    cell_h = 2 * SURROUND * dot_diameter_mm / 2 + 4.0
+    ncol = max(int((page_mm[0] - 2 * margin_mm) // cell_w), 1)
+    nrow = int((page_mm[1] - 2 * margin_mm) // cell_h)
+    ids = list(ids)
+    if len(ids) > ncol * nrow:
+        raise ValueError("%d targets of %.1f mm do not fit on one %gx%g mm page (max %d)"
+                         % (len(ids), dot_diameter_mm, page_mm[0], page_mm[1], ncol * nrow))
+    body = []
+    for k, ident in enumerate(ids):
+        cx = margin_mm + (k % ncol) * cell_w + SURROUND * dot_diameter_mm / 2
+        cy = margin_mm + (k // ncol) * cell_h + SURROUND * dot_diameter_mm / 2 + 2.0
+        body += target_svg_elements(cx, cy, kind, ident, dot_diameter_mm)
+    svg = ('<?xml version="1.0" encoding="UTF-8"?>\n'
+           '<svg xmlns="http://www.w3.org/2000/svg" width="%gmm" height="%gmm" '
+           'viewBox="0 0 %g %g">\n<rect width="100%%" height="100%%" fill="#fff"/>\n%s\n'
+           '<text x="%g" y="%g" font-family="sans-serif" font-size="3">rockphoto %s targets, '
+           'dot diameter %.2f mm — print at 100 %% (no scaling)</text>\n</svg>\n'
+           % (page_mm[0], page_mm[1], page_mm[0], page_mm[1], "\n".join(body), margin_mm,
+              page_mm[1] - 4, kind, dot_diameter_mm))
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write(svg)
+    return len(ids)
+
+
+# ----------------------------------------------------------------------------- decoder
+
+SAMPLES_PER_SECTOR = 8
+
+
+def _sample_ring(img, col, row, a, b, theta, radii, m):
+    """Bilinear samples (k, len(radii), m) around each target along ellipses
+    scaled from the dot's ellipse (semi-axes a, b, direction theta)."""
+    phi = np.arange(m) * 2 * np.pi / m
+    cp, sp = np.cos(phi), np.sin(phi)
+    ct, st = np.cos(theta)[:, None, None], np.sin(theta)[:, None, None]
+    rad = np.asarray(radii, float)[None, :, None]
+    u = rad * a[:, None, None] * cp[None, None, :]
+    # minus: counter-clockwise on the target (seen from the front) is
+    # clockwise in (col, row) with rows downward
+    v = -rad * b[:, None, None] * sp[None, None, :]
+    mx = (col[:, None, None] + u * ct - v * st).astype(np.float32)
+    my = (row[:, None, None] + u * st + v * ct).astype(np.float32)
+    shp = mx.shape
+    out = cv2.remap(img, mx.reshape(shp[0], -1), my.reshape(shp[0], -1), cv2.INTER_LINEAR,
+                    borderMode=cv2.BORDER_CONSTANT, borderValue=float("nan"))
+    return out.reshape(shp)
+
+
+def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.25):
+    """Read ring codes around detected dots.
+
+    ``image`` grey (bright-target polarity: pass the negated image for dark
+    targets); ``targets`` a :class:`detection.TargetSet`.  Returns a list of
+    (index into targets, kind, id, word) for the targets that pass every
+    check; a dot whose ring fails any check is not in the list.
+
+    Checks: the ring lies inside the photo; the dark gap and surround are
+    dark; every sector's central samples agree, at all three sampled radii,
+    and lie clearly (``min_margin`` × contrast) on one side of the threshold
+    halfway between the gap level and the dot level; the word is in the
+    family's table (even parity, aperiodic); exactly one family reads it.
+    """
+    img = np.asarray(image, np.float32)
+    if len(targets) == 0:
+        return []
+    col, row = targets.col, targets.row
+    a, b = targets.diameter / 2, targets.minor / 2
+    theta = targets.angle
+    dot = targets.background + targets.amplitude     # level of the dot
+    results = {}
+    for kind in kinds:
+        n = KINDS[kind]
+        m = n * SAMPLES_PER_SECTOR
+        rmid = 0.5 * (RING_INNER + RING_OUTER)
+        hw = 0.3 * (RING_OUTER - RING_INNER)
+        radii = (1.5, rmid - hw, rmid, rmid + hw, 0.5 * (RING_OUTER + SURROUND))
+        s = _sample_ring(img, col, row, a, b, theta, radii, m)
+        for i in range(len(targets)):
+            res = _read_one(s[i], dot[i], n, min_margin)
+            if res is not None:
+                results.setdefault(i, []).append((kind, res))
+    out = []
+    for i, found in sorted(results.items()):
+        if len(found) != 1:
+            continue                                  # two families read it: drop
+        kind, word = found[0]
+        ident = id_of_code(KINDS[kind], word)
+        if ident is not None:
+            out.append((i, kind, ident, canonical(word, KINDS[kind])))
+    return out
+
+
+def _read_one(s, dot_level, n, min_margin):
+    if not np.all(np.isfinite(s)):
+        return None
+    gap, ring, outer = s[0], s[1:4], s[4]
+    dark = float(np.median(np.concatenate([gap, outer])))
+    contrast = dot_level - dark
+    if contrast <= 0:
+        return None
+    thr = dark + 0.5 * contrast
+    # the gap and the surround must be dark everywhere
+    if np.max(gap) > dark + 0.35 * contrast or np.max(outer) > dark + 0.35 * contrast:
+        return None
+    k = SAMPLES_PER_SECTOR
+    best = None
+    for phase in range(k):
+        r = np.roll(ring, -phase, axis=1).reshape(3, n, k)[:, :, 2:k - 2]  # central samples
+        lo, hi = r.min(axis=(0, 2)), r.max(axis=(0, 2))
+        on = lo > thr + min_margin * contrast
+        off = hi < thr - min_margin * contrast
+        if np.all(on | off):
+            margin = float(np.min(np.where(on, lo - thr, thr - hi)))
+            if best is None or margin > best[0]:
+                best = (margin, on)
+    if best is None:
+        return None
+    on = best[1]
+    word = int(sum(1 << j for j in range(n) if on[j]))
+    return word

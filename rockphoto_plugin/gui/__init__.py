@@ -1,0 +1,4 @@
+"""Widgets of the plugin.
+
+For now the GUI is the RockPhoto menu and toolbar, which open Processing dialogs.
+"""

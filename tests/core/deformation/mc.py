@@ -1,0 +1,61 @@
+"""Monte-Carlo helpers shared by the tests (fixed seeds, modest draws)."""
+import numpy as np
+
+from rockphoto_plugin.core.deformation import alignment, displacement, simulate
+
+BLOCK = ["T01", "T02", "T09", "T10"]
+DIRECTION = np.array([0.0, -1.0, 1.0]) / np.sqrt(2.0)
+
+
+def mdd_along(names, Q, alpha=0.05, power=0.80):
+    """MDD along DIRECTION per target from the true cofactors (two epochs)."""
+    lam0 = displacement.noncentrality(alpha, power, 3)
+    return {t: float(np.sqrt(lam0 / (DIRECTION @ np.linalg.solve(2 * Q[i], DIRECTION))))
+            for i, t in enumerate(names)}
+
+
+def run_block(factor, draws=300, alpha=0.05, seed0=0):
+    """Sliding block moved by factor * MDD (max over block targets if factor >= 1,
+    min if < 1).  Returns (detection rate on the block, false-alarm rate on the
+    other targets, mean normalised squared error of all estimates)."""
+    _e, truth = simulate.scenario(seed=0, days=(0, 1), geometry_seed=0)
+    m = mdd_along(truth["targets"], truth["Q"], alpha)
+    mb = [m[t] for t in BLOCK]
+    mag = factor * (max(mb) if factor >= 1 else min(mb))
+    det = fa = nb = no = 0
+    z2 = []
+    for k in range(draws):
+        eps, tr = simulate.scenario(seed=seed0 + k, geometry_seed=0, days=(0, 1), block=BLOCK,
+                                    block_velocity=tuple(mag * DIRECTION))
+        al = alignment.align(eps[0], eps[1], alpha=alpha)
+        D = displacement.displacements(eps[0], al.epoch, al.stable, al.u, alpha)
+        err = D.d - tr["disp"][1]
+        for i, t in enumerate(D.targets):
+            z2.append(err[i] @ np.linalg.solve(D.block(i), err[i]))
+            if t in BLOCK:
+                nb += 1
+                det += bool(D.significant[i])
+            else:
+                no += 1
+                fa += bool(D.significant[i])
+    return det / nb, fa / no, float(np.mean(z2)), mag
+
+
+def run_moved_reference(shift_factor=3.0, draws=200, alpha=0.05):
+    """One reference point moved by shift_factor * its MDD along X.
+    Returns (rate identified as unstable, mean number of other points rejected)."""
+    _e, truth = simulate.scenario(seed=0, days=(0, 1), geometry_seed=0)
+    lam0 = displacement.noncentrality(alpha, 0.8, 3)
+    i = truth["targets"].index("T20")
+    ex = np.array([1.0, 0, 0])
+    mdd = np.sqrt(lam0 / (ex @ np.linalg.solve(2 * truth["Q"][i], ex)))
+    ok, others = 0, 0
+    for k in range(draws):
+        eps, _tr = simulate.scenario(seed=5000 + k, geometry_seed=0, days=(0, 1),
+                                     moved_ref="T20",
+                                     moved_ref_shift=(shift_factor * mdd, 0.0, 0.0))
+        al = alignment.align(eps[0], eps[1], alpha=alpha)
+        rej = [r["target"] for r in al.rejected]
+        ok += "T20" in rej
+        others += len([r for r in rej if r != "T20"])
+    return ok / draws, others / draws, mdd

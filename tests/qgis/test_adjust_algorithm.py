@@ -1,0 +1,128 @@
+"""The Processing algorithms run the real engine (rockphoto_plugin.core.jobs).
+
+These tests need the lead's ``rockphoto_plugin.core.jobs``; they import it inside
+the test so the rest of the QGIS suite runs without it.
+"""
+import json
+
+import pytest
+
+from rockphoto_qgis_helpers import max_distance_error, read_points_csv, write_synthetic_network
+
+
+def run_algorithm(algorithm_id, parameters):
+    import processing
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback, QgsProject
+
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    return processing.run(algorithm_id, parameters, context=context,
+                          feedback=QgsProcessingFeedback())
+
+
+def adjust_parameters(paths, out_dir, **extra):
+    params = {
+        "CAMERAS": paths["cameras"],
+        "IMAGES": paths["images"],
+        "OBSERVATIONS": paths["observations"],
+        "SCALEBARS": paths["scalebars"],
+        "DATUM": 0,  # inner-points
+        "CALIB": "none",
+        "SIGMA_PX": 0.1,
+        "OUTPUT": str(out_dir),
+    }
+    params.update(extra)
+    return params
+
+
+def test_adjust_writes_outputs_and_returns_numbers(rockphoto_provider, tmp_path):
+    import rockphoto_plugin.core.jobs  # noqa: F401  (fails clearly until the engine lands)
+
+    paths, truth = write_synthetic_network(tmp_path / "in")
+    out_dir = tmp_path / "out"
+    result = run_algorithm("rockphoto:adjust", adjust_parameters(paths, out_dir))
+
+    assert result["OUTPUT"] == str(out_dir)
+    for name in ("points.csv", "points_cov.csv", "cameras.csv", "images.csv",
+                 "residuals.csv", "summary.json"):
+        assert (out_dir / name).is_file(), name
+    assert result["POINTS"] == str(out_dir / "points.csv")
+    summary = json.loads((out_dir / "summary.json").read_text(encoding="utf-8"))
+    assert summary["converged"] is True
+    assert result["SIGMA0"] == pytest.approx(summary["sigma0"])
+    assert result["RMS_PX"] == pytest.approx(summary["rms_px"])
+    assert result["RMS_PX"] < 0.5
+    # 0.05 px noise at ~1:600 scale: distances good to well below a millimetre
+    assert max_distance_error(read_points_csv(out_dir / "points.csv"), truth) < 0.002
+
+
+def test_adjust_can_load_points_layer(rockphoto_provider, tmp_path):
+    import rockphoto_plugin.core.jobs  # noqa: F401
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback, QgsProject
+
+    import processing
+
+    paths, truth = write_synthetic_network(tmp_path / "in")
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    processing.run("rockphoto:adjust",
+                   adjust_parameters(paths, tmp_path / "out", LOAD_POINTS=True),
+                   context=context, feedback=QgsProcessingFeedback())
+    layers = list(context.temporaryLayerStore().mapLayers().values())
+    assert len(layers) == 1
+    assert layers[0].featureCount() == len(truth)
+    assert len(context.layersToLoadOnCompletion()) == 1
+
+
+def test_engine_input_error_becomes_processing_exception(rockphoto_provider, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    from rockphoto_plugin.core.errors import InputError
+    from rockphoto_plugin.core.jobs import run_adjust
+
+    paths, _ = write_synthetic_network(tmp_path / "in")
+    with open(paths["cameras"], "w", encoding="utf-8") as handle:
+        handle.write("camera,width_px,height_px,pixel_size_mm,c_mm\nCAM1,6000,4000,abc,24\n")
+
+    with pytest.raises(InputError) as direct:
+        run_adjust(paths["cameras"], paths["images"], paths["observations"],
+                   str(tmp_path / "direct"), scalebars=paths["scalebars"], calib="none")
+    message = str(direct.value)
+    assert "cameras.csv" in message
+
+    with pytest.raises(QgsProcessingException) as wrapped:
+        run_algorithm("rockphoto:adjust", adjust_parameters(paths, tmp_path / "out"))
+    assert message in str(wrapped.value)
+
+
+def test_plan_runs_engine(rockphoto_provider, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    from rockphoto_plugin.core.errors import InputError
+    from rockphoto_plugin.core.jobs import run_plan
+
+    design = tmp_path / "design.json"
+    design.write_text("{not json", encoding="utf-8")
+    with pytest.raises(InputError) as direct:
+        run_plan(str(design), str(tmp_path / "direct"))
+    with pytest.raises(QgsProcessingException) as wrapped:
+        run_algorithm("rockphoto:plan", {"DESIGN": str(design), "OUTPUT": str(tmp_path / "o")})
+    assert str(direct.value) in str(wrapped.value)
+
+
+def test_feedback_adapter_maps_progress_and_cancel():
+    from qgis.core import QgsProcessingFeedback
+
+    from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
+
+    feedback = QgsProcessingFeedback()
+    seen = []
+    feedback.progressChanged.connect(seen.append)
+    adapter = ProcessingFeedbackAdapter(feedback)
+    adapter.progress(0.25, "solving")
+    adapter.progress(2.0, None)  # clamped
+    assert seen == [pytest.approx(25.0), pytest.approx(100.0)]
+    assert adapter.is_canceled() is False
+    feedback.cancel()
+    assert adapter.is_canceled() is True
+    ProcessingFeedbackAdapter(None).progress(0.5, "no feedback")  # no-op

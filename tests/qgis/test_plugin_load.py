@@ -1,0 +1,210 @@
+"""Loading and unloading the plugin in a real (headless) QGIS."""
+import configparser
+
+import pytest
+
+from rockphoto_qgis_helpers import PLUGIN_DIR, process_deferred_deletes
+
+REQUIRED_METADATA = ["name", "description", "version", "qgisMinimumVersion", "author",
+                     "email", "about", "tracker", "repository"]
+
+
+def read_metadata():
+    parser = configparser.ConfigParser(interpolation=None)
+    parser.optionxform = str  # keys are case-sensitive (qgisMinimumVersion)
+    with open(PLUGIN_DIR / "metadata.txt", encoding="utf-8") as handle:
+        parser.read_file(handle)
+    return parser["general"]
+
+
+def rockphoto_menus(main_window):
+    from qgis.PyQt.QtWidgets import QMenu
+
+    return [a.menu() for a in main_window.menuBar().actions()
+            if isinstance(a.menu(), QMenu) and a.menu().objectName() == "mRockPhotoMenu"]
+
+
+def rockphoto_toolbars(main_window):
+    from qgis.PyQt.QtWidgets import QToolBar
+
+    return [t for t in main_window.findChildren(QToolBar)
+            if t.objectName() == "mRockPhotoToolBar"]
+
+
+def algorithm_ids(provider):
+    return sorted(alg.id() for alg in provider.algorithms())
+
+
+def test_metadata_has_required_fields():
+    meta = read_metadata()
+    for key in REQUIRED_METADATA:
+        assert meta.get(key, "").strip(), "metadata.txt lacks %s" % key
+    assert meta["name"] == "RockPhoto"
+    assert meta["version"] == "0.1.0"
+    assert meta["qgisMinimumVersion"] == "3.22"
+    assert meta["hasProcessingProvider"] == "yes"
+    assert meta["tracker"].startswith("https://")
+    assert meta["repository"].startswith("https://")
+    assert (PLUGIN_DIR / meta["icon"]).is_file()
+
+
+def test_metadata_version_accepted_by_this_qgis():
+    from qgis.core import Qgis
+
+    major, minor = (int(x) for x in read_metadata()["qgisMinimumVersion"].split(".")[:2])
+    assert Qgis.QGIS_VERSION_INT >= major * 10000 + minor * 100
+
+
+def test_icon_is_64px_png():
+    from qgis.PyQt.QtGui import QImage
+
+    image = QImage(str(PLUGIN_DIR / "resources" / "icon.png"))
+    assert not image.isNull()
+    assert (image.width(), image.height()) == (64, 64)
+
+
+def test_initgui_adds_menu_toolbar_and_provider(loaded_plugin, qgis_iface):
+    from qgis.core import QgsApplication
+
+    main_window = qgis_iface.mainWindow()
+    menus = rockphoto_menus(main_window)
+    assert len(menus) == 1
+    texts = [a.text() for a in menus[0].actions()]
+    assert len(texts) == 2 and all(texts)
+    toolbars = rockphoto_toolbars(main_window)
+    assert len(toolbars) == 1
+    tool_actions = toolbars[0].actions()
+    assert len(tool_actions) == 1
+    assert not tool_actions[0].icon().isNull()
+
+    provider = QgsApplication.processingRegistry().providerById("rockphoto")
+    assert provider is not None
+    assert algorithm_ids(provider) == ["rockphoto:adjust", "rockphoto:plan"]
+    assert not provider.icon().isNull()
+
+
+def test_unload_removes_everything(loaded_plugin, qgis_iface):
+    from qgis.core import QgsApplication
+
+    main_window = qgis_iface.mainWindow()
+    n_menu_actions = len(main_window.menuBar().actions())
+    loaded_plugin.unload()
+    process_deferred_deletes()
+    assert rockphoto_menus(main_window) == []
+    assert rockphoto_toolbars(main_window) == []
+    assert len(main_window.menuBar().actions()) == n_menu_actions - 1
+    assert loaded_plugin.actions == []
+    assert QgsApplication.processingRegistry().providerById("rockphoto") is None
+
+
+def test_load_unload_twice_leaves_no_duplicates(qgis_iface, qgis_processing,
+                                                no_rockphoto_provider):
+    import rockphoto_plugin
+
+    main_window = qgis_iface.mainWindow()
+    for _ in range(2):
+        plugin = rockphoto_plugin.classFactory(qgis_iface)
+        plugin.initGui()
+        assert len(rockphoto_menus(main_window)) == 1
+        assert len(rockphoto_toolbars(main_window)) == 1
+        plugin.unload()
+        process_deferred_deletes()
+    assert rockphoto_menus(main_window) == []
+    assert no_rockphoto_provider.providerById("rockphoto") is None
+
+
+def test_provider_registers_without_iface(qgis_processing, no_rockphoto_provider):
+    import rockphoto_plugin
+    from rockphoto_plugin.processing.provider import register_provider, unregister_provider
+
+    registry = no_rockphoto_provider
+    provider = register_provider()
+    assert registry.providerById("rockphoto") is not None
+    assert register_provider() is provider  # idempotent
+    assert algorithm_ids(provider) == ["rockphoto:adjust", "rockphoto:plan"]
+    unregister_provider()
+    assert registry.providerById("rockphoto") is None
+
+    # the way qgis_process starts a plugin: classFactory(None) + initProcessing()
+    plugin = rockphoto_plugin.classFactory(None)
+    plugin.initProcessing()
+    assert registry.algorithmById("rockphoto:adjust") is not None
+    plugin.initGui()  # no iface: nothing to add, must not fail
+    plugin.unload()
+    assert registry.providerById("rockphoto") is None
+
+
+def test_provider_survives_without_caller_reference(qgis_processing, no_rockphoto_provider):
+    """The registry owns the C++ provider; its Python half must stay alive too."""
+    import gc
+
+    from rockphoto_plugin.processing.provider import register_provider
+
+    register_provider()  # return value dropped on purpose
+    gc.collect()
+    registry = no_rockphoto_provider
+    assert registry.algorithmById("rockphoto:adjust") is not None
+    assert registry.providerById("rockphoto").id() == "rockphoto"
+
+
+def test_algorithm_parameters(rockphoto_provider):
+    from qgis.core import QgsApplication
+
+    registry = QgsApplication.processingRegistry()
+    adjust = registry.algorithmById("rockphoto:adjust")
+    names = [p.name() for p in adjust.parameterDefinitions()]
+    for name in ("CAMERAS", "IMAGES", "OBSERVATIONS", "SCALEBARS", "CONTROL", "DATUM",
+                 "CALIB", "SIGMA_PX", "OUTPUT"):
+        assert name in names
+    assert adjust.parameterDefinition("DATUM").options() == [
+        "inner-points", "inner-all", "control"]
+    assert adjust.parameterDefinition("CALIB").defaultValue() == "c,xp,yp,k1,k2,k3,p1,p2"
+    assert adjust.parameterDefinition("SIGMA_PX").defaultValue() == pytest.approx(0.1)
+    assert adjust.parameterDefinition("SCALEBARS").flags() & \
+        adjust.parameterDefinition("SCALEBARS").FlagOptional
+    outputs = [o.name() for o in adjust.outputDefinitions()]
+    for name in ("OUTPUT", "SIGMA0", "RMS_PX", "POINTS", "SUMMARY"):
+        assert name in outputs
+    plan = registry.algorithmById("rockphoto:plan")
+    assert [p.name() for p in plan.parameterDefinitions()] == ["DESIGN", "OUTPUT"]
+    assert adjust.shortHelpString() and plan.shortHelpString()
+
+
+def test_toolbar_action_opens_adjust_dialog(loaded_plugin, qgis_iface, monkeypatch):
+    from qgis.gui import QgsBrowserGuiModel
+
+    # pytest-qgis' stub iface answers browserModel() with a MagicMock, which the
+    # real Processing dialog rejects: give it a real browser model.
+    model = QgsBrowserGuiModel()
+    monkeypatch.setattr(qgis_iface, "browserModel", lambda: model, raising=False)
+    action = loaded_plugin.toolbar.actions()[0]
+    action.trigger()
+    dialog = loaded_plugin._dialogs[-1] if loaded_plugin._dialogs else None
+    assert dialog is not None
+    try:
+        assert dialog.isVisible()
+        assert dialog.algorithm().id() == "rockphoto:adjust"
+    finally:
+        dialog.close()
+
+
+def test_japanese_translation_is_complete_and_loads():
+    import xml.etree.ElementTree as ET
+
+    from qgis.PyQt.QtCore import QTranslator
+
+    from rockphoto_plugin.plugin import translation_file
+
+    ts = ET.parse(PLUGIN_DIR / "i18n" / "rockphoto_ja.ts").getroot()
+    unfinished = [m.findtext("source") for m in ts.iter("message")
+                  if m.find("translation").get("type") == "unfinished"
+                  or not (m.findtext("translation") or "").strip()]
+    assert unfinished == []
+
+    path = translation_file("ja_JP")
+    assert path is not None and path.endswith("rockphoto_ja.qm"), "run make setup (lrelease)"
+    translator = QTranslator()
+    assert translator.load(path)
+    assert translator.translate("AdjustAlgorithm", "Bundle adjustment") == "バンドル調整"
+    assert translator.translate("RockPhotoPlugin", "&RockPhoto") == "RockPhoto(&R)"
+    assert translator.translate("PlanAlgorithm", "Design file (JSON)") == "設計ファイル (JSON)"
