@@ -48,7 +48,7 @@ def _cv_from_eo(eo):
     return cv2.Rodrigues(r)[0], t
 
 
-def _pair_scores(net, nxy, max_pairs=40):
+def _pair_scores(net, nxy, max_pairs=15):
     n = net.n_images
     vis = np.zeros((n, net.n_targets), bool)
     vis[net.obs_image, net.obs_target] = True
@@ -65,11 +65,13 @@ def _obs_lookup(net):
     return lut
 
 
-def relative_orientation(p1, p2):
+def relative_orientation(p1, p2, threshold=4e-3):
     """Relative orientation of two photos from normalised coordinates:
-    R, t (unit baseline), inlier mask and the median parallax angle (deg)."""
+    R, t (unit baseline), inlier mask and the median parallax angle (deg).
+    The threshold (normalised units) tolerates the lens distortion that is
+    not yet known."""
     e, mask = cv2.findEssentialMat(p1, p2, np.eye(3), method=cv2.RANSAC, prob=0.999,
-                                   threshold=2e-4)
+                                   threshold=threshold)
     if e is None or e.shape != (3, 3):
         return None
     _, r, t, mask2 = cv2.recoverPose(e, p1, p2, np.eye(3), mask=mask)
@@ -90,7 +92,7 @@ def resect(nxy_obs, xyz, eo_guess=None):
     obj = (_D @ xyz.T).T.astype(np.float64)
     img = nxy_obs.astype(np.float64)
     ok, rvec, tvec, inl = cv2.solvePnPRansac(obj, img, np.eye(3), None,
-                                             reprojectionError=3e-3, iterationsCount=200,
+                                             reprojectionError=8e-3, iterationsCount=200,
                                              flags=cv2.SOLVEPNP_EPNP)
     if ok and inl is not None and len(inl) >= 6:
         inl = inl.ravel()
@@ -104,7 +106,7 @@ def resect(nxy_obs, xyz, eo_guess=None):
     return eo, np.arange(len(xyz))
 
 
-def initial_state(net, max_reprojection=5e-3):
+def initial_state(net, max_reprojection=1.5e-2):
     """Approximate interior, EO and points for every photo and target.
 
     Returns (interior, eo, points, warnings).  Photos that cannot be oriented

@@ -38,8 +38,8 @@ def null_space_blocks(points, eo, with_scale):
         he[:, k, k] = 1.0
         hp[:, :, 3 + k] = np.cross(e, p)
         he[:, :3, 3 + k] = np.cross(e, c)
-    for j in range(len(eo)):
-        he[j, 3:, 3:6] = angle_rates_for_object_rotation(*eo[j, 3:])
+    if len(eo):
+        he[:, 3:, 3:6] = angle_rates_for_object_rotation(eo[:, 3], eo[:, 4], eo[:, 5])
     if with_scale:
         hp[:, :, 6] = p
         he[:, :3, 6] = c

@@ -92,15 +92,13 @@ def small_rotation(theta):
 
 
 def angle_rates_for_object_rotation(omega, phi, kappa):
-    """d(ω, φ, κ)/dθ (3×3) when the object system turns by a small rotation
+    """d(ω, φ, κ)/dθ (…, 3, 3) when the object system turns by a small rotation
     vector θ (X' = (I + [θ]×) X, so M' = M (I − [θ]×)).  Used for the datum
-    null space (seed 3.4.7)."""
+    null space (seed 3.4.7).  Vectorised over photos."""
     m, dmo, dmp, dmk = rotation_and_derivatives(omega, phi, kappa)
-    basis = np.stack([dmo.ravel(), dmp.ravel(), dmk.ravel()], axis=1)  # 9×3
-    out = np.empty((3, 3))
-    for k in range(3):
-        e = np.zeros(3)
-        e[k] = 1.0
-        target = -(m @ skew(e)).ravel()
-        out[:, k] = np.linalg.lstsq(basis, target, rcond=None)[0]
-    return out
+    shape = m.shape[:-2]
+    basis = np.stack([dmo.reshape(shape + (9,)), dmp.reshape(shape + (9,)),
+                      dmk.reshape(shape + (9,))], axis=-1)                 # (…, 9, 3)
+    target = np.stack([-(m @ skew(e)).reshape(shape + (9,)) for e in np.eye(3)], axis=-1)
+    bt = np.swapaxes(basis, -1, -2)
+    return np.linalg.solve(bt @ basis, bt @ target)

@@ -161,6 +161,15 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     return boxes, np.stack([rel_x, rel_y], 1)
 
 
+#: counts of rejected candidates by reason (diagnostics)
+REJECTS = {}
+
+
+def _reject(reason):
+    REJECTS[reason] = REJECTS.get(reason, 0) + 1
+    return None
+
+
 def _border(a, k=2):
     return np.concatenate([a[:k].ravel(), a[-k:].ravel(), a[k:-k, :k].ravel(),
                            a[k:-k, -k:].ravel()])
@@ -212,17 +221,17 @@ def refine(patch, c0, r0, *, min_diameter_px=5.0, max_diameter_px=60.0, min_snr=
         ipk = int(np.argmax(sm))
     amp = float(sm.flat[ipk])
     if amp < min_snr * noise or amp < min_contrast or amp <= 0:
-        return None
+        return _reject('contrast')
     half = 0.5 * amp
     binary = (res > half).astype(np.uint8)
     n, labels = cv2.connectedComponents(binary, connectivity=8)
     lab = labels.flat[ipk]
     if lab == 0:
-        return None
+        return _reject('no-peak')
     mask = labels == lab
     ys, xs = np.nonzero(mask)
     if ys.min() == 0 or xs.min() == 0 or ys.max() == h - 1 or xs.max() == w - 1:
-        return None                                       # not isolated in its window
+        return _reject('not-isolated')                                       # not isolated in its window
     npx = len(xs)
     mx, my = xs.mean(), ys.mean()
     dx, dy = xs - mx, ys - my
@@ -234,19 +243,23 @@ def refine(patch, c0, r0, *, min_diameter_px=5.0, max_diameter_px=60.0, min_snr=
     theta = 0.5 * math.atan2(2 * sxy, sxx - syy)
     fill = npx / (math.pi * a * b)
     if not (fill_range[0] <= fill <= fill_range[1]) or b / a < min_axis_ratio:
-        return None
+        return _reject('shape')
     if 2 * a < max(2.0, 0.5 * min_diameter_px) or 2 * a > max_diameter_px:
-        return None
+        return _reject('size')
     # blur from the width of the edge zone (10–90 % of amplitude ≈ 2.56 σ)
-    edge = np.count_nonzero((res > 0.1 * amp) & (res < 0.9 * amp))
+    # next to this target only
+    other = (binary > 0) & ~mask
+    k3 = np.ones((3, 3), np.uint8)
+    near = cv2.dilate(mask.astype(np.uint8), k3, iterations=3) > 0
+    if other.any():
+        near &= ~(cv2.dilate(other.astype(np.uint8), k3, iterations=2) > 0)
+    edge = np.count_nonzero((res > 0.1 * amp) & (res < 0.9 * amp) & near)
     perim = math.pi * (3 * (a + b) - math.sqrt((3 * a + b) * (a + 3 * b)))
     sblur = edge / perim / 2.56
     grow = min(3.0 * sblur + 1.5, 0.45 * min(h, w))
     # pixels of other objects in the window are excluded
-    other = (binary > 0) & ~mask
     if other.any():
-        other = cv2.dilate(other.astype(np.uint8), np.ones((3, 3), np.uint8),
-                           iterations=int(math.ceil(grow))) > 0
+        other = cv2.dilate(other.astype(np.uint8), k3, iterations=int(math.ceil(grow))) > 0
     ct, st = math.cos(theta), math.sin(theta)
     xc, yc = mx, my
     for _ in range(2):
@@ -257,7 +270,7 @@ def refine(patch, c0, r0, *, min_diameter_px=5.0, max_diameter_px=60.0, min_snr=
         wts = res[win]
         sw = wts.sum()
         if sw <= 0:
-            return None
+            return _reject('empty-window')
         xc = float((cc[win] * wts).sum() / sw)                  # eq. 4.1.1
         yc = float((rr[win] * wts).sum() / sw)
     ddx = cc[win] - xc

@@ -161,7 +161,7 @@ def _sample_ring(img, col, row, a, b, theta, radii, m):
     return out.reshape(shp)
 
 
-def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.25):
+def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
     """Read ring codes around detected dots.
 
     ``image`` grey (bright-target polarity: pass the negated image for dark
@@ -187,7 +187,7 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.25):
         n = KINDS[kind]
         m = n * SAMPLES_PER_SECTOR
         rmid = 0.5 * (RING_INNER + RING_OUTER)
-        hw = 0.3 * (RING_OUTER - RING_INNER)
+        hw = 0.15 * (RING_OUTER - RING_INNER)
         radii = (1.5, rmid - hw, rmid, rmid + hw, 0.5 * (RING_OUTER + SURROUND))
         s = _sample_ring(img, col, row, a, b, theta, radii, m)
         for i in range(len(targets)):
