@@ -18,6 +18,7 @@ COMMAND_MODULES = [
     "compare",
     "forecast",
     "tscheck",
+    "detect",
 ]
 
 

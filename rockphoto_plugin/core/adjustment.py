@@ -152,9 +152,9 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         sol = bundle.run(state, feedback)
         iterations += sol.iterations
         state = sol.state
-        pr = precision_mod.compute(bundle, sol)
         if not reject:
             break
+        pr = precision_mod.compute(bundle, sol)
         new = snoop(bundle, sol, pr, critical_value)
         if not new:
             break
@@ -172,11 +172,10 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         pts, eo2 = datum_mod.restore_inner_datum(state.points, state.eo, ref_points, ref_eo,
                                                  datum, bundle.defect == 7, used_pt)
         state = State(state.interior, eo2, pts)
-        bundle = Bundle(net, Options(datum=datum, calib=calib_d, max_iterations=2),
-                        active=active.copy())
-        sol = bundle.run(state)
-        state = sol.state
-        pr = precision_mod.compute(bundle, sol)
+        sol = bundle.refactor(sol, state)
+    if feedback is not None:
+        feedback.progress(0.92, "precision")
+    pr = precision_mod.compute(bundle, sol)
     warnings.extend(sol.warnings)
     if not sol.converged:
         warnings.append("the adjustment did not converge in %d iterations" % iterations)

@@ -160,7 +160,10 @@ def initial_state(net, max_reprojection=1.5e-2):
             warnings.append("photo '%s' could not be resected" % net.image_names[k])
             continue
         eo[k] = eo_k
-        _triangulate(net, nxy, eo, points, vis, max_reprojection)
+        _triangulate(net, nxy, eo, points, vis, max_reprojection, targets=vis[k])
+    # last pass: points seen under small angles are weak but still usable
+    _triangulate(net, nxy, eo, points, vis, max_reprojection, targets=np.isnan(points[:, 0]),
+                 min_angle_deg=0.05)
     for k in range(net.n_images):
         if np.isnan(eo[k, 0]):
             warnings.append("photo '%s' sees too few oriented targets and was left out"
@@ -170,12 +173,15 @@ def initial_state(net, max_reprojection=1.5e-2):
     return interior, eo, points, warnings
 
 
-def _triangulate(net, nxy, eo, points, vis, max_reprojection):
-    """Intersect every target with ≥ 2 rays from oriented photos (2.7.11),
-    rejecting rays that miss the point by more than ``max_reprojection``
-    (normalised units)."""
+def _triangulate(net, nxy, eo, points, vis, max_reprojection, targets=None,
+                 min_angle_deg=1.0):
+    """Intersect the targets (all, or those flagged in ``targets``) with ≥ 2
+    rays from oriented photos (2.7.11), rejecting rays that miss the point by
+    more than ``max_reprojection`` (normalised units)."""
     ok_img = ~np.isnan(eo[:, 0])
     sel = ok_img[net.obs_image]
+    if targets is not None:
+        sel &= targets[net.obs_target]
     if not sel.any():
         return
     oi, ot = net.obs_image[sel], net.obs_target[sel]
@@ -195,7 +201,7 @@ def _triangulate(net, nxy, eo, points, vis, max_reprojection):
             break
         keep = ~bad
         oi, ot, xy = oi[keep], ot[keep], xy[keep]
-    good = (amax[:net.n_targets] > 1.0) & np.isfinite(x[:net.n_targets, 0])
+    good = (amax[:net.n_targets] > min_angle_deg) & np.isfinite(x[:net.n_targets, 0])
     cnt = np.bincount(ot, minlength=net.n_targets) if len(ot) else np.zeros(net.n_targets, int)
     good &= cnt >= 2
     points[good] = x[good]

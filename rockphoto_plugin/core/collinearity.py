@@ -14,6 +14,11 @@ from .camera_model import correction_jacobians
 from .rotation import rotation_and_derivatives, rotation_matrix
 
 
+def _mv(m, v):
+    """Matrix–vector products of stacks (n, 3, 3) · (n, 3)."""
+    return np.matmul(m, v[:, :, None])[:, :, 0]
+
+
 def camera_coordinates(points, eo):
     """q = M (X − X0) (eq. 2.2.3) for points (n, 3) and per-point EO (n, 6)."""
     m = rotation_matrix(eo[:, 3], eo[:, 4], eo[:, 5])
@@ -38,7 +43,7 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
     m, dmo, dmp, dmk = rotation_and_derivatives(eo[:, 3], eo[:, 4], eo[:, 5])
     mi, doi, dpi, dki = m[obs_img], dmo[obs_img], dmp[obs_img], dmk[obs_img]
     d = points[obs_pt] - eo[obs_img, :3]
-    q = np.einsum("nij,nj->ni", mi, d)
+    q = _mv(mi, d)
     par = interior[obs_cam]
     c = par[:, 0]
     inv3 = 1.0 / q[:, 2]
@@ -51,12 +56,11 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
     dp_dq[:, 1, 1] = -c * inv3
     dp_dq[:, 1, 2] = c * q[:, 1] * inv3 * inv3
 
-    j_pt = -np.einsum("nai,nij->naj", dp_dq, mi)
+    j_pt = -np.matmul(dp_dq, mi)
     j_eo = np.empty((len(c), 2, 6))
     j_eo[:, :, :3] = -j_pt
-    j_eo[:, :, 3] = -np.einsum("nai,ni->na", dp_dq, np.einsum("nij,nj->ni", doi, d))
-    j_eo[:, :, 4] = -np.einsum("nai,ni->na", dp_dq, np.einsum("nij,nj->ni", dpi, d))
-    j_eo[:, :, 5] = -np.einsum("nai,ni->na", dp_dq, np.einsum("nij,nj->ni", dki, d))
+    dq_dang = np.stack([_mv(doi, d), _mv(dpi, d), _mv(dki, d)], axis=2)    # (n, 3, 3)
+    j_eo[:, :, 3:] = -np.matmul(dp_dq, dq_dang)
 
     xc = np.empty(len(c))
     yc = np.empty(len(c))

@@ -155,10 +155,11 @@ def intersect_many(groups, xy, eo_per_obs, c_per_obs):
     d /= np.linalg.norm(d, axis=1)[:, None]
     p = np.eye(3)[None] - d[:, :, None] * d[:, None, :]
     ng = int(groups.max()) + 1 if len(groups) else 0
-    a = np.zeros((ng, 3, 3))
-    b = np.zeros((ng, 3))
-    np.add.at(a, groups, p)
-    np.add.at(b, groups, np.einsum("nij,nj->ni", p, eo_per_obs[:, :3]))
+    pc = np.einsum("nij,nj->ni", p, eo_per_obs[:, :3])
+    a = np.stack([np.bincount(groups, weights=p[:, i, j], minlength=ng)
+                  for i in range(3) for j in range(3)], axis=1).reshape(ng, 3, 3)
+    b = np.stack([np.bincount(groups, weights=pc[:, i], minlength=ng) for i in range(3)],
+                 axis=1)
     n = np.bincount(groups, minlength=ng)
     ok = n >= 2
     x = np.full((ng, 3), np.nan)
@@ -168,8 +169,8 @@ def intersect_many(groups, xy, eo_per_obs, c_per_obs):
         idx = np.flatnonzero(ok)[good]
         x[idx] = np.linalg.solve(a[idx], b[idx][:, :, None])[:, :, 0]
     # largest angle to the mean direction, a cheap proxy of the intersection angle
-    mean = np.zeros((ng, 3))
-    np.add.at(mean, groups, d)
+    mean = np.stack([np.bincount(groups, weights=d[:, i], minlength=ng) for i in range(3)],
+                    axis=1)
     mean /= np.maximum(np.linalg.norm(mean, axis=1), 1e-12)[:, None]
     ang = np.degrees(np.arccos(np.clip(np.einsum("ni,ni->n", d, mean[groups]), -1, 1)))
     amax = np.zeros(ng)

@@ -10,12 +10,15 @@ Unknowns are split in two blocks:
     [N_cc  N_cp] [dc]   [b_c]
     [N_pc  N_pp] [dp] = [b_p]
 
-``S = N_cc − N_cp N_pp⁻¹ N_pc`` is the reduced camera system.
+``S = N_cc − N_cp N_pp⁻¹ N_pc`` is the reduced camera system.  N_cp is
+never formed as a matrix: it is kept as one W×3 block per observation
+(W = 6 exterior + the free interior parameters), and S is accumulated from
+those blocks — photo pairs for the exterior part, per-point sums for the
+interior part — which is what keeps a 90,000-observation network fast.
 """
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
 from .camera_model import INTERIOR_PARAMS
 
@@ -58,10 +61,59 @@ class Layout:
         return [INTERIOR_PARAMS[k] for k in self.free_interior]
 
 
+def _segments(keys):
+    """Start of each run of equal values in a sorted key array."""
+    if len(keys) == 0:
+        return np.zeros(0, int)
+    return np.concatenate([[0], np.flatnonzero(np.diff(keys)) + 1])
+
+
+class Structure:
+    """Index arrays of one set of active observations, computed once and
+    reused by every iteration and by the precision."""
+
+    def __init__(self, layout, img, pt, cam, n_img, n_cam):
+        self.layout = layout
+        self.n_img, self.n_cam = n_img, n_cam
+        self.img, self.pt, self.cam = img, pt, cam
+        self.cols = np.concatenate([layout.eo_cols[img], layout.cam_cols[cam]], axis=1)
+        self.width = self.cols.shape[1]
+        blk = layout.pt_block[pt]
+        self.img_order = np.argsort(img, kind="stable")
+        self.img_starts = _segments(img[self.img_order])
+        self.img_ids = img[self.img_order][self.img_starts]
+        e = np.flatnonzero(blk >= 0)
+        self.elim = e[np.argsort(blk[e], kind="stable")]      # eliminated obs, by block
+        self.red_obs = np.flatnonzero(blk < 0)
+        self.e_blk = blk[self.elim]
+        self.e_img = img[self.elim]
+        self.e_cam = cam[self.elim]
+        self.e_cols = self.cols[self.elim]
+        starts = _segments(self.e_blk)
+        counts = np.diff(np.r_[starts, len(self.elim)])
+        # every ordered pair (a, b) of eliminated observations of the same point
+        own_start = np.repeat(starts, counts)
+        own_count = np.repeat(counts, counts)
+        a = np.repeat(np.arange(len(self.elim)), own_count)
+        offs = np.arange(len(a)) - np.repeat(np.cumsum(own_count) - own_count, own_count)
+        b = np.repeat(own_start, own_count) + offs
+        key = self.e_img[a].astype(np.int64) * n_img + self.e_img[b]
+        order = np.argsort(key, kind="stable")
+        self.pair_a, self.pair_b = a[order], b[order]
+        gs = _segments(key[order])
+        self.pair_starts = gs
+        self.pair_img_a = self.e_img[self.pair_a[gs]]
+        self.pair_img_b = self.e_img[self.pair_b[gs]]
+        # the same pairs grouped by their second observation (for the precision)
+        order_b = np.argsort(b, kind="stable")
+        self.pairb_a, self.pairb_b = a[order_b], b[order_b]
+        self.pairb_starts = _segments(b[order_b])
+
+
 @dataclass
 class Normals:
     n_cc: np.ndarray                 # dense (n_red, n_red)
-    n_cp: sp.csr_matrix              # (n_red, 3 n_blocks)
+    w_cp: np.ndarray                 # (n_elim, W, 3): N_cp block of each eliminated obs
     n_pp: np.ndarray                 # (n_blocks, 3, 3)
     b_c: np.ndarray
     b_p: np.ndarray                  # (n_blocks, 3)
@@ -69,123 +121,175 @@ class Normals:
     n_equations: int
 
 
-def assemble(layout, obs, f, j_pt, j_eo, j_int, w, extra):
+def _sum_by(index, values, n):
+    """Σ of rows of ``values`` (k, ...) grouped by ``index`` into n rows."""
+    flat = values.reshape(len(values), -1)
+    out = np.empty((n, flat.shape[1]))
+    for j in range(flat.shape[1]):
+        out[:, j] = np.bincount(index, weights=flat[:, j], minlength=n)
+    return out.reshape((n,) + values.shape[1:])
+
+
+def _scatter_add_vec(target, cols, values):
+    target += np.bincount(cols.ravel(), weights=values.ravel(), minlength=len(target))
+
+
+def assemble(st, f, j_pt, j_eo, j_int, w, extra):
     """Normal equations from image misclosures ``f`` (n, 2) with weights
-    ``w`` (n,) and Jacobians, plus ``extra`` pseudo-observations: a list of
-    (rows (k,), cols(k, q) reduced-or-point columns, values (k, q), weights
-    (k,), misclosures (k,)) in the "full index" of :func:`full_index`."""
-    nf = len(layout.free_interior)
-    n_red, n_blk = layout.n_red, layout.n_blocks
-    img, pt, cam = obs
-    jp = j_pt * (~layout.fixed[pt])[:, None, :]
-    # reduced Jacobian per observation: EO (6) then free interior (nf)
-    jc = np.concatenate([j_eo, j_int[:, :, layout.free_interior]], axis=2)
-    cols = np.concatenate([layout.eo_cols[img], layout.cam_cols[cam]], axis=1)
+    ``w`` (n,) and Jacobians, plus ``extra`` pseudo-observations: tuples
+    ("red", cols (k, q), values (k, q), weights (k,), misclosures (k,)) on
+    reduced columns or ("blk", block (k,), values (k, 3), weights, misclosures)
+    on one point block."""
+    lay = st.layout
+    n_red, n_blk = lay.n_red, lay.n_blocks
+    jp = j_pt * (~lay.fixed[st.pt])[:, None, :]
+    jc = np.concatenate([j_eo, j_int[:, :, lay.free_interior]], axis=2)
     wjc = jc * w[:, None, None]
-    width = jc.shape[2]
+    width = st.width
 
     n_cc = np.zeros((n_red, n_red))
-    # observations of one photo share their columns: sum per photo first
-    order_breaks = np.flatnonzero(np.diff(img)) + 1
-    starts = np.concatenate([[0], order_breaks])
-    blocks = np.add.reduceat(np.einsum("nai,naj->nij", wjc, jc), starts, axis=0)
-    bcols = cols[starts]
-    np.add.at(n_cc, (bcols[:, :, None], bcols[:, None, :]), blocks)
+    # the observations of one photo share their columns: sum per photo first
+    o = st.img_order
+    blocks = np.add.reduceat(_tmm(wjc[o], jc[o]), st.img_starts, axis=0)
+    bcols = st.cols[o][st.img_starts]
+    np.add.at(n_cc, (bcols[:, :, None], bcols[:, None, :]), blocks)   # interior cols repeat
     b_c = np.zeros(n_red)
-    np.add.at(b_c, cols, -np.einsum("nai,na->ni", wjc, f))
+    _scatter_add_vec(b_c, st.cols, -np.einsum("nai,na->ni", wjc, f))
 
-    blk = layout.pt_block[pt]
-    elim = blk >= 0
-    red = ~elim
-    n_pp = np.zeros((n_blk, 3, 3))
-    np.add.at(n_pp, blk[elim], np.einsum("nai,naj->nij", jp[elim] * w[elim, None, None],
-                                         jp[elim]))
-    b_p = np.zeros((n_blk, 3))
-    np.add.at(b_p, blk[elim], -np.einsum("nai,na->ni", jp[elim] * w[elim, None, None],
-                                         f[elim]))
-    ncp_vals = np.einsum("nai,naj->nij", wjc[elim], jp[elim])      # (n, width, 3)
-    rows = np.repeat(cols[elim], 3, axis=1).reshape(-1, width, 3)
-    ccols = (3 * blk[elim])[:, None, None] + np.arange(3)[None, None, :]
-    ccols = np.broadcast_to(ccols, ncp_vals.shape)
-    n_cp = sp.csr_matrix((ncp_vals.ravel(), (rows.ravel(), ccols.ravel())),
-                         shape=(n_red, 3 * n_blk))
-    if red.any():
+    e = st.elim
+    wjp = jp[e] * w[e, None, None]
+    n_pp = _sum_by(st.e_blk, _tmm(wjp, jp[e]), n_blk)
+    b_p = _sum_by(st.e_blk, -np.einsum("nai,na->ni", wjp, f[e]), n_blk)
+    w_cp = _tmm(wjc[e], jp[e])
+    r = st.red_obs
+    if len(r):
         # points in the reduced block (scale-bar ends): their columns join jc
-        pcols = layout.pt_red_cols[pt[red]]
-        jr = np.concatenate([jc[red], jp[red]], axis=2)
-        cr = np.concatenate([cols[red], pcols], axis=1)
-        wr = jr * w[red, None, None]
+        pcols = lay.pt_red_cols[st.pt[r]]
+        jr = np.concatenate([jc[r], jp[r]], axis=2)
+        cr = np.concatenate([st.cols[r], pcols], axis=1)
+        wr = jr * w[r, None, None]
         full = np.einsum("nai,naj->nij", wr, jr)
         full[:, :width, :width] = 0.0        # already counted above
         np.add.at(n_cc, (cr[:, :, None], cr[:, None, :]), full)
-        np.add.at(b_c, pcols, -np.einsum("nai,na->ni", wr[:, :, width:], f[red]))
+        _scatter_add_vec(b_c, pcols, -np.einsum("nai,na->ni", wr[:, :, width:], f[r]))
     cost = float(np.sum(w[:, None] * f * f))
     n_eq = 2 * len(f)
     for kind, idx, vals, wx, fx in extra:
         cost += float(np.sum(wx * fx * fx))
         n_eq += len(fx)
+        wv = vals * wx[:, None]
         if kind == "red":
-            # idx (k, q) reduced columns, vals (k, q)
-            wv = vals * wx[:, None]
             np.add.at(n_cc, (idx[:, :, None], idx[:, None, :]), wv[:, :, None] * vals[:, None, :])
             np.add.at(b_c, idx, -wv * fx[:, None])
-        else:  # "blk": idx (k,) block, vals (k, 3) one row on a point block
-            wv = vals * wx[:, None]
+        else:
             np.add.at(n_pp, idx, wv[:, :, None] * vals[:, None, :])
             np.add.at(b_p, idx, -wv * fx[:, None])
-    fixed_blk = layout.fixed[layout.pt_block >= 0]
+    fixed_blk = lay.fixed[lay.pt_block >= 0]
     if fixed_blk.any():
         bi, ci = np.nonzero(fixed_blk)
         n_pp[bi, ci, :] = 0.0
         n_pp[bi, :, ci] = 0.0
         n_pp[bi, ci, ci] = 1.0
         b_p[bi, ci] = 0.0
-    return Normals(n_cc, n_cp, n_pp, b_c, b_p, cost, n_eq)
+        fixed_e = lay.fixed[st.pt[e]]
+        w_cp = w_cp * (~fixed_e)[:, None, :]
+    return Normals(n_cc, w_cp, n_pp, b_c, b_p, cost, n_eq)
+
+
+def _tmm(a, b):
+    """aᵀ b for stacks of small matrices (n, k, i), (n, k, j) → (n, i, j)."""
+    return np.matmul(np.swapaxes(a, 1, 2), b)
 
 
 def invert_blocks(n_pp):
-    """Inverse of the 3×3 point blocks; a singular block means a point whose
-    rays do not intersect (returned in ``bad``)."""
-    det = np.linalg.det(n_pp)
-    scale = np.einsum("nii->n", n_pp) ** 3 + 1e-300
+    """Inverse of the 3×3 point blocks by cofactors (vectorised); a singular
+    block means a point whose rays do not intersect (returned in ``bad``)."""
+    a = n_pp
+    cof = np.empty_like(a)
+    cof[:, 0, 0] = a[:, 1, 1] * a[:, 2, 2] - a[:, 1, 2] * a[:, 2, 1]
+    cof[:, 0, 1] = a[:, 0, 2] * a[:, 2, 1] - a[:, 0, 1] * a[:, 2, 2]
+    cof[:, 0, 2] = a[:, 0, 1] * a[:, 1, 2] - a[:, 0, 2] * a[:, 1, 1]
+    cof[:, 1, 0] = a[:, 1, 2] * a[:, 2, 0] - a[:, 1, 0] * a[:, 2, 2]
+    cof[:, 1, 1] = a[:, 0, 0] * a[:, 2, 2] - a[:, 0, 2] * a[:, 2, 0]
+    cof[:, 1, 2] = a[:, 0, 2] * a[:, 1, 0] - a[:, 0, 0] * a[:, 1, 2]
+    cof[:, 2, 0] = a[:, 1, 0] * a[:, 2, 1] - a[:, 1, 1] * a[:, 2, 0]
+    cof[:, 2, 1] = a[:, 0, 1] * a[:, 2, 0] - a[:, 0, 0] * a[:, 2, 1]
+    cof[:, 2, 2] = a[:, 0, 0] * a[:, 1, 1] - a[:, 0, 1] * a[:, 1, 0]
+    det = a[:, 0, 0] * cof[:, 0, 0] + a[:, 0, 1] * cof[:, 1, 0] + a[:, 0, 2] * cof[:, 2, 0]
+    scale = (a[:, 0, 0] + a[:, 1, 1] + a[:, 2, 2]) ** 3 + 1e-300
     bad = np.abs(det) <= 1e-14 * scale
-    safe = n_pp.copy()
-    safe[bad] = np.eye(3)
-    return np.linalg.inv(safe), bad
+    det[bad] = 1.0
+    inv = cof / det[:, None, None]
+    inv[bad] = np.eye(3)
+    return inv, bad
 
 
-def block_diag_csr(blocks):
-    n = len(blocks)
-    rows = (3 * np.arange(n))[:, None, None] + np.arange(3)[None, :, None]
-    cols = (3 * np.arange(n))[:, None, None] + np.arange(3)[None, None, :]
-    rows = np.broadcast_to(rows, blocks.shape)
-    cols = np.broadcast_to(cols, blocks.shape)
-    return sp.csr_matrix((blocks.ravel(), (rows.ravel(), cols.ravel())), shape=(3 * n, 3 * n))
-
-
-def schur(normals, binv):
-    """Reduced camera system S = N_cc − N_cp N_pp⁻¹ N_pc and the right-hand
+def schur(st, nrm, n_cc, binv, chunk=200000):
+    """Reduced camera system S = N_cc − N_cp N_pp⁻¹ N_pc and its right-hand
     side b_c − N_cp N_pp⁻¹ b_p."""
-    n_cp = normals.n_cp
-    if n_cp.shape[1] == 0:
-        return normals.n_cc.copy(), normals.b_c.copy(), None
-    e_t = n_cp @ block_diag_csr(binv)                     # N_cp N_pp⁻¹
-    density = n_cp.nnz / max(1, n_cp.shape[0] * n_cp.shape[1])
-    if density > 0.05:
-        s = normals.n_cc - _dense_product(e_t, n_cp)
-    else:
-        s = normals.n_cc - (e_t @ n_cp.T).toarray()
-    rhs = normals.b_c - e_t @ normals.b_p.ravel()
-    return s, rhs, e_t
+    lay = st.layout
+    s = n_cc.copy()
+    if len(st.elim) == 0:
+        return s, nrm.b_c.copy()
+    v = np.matmul(nrm.w_cp, binv[st.e_blk])                          # W_e N_pp⁻¹
+    veo = v[:, :6]
+    weo_t = np.swapaxes(nrm.w_cp[:, :6], 1, 2)
+    # exterior–exterior: sum over pairs of observations of the same point
+    starts = st.pair_starts
+    bounds = _chunk_bounds(starts, len(st.pair_a), chunk)
+    for g0, g1 in bounds:
+        p0 = starts[g0]
+        p1 = starts[g1] if g1 < len(starts) else len(st.pair_a)
+        pa, pb = st.pair_a[p0:p1], st.pair_b[p0:p1]
+        prod = np.matmul(veo[pa], weo_t[pb])
+        sums = np.add.reduceat(prod, starts[g0:g1] - p0, axis=0)
+        ra = lay.eo_cols[st.pair_img_a[g0:g1]]
+        rb = lay.eo_cols[st.pair_img_b[g0:g1]]
+        s[ra[:, :, None], rb[:, None, :]] -= sums
+    nf = len(lay.free_interior)
+    if nf:
+        # per point and camera: Σ of the interior rows of N_cp
+        key = st.e_blk * st.n_cam + st.e_cam
+        z = _sum_by(key, nrm.w_cp[:, 6:], lay.n_blocks * st.n_cam).reshape(
+            lay.n_blocks, st.n_cam, nf, 3)
+        zb = np.einsum("bcir,brs->bcis", z, binv)
+        ii = np.einsum("bcis,bdjs->cidj", zb, z)
+        for c in range(st.n_cam):
+            for d in range(st.n_cam):
+                s[lay.cam_cols[c][:, None], lay.cam_cols[d][None, :]] -= ii[c, :, d, :]
+        for c in range(st.n_cam):
+            t = np.matmul(veo, np.swapaxes(z[st.e_blk, c], 1, 2))          # (n, 6, nf)
+            per_img = _sum_by(st.e_img, t, st.n_img)
+            rows = lay.eo_cols[:, :, None]
+            cols = lay.cam_cols[c][None, None, :]
+            s[rows, cols] -= per_img
+            s[cols.transpose(0, 2, 1), rows.transpose(0, 2, 1)] -= per_img.transpose(0, 2, 1)
+    u = np.einsum("nij,nj->ni", binv, nrm.b_p)[st.e_blk]
+    rhs = nrm.b_c.copy()
+    _scatter_add_vec(rhs, st.e_cols, -np.einsum("nir,nr->ni", nrm.w_cp, u))
+    return s, rhs
 
 
-def _dense_product(a, b, chunk=6000):
-    """a @ b.T for sparse a, b with many columns, by dense BLAS in chunks."""
-    out = np.zeros((a.shape[0], b.shape[0]))
-    a = a.tocsc()
-    b = b.tocsc()
-    for s in range(0, a.shape[1], chunk):
-        ad = a[:, s:s + chunk].toarray()
-        bd = b[:, s:s + chunk].toarray()
-        out += ad @ bd.T
+def _chunk_bounds(starts, total, chunk):
+    """Group index ranges [g0, g1) whose pairs add up to about ``chunk``."""
+    if len(starts) == 0:
+        return []
+    ends = np.r_[starts[1:], total]
+    out = []
+    g0 = 0
+    while g0 < len(starts):
+        limit = starts[g0] + chunk
+        g1 = int(np.searchsorted(ends, limit, side="right"))
+        g1 = max(g1, g0 + 1)
+        out.append((g0, g1))
+        g0 = g1
     return out
+
+
+def back_substitute(st, nrm, binv, dc):
+    """dp = N_pp⁻¹ (b_p − N_pc dc)."""
+    if len(st.elim) == 0:
+        return np.zeros((st.layout.n_blocks, 3))
+    v = np.einsum("nir,ni->nr", nrm.w_cp, dc[st.e_cols])
+    rhs = nrm.b_p - _sum_by(st.e_blk, v, st.layout.n_blocks)
+    return np.einsum("nij,nj->ni", binv, rhs)

@@ -18,6 +18,7 @@ import scipy.linalg as sla
 
 from . import datum as datum_mod
 from .camera_model import INTERIOR_PARAMS
+from .normal_equations import _chunk_bounds as _chunks, _sum_by
 
 
 @dataclass
@@ -33,71 +34,76 @@ class Precision:
 
 
 def _q_cc(fact):
-    cf, d, binv, e_t, gc, scale = fact
+    cf, d, binv, gc, scale = fact
     n = len(d)
     inv = sla.cho_solve(cf, np.eye(n), check_finite=False)
     return inv / d[:, None] / d[None, :]
 
 
-def compute(bundle, sol, chunk_points=4000, sigma0_apriori=None):
+def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     """Precision of a solved bundle; with ``sigma0_apriori`` the covariance is
     scaled by that value instead of the a-posteriori sigma0 (pre-analysis)."""
     lay = bundle.layout
+    stc = bundle.struct
     st = sol.state
     nrm = sol.normals
-    cf, d, binv, e_t, gc, scale = sol.factor
-    n_unknowns = bundle.n_unknowns
-    redundancy = nrm.n_equations - n_unknowns + sol.defect
+    cf, d, binv, gc, scale = sol.factor
+    redundancy = nrm.n_equations - bundle.n_unknowns + sol.defect
     sigma0 = np.sqrt(nrm.cost / redundancy) if redundancy > 0 else float("nan")
     q_cc = _q_cc(sol.factor)
     n_blk = lay.n_blocks
     fixed_blk = lay.fixed[lay.pt_block >= 0] if n_blk else np.zeros((0, 3), bool)
 
-    # --- point blocks and redundancy numbers, chunk by chunk of points
-    q_pp = np.zeros((n_blk, 3, 3))
-    img, pt, cam = bundle._obs()
     f, jp, je, ji, _ = bundle.misclosures(st)
-    jp = jp * (~lay.fixed[pt])[:, None, :]
+    jp = jp * (~lay.fixed[stc.pt])[:, None, :]
     jc = np.concatenate([je, ji[:, :, lay.free_interior]], axis=2)
-    cols = np.concatenate([lay.eo_cols[img], lay.cam_cols[cam]], axis=1)
     w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
     aqa = np.zeros((len(f), 2, 2))
-    blk = lay.pt_block[pt]
-    e_mat = e_t.T.tocsr() if e_t is not None else None     # N_pp⁻¹ N_pc
-    order = np.argsort(blk, kind="stable")
-    sorted_blk = blk[order]
-    for b0 in range(0, n_blk, chunk_points):
-        b1 = min(n_blk, b0 + chunk_points)
-        ez = e_mat[3 * b0:3 * b1].toarray()                 # (3nb, n_red)
-        z = ez @ q_cc
-        zz = z.reshape(b1 - b0, 3, -1)
-        ee = ez.reshape(b1 - b0, 3, -1)
-        q_pp[b0:b1] = binv[b0:b1] + np.einsum("nik,njk->nij", zz, ee)
-        lo, hi = np.searchsorted(sorted_blk, [b0, b1])
-        o = order[lo:hi]
-        bl = blk[o] - b0
-        zc = zz[bl[:, None, None], np.arange(3)[None, :, None], cols[o][:, None, :]]
-        qcc = q_cc[cols[o][:, :, None], cols[o][:, None, :]]
-        t1 = np.einsum("nai,nij,nbj->nab", jp[o], q_pp[b0 + bl], jp[o])
-        t2 = np.einsum("nai,nik,nbk->nab", jp[o], -zc, jc[o])
-        t3 = np.einsum("nak,nkl,nbl->nab", jc[o], qcc, jc[o])
-        aqa[o] = t1 + t2 + np.transpose(t2, (0, 2, 1)) + t3
-    red_obs = blk < 0
-    if red_obs.any():
-        pc = lay.pt_red_cols[pt[red_obs]]
-        aa = np.concatenate([jc[red_obs], jp[red_obs]], axis=2)
-        cc = np.concatenate([cols[red_obs], pc], axis=1)
-        aqa[red_obs] = np.einsum("nak,nkl,nbl->nab", aa, q_cc[cc[:, :, None], cc[:, None, :]], aa)
+
+    # --- point blocks: Q_pp = N_pp⁻¹ + E Q_cc Eᵀ with E = N_pp⁻¹ N_pc, and
+    #     Q_pc = −E Q_cc, accumulated over pairs of observations of a point
+    e = stc.elim
+    g = np.matmul(binv[stc.e_blk], np.swapaxes(nrm.w_cp, 1, 2))          # (n_e, 3, W)
+    r_o = np.zeros_like(g)
+    starts = stc.pairb_starts
+    for g0, g1 in _chunks(starts, len(stc.pairb_a), chunk_pairs):
+        p0 = starts[g0]
+        p1 = starts[g1] if g1 < len(starts) else len(stc.pairb_a)
+        sa, so = stc.pairb_a[p0:p1], stc.pairb_b[p0:p1]
+        qso = q_cc[stc.e_cols[sa][:, :, None], stc.e_cols[so][:, None, :]]
+        h = np.matmul(g[sa], qso)
+        r_o[so[starts[g0:g1] - p0]] = np.add.reduceat(h, starts[g0:g1] - p0, axis=0)
+    q_pp = binv.copy()
+    if len(e):
+        q_pp += _sum_by(stc.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)), n_blk)
+        qcc_o = q_cc[stc.e_cols[:, :, None], stc.e_cols[:, None, :]]
+        jpe, jce = jp[e], jc[e]
+        t1 = _abat(jpe, q_pp[stc.e_blk])
+        t2 = np.matmul(np.matmul(jpe, -r_o), np.swapaxes(jce, 1, 2))
+        t3 = _abat(jce, qcc_o)
+        aqa[e] = t1 + t2 + np.transpose(t2, (0, 2, 1)) + t3
+    r = stc.red_obs
+    if len(r):
+        pc = lay.pt_red_cols[stc.pt[r]]
+        aa = np.concatenate([jc[r], jp[r]], axis=2)
+        cc = np.concatenate([stc.cols[r], pc], axis=1)
+        aqa[r] = _abat(aa, q_cc[cc[:, :, None], cc[:, None, :]])
     rnum = 1.0 - w[:, None] * np.einsum("naa->na", aqa)
 
     # --- S-transformation into the datum asked for
     q_red = q_cc
     if sol.defect:
-        q_pp, q_red = _s_transform(bundle, st, q_pp, q_cc, binv, e_t, e_mat)
+        q_pp, q_red = _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm)
     if fixed_blk.any():
         bi, ci = np.nonzero(fixed_blk)
         q_pp[bi, ci, :] = 0.0
         q_pp[bi, :, ci] = 0.0
+    # fixed coordinates of points kept in the reduced block (scale-bar ends)
+    fixed_red = lay.pt_red_cols[lay.fixed & (lay.pt_red_cols >= 0)]
+    if len(fixed_red):
+        q_red = q_red.copy()
+        q_red[fixed_red, :] = 0.0
+        q_red[:, fixed_red] = 0.0
 
     s2 = (sigma0 if sigma0_apriori is None else sigma0_apriori) ** 2
     npt = len(st.points)
@@ -131,16 +137,22 @@ def compute(bundle, sol, chunk_points=4000, sigma0_apriori=None):
                      (float(sx), float(sy), float(sz), sxyz), corr)
 
 
+def _abat(a, b):
+    """a b aᵀ for stacks of small matrices."""
+    return np.matmul(np.matmul(a, b), np.swapaxes(a, 1, 2))
+
+
 def _points_with_rays(bundle):
     used = np.zeros(bundle.net.n_targets, bool)
     used[bundle.net.obs_target[bundle.active]] = True
     return used
 
 
-def _s_transform(bundle, st, q_pp, q_cc, binv, e_t, e_mat):
+def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     """Q_G = S Q Sᵀ, S = I − H (G H)⁻¹ G, for the point blocks and the reduced
     block (see module docstring)."""
     lay = bundle.layout
+    stc = bundle.struct
     d = bundle.defect
     hp, he = datum_mod.null_space_blocks(st.points, st.eo, d == 7)
     elim = lay.pt_block >= 0
@@ -151,24 +163,32 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, e_t, e_mat):
         h_c[lay.pt_red_cols[red].ravel()] = hp[red].reshape(-1, d)
     h_p = np.zeros((lay.n_blocks, 3, d))
     h_p[lay.pt_block[elim]] = hp[elim]
+    h_p[lay.fixed[elim]] = 0.0
     g_c = np.zeros_like(h_c)
     if red.any():
         g_c[lay.pt_red_cols[red].ravel()] = hp[red].reshape(-1, d)
     if bundle.opt.datum == datum_mod.DATUM_INNER_ALL:
         g_c[lay.eo_cols.ravel()] = he.reshape(-1, d)
-    g_p = h_p.reshape(-1, d)
-    k = np.linalg.inv(g_c.T @ h_c + g_p.T @ h_p.reshape(-1, d))
-    if e_t is not None:
-        u_c = q_cc @ (g_c - e_t @ g_p)
-        u_p = np.einsum("nij,njd->nid", binv, h_p) - (e_mat @ u_c).reshape(-1, 3, d)
-    else:
-        u_c = q_cc @ g_c
-        u_p = np.zeros((0, 3, d))
-    gu = g_c.T @ u_c + g_p.T @ u_p.reshape(-1, d)
+    g_p = h_p
+    k = np.linalg.inv(g_c.T @ h_c + np.einsum("nid,nie->de", g_p, h_p))
+    # E_tᵀ G_p = N_cp N_pp⁻¹ G_p, one W×d block per observation
+    et_gp = np.zeros((lay.n_red, d))
+    if len(stc.elim):
+        per_obs = np.matmul(np.swapaxes(g, 1, 2), g_p[stc.e_blk])            # (n, W, d)
+        flat = stc.e_cols.ravel()
+        for col in range(d):
+            et_gp[:, col] += np.bincount(flat, weights=per_obs[:, :, col].ravel(),
+                                         minlength=lay.n_red)
+    u_c = q_cc @ (g_c - et_gp)
+    u_p = np.matmul(binv, g_p)
+    if len(stc.elim):
+        eu = np.matmul(g, u_c[stc.e_cols])
+        u_p -= _sum_by(stc.e_blk, eu, lay.n_blocks)
+    gu = g_c.T @ u_c + np.einsum("nid,nie->de", g_p, u_p)
     c = k @ gu @ k.T
-    hk = np.einsum("nid,de->nie", h_p, k)
-    q_pp = (q_pp - np.einsum("nid,njd->nij", hk, u_p) - np.einsum("nid,njd->nij", u_p, hk)
-            + np.einsum("nid,de,nje->nij", h_p, c, h_p))
+    hk = h_p @ k
+    hku = np.matmul(hk, np.swapaxes(u_p, 1, 2))
+    q_pp = q_pp - hku - np.swapaxes(hku, 1, 2) + _abat(h_p, np.broadcast_to(c, (len(h_p),) + c.shape))
     hkc = h_c @ k
     q_red = q_cc - hkc @ u_c.T - u_c @ hkc.T + h_c @ c @ h_c.T
     return q_pp, q_red

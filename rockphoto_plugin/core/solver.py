@@ -19,7 +19,7 @@ from . import datum as datum_mod
 from .camera_model import INTERIOR_PARAMS
 from .collinearity import misclosures_and_jacobians
 from .errors import AdjustmentError
-from .normal_equations import Layout, assemble, invert_blocks, schur
+from .normal_equations import Layout, Structure, assemble, back_substitute, invert_blocks, schur
 
 
 @dataclass
@@ -27,7 +27,7 @@ class Options:
     datum: str = datum_mod.DATUM_INNER_POINTS
     calib: dict = field(default_factory=dict)       # {param: sigma or None}
     max_iterations: int = 60
-    tolerance: float = 1e-10                        # relative change of the cost
+    tolerance: float = 1e-8                         # relative change of the cost
     lambda0: float = 1e-4
 
 
@@ -52,10 +52,7 @@ class Solution:
     defect: int
     f: np.ndarray             # final misclosures (n_obs, 2), mm
     normals: object = None
-    binv: object = None
-    e_t: object = None
-    q_cc: object = None
-    gc: object = None
+    factor: object = None          # (cho_factor, scaling, N_pp⁻¹, Gc, Gc weight)
     warnings: List[str] = field(default_factory=list)
 
 
@@ -69,12 +66,14 @@ class Bundle:
         self.obs_xy, self.obs_sigma = net.obs_image_mm()
         nt = net.n_targets
         self.fixed = np.zeros((nt, 3), bool)
+        self.fixed_value = np.zeros((nt, 3))
         self.ctrl_weighted = []
         if options.datum == datum_mod.DATUM_CONTROL:
             for t, xyz, s in zip(net.control_target, net.control_xyz, net.control_sigma):
                 for k in range(3):
                     if s[k] == 0:
                         self.fixed[t, k] = True
+                        self.fixed_value[t, k] = xyz[k]
                     else:
                         self.ctrl_weighted.append((t, k, xyz[k], s[k]))
         bar_pts = sorted({b.start for b in net.scalebars} | {b.end for b in net.scalebars})
@@ -87,6 +86,8 @@ class Bundle:
             self.defect = 6 if net.scalebars else 7
         self.prior_interior = np.array([c.params for c in net.cameras])
         self.int_scale = self.interior_scale()
+        img, pt, cam = self._obs()
+        self.struct = Structure(self.layout, img, pt, cam, net.n_images, len(net.cameras))
 
     # ------------------------------------------------------------------
     def _obs(self):
@@ -162,11 +163,15 @@ class Bundle:
     def normals(self, st):
         f, jp, je, ji, q3 = self.misclosures(st)
         w = 1.0 / self.obs_sigma[self.active] ** 2
-        nrm = assemble(self.layout, self._obs(), f, jp, je, ji, w, self._extra(st))
+        nrm = assemble(self.struct, f, jp, je, ji, w, self._extra(st))
         # unknowns of photos/cameras without any active observation stay put
         idle = np.flatnonzero(np.diag(nrm.n_cc) == 0.0)
         nrm.n_cc[idle, idle] = 1.0
-        self.n_idle = len(idle) + 3 * int(np.sum(~self._points_seen() & ~self.fixed.all(axis=1)))
+        lay = self.layout
+        fixed_red = set(lay.pt_red_cols[self.fixed & (lay.pt_red_cols >= 0)].tolist())
+        unseen = ~self._points_seen() & (lay.pt_block >= 0)
+        self.n_idle = (len(set(idle.tolist()) - fixed_red) +
+                       int(np.sum(~self.fixed[unseen])))
         return nrm, f, q3
 
     def _points_seen(self):
@@ -195,26 +200,27 @@ class Bundle:
 
     # ------------------------------------------------------------------
     def solve_step(self, nrm, st, lam):
-        lay = self.layout
-        n_pp = nrm.n_pp.copy()
-        n_cc = nrm.n_cc.copy()
+        n_pp = nrm.n_pp
+        n_cc = nrm.n_cc
         if lam > 0:
-            n_pp += lam * np.einsum("nii->ni", n_pp)[:, :, None] * np.eye(3)[None]
+            n_pp = n_pp + lam * np.einsum("nii->ni", n_pp)[:, :, None] * np.eye(3)[None]
+            n_cc = n_cc.copy()
             n_cc[np.diag_indices_from(n_cc)] *= (1 + lam)
         binv, bad = invert_blocks(n_pp)
-        s, rhs, e_t = schur(_with_cc(nrm, n_cc), binv)
+        s, rhs = schur(self.struct, nrm, n_cc, binv)
         gc = self.datum_constraints(st)
+        scale = 0.0
         if gc is not None:
             scale = np.mean(np.abs(np.diag(s))) / max(np.mean(np.sum(gc * gc, axis=0)), 1e-300)
-            s = s + scale * gc.T @ gc
+            s += scale * gc.T @ gc
         d = np.sqrt(np.maximum(np.diag(s), 1e-300))
         try:
             cf = sla.cho_factor(s / d[:, None] / d[None, :], lower=False, check_finite=False)
         except np.linalg.LinAlgError:
             raise AdjustmentError(self.describe_singular(s)) from None
         dc = sla.cho_solve(cf, rhs / d, check_finite=False) / d
-        dp = np.einsum("nij,nj->ni", binv, nrm.b_p - (nrm.n_cp.T @ dc).reshape(-1, 3))
-        return dc, dp, bad, (cf, d, binv, e_t, gc, scale if gc is not None else 0.0)
+        dp = back_substitute(self.struct, nrm, binv, dc)
+        return dc, dp, bad, (cf, d, binv, gc, scale)
 
     def apply(self, st, dc, dp):
         lay = self.layout
@@ -255,6 +261,9 @@ class Bundle:
 
     # ------------------------------------------------------------------
     def run(self, st, feedback=None):
+        # fixed control coordinates are never updated: start them at their values
+        st = st.copy()
+        st.points[self.fixed] = self.fixed_value[self.fixed]
         lam = self.opt.lambda0
         nrm, f, q3 = self.normals(st)
         cost = nrm.cost
@@ -295,6 +304,14 @@ class Bundle:
         sol.normals = nrm
         sol.factor = fact
         return sol
+
+    def refactor(self, sol, state):
+        """The solution moved to ``state`` (a similarity transform of it, so
+        still converged), with its normal equations and factorisation."""
+        from dataclasses import replace
+        nrm, f, _ = self.normals(state)
+        fact = self.solve_step(nrm, state, 0.0)[3]
+        return replace(sol, state=state, normals=nrm, factor=fact, f=f, cost=nrm.cost)
 
 
 def _with_cc(nrm, n_cc):

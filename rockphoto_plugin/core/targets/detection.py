@@ -138,7 +138,24 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     st = stats[1:]
     size_lim = max_diameter_px / f + 2
     keep = (st[:, 2] <= size_lim) & (st[:, 3] <= size_lim)
-    st = st[keep]
+    # a target on a bright streak of texture merges with it: such large
+    # components are split at half of each of their local maxima's level
+    extra = []
+    for x0, y0, bw, bh, _ in st[~keep]:
+        sub = top[y0:y0 + bh, x0:x0 + bw]
+        lev = thr
+        for _ in range(3):
+            lev = 0.5 * (lev + float(sub.max()))
+            nn, _, st2, _ = cv2.connectedComponentsWithStats((sub > lev).astype(np.uint8), 8)
+            ok2 = (st2[1:, 2] <= size_lim) & (st2[1:, 3] <= size_lim) & (st2[1:, 4] >= 2)
+            if ok2.any():
+                e = st2[1:][ok2].copy()
+                e[:, 0] += x0
+                e[:, 1] += y0
+                extra.append(e)
+            if ok2.all():
+                break
+    st = np.concatenate([st[keep]] + extra) if extra else st[keep]
     c0 = st[:, 0] * f
     r0 = st[:, 1] * f
     c1 = (st[:, 0] + st[:, 2]) * f
@@ -147,7 +164,7 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     m = (np.maximum(4, 0.6 * size) + f).astype(int)
     # relative illumination gradient (per full-resolution pixel) at each
     # candidate from the smooth large-scale background
-    big = cv2.blur(bgc, (5, 5))
+    big = cv2.blur(bgc, (9, 9))
     gy, gx = np.gradient(big)
     step = float(f * g)
     ci = np.clip(((c0 + c1) / 2 / step).astype(int), 0, big.shape[1] - 1)
@@ -156,6 +173,10 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     okl = np.abs(lev) > 10 * sig
     rel_x = np.where(okl, gx[ri, ci] / np.where(okl, lev, 1) / step, 0.0)
     rel_y = np.where(okl, gy[ri, ci] / np.where(okl, lev, 1) / step, 0.0)
+    # light fall-off is gentle; steeper slopes come from dark surrounds of
+    # coded targets or scene edges and are not illumination
+    rel_x = np.where(np.abs(rel_x) < 0.002, rel_x, 0.0)
+    rel_y = np.where(np.abs(rel_y) < 0.002, rel_y, 0.0)
     boxes = np.stack([np.maximum(c0 - m, 0), np.maximum(r0 - m, 0),
                       np.minimum(c1 + m, w), np.minimum(r1 + m, h), c0, r0, c1, r1], 1)
     return boxes, np.stack([rel_x, rel_y], 1)
@@ -189,8 +210,11 @@ def _plane_fit(patch, quantum=1e-9):
         ok[:] = True
     a = np.stack([np.ones(ok.sum()), x[ok], y[ok]], 1)
     coef = np.linalg.lstsq(a, v[ok], rcond=None)[0]
-    res = v[ok] - a @ coef
-    noise = 1.4826 * np.median(np.abs(res - np.median(res))) + 1e-12
+    # pixel noise from differences of neighbouring border pixels (a smooth
+    # texture or shading of the background does not count as noise)
+    dif = np.concatenate([np.diff(patch[0]), np.diff(patch[-1]), np.diff(patch[:, 0]),
+                          np.diff(patch[:, -1])])
+    noise = max(_robust_sigma(dif) / math.sqrt(2.0), 0.3 * quantum, 1e-12)
     return coef, noise, rr, cc
 
 
@@ -200,8 +224,8 @@ def refine(patch, c0, r0, *, min_diameter_px=5.0, max_diameter_px=60.0, min_snr=
     """Stage 2 on one window (target bright on dark, float).  ``inner`` is the
     candidate's box (c0, r0, c1, r1) inside the window, where its peak is
     sought; ``shading`` the relative illumination gradient (d ln I / dcol,
-    d ln I / drow); ``quantum`` the grey-level step.  Returns a row of :data:`FIELDS` values or None when a shape
-    test fails."""
+    d ln I / drow); ``quantum`` the grey-level step.  Returns a list of rows
+    of :data:`FIELDS` values (blobs that fail a shape test are left out)."""
     h, w = patch.shape
     coef, noise, rr, cc = _plane_fit(patch, quantum)
     plane = coef[0] + coef[1] * cc + coef[2] * rr
@@ -212,13 +236,30 @@ def refine(patch, c0, r0, *, min_diameter_px=5.0, max_diameter_px=60.0, min_snr=
         fac = 1.0 + shading[0] * (cc - (w - 1) / 2) + shading[1] * (rr - (h - 1) / 2)
         res = res / np.clip(fac, 0.5, 2.0)
     sm = cv2.blur(res, (3, 3))
-    if inner is not None:
-        ic0, ir0, ic1, ir1 = inner
-        sub = sm[ir0:ir1, ic0:ic1]
-        j = int(np.argmax(sub))
+    ic0, ir0, ic1, ir1 = inner if inner is not None else (0, 0, w, h)
+    sub = sm[ir0:ir1, ic0:ic1]
+    if sub.size == 0:
+        return []
+    top = float(sub.max())
+    # every blob of the candidate's box is measured (a box may hold a coded
+    # target's dot merged with its ring at the reduced scale)
+    ns, sl = cv2.connectedComponents((sub > 0.5 * top).astype(np.uint8), connectivity=8)
+    out = []
+    for lab in range(1, ns):
+        j = int(np.argmax(np.where(sl == lab, sub, -np.inf)))
         ipk = (ir0 + j // sub.shape[1]) * w + ic0 + j % sub.shape[1]
-    else:
-        ipk = int(np.argmax(sm))
+        r = _measure(res, sm, ipk, cc, rr, coef, noise, c0, r0, min_diameter_px,
+                     max_diameter_px, min_snr, min_contrast, min_axis_ratio, fill_range,
+                     with_ellipse)
+        if r is not None:
+            out.append(r)
+    return out
+
+
+def _measure(res, sm, ipk, cc, rr, coef, noise, c0, r0, min_diameter_px, max_diameter_px,
+             min_snr, min_contrast, min_axis_ratio, fill_range, with_ellipse):
+    """Shape tests and centre of the blob whose peak is at flat index ``ipk``."""
+    h, w = res.shape
     amp = float(sm.flat[ipk])
     if amp < min_snr * noise or amp < min_contrast or amp <= 0:
         return _reject('contrast')
@@ -265,9 +306,14 @@ def refine(patch, c0, r0, *, min_diameter_px=5.0, max_diameter_px=60.0, min_snr=
     for _ in range(2):
         u = (cc - xc) * ct + (rr - yc) * st
         v = -(cc - xc) * st + (rr - yc) * ct
-        win = (u / (a + grow)) ** 2 + (v / (b + grow)) ** 2 <= 1.0
-        win &= ~other
-        wts = res[win]
+        e2 = (u / (a + grow)) ** 2 + (v / (b + grow)) ** 2
+        win = (e2 <= 1.0) & ~other
+        # local background: the median of a 2-px ring just outside the
+        # window (the target may sit on a printed surround, not on the
+        # window border's background)
+        ring = (e2 > 1.0) & (e2 <= ((a + grow + 2) / (a + grow)) ** 2) & ~other
+        off = float(np.median(res[ring])) if ring.sum() >= 8 else 0.0
+        wts = res[win] - off
         sw = wts.sum()
         if sw <= 0:
             return _reject('empty-window')
@@ -280,7 +326,7 @@ def refine(patch, c0, r0, *, min_diameter_px=5.0, max_diameter_px=60.0, min_snr=
     sigma = math.sqrt(0.5 * (sx * sx + sy * sy))
     ce, re = math.nan, math.nan
     if with_ellipse:
-        ce, re = _ellipse_centre(res, half, win)
+        ce, re = _ellipse_centre(res - off, 0.5 * (amp - off), win)
     return (xc + c0, yc + r0, sigma, 2 * a, 2 * b, theta, amp, coef[0] + coef[1] * xc
             + coef[2] * yc, noise, amp / noise, fill, float(2 * a >= min_diameter_px),
             ce + c0, re + r0)
@@ -341,8 +387,7 @@ def detect_targets(image, polarity="bright", min_diameter_px=5.0, max_diameter_p
                      with_ellipse=with_ellipse,
                      inner=(bc0 - c0, br0 - r0, bc1 - c0, br1 - r0), shading=shade,
                      quantum=quantum)
-        if out is not None:
-            rows.append(out)
+        rows.extend(out)
     ts = TargetSet.from_rows(rows, polarity)
     if polarity == "dark" and len(ts):
         ts.background = -ts.background

@@ -205,7 +205,7 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
     return out
 
 
-def _read_one(s, dot_level, n, min_margin):
+def _read_one(s, dot_level, n, min_margin, max_boundary_dev=2.0):
     if not np.all(np.isfinite(s)):
         return None
     gap, ring, outer = s[0], s[1:4], s[4]
@@ -231,5 +231,19 @@ def _read_one(s, dot_level, n, min_margin):
     if best is None:
         return None
     on = best[1]
+    # every on/off transition of the mid-radius samples must sit on a
+    # sector boundary of this family (the same sub-sample offset modulo the
+    # sector): a ring of the other family, or no ring at all, fails here
+    mid = ring[1] - thr
+    nxt = np.roll(mid, -1)
+    j = np.nonzero(np.sign(mid) != np.sign(nxt))[0]
+    if len(j) < 2:
+        return None
+    x = j + mid[j] / (mid[j] - nxt[j]) + 0.5          # boundary position, samples
+    ang = 2 * np.pi * x / k
+    mean = np.angle(np.mean(np.exp(1j * ang)))
+    dev = np.abs(np.angle(np.exp(1j * (ang - mean)))) * k / (2 * np.pi)
+    if np.max(dev) > max_boundary_dev:
+        return None
     word = int(sum(1 << j for j in range(n) if on[j]))
     return word

@@ -1,0 +1,95 @@
+"""Detection accuracy on rendered photos with known truth (seed 4.1.2)."""
+import numpy as np
+import pytest
+
+from rockphoto_plugin.core import render as R
+from rockphoto_plugin.core.targets.detection import detect_targets
+from rockphoto_plugin.core.targets.evaluation import score, simple_blob_detect
+
+from conftest import view
+
+
+def _truth(tr):
+    return (np.array([t["col_area_px"] for t in tr]), np.array([t["row_area_px"] for t in tr]))
+
+
+def test_renderer_truth_is_the_image_centroid(camera):
+    sc = R.flat_panel_scene(5, 4, 0.1, 0.015)
+    sc.surface.texture = 0
+    img, tr = R.render_photo(sc, camera, view(3), noise=0, blur_px=1.0, vignetting=0,
+                             bit_depth=0, exposure=1)
+    for t in tr:
+        c, r = int(round(t["col_area_px"])), int(round(t["row_area_px"]))
+        h = int(t["diameter_px"]) + 5
+        w = img[r - h:r + h + 1, c - h:c + h + 1] - sc.surface.albedo_mean
+        cc, rr = np.meshgrid(np.arange(c - h, c + h + 1), np.arange(r - h, r + h + 1))
+        assert abs((w * cc).sum() / w.sum() - t["col_area_px"]) < 5e-4
+        assert abs((w * rr).sum() / w.sum() - t["row_area_px"]) < 5e-4
+
+
+@pytest.mark.parametrize("radius,polarity", [(0.006, "bright"), (0.012, "bright"),
+                                             (0.02, "bright"), (0.012, "dark")])
+def test_accuracy_recall_false(camera, radius, polarity):
+    errs, errs_e, found, ntrue, false = [], [], 0, 0, 0
+    for k in range(2):
+        sc = R.flat_panel_scene(9, 7, 0.08, radius, polarity=polarity, seed=k)
+        img, tr = R.render_photo(sc, camera, view(k, 1.0 if radius > 0.015 else 1.2),
+                                 noise=0.01, blur_px=0.8, seed=k, polarity=polarity)
+        tc, trw = _truth(tr)
+        ts = detect_targets(img, polarity)
+        s = score(ts.col, ts.row, tc, trw)
+        se = score(ts.col_ellipse, ts.row_ellipse, tc, trw)
+        errs.append(s["errors"])
+        errs_e.append(se["errors"])
+        found += s["found"]
+        ntrue += s["n_true"]
+        false += s["false"]
+        # the per-target sigma is of the right size (noise propagation of eq. 4.1.1)
+        assert 0.002 < np.median(ts.sigma) < 0.05
+        assert np.all(ts.size_ok)
+    rms = np.sqrt(np.mean(np.concatenate(errs) ** 2))
+    rms_e = np.sqrt(np.mean(np.concatenate(errs_e) ** 2))
+    assert found / ntrue >= 0.99
+    assert false <= 0.01 * ntrue
+    assert rms <= 0.025, rms          # 2-D RMS; noise-limited at 7 px (σ ≈ 0.013 px/axis)
+    assert rms_e <= 0.02, rms_e
+
+
+def test_peer_simple_blob_detector_is_less_accurate_on_large_targets(camera):
+    sc = R.flat_panel_scene(9, 7, 0.08, 0.02, seed=0)
+    img, tr = R.render_photo(sc, camera, view(0, 1.0), noise=0.01, blur_px=0.8, seed=0)
+    tc, trw = _truth(tr)
+    ts = detect_targets(img)
+    bc, br = simple_blob_detect(img)
+    ours, peer = score(ts.col_ellipse, ts.row_ellipse, tc, trw), score(bc, br, tc, trw)
+    assert peer["recall"] > 0.9
+    assert ours["rms_px"] < peer["rms_px"]
+
+
+def test_size_rule_flags_small_targets(camera):
+    sc = R.flat_panel_scene(9, 7, 0.08, 0.003, seed=1)
+    img, tr = R.render_photo(sc, camera, view(1, 1.2), noise=0.003, blur_px=0.6, seed=1)
+    ts = detect_targets(img, min_diameter_px=5.0)
+    assert np.median([t["diameter_px"] for t in tr]) < 5
+    assert len(ts) > 0 and not np.any(ts.size_ok)
+
+
+def test_hotspot_and_textured_slope(camera):
+    sc = R.slope_scene(width=6.0, height=4.0, n_targets=40, radius=0.05, seed=2)
+    eo = R.look_at((0.5, 0.3, 6.0), (0, 0, 0))
+    img, tr = R.render_photo(sc, camera, eo, noise=0.01, blur_px=0.8, hotspot=1.5,
+                             hotspot_sigma=0.2, seed=2)
+    tc, trw = _truth(tr)
+    ts = detect_targets(img, "bright")
+    s = score(ts.col_ellipse, ts.row_ellipse, tc, trw)
+    assert s["recall"] >= 0.97
+    assert s["false"] <= 1
+    assert s["rms_px"] < 0.05
+
+
+def test_auto_polarity_and_bad_input(camera):
+    sc = R.flat_panel_scene(6, 4, 0.1, 0.012, polarity="dark")
+    img, tr = R.render_photo(sc, camera, view(4), polarity="dark", seed=4)
+    assert detect_targets(img, "auto").polarity == "dark"
+    with pytest.raises(ValueError):
+        detect_targets(img, "sideways")
