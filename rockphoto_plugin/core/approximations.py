@@ -115,34 +115,15 @@ def initial_state(net, max_reprojection=1.5e-2):
     warnings = []
     interior = np.array([c.params for c in net.cameras])
     nxy = normalised_coordinates(net, interior)
-    pairs, vis = _pair_scores(net, nxy)
-    if not pairs:
-        raise AdjustmentError("no two photos share 8 or more targets: the network cannot be "
-                              "oriented from scratch")
     lut = _obs_lookup(net)
-    best = None
-    for i, j, n in pairs:
-        common = np.flatnonzero(vis[i] & vis[j])
-        ro = relative_orientation(nxy[lut[i, common]], nxy[lut[j, common]])
-        if ro is None:
-            continue
-        r, t, inl, ang = ro
-        score = inl.sum() * min(ang, 8.0)
-        if best is None or score > best[0]:
-            best = (score, i, j, r, t, ang)
-    if best is None:
-        raise AdjustmentError("relative orientation failed for every photo pair")
-    _, i, j, r, t, ang = best
-    if ang < 1.0:
-        warnings.append("the best photo pair ('%s', '%s') has a small parallax (%.1f°); "
-                        "the approximate values may be poor"
-                        % (net.image_names[i], net.image_names[j], ang))
-    eo = np.full((net.n_images, 6), np.nan)
-    eo[i] = 0.0
-    eo[j] = _eo_from_cv(cv2.Rodrigues(r)[0], t)
-    points = np.full((net.n_targets, 3), np.nan)
-    _triangulate(net, nxy, eo, points, vis, max_reprojection)
-    oriented = {i, j}
+    vis = lut >= 0
+    eo, points, oriented = _start_from_control(net, nxy, interior, vis, lut)
+    if oriented:
+        _triangulate(net, nxy, eo, points, vis, max_reprojection)
+        points[net.control_target] = net.control_xyz
+    else:
+        eo, points, oriented = _start_from_pair(net, nxy, vis, lut, warnings)
+        _triangulate(net, nxy, eo, points, vis, max_reprojection)
     while len(oriented) < net.n_images:
         known = ~np.isnan(points[:, 0])
         counts = (vis & known[None]).sum(axis=1)
@@ -168,9 +149,79 @@ def initial_state(net, max_reprojection=1.5e-2):
         if np.isnan(eo[k, 0]):
             warnings.append("photo '%s' sees too few oriented targets and was left out"
                             % net.image_names[k])
+    if len(net.control_target):
+        points[net.control_target] = net.control_xyz
     # remove the arbitrary scale of the relative orientation
     _fit_datum(net, eo, points, warnings)
     return interior, eo, points, warnings
+
+
+def _start_from_pair(net, nxy, vis, lut, warnings):
+    """Relative orientation of the best conditioned photo pair: the first
+    photo defines the frame (its camera axes), the baseline the unit."""
+    pairs, _ = _pair_scores(net, nxy)
+    if not pairs:
+        raise AdjustmentError("no two photos share 8 or more targets: the network cannot be "
+                              "oriented from scratch")
+    best = None
+    for i, j, n in pairs:
+        common = np.flatnonzero(vis[i] & vis[j])
+        ro = relative_orientation(nxy[lut[i, common]], nxy[lut[j, common]])
+        if ro is None:
+            continue
+        r, t, inl, ang = ro
+        score = inl.sum() * min(ang, 8.0)
+        if best is None or score > best[0]:
+            best = (score, i, j, r, t, ang)
+    if best is None:
+        raise AdjustmentError("relative orientation failed for every photo pair")
+    _, i, j, r, t, ang = best
+    if ang < 1.0:
+        warnings.append("the best photo pair ('%s', '%s') has a small parallax (%.1f°); "
+                        "the approximate values may be poor"
+                        % (net.image_names[i], net.image_names[j], ang))
+    eo = np.full((net.n_images, 6), np.nan)
+    eo[i] = 0.0
+    eo[j] = _eo_from_cv(cv2.Rodrigues(r)[0], t)
+    return eo, np.full((net.n_targets, 3), np.nan), {i, j}
+
+
+def _start_from_control(net, nxy, interior, vis, lut):
+    """DLT resection (eq. 2.7.2–2.7.6, 2.7.10) of every photo that sees ≥ 6
+    non-coplanar control points, or the planar form (2.7.7) for ≥ 4 control
+    points on a plane.  Returns the oriented photos (an empty set when fewer
+    than two photos can be resected this way)."""
+    eo = np.full((net.n_images, 6), np.nan)
+    points = np.full((net.n_targets, 3), np.nan)
+    if len(net.control_target) < 4:
+        return eo, points, set()
+    ctrl = np.full((net.n_targets, 3), np.nan)
+    ctrl[net.control_target] = net.control_xyz
+    has = ~np.isnan(ctrl[:, 0])
+    oriented = set()
+    for k in range(net.n_images):
+        tg = np.flatnonzero(vis[k] & has)
+        if len(tg) < 4:
+            continue
+        xyz = ctrl[tg]
+        sv = np.linalg.svd(xyz - xyz.mean(axis=0), compute_uv=False)
+        c = interior[net.image_camera[k], 0]
+        xy = np.c_[nxy[lut[k, tg], 0], -nxy[lut[k, tg], 1]] * c       # corrected mm
+        try:
+            if sv[2] > 1e-3 * sv[0] and len(tg) >= 6:
+                e = dlt_resection(xy, xyz)[3]
+            elif sv[1] > 1e-3 * sv[0]:
+                e = planar_resection(xy, xyz, c)
+            else:
+                continue
+        except (ValueError, np.linalg.LinAlgError):
+            continue
+        if np.all(np.isfinite(e)):
+            eo[k] = e
+            oriented.add(k)
+    if len(oriented) < 2:
+        return np.full((net.n_images, 6), np.nan), points, set()
+    return eo, points, oriented
 
 
 def _triangulate(net, nxy, eo, points, vis, max_reprojection, targets=None,

@@ -160,10 +160,19 @@ class Bundle:
             extra.append(("red", np.array(idx), np.array(vals), np.array(w), np.array(f)))
         return extra
 
-    def normals(self, st):
+    def evaluate(self, st):
+        """Misclosures, Jacobians, pseudo-observations and the cost Σ w F² at
+        ``st`` — everything but the normal equations."""
         f, jp, je, ji, q3 = self.misclosures(st)
         w = 1.0 / self.obs_sigma[self.active] ** 2
-        nrm = assemble(self.struct, f, jp, je, ji, w, self._extra(st))
+        extra = self._extra(st)
+        cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
+                                                        for e in extra)
+        return f, jp, je, ji, q3, w, extra, cost
+
+    def normals(self, st, ev=None):
+        f, jp, je, ji, q3, w, extra, _ = ev if ev is not None else self.evaluate(st)
+        nrm = assemble(self.struct, f, jp, je, ji, w, extra)
         # unknowns of photos/cameras without any active observation stay put
         idle = np.flatnonzero(np.diag(nrm.n_cc) == 0.0)
         nrm.n_cc[idle, idle] = 1.0
@@ -276,15 +285,16 @@ class Bundle:
             for _ in range(12):
                 dc, dp, bad, _ = self.solve_step(nrm, st, lam)
                 trial = self.apply(st, dc, dp)
-                nrm_t, f_t, q3_t = self.normals(trial)
-                if np.isfinite(nrm_t.cost) and nrm_t.cost <= cost * (1 + 1e-12):
+                ev = self.evaluate(trial)
+                if np.isfinite(ev[-1]) and ev[-1] <= cost * (1 + 1e-12):
                     accepted = True
                     break
                 lam *= 10.0
             if not accepted:
                 break
-            rel = (cost - nrm_t.cost) / max(cost, 1e-300)
-            st, nrm, f, q3, cost = trial, nrm_t, f_t, q3_t, nrm_t.cost
+            rel = (cost - ev[-1]) / max(cost, 1e-300)
+            nrm, f, q3 = self.normals(trial, ev)
+            st, cost = trial, nrm.cost
             lam = max(lam / 10.0, 1e-12)
             if feedback is not None:
                 feedback.progress(min(0.9, it / 15.0), "iteration %d" % it)
