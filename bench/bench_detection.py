@@ -46,20 +46,24 @@ def run():
     rows = []
     t_ours, ts = _best_time(lambda: detect_targets(img, "bright", min_diameter_px=5,
                                                    max_diameter_px=40))
+    t_retro, tr2 = _best_time(lambda: detect_targets(img, "bright", min_diameter_px=5,
+                                                     max_diameter_px=40, min_contrast=0.15))
     t_blob, (bc, br) = _best_time(lambda: simple_blob_detect(img, "bright", 5, 40))
     for name, sec, c, r in (("rockphoto centroid (4.1.1)", t_ours, ts.col, ts.row),
                             ("rockphoto ellipse fit", t_ours, ts.col_ellipse, ts.row_ellipse),
+                            ("rockphoto ellipse, min_contrast=0.15 (retro targets)", t_retro,
+                             tr2.col_ellipse, tr2.row_ellipse),
                             ("cv2.SimpleBlobDetector", t_blob, bc, br)):
         s = score(c, r, tc, trr)
         rows.append(dict(method=name, seconds=sec, n_true=s["n_true"], recall=s["recall"],
                          false=s["false"], rms_px=s["rms_px"],
                          p95_px=float(np.percentile(s["errors"], 95))))
-    rows.append(dict(method="ratio SimpleBlobDetector / rockphoto time",
-                     seconds=t_blob / t_ours))
+    rows.append(dict(method="ratio rockphoto / SimpleBlobDetector time (default, retro)",
+                     seconds=t_ours / t_blob, seconds_retro=t_retro / t_blob))
     return rows
 
 
 if __name__ == "__main__":
-    for r in run():
+    for r in run():  # noqa: E501
         print("  ".join("%s=%s" % (k, ("%.4f" % v) if isinstance(v, float) else v)
                         for k, v in r.items()))

@@ -6,6 +6,7 @@ from rockphoto_plugin.core.deformation import analysis, forecast as fc
 from rockphoto_plugin.core.deformation.epochs import format_time, parse_time
 from rockphoto_plugin.core.errors import InputError
 import datetime as _dt
+import math
 
 
 def add_parser(subparsers):
@@ -71,13 +72,16 @@ def read_series(path):
 
 
 def _conv(v, t0):
-    if v is None:
+    """A forecast time (days after t0) as ISO 8601, or None when there is no
+    finite time or it lies beyond any calendar (a practically linear series)."""
+    if v is None or not math.isfinite(v):
         return None
     if t0 is None:
-        return v if v != float("inf") else None
-    if v == float("inf"):
+        return v
+    try:
+        return format_time(t0 + _dt.timedelta(days=v))
+    except OverflowError:
         return None
-    return format_time(t0 + _dt.timedelta(days=v))
 
 
 def run(args):

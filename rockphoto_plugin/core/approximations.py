@@ -149,10 +149,10 @@ def initial_state(net, max_reprojection=1.5e-2):
         if np.isnan(eo[k, 0]):
             warnings.append("photo '%s' sees too few oriented targets and was left out"
                             % net.image_names[k])
-    if len(net.control_target):
-        points[net.control_target] = net.control_xyz
     # remove the arbitrary scale of the relative orientation
     _fit_datum(net, eo, points, warnings)
+    if len(net.control_target):
+        points[net.control_target] = net.control_xyz
     return interior, eo, points, warnings
 
 
@@ -201,27 +201,39 @@ def _start_from_control(net, nxy, interior, vis, lut):
     oriented = set()
     for k in range(net.n_images):
         tg = np.flatnonzero(vis[k] & has)
-        if len(tg) < 4:
+        if len(tg) < 5:                 # one point more than the minimum, as a check
             continue
         xyz = ctrl[tg]
         sv = np.linalg.svd(xyz - xyz.mean(axis=0), compute_uv=False)
         c = interior[net.image_camera[k], 0]
         xy = np.c_[nxy[lut[k, tg], 0], -nxy[lut[k, tg], 1]] * c       # corrected mm
         try:
-            if sv[2] > 1e-3 * sv[0] and len(tg) >= 6:
-                e = dlt_resection(xy, xyz)[3]
-            elif sv[1] > 1e-3 * sv[0]:
+            if sv[1] < 1e-3 * sv[0]:
+                continue                         # collinear control: no resection
+            if sv[2] < 0.02 * sv[0]:
                 e = planar_resection(xy, xyz, c)
+            elif len(tg) >= 7:
+                e = dlt_resection(xy, xyz)[3]
             else:
                 continue
         except (ValueError, np.linalg.LinAlgError):
             continue
-        if np.all(np.isfinite(e)):
+        if np.all(np.isfinite(e)) and _reprojection_rms(nxy[lut[k, tg]], xyz, e) < 1e-2:
             eo[k] = e
             oriented.add(k)
     if len(oriented) < 2:
         return np.full((net.n_images, 6), np.nan), points, set()
     return eo, points, oriented
+
+
+def _reprojection_rms(nxy, xyz, eo):
+    """RMS misfit (normalised units) of known points in a resected photo."""
+    m = rotation_matrix(*eo[3:])
+    q = (xyz - eo[:3]) @ m.T
+    if not np.all(q[:, 2] < 0):
+        return np.inf
+    pr = np.c_[-q[:, 0] / q[:, 2], q[:, 1] / q[:, 2]]      # OpenCV's y down
+    return float(np.sqrt(np.mean(np.sum((pr - nxy) ** 2, axis=1))))
 
 
 def _triangulate(net, nxy, eo, points, vis, max_reprojection, targets=None,

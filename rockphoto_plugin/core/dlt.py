@@ -170,7 +170,7 @@ def intersect_many(groups, xy, eo_per_obs, c_per_obs):
         x[idx] = np.linalg.solve(a[idx], b[idx][:, :, None])[:, :, 0]
     # largest angle to the mean direction, a cheap proxy of the intersection angle
     mean = np.stack([np.bincount(groups, weights=d[:, i], minlength=ng) for i in range(3)],
-                    axis=1)
+                    axis=1).astype(float)
     mean /= np.maximum(np.linalg.norm(mean, axis=1), 1e-12)[:, None]
     ang = np.degrees(np.arccos(np.clip(np.einsum("ni,ni->n", d, mean[groups]), -1, 1)))
     amax = np.zeros(ng)

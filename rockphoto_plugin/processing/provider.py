@@ -37,10 +37,20 @@ class RockPhotoProvider(QgsProcessingProvider):
 
     def loadAlgorithms(self):
         from rockphoto_plugin.processing.adjust_algorithm import AdjustAlgorithm
+        from rockphoto_plugin.processing.deformation_algorithms import (
+            CompareAlgorithm,
+            ForecastAlgorithm,
+            TsCheckAlgorithm,
+        )
+        from rockphoto_plugin.processing.detect_algorithm import DetectAlgorithm
         from rockphoto_plugin.processing.plan_algorithm import PlanAlgorithm
 
         self.addAlgorithm(AdjustAlgorithm())
         self.addAlgorithm(PlanAlgorithm())
+        self.addAlgorithm(CompareAlgorithm())
+        self.addAlgorithm(ForecastAlgorithm())
+        self.addAlgorithm(TsCheckAlgorithm())
+        self.addAlgorithm(DetectAlgorithm())
 
 
 def register_provider():

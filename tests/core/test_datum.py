@@ -126,8 +126,7 @@ def test_control_fixed_on_scale_bar_points_has_zero_sigma(slope3):
     sd = sd_of(r)
     np.testing.assert_allclose(sd[idx], 0.0, atol=1e-12)
     assert r.summary()["sigma_XYZ"] < 3 * g3.summary()["sigma_XYZ"]
-    assert np.all(sd[r.point_used].max(axis=1)[np.setdiff1d(np.flatnonzero(r.point_used), idx)]
-                  < 0.01)
+    assert np.all(sd[np.setdiff1d(np.flatnonzero(r.point_used), idx)].max(axis=1) < 0.01)
 
 
 def test_control_given_with_inner_datum_warns(slope3):

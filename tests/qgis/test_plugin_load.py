@@ -5,6 +5,8 @@ import pytest
 
 from rockphoto_qgis_helpers import PLUGIN_DIR, process_deferred_deletes
 
+ALGORITHM_IDS = ["rockphoto:adjust", "rockphoto:compare", "rockphoto:detect",
+                 "rockphoto:forecast", "rockphoto:plan", "rockphoto:tscheck"]
 REQUIRED_METADATA = ["name", "description", "version", "qgisMinimumVersion", "author",
                      "email", "about", "tracker", "repository"]
 
@@ -79,7 +81,7 @@ def test_initgui_adds_menu_toolbar_and_provider(loaded_plugin, qgis_iface):
 
     provider = QgsApplication.processingRegistry().providerById("rockphoto")
     assert provider is not None
-    assert algorithm_ids(provider) == ["rockphoto:adjust", "rockphoto:plan"]
+    assert algorithm_ids(provider) == ALGORITHM_IDS
     assert not provider.icon().isNull()
 
 
@@ -121,7 +123,7 @@ def test_provider_registers_without_iface(qgis_processing, no_rockphoto_provider
     provider = register_provider()
     assert registry.providerById("rockphoto") is not None
     assert register_provider() is provider  # idempotent
-    assert algorithm_ids(provider) == ["rockphoto:adjust", "rockphoto:plan"]
+    assert algorithm_ids(provider) == ALGORITHM_IDS
     unregister_provider()
     assert registry.providerById("rockphoto") is None
 

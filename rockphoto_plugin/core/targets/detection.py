@@ -163,8 +163,7 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     fillb = ar / (bw * bh)
     keep = (asp >= 0.2) & (fillb >= 0.3)
     if len(st):
-        peak = np.array([top[y:y + hh, x:x + ww].max() for x, y, ww, hh, _ in st]) \
-            if len(st) < 64 else _box_max(top, st)
+        peak = np.array([top[y:y + hh, x:x + ww].max() for x, y, ww, hh, _ in st])
         keep &= peak >= 2 * thr
     st = st[keep]
     c0 = st[:, 0] * f
@@ -200,23 +199,6 @@ REJECTS = {}
 def _reject(reason):
     REJECTS[reason] = REJECTS.get(reason, 0) + 1
     return None
-
-
-def _box_max(img, st):
-    """Maximum of ``img`` in each box (x, y, w, h) — by a running maximum
-    filter of the largest box size, sampled at the boxes' centres"""
-    out = np.empty(len(st), np.float32)
-    for size in np.unique(np.maximum(st[:, 2], st[:, 3])):
-        sel = np.maximum(st[:, 2], st[:, 3]) == size
-        if sel.sum() < 32:
-            out[sel] = [img[y:y + hh, x:x + ww].max() for x, y, ww, hh, _ in st[sel]]
-            continue
-        k = int(size) | 1
-        mx = cv2.dilate(img, cv2.getStructuringElement(cv2.MORPH_RECT, (k, k)))
-        cx = np.clip(st[sel, 0] + st[sel, 2] // 2, 0, img.shape[1] - 1)
-        cy = np.clip(st[sel, 1] + st[sel, 3] // 2, 0, img.shape[0] - 1)
-        out[sel] = mx[cy, cx]
-    return out
 
 
 def _border(a, k=2):

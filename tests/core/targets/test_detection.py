@@ -6,7 +6,7 @@ from rockphoto_plugin.core import render as R
 from rockphoto_plugin.core.targets.detection import detect_targets
 from rockphoto_plugin.core.targets.evaluation import score, simple_blob_detect
 
-from conftest import view
+from target_views import view
 
 
 def _truth(tr):

@@ -8,7 +8,7 @@ from rockphoto_plugin.core import render as R
 from rockphoto_plugin.core.targets import ringcodes as RC
 from rockphoto_plugin.core.targets.detection import detect_targets
 
-from conftest import tilted_view
+from target_views import tilted_view
 
 
 @pytest.mark.parametrize("n", [12, 14])

@@ -1,0 +1,122 @@
+"""Processing algorithm ``rockphoto:detect``: targets in photos (issue 3).
+
+Thin wrapper over the ``detect`` command's ``run()`` (its parser supplies the
+defaults and checks); ``InputError`` becomes ``QgsProcessingException`` with the
+same message, photos that cannot be read are reported as warnings.
+"""
+import csv
+import os
+
+from qgis.core import (
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterString,
+)
+from qgis.PyQt.QtCore import QCoreApplication
+
+from rockphoto_plugin.processing.deformation_algorithms import cli_args, run_command
+
+POLARITIES = ["bright", "dark", "auto"]
+CENTRES = ["ellipse", "centroid"]
+
+
+class DetectAlgorithm(QgsProcessingAlgorithm):
+    IMAGES = "IMAGES"
+    POLARITY = "POLARITY"
+    CODES = "CODES"
+    MIN_DIAMETER_PX = "MIN_DIAMETER_PX"
+    MAX_DIAMETER_PX = "MAX_DIAMETER_PX"
+    CENTRE = "CENTRE"
+    OUTPUT = "OUTPUT"
+    OBSERVATIONS = "OBSERVATIONS"
+    CODED = "CODED"
+    SKIPPED = "SKIPPED"
+
+    def tr(self, string):
+        return QCoreApplication.translate("DetectAlgorithm", string)
+
+    def createInstance(self):
+        return DetectAlgorithm()
+
+    def name(self):
+        return "detect"
+
+    def displayName(self):
+        return self.tr("Detect targets in photos")
+
+    def group(self):
+        return self.tr("Photogrammetry")
+
+    def groupId(self):
+        return "photogrammetry"
+
+    def shortHelpString(self):
+        return "\n".join([
+            self.tr("Detects circular targets in photos, decodes coded targets and writes "
+                    "the image observations file (image,target,col_px,row_px,sigma_px,"
+                    "diameter_px,kind) for the bundle adjustment."),
+            self.tr("Images: images.csv (image,camera,path; paths relative to its folder) "
+                    "or one photo. Coded families: ring12, ring14, aruco[:DICT_4X4_50] "
+                    "(comma-separated) or none. Photos that cannot be read are skipped "
+                    "with a warning."),
+        ])
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterFile(
+            self.IMAGES, self.tr("Images file (CSV) or one photo"),
+            fileFilter=self.tr("Image lists and photos (*.csv *.jpg *.jpeg *.png *.tif "
+                               "*.tiff);;All files (*.*)")))
+        self.addParameter(QgsProcessingParameterEnum(
+            self.POLARITY, self.tr("Target polarity"), options=list(POLARITIES),
+            defaultValue=0))
+        self.addParameter(QgsProcessingParameterString(
+            self.CODES, self.tr("Coded target families"), defaultValue="ring12"))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.MIN_DIAMETER_PX, self.tr("Minimum target diameter (px)"),
+            type=QgsProcessingParameterNumber.Double, defaultValue=5.0, minValue=0.0))
+        self.addParameter(QgsProcessingParameterNumber(
+            self.MAX_DIAMETER_PX, self.tr("Maximum target diameter (px)"),
+            type=QgsProcessingParameterNumber.Double, defaultValue=60.0, minValue=1.0))
+        self.addParameter(QgsProcessingParameterEnum(
+            self.CENTRE, self.tr("Target centre"), options=list(CENTRES), defaultValue=0))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            self.OUTPUT, self.tr("Image observations file (CSV)"),
+            fileFilter=self.tr("CSV files (*.csv)")))
+        self.addOutput(QgsProcessingOutputNumber(
+            self.OBSERVATIONS, self.tr("Image observations")))
+        self.addOutput(QgsProcessingOutputNumber(self.CODED, self.tr("Coded observations")))
+        self.addOutput(QgsProcessingOutputNumber(self.SKIPPED, self.tr("Photos skipped")))
+
+    def processAlgorithm(self, parameters, context, feedback):
+        from rockphoto_plugin.commands import detect
+
+        images = self.parameterAsFile(parameters, self.IMAGES, context)
+        out = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
+        if not out:
+            raise QgsProcessingException(self.tr("No output file given"))
+        os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+        polarity = POLARITIES[self.parameterAsEnum(parameters, self.POLARITY, context)]
+        centre = CENTRES[self.parameterAsEnum(parameters, self.CENTRE, context)]
+        codes = (self.parameterAsString(parameters, self.CODES, context) or "").strip()
+        argv = ["detect", "--images", images, "--out", out, "--polarity", polarity,
+                "--codes", codes or "none", "--centre", centre,
+                "--min-diameter-px",
+                repr(self.parameterAsDouble(parameters, self.MIN_DIAMETER_PX, context)),
+                "--max-diameter-px",
+                repr(self.parameterAsDouble(parameters, self.MAX_DIAMETER_PX, context))]
+        feedback.setProgressText(self.tr("Detecting targets"))
+        _rc, warnings = run_command(detect, cli_args(detect, argv), feedback)
+        feedback.setProgress(100)
+        with open(out, newline="", encoding="utf-8") as handle:
+            rows = list(csv.DictReader(handle))
+        return {
+            self.OUTPUT: out,
+            self.OBSERVATIONS: len(rows),
+            self.CODED: sum(1 for r in rows if r.get("kind") != "uncoded"),
+            self.SKIPPED: sum(1 for w in warnings if "skipped" in w),
+        }

@@ -1,0 +1,76 @@
+"""Approximate values (seed 2.7): from control by DLT (3D and planar) and
+from scratch by relative orientation."""
+import numpy as np
+
+from rockphoto_plugin.core import approximations as ap
+from rockphoto_plugin.core import simulate
+from rockphoto_plugin.core.adjustment import adjust
+from rockphoto_plugin.core.camera_model import Camera
+
+
+def _panel(seed=0, relief=0.0):
+    """A 2 m × 1.5 m target panel (flat, or with relief) seen by 8 photos."""
+    rng = np.random.default_rng(seed)
+    gx, gy = np.meshgrid(np.linspace(-1, 1, 9), np.linspace(-0.75, 0.75, 7))
+    pts = np.c_[gx.ravel(), gy.ravel(), relief * rng.uniform(-1, 1, gx.size)]
+    params = np.zeros(10)
+    params[0] = 8.0
+    cam = Camera("panel", 3000, 2000, 0.002, params)
+    eo = np.array([simulate.look_at((2.0 * np.cos(a), 1.2 * np.sin(a), 3.0), (0, 0, 0),
+                                    roll=(k % 2) * np.pi / 2)
+                   for k, a in enumerate(np.linspace(0, 2 * np.pi, 8, endpoint=False))])
+    net, used = simulate.observe([cam], np.zeros(8, int), eo, pts, 0.1, rng)
+    return net, pts[used], eo
+
+
+def _with_control(net, truth, idx):
+    net.control_target = np.array(idx)
+    net.control_xyz = truth[idx]
+    net.control_sigma = np.zeros((len(idx), 3))
+    return net
+
+
+def test_planar_control_orients_every_photo_by_the_planar_dlt():
+    net, truth, eo_true = _panel()
+    idx = [0, 4, 8, 20, 24, 30, 31, 32, 38, 42, 54, 58, 62]
+    _with_control(net, truth, idx)
+    interior = np.array([c.params for c in net.cameras])
+    nxy = ap.normalised_coordinates(net, interior)
+    lut = ap._obs_lookup(net)
+    eo, _, oriented = ap._start_from_control(net, nxy, interior, lut >= 0, lut)
+    seen = (lut[:, idx] >= 0).sum(axis=1)
+    assert oriented == set(np.flatnonzero(seen >= 5)) and len(oriented) >= 6
+    o = sorted(oriented)
+    np.testing.assert_allclose(eo[o, :3], eo_true[o, :3], atol=0.02)
+
+
+def test_3d_control_orients_by_the_3d_dlt_and_the_bundle_converges():
+    net, truth, eo_true = _panel(relief=0.3)
+    idx = [0, 2, 4, 6, 8, 20, 22, 24, 27, 29, 31, 33, 35, 38, 40, 42, 54, 56, 58, 60, 62]
+    _with_control(net, truth, idx)
+    interior = np.array([c.params for c in net.cameras])
+    nxy = ap.normalised_coordinates(net, interior)
+    lut = ap._obs_lookup(net)
+    eo, _, oriented = ap._start_from_control(net, nxy, interior, lut >= 0, lut)
+    assert len(oriented) >= 6
+    o = sorted(oriented)
+    np.testing.assert_allclose(eo[o, :3], eo_true[o, :3], atol=0.02)
+    r = adjust(net, calib="none")
+    assert r.converged and r.datum == "control"
+    np.testing.assert_allclose(r.state.points[idx], truth[idx], atol=1e-12)
+    err = r.state.points - truth
+    assert np.sqrt(np.mean(err ** 2)) < 5 * np.sqrt(np.mean(np.einsum("nii->ni",
+                                                                      r.precision.point_cov)))
+
+
+def test_four_planar_control_points_fall_back_to_relative_orientation():
+    """Four points fit a homography exactly (no check): not trusted."""
+    net, truth, _ = _panel()
+    _with_control(net, truth, [0, 8, 54, 62])
+    interior = np.array([c.params for c in net.cameras])
+    nxy = ap.normalised_coordinates(net, interior)
+    lut = ap._obs_lookup(net)
+    assert ap._start_from_control(net, nxy, interior, lut >= 0, lut)[2] == set()
+    r = adjust(net, calib="none")
+    assert r.converged
+    np.testing.assert_allclose(r.state.points, truth, atol=2e-3)
