@@ -147,11 +147,23 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     ref_points, ref_eo = points.copy(), eo.copy()
     rejected = []
     iterations = 0
+    inner = datum != datum_mod.DATUM_CONTROL
+
+    def to_inner_datum(st):
+        """The inner constraints: no similarity between approximations and
+        result (see datum.restore_inner_datum)."""
+        used = np.zeros(net.n_targets, bool)
+        used[net.obs_target[active]] = True
+        pts, eo2 = datum_mod.restore_inner_datum(st.points, st.eo, ref_points, ref_eo, datum,
+                                                 not (net.scalebars), used)
+        return State(st.interior, eo2, pts)
+
     for _ in range(max_rounds):
         bundle = Bundle(net, opt, active=active.copy())
-        sol = bundle.run(state, feedback)
+        sol = bundle.run(state, feedback, finalize=to_inner_datum if inner else None)
         iterations += sol.iterations
         state = sol.state
+        pr = None
         if not reject:
             break
         pr = precision_mod.compute(bundle, sol)
@@ -163,19 +175,21 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
             rejected.append((net.image_names[net.obs_image[o]],
                              net.target_names[net.obs_target[o]], w))
         active = prune(net, active, warnings)
+    else:
+        # the last round still rejected: adjust once more without those
+        bundle = Bundle(net, opt, active=active.copy())
+        sol = bundle.run(state, feedback, finalize=to_inner_datum if inner else None)
+        iterations += sol.iterations
+        state = sol.state
+        pr = None
     used_pt = np.zeros(net.n_targets, bool)
     used_pt[net.obs_target[active]] = True
     used_img = np.zeros(net.n_images, bool)
     used_img[net.obs_image[active]] = True
-    if datum != datum_mod.DATUM_CONTROL:
-        # the inner constraints: no similarity between approximations and result
-        pts, eo2 = datum_mod.restore_inner_datum(state.points, state.eo, ref_points, ref_eo,
-                                                 datum, bundle.defect == 7, used_pt)
-        state = State(state.interior, eo2, pts)
-        sol = bundle.refactor(sol, state)
     if feedback is not None:
         feedback.progress(0.92, "precision")
-    pr = precision_mod.compute(bundle, sol)
+    if pr is None:
+        pr = precision_mod.compute(bundle, sol)
     warnings.extend(sol.warnings)
     if not sol.converged:
         warnings.append("the adjustment did not converge in %d iterations" % iterations)

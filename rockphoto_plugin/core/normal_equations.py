@@ -97,10 +97,14 @@ class Structure:
         a = np.repeat(np.arange(len(self.elim)), own_count)
         offs = np.arange(len(a)) - np.repeat(np.cumsum(own_count) - own_count, own_count)
         b = np.repeat(own_start, own_count) + offs
-        key = self.e_img[a].astype(np.int64) * n_img + self.e_img[b]
+        # S is symmetric: the exterior blocks need the pairs with img(a) ≤ img(b) only
+        upper = self.e_img[a] <= self.e_img[b]
+        ua, ub = a[upper], b[upper]
+        key = self.e_img[ua].astype(np.int64) * n_img + self.e_img[ub]
         order = np.argsort(key, kind="stable")
-        self.pair_a, self.pair_b = a[order], b[order]
-        gs = _segments(key[order])
+        self.pair_a, self.pair_b = ua[order], ub[order]
+        key = key[order]
+        gs = _segments(key)
         self.pair_starts = gs
         self.pair_img_a = self.e_img[self.pair_a[gs]]
         self.pair_img_b = self.e_img[self.pair_b[gs]]
@@ -243,9 +247,11 @@ def schur(st, nrm, n_cc, binv, chunk=200000):
         pa, pb = st.pair_a[p0:p1], st.pair_b[p0:p1]
         prod = np.matmul(veo[pa], weo_t[pb])
         sums = np.add.reduceat(prod, starts[g0:g1] - p0, axis=0)
-        ra = lay.eo_cols[st.pair_img_a[g0:g1]]
-        rb = lay.eo_cols[st.pair_img_b[g0:g1]]
+        ia, ib = st.pair_img_a[g0:g1], st.pair_img_b[g0:g1]
+        ra, rb = lay.eo_cols[ia], lay.eo_cols[ib]
         s[ra[:, :, None], rb[:, None, :]] -= sums
+        off = ia != ib
+        s[rb[off][:, :, None], ra[off][:, None, :]] -= np.swapaxes(sums[off], 1, 2)
     nf = len(lay.free_interior)
     if nf:
         # per point and camera: Σ of the interior rows of N_cp

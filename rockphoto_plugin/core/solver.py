@@ -269,7 +269,10 @@ class Bundle:
                 "fix camera parameters the photos cannot determine, or add photos" % worst)
 
     # ------------------------------------------------------------------
-    def run(self, st, feedback=None):
+    def run(self, st, feedback=None, finalize=None):
+        """Iterate to convergence.  ``finalize`` (state → state) may move the
+        converged solution (e.g. into the inner datum) before the final,
+        undamped factorisation that the precision uses."""
         # fixed control coordinates are never updated: start them at their values
         st = st.copy()
         st.points[self.fixed] = self.fixed_value[self.fixed]
@@ -309,21 +312,12 @@ class Bundle:
                 "%d observation(s) lie behind their photo, e.g. target '%s' in photo '%s'"
                 % (len(a), self.net.target_names[self.net.obs_target[k]],
                    self.net.image_names[self.net.obs_image[k]]))
+        if finalize is not None:
+            st = finalize(st)
+            nrm, f, q3 = self.normals(st)
+            sol.state, sol.f, sol.cost = st, f, nrm.cost
         # final undamped factorisation, kept for the precision
         dc, dp, bad, fact = self.solve_step(nrm, st, 0.0)
         sol.normals = nrm
         sol.factor = fact
         return sol
-
-    def refactor(self, sol, state):
-        """The solution moved to ``state`` (a similarity transform of it, so
-        still converged), with its normal equations and factorisation."""
-        from dataclasses import replace
-        nrm, f, _ = self.normals(state)
-        fact = self.solve_step(nrm, state, 0.0)[3]
-        return replace(sol, state=state, normals=nrm, factor=fact, f=f, cost=nrm.cost)
-
-
-def _with_cc(nrm, n_cc):
-    from dataclasses import replace
-    return replace(nrm, n_cc=n_cc)
