@@ -1,8 +1,12 @@
-"""``make demo``: adjust the bundled example (a simulated rock face) and
-print the precision summary beside the truth."""
+"""``make demo``: (1) render photos of a small slope with coded and uncoded
+targets, detect, match, adjust and compare with the render's truth;
+(2) adjust the bundled example (a simulated rock face, examples/slope)."""
 import csv
+import math
 import os
+import shutil
 import sys
+import time
 
 import numpy as np
 
@@ -13,6 +17,9 @@ from rockphoto_plugin.core.simulate import similarity_fit
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXAMPLE = os.path.join(HERE, "..", "examples", "slope")
 
+#: the rendered camera (true interior: the pipeline starts from c only)
+TRUE_PARAMS = [20.0, 0.1, -0.05, 8e-5, 0, 0, 2e-5, 0, 0, 0]
+
 
 def _read_points(path):
     with open(path, newline="", encoding="utf-8") as fh:
@@ -20,10 +27,160 @@ def _read_points(path):
                 for r in csv.DictReader(fh)}
 
 
-def main(out_dir=None):
-    out_dir = out_dir or os.path.join(HERE, "..", "demo_out", "slope")
+def slope_design(n_coded=12, n_uncoded=48, seed=3, stations=(-7.0, 7.0)):
+    """Scene, camera and poses of the rendered two-station slope survey: a
+    24 × 16 m face, 1200 × 800 px photos from two stations 14 m apart at
+    25 m, five photos each (three aims, two rolled ±90°)."""
+    from rockphoto_plugin.core import render as R
+    from rockphoto_plugin.core.camera_model import Camera
+    from rockphoto_plugin.core.targets import ringcodes as RC
+    cam = Camera("sim1200", 1200, 800, 0.02, TRUE_PARAMS)
+    coded = [("ring12", RC.code_of_id(12, i), i) for i in range(3, 3 + n_coded)]
+    scene = R.slope_scene(width=24, height=16, n_targets=n_coded + n_uncoded, radius=0.1,
+                          coded=coded, seed=seed)
+    for t in scene.targets:
+        if t.kind != "uncoded":
+            t.radius_m = 0.16              # coded targets: larger, so their ring reads
+    poses = []
+    for x in stations:
+        for aim, roll in (((0, 0, 0), 0.0), ((-5, 2, 0), 0.0), ((5, -2, 0), 0.0),
+                          ((0, 0, 0), math.pi / 2), ((0, 0, 0), -math.pi / 2)):
+            poses.append(R.look_at((x, 3.0, 25.0), aim, roll=roll))
+    return scene, cam, poses
+
+
+def render_slope_set(folder, n_coded=12, n_uncoded=48, seed=3, stations=(-7.0, 7.0),
+                     scene_hook=None):
+    """Render the slope survey into ``folder`` (photos/, images.csv,
+    cameras.csv with the nominal c only, bars.csv, truth.csv,
+    truth_points.csv); idempotent.  Returns a dict of paths, the scene and
+    the bar.  ``scene_hook(scene)`` may edit the scene before rendering."""
+    import cv2
+    from rockphoto_plugin.core import render as R
+    scene, cam, poses = slope_design(n_coded, n_uncoded, seed, stations)
+    if scene_hook is not None:
+        scene_hook(scene)
+    photos = os.path.join(folder, "photos")
+    if os.path.isdir(photos):
+        shutil.rmtree(photos)
+    os.makedirs(photos)
+    truth_csv = os.path.join(folder, "truth.csv")
+    if os.path.exists(truth_csv):
+        os.remove(truth_csv)
+    names = []
+    for k, eo in enumerate(poses):
+        name = "IMG_%02d" % (k + 1)
+        img, truth = R.render_photo(scene, cam, eo, seed=seed * 100 + k, hotspot=0.3,
+                                    blur_px=0.7, noise=0.01)
+        cv2.imwrite(os.path.join(photos, name + ".png"), img)
+        R.write_truth(truth_csv, truth, name)
+        names.append(name)
+    with open(os.path.join(folder, "images.csv"), "w", encoding="utf-8") as fh:
+        fh.write("image,camera,path\n")
+        for n in names:
+            fh.write("%s,%s,photos/%s.png\n" % (n, cam.name, n))
+    with open(os.path.join(folder, "cameras.csv"), "w", encoding="utf-8") as fh:
+        fh.write("camera,width_px,height_px,pixel_size_mm,c_mm\n%s,%d,%d,%g,%g\n"
+                 % (cam.name, cam.width_px, cam.height_px, cam.pixel_size_mm, 20.0))
+    with open(os.path.join(folder, "truth_points.csv"), "w", encoding="utf-8") as fh:
+        fh.write("target,X,Y,Z,kind\n")
+        for t in scene.targets:
+            fh.write("%s,%.6f,%.6f,%.6f,%s\n" % (t.name, *t.centre, t.kind))
+    coded = [t for t in scene.targets if t.kind != "uncoded"]
+    a, b = max(((p, q) for p in coded for q in coded if p.name < q.name),
+               key=lambda pq: np.linalg.norm(pq[0].centre - pq[1].centre))
+    length = float(np.linalg.norm(a.centre - b.centre))
+    with open(os.path.join(folder, "bars.csv"), "w", encoding="utf-8") as fh:
+        fh.write("bar,from_id,to_id,length_m,sigma_m\nBAR1,%s,%s,%.6f,0.0002\n"
+                 % (a.name, b.name, length))
+    return dict(folder=folder, images=os.path.join(folder, "images.csv"),
+                cameras=os.path.join(folder, "cameras.csv"),
+                bars=os.path.join(folder, "bars.csv"), truth=truth_csv,
+                truth_points=os.path.join(folder, "truth_points.csv"), scene=scene,
+                bar=(a.name, b.name, length))
+
+
+def true_error(points_csv, truth_points_csv, with_scale=False):
+    """Per-target (name, error vector after a rigid/similarity fit, sigma
+    vector) of the estimated points that have a truth; the error is
+    estimated − truth."""
+    with open(points_csv, newline="", encoding="utf-8") as fh:
+        est = {r["target"]: (np.array([float(r[c]) for c in ("X", "Y", "Z")]),
+                             np.array([float(r[c]) for c in ("sX", "sY", "sZ")]))
+               for r in csv.DictReader(fh)}
+    truth = _read_points(truth_points_csv)
+    names = sorted(n for n in est if n in truth)
+    a = np.array([truth[n] for n in names])
+    b = np.array([est[n][0] for n in names])
+    fit = similarity_fit(a, b, with_scale=with_scale)
+    return names, b - fit, np.array([est[n][1] for n in names])
+
+
+def photo_demo(out_root):
+    """Section 1: rendered photos through the whole pipeline."""
+    from rockphoto_plugin.core.pipeline import run_pipeline
+    t0 = time.perf_counter()
+    folder = os.path.join(out_root, "")
+    print("rockphoto demo 1: rendering 10 photos of a 24 x 16 m slope (12 coded, 48 uncoded "
+          "targets) into %s" % os.path.join(os.path.normpath(out_root), "photos"))
+    s = render_slope_set(folder)
+    t1 = time.perf_counter()
+    print("rendered in %.1f s; detect, orient from coded targets, match, adjust ..." % (t1 - t0))
+    res = os.path.join(out_root, "result")
+    summ = run_pipeline(s["images"], s["cameras"], res, bars_library=s["bars"])
+    m = summ["matching"]
+    print("matching: %d uncoded targets matched (%d detections of %d; rays per target %s); "
+          "%d ambiguous point(s), %d ambiguous ray(s) left out; tolerance %.1f px"
+          % (m["tracks"], m["matched_detections"], m["uncoded_detections"],
+             m["rays_per_track"], m["ambiguous_points"], m["ambiguous_rays"], m["tol_px"]))
+    print("scale bar %s-%s %.3f m" % s["bar"])
+    summ = dict(summ, warnings=[w for w in summ["warnings"]
+                                if "correlated" not in w][:8])
+    print_summary(summ)
+    names, err, sig = _named_error(os.path.join(res, "points.csv"), s)
+    ratio = err / sig
+    print("true error after a rigid fit to the render's truth: RMS %.2f mm over %d targets "
+          "(error/sigma RMS %.2f)" % (1e3 * np.sqrt(np.mean(err ** 2)), len(names),
+                                      np.sqrt(np.mean(ratio ** 2))))
+    print("section 1 took %.1f s; results in %s" % (time.perf_counter() - t0,
+                                                   os.path.normpath(res)))
+
+
+def _named_error(points_csv, s):
+    """True error of the estimated points: coded targets by their id,
+    matched uncoded ones by the nearest true target (matching is blind to
+    the truth names)."""
+    from rockphoto_plugin.core.simulate import similarity_fit as fit
+    with open(points_csv, newline="", encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    truth = _read_points(s["truth_points"])
+    est = {r["target"]: np.array([float(r[c]) for c in ("X", "Y", "Z")]) for r in rows}
+    sig = {r["target"]: np.array([float(r[c]) for c in ("sX", "sY", "sZ")]) for r in rows}
+    coded = sorted(n for n in est if n in truth)
+    a = np.array([truth[n] for n in coded])
+    b = np.array([est[n] for n in coded])
+    # frame of the truth → frame of the result, from the coded targets
+    cs, cd = a.mean(0), b.mean(0)
+    u, sv, vt = np.linalg.svd((b - cd).T @ (a - cs))
+    r = u @ np.diag([1, 1, np.sign(np.linalg.det(u @ vt))]) @ vt
+    tnames = list(truth)
+    tx = (np.array([truth[n] for n in tnames]) - cs) @ r.T + cd
+    pairs = []
+    for n in est:
+        d = np.linalg.norm(tx - est[n], axis=1)
+        j = int(np.argmin(d))
+        if d[j] < 0.1:
+            pairs.append((n, tnames[j]))
+    names = [p[0] for p in pairs]
+    a = np.array([truth[t] for _, t in pairs])
+    b = np.array([est[n] for n in names])
+    return names, b - fit(a, b, with_scale=False), np.array([sig[n] for n in names])
+
+
+def example_demo(out_dir):
+    """Section 2: the bundled example CSVs."""
     ex = os.path.normpath(EXAMPLE)
-    print("rockphoto demo: bundle adjustment of the bundled example %s" % ex)
+    print("\nrockphoto demo 2: bundle adjustment of the bundled example %s" % ex)
     s = run_adjust(os.path.join(ex, "cameras.csv"), os.path.join(ex, "images.csv"),
                    os.path.join(ex, "observations.csv"), out_dir,
                    scalebars=os.path.join(ex, "scalebars.csv"))
@@ -37,6 +194,12 @@ def main(out_dir=None):
     print("true error after a rigid fit to the truth: RMS %.2f mm over %d targets"
           % (1e3 * np.sqrt(np.mean(np.sum(err ** 2, axis=1)) / 3), len(names)))
     print("results written to %s" % os.path.normpath(out_dir))
+
+
+def main(out_dir=None):
+    root = out_dir or os.path.join(HERE, "..", "demo_out")
+    photo_demo(root)
+    example_demo(os.path.join(root, "slope"))
     return 0
 
 

@@ -188,7 +188,8 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     c = k @ gu @ k.T
     hk = h_p @ k
     hku = np.matmul(hk, np.swapaxes(u_p, 1, 2))
-    q_pp = q_pp - hku - np.swapaxes(hku, 1, 2) + _abat(h_p, np.broadcast_to(c, (len(h_p),) + c.shape))
+    c_n = np.broadcast_to(c, (len(h_p),) + c.shape)
+    q_pp = q_pp - hku - np.swapaxes(hku, 1, 2) + _abat(h_p, c_n)
     hkc = h_c @ k
     q_red = q_cc - hkc @ u_c.T - u_c @ hkc.T + h_c @ c @ h_c.T
     return q_pp, q_red

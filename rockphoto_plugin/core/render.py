@@ -338,7 +338,8 @@ def slope_scene(width=60.0, height=40.0, n_targets=60, radius=0.1, coded=(), see
     coded = list(coded)
     placed = []
     while len(placed) < n_targets:
-        p = rng.uniform(-0.5, 0.5) * width * np.array([1.0, 0, 0]) + rng.uniform(-0.5, 0.5) * height * up
+        p = (rng.uniform(-0.5, 0.5) * width * np.array([1.0, 0, 0])
+             + rng.uniform(-0.5, 0.5) * height * up)
         if any(np.linalg.norm(p - q) < 12 * radius for q in placed):
             continue
         placed.append(p)

@@ -4,265 +4,270 @@
 <context>
     <name>AdjustAlgorithm</name>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="68"/>
+        <location filename="../processing/adjust_algorithm.py" line="69"/>
         <source>Bundle adjustment</source>
         <translation>バンドル調整</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="71"/>
+        <location filename="../processing/adjust_algorithm.py" line="72"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="93"/>
+        <location filename="../processing/adjust_algorithm.py" line="94"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="95"/>
+        <location filename="../processing/adjust_algorithm.py" line="96"/>
         <source>Images file (CSV)</source>
         <translation>画像ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="97"/>
+        <location filename="../processing/adjust_algorithm.py" line="98"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="99"/>
+        <location filename="../processing/adjust_algorithm.py" line="100"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="102"/>
+        <location filename="../processing/adjust_algorithm.py" line="103"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="105"/>
+        <location filename="../processing/adjust_algorithm.py" line="106"/>
         <source>Datum</source>
         <translation>座標系の基準 (データム)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../processing/adjust_algorithm.py" line="110"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="109"/>
+        <location filename="../processing/adjust_algorithm.py" line="112"/>
         <source>A-priori image sigma (px)</source>
         <translation>画像座標の事前標準偏差 (px)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="114"/>
+        <location filename="../processing/adjust_algorithm.py" line="117"/>
         <source>Open the adjusted points as a layer</source>
         <translation>調整済みの点をレイヤとして開く</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="117"/>
+        <location filename="../processing/adjust_algorithm.py" line="120"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="120"/>
+        <location filename="../processing/adjust_algorithm.py" line="123"/>
         <source>Sigma naught</source>
         <translation>単位重みの標準偏差 σ0</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="121"/>
+        <location filename="../processing/adjust_algorithm.py" line="124"/>
         <source>Sigma naught (px)</source>
         <translation>単位重みの標準偏差 σ0 (px)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="123"/>
+        <location filename="../processing/adjust_algorithm.py" line="126"/>
         <source>RMS of residuals (px)</source>
         <translation>残差の RMS (px)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="124"/>
+        <location filename="../processing/adjust_algorithm.py" line="127"/>
         <source>Mean point sigma XYZ (m)</source>
         <translation>点の平均標準偏差 XYZ (m)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="146"/>
+        <location filename="../processing/adjust_algorithm.py" line="149"/>
         <source>Invalid datum index: {}</source>
         <translation>無効なデータム番号です: {}</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="154"/>
+        <location filename="../processing/adjust_algorithm.py" line="157"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="157"/>
+        <location filename="../processing/adjust_algorithm.py" line="160"/>
         <source>Datum: {}; free interior parameters: {}</source>
         <translation>データム: {}、推定する内部標定要素: {}</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="198"/>
+        <location filename="../processing/adjust_algorithm.py" line="202"/>
         <source>RockPhoto points</source>
         <translation>RockPhoto 点</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="195"/>
+        <location filename="../processing/adjust_algorithm.py" line="199"/>
         <source>Could not open {} as a layer</source>
         <translation>{} をレイヤとして開けませんでした</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="77"/>
+        <location filename="../processing/adjust_algorithm.py" line="78"/>
         <source>Adjusts one epoch of target photographs by a self-calibrating bundle adjustment and writes points.csv, points_cov.csv, cameras.csv, images.csv, residuals.csv and summary.json into the output folder.</source>
         <translation>1 回分 (1 エポック) のターゲット写真をセルフキャリブレーション付きバンドル調整で解き、points.csv、points_cov.csv、cameras.csv、images.csv、residuals.csv、summary.json を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="77"/>
+        <location filename="../processing/adjust_algorithm.py" line="78"/>
         <source>Input files are UTF-8 CSV with one header row: cameras (camera,width_px,height_px,pixel_size_mm,c_mm,...), images (image,camera,...), observations (image,target,col_px,row_px[,sigma_px]), optional scale bars (from,to,length_m,sigma_m) and control points (target,X,Y,Z,sX,sY,sZ).</source>
         <translation>入力ファイルはヘッダ行 1 行付きの UTF-8 CSV です: カメラ (camera,width_px,height_px,pixel_size_mm,c_mm,...)、画像 (image,camera,...)、観測 (image,target,col_px,row_px[,sigma_px])、任意でスケールバー (from,to,length_m,sigma_m) と基準点 (target,X,Y,Z,sX,sY,sZ)。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/adjust_algorithm.py" line="77"/>
+        <location filename="../processing/adjust_algorithm.py" line="78"/>
         <source>Free interior parameters: a comma-separated list such as c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for affinity), or none for a calibrated camera.</source>
         <translation>推定する内部標定要素: c,xp,yp,k1,k2,k3,p1,p2 のようなカンマ区切りの一覧 (アフィン歪みには b1,b2 を追加)。検定済みカメラでは none。</translation>
+    </message>
+    <message>
+        <location filename="../processing/adjust_algorithm.py" line="106"/>
+        <source>auto (control if a control file is given)</source>
+        <translation>自動（基準点ファイルがあれば基準点）</translation>
     </message>
 </context>
 <context>
     <name>CompareAlgorithm</name>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="162"/>
+        <location filename="../processing/deformation_algorithms.py" line="162"/>
         <source>Compare epochs (displacements and alert levels)</source>
         <translation>エポック比較（変位と管理レベル）</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="165"/>
+        <location filename="../processing/deformation_algorithms.py" line="165"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="171"/>
         <source>Aligns later epochs on the stable points of the reference epoch, tests each target&apos;s displacement, computes strain and the management level (I-IV) of the latest epoch.</source>
         <translation>後続エポックを基準エポックの不動点に合わせ、各ターゲットの変位を検定し、ひずみと最新エポックの管理レベル（I〜IV）を求めます。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="171"/>
         <source>Each epoch is an adjust output folder (points.csv, points_cov.csv, summary.json). Give the later epochs in time order, one folder per line or separated by &apos;;&apos;.</source>
         <translation>各エポックはバンドル調整の出力フォルダ（points.csv、points_cov.csv、summary.json）です。後続エポックを時刻順に、1行に1フォルダまたは「;」区切りで指定してください。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="171"/>
         <source>Stable points: auto (all common points, unstable ones removed) or a comma-separated list such as T01,T02,T05. Without a rule file the default rules (seed Table 5.1.2) are used.</source>
         <translation>不動点：auto（共通点すべてから不安定な点を除外）または T01,T02,T05 のようなカンマ区切りの一覧。ルールファイルを指定しない場合は既定のルール（表5.1.2）を使います。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="171"/>
         <source>Writes displacements.csv, alignment.json, strain.csv, alerts.json and, for dated epochs, velocity.csv. The optional point layer holds the displacements at the reference position (X, Y of the face view).</source>
         <translation>displacements.csv、alignment.json、strain.csv、alerts.json と、日時付きのエポックでは velocity.csv を書き出します。任意のポイントレイヤには基準位置（正面図の X, Y）での変位が入ります。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="187"/>
+        <location filename="../processing/deformation_algorithms.py" line="187"/>
         <source>Reference epoch folder</source>
         <translation>基準エポックフォルダ</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../processing/deformation_algorithms.py" line="190"/>
         <source>Later epoch folders (one per line or separated by &apos;;&apos;)</source>
         <translation>後続エポックフォルダ（1行に1つ、または「;」区切り）</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="193"/>
+        <location filename="../processing/deformation_algorithms.py" line="193"/>
         <source>Stable points (auto or T01,T02,...)</source>
         <translation>不動点（auto または T01,T02,...）</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="196"/>
+        <location filename="../processing/deformation_algorithms.py" line="196"/>
         <source>Rule file (JSON)</source>
         <translation>ルールファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="198"/>
+        <location filename="../processing/deformation_algorithms.py" line="198"/>
         <source>Significance level</source>
         <translation>有意水準</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
+        <location filename="../processing/deformation_algorithms.py" line="202"/>
         <source>Power for the minimal detectable displacement</source>
         <translation>最小検出変位の検出力</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="206"/>
+        <location filename="../processing/deformation_algorithms.py" line="206"/>
         <source>Test</source>
         <translation>検定</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="208"/>
+        <location filename="../processing/deformation_algorithms.py" line="208"/>
         <source>Transformation between epochs</source>
         <translation>エポック間の座標変換</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="211"/>
+        <location filename="../processing/deformation_algorithms.py" line="211"/>
         <source>True azimuth of -Z (into the face), degrees</source>
         <translation>-Z（斜面の奥向き）の真方位（度）</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="215"/>
+        <location filename="../processing/deformation_algorithms.py" line="215"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="217"/>
+        <location filename="../processing/deformation_algorithms.py" line="217"/>
         <source>Displacements (face view X, Y)</source>
         <translation>変位（正面図 X, Y）</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="221"/>
+        <location filename="../processing/deformation_algorithms.py" line="221"/>
         <source>Overall level</source>
         <translation>全体の管理レベル</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="222"/>
+        <location filename="../processing/deformation_algorithms.py" line="222"/>
         <source>Overall state</source>
         <translation>全体の状態</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="223"/>
+        <location filename="../processing/deformation_algorithms.py" line="223"/>
         <source>Latest epoch</source>
         <translation>最新エポック</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="224"/>
+        <location filename="../processing/deformation_algorithms.py" line="224"/>
         <source>Targets with a significant displacement (latest epoch)</source>
         <translation>有意な変位のあるターゲット数（最新エポック）</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="238"/>
+        <location filename="../processing/deformation_algorithms.py" line="238"/>
         <source>Give at least one later epoch folder</source>
         <translation>後続エポックフォルダを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="248"/>
+        <location filename="../processing/deformation_algorithms.py" line="248"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="257"/>
+        <location filename="../processing/deformation_algorithms.py" line="257"/>
         <source>Reading epoch {}</source>
         <translation>エポック {} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="261"/>
+        <location filename="../processing/deformation_algorithms.py" line="261"/>
         <source>Aligning epochs and testing displacements</source>
         <translation>エポックの位置合わせと変位の検定中</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="266"/>
+        <location filename="../processing/deformation_algorithms.py" line="266"/>
         <source>Writing results</source>
         <translation>結果を書き出し中</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="276"/>
+        <location filename="../processing/deformation_algorithms.py" line="276"/>
         <source>{} epoch(s); latest {}: {} significant target(s); overall level {} ({})</source>
         <translation>{} エポック；最新 {}：有意なターゲット {} 点；全体の管理レベル {}（{}）</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="294"/>
+        <location filename="../processing/deformation_algorithms.py" line="294"/>
         <source>Writing the displacement layer</source>
         <translation>変位レイヤを書き出し中</translation>
     </message>
@@ -270,92 +275,92 @@
 <context>
     <name>DetectAlgorithm</name>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="50"/>
+        <location filename="../processing/detect_algorithm.py" line="50"/>
         <source>Detect targets in photos</source>
         <translation>写真からターゲットを検出</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="53"/>
+        <location filename="../processing/detect_algorithm.py" line="53"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="59"/>
+        <location filename="../processing/detect_algorithm.py" line="59"/>
         <source>Detects circular targets in photos, decodes coded targets and writes the image observations file (image,target,col_px,row_px,sigma_px,diameter_px,kind) for the bundle adjustment.</source>
         <translation>写真から円形ターゲットを検出してコード付きターゲットを読み取り、バンドル調整用の画像観測ファイル（image,target,col_px,row_px,sigma_px,diameter_px,kind）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="59"/>
+        <location filename="../processing/detect_algorithm.py" line="59"/>
         <source>Images: images.csv (image,camera,path; paths relative to its folder) or one photo. Coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated) or none. Photos that cannot be read are skipped with a warning.</source>
         <translation>画像：images.csv（image,camera,path；パスはそのフォルダからの相対パス）または写真1枚。コードの種類：ring12、ring14、aruco[:DICT_4X4_50]（カンマ区切り）または none。読み込めない写真は警告を出して飛ばします。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="70"/>
+        <location filename="../processing/detect_algorithm.py" line="70"/>
         <source>Images file (CSV) or one photo</source>
         <translation>画像ファイル (CSV) または写真1枚</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="70"/>
+        <location filename="../processing/detect_algorithm.py" line="70"/>
         <source>Image lists and photos (*.csv *.jpg *.jpeg *.png *.tif *.tiff);;All files (*.*)</source>
         <translation>画像一覧と写真 (*.csv *.jpg *.jpeg *.png *.tif *.tiff);;すべてのファイル (*.*)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="74"/>
+        <location filename="../processing/detect_algorithm.py" line="74"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="77"/>
+        <location filename="../processing/detect_algorithm.py" line="77"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="79"/>
+        <location filename="../processing/detect_algorithm.py" line="79"/>
         <source>Minimum target diameter (px)</source>
         <translation>ターゲットの最小直径 (px)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="82"/>
+        <location filename="../processing/detect_algorithm.py" line="82"/>
         <source>Maximum target diameter (px)</source>
         <translation>ターゲットの最大直径 (px)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="85"/>
+        <location filename="../processing/detect_algorithm.py" line="85"/>
         <source>Target centre</source>
         <translation>ターゲット中心の求め方</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="87"/>
+        <location filename="../processing/detect_algorithm.py" line="87"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="87"/>
+        <location filename="../processing/detect_algorithm.py" line="87"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="90"/>
+        <location filename="../processing/detect_algorithm.py" line="90"/>
         <source>Image observations</source>
         <translation>画像観測数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="92"/>
+        <location filename="../processing/detect_algorithm.py" line="92"/>
         <source>Coded observations</source>
         <translation>コード付き観測数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="93"/>
+        <location filename="../processing/detect_algorithm.py" line="93"/>
         <source>Photos skipped</source>
         <translation>飛ばした写真の数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="101"/>
+        <location filename="../processing/detect_algorithm.py" line="101"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/detect_algorithm.py" line="112"/>
+        <location filename="../processing/detect_algorithm.py" line="112"/>
         <source>Detecting targets</source>
         <translation>ターゲットを検出中</translation>
     </message>
@@ -363,102 +368,102 @@
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="363"/>
+        <location filename="../processing/deformation_algorithms.py" line="363"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="366"/>
+        <location filename="../processing/deformation_algorithms.py" line="366"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="372"/>
+        <location filename="../processing/deformation_algorithms.py" line="372"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="372"/>
+        <location filename="../processing/deformation_algorithms.py" line="372"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="381"/>
+        <location filename="../processing/deformation_algorithms.py" line="381"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="383"/>
+        <location filename="../processing/deformation_algorithms.py" line="383"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="386"/>
+        <location filename="../processing/deformation_algorithms.py" line="386"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="389"/>
+        <location filename="../processing/deformation_algorithms.py" line="389"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="393"/>
+        <location filename="../processing/deformation_algorithms.py" line="393"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../processing/deformation_algorithms.py" line="396"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="399"/>
+        <location filename="../processing/deformation_algorithms.py" line="399"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="399"/>
+        <location filename="../processing/deformation_algorithms.py" line="399"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
+        <location filename="../processing/deformation_algorithms.py" line="403"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
+        <location filename="../processing/deformation_algorithms.py" line="404"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="405"/>
+        <location filename="../processing/deformation_algorithms.py" line="405"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="406"/>
+        <location filename="../processing/deformation_algorithms.py" line="406"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="407"/>
+        <location filename="../processing/deformation_algorithms.py" line="407"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="415"/>
+        <location filename="../processing/deformation_algorithms.py" line="415"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="424"/>
+        <location filename="../processing/deformation_algorithms.py" line="424"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="429"/>
+        <location filename="../processing/deformation_algorithms.py" line="429"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -466,32 +471,32 @@
 <context>
     <name>PlanAlgorithm</name>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/plan_algorithm.py" line="34"/>
+        <location filename="../processing/plan_algorithm.py" line="34"/>
         <source>Network pre-analysis (plan)</source>
         <translation>撮影計画の事前解析 (plan)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/plan_algorithm.py" line="37"/>
+        <location filename="../processing/plan_algorithm.py" line="37"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/plan_algorithm.py" line="43"/>
+        <location filename="../processing/plan_algorithm.py" line="43"/>
         <source>Predicts the precision of a planned camera network before going to the site: reads a design file (JSON) and writes the expected point precisions into the output folder.</source>
         <translation>現場に行く前に、計画した撮影配置の精度を予測します: 設計ファイル (JSON) を読み込み、予想される点の精度を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/plan_algorithm.py" line="50"/>
+        <location filename="../processing/plan_algorithm.py" line="50"/>
         <source>Design file (JSON)</source>
         <translation>設計ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/plan_algorithm.py" line="52"/>
+        <location filename="../processing/plan_algorithm.py" line="52"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/plan_algorithm.py" line="63"/>
+        <location filename="../processing/plan_algorithm.py" line="63"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
@@ -499,32 +504,32 @@
 <context>
     <name>RockPhotoPlugin</name>
     <message>
-        <location filename="../work/main/rockphoto_plugin/plugin.py" line="89"/>
+        <location filename="../plugin.py" line="89"/>
         <source>&amp;RockPhoto</source>
         <translation>RockPhoto(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/plugin.py" line="91"/>
+        <location filename="../plugin.py" line="91"/>
         <source>RockPhoto</source>
         <translation>RockPhoto</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/plugin.py" line="94"/>
+        <location filename="../plugin.py" line="94"/>
         <source>Bundle adjustment…</source>
         <translation>バンドル調整…</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/plugin.py" line="96"/>
+        <location filename="../plugin.py" line="96"/>
         <source>Adjust one epoch of target photographs</source>
         <translation>1 エポックのターゲット写真を調整します</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/plugin.py" line="98"/>
+        <location filename="../plugin.py" line="98"/>
         <source>Network pre-analysis…</source>
         <translation>撮影計画の事前解析…</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/plugin.py" line="100"/>
+        <location filename="../plugin.py" line="100"/>
         <source>Predict the precision of a planned camera network</source>
         <translation>計画した撮影配置の精度を予測します</translation>
     </message>
@@ -532,12 +537,12 @@
 <context>
     <name>RockPhotoProvider</name>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/provider.py" line="27"/>
+        <location filename="../processing/provider.py" line="27"/>
         <source>RockPhoto</source>
         <translation>RockPhoto</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/provider.py" line="30"/>
+        <location filename="../processing/provider.py" line="30"/>
         <source>RockPhoto close-range photogrammetry</source>
         <translation>RockPhoto 近接写真測量</translation>
     </message>
@@ -545,97 +550,97 @@
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="463"/>
+        <location filename="../processing/deformation_algorithms.py" line="463"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../processing/deformation_algorithms.py" line="466"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="472"/>
+        <location filename="../processing/deformation_algorithms.py" line="472"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="472"/>
+        <location filename="../processing/deformation_algorithms.py" line="472"/>
         <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
         <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="472"/>
+        <location filename="../processing/deformation_algorithms.py" line="472"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="484"/>
+        <location filename="../processing/deformation_algorithms.py" line="484"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="486"/>
+        <location filename="../processing/deformation_algorithms.py" line="486"/>
         <source>Total-station coordinates (CSV)</source>
         <translation>トータルステーション座標 (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="489"/>
+        <location filename="../processing/deformation_algorithms.py" line="489"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="491"/>
+        <location filename="../processing/deformation_algorithms.py" line="491"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="494"/>
+        <location filename="../processing/deformation_algorithms.py" line="494"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <location filename="../processing/deformation_algorithms.py" line="497"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="500"/>
+        <location filename="../processing/deformation_algorithms.py" line="500"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="503"/>
+        <location filename="../processing/deformation_algorithms.py" line="503"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="504"/>
+        <location filename="../processing/deformation_algorithms.py" line="504"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="505"/>
+        <location filename="../processing/deformation_algorithms.py" line="505"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="506"/>
+        <location filename="../processing/deformation_algorithms.py" line="506"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="518"/>
+        <location filename="../processing/deformation_algorithms.py" line="518"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="523"/>
+        <location filename="../processing/deformation_algorithms.py" line="523"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../work/main/rockphoto_plugin/processing/deformation_algorithms.py" line="533"/>
+        <location filename="../processing/deformation_algorithms.py" line="533"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
     </message>

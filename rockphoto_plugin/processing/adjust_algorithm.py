@@ -23,8 +23,9 @@ from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
 
-#: datum choices, in the order of the DATUM enum
-DATUMS = ["inner-points", "inner-all", "control"]
+#: datum choices, in the order of the DATUM enum; "auto" (None for the engine)
+#: is the control datum when a control file is given, else inner-points
+DATUMS = ["inner-points", "inner-all", "control", "auto"]
 DEFAULT_CALIB = "c,xp,yp,k1,k2,k3,p1,p2"
 DEFAULT_SIGMA_PX = 0.1
 
@@ -103,7 +104,9 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
             self.CONTROL, self.tr("Control points file (CSV)"), extension=csv_ext,
             optional=True))
         self.addParameter(QgsProcessingParameterEnum(
-            self.DATUM, self.tr("Datum"), options=list(DATUMS), defaultValue=0))
+            self.DATUM, self.tr("Datum"),
+            options=DATUMS[:3] + [self.tr("auto (control if a control file is given)")],
+            defaultValue=3))
         self.addParameter(QgsProcessingParameterString(
             self.CALIB, self.tr("Free interior parameters"), defaultValue=DEFAULT_CALIB))
         sigma = QgsProcessingParameterNumber(
@@ -144,7 +147,7 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
         datum_index = self.parameterAsEnum(parameters, self.DATUM, context)
         if not 0 <= datum_index < len(DATUMS):
             raise QgsProcessingException(self.tr("Invalid datum index: {}").format(datum_index))
-        datum = DATUMS[datum_index]
+        datum = DATUMS[datum_index] if DATUMS[datum_index] != "auto" else None
         calib = (self.parameterAsString(parameters, self.CALIB, context) or "").strip()
         if not calib:
             calib = "none"
@@ -154,7 +157,8 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
             raise QgsProcessingException(self.tr("No output folder given"))
         os.makedirs(out_dir, exist_ok=True)
 
-        feedback.pushInfo(self.tr("Datum: {}; free interior parameters: {}").format(datum, calib))
+        feedback.pushInfo(self.tr("Datum: {}; free interior parameters: {}").format(
+            datum or DATUMS[3], calib))
         try:
             summary = run_adjust(
                 cameras, images, observations, out_dir,

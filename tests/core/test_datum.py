@@ -39,7 +39,6 @@ def slope3(simulated):
 
 @pytest.mark.parametrize("kind", ["slope", "room"])
 def test_g3_and_g1g3_same_shape_g3_more_precise(simulated, kind):
-    sim = simulated.sim(kind, 3)
     g3 = simulated.run(kind, 3)[1]
     g13 = simulated.run(kind, 3, datum="inner-all")[1]
     assert g3.datum == "inner-points" and g13.datum == "inner-all"

@@ -158,8 +158,10 @@ def test_algorithm_parameters(rockphoto_provider):
     for name in ("CAMERAS", "IMAGES", "OBSERVATIONS", "SCALEBARS", "CONTROL", "DATUM",
                  "CALIB", "SIGMA_PX", "OUTPUT"):
         assert name in names
-    assert adjust.parameterDefinition("DATUM").options() == [
+    assert adjust.parameterDefinition("DATUM").options()[:3] == [
         "inner-points", "inner-all", "control"]
+    assert adjust.parameterDefinition("DATUM").options()[3].startswith("auto")
+    assert adjust.parameterDefinition("DATUM").defaultValue() == 3
     assert adjust.parameterDefinition("CALIB").defaultValue() == "c,xp,yp,k1,k2,k3,p1,p2"
     assert adjust.parameterDefinition("SIGMA_PX").defaultValue() == pytest.approx(0.1)
     assert adjust.parameterDefinition("SCALEBARS").flags() & \

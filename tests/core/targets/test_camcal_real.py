@@ -31,7 +31,8 @@ def camcal_offsets(n_images=21):
         ok = np.isfinite(d)
         found += ok.sum()
         total += len(m)
-        offs.append(np.stack([ts.col_ellipse[j[ok]] - m[ok, 2], ts.row_ellipse[j[ok]] - m[ok, 3]], 1))
+        offs.append(np.stack([ts.col_ellipse[j[ok]] - m[ok, 2],
+                              ts.row_ellipse[j[ok]] - m[ok, 3]], 1))
     return np.concatenate(offs), found, total
 
 

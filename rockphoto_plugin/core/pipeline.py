@@ -1,0 +1,171 @@
+"""Photos to coordinates: detect → identify codes → scale bars from the bar
+library → orient from the coded targets → match the uncoded targets →
+observations.csv (+ scalebars.csv) → the engine's bundle adjustment.
+
+Used by ``python -m rockphoto_plugin.cli pipeline`` and the demo."""
+import csv
+import json
+import os
+
+import numpy as np
+
+from .camera_model import DEFAULT_CALIB
+from .errors import AdjustmentError, InputError
+from .jobs import run_adjust
+from .project_files import read_cameras, read_images, read_table
+from .targets import scalebars as bars_mod
+from .targets.matching import match_uncoded, orient_from_coded
+
+OBS_COLUMNS = ["image", "target", "col_px", "row_px", "sigma_px", "diameter_px", "kind"]
+
+
+def _say(feedback, text):
+    if feedback is not None and hasattr(feedback, "pushInfo"):
+        feedback.pushInfo(text)
+    elif feedback is not None and callable(feedback):
+        feedback(text)
+
+
+def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
+               max_diameter_px=60.0, centre="ellipse", feedback=None):
+    """Detect and decode targets in every photo of ``images_csv`` (paths
+    relative to its folder).  Returns (image names, camera index per image,
+    rows (image, target, col, row, sigma, diameter, kind), per-photo report,
+    warnings).  An unreadable photo is reported and skipped; a photo whose
+    size differs from its camera's raises InputError naming it."""
+    from ..commands.detect import detect_photo        # the detect command's photo routine
+    from .photos import read_photo
+    names, cam_idx, _, paths = read_images(images_csv, cameras)
+    base = os.path.dirname(os.path.abspath(images_csv))
+    rows, report, warnings = [], {}, []
+    for k, name in enumerate(names):
+        p = paths[k] or name
+        p = p if os.path.isabs(p) else os.path.join(base, p)
+        try:
+            photo = read_photo(p)
+        except InputError as exc:
+            warnings.append("%s (photo '%s' skipped)" % (exc, name))
+            report[name] = dict(read=False)
+            continue
+        cam = cameras[cam_idx[k]]
+        h, w = photo.gray.shape
+        if (w, h) != (cam.width_px, cam.height_px):
+            raise InputError("photo '%s' is %d×%d px but camera '%s' is %d×%d px"
+                             % (name, w, h, cam.name, cam.width_px, cam.height_px), path=p)
+        r, small = detect_photo(photo.gray, name, polarity, codes, min_diameter_px,
+                                max_diameter_px, centre)
+        rows += r
+        report[name] = dict(read=True, targets=len(r), coded=sum(x[6] != "uncoded" for x in r),
+                            below_size_rule=small)
+        _say(feedback, "%s: %d targets (%d coded)" % (name, len(r), report[name]["coded"]))
+    if not rows:
+        raise InputError("no target was detected in any photo", path=images_csv)
+    return names, cam_idx, rows, report, warnings
+
+
+def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k1,k2",
+             feedback=None):
+    """Orient from the coded targets and name the uncoded ones.  Returns
+    (observation rows with final target names, matching statistics, the
+    flagged ambiguous cases, warnings)."""
+    index = {n: k for k, n in enumerate(names)}
+    coded = [r for r in rows if r[6] != "uncoded"]
+    unc = [[] for _ in names]
+    for r in rows:
+        if r[6] == "uncoded":
+            unc[index[r[0]]].append(r)
+    ori = orient_from_coded(cameras, names, cam_idx,
+                            [(index[r[0]], r[1], r[2], r[3]) for r in coded], calib=orient_calib)
+    _say(feedback, "oriented %d of %d photos from %d coded targets (RMS %.2f px, calib %s)"
+         % (ori.oriented().sum(), len(names), len(ori.points), ori.rms_px, ori.calib))
+    det = [np.array([[r[2], r[3]] for r in u]).reshape(-1, 2) for u in unc]
+    m = match_uncoded(cameras, cam_idx, ori, det, tol_px=tol_px)
+    out = list(coded)
+    for (k, d), name in sorted(m.labels.items()):
+        r = unc[k][d]
+        out.append((r[0], name) + tuple(r[2:]))
+    stats = dict(m.stats, coded_targets=len(ori.points), orientation_rms_px=ori.rms_px,
+                 orientation_calib=ori.calib,
+                 unmatched_detections=m.stats["uncoded_detections"] - len(m.labels))
+    flagged = []
+    for f in m.flagged:
+        if f["kind"] == "ray":
+            flagged.append(dict(kind="ray", target=f["target"], image=names[f["image"]]))
+        else:
+            flagged.append(dict(kind="point", rays=f["rays"],
+                                detections=[[names[k], unc[k][d][1]] for k, d in f["members"]]))
+    _say(feedback, "matched %d uncoded targets (%d detections); %d ambiguous point(s) and %d "
+         "ambiguous ray(s) left out" % (stats["tracks"], stats["matched_detections"],
+                                        stats["ambiguous_points"], stats["ambiguous_rays"]))
+    return out, stats, flagged, ori.warnings
+
+
+def write_observations(path, rows):
+    """observations.csv with the detect command's extra columns."""
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(OBS_COLUMNS)
+        for r in rows:
+            w.writerow([r[0], r[1], "%.4f" % r[2], "%.4f" % r[3], "%.4f" % max(r[4], 0.005),
+                        "%.2f" % r[5], r[6]])
+
+
+def _engine_bars(path):
+    """Rows of an engine scalebars.csv as bar dicts."""
+    out = []
+    for line, rec in read_table(path, ["from", "to", "length_m", "sigma_m"]):
+        try:
+            out.append(dict(bar="%s:%d" % (os.path.basename(path), line), from_id=rec["from"],
+                            to_id=rec["to"], length_m=float(rec["length_m"]),
+                            sigma_m=float(rec["sigma_m"])))
+        except ValueError:
+            raise InputError("not a number", path=path, line=line, field="length_m") from None
+    return out
+
+
+def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, control=None,
+                 polarity="bright", codes=("ring12",), min_diameter_px=5.0,
+                 max_diameter_px=60.0, centre="ellipse", datum=None, calib=DEFAULT_CALIB,
+                 sigma_px=0.1, tol_px=None, reject=True, feedback=None):
+    """The whole chain; writes the engine's output folder plus
+    observations.csv, scalebars.csv (when bars are found) and matching.json.
+    Returns the engine's summary with ``matching`` and ``detection`` added."""
+    cams = read_cameras(cameras)
+    names, cam_idx, rows, report, warnings = detect_all(
+        images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback)
+    obs, stats, flagged, w2 = identify(names, cam_idx, cams, rows, tol_px, feedback=feedback)
+    warnings += w2
+    os.makedirs(out_dir, exist_ok=True)
+    obs_path = os.path.join(out_dir, "observations.csv")
+    write_observations(obs_path, obs)
+    bars = []
+    if bars_library:
+        lib = bars_mod.read_bar_library(bars_library)
+        bars = bars_mod.find_bars(lib, [(r[0], r[1]) for r in obs])
+        missing = [b["bar"] for b in lib if b not in bars]
+        if missing:
+            warnings.append("scale bar(s) %s of the library not seen in two photos"
+                            % ", ".join(missing))
+    if scalebars:
+        bars += bars_mod.find_bars(_engine_bars(scalebars), [(r[0], r[1]) for r in obs])
+    bar_path = None
+    if bars:
+        bar_path = os.path.join(out_dir, "scalebars.csv")
+        bars_mod.write_scalebars(bar_path, bars)
+    elif os.path.exists(os.path.join(out_dir, "scalebars.csv")):
+        os.remove(os.path.join(out_dir, "scalebars.csv"))      # stale file of an earlier run
+    stats["scalebars"] = [b.get("bar", "") for b in bars]
+    try:
+        summary = run_adjust(cameras, images, obs_path, out_dir, scalebars=bar_path,
+                             control=control, datum=datum, calib=calib, sigma_px=sigma_px,
+                             reject=reject)
+    except AdjustmentError as exc:
+        raise AdjustmentError("bundle adjustment of the matched observations failed: %s"
+                              % exc) from None
+    summary["warnings"] = warnings + summary["warnings"]
+    summary["matching"] = stats
+    summary["detection"] = report
+    with open(os.path.join(out_dir, "matching.json"), "w", encoding="utf-8") as fh:
+        json.dump(dict(matching=stats, detection=report, flagged=flagged), fh, indent=2)
+    summary["flagged"] = flagged
+    return summary

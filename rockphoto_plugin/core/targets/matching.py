@@ -1,0 +1,353 @@
+"""Automatic correspondence of uncoded targets across photos.
+
+1. *Orientation from the coded targets*: a network of the coded targets
+   only (their ids are known) is oriented by the engine itself
+   (:func:`approximations.initial_state` inside :func:`adjustment.adjust`:
+   relative orientation, resections, forward intersection, bundle), which
+   gives every photo's exterior orientation and the camera's interior
+   parameters.
+2. *Hypotheses from epipolar geometry*: for every pair of oriented photos
+   with a usable baseline, each uncoded detection's ray in one photo is
+   compared with the rays of the other: candidates lie within ``tol_px`` of
+   its epipolar line and intersect it in front of both photos within the
+   depth range of the coded targets.  Each candidate pair is intersected.
+3. *Confirmation by reprojection*: the point is projected into every
+   oriented photo; a photo supports it when exactly one detection lies
+   within ``tol_px``.  Two or more detections within the tolerance make that
+   ray *ambiguous*: it is flagged and left out, not guessed.  The point is
+   re-intersected from its supporting rays and checked again (three times).
+4. *Selection*: hypotheses are ranked by their number of rays (then by
+   RMS misfit).  A hypothesis is accepted when it shares no detection with
+   a stronger accepted one; when two different points of equal strength
+   claim the same detection both are flagged and left out.  A point needs
+   ≥ 3 rays, or 2 rays when it projects into no other oriented photo (a
+   2-ray point that another photo should see but does not is rejected).
+
+The engine's data snooping in the final bundle is the last guard.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from ..adjustment import adjust
+from ..camera_model import Camera, correct, distort
+from ..collinearity import project
+from ..errors import AdjustmentError
+from ..network import Network
+from ..rotation import rotation_matrix
+
+
+@dataclass
+class Orientation:
+    """Exterior orientation (n_images, 6; NaN when not oriented), interior
+    parameters per camera, coded target coordinates and the fit's RMS."""
+    eo: np.ndarray
+    interior: np.ndarray
+    points: dict
+    rms_px: float
+    calib: str
+    warnings: list = field(default_factory=list)
+
+    def oriented(self):
+        return ~np.isnan(self.eo[:, 0])
+
+
+@dataclass
+class MatchResult:
+    """``tracks``: list of (name, xyz, [(image index, detection index)]);
+    ``flagged``: ambiguous cases (dicts); ``stats``: counts for reports."""
+    tracks: list
+    flagged: list
+    stats: dict
+    labels: dict                     # (image index, detection index) -> new target name
+
+
+def orient_from_coded(cameras, image_names, image_camera, coded_obs, calib="c,xp,yp,k1,k2",
+                      sigma_px=0.2):
+    """Orient the photos from the coded targets alone.
+
+    ``coded_obs``: iterable of (image index, target name, col, row).  The
+    engine's own approximations and bundle (free network, data snooping)
+    are used; when the self-calibration ``calib`` fails it falls back to
+    the cameras' given interior (``none``).  Raises AdjustmentError when
+    fewer than two photos can be oriented."""
+    obs = list(coded_obs)
+    names = sorted({o[1] for o in obs})
+    tix = {n: k for k, n in enumerate(names)}
+    if len(names) < 6:
+        raise AdjustmentError("only %d coded target(s) found in the photos: at least 6 (8 "
+                              "shared by two photos) are needed to orient them" % len(names))
+    net = Network([Camera(c.name, c.width_px, c.height_px, c.pixel_size_mm, c.params)
+                   for c in cameras], list(image_names), np.asarray(image_camera, int), names,
+                  np.array([o[0] for o in obs], int), np.array([tix[o[1]] for o in obs], int),
+                  np.array([[o[2], o[3]] for o in obs], float), np.full(len(obs), sigma_px))
+    last = None
+    for cal in dict.fromkeys([calib, "none"]):
+        try:
+            res = adjust(net, calib=cal, reject=True)
+        except (AdjustmentError, np.linalg.LinAlgError) as exc:
+            last = exc
+            continue
+        r = res.residual_px[res.active]
+        rms = float(np.sqrt(np.mean(r ** 2))) if len(r) else np.inf
+        if res.converged and rms < 3.0 and res.image_used.sum() >= 2:
+            break
+        last = AdjustmentError("orientation from the coded targets did not converge "
+                               "(RMS %.2f px)" % rms)
+    else:
+        raise AdjustmentError("the photos cannot be oriented from the coded targets: %s"
+                              % last)
+    eo = res.state.eo.copy()
+    eo[~res.image_used] = np.nan
+    pts = {names[t]: res.state.points[t].copy() for t in np.flatnonzero(res.point_used)}
+    warn = list(res.warnings)
+    for j in np.flatnonzero(~res.image_used):
+        warn.append("photo '%s' could not be oriented from the coded targets; its uncoded "
+                    "targets are not matched" % image_names[j])
+    return Orientation(eo, res.state.interior.copy(), pts, rms, cal, warn)
+
+
+def _rays(cam, interior, eo, col, row):
+    """Unit world directions of the rays through pixels (col, row)."""
+    x, y = cam.pixel_to_image(col, row)
+    xc, yc = correct(np.asarray(x, float), np.asarray(y, float), interior)
+    m = rotation_matrix(eo[3], eo[4], eo[5])
+    d = np.stack([xc, yc, np.full(len(xc), -interior[0])], 1) @ m
+    return d / np.linalg.norm(d, axis=1)[:, None]
+
+
+def _project(cam, interior, eo, pts):
+    """Pixel positions of points (n, 3) and a mask of those in front."""
+    n = len(pts)
+    x, y, q3 = project(pts, np.tile(eo, (n, 1)), np.full(n, interior[0]))
+    xm, ym = distort(x, y, interior)
+    col, row = cam.image_to_pixel(xm, ym)
+    return np.stack([col, row], 1), q3 < 0
+
+
+def _intersect(centres, dirs):
+    """Least-squares intersection of rays: centres, dirs (m, k, 3) with
+    zero dirs for unused rays.  Returns (m, 3)."""
+    p = np.eye(3)[None, None] - dirs[..., :, None] * dirs[..., None, :]
+    use = (np.abs(dirs).sum(-1) > 0)[..., None, None]
+    p = np.where(use, p, 0.0)
+    a = p.sum(1)
+    b = np.einsum("mkij,mkj->mi", p, centres)
+    det = np.linalg.det(a)
+    x = np.full((len(a), 3), np.nan)
+    ok = np.abs(det) > 1e-12
+    if ok.any():
+        x[ok] = np.linalg.solve(a[ok], b[ok][:, :, None])[:, :, 0]
+    return x
+
+
+def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
+                  min_baseline_ratio=0.05, depth_margin=2.0, max_hypotheses=200000,
+                  name_format="U%04d"):
+    """Match uncoded detections across oriented photos.
+
+    ``detections``: list (per image) of (n_k, 2) arrays of pixel positions
+    (col, row) of the uncoded targets.  ``tol_px``: matching tolerance in
+    pixels (default: 5 × the orientation's RMS, at least 1 px, at most 6 px).
+    Returns a :class:`MatchResult`; track members are (image, detection)
+    index pairs, track names follow ``name_format``."""
+    eo, interior = orientation.eo, orientation.interior
+    n_img = len(detections)
+    ok_img = orientation.oriented()
+    if tol_px is None:
+        tol_px = float(np.clip(5.0 * orientation.rms_px, 1.0, 6.0))
+    cams = [cameras[image_camera[k]] for k in range(n_img)]
+    intr = [interior[image_camera[k]] for k in range(n_img)]
+    dets = [np.asarray(d, float).reshape(-1, 2) for d in detections]
+    rays = [(_rays(cams[k], intr[k], eo[k], dets[k][:, 0], dets[k][:, 1])
+             if ok_img[k] and len(dets[k]) else np.zeros((0, 3))) for k in range(n_img)]
+    trees = [cKDTree(d) if len(d) else None for d in dets]
+    # depth range of the scene per photo, from the coded targets
+    cp = np.array(list(orientation.points.values())) if orientation.points else np.zeros((0, 3))
+    depth = np.full((n_img, 2), np.nan)
+    for k in np.flatnonzero(ok_img):
+        if len(cp):
+            dd = np.linalg.norm(cp - eo[k, :3], axis=1)
+            depth[k] = dd.min() / depth_margin, dd.max() * depth_margin
+    ang_tol = np.array([tol_px * cams[k].pixel_size_mm / intr[k][0] for k in range(n_img)])
+
+    # ---- 2. hypotheses from epipolar candidates of photo pairs
+    seeds = []
+    oriented = np.flatnonzero(ok_img)
+    for ii, i in enumerate(oriented):
+        for j in oriented[ii + 1:]:
+            if not len(rays[i]) or not len(rays[j]):
+                continue
+            base = eo[j, :3] - eo[i, :3]
+            bl = np.linalg.norm(base)
+            if not np.isfinite(depth[i, 0]) or bl < min_baseline_ratio * depth_margin * depth[i, 0]:
+                continue                       # same station: no epipolar geometry
+            nrm = np.cross(rays[i], base / bl)
+            nn = np.linalg.norm(nrm, axis=1)
+            nrm /= np.maximum(nn, 1e-12)[:, None]
+            dist = np.abs(nrm @ rays[j].T)                 # sine of angle to epipolar plane
+            a_idx, b_idx = np.nonzero(dist < max(ang_tol[i], ang_tol[j]))
+            if not len(a_idx):
+                continue
+            # two-ray intersection: C_i + s d_a ≈ C_j + t d_b
+            da, db = rays[i][a_idx], rays[j][b_idx]
+            w = eo[i, :3] - eo[j, :3]
+            aa, bb, cc = 1.0, np.sum(da * db, 1), 1.0
+            dd_, ee = np.sum(da * w, 1), np.sum(db * w, 1)
+            den = aa * cc - bb * bb
+            good = den > 1e-9
+            s = np.where(good, (bb * ee - cc * dd_) / np.where(good, den, 1), np.nan)
+            t = np.where(good, (aa * ee - bb * dd_) / np.where(good, den, 1), np.nan)
+            good &= (s > depth[i, 0]) & (s < depth[i, 1]) & (t > depth[j, 0]) & (t < depth[j, 1])
+            x = 0.5 * (eo[i, :3] + s[:, None] * da + eo[j, :3] + t[:, None] * db)
+            for a, b, xx in zip(a_idx[good], b_idx[good], x[good]):
+                seeds.append((i, a, j, b, xx))
+            if len(seeds) > max_hypotheses:
+                raise AdjustmentError("more than %d candidate matches: the orientation is too "
+                                      "poor or the tolerance (%.1f px) too wide"
+                                      % (max_hypotheses, tol_px))
+    stats = dict(tol_px=tol_px, uncoded_detections=int(sum(len(d) for d in dets)),
+                 oriented_photos=int(ok_img.sum()), candidate_pairs=len(seeds))
+    if not seeds:
+        stats.update(tracks=0, matched_detections=0, ambiguous_rays=0, ambiguous_points=0,
+                     rays_per_track={})
+        return MatchResult([], [], stats, {})
+
+    # ---- 3. confirmation by reprojection into every oriented photo
+    x = np.array([s[4] for s in seeds])
+    seed_members = [((s[0], s[1]), (s[2], s[3])) for s in seeds]
+    for _ in range(3):
+        member, amb = _verify(x, oriented, cams, intr, eo, dets, trees, tol_px, n_img)
+        # re-intersect from the supporting rays
+        cen = np.zeros((len(x), n_img, 3))
+        dirs = np.zeros((len(x), n_img, 3))
+        for k in oriented:
+            sel = member[:, k] >= 0
+            cen[sel, k] = eo[k, :3]
+            dirs[sel, k] = rays[k][member[sel, k]]
+        nray = (member >= 0).sum(1)
+        x2 = _intersect(cen, dirs)
+        upd = (nray >= 2) & np.isfinite(x2[:, 0])
+        x = np.where(upd[:, None], x2, x)
+    member, amb = _verify(x, oriented, cams, intr, eo, dets, trees, tol_px, n_img)
+    nray = (member >= 0).sum(1)
+    expected = _expected(x, oriented, cams, intr, eo, n_img)
+    rms = _misfit(x, member, oriented, cams, intr, eo, dets)
+
+    # ---- 4. selection
+    keep = (nray >= 2) & np.isfinite(rms)
+    # every seed pair must itself be confirmed (its two detections support the point)
+    seed_ok = np.array([member[m, a[0]] == a[1] and member[m, b[0]] == b[1]
+                        for m, (a, b) in enumerate(seed_members)])
+    keep &= seed_ok
+    uniq = {}
+    for m in np.flatnonzero(keep):
+        key = tuple(member[m])
+        if key not in uniq or rms[m] < rms[uniq[key]]:
+            uniq[key] = m
+    cand = sorted(uniq.values(), key=lambda m: (-nray[m], rms[m]))
+    claimed = {}                  # (k, det) -> accepted index
+    accepted, ambiguous = [], set()
+    flagged = []
+    for m in cand:
+        mem = [(k, int(member[m, k])) for k in oriented if member[m, k] >= 0]
+        if nray[m] < 3 and expected[m] > nray[m]:
+            continue              # a 2-ray point that another photo should see: not trusted
+        rivals = {claimed[d] for d in mem if d in claimed}
+        if not rivals:
+            accepted.append(m)
+            for d in mem:
+                claimed[d] = m
+            continue
+        for r in rivals:
+            same = np.linalg.norm(x[m] - x[r]) < 2 * tol_px * _gsd(x[r], oriented, cams, intr, eo)
+            if not same and nray[m] == nray[r] and r not in ambiguous:
+                ambiguous.add(r)
+                flagged.append(dict(kind="point", rays=int(nray[r]),
+                                    members=[(int(k), int(d)) for k, d in
+                                             enumerate(member[r]) if d >= 0],
+                                    rival=[(int(k), int(d)) for k, d in mem]))
+    tracks, labels = [], {}
+    rays_hist = {}
+    for m in accepted:
+        if m in ambiguous:
+            continue
+        name = name_format % (len(tracks) + 1)
+        mem = [(int(k), int(member[m, k])) for k in oriented if member[m, k] >= 0]
+        tracks.append((name, x[m].copy(), mem))
+        rays_hist[len(mem)] = rays_hist.get(len(mem), 0) + 1
+        for d in mem:
+            labels[d] = name
+    # ambiguous rays of the accepted points: two detections within tolerance
+    n_amb_rays = 0
+    for name, xx, mem in tracks:
+        _, am = _verify(xx[None], oriented, cams, intr, eo, dets, trees, tol_px, n_img)
+        for k in np.flatnonzero(am[0]):
+            n_amb_rays += 1
+            flagged.append(dict(kind="ray", target=name, image=int(k)))
+    stats.update(tracks=len(tracks), matched_detections=len(labels), ambiguous_rays=n_amb_rays,
+                 ambiguous_points=len(ambiguous),
+                 rays_per_track={int(k): v for k, v in sorted(rays_hist.items())})
+    return MatchResult(tracks, flagged, stats, labels)
+
+
+def _gsd(x, oriented, cams, intr, eo):
+    """Object size of one pixel at point x (the nearest photo's scale)."""
+    d = min(np.linalg.norm(x - eo[k, :3]) for k in oriented)
+    k = oriented[0]
+    return d * cams[k].pixel_size_mm / intr[k][0]
+
+
+def _verify(x, oriented, cams, intr, eo, dets, trees, tol_px, n_img):
+    """Members (m, n_img): detection index supporting each point in each
+    photo (-1 none), and the ambiguity mask (two detections within tol)."""
+    member = -np.ones((len(x), n_img), int)
+    amb = np.zeros((len(x), n_img), bool)
+    fin = np.isfinite(x[:, 0])
+    for k in oriented:
+        if trees[k] is None:
+            continue
+        px, front = _project(cams[k], intr[k], eo[k], np.where(fin[:, None], x, 0.0))
+        ok = front & fin & np.all(np.isfinite(px), 1)
+        if not ok.any():
+            continue
+        nk = min(2, len(dets[k]))
+        d, j = trees[k].query(px[ok], k=nk, distance_upper_bound=tol_px)
+        d = d.reshape(len(d), -1)
+        j = j.reshape(len(j), -1)
+        one = np.isfinite(d[:, 0]) & (~np.isfinite(d[:, 1]) if nk == 2 else True)
+        two = np.isfinite(d[:, 1]) if nk == 2 else np.zeros(len(d), bool)
+        idx = np.flatnonzero(ok)
+        member[idx[one], k] = j[one, 0]
+        amb[idx[two], k] = True
+    return member, amb
+
+
+def _expected(x, oriented, cams, intr, eo, n_img, margin_px=10):
+    """Number of oriented photos into whose frame each point projects."""
+    cnt = np.zeros(len(x), int)
+    fin = np.isfinite(x[:, 0])
+    for k in oriented:
+        px, front = _project(cams[k], intr[k], eo[k], np.where(fin[:, None], x, 0.0))
+        c = cams[k]
+        inside = (front & fin & (px[:, 0] > margin_px) & (px[:, 1] > margin_px)
+                  & (px[:, 0] < c.width_px - margin_px) & (px[:, 1] < c.height_px - margin_px))
+        cnt += inside
+    return cnt
+
+
+def _misfit(x, member, oriented, cams, intr, eo, dets):
+    """RMS reprojection misfit (px) of each point over its members."""
+    s2 = np.zeros(len(x))
+    n = np.zeros(len(x))
+    fin = np.isfinite(x[:, 0])
+    for k in oriented:
+        sel = (member[:, k] >= 0) & fin
+        if not sel.any():
+            continue
+        px, _ = _project(cams[k], intr[k], eo[k], x[sel])
+        s2[sel] += np.sum((px - dets[k][member[sel, k]]) ** 2, 1)
+        n[sel] += 1
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(n > 0, np.sqrt(s2 / np.maximum(n, 1)), np.nan)
