@@ -100,22 +100,6 @@ def render_slope_set(folder, n_coded=12, n_uncoded=48, seed=3, stations=(-7.0, 7
                 bar=(a.name, b.name, length))
 
 
-def true_error(points_csv, truth_points_csv, with_scale=False):
-    """Per-target (name, error vector after a rigid/similarity fit, sigma
-    vector) of the estimated points that have a truth; the error is
-    estimated − truth."""
-    with open(points_csv, newline="", encoding="utf-8") as fh:
-        est = {r["target"]: (np.array([float(r[c]) for c in ("X", "Y", "Z")]),
-                             np.array([float(r[c]) for c in ("sX", "sY", "sZ")]))
-               for r in csv.DictReader(fh)}
-    truth = _read_points(truth_points_csv)
-    names = sorted(n for n in est if n in truth)
-    a = np.array([truth[n] for n in names])
-    b = np.array([est[n][0] for n in names])
-    fit = similarity_fit(a, b, with_scale=with_scale)
-    return names, b - fit, np.array([est[n][1] for n in names])
-
-
 def photo_demo(out_root):
     """Section 1: rendered photos through the whole pipeline."""
     from rockphoto_plugin.core.pipeline import run_pipeline

@@ -182,6 +182,17 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         iterations += sol.iterations
         state = sol.state
         pr = None
+    if sol.undetermined is not None and len(sol.undetermined):
+        for t in sol.undetermined:
+            warnings.append("target '%s': its rays do not intersect (nearly parallel); it was "
+                            "left out" % net.target_names[t])
+        active &= ~np.isin(net.obs_target, sol.undetermined)
+        active = prune(net, active, warnings)
+        bundle = Bundle(net, opt, active=active.copy())
+        sol = bundle.run(state, feedback, finalize=to_inner_datum if inner else None)
+        iterations += sol.iterations
+        state = sol.state
+        pr = None
     used_pt = np.zeros(net.n_targets, bool)
     used_pt[net.obs_target[active]] = True
     used_img = np.zeros(net.n_images, bool)

@@ -220,8 +220,11 @@ def invert_blocks(n_pp):
     cof[:, 2, 1] = a[:, 0, 1] * a[:, 2, 0] - a[:, 0, 0] * a[:, 2, 1]
     cof[:, 2, 2] = a[:, 0, 0] * a[:, 1, 1] - a[:, 0, 1] * a[:, 1, 0]
     det = a[:, 0, 0] * cof[:, 0, 0] + a[:, 0, 1] * cof[:, 1, 0] + a[:, 0, 2] * cof[:, 2, 0]
-    scale = (a[:, 0, 0] + a[:, 1, 1] + a[:, 2, 2]) ** 3 + 1e-300
-    bad = np.abs(det) <= 1e-14 * scale
+    # det / (a00 a11 a22) is the determinant of the unit-diagonal block: for a point
+    # seen along nearly parallel rays it is ~ (intersection angle)²; below 1e-10
+    # the rays meet at less than ~0.001° and the depth is undetermined
+    scale = np.abs(a[:, 0, 0] * a[:, 1, 1] * a[:, 2, 2]) + 1e-300
+    bad = np.abs(det) <= 1e-10 * scale
     det[bad] = 1.0
     inv = cof / det[:, None, None]
     inv[bad] = np.eye(3)

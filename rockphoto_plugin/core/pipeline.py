@@ -100,14 +100,15 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
     return out, stats, flagged, ori.warnings
 
 
-def write_observations(path, rows):
-    """observations.csv with the detect command's extra columns."""
+def write_observations(path, rows, sigma_floor_px=0.005):
+    """observations.csv with the detect command's extra columns; sigma_px is
+    the detector's estimate, at least ``sigma_floor_px``."""
     with open(path, "w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
         w.writerow(OBS_COLUMNS)
         for r in rows:
-            w.writerow([r[0], r[1], "%.4f" % r[2], "%.4f" % r[3], "%.4f" % max(r[4], 0.005),
-                        "%.2f" % r[5], r[6]])
+            w.writerow([r[0], r[1], "%.4f" % r[2], "%.4f" % r[3],
+                        "%.4f" % max(r[4], sigma_floor_px), "%.2f" % r[5], r[6]])
 
 
 def _engine_bars(path):
@@ -126,7 +127,7 @@ def _engine_bars(path):
 def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, control=None,
                  polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", datum=None, calib=DEFAULT_CALIB,
-                 sigma_px=0.1, tol_px=None, reject=True, feedback=None):
+                 sigma_px=0.1, sigma_floor_px=0.02, tol_px=None, reject=True, feedback=None):
     """The whole chain; writes the engine's output folder plus
     observations.csv, scalebars.csv (when bars are found) and matching.json.
     Returns the engine's summary with ``matching`` and ``detection`` added."""
@@ -137,7 +138,7 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     warnings += w2
     os.makedirs(out_dir, exist_ok=True)
     obs_path = os.path.join(out_dir, "observations.csv")
-    write_observations(obs_path, obs)
+    write_observations(obs_path, obs, sigma_floor_px)
     bars = []
     if bars_library:
         lib = bars_mod.read_bar_library(bars_library)

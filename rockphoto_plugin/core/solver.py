@@ -53,6 +53,7 @@ class Solution:
     f: np.ndarray             # final misclosures (n_obs, 2), mm
     normals: object = None
     factor: object = None          # (cho_factor, scaling, N_pp⁻¹, Gc, Gc weight)
+    undetermined: object = None    # targets whose rays do not intersect (singular 3×3 block)
     warnings: List[str] = field(default_factory=list)
 
 
@@ -320,4 +321,6 @@ class Bundle:
         dc, dp, bad, fact = self.solve_step(nrm, st, 0.0)
         sol.normals = nrm
         sol.factor = fact
+        seen = self._points_seen() & (self.layout.pt_block >= 0)
+        sol.undetermined = np.flatnonzero(seen & bad[np.maximum(self.layout.pt_block, 0)])
         return sol

@@ -74,3 +74,15 @@ def test_four_planar_control_points_fall_back_to_relative_orientation():
     r = adjust(net, calib="none")
     assert r.converged
     np.testing.assert_allclose(r.state.points, truth, atol=2e-3)
+
+
+def test_a_point_on_parallel_rays_is_flagged_and_not_inverted():
+    from rockphoto_plugin.core.normal_equations import invert_blocks
+    d = np.array([0.3, -0.2, 0.93])
+    d /= np.linalg.norm(d)
+    p = np.eye(3) - np.outer(d, d)                 # two identical rays: rank 2
+    good = np.diag([2.0, 3.0, 4.0])
+    inv, bad = invert_blocks(np.stack([2 * p, good]))
+    assert list(bad) == [True, False]
+    np.testing.assert_allclose(inv[1], np.linalg.inv(good))
+    np.testing.assert_allclose(inv[0], np.eye(3))

@@ -1,7 +1,6 @@
 """Every bad input gives its own clear message naming file, line and field;
 weak networks give warnings naming the photo/target; an unsolvable network
 an AdjustmentError; a failed run never spoils an earlier result."""
-import copy
 import os
 
 import numpy as np

@@ -1,32 +1,39 @@
 """Sub-pixel detection of circular targets (seed section 4.1.2).
 
-Two stages, both built on OpenCV operations:
+Two stages, both vectorised over all candidates (no per-candidate Python
+work except for the rare merged components that must be split):
 
 1. *Candidates* on an image reduced by an area average (factor chosen so the
-   smallest target keeps ≥ 2.5 px): local background by a grey opening
-   (closing for dark targets) of a further-reduced copy, a threshold of the
-   background-removed image at a multiple of the robust noise level
-   (adaptive: flash hot-spots and shadow move the background, not the
-   threshold), connected components (``cv2.connectedComponentsWithStats``).
-2. *Refinement* at full resolution in a small window per candidate: a
-   robust background plane fitted to the window's border, the target's own
-   half-amplitude threshold, shape tests (area, fill ratio of the moment
+   smallest target keeps >= 2.5 px), in its own integer depth: local
+   background by a grey opening of a further-reduced copy (flash hot-spots
+   and shadow move the background, not the threshold), a threshold of the
+   background-removed image at a multiple of the robust noise level,
+   ``cv2.connectedComponentsWithStats``, then tests computed for all
+   components at once: a peak above the contrast and SNR limits (texture is
+   rejected here), size, aspect and fill of the box.  A component that
+   fails the shape tests but has a peak (a dot merged with its code ring or
+   with a bright streak) is split at half of its own peak.
+2. *Refinement* at full resolution in square windows, processed as stacks
+   of equal-size windows: a robust background plane fitted to each window's
+   border, the target's own half-amplitude level, connected components of
+   the stack in one OpenCV call, shape tests (area, fill ratio of the moment
    ellipse, axis ratio, contrast/SNR, isolation), then the centre by the
    intensity-weighted centroid of eq. 4.1.1 with the background removed,
 
-       x = Σ m f(m,n) / Σ f(m,n),   y = Σ n f(m,n) / Σ f(m,n)      (4.1.1)
+       x = sum m f(m,n) / sum f(m,n),   y = sum n f(m,n) / sum f(m,n)   (4.1.1)
 
    over an elliptical window that holds the whole blurred image of the
-   target, or alternatively by a least-squares ellipse through sub-pixel
-   half-level edge points.  The per-target sigma propagates the window's
-   noise through eq. 4.1.1 (σx² = σn² Σ(m − x)² / (Σf)²).
+   target, or alternatively by a least-squares ellipse (Halir-Flusser
+   direct fit, batched) through sub-pixel half-level edge points.  The
+   per-target sigma propagates the window's noise through eq. 4.1.1
+   (sx^2 = sn^2 sum(m - x)^2 / (sum f)^2).
 
-The seed's size rule (image diameter ≥ 5 px, section 4.1.2) is checked: the
+The seed's size rule (image diameter >= 5 px, section 4.1.2) is checked: the
 ``size_ok`` flag is False for targets whose major axis is below
 ``min_diameter_px``.
 
 Pixel coordinates: (0, 0) is the centre of the top-left pixel, column to the
-right, row downward — the engine's observation convention.
+right, row downward -- the engine's observation convention.
 """
 import math
 from dataclasses import dataclass
@@ -102,70 +109,168 @@ def full_scale(img):
     return float(max(np.nanmax(img) - np.nanmin(img), 1e-12))
 
 
+
 def _robust_sigma(x):
     med = np.median(x)
     return 1.4826 * np.median(np.abs(x - med))
 
 
-def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, min_contrast):
-    """Stage 1: windows (c0, r0, c1, r1) and the candidates' own boxes
-    (4 more columns) in full-resolution pixels."""
-    f = max(1, int(math.floor(max(min_diameter_px, 2.5) / 2.5)))
+def _row_median(v):
+    """Median of each row (the upper median for even lengths; fast)."""
+    j = v.shape[1] // 2
+    return np.partition(v, j, axis=1)[:, j]
+
+
+#: counts of rejected candidates by reason (diagnostics, cumulative)
+REJECTS = {}
+
+
+def _count(reason, mask):
+    n = int(np.count_nonzero(mask))
+    if n:
+        REJECTS[reason] = REJECTS.get(reason, 0) + n
+
+
+def _reduce(img, f):
+    """Area-average reduction by f (dtype kept for integer images)."""
     h, w = img.shape
     work = img if img.dtype in (np.uint8, np.uint16, np.float32) else img.astype(np.float32)
-    small = cv2.resize(work, (w // f, h // f), interpolation=cv2.INTER_AREA) if f > 1 else work
-    small = small.astype(np.float32)
+    if f > 1:
+        work = cv2.resize(work, (w // f, h // f), interpolation=cv2.INTER_AREA)
+    return work
+
+
+def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, min_contrast):
+    """Stage 1.  Returns (boxes (k, 8): window guess c0, r0, c1, r1 and the
+    candidate's own box c0, r0, c1, r1, full-resolution pixels; shading
+    (k, 2): relative illumination gradient; f: the reduction factor)."""
+    f = max(1, int(math.floor(max(min_diameter_px, 2.5) / 2.5)))
+    h, w = img.shape
+    small = _reduce(img, f)
+    fs = full_scale(img)
+    integer = small.dtype in (np.uint8, np.uint16)
     if polarity == "dark":
-        small = -small
+        small = cv2.bitwise_not(small) if integer else -small
     # background: opening of a coarser copy with a kernel wider than any target
     g = max(1, int(max_diameter_px / f / 6))
     hs, ws = small.shape
-    coarse = cv2.resize(small, (max(ws // g, 1), max(hs // g, 1)), interpolation=cv2.INTER_AREA)
+    # (an exact integer factor: OpenCV's fast area-average path)
+    wc_, hc_ = max(ws // g, 1), max(hs // g, 1)
+    # (float: the illumination gradient below is read from it)
+    coarse = cv2.resize(small[:hc_ * g, :wc_ * g].astype(np.float32), (wc_, hc_),
+                        interpolation=cv2.INTER_AREA)
     k = int(math.ceil(max_diameter_px / (f * g))) + 3
     ker = cv2.getStructuringElement(cv2.MORPH_RECT, (k, k))
-    bgc = cv2.morphologyEx(coarse, cv2.MORPH_OPEN, ker)
-    bgc = cv2.blur(bgc, (3, 3))
-    bg = cv2.resize(bgc, (ws, hs), interpolation=cv2.INTER_LINEAR)
-    top = small - bg
+    bgc = cv2.blur(cv2.morphologyEx(coarse, cv2.MORPH_OPEN, ker), (3, 3))
+    bgs = bgc if not integer else np.clip(np.round(bgc), 0, fs).astype(small.dtype)
+    bg = cv2.resize(bgs, (wc_ * g, hc_ * g), interpolation=cv2.INTER_LINEAR)
+    if bg.shape != small.shape:
+        bg = cv2.copyMakeBorder(bg, 0, hs - bg.shape[0], 0, ws - bg.shape[1],
+                                cv2.BORDER_REPLICATE)
+    top = cv2.subtract(small, bg)            # saturating for integer images
     # robust noise of the reduced image from a sparse sample of its high-pass
-    hp = small[::4, :-1:3] - small[::4, 1::3]
-    sig = max(_robust_sigma(hp[::2].ravel()) / math.sqrt(2.0), 1e-6)
-    thr = max(0.5 * min_snr * sig, min_contrast * full_scale(img) * 0.5)
-    binary = (top > thr).astype(np.uint8)
-    n, _, stats, _ = cv2.connectedComponentsWithStats(binary, connectivity=8)
+    samp = small[::16].astype(np.float32)
+    hp = samp[:, :-1:3] - samp[:, 1::3]
+    sig = max(_robust_sigma(hp.ravel()) / math.sqrt(2.0), 1e-6 if not integer else 0.3)
+    thr = max(0.5 * min_snr * sig, min_contrast * fs * 0.5)
+    # a component must hold a peak near the final contrast and SNR limits
+    # (the SNR of stage 2 is against the full-resolution pixel noise)
+    full = img[::48].astype(np.float32)
+    hpf = full[:, :-1:6] - full[:, 1::6]
+    sig_full = max(_robust_sigma(hpf.ravel()) / math.sqrt(2.0), sig)
+    thr_pk = max(thr, 0.7 * max(min_snr * sig_full, min_contrast * fs))
+    # the components' own level: their boxes only, stage 2 finds the half
+    # amplitude of each target
+    thr = max(thr, 0.5 * thr_pk)
+    if integer:
+        thr = min(int(math.floor(thr)), int(fs) - 1)
+        thr_pk = min(int(math.floor(thr_pk)), int(fs) - 1)
+    # each pixel is cut at half of the local maximum around it (over a
+    # square wider than any target): a target is thresholded at half its own
+    # peak, so it separates from its code ring and from texture, and texture
+    # bumps do not percolate into image-wide components; only pixels near
+    # a pixel above the peak level are labelled at all
+    kl = int(math.ceil(max_diameter_px / f)) + 3
+    rect = cv2.getStructuringElement(cv2.MORPH_RECT, (kl, kl))
+    lmax = cv2.dilate(top, rect)
+    if integer:
+        half = lmax >> 1
+        np.maximum(half, thr, out=half)
+    else:
+        half = np.maximum(0.5 * lmax, thr)
+    near = cv2.dilate(cv2.compare(top, float(thr_pk), cv2.CMP_GT), rect)
+    binary = cv2.bitwise_and(cv2.compare(top, half, cv2.CMP_GT), near)
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(binary, connectivity=8,
+                                                          ltype=cv2.CV_32S)
     if n <= 1:
-        return np.zeros((0, 8), int), np.zeros((0, 2))
+        return np.zeros((0, 8), int), np.zeros((0, 2)), f
+    idx = np.arange(1, n)
     st = stats[1:]
     size_lim = max_diameter_px / f + 2
-    keep = (st[:, 2] <= size_lim) & (st[:, 3] <= size_lim)
-    # a target on a bright streak of texture merges with it: such large
-    # components are split at half of each of their local maxima's level
+
+    def compact(s):
+        bw, bh, ar = s[:, 2].astype(float), s[:, 3].astype(float), s[:, 4].astype(float)
+        asp = np.minimum(bw, bh) / np.maximum(bw, bh)
+        return (bw <= size_lim) & (bh <= size_lim) & (asp >= 0.2) & (ar / (bw * bh) >= 0.3)
+
+    # contrast against the local background: the component's peak (the
+    # 5×5 maximum at its box centre) less the mean of a ring of pixels
+    # around its box -- what stage 2's border plane sees; a texture bump,
+    # high above the wide opening background, is low against its own ring
+    integ = cv2.integral(small, sdepth=cv2.CV_32S if small.dtype == np.uint8 else cv2.CV_64F)
+    lm5 = cv2.dilate(small, np.ones((5, 5), np.uint8))
+
+    def local_contrast(s):
+        bw_, bh_ = s[:, 2], s[:, 3]
+        mloc = np.maximum(2, (0.5 * np.maximum(bw_, bh_)).astype(int)) + 1
+        box_o = [np.clip(s[:, 0] - mloc, 0, ws), np.clip(s[:, 1] - mloc, 0, hs),
+                 np.clip(s[:, 0] + bw_ + mloc, 0, ws), np.clip(s[:, 1] + bh_ + mloc, 0, hs)]
+        box_i = [np.clip(s[:, 0] - 1, 0, ws), np.clip(s[:, 1] - 1, 0, hs),
+                 np.clip(s[:, 0] + bw_ + 1, 0, ws), np.clip(s[:, 1] + bh_ + 1, 0, hs)]
+
+        def boxsum(x0, y0, x1, y1):
+            return integ[y1, x1] - integ[y0, x1] - integ[y1, x0] + integ[y0, x0]
+        na = ((box_o[2] - box_o[0]) * (box_o[3] - box_o[1])
+              - (box_i[2] - box_i[0]) * (box_i[3] - box_i[1]))
+        ring_mean = (boxsum(*box_o) - boxsum(*box_i)) / np.maximum(na, 1)
+        cx_ = np.minimum(s[:, 0] + bw_ // 2, ws - 1)
+        cy_ = np.minimum(s[:, 1] + bh_ // 2, hs - 1)
+        return lm5[cy_, cx_].astype(np.float64) - ring_mean
+
+    loc_ok = local_contrast(st) >= thr_pk
+    _count("candidate-local-contrast", ~loc_ok)
+    idx, st = idx[loc_ok], st[loc_ok]
+    ok = compact(st)
+    # components with a peak that fail the shape tests: a dot merged with its
+    # code ring or with a bright streak of texture is split at half of its
+    # own peak... which the half-local-maximum cut already did: at 3/4
     extra = []
-    for x0, y0, bw, bh, _ in st[~keep]:
-        sub = top[y0:y0 + bh, x0:x0 + bw]
-        lev = thr
-        for _ in range(3):
-            lev = 0.5 * (lev + float(sub.max()))
-            nn, _, st2, _ = cv2.connectedComponentsWithStats((sub > lev).astype(np.uint8), 8)
-            ok2 = (st2[1:, 2] <= size_lim) & (st2[1:, 3] <= size_lim) & (st2[1:, 4] >= 2)
+    # (a component far larger than any target is texture or scene: with
+    # the half-local-maximum cut a target does not merge into it)
+    huge = (st[:, 2] > 2 * size_lim) | (st[:, 3] > 2 * size_lim)
+    _count("candidate-size", huge)
+    for lab, (x0, y0, bw, bh, _) in zip(idx[~ok & ~huge], st[~ok & ~huge]):
+        sub = np.where(labels[y0:y0 + bh, x0:x0 + bw] == lab, top[y0:y0 + bh, x0:x0 + bw], 0)
+        pk = float(sub.max())
+        for q in (0.75,):
+            nn, _, st2, _ = cv2.connectedComponentsWithStats(
+                (sub > q * pk).view(np.uint8), connectivity=8)
+            st2 = st2[1:]
+            ok2 = compact(st2) & (st2[:, 4] >= 2)
             if ok2.any():
-                e = st2[1:][ok2].copy()
+                e = st2.copy()
+                e[:, 0] += x0
+                e[:, 1] += y0
+                ok2 &= local_contrast(e) >= thr_pk
+            if ok2.any():
+                e = st2[ok2].copy()
                 e[:, 0] += x0
                 e[:, 1] += y0
                 extra.append(e)
-            if ok2.all():
+            if ok2.all() or not (~ok2 & (st2[:, 4] >= 4)).any():
                 break
-    st = np.concatenate([st[keep]] + extra) if extra else st[keep]
-    # cheap vectorised pre-tests: compact (an ellipse fills π/4 of its box,
-    # less when tilted), not a streak, and a peak above the full threshold
-    bw, bh, ar = st[:, 2].astype(float), st[:, 3].astype(float), st[:, 4].astype(float)
-    asp = np.minimum(bw, bh) / np.maximum(bw, bh)
-    fillb = ar / (bw * bh)
-    keep = (asp >= 0.2) & (fillb >= 0.3)
-    if len(st):
-        peak = np.array([top[y:y + hh, x:x + ww].max() for x, y, ww, hh, _ in st])
-        keep &= peak >= 2 * thr
-    st = st[keep]
+    _count("candidate-shape", ~ok)
+    st = np.concatenate([st[ok]] + extra) if extra else st[ok]
     c0 = st[:, 0] * f
     r0 = st[:, 1] * f
     c1 = (st[:, 0] + st[:, 2]) * f
@@ -174,242 +279,398 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     m = (np.maximum(4, 0.6 * size) + f).astype(int)
     # relative illumination gradient (per full-resolution pixel) at each
     # candidate from the smooth large-scale background
-    big = cv2.blur(bgc, (9, 9))
-    gy, gx = np.gradient(big)
+    if integer and polarity == "dark":
+        bgc = bgc - float(np.iinfo(small.dtype).max)      # = −(the photo's level)
+    big = cv2.copyMakeBorder(cv2.blur(bgc, (9, 9)), 1, 1, 1, 1, cv2.BORDER_REPLICATE)
     step = float(f * g)
-    ci = np.clip(((c0 + c1) / 2 / step).astype(int), 0, big.shape[1] - 1)
-    ri = np.clip(((r0 + r1) / 2 / step).astype(int), 0, big.shape[0] - 1)
+    ci = np.clip(((c0 + c1) / 2 / step).astype(int), 0, big.shape[1] - 3) + 1
+    ri = np.clip(((r0 + r1) / 2 / step).astype(int), 0, big.shape[0] - 3) + 1
     lev = big[ri, ci]
+    gx = 0.5 * (big[ri, ci + 1] - big[ri, ci - 1])
+    gy = 0.5 * (big[ri + 1, ci] - big[ri - 1, ci])
     okl = np.abs(lev) > 10 * sig
-    rel_x = np.where(okl, gx[ri, ci] / np.where(okl, lev, 1) / step, 0.0)
-    rel_y = np.where(okl, gy[ri, ci] / np.where(okl, lev, 1) / step, 0.0)
+    rel_x = np.where(okl, gx / np.where(okl, lev, 1) / step, 0.0)
+    rel_y = np.where(okl, gy / np.where(okl, lev, 1) / step, 0.0)
     # light fall-off is gentle; steeper slopes come from dark surrounds of
     # coded targets or scene edges and are not illumination
     rel_x = np.where(np.abs(rel_x) < 0.002, rel_x, 0.0)
     rel_y = np.where(np.abs(rel_y) < 0.002, rel_y, 0.0)
     boxes = np.stack([np.maximum(c0 - m, 0), np.maximum(r0 - m, 0),
                       np.minimum(c1 + m, w), np.minimum(r1 + m, h), c0, r0, c1, r1], 1)
-    return boxes, np.stack([rel_x, rel_y], 1)
+    return boxes, np.stack([rel_x, rel_y], 1), f
 
 
-#: counts of rejected candidates by reason (diagnostics)
-REJECTS = {}
+# --------------------------------------------------------------- stage 2 helpers
+
+def _tall(x, gap, fill=0):
+    """(k, S, S) → one 2-D image of the windows stacked with ``gap`` rows
+    of ``fill`` between them (for one OpenCV call over all windows)."""
+    k, s, t = x.shape
+    out = np.full((k, s + gap, t), fill, x.dtype)
+    out[:, :s] = x
+    return out.reshape(k * (s + gap), t)
 
 
-def _reject(reason):
-    REJECTS[reason] = REJECTS.get(reason, 0) + 1
-    return None
+def _untall(y, k, s, gap):
+    return y.reshape(k, s + gap, -1)[:, :s]
 
 
-def _border(a, k=2):
-    return np.concatenate([a[:k].ravel(), a[-k:].ravel(), a[k:-k, :k].ravel(),
-                           a[k:-k, -k:].ravel()])
+def _group_median(vals, grp, k):
+    """Median of ``vals`` per group id (0..k-1); NaN for empty groups."""
+    out = np.full(k, np.nan)
+    if len(vals) == 0:
+        return out, np.zeros(k, int)
+    v = vals.astype(np.float64)
+    lo, hi = v.min(), v.max()
+    order = np.argsort(grp * (hi - lo + 1.0) + (v - lo), kind="stable")
+    sv = v[order]
+    cnt = np.bincount(grp, minlength=k)
+    start = np.concatenate([[0], np.cumsum(cnt)[:-1]])
+    has = cnt > 0
+    i1 = start + (cnt - 1) // 2
+    i2 = start + cnt // 2
+    out[has] = 0.5 * (sv[i1[has]] + sv[i2[has]])
+    return out, cnt
 
 
-def _plane_fit(patch, quantum=1e-9):
-    """Robust background plane a + b·col + c·row from the window border."""
-    h, w = patch.shape
-    rr, cc = np.mgrid[0:h, 0:w]
-    v = _border(patch)
-    x = _border(cc).astype(np.float64)
-    y = _border(rr).astype(np.float64)
-    med = np.median(v)
-    mad = max(1.4826 * np.median(np.abs(v - med)), quantum)
-    ok = np.abs(v - med) < 3 * mad
-    if ok.sum() < 6:
-        ok[:] = True
-    a = np.stack([np.ones(ok.sum()), x[ok], y[ok]], 1)
-    coef = np.linalg.lstsq(a, v[ok], rcond=None)[0]
+def _ellipse_fit_batch(px, py, grp, k, cx, cy, scale):
+    """Centres of direct least-squares ellipses (Halir & Flusser) through
+    the points (px, py) of each group, batched; NaN where no ellipse."""
+    out_x = np.full(k, np.nan)
+    out_y = np.full(k, np.nan)
+    cnt = np.bincount(grp, minlength=k)
+    if len(px) == 0:
+        return out_x, out_y
+    sc = scale[grp]
+    x = (px - cx[grp]) / sc
+    y = (py - cy[grp]) / sc
+    mono = {}
+    xp = [np.ones_like(x), x, x * x, x * x * x, x * x * x * x]
+    yp = [np.ones_like(y), y, y * y, y * y * y, y * y * y * y]
+
+    def s(i, j):
+        if (i, j) not in mono:
+            mono[(i, j)] = np.bincount(grp, weights=xp[i] * yp[j], minlength=k)
+        return mono[(i, j)]
+    # D1 = [x², xy, y²], D2 = [x, y, 1] as (power of x, power of y)
+    d1 = [(2, 0), (1, 1), (0, 2)]
+    d2 = [(1, 0), (0, 1), (0, 0)]
+
+    def block(p, q):
+        m = np.empty((k, 3, 3))
+        for i, (a1, b1) in enumerate(p):
+            for j, (a2, b2) in enumerate(q):
+                m[:, i, j] = s(a1 + a2, b1 + b2)
+        return m
+    s1, s2, s3 = block(d1, d1), block(d1, d2), block(d2, d2)
+    ok = (cnt >= 6)
+    ok &= np.abs(np.linalg.det(s3)) > 1e-12 * np.maximum(cnt, 1) ** 3
+    if not ok.any():
+        return out_x, out_y
+    s1, s2, s3 = s1[ok], s2[ok], s3[ok]
+    t = -np.linalg.solve(s3, np.transpose(s2, (0, 2, 1)))
+    mm = s1 + s2 @ t
+    m2 = np.stack([mm[:, 2] / 2, -mm[:, 1], mm[:, 0] / 2], 1)
+    try:
+        ev, vec = np.linalg.eig(m2)
+    except np.linalg.LinAlgError:
+        return out_x, out_y
+    vec = np.real(vec)
+    cond = 4 * vec[:, 0, :] * vec[:, 2, :] - vec[:, 1, :] ** 2
+    j = np.argmax(cond, 1)
+    good = cond[np.arange(len(j)), j] > 0
+    a1 = vec[np.arange(len(j)), :, j]
+    a2 = np.einsum("kij,kj->ki", t, a1)
+    A, B, C = a1[:, 0], a1[:, 1], a1[:, 2]
+    D, E = a2[:, 0], a2[:, 1]
+    den = B * B - 4 * A * C
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x0 = (2 * C * D - B * E) / den
+        y0 = (2 * A * E - B * D) / den
+    good &= np.isfinite(x0) & np.isfinite(y0) & (np.hypot(x0, y0) < 1.0)
+    kk = np.nonzero(ok)[0][good]
+    out_x[kk] = cx[kk] + scale[kk] * x0[good]
+    out_y[kk] = cy[kk] + scale[kk] * y0[good]
+    return out_x, out_y
+
+
+def _border_index(s, k=2):
+    m = np.zeros((s, s), bool)
+    m[:k] = m[-k:] = True
+    m[:, :k] = m[:, -k:] = True
+    return np.flatnonzero(m)
+
+
+def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
+    """Stage 2 on k square windows of side s at (wc0, wr0).  ``inner`` (k, 4)
+    is each candidate's box inside its window (where the peak is sought).
+    Returns the rows (k', len(FIELDS)) of the accepted targets."""
+    k = len(wc0)
+    ar = np.arange(s)
+    P = np.stack([img[r:r + s, c:c + s] for c, r in zip(wc0.tolist(), wr0.tolist())])
+    P = P.astype(np.float32)
+    if negate:
+        P = -P
+    half = (s - 1) / 2.0
+    xg = (ar - half).astype(np.float32)
+    # robust background plane a + b·col + c·row from the window border
+    bidx = _border_index(s)
+    bx = (bidx % s - half).astype(np.float32)
+    by = (bidx // s - half).astype(np.float32)
+    v = P.reshape(k, -1)[:, bidx]
+    med = _row_median(v)
+    dv = np.abs(v - med[:, None])
+    mad = np.maximum(1.4826 * _row_median(dv), quantum)
+    wt = (dv < 3 * mad[:, None]).astype(np.float32)
+    few = wt.sum(1) < 6
+    wt[few] = 1.0
+    X = np.stack([np.ones_like(bx), bx, by], 1)
+    N = (wt @ (X[:, :, None] * X[:, None, :]).reshape(-1, 9)).reshape(k, 3, 3)
+    N = N.astype(np.float64) + 1e-9 * np.eye(3)
+    rhs = ((wt * v) @ X).astype(np.float64)
+    coef = np.linalg.solve(N, rhs[..., None])[..., 0]
     # pixel noise from differences of neighbouring border pixels (a smooth
     # texture or shading of the background does not count as noise)
-    dif = np.concatenate([np.diff(patch[0]), np.diff(patch[-1]), np.diff(patch[:, 0]),
-                          np.diff(patch[:, -1])])
-    noise = max(_robust_sigma(dif) / math.sqrt(2.0), 0.3 * quantum, 1e-12)
-    return coef, noise, rr, cc
-
-
-def refine(patch, c0, r0, *, min_diameter_px=5.0, max_diameter_px=60.0, min_snr=6.0,
-           min_contrast=0.0, min_axis_ratio=0.3, fill_range=(0.8, 1.2), with_ellipse=True,
-           shading=None, inner=None, quantum=1e-9):
-    """Stage 2 on one window (target bright on dark, float).  ``inner`` is the
-    candidate's box (c0, r0, c1, r1) inside the window, where its peak is
-    sought; ``shading`` the relative illumination gradient (d ln I / dcol,
-    d ln I / drow); ``quantum`` the grey-level step.  Returns a list of rows
-    of :data:`FIELDS` values (blobs that fail a shape test are left out)."""
-    h, w = patch.shape
-    coef, noise, rr, cc = _plane_fit(patch, quantum)
-    plane = coef[0] + coef[1] * cc + coef[2] * rr
-    res = patch - plane
-    if shading is not None and (shading[0] or shading[1]):
+    dif = np.concatenate([np.diff(P[:, 0], axis=1), np.diff(P[:, -1], axis=1),
+                          np.diff(P[:, :, 0], axis=1), np.diff(P[:, :, -1], axis=1)], 1)
+    dif -= _row_median(dif)[:, None]
+    noise = 1.4826 * _row_median(np.abs(dif)).astype(np.float64) / math.sqrt(2.0)
+    noise = np.maximum(noise, max(0.3 * quantum, 1e-12))
+    c32 = coef.astype(np.float32)
+    res = P
+    res -= c32[:, 0, None, None]
+    res -= c32[:, 1, None, None] * xg[None, None, :]
+    res -= c32[:, 2, None, None] * xg[None, :, None]
+    sh = shading.astype(np.float32)
+    if np.any(sh):
         # illumination is multiplicative: the relative gradient of the
         # large-scale background (vignetting, flash hot-spot) is divided out
-        fac = 1.0 + shading[0] * (cc - (w - 1) / 2) + shading[1] * (rr - (h - 1) / 2)
-        res = res / np.clip(fac, 0.5, 2.0)
-    sm = cv2.blur(res, (3, 3))
-    ic0, ir0, ic1, ir1 = inner if inner is not None else (0, 0, w, h)
-    sub = sm[ir0:ir1, ic0:ic1]
-    if sub.size == 0:
-        return []
-    top = float(sub.max())
-    # every blob of the candidate's box is measured (a box may hold a coded
-    # target's dot merged with its ring at the reduced scale)
-    ns, sl = cv2.connectedComponents((sub > 0.5 * top).astype(np.uint8), connectivity=8)
-    out = []
-    for lab in range(1, ns):
-        j = int(np.argmax(np.where(sl == lab, sub, -np.inf)))
-        ipk = (ir0 + j // sub.shape[1]) * w + ic0 + j % sub.shape[1]
-        r = _measure(res, sm, ipk, cc, rr, coef, noise, c0, r0, min_diameter_px,
-                     max_diameter_px, min_snr, min_contrast, min_axis_ratio, fill_range,
-                     with_ellipse)
-        if r is not None:
-            out.append(r)
-    return out
-
-
-def _measure(res, sm, ipk, cc, rr, coef, noise, c0, r0, min_diameter_px, max_diameter_px,
-             min_snr, min_contrast, min_axis_ratio, fill_range, with_ellipse):
-    """Shape tests and centre of the blob whose peak is at flat index ``ipk``."""
-    h, w = res.shape
-    amp = float(sm.flat[ipk])
-    if amp < min_snr * noise or amp < min_contrast or amp <= 0:
-        return _reject('contrast')
-    half = 0.5 * amp
-    binary = (res > half).astype(np.uint8)
-    n, labels = cv2.connectedComponents(binary, connectivity=8)
-    lab = labels.flat[ipk]
-    if lab == 0:
-        return _reject('no-peak')
-    mask = labels == lab
-    ys, xs = np.nonzero(mask)
-    if ys.min() == 0 or xs.min() == 0 or ys.max() == h - 1 or xs.max() == w - 1:
-        return _reject('not-isolated')                                       # not isolated in its window
-    npx = len(xs)
-    mx, my = xs.mean(), ys.mean()
-    dx, dy = xs - mx, ys - my
-    sxx, syy, sxy = (dx * dx).mean() + 1 / 12, (dy * dy).mean() + 1 / 12, (dx * dy).mean()
+        fac = 1.0 + sh[:, 0, None, None] * xg[None, None, :] + sh[:, 1, None, None] * xg[None, :, None]
+        res /= np.clip(fac, 0.5, 2.0)
+    sm = cv2.blur(res.reshape(k * s, s), (3, 3)).reshape(k, s, s)
+    inr = (ar >= inner[:, 1, None]) & (ar < inner[:, 3, None])
+    inc = (ar >= inner[:, 0, None]) & (ar < inner[:, 2, None])
+    smi = np.where(inr[:, :, None] & inc[:, None, :], sm, -np.inf).reshape(k, -1)
+    jpk = np.argmax(smi, 1)
+    kr = np.arange(k)
+    amp = smi[kr, jpk].astype(np.float64)
+    ok = (amp >= p["min_snr"] * noise) & (amp >= p["min_contrast"]) & (amp > 0)
+    _count("contrast", ~ok)
+    if not ok.any():
+        return np.zeros((0, len(FIELDS)))
+    sel = np.nonzero(ok)[0]
+    k, res, amp, noise, coef, jpk = len(sel), res[sel], amp[sel], noise[sel], coef[sel], jpk[sel]
+    wc0, wr0, kr = wc0[sel], wr0[sel], np.arange(len(sel))
+    # the target: the blob above its own half amplitude holding the peak
+    binary = res > (0.5 * amp).astype(np.float32)[:, None, None]
+    lab = _untall(cv2.connectedComponents(_tall(binary.view(np.uint8), 1), connectivity=8)[1],
+                  k, s, 1)
+    lpk = lab.reshape(k, -1)[kr, jpk]
+    ok = lpk > 0
+    mask = lab == lpk[:, None, None]
+    iso = ~(mask[:, 0].any(1) | mask[:, -1].any(1) | mask[:, :, 0].any(1)
+            | mask[:, :, -1].any(1))
+    _count("not-isolated", ok & ~iso)
+    ok &= iso
+    mf = mask.astype(np.float32)
+    colsum = mf.sum(1).astype(np.float64)              # (k, s) per column
+    rowsum = mf.sum(2).astype(np.float64)
+    npx = colsum.sum(1)
+    npx1 = np.maximum(npx, 1)
+    ard = ar.astype(np.float64)
+    mx = colsum @ ard / npx1
+    my = rowsum @ ard / npx1
+    sxx = colsum @ (ard ** 2) / npx1 - mx ** 2 + 1 / 12
+    syy = rowsum @ (ard ** 2) / npx1 - my ** 2 + 1 / 12
+    sxy = (mf.reshape(k, -1) @ np.outer(ar, ar).ravel().astype(np.float32)).astype(
+        np.float64) / npx1 - mx * my
     tr, det = sxx + syy, sxx * syy - sxy * sxy
-    disc = math.sqrt(max(tr * tr / 4 - det, 0.0))
-    l1, l2 = tr / 2 + disc, max(tr / 2 - disc, 1e-9)
-    a, b = 2 * math.sqrt(l1), 2 * math.sqrt(l2)              # semi-axes
-    theta = 0.5 * math.atan2(2 * sxy, sxx - syy)
-    fill = npx / (math.pi * a * b)
-    if not (fill_range[0] <= fill <= fill_range[1]) or b / a < min_axis_ratio:
-        return _reject('shape')
-    if 2 * a < max(2.0, 0.5 * min_diameter_px) or 2 * a > max_diameter_px:
-        return _reject('size')
+    disc = np.sqrt(np.maximum(tr * tr / 4 - det, 0.0))
+    l1, l2 = tr / 2 + disc, np.maximum(tr / 2 - disc, 1e-9)
+    a, b = 2 * np.sqrt(l1), 2 * np.sqrt(l2)                     # semi-axes
+    theta = 0.5 * np.arctan2(2 * sxy, sxx - syy)
+    fill = npx / (np.pi * a * b)
+    shape_ok = (fill >= p["fill_range"][0]) & (fill <= p["fill_range"][1]) & \
+        (b / a >= p["min_axis_ratio"])
+    _count("shape", ok & ~shape_ok)
+    ok &= shape_ok
+    size_ok = (2 * a >= max(2.0, 0.5 * p["min_diameter_px"])) & (2 * a <= p["max_diameter_px"])
+    _count("size", ok & ~size_ok)
+    ok &= size_ok
+    if not ok.any():
+        return np.zeros((0, len(FIELDS)))
+    sel = np.nonzero(ok)[0]
+    k = len(sel)
+    res, binary, mask, amp, noise, coef = res[sel], binary[sel], mask[sel], amp[sel], \
+        noise[sel], coef[sel]
+    a, b, theta, fill, mx, my = a[sel], b[sel], theta[sel], fill[sel], mx[sel], my[sel]
+    wc0, wr0 = wc0[sel], wr0[sel]
     # blur from the width of the edge zone (10–90 % of amplitude ≈ 2.56 σ)
-    # next to this target only
-    other = (binary > 0) & ~mask
-    k3 = np.ones((3, 3), np.uint8)
-    near = cv2.dilate(mask.astype(np.uint8), k3, iterations=3) > 0
-    if other.any():
-        near &= ~(cv2.dilate(other.astype(np.uint8), k3, iterations=2) > 0)
-    edge = np.count_nonzero((res > 0.1 * amp) & (res < 0.9 * amp) & near)
-    perim = math.pi * (3 * (a + b) - math.sqrt((3 * a + b) * (a + 3 * b)))
+    # next to this target only; pixels of other objects are excluded
+    other = binary & ~mask
+    near = _untall(cv2.dilate(_tall(mask.view(np.uint8), 4), np.ones((7, 7), np.uint8)),
+                   k, s, 4) > 0
+    anyo = np.nonzero(other.any((1, 2)))[0]
+    gap = int(0.45 * s) + 3
+    d_oth = None
+    if len(anyo):
+        d_oth = np.full((k, s, s), 1e9, np.float32)
+        d_oth[anyo] = _untall(cv2.distanceTransform(_tall((~other[anyo]).view(np.uint8), gap, 1),
+                                                    cv2.DIST_C, 3), len(anyo), s, gap)
+        near &= d_oth > 2
+    a32 = amp.astype(np.float32)[:, None, None]
+    edge = np.count_nonzero((res > 0.1 * a32) & (res < 0.9 * a32) & near, axis=(1, 2))
+    perim = np.pi * (3 * (a + b) - np.sqrt((3 * a + b) * (a + 3 * b)))
     sblur = edge / perim / 2.56
-    grow = min(3.0 * sblur + 1.5, 0.45 * min(h, w))
-    # pixels of other objects in the window are excluded
-    if other.any():
-        other = cv2.dilate(other.astype(np.uint8), k3, iterations=int(math.ceil(grow))) > 0
-    ct, st = math.cos(theta), math.sin(theta)
-    xc, yc = mx, my
-    for _ in range(2):
-        u = (cc - xc) * ct + (rr - yc) * st
-        v = -(cc - xc) * st + (rr - yc) * ct
-        e2 = (u / (a + grow)) ** 2 + (v / (b + grow)) ** 2
-        win = (e2 <= 1.0) & ~other
+    grow = np.minimum(3.0 * sblur + 1.5, 0.45 * s)
+    incl = np.ones((k, s, s), bool)
+    if d_oth is not None:
+        incl[anyo] = d_oth[anyo] > np.ceil(grow[anyo])[:, None, None]
+    ct, st = np.cos(theta).astype(np.float32), np.sin(theta).astype(np.float32)
+    xc, yc = mx.copy(), my.copy()
+    ag2 = (1.0 / (a + grow) ** 2).astype(np.float32)[:, None, None]
+    bg2 = (1.0 / (b + grow) ** 2).astype(np.float32)[:, None, None]
+    q2 = (((a + grow + 2) / (a + grow)) ** 2).astype(np.float32)[:, None, None]
+    xgf = ar.astype(np.float32)
+    for it in range(2):
+        dc = xgf[None, :] - xc.astype(np.float32)[:, None]        # (k, s) columns
+        dr = xgf[None, :] - yc.astype(np.float32)[:, None]        # (k, s) rows
+        u = dc[:, None, :] * ct[:, None, None] + dr[:, :, None] * st[:, None, None]
+        vv = dr[:, :, None] * ct[:, None, None] - dc[:, None, :] * st[:, None, None]
+        e2 = u * u * ag2 + vv * vv * bg2
+        win = (e2 <= 1.0) & incl
         # local background: the median of a 2-px ring just outside the
         # window (the target may sit on a printed surround, not on the
         # window border's background)
-        ring = (e2 > 1.0) & (e2 <= ((a + grow + 2) / (a + grow)) ** 2) & ~other
-        off = float(np.median(res[ring])) if ring.sum() >= 8 else 0.0
-        wts = res[win] - off
-        sw = wts.sum()
-        if sw <= 0:
-            return _reject('empty-window')
-        xc = float((cc[win] * wts).sum() / sw)                  # eq. 4.1.1
-        yc = float((rr[win] * wts).sum() / sw)
-    ddx = cc[win] - xc
-    ddy = rr[win] - yc
-    sx = noise * math.sqrt((ddx * ddx).sum()) / sw
-    sy = noise * math.sqrt((ddy * ddy).sum()) / sw
-    sigma = math.sqrt(0.5 * (sx * sx + sy * sy))
-    ce, re = math.nan, math.nan
-    if with_ellipse:
-        ce, re = _ellipse_centre(res - off, 0.5 * (amp - off), win)
-    return (xc + c0, yc + r0, sigma, 2 * a, 2 * b, theta, amp, coef[0] + coef[1] * xc
-            + coef[2] * yc, noise, amp / noise, fill, float(2 * a >= min_diameter_px),
-            ce + c0, re + r0)
+        # (once: the window moves by a small fraction of a pixel)
+        if it == 0:
+            ring = (e2 > 1.0) & (e2 <= q2) & incl
+            gi, fi = np.nonzero(ring.reshape(k, -1))
+            off, cnt = _group_median(res.reshape(k, -1)[gi, fi], gi, k)
+            off = np.where(cnt >= 8, off, 0.0)
+        wts = (res - off.astype(np.float32)[:, None, None]) * win
+        sw = wts.sum((1, 2), dtype=np.float64)
+        good = sw > 0
+        swg = np.where(good, sw, 1.0)
+        xc = np.where(good, wts.sum(1, dtype=np.float64) @ ard / swg, xc)     # eq. 4.1.1
+        yc = np.where(good, wts.sum(2, dtype=np.float64) @ ard / swg, yc)
+    _count("empty-window", ~good)
+    sxd = (win.sum(1) * (ard[None, :] - xc[:, None]) ** 2).sum(1)
+    syd = (win.sum(2) * (ard[None, :] - yc[:, None]) ** 2).sum(1)
+    sx = noise * np.sqrt(sxd) / swg
+    sy = noise * np.sqrt(syd) / swg
+    sigma = np.sqrt(0.5 * (sx * sx + sy * sy))
+    ce = np.full(k, np.nan)
+    re = np.full(k, np.nan)
+    if p["with_ellipse"]:
+        ce, re = _edge_ellipse(res - off.astype(np.float32)[:, None, None],
+                               0.5 * (amp - off), win, xc, yc, a)
+    c0 = wc0.astype(np.float64)
+    r0 = wr0.astype(np.float64)
+    bgl = coef[:, 0] + coef[:, 1] * (xc - half) + coef[:, 2] * (yc - half)
+    rows = np.stack([xc + c0, yc + r0, sigma, 2 * a, 2 * b, theta, amp, bgl, noise,
+                     amp / noise, fill, (2 * a >= p["min_diameter_px"]).astype(float),
+                     ce + c0, re + r0], 1)
+    return rows[good]
 
 
-def _ellipse_centre(res, level, win):
-    """Centre of a direct least-squares ellipse through the sub-pixel points
-    where the background-removed image crosses ``level`` (rows and columns)."""
-    d = res - level
-    pts = []
-    for axis in (1, 0):
-        a = d[:, :-1] if axis == 1 else d[:-1, :]
-        b = d[:, 1:] if axis == 1 else d[1:, :]
-        wa = win[:, :-1] & win[:, 1:] if axis == 1 else win[:-1, :] & win[1:, :]
-        cross = (np.sign(a) != np.sign(b)) & wa
-        r, c = np.nonzero(cross)
-        t = a[r, c] / (a[r, c] - b[r, c])
-        if axis == 1:
-            pts.append(np.stack([c + t, r], 1))
+def _edge_ellipse(res, level, win, xc, yc, a):
+    """Centres of ellipses fitted to the sub-pixel points where each
+    window's background-removed image crosses its ``level`` (along rows and
+    columns, inside the window), batched."""
+    k = len(level)
+    d = res - level[:, None, None]
+    pos = d > 0
+    px, py, grp = [], [], []
+    for axis in (2, 1):
+        if axis == 2:
+            d0, d1 = d[:, :, :-1], d[:, :, 1:]
+            cr = (pos[:, :, :-1] != pos[:, :, 1:]) & win[:, :, :-1] & win[:, :, 1:]
         else:
-            pts.append(np.stack([c, r + t], 1))
-    p = np.concatenate(pts).astype(np.float32)
-    if len(p) < 6:
-        return math.nan, math.nan
-    (ce, re), _, _ = cv2.fitEllipseDirect(p)
-    return ce, re
+            d0, d1 = d[:, :-1, :], d[:, 1:, :]
+            cr = (pos[:, :-1, :] != pos[:, 1:, :]) & win[:, :-1, :] & win[:, 1:, :]
+        g, r, c = np.nonzero(cr)
+        a0, a1 = d0[g, r, c], d1[g, r, c]
+        t = a0 / (a0 - a1)
+        if axis == 2:
+            px.append(c + t)
+            py.append(r.astype(np.float64))
+        else:
+            px.append(c.astype(np.float64))
+            py.append(r + t)
+        grp.append(g)
+    px, py, grp = np.concatenate(px), np.concatenate(py), np.concatenate(grp)
+    return _ellipse_fit_batch(px, py, grp, k, xc, yc, np.maximum(a, 1.0))
+
+
+_SIZES = np.concatenate([np.arange(12, 64, 4), np.arange(64, 128, 8), np.arange(128, 256, 16),
+                         np.arange(256, 1025, 32)])
 
 
 def detect_targets(image, polarity="bright", min_diameter_px=5.0, max_diameter_px=60.0,
-                   min_snr=8.0, min_contrast=0.03, min_axis_ratio=0.3, with_ellipse=True):
+                   min_snr=8.0, min_contrast=0.03, min_axis_ratio=0.3, with_ellipse=True,
+                   fill_range=(0.8, 1.2)):
     """Detect circular targets in a photo (grey or colour array, any depth).
 
     ``polarity``: ``bright`` (retro-reflective, seed 4.1.2), ``dark``
     (printed dots) or ``auto`` (both tried, the one giving more targets
-    kept).  ``min_contrast`` is a fraction of the full scale.
+    kept).  ``min_contrast`` is a fraction of the full scale: raise it
+    (e.g. 0.15) for retro-reflective targets on texture, the fast path.
     Returns a :class:`TargetSet` sorted by row then column.
     """
     img = to_gray(image)
     if polarity == "auto":
         sets = [detect_targets(img, p, min_diameter_px, max_diameter_px, min_snr, min_contrast,
-                               min_axis_ratio, with_ellipse) for p in ("bright", "dark")]
+                               min_axis_ratio, with_ellipse, fill_range)
+                for p in ("bright", "dark")]
         return max(sets, key=lambda s: int(s.size_ok.sum()))
     if polarity not in ("bright", "dark"):
         raise ValueError("polarity must be bright, dark or auto, not %r" % (polarity,))
     fs = full_scale(img)
-    boxes, shading = find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr,
-                            min_contrast)
-    rows = []
-    sign = -1.0 if polarity == "dark" else 1.0
+    boxes, shading, _ = find_candidates(img, polarity, min_diameter_px, max_diameter_px,
+                                        min_snr, min_contrast)
     quantum = 1.0 if img.dtype.kind in "ui" else 1e-9
-    for (c0, r0, c1, r1, bc0, br0, bc1, br1), shade in zip(boxes, shading):
-        patch = img[r0:r1, c0:c1].astype(np.float32)
-        if sign < 0:
-            patch = -patch
-        out = refine(patch, c0, r0, min_diameter_px=min_diameter_px,
-                     max_diameter_px=max_diameter_px, min_snr=min_snr,
-                     min_contrast=min_contrast * fs, min_axis_ratio=min_axis_ratio,
-                     with_ellipse=with_ellipse,
-                     inner=(bc0 - c0, br0 - r0, bc1 - c0, br1 - r0), shading=shade,
-                     quantum=quantum)
-        rows.extend(out)
-    ts = TargetSet.from_rows(rows, polarity)
+    p = dict(min_diameter_px=min_diameter_px, max_diameter_px=max_diameter_px,
+             min_snr=min_snr, min_contrast=min_contrast * fs, min_axis_ratio=min_axis_ratio,
+             fill_range=fill_range, with_ellipse=with_ellipse)
+    h, w = img.shape
+    rows = []
+    if len(boxes):
+        need = np.maximum(boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1])
+        s_all = _SIZES[np.minimum(np.searchsorted(_SIZES, need), len(_SIZES) - 1)]
+        s_all = np.minimum(s_all, min(h, w))
+        cx = (boxes[:, 4] + boxes[:, 6]) / 2.0
+        cy = (boxes[:, 5] + boxes[:, 7]) / 2.0
+        for s in np.unique(s_all):
+            ii = np.nonzero(s_all == s)[0]
+            wc0 = np.clip(np.round(cx[ii] - s / 2.0).astype(int), 0, w - s)
+            wr0 = np.clip(np.round(cy[ii] - s / 2.0).astype(int), 0, h - s)
+            inner = np.stack([boxes[ii, 4] - wc0, boxes[ii, 5] - wr0, boxes[ii, 6] - wc0,
+                              boxes[ii, 7] - wr0], 1)
+            inner = np.clip(inner, 0, s)
+            chunk = max(1, int(3e6 // (s * s)))
+            for j in range(0, len(ii), chunk):
+                sl = slice(j, j + chunk)
+                rows.append(_refine_stack(img, wc0[sl], wr0[sl], int(s), inner[sl],
+                                          shading[ii[sl]], polarity == "dark", quantum, p))
+    rows = np.concatenate(rows) if rows else np.zeros((0, len(FIELDS)))
+    ts = TargetSet.from_rows(list(rows), polarity)
     if polarity == "dark" and len(ts):
         ts.background = -ts.background
-    if len(ts):
+    if len(ts) > 1:
         # a target found from two overlapping windows is kept once
+        from scipy.spatial import cKDTree
         order = np.lexsort((ts.col, ts.row))
         ts = ts.select(order)
-        keep = np.ones(len(ts), bool)
         pts = np.stack([ts.col, ts.row], 1)
-        for i in range(len(ts)):
-            if keep[i]:
-                d = np.hypot(*(pts[i + 1:] - pts[i]).T)
-                keep[i + 1:][d < 0.5 * ts.minor[i]] = False
+        pairs = cKDTree(pts).query_pairs(0.5 * float(ts.minor.max()), output_type="ndarray")
+        keep = np.ones(len(ts), bool)
+        if len(pairs):
+            d = np.hypot(*(pts[pairs[:, 0]] - pts[pairs[:, 1]]).T)
+            i, j = np.minimum(pairs[:, 0], pairs[:, 1]), np.maximum(pairs[:, 0], pairs[:, 1])
+            close = d < 0.5 * ts.minor[i]
+            for ii, jj in sorted(zip(i[close], j[close])):
+                if keep[ii]:
+                    keep[jj] = False
         ts = ts.select(keep)
     return ts

@@ -18,8 +18,11 @@
    re-intersected from its supporting rays and checked again (three times).
 4. *Selection*: hypotheses are ranked by their number of rays (then by
    RMS misfit).  A hypothesis is accepted when it shares no detection with
-   a stronger accepted one; when two different points of equal strength
-   claim the same detection both are flagged and left out.  A point needs
+   a better accepted one; a hypothesis whose detections belong to two
+   accepted points is explained by them (each detection images one target);
+   when two different points claim the same detections, with the same
+   number of stations and fits not significantly different (F test), both
+   are flagged and left out.  A point needs
    ≥ 3 rays, or 2 rays when it projects into no other oriented photo (a
    2-ray point that another photo should see but does not is rejected).
 
@@ -29,6 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.spatial import cKDTree
+from scipy.stats import f as f_dist
 
 from ..adjustment import adjust
 from ..camera_model import Camera, correct, distort
@@ -144,7 +148,7 @@ def _intersect(centres, dirs):
 
 def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
                   min_baseline_ratio=0.05, depth_margin=2.0, max_hypotheses=200000,
-                  name_format="U%04d"):
+                  noise_floor_px=0.02, alpha=1e-3, name_format="U%04d"):
     """Match uncoded detections across oriented photos.
 
     ``detections``: list (per image) of (n_k, 2) arrays of pixel positions
@@ -172,6 +176,18 @@ def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
             depth[k] = dd.min() / depth_margin, dd.max() * depth_margin
     ang_tol = np.array([tol_px * cams[k].pixel_size_mm / intr[k][0] for k in range(n_img)])
 
+    # camera stations: photos taken from (nearly) the same place add no
+    # epipolar geometry and count once as independent confirmation
+    dscene = np.nanmedian(depth[:, 1]) / depth_margin if len(cp) else 1.0
+    station = -np.ones(n_img, int)
+    for k in np.flatnonzero(ok_img):
+        for s_ in range(k):
+            if station[s_] >= 0 and np.linalg.norm(eo[k, :3] - eo[s_, :3]) < \
+                    min_baseline_ratio * dscene:
+                station[k] = station[s_]
+                break
+        else:
+            station[k] = k
     # ---- 2. hypotheses from epipolar candidates of photo pairs
     seeds = []
     oriented = np.flatnonzero(ok_img)
@@ -179,10 +195,10 @@ def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
         for j in oriented[ii + 1:]:
             if not len(rays[i]) or not len(rays[j]):
                 continue
+            if station[i] == station[j] or not np.isfinite(depth[i, 0]):
+                continue                       # same station: no epipolar geometry
             base = eo[j, :3] - eo[i, :3]
             bl = np.linalg.norm(base)
-            if not np.isfinite(depth[i, 0]) or bl < min_baseline_ratio * depth_margin * depth[i, 0]:
-                continue                       # same station: no epipolar geometry
             nrm = np.cross(rays[i], base / bl)
             nn = np.linalg.norm(nrm, axis=1)
             nrm /= np.maximum(nn, 1e-12)[:, None]
@@ -246,12 +262,18 @@ def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
         key = tuple(member[m])
         if key not in uniq or rms[m] < rms[uniq[key]]:
             uniq[key] = m
-    cand = sorted(uniq.values(), key=lambda m: (-nray[m], rms[m]))
+    floor = max(orientation.rms_px, noise_floor_px)
+    nsta = np.array([len({station[k] for k in np.flatnonzero(member[m] >= 0)})
+                     for m in range(len(x))])
+    fit = np.maximum(rms, floor)
+    cand = sorted(uniq.values(), key=lambda m: (-nsta[m], fit[m], -nray[m]))
     claimed = {}                  # (k, det) -> accepted index
     accepted, ambiguous = [], set()
     flagged = []
     for m in cand:
         mem = [(k, int(member[m, k])) for k in oriented if member[m, k] >= 0]
+        if nsta[m] < 2:
+            continue
         if nray[m] < 3 and expected[m] > nray[m]:
             continue              # a 2-ray point that another photo should see: not trusted
         rivals = {claimed[d] for d in mem if d in claimed}
@@ -260,9 +282,18 @@ def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
             for d in mem:
                 claimed[d] = m
             continue
+        same = {r for r in rivals if np.linalg.norm(x[m] - x[r])
+                < 2 * tol_px * _gsd(x[r], oriented, cams, intr, eo)}
+        if same or len(rivals) > 1:
+            continue              # a variant of an accepted point, or explained by two
         for r in rivals:
-            same = np.linalg.norm(x[m] - x[r]) < 2 * tol_px * _gsd(x[r], oriented, cams, intr, eo)
-            if not same and nray[m] == nray[r] and r not in ambiguous:
+            if nsta[m] < nsta[r]:
+                continue          # a weaker one
+            # significantly worse fit (F test on the misfit variances)?
+            f_crit = f_dist.ppf(1 - alpha, 2 * nray[m] - 3, 2 * nray[r] - 3)
+            if (fit[m] / fit[r]) ** 2 > f_crit:
+                continue
+            if r not in ambiguous:
                 ambiguous.add(r)
                 flagged.append(dict(kind="point", rays=int(nray[r]),
                                     members=[(int(k), int(d)) for k, d in

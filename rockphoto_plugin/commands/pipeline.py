@@ -1,0 +1,68 @@
+"""``pipeline``: photos → detect → identify codes → scale bars → orient from
+the coded targets → match the uncoded targets → bundle adjustment."""
+import sys
+
+from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
+from rockphoto_plugin.core.datum import DATUMS
+from rockphoto_plugin.core.errors import AdjustmentError, InputError
+
+
+def add_parser(sub):
+    p = sub.add_parser("pipeline", help="photos to coordinates: detect, identify, match, adjust",
+                       description="Detects and decodes targets, orients the photos from the "
+                                   "coded targets, matches the uncoded ones and adjusts; writes "
+                                   "the adjust output folder plus observations.csv, "
+                                   "scalebars.csv and matching.json.")
+    p.add_argument("--images", required=True,
+                   help="images CSV (image,camera,path; paths relative to its folder)")
+    p.add_argument("--cameras", required=True, help="cameras CSV (starting values)")
+    p.add_argument("--scalebars", help="scale bars CSV (from,to,length_m,sigma_m)")
+    p.add_argument("--bars-library", help="bar library CSV (bar,from_id,to_id,length_m,sigma_m)"
+                                          ": bars whose coded targets are found are used")
+    p.add_argument("--control", help="control points CSV (target,X,Y,Z,sX,sY,sZ)")
+    p.add_argument("--polarity", choices=("bright", "dark", "auto"), default="bright")
+    p.add_argument("--codes", default="ring12",
+                   help="coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated)")
+    p.add_argument("--min-diameter-px", type=float, default=5.0)
+    p.add_argument("--max-diameter-px", type=float, default=60.0)
+    p.add_argument("--centre", choices=("centroid", "ellipse"), default="ellipse")
+    p.add_argument("--datum", choices=DATUMS)
+    p.add_argument("--calib", default=DEFAULT_CALIB, help="free interior parameters (as adjust)")
+    p.add_argument("--sigma-floor-px", type=float, default=0.02,
+                   help="lower bound of the detector's sigma per observation (default 0.02)")
+    p.add_argument("--match-tol-px", type=float,
+                   help="matching tolerance (default: from the coded orientation's RMS)")
+    p.add_argument("--no-reject", action="store_true", help="report blunders, do not reject")
+    p.add_argument("--out", required=True, help="output folder")
+    p.set_defaults(func=run)
+
+
+def run(args):
+    from rockphoto_plugin.commands.adjust import print_summary
+    from rockphoto_plugin.core.pipeline import run_pipeline
+    codes = [c.strip().lower() for c in args.codes.split(",") if c.strip()]
+    for c in codes:
+        if c not in ("ring12", "ring14") and not c.startswith("aruco"):
+            raise InputError("unknown code family '%s' (ring12, ring14, aruco)" % c,
+                             field="--codes")
+    if not args.sigma_floor_px > 0:
+        raise InputError("must be positive", field="--sigma-floor-px")
+    try:
+        s = run_pipeline(args.images, args.cameras, args.out, scalebars=args.scalebars,
+                         bars_library=args.bars_library, control=args.control,
+                         polarity=args.polarity, codes=tuple(codes),
+                         min_diameter_px=args.min_diameter_px,
+                         max_diameter_px=args.max_diameter_px, centre=args.centre,
+                         datum=args.datum, calib=args.calib,
+                         sigma_floor_px=args.sigma_floor_px, tol_px=args.match_tol_px,
+                         reject=not args.no_reject, feedback=print)
+    except AdjustmentError as exc:
+        print("rockphoto: pipeline failed: %s" % exc, file=sys.stderr)
+        return 3
+    m = s["matching"]
+    print("matching: %d uncoded targets from %d of %d detections (rays per target %s), "
+          "%d ambiguous point(s) and %d ambiguous ray(s) left out, tolerance %.2f px"
+          % (m["tracks"], m["matched_detections"], m["uncoded_detections"],
+             m["rays_per_track"], m["ambiguous_points"], m["ambiguous_rays"], m["tol_px"]))
+    print_summary(s)
+    return 0

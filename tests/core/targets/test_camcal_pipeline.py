@@ -1,0 +1,63 @@
+"""Real photos (DBAT camcal, 21 photos of a PhotoModeler calibration sheet):
+our detection plus the bundle adjustment with the four fixed control points
+1001–1004 against DBAT's sigma0 0.16148 px.  Skipped when
+``../shared/datasets`` is absent; nothing is copied into the repository.
+
+Correspondence here is BY NEAREST PHOTOMODELER MARK (within 2 px), not by
+our matching: PhotoModeler's coded targets are not our ring codes and its
+square sheet has a four-fold symmetry, so this test checks only the
+centring of our detector (our centres replace PhotoModeler's in DBAT's
+own network), not the identification."""
+import csv
+import os
+import sys
+
+import numpy as np
+import pytest
+from scipy.spatial import cKDTree
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+import dbat_data  # noqa: E402
+
+from rockphoto_plugin.core.jobs import run_adjust  # noqa: E402
+from rockphoto_plugin.core.photos import read_photo  # noqa: E402
+from rockphoto_plugin.core.targets.detection import detect_targets  # noqa: E402
+
+pytestmark = pytest.mark.skipif(dbat_data.data_root() is None,
+                                reason="DBAT data not found in ../shared/datasets/dbat")
+DBAT_SIGMA0_PX = 0.16148
+
+
+def test_camcal_detection_nearest_mark_reproduces_dbat_sigma0(tmp_path):
+    files = dbat_data.write_camcal(str(tmp_path))
+    root = dbat_data.data_root()
+    paths = {os.path.splitext(os.path.basename(r[1]))[0]: os.path.join(os.path.dirname(root), r[1])
+             for r in dbat_data._table(os.path.join(root, "script", "camcaldemo", "images",
+                                                    "images.txt"))}
+    with open(files["observations"], newline="") as fh:
+        marks = list(csv.DictReader(fh))
+    rows, found = [], 0
+    for img in sorted({m["image"] for m in marks}):
+        ts = detect_targets(read_photo(paths[img]).gray, "dark", max_diameter_px=80)
+        col = np.where(np.isfinite(ts.col_ellipse), ts.col_ellipse, ts.col)
+        row = np.where(np.isfinite(ts.row_ellipse), ts.row_ellipse, ts.row)
+        tree = cKDTree(np.stack([col, row], 1))
+        for m in (m for m in marks if m["image"] == img):
+            # PhotoModeler's origin is the top-left pixel's corner: −0.5 px in ours
+            d, j = tree.query((float(m["col_px"]) - 0.5, float(m["row_px"]) - 0.5),
+                              distance_upper_bound=2.0)
+            if np.isfinite(d):
+                found += 1
+                rows.append((img, m["target"], col[j] + 0.5, row[j] + 0.5))
+    with open(files["observations"], "w", newline="") as fh:
+        fh.write("image,target,col_px,row_px,sigma_px\n")
+        for r in rows:
+            fh.write("%s,%s,%.4f,%.4f,0.1\n" % r)
+    s = run_adjust(files["cameras"], files["images"], files["observations"], str(tmp_path / "o"),
+                   control=files["control"], datum="control", calib="c,xp,yp,k1,k2,k3,p1,p2,b1",
+                   sigma_px=0.1, reject=False)
+    print("camcal: %d of %d PhotoModeler marks found; sigma0 %.5f px (DBAT %.5f), "
+          "redundancy %d" % (found, len(marks), s["sigma0_px"], DBAT_SIGMA0_PX,
+                             s["redundancy"]))
+    assert found >= 0.95 * len(marks)
+    assert abs(s["sigma0_px"] / DBAT_SIGMA0_PX - 1) < 0.10, s["sigma0_px"]
