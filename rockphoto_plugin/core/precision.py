@@ -64,15 +64,10 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     #     Q_pc = −E Q_cc, accumulated over pairs of observations of a point
     e = stc.elim
     g = np.matmul(binv[stc.e_blk], np.swapaxes(nrm.w_cp, 1, 2))          # (n_e, 3, W)
-    r_o = np.zeros_like(g)
-    starts = stc.pairb_starts
-    for g0, g1 in _chunks(starts, len(stc.pairb_a), chunk_pairs):
-        p0 = starts[g0]
-        p1 = starts[g1] if g1 < len(starts) else len(stc.pairb_a)
-        sa, so = stc.pairb_a[p0:p1], stc.pairb_b[p0:p1]
-        qso = q_cc[stc.e_cols[sa][:, :, None], stc.e_cols[so][:, None, :]]
-        h = np.matmul(g[sa], qso)
-        r_o[so[starts[g0:g1] - p0]] = np.add.reduceat(h, starts[g0:g1] - p0, axis=0)
+    if _dense_is_cheaper(stc, lay):
+        r_o = _e_q_dense(stc, lay, g, q_cc)
+    else:
+        r_o = _e_q_pairs(stc, g, q_cc, chunk_pairs)
     q_pp = binv.copy()
     if len(e):
         q_pp += _sum_by(stc.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)), n_blk)
@@ -135,6 +130,52 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     sxyz = float(np.sqrt((sx ** 2 + sy ** 2 + sz ** 2) / 3.0))
     return Precision(float(sigma0), int(redundancy), point_cov, interior_cov, eo_sigma, rnum,
                      (float(sx), float(sy), float(sz), sxyz), corr)
+
+
+def _dense_is_cheaper(stc, lay):
+    """Pairs of observations cost ~W² gathered numbers each, at memory speed;
+    the dense product E·Q_cc costs 3·n_points·n_red² at BLAS speed.  Networks
+    where every target is in many photos are faster dense."""
+    w = stc.width
+    pairs = len(stc.pairb_a) * w * w * 3 / 1.5e8
+    dense = 3.0 * lay.n_blocks * lay.n_red ** 2 / 8e9
+    return dense < pairs
+
+
+def _e_q_pairs(stc, g, q_cc, chunk_pairs):
+    """(E Q_cc)[point of o, cols of o] for every eliminated observation o,
+    summed over the pairs (s, o) of observations of the same point."""
+    r_o = np.zeros_like(g)
+    starts = stc.pairb_starts
+    for g0, g1 in _chunks(starts, len(stc.pairb_a), chunk_pairs):
+        p0 = starts[g0]
+        p1 = starts[g1] if g1 < len(starts) else len(stc.pairb_a)
+        sa, so = stc.pairb_a[p0:p1], stc.pairb_b[p0:p1]
+        qso = q_cc[stc.e_cols[sa][:, :, None], stc.e_cols[so][:, None, :]]
+        h = np.matmul(g[sa], qso)
+        r_o[so[starts[g0:g1] - p0]] = np.add.reduceat(h, starts[g0:g1] - p0, axis=0)
+    return r_o
+
+
+def _e_q_dense(stc, lay, g, q_cc, chunk_blocks=3000):
+    """The same as :func:`_e_q_pairs` through the dense product E·Q_cc,
+    block chunk by block chunk."""
+    r_o = np.zeros_like(g)
+    n_red = lay.n_red
+    starts = np.searchsorted(stc.e_blk, np.arange(0, lay.n_blocks + chunk_blocks, chunk_blocks))
+    for c, b0 in enumerate(range(0, lay.n_blocks, chunk_blocks)):
+        nb = min(chunk_blocks, lay.n_blocks - b0)
+        o0, o1 = starts[c], starts[c + 1]
+        if o1 == o0:
+            continue
+        loc = stc.e_blk[o0:o1] - b0
+        rows = (3 * loc)[:, None, None] + np.arange(3)[None, :, None]
+        flat = (rows * n_red + stc.e_cols[o0:o1][:, None, :]).ravel()
+        e = np.bincount(flat, weights=g[o0:o1].ravel(), minlength=3 * nb * n_red)
+        z = (e.reshape(3 * nb, n_red) @ q_cc).reshape(nb, 3, n_red)
+        r_o[o0:o1] = z[loc[:, None, None], np.arange(3)[None, :, None],
+                       stc.e_cols[o0:o1][:, None, :]]
+    return r_o
 
 
 def _abat(a, b):

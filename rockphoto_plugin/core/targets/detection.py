@@ -442,6 +442,15 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
     res -= c32[:, 1, None, None] * xg[None, None, :]
     res -= c32[:, 2, None, None] * xg[None, :, None]
     sh = shading.astype(np.float32)
+    if negate and p.get("local_shading", True):
+        # dark targets on a printed sheet: the uniform paper around each
+        # target shows the illumination itself, and its border plane gives
+        # the local relative gradient (steeper than the large-scale estimate
+        # allows, e.g. a desk lamp)
+        lvl = coef[:, 0]
+        okp = lvl < -10 * noise                       # negated: paper level < 0
+        rel = np.where(okp[:, None], coef[:, 1:] / np.where(okp, lvl, -1.0)[:, None], 0.0)
+        sh = np.where(np.abs(rel) < 0.02, rel, 0.0).astype(np.float32)
     if np.any(sh):
         # illumination is multiplicative: the relative gradient of the
         # large-scale background (vignetting, flash hot-spot) is divided out
