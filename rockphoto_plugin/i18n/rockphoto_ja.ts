@@ -469,6 +469,94 @@
     </message>
 </context>
 <context>
+    <name>PipelineAlgorithm</name>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="50"/>
+        <source>Photos to coordinates (detect, match, adjust)</source>
+        <translation>写真から座標へ（検出・対応付け・調整）</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="53"/>
+        <source>Photogrammetry</source>
+        <translation type="unfinished">写真測量</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="59"/>
+        <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
+        <translation>写真中の標点を検出・解読し、コード標点から基準尺ライブラリの基準尺を見つけ、コード標点で写真を標定し、コードなし標点を写真間で対応付けて、バンドル調整を実行します。</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="59"/>
+        <source>Writes the adjust output folder plus observations.csv, scalebars.csv and matching.json (matching statistics and the ambiguous cases left out).</source>
+        <translation>調整結果フォルダに加えて observations.csv、scalebars.csv、matching.json（対応付けの統計と除外した曖昧な対応）を書き出します。</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="70"/>
+        <source>Images file (CSV: image,camera,path)</source>
+        <translation>画像ファイル（CSV: image,camera,path）</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="72"/>
+        <source>Cameras file (CSV)</source>
+        <translation type="unfinished">カメラファイル (CSV)</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="74"/>
+        <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
+        <translation>基準尺ライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="77"/>
+        <source>Scale bars file (CSV)</source>
+        <translation type="unfinished">スケールバーファイル (CSV)</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="79"/>
+        <source>Control points file (CSV)</source>
+        <translation type="unfinished">基準点ファイル (CSV)</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="81"/>
+        <source>Target polarity</source>
+        <translation type="unfinished">ターゲットの明暗</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="84"/>
+        <source>Coded target families</source>
+        <translation type="unfinished">コードターゲットの種類</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="86"/>
+        <source>Free interior parameters</source>
+        <translation type="unfinished">推定する内部標定要素</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="88"/>
+        <source>Output folder</source>
+        <translation type="unfinished">出力フォルダ</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="90"/>
+        <source>sigma0 (px)</source>
+        <translation>sigma0（画素）</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="91"/>
+        <source>sigma XYZ (m)</source>
+        <translation>sigma XYZ（m）</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="92"/>
+        <source>Uncoded targets matched</source>
+        <translation>対応付けたコードなし標点</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="105"/>
+        <source>No output folder given</source>
+        <translation type="unfinished">出力フォルダが指定されていません</translation>
+    </message>
+</context>
+<context>
     <name>PlanAlgorithm</name>
     <message>
         <location filename="../processing/plan_algorithm.py" line="34"/>

@@ -43,6 +43,7 @@ class RockPhotoProvider(QgsProcessingProvider):
             TsCheckAlgorithm,
         )
         from rockphoto_plugin.processing.detect_algorithm import DetectAlgorithm
+        from rockphoto_plugin.processing.pipeline_algorithm import PipelineAlgorithm
         from rockphoto_plugin.processing.plan_algorithm import PlanAlgorithm
 
         self.addAlgorithm(AdjustAlgorithm())
@@ -51,6 +52,7 @@ class RockPhotoProvider(QgsProcessingProvider):
         self.addAlgorithm(ForecastAlgorithm())
         self.addAlgorithm(TsCheckAlgorithm())
         self.addAlgorithm(DetectAlgorithm())
+        self.addAlgorithm(PipelineAlgorithm())
 
 
 def register_provider():

@@ -103,3 +103,15 @@ def max_distance_error(adjusted, truth):
             d_true = np.linalg.norm(truth[a] - truth[b])
             worst = max(worst, abs(d_adj - d_true))
     return worst
+
+
+def run_algorithm(algorithm_id, parameters, context=None):
+    """processing.run with a context on the current project and a feedback."""
+    import processing
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback, QgsProject
+
+    if context is None:
+        context = QgsProcessingContext()
+        context.setProject(QgsProject.instance())
+    return processing.run(algorithm_id, parameters, context=context,
+                          feedback=QgsProcessingFeedback())

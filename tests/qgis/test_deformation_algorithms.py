@@ -9,21 +9,11 @@ import os
 
 import numpy as np
 import pytest
+from rockphoto_qgis_helpers import run_algorithm
 
 from test_qgis_process import QGIS_PROCESS, qgis_process_env, run  # noqa: F401
 
 BLOCK = ["T01", "T02", "T09", "T10"]
-
-
-def run_algorithm(algorithm_id, parameters, context=None):
-    import processing
-    from qgis.core import QgsProcessingContext, QgsProcessingFeedback, QgsProject
-
-    if context is None:
-        context = QgsProcessingContext()
-        context.setProject(QgsProject.instance())
-    return processing.run(algorithm_id, parameters, context=context,
-                          feedback=QgsProcessingFeedback())
 
 
 @pytest.fixture

@@ -6,7 +6,8 @@ import pytest
 from rockphoto_qgis_helpers import PLUGIN_DIR, process_deferred_deletes
 
 ALGORITHM_IDS = ["rockphoto:adjust", "rockphoto:compare", "rockphoto:detect",
-                 "rockphoto:forecast", "rockphoto:plan", "rockphoto:tscheck"]
+                 "rockphoto:forecast", "rockphoto:pipeline", "rockphoto:plan",
+                 "rockphoto:tscheck"]
 REQUIRED_METADATA = ["name", "description", "version", "qgisMinimumVersion", "author",
                      "email", "about", "tracker", "repository"]
 

@@ -334,13 +334,18 @@ def _group_median(vals, grp, k):
 
 
 def _ellipse_fit_batch(px, py, grp, k, cx, cy, scale):
-    """Centres of direct least-squares ellipses (Halir & Flusser) through
-    the points (px, py) of each group, batched; NaN where no ellipse."""
+    """Direct least-squares ellipses (Halir & Flusser) through the points
+    (px, py) of each group, batched: centres (x, y), semi-axes (a >= b) and
+    the major axis direction; NaN where no ellipse."""
     out_x = np.full(k, np.nan)
     out_y = np.full(k, np.nan)
+    out_a = np.full(k, np.nan)
+    out_b = np.full(k, np.nan)
+    out_t = np.full(k, np.nan)
+    fail = (out_x, out_y, out_a, out_b, out_t)
     cnt = np.bincount(grp, minlength=k)
     if len(px) == 0:
-        return out_x, out_y
+        return fail
     sc = scale[grp]
     x = (px - cx[grp]) / sc
     y = (py - cy[grp]) / sc
@@ -366,7 +371,7 @@ def _ellipse_fit_batch(px, py, grp, k, cx, cy, scale):
     ok = (cnt >= 6)
     ok &= np.abs(np.linalg.det(s3)) > 1e-12 * np.maximum(cnt, 1) ** 3
     if not ok.any():
-        return out_x, out_y
+        return fail
     s1, s2, s3 = s1[ok], s2[ok], s3[ok]
     t = -np.linalg.solve(s3, np.transpose(s2, (0, 2, 1)))
     mm = s1 + s2 @ t
@@ -374,7 +379,7 @@ def _ellipse_fit_batch(px, py, grp, k, cx, cy, scale):
     try:
         ev, vec = np.linalg.eig(m2)
     except np.linalg.LinAlgError:
-        return out_x, out_y
+        return fail
     vec = np.real(vec)
     cond = 4 * vec[:, 0, :] * vec[:, 2, :] - vec[:, 1, :] ** 2
     j = np.argmax(cond, 1)
@@ -387,11 +392,71 @@ def _ellipse_fit_batch(px, py, grp, k, cx, cy, scale):
     with np.errstate(divide="ignore", invalid="ignore"):
         x0 = (2 * C * D - B * E) / den
         y0 = (2 * A * E - B * D) / den
+    F = a2[:, 2]
+    with np.errstate(invalid="ignore"):
+        fc = F + 0.5 * (D * x0 + E * y0)                     # conic value at the centre
+        tr = A + C
+        dd = np.sqrt(np.maximum((A - C) ** 2 + B * B, 0.0))
+        l1, l2 = 0.5 * (tr - dd), 0.5 * (tr + dd)           # |l1| <= |l2| when A, C > 0
+        sa = np.sqrt(-fc / l1)
+        sb = np.sqrt(-fc / l2)
+        th = 0.5 * np.arctan2(B, A - C) + 0.5 * np.pi      # direction of the major axis
     good &= np.isfinite(x0) & np.isfinite(y0) & (np.hypot(x0, y0) < 1.0)
+    good &= np.isfinite(sa) & np.isfinite(sb)
     kk = np.nonzero(ok)[0][good]
     out_x[kk] = cx[kk] + scale[kk] * x0[good]
     out_y[kk] = cy[kk] + scale[kk] * y0[good]
-    return out_x, out_y
+    out_a[kk] = scale[kk] * np.maximum(sa, sb)[good]
+    out_b[kk] = scale[kk] * np.minimum(sa, sb)[good]
+    out_t[kk] = np.where(sa >= sb, th, th - 0.5 * np.pi)[good]
+    return out_x, out_y, out_a, out_b, out_t
+
+
+def _ring_plane(res, ring, xc, yc, noise, allow):
+    """Local background of each window from the pixels of the ring just
+    outside the target: their median, or a robust plane through them where
+    its slope is significant (> 4 sigma of the pixel ``noise``) in a window
+    with other objects (``allow``): the border plane was pulled by a code
+    ring or a neighbour under the window border.
+    Returns the level at (xc, yc) and the map."""
+    k, s, _ = res.shape
+    gi, fi = np.nonzero(ring.reshape(k, -1))
+    vals = res.reshape(k, -1)[gi, fi].astype(np.float64)
+    med, cnt = _group_median(vals, gi, k)
+    med = np.where(cnt >= 8, med, 0.0)
+    level = med.copy()
+    gx = np.zeros(k)
+    gy = np.zeros(k)
+    if len(vals):
+        dev = np.abs(vals - med[gi])
+        mad, _ = _group_median(dev, gi, k)
+        w = (dev <= 3 * 1.4826 * np.nan_to_num(mad)[gi] + 1e-9).astype(np.float64)
+        x = (fi % s) - xc[gi]
+        y = (fi // s) - yc[gi]
+
+        def bc(wt):
+            return np.bincount(gi, weights=wt, minlength=k)
+        sw, sx, sy = bc(w), bc(w * x), bc(w * y)
+        sxx, sxy, syy = bc(w * x * x), bc(w * x * y), bc(w * y * y)
+        sv, sxv, syv = bc(w * vals), bc(w * x * vals), bc(w * y * vals)
+        N = np.stack([np.stack([sw, sx, sy], 1), np.stack([sx, sxx, sxy], 1),
+                      np.stack([sy, sxy, syy], 1)], 1)
+        rhs = np.stack([sv, sxv, syv], 1)
+        det = np.linalg.det(N)
+        okp = (sw >= 12) & (np.abs(det) > 1e-6 * np.maximum(sw, 1) ** 3)
+        if okp.any():
+            sol = np.linalg.solve(N[okp], rhs[okp][..., None])[..., 0]
+            cov = np.linalg.inv(N[okp])
+            sgx = noise[okp] * np.sqrt(np.maximum(cov[:, 1, 1], 0))
+            sgy = noise[okp] * np.sqrt(np.maximum(cov[:, 2, 2], 0))
+            sig = ((np.abs(sol[:, 1]) > 4 * sgx) | (np.abs(sol[:, 2]) > 4 * sgy)) & allow[okp]
+            kk = np.nonzero(okp)[0][sig]
+            level[kk], gx[kk], gy[kk] = sol[sig, 0], sol[sig, 1], sol[sig, 2]
+    ar = np.arange(s, dtype=np.float32)
+    offmap = (level.astype(np.float32)[:, None, None]
+              + gx.astype(np.float32)[:, None, None] * (ar[None, None, :] - xc.astype(np.float32)[:, None, None])
+              + gy.astype(np.float32)[:, None, None] * (ar[None, :, None] - yc.astype(np.float32)[:, None, None]))
+    return level, offmap
 
 
 def _border_index(s, k=2):
@@ -523,6 +588,10 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
     gap = int(0.45 * s) + 3
     d_oth = None
     if len(anyo):
+        # (distances to this target's own blob: pixels nearer to it than to
+        # the other objects stay in, e.g. the gap of a tilted coded target)
+        d_own = _untall(cv2.distanceTransform(_tall((~mask[anyo]).view(np.uint8), gap, 1),
+                                              cv2.DIST_C, 3), len(anyo), s, gap)
         d_oth = np.full((k, s, s), 1e9, np.float32)
         d_oth[anyo] = _untall(cv2.distanceTransform(_tall((~other[anyo]).view(np.uint8), gap, 1),
                                                     cv2.DIST_C, 3), len(anyo), s, gap)
@@ -534,7 +603,7 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
     grow = np.minimum(3.0 * sblur + 1.5, 0.45 * s)
     incl = np.ones((k, s, s), bool)
     if d_oth is not None:
-        incl[anyo] = d_oth[anyo] > np.ceil(grow[anyo])[:, None, None]
+        incl[anyo] = (d_oth[anyo] > np.ceil(grow[anyo])[:, None, None]) | (d_oth[anyo] > d_own)
     ct, st = np.cos(theta).astype(np.float32), np.sin(theta).astype(np.float32)
     xc, yc = mx.copy(), my.copy()
     ag2 = (1.0 / (a + grow) ** 2).astype(np.float32)[:, None, None]
@@ -554,10 +623,11 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
         # (once: the window moves by a small fraction of a pixel)
         if it == 0:
             ring = (e2 > 1.0) & (e2 <= q2) & incl
-            gi, fi = np.nonzero(ring.reshape(k, -1))
-            off, cnt = _group_median(res.reshape(k, -1)[gi, fi], gi, k)
-            off = np.where(cnt >= 8, off, 0.0)
-        wts = (res - off.astype(np.float32)[:, None, None]) * win
+            has_other = np.zeros(k, bool)
+            has_other[anyo] = True
+            off, offmap = _ring_plane(res, ring, xc, yc, noise, has_other)
+            resl = res - offmap
+        wts = resl * win
         sw = wts.sum((1, 2), dtype=np.float64)
         good = sw > 0
         swg = np.where(good, sw, 1.0)
@@ -571,14 +641,22 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
     sigma = np.sqrt(0.5 * (sx * sx + sy * sy))
     ce = np.full(k, np.nan)
     re = np.full(k, np.nan)
+    # amplitude above the local background (the ring just outside the
+    # target), not above the border plane: a code ring under the window
+    # border lifts the plane
+    ampl = amp - off
     if p["with_ellipse"]:
-        ce, re = _edge_ellipse(res - off.astype(np.float32)[:, None, None],
-                               0.5 * (amp - off), win, xc, yc, a)
+        ce, re, ea, eb, et = _edge_ellipse(resl, 0.5 * ampl, win & near, xc, yc, a)
+        # the axes at the true half level, from the fitted ellipse
+        fit = np.isfinite(ea) & (ea < 2 * a + 2) & (eb > 0.3 * b)
+        a = np.where(fit, ea, a)
+        b = np.where(fit, eb, b)
+        theta = np.where(fit, np.arctan2(np.sin(2 * et), np.cos(2 * et)) / 2, theta)
     c0 = wc0.astype(np.float64)
     r0 = wr0.astype(np.float64)
-    bgl = coef[:, 0] + coef[:, 1] * (xc - half) + coef[:, 2] * (yc - half)
-    rows = np.stack([xc + c0, yc + r0, sigma, 2 * a, 2 * b, theta, amp, bgl, noise,
-                     amp / noise, fill, (2 * a >= p["min_diameter_px"]).astype(float),
+    bgl = coef[:, 0] + coef[:, 1] * (xc - half) + coef[:, 2] * (yc - half) + off
+    rows = np.stack([xc + c0, yc + r0, sigma, 2 * a, 2 * b, theta, ampl, bgl, noise,
+                     ampl / noise, fill, (2 * a >= p["min_diameter_px"]).astype(float),
                      ce + c0, re + r0], 1)
     return rows[good]
 

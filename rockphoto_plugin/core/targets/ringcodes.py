@@ -13,8 +13,9 @@ sector can never turn one valid code into another — it fails the check and
 the target is dropped, never guessed.
 
 The decoder samples the ring along ellipses derived from the dot's fitted
-ellipse (affine approximation of the perspective) and drops anything that
-fails one of its checks.
+ellipse (affine approximation of the perspective), reads each sector
+against the target's own two-class threshold and drops anything that fails
+one of its checks.
 """
 import math
 
@@ -140,6 +141,8 @@ def sheet_svg(path, kind, ids, dot_diameter_mm=10.0, page_mm=(210.0, 297.0), mar
 # ----------------------------------------------------------------------------- decoder
 
 SAMPLES_PER_SECTOR = 8
+#: scales of the dot's ellipse at which the ring is read
+SCALES = (1.0, 0.92, 1.1)
 
 
 def _sample_ring(img, col, row, a, b, theta, radii, m):
@@ -169,72 +172,122 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
     (index into targets, kind, id, word) for the targets that pass every
     check; a dot whose ring fails any check is not in the list.
 
+    The ring is sampled along ellipses scaled from the dot's fitted ellipse
+    (centre and axes of the edge fit where available), at five radii across
+    the code ring; each angular sample takes the brightest of them (robust
+    to the ring's radial placement under tilt and blur).  The sector
+    threshold is the two-class (Otsu) split of the sector means of this
+    target's own ring, so a thin, blurred, tilted ring is read at its own
+    contrast.
+
     Checks: the ring lies inside the photo; the dark gap and surround are
-    dark; every sector's central samples agree, at all three sampled radii,
-    and lie clearly (``min_margin`` × contrast) on one side of the threshold
-    halfway between the gap level and the dot level; the word is in the
-    family's table (even parity, aperiodic); exactly one family reads it.
+    dark; the on and off sectors are separated by at least a third of the
+    dot's contrast; every sector's central samples lie clearly
+    (``min_margin`` × separation) on one side of the threshold; every on/off
+    transition sits on a sector boundary of the family; the word is in the
+    family's table (even parity, aperiodic); exactly one family gives a
+    valid id, and every scale at which the ring reads gives the same id.
     """
     img = np.asarray(image, np.float32)
     if len(targets) == 0:
         return []
-    col, row = targets.col, targets.row
+    ce, re = targets.col_ellipse, targets.row_ellipse
+    fit = np.isfinite(ce) & np.isfinite(re)
+    col = np.where(fit, ce, targets.col)
+    row = np.where(fit, re, targets.row)
     a, b = targets.diameter / 2, targets.minor / 2
     theta = targets.angle
     dot = targets.background + targets.amplitude     # level of the dot
     results = {}
+    rmid = 0.5 * (RING_INNER + RING_OUTER)
+    wr = RING_OUTER - RING_INNER
+    radii = (1.5,) + tuple(rmid + f * wr for f in (-0.3, -0.15, 0.0, 0.15, 0.3)) + (
+        0.5 * (RING_OUTER + SURROUND),)
     for kind in kinds:
         n = KINDS[kind]
         m = n * SAMPLES_PER_SECTOR
-        rmid = 0.5 * (RING_INNER + RING_OUTER)
-        hw = 0.15 * (RING_OUTER - RING_INNER)
-        radii = (1.5, rmid - hw, rmid, rmid + hw, 0.5 * (RING_OUTER + SURROUND))
-        s = _sample_ring(img, col, row, a, b, theta, radii, m)
-        for i in range(len(targets)):
-            res = _read_one(s[i], dot[i], n, min_margin)
-            if res is not None:
-                results.setdefault(i, []).append((kind, res))
+        # the dot's half-level ellipse of a small blurred dot is a little
+        # small or large for the ring: the ring is also read at scales
+        # 0.92 and 1.1, and all valid readings must agree
+        reads = {}
+        for scale in SCALES:
+            s = _sample_ring(img, col, row, scale * a, scale * b, theta, radii, m)
+            for i in range(len(targets)):
+                w = _read_one(s[i], dot[i], n, min_margin)
+                ident = id_of_code(n, w) if w is not None else None
+                if ident is not None:
+                    reads.setdefault(i, set()).add((ident, canonical(w, n)))
+        for i, got in reads.items():
+            results.setdefault(i, []).append((kind, got))
     out = []
     for i, found in sorted(results.items()):
         if len(found) != 1:
-            continue                                  # two families read it: drop
-        kind, word = found[0]
-        ident = id_of_code(KINDS[kind], word)
-        if ident is not None:
-            out.append((i, kind, ident, canonical(word, KINDS[kind])))
+            continue                        # two families give valid ids: drop
+        kind, got = found[0]
+        if len(got) != 1:
+            continue                        # the scales disagree: drop
+        ident, word = next(iter(got))
+        out.append((i, kind, ident, word))
     return out
+
+
+def _otsu(values):
+    """Threshold of the best two-class split of a few values (None if the
+    values do not split into two non-empty classes)."""
+    v = np.sort(values)
+    best, thr = -1.0, None
+    for j in range(1, len(v)):
+        w0, w1 = j, len(v) - j
+        d = v[j:].mean() - v[:j].mean()
+        between = w0 * w1 * d * d
+        if between > best:
+            best, thr = between, 0.5 * (v[j - 1] + v[j])
+    return thr
 
 
 def _read_one(s, dot_level, n, min_margin, max_boundary_dev=2.0):
     if not np.all(np.isfinite(s)):
         return None
-    gap, ring, outer = s[0], s[1:4], s[4]
+    gap, ring, outer = s[0], s[1:-1], s[-1]
     dark = float(np.median(np.concatenate([gap, outer])))
     contrast = dot_level - dark
     if contrast <= 0:
         return None
-    thr = dark + 0.5 * contrast
-    # the gap and the surround must be dark everywhere
-    if np.max(gap) > dark + 0.35 * contrast or np.max(outer) > dark + 0.35 * contrast:
+    # the gap and the surround must be dark (the surround's outer samples
+    # may catch the blur of the ring's outer edge under strong tilt)
+    if np.max(gap) > dark + 0.35 * contrast:
         return None
+    if np.max(outer) > dark + 0.6 * contrast or np.percentile(outer, 90) > dark + 0.35 * contrast:
+        return None
+    prof = ring.max(axis=0)                 # brightest across the ring, per angle
     k = SAMPLES_PER_SECTOR
     best = None
     for phase in range(k):
-        r = np.roll(ring, -phase, axis=1).reshape(3, n, k)[:, :, 2:k - 2]  # central samples
-        lo, hi = r.min(axis=(0, 2)), r.max(axis=(0, 2))
-        on = lo > thr + min_margin * contrast
-        off = hi < thr - min_margin * contrast
-        if np.all(on | off):
-            margin = float(np.min(np.where(on, lo - thr, thr - hi)))
+        r = np.roll(prof, -phase).reshape(n, k)[:, 2:k - 2]          # central samples
+        sec = r.mean(1)
+        thr = _otsu(sec)
+        if thr is None:
+            continue
+        on = sec > thr
+        if on.all() or not on.any():
+            continue
+        sep = float(sec[on].mean() - sec[~on].mean())
+        if sep < contrast / 3.0:
+            continue
+        lo, hi = r.min(1), r.max(1)
+        ok_on = lo > thr + min_margin * sep
+        ok_off = hi < thr - min_margin * sep
+        if np.all(np.where(on, ok_on, ok_off)):
+            margin = float(np.min(np.where(on, lo - thr, thr - hi))) / sep
             if best is None or margin > best[0]:
-                best = (margin, on)
+                best = (margin, on, thr)
     if best is None:
         return None
-    on = best[1]
-    # every on/off transition of the mid-radius samples must sit on a
-    # sector boundary of this family (the same sub-sample offset modulo the
+    _, on, thr = best
+    # every on/off transition of the ring profile must sit on a sector
+    # boundary of this family (the same sub-sample offset modulo the
     # sector): a ring of the other family, or no ring at all, fails here
-    mid = ring[1] - thr
+    mid = prof - thr
     nxt = np.roll(mid, -1)
     j = np.nonzero(np.sign(mid) != np.sign(nxt))[0]
     if len(j) < 2:

@@ -1,0 +1,124 @@
+"""Processing algorithm ``rockphoto:pipeline``: photos to coordinates (issue 3).
+
+Thin wrapper over :func:`rockphoto_plugin.core.pipeline.run_pipeline` — detect,
+identify coded targets, find scale bars from the bar library, orient from the
+coded targets, match the uncoded targets, adjust.  Engine errors become
+``QgsProcessingException`` with the same message.
+"""
+import os
+
+from qgis.core import (
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFile,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterString,
+)
+from qgis.PyQt.QtCore import QCoreApplication
+
+from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
+
+POLARITIES = ["bright", "dark", "auto"]
+
+
+class PipelineAlgorithm(QgsProcessingAlgorithm):
+    IMAGES = "IMAGES"
+    CAMERAS = "CAMERAS"
+    BARS_LIBRARY = "BARS_LIBRARY"
+    SCALEBARS = "SCALEBARS"
+    CONTROL = "CONTROL"
+    POLARITY = "POLARITY"
+    CODES = "CODES"
+    CALIB = "CALIB"
+    OUTPUT = "OUTPUT"
+    SIGMA0_PX = "SIGMA0_PX"
+    SIGMA_XYZ = "SIGMA_XYZ"
+    MATCHED = "MATCHED"
+
+    def tr(self, string):
+        return QCoreApplication.translate("PipelineAlgorithm", string)
+
+    def createInstance(self):
+        return PipelineAlgorithm()
+
+    def name(self):
+        return "pipeline"
+
+    def displayName(self):
+        return self.tr("Photos to coordinates (detect, match, adjust)")
+
+    def group(self):
+        return self.tr("Photogrammetry")
+
+    def groupId(self):
+        return "photogrammetry"
+
+    def shortHelpString(self):
+        return "\n".join([
+            self.tr("Detects and decodes the targets in the photos, finds the scale bars of "
+                    "the bar library by their coded targets, orients the photos from the "
+                    "coded targets, matches the uncoded targets across photos and runs the "
+                    "bundle adjustment."),
+            self.tr("Writes the adjust output folder plus observations.csv, scalebars.csv "
+                    "and matching.json (matching statistics and the ambiguous cases left "
+                    "out)."),
+        ])
+
+    def initAlgorithm(self, config=None):
+        self.addParameter(QgsProcessingParameterFile(
+            self.IMAGES, self.tr("Images file (CSV: image,camera,path)"), extension="csv"))
+        self.addParameter(QgsProcessingParameterFile(
+            self.CAMERAS, self.tr("Cameras file (CSV)"), extension="csv"))
+        self.addParameter(QgsProcessingParameterFile(
+            self.BARS_LIBRARY, self.tr("Scale bar library (CSV) [bar,from_id,to_id,length_m,"
+                                       "sigma_m]"), extension="csv", optional=True))
+        self.addParameter(QgsProcessingParameterFile(
+            self.SCALEBARS, self.tr("Scale bars file (CSV)"), extension="csv", optional=True))
+        self.addParameter(QgsProcessingParameterFile(
+            self.CONTROL, self.tr("Control points file (CSV)"), extension="csv", optional=True))
+        self.addParameter(QgsProcessingParameterEnum(
+            self.POLARITY, self.tr("Target polarity"), options=list(POLARITIES),
+            defaultValue=0))
+        self.addParameter(QgsProcessingParameterString(
+            self.CODES, self.tr("Coded target families"), defaultValue="ring12"))
+        self.addParameter(QgsProcessingParameterString(
+            self.CALIB, self.tr("Free interior parameters"), defaultValue=DEFAULT_CALIB))
+        self.addParameter(QgsProcessingParameterFolderDestination(
+            self.OUTPUT, self.tr("Output folder")))
+        self.addOutput(QgsProcessingOutputNumber(self.SIGMA0_PX, self.tr("sigma0 (px)")))
+        self.addOutput(QgsProcessingOutputNumber(self.SIGMA_XYZ, self.tr("sigma XYZ (m)")))
+        self.addOutput(QgsProcessingOutputNumber(self.MATCHED,
+                                                 self.tr("Uncoded targets matched")))
+
+    def processAlgorithm(self, parameters, context, feedback):
+        from rockphoto_plugin.core.errors import AdjustmentError, InputError
+        from rockphoto_plugin.core.pipeline import run_pipeline
+
+        def path(name):
+            value = self.parameterAsFile(parameters, name, context)
+            return value or None
+
+        out = self.parameterAsString(parameters, self.OUTPUT, context)
+        if not out:
+            raise QgsProcessingException(self.tr("No output folder given"))
+        os.makedirs(out, exist_ok=True)
+        codes = tuple(c.strip().lower() for c in
+                      (self.parameterAsString(parameters, self.CODES, context) or "").split(",")
+                      if c.strip())
+        calib = (self.parameterAsString(parameters, self.CALIB, context) or "").strip() or "none"
+        try:
+            s = run_pipeline(path(self.IMAGES), path(self.CAMERAS), out,
+                             scalebars=path(self.SCALEBARS), bars_library=path(self.BARS_LIBRARY),
+                             control=path(self.CONTROL),
+                             polarity=POLARITIES[self.parameterAsEnum(parameters, self.POLARITY,
+                                                                      context)],
+                             codes=codes, calib=calib, feedback=feedback)
+        except (InputError, AdjustmentError) as exc:
+            raise QgsProcessingException(str(exc))
+        for w in s.get("warnings", []):
+            feedback.reportError(w, fatalError=False)
+        feedback.setProgress(100)
+        return {self.OUTPUT: out, self.SIGMA0_PX: s["sigma0_px"], self.SIGMA_XYZ: s["sigma_XYZ"],
+                self.MATCHED: s["matching"]["tracks"]}

@@ -1,0 +1,39 @@
+"""``rockphoto:pipeline`` in a real headless QGIS: rendered photos of a
+two-station slope survey to adjusted coordinates."""
+import json
+
+import pytest
+
+from rockphoto_qgis_helpers import run_algorithm
+
+
+@pytest.fixture(scope="module")
+def rendered(tmp_path_factory):
+    from rockphoto_plugin import demo
+    folder = tmp_path_factory.mktemp("pipeline")
+    return demo.render_slope_set(str(folder)), folder
+
+
+def test_pipeline_algorithm_adjusts_rendered_photos(rockphoto_provider, rendered):
+    s, folder = rendered
+    out = folder / "out"
+    res = run_algorithm("rockphoto:pipeline", {
+        "IMAGES": s["images"], "CAMERAS": s["cameras"], "BARS_LIBRARY": s["bars"],
+        "OUTPUT": str(out)})
+    summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
+    assert summary["converged"] and summary["scale_defined"]
+    assert res["SIGMA0_PX"] == pytest.approx(summary["sigma0_px"])
+    assert res["MATCHED"] >= 45                       # of 48 uncoded targets
+    assert 0 < res["SIGMA_XYZ"] < 0.002               # metres
+    for name in ("observations.csv", "points.csv", "matching.json", "scalebars.csv"):
+        assert (out / name).exists()
+
+
+def test_pipeline_algorithm_bad_cameras_file_names_it(rockphoto_provider, rendered, tmp_path):
+    from qgis.core import QgsProcessingException
+    s, _ = rendered
+    bad = tmp_path / "cams.csv"
+    bad.write_text("camera,width_px\nx,12\n", encoding="utf-8")
+    with pytest.raises(QgsProcessingException, match="cams.csv"):
+        run_algorithm("rockphoto:pipeline", {"IMAGES": s["images"], "CAMERAS": str(bad),
+                                             "OUTPUT": str(tmp_path / "o")})
