@@ -478,7 +478,7 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="53"/>
         <source>Photogrammetry</source>
-        <translation type="unfinished">写真測量</translation>
+        <translation>写真測量</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="59"/>
@@ -498,7 +498,7 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="72"/>
         <source>Cameras file (CSV)</source>
-        <translation type="unfinished">カメラファイル (CSV)</translation>
+        <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="74"/>
@@ -508,32 +508,32 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="77"/>
         <source>Scale bars file (CSV)</source>
-        <translation type="unfinished">スケールバーファイル (CSV)</translation>
+        <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="79"/>
         <source>Control points file (CSV)</source>
-        <translation type="unfinished">基準点ファイル (CSV)</translation>
+        <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="81"/>
         <source>Target polarity</source>
-        <translation type="unfinished">ターゲットの明暗</translation>
+        <translation>ターゲットの明暗</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="84"/>
         <source>Coded target families</source>
-        <translation type="unfinished">コードターゲットの種類</translation>
+        <translation>コードターゲットの種類</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="86"/>
         <source>Free interior parameters</source>
-        <translation type="unfinished">推定する内部標定要素</translation>
+        <translation>推定する内部標定要素</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="88"/>
         <source>Output folder</source>
-        <translation type="unfinished">出力フォルダ</translation>
+        <translation>出力フォルダ</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="90"/>
@@ -553,7 +553,7 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="105"/>
         <source>No output folder given</source>
-        <translation type="unfinished">出力フォルダが指定されていません</translation>
+        <translation>出力フォルダが指定されていません</translation>
     </message>
 </context>
 <context>
