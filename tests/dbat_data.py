@@ -129,15 +129,17 @@ def write_camcal(folder):
                           marks, 0.1, ctrl)
 
 
-def write_roma(folder):
+def write_roma(folder, prior_lens=True):
     """ROMA (Canon EOS 5D Mark II, 60 photos, 26,321 points): cameras.csv
-    (DBAT's loaded c and K1 K2, principal point at the centre), images.csv,
-    observations.csv (sigma 1 px).  Returns {"cameras": path, …}."""
+    (DBAT's loaded c and K1 K2 — or K1 = K2 = 0 without ``prior_lens`` —,
+    principal point at the centre), images.csv, observations.csv (sigma
+    1 px).  Returns {"cameras": path, …}."""
     names = _image_names(_script("romabundledemo", "images", "images.txt"))
     marks = [(int(r[0]), r[1], r[2], r[3], None)
              for r in _table(_script("romabundledemo", "measurements", "markpts.txt"))]
     pixel = ROMA_SENSOR_H / ROMA_SIZE[1]
-    return _write_project(folder, "EOS5DMarkII", ROMA_SIZE, pixel, ROMA_C0, ROMA_K0, names,
+    k0 = ROMA_K0 if prior_lens else tuple(0.0 for _ in ROMA_K0)
+    return _write_project(folder, "EOS5DMarkII", ROMA_SIZE, pixel, ROMA_C0, k0, names,
                           marks, 1.0)
 
 

@@ -23,6 +23,12 @@ def add_parser(subparsers):
     p.add_argument("--centre", choices=("centroid", "ellipse"), default="ellipse",
                    help="ellipse-fit centre (default: measured more accurate on rendered "
                         "and real photos) or the centroid of eq. 4.1.1")
+    p.add_argument("--min-contrast", type=float, default=0.03,
+                   help="least target contrast as a fraction of the full scale (default "
+                        "0.03); 0.15 suits retro-reflective targets lit by a flash and is "
+                        "the fast path on textured rock (texture is rejected earlier)")
+    p.add_argument("--min-snr", type=float, default=8.0,
+                   help="least target amplitude over the pixel noise (default 8)")
     p.add_argument("--out", required=True)
     p.set_defaults(func=run)
 
@@ -47,14 +53,16 @@ def _image_list(path):
 
 
 def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
-                 max_diameter_px=60.0, centre="ellipse"):
+                 max_diameter_px=60.0, centre="ellipse", min_contrast=0.03, min_snr=8.0):
     """Rows (image, target, col, row, sigma, diameter, kind) for one photo,
-    and the number of targets below the size rule."""
+    and the number of targets below the size rule.  ``min_contrast`` is a
+    fraction of the full scale (0.15: retro-reflective targets, fast)."""
     from rockphoto_plugin.core.targets import aruco, ringcodes
     from rockphoto_plugin.core.targets.detection import detect_targets
     from rockphoto_plugin.core.render import SURROUND
     ts = detect_targets(gray, polarity, min_diameter_px=min(min_diameter_px, 5.0),
-                        max_diameter_px=max_diameter_px)
+                        max_diameter_px=max_diameter_px, min_contrast=min_contrast,
+                        min_snr=min_snr)
     small = int((ts.diameter < min_diameter_px).sum())
     col = ts.col_ellipse.copy() if centre == "ellipse" else ts.col.copy()
     row = ts.row_ellipse.copy() if centre == "ellipse" else ts.row.copy()
@@ -92,6 +100,12 @@ def run(args):
     from rockphoto_plugin.core.photos import read_photo
     codes = [c.strip().lower() for c in args.codes.split(",") if c.strip()]
     codes = [c for c in codes if c != "none"]
+    if not 0.0 <= args.min_contrast < 1.0:
+        raise InputError("--min-contrast is a fraction of the full scale, 0 to 1, not %g"
+                         % args.min_contrast, field="--min-contrast")
+    if args.min_snr <= 0:
+        raise InputError("--min-snr must be positive, not %g" % args.min_snr,
+                         field="--min-snr")
     for c in codes:
         if c not in ("ring12", "ring14") and not c.startswith("aruco"):
             raise InputError("unknown code family '%s' (ring12, ring14, aruco)" % c,
@@ -106,7 +120,8 @@ def run(args):
             failed += 1
             continue
         rows, small = detect_photo(photo.gray, name, args.polarity, codes,
-                                   args.min_diameter_px, args.max_diameter_px, args.centre)
+                                   args.min_diameter_px, args.max_diameter_px, args.centre,
+                                   min_contrast=args.min_contrast, min_snr=args.min_snr)
         out_rows += rows
         print("%s: %d targets (%d coded)%s" % (
             name, len(rows), sum(r[6] != "uncoded" for r in rows),

@@ -133,12 +133,10 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         interior, eo, points = (np.array(a, float) for a in initial)
     bad_img = np.isnan(eo[:, 0])
     bad_pt = np.isnan(points[:, 0])
+    # observations of targets the approximations could not intersect: tried
+    # again once the photos and the lens are adjusted
+    retry = active & ~bad_img[net.obs_image] & bad_pt[net.obs_target]
     active &= ~bad_img[net.obs_image] & ~bad_pt[net.obs_target]
-    for t in np.flatnonzero(bad_pt & (np.bincount(net.obs_target, minlength=net.n_targets) > 0)):
-        if np.any(net.obs_target[active] == t):
-            continue
-        warnings.append("target '%s' could not be intersected and was left out"
-                        % net.target_names[t])
     active = prune(net, active, warnings)
     eo[np.isnan(eo)] = 0.0
     points[np.isnan(points)] = 0.0
@@ -164,6 +162,14 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         iterations += sol.iterations
         state = sol.state
         pr = None
+        if retry.any():
+            back = _recover_targets(net, state, retry, bad_img)
+            retry[:] = False
+            if len(back):
+                ref_points[back] = state.points[back]
+                active |= ~bad_img[net.obs_image] & np.isin(net.obs_target, back)
+                active = prune(net, active, warnings)
+                continue
         if not reject:
             break
         pr = precision_mod.compute(bundle, sol)
@@ -195,6 +201,10 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         pr = None
     used_pt = np.zeros(net.n_targets, bool)
     used_pt[net.obs_target[active]] = True
+    for t in np.flatnonzero(bad_pt & ~used_pt & (np.bincount(net.obs_target,
+                                                            minlength=net.n_targets) > 1)):
+        warnings.append("target '%s' could not be intersected and was left out"
+                        % net.target_names[t])
     used_img = np.zeros(net.n_images, bool)
     used_img[net.obs_image[active]] = True
     if feedback is not None:
@@ -214,6 +224,25 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
                             iterations, sol.converged, bundle.n_unknowns,
                             sol.n_equations, bundle.defect, time.perf_counter() - t0,
                             used_pt, used_img, bundle.layout.free_names(), warnings)
+
+
+def _recover_targets(net, state, retry, bad_img, tolerance=2e-3):
+    """Intersect again (eq. 2.7.11), with the adjusted photos and lens, the
+    targets the approximations left out; their coordinates are written into
+    ``state.points``.  Returns the targets recovered."""
+    from .approximations import _triangulate, normalised_coordinates
+    targets = np.zeros(net.n_targets, bool)
+    targets[net.obs_target[retry]] = True
+    eo = state.eo.copy()
+    eo[bad_img] = np.nan
+    vis = np.zeros((net.n_images, net.n_targets), bool)
+    vis[net.obs_image, net.obs_target] = True
+    pts = np.full_like(state.points, np.nan)
+    _triangulate(net, normalised_coordinates(net, state.interior), eo, pts, vis, tolerance,
+                 targets=targets, min_angle_deg=0.05)
+    back = np.flatnonzero(targets & ~np.isnan(pts[:, 0]))
+    state.points[back] = pts[back]
+    return back
 
 
 def _residuals_px(net, state, active):

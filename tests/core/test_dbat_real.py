@@ -150,3 +150,20 @@ def test_roma(tmp_path):
     assert abs(p["yp"][0] - yp0) < 0.002, (p["yp"], yp0)
     assert _close(p["k1"][0], pub["k1"], 0.005), (p["k1"], pub["k1"])
     assert _close(p["k2"][0], pub["k2"], 0.01), (p["k2"], pub["k2"])
+
+
+@pytest.mark.slow
+def test_roma_from_nominal_camera_only(tmp_path):
+    """ROMA started from nothing but the nominal c (no distortion, 10 % at the
+    corners in truth): the targets the first approximations cannot intersect
+    are intersected again once the lens is adjusted, so every point is kept
+    and the redundancy is DBAT's to the unit."""
+    pub = dbat_data.published("roma")
+    files = dbat_data.write_roma(str(tmp_path / "in"), prior_lens=False)
+    out = tmp_path / "out"
+    out.mkdir()
+    summary, p = _run(files, out, "inner-points", "c,xp,yp,k1,k2", 1.0)
+    assert summary["redundancy"] == pub["redundancy"]
+    assert _close(summary["sigma0_px"], pub["sigma0_px"], 0.01), summary["sigma0_px"]
+    assert abs(p["c"][0] - pub["c"]) < 0.01, p["c"]
+    assert _close(p["k1"][0], pub["k1"], 0.005), (p["k1"], pub["k1"])

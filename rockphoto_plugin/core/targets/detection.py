@@ -602,8 +602,14 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
     sblur = edge / perim / 2.56
     grow = np.minimum(3.0 * sblur + 1.5, 0.45 * s)
     incl = np.ones((k, s, s), bool)
+    incl_ring = incl
     if d_oth is not None:
-        incl[anyo] = (d_oth[anyo] > np.ceil(grow[anyo])[:, None, None]) | (d_oth[anyo] > d_own)
+        # the background ring keeps clear of other objects' blur; the
+        # centroid window keeps what is nearer to this target than to them
+        far = d_oth[anyo] > np.ceil(grow[anyo])[:, None, None]
+        incl_ring = incl.copy()
+        incl_ring[anyo] = far
+        incl[anyo] = far | (d_oth[anyo] > d_own)
     ct, st = np.cos(theta).astype(np.float32), np.sin(theta).astype(np.float32)
     xc, yc = mx.copy(), my.copy()
     ag2 = (1.0 / (a + grow) ** 2).astype(np.float32)[:, None, None]
@@ -622,7 +628,7 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
         # window border's background)
         # (once: the window moves by a small fraction of a pixel)
         if it == 0:
-            ring = (e2 > 1.0) & (e2 <= q2) & incl
+            ring = (e2 > 1.0) & (e2 <= q2) & incl_ring
             has_other = np.zeros(k, bool)
             has_other[anyo] = True
             off, offmap = _ring_plane(res, ring, xc, yc, noise, has_other)
