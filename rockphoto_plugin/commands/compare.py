@@ -24,6 +24,10 @@ def add_parser(subparsers):
     p.add_argument("--power", type=float, default=0.80, help="power for the MDD")
     p.add_argument("--test", choices=["F", "chi2"], default="F",
                    help="a-posteriori F (default) or a-priori chi^2")
+    p.add_argument("--familywise", choices=["holm", "bonferroni", "none"], default="holm",
+                   help="multiple-testing control over the targets of one epoch: holm "
+                        "(default) or bonferroni keep the chance of any false alarm on a "
+                        "stable slope <= alpha; none tests each target at alpha")
     p.add_argument("--transform", choices=["auto", "rigid", "similarity"], default="auto")
     p.add_argument("--north-azimuth", type=float, default=0.0,
                    help="true azimuth of -Z (into the face), deg; trends become compass "
@@ -90,14 +94,16 @@ def run(args):
     joints = _read_joints(args.joints) if args.joints else None
     res = analysis.compare(ref, eps, stable, ruleset, args.alpha, args.test, args.power,
                            args.transform, args.north_azimuth, args.min_angle,
-                           args.max_edge, lines, joints, args.friction, slope)
+                           args.max_edge, lines, joints, args.friction, slope,
+                           familywise=args.familywise)
     analysis.write_outputs(args.out, res)
     al = res["alerts"]
     n_sig = sum(1 for r in res["displacements"] if r["significant"]
                 and r["epoch"] == al["epoch"])
-    print("compare: %d epoch(s); latest %s: %d significant target(s); overall level %s "
-          "(%s); written to %s" % (len(eps), al["epoch"], n_sig, al["overall"]["level"],
-                                   al["overall"].get("state_en", ""), args.out))
+    print("compare: %d epoch(s); latest %s: %d significant target(s) (%s); overall level "
+          "%s (%s); written to %s" % (len(eps), al["epoch"], n_sig, args.familywise,
+                                      al["overall"]["level"],
+                                      al["overall"].get("state_en", ""), args.out))
     for w in al["warnings"]:
         print("warning: " + w)
     return 0

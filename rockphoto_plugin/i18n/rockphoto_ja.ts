@@ -158,6 +158,11 @@
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="171"/>
+        <source>Multiple testing: with Holm (default) or Bonferroni the chance that any stable target of an epoch is flagged stays at the significance level; with None each target is tested at that level, so with many targets some stable target is flagged in most epochs. The minimal detectable displacement is reported at the family-wise level too.</source>
+        <translation>多重検定：Holm（既定）または Bonferroni では、あるエポックで不動のターゲットのどれかが誤って有意と判定される確率が有意水準以下に保たれます。「なし」では各ターゲットをその水準で個別に検定するため、ターゲットが多いとほとんどのエポックでいずれかの不動ターゲットが有意と判定されます。最小検出変位はファミリー全体の水準でも出力されます。</translation>
+    </message>
+    <message>
+        <location filename="../processing/deformation_algorithms.py" line="171"/>
         <source>Writes displacements.csv, alignment.json, strain.csv, alerts.json and, for dated epochs, velocity.csv. The optional point layer holds the displacements at the reference position (X, Y of the face view).</source>
         <translation>displacements.csv、alignment.json、strain.csv、alerts.json と、日時付きのエポックでは velocity.csv を書き出します。任意のポイントレイヤには基準位置（正面図の X, Y）での変位が入ります。</translation>
     </message>
@@ -185,6 +190,26 @@
         <location filename="../processing/deformation_algorithms.py" line="198"/>
         <source>Significance level</source>
         <translation>有意水準</translation>
+    </message>
+    <message>
+        <location filename="../processing/deformation_algorithms.py" line="210"/>
+        <source>Multiple-testing control over the targets</source>
+        <translation>ターゲット間の多重検定の制御</translation>
+    </message>
+    <message>
+        <location filename="../processing/deformation_algorithms.py" line="211"/>
+        <source>Holm (family-wise)</source>
+        <translation>Holm（ファミリーワイズ）</translation>
+    </message>
+    <message>
+        <location filename="../processing/deformation_algorithms.py" line="211"/>
+        <source>Bonferroni (family-wise)</source>
+        <translation>Bonferroni（ファミリーワイズ）</translation>
+    </message>
+    <message>
+        <location filename="../processing/deformation_algorithms.py" line="211"/>
+        <source>None (each target at the significance level)</source>
+        <translation>なし（各ターゲットを有意水準で個別に検定）</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="202"/>

@@ -47,6 +47,7 @@ from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
 GROUP_ID = "deformation"
 TESTS = ["F", "chi2"]
 TRANSFORMS = ["auto", "rigid", "similarity"]
+FAMILYWISE = ["holm", "bonferroni", "none"]
 
 #: files written by ``analysis.write_outputs`` (velocity.csv only with dated epochs)
 COMPARE_FILES = {
@@ -141,6 +142,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
     POWER = "POWER"
     TEST = "TEST"
     TRANSFORM = "TRANSFORM"
+    FAMILYWISE = "FAMILYWISE"
     NORTH_AZIMUTH = "NORTH_AZIMUTH"
     OUTPUT = "OUTPUT"
     DISPLACEMENT_LAYER = "DISPLACEMENT_LAYER"
@@ -178,6 +180,11 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
             self.tr("Stable points: auto (all common points, unstable ones removed) or a "
                     "comma-separated list such as T01,T02,T05. Without a rule file the "
                     "default rules (seed Table 5.1.2) are used."),
+            self.tr("Multiple testing: with Holm (default) or Bonferroni the chance that any "
+                    "stable target of an epoch is flagged stays at the significance level; "
+                    "with None each target is tested at that level, so with many targets "
+                    "some stable target is flagged in most epochs. The minimal detectable "
+                    "displacement is reported at the family-wise level too."),
             self.tr("Writes displacements.csv, alignment.json, strain.csv, alerts.json and, "
                     "for dated epochs, velocity.csv. The optional point layer holds the "
                     "displacements at the reference position (X, Y of the face view)."),
@@ -199,6 +206,11 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
             self.ALPHA, self.tr("Significance level"),
             type=QgsProcessingParameterNumber.Double, defaultValue=0.05,
             minValue=1e-6, maxValue=0.5))
+        self.addParameter(QgsProcessingParameterEnum(
+            self.FAMILYWISE, self.tr("Multiple-testing control over the targets"),
+            options=[self.tr("Holm (family-wise)"), self.tr("Bonferroni (family-wise)"),
+                     self.tr("None (each target at the significance level)")],
+            defaultValue=0))
         self.addParameter(_advanced(QgsProcessingParameterNumber(
             self.POWER, self.tr("Power for the minimal detectable displacement"),
             type=QgsProcessingParameterNumber.Double, defaultValue=0.80,
@@ -242,6 +254,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
         power = self.parameterAsDouble(parameters, self.POWER, context)
         test = TESTS[self.parameterAsEnum(parameters, self.TEST, context)]
         transform = TRANSFORMS[self.parameterAsEnum(parameters, self.TRANSFORM, context)]
+        familywise = FAMILYWISE[self.parameterAsEnum(parameters, self.FAMILYWISE, context)]
         north = self.parameterAsDouble(parameters, self.NORTH_AZIMUTH, context)
         out_dir = self.parameterAsString(parameters, self.OUTPUT, context)
         if not out_dir:
@@ -260,7 +273,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
             ref, eps = read[0], read[1:]
             progress.progress(0.4, self.tr("Aligning epochs and testing displacements"))
             res = analysis.compare(ref, eps, stable, ruleset, alpha, test, power, transform,
-                                   north)
+                                   north, familywise=familywise)
             if feedback.isCanceled():
                 return {}
             progress.progress(0.85, self.tr("Writing results"))
@@ -303,7 +316,8 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
         for name in ("target", "epoch", "level", "test"):
             fields.append(QgsField(name, QVariant.String))
         for name in ("X", "Y", "Z", "dX_mm", "dY_mm", "dZ_mm", "d_mm", "sigma_d_mm",
-                     "test_value", "p_value", "mdd_mm", "trend_deg", "plunge_deg"):
+                     "test_value", "p_value", "p_adjusted", "mdd_mm", "mdd_familywise_mm",
+                     "trend_deg", "plunge_deg"):
             fields.append(QgsField(name, QVariant.Double))
         for name in ("significant", "in_datum"):
             fields.append(QgsField(name, QVariant.Bool))
@@ -313,7 +327,8 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
             return None
         index = ref.index()
         mm = {"dX_mm": "dX", "dY_mm": "dY", "dZ_mm": "dZ", "d_mm": "d_m",
-              "sigma_d_mm": "sigma_d_m", "mdd_mm": "mdd_m"}
+              "sigma_d_mm": "sigma_d_m", "mdd_mm": "mdd_m",
+              "mdd_familywise_mm": "mdd_familywise_m"}
         for row in rows:
             i = index.get(row["target"])
             if i is None:
@@ -328,7 +343,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
             for key, src in mm.items():
                 value = _number(row.get(src))
                 values[key] = None if value is None else 1000.0 * value
-            for key in ("test_value", "p_value", "trend_deg", "plunge_deg"):
+            for key in ("test_value", "p_value", "p_adjusted", "trend_deg", "plunge_deg"):
                 values[key] = _number(row.get(key))
             for key, value in values.items():
                 feature[key] = value

@@ -53,6 +53,8 @@ def test_algorithms_registered(rockphoto_provider):
     assert compare.parameterDefinition("RULES").flags() & \
         compare.parameterDefinition("RULES").FlagOptional
     assert "ALERT_LEVEL" in [o.name() for o in compare.outputDefinitions()]
+    familywise = compare.parameterDefinition("FAMILYWISE")
+    assert familywise.options()[familywise.defaultValue()].lower().startswith("holm")
     forecast = registry.algorithmById("rockphoto:forecast")
     assert {"ACCELERATING", "FAILURE_TIME", "LOWER", "UPPER"} <= {
         o.name() for o in forecast.outputDefinitions()}

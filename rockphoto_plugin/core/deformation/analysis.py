@@ -5,6 +5,14 @@ Every epoch is aligned onto the reference (seed 5.3.1-5.3.11) on its stable
 set; displacements epoch - reference are S-transformed to that datum.  Rule
 windows use the displacement between two epochs j < k, both in the
 reference frame, S-transformed to the datum of the points stable in both.
+
+Each displacement set (epoch vs reference, and every window pair) is one
+family of tests over its targets, controlled by ``familywise`` (holm by
+default, see :mod:`displacement`); ``significant`` in displacements.csv and
+in the rules is the family-wise decision, ``p_value`` the raw per-target
+p-value, ``p_adjusted`` the adjusted one, ``significant_unadjusted`` the
+per-target decision at alpha and ``mdd_familywise_m`` the MDD at alpha/m
+(used for the "survey cannot support this alarm" check).
 """
 import csv
 import json
@@ -36,7 +44,11 @@ def face_orientation(xyz, north_azimuth=0.0):
 
 def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", power=0.80,
             transform="auto", north_azimuth=0.0, min_angle=15.0, max_edge=None,
-            lines=None, joints=None, friction=30.0, slope=None):
+            lines=None, joints=None, friction=30.0, slope=None, familywise="holm"):
+    if familywise not in displacement.FAMILYWISE:
+        raise InputError("familywise must be one of %s (got %r)"
+                         % (", ".join(displacement.FAMILYWISE), familywise),
+                         field="familywise")
     if not epochs:
         raise InputError("give at least one --epoch to compare with the reference")
     labels = [ref.label] + [e.label for e in epochs]
@@ -49,7 +61,7 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
     allep = [ref] + [a.epoch for a in als]
     stab = [None] + [set(a.stable) for a in als]
     disps = [displacement.displacements(ref, a.epoch, a.stable, a.u, alpha, test, power,
-                                        north_azimuth) for a in als]
+                                        north_azimuth, familywise=familywise) for a in als]
     dated = all(e.time is not None for e in allep)
     times = [timeseries.days_between(ref.time, e.time) for e in allep] if dated else None
     cache = {}
@@ -64,7 +76,8 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
                 cache[(j, k)] = None
             else:
                 cache[(j, k)] = displacement.displacements(allep[j], allep[k], st, u, alpha,
-                                                           test, power, north_azimuth)
+                                                           test, power, north_azimuth,
+                                                           familywise=familywise)
         return cache[(j, k)]
 
     def window_fn(target, k):
@@ -77,14 +90,17 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
                 return None
             i = D.index()[target]
             return {"disp_m": float(D.magnitude[i]), "significant": bool(D.significant[i]),
-                    "mdd_m": float(D.mdd_max[i]), "span_days": span, "scale": scale,
-                    "p_value": float(D.p_value[i]), "base": allep[j].label}
+                    "mdd_m": float(D.mdd_familywise[i]), "span_days": span, "scale": scale,
+                    "p_value": float(D.p_value[i]), "p_adjusted": float(D.p_adjusted[i]),
+                    "base": allep[j].label}
         return stats
 
     rows, levels = [], {}
     for k, D in enumerate(disps, start=1):
         for i, t in enumerate(D.targets):
-            lvl, fired, det = rules_mod.evaluate_target(ruleset, window_fn(t, k))
+            prev = levels.get((k - 1, t))
+            lvl, fired, det = rules_mod.evaluate_target(ruleset, window_fn(t, k),
+                                                        prev[2] if prev else None)
             levels[(k, t)] = (lvl, fired, det)
             rows.append({"target": t, "epoch": allep[k].label,
                          "dX": D.d[i, 0], "dY": D.d[i, 1], "dZ": D.d[i, 2],
@@ -93,7 +109,12 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
                          "trend_deg": D.trend[i], "plunge_deg": D.plunge[i], "level": lvl,
                          "p_value": D.p_value[i], "mdd_m": D.mdd_max[i],
                          "mdd_along_m": D.mdd_dir[i], "in_datum": t in set(D.stable),
-                         "test": D.test, "critical_value": D.critical})
+                         "test": D.test, "critical_value": D.critical,
+                         "p_adjusted": D.p_adjusted[i],
+                         "significant_unadjusted": bool(D.significant_unadjusted[i]),
+                         "critical_familywise": D.critical_familywise[i],
+                         "mdd_familywise_m": D.mdd_familywise[i],
+                         "familywise": D.familywise})
     # strain on targets common to all epochs, one triangulation
     common = _common_all(allep)
     strain_rows, excluded = [], []
@@ -155,12 +176,19 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
         warnings.append("epoch dates missing: time-window rules and velocities not evaluated")
     for r in unsupported_all:
         warnings.append("rule %r: the survey cannot support this alarm for some targets "
-                        "(minimal detectable displacement larger than the threshold)" % r)
+                        "(minimal detectable displacement at the family-wise level larger "
+                        "than the threshold)" % r)
     alerts = {"epoch": allep[K].label, "time": format_time(allep[K].time),
               "overall": dict(rules_mod.level_info(ruleset, overall),
                               targets_at_level=[t for t, v in targets_alert.items()
                                                 if v["level"] == overall]),
-              "alpha": alpha, "test": disps[-1].test, "targets": targets_alert,
+              "alpha": alpha, "test": disps[-1].test,
+              "familywise": {"method": familywise, "family": "targets of one epoch pair",
+                             "targets_in_family": len(disps[-1].targets),
+                             "alpha_mdd": disps[-1].alpha_familywise,
+                             "persist_epochs": sorted({int(r.get("persist_epochs", 1))
+                                                       for r in ruleset["rules"]})},
+              "targets": targets_alert,
               "rules_cannot_be_supported": unsupported_all, "warnings": warnings,
               "levels": ruleset["levels"]}
     kin = None
@@ -177,7 +205,8 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
                "north_azimuth": north_azimuth, "feasible_modes": modes,
                "targets": kinematics.compare_directions(modes, sig)}
     align_json = {"reference": ref.label, "reference_path": ref.path, "alpha": alpha,
-                  "test": test, "covariance_model": "per-point 3x3 blocks (cross-point "
+                  "test": test, "familywise": familywise,
+                  "covariance_model": "per-point 3x3 blocks (cross-point "
                   "covariance not available: block-diagonal)",
                   "epochs": [a.to_dict() for a in als],
                   "strain_triangles_excluded": excluded}
@@ -187,7 +216,9 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
 
 DISP_FIELDS = ["target", "epoch", "dX", "dY", "dZ", "d_m", "sigma_d_m", "test_value",
                "significant", "trend_deg", "plunge_deg", "level", "p_value", "mdd_m",
-               "mdd_along_m", "in_datum", "test", "critical_value"]
+               "mdd_along_m", "in_datum", "test", "critical_value", "p_adjusted",
+               "significant_unadjusted", "critical_familywise", "mdd_familywise_m",
+               "familywise"]
 STRAIN_FIELDS = ["triangle", "a", "b", "c", "epoch", "area_strain", "e1", "e2", "gamma_max",
                  "dilatation", "sigma_area_strain", "sigma_e1", "sigma_e2",
                  "sigma_gamma_max", "sigma_dilatation", "theta_deg", "normal_disp_m",

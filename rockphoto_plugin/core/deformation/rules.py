@@ -14,6 +14,19 @@ displacement over the window is statistically significant (3-DOF test of
 the window exceeds the threshold (for inverse velocity: the detectable
 velocity exceeds 1/threshold) the condition is flagged ``cannot_support``:
 the survey cannot support that alarm (its silence is no evidence).
+
+"Significant" is the family-wise decision over the targets of one pair of
+epochs (Holm by default, see :mod:`displacement`), and the detectable change
+of the ``cannot_support`` check is the MDD at the family-wise level alpha/m,
+so both are consistent with the test actually used.
+
+Persistence: ``"persist_epochs": P`` (top level, default 1 = every epoch on
+its own; a rule may override it) -- a rule counts as fired for a target only
+when all its conditions fire in P consecutive epochs of the comparison
+(this epoch and the P-1 before it, each with its own window).  With P = 2 a
+single-epoch fluke (probability alpha per family and epoch) no longer raises
+a level; a sustained motion does, one epoch later; the first P-1 epochs
+after the reference can never fire.
 """
 import copy
 import json
@@ -25,6 +38,12 @@ LEVELS = ["I", "II", "III", "IV"]
 
 DEFAULT_RULES = {
     "format": "rockphoto-rules/1",
+    "persist_epochs": 1,
+    "persist_epochs_help": "A rule fires for a target only when all its conditions are "
+                           "exceeded and statistically significant in this many "
+                           "consecutive epochs (1 = each epoch on its own). 2 suppresses "
+                           "single-epoch flukes at the cost of one epoch of delay; a rule "
+                           "may set its own persist_epochs.",
     "source": "Kyoto University 2003 report, seed Tables 5.1.1 (levels, actions) and "
               "5.1.2 (threshold examples). The seed notes that threshold values are set "
               "for each site (管理基準値は各現場において設定される); edit this file.",
@@ -89,7 +108,8 @@ def validate(rules, path=None):
     if names != LEVELS:
         raise InputError("'levels' must list I, II, III, IV in order", path=path,
                          field="levels")
-    out = {"levels": levels, "rules": []}
+    persist = _persist(rules.get("persist_epochs", 1), path, "persist_epochs")
+    out = {"levels": levels, "rules": [], "persist_epochs": persist}
     for k, r in enumerate(rules["rules"]):
         where = "rules[%d]" % k
         if r.get("level") not in LEVELS:
@@ -117,8 +137,18 @@ def validate(rules, path=None):
                                  field=fw + ".window_days")
             nc.append({"quantity": q, "window_days": float(w), "threshold": float(thr)})
         out["rules"].append({"name": r.get("name", where), "level": r["level"],
-                             "source": r.get("source", ""), "all": nc})
+                             "source": r.get("source", ""), "all": nc,
+                             "persist_epochs": _persist(r.get("persist_epochs", persist),
+                                                        path, where + ".persist_epochs")})
     return out
+
+
+def _persist(value, path, field):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or value < 1 \
+            or int(value) != value:
+        raise InputError("persist_epochs must be a whole number >= 1", path=path,
+                         field=field)
+    return int(value)
 
 
 def load_rules(path=None):
@@ -161,6 +191,8 @@ def evaluate_condition(cond, w):
                exceeded=bool(exceeded), significant=bool(w["significant"]),
                p_value=float(w["p_value"]), fires=fires, base_epoch=w.get("base"),
                span_days=float(w["span_days"]), cannot_support=bool(unsupported))
+    if "p_adjusted" in w:
+        det["p_adjusted"] = float(w["p_adjusted"])
     if exceeded and not w["significant"]:
         det["note"] = "threshold exceeded but the change is not statistically significant"
     if unsupported:
@@ -171,20 +203,34 @@ def evaluate_condition(cond, w):
     return det
 
 
-def evaluate_target(ruleset, window_stats):
-    """window_stats(window_days) -> dict or None. Returns (level, fired, details)."""
+def evaluate_target(ruleset, window_stats, previous=None):
+    """window_stats(window_days) -> dict or None; ``previous``: the details this
+    function returned for the same target at the previous epoch (None: no
+    previous epoch, or the target was not in it).  Returns (level, fired,
+    details); a rule fires when its conditions held in ``persist_epochs``
+    consecutive epochs (module doc)."""
     level, fired, details = "I", [], []
     cache = {}
-    for r in ruleset["rules"]:
+    previous = previous if previous and len(previous) == len(ruleset["rules"]) else None
+    for k, r in enumerate(ruleset["rules"]):
         conds = []
         for c in r["all"]:
             w = c["window_days"]
             if w not in cache:
                 cache[w] = window_stats(w)
             conds.append(evaluate_condition(c, cache[w]))
-        ok = all(c["fires"] for c in conds)
-        details.append({"rule": r["name"], "level": r["level"], "fires": ok,
-                        "conditions": conds})
+        now = all(c["fires"] for c in conds)
+        need = int(r.get("persist_epochs", 1))
+        run = ((previous[k].get("consecutive_epochs", 0) if previous else 0) + 1) if now \
+            else 0
+        ok = now and run >= need
+        det = {"rule": r["name"], "level": r["level"], "fires": ok,
+               "fires_this_epoch": now, "consecutive_epochs": run,
+               "persist_epochs": need, "conditions": conds}
+        if now and not ok:
+            det["note"] = ("conditions met in %d of the %d consecutive epochs required "
+                           "(persist_epochs)" % (run, need))
+        details.append(det)
         if ok:
             fired.append(r["name"])
             if LEVELS.index(r["level"]) > LEVELS.index(level):

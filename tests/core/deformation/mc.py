@@ -14,12 +14,15 @@ def mdd_along(names, Q, alpha=0.05, power=0.80):
             for i, t in enumerate(names)}
 
 
-def run_block(factor, draws=300, alpha=0.05, seed0=0):
+def run_block(factor, draws=300, alpha=0.05, seed0=0, familywise="none"):
     """Sliding block moved by factor * MDD (max over block targets if factor >= 1,
     min if < 1).  Returns (detection rate on the block, false-alarm rate on the
-    other targets, mean normalised squared error of all estimates)."""
+    other targets, mean normalised squared error of all estimates).
+    ``familywise="none"``: the per-target test at alpha and its MDD; holm or
+    bonferroni: the family-wise test over the 40 targets and the MDD at alpha/40."""
     _e, truth = simulate.scenario(seed=0, days=(0, 1), geometry_seed=0)
-    m = mdd_along(truth["targets"], truth["Q"], alpha)
+    level = alpha if familywise == "none" else alpha / len(truth["targets"])
+    m = mdd_along(truth["targets"], truth["Q"], level)
     mb = [m[t] for t in BLOCK]
     mag = factor * (max(mb) if factor >= 1 else min(mb))
     det = fa = nb = no = 0
@@ -28,7 +31,8 @@ def run_block(factor, draws=300, alpha=0.05, seed0=0):
         eps, tr = simulate.scenario(seed=seed0 + k, geometry_seed=0, days=(0, 1), block=BLOCK,
                                     block_velocity=tuple(mag * DIRECTION))
         al = alignment.align(eps[0], eps[1], alpha=alpha)
-        D = displacement.displacements(eps[0], al.epoch, al.stable, al.u, alpha)
+        D = displacement.displacements(eps[0], al.epoch, al.stable, al.u, alpha,
+                                       familywise=familywise)
         err = D.d - tr["disp"][1]
         for i, t in enumerate(D.targets):
             z2.append(err[i] @ np.linalg.solve(D.block(i), err[i]))
@@ -39,6 +43,23 @@ def run_block(factor, draws=300, alpha=0.05, seed0=0):
                 no += 1
                 fa += bool(D.significant[i])
     return det / nb, fa / no, float(np.mean(z2)), mag
+
+
+def run_stable(draws=300, alpha=0.05, seed0=7000):
+    """No motion, 40 stable targets: per epoch pair, is any target flagged?
+    Returns {method: family-wise false-alarm rate} on the same draws (holm and
+    none through the engine, bonferroni from the raw p-values)."""
+    hits = {"holm": 0, "bonferroni": 0, "none": 0}
+    for k in range(draws):
+        eps, _tr = simulate.scenario(seed=seed0 + k, geometry_seed=0, days=(0, 1))
+        al = alignment.align(eps[0], eps[1], alpha=alpha)
+        for meth in ("holm", "none"):
+            D = displacement.displacements(eps[0], al.epoch, al.stable, al.u, alpha,
+                                           familywise=meth)
+            hits[meth] += bool(D.significant.any())
+        hits["bonferroni"] += bool(
+            (displacement.adjust_pvalues(D.p_value, "bonferroni") <= alpha).any())
+    return {meth: h / draws for meth, h in hits.items()}
 
 
 def run_moved_reference(shift_factor=3.0, draws=200, alpha=0.05):
