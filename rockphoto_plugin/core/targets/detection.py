@@ -162,7 +162,8 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     k = int(math.ceil(max_diameter_px / (f * g))) + 3
     ker = cv2.getStructuringElement(cv2.MORPH_RECT, (k, k))
     bgc = cv2.blur(cv2.morphologyEx(coarse, cv2.MORPH_OPEN, ker), (3, 3))
-    bgs = bgc if not integer else np.clip(np.round(bgc), 0, fs).astype(small.dtype)
+    bgs = bgc if not integer else np.clip(np.round(bgc), 0, np.iinfo(small.dtype).max).astype(
+        small.dtype)
     bg = cv2.resize(bgs, (wc_ * g, hc_ * g), interpolation=cv2.INTER_LINEAR)
     if bg.shape != small.shape:
         bg = cv2.copyMakeBorder(bg, 0, hs - bg.shape[0], 0, ws - bg.shape[1],
@@ -241,34 +242,24 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     _count("candidate-local-contrast", ~loc_ok)
     idx, st = idx[loc_ok], st[loc_ok]
     ok = compact(st)
-    # components with a peak that fail the shape tests: a dot merged with its
-    # code ring or with a bright streak of texture is split at half of its
-    # own peak... which the half-local-maximum cut already did: at 3/4
+    # components with a peak that fail the shape tests (a dot merged with
+    # its code ring through a blurred gap, or with a bright streak) are split
+    # at 3/4 of their own peak -- the half-local-maximum cut did the split
+    # at 1/2 already.  A component far larger than any target is texture or
+    # scene: with that cut a target does not merge into it.
     extra = []
-    # (a component far larger than any target is texture or scene: with
-    # the half-local-maximum cut a target does not merge into it)
     huge = (st[:, 2] > 2 * size_lim) | (st[:, 3] > 2 * size_lim)
     _count("candidate-size", huge)
     for lab, (x0, y0, bw, bh, _) in zip(idx[~ok & ~huge], st[~ok & ~huge]):
         sub = np.where(labels[y0:y0 + bh, x0:x0 + bw] == lab, top[y0:y0 + bh, x0:x0 + bw], 0)
-        pk = float(sub.max())
-        for q in (0.75,):
-            nn, _, st2, _ = cv2.connectedComponentsWithStats(
-                (sub > q * pk).view(np.uint8), connectivity=8)
-            st2 = st2[1:]
-            ok2 = compact(st2) & (st2[:, 4] >= 2)
-            if ok2.any():
-                e = st2.copy()
-                e[:, 0] += x0
-                e[:, 1] += y0
-                ok2 &= local_contrast(e) >= thr_pk
-            if ok2.any():
-                e = st2[ok2].copy()
-                e[:, 0] += x0
-                e[:, 1] += y0
-                extra.append(e)
-            if ok2.all() or not (~ok2 & (st2[:, 4] >= 4)).any():
-                break
+        st2 = cv2.connectedComponentsWithStats((sub > 0.75 * float(sub.max())).view(np.uint8),
+                                               connectivity=8)[2][1:].copy()
+        st2[:, 0] += x0
+        st2[:, 1] += y0
+        ok2 = compact(st2) & (st2[:, 4] >= 2)
+        if ok2.any():
+            ok2 &= local_contrast(st2) >= thr_pk
+            extra.append(st2[ok2])
     _count("candidate-shape", ~ok)
     st = np.concatenate([st[ok]] + extra) if extra else st[ok]
     c0 = st[:, 0] * f
@@ -427,6 +418,8 @@ def _ring_plane(res, ring, xc, yc, noise, allow):
     level = med.copy()
     gx = np.zeros(k)
     gy = np.zeros(k)
+    use = allow[gi]                         # the plane only where it may be needed
+    gi, fi, vals = gi[use], fi[use], vals[use]
     if len(vals):
         dev = np.abs(vals - med[gi])
         mad, _ = _group_median(dev, gi, k)
@@ -449,13 +442,15 @@ def _ring_plane(res, ring, xc, yc, noise, allow):
             cov = np.linalg.inv(N[okp])
             sgx = noise[okp] * np.sqrt(np.maximum(cov[:, 1, 1], 0))
             sgy = noise[okp] * np.sqrt(np.maximum(cov[:, 2, 2], 0))
-            sig = ((np.abs(sol[:, 1]) > 4 * sgx) | (np.abs(sol[:, 2]) > 4 * sgy)) & allow[okp]
+            sig = (np.abs(sol[:, 1]) > 4 * sgx) | (np.abs(sol[:, 2]) > 4 * sgy)
             kk = np.nonzero(okp)[0][sig]
             level[kk], gx[kk], gy[kk] = sol[sig, 0], sol[sig, 1], sol[sig, 2]
     ar = np.arange(s, dtype=np.float32)
+    dc = ar[None, :] - xc.astype(np.float32)[:, None]            # (k, s)
+    dr = ar[None, :] - yc.astype(np.float32)[:, None]
     offmap = (level.astype(np.float32)[:, None, None]
-              + gx.astype(np.float32)[:, None, None] * (ar[None, None, :] - xc.astype(np.float32)[:, None, None])
-              + gy.astype(np.float32)[:, None, None] * (ar[None, :, None] - yc.astype(np.float32)[:, None, None]))
+              + (gx.astype(np.float32)[:, None] * dc)[:, None, :]
+              + (gy.astype(np.float32)[:, None] * dr)[:, :, None])
     return level, offmap
 
 
@@ -519,7 +514,8 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
     if np.any(sh):
         # illumination is multiplicative: the relative gradient of the
         # large-scale background (vignetting, flash hot-spot) is divided out
-        fac = 1.0 + sh[:, 0, None, None] * xg[None, None, :] + sh[:, 1, None, None] * xg[None, :, None]
+        fac = (1.0 + sh[:, 0, None, None] * xg[None, None, :]
+               + sh[:, 1, None, None] * xg[None, :, None])
         res /= np.clip(fac, 0.5, 2.0)
     sm = cv2.blur(res.reshape(k * s, s), (3, 3)).reshape(k, s, s)
     inr = (ar >= inner[:, 1, None]) & (ar < inner[:, 3, None])
@@ -702,7 +698,7 @@ _SIZES = np.concatenate([np.arange(12, 64, 4), np.arange(64, 128, 8), np.arange(
 
 def detect_targets(image, polarity="bright", min_diameter_px=5.0, max_diameter_px=60.0,
                    min_snr=8.0, min_contrast=0.03, min_axis_ratio=0.3, with_ellipse=True,
-                   fill_range=(0.8, 1.2)):
+                   fill_range=(0.9, 1.2)):
     """Detect circular targets in a photo (grey or colour array, any depth).
 
     ``polarity``: ``bright`` (retro-reflective, seed 4.1.2), ``dark``

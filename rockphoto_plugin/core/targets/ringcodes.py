@@ -143,6 +143,10 @@ def sheet_svg(path, kind, ids, dot_diameter_mm=10.0, page_mm=(210.0, 297.0), mar
 SAMPLES_PER_SECTOR = 8
 #: scales of the dot's ellipse at which the ring is read
 SCALES = (1.0, 0.92, 1.1)
+#: least length (px) of one sector along the ring's middle on the short side
+#: of the ellipse: shorter sectors blur into each other and a ring of one
+#: family can then read as a valid word of the other
+MIN_SECTOR_PX = 4.0
 
 
 def _sample_ring(img, col, row, a, b, theta, radii, m):
@@ -180,7 +184,8 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
     target's own ring, so a thin, blurred, tilted ring is read at its own
     contrast.
 
-    Checks: the ring lies inside the photo; the dark gap and surround are
+    Checks: the sectors are long enough to be resolved (``MIN_SECTOR_PX``
+    on the short side of the ellipse); the ring lies inside the photo; the dark gap and surround are
     dark; the on and off sectors are separated by at least a third of the
     dot's contrast; every sector's central samples lie clearly
     (``min_margin`` × separation) on one side of the threshold; every on/off
@@ -208,17 +213,20 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
         m = n * SAMPLES_PER_SECTOR
         # the dot's half-level ellipse of a small blurred dot is a little
         # small or large for the ring: the ring is also read at scales
-        # 0.92 and 1.1, and all valid readings must agree
+        # 0.92 and 1.1; a reading counts when it is at the dot's own scale or
+        # confirmed at a second scale, and all valid readings must agree
         reads = {}
-        for scale in SCALES:
+        resolved = 2 * np.pi * rmid * b / n >= MIN_SECTOR_PX
+        for si, scale in enumerate(SCALES):
             s = _sample_ring(img, col, row, scale * a, scale * b, theta, radii, m)
-            for i in range(len(targets)):
+            for i in np.nonzero(resolved)[0]:
                 w = _read_one(s[i], dot[i], n, min_margin)
                 ident = id_of_code(n, w) if w is not None else None
                 if ident is not None:
-                    reads.setdefault(i, set()).add((ident, canonical(w, n)))
+                    reads.setdefault(i, []).append((si, ident, canonical(w, n)))
         for i, got in reads.items():
-            results.setdefault(i, []).append((kind, got))
+            if got[0][0] == 0 or len(got) >= 2:
+                results.setdefault(i, []).append((kind, {g[1:] for g in got}))
     out = []
     for i, found in sorted(results.items()):
         if len(found) != 1:
@@ -245,7 +253,7 @@ def _otsu(values):
     return thr
 
 
-def _read_one(s, dot_level, n, min_margin, max_boundary_dev=2.0):
+def _read_one(s, dot_level, n, min_margin, max_boundary_dev=1.5):
     if not np.all(np.isfinite(s)):
         return None
     gap, ring, outer = s[0], s[1:-1], s[-1]
@@ -293,10 +301,22 @@ def _read_one(s, dot_level, n, min_margin, max_boundary_dev=2.0):
     if len(j) < 2:
         return None
     x = j + mid[j] / (mid[j] - nxt[j]) + 0.5          # boundary position, samples
-    ang = 2 * np.pi * x / k
-    mean = np.angle(np.mean(np.exp(1j * ang)))
-    dev = np.abs(np.angle(np.exp(1j * (ang - mean)))) * k / (2 * np.pi)
-    if np.max(dev) > max_boundary_dev:
+    phi = 2 * np.pi * x / (n * k)                      # boundary angle on the target
+
+    def grid_dev(nn):
+        """Largest deviation (in samples of k per sector of nn) of the
+        boundaries from a grid of nn equal sectors."""
+        ang = nn * phi
+        mean = np.angle(np.mean(np.exp(1j * ang)))
+        return float(np.max(np.abs(np.angle(np.exp(1j * (ang - mean)))))) * k / (2 * np.pi)
+    dev = grid_dev(n)
+    if dev > max_boundary_dev:
         return None
+    # the other families' grids must fit the boundaries clearly worse: with
+    # few transitions a ring of 14 sectors can pass as one of 12 (the same
+    # bit pattern), and such a target is dropped, never guessed
+    for nn in KINDS.values():
+        if nn != n and grid_dev(nn) < dev + 1.0:
+            return None
     word = int(sum(1 << j for j in range(n) if on[j]))
     return word

@@ -52,7 +52,7 @@ def test_accuracy_recall_false(camera, radius, polarity):
     assert found / ntrue >= 0.99
     assert false <= 0.01 * ntrue
     assert rms <= 0.025, rms          # 2-D RMS; noise-limited at 7 px (σ ≈ 0.013 px/axis)
-    assert rms_e <= 0.02, rms_e
+    assert rms_e <= 0.018, rms_e
 
 
 def test_peer_simple_blob_detector_is_less_accurate_on_large_targets(camera):
@@ -93,3 +93,62 @@ def test_auto_polarity_and_bad_input(camera):
     assert detect_targets(img, "auto").polarity == "dark"
     with pytest.raises(ValueError):
         detect_targets(img, "sideways")
+
+
+def test_ellipse_axes_and_amplitude(camera):
+    """The reported axes come from the edge fit at the true half level and the
+    amplitude is above the local background."""
+    sc = R.flat_panel_scene(9, 7, 0.08, 0.02, seed=0)
+    img, tr = R.render_photo(sc, camera, view(0, 1.0), noise=0.01, blur_px=0.8, seed=0)
+    ts = detect_targets(img)
+    tc, trw = _truth(tr)
+    s = score(ts.col_ellipse, ts.row_ellipse, tc, trw)
+    d_true = np.array([t["diameter_px"] for t in tr])[s["truth_index"]]
+    m_true = np.array([t["minor_px"] for t in tr])[s["truth_index"]]
+    assert np.all(np.abs(ts.diameter[s["det_index"]] / d_true - 1) < 0.05)
+    assert np.all(np.abs(ts.minor[s["det_index"]] / m_true - 1) < 0.05)
+    # bright albedo 1 on 0.12, exposure 0.8, vignetting ≤ 0.3: 150–225 DN
+    assert np.all((ts.amplitude > 140) & (ts.amplitude < 230))
+
+
+def test_small_targets_on_texture_and_no_texture_blobs():
+    """5–8 px retro targets on a strongly textured slope with a hot-spot: all
+    found, texture bumps (smooth, low fill) rejected at the default contrast."""
+    from rockphoto_plugin.core.camera_model import Camera
+    cam = Camera("s", 2000, 1500, 0.0039, [12.0, 0.02, -0.01, 1e-4, 0, 0, 0, 0, 0, 0])
+    sc = R.slope_scene(width=40.0, height=28.0, n_targets=150, radius=0.05, seed=2)
+    rng = np.random.default_rng(2)
+    for t in sc.targets:
+        t.radius_m = rng.uniform(0.045, 0.07)
+    img, tr = R.render_photo(sc, cam, R.look_at((2.0, 1.0, 60.0), (0, 0, 0)), noise=0.01,
+                             blur_px=0.8, hotspot=0.6, hotspot_sigma=0.3, seed=2)
+    tc, trw = _truth(tr)
+    d = np.array([t["diameter_px"] for t in tr])
+    assert np.median(d) < 6.5
+    for mc, max_false in ((0.03, 0.02), (0.15, 0.0)):
+        ts = detect_targets(img, "bright", min_diameter_px=5, max_diameter_px=40,
+                            min_contrast=mc)
+        s = score(ts.col_ellipse, ts.row_ellipse, tc, trw)
+        found = np.zeros(len(tc), bool)
+        found[s["truth_index"]] = True
+        assert found[(d >= 5) & (d < 6)].mean() >= 0.98
+        assert s["recall"] >= 0.98
+        assert s["false"] <= max_false * len(tc)
+        assert s["rms_px"] < 0.04
+
+
+def test_detect_command_min_contrast(tmp_path, camera):
+    import csv
+    import cv2
+    from rockphoto_plugin import cli
+    sc = R.flat_panel_scene(5, 4, 0.1, 0.012)
+    img, tr = R.render_photo(sc, camera, view(2), seed=2)
+    cv2.imwrite(str(tmp_path / "p.png"), img)
+    out = tmp_path / "obs.csv"
+    rc = cli.main(["detect", "--images", str(tmp_path / "p.png"), "--min-contrast", "0.15",
+                   "--codes", "none", "--out", str(out)])
+    assert rc == 0
+    rows = list(csv.DictReader(out.open()))
+    assert len(rows) == len(tr) == 20
+    assert cli.main(["detect", "--images", str(tmp_path / "p.png"), "--min-contrast", "1.5",
+                     "--out", str(out)]) == 2

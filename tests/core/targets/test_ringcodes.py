@@ -58,14 +58,47 @@ def test_decode_rendered_views_no_wrong_ids(camera, kind):
                for t in sc.targets}
         visible += len(tr)
         ts = detect_targets(img)
+        fit = np.isfinite(ts.col_ellipse)
+        col = np.where(fit, ts.col_ellipse, ts.col)          # the detect command's centre
+        row = np.where(fit, ts.row_ellipse, ts.row)
         for i, k, ident, _ in RC.decode(img, ts, kinds=(kind,)):
             name = "%s_%d" % (k, ident)
-            if name in pos and math.hypot(ts.col[i] - pos[name][0], ts.row[i] - pos[name][1]) < 2:
+            if name in pos and math.hypot(col[i] - pos[name][0], row[i] - pos[name][1]) < 1:
                 decoded += 1
             else:
                 wrong += 1
     assert wrong == 0
-    assert decoded >= 0.4 * visible
+    assert decoded >= 0.9 * visible, (decoded, visible)
+
+
+def test_decode_both_families_hard_views_no_wrong_ids(camera):
+    """Both families read at once, tilts to 65°, blur to 1.8 px, dots 5–16 px:
+    misses are allowed, wrong ids (including the other family's) are not."""
+    decoded = wrong = visible = 0
+    for v in range(12):
+        rng = np.random.default_rng(100 + v)
+        kind = ("ring12", "ring14")[v % 2]
+        n = RC.KINDS[kind]
+        ids = rng.choice(np.arange(1, len(RC.code_table(n)) + 1), 12, replace=False)
+        coded = [(kind, RC.code_of_id(n, int(i)), int(i)) for i in ids]
+        sc = R.flat_panel_scene(5, 4, 0.12, rng.uniform(0.006, 0.016), coded=coded, seed=v)
+        eo = tilted_view(rng, 65)
+        img, tr = R.render_photo(sc, camera, eo, noise=rng.uniform(0.005, 0.03),
+                                 blur_px=rng.uniform(0.4, 1.8), seed=v)
+        pos = {t.name: [float(x[0]) for x in R.project_pixels(camera, eo, t.centre)[:2]]
+               for t in sc.targets}
+        visible += sum(t["kind"] != "uncoded" for t in tr)
+        ts = detect_targets(img)
+        for i, k, ident, _ in RC.decode(img, ts):
+            name = "%s_%d" % (k, ident)
+            c = ts.col_ellipse[i] if np.isfinite(ts.col_ellipse[i]) else ts.col[i]
+            r = ts.row_ellipse[i] if np.isfinite(ts.row_ellipse[i]) else ts.row[i]
+            if name in pos and math.hypot(c - pos[name][0], r - pos[name][1]) < 1:
+                decoded += 1
+            else:
+                wrong += 1
+    assert wrong == 0
+    assert decoded >= 0.55 * visible, (decoded, visible)
 
 
 def test_uncoded_dot_is_not_decoded(camera):
