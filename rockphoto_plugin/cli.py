@@ -19,6 +19,7 @@ COMMAND_MODULES = [
     "forecast",
     "tscheck",
     "detect",
+    "sheet",
     "pipeline",
 ]
 

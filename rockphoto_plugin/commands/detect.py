@@ -1,12 +1,11 @@
 """``detect``: targets from photos → the engine's observations file with the
 extra columns ``sigma_px,diameter_px,kind``."""
 import csv
-import os
 import sys
 
-import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.targets.photo_targets import detect_photo, image_list
 
 
 def add_parser(subparsers):
@@ -33,69 +32,6 @@ def add_parser(subparsers):
     p.set_defaults(func=run)
 
 
-def _image_list(path):
-    from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
-    if path.lower().endswith(IMAGE_EXTENSIONS):
-        return [(os.path.splitext(os.path.basename(path))[0], path)]
-    from rockphoto_plugin.core.project_files import read_table
-    rows = read_table(path, ["image"], ["path", "camera"])
-    base = os.path.dirname(os.path.abspath(path))
-    out = []
-    for line, rec in rows:
-        p = rec.get("path") or rec["image"]
-        if not p:
-            raise InputError("no path for image '%s'" % rec["image"], path=path, line=line,
-                             field="path")
-        out.append((rec["image"], p if os.path.isabs(p) else os.path.join(base, p)))
-    if not out:
-        raise InputError("no image listed", path=path)
-    return out
-
-
-def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
-                 max_diameter_px=60.0, centre="ellipse", min_contrast=0.03, min_snr=8.0):
-    """Rows (image, target, col, row, sigma, diameter, kind) for one photo,
-    and the number of targets below the size rule.  ``min_contrast`` is a
-    fraction of the full scale (0.15: retro-reflective targets, fast)."""
-    from rockphoto_plugin.core.targets import aruco, ringcodes
-    from rockphoto_plugin.core.targets.detection import detect_targets
-    from rockphoto_plugin.core.render import SURROUND
-    ts = detect_targets(gray, polarity, min_diameter_px=min(min_diameter_px, 5.0),
-                        max_diameter_px=max_diameter_px, min_contrast=min_contrast,
-                        min_snr=min_snr)
-    small = int((ts.diameter < min_diameter_px).sum())
-    col = ts.col_ellipse.copy() if centre == "ellipse" else ts.col.copy()
-    row = ts.row_ellipse.copy() if centre == "ellipse" else ts.row.copy()
-    bad = ~np.isfinite(col)
-    col[bad], row[bad] = ts.col[bad], ts.row[bad]
-    rows, used = [], np.zeros(len(ts), bool)
-    rings = [c for c in codes if c in ringcodes.KINDS]
-    if rings and len(ts):
-        img = np.asarray(gray, np.float32)
-        if ts.polarity == "dark":
-            img = -img
-        for i, kind, ident, _ in ringcodes.decode(img, ts, kinds=tuple(rings)):
-            rows.append((name, "%s_%d" % (kind, ident), col[i], row[i], ts.sigma[i],
-                         ts.diameter[i], kind))
-            used[i] = True
-            # blobs of the code ring are not targets
-            d = np.hypot(ts.col - ts.col[i], ts.row - ts.row[i])
-            used |= (d < SURROUND * 0.5 * ts.diameter[i]) & (d > 0)
-    for c in codes:
-        if c.startswith("aruco"):
-            dic = c.split(":", 1)[1] if ":" in c else "DICT_4X4_50"
-            for ident, mc, mr, _ in aruco.detect_markers(gray, dic):
-                rows.append((name, "aruco_%d" % ident, mc, mr, 0.1, float("nan"), "aruco"))
-    k = 0
-    for i in range(len(ts)):
-        if used[i] or ts.diameter[i] < min_diameter_px:
-            continue
-        k += 1
-        rows.append((name, "u_%s_%04d" % (name, k), col[i], row[i], ts.sigma[i],
-                     ts.diameter[i], "uncoded"))
-    return rows, small
-
-
 def run(args):
     from rockphoto_plugin.core.photos import read_photo
     codes = [c.strip().lower() for c in args.codes.split(",") if c.strip()]
@@ -110,7 +46,7 @@ def run(args):
         if c not in ("ring12", "ring14") and not c.startswith("aruco"):
             raise InputError("unknown code family '%s' (ring12, ring14, aruco)" % c,
                              field="--codes")
-    images = _image_list(args.images)
+    images = image_list(args.images)
     out_rows, failed = [], 0
     for name, path in images:
         try:

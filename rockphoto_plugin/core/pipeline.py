@@ -15,6 +15,7 @@ from .jobs import run_adjust
 from .project_files import read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
 from .targets.matching import match_uncoded, orient_from_coded
+from .targets.photo_targets import detect_photo
 
 OBS_COLUMNS = ["image", "target", "col_px", "row_px", "sigma_px", "diameter_px", "kind"]
 
@@ -33,7 +34,6 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
     rows (image, target, col, row, sigma, diameter, kind), per-photo report,
     warnings).  An unreadable photo is reported and skipped; a photo whose
     size differs from its camera's raises InputError naming it."""
-    from ..commands.detect import detect_photo        # the detect command's photo routine
     from .photos import read_photo
     names, cam_idx, _, paths = read_images(images_csv, cameras)
     base = os.path.dirname(os.path.abspath(images_csv))

@@ -25,11 +25,8 @@ import numpy as np
 from .camera_model import correct, distort
 from .collinearity import project
 from .rotation import angles_from_matrix, rotation_matrix
+from .targets.ringcodes import RING_INNER, RING_OUTER, SURROUND  # the target design
 
-#: ring geometry in units of the dot radius (shared with the decoder)
-RING_INNER = 2.0
-RING_OUTER = 3.0
-SURROUND = 3.6
 
 
 @dataclass

@@ -22,7 +22,11 @@ import math
 import cv2
 import numpy as np
 
-from ..render import RING_INNER, RING_OUTER, SURROUND
+
+#: ring geometry in units of the dot radius (used by the renderer too)
+RING_INNER = 2.0
+RING_OUTER = 3.0
+SURROUND = 3.6
 
 KINDS = {"ring12": 12, "ring14": 14}
 
@@ -103,20 +107,39 @@ def target_svg_elements(cx, cy, kind, ident, dot_diameter_mm, label=True, ink="#
                       % (_sector_path(cx, cy, RING_INNER * r, RING_OUTER * r, k * step,
                                       (k + 1) * step), paper))
     if label:
+        size = _label_mm(dot_diameter_mm)[0]
         el.append('<text x="%.3f" y="%.3f" font-family="sans-serif" font-size="%.2f" '
                   'fill="#000">%s %d</text>'
-                  % (cx + SURROUND * r + 1.0, cy + 1.2, max(2.5, 0.6 * r), kind, ident))
+                  % (cx + SURROUND * r + 1.0, cy + 0.35 * size, size, kind, ident))
     return el
+
+
+def _label_mm(dot_diameter_mm):
+    """Font size and the width kept for a label such as 'ring14 576'."""
+    size = max(2.5, 0.3 * dot_diameter_mm)
+    return size, 10 * 0.5 * size + 1.5
+
+
+def _cells(dot_diameter_mm, page_mm, margin_mm):
+    size, label_w = _label_mm(dot_diameter_mm)
+    cell_w = SURROUND * dot_diameter_mm + label_w
+    cell_h = SURROUND * dot_diameter_mm + 4.0
+    ncol = int((page_mm[0] - 2 * margin_mm) // cell_w)
+    nrow = int((page_mm[1] - 2 * margin_mm - 6.0) // cell_h)      # 6 mm for the footer
+    return cell_w, cell_h, max(ncol, 0), max(nrow, 0)
+
+
+def sheet_capacity(dot_diameter_mm, page_mm=(210.0, 297.0), margin_mm=10.0):
+    """How many targets of that dot diameter fit on one page."""
+    _, _, ncol, nrow = _cells(dot_diameter_mm, page_mm, margin_mm)
+    return ncol * nrow
 
 
 def sheet_svg(path, kind, ids, dot_diameter_mm=10.0, page_mm=(210.0, 297.0), margin_mm=10.0):
     """Write a printable true-size SVG sheet (page in mm, viewBox in mm) of
     ring-coded targets with the id printed beside each.  Returns the number
     of targets placed; raises ValueError when they do not fit."""
-    cell_w = 2 * SURROUND * dot_diameter_mm / 2 + 18.0
-    cell_h = 2 * SURROUND * dot_diameter_mm / 2 + 4.0
-    ncol = max(int((page_mm[0] - 2 * margin_mm) // cell_w), 1)
-    nrow = int((page_mm[1] - 2 * margin_mm) // cell_h)
+    cell_w, cell_h, ncol, nrow = _cells(dot_diameter_mm, page_mm, margin_mm)
     ids = list(ids)
     if len(ids) > ncol * nrow:
         raise ValueError("%d targets of %.1f mm do not fit on one %gx%g mm page (max %d)"

@@ -1,0 +1,72 @@
+"""Targets in one photo: detection (seed 4.1.1), coded-target decoding and
+provisional ids for the uncoded ones — shared by the ``detect`` command, its
+Processing algorithm and the photo pipeline."""
+import os
+
+import numpy as np
+
+from ..errors import InputError
+from ..photos import IMAGE_EXTENSIONS
+from ..project_files import read_table
+from . import aruco, ringcodes
+from .detection import detect_targets
+
+
+def image_list(path):
+    """(image name, photo path) of an images CSV (paths relative to its folder)
+    or of a single photo."""
+    if path.lower().endswith(IMAGE_EXTENSIONS):
+        return [(os.path.splitext(os.path.basename(path))[0], path)]
+    rows = read_table(path, ["image"], ["path", "camera"])
+    base = os.path.dirname(os.path.abspath(path))
+    out = []
+    for line, rec in rows:
+        p = rec.get("path") or rec["image"]
+        if not p:
+            raise InputError("no path for image '%s'" % rec["image"], path=path, line=line,
+                             field="path")
+        out.append((rec["image"], p if os.path.isabs(p) else os.path.join(base, p)))
+    if not out:
+        raise InputError("no image listed", path=path)
+    return out
+
+
+def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
+                 max_diameter_px=60.0, centre="ellipse", min_contrast=0.03, min_snr=8.0):
+    """Rows (image, target, col, row, sigma, diameter, kind) for one photo,
+    and the number of targets below the size rule.  ``min_contrast`` is a
+    fraction of the full scale (0.15: retro-reflective targets, fast)."""
+    ts = detect_targets(gray, polarity, min_diameter_px=min(min_diameter_px, 5.0),
+                        max_diameter_px=max_diameter_px, min_contrast=min_contrast,
+                        min_snr=min_snr)
+    small = int((ts.diameter < min_diameter_px).sum())
+    col = ts.col_ellipse.copy() if centre == "ellipse" else ts.col.copy()
+    row = ts.row_ellipse.copy() if centre == "ellipse" else ts.row.copy()
+    bad = ~np.isfinite(col)
+    col[bad], row[bad] = ts.col[bad], ts.row[bad]
+    rows, used = [], np.zeros(len(ts), bool)
+    rings = [c for c in codes if c in ringcodes.KINDS]
+    if rings and len(ts):
+        img = np.asarray(gray, np.float32)
+        if ts.polarity == "dark":
+            img = -img
+        for i, kind, ident, _ in ringcodes.decode(img, ts, kinds=tuple(rings)):
+            rows.append((name, "%s_%d" % (kind, ident), col[i], row[i], ts.sigma[i],
+                         ts.diameter[i], kind))
+            used[i] = True
+            # blobs of the code ring are not targets
+            d = np.hypot(ts.col - ts.col[i], ts.row - ts.row[i])
+            used |= (d < ringcodes.SURROUND * 0.5 * ts.diameter[i]) & (d > 0)
+    for c in codes:
+        if c.startswith("aruco"):
+            dic = c.split(":", 1)[1] if ":" in c else "DICT_4X4_50"
+            for ident, mc, mr, _ in aruco.detect_markers(gray, dic):
+                rows.append((name, "aruco_%d" % ident, mc, mr, 0.1, float("nan"), "aruco"))
+    k = 0
+    for i in range(len(ts)):
+        if used[i] or ts.diameter[i] < min_diameter_px:
+            continue
+        k += 1
+        rows.append((name, "u_%s_%04d" % (name, k), col[i], row[i], ts.sigma[i],
+                     ts.diameter[i], "uncoded"))
+    return rows, small
