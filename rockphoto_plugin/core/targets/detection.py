@@ -118,7 +118,8 @@ def _robust_sigma(x):
 def _row_median(v):
     """Median of each row (the upper median for even lengths; fast)."""
     j = v.shape[1] // 2
-    return np.partition(v, j, axis=1)[:, j]
+    # (a full sort of the short rows is faster than np.partition row by row)
+    return np.sort(v, axis=1)[:, j]
 
 
 #: counts of rejected candidates by reason (diagnostics, cumulative)
@@ -157,8 +158,16 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     # (an exact integer factor: OpenCV's fast area-average path)
     wc_, hc_ = max(ws // g, 1), max(hs // g, 1)
     # (float: the illumination gradient below is read from it)
-    coarse = cv2.resize(small[:hc_ * g, :wc_ * g].astype(np.float32), (wc_, hc_),
-                        interpolation=cv2.INTER_AREA)
+    integ = cv2.integral(small, sdepth=cv2.CV_32S if small.dtype == np.uint8 else cv2.CV_64F)
+    if integer:
+        # (the g×g block sums from the integral image -- exact, and what
+        # INTER_AREA computes -- without a float copy of the whole image)
+        ig = integ[:hc_ * g + 1:g, :wc_ * g + 1:g]
+        bsum = (ig[1:, 1:] - ig[:-1, 1:]) - (ig[1:, :-1] - ig[:-1, :-1])
+        coarse = bsum.astype(np.float32) * np.float32(1.0 / (g * g))
+    else:
+        coarse = cv2.resize(small[:hc_ * g, :wc_ * g].astype(np.float32), (wc_, hc_),
+                            interpolation=cv2.INTER_AREA)
     k = int(math.ceil(max_diameter_px / (f * g))) + 3
     ker = cv2.getStructuringElement(cv2.MORPH_RECT, (k, k))
     bgc = cv2.blur(cv2.morphologyEx(coarse, cv2.MORPH_OPEN, ker), (3, 3))
@@ -195,11 +204,15 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     rect = cv2.getStructuringElement(cv2.MORPH_RECT, (kl, kl))
     lmax = cv2.dilate(top, rect)
     if integer:
-        half = lmax >> 1
-        np.maximum(half, thr, out=half)
+        half = cv2.max(lmax >> 1, float(thr))
     else:
         half = np.maximum(0.5 * lmax, thr)
-    near = cv2.dilate(cv2.compare(top, float(thr_pk), cv2.CMP_GT), rect)
+    if integer:
+        # (the dilation of the peak mask is the peak test of the dilation;
+        # floats keep the mask's own dilation: a NaN does not order)
+        near = cv2.compare(lmax, float(thr_pk), cv2.CMP_GT)
+    else:
+        near = cv2.dilate(cv2.compare(top, float(thr_pk), cv2.CMP_GT), rect)
     binary = cv2.bitwise_and(cv2.compare(top, half, cv2.CMP_GT), near)
     n, labels, stats, _ = cv2.connectedComponentsWithStats(binary, connectivity=8,
                                                           ltype=cv2.CV_32S)
@@ -218,7 +231,6 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     # 5×5 maximum at its box centre) less the mean of a ring of pixels
     # around its box -- what stage 2's border plane sees; a texture bump,
     # high above the wide opening background, is low against its own ring
-    integ = cv2.integral(small, sdepth=cv2.CV_32S if small.dtype == np.uint8 else cv2.CV_64F)
     lm5 = cv2.dilate(small, np.ones((5, 5), np.uint8))
 
     def local_contrast(s):
@@ -250,16 +262,34 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     extra = []
     huge = (st[:, 2] > 2 * size_lim) | (st[:, 3] > 2 * size_lim)
     _count("candidate-size", huge)
-    for lab, (x0, y0, bw, bh, _) in zip(idx[~ok & ~huge], st[~ok & ~huge]):
-        sub = np.where(labels[y0:y0 + bh, x0:x0 + bw] == lab, top[y0:y0 + bh, x0:x0 + bw], 0)
-        st2 = cv2.connectedComponentsWithStats((sub > 0.75 * float(sub.max())).view(np.uint8),
-                                               connectivity=8)[2][1:].copy()
-        st2[:, 0] += x0
-        st2[:, 1] += y0
-        ok2 = compact(st2) & (st2[:, 4] >= 2)
-        if ok2.any():
-            ok2 &= local_contrast(st2) >= thr_pk
-            extra.append(st2[ok2])
+    sp = np.nonzero(~ok & ~huge)[0]
+    if len(sp):
+        # all the splits in few labellings: the components' windows (of one
+        # size, inside the image) stacked with a blank row between them
+        sw_ = int(min(st[sp, 2].max(), ws))
+        sh_ = int(min(st[sp, 3].max(), hs))
+        chunk = max(1, int(2e6 // (sw_ * (sh_ + 1))))
+        for j in range(0, len(sp), chunk):
+            lab_s, st_s = idx[sp[j:j + chunk]], st[sp[j:j + chunk]]
+            ns = len(lab_s)
+            ox = np.clip(st_s[:, 0], 0, ws - sw_)
+            oy = np.clip(st_s[:, 1], 0, hs - sh_)
+            rr = oy[:, None, None] + np.arange(sh_)[None, :, None]
+            cc = ox[:, None, None] + np.arange(sw_)[None, None, :]
+            tw = np.where(labels[rr, cc] == lab_s[:, None, None], top[rr, cc], 0)
+            pk = 0.75 * tw.reshape(ns, -1).max(1).astype(np.float64)
+            if tw.dtype.kind == "f":
+                pk = pk.astype(tw.dtype)          # (the comparison in the image's depth)
+            bsp = tw > pk[:, None, None]
+            st2 = cv2.connectedComponentsWithStats(_tall(bsp.view(np.uint8), 1),
+                                                   connectivity=8, ltype=cv2.CV_32S)[2][1:]
+            wi = st2[:, 1] // (sh_ + 1)
+            st2[:, 0] += ox[wi]
+            st2[:, 1] += oy[wi] - wi * (sh_ + 1)
+            ok2 = compact(st2) & (st2[:, 4] >= 2)
+            if ok2.any():
+                st2 = st2[ok2]
+                extra.append(st2[local_contrast(st2) >= thr_pk])
     _count("candidate-shape", ~ok)
     st = np.concatenate([st[ok]] + extra) if extra else st[ok]
     c0 = st[:, 0] * f
