@@ -29,7 +29,9 @@ pytestmark = pytest.mark.skipif(dbat_data.data_root() is None,
 DBAT_SIGMA0_PX = 0.16148
 
 
-def test_camcal_detection_nearest_mark_reproduces_dbat_sigma0(tmp_path):
+def _camcal_project(tmp_path):
+    """Our input files of camcal, the photo path of each image and
+    PhotoModeler's marks (as observation rows)."""
     files = dbat_data.write_camcal(str(tmp_path))
     root = dbat_data.data_root()
     paths = {os.path.splitext(os.path.basename(r[1]))[0]: os.path.join(os.path.dirname(root), r[1])
@@ -37,6 +39,11 @@ def test_camcal_detection_nearest_mark_reproduces_dbat_sigma0(tmp_path):
                                                     "images.txt"))}
     with open(files["observations"], newline="") as fh:
         marks = list(csv.DictReader(fh))
+    return files, paths, marks
+
+
+def test_camcal_detection_nearest_mark_reproduces_dbat_sigma0(tmp_path):
+    files, paths, marks = _camcal_project(tmp_path)
     rows, found = [], 0
     for img in sorted({m["image"] for m in marks}):
         ts = detect_targets(read_photo(paths[img]).gray, "dark", max_diameter_px=80)
@@ -71,13 +78,7 @@ def test_camcal_own_identification_reproduces_dbat_sigma0(tmp_path):
     afterwards (nearest mark within 2 px, our grid label → majority mark id).
     Photos whose controls cannot be identified are dropped, not guessed."""
     from rockphoto_plugin.core.targets import sheet_identification as si
-    files = dbat_data.write_camcal(str(tmp_path))
-    root = dbat_data.data_root()
-    paths = {os.path.splitext(os.path.basename(r[1]))[0]: os.path.join(os.path.dirname(root), r[1])
-             for r in dbat_data._table(os.path.join(root, "script", "camcaldemo", "images",
-                                                    "images.txt"))}
-    with open(files["observations"], newline="") as fh:
-        marks = list(csv.DictReader(fh))
+    files, paths, marks = _camcal_project(tmp_path)
     sheet = si.photomodeler_sheet()
     rows, scored, dropped = [], [], []
     for img in sorted(paths):
