@@ -230,7 +230,7 @@ def _recover_targets(net, state, retry, bad_img, tolerance=2e-3):
     """Intersect again (eq. 2.7.11), with the adjusted photos and lens, the
     targets the approximations left out; their coordinates are written into
     ``state.points``.  Returns the targets recovered."""
-    from .approximations import _triangulate, normalised_coordinates
+    from .approximations import normalised_coordinates, triangulate
     targets = np.zeros(net.n_targets, bool)
     targets[net.obs_target[retry]] = True
     eo = state.eo.copy()
@@ -238,7 +238,7 @@ def _recover_targets(net, state, retry, bad_img, tolerance=2e-3):
     vis = np.zeros((net.n_images, net.n_targets), bool)
     vis[net.obs_image, net.obs_target] = True
     pts = np.full_like(state.points, np.nan)
-    _triangulate(net, normalised_coordinates(net, state.interior), eo, pts, vis, tolerance,
+    triangulate(net, normalised_coordinates(net, state.interior), eo, pts, vis, tolerance,
                  targets=targets, min_angle_deg=0.05)
     back = np.flatnonzero(targets & ~np.isnan(pts[:, 0]))
     state.points[back] = pts[back]

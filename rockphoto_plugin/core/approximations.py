@@ -12,9 +12,9 @@ import cv2
 
 from .camera_model import correct
 from .dlt import dlt_resection, intersect_many, planar_resection
+from .datum import fit_similarity
 from .errors import AdjustmentError
 from .rotation import angles_from_matrix, rotation_matrix
-from .simulate import similarity_fit
 
 _D = np.diag([1.0, -1.0, -1.0])   # OpenCV camera (y down, z forward) ↔ seed camera
 
@@ -119,11 +119,11 @@ def initial_state(net, max_reprojection=1.5e-2):
     vis = lut >= 0
     eo, points, oriented = _start_from_control(net, nxy, interior, vis, lut)
     if oriented:
-        _triangulate(net, nxy, eo, points, vis, max_reprojection)
+        triangulate(net, nxy, eo, points, vis, max_reprojection)
         points[net.control_target] = net.control_xyz
     else:
         eo, points, oriented = _start_from_pair(net, nxy, vis, lut, warnings)
-        _triangulate(net, nxy, eo, points, vis, max_reprojection)
+        triangulate(net, nxy, eo, points, vis, max_reprojection)
     while len(oriented) < net.n_images:
         known = ~np.isnan(points[:, 0])
         counts = (vis & known[None]).sum(axis=1)
@@ -141,9 +141,9 @@ def initial_state(net, max_reprojection=1.5e-2):
             warnings.append("photo '%s' could not be resected" % net.image_names[k])
             continue
         eo[k] = eo_k
-        _triangulate(net, nxy, eo, points, vis, max_reprojection, targets=vis[k])
+        triangulate(net, nxy, eo, points, vis, max_reprojection, targets=vis[k])
     # last pass: points seen under small angles are weak but still usable
-    _triangulate(net, nxy, eo, points, vis, max_reprojection, targets=np.isnan(points[:, 0]),
+    triangulate(net, nxy, eo, points, vis, max_reprojection, targets=np.isnan(points[:, 0]),
                  min_angle_deg=0.05)
     for k in range(net.n_images):
         if np.isnan(eo[k, 0]):
@@ -236,7 +236,7 @@ def _reprojection_rms(nxy, xyz, eo):
     return float(np.sqrt(np.mean(np.sum((pr - nxy) ** 2, axis=1))))
 
 
-def _triangulate(net, nxy, eo, points, vis, max_reprojection, targets=None,
+def triangulate(net, nxy, eo, points, vis, max_reprojection, targets=None,
                  min_angle_deg=1.0):
     """Intersect the targets (all, or those flagged in ``targets``) with ≥ 2
     rays from oriented photos (2.7.11), rejecting rays that miss the point by
@@ -299,18 +299,10 @@ def _fit_datum(net, eo, points, warnings):
 
 def _apply_similarity_from(src, dst, eo, points):
     """Apply to all points and photos the similarity that maps src onto dst."""
-    cs, cd = src.mean(axis=0), dst.mean(axis=0)
-    a, b = src - cs, dst - cd
-    u, sv, vt = np.linalg.svd(b.T @ a)
-    dd = np.diag([1.0, 1.0, np.sign(np.linalg.det(u @ vt))])
-    r = u @ dd @ vt
-    s = np.trace(np.diag(sv) @ dd) / np.sum(a * a)
+    s, r, cs, cd = fit_similarity(src, dst)
     ok_p = ~np.isnan(points[:, 0])
     points[ok_p] = s * (points[ok_p] - cs) @ r.T + cd
     okc = ~np.isnan(eo[:, 0])
     eo[okc, :3] = s * (eo[okc, :3] - cs) @ r.T + cd
     m = rotation_matrix(eo[okc, 3], eo[okc, 4], eo[okc, 5]) @ r.T
     eo[okc, 3], eo[okc, 4], eo[okc, 5] = angles_from_matrix(m)
-
-
-__all__ = ["initial_state", "resect", "relative_orientation", "similarity_fit"]

@@ -46,6 +46,19 @@ def null_space_blocks(points, eo, with_scale):
     return hp, he
 
 
+def fit_similarity(src, dst, with_scale=True):
+    """Least-squares similarity dst ≈ s R (src − c_src) + c_dst (seed
+    5.3.1–5.3.11: centroids, SVD R = U D Vᵀ with the reflection guard D).
+    Returns (s, R, c_src, c_dst)."""
+    cs, cd = src.mean(axis=0), dst.mean(axis=0)
+    a, b = src - cs, dst - cd
+    u, sv, vt = np.linalg.svd(b.T @ a)
+    dd = np.diag([1.0, 1.0, np.sign(np.linalg.det(u @ vt))])
+    r = u @ dd @ vt
+    s = np.trace(np.diag(sv) @ dd) / np.sum(a * a) if with_scale else 1.0
+    return s, r, cs, cd
+
+
 def apply_similarity(params7, points, eo, centre):
     """Apply X' = s R (X − centre) + centre + t with params7 =
     (tx, ty, tz, θx, θy, θz, ln s) (the last may be absent) to points and to

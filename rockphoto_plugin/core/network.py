@@ -33,9 +33,6 @@ class Network:
     control_target: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
     control_xyz: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     control_sigma: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
-    #: optional approximate values (from a previous run, a simulator or a file)
-    eo0: Optional[np.ndarray] = None
-    points0: Optional[np.ndarray] = None
 
     @property
     def n_images(self):

@@ -172,12 +172,6 @@ def read_observations(path, image_names, cameras, image_camera, default_sigma_px
             np.array(px, float).reshape(-1, 2), np.array(sg, float))
 
 
-def _add_target(name, targets):
-    if name not in targets:
-        targets.append(name)
-    return targets.index(name)
-
-
 def read_scalebars(path, targets):
     bars = []
     known = set(targets)

@@ -67,8 +67,7 @@ def adjustment_files(result):
     free = list(result.free_params)
     cam_rows = []
     for k, cam in enumerate(net.cameras):
-        for p, col in zip(INTERIOR_PARAMS, PARAM_COLUMNS):
-            i = INTERIOR_PARAMS.index(p)
+        for i, (p, col) in enumerate(zip(INTERIOR_PARAMS, PARAM_COLUMNS)):
             sigma = ""
             if p in free:
                 kk = free.index(p)

@@ -8,6 +8,7 @@ import numpy as np
 
 from .camera_model import Camera, distort
 from .collinearity import project
+from .datum import fit_similarity
 from .network import Network, ScaleBar
 from .rotation import angles_from_matrix
 
@@ -168,12 +169,7 @@ def _bar_pairs(pts, n):
 
 
 def similarity_fit(src, dst, with_scale=True):
-    """Least-squares similarity dst ≈ s R src + t (seed 5.3.1–5.3.11, SVD
-    with reflection guard).  Returns the transformed src."""
-    cs, cd = src.mean(axis=0), dst.mean(axis=0)
-    a, b = src - cs, dst - cd
-    u, sv, vt = np.linalg.svd(b.T @ a)
-    dd = np.diag([1.0, 1.0, np.sign(np.linalg.det(u @ vt))])
-    r = u @ dd @ vt
-    s = np.trace(np.diag(sv) @ dd) / np.sum(a * a) if with_scale else 1.0
-    return s * a @ r.T + cd
+    """src moved onto dst by the least-squares similarity (rigid without
+    scale) of :func:`datum.fit_similarity`."""
+    s, r, cs, cd = fit_similarity(src, dst, with_scale)
+    return s * (src - cs) @ r.T + cd

@@ -42,6 +42,18 @@ def _camcal_project(tmp_path):
     return files, paths, marks
 
 
+def _adjust_camcal(files, rows, out):
+    """Adjust our observation rows (image, target, col, row) of camcal with the
+    four fixed control points and DBAT's parameter set, no rejection."""
+    with open(files["observations"], "w", newline="") as fh:
+        fh.write("image,target,col_px,row_px,sigma_px\n")
+        for r in rows:
+            fh.write("%s,%s,%.4f,%.4f,0.1\n" % r)
+    return run_adjust(files["cameras"], files["images"], files["observations"], str(out),
+                      control=files["control"], datum="control",
+                      calib="c,xp,yp,k1,k2,k3,p1,p2,b1", sigma_px=0.1, reject=False)
+
+
 def test_camcal_detection_nearest_mark_reproduces_dbat_sigma0(tmp_path):
     files, paths, marks = _camcal_project(tmp_path)
     rows, found = [], 0
@@ -57,13 +69,7 @@ def test_camcal_detection_nearest_mark_reproduces_dbat_sigma0(tmp_path):
             if np.isfinite(d):
                 found += 1
                 rows.append((img, m["target"], col[j] + 0.5, row[j] + 0.5))
-    with open(files["observations"], "w", newline="") as fh:
-        fh.write("image,target,col_px,row_px,sigma_px\n")
-        for r in rows:
-            fh.write("%s,%s,%.4f,%.4f,0.1\n" % r)
-    s = run_adjust(files["cameras"], files["images"], files["observations"], str(tmp_path / "o"),
-                   control=files["control"], datum="control", calib="c,xp,yp,k1,k2,k3,p1,p2,b1",
-                   sigma_px=0.1, reject=False)
+    s = _adjust_camcal(files, rows, tmp_path / "o")
     print("camcal: %d of %d PhotoModeler marks found; sigma0 %.5f px (DBAT %.5f), "
           "redundancy %d" % (found, len(marks), s["sigma0_px"], DBAT_SIGMA0_PX,
                              s["redundancy"]))
@@ -103,13 +109,7 @@ def test_camcal_own_identification_reproduces_dbat_sigma0(tmp_path):
     major = {lab: Counter(pm for la, pm in scored if la == lab).most_common(1)[0][0]
              for lab in labels}
     agree = sum(pm is not None and pm == major[lab] for lab, pm in scored) / len(scored)
-    with open(files["observations"], "w", newline="") as fh:
-        fh.write("image,target,col_px,row_px,sigma_px\n")
-        for r in rows:
-            fh.write("%s,%s,%.4f,%.4f,0.1\n" % r)
-    s = run_adjust(files["cameras"], files["images"], files["observations"], str(tmp_path / "o"),
-                   control=files["control"], datum="control", calib="c,xp,yp,k1,k2,k3,p1,p2,b1",
-                   sigma_px=0.1, reject=False)
+    s = _adjust_camcal(files, rows, tmp_path / "o")
     with open(str(tmp_path / "o" / "cameras.csv"), newline="") as fh:
         c = [float(r["value"]) for r in csv.DictReader(fh) if r["param"] == "c_mm"][0]
     print("camcal own ids: %d photos (dropped %s), %d observations, label agreement with "
