@@ -30,14 +30,16 @@ def _read_points(path):
 def slope_design(n_coded=12, n_uncoded=48, seed=3, stations=(-7.0, 7.0)):
     """Scene, camera and poses of the rendered two-station slope survey: a
     24 × 16 m face, 1200 × 800 px photos from two stations 14 m apart at
-    25 m, five photos each (three aims, two rolled ±90°)."""
+    25 m, five photos each (three aims, two rolled ±90°), taken with a flash
+    exposed for the retro-reflective targets (the seed's case, section
+    4.1.2): the textured rock comes out at 3 % of the targets' brightness."""
     from rockphoto_plugin.core import render as R
     from rockphoto_plugin.core.camera_model import Camera
     from rockphoto_plugin.core.targets import ringcodes as RC
     cam = Camera("sim1200", 1200, 800, 0.02, TRUE_PARAMS)
     coded = [("ring12", RC.code_of_id(12, i), i) for i in range(3, 3 + n_coded)]
     scene = R.slope_scene(width=24, height=16, n_targets=n_coded + n_uncoded, radius=0.1,
-                          coded=coded, seed=seed)
+                          coded=coded, seed=seed, rock_albedo=0.03)
     for t in scene.targets:
         if t.kind != "uncoded":
             t.radius_m = 0.16              # coded targets: larger, so their ring reads
@@ -118,6 +120,10 @@ def photo_demo(out_root):
           % (m["tracks"], m["matched_detections"], m["uncoded_detections"],
              m["rays_per_track"], m["ambiguous_points"], m["ambiguous_rays"], m["tol_px"]))
     print("scale bar %s-%s %.3f m" % s["bar"])
+    e = summ["eccentricity"]
+    print("perspective eccentricity of the targets corrected: %d observations of %d targets, "
+          "RMS %.4f px, max %.4f px" % (e["observations"], e["targets"], e["rms_px"],
+                                         e["max_px"]))
     summ = dict(summ, warnings=[w for w in summ["warnings"]
                                 if "correlated" not in w][:8])
     print_summary(summ)

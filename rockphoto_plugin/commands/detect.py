@@ -1,11 +1,11 @@
 """``detect``: targets from photos → the engine's observations file with the
 extra columns ``sigma_px,diameter_px,kind``."""
-import csv
 import sys
 
-
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.targets.photo_targets import detect_photo, image_list
+from rockphoto_plugin.core.photos import CHANNELS
+from rockphoto_plugin.core.targets.photo_targets import (detect_photo, image_list,
+                                                         write_observations)
 
 
 def add_parser(subparsers):
@@ -14,6 +14,10 @@ def add_parser(subparsers):
                    help="images.csv (image,camera,path; paths relative to its folder) "
                         "or one photo file")
     p.add_argument("--polarity", choices=("bright", "dark", "auto"), default="bright")
+    p.add_argument("--channel", choices=CHANNELS, default="green",
+                   help="band of a colour photo that is measured: green (default; lateral "
+                        "chromatic aberration shifts red and blue), red, blue, or luma (grey "
+                        "mix)")
     p.add_argument("--codes", default="ring12",
                    help="coded families: ring12, ring14, aruco[:DICT_4X4_50], none")
     p.add_argument("--min-diameter-px", type=float, default=5.0,
@@ -50,7 +54,7 @@ def run(args):
     out_rows, failed = [], 0
     for name, path in images:
         try:
-            photo = read_photo(path)
+            photo = read_photo(path, args.channel)
         except InputError as exc:
             print("rockphoto: warning: %s (photo '%s' skipped)" % (exc, name), file=sys.stderr)
             failed += 1
@@ -65,10 +69,5 @@ def run(args):
             if small else ""))
     if failed == len(images):
         raise InputError("none of the %d photos could be read" % failed, path=args.images)
-    with open(args.out, "w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(["image", "target", "col_px", "row_px", "sigma_px", "diameter_px", "kind"])
-        for r in out_rows:
-            w.writerow([r[0], r[1], "%.4f" % r[2], "%.4f" % r[3], "%.4f" % max(r[4], 0.005),
-                        "%.2f" % r[5], r[6]])
+    write_observations(args.out, out_rows, 0.005)
     return 1 if failed else 0

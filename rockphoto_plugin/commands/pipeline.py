@@ -5,6 +5,7 @@ import sys
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
 from rockphoto_plugin.core.errors import AdjustmentError, InputError
+from rockphoto_plugin.core.photos import CHANNELS
 
 
 def add_parser(sub):
@@ -21,6 +22,10 @@ def add_parser(sub):
                                           ": bars whose coded targets are found are used")
     p.add_argument("--control", help="control points CSV (target,X,Y,Z,sX,sY,sZ)")
     p.add_argument("--polarity", choices=("bright", "dark", "auto"), default="bright")
+    p.add_argument("--channel", choices=CHANNELS, default="green",
+                   help="band of a colour photo that is measured: green (default; lateral "
+                        "chromatic aberration shifts red and blue), red, blue, or luma (grey "
+                        "mix)")
     p.add_argument("--codes", default="ring12",
                    help="coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated)")
     p.add_argument("--min-diameter-px", type=float, default=5.0)
@@ -33,6 +38,10 @@ def add_parser(sub):
     p.add_argument("--match-tol-px", type=float,
                    help="matching tolerance (default: from the coded orientation's RMS)")
     p.add_argument("--no-reject", action="store_true", help="report blunders, do not reject")
+    p.add_argument("--no-eccentricity", action="store_true",
+                   help="do not correct the perspective eccentricity of the circular targets "
+                        "(estimated from a first adjustment: disc normal and radius from the "
+                        "imaged ellipses)")
     p.add_argument("--out", required=True, help="output folder")
     p.set_defaults(func=run)
 
@@ -50,12 +59,13 @@ def run(args):
     try:
         s = run_pipeline(args.images, args.cameras, args.out, scalebars=args.scalebars,
                          bars_library=args.bars_library, control=args.control,
-                         polarity=args.polarity, codes=tuple(codes),
+                         polarity=args.polarity, channel=args.channel, codes=tuple(codes),
                          min_diameter_px=args.min_diameter_px,
                          max_diameter_px=args.max_diameter_px, centre=args.centre,
                          datum=args.datum, calib=args.calib,
                          sigma_floor_px=args.sigma_floor_px, tol_px=args.match_tol_px,
-                         reject=not args.no_reject, feedback=print)
+                         reject=not args.no_reject, eccentricity=not args.no_eccentricity,
+                         feedback=print)
     except AdjustmentError as exc:
         print("rockphoto: pipeline failed: %s" % exc, file=sys.stderr)
         return 3

@@ -13,6 +13,13 @@ import numpy as np
 from .errors import InputError
 
 IMAGE_EXTENSIONS = (".jpg", ".jpeg", ".tif", ".tiff", ".png")
+# Which band of a colour photo is measured.  Lateral chromatic aberration
+# scales the red and blue images about the centre against the green one (on
+# the DBAT camcal photos by 4–7e-4, i.e. 0.3–0.6 px at the edge), so a grey
+# mix of the bands blurs and shifts the centres; one band avoids that.  Green
+# is the default: half the photosites of a Bayer sensor, the best SNR.
+CHANNELS = ("green", "red", "blue", "luma")
+_BAND = {"blue": 0, "green": 1, "red": 2}
 CAMERA_TABLE = os.path.join(os.path.dirname(os.path.dirname(__file__)), "resources",
                             "camera_table.csv")
 _TAGS = {0x010F: "Make", 0x0110: "Model", 0x0100: "ImageWidth", 0x0101: "ImageLength",
@@ -40,20 +47,30 @@ class Photo:
         return g.astype(np.float32)
 
 
-def read_photo(path):
-    """Read a photo as grey (dtype kept) with its EXIF; InputError naming the
-    file when it is missing, not an image, or corrupt."""
+def read_photo(path, channel="green"):
+    """Read a photo as one grey band (dtype kept) with its EXIF: a colour
+    photo gives its ``channel`` (green, red, blue, or luma = the ITU-R 601
+    mix); a grey photo is taken as it is.  InputError naming the file when it
+    is missing, not an image, or corrupt."""
+    if channel not in CHANNELS:
+        raise InputError("unknown colour channel '%s' (%s)" % (channel, ", ".join(CHANNELS)),
+                         field="channel")
     if not os.path.exists(path):
         raise InputError("photo not found", path=path)
     img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED | cv2.IMREAD_ANYDEPTH)
     if img is None or img.size == 0:
         raise InputError("cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)",
                          path=path)
+    if img.ndim == 3 and img.shape[2] == 1:
+        img = img[:, :, 0]
     if img.ndim == 3:
-        code = cv2.COLOR_BGRA2GRAY if img.shape[2] == 4 else cv2.COLOR_BGR2GRAY
         if img.dtype not in (np.uint8, np.uint16, np.float32):
             img = img.astype(np.float32)
-        img = cv2.cvtColor(img, code)
+        if channel == "luma":
+            code = cv2.COLOR_BGRA2GRAY if img.shape[2] == 4 else cv2.COLOR_BGR2GRAY
+            img = cv2.cvtColor(img, code)
+        else:
+            img = np.ascontiguousarray(img[:, :, _BAND[channel]])
     bits = {np.dtype(np.uint8): 8, np.dtype(np.uint16): 16}.get(img.dtype, 32)
     try:
         exif = read_exif(path)

@@ -3,7 +3,6 @@ library → orient from the coded targets → match the uncoded targets →
 observations.csv (+ scalebars.csv) → the engine's bundle adjustment.
 
 Used by ``python -m rockphoto_plugin.cli pipeline`` and the demo."""
-import csv
 import json
 import os
 
@@ -15,10 +14,7 @@ from .jobs import run_adjust
 from .project_files import read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
 from .targets.matching import match_uncoded, orient_from_coded
-from .targets.photo_targets import detect_photo
-
-OBS_COLUMNS = ["image", "target", "col_px", "row_px", "sigma_px", "diameter_px", "kind"]
-
+from .targets.photo_targets import detect_photo, write_observations
 
 def _say(feedback, text):
     if feedback is not None and hasattr(feedback, "pushInfo"):
@@ -28,7 +24,7 @@ def _say(feedback, text):
 
 
 def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
-               max_diameter_px=60.0, centre="ellipse", feedback=None):
+               max_diameter_px=60.0, centre="ellipse", feedback=None, channel="green"):
     """Detect and decode targets in every photo of ``images_csv`` (paths
     relative to its folder).  Returns (image names, camera index per image,
     rows (image, target, col, row, sigma, diameter, kind), per-photo report,
@@ -42,7 +38,7 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
         p = paths[k] or name
         p = p if os.path.isabs(p) else os.path.join(base, p)
         try:
-            photo = read_photo(p)
+            photo = read_photo(p, channel)
         except InputError as exc:
             warnings.append("%s (photo '%s' skipped)" % (exc, name))
             report[name] = dict(read=False)
@@ -100,17 +96,6 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
     return out, stats, flagged, ori.warnings
 
 
-def write_observations(path, rows, sigma_floor_px=0.005):
-    """observations.csv with the detect command's extra columns; sigma_px is
-    the detector's estimate, at least ``sigma_floor_px``."""
-    with open(path, "w", newline="", encoding="utf-8") as fh:
-        w = csv.writer(fh)
-        w.writerow(OBS_COLUMNS)
-        for r in rows:
-            w.writerow([r[0], r[1], "%.4f" % r[2], "%.4f" % r[3],
-                        "%.4f" % max(r[4], sigma_floor_px), "%.2f" % r[5], r[6]])
-
-
 def _engine_bars(path):
     """Rows of an engine scalebars.csv as bar dicts."""
     out = []
@@ -127,13 +112,19 @@ def _engine_bars(path):
 def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, control=None,
                  polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", datum=None, calib=DEFAULT_CALIB,
-                 sigma_px=0.1, sigma_floor_px=0.02, tol_px=None, reject=True, feedback=None):
+                 sigma_px=0.1, sigma_floor_px=0.02, tol_px=None, reject=True, feedback=None,
+                 channel="green", eccentricity=True):
     """The whole chain; writes the engine's output folder plus
     observations.csv, scalebars.csv (when bars are found) and matching.json.
-    Returns the engine's summary with ``matching`` and ``detection`` added."""
+    With ``eccentricity`` the observations are corrected for the perspective
+    eccentricity of the circular targets (:mod:`.targets.eccentricity`)
+    estimated from a first adjustment, and adjusted again.  Returns the
+    engine's summary with ``matching``, ``detection`` and ``eccentricity``
+    added."""
     cams = read_cameras(cameras)
     names, cam_idx, rows, report, warnings = detect_all(
-        images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback)
+        images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback,
+        channel)
     obs, stats, flagged, w2 = identify(names, cam_idx, cams, rows, tol_px, feedback=feedback)
     warnings += w2
     os.makedirs(out_dir, exist_ok=True)
@@ -156,7 +147,14 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     elif os.path.exists(os.path.join(out_dir, "scalebars.csv")):
         os.remove(os.path.join(out_dir, "scalebars.csv"))      # stale file of an earlier run
     stats["scalebars"] = [b.get("bar", "") for b in bars]
+    ecc_stats = None
     try:
+        if eccentricity:
+            ecc_stats = _correct_eccentricity(obs, obs_path, cameras, images, bar_path, control,
+                                              datum, calib, sigma_px, sigma_floor_px, reject)
+            _say(feedback, "perspective eccentricity: %(observations)d observations of "
+                           "%(targets)d targets corrected, RMS %(rms_px).4f px, max "
+                           "%(max_px).4f px" % ecc_stats)
         summary = run_adjust(cameras, images, obs_path, out_dir, scalebars=bar_path,
                              control=control, datum=datum, calib=calib, sigma_px=sigma_px,
                              reject=reject)
@@ -166,7 +164,40 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     summary["warnings"] = warnings + summary["warnings"]
     summary["matching"] = stats
     summary["detection"] = report
+    summary["eccentricity"] = ecc_stats
     with open(os.path.join(out_dir, "matching.json"), "w", encoding="utf-8") as fh:
-        json.dump(dict(matching=stats, detection=report, flagged=flagged), fh, indent=2)
+        json.dump(dict(matching=stats, detection=report, eccentricity=ecc_stats, flagged=flagged),
+                  fh, indent=2)
     summary["flagged"] = flagged
     return summary
+
+
+def _correct_eccentricity(obs, obs_path, cameras, images, bars, control, datum, calib, sigma_px,
+                          sigma_floor_px, reject):
+    """Adjust once in memory, estimate every target's disc and the
+    eccentricity of each observation, and rewrite ``obs_path`` with the
+    corrected centres (the applied correction in ``ecc_col_px``/``ecc_row_px``).
+    Returns the statistics of the correction."""
+    from .adjustment import adjust
+    from .project_files import read_network
+    from .targets.eccentricity import eccentricities, shape_matrix
+    net = read_network(cameras, images, obs_path, bars, control, sigma_px)
+    res = adjust(net, datum=datum, calib=calib, reject=reject)
+    img = {n: k for k, n in enumerate(net.image_names)}
+    tgt = {n: k for k, n in enumerate(net.target_names)}
+    oi = np.array([img[r[0]] for r in obs])
+    ot = np.array([tgt[r[1]] for r in obs])
+    points = res.state.points.copy()
+    points[~res.point_used] = np.nan
+    shapes = shape_matrix(*np.array([(r[5], r[7], r[8]) for r in obs], float).T)
+    ecc, _, radii = eccentricities(net.cameras, res.state.interior, res.state.eo, points, oi, ot,
+                                   net.image_camera, shapes)
+    done = np.all(np.isfinite(ecc), axis=1)
+    fix = np.where(done[:, None], ecc, 0.0)
+    corrected = [(r[0], r[1], r[2] - d[0], r[3] - d[1]) + tuple(r[4:]) for r, d in zip(obs, fix)]
+    write_observations(obs_path, corrected, sigma_floor_px,
+                       extra=dict(ecc_col_px=ecc[:, 0], ecc_row_px=ecc[:, 1]))
+    size = np.hypot(*ecc[done].T) if done.any() else np.zeros(1)
+    return dict(observations=int(done.sum()), targets=int(np.isfinite(radii).sum()),
+                not_estimated=int(len(set(ot[~done]))),
+                rms_px=float(np.sqrt(np.mean(size ** 2))), max_px=float(size.max()))

@@ -6,8 +6,9 @@ that are flat discs on the surface.  Each photo is rendered through the
 engine's camera model — collinearity (eq. 2.3.6) and the lens distortion of
 eq. 2.4.8 via :func:`camera_model.correct` — by tracing every pixel (and,
 near a target's edges, 16×16 sub-pixel samples) back to the target's plane,
-so the coverage of each pixel is known to ~1e-4 and the centre of the imaged
-dot (its area centroid) to far better than 0.005 px.  Then defocus blur,
+with each sample weighted by its signed distance to the circular edges, so
+the coverage of each pixel is known to ~1e-3; the centre of the imaged dot
+(its area centroid) is computed from the projected rim, exactly.  Then defocus blur,
 vignetting, a flash hot-spot, noise and quantisation are applied.
 
 Ground truth per target: the projection of the 3-D centre (what the bundle
@@ -152,19 +153,47 @@ def project_pixels(camera, eo, points):
     return col, row, q3
 
 
-def _target_values(t, u, v):
-    """(inside-target, bright) indicators at plane coordinates u, v (dot radii)."""
-    rho2 = u * u + v * v
-    inside = rho2 <= t.extent() ** 2
-    dot = rho2 <= 1.0
+def _target_values(t, u, v, step=None):
+    """(inside-target, bright, dot) at plane coordinates u, v (dot radii).
+
+    Without ``step``: indicators.  With ``step`` (the change of the radius
+    ρ = |(u, v)| from one sample to the next): the fraction of each sample's
+    cell inside each circular edge, from its signed distance to the edge
+    (ρ − edge)/step -- exact for straight edges, so supersampling errs by
+    O(1/ss²) instead of O(1/ss).  The code ring's sector edges stay sampled."""
+    rho = np.sqrt(u * u + v * v)
+    if step is None:
+        def within(edge):
+            return rho <= edge
+    else:
+        def within(edge):
+            return np.clip(0.5 - (rho - edge) / step, 0.0, 1.0)
+    inside = within(t.extent())
+    dot = within(1.0)
     if not t.n_sectors:
         return inside, dot, dot
     n = t.n_sectors
     ang = (np.arctan2(v, u) - t.rotation) % (2 * np.pi)
     sector = np.minimum((ang * n / (2 * np.pi)).astype(int), n - 1)
     bits = (t.code >> sector) & 1
-    ring = (rho2 > RING_INNER ** 2) & (rho2 <= RING_OUTER ** 2) & (bits == 1)
-    return inside, dot | ring, dot
+    ring = (within(RING_OUTER) ^ within(RING_INNER) if step is None
+            else within(RING_OUTER) - within(RING_INNER)) * bits
+    return inside, dot + ring if step is not None else dot | (ring == 1), dot
+
+
+def _dot_centroid(t, camera, eo, samples=2048):
+    """Area centroid (col, row) of the imaged dot: the polygon centroid of its
+    rim projected through the camera model (the continuous centroid; the
+    centroid of the pixel coverages would be off by ~0.003 px at the
+    partially covered edge pixels, whose centres stand for their pieces)."""
+    e1, e2 = _plane_basis(t.normal)
+    a = 2 * np.pi * np.arange(samples) / samples
+    rim = t.centre + t.radius_m * (np.cos(a)[:, None] * e1 + np.sin(a)[:, None] * e2)
+    x, y, _ = project_pixels(camera, eo, rim)
+    x2, y2 = np.roll(x, -1), np.roll(y, -1)
+    cross = x * y2 - x2 * y
+    area6 = 3.0 * cross.sum()
+    return float(((x + x2) * cross).sum() / area6), float(((y + y2) * cross).sum() / area6)
 
 
 def _render_target(t, camera, eo, ss):
@@ -207,7 +236,11 @@ def _render_target(t, camera, eo, ss):
         sc = (cc[:, None] + c0 + ou.ravel()[None, :]).ravel()
         sr = (rr[:, None] + r0 + ov.ravel()[None, :]).ravel()
         u, v = plane_uv(sc, sr)
-        i2, b2, d2 = (x.reshape(len(rr), ss * ss).mean(1) for x in _target_values(t, u, v))
+        grid = np.hypot(u, v).reshape(len(rr), ss, ss)
+        g0, g1 = np.gradient(grid, axis=(1, 2))
+        step = np.hypot(g0, g1).ravel()              # Δρ per sample spacing
+        i2, b2, d2 = (x.reshape(len(rr), ss * ss).mean(1)
+                      for x in _target_values(t, u, v, step))
         cover[rr, cc], bright[rr, cc], dotc[rr, cc] = i2, b2, d2
     return r0, c0, cover, bright, dotc
 
@@ -259,8 +292,7 @@ def render_photo(scene, camera, eo, *, blur_px=0.6, noise=0.01, vignetting=0.3,
         cols = np.arange(c0, c0 + w, dtype=float)
         rows = np.arange(r0, r0 + h, dtype=float)
         sw = dot.sum()
-        ca = (dot.sum(0) @ cols) / sw
-        ra = (dot.sum(1) @ rows) / sw
+        ca, ra = _dot_centroid(t, camera, eo)
         dc = cols[None, :] - ca
         dr = rows[:, None] - ra
         cov = np.array([[(dot * dc * dc).sum(), (dot * dc * dr).sum()],
@@ -322,15 +354,17 @@ def flat_panel_scene(n_cols=12, n_rows=9, spacing=0.1, radius=0.01, coded=(),
 
 
 def slope_scene(width=60.0, height=40.0, n_targets=60, radius=0.1, coded=(), seed=0,
-                tilt_deg=15.0):
+                tilt_deg=15.0, rock_albedo=0.25):
     """A rock face leaning back by ``tilt_deg`` around X through the origin,
     textured, with retro-reflective targets at random spots (each facing a
-    little off the face normal)."""
+    little off the face normal).  ``rock_albedo`` is the rock's brightness
+    relative to the targets' (0.25: daylight; a flash exposed for the
+    retro-reflective film leaves the rock at a few per cent)."""
     rng = np.random.default_rng(seed)
     a = math.radians(tilt_deg)
     n = np.array([0.0, math.sin(a), math.cos(a)])
     up = np.array([0.0, math.cos(a), -math.sin(a)])
-    surface = Plane((0, 0, 0), n, albedo=0.25, texture=0.5, seed=seed)
+    surface = Plane((0, 0, 0), n, albedo=rock_albedo, texture=0.5, seed=seed)
     scene = Scene(surface)
     coded = list(coded)
     placed = []

@@ -132,167 +132,167 @@
 <context>
     <name>CompareAlgorithm</name>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="162"/>
+        <location filename="../processing/deformation_algorithms.py" line="164"/>
         <source>Compare epochs (displacements and alert levels)</source>
         <translation>エポック比較（変位と管理レベル）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="165"/>
+        <location filename="../processing/deformation_algorithms.py" line="167"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Aligns later epochs on the stable points of the reference epoch, tests each target&apos;s displacement, computes strain and the management level (I-IV) of the latest epoch.</source>
         <translation>後続エポックを基準エポックの不動点に合わせ、各ターゲットの変位を検定し、ひずみと最新エポックの管理レベル（I〜IV）を求めます。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Each epoch is an adjust output folder (points.csv, points_cov.csv, summary.json). Give the later epochs in time order, one folder per line or separated by &apos;;&apos;.</source>
         <translation>各エポックはバンドル調整の出力フォルダ（points.csv、points_cov.csv、summary.json）です。後続エポックを時刻順に、1行に1フォルダまたは「;」区切りで指定してください。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Stable points: auto (all common points, unstable ones removed) or a comma-separated list such as T01,T02,T05. Without a rule file the default rules (seed Table 5.1.2) are used.</source>
         <translation>不動点：auto（共通点すべてから不安定な点を除外）または T01,T02,T05 のようなカンマ区切りの一覧。ルールファイルを指定しない場合は既定のルール（表5.1.2）を使います。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Multiple testing: with Holm (default) or Bonferroni the chance that any stable target of an epoch is flagged stays at the significance level; with None each target is tested at that level, so with many targets some stable target is flagged in most epochs. The minimal detectable displacement is reported at the family-wise level too.</source>
         <translation>多重検定：Holm（既定）または Bonferroni では、あるエポックで不動のターゲットのどれかが誤って有意と判定される確率が有意水準以下に保たれます。「なし」では各ターゲットをその水準で個別に検定するため、ターゲットが多いとほとんどのエポックでいずれかの不動ターゲットが有意と判定されます。最小検出変位はファミリー全体の水準でも出力されます。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="171"/>
+        <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Writes displacements.csv, alignment.json, strain.csv, alerts.json and, for dated epochs, velocity.csv. The optional point layer holds the displacements at the reference position (X, Y of the face view).</source>
         <translation>displacements.csv、alignment.json、strain.csv、alerts.json と、日時付きのエポックでは velocity.csv を書き出します。任意のポイントレイヤには基準位置（正面図の X, Y）での変位が入ります。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="187"/>
+        <location filename="../processing/deformation_algorithms.py" line="194"/>
         <source>Reference epoch folder</source>
         <translation>基準エポックフォルダ</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="190"/>
+        <location filename="../processing/deformation_algorithms.py" line="197"/>
         <source>Later epoch folders (one per line or separated by &apos;;&apos;)</source>
         <translation>後続エポックフォルダ（1行に1つ、または「;」区切り）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="193"/>
+        <location filename="../processing/deformation_algorithms.py" line="200"/>
         <source>Stable points (auto or T01,T02,...)</source>
         <translation>不動点（auto または T01,T02,...）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="196"/>
+        <location filename="../processing/deformation_algorithms.py" line="203"/>
         <source>Rule file (JSON)</source>
         <translation>ルールファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="198"/>
+        <location filename="../processing/deformation_algorithms.py" line="205"/>
         <source>Significance level</source>
         <translation>有意水準</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="210"/>
+        <location filename="../processing/deformation_algorithms.py" line="209"/>
         <source>Multiple-testing control over the targets</source>
         <translation>ターゲット間の多重検定の制御</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="211"/>
+        <location filename="../processing/deformation_algorithms.py" line="209"/>
         <source>Holm (family-wise)</source>
         <translation>Holm（ファミリーワイズ）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="211"/>
+        <location filename="../processing/deformation_algorithms.py" line="209"/>
         <source>Bonferroni (family-wise)</source>
         <translation>Bonferroni（ファミリーワイズ）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="211"/>
+        <location filename="../processing/deformation_algorithms.py" line="209"/>
         <source>None (each target at the significance level)</source>
         <translation>なし（各ターゲットを有意水準で個別に検定）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="202"/>
+        <location filename="../processing/deformation_algorithms.py" line="214"/>
         <source>Power for the minimal detectable displacement</source>
         <translation>最小検出変位の検出力</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="206"/>
+        <location filename="../processing/deformation_algorithms.py" line="218"/>
         <source>Test</source>
         <translation>検定</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="208"/>
+        <location filename="../processing/deformation_algorithms.py" line="220"/>
         <source>Transformation between epochs</source>
         <translation>エポック間の座標変換</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="211"/>
+        <location filename="../processing/deformation_algorithms.py" line="223"/>
         <source>True azimuth of -Z (into the face), degrees</source>
         <translation>-Z（斜面の奥向き）の真方位（度）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="215"/>
+        <location filename="../processing/deformation_algorithms.py" line="227"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="217"/>
+        <location filename="../processing/deformation_algorithms.py" line="229"/>
         <source>Displacements (face view X, Y)</source>
         <translation>変位（正面図 X, Y）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="221"/>
+        <location filename="../processing/deformation_algorithms.py" line="233"/>
         <source>Overall level</source>
         <translation>全体の管理レベル</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="222"/>
+        <location filename="../processing/deformation_algorithms.py" line="234"/>
         <source>Overall state</source>
         <translation>全体の状態</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="223"/>
+        <location filename="../processing/deformation_algorithms.py" line="235"/>
         <source>Latest epoch</source>
         <translation>最新エポック</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="224"/>
+        <location filename="../processing/deformation_algorithms.py" line="236"/>
         <source>Targets with a significant displacement (latest epoch)</source>
         <translation>有意な変位のあるターゲット数（最新エポック）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="238"/>
+        <location filename="../processing/deformation_algorithms.py" line="250"/>
         <source>Give at least one later epoch folder</source>
         <translation>後続エポックフォルダを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="248"/>
+        <location filename="../processing/deformation_algorithms.py" line="261"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="257"/>
+        <location filename="../processing/deformation_algorithms.py" line="270"/>
         <source>Reading epoch {}</source>
         <translation>エポック {} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="261"/>
+        <location filename="../processing/deformation_algorithms.py" line="274"/>
         <source>Aligning epochs and testing displacements</source>
         <translation>エポックの位置合わせと変位の検定中</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="266"/>
+        <location filename="../processing/deformation_algorithms.py" line="279"/>
         <source>Writing results</source>
         <translation>結果を書き出し中</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="276"/>
+        <location filename="../processing/deformation_algorithms.py" line="289"/>
         <source>{} epoch(s); latest {}: {} significant target(s); overall level {} ({})</source>
         <translation>{} エポック；最新 {}：有意なターゲット {} 点；全体の管理レベル {}（{}）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="294"/>
+        <location filename="../processing/deformation_algorithms.py" line="307"/>
         <source>Writing the displacement layer</source>
         <translation>変位レイヤを書き出し中</translation>
     </message>
@@ -300,195 +300,200 @@
 <context>
     <name>DetectAlgorithm</name>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="50"/>
+        <location filename="../processing/detect_algorithm.py" line="52"/>
         <source>Detect targets in photos</source>
         <translation>写真からターゲットを検出</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="53"/>
+        <location filename="../processing/detect_algorithm.py" line="55"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="59"/>
+        <location filename="../processing/detect_algorithm.py" line="61"/>
         <source>Detects circular targets in photos, decodes coded targets and writes the image observations file (image,target,col_px,row_px,sigma_px,diameter_px,kind) for the bundle adjustment.</source>
         <translation>写真から円形ターゲットを検出してコード付きターゲットを読み取り、バンドル調整用の画像観測ファイル（image,target,col_px,row_px,sigma_px,diameter_px,kind）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="59"/>
+        <location filename="../processing/detect_algorithm.py" line="61"/>
         <source>Images: images.csv (image,camera,path; paths relative to its folder) or one photo. Coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated) or none. Photos that cannot be read are skipped with a warning.</source>
         <translation>画像：images.csv（image,camera,path；パスはそのフォルダからの相対パス）または写真1枚。コードの種類：ring12、ring14、aruco[:DICT_4X4_50]（カンマ区切り）または none。読み込めない写真は警告を出して飛ばします。</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="70"/>
+        <location filename="../processing/detect_algorithm.py" line="72"/>
         <source>Images file (CSV) or one photo</source>
         <translation>画像ファイル (CSV) または写真1枚</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="70"/>
+        <location filename="../processing/detect_algorithm.py" line="72"/>
         <source>Image lists and photos (*.csv *.jpg *.jpeg *.png *.tif *.tiff);;All files (*.*)</source>
         <translation>画像一覧と写真 (*.csv *.jpg *.jpeg *.png *.tif *.tiff);;すべてのファイル (*.*)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="74"/>
+        <location filename="../processing/detect_algorithm.py" line="76"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="77"/>
+        <location filename="../processing/detect_algorithm.py" line="82"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="79"/>
+        <location filename="../processing/detect_algorithm.py" line="84"/>
         <source>Minimum target diameter (px)</source>
         <translation>ターゲットの最小直径 (px)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="82"/>
+        <location filename="../processing/detect_algorithm.py" line="87"/>
         <source>Maximum target diameter (px)</source>
         <translation>ターゲットの最大直径 (px)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="85"/>
+        <location filename="../processing/detect_algorithm.py" line="90"/>
         <source>Target centre</source>
         <translation>ターゲット中心の求め方</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="87"/>
+        <location filename="../processing/detect_algorithm.py" line="92"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="87"/>
+        <location filename="../processing/detect_algorithm.py" line="92"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="90"/>
+        <location filename="../processing/detect_algorithm.py" line="95"/>
         <source>Image observations</source>
         <translation>画像観測数</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="92"/>
+        <location filename="../processing/detect_algorithm.py" line="97"/>
         <source>Coded observations</source>
         <translation>コード付き観測数</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="93"/>
+        <location filename="../processing/detect_algorithm.py" line="98"/>
         <source>Photos skipped</source>
         <translation>飛ばした写真の数</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="101"/>
+        <location filename="../processing/detect_algorithm.py" line="106"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="112"/>
+        <location filename="../processing/detect_algorithm.py" line="119"/>
         <source>Detecting targets</source>
         <translation>ターゲットを検出中</translation>
+    </message>
+    <message>
+        <location filename="../processing/detect_algorithm.py" line="79"/>
+        <source>Colour band measured (green avoids lateral chromatic aberration)</source>
+        <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
 </context>
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="363"/>
+        <location filename="../processing/deformation_algorithms.py" line="378"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="366"/>
+        <location filename="../processing/deformation_algorithms.py" line="381"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="372"/>
+        <location filename="../processing/deformation_algorithms.py" line="387"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="372"/>
+        <location filename="../processing/deformation_algorithms.py" line="387"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="381"/>
+        <location filename="../processing/deformation_algorithms.py" line="396"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="383"/>
+        <location filename="../processing/deformation_algorithms.py" line="398"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="386"/>
+        <location filename="../processing/deformation_algorithms.py" line="401"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="389"/>
+        <location filename="../processing/deformation_algorithms.py" line="404"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="393"/>
+        <location filename="../processing/deformation_algorithms.py" line="408"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="396"/>
+        <location filename="../processing/deformation_algorithms.py" line="411"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="399"/>
+        <location filename="../processing/deformation_algorithms.py" line="414"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="399"/>
+        <location filename="../processing/deformation_algorithms.py" line="414"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="403"/>
+        <location filename="../processing/deformation_algorithms.py" line="418"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="404"/>
+        <location filename="../processing/deformation_algorithms.py" line="419"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="405"/>
+        <location filename="../processing/deformation_algorithms.py" line="420"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="406"/>
+        <location filename="../processing/deformation_algorithms.py" line="421"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="407"/>
+        <location filename="../processing/deformation_algorithms.py" line="422"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="415"/>
+        <location filename="../processing/deformation_algorithms.py" line="430"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="424"/>
+        <location filename="../processing/deformation_algorithms.py" line="439"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="429"/>
+        <location filename="../processing/deformation_algorithms.py" line="444"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -496,89 +501,94 @@
 <context>
     <name>PipelineAlgorithm</name>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="50"/>
+        <location filename="../processing/pipeline_algorithm.py" line="52"/>
         <source>Photos to coordinates (detect, match, adjust)</source>
         <translation>写真から座標へ（検出・対応付け・調整）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="53"/>
+        <location filename="../processing/pipeline_algorithm.py" line="55"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="59"/>
+        <location filename="../processing/pipeline_algorithm.py" line="61"/>
         <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
         <translation>写真中の標点を検出・解読し、コード標点から基準尺ライブラリの基準尺を見つけ、コード標点で写真を標定し、コードなし標点を写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="59"/>
+        <location filename="../processing/pipeline_algorithm.py" line="61"/>
         <source>Writes the adjust output folder plus observations.csv, scalebars.csv and matching.json (matching statistics and the ambiguous cases left out).</source>
         <translation>調整結果フォルダに加えて observations.csv、scalebars.csv、matching.json（対応付けの統計と除外した曖昧な対応）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="70"/>
+        <location filename="../processing/pipeline_algorithm.py" line="72"/>
         <source>Images file (CSV: image,camera,path)</source>
         <translation>画像ファイル（CSV: image,camera,path）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="72"/>
+        <location filename="../processing/pipeline_algorithm.py" line="74"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="74"/>
+        <location filename="../processing/pipeline_algorithm.py" line="76"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
         <translation>基準尺ライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="77"/>
+        <location filename="../processing/pipeline_algorithm.py" line="79"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="79"/>
+        <location filename="../processing/pipeline_algorithm.py" line="81"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="81"/>
+        <location filename="../processing/pipeline_algorithm.py" line="83"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="84"/>
+        <location filename="../processing/pipeline_algorithm.py" line="89"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="86"/>
+        <location filename="../processing/pipeline_algorithm.py" line="91"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="88"/>
+        <location filename="../processing/pipeline_algorithm.py" line="93"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="90"/>
+        <location filename="../processing/pipeline_algorithm.py" line="95"/>
         <source>sigma0 (px)</source>
         <translation>sigma0（画素）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="91"/>
+        <location filename="../processing/pipeline_algorithm.py" line="96"/>
         <source>sigma XYZ (m)</source>
         <translation>sigma XYZ（m）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="92"/>
+        <location filename="../processing/pipeline_algorithm.py" line="97"/>
         <source>Uncoded targets matched</source>
         <translation>対応付けたコードなし標点</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="105"/>
+        <location filename="../processing/pipeline_algorithm.py" line="110"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="86"/>
+        <source>Colour band measured (green avoids lateral chromatic aberration)</source>
+        <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
 </context>
 <context>
@@ -663,97 +673,97 @@
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="463"/>
+        <location filename="../processing/deformation_algorithms.py" line="478"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="466"/>
+        <location filename="../processing/deformation_algorithms.py" line="481"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="472"/>
+        <location filename="../processing/deformation_algorithms.py" line="487"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="472"/>
+        <location filename="../processing/deformation_algorithms.py" line="487"/>
         <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
         <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="472"/>
+        <location filename="../processing/deformation_algorithms.py" line="487"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="484"/>
+        <location filename="../processing/deformation_algorithms.py" line="499"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="486"/>
+        <location filename="../processing/deformation_algorithms.py" line="501"/>
         <source>Total-station coordinates (CSV)</source>
         <translation>トータルステーション座標 (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="489"/>
+        <location filename="../processing/deformation_algorithms.py" line="504"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="491"/>
+        <location filename="../processing/deformation_algorithms.py" line="506"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="494"/>
+        <location filename="../processing/deformation_algorithms.py" line="509"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="497"/>
+        <location filename="../processing/deformation_algorithms.py" line="512"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="500"/>
+        <location filename="../processing/deformation_algorithms.py" line="515"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="503"/>
+        <location filename="../processing/deformation_algorithms.py" line="518"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="504"/>
+        <location filename="../processing/deformation_algorithms.py" line="519"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="505"/>
+        <location filename="../processing/deformation_algorithms.py" line="520"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="506"/>
+        <location filename="../processing/deformation_algorithms.py" line="521"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="518"/>
+        <location filename="../processing/deformation_algorithms.py" line="533"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="523"/>
+        <location filename="../processing/deformation_algorithms.py" line="538"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../processing/deformation_algorithms.py" line="533"/>
+        <location filename="../processing/deformation_algorithms.py" line="548"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
     </message>

@@ -22,6 +22,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 from rockphoto_plugin.processing.deformation_algorithms import cli_args, run_command
 
 POLARITIES = ["bright", "dark", "auto"]
+CHANNELS = ["green", "red", "blue", "luma"]
 CENTRES = ["ellipse", "centroid"]
 
 
@@ -29,6 +30,7 @@ class DetectAlgorithm(QgsProcessingAlgorithm):
     IMAGES = "IMAGES"
     POLARITY = "POLARITY"
     CODES = "CODES"
+    CHANNEL = "CHANNEL"
     MIN_DIAMETER_PX = "MIN_DIAMETER_PX"
     MAX_DIAMETER_PX = "MAX_DIAMETER_PX"
     CENTRE = "CENTRE"
@@ -74,6 +76,9 @@ class DetectAlgorithm(QgsProcessingAlgorithm):
         self.addParameter(QgsProcessingParameterEnum(
             self.POLARITY, self.tr("Target polarity"), options=list(POLARITIES),
             defaultValue=0))
+        self.addParameter(QgsProcessingParameterEnum(
+            self.CHANNEL, self.tr("Colour band measured (green avoids lateral chromatic "
+                                  "aberration)"), options=list(CHANNELS), defaultValue=0))
         self.addParameter(QgsProcessingParameterString(
             self.CODES, self.tr("Coded target families"), defaultValue="ring12"))
         self.addParameter(QgsProcessingParameterNumber(
@@ -103,7 +108,9 @@ class DetectAlgorithm(QgsProcessingAlgorithm):
         polarity = POLARITIES[self.parameterAsEnum(parameters, self.POLARITY, context)]
         centre = CENTRES[self.parameterAsEnum(parameters, self.CENTRE, context)]
         codes = (self.parameterAsString(parameters, self.CODES, context) or "").strip()
+        channel = CHANNELS[self.parameterAsEnum(parameters, self.CHANNEL, context)]
         argv = ["detect", "--images", images, "--out", out, "--polarity", polarity,
+                "--channel", channel,
                 "--codes", codes or "none", "--centre", centre,
                 "--min-diameter-px",
                 repr(self.parameterAsDouble(parameters, self.MIN_DIAMETER_PX, context)),

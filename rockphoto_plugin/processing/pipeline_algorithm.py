@@ -21,6 +21,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 
 POLARITIES = ["bright", "dark", "auto"]
+CHANNELS = ["green", "red", "blue", "luma"]
 
 
 class PipelineAlgorithm(QgsProcessingAlgorithm):
@@ -31,6 +32,7 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
     CONTROL = "CONTROL"
     POLARITY = "POLARITY"
     CODES = "CODES"
+    CHANNEL = "CHANNEL"
     CALIB = "CALIB"
     OUTPUT = "OUTPUT"
     SIGMA0_PX = "SIGMA0_PX"
@@ -81,6 +83,9 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
         self.addParameter(QgsProcessingParameterEnum(
             self.POLARITY, self.tr("Target polarity"), options=list(POLARITIES),
             defaultValue=0))
+        self.addParameter(QgsProcessingParameterEnum(
+            self.CHANNEL, self.tr("Colour band measured (green avoids lateral chromatic "
+                                  "aberration)"), options=list(CHANNELS), defaultValue=0))
         self.addParameter(QgsProcessingParameterString(
             self.CODES, self.tr("Coded target families"), defaultValue="ring12"))
         self.addParameter(QgsProcessingParameterString(
@@ -114,6 +119,8 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
                              control=path(self.CONTROL),
                              polarity=POLARITIES[self.parameterAsEnum(parameters, self.POLARITY,
                                                                       context)],
+                             channel=CHANNELS[self.parameterAsEnum(parameters, self.CHANNEL,
+                                                                   context)],
                              codes=codes, calib=calib, feedback=feedback)
         except (InputError, AdjustmentError) as exc:
             raise QgsProcessingException(str(exc))

@@ -256,6 +256,20 @@ def test_detect_writes_observations(rockphoto_provider, tmp_path):
     assert result["SKIPPED"] == 1
     assert {r["target"] for r in rows if r["kind"] == "ring12"} == {"ring12_5", "ring12_40"}
 
+    # a colour photo whose red band is shifted by one column: the band chosen
+    # (green by default, red as CHANNEL 1) is the one measured
+    grey = cv2.imread(str(tmp_path / "photos" / "p0.png"), cv2.IMREAD_GRAYSCALE)
+    colour = cv2.merge([grey, grey, np.roll(grey, 1, axis=1)])
+    cv2.imwrite(str(tmp_path / "photos" / "colour.png"), colour)
+    cols = {}
+    for channel in (0, 1):
+        run_algorithm("rockphoto:detect", {"IMAGES": str(tmp_path / "photos" / "colour.png"),
+                                           "CHANNEL": channel,
+                                           "OUTPUT": str(out)})
+        cols[channel] = sorted(float(r["col_px"]) for r in csv.DictReader(out.open()))
+    assert len(cols[0]) == len(cols[1]) == 20
+    assert abs(np.mean(cols[1]) - np.mean(cols[0]) - 1.0) < 0.01
+
     with pytest.raises(QgsProcessingException, match="ring99"):
         run_algorithm("rockphoto:detect", {"IMAGES": str(images), "CODES": "ring99",
                                            "OUTPUT": str(out)})

@@ -1,6 +1,8 @@
 """Targets in one photo: detection (seed 4.1.1), coded-target decoding and
 provisional ids for the uncoded ones — shared by the ``detect`` command, its
 Processing algorithm and the photo pipeline."""
+import csv
+import math
 import os
 
 import numpy as np
@@ -10,6 +12,12 @@ from ..photos import IMAGE_EXTENSIONS
 from ..project_files import read_table
 from . import aruco, ringcodes
 from .detection import detect_targets
+
+#: observations.csv of ``detect`` and ``pipeline``: the engine's columns plus
+#: the detector's sigma, the imaged ellipse (full axes, major axis direction
+#: from the column axis toward the row axis) and the kind of target
+OBS_COLUMNS = ["image", "target", "col_px", "row_px", "sigma_px", "diameter_px", "minor_px",
+               "angle_deg", "kind"]
 
 
 def image_list(path):
@@ -33,8 +41,8 @@ def image_list(path):
 
 def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", min_contrast=0.03, min_snr=8.0):
-    """Rows (image, target, col, row, sigma, diameter, kind) for one photo,
-    and the number of targets below the size rule.  ``min_contrast`` is a
+    """Rows (image, target, col, row, sigma, diameter, kind, minor, angle in
+    radians) for one photo, and the number of targets below the size rule.  ``min_contrast`` is a
     fraction of the full scale (0.15: retro-reflective targets, fast)."""
     ts = detect_targets(gray, polarity, min_diameter_px=min(min_diameter_px, 5.0),
                         max_diameter_px=max_diameter_px, min_contrast=min_contrast,
@@ -52,7 +60,7 @@ def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_
             img = -img
         for i, kind, ident, _ in ringcodes.decode(img, ts, kinds=tuple(rings)):
             rows.append((name, "%s_%d" % (kind, ident), col[i], row[i], ts.sigma[i],
-                         ts.diameter[i], kind))
+                         ts.diameter[i], kind, ts.minor[i], ts.angle[i]))
             used[i] = True
             # blobs of the code ring are not targets
             d = np.hypot(ts.col - ts.col[i], ts.row - ts.row[i])
@@ -61,12 +69,32 @@ def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_
         if c.startswith("aruco"):
             dic = c.split(":", 1)[1] if ":" in c else "DICT_4X4_50"
             for ident, mc, mr, _ in aruco.detect_markers(gray, dic):
-                rows.append((name, "aruco_%d" % ident, mc, mr, 0.1, float("nan"), "aruco"))
+                rows.append((name, "aruco_%d" % ident, mc, mr, 0.1, float("nan"), "aruco",
+                             float("nan"), float("nan")))
     k = 0
     for i in range(len(ts)):
         if used[i] or ts.diameter[i] < min_diameter_px:
             continue
         k += 1
         rows.append((name, "u_%s_%04d" % (name, k), col[i], row[i], ts.sigma[i],
-                     ts.diameter[i], "uncoded"))
+                     ts.diameter[i], "uncoded", ts.minor[i], ts.angle[i]))
     return rows, small
+
+
+def write_observations(path, rows, sigma_floor_px=0.005, extra=None):
+    """observations.csv (:data:`OBS_COLUMNS`) of detection rows; sigma_px is
+    the detector's estimate, at least ``sigma_floor_px``.  ``extra`` adds
+    columns: {name: per-row values (numbers, NaN written empty)}."""
+    extra = extra or {}
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(OBS_COLUMNS + list(extra))
+        for k, r in enumerate(rows):
+            w.writerow([r[0], r[1], "%.4f" % r[2], "%.4f" % r[3],
+                        "%.4f" % max(r[4], sigma_floor_px), _num("%.2f", r[5]),
+                        _num("%.2f", r[7]), _num("%.1f", math.degrees(r[8])), r[6]]
+                       + [_num("%.4f", v[k]) for v in extra.values()])
+
+
+def _num(fmt, value):
+    return fmt % value if np.isfinite(value) else ""

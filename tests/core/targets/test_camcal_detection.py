@@ -3,11 +3,13 @@
 absent).
 
 PhotoModeler's origin is the corner of the top-left pixel (subtract 0.5).
-Its marks are also in a pixel frame scaled by about 1.00022 (columns) and
-1.00031 (rows) about the image centre -- a property of PhotoModeler's frame
-(the same on every photo), not of the detector: one 6-parameter affine for
-the whole set, fitted to all matched points, takes it out, after which the
-two sets of centres agree to a few hundredths of a pixel.
+The photos are measured in their green band (``read_photo``'s default):
+lateral chromatic aberration of this lens scales the red image by ~6e-4
+and the blue by ~3e-4 about the centre against the green one, so the grey
+(luma) mix puts the centres 0.2-0.3 px off PhotoModeler's marks at the edge
+of the frame.  In the green band the two sets of centres agree to a few
+hundredths of a pixel after one affine for the whole set, and to well under
+0.1 px (median) without it.
 """
 from pathlib import Path
 
@@ -25,17 +27,25 @@ pytestmark = pytest.mark.skipif(not (SCRIPT / "measurements" / "markpts.txt").ex
 
 
 def _rows(path):
+    """Data lines of a DBAT text file."""
     return [line for line in path.open() if not line.startswith("#") and line.strip()]
 
 
-@pytest.fixture(scope="module")
-def matched():
+def _marks():
     imgs = [line.split(",")[1].strip() for line in _rows(SCRIPT / "images" / "images.txt")]
     mp = np.array([[float(x) for x in line.split(",")]
                    for line in _rows(SCRIPT / "measurements" / "markpts.txt")])
+    return imgs, mp
+
+
+def _match(channel, photos=None):
+    imgs, mp = _marks()
     ours, theirs, centroid, found, total = [], [], [], 0, 0
     for k, rel in enumerate(imgs, 1):
-        ts = detect_targets(read_photo(str(ROOT / rel)).gray, "dark", max_diameter_px=80)
+        if photos is not None and k not in photos:
+            continue
+        ts = detect_targets(read_photo(str(ROOT / rel), channel).gray, "dark",
+                            max_diameter_px=80)
         fit = np.isfinite(ts.col_ellipse) & np.isfinite(ts.row_ellipse)
         c = np.where(fit, ts.col_ellipse, ts.col)          # as the detect command
         r = np.where(fit, ts.row_ellipse, ts.row)
@@ -51,6 +61,11 @@ def matched():
             total, len(imgs))
 
 
+@pytest.fixture(scope="module")
+def matched():
+    return _match("green")
+
+
 def _affine_residuals(ours, theirs):
     a = np.column_stack([np.ones(len(theirs)), theirs])
     x = np.linalg.lstsq(a, ours, rcond=None)[0]
@@ -60,17 +75,17 @@ def _affine_residuals(ours, theirs):
 def test_camcal_found_and_raw_distance(matched):
     ours, theirs, _, found, total, n_img = matched
     assert n_img == 21
-    assert found / total >= 0.98, found / total
+    assert found / total >= 0.98, found / total            # aim ≥ 95 %
     dist = np.hypot(*(ours - theirs).T)
-    assert np.median(dist) < 0.2
-    assert np.percentile(dist, 95) < 0.35
+    assert np.median(dist) <= 0.1, np.median(dist)          # aim ≤ 0.1 px (0.068 measured)
+    assert np.percentile(dist, 95) < 0.2, np.percentile(dist, 95)
 
 
-def test_camcal_agrees_after_photomodelers_frame_scale(matched):
+def test_camcal_agrees_after_one_affine(matched):
     ours, theirs, centroid, _, _, _ = matched
     res, x = _affine_residuals(ours, theirs)
-    # the frame: a scale of 2–4e-4 per axis, no rotation or shear to speak of
-    assert 1.0001 < x[1, 0] < 1.0005 and 1.0001 < x[2, 1] < 1.0005
+    # green band and PhotoModeler's frame: scale within 1.5e-4, no rotation/shear
+    assert abs(x[1, 0] - 1) < 1.5e-4 and abs(x[2, 1] - 1) < 1.5e-4
     assert abs(x[2, 0]) < 5e-5 and abs(x[1, 1]) < 5e-5
     assert np.median(res) <= 0.05, np.median(res)
     assert np.percentile(res, 95) <= 0.13, np.percentile(res, 95)
@@ -78,3 +93,22 @@ def test_camcal_agrees_after_photomodelers_frame_scale(matched):
     # the better one; the centroid of eq. 4.1.1 is kept as the alternative
     res_c, _ = _affine_residuals(centroid, theirs)
     assert np.median(res) < np.median(res_c)
+
+
+def test_camcal_lateral_chromatic_aberration_between_bands():
+    """Our red and blue centres against our own green ones (no PhotoModeler):
+    the lens scales the red image by 4-8e-4, the blue by 2-5e-4 about the
+    centre -- the reason one band is measured and luma is not the default."""
+    photos = {1, 6, 11, 16, 21}
+    green = _match("green", photos)
+    for band, lo, hi in (("red", 4e-4, 8e-4), ("blue", 2e-4, 5e-4)):
+        other = _match(band, photos)
+        a, b = green[1], other[1]                     # PhotoModeler's marks pair them up
+        common = {tuple(p): i for i, p in enumerate(np.round(b, 4))}
+        pairs = [(i, common[tuple(p)]) for i, p in enumerate(np.round(a, 4))
+                 if tuple(p) in common]
+        gi, oi = np.array(pairs).T
+        centre = np.array([2272, 1704]) / 2.0 - 0.5
+        g, o = green[0][gi] - centre, other[0][oi] - centre
+        scale = np.sum(g * o) / np.sum(g * g)
+        assert lo < scale - 1 < hi, (band, scale)

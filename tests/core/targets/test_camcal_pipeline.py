@@ -82,7 +82,9 @@ def test_camcal_own_identification_reproduces_dbat_sigma0(tmp_path):
     targets, planar resection, projected sheet grid: module
     ``sheet_identification``); PhotoModeler's marks only SCORE the labels
     afterwards (nearest mark within 2 px, our grid label → majority mark id).
-    Photos whose controls cannot be identified are dropped, not guessed."""
+    Photos whose controls cannot be identified would be dropped, not guessed;
+    all 21 must be identified (in three of them a centre dot crowded by its
+    ring is rejected by the detector and found as a dark blob)."""
     from rockphoto_plugin.core.targets import sheet_identification as si
     files, paths, marks = _camcal_project(tmp_path)
     sheet = si.photomodeler_sheet()
@@ -117,7 +119,7 @@ def test_camcal_own_identification_reproduces_dbat_sigma0(tmp_path):
           % (len(paths) - len(dropped), dropped, len(rows), agree, s["sigma0_px"],
              DBAT_SIGMA0_PX, c, dbat_data.CAMCAL_PUBLISHED["c"], s["redundancy"]))
     assert abs(c - dbat_data.CAMCAL_PUBLISHED["c"]) < 0.01, c
-    assert len(dropped) <= 3
+    assert not dropped, dropped
     assert all(major[c] == c for c in sheet.codes.values())        # controls by their codes
     assert len(set(major.values())) == len(major)                  # one PM id per label
     assert agree >= 0.999

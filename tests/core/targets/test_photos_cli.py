@@ -82,7 +82,7 @@ def test_detect_command(tmp_path, camera, capsys):
     assert "broken.jpg" in capsys.readouterr().err
     rows = list(csv.DictReader(out.open()))
     assert set(rows[0]) == {"image", "target", "col_px", "row_px", "sigma_px", "diameter_px",
-                            "kind"}
+                            "minor_px", "angle_deg", "kind"}
     for img in ("p0", "p1"):
         mine = [r for r in rows if r["image"] == img]
         assert len(mine) == 20
@@ -92,6 +92,8 @@ def test_detect_command(tmp_path, camera, capsys):
             if r["kind"] == "ring12":
                 d = t[r["target"]]
                 assert abs(float(r["col_px"]) - d["col_area_px"]) < 0.05
+                assert float(r["minor_px"]) <= float(r["diameter_px"])
+                assert -180 <= float(r["angle_deg"]) <= 180
     rc = cli.main(["detect", "--images", str(tmp_path / "images.csv"), "--codes", "ring99",
                    "--out", str(out)])
     assert rc == 2

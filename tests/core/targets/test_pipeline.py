@@ -1,6 +1,7 @@
 """The whole chain on rendered photos: a two-station slope survey (10 photos
 of 1200 × 800 px, 12 ring-coded and 48 uncoded targets, one scale bar
-between two coded targets) through ``cli pipeline``."""
+between two coded targets, flash-lit: the seed's case) through ``cli
+pipeline``, with the perspective eccentricity of the targets corrected."""
 import csv
 import json
 
@@ -94,7 +95,10 @@ def test_coordinates_within_predicted_sigma(run):
     assert len(est) >= 58
     err = est - similarity_fit(tru, est, with_scale=False)
     ratio = np.sqrt(np.mean((err / sig) ** 2))
-    assert 0.5 < ratio < 1.6, ratio
+    # measured 1.006 (1.066 without the eccentricity correction); one
+    # realisation of a correct model scatters 0.8–1.3 (the points share the
+    # camera's and the datum's errors), so the bound is loose on purpose
+    assert 0.7 < ratio < 1.25, ratio
     # the bar gives the scale: the distance between far targets is right to 1e-4
     d_est = np.linalg.norm(est[0] - est[-1])
     d_tru = np.linalg.norm(tru[0] - tru[-1])
@@ -109,3 +113,32 @@ def test_photo_size_mismatch_names_the_photo(run, tmp_path, capsys):
                    "--out", str(tmp_path / "o")])
     assert rc == 2
     assert "IMG_01" in capsys.readouterr().err
+
+
+def test_eccentricity_matches_the_renderers_truth(run):
+    """The correction applied to each observation (from the targets' discs
+    estimated out of the imaged ellipses) against the renderer's truth:
+    centre of the imaged dot minus the image of the target's centre."""
+    s, out = run
+    ecc = json.loads((out / "matching.json").read_text())["eccentricity"]
+    assert ecc["targets"] >= 58 and ecc["not_estimated"] <= 2
+    truth = {}
+    with open(s["truth"], newline="") as fh:
+        for r in csv.DictReader(fh):
+            truth.setdefault(r["image"], []).append(r)
+    est, tru = [], []
+    with open(out / "observations.csv", newline="") as fh:
+        for r in csv.DictReader(fh):
+            if not r["ecc_col_px"]:
+                continue
+            t = truth[r["image"]]
+            d, j = cKDTree([(float(a["col_px"]), float(a["row_px"])) for a in t]).query(
+                (float(r["col_px"]), float(r["row_px"])))
+            a = t[j]
+            est.append((float(r["ecc_col_px"]), float(r["ecc_row_px"])))
+            tru.append((float(a["col_area_px"]) - float(a["col_px"]),
+                        float(a["row_area_px"]) - float(a["row_px"])))
+    est, tru = np.array(est), np.array(tru)
+    assert len(est) >= 500
+    assert np.sqrt(np.mean(tru ** 2)) > 0.004                     # worth correcting
+    assert np.sqrt(np.mean((est - tru) ** 2)) < 0.0006            # measured 0.0002 px
