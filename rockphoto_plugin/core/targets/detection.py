@@ -141,53 +141,120 @@ def _reduce(img, f):
     return work
 
 
+def _middle_pair(counts, n):
+    """The values (bin indices) of the two middle elements of n samples
+    from their histogram: the (n-1)//2-th and n//2-th smallest."""
+    cum = np.cumsum(counts)
+    return (int(np.searchsorted(cum, (n - 1) // 2 + 1)),
+            int(np.searchsorted(cum, n // 2 + 1)))
+
+
+def _robust_sigma_int(x):
+    """:func:`_robust_sigma` of integer samples, bit for bit (the medians of
+    integers are exact halves and quarters), from two histograms instead of
+    two partitions."""
+    x = x.ravel()
+    n = x.size
+    x0 = int(x.min())
+    lo, hi = _middle_pair(np.bincount(x - x0), n)
+    med2 = lo + hi + 2 * x0                               # twice the median
+    lo, hi = _middle_pair(np.bincount(np.abs(2 * x - med2)), n)
+    return 1.4826 * ((lo + hi) / 4.0)
+
+
+#: the candidate stage's large work arrays, kept for its next call: fresh
+#: ones cost a page fault per 4 KiB on every call (a fifth of the stage on a
+#: 24-MP photo).  A call takes them out (a concurrent call finds none and
+#: allocates its own) and puts them back when done; one of each is kept.
+_SPARE = {}
+
+
+def _take(key, shape, dtype):
+    a = _SPARE.pop(key, None)
+    if a is None or a.shape != tuple(shape) or a.dtype != dtype:
+        a = np.empty(shape, dtype)
+    return a
+
+
 def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, min_contrast):
     """Stage 1.  Returns (boxes (k, 8): window guess c0, r0, c1, r1 and the
     candidate's own box c0, r0, c1, r1, full-resolution pixels; shading
     (k, 2): relative illumination gradient; f: the reduction factor)."""
     f = max(1, int(math.floor(max(min_diameter_px, 2.5) / 2.5)))
     h, w = img.shape
-    small = _reduce(img, f)
+    if f > 1 and img.dtype in (np.uint8, np.uint16, np.float32):
+        small = cv2.resize(img, (w // f, h // f), dst=_take("small", (h // f, w // f), img.dtype),
+                           interpolation=cv2.INTER_AREA)          # = _reduce(img, f)
+        spare = dict(small=small)
+    else:
+        small = _reduce(img, f)
+        spare = {}
     fs = full_scale(img)
     integer = small.dtype in (np.uint8, np.uint16)
     if polarity == "dark":
-        small = cv2.bitwise_not(small) if integer else -small
+        # (in place in the work array, never in the caller's image)
+        small = cv2.bitwise_not(small, dst=small if spare else None) if integer else -small
     # background: opening of a coarser copy with a kernel wider than any target
     g = max(1, int(max_diameter_px / f / 6))
     hs, ws = small.shape
     # (an exact integer factor: OpenCV's fast area-average path)
     wc_, hc_ = max(ws // g, 1), max(hs // g, 1)
     # (float: the illumination gradient below is read from it)
-    integ = cv2.integral(small, sdepth=cv2.CV_32S if small.dtype == np.uint8 else cv2.CV_64F)
+    idt = np.int32 if small.dtype == np.uint8 else np.float64
+    integ = spare["integ"] = cv2.integral(small, sum=_take("integ", (hs + 1, ws + 1), idt),
+                                          sdepth=cv2.CV_32S if idt is np.int32 else cv2.CV_64F)
+    k = int(math.ceil(max_diameter_px / (f * g))) + 3
+    ker = cv2.getStructuringElement(cv2.MORPH_RECT, (k, k))
     if integer:
         # (the g×g block sums from the integral image -- exact, and what
         # INTER_AREA computes -- without a float copy of the whole image)
-        ig = integ[:hc_ * g + 1:g, :wc_ * g + 1:g]
-        bsum = (ig[1:, 1:] - ig[:-1, 1:]) - (ig[1:, :-1] - ig[:-1, :-1])
-        coarse = bsum.astype(np.float32) * np.float32(1.0 / (g * g))
+        ig = np.ascontiguousarray(integ[:hc_ * g + 1:g, :wc_ * g + 1:g])
+        bsum = np.diff(np.diff(ig, axis=0), axis=1)
+        scale = np.float32(1.0 / (g * g))
+        if small.dtype == np.uint8 and g * g * 255 <= 65535:
+            # (the opening of the sums in 16 bits: min and max commute with
+            # the monotone scaling to the mean, so this is the same opening)
+            opened = cv2.morphologyEx(bsum.astype(np.uint16), cv2.MORPH_OPEN, ker)
+            opened = opened.astype(np.float32) * scale
+        else:
+            opened = cv2.morphologyEx(bsum.astype(np.float32) * scale, cv2.MORPH_OPEN, ker)
     else:
         coarse = cv2.resize(small[:hc_ * g, :wc_ * g].astype(np.float32), (wc_, hc_),
                             interpolation=cv2.INTER_AREA)
-    k = int(math.ceil(max_diameter_px / (f * g))) + 3
-    ker = cv2.getStructuringElement(cv2.MORPH_RECT, (k, k))
-    bgc = cv2.blur(cv2.morphologyEx(coarse, cv2.MORPH_OPEN, ker), (3, 3))
-    bgs = bgc if not integer else np.clip(np.round(bgc), 0, np.iinfo(small.dtype).max).astype(
-        small.dtype)
-    bg = cv2.resize(bgs, (wc_ * g, hc_ * g), interpolation=cv2.INTER_LINEAR)
-    if bg.shape != small.shape:
-        bg = cv2.copyMakeBorder(bg, 0, hs - bg.shape[0], 0, ws - bg.shape[1],
-                                cv2.BORDER_REPLICATE)
-    top = cv2.subtract(small, bg)            # saturating for integer images
+        opened = cv2.morphologyEx(coarse, cv2.MORPH_OPEN, ker)
+    bgc = cv2.blur(opened, (3, 3))
+    if small.dtype == np.uint8:
+        bgs = cv2.convertScaleAbs(bgc)       # (bgc >= 0: round half even, saturate)
+    else:
+        bgs = bgc if not integer else np.clip(np.round(bgc), 0,
+                                              np.iinfo(small.dtype).max).astype(small.dtype)
+    hb, wb = hc_ * g, wc_ * g
+    # (resized into the full-size buffer, the margin replicated: no copy)
+    bg = spare["bg"] = _take("bg", small.shape, bgs.dtype)
+    res = cv2.resize(bgs, (wb, hb), dst=bg[:hb, :wb], interpolation=cv2.INTER_LINEAR)
+    if not np.shares_memory(res, bg):
+        bg[:hb, :wb] = res
+    bg[hb:, :wb] = bg[hb - 1:hb, :wb]
+    bg[:, wb:] = bg[:, wb - 1:wb]
+    top = cv2.subtract(small, bg, dst=bg)    # saturating for integer images
     # robust noise of the reduced image from a sparse sample of its high-pass
-    samp = small[::16].astype(np.float32)
-    hp = samp[:, :-1:3] - samp[:, 1::3]
-    sig = max(_robust_sigma(hp.ravel()) / math.sqrt(2.0), 1e-6 if not integer else 0.3)
+    if integer:
+        hp = small[::16, :-1:3].astype(np.intp) - small[::16, 1::3]
+        sig = max(_robust_sigma_int(hp) / math.sqrt(2.0), 0.3)
+    else:
+        samp = small[::16].astype(np.float32)
+        hp = samp[:, :-1:3] - samp[:, 1::3]
+        sig = max(_robust_sigma(hp.ravel()) / math.sqrt(2.0), 1e-6)
     thr = max(0.5 * min_snr * sig, min_contrast * fs * 0.5)
     # a component must hold a peak near the final contrast and SNR limits
     # (the SNR of stage 2 is against the full-resolution pixel noise)
-    full = img[::48].astype(np.float32)
-    hpf = full[:, :-1:6] - full[:, 1::6]
-    sig_full = max(_robust_sigma(hpf.ravel()) / math.sqrt(2.0), sig)
+    if integer:
+        hpf = img[::48, :-1:6].astype(np.intp) - img[::48, 1::6]
+        sig_full = max(_robust_sigma_int(hpf) / math.sqrt(2.0), sig)
+    else:
+        full = img[::48].astype(np.float32)
+        hpf = full[:, :-1:6] - full[:, 1::6]
+        sig_full = max(_robust_sigma(hpf.ravel()) / math.sqrt(2.0), sig)
     thr_pk = max(thr, 0.7 * max(min_snr * sig_full, min_contrast * fs))
     # the components' own level: their boxes only, stage 2 finds the half
     # amplitude of each target
@@ -202,21 +269,30 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     # a pixel above the peak level are labelled at all
     kl = int(math.ceil(max_diameter_px / f)) + 3
     rect = cv2.getStructuringElement(cv2.MORPH_RECT, (kl, kl))
-    lmax = cv2.dilate(top, rect)
+    lmax = spare["lmax"] = cv2.dilate(top, rect, dst=_take("lmax", top.shape, top.dtype))
     if integer:
-        half = cv2.max(lmax >> 1, float(thr))
-    else:
-        half = np.maximum(0.5 * lmax, thr)
-    if integer:
+        # top > max(lmax >> 1, thr) as top > max(lmax - top, thr): for
+        # integers floor(l / 2) < t is l < 2 t, and lmax >= top (the square
+        # holds the pixel) -- one pass fewer, no shift
+        half = spare["half"] = cv2.subtract(lmax, top, dst=_take("half", top.shape, top.dtype))
+        if thr > thr_pk // 2:
+            # (else implied where near: 2 top > lmax > thr_pk gives top > thr)
+            cv2.max(half, float(thr), dst=half)
+        binary = cv2.compare(top, half, cv2.CMP_GT, dst=half if top.dtype == np.uint8 else None)
         # (the dilation of the peak mask is the peak test of the dilation;
         # floats keep the mask's own dilation: a NaN does not order)
-        near = cv2.compare(lmax, float(thr_pk), cv2.CMP_GT)
+        near = cv2.compare(lmax, float(thr_pk), cv2.CMP_GT, dst=lmax)
+        cv2.bitwise_and(binary, near, dst=binary)
     else:
+        half = np.maximum(0.5 * lmax, thr)
         near = cv2.dilate(cv2.compare(top, float(thr_pk), cv2.CMP_GT), rect)
-    binary = cv2.bitwise_and(cv2.compare(top, half, cv2.CMP_GT), near)
-    n, labels, stats, _ = cv2.connectedComponentsWithStats(binary, connectivity=8,
-                                                          ltype=cv2.CV_32S)
+        binary = cv2.bitwise_and(cv2.compare(top, half, cv2.CMP_GT), near)
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(
+        binary, labels=_take("labels", binary.shape, np.int32), connectivity=8,
+        ltype=cv2.CV_32S)
+    spare["labels"] = labels
     if n <= 1:
+        _SPARE.update(spare)
         return np.zeros((0, 8), int), np.zeros((0, 2)), f
     idx = np.arange(1, n)
     st = stats[1:]
@@ -231,15 +307,30 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     # 5×5 maximum at its box centre) less the mean of a ring of pixels
     # around its box -- what stage 2's border plane sees; a texture bump,
     # high above the wide opening background, is low against its own ring
-    lm5 = cv2.dilate(small, np.ones((5, 5), np.uint8))
+    # (integers: the 5×5 maxima gathered at the box centres only; floats
+    # keep OpenCV's dilation, whose NaN handling numpy's max does not share)
+    lm5 = None if integer else cv2.dilate(small, np.ones((5, 5), np.uint8))
+    d5 = np.arange(-2, 3)
+
+    def peak5(cy_, cx_):
+        if lm5 is not None:
+            return lm5[cy_, cx_]
+        yy = np.minimum(np.maximum(cy_ + d5[:, None], 0), hs - 1)[:, None, :]   # (5, 1, k)
+        xx = np.minimum(np.maximum(cx_ + d5[:, None], 0), ws - 1)[None, :, :]   # (1, 5, k)
+        if small.flags.c_contiguous:
+            return small.ravel().take((yy * ws + xx).reshape(25, -1)).max(0)
+        return small[yy, xx].reshape(25, -1).max(0)
+
+    def clip(a, hi):                         # (np.clip is slow on small arrays)
+        return np.minimum(np.maximum(a, 0), hi)
 
     def local_contrast(s):
         bw_, bh_ = s[:, 2], s[:, 3]
         mloc = np.maximum(2, (0.5 * np.maximum(bw_, bh_)).astype(int)) + 1
-        box_o = [np.clip(s[:, 0] - mloc, 0, ws), np.clip(s[:, 1] - mloc, 0, hs),
-                 np.clip(s[:, 0] + bw_ + mloc, 0, ws), np.clip(s[:, 1] + bh_ + mloc, 0, hs)]
-        box_i = [np.clip(s[:, 0] - 1, 0, ws), np.clip(s[:, 1] - 1, 0, hs),
-                 np.clip(s[:, 0] + bw_ + 1, 0, ws), np.clip(s[:, 1] + bh_ + 1, 0, hs)]
+        box_o = [clip(s[:, 0] - mloc, ws), clip(s[:, 1] - mloc, hs),
+                 clip(s[:, 0] + bw_ + mloc, ws), clip(s[:, 1] + bh_ + mloc, hs)]
+        box_i = [clip(s[:, 0] - 1, ws), clip(s[:, 1] - 1, hs),
+                 clip(s[:, 0] + bw_ + 1, ws), clip(s[:, 1] + bh_ + 1, hs)]
 
         def boxsum(x0, y0, x1, y1):
             return integ[y1, x1] - integ[y0, x1] - integ[y1, x0] + integ[y0, x0]
@@ -248,7 +339,7 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
         ring_mean = (boxsum(*box_o) - boxsum(*box_i)) / np.maximum(na, 1)
         cx_ = np.minimum(s[:, 0] + bw_ // 2, ws - 1)
         cy_ = np.minimum(s[:, 1] + bh_ // 2, hs - 1)
-        return lm5[cy_, cx_].astype(np.float64) - ring_mean
+        return peak5(cy_, cx_).astype(np.float64) - ring_mean
 
     loc_ok = local_contrast(st) >= thr_pk
     _count("candidate-local-contrast", ~loc_ok)
@@ -290,6 +381,7 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
             if ok2.any():
                 st2 = st2[ok2]
                 extra.append(st2[local_contrast(st2) >= thr_pk])
+    _SPARE.update(spare)
     _count("candidate-shape", ~ok)
     st = np.concatenate([st[ok]] + extra) if extra else st[ok]
     c0 = st[:, 0] * f

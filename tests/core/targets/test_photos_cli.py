@@ -32,6 +32,21 @@ def test_read_formats_and_corrupt(tmp_path):
         read_photo(str(tmp_path / "bad.jpg"))
 
 
+def test_colour_band(tmp_path):
+    """Colour photos are measured in one band: green unless told otherwise
+    (16-bit colour kept at 16 bit); luma is the ITU-R 601 mix."""
+    bgr = np.dstack([np.full((8, 8), v, np.uint16) for v in (1000, 20000, 50000)])
+    cv2.imwrite(str(tmp_path / "c.png"), bgr)
+    p = str(tmp_path / "c.png")
+    assert read_photo(p).gray[0, 0] == 20000 and read_photo(p).bit_depth == 16
+    assert read_photo(p, "red").gray[0, 0] == 50000
+    assert read_photo(p, "blue").gray[0, 0] == 1000
+    assert abs(int(read_photo(p, "luma").gray[0, 0])
+               - (0.114 * 1000 + 0.587 * 20000 + 0.299 * 50000)) < 2
+    with pytest.raises(InputError, match="infrared"):
+        read_photo(p, "infrared")
+
+
 @pytest.mark.skipif(not CAM_JPG.exists(), reason="shared datasets absent")
 def test_exif_of_real_jpeg():
     ex = read_exif(str(CAM_JPG))
