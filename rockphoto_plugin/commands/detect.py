@@ -4,8 +4,8 @@ import sys
 
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import CHANNELS
-from rockphoto_plugin.core.targets.photo_targets import (detect_photo, image_list,
-                                                         write_observations)
+from rockphoto_plugin.core.targets.photo_targets import (background_warning, detect_photo,
+                                                         image_list, write_observations)
 
 
 def add_parser(subparsers):
@@ -51,7 +51,7 @@ def run(args):
             raise InputError("unknown code family '%s' (ring12, ring14, aruco)" % c,
                              field="--codes")
     images = image_list(args.images)
-    out_rows, failed = [], 0
+    out_rows, failed, tilts = [], 0, []
     for name, path in images:
         try:
             photo = read_photo(path, args.channel)
@@ -59,10 +59,11 @@ def run(args):
             print("rockphoto: warning: %s (photo '%s' skipped)" % (exc, name), file=sys.stderr)
             failed += 1
             continue
-        rows, small = detect_photo(photo.gray, name, args.polarity, codes,
-                                   args.min_diameter_px, args.max_diameter_px, args.centre,
-                                   min_contrast=args.min_contrast, min_snr=args.min_snr)
+        rows, small, tilt = detect_photo(photo.gray, name, args.polarity, codes,
+                                         args.min_diameter_px, args.max_diameter_px, args.centre,
+                                         min_contrast=args.min_contrast, min_snr=args.min_snr)
         out_rows += rows
+        tilts.append(tilt)
         print("%s: %d targets (%d coded)%s" % (
             name, len(rows), sum(r[6] != "uncoded" for r in rows),
             ", %d below the %.0f px size rule left out" % (small, args.min_diameter_px)
@@ -70,4 +71,7 @@ def run(args):
     if failed == len(images):
         raise InputError("none of the %d photos could be read" % failed, path=args.images)
     write_observations(args.out, out_rows, 0.005)
+    warning = background_warning(tilts)
+    if warning:
+        print("rockphoto: warning: %s" % warning, file=sys.stderr)
     return 1 if failed else 0

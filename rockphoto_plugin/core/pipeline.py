@@ -14,7 +14,7 @@ from .jobs import run_adjust
 from .project_files import read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
 from .targets.matching import match_uncoded, orient_from_coded
-from .targets.photo_targets import detect_photo, write_observations
+from .targets.photo_targets import background_warning, detect_photo, write_observations
 
 def _say(feedback, text):
     if feedback is not None and hasattr(feedback, "pushInfo"):
@@ -48,14 +48,18 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
         if (w, h) != (cam.width_px, cam.height_px):
             raise InputError("photo '%s' is %d×%d px but camera '%s' is %d×%d px"
                              % (name, w, h, cam.name, cam.width_px, cam.height_px), path=p)
-        r, small = detect_photo(photo.gray, name, polarity, codes, min_diameter_px,
-                                max_diameter_px, centre)
+        r, small, tilt = detect_photo(photo.gray, name, polarity, codes, min_diameter_px,
+                                      max_diameter_px, centre)
         rows += r
         report[name] = dict(read=True, targets=len(r), coded=sum(x[6] != "uncoded" for x in r),
-                            below_size_rule=small)
+                            below_size_rule=small,
+                            background_tilt=tilt if np.isfinite(tilt) else None)
         _say(feedback, "%s: %d targets (%d coded)" % (name, len(r), report[name]["coded"]))
     if not rows:
         raise InputError("no target was detected in any photo", path=images_csv)
+    w = background_warning([v.get("background_tilt") or np.nan for v in report.values()])
+    if w:
+        warnings.append(w)
     return names, cam_idx, rows, report, warnings
 
 
@@ -166,8 +170,8 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     summary["detection"] = report
     summary["eccentricity"] = ecc_stats
     with open(os.path.join(out_dir, "matching.json"), "w", encoding="utf-8") as fh:
-        json.dump(dict(matching=stats, detection=report, eccentricity=ecc_stats, flagged=flagged),
-                  fh, indent=2)
+        json.dump(dict(matching=stats, detection=report, eccentricity=ecc_stats, flagged=flagged,
+                       warnings=warnings), fh, indent=2, ensure_ascii=False)
     summary["flagged"] = flagged
     return summary
 

@@ -42,7 +42,7 @@ import cv2
 import numpy as np
 
 FIELDS = ("col", "row", "sigma", "diameter", "minor", "angle", "amplitude", "background",
-          "noise", "snr", "fill", "size_ok", "col_ellipse", "row_ellipse")
+          "noise", "snr", "fill", "size_ok", "col_ellipse", "row_ellipse", "background_tilt")
 
 
 @dataclass
@@ -50,7 +50,10 @@ class TargetSet:
     """Detected targets as parallel arrays (see :data:`FIELDS`); ``angle``
     is the major axis direction in radians (from the column axis, toward
     the row axis); ``diameter``/``minor`` the ellipse's axes in pixels at the
-    half-amplitude level."""
+    half-amplitude level; ``background_tilt`` the change of the background
+    across the target's radius as a fraction of its amplitude (a gradient of
+    the surface's brightness under the target, which biases its centre the
+    same way in every photo)."""
     col: np.ndarray
     row: np.ndarray
     sigma: np.ndarray
@@ -65,6 +68,7 @@ class TargetSet:
     size_ok: np.ndarray
     col_ellipse: np.ndarray
     row_ellipse: np.ndarray
+    background_tilt: np.ndarray
     polarity: str = "bright"
 
     def __len__(self):
@@ -781,7 +785,7 @@ def _refine_stack(img, wc0, wr0, s, inner, shading, negate, quantum, p):
     bgl = coef[:, 0] + coef[:, 1] * (xc - half) + coef[:, 2] * (yc - half) + off
     rows = np.stack([xc + c0, yc + r0, sigma, 2 * a, 2 * b, theta, ampl, bgl, noise,
                      ampl / noise, fill, (2 * a >= p["min_diameter_px"]).astype(float),
-                     ce + c0, re + r0], 1)
+                     ce + c0, re + r0, np.hypot(coef[:, 1], coef[:, 2]) * a / ampl], 1)
     return rows[good]
 
 

@@ -42,7 +42,9 @@ def image_list(path):
 def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", min_contrast=0.03, min_snr=8.0):
     """Rows (image, target, col, row, sigma, diameter, kind, minor, angle in
-    radians) for one photo, and the number of targets below the size rule.  ``min_contrast`` is a
+    radians) for one photo, the number of targets below the size rule and
+    the median background tilt of its bright targets (NaN for dark ones; see
+    :func:`background_warning`).  ``min_contrast`` is a
     fraction of the full scale (0.15: retro-reflective targets, fast)."""
     ts = detect_targets(gray, polarity, min_diameter_px=min(min_diameter_px, 5.0),
                         max_diameter_px=max_diameter_px, min_contrast=min_contrast,
@@ -78,7 +80,31 @@ def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_
         k += 1
         rows.append((name, "u_%s_%04d" % (name, k), col[i], row[i], ts.sigma[i],
                      ts.diameter[i], "uncoded", ts.minor[i], ts.angle[i]))
-    return rows, small
+    tilt = float(np.median(ts.background_tilt)) if len(ts) and ts.polarity == "bright" \
+        else float("nan")
+    return rows, small, tilt
+
+
+#: median background tilt (change of the background across a target's radius
+#: per unit of its amplitude) above which the predicted precision is flagged:
+#: on rendered surveys 0.001-0.0025 gave true error/sigma 0.98-1.02, 0.010
+#: (rock at 25 % of the targets' brightness, in daylight) 1.2-1.4
+BACKGROUND_TILT_WARN = 0.005
+
+
+def background_warning(tilts):
+    """A warning when the surface under the (bright) targets is uneven
+    enough to bias their centres the same way in every photo, or None.
+    ``tilts``: the per-photo medians of :func:`detect_photo`."""
+    t = np.asarray([v for v in tilts if np.isfinite(v)])
+    if not len(t) or np.median(t) <= BACKGROUND_TILT_WARN:
+        return None
+    return ("the surface around the targets is bright and uneven (its brightness changes by "
+            "%.1f %% of the targets' contrast across a target's radius, median of %d photos): "
+            "this biases each target's centre the same way in every photo, which the "
+            "adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on "
+            "rendered surveys of this kind); flash-lit retro-reflective targets or targets on "
+            "a dark mask avoid it" % (100 * np.median(t), len(t)))
 
 
 def write_observations(path, rows, sigma_floor_px=0.005, extra=None):

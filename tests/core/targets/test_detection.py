@@ -159,3 +159,24 @@ def test_detect_command_min_contrast(tmp_path, camera):
     assert len(rows) == len(tr) == 20
     assert cli.main(["detect", "--images", str(tmp_path / "p.png"), "--min-contrast", "1.5",
                      "--out", str(out)]) == 2
+
+
+def test_background_tilt_flags_uneven_bright_surfaces(camera):
+    """Targets on a bright surface whose brightness varies at the targets'
+    scale carry a centring bias common to every photo; the detector
+    measures the background's change across each target and
+    ``background_warning`` flags it.  A dark (flash-lit) surface is quiet."""
+    from rockphoto_plugin.core.targets.photo_targets import background_warning, detect_photo
+    tilts = {}
+    for albedo in (0.3, 0.03):
+        sc = R.flat_panel_scene(10, 8, 0.07, 0.012, seed=1)
+        sc.surface.texture, sc.surface.albedo_mean = 0.6, albedo
+        sc.surface.waves = [(k * 8, ph, a) for k, ph, a in sc.surface.waves[:2]]
+        img, _ = R.render_photo(sc, camera, R.look_at((0.1, 0.1, 1.1), (0, 0, 0)), seed=1,
+                                noise=0.01, blur_px=0.8, vignetting=0)
+        rows, _, tilts[albedo] = detect_photo(img, "p", codes=())
+        assert len(rows) == 80
+    assert tilts[0.3] > 0.005 > 0.002 > tilts[0.03], tilts
+    assert "optimistic" in background_warning([tilts[0.3]] * 3)
+    assert background_warning([tilts[0.03]] * 3) is None
+    assert background_warning([float("nan")]) is None            # dark targets: no measure

@@ -55,8 +55,12 @@ def test_outputs(run):
     assert summ["scale_defined"] and summ["converged"]
     assert "BAR1" in (out / "scalebars.csv").read_text() or \
         s["bar"][0] in (out / "scalebars.csv").read_text()
-    m = json.loads((out / "matching.json").read_text())["matching"]
+    mj = json.loads((out / "matching.json").read_text())
+    m = mj["matching"]
     assert m["coded_targets"] == 12 and m["oriented_photos"] == 10
+    # flash-lit: the dark rock does not bias the centres, no precision warning
+    assert not [w for w in mj["warnings"] if "optimistic" in w]
+    assert all(v["background_tilt"] < 0.003 for v in mj["detection"].values())
 
 
 def test_matching_precision_recall(run):
