@@ -2,13 +2,15 @@
 
 Thin wrapper over :func:`rockphoto_plugin.core.pipeline.run_pipeline` — detect,
 identify coded targets, find scale bars from the bar library, orient from the
-coded targets, match the uncoded targets, adjust.  Engine errors become
+coded targets, match the uncoded targets, adjust, correct the targets'
+perspective eccentricity, adjust again.  Engine errors become
 ``QgsProcessingException`` with the same message.
 """
 import os
 
 from qgis.core import (
     QgsProcessingAlgorithm,
+    QgsProcessingParameterBoolean,
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterEnum,
@@ -34,6 +36,7 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
     CODES = "CODES"
     CHANNEL = "CHANNEL"
     CALIB = "CALIB"
+    ECCENTRICITY = "ECCENTRICITY"
     OUTPUT = "OUTPUT"
     SIGMA0_PX = "SIGMA0_PX"
     SIGMA_XYZ = "SIGMA_XYZ"
@@ -63,9 +66,12 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
                     "the bar library by their coded targets, orients the photos from the "
                     "coded targets, matches the uncoded targets across photos and runs the "
                     "bundle adjustment."),
-            self.tr("Writes the adjust output folder plus observations.csv, scalebars.csv "
-                    "and matching.json (matching statistics and the ambiguous cases left "
-                    "out)."),
+            self.tr("The perspective eccentricity of the circular targets (the centre of a "
+                    "target's imaged ellipse is not the image of its centre) is estimated "
+                    "from a first adjustment and removed before the final one."),
+            self.tr("Writes the adjust output folder plus observations.csv (with the applied "
+                    "correction), scalebars.csv and matching.json (matching and eccentricity "
+                    "statistics, warnings, the ambiguous cases left out)."),
         ])
 
     def initAlgorithm(self, config=None):
@@ -90,6 +96,9 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
             self.CODES, self.tr("Coded target families"), defaultValue="ring12"))
         self.addParameter(QgsProcessingParameterString(
             self.CALIB, self.tr("Free interior parameters"), defaultValue=DEFAULT_CALIB))
+        self.addParameter(QgsProcessingParameterBoolean(
+            self.ECCENTRICITY, self.tr("Correct the perspective eccentricity of the targets"),
+            defaultValue=True))
         self.addParameter(QgsProcessingParameterFolderDestination(
             self.OUTPUT, self.tr("Output folder")))
         self.addOutput(QgsProcessingOutputNumber(self.SIGMA0_PX, self.tr("sigma0 (px)")))
@@ -121,7 +130,9 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
                                                                       context)],
                              channel=CHANNELS[self.parameterAsEnum(parameters, self.CHANNEL,
                                                                    context)],
-                             codes=codes, calib=calib, feedback=feedback)
+                             codes=codes, calib=calib, feedback=feedback,
+                             eccentricity=self.parameterAsBoolean(parameters, self.ECCENTRICITY,
+                                                                  context))
         except (InputError, AdjustmentError) as exc:
             raise QgsProcessingException(str(exc))
         for w in s.get("warnings", []):

@@ -27,6 +27,18 @@ def test_pipeline_algorithm_adjusts_rendered_photos(rockphoto_provider, rendered
     assert 0 < res["SIGMA_XYZ"] < 0.002               # metres
     for name in ("observations.csv", "points.csv", "matching.json", "scalebars.csv"):
         assert (out / name).exists()
+    ecc = json.loads((out / "matching.json").read_text(encoding="utf-8"))["eccentricity"]
+    assert ecc["targets"] >= 58 and 0.004 < ecc["rms_px"] < 0.02
+
+
+def test_pipeline_algorithm_without_eccentricity(rockphoto_provider, rendered):
+    s, folder = rendered
+    out = folder / "out_plain"
+    run_algorithm("rockphoto:pipeline", {
+        "IMAGES": s["images"], "CAMERAS": s["cameras"], "BARS_LIBRARY": s["bars"],
+        "ECCENTRICITY": False, "OUTPUT": str(out)})
+    assert json.loads((out / "matching.json").read_text(encoding="utf-8"))["eccentricity"] is None
+    assert "ecc_col_px" not in (out / "observations.csv").read_text(encoding="utf-8")
 
 
 def test_pipeline_algorithm_bad_cameras_file_names_it(rockphoto_provider, rendered, tmp_path):
