@@ -248,21 +248,11 @@ def _recover_targets(net, state, retry, bad_img, tolerance=2e-3):
 def _residuals_px(net, state, active):
     """Observed minus computed pixel coordinates (the model projected and
     distorted back into the photo)."""
-    from .camera_model import distort
-    from .collinearity import project
+    from .collinearity import pixels_of_observations
     out = np.full((net.n_obs, 2), np.nan)
-    img, pt = net.obs_image, net.obs_target
-    cams = net.image_camera[img]
-    for k, cam in enumerate(net.cameras):
-        sel = active & (cams == k)
-        if not sel.any():
-            continue
-        p = state.interior[k]
-        x, y, _ = project(state.points[pt[sel]], state.eo[img[sel]], np.full(sel.sum(), p[0]))
-        xm, ym = distort(x, y, p)
-        col, row = cam.image_to_pixel(xm, ym)
-        out[sel, 0] = net.obs_px[sel, 0] - col
-        out[sel, 1] = net.obs_px[sel, 1] - row
+    img, pt = net.obs_image[active], net.obs_target[active]
+    out[active] = net.obs_px[active] - pixels_of_observations(
+        net.cameras, state.interior, net.image_camera[img], state.eo[img], state.points[pt])
     return out
 
 

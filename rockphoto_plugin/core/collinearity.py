@@ -10,7 +10,7 @@ All functions are vectorised over observations.
 """
 import numpy as np
 
-from .camera_model import correction_jacobians
+from .camera_model import correction_jacobians, distort
 from .rotation import rotation_and_derivatives, rotation_matrix
 
 
@@ -30,6 +30,29 @@ def project(points, eo, c):
     EO (n, 6) and camera constants c (n,) — eq. 2.3.6."""
     q = camera_coordinates(points, eo)
     return -c * q[:, 0] / q[:, 2], -c * q[:, 1] / q[:, 2], q[:, 2]
+
+
+def pixels_of(camera, params, points, eo):
+    """Pixel (col, row) and depth q3 of points (n, 3) seen by ``camera``
+    with interior ``params`` and EO (n, 6), or one EO (6,) for all:
+    eq. 2.3.6, then the inverse of the correction of eq. 2.4.8."""
+    points = np.atleast_2d(points)
+    eo = np.broadcast_to(np.asarray(eo, float), (len(points), 6))
+    x, y, q3 = project(points, eo, np.full(len(points), params[0]))
+    col, row = camera.image_to_pixel(*distort(x, y, params))
+    return col, row, q3
+
+
+def pixels_of_observations(cameras, interior, obs_cam, eo, points):
+    """Pixel (col, row) (n, 2) of points (n, 3) seen with per-point EO (n, 6)
+    by camera indices ``obs_cam`` (n,) with interior parameters ``interior``
+    (n_cam, 10)."""
+    out = np.full((len(points), 2), np.nan)
+    for k, cam in enumerate(cameras):
+        sel = np.flatnonzero(obs_cam == k)
+        if len(sel):
+            out[sel, 0], out[sel, 1], _ = pixels_of(cam, interior[k], points[sel], eo[sel])
+    return out
 
 
 def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, interior):

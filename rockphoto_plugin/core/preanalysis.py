@@ -101,11 +101,9 @@ def design_network(d, path="design"):
 
 
 def _noise_free(cam, eo, pts, net, used):
-    from .camera_model import distort
-    from .collinearity import project
-    x, y, _ = project(pts[used][net.obs_target], eo[net.obs_image],
-                      np.full(net.n_obs, cam.params[0]))
-    return np.stack(cam.image_to_pixel(*distort(x, y, cam.params)), axis=1)
+    from .collinearity import pixels_of
+    col, row, _ = pixels_of(cam, cam.params, pts[used][net.obs_target], eo[net.obs_image])
+    return np.stack([col, row], axis=1)
 
 
 def predict(net, eo, points, calib=DEFAULT_CALIB, datum="inner-points"):

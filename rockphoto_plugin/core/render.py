@@ -23,8 +23,8 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from .camera_model import correct, distort
-from .collinearity import project
+from .camera_model import correct
+from .collinearity import pixels_of
 from .rotation import angles_from_matrix, rotation_matrix
 from .targets.ringcodes import RING_INNER, RING_OUTER, SURROUND  # the target design
 
@@ -145,29 +145,23 @@ def pixel_rays(camera, eo, col, row):
 
 def project_pixels(camera, eo, points):
     """Pixel positions and q3 of object points (n, 3)."""
-    pts = np.atleast_2d(points)
-    n = len(pts)
-    x, y, q3 = project(pts, np.tile(eo, (n, 1)), np.full(n, camera.params[0]))
-    xm, ym = distort(x, y, camera.params)
-    col, row = camera.image_to_pixel(xm, ym)
-    return col, row, q3
+    return pixels_of(camera, camera.params, points, eo)
 
 
 def _target_values(t, u, v, step=None):
     """(inside-target, bright, dot) at plane coordinates u, v (dot radii).
 
-    Without ``step``: indicators.  With ``step`` (the change of the radius
+    Without ``step``: indicators (0 or 1).  With ``step`` (the change of the radius
     ρ = |(u, v)| from one sample to the next): the fraction of each sample's
     cell inside each circular edge, from its signed distance to the edge
     (ρ − edge)/step -- exact for straight edges, so supersampling errs by
     O(1/ss²) instead of O(1/ss).  The code ring's sector edges stay sampled."""
     rho = np.sqrt(u * u + v * v)
-    if step is None:
-        def within(edge):
-            return rho <= edge
-    else:
-        def within(edge):
-            return np.clip(0.5 - (rho - edge) / step, 0.0, 1.0)
+
+    def within(edge):
+        if step is None:
+            return (rho <= edge).astype(float)
+        return np.clip(0.5 - (rho - edge) / step, 0.0, 1.0)
     inside = within(t.extent())
     dot = within(1.0)
     if not t.n_sectors:
@@ -176,9 +170,8 @@ def _target_values(t, u, v, step=None):
     ang = (np.arctan2(v, u) - t.rotation) % (2 * np.pi)
     sector = np.minimum((ang * n / (2 * np.pi)).astype(int), n - 1)
     bits = (t.code >> sector) & 1
-    ring = (within(RING_OUTER) ^ within(RING_INNER) if step is None
-            else within(RING_OUTER) - within(RING_INNER)) * bits
-    return inside, dot + ring if step is not None else dot | (ring == 1), dot
+    ring = (within(RING_OUTER) - within(RING_INNER)) * bits
+    return inside, dot + ring, dot
 
 
 def _dot_centroid(t, camera, eo, samples=2048):

@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .camera_model import Camera, distort
-from .collinearity import project
+from .camera_model import Camera
+from .collinearity import pixels_of
 from .datum import fit_similarity
 from .network import Network, ScaleBar
 from .rotation import angles_from_matrix
@@ -46,10 +46,7 @@ def observe(cameras, image_camera, eo, points, sigma_px, rng, image_names=None,
     oi, ot, px = [], [], []
     for j in range(n_img):
         cam = cameras[image_camera[j]]
-        e = np.repeat(eo[j][None], len(points), axis=0)
-        x, y, q3 = project(points, e, np.full(len(points), cam.params[0]))
-        xm, ym = distort(x, y, cam.params)
-        col, row = cam.image_to_pixel(xm, ym)
+        col, row, q3 = pixels_of(cam, cam.params, points, eo[j])
         col = col + rng.normal(0, sigma_px, len(col))
         row = row + rng.normal(0, sigma_px, len(row))
         ok = (q3 < 0) & (col > 5) & (col < cam.width_px - 6) & (row > 5) & (row < cam.height_px - 6)

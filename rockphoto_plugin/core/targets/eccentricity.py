@@ -23,24 +23,9 @@ ellipses and the offset is predicted per observation:
 """
 import numpy as np
 
-from ..camera_model import distort
-from ..collinearity import project
+from ..collinearity import pixels_of_observations
 
 RIM_SAMPLES = 32
-
-
-def pixels(cameras, interior, obs_cam, eo, points):
-    """Pixel (col, row) of object points (n, 3) seen with per-point exterior
-    orientation ``eo`` (n, 6) by camera index ``obs_cam`` (n,)."""
-    out = np.full((len(points), 2), np.nan)
-    for k, cam in enumerate(cameras):
-        sel = np.flatnonzero(obs_cam == k)
-        if len(sel):
-            p = interior[k]
-            x, y, _ = project(points[sel], eo[sel], np.full(len(sel), p[0]))
-            xm, ym = distort(x, y, p)
-            out[sel, 0], out[sel, 1] = cam.image_to_pixel(xm, ym)
-    return out
 
 
 def shape_matrix(major_px, minor_px, angle_rad):
@@ -61,12 +46,23 @@ def _point_jacobians(cameras, interior, obs_cam, eo, points):
     depth = np.linalg.norm(points - eo[:, :3], axis=1)
     h = 1e-4 * depth
     jac = np.empty((len(points), 2, 3))
+
+    def px(x):
+        return pixels_of_observations(cameras, interior, obs_cam, eo, x)
     for k in range(3):
         d = np.zeros_like(points)
         d[:, k] = h
-        jac[:, :, k] = (pixels(cameras, interior, obs_cam, eo, points + d)
-                        - pixels(cameras, interior, obs_cam, eo, points - d)) / (2 * h[:, None])
+        jac[:, :, k] = (px(points + d) - px(points - d)) / (2 * h[:, None])
     return jac
+
+
+def _plane_bases(normals):
+    """Two unit vectors (n, 3) each spanning with the other the plane
+    orthogonal to each normal (n, 3)."""
+    helper = np.where(np.abs(normals[:, :1]) < 0.9, [[1.0, 0, 0]], [[0, 1.0, 0]])
+    e1 = np.cross(normals, helper)
+    e1 /= np.linalg.norm(e1, axis=1, keepdims=True)
+    return e1, np.cross(normals, e1)
 
 
 def _sym3(a, b):
@@ -103,10 +99,7 @@ def fit_discs(jac, shapes, obs_pt, n_points, camera_pos, points, min_photos=3,
     r2 = np.bincount(obs_pt, obs[:, 0] + obs[:, 2], n_points) / np.maximum(
         np.bincount(obs_pt, base[:, 0] + base[:, 2], n_points), 1e-30)
     for _ in range(iterations):
-        helper = np.where(np.abs(n[:, :1]) < 0.9, [[1.0, 0, 0]], [[0, 1.0, 0]])
-        e1 = np.cross(n, helper)
-        e1 /= np.linalg.norm(e1, axis=1, keepdims=True)
-        e2 = np.cross(n, e1)
+        e1, e2 = _plane_bases(n)
         pn = np.einsum("nij,nj->ni", jac, n[obs_pt])
         model = pp3 - 0.5 * _sym3(pn, pn)                 # P(I − n nᵀ)Pᵀ
         rho = r2[obs_pt, None]
@@ -120,8 +113,9 @@ def fit_discs(jac, shapes, obs_pt, n_points, camera_pos, points, min_photos=3,
         rhs = np.zeros((n_points, 3))
         np.add.at(normal, obs_pt, np.einsum("nki,nkj->nij", j, j))
         np.add.at(rhs, obs_pt, np.einsum("nki,nk->ni", j, res))
-        normal += 1e-9 * np.eye(3) * np.trace(normal, axis1=1, axis2=2)[:, None, None]
-        step = np.linalg.solve(normal + 1e-30 * np.eye(3), rhs[:, :, None])[:, :, 0]
+        # (relative damping; the absolute term keeps targets without shapes solvable)
+        normal += np.eye(3) * (1e-9 * np.trace(normal, axis1=1, axis2=2) + 1e-30)[:, None, None]
+        step = np.linalg.solve(normal, rhs[:, :, None])[:, :, 0]
         r2 = r2 + step[:, 0]
         n = n + step[:, 1:2] * e1 + step[:, 2:3] * e2
         n /= np.linalg.norm(n, axis=1, keepdims=True)
@@ -153,16 +147,14 @@ def offsets(cameras, interior, obs_cam, eo, centres, normals, radii):
     disc minus the image of the disc's centre (subtract it from a measured
     centre to get the image of the target's centre)."""
     n = len(centres)
-    helper = np.where(np.abs(normals[:, :1]) < 0.9, [[1.0, 0, 0]], [[0, 1.0, 0]])
-    u = np.cross(normals, helper)
-    u /= np.linalg.norm(u, axis=1, keepdims=True)
-    v = np.cross(normals, u)
+    u, v = _plane_bases(normals)
     t = 2 * np.pi * np.arange(RIM_SAMPLES) / RIM_SAMPLES
     rim = (centres[:, None, :] + radii[:, None, None]
            * (np.cos(t)[None, :, None] * u[:, None, :] + np.sin(t)[None, :, None] * v[:, None, :]))
     rep = np.repeat(np.arange(n), RIM_SAMPLES)
-    rim_px = pixels(cameras, interior, obs_cam[rep], eo[rep], rim.reshape(-1, 3))
-    centre_px = pixels(cameras, interior, obs_cam, eo, centres)
+    rim_px = pixels_of_observations(cameras, interior, obs_cam[rep], eo[rep],
+                                    rim.reshape(-1, 3))
+    centre_px = pixels_of_observations(cameras, interior, obs_cam, eo, centres)
     rel = rim_px.reshape(n, RIM_SAMPLES, 2) - centre_px[:, None, :]
     size = np.sqrt(np.mean(np.sum(rel * rel, axis=2), axis=1))
     return _conic_centres(rel / size[:, None, None]) * size[:, None]

@@ -35,8 +35,8 @@ from scipy.spatial import cKDTree
 from scipy.stats import f as f_dist
 
 from ..adjustment import adjust
-from ..camera_model import Camera, correct, distort
-from ..collinearity import project
+from ..camera_model import Camera, correct
+from ..collinearity import pixels_of
 from ..errors import AdjustmentError
 from ..network import Network
 from ..rotation import rotation_matrix
@@ -123,10 +123,7 @@ def _rays(cam, interior, eo, col, row):
 
 def _project(cam, interior, eo, pts):
     """Pixel positions of points (n, 3) and a mask of those in front."""
-    n = len(pts)
-    x, y, q3 = project(pts, np.tile(eo, (n, 1)), np.full(n, interior[0]))
-    xm, ym = distort(x, y, interior)
-    col, row = cam.image_to_pixel(xm, ym)
+    col, row, q3 = pixels_of(cam, interior, pts, eo)
     return np.stack([col, row], 1), q3 < 0
 
 
