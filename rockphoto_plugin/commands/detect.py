@@ -8,16 +8,21 @@ from rockphoto_plugin.core.targets.photo_targets import (background_warning, det
                                                          image_list, write_observations)
 
 
+def add_channel_argument(p):
+    """``--channel`` (shared with ``pipeline``)."""
+    p.add_argument("--channel", choices=CHANNELS, default="green",
+                   help="band of a colour photo that is measured: green (default; lateral "
+                        "chromatic aberration shifts red and blue), red, blue, or luma (grey "
+                        "mix)")
+
+
 def add_parser(subparsers):
     p = subparsers.add_parser("detect", help="detect targets in photos (seed 4.1.2)")
     p.add_argument("--images", required=True,
                    help="images.csv (image,camera,path; paths relative to its folder) "
                         "or one photo file")
     p.add_argument("--polarity", choices=("bright", "dark", "auto"), default="bright")
-    p.add_argument("--channel", choices=CHANNELS, default="green",
-                   help="band of a colour photo that is measured: green (default; lateral "
-                        "chromatic aberration shifts red and blue), red, blue, or luma (grey "
-                        "mix)")
+    add_channel_argument(p)
     p.add_argument("--codes", default="ring12",
                    help="coded families: ring12, ring14, aruco[:DICT_4X4_50], none")
     p.add_argument("--min-diameter-px", type=float, default=5.0,

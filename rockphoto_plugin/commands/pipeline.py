@@ -2,10 +2,10 @@
 the coded targets → match the uncoded targets → bundle adjustment."""
 import sys
 
+from rockphoto_plugin.commands.detect import add_channel_argument
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
 from rockphoto_plugin.core.errors import AdjustmentError, InputError
-from rockphoto_plugin.core.photos import CHANNELS
 
 
 def add_parser(sub):
@@ -22,10 +22,7 @@ def add_parser(sub):
                                           ": bars whose coded targets are found are used")
     p.add_argument("--control", help="control points CSV (target,X,Y,Z,sX,sY,sZ)")
     p.add_argument("--polarity", choices=("bright", "dark", "auto"), default="bright")
-    p.add_argument("--channel", choices=CHANNELS, default="green",
-                   help="band of a colour photo that is measured: green (default; lateral "
-                        "chromatic aberration shifts red and blue), red, blue, or luma (grey "
-                        "mix)")
+    add_channel_argument(p)
     p.add_argument("--codes", default="ring12",
                    help="coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated)")
     p.add_argument("--min-diameter-px", type=float, default=5.0)

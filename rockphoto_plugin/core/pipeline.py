@@ -16,6 +16,7 @@ from .targets import scalebars as bars_mod
 from .targets.matching import match_uncoded, orient_from_coded
 from .targets.photo_targets import background_warning, detect_photo, write_observations
 
+
 def _say(feedback, text):
     if feedback is not None and hasattr(feedback, "pushInfo"):
         feedback.pushInfo(text)
@@ -33,7 +34,7 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
     from .photos import read_photo
     names, cam_idx, _, paths = read_images(images_csv, cameras)
     base = os.path.dirname(os.path.abspath(images_csv))
-    rows, report, warnings = [], {}, []
+    rows, report, warnings, tilts = [], {}, [], []
     for k, name in enumerate(names):
         p = paths[k] or name
         p = p if os.path.isabs(p) else os.path.join(base, p)
@@ -51,13 +52,14 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
         r, small, tilt = detect_photo(photo.gray, name, polarity, codes, min_diameter_px,
                                       max_diameter_px, centre)
         rows += r
+        tilts.append(tilt)
         report[name] = dict(read=True, targets=len(r), coded=sum(x[6] != "uncoded" for x in r),
                             below_size_rule=small,
                             background_tilt=tilt if np.isfinite(tilt) else None)
         _say(feedback, "%s: %d targets (%d coded)" % (name, len(r), report[name]["coded"]))
     if not rows:
         raise InputError("no target was detected in any photo", path=images_csv)
-    w = background_warning([v.get("background_tilt") or np.nan for v in report.values()])
+    w = background_warning(tilts)
     if w:
         warnings.append(w)
     return names, cam_idx, rows, report, warnings

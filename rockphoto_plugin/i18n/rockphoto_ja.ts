@@ -300,97 +300,97 @@
 <context>
     <name>DetectAlgorithm</name>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="52"/>
+        <location filename="../processing/detect_algorithm.py" line="54"/>
         <source>Detect targets in photos</source>
         <translation>写真からターゲットを検出</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="55"/>
+        <location filename="../processing/detect_algorithm.py" line="57"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="61"/>
+        <location filename="../processing/detect_algorithm.py" line="63"/>
         <source>Detects circular targets in photos, decodes coded targets and writes the image observations file (image,target,col_px,row_px,sigma_px,diameter_px,kind) for the bundle adjustment.</source>
         <translation>写真から円形ターゲットを検出してコード付きターゲットを読み取り、バンドル調整用の画像観測ファイル（image,target,col_px,row_px,sigma_px,diameter_px,kind）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="61"/>
+        <location filename="../processing/detect_algorithm.py" line="63"/>
         <source>Images: images.csv (image,camera,path; paths relative to its folder) or one photo. Coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated) or none. Photos that cannot be read are skipped with a warning.</source>
         <translation>画像：images.csv（image,camera,path；パスはそのフォルダからの相対パス）または写真1枚。コードの種類：ring12、ring14、aruco[:DICT_4X4_50]（カンマ区切り）または none。読み込めない写真は警告を出して飛ばします。</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="72"/>
+        <location filename="../processing/detect_algorithm.py" line="74"/>
         <source>Images file (CSV) or one photo</source>
         <translation>画像ファイル (CSV) または写真1枚</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="72"/>
+        <location filename="../processing/detect_algorithm.py" line="74"/>
         <source>Image lists and photos (*.csv *.jpg *.jpeg *.png *.tif *.tiff);;All files (*.*)</source>
         <translation>画像一覧と写真 (*.csv *.jpg *.jpeg *.png *.tif *.tiff);;すべてのファイル (*.*)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="76"/>
+        <location filename="../processing/detect_algorithm.py" line="78"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="82"/>
+        <location filename="../processing/detect_algorithm.py" line="84"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="84"/>
+        <location filename="../processing/detect_algorithm.py" line="86"/>
         <source>Minimum target diameter (px)</source>
         <translation>ターゲットの最小直径 (px)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="87"/>
+        <location filename="../processing/detect_algorithm.py" line="89"/>
         <source>Maximum target diameter (px)</source>
         <translation>ターゲットの最大直径 (px)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="90"/>
+        <location filename="../processing/detect_algorithm.py" line="92"/>
         <source>Target centre</source>
         <translation>ターゲット中心の求め方</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="92"/>
+        <location filename="../processing/detect_algorithm.py" line="94"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="92"/>
+        <location filename="../processing/detect_algorithm.py" line="94"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="95"/>
+        <location filename="../processing/detect_algorithm.py" line="97"/>
         <source>Image observations</source>
         <translation>画像観測数</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="97"/>
+        <location filename="../processing/detect_algorithm.py" line="99"/>
         <source>Coded observations</source>
         <translation>コード付き観測数</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="98"/>
+        <location filename="../processing/detect_algorithm.py" line="100"/>
         <source>Photos skipped</source>
         <translation>飛ばした写真の数</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="106"/>
+        <location filename="../processing/detect_algorithm.py" line="108"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="119"/>
+        <location filename="../processing/detect_algorithm.py" line="121"/>
         <source>Detecting targets</source>
         <translation>ターゲットを検出中</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="79"/>
+        <location filename="../processing/detect_algorithm.py" line="81"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
@@ -501,102 +501,102 @@
 <context>
     <name>PipelineAlgorithm</name>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="55"/>
+        <location filename="../processing/pipeline_algorithm.py" line="53"/>
         <source>Photos to coordinates (detect, match, adjust)</source>
         <translation>写真から座標へ（検出・対応付け・調整）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="58"/>
+        <location filename="../processing/pipeline_algorithm.py" line="56"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../processing/pipeline_algorithm.py" line="62"/>
         <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
         <translation>写真中の標点を検出・解読し、コード標点から基準尺ライブラリの基準尺を見つけ、コード標点で写真を標定し、コードなし標点を写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="78"/>
+        <location filename="../processing/pipeline_algorithm.py" line="76"/>
         <source>Images file (CSV: image,camera,path)</source>
         <translation>画像ファイル（CSV: image,camera,path）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="80"/>
+        <location filename="../processing/pipeline_algorithm.py" line="78"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="82"/>
+        <location filename="../processing/pipeline_algorithm.py" line="80"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
         <translation>基準尺ライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="85"/>
+        <location filename="../processing/pipeline_algorithm.py" line="83"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="87"/>
+        <location filename="../processing/pipeline_algorithm.py" line="85"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="89"/>
+        <location filename="../processing/pipeline_algorithm.py" line="87"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="95"/>
+        <location filename="../processing/pipeline_algorithm.py" line="93"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="97"/>
+        <location filename="../processing/pipeline_algorithm.py" line="95"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="102"/>
+        <location filename="../processing/pipeline_algorithm.py" line="100"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="104"/>
+        <location filename="../processing/pipeline_algorithm.py" line="102"/>
         <source>sigma0 (px)</source>
         <translation>sigma0（画素）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="105"/>
+        <location filename="../processing/pipeline_algorithm.py" line="103"/>
         <source>sigma XYZ (m)</source>
         <translation>sigma XYZ（m）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="106"/>
+        <location filename="../processing/pipeline_algorithm.py" line="104"/>
         <source>Uncoded targets matched</source>
         <translation>対応付けたコードなし標点</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="119"/>
+        <location filename="../processing/pipeline_algorithm.py" line="117"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="92"/>
+        <location filename="../processing/pipeline_algorithm.py" line="90"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../processing/pipeline_algorithm.py" line="62"/>
         <source>The perspective eccentricity of the circular targets (the centre of a target&apos;s imaged ellipse is not the image of its centre) is estimated from a first adjustment and removed before the final one.</source>
         <translation>円形標点の透視偏心（写った楕円の中心は標点中心の像と一致しない）を最初の調整結果から推定し、最終の調整の前に補正します。</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../processing/pipeline_algorithm.py" line="62"/>
         <source>Writes the adjust output folder plus observations.csv (with the applied correction), scalebars.csv and matching.json (matching and eccentricity statistics, warnings, the ambiguous cases left out).</source>
         <translation>調整結果フォルダに加えて observations.csv（適用した補正量を含む）、scalebars.csv、matching.json（対応付けと偏心補正の統計、警告、除外した曖昧な対応）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="99"/>
+        <location filename="../processing/pipeline_algorithm.py" line="97"/>
         <source>Correct the perspective eccentricity of the targets</source>
         <translation>標点の透視偏心を補正する</translation>
     </message>

@@ -22,6 +22,8 @@ from qgis.PyQt.QtCore import QCoreApplication
 from rockphoto_plugin.processing.deformation_algorithms import cli_args, run_command
 
 POLARITIES = ["bright", "dark", "auto"]
+# = core.photos.CHANNELS, written out: importing core.photos would load OpenCV
+# when QGIS loads the provider
 CHANNELS = ["green", "red", "blue", "luma"]
 CENTRES = ["ellipse", "centroid"]
 

@@ -21,9 +21,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
-
-POLARITIES = ["bright", "dark", "auto"]
-CHANNELS = ["green", "red", "blue", "luma"]
+from rockphoto_plugin.processing.detect_algorithm import CHANNELS, POLARITIES
 
 
 class PipelineAlgorithm(QgsProcessingAlgorithm):

@@ -256,6 +256,9 @@ def test_detect_writes_observations(rockphoto_provider, tmp_path):
     assert result["SKIPPED"] == 1
     assert {r["target"] for r in rows if r["kind"] == "ring12"} == {"ring12_5", "ring12_40"}
 
+    from rockphoto_plugin.core.photos import CHANNELS
+    from rockphoto_plugin.processing.detect_algorithm import CHANNELS as ALGORITHM_CHANNELS
+    assert ALGORITHM_CHANNELS == list(CHANNELS)
     # a colour photo whose red band is shifted by one column: the band chosen
     # (green by default, red as CHANNEL 1) is the one measured
     grey = cv2.imread(str(tmp_path / "photos" / "p0.png"), cv2.IMREAD_GRAYSCALE)

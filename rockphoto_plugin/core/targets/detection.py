@@ -136,12 +136,13 @@ def _count(reason, mask):
         REJECTS[reason] = REJECTS.get(reason, 0) + n
 
 
-def _reduce(img, f):
-    """Area-average reduction by f (dtype kept for integer images)."""
+def _reduce(img, f, dst=None):
+    """Area-average reduction by f (dtype kept for integer images), written
+    into ``dst`` when it has the result's shape and dtype."""
     h, w = img.shape
     work = img if img.dtype in (np.uint8, np.uint16, np.float32) else img.astype(np.float32)
     if f > 1:
-        work = cv2.resize(work, (w // f, h // f), interpolation=cv2.INTER_AREA)
+        work = cv2.resize(work, (w // f, h // f), dst=dst, interpolation=cv2.INTER_AREA)
     return work
 
 
@@ -186,13 +187,12 @@ def find_candidates(img, polarity, min_diameter_px, max_diameter_px, min_snr, mi
     (k, 2): relative illumination gradient; f: the reduction factor)."""
     f = max(1, int(math.floor(max(min_diameter_px, 2.5) / 2.5)))
     h, w = img.shape
-    if f > 1 and img.dtype in (np.uint8, np.uint16, np.float32):
-        small = cv2.resize(img, (w // f, h // f), dst=_take("small", (h // f, w // f), img.dtype),
-                           interpolation=cv2.INTER_AREA)          # = _reduce(img, f)
-        spare = dict(small=small)
+    spare = {}
+    if f > 1:
+        dt = img.dtype if img.dtype in (np.uint8, np.uint16, np.float32) else np.float32
+        small = spare["small"] = _reduce(img, f, _take("small", (h // f, w // f), dt))
     else:
         small = _reduce(img, f)
-        spare = {}
     fs = full_scale(img)
     integer = small.dtype in (np.uint8, np.uint16)
     if polarity == "dark":
