@@ -37,6 +37,8 @@ class AdjustmentResult:
     image_used: np.ndarray
     free_params: list
     warnings: List[str] = field(default_factory=list)
+    datum_points: object = None      # (n_pt,) bool: the points of the inner constraints
+    datum_rule: str = ""
 
     def summary(self):
         pr = self.precision
@@ -56,6 +58,7 @@ class AdjustmentResult:
             "sigma_X": sx, "sigma_Y": sy, "sigma_Z": sz, "sigma_XYZ": sxyz,
             "rms_px": rms,
             "datum": self.datum,
+            **self._datum_points_summary(),
             "scale_defined": self.scale_defined,
             "epoch": self.network.epoch(),
             "rejected": [{"image": i, "target": t, "w": round(float(w), 2)}
@@ -63,6 +66,16 @@ class AdjustmentResult:
             "warnings": list(self.warnings),
             "seconds": round(self.seconds, 3),
         }
+
+    def _datum_points_summary(self):
+        """Which targets define an inner datum, and the rule that chose them."""
+        if self.datum_points is None:
+            return {}
+        names = self.network.target_names
+        inside = [names[t] for t in np.flatnonzero(self.datum_points & self.point_used)]
+        outside = [names[t] for t in np.flatnonzero(~self.datum_points & self.point_used)]
+        return {"datum_rule": self.datum_rule, "datum_points": inside,
+                "datum_points_excluded": outside}
 
     def rms_per_photo(self):
         out = {}
@@ -147,13 +160,18 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     iterations = 0
     inner = datum != datum_mod.DATUM_CONTROL
 
-    def to_inner_datum(st):
-        """The inner constraints: no similarity between approximations and
-        result (see datum.restore_inner_datum)."""
-        used = np.zeros(net.n_targets, bool)
-        used[net.obs_target[active]] = True
+    datum_info = {}
+
+    def to_inner_datum(bundle, st):
+        """The inner constraints on the well-determined points: no similarity
+        between their approximations and the result (see
+        datum.restore_inner_datum, datum.select_datum_points)."""
+        cov, rays = precision_mod.intersection_covariance(bundle, st)
+        mask, rule = datum_mod.select_datum_points(cov, rays)
+        bundle.datum_points = mask
+        datum_info.update(mask=mask, rule=rule)
         pts, eo2 = datum_mod.restore_inner_datum(st.points, st.eo, ref_points, ref_eo, datum,
-                                                 not (net.scalebars), used)
+                                                 not (net.scalebars), mask)
         return State(st.interior, eo2, pts)
 
     for _ in range(max_rounds):
@@ -223,7 +241,8 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
                             bool(net.scalebars) or datum == datum_mod.DATUM_CONTROL,
                             iterations, sol.converged, bundle.n_unknowns,
                             sol.n_equations, bundle.defect, time.perf_counter() - t0,
-                            used_pt, used_img, bundle.layout.free_names(), warnings)
+                            used_pt, used_img, bundle.layout.free_names(), warnings,
+                            datum_info.get("mask"), datum_info.get("rule", ""))
 
 
 def _recover_targets(net, state, retry, bad_img, tolerance=2e-3):

@@ -21,12 +21,14 @@ DATUM_CONTROL = "control"
 DATUMS = (DATUM_INNER_POINTS, DATUM_INNER_ALL, DATUM_CONTROL)
 
 
-def null_space_blocks(points, eo, with_scale):
+def null_space_blocks(points, eo, with_scale, centre=None):
     """The similarity motions (7 or 6 columns) of points (n, 3, d) and of the
-    exterior orientations (m, 6, d).  Coordinates are taken relative to the
-    centroid of the points, which keeps H well conditioned."""
+    exterior orientations (m, 6, d).  Coordinates are taken relative to
+    ``centre`` (default: the centroid of the points), which keeps H well
+    conditioned; any centre spans the same null space."""
     d = 7 if with_scale else 6
-    centre = points.mean(axis=0)
+    if centre is None:
+        centre = points.mean(axis=0)
     p = points - centre
     c = eo[:, :3] - centre
     hp = np.zeros((len(points), 3, d))
@@ -82,7 +84,9 @@ def restore_inner_datum(points, eo, points_ref, eo_ref, datum, with_scale, point
     if point_mask is None:
         point_mask = np.ones(len(points), bool)
     for _ in range(6):
-        hp, he = null_space_blocks(points, eo, with_scale)
+        # H's columns are motions about the centroid of the datum points
+        cur_centre = points[point_mask].mean(axis=0)
+        hp, he = null_space_blocks(points, eo, with_scale, cur_centre)
         hp = hp[point_mask]
         dp = (points[point_mask] - points_ref[point_mask])
         gh = np.einsum("nkd,nke->de", hp, hp)
@@ -93,9 +97,43 @@ def restore_inner_datum(points, eo, points_ref, eo_ref, datum, with_scale, point
             gh += np.einsum("nkd,nke->de", he, he)
             gd += np.einsum("nkd,nk->d", he, de)
         step = -np.linalg.solve(gh, gd)
-        # H's columns are motions about the centroid of the current points
-        cur_centre = points.mean(axis=0)
         points, eo = apply_similarity(step, points, eo, cur_centre)
         if np.max(np.abs(step)) < 1e-13:
             break
     return points, eo
+
+
+#: datum points: at least this many rays ...
+DATUM_MIN_RAYS = 3
+#: ... and an intersection precision no worse than this many times the median
+DATUM_MAX_SIGMA_RATIO = 4.0
+
+
+def select_datum_points(intersection_cov, rays, undetermined=None,
+                        min_rays=DATUM_MIN_RAYS, max_ratio=DATUM_MAX_SIGMA_RATIO):
+    """The points that define an inner-constraint datum (G3, G1G3): seen in
+    at least ``min_rays`` photos and intersected (photos held, so the measure
+    does not depend on the datum) with √trace σ no worse than ``max_ratio``
+    times the median of such points.  Weak and undetermined points then leave
+    the datum, and so the σ of the others, untouched: inner constraints
+    minimise the trace over their points (seed 3.4.6–3.4.9), and one weak
+    point in that sum would pull the whole datum towards itself.
+
+    ``intersection_cov``: (n, 3, 3) or NaN where a point is not intersected;
+    ``rays``: (n,) number of active observations.  Returns (mask, rule) where
+    rule is a short description for reports; when fewer than three points
+    qualify every intersected point with two or more rays is used."""
+    rays = np.asarray(rays)
+    tr = np.einsum("nii->n", intersection_cov)
+    ok = np.isfinite(tr) & (tr > 0) & (rays >= 2)
+    if undetermined is not None:
+        ok &= ~np.asarray(undetermined, bool)
+    cand = ok & (rays >= min_rays)
+    if cand.sum() >= 3:
+        s = np.sqrt(tr[cand])
+        limit = max_ratio * np.median(s)
+        mask = cand & (np.sqrt(np.where(ok, tr, np.inf)) <= limit)
+        if mask.sum() >= 3:
+            return mask, ("targets with >= %d rays and an intersection sigma within %g x "
+                          "the median" % (min_rays, max_ratio))
+    return ok, "every intersected target (too few with >= %d rays)" % min_rays

@@ -132,6 +132,23 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
                      (float(sx), float(sy), float(sz), sxyz), corr)
 
 
+def intersection_covariance(bundle, st):
+    """Cofactor (n_pt, 3, 3) of each point intersected from its active rays
+    with the photos and the camera held (N_pp⁻¹ of the point alone): a
+    measure of how well a point is determined that does not depend on the
+    datum.  NaN for points with fewer than two rays or parallel rays."""
+    from .normal_equations import invert_blocks
+    f, jp, je, ji, _ = bundle.misclosures(st)
+    w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
+    pt = bundle.net.obs_target[bundle.active]
+    n = _sum_by(pt, np.einsum("nai,naj->nij", jp * w[:, None, None], jp),
+                bundle.net.n_targets)
+    inv, bad = invert_blocks(n)
+    rays = np.bincount(pt, minlength=bundle.net.n_targets)
+    inv[bad | (rays < 2)] = np.nan
+    return inv, rays
+
+
 def _dense_is_cheaper(stc, lay):
     """Pairs of observations cost ~W² gathered numbers each, at memory speed;
     the dense product E·Q_cc costs 3·n_points·n_red² at BLAS speed.  Networks
@@ -189,13 +206,23 @@ def _points_with_rays(bundle):
     return used
 
 
+def _blocks_in_datum(h_p, lay, in_datum):
+    """H of the eliminated point blocks, zero for points outside the datum."""
+    keep = np.zeros(lay.n_blocks, bool)
+    elim = lay.pt_block >= 0
+    keep[lay.pt_block[elim]] = in_datum[elim]
+    return h_p * keep[:, None, None]
+
+
 def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     """Q_G = S Q Sᵀ, S = I − H (G H)⁻¹ G, for the point blocks and the reduced
     block (see module docstring)."""
     lay = bundle.layout
     stc = bundle.struct
     d = bundle.defect
-    hp, he = datum_mod.null_space_blocks(st.points, st.eo, d == 7)
+    in_datum = bundle.datum_point_mask()
+    hp, he = datum_mod.null_space_blocks(st.points, st.eo, d == 7,
+                                         st.points[in_datum].mean(axis=0))
     elim = lay.pt_block >= 0
     h_c = np.zeros((lay.n_red, d))
     h_c[lay.eo_cols.ravel()] = he.reshape(-1, d)
@@ -205,12 +232,14 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     h_p = np.zeros((lay.n_blocks, 3, d))
     h_p[lay.pt_block[elim]] = hp[elim]
     h_p[lay.fixed[elim]] = 0.0
+    # G: the inner constraints on the datum points only (and the photos, G1G3)
     g_c = np.zeros_like(h_c)
-    if red.any():
-        g_c[lay.pt_red_cols[red].ravel()] = hp[red].reshape(-1, d)
+    red_d = red & in_datum
+    if red_d.any():
+        g_c[lay.pt_red_cols[red_d].ravel()] = hp[red_d].reshape(-1, d)
     if bundle.opt.datum == datum_mod.DATUM_INNER_ALL:
         g_c[lay.eo_cols.ravel()] = he.reshape(-1, d)
-    g_p = h_p
+    g_p = _blocks_in_datum(h_p, lay, in_datum)
     k = np.linalg.inv(g_c.T @ h_c + np.einsum("nid,nie->de", g_p, h_p))
     # E_tᵀ G_p = N_cp N_pp⁻¹ G_p, one W×d block per observation
     et_gp = np.zeros((lay.n_red, d))

@@ -85,6 +85,7 @@ class Bundle:
             self.defect = 0
         else:
             self.defect = 6 if net.scalebars else 7
+        self.datum_points = None        # inner datum: the points of G (default: all seen)
         self.prior_interior = np.array([c.params for c in net.cameras])
         self.int_scale = self.interior_scale()
         img, pt, cam = self._obs()
@@ -184,6 +185,13 @@ class Bundle:
                        int(np.sum(~self.fixed[unseen])))
         return nrm, f, q3
 
+    def datum_point_mask(self):
+        """The points whose inner constraints define the datum (G3, G1G3):
+        ``datum_points`` when set, else every point with an active ray."""
+        if self.datum_points is not None:
+            return np.asarray(self.datum_points, bool)
+        return self._points_seen()
+
     def _points_seen(self):
         seen = np.zeros(self.net.n_targets, bool)
         seen[self.net.obs_target[self.active]] = True
@@ -199,7 +207,8 @@ class Bundle:
         points), used while iterating; None for a control datum."""
         if self.defect == 0:
             return None
-        hp, he = datum_mod.null_space_blocks(st.points, st.eo, self.defect == 7)
+        hp, he = datum_mod.null_space_blocks(st.points, st.eo, self.defect == 7,
+                                             st.points[self._points_seen()].mean(axis=0))
         lay = self.layout
         g = np.zeros((self.defect, lay.n_red))
         g[:, lay.eo_cols.ravel()] = he.reshape(-1, self.defect).T
@@ -271,8 +280,8 @@ class Bundle:
 
     # ------------------------------------------------------------------
     def run(self, st, feedback=None, finalize=None):
-        """Iterate to convergence.  ``finalize`` (state → state) may move the
-        converged solution (e.g. into the inner datum) before the final,
+        """Iterate to convergence.  ``finalize`` ((bundle, state) → state) may
+        move the converged solution (e.g. into the inner datum) before the final,
         undamped factorisation that the precision uses."""
         # fixed control coordinates are never updated: start them at their values
         st = st.copy()
@@ -314,7 +323,7 @@ class Bundle:
                 % (len(a), self.net.target_names[self.net.obs_target[k]],
                    self.net.image_names[self.net.obs_image[k]]))
         if finalize is not None:
-            st = finalize(st)
+            st = finalize(self, st)
             nrm, f, q3 = self.normals(st)
             sol.state, sol.f, sol.cost = st, f, nrm.cost
         # final undamped factorisation, kept for the precision
