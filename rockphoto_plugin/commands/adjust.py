@@ -45,6 +45,12 @@ def run(args):
     return 0
 
 
+def precision_unit(metres):
+    """The unit (and factor from metres) in which to print a sigma of this
+    size: mm down to 0.1 mm, then µm (a panel's 0.004 mm is not '0.00')."""
+    return ("mm", 1e3) if not metres < 1e-4 else ("µm", 1e6)
+
+
 def print_summary(s, stream=None):
     out = stream or sys.stdout
     scale = "" if s["scale_defined"] else "  (scale arbitrary: no scale bar or control)"
@@ -54,9 +60,10 @@ def print_summary(s, stream=None):
     print("sigma0 %.4f (%.4f px), RMS %.4f px, %d iterations%s"
           % (s["sigma0"], s["sigma0_px"], s["rms_px"], s["iterations"],
              "" if s["converged"] else " (NOT converged)"), file=out)
-    print("internal precision  sX %.2f  sY %.2f  sZ %.2f  sXYZ %.2f mm%s"
-          % (s["sigma_X"] * 1e3, s["sigma_Y"] * 1e3, s["sigma_Z"] * 1e3, s["sigma_XYZ"] * 1e3,
-             scale), file=out)
+    sig = [s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")]
+    unit, f = precision_unit(max(sig))
+    print("internal precision  sX %s  sY %s  sZ %s  sXYZ %s %s%s"
+          % (*("%.3g" % (v * f) for v in sig), unit, scale), file=out)
     for r in s["rejected"]:
         print("rejected: photo %s target %s (w = %.1f)" % (r["image"], r["target"], r["w"]),
               file=out)

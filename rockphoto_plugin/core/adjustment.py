@@ -39,6 +39,7 @@ class AdjustmentResult:
     warnings: List[str] = field(default_factory=list)
     datum_points: object = None      # (n_pt,) bool: the points of the inner constraints
     datum_rule: str = ""
+    well_determined: object = None   # (n_pt,) bool: the points of the summary's σ
 
     def summary(self):
         pr = self.precision
@@ -56,6 +57,8 @@ class AdjustmentResult:
             "constraints": self.defect,
             "redundancy": pr.redundancy,
             "sigma_X": sx, "sigma_Y": sy, "sigma_Z": sz, "sigma_XYZ": sxyz,
+            "sigma_targets": int(np.sum(self.well_determined)) if self.well_determined
+            is not None else int(np.sum(self.point_used)),
             "rms_px": rms,
             "datum": self.datum,
             **self._datum_points_summary(),
@@ -235,6 +238,13 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     for cam, p, q, rho in pr.correlations:
         warnings.append("camera '%s': parameters %s and %s are correlated (%.3f)"
                         % (cam, p, q, rho))
+    well = datum_info.get("mask")
+    if well is None:
+        well, _ = datum_mod.select_datum_points(*precision_mod.intersection_covariance(bundle,
+                                                                                     state))
+    well = well & used_pt
+    pr.sigma_xyz = precision_mod.sigma_summary(pr.point_cov, well)
+    _weak_point_warnings(net, pr, used_pt, well, warnings)
     _geometry_warnings(net, state, active, warnings)
     residual = _residuals_px(net, state, active)
     return AdjustmentResult(net, state, pr, active, rejected, residual, datum,
@@ -242,7 +252,7 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
                             iterations, sol.converged, bundle.n_unknowns,
                             sol.n_equations, bundle.defect, time.perf_counter() - t0,
                             used_pt, used_img, bundle.layout.free_names(), warnings,
-                            datum_info.get("mask"), datum_info.get("rule", ""))
+                            datum_info.get("mask"), datum_info.get("rule", ""), well)
 
 
 def _recover_targets(net, state, retry, bad_img, tolerance=2e-3):
@@ -273,6 +283,39 @@ def _residuals_px(net, state, active):
     out[active] = net.obs_px[active] - pixels_of_observations(
         net.cameras, state.interior, net.image_camera[img], state.eo[img], state.points[pt])
     return out
+
+
+def _weak_point_warnings(net, pr, used, well, warnings, ratio=datum_mod.DATUM_MAX_SIGMA_RATIO):
+    """Name the targets far less precise than the well-determined ones: they
+    are in points.csv with their own σ, but neither in the datum nor in the
+    summary's σX σY σZ."""
+    s = np.sqrt(np.einsum("nii->n", pr.point_cov))
+    if not well.any():
+        return
+    limit = ratio * np.median(s[well])
+    weak = np.flatnonzero(used & ~well & (s > limit))
+    if len(weak):
+        weak = weak[np.argsort(-s[weak])]
+        names = ", ".join("%s (%s)" % (net.target_names[t], format_length(s[t]))
+                          for t in weak[:10])
+        more = " and %d more" % (len(weak) - 10) if len(weak) > 10 else ""
+        warnings.append("%d target(s) are far less precise than the others (3D sigma more "
+                        "than %g x the median %s) and are left out of the datum and of the "
+                        "summary's sigma: %s%s" % (len(weak), ratio, format_length(limit / ratio),
+                                                   names, more))
+
+
+def format_length(metres):
+    """A length or sigma for a report: m, mm or µm with three significant
+    digits, so that 0.004 mm is not printed as 0.00."""
+    a = abs(metres)
+    if not np.isfinite(a):
+        return "%s m" % metres
+    if a >= 1.0:
+        return "%.3g m" % metres
+    if a >= 1e-3:
+        return "%.3g mm" % (metres * 1e3)
+    return "%.3g µm" % (metres * 1e6)
 
 
 def _geometry_warnings(net, state, active, warnings, min_angle_deg=3.0):

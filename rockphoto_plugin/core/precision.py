@@ -124,12 +124,17 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
                     corr.append((bundle.net.cameras[k].name, INTERIOR_PARAMS[lay.free_interior[a]],
                                  INTERIOR_PARAMS[lay.free_interior[b]], float(rho[a, b])))
     eo_sigma = np.sqrt(np.maximum(s2 * np.diag(q_red)[lay.eo_cols], 0.0))
-    used = _points_with_rays(bundle)
-    var = np.einsum("nii->ni", point_cov[used])
+    return Precision(float(sigma0), int(redundancy), point_cov, interior_cov, eo_sigma, rnum,
+                     sigma_summary(point_cov, _points_with_rays(bundle)), corr)
+
+
+def sigma_summary(point_cov, mask):
+    """(σX, σY, σZ, σXYZ) over the points of ``mask``: root mean square of
+    the variances (eq. 3.6.7) and of the three (eq. 3.6.8)."""
+    var = np.einsum("nii->ni", point_cov[mask])
     sx, sy, sz = np.sqrt(var.mean(axis=0)) if len(var) else (np.nan,) * 3
     sxyz = float(np.sqrt((sx ** 2 + sy ** 2 + sz ** 2) / 3.0))
-    return Precision(float(sigma0), int(redundancy), point_cov, interior_cov, eo_sigma, rnum,
-                     (float(sx), float(sy), float(sz), sxyz), corr)
+    return float(sx), float(sy), float(sz), sxyz
 
 
 def intersection_covariance(bundle, st):

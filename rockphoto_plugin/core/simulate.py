@@ -158,6 +158,55 @@ def tunnel(seed=0, n_targets=60, radius=5.0, length=12.0, sigma_px=0.1, n_photos
     return Simulation(net, pts[used], eo, np.array([cam.params]))
 
 
+def panel(seed=0, n_cols=16, n_rows=12, size=0.8, relief=0.0, distance=1.0, n_photos=39,
+          sigma_px=0.02, n_scalebars=1, scalebar_sigma=2e-5, width=2000, height=1333,
+          pixel=0.0118, c=16.0, distortion=True):
+    """A close-range coded panel (issue 8's real case): a ``size`` m grid of
+    targets (with ``relief`` m of depth), photographed ~``distance`` m away
+    from a ring of convergent, rolled stations by a 2000×1333 camera; about
+    50 rays per target at σ 0.02 px."""
+    rng = np.random.default_rng(seed)
+    u, v = np.meshgrid(np.linspace(-size / 2, size / 2, n_cols),
+                       np.linspace(-size * 0.375, size * 0.375, n_rows))
+    pts = np.stack([u.ravel(), v.ravel(), np.zeros(u.size)], axis=1)
+    pts[:, 2] = relief * np.sin(3 * pts[:, 0] / size) * np.cos(2 * pts[:, 1] / size)
+    pts += rng.normal(0, 0.002, pts.shape)
+    cam = _camera(width=width, height=height, pixel=pixel, c=c, distortion=distortion)
+    eo = []
+    for k in range(n_photos):
+        a = 2 * np.pi * k / n_photos
+        tilt = np.radians(35 + 10 * (k % 2))
+        centre = (distance * np.sin(tilt) * np.cos(a), distance * np.sin(tilt) * np.sin(a),
+                  distance * np.cos(tilt))
+        aim = rng.normal(0, 0.03, 3) * (1, 1, 0)
+        eo.append(look_at(centre, aim, roll=(k % 4) * np.pi / 2))
+    eo = np.array(eo)
+    net, used = observe([cam], np.zeros(len(eo), int), eo, pts, sigma_px, rng,
+                       scalebars=(n_scalebars, scalebar_sigma) if n_scalebars else ())
+    return Simulation(net, pts[used], eo, np.array([cam.params]))
+
+
+def with_target(net, eo, xyz, photos, name, sigma_px=0.1, rng=None):
+    """A copy of ``net`` with one more target at ``xyz`` observed (with
+    noise) in ``photos``, whose true orientations are ``eo``."""
+    rng = rng or np.random.default_rng(1)
+    px = []
+    for j in photos:
+        cam = net.cameras[net.image_camera[j]]
+        col, row, q3 = pixels_of(cam, cam.params, np.asarray([xyz], float), eo[j])
+        if not (q3[0] < 0 and 0 <= col[0] < cam.width_px and 0 <= row[0] < cam.height_px):
+            raise ValueError("target %s is not in photo %d" % (name, j))
+        px.append([col[0] + rng.normal(0, sigma_px), row[0] + rng.normal(0, sigma_px)])
+    fields = {k: getattr(net, k) for k in net.__dataclass_fields__}
+    fields.update(
+        target_names=list(net.target_names) + [name],
+        obs_image=np.r_[net.obs_image, photos].astype(int),
+        obs_target=np.r_[net.obs_target, [net.n_targets] * len(photos)].astype(int),
+        obs_px=np.vstack([net.obs_px, px]),
+        obs_sigma_px=np.r_[net.obs_sigma_px, [sigma_px] * len(photos)])
+    return Network(**fields)
+
+
 def _bar_pairs(pts, n):
     """Pairs of targets spanning the field in X, as scale bars would."""
     order = np.argsort(pts[:, 0])

@@ -8,30 +8,11 @@ import pytest
 
 from rockphoto_plugin.core import simulate
 from rockphoto_plugin.core.adjustment import adjust
-from rockphoto_plugin.core.collinearity import pixels_of
-from rockphoto_plugin.core.network import Network
 from rockphoto_plugin.core.rotation import rotation_matrix
 
 
-def _with_point(sim, xyz, photos, name="EXTRA", sigma_px=0.1, seed=1):
-    """The simulated network plus one target at ``xyz`` observed (with noise)
-    in ``photos``."""
-    net = sim.network
-    rng = np.random.default_rng(seed)
-    cam = net.cameras[0]
-    px = []
-    for j in photos:
-        col, row, q3 = pixels_of(cam, cam.params, np.asarray([xyz], float), sim.true_eo[j])
-        assert q3[0] < 0 and 0 < col[0] < cam.width_px and 0 < row[0] < cam.height_px
-        px.append([col[0] + rng.normal(0, sigma_px), row[0] + rng.normal(0, sigma_px)])
-    fields = {k: getattr(net, k) for k in net.__dataclass_fields__}
-    fields.update(
-        target_names=list(net.target_names) + [name],
-        obs_image=np.r_[net.obs_image, photos],
-        obs_target=np.r_[net.obs_target, [net.n_targets] * len(photos)],
-        obs_px=np.vstack([net.obs_px, px]),
-        obs_sigma_px=np.r_[net.obs_sigma_px, [sigma_px] * len(photos)])
-    return Network(**fields)
+def _with_point(sim, xyz, photos, name="EXTRA", sigma_px=0.1):
+    return simulate.with_target(sim.network, sim.true_eo, xyz, photos, name, sigma_px)
 
 
 @pytest.fixture(scope="module")
