@@ -1,7 +1,7 @@
 """The whole adjustment of one survey: checks, approximate values, bundle,
 data snooping, datum and precision — the engine's main entry point."""
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import List
 
 import numpy as np
@@ -9,7 +9,8 @@ import numpy as np
 from . import datum as datum_mod
 from . import precision as precision_mod
 from .approximations import initial_state
-from .blunders import snoop
+from . import control as control_mod
+from .blunders import snoop, worst_scalebar
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .errors import AdjustmentError
 from .solver import Bundle, Options, State
@@ -40,6 +41,7 @@ class AdjustmentResult:
     datum_points: object = None      # (n_pt,) bool: the points of the inner constraints
     datum_rule: str = ""
     well_determined: object = None   # (n_pt,) bool: the points of the summary's σ
+    control_check: object = None     # control.ControlCheck (control datum)
 
     def summary(self):
         pr = self.precision
@@ -66,9 +68,28 @@ class AdjustmentResult:
             "epoch": self.network.epoch(),
             "rejected": [{"image": i, "target": t, "w": round(float(w), 2)}
                          for i, t, w in self.rejected],
+            **self._pseudo_observations_summary(),
             "warnings": list(self.warnings),
             "seconds": round(self.seconds, 3),
         }
+
+    def _pseudo_observations_summary(self):
+        """Scale bars and control points as tested observations."""
+        out = {}
+        net = self.network
+        if net.scalebars:
+            tests = self.precision.scalebar_tests or []
+            out["scalebars"] = [
+                {"from": net.target_names[b.start], "to": net.target_names[b.end],
+                 "length_m": b.length_m, "sigma_m": b.sigma_m,
+                 "adjusted_m": t.adjusted_m, "v_m": t.v_m, "r": round(t.r, 4),
+                 "w": None if t.w is None else round(t.w, 2)}
+                for b, t in zip(net.scalebars, tests)]
+        if net.rejected_scalebars:
+            out["scalebars_rejected"] = list(net.rejected_scalebars)
+        if self.control_check is not None:
+            out["control_check"] = self.control_check.summary()
+        return out
 
     def _datum_points_summary(self):
         """Which targets define an inner datum, and the rule that chose them."""
@@ -119,9 +140,15 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
            feedback=None, initial=None, max_rounds=20):
     """Adjust one survey.  ``datum``: inner-points (G3, default without
     control), inner-all (G1G3) or control (default with control); ``calib``:
-    the free interior parameters (see :func:`camera_model.parse_calib`)."""
+    the free interior parameters (see :func:`camera_model.parse_calib`).
+
+    On a control datum the control is checked first (:mod:`control`): its
+    geometry, then its agreement with the free network of the same photos;
+    a control point the data single out as wrong is used as a tie point only,
+    and the controlled adjustment starts from the free network moved onto
+    the control."""
     t0 = time.perf_counter()
-    warnings = []
+    warnings = list(net.read_warnings)
     has_control = len(net.control_target) > 0
     if datum is None:
         datum = datum_mod.DATUM_CONTROL if has_control else datum_mod.DATUM_INNER_POINTS
@@ -132,6 +159,76 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     if has_control and datum != datum_mod.DATUM_CONTROL:
         warnings.append("control points only place the free network; they do not constrain it "
                         "with datum '%s'" % datum)
+    args = dict(calib=calib, reject=reject, critical_value=critical_value,
+                max_rounds=max_rounds)
+    if datum == datum_mod.DATUM_CONTROL and initial is None:
+        result = _adjust_on_control(net, warnings, feedback, **args)
+    else:
+        result = _adjust_network(net, datum, warnings, feedback=feedback, initial=initial,
+                                 **args)
+    result.seconds = time.perf_counter() - t0
+    return result
+
+
+class _Part:
+    """Progress of one stage mapped into [start, end] of the whole."""
+
+    def __init__(self, feedback, start, end):
+        self.f, self.a, self.b = feedback, start, end
+
+    def progress(self, frac, text):
+        self.f.progress(self.a + (self.b - self.a) * frac, text)
+
+    def is_canceled(self):
+        return self.f.is_canceled()
+
+
+def _adjust_on_control(net, warnings, feedback, calib, reject, critical_value, max_rounds):
+    """Control datum: geometry check, free network, control check
+    (:mod:`control`), then the controlled adjustment."""
+    names = [net.target_names[t] for t in net.control_target]
+    control_mod.check_geometry(names, net.control_xyz)
+    part = (lambda a, b: None if feedback is None else _Part(feedback, a, b))
+    free = _adjust_network(net, datum_mod.DATUM_INNER_POINTS, [], part(0.0, 0.45), calib=calib,
+                           reject=reject, critical_value=critical_value, max_rounds=max_rounds)
+    seen = free.point_used[net.control_target]
+    for t in net.control_target[~seen]:
+        warnings.append("control point '%s' is not intersected by the photos alone (fewer "
+                        "than two rays); it cannot be checked" % net.target_names[t])
+    ct = net.control_target[seen]
+    well = free.well_determined
+    check = None
+    if seen.sum() >= 3:
+        check = control_mod.check_against_network(
+            [n for n, k in zip(names, seen) if k], free.state.points[ct],
+            free.precision.point_cov[ct], net.control_xyz[seen], net.control_sigma[seen],
+            free.state.points[well], np.sqrt(np.einsum("nii->n", free.precision.point_cov[well])),
+            critical_value)
+        warnings.extend(check.warnings)
+    keep = np.array([not (check and n in check.rejected) for n in names])
+    controlled = replace(net, control_target=net.control_target[keep],
+                         control_xyz=net.control_xyz[keep], control_sigma=net.control_sigma[keep])
+    control_mod.check_geometry([n for n, k in zip(names, keep) if k], controlled.control_xyz)
+    if check is not None:
+        points, eo = datum_mod.transform_state(check.transform, free.state.points, free.state.eo)
+    else:
+        points, eo = free.state.points.copy(), free.state.eo.copy()
+    points[~free.point_used] = np.nan
+    eo[~free.image_used] = np.nan
+    lost = np.isnan(points[controlled.control_target, 0])
+    points[controlled.control_target[lost]] = controlled.control_xyz[lost]
+    result = _adjust_network(controlled, datum_mod.DATUM_CONTROL, warnings, part(0.5, 1.0),
+                             calib=calib, reject=reject, critical_value=critical_value,
+                             max_rounds=max_rounds,
+                             initial=(free.state.interior.copy(), eo, points))
+    result.control_check = check
+    return result
+
+
+def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, reject=True,
+                    critical_value=4.0, initial=None, max_rounds=20):
+    """The adjustment proper on one datum (see :func:`adjust`)."""
+    t0 = time.perf_counter()
     calib_d = parse_calib(calib) if isinstance(calib, str) else dict(calib)
     active = prune(net, np.ones(net.n_obs, bool), warnings,
                    keep_targets=net.control_target if datum == datum_mod.DATUM_CONTROL else ())
@@ -174,10 +271,11 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         bundle.datum_points = mask
         datum_info.update(mask=mask, rule=rule)
         pts, eo2 = datum_mod.restore_inner_datum(st.points, st.eo, ref_points, ref_eo, datum,
-                                                 not (net.scalebars), mask)
+                                                 bundle.defect == 7, mask)
         return State(st.interior, eo2, pts)
 
     for _ in range(max_rounds):
+        net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
         sol = bundle.run(state, feedback, finalize=to_inner_datum if inner else None)
         iterations += sol.iterations
@@ -195,6 +293,10 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
             break
         pr = precision_mod.compute(bundle, sol)
         new = snoop(bundle, sol, pr, critical_value)
+        bar = worst_scalebar(pr.scalebar_tests, critical_value)
+        if bar is not None and (not new or bar[1] >= max(w for _, w in new)):
+            net = _reject_scalebar(net, pr, bar, warnings)
+            continue
         if not new:
             break
         for o, w in new:
@@ -204,6 +306,7 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         active = prune(net, active, warnings)
     else:
         # the last round still rejected: adjust once more without those
+        net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
         sol = bundle.run(state, feedback, finalize=to_inner_datum if inner else None)
         iterations += sol.iterations
@@ -215,6 +318,7 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
                             "left out" % net.target_names[t])
         active &= ~np.isin(net.obs_target, sol.undetermined)
         active = prune(net, active, warnings)
+        net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
         sol = bundle.run(state, feedback, finalize=to_inner_datum if inner else None)
         iterations += sol.iterations
@@ -245,6 +349,7 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     well = well & used_pt
     pr.sigma_xyz = precision_mod.sigma_summary(pr.point_cov, well)
     _weak_point_warnings(net, pr, used_pt, well, warnings)
+    _scalebar_warnings(net, pr, critical_value, datum, warnings)
     _geometry_warnings(net, state, active, warnings)
     residual = _residuals_px(net, state, active)
     return AdjustmentResult(net, state, pr, active, rejected, residual, datum,
@@ -283,6 +388,62 @@ def _residuals_px(net, state, active):
     out[active] = net.obs_px[active] - pixels_of_observations(
         net.cameras, state.interior, net.image_camera[img], state.eo[img], state.points[pt])
     return out
+
+
+def _bar_name(net, b):
+    return "%s-%s (%.6g m)" % (net.target_names[b.start], net.target_names[b.end], b.length_m)
+
+
+def _usable_bars(net, active, warnings):
+    """The network without the scale bars whose end points have no active
+    ray (a left-out target must not hold the scale), each named once."""
+    seen = np.zeros(net.n_targets, bool)
+    seen[net.obs_target[active]] = True
+    if all(seen[b.start] and seen[b.end] for b in net.scalebars):
+        return net
+    keep = []
+    for b in net.scalebars:
+        if seen[b.start] and seen[b.end]:
+            keep.append(b)
+        else:
+            warnings.append("scale bar %s was left out: its target %s has no usable ray"
+                            % (_bar_name(net, b), net.target_names[b.start if not seen[b.start]
+                                                                   else b.end]))
+    return replace(net, scalebars=keep)
+
+
+def _reject_scalebar(net, pr, worst, warnings):
+    """Drop the scale bar that data snooping singles out, or refuse when
+    others fit as badly (the data cannot tell which is wrong)."""
+    i, w, tied = worst
+    t = pr.scalebar_tests[i]
+    b = net.scalebars[i]
+    if tied:
+        names = [_bar_name(net, net.scalebars[k]) for k in [i] + tied]
+        raise AdjustmentError(
+            "the scale bars %s contradict each other (scale bar %s: adjusted %.6g m, residual "
+            "%.4g m, w = %.1f) and the data cannot tell which is wrong: check their lengths "
+            "and end targets" % (" and ".join(names), _bar_name(net, b), t.adjusted_m, t.v_m, w))
+    warnings.append("scale bar %s disagrees with the network: adjusted %.6g m, residual "
+                    "%.4g m (w = %.1f); it was rejected" % (_bar_name(net, b), t.adjusted_m,
+                                                            t.v_m, w))
+    return replace(net, scalebars=[x for k, x in enumerate(net.scalebars) if k != i],
+                   rejected_scalebars=list(net.rejected_scalebars) + [
+                       {"from": net.target_names[b.start], "to": net.target_names[b.end],
+                        "length_m": b.length_m, "adjusted_m": t.adjusted_m, "w": round(w, 2)}])
+
+
+def _scalebar_warnings(net, pr, critical_value, datum, warnings):
+    """Say when nothing checks the scale, and name bars that fail their test
+    (when rejection is off)."""
+    tests = pr.scalebar_tests or []
+    if len(net.scalebars) == 1 and datum != datum_mod.DATUM_CONTROL:
+        warnings.append("the scale rests on one scale bar, %s: nothing checks its length (a "
+                        "second bar would)" % _bar_name(net, net.scalebars[0]))
+    for b, t in zip(net.scalebars, tests):
+        if t.w is not None and t.w > critical_value:
+            warnings.append("scale bar %s fails its test: adjusted %.6g m, residual %.4g m "
+                            "(w = %.1f)" % (_bar_name(net, b), t.adjusted_m, t.v_m, t.w))
 
 
 def _weak_point_warnings(net, pr, used, well, warnings, ratio=datum_mod.DATUM_MAX_SIGMA_RATIO):

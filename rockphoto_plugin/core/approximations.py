@@ -12,7 +12,7 @@ import cv2
 
 from .camera_model import correct
 from .dlt import dlt_resection, intersect_many, planar_resection
-from .datum import fit_similarity
+from .datum import fit_similarity, transform_state
 from .errors import AdjustmentError
 from .rotation import angles_from_matrix, rotation_matrix
 
@@ -299,10 +299,4 @@ def _fit_datum(net, eo, points, warnings):
 
 def _apply_similarity_from(src, dst, eo, points):
     """Apply to all points and photos the similarity that maps src onto dst."""
-    s, r, cs, cd = fit_similarity(src, dst)
-    ok_p = ~np.isnan(points[:, 0])
-    points[ok_p] = s * (points[ok_p] - cs) @ r.T + cd
-    okc = ~np.isnan(eo[:, 0])
-    eo[okc, :3] = s * (eo[okc, :3] - cs) @ r.T + cd
-    m = rotation_matrix(eo[okc, 3], eo[okc, 4], eo[okc, 5]) @ r.T
-    eo[okc, 3], eo[okc, 4], eo[okc, 5] = angles_from_matrix(m)
+    points[:], eo[:] = transform_state(fit_similarity(src, dst), points, eo)

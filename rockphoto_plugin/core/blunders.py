@@ -37,3 +37,20 @@ def snoop(bundle, sol, pr, critical_value=4.0, max_fraction=0.02):
         seen_pt.add(t)
         out.append((o, float(w[k])))
     return out
+
+
+def worst_scalebar(tests, critical_value=4.0, separable=1.25):
+    """The scale bar to reject, from :func:`precision.scalebar_tests`:
+    (index, w, tied) where ``tied`` lists the bars whose w comes within a
+    factor ``separable`` of the worst (the data cannot say which of them is
+    wrong; two bars that alone fix the scale always tie).  None when every
+    testable bar passes."""
+    tested = [t for t in tests if t.w is not None]
+    if not tested:
+        return None
+    tested.sort(key=lambda t: -t.w)
+    worst = tested[0]
+    if worst.w <= critical_value:
+        return None
+    tied = [t.index for t in tested[1:] if t.w * separable >= worst.w]
+    return worst.index, worst.w, tied

@@ -61,6 +61,19 @@ def fit_similarity(src, dst, with_scale=True):
     return s, r, cs, cd
 
 
+def transform_state(transform, points, eo):
+    """Points and exterior orientations moved by a similarity
+    (s, R, c_src, c_dst) of :func:`fit_similarity` (NaN rows stay NaN)."""
+    s, r, cs, cd = transform
+    new_pts = s * (points - cs) @ r.T + cd
+    new_eo = eo.copy()
+    ok = ~np.isnan(eo[:, 0])
+    new_eo[ok, :3] = s * (eo[ok, :3] - cs) @ r.T + cd
+    m = rotation_matrix(eo[ok, 3], eo[ok, 4], eo[ok, 5]) @ r.T
+    new_eo[ok, 3], new_eo[ok, 4], new_eo[ok, 5] = angles_from_matrix(m)
+    return new_pts, new_eo
+
+
 def apply_similarity(params7, points, eo, centre):
     """Apply X' = s R (X − centre) + centre + t with params7 =
     (tx, ty, tz, θx, θy, θz, ln s) (the last may be absent) to points and to

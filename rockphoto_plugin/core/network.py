@@ -33,6 +33,8 @@ class Network:
     control_target: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
     control_xyz: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     control_sigma: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    read_warnings: List[str] = field(default_factory=list)       # said while reading
+    rejected_scalebars: List[dict] = field(default_factory=list)  # found wrong, left out
 
     @property
     def n_images(self):

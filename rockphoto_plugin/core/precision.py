@@ -31,6 +31,7 @@ class Precision:
     redundancy_numbers: np.ndarray   # (n_active, 2)
     sigma_xyz: tuple             # (σX, σY, σZ, σXYZ)
     correlations: list           # [(camera, p, q, rho)]
+    scalebar_tests: list = None  # [ScaleBarTest] (scale bars as observations)
 
 
 def _q_cc(fact):
@@ -125,7 +126,39 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
                                  INTERIOR_PARAMS[lay.free_interior[b]], float(rho[a, b])))
     eo_sigma = np.sqrt(np.maximum(s2 * np.diag(q_red)[lay.eo_cols], 0.0))
     return Precision(float(sigma0), int(redundancy), point_cov, interior_cov, eo_sigma, rnum,
-                     sigma_summary(point_cov, _points_with_rays(bundle)), corr)
+                     sigma_summary(point_cov, _points_with_rays(bundle)), corr,
+                     scalebar_tests(bundle, st, q_red, sigma0))
+
+
+@dataclass
+class ScaleBarTest:
+    """One scale bar tested as an observation (seed 3.4.1–3.4.5): residual
+    v = given − adjusted length, redundancy number r = 1 − q/σ², normalised
+    residual w = |v| / (σ0 σ √r) (None where r is too small to test)."""
+    index: int
+    adjusted_m: float
+    v_m: float
+    r: float
+    w: object
+
+
+def scalebar_tests(bundle, st, q_red, sigma0, min_r=1e-3):
+    """The data-snooping statistics of every scale bar, from the cofactor of
+    the reduced block (the bars' end points are kept there)."""
+    lay = bundle.layout
+    out = []
+    for i, b in enumerate(bundle.net.scalebars):
+        d = st.points[b.start] - st.points[b.end]
+        dist = float(np.linalg.norm(d))
+        u = d / dist
+        cols = np.concatenate([lay.pt_red_cols[b.start], lay.pt_red_cols[b.end]])
+        a = np.concatenate([u * ~bundle.fixed[b.start], -u * ~bundle.fixed[b.end]])
+        q = float(a @ q_red[np.ix_(cols, cols)] @ a)
+        r = 1.0 - q / b.sigma_m ** 2
+        v = b.length_m - dist
+        w = abs(v) / (max(sigma0, 1e-12) * b.sigma_m * np.sqrt(r)) if r > min_r else None
+        out.append(ScaleBarTest(i, dist, v, float(r), None if w is None else float(w)))
+    return out
 
 
 def sigma_summary(point_cov, mask):

@@ -191,7 +191,10 @@ def read_scalebars(path, targets):
     return bars
 
 
-def read_control(path, targets):
+def read_control(path, targets, warnings=None):
+    """Control points; one that no photo sees is left out with a warning
+    (appended to ``warnings``)."""
+    warnings = [] if warnings is None else warnings
     idx, xyz, sig = [], [], []
     known = set(targets)
     seen = {}
@@ -201,20 +204,24 @@ def read_control(path, targets):
             raise InputError("control target '%s' listed twice (first on line %d)"
                              % (t, seen[t]), path=path, line=line, field="target")
         seen[t] = line
-        if t not in known:
-            raise InputError("control target '%s' has no image observation" % t,
-                             path=path, line=line, field="target")
-        xyz.append([_number(rec, c, path, line) for c in ("x", "y", "z")])
+        x = [_number(rec, c, path, line) for c in ("x", "y", "z")]
         s = []
         for c in ("sx", "sy", "sz"):
             v = _number(rec, c, path, line, default=0.0)
             if v < 0:
                 raise InputError("a sigma cannot be negative", path=path, line=line, field=c)
             s.append(v)
+        if t not in known:
+            warnings.append("%s, line %d: control point '%s' is in no photo; it was left out"
+                            % (path, line, t))
+            continue
+        xyz.append(x)
         sig.append(s)
         idx.append(targets.index(t))
-    if not idx:
+    if not seen:
         raise InputError("no control point listed", path=path)
+    if not idx:
+        raise InputError("none of the control points is in a photo", path=path)
     return np.array(idx, int), np.array(xyz, float), np.array(sig, float)
 
 
@@ -227,5 +234,6 @@ def read_network(cameras, images, observations, scalebars=None, control=None, si
     if scalebars:
         net.scalebars = read_scalebars(scalebars, targets)
     if control:
-        net.control_target, net.control_xyz, net.control_sigma = read_control(control, targets)
+        net.control_target, net.control_xyz, net.control_sigma = read_control(
+            control, targets, net.read_warnings)
     return net

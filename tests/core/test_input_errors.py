@@ -153,12 +153,17 @@ def test_unknown_target_in_scalebars(tmp_path, texts):
     check(e, paths["scalebars"], 4, "to", ["'T9999'", "no image observation"])
 
 
-def test_unknown_target_in_control(tmp_path, texts):
+def test_unseen_control_point_warns_and_is_left_out(tmp_path, texts):
+    """A control point no photo sees is not fatal (issue 8): it is named,
+    with its file and line, and the others are used."""
     ctrl = "target,X,Y,Z,sX,sY,sZ\nT0001,1,2,3,0,0,0\nTX,1,2,3,0,0,0\n"
     paths = write(tmp_path, texts, control=ctrl)
-    with pytest.raises(InputError) as e:
-        read(paths)
-    check(e, paths["control"], 3, "target", ["'TX'", "no image observation"])
+    net = read(paths)
+    assert [net.target_names[t] for t in net.control_target] == ["T0001"]
+    assert any("line 3" in w and "'TX'" in w and "in no photo" in w for w in net.read_warnings)
+    only = write(tmp_path, texts, control="target,X,Y,Z\nTX,1,2,3\n")
+    with pytest.raises(InputError, match="none of the control points is in a photo"):
+        read(only)
 
 
 def test_negative_control_sigma(tmp_path, texts):
@@ -257,6 +262,8 @@ def test_unsolvable_network_raises(example_net):
     net = example_net
     # two photos only, sharing fewer than 8 targets: nothing can be oriented
     keep = np.isin(net.obs_image, [0, 14])
+    common = np.intersect1d(net.obs_target[net.obs_image == 0], net.obs_target[net.obs_image == 14])
+    keep &= ~((net.obs_image == 14) & np.isin(net.obs_target, common[5:]))
     with pytest.raises(AdjustmentError) as e:
         adjust(net.subset(keep))
     assert "photo" in str(e.value)
