@@ -26,9 +26,14 @@ from .rotation import small_rotation
 #: control points closer to one line than this fraction of their extent are
 #: refused: they leave the rotation about that line undetermined
 COLLINEAR_LIMIT = 1e-3
-#: a control set whose residuals exceed their σ this many times (RMS) and
-#: whose wrong point cannot be identified is refused rather than used
+#: a control set whose wrong point cannot be identified is refused rather
+#: than used when its residuals exceed their σ this many times (RMS) and its
+#: worst residual exceeds this fraction of the control's extent: a typo or a
+#: misnamed point, not a precision problem (DBAT's calibration sheet, 0.7 mm
+#: out of flat over 1 m, is reported, not refused).  Used anyway, such control
+#: would only make data snooping reject the photos' rays of the control points.
 GROSS_FACTOR = 10.0
+GROSS_FRACTION = 0.002
 #: the control fixes the network weakly when its datum σ at some target
 #: exceeds the network's median internal σ this many times
 WEAK_FACTOR = 10.0
@@ -189,7 +194,9 @@ def check_against_network(names, free_xyz, free_cov, ctrl_xyz, ctrl_sigma, netwo
         why = ("the wrong point cannot be identified with %d control points" % len(idx)
                if len(found) == 0 else "%s fit equally badly"
                % " or ".join("'%s'" % names[i] for _, i, _ in found))
-        if variance_factor > GROSS_FACTOR ** 2:
+        _, extent = _line_spread(dst[idx])
+        if (variance_factor > GROSS_FACTOR ** 2 and
+                np.max(np.linalg.norm(v, axis=1)) > GROSS_FRACTION * 2 * extent):
             raise AdjustmentError(
                 "the control points do not fit the photogrammetric network (residuals %.3g × "
                 "their sigma; worst: %s): %s — check their coordinates and names"

@@ -295,8 +295,15 @@ class Bundle:
             if feedback is not None and feedback.is_canceled():
                 raise AdjustmentError("cancelled by the user")
             accepted = False
+            failure = None
             for _ in range(12):
-                dc, dp, bad, _ = self.solve_step(nrm, st, lam)
+                try:
+                    dc, dp, bad, _ = self.solve_step(nrm, st, lam)
+                except AdjustmentError as exc:
+                    # numerically indefinite at this damping (a poor start): damp more
+                    failure = exc
+                    lam *= 10.0
+                    continue
                 trial = self.apply(st, dc, dp)
                 ev = self.evaluate(trial)
                 if np.isfinite(ev[-1]) and ev[-1] <= cost * (1 + 1e-12):
@@ -304,6 +311,8 @@ class Bundle:
                     break
                 lam *= 10.0
             if not accepted:
+                if failure is not None and it == 1:
+                    raise failure
                 break
             rel = (cost - ev[-1]) / max(cost, 1e-300)
             nrm, f, q3 = self.normals(trial, ev)
