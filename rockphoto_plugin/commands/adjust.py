@@ -63,7 +63,7 @@ def print_summary(s, stream=None):
     sig = [s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")]
     unit, f = precision_unit(max(sig))
     print("internal precision  sX %s  sY %s  sZ %s  sXYZ %s %s%s"
-          % (*("%.3g" % (v * f) for v in sig), unit, scale), file=out)
+          % (*("%#.3g" % (v * f) for v in sig), unit, scale), file=out)
     for r in s["rejected"]:
         print("rejected: photo %s target %s (w = %.1f)" % (r["image"], r["target"], r["w"]),
               file=out)
