@@ -188,7 +188,9 @@ def _adjust_on_control(net, warnings, feedback, calib, reject, critical_value, m
     (:mod:`control`), then the controlled adjustment."""
     names = [net.target_names[t] for t in net.control_target]
     control_mod.check_geometry(names, net.control_xyz)
-    part = (lambda a, b: None if feedback is None else _Part(feedback, a, b))
+
+    def part(start, end):
+        return None if feedback is None else _Part(feedback, start, end)
     free = _adjust_network(net, datum_mod.DATUM_INNER_POINTS, [], part(0.0, 0.45), calib=calib,
                            reject=reject, critical_value=critical_value, max_rounds=max_rounds)
     seen = free.point_used[net.control_target]

@@ -54,7 +54,6 @@ def test_free_network_sigma_matches_true_error(seed):
     sim = simulate.panel(seed=seed, n_scalebars=0)
     clean = adjust(sim.network)
     junk = adjust(_junk(sim, np.random.default_rng(seed)))
-    n = len(sim.true_points)
     assert clean.converged and junk.converged
     assert 0.95 < clean.precision.sigma0 < 1.05
     ratio = _error_over_sigma(clean, sim)

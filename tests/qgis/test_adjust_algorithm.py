@@ -126,3 +126,66 @@ def test_feedback_adapter_maps_progress_and_cancel():
     feedback.cancel()
     assert adapter.is_canceled() is True
     ProcessingFeedbackAdapter(None).progress(0.5, "no feedback")  # no-op
+
+
+class _Recorder:
+    """A QgsProcessingFeedback that keeps the warnings it is given."""
+
+    def __new__(cls):
+        from qgis.core import QgsProcessingFeedback
+
+        class Feedback(QgsProcessingFeedback):
+            def __init__(self):
+                super().__init__()
+                self.warnings = []
+
+            def pushWarning(self, text):
+                self.warnings.append(text)
+                super().pushWarning(text)
+        return Feedback()
+
+
+def _control_file(path, truth, names, offsets=None, sigma=0.001):
+    rows = ["target,X,Y,Z,sX,sY,sZ"]
+    for k, name in enumerate(names):
+        x = truth[name] + (offsets or {}).get(k, 0.0)
+        rows.append("%s,%.5f,%.5f,%.5f,%g,%g,%g" % (name, *x, sigma, sigma, sigma))
+    path.write_text("\n".join(rows) + "\n", encoding="utf-8")
+    return str(path)
+
+
+def test_wrong_control_point_is_named_in_the_processing_log(rockphoto_provider, tmp_path):
+    """Issue 8: a control point 1 m off (σ 1 mm) is found against the free
+    network, named in the log and used as a tie point only."""
+    import processing
+    from qgis.core import QgsProcessingContext, QgsProject
+
+    paths, truth = write_synthetic_network(tmp_path / "in")
+    names = ["T01", "T05", "T09", "T14", "T20"]
+    control = _control_file(tmp_path / "control.csv", truth, names,
+                            offsets={2: [1.0, 0.0, 0.0]})
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    feedback = _Recorder()
+    params = adjust_parameters(paths, tmp_path / "out", CONTROL=control, DATUM=3)
+    processing.run("rockphoto:adjust", params, context=context, feedback=feedback)
+    assert any("control point 'T09'" in w and "tie point" in w for w in feedback.warnings), \
+        feedback.warnings
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text(encoding="utf-8"))
+    assert summary["datum"] == "control"
+    assert [c["target"] for c in summary["control_check"] if c["rejected"]] == ["T09"]
+    assert max_distance_error(read_points_csv(tmp_path / "out" / "points.csv"), truth) < 0.005
+
+
+def test_contradicting_scale_bars_are_refused(rockphoto_provider, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    paths, _ = write_synthetic_network(tmp_path / "in")
+    with open(paths["scalebars"], encoding="utf-8") as handle:
+        header, first = handle.read().splitlines()[:2]
+    a, b, length, sigma = first.split(",")
+    with open(paths["scalebars"], "w", encoding="utf-8") as handle:
+        handle.write("%s\n%s\n%s,%s,%.6f,%s\n" % (header, first, a, b, 0.8 * float(length), sigma))
+    with pytest.raises(QgsProcessingException, match="contradict each other"):
+        run_algorithm("rockphoto:adjust", adjust_parameters(paths, tmp_path / "out"))
+    assert not (tmp_path / "out" / "summary.json").exists()
