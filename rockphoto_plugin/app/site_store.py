@@ -1,0 +1,738 @@
+"""The site project: one GeoPackage per site (issue 9).
+
+A site holds its cameras, epochs (date, operator, weather, notes), the
+photos of each epoch, their image observations (with how each was measured:
+detected, clicked, edited, imported), scale bars, control points, and each
+epoch's adjustment results with their covariances.
+
+:class:`SiteStore` is the interface the application uses;
+:class:`GeoPackageSiteStore` keeps it in a GeoPackage (SQLite with the OGC
+GeoPackage 1.3 metadata tables, so QGIS and GDAL open it; rockphoto's tables
+are GeoPackage *attributes* tables).  A shared PostgreSQL store can implement
+the same interface later.  Every change runs in a transaction: a crash or an
+error inside one leaves the previous state.  The file holds data only —
+numbers, text and JSON — and nothing in it is ever executed.
+"""
+import abc
+import contextlib
+import json
+import math
+import os
+import sqlite3
+from dataclasses import dataclass, field
+from datetime import datetime, timezone
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
+from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.network import Network, ScaleBar
+
+SCHEMA_VERSION = 1
+GPKG_APPLICATION_ID = 0x47504B47        # "GPKG"
+GPKG_USER_VERSION = 10300               # GeoPackage 1.3
+SOURCES = ("detected", "clicked", "edited", "imported")
+
+
+class SiteError(InputError):
+    """A site file that cannot be used, or a request that does not fit it."""
+
+
+@dataclass
+class Epoch:
+    name: str
+    date: Optional[str] = None          # ISO 8601
+    operator: str = ""
+    weather: str = ""
+    notes: str = ""
+    id: Optional[int] = None
+
+
+@dataclass
+class Photo:
+    epoch: str
+    name: str
+    camera: str
+    path: str = ""
+    exif: Dict = field(default_factory=dict)
+    id: Optional[int] = None
+
+
+@dataclass
+class Observation:
+    epoch: str
+    photo: str
+    target: str
+    col_px: float
+    row_px: float
+    sigma_px: Optional[float] = None
+    source: str = "imported"
+    kind: str = ""                      # coded family or "uncoded"
+    extra: Dict = field(default_factory=dict)
+
+
+@dataclass
+class ControlPoint:
+    target: str
+    xyz: tuple
+    sigma: tuple = (0.0, 0.0, 0.0)
+
+
+@dataclass
+class Bar:
+    start: str
+    end: str
+    length_m: float
+    sigma_m: float
+    name: str = ""
+
+
+class SiteStore(abc.ABC):
+    """What the application asks of a site, whatever keeps it (a GeoPackage
+    file today; a shared database later)."""
+
+    @abc.abstractmethod
+    def transaction(self):
+        """Context manager: everything inside is kept, or nothing."""
+
+    @abc.abstractmethod
+    def close(self):
+        """Release the store."""
+
+    @abc.abstractmethod
+    def info(self):
+        """Site metadata {key: text}: name, crs, created, schema_version."""
+
+    @abc.abstractmethod
+    def put_camera(self, camera, make="", model="", lens=""):
+        """Add or replace a camera."""
+
+    @abc.abstractmethod
+    def cameras(self):
+        """[Camera]"""
+
+    @abc.abstractmethod
+    def add_epoch(self, epoch):
+        """Add an :class:`Epoch`; returns its id."""
+
+    @abc.abstractmethod
+    def epochs(self):
+        """[Epoch] by date."""
+
+    @abc.abstractmethod
+    def add_photo(self, photo):
+        """Add a :class:`Photo` to its epoch."""
+
+    @abc.abstractmethod
+    def photos(self, epoch):
+        """[Photo] of an epoch."""
+
+    @abc.abstractmethod
+    def set_observation(self, obs):
+        """Add or replace an :class:`Observation`."""
+
+    @abc.abstractmethod
+    def delete_observation(self, epoch, photo, target):
+        """Remove one observation."""
+
+    @abc.abstractmethod
+    def observations(self, epoch, photo=None):
+        """[Observation] of an epoch (or of one photo)."""
+
+    @abc.abstractmethod
+    def add_scalebar(self, bar):
+        """Add a :class:`Bar`."""
+
+    @abc.abstractmethod
+    def scalebars(self):
+        """[Bar]"""
+
+    @abc.abstractmethod
+    def put_control(self, point):
+        """Add or replace a :class:`ControlPoint`."""
+
+    @abc.abstractmethod
+    def control(self):
+        """[ControlPoint]"""
+
+    @abc.abstractmethod
+    def network(self, epoch, default_sigma_px=0.1):
+        """The epoch as the engine's Network."""
+
+    @abc.abstractmethod
+    def save_adjustment(self, epoch, result):
+        """Keep an adjustment result as a new run; returns its id."""
+
+    @abc.abstractmethod
+    def runs(self, epoch):
+        """The epoch's runs, oldest first, with their summaries."""
+
+
+_SCHEMA = """
+CREATE TABLE rockphoto_site (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE rockphoto_cameras (
+    name TEXT PRIMARY KEY, width_px INTEGER NOT NULL CHECK (width_px > 0),
+    height_px INTEGER NOT NULL CHECK (height_px > 0),
+    pixel_size_mm REAL NOT NULL CHECK (pixel_size_mm > 0),
+    c_mm REAL NOT NULL CHECK (c_mm > 0), xp_mm REAL NOT NULL DEFAULT 0,
+    yp_mm REAL NOT NULL DEFAULT 0, k1 REAL NOT NULL DEFAULT 0, k2 REAL NOT NULL DEFAULT 0,
+    k3 REAL NOT NULL DEFAULT 0, p1 REAL NOT NULL DEFAULT 0, p2 REAL NOT NULL DEFAULT 0,
+    b1 REAL NOT NULL DEFAULT 0, b2 REAL NOT NULL DEFAULT 0,
+    make TEXT NOT NULL DEFAULT '', model TEXT NOT NULL DEFAULT '',
+    lens TEXT NOT NULL DEFAULT '');
+CREATE TABLE rockphoto_epochs (
+    id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL UNIQUE, date TEXT,
+    operator TEXT NOT NULL DEFAULT '', weather TEXT NOT NULL DEFAULT '',
+    notes TEXT NOT NULL DEFAULT '');
+CREATE TABLE rockphoto_photos (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    epoch_id INTEGER NOT NULL REFERENCES rockphoto_epochs(id) ON DELETE CASCADE,
+    name TEXT NOT NULL, camera TEXT NOT NULL REFERENCES rockphoto_cameras(name),
+    path TEXT NOT NULL DEFAULT '', exif TEXT NOT NULL DEFAULT '{}',
+    UNIQUE (epoch_id, name));
+CREATE TABLE rockphoto_observations (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    photo_id INTEGER NOT NULL REFERENCES rockphoto_photos(id) ON DELETE CASCADE,
+    target TEXT NOT NULL, col_px REAL NOT NULL, row_px REAL NOT NULL, sigma_px REAL,
+    source TEXT NOT NULL CHECK (source IN ('detected', 'clicked', 'edited', 'imported')),
+    kind TEXT NOT NULL DEFAULT '', extra TEXT NOT NULL DEFAULT '{}',
+    UNIQUE (photo_id, target));
+CREATE TABLE rockphoto_scalebars (
+    id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL DEFAULT '',
+    start_target TEXT NOT NULL, end_target TEXT NOT NULL,
+    length_m REAL NOT NULL CHECK (length_m > 0), sigma_m REAL NOT NULL CHECK (sigma_m > 0),
+    CHECK (start_target <> end_target));
+CREATE TABLE rockphoto_control (
+    target TEXT PRIMARY KEY, x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
+    sx REAL NOT NULL DEFAULT 0 CHECK (sx >= 0), sy REAL NOT NULL DEFAULT 0 CHECK (sy >= 0),
+    sz REAL NOT NULL DEFAULT 0 CHECK (sz >= 0));
+CREATE TABLE rockphoto_runs (
+    id INTEGER PRIMARY KEY AUTOINCREMENT,
+    epoch_id INTEGER NOT NULL REFERENCES rockphoto_epochs(id) ON DELETE CASCADE,
+    created TEXT NOT NULL, kind TEXT NOT NULL, summary TEXT NOT NULL);
+CREATE TABLE rockphoto_result_points (
+    run_id INTEGER NOT NULL REFERENCES rockphoto_runs(id) ON DELETE CASCADE,
+    target TEXT NOT NULL, x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
+    cxx REAL, cxy REAL, cxz REAL, cyy REAL, cyz REAL, czz REAL,
+    datum INTEGER NOT NULL DEFAULT 0, PRIMARY KEY (run_id, target));
+CREATE TABLE rockphoto_result_photos (
+    run_id INTEGER NOT NULL REFERENCES rockphoto_runs(id) ON DELETE CASCADE,
+    photo TEXT NOT NULL, x0 REAL, y0 REAL, z0 REAL, omega REAL, phi REAL, kappa REAL,
+    rms_px REAL, PRIMARY KEY (run_id, photo));
+CREATE TABLE rockphoto_result_cameras (
+    run_id INTEGER NOT NULL REFERENCES rockphoto_runs(id) ON DELETE CASCADE,
+    camera TEXT NOT NULL, param TEXT NOT NULL, value REAL NOT NULL, sigma REAL,
+    PRIMARY KEY (run_id, camera, param));
+CREATE TABLE rockphoto_result_residuals (
+    run_id INTEGER NOT NULL REFERENCES rockphoto_runs(id) ON DELETE CASCADE,
+    photo TEXT NOT NULL, target TEXT NOT NULL, v_col_px REAL, v_row_px REAL,
+    rejected INTEGER NOT NULL, PRIMARY KEY (run_id, photo, target));
+"""
+
+_GPKG_CORE = """
+CREATE TABLE gpkg_spatial_ref_sys (
+    srs_name TEXT NOT NULL, srs_id INTEGER NOT NULL PRIMARY KEY,
+    organization TEXT NOT NULL, organization_coordsys_id INTEGER NOT NULL,
+    definition TEXT NOT NULL, description TEXT);
+CREATE TABLE gpkg_contents (
+    table_name TEXT NOT NULL PRIMARY KEY, data_type TEXT NOT NULL, identifier TEXT UNIQUE,
+    description TEXT DEFAULT '',
+    last_change DATETIME NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')),
+    min_x DOUBLE, min_y DOUBLE, max_x DOUBLE, max_y DOUBLE,
+    srs_id INTEGER REFERENCES gpkg_spatial_ref_sys(srs_id));
+CREATE TABLE gpkg_geometry_columns (
+    table_name TEXT NOT NULL, column_name TEXT NOT NULL, geometry_type_name TEXT NOT NULL,
+    srs_id INTEGER NOT NULL, z TINYINT NOT NULL, m TINYINT NOT NULL,
+    CONSTRAINT pk_geom_cols PRIMARY KEY (table_name, column_name),
+    CONSTRAINT fk_gc_tn FOREIGN KEY (table_name) REFERENCES gpkg_contents(table_name),
+    CONSTRAINT fk_gc_srs FOREIGN KEY (srs_id) REFERENCES gpkg_spatial_ref_sys (srs_id));
+INSERT INTO gpkg_spatial_ref_sys VALUES
+    ('Undefined cartesian SRS', -1, 'NONE', -1, 'undefined', 'undefined cartesian'),
+    ('Undefined geographic SRS', 0, 'NONE', 0, 'undefined', 'undefined geographic'),
+    ('WGS 84 geodetic', 4326, 'EPSG', 4326, 'GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID['
+     || '"WGS 84",6378137,298.257223563,AUTHORITY["EPSG","7030"]],AUTHORITY["EPSG","6326"]],'
+     || 'PRIMEM["Greenwich",0,AUTHORITY["EPSG","8901"]],UNIT["degree",0.0174532925199433,'
+     || 'AUTHORITY["EPSG","9122"]],AUTHORITY["EPSG","4326"]]', 'longitude/latitude WGS 84');
+"""
+
+_DESCRIPTIONS = {
+    "rockphoto_site": "site metadata",
+    "rockphoto_cameras": "cameras and lenses (interior orientation, starting values)",
+    "rockphoto_epochs": "survey epochs",
+    "rockphoto_photos": "photos of each epoch",
+    "rockphoto_observations": "image observations of targets (pixels)",
+    "rockphoto_scalebars": "scale bars",
+    "rockphoto_control": "control points",
+    "rockphoto_runs": "adjustment runs of each epoch",
+    "rockphoto_result_points": "adjusted target coordinates and covariances (m, m2)",
+    "rockphoto_result_photos": "adjusted exterior orientations",
+    "rockphoto_result_cameras": "adjusted interior orientations",
+    "rockphoto_result_residuals": "image residuals (pixels)",
+}
+
+
+def _now():
+    return datetime.now(timezone.utc).replace(microsecond=0).isoformat()
+
+
+def _finite(x):
+    return None if x is None or not math.isfinite(float(x)) else float(x)
+
+
+class GeoPackageSiteStore(SiteStore):
+    """A site kept in one GeoPackage file."""
+
+    def __init__(self, path, connection):
+        self.path = os.path.abspath(path)
+        self._db = connection
+        self._depth = 0
+
+    # --- opening ------------------------------------------------------------------------
+    @classmethod
+    def create(cls, path, name, crs=""):
+        """A new, empty site file (refused if the file exists)."""
+        path = os.fspath(path)
+        if os.path.exists(path):
+            raise SiteError("the file exists already; open it or choose another name",
+                            path=path)
+        folder = os.path.dirname(os.path.abspath(path))
+        if not os.path.isdir(folder):
+            raise SiteError("the folder does not exist", path=folder)
+        tmp = path + ".creating"
+        try:
+            db = sqlite3.connect(tmp)
+            with db:
+                db.execute("PRAGMA application_id = %d" % GPKG_APPLICATION_ID)
+                db.execute("PRAGMA user_version = %d" % GPKG_USER_VERSION)
+                db.executescript(_GPKG_CORE + _SCHEMA)
+                for table, text in _DESCRIPTIONS.items():
+                    db.execute("INSERT INTO gpkg_contents (table_name, data_type, identifier, "
+                               "description) VALUES (?, 'attributes', ?, ?)",
+                               (table, table, text))
+                db.executemany("INSERT INTO rockphoto_site VALUES (?, ?)",
+                               [("schema_version", str(SCHEMA_VERSION)), ("name", name),
+                                ("crs", crs or ""), ("created", _now())])
+            db.close()
+            os.replace(tmp, path)
+        except (sqlite3.Error, OSError) as exc:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            raise SiteError("cannot create the site file: %s" % exc, path=path) from None
+        return cls.open(path)
+
+    @classmethod
+    def open(cls, path):
+        path = os.fspath(path)
+        if not os.path.isfile(path):
+            raise SiteError("no such site file", path=path)
+        try:
+            db = sqlite3.connect(path, isolation_level=None)
+            app_id = db.execute("PRAGMA application_id").fetchone()[0]
+            tables = {r[0] for r in db.execute(
+                "SELECT name FROM sqlite_master WHERE type = 'table'")}
+        except sqlite3.DatabaseError as exc:
+            raise SiteError("not a GeoPackage (%s)" % exc, path=path) from None
+        if app_id != GPKG_APPLICATION_ID:
+            db.close()
+            raise SiteError("not a GeoPackage", path=path)
+        if "rockphoto_site" not in tables:
+            db.close()
+            raise SiteError("a GeoPackage, but not a rockphoto site (no rockphoto_site table)",
+                            path=path)
+        meta = dict(db.execute("SELECT key, value FROM rockphoto_site"))
+        version = int(meta.get("schema_version", "0"))
+        if version > SCHEMA_VERSION:
+            db.close()
+            raise SiteError("made by a newer rockphoto (site schema %d, this one reads up to "
+                            "%d)" % (version, SCHEMA_VERSION), path=path)
+        db.execute("PRAGMA foreign_keys = ON")
+        return cls(path, db)
+
+    def close(self):
+        if self._db is not None:
+            self._db.close()
+            self._db = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    # --- transactions -------------------------------------------------------------------
+    @contextlib.contextmanager
+    def transaction(self):
+        """All or nothing: changes inside are committed together at the end,
+        or none of them when anything raises (nested calls join the outer
+        transaction)."""
+        if self._depth == 0:
+            self._db.execute("BEGIN IMMEDIATE")
+        self._depth += 1
+        try:
+            yield self
+        except BaseException:
+            self._depth -= 1
+            if self._depth == 0:
+                self._db.execute("ROLLBACK")
+            raise
+        self._depth -= 1
+        if self._depth == 0:
+            self._db.execute("COMMIT")
+
+    def _write(self, sql, args=()):
+        try:
+            with self.transaction():
+                return self._db.execute(sql, args)
+        except sqlite3.IntegrityError as exc:
+            raise SiteError(str(exc), path=self.path) from None
+
+    def _rows(self, sql, args=()):
+        cur = self._db.execute(sql, args)
+        cols = [d[0] for d in cur.description]
+        return [dict(zip(cols, r)) for r in cur.fetchall()]
+
+    # --- site ---------------------------------------------------------------------------
+    def info(self):
+        return dict(self._db.execute("SELECT key, value FROM rockphoto_site"))
+
+    def set_info(self, key, value):
+        self._write("INSERT OR REPLACE INTO rockphoto_site VALUES (?, ?)", (key, str(value)))
+
+    # --- cameras ------------------------------------------------------------------------
+    def put_camera(self, camera, make="", model="", lens=""):
+        p = [float(v) for v in camera.params]
+        self._write("INSERT OR REPLACE INTO rockphoto_cameras VALUES "
+                    "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                    (camera.name, int(camera.width_px), int(camera.height_px),
+                     float(camera.pixel_size_mm), *p, make, model, lens))
+
+    def cameras(self):
+        out = []
+        for r in self._rows("SELECT * FROM rockphoto_cameras ORDER BY name"):
+            params = np.array([r["c_mm"], r["xp_mm"], r["yp_mm"]] +
+                              [r[k] for k in INTERIOR_PARAMS[3:]], float)
+            out.append(Camera(r["name"], r["width_px"], r["height_px"], r["pixel_size_mm"],
+                              params))
+        return out
+
+    # --- epochs -------------------------------------------------------------------------
+    def add_epoch(self, epoch):
+        if epoch.date:
+            try:
+                datetime.fromisoformat(epoch.date.replace("Z", "+00:00"))
+            except ValueError:
+                raise SiteError("'%s' is not an ISO 8601 date/time" % epoch.date,
+                                field="date") from None
+        cur = self._write("INSERT INTO rockphoto_epochs (name, date, operator, weather, notes) "
+                          "VALUES (?, ?, ?, ?, ?)", (epoch.name, epoch.date, epoch.operator,
+                                                     epoch.weather, epoch.notes))
+        return cur.lastrowid
+
+    def epochs(self):
+        return [Epoch(r["name"], r["date"], r["operator"], r["weather"], r["notes"], r["id"])
+                for r in self._rows("SELECT * FROM rockphoto_epochs ORDER BY date, id")]
+
+    def _epoch_id(self, name):
+        r = self._db.execute("SELECT id FROM rockphoto_epochs WHERE name = ?", (name,)).fetchone()
+        if r is None:
+            raise SiteError("no epoch '%s' in this site" % name, path=self.path, field="epoch")
+        return r[0]
+
+    def delete_epoch(self, name):
+        self._write("DELETE FROM rockphoto_epochs WHERE id = ?", (self._epoch_id(name),))
+
+    # --- photos -------------------------------------------------------------------------
+    def _stored_path(self, path):
+        """Photos inside the site's folder are kept relative to it (the site
+        can then be moved with its photos)."""
+        if not path:
+            return ""
+        folder = os.path.dirname(self.path)
+        full = os.path.abspath(path)
+        try:
+            rel = os.path.relpath(full, folder)
+        except ValueError:              # another drive
+            return full
+        return rel if not rel.startswith("..") else full
+
+    def photo_path(self, photo):
+        """The absolute path of a stored photo."""
+        if not photo.path or os.path.isabs(photo.path):
+            return photo.path
+        return os.path.normpath(os.path.join(os.path.dirname(self.path), photo.path))
+
+    def add_photo(self, photo):
+        eid = self._epoch_id(photo.epoch)
+        if self._db.execute("SELECT 1 FROM rockphoto_cameras WHERE name = ?",
+                            (photo.camera,)).fetchone() is None:
+            raise SiteError("camera '%s' is not in this site" % photo.camera, field="camera")
+        cur = self._write("INSERT INTO rockphoto_photos (epoch_id, name, camera, path, exif) "
+                          "VALUES (?, ?, ?, ?, ?)",
+                          (eid, photo.name, photo.camera, self._stored_path(photo.path),
+                           json.dumps(photo.exif, ensure_ascii=False, allow_nan=False)))
+        return cur.lastrowid
+
+    def photos(self, epoch):
+        eid = self._epoch_id(epoch)
+        return [Photo(epoch, r["name"], r["camera"], r["path"], json.loads(r["exif"]), r["id"])
+                for r in self._rows("SELECT * FROM rockphoto_photos WHERE epoch_id = ? "
+                                    "ORDER BY name", (eid,))]
+
+    def _photo_id(self, epoch, photo):
+        r = self._db.execute("SELECT id FROM rockphoto_photos WHERE epoch_id = ? AND name = ?",
+                             (self._epoch_id(epoch), photo)).fetchone()
+        if r is None:
+            raise SiteError("no photo '%s' in epoch '%s'" % (photo, epoch), field="photo")
+        return r[0]
+
+    def set_photo_camera(self, epoch, photo, camera):
+        self._write("UPDATE rockphoto_photos SET camera = ? WHERE id = ?",
+                    (camera, self._photo_id(epoch, photo)))
+
+    def delete_photo(self, epoch, photo):
+        self._write("DELETE FROM rockphoto_photos WHERE id = ?", (self._photo_id(epoch, photo),))
+
+    # --- observations -------------------------------------------------------------------
+    def set_observation(self, obs):
+        """Add an observation, or replace the one of that target in that photo."""
+        if obs.source not in SOURCES:
+            raise SiteError("unknown source '%s' (use %s)" % (obs.source, ", ".join(SOURCES)),
+                            field="source")
+        col, row = _finite(obs.col_px), _finite(obs.row_px)
+        if col is None or row is None:
+            raise SiteError("pixel coordinates must be finite numbers", field="col_px")
+        if obs.sigma_px is not None and not (_finite(obs.sigma_px) or 0) > 0:
+            raise SiteError("sigma_px must be positive", field="sigma_px")
+        pid = self._photo_id(obs.epoch, obs.photo)
+        self._write("INSERT INTO rockphoto_observations (photo_id, target, col_px, row_px, "
+                    "sigma_px, source, kind, extra) VALUES (?, ?, ?, ?, ?, ?, ?, ?) "
+                    "ON CONFLICT (photo_id, target) DO UPDATE SET col_px = excluded.col_px, "
+                    "row_px = excluded.row_px, sigma_px = excluded.sigma_px, "
+                    "source = excluded.source, kind = excluded.kind, extra = excluded.extra",
+                    (pid, obs.target, col, row, _finite(obs.sigma_px), obs.source, obs.kind,
+                     json.dumps(obs.extra, ensure_ascii=False, allow_nan=False)))
+
+    def delete_observation(self, epoch, photo, target):
+        self._write("DELETE FROM rockphoto_observations WHERE photo_id = ? AND target = ?",
+                    (self._photo_id(epoch, photo), target))
+
+    def rename_target(self, epoch, photo, old, new):
+        """Give one photo's observation of ``old`` the id ``new``."""
+        self._write("UPDATE rockphoto_observations SET target = ?, source = 'edited' "
+                    "WHERE photo_id = ? AND target = ?", (new, self._photo_id(epoch, photo), old))
+
+    def observations(self, epoch, photo=None):
+        eid = self._epoch_id(epoch)
+        sql = ("SELECT p.name AS photo, o.* FROM rockphoto_observations o JOIN rockphoto_photos p "
+               "ON o.photo_id = p.id WHERE p.epoch_id = ?")
+        args = [eid]
+        if photo is not None:
+            sql += " AND p.name = ?"
+            args.append(photo)
+        return [Observation(epoch, r["photo"], r["target"], r["col_px"], r["row_px"],
+                            r["sigma_px"], r["source"], r["kind"], json.loads(r["extra"]))
+                for r in self._rows(sql + " ORDER BY p.name, o.target", args)]
+
+    # --- scale bars and control ---------------------------------------------------------
+    def add_scalebar(self, bar):
+        if not (_finite(bar.length_m) or 0) > 0 or not (_finite(bar.sigma_m) or 0) > 0:
+            raise SiteError("a scale bar needs a positive length and sigma", field="length_m")
+        if bar.start == bar.end:
+            raise SiteError("a scale bar needs two different targets", field="end")
+        return self._write("INSERT INTO rockphoto_scalebars (name, start_target, end_target, "
+                           "length_m, sigma_m) VALUES (?, ?, ?, ?, ?)",
+                           (bar.name, bar.start, bar.end, float(bar.length_m),
+                            float(bar.sigma_m))).lastrowid
+
+    def scalebars(self):
+        return [Bar(r["start_target"], r["end_target"], r["length_m"], r["sigma_m"], r["name"])
+                for r in self._rows("SELECT * FROM rockphoto_scalebars ORDER BY id")]
+
+    def delete_scalebar(self, start, end):
+        self._write("DELETE FROM rockphoto_scalebars WHERE start_target = ? AND end_target = ?",
+                    (start, end))
+
+    def put_control(self, point):
+        xyz = [_finite(v) for v in point.xyz]
+        sig = [_finite(v) for v in point.sigma]
+        if None in xyz or None in sig or min(sig) < 0:
+            raise SiteError("control point '%s': coordinates must be finite and sigmas >= 0"
+                            % point.target, field="control")
+        self._write("INSERT OR REPLACE INTO rockphoto_control VALUES (?, ?, ?, ?, ?, ?, ?)",
+                    (point.target, *xyz, *sig))
+
+    def control(self):
+        return [ControlPoint(r["target"], (r["x"], r["y"], r["z"]), (r["sx"], r["sy"], r["sz"]))
+                for r in self._rows("SELECT * FROM rockphoto_control ORDER BY target")]
+
+    def delete_control(self, target):
+        self._write("DELETE FROM rockphoto_control WHERE target = ?", (target,))
+
+    # --- the engine's view --------------------------------------------------------------
+    def network(self, epoch, default_sigma_px=0.1):
+        """The epoch as the engine's :class:`Network`: its photos and their
+        observations, the site's scale bars and control (those whose targets
+        the photos see; the others are named in ``read_warnings``)."""
+        cams = self.cameras()
+        cam_index = {c.name: k for k, c in enumerate(cams)}
+        photos = self.photos(epoch)
+        if not photos:
+            raise SiteError("epoch '%s' has no photo" % epoch, path=self.path)
+        date = next((e.date for e in self.epochs() if e.name == epoch), None)
+        names = [p.name for p in photos]
+        img_index = {n: k for k, n in enumerate(names)}
+        obs = self.observations(epoch)
+        if not obs:
+            raise SiteError("epoch '%s' has no observation" % epoch, path=self.path)
+        targets = sorted({o.target for o in obs})
+        t_index = {t: k for k, t in enumerate(targets)}
+        net = Network(cams, names, np.array([cam_index[p.camera] for p in photos], int),
+                      targets, np.array([img_index[o.photo] for o in obs], int),
+                      np.array([t_index[o.target] for o in obs], int),
+                      np.array([[o.col_px, o.row_px] for o in obs], float),
+                      np.array([o.sigma_px or default_sigma_px for o in obs], float),
+                      [date] * len(names), [self.photo_path(p) for p in photos])
+        for b in self.scalebars():
+            if b.start in t_index and b.end in t_index:
+                net.scalebars.append(ScaleBar(t_index[b.start], t_index[b.end], b.length_m,
+                                              b.sigma_m))
+            else:
+                net.read_warnings.append("scale bar %s-%s: a target is in no photo of epoch "
+                                         "'%s'; it was left out" % (b.start, b.end, epoch))
+        ctrl = [c for c in self.control() if c.target in t_index]
+        for c in self.control():
+            if c.target not in t_index:
+                net.read_warnings.append("control point '%s' is in no photo of epoch '%s'; it "
+                                         "was left out" % (c.target, epoch))
+        if ctrl:
+            net.control_target = np.array([t_index[c.target] for c in ctrl], int)
+            net.control_xyz = np.array([c.xyz for c in ctrl], float)
+            net.control_sigma = np.array([c.sigma for c in ctrl], float)
+        return net
+
+    # --- results ------------------------------------------------------------------------
+    def save_adjustment(self, epoch, result):
+        """Store an :class:`AdjustmentResult` as a new run of the epoch (one
+        transaction); returns the run id."""
+        net, st, pr = result.network, result.state, result.precision
+        summary = result.summary()
+        summary["rms_px_per_photo"] = result.rms_per_photo()
+        text = json.dumps(summary, ensure_ascii=False, allow_nan=False, default=_json_default)
+        eid = self._epoch_id(epoch)
+        with self.transaction():
+            run = self._db.execute("INSERT INTO rockphoto_runs (epoch_id, created, kind, summary) "
+                                   "VALUES (?, ?, 'adjust', ?)", (eid, _now(), text)).lastrowid
+            datum = result.datum_points if result.datum_points is not None else \
+                np.zeros(net.n_targets, bool)
+            rows = []
+            for t in np.flatnonzero(result.point_used):
+                c = pr.point_cov[t]
+                rows.append((run, net.target_names[t], *map(float, st.points[t]),
+                             *(_finite(c[i, j]) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1),
+                                                             (1, 2), (2, 2))), int(datum[t])))
+            self._db.executemany("INSERT INTO rockphoto_result_points VALUES "
+                                 "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
+            rms = result.rms_per_photo()
+            self._db.executemany(
+                "INSERT INTO rockphoto_result_photos VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                [(run, net.image_names[j], *map(float, st.eo[j]), rms.get(net.image_names[j]))
+                 for j in np.flatnonzero(result.image_used)])
+            free = list(result.free_params)
+            cam_rows = []
+            for k, cam in enumerate(net.cameras):
+                for i, p in enumerate(INTERIOR_PARAMS):
+                    sigma = None
+                    if p in free:
+                        kk = free.index(p)
+                        sigma = _finite(np.sqrt(max(pr.interior_cov[k][kk, kk], 0.0)))
+                    cam_rows.append((run, cam.name, p, float(st.interior[k, i]), sigma))
+            self._db.executemany("INSERT INTO rockphoto_result_cameras VALUES (?, ?, ?, ?, ?)",
+                                 cam_rows)
+            self._db.executemany(
+                "INSERT INTO rockphoto_result_residuals VALUES (?, ?, ?, ?, ?, ?)",
+                [(run, net.image_names[net.obs_image[o]], net.target_names[net.obs_target[o]],
+                  _finite(result.residual_px[o, 0]), _finite(result.residual_px[o, 1]),
+                  0 if result.active[o] else 1) for o in range(net.n_obs)])
+        return run
+
+    def runs(self, epoch):
+        eid = self._epoch_id(epoch)
+        return [dict(r, summary=json.loads(r["summary"])) for r in self._rows(
+            "SELECT id, created, kind, summary FROM rockphoto_runs WHERE epoch_id = ? "
+            "ORDER BY id", (eid,))]
+
+    def result_points(self, run):
+        """{target: (xyz (3,), covariance (3, 3))} of one run."""
+        out = {}
+        for r in self._rows("SELECT * FROM rockphoto_result_points WHERE run_id = ?", (run,)):
+            c = np.array([[r["cxx"], r["cxy"], r["cxz"]], [r["cxy"], r["cyy"], r["cyz"]],
+                          [r["cxz"], r["cyz"], r["czz"]]], float)
+            out[r["target"]] = (np.array([r["x"], r["y"], r["z"]]), c)
+        return out
+
+    def residuals(self, run, photo=None):
+        sql = "SELECT * FROM rockphoto_result_residuals WHERE run_id = ?"
+        args = [run]
+        if photo is not None:
+            sql += " AND photo = ?"
+            args.append(photo)
+        return self._rows(sql + " ORDER BY photo, target", args)
+
+
+def _json_default(x):
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, (np.floating,)):
+        return _finite(x)
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    raise TypeError("not JSON: %r" % type(x))
+
+
+def open_site(path):
+    """Open a site file (the one entry point; a PostgreSQL store would be
+    chosen here by its connection string)."""
+    return GeoPackageSiteStore.open(path)
+
+
+def create_site(path, name, crs=""):
+    return GeoPackageSiteStore.create(path, name, crs)
+
+
+def import_project_files(store, epoch, cameras, images, observations, scalebars=None,
+                         control=None):
+    """Read the command line's CSV files (checked as ``adjust`` checks them)
+    into the site: cameras, the epoch's photos and observations, scale bars
+    and control — one transaction."""
+    from rockphoto_plugin.core.project_files import (read_cameras, read_control, read_images,
+                                                     read_observations, read_scalebars)
+    cams = read_cameras(cameras)
+    names, cam_idx, epochs, paths = read_images(images, cams)
+    # rows without sigma_px keep none (NaN here): the run's a-priori sigma applies
+    targets, oi, ot, px, sg = read_observations(observations, names, cams, cam_idx,
+                                                float("nan"))
+    with store.transaction():
+        known = {c.name for c in store.cameras()}
+        for c in cams:
+            if c.name not in known:
+                store.put_camera(c)
+        if epoch not in {e.name for e in store.epochs()}:
+            dates = sorted(e for e in epochs if e)
+            store.add_epoch(Epoch(epoch, dates[-1] if dates else None))
+        for j, name in enumerate(names):
+            store.add_photo(Photo(epoch, name, cams[cam_idx[j]].name, paths[j] or ""))
+        for k in range(len(oi)):
+            store.set_observation(Observation(epoch, names[oi[k]], targets[ot[k]],
+                                              float(px[k, 0]), float(px[k, 1]),
+                                              _finite(sg[k]), "imported"))
+        if scalebars:
+            existing = {(b.start, b.end, b.length_m) for b in store.scalebars()}
+            for b in read_scalebars(scalebars, targets):
+                key = (targets[b.start], targets[b.end], b.length_m)
+                if key not in existing:
+                    store.add_scalebar(Bar(*key, b.sigma_m))
+        if control:
+            idx, xyz, sig = read_control(control, targets)
+            for t, x, s in zip(idx, xyz, sig):
+                store.put_control(ControlPoint(targets[t], tuple(x), tuple(s)))
