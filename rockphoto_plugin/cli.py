@@ -2,14 +2,20 @@
 
 Each sub-command lives in ``rockphoto_plugin/commands/<name>.py`` and exposes
 ``add_parser(subparsers)`` (which registers the sub-parser and sets
-``func=run``) and ``run(args) -> int``.  The commands hold no logic of their
-own: they parse files and call the engine in ``rockphoto_plugin.core``.
+``func=run`` and ``out_kind``, folder or file, of its ``--out``) and
+``run(args) -> int``.  The commands hold no logic of their own: they parse
+files and call the engine in ``rockphoto_plugin.core``.
+
+Every bad input is answered by one line on stderr and a non-zero exit: 2 for
+bad input (a file, line and field named), 3 when the network cannot be
+solved.  ``--out`` is checked before any computation.
 """
 import argparse
 import importlib
 import sys
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import check_output
 
 #: sub-command modules, in the order ``--help`` lists them
 COMMAND_MODULES = [
@@ -24,8 +30,15 @@ COMMAND_MODULES = [
 ]
 
 
+class _Parser(argparse.ArgumentParser):
+    """Usage errors in one line (``--help`` gives the usage)."""
+
+    def error(self, message):
+        self.exit(2, "%s: error: %s (see --help)\n" % (self.prog, message))
+
+
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="python -m rockphoto_plugin.cli",
         description="rockphoto: close-range photogrammetry for rock-slope monitoring",
     )
@@ -40,9 +53,15 @@ def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        if getattr(args, "out_kind", None):
+            check_output(args.out, args.out_kind)
         return int(args.func(args) or 0)
     except InputError as exc:
         print("rockphoto: error: %s" % exc, file=sys.stderr)
+        return 2
+    except OSError as exc:               # a file system refusal the checks did not foresee
+        where = exc.filename if exc.filename is not None else ""
+        print("rockphoto: error: %s: %s" % (where, exc.strerror or exc), file=sys.stderr)
         return 2
 
 

@@ -28,7 +28,7 @@ def add_parser(sub):
     p.add_argument("--critical-value", type=float, default=4.0,
                    help="data-snooping critical value of the normalised residual (default 4)")
     p.add_argument("--out", required=True, help="output folder")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, out_kind="folder")
 
 
 def run(args):

@@ -43,7 +43,7 @@ def add_parser(subparsers):
     p.add_argument("--slope", metavar="DIP,DIPDIR",
                    help="face orientation (default: fitted plane of the targets)")
     p.add_argument("--out", required=True, metavar="DIR")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, out_kind="folder")
     return p
 
 

@@ -38,7 +38,7 @@ def add_parser(subparsers):
     p.add_argument("--min-snr", type=float, default=8.0,
                    help="least target amplitude over the pixel noise (default 8)")
     p.add_argument("--out", required=True)
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, out_kind="file")
 
 
 def run(args):

@@ -22,7 +22,7 @@ def add_parser(subparsers):
     p.add_argument("--bootstrap", type=int, default=1000)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, metavar="FILE")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, out_kind="file")
     return p
 
 

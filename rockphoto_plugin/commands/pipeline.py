@@ -40,7 +40,7 @@ def add_parser(sub):
                         "(estimated from a first adjustment: disc normal and radius from the "
                         "imaged ellipses)")
     p.add_argument("--out", required=True, help="output folder")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, out_kind="folder")
 
 
 def run(args):

@@ -10,7 +10,7 @@ def add_parser(sub):
                                    "(targets, stations, lens, pixel size, image sigma).")
     p.add_argument("--design", required=True, help="design JSON file (see README)")
     p.add_argument("--out", required=True, help="output folder")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, out_kind="folder")
 
 
 def run(args):

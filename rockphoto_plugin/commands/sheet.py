@@ -1,8 +1,11 @@
 """``sheet``: printable true-size sheets of ring-coded targets (SVG, one
 file per page), the ids printed beside each target."""
+import contextlib
 import os
 
+from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import atomic_path
 
 
 def add_parser(sub):
@@ -11,11 +14,11 @@ def add_parser(sub):
                                    "100 %%, no scaling); the id is printed beside each target.")
     p.add_argument("--kind", choices=("ring12", "ring14"), default="ring12")
     p.add_argument("--ids", required=True, help="ids, e.g. 1-24 or 1,2,5-9")
-    p.add_argument("--dot-mm", type=float, default=10.0,
+    p.add_argument("--dot-mm", type=positive, default=10.0,
                    help="diameter of the centre dot in mm (default 10)")
     p.add_argument("--page", default="A4", help="A4, A3 or WIDTHxHEIGHT in mm (default A4)")
     p.add_argument("--out", required=True, help="output SVG; several pages get _p2, _p3 …")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, out_kind="file")
 
 
 PAGES = {"A4": (210.0, 297.0), "A3": (297.0, 420.0)}
@@ -35,6 +38,9 @@ def parse_ids(text):
             raise InputError("'%s' is not an id or a range a-b" % part, field="--ids") from None
         if hi < lo:
             raise InputError("range '%s' runs backwards" % part, field="--ids")
+        if lo < 1 or hi - lo > 10000:
+            raise InputError("range '%s' is not a range of target ids (1 …)" % part,
+                             field="--ids")
         out.extend(range(lo, hi + 1))
     if not out:
         raise InputError("no id given", field="--ids")
@@ -47,9 +53,13 @@ def parse_page(text):
         return PAGES[key]
     w, sep, h = key.partition("X")
     try:
-        return float(w), float(h)
+        size = float(w), float(h)
     except ValueError:
         raise InputError("'%s' is not A4, A3 or WIDTHxHEIGHT" % text, field="--page") from None
+    if not all(0 < v < 1e5 for v in size):
+        raise InputError("'%s': the page sides must be positive millimetres" % text,
+                         field="--page")
+    return size
 
 
 def run(args):
@@ -61,17 +71,18 @@ def run(args):
     if bad:
         raise InputError("%s has ids 1 … %d; %s is out of range" % (args.kind, available, bad[0]),
                          field="--ids")
-    if not args.dot_mm > 0:
-        raise InputError("must be positive", field="--dot-mm")
     page = parse_page(args.page)
     per_page = ringcodes.sheet_capacity(args.dot_mm, page)
     if per_page == 0:
         raise InputError("a %.1f mm target does not fit on the page" % args.dot_mm,
                          field="--dot-mm")
     root, ext = os.path.splitext(args.out)
-    pages = [ids[k:k + per_page] for k in range(0, len(ids), per_page)]
-    for k, chunk in enumerate(pages):
-        path = args.out if k == 0 else "%s_p%d%s" % (root, k + 1, ext or ".svg")
-        ringcodes.sheet_svg(path, args.kind, chunk, dot_diameter_mm=args.dot_mm, page_mm=page)
+    chunks = [ids[k:k + per_page] for k in range(0, len(ids), per_page)]
+    paths = [args.out] + ["%s_p%d%s" % (root, k + 1, ext or ".svg") for k in range(1, len(chunks))]
+    with contextlib.ExitStack() as stack:          # all pages or none
+        for path, chunk in zip(paths, chunks):
+            ringcodes.sheet_svg(stack.enter_context(atomic_path(path)), args.kind, chunk,
+                                dot_diameter_mm=args.dot_mm, page_mm=page)
+    for path, chunk in zip(paths, chunks):
         print("%s: %d targets (%s %d … %d)" % (path, len(chunk), args.kind, chunk[0], chunk[-1]))
     return 0

@@ -1,13 +1,15 @@
 """``tscheck``: photogrammetry against total-station coordinates/distances
 (seed Table 5.2.2)."""
-import csv
 import os
 
 import numpy as np
 
+from rockphoto_plugin.commands.options import non_negative, positive
 from rockphoto_plugin.core.deformation import analysis, tscheck as ts
 from rockphoto_plugin.core.deformation.epochs import read_points
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import json_text, write_folder
+from rockphoto_plugin.core.project_files import _name, _number, read_table
 
 
 def add_parser(subparsers):
@@ -20,52 +22,47 @@ def add_parser(subparsers):
     p.add_argument("--ts", metavar="FILE", help="total-station coordinates target,X,Y,Z")
     p.add_argument("--pairs", metavar="FILE",
                    help="pairs a,b[,distance_m] (distance = measured by the TS)")
-    p.add_argument("--ts-sigma-mm", type=float, default=3.0)
-    p.add_argument("--ts-ppm", type=float, default=3.0)
-    p.add_argument("--k", type=float, default=3.0, help="outlier factor")
+    p.add_argument("--ts-sigma-mm", type=non_negative, default=3.0)
+    p.add_argument("--ts-ppm", type=non_negative, default=3.0)
+    p.add_argument("--k", type=positive, default=3.0, help="outlier factor")
     p.add_argument("--out", required=True, metavar="DIR")
-    p.set_defaults(func=run)
+    p.set_defaults(func=run, out_kind="folder")
     return p
 
 
 def _read_ts(path):
-    if not os.path.isfile(path):
-        raise InputError("file missing", path=path)
-    out = {}
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        r = csv.DictReader(fh)
-        for f in ("target", "X", "Y", "Z"):
-            if f not in (r.fieldnames or []):
-                raise InputError("header lacks column %s" % f, path=path, line=1, field=f)
-        for line, row in enumerate(r, start=2):
-            t = row["target"].strip()
-            if t in out:
-                raise InputError("duplicate target %r" % t, path=path, line=line,
-                                 field="target")
-            try:
-                out[t] = np.array([float(row[f]) for f in ("X", "Y", "Z")])
-            except ValueError:
-                raise InputError("coordinate not a number", path=path, line=line)
+    """Total-station coordinates {target: xyz}."""
+    out, first = {}, {}
+    for line, rec in read_table(path, ["target", "x", "y", "z"]):
+        t = _name(rec, "target", path, line)
+        if t in out:
+            raise InputError("target '%s' listed twice (first on line %d)" % (t, first[t]),
+                             path=path, line=line, field="target")
+        first[t] = line
+        out[t] = np.array([_number(rec, c, path, line) for c in "xyz"])
+    if not out:
+        raise InputError("no target listed", path=path)
     return out
 
 
-def _read_pairs(path):
-    if not os.path.isfile(path):
-        raise InputError("file missing", path=path)
+def _read_pairs(path, known):
+    """Pairs (a, b, TS distance or None) of targets in ``known``."""
     out = []
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        r = csv.DictReader(fh)
-        for f in ("a", "b"):
-            if f not in (r.fieldnames or []):
-                raise InputError("header lacks column %s" % f, path=path, line=1, field=f)
-        for line, row in enumerate(r, start=2):
-            d = (row.get("distance_m") or "").strip()
-            try:
-                d = float(d) if d else None
-            except ValueError:
-                raise InputError("distance not a number", path=path, line=line,
-                                 field="distance_m")
-            out.append((row["a"].strip(), row["b"].strip(), d))
+    for line, rec in read_table(path, ["a", "b"], ["distance_m"]):
+        a, b = _name(rec, "a", path, line), _name(rec, "b", path, line)
+        for f, t in (("a", a), ("b", b)):
+            if t not in known:
+                raise InputError("target '%s' is not in the photogrammetric points" % t,
+                                 path=path, line=line, field=f)
+        if a == b:
+            raise InputError("a pair needs two different targets", path=path, line=line,
+                             field="b")
+        d = None
+        if rec.get("distance_m"):
+            d = _number(rec, "distance_m", path, line, positive=True)
+        out.append((a, b, d))
+    if not out:
+        raise InputError("no pair listed", path=path)
     return out
 
 
@@ -83,18 +80,18 @@ def run(args):
                 covs[t] = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
     photo = {t: (x, covs[t]) for t, x in zip(names, xyz)}
     tsx = _read_ts(args.ts) if args.ts else {}
-    pairs = _read_pairs(args.pairs) if args.pairs else None
+    pairs = _read_pairs(args.pairs, photo) if args.pairs else None
     rows, summary = ts.compare_distances(photo, tsx, pairs, args.ts_sigma_mm, args.ts_ppm,
                                          args.k)
-    os.makedirs(args.out, exist_ok=True)
-    analysis.write_csv(os.path.join(args.out, "distances.csv"), list(rows[0]), rows)
+    files = {"distances.csv": analysis.csv_text(list(rows[0]), rows)}
     result = {"distances": summary}
     if len([t for t in photo if t in tsx]) >= 3:
         T, res, rms = ts.similarity_to_ts(photo, tsx)
-        analysis.write_csv(os.path.join(args.out, "residuals.csv"), list(res[0]), res)
+        files["residuals.csv"] = analysis.csv_text(list(res[0]), res)
         result["similarity"] = {"transformation": T.to_dict(), "rms_mm": rms,
                                 "points": len(res)}
-    analysis.write_json(os.path.join(args.out, "tscheck.json"), result)
+    files["tscheck.json"] = json_text(result)
+    write_folder(args.out, files, stale=("residuals.csv",))
     print("tscheck: %d pairs, RMS %.2f mm, %d outlier(s)%s" % (
         summary["pairs"], summary["rms_mm"], len(summary["outliers"]),
         "; similarity RMS %.2f mm" % result["similarity"]["rms_mm"]

@@ -1,13 +1,12 @@
 """File-level jobs shared by the command line and the Processing
 algorithms: read the input files, run the engine, write the output folder."""
-import json
-
 from .adjustment import adjust
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .errors import InputError
 from .preanalysis import plan_from_design, read_design
 from .project_files import read_network
-from .results_files import adjustment_files, write_folder
+from .outputs import json_text, write_folder
+from .results_files import adjustment_files
 
 
 def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
@@ -33,7 +32,7 @@ def run_plan(design, out_dir, feedback=None):
     """``plan``: network pre-analysis of a design file (JSON)."""
     d = read_design(design)
     files, summary = plan_from_design(d, design)
-    files["summary.json"] = json.dumps(summary, indent=2, ensure_ascii=False) + "\n"
+    files["summary.json"] = json_text(summary)
     write_folder(out_dir, files)
     if feedback is not None:
         feedback.progress(1.0, "done")

@@ -1,15 +1,12 @@
-"""Writers of the engine's output folder.  Files are written to temporary
-names and moved into place only when all of them are complete, so a failed
-run never leaves a half-written result beside an earlier good one."""
+"""The texts of the engine's output folder (written by
+:func:`.outputs.write_folder`: whole or not at all)."""
 import csv
 import io
-import json
-import os
-import tempfile
 
 import numpy as np
 
 from .camera_model import INTERIOR_PARAMS, PARAM_COLUMNS
+from .outputs import json_text
 
 
 def _csv_text(header, rows):
@@ -18,25 +15,6 @@ def _csv_text(header, rows):
     w.writerow(header)
     w.writerows(rows)
     return buf.getvalue()
-
-
-def write_folder(out_dir, files):
-    """Write {name: text} into out_dir atomically (per file, after all
-    texts are ready)."""
-    os.makedirs(out_dir, exist_ok=True)
-    tmp_names = []
-    try:
-        for name, text in files.items():
-            fd, tmp = tempfile.mkstemp(prefix="." + name, dir=out_dir)
-            with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-                fh.write(text)
-            tmp_names.append((tmp, os.path.join(out_dir, name)))
-        for tmp, final in tmp_names:
-            os.replace(tmp, final)
-    finally:
-        for tmp, _ in tmp_names:
-            if os.path.exists(tmp):
-                os.remove(tmp)
 
 
 def _f(x, digits=6):
@@ -92,5 +70,5 @@ def adjustment_files(result):
         "images.csv": _csv_text(["image", "X0", "Y0", "Z0", "omega", "phi", "kappa"], img_rows),
         "residuals.csv": _csv_text(["image", "target", "v_col_px", "v_row_px", "rejected"],
                                    res_rows),
-        "summary.json": json.dumps(summary, indent=2, ensure_ascii=False) + "\n",
+        "summary.json": json_text(summary),
     }

@@ -15,8 +15,7 @@ per-target decision at alpha and ``mdd_familywise_m`` the MDD at alpha/m
 (used for the "survey cannot support this alarm" check).
 """
 import csv
-import json
-import os
+import io
 
 import numpy as np
 
@@ -24,6 +23,7 @@ from rockphoto_plugin.core.deformation import (alignment, displacement, kinemati
                                                rules as rules_mod, strain, timeseries)
 from rockphoto_plugin.core.deformation.epochs import check_order, format_time
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import json_text, write_file, write_folder
 
 
 def _common_all(epochs):
@@ -233,50 +233,41 @@ def _fmt(v):
     return v
 
 
-def write_csv(path, fields, rows):
-    with open(path, "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(fields)
-        for r in rows:
-            w.writerow([_fmt(r.get(f, "")) for f in fields])
-
-
-def _json_default(o):
-    if isinstance(o, (np.floating,)):
-        return float(o)
-    if isinstance(o, (np.integer,)):
-        return int(o)
-    if isinstance(o, np.bool_):
-        return bool(o)
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    raise TypeError(type(o))
+def csv_text(fields, rows):
+    """CSV text of dict rows (booleans true/false, non-finite numbers empty)."""
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(fields)
+    for r in rows:
+        w.writerow([_fmt(r.get(f, "")) for f in fields])
+    return buf.getvalue()
 
 
 def write_json(path, data):
-    def clean(o):
-        if isinstance(o, float) and not np.isfinite(o):
-            return None
-        if isinstance(o, dict):
-            return {k: clean(v) for k, v in o.items()}
-        if isinstance(o, (list, tuple)):
-            return [clean(v) for v in o]
-        return o
-    with open(path, "w", encoding="utf-8") as fh:
-        json.dump(clean(json.loads(json.dumps(data, default=_json_default))), fh,
-                  indent=2, ensure_ascii=False)
+    """One JSON file, written atomically (NaN/Infinity written null)."""
+    write_file(path, json_text(data))
+
+
+#: files of ``compare`` written only by some runs (removed when a later run
+#: does not write them, so a folder never mixes two runs)
+OPTIONAL_FILES = ("velocity.csv", "lines.csv", "kinematics.json")
+
+
+def output_files(res):
+    """The output folder of ``compare`` as {file name: text}."""
+    files = {"displacements.csv": csv_text(DISP_FIELDS, res["displacements"]),
+             "alignment.json": json_text(res["alignment"]),
+             "strain.csv": csv_text(STRAIN_FIELDS, res["strain"]),
+             "alerts.json": json_text(res["alerts"])}
+    if res["velocity"]:
+        files["velocity.csv"] = csv_text(list(res["velocity"][0]), res["velocity"])
+    if res["lines"]:
+        files["lines.csv"] = csv_text(list(res["lines"][0]), res["lines"])
+    if res["kinematics"] is not None:
+        files["kinematics.json"] = json_text(res["kinematics"])
+    return files
 
 
 def write_outputs(out_dir, res):
-    os.makedirs(out_dir, exist_ok=True)
-    write_csv(os.path.join(out_dir, "displacements.csv"), DISP_FIELDS, res["displacements"])
-    write_json(os.path.join(out_dir, "alignment.json"), res["alignment"])
-    write_csv(os.path.join(out_dir, "strain.csv"), STRAIN_FIELDS, res["strain"])
-    write_json(os.path.join(out_dir, "alerts.json"), res["alerts"])
-    if res["velocity"]:
-        write_csv(os.path.join(out_dir, "velocity.csv"), list(res["velocity"][0]),
-                  res["velocity"])
-    if res["lines"]:
-        write_csv(os.path.join(out_dir, "lines.csv"), list(res["lines"][0]), res["lines"])
-    if res["kinematics"] is not None:
-        write_json(os.path.join(out_dir, "kinematics.json"), res["kinematics"])
+    """Write the output folder of ``compare`` whole or not at all."""
+    write_folder(out_dir, output_files(res), stale=OPTIONAL_FILES)

@@ -1,0 +1,147 @@
+"""Writing the results: every output (a folder of files or one file) is
+written whole or not at all.  Texts are written to temporary names beside
+their final place and moved there only when all of them are complete, so a
+failed run never leaves a half-written or mixed result over an earlier good
+one.  Missing parent folders are created (as ``mkdir -p``); a file in the way
+or a folder that cannot be written is an :class:`InputError` naming the path.
+
+JSON outputs never hold NaN or Infinity (not JSON): a value that is undefined
+is written ``null``."""
+import contextlib
+import json
+import math
+import os
+import shutil
+import tempfile
+
+import numpy as np
+
+from .errors import InputError
+
+
+def check_output(path, kind="folder"):
+    """Fail before any computation when ``path`` (``kind`` folder or file)
+    cannot be written: a file where a folder is wanted or the reverse, a
+    file in place of a parent folder, or no permission to write in the
+    nearest existing folder."""
+    target = os.path.abspath(path)
+    if kind == "folder" and os.path.exists(target) and not os.path.isdir(target):
+        raise InputError("is a file, not a folder", path=path, field="--out")
+    if kind == "file" and os.path.isdir(target):
+        raise InputError("is a folder, not a file", path=path, field="--out")
+    folder = target if kind == "folder" else os.path.dirname(target)
+    while not os.path.exists(folder):
+        folder = os.path.dirname(folder)
+    if not os.path.isdir(folder):
+        raise InputError("'%s' is a file, so no folder can be made under it" % folder,
+                         path=path, field="--out")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise InputError("no permission to write in the folder '%s'" % folder, path=path,
+                         field="--out")
+
+
+def _cannot_write(path, exc):
+    return InputError("cannot write: %s" % (exc.strerror or exc), path=path)
+
+
+def _make_folder(path):
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as exc:
+        raise _cannot_write(path, exc) from None
+
+
+def write_folder(out_dir, files, stale=()):
+    """Write {name: text} into ``out_dir`` (created with its parents): all
+    texts first under temporary names, then each moved into place.  Files
+    named in ``stale`` that an earlier run left and this one does not write
+    are removed."""
+    _make_folder(out_dir)
+    tmp_names = []
+    try:
+        for name, text in files.items():
+            fd, tmp = tempfile.mkstemp(prefix="." + name, dir=out_dir)
+            tmp_names.append((tmp, os.path.join(out_dir, name)))
+            with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+                fh.write(text)
+        for tmp, final in tmp_names:
+            os.replace(tmp, final)
+        for name in stale:
+            if name not in files and os.path.isfile(os.path.join(out_dir, name)):
+                os.remove(os.path.join(out_dir, name))
+    except OSError as exc:
+        raise _cannot_write(out_dir, exc) from None
+    finally:
+        for tmp, _ in tmp_names:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+
+
+@contextlib.contextmanager
+def atomic_path(path):
+    """A temporary path beside ``path`` for a writer that takes a path; moved
+    to ``path`` when the block ends without an error, removed otherwise."""
+    folder = os.path.dirname(os.path.abspath(path))
+    _make_folder(folder)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path), dir=folder)
+        os.close(fd)
+    except OSError as exc:
+        raise _cannot_write(path, exc) from None
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    except OSError as exc:
+        raise _cannot_write(path, exc) from None
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def write_file(path, text):
+    """Write one text file atomically (parents created)."""
+    with atomic_path(path) as tmp, open(tmp, "w", encoding="utf-8", newline="") as fh:
+        fh.write(text)
+
+
+@contextlib.contextmanager
+def staged_folder(out_dir, stale=()):
+    """A temporary folder for a job that writes its files one by one; its
+    files replace those of ``out_dir`` only when the block ends without an
+    error (see :func:`write_folder` for ``stale``)."""
+    parent = os.path.dirname(os.path.abspath(out_dir))
+    _make_folder(parent)
+    try:
+        stage = tempfile.mkdtemp(prefix="." + os.path.basename(os.path.abspath(out_dir)) + ".",
+                                 dir=parent)
+    except OSError as exc:
+        raise _cannot_write(out_dir, exc) from None
+    try:
+        yield stage
+        files = {}
+        for name in sorted(os.listdir(stage)):
+            with open(os.path.join(stage, name), encoding="utf-8", newline="") as fh:
+                files[name] = fh.read()
+        write_folder(out_dir, files, stale)
+    finally:
+        shutil.rmtree(stage, ignore_errors=True)
+
+
+def _plain(o):
+    """numpy scalars and arrays as Python values, non-finite floats as None."""
+    if isinstance(o, dict):
+        return {str(k): _plain(v) for k, v in o.items()}
+    if isinstance(o, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in o]
+    if isinstance(o, (bool, np.bool_)):
+        return bool(o)
+    if isinstance(o, (int, np.integer)):
+        return int(o)
+    if isinstance(o, (float, np.floating)):
+        return float(o) if math.isfinite(o) else None
+    return o
+
+
+def json_text(data):
+    """JSON text of ``data`` (numpy values converted; NaN/Infinity → null)."""
+    return json.dumps(_plain(data), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
