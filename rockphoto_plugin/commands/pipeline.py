@@ -2,10 +2,11 @@
 the coded targets → match the uncoded targets → bundle adjustment."""
 import sys
 
-from rockphoto_plugin.commands.detect import add_channel_argument
+from rockphoto_plugin.commands.detect import add_detection_arguments, detection_codes
+from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
-from rockphoto_plugin.core.errors import AdjustmentError, InputError
+from rockphoto_plugin.core.errors import AdjustmentError
 
 
 def add_parser(sub):
@@ -21,18 +22,12 @@ def add_parser(sub):
     p.add_argument("--bars-library", help="bar library CSV (bar,from_id,to_id,length_m,sigma_m)"
                                           ": bars whose coded targets are found are used")
     p.add_argument("--control", help="control points CSV (target,X,Y,Z,sX,sY,sZ)")
-    p.add_argument("--polarity", choices=("bright", "dark", "auto"), default="bright")
-    add_channel_argument(p)
-    p.add_argument("--codes", default="ring12",
-                   help="coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated)")
-    p.add_argument("--min-diameter-px", type=float, default=5.0)
-    p.add_argument("--max-diameter-px", type=float, default=60.0)
-    p.add_argument("--centre", choices=("centroid", "ellipse"), default="ellipse")
+    add_detection_arguments(p)
     p.add_argument("--datum", choices=DATUMS)
     p.add_argument("--calib", default=DEFAULT_CALIB, help="free interior parameters (as adjust)")
-    p.add_argument("--sigma-floor-px", type=float, default=0.02,
+    p.add_argument("--sigma-floor-px", type=positive, default=0.02,
                    help="lower bound of the detector's sigma per observation (default 0.02)")
-    p.add_argument("--match-tol-px", type=float,
+    p.add_argument("--match-tol-px", type=positive,
                    help="matching tolerance (default: from the coded orientation's RMS)")
     p.add_argument("--no-reject", action="store_true", help="report blunders, do not reject")
     p.add_argument("--no-eccentricity", action="store_true",
@@ -46,17 +41,11 @@ def add_parser(sub):
 def run(args):
     from rockphoto_plugin.commands.adjust import print_summary
     from rockphoto_plugin.core.pipeline import run_pipeline
-    codes = [c.strip().lower() for c in args.codes.split(",") if c.strip()]
-    for c in codes:
-        if c not in ("ring12", "ring14") and not c.startswith("aruco"):
-            raise InputError("unknown code family '%s' (ring12, ring14, aruco)" % c,
-                             field="--codes")
-    if not args.sigma_floor_px > 0:
-        raise InputError("must be positive", field="--sigma-floor-px")
+    codes = detection_codes(args)
     try:
         s = run_pipeline(args.images, args.cameras, args.out, scalebars=args.scalebars,
                          bars_library=args.bars_library, control=args.control,
-                         polarity=args.polarity, channel=args.channel, codes=tuple(codes),
+                         polarity=args.polarity, channel=args.channel, codes=codes,
                          min_diameter_px=args.min_diameter_px,
                          max_diameter_px=args.max_diameter_px, centre=args.centre,
                          datum=args.datum, calib=args.calib,

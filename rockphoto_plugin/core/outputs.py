@@ -40,6 +40,17 @@ def check_output(path, kind="folder"):
                          field="--out")
 
 
+def _mkstemp(path):
+    """A temporary file beside ``path`` with the permissions of a plain
+    ``open`` (mkstemp's are owner-only)."""
+    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".",
+                               dir=os.path.dirname(os.path.abspath(path)))
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
+    return fd, tmp
+
+
 def _cannot_write(path, exc):
     return InputError("cannot write: %s" % (exc.strerror or exc), path=path)
 
@@ -60,7 +71,7 @@ def write_folder(out_dir, files, stale=()):
     tmp_names = []
     try:
         for name, text in files.items():
-            fd, tmp = tempfile.mkstemp(prefix="." + name, dir=out_dir)
+            fd, tmp = _mkstemp(os.path.join(out_dir, name))
             tmp_names.append((tmp, os.path.join(out_dir, name)))
             with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
                 fh.write(text)
@@ -84,7 +95,7 @@ def atomic_path(path):
     folder = os.path.dirname(os.path.abspath(path))
     _make_folder(folder)
     try:
-        fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path), dir=folder)
+        fd, tmp = _mkstemp(path)
         os.close(fd)
     except OSError as exc:
         raise _cannot_write(path, exc) from None

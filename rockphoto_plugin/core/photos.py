@@ -1,9 +1,14 @@
 """Photo import: JPEG, TIFF, PNG (8/16 bit, grey or colour) and a small
 EXIF reader (JPEG APP1 / TIFF IFDs) to propose a camera's starting values
 (camera constant c ≈ focal length, pixel size from the focal-plane
-resolution or the camera table in ``resources/camera_table.csv``)."""
+resolution or the camera table in ``resources/camera_table.csv``).
+
+A truncated JPEG or PNG (an interrupted copy) is refused: OpenCV would
+decode a JPEG's missing part as flat grey without a word."""
 import csv
+import math
 import os
+import re
 import struct
 from dataclasses import dataclass, field
 
@@ -26,7 +31,7 @@ _TAGS = {0x010F: "Make", 0x0110: "Model", 0x0100: "ImageWidth", 0x0101: "ImageLe
          0x8769: "ExifIFD", 0x920A: "FocalLength", 0xA002: "PixelXDimension",
          0xA003: "PixelYDimension", 0xA20E: "FocalPlaneXResolution",
          0xA20F: "FocalPlaneYResolution", 0xA210: "FocalPlaneResolutionUnit",
-         0xA405: "FocalLengthIn35mmFilm"}
+         0xA405: "FocalLengthIn35mmFilm", 0xC614: "UniqueCameraModel"}
 _SIZES = {1: 1, 2: 1, 3: 2, 4: 4, 5: 8, 7: 1, 9: 4, 10: 8}
 
 
@@ -47,20 +52,79 @@ class Photo:
         return g.astype(np.float32)
 
 
-def read_photo(path, channel="green"):
+#: the least side of a photo in which targets are looked for
+MIN_PHOTO_SIDE_PX = 32
+
+
+def min_photo_side(max_diameter_px):
+    """Least side (px) of a photo that can hold a target of up to
+    ``max_diameter_px`` (the detector's background window is a sixth of it)."""
+    return max(MIN_PHOTO_SIDE_PX, int(math.ceil(max_diameter_px / 3.0)))
+
+
+def _jpeg_complete(data):
+    """Whether a JPEG's marker segments and entropy-coded data run to its
+    end-of-image marker (FFD9); trailing data after it is allowed."""
+    i, n = 2, len(data)
+    while i + 2 <= n:
+        if data[i] != 0xFF:
+            return False
+        marker = data[i + 1]
+        if marker == 0xD9:
+            return True
+        if marker == 0xFF or 0xD0 <= marker <= 0xD7 or marker == 0x01:
+            i += 1 if marker == 0xFF else 2
+            continue
+        if i + 4 > n:
+            return False
+        i += 2 + struct.unpack(">H", data[i + 2:i + 4])[0]
+        if marker == 0xDA:                       # entropy-coded data up to the next marker
+            while True:
+                i = data.find(b"\xff", i)
+                if i < 0 or i + 1 >= n:
+                    return False
+                if data[i + 1] == 0x00 or 0xD0 <= data[i + 1] <= 0xD7:
+                    i += 2
+                else:
+                    break
+    return False
+
+
+def _truncated(data):
+    """A problem of a truncated JPEG or PNG, or None."""
+    if data[:2] == b"\xff\xd8" and not _jpeg_complete(data):
+        return "truncated or corrupt JPEG (the data end before the end-of-image marker)"
+    if data[:8] == b"\x89PNG\r\n\x1a\n" and data.rfind(b"IEND") < 0:
+        return "truncated PNG (no IEND chunk)"
+    return None
+
+
+def read_photo(path, channel="green", min_side_px=0):
     """Read a photo as one grey band (dtype kept) with its EXIF: a colour
     photo gives its ``channel`` (green, red, blue, or luma = the ITU-R 601
     mix); a grey photo is taken as it is.  InputError naming the file when it
-    is missing, not an image, or corrupt."""
+    is missing, not an image, truncated or corrupt, or smaller than
+    ``min_side_px`` (see :func:`min_photo_side`)."""
     if channel not in CHANNELS:
         raise InputError("unknown colour channel '%s' (%s)" % (channel, ", ".join(CHANNELS)),
                          field="channel")
-    if not os.path.exists(path):
-        raise InputError("photo not found", path=path)
-    img = cv2.imread(str(path), cv2.IMREAD_UNCHANGED | cv2.IMREAD_ANYDEPTH)
+    try:
+        with open(path, "rb") as fh:
+            data = fh.read()
+    except FileNotFoundError:
+        raise InputError("photo not found", path=path) from None
+    except OSError as exc:
+        raise InputError("cannot read the photo: %s" % exc.strerror, path=path) from None
+    problem = _truncated(data)
+    if problem:
+        raise InputError(problem, path=path)
+    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED | cv2.IMREAD_ANYDEPTH)
     if img is None or img.size == 0:
         raise InputError("cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)",
                          path=path)
+    if min(img.shape[:2]) < min_side_px:
+        raise InputError("the photo is %d×%d px: too small to hold a target (at least %d px "
+                         "a side)" % (img.shape[1], img.shape[0], min_side_px), path=path)
     if img.ndim == 3 and img.shape[2] == 1:
         img = img[:, :, 0]
     if img.ndim == 3:
@@ -133,45 +197,75 @@ def _parse_tiff(t):
     return out
 
 
+def _norm(text):
+    """A camera name for comparison: lower case, punctuation and repeated
+    blanks removed."""
+    return " ".join(re.sub(r"[^0-9a-z+-]+", " ", str(text).lower()).split())
+
+
 def load_camera_table(path=CAMERA_TABLE):
-    """{(make, model) lower-case: (sensor_width_mm, sensor_height_mm)}."""
+    """{(make, model) normalised: (sensor_width_mm, sensor_height_mm)}."""
     table = {}
     if not os.path.exists(path):
         return table
-    with open(path, newline="", encoding="utf-8") as fh:
+    with open(path, newline="", encoding="utf-8-sig") as fh:
         for rec in csv.DictReader(r for r in fh if not r.startswith("#")):
             try:
-                table[(rec["make"].strip().lower(), rec["model"].strip().lower())] = (
+                table[(_norm(rec["make"]), _norm(rec["model"]))] = (
                     float(rec["sensor_width_mm"]), float(rec["sensor_height_mm"]))
-            except (KeyError, ValueError):
+            except (KeyError, TypeError, ValueError):
                 continue
     return table
 
 
+def lookup_camera(table, make="", model="", unique=""):
+    """(sensor width, height) mm of a camera body in the table, by EXIF
+    Make/Model or else by DNG/TIFF UniqueCameraModel (matched against the
+    table's model, 'make model' and 'first word of make + model'), or None."""
+    key = (_norm(make), _norm(model))
+    if key in table:
+        return table[key]
+    names = [n for n in (_norm(unique), _norm(model)) if n]
+    for (mk, md), size in table.items():
+        if names and set(names) & {md, _norm(mk + " " + md),
+                                   _norm(mk.split(" ")[0] + " " + md)}:
+            return size
+    return None
+
+
 def propose_camera(photo, table=None):
-    """Starting values {c_mm, pixel_size_mm, width_px, height_px, source}
-    from EXIF: c = focal length; pixel size from the focal-plane resolution,
-    else from the camera table's sensor width, else from the 35 mm
-    equivalent focal length.  Values that cannot be found are None."""
+    """Starting values {c_mm, pixel_size_mm, width_px, height_px, source,
+    camera, missing} from EXIF: c = focal length; pixel size from the
+    focal-plane resolution, else from the camera table's sensor width (found
+    by Make/Model or UniqueCameraModel), else from the 35 mm equivalent focal
+    length.  Values that cannot be found are None and named in ``missing``
+    (a list of one-line reasons)."""
     ex = photo.exif
     h, w = photo.gray.shape
+    camera = " ".join(str(v) for v in (ex.get("Make"), ex.get("Model")) if v) or \
+        ex.get("UniqueCameraModel") or None
     out = dict(width_px=w, height_px=h, c_mm=ex.get("FocalLength") or None,
-               pixel_size_mm=None, source=None)
+               pixel_size_mm=None, source=None, camera=camera, missing=[])
     unit = {2: 25.4, 3: 10.0, 4: 1.0}.get(ex.get("FocalPlaneResolutionUnit", 2), 25.4)
     fpx = ex.get("FocalPlaneXResolution")
+    table = load_camera_table() if table is None else table
+    sensor = lookup_camera(table, ex.get("Make", ""), ex.get("Model", ""),
+                           ex.get("UniqueCameraModel", ""))
+    f35, f = ex.get("FocalLengthIn35mmFilm"), ex.get("FocalLength")
     if fpx:
         full_w = ex.get("PixelXDimension") or ex.get("ImageWidth") or w
-        sensor_w = full_w * unit / fpx
-        out["pixel_size_mm"], out["source"] = sensor_w / w, "exif focal-plane resolution"
-        return out
-    table = load_camera_table() if table is None else table
-    key = (str(ex.get("Make", "")).lower(), str(ex.get("Model", "")).lower())
-    if key in table:
-        out["pixel_size_mm"], out["source"] = table[key][0] / w, "camera table"
-        return out
-    f35, f = ex.get("FocalLengthIn35mmFilm"), ex.get("FocalLength")
-    if f35 and f:
-        diag = 43.2666 * f / f35
-        out["pixel_size_mm"] = diag / np.hypot(w, h)
+        out["pixel_size_mm"], out["source"] = full_w * unit / fpx / w, \
+            "exif focal-plane resolution"
+    elif sensor:
+        out["pixel_size_mm"], out["source"] = sensor[0] / w, "camera table"
+    elif f35 and f:
+        out["pixel_size_mm"] = 43.2666 * f / f35 / np.hypot(w, h)
         out["source"] = "35 mm equivalent focal length"
+    else:
+        out["missing"].append("pixel size unknown: no focal-plane resolution in the EXIF and "
+                              "camera %s is not in the camera table (%s)"
+                              % ("'%s'" % camera if camera else "(no Make/Model)", CAMERA_TABLE))
+    if not out["c_mm"]:
+        out["missing"].append("focal length unknown: no FocalLength in the EXIF; enter c_mm "
+                              "(the lens's focal length) by hand")
     return out

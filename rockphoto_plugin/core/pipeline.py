@@ -3,7 +3,6 @@ library → orient from the coded targets → match the uncoded targets →
 observations.csv (+ scalebars.csv) → the engine's bundle adjustment.
 
 Used by ``python -m rockphoto_plugin.cli pipeline`` and the demo."""
-import json
 import os
 
 import numpy as np
@@ -11,7 +10,8 @@ import numpy as np
 from .camera_model import DEFAULT_CALIB
 from .errors import AdjustmentError, InputError
 from .jobs import run_adjust
-from .project_files import read_cameras, read_images, read_table
+from .outputs import json_text, staged_folder, write_file
+from .project_files import _name, _number, read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
 from .targets.matching import match_uncoded, orient_from_coded
 from .targets.photo_targets import background_warning, detect_photo, write_observations
@@ -31,16 +31,17 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
     rows (image, target, col, row, sigma, diameter, kind), per-photo report,
     warnings).  An unreadable photo is reported and skipped; a photo whose
     size differs from its camera's raises InputError naming it."""
-    from .photos import read_photo
+    from .photos import min_photo_side, read_photo
     names, cam_idx, _, paths = read_images(images_csv, cameras)
     base = os.path.dirname(os.path.abspath(images_csv))
-    rows, report, warnings, tilts = [], {}, [], []
+    rows, report, warnings, tilts, unread = [], {}, [], [], []
     for k, name in enumerate(names):
         p = paths[k] or name
         p = p if os.path.isabs(p) else os.path.join(base, p)
         try:
-            photo = read_photo(p, channel)
+            photo = read_photo(p, channel, min_photo_side(max_diameter_px))
         except InputError as exc:
+            unread.append(exc)
             warnings.append("%s (photo '%s' skipped)" % (exc, name))
             report[name] = dict(read=False)
             continue
@@ -57,6 +58,11 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
                             below_size_rule=small,
                             background_tilt=tilt if np.isfinite(tilt) else None)
         _say(feedback, "%s: %d targets (%d coded)" % (name, len(r), report[name]["coded"]))
+    if len(unread) == len(names):
+        if len(names) == 1:
+            raise unread[0]
+        raise InputError("none of the %d photos could be read (first: %s)"
+                         % (len(names), unread[0]), path=images_csv)
     if not rows:
         raise InputError("no target was detected in any photo", path=images_csv)
     w = background_warning(tilts)
@@ -104,15 +110,11 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
 
 def _engine_bars(path):
     """Rows of an engine scalebars.csv as bar dicts."""
-    out = []
-    for line, rec in read_table(path, ["from", "to", "length_m", "sigma_m"]):
-        try:
-            out.append(dict(bar="%s:%d" % (os.path.basename(path), line), from_id=rec["from"],
-                            to_id=rec["to"], length_m=float(rec["length_m"]),
-                            sigma_m=float(rec["sigma_m"])))
-        except ValueError:
-            raise InputError("not a number", path=path, line=line, field="length_m") from None
-    return out
+    return [dict(bar="%s:%d" % (os.path.basename(path), line),
+                 from_id=_name(rec, "from", path, line), to_id=_name(rec, "to", path, line),
+                 length_m=_number(rec, "length_m", path, line, positive=True),
+                 sigma_m=_number(rec, "sigma_m", path, line, positive=True))
+            for line, rec in read_table(path, ["from", "to", "length_m", "sigma_m"])]
 
 
 def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, control=None,
@@ -126,32 +128,38 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     eccentricity of the circular targets (:mod:`.targets.eccentricity`)
     estimated from a first adjustment, and adjusted again.  Returns the
     engine's summary with ``matching``, ``detection`` and ``eccentricity``
-    added."""
+    added.  The output folder is written whole at the end, or not at all
+    (an earlier result in it is kept when the run fails)."""
+    with staged_folder(out_dir, stale=("scalebars.csv",)) as stage:
+        return _pipeline(images, cameras, stage, scalebars, bars_library, control, polarity,
+                         codes, min_diameter_px, max_diameter_px, centre, datum, calib, sigma_px,
+                         sigma_floor_px, tol_px, reject, feedback, channel, eccentricity)
+
+
+def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polarity, codes,
+              min_diameter_px, max_diameter_px, centre, datum, calib, sigma_px, sigma_floor_px,
+              tol_px, reject, feedback, channel, eccentricity):
+    """:func:`run_pipeline` writing into ``out_dir`` file by file."""
     cams = read_cameras(cameras)
+    lib = bars_mod.read_bar_library(bars_library) if bars_library else []
+    engine_bars = _engine_bars(scalebars) if scalebars else []
     names, cam_idx, rows, report, warnings = detect_all(
         images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback,
         channel)
     obs, stats, flagged, w2 = identify(names, cam_idx, cams, rows, tol_px, feedback=feedback)
     warnings += w2
-    os.makedirs(out_dir, exist_ok=True)
     obs_path = os.path.join(out_dir, "observations.csv")
     write_observations(obs_path, obs, sigma_floor_px)
-    bars = []
-    if bars_library:
-        lib = bars_mod.read_bar_library(bars_library)
-        bars = bars_mod.find_bars(lib, [(r[0], r[1]) for r in obs])
-        missing = [b["bar"] for b in lib if b not in bars]
-        if missing:
-            warnings.append("scale bar(s) %s of the library not seen in two photos"
-                            % ", ".join(missing))
-    if scalebars:
-        bars += bars_mod.find_bars(_engine_bars(scalebars), [(r[0], r[1]) for r in obs])
+    bars = bars_mod.find_bars(lib, [(r[0], r[1]) for r in obs])
+    missing = [b["bar"] for b in lib if b not in bars]
+    if missing:
+        warnings.append("scale bar(s) %s of the library not seen in two photos"
+                        % ", ".join(missing))
+    bars += bars_mod.find_bars(engine_bars, [(r[0], r[1]) for r in obs])
     bar_path = None
     if bars:
         bar_path = os.path.join(out_dir, "scalebars.csv")
         bars_mod.write_scalebars(bar_path, bars)
-    elif os.path.exists(os.path.join(out_dir, "scalebars.csv")):
-        os.remove(os.path.join(out_dir, "scalebars.csv"))      # stale file of an earlier run
     stats["scalebars"] = [b.get("bar", "") for b in bars]
     ecc_stats = None
     try:
@@ -171,9 +179,9 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     summary["matching"] = stats
     summary["detection"] = report
     summary["eccentricity"] = ecc_stats
-    with open(os.path.join(out_dir, "matching.json"), "w", encoding="utf-8") as fh:
-        json.dump(dict(matching=stats, detection=report, eccentricity=ecc_stats, flagged=flagged,
-                       warnings=warnings), fh, indent=2, ensure_ascii=False)
+    write_file(os.path.join(out_dir, "matching.json"),
+               json_text(dict(matching=stats, detection=report, eccentricity=ecc_stats,
+                              flagged=flagged, warnings=warnings)))
     summary["flagged"] = flagged
     return summary
 
