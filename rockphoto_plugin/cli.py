@@ -13,6 +13,7 @@ solved.  ``--out`` is checked before any computation.
 import argparse
 import importlib
 import sys
+import warnings
 
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import check_output
@@ -52,6 +53,9 @@ def build_parser():
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
+    # NumPy's overflow/invalid-value notices are not for the user: the engine
+    # checks its results and reports in its own words
+    warnings.simplefilter("ignore", RuntimeWarning)
     try:
         if getattr(args, "out_kind", None):
             check_output(args.out, args.out_kind)

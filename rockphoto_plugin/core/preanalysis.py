@@ -7,12 +7,14 @@ at the true values, scaled by the a-priori sigma0 = 1 (so it is proportional
 to the image sigma and falls as 1/√(number of photos), as the seed found).
 """
 import json
+import math
 import os
 
 import numpy as np
 
 from . import precision as precision_mod
 from .camera_model import DEFAULT_CALIB, Camera, parse_calib
+from .datum import DATUMS
 from .errors import InputError
 from .results_files import _csv_text, point_rows
 from .simulate import look_at, observe
@@ -26,8 +28,12 @@ def read_design(path):
             d = json.load(fh)
     except FileNotFoundError:
         raise InputError("file not found", path=path) from None
+    except UnicodeDecodeError as exc:
+        raise InputError("not UTF-8 text (%s)" % exc.reason, path=path) from None
     except json.JSONDecodeError as exc:
         raise InputError("not valid JSON: %s" % exc.msg, path=path, line=exc.lineno) from None
+    except OSError as exc:
+        raise InputError("cannot read: %s" % exc.strerror, path=path) from None
     if not isinstance(d, dict):
         raise InputError("the design must be a JSON object", path=path)
     for key in ("camera", "targets", "stations"):
@@ -36,7 +42,7 @@ def read_design(path):
     return d
 
 
-def _num(obj, key, path, where, positive=False, default=None):
+def _num(obj, key, path, where, positive=False, default=None, integer=False):
     if key not in obj:
         if default is not None:
             return default
@@ -46,57 +52,132 @@ def _num(obj, key, path, where, positive=False, default=None):
     except (TypeError, ValueError):
         raise InputError("'%s' is not a number (%s)" % (obj[key], where), path=path,
                          field=key) from None
+    if not math.isfinite(v):
+        raise InputError("'%s' is not a finite number (%s)" % (obj[key], where), path=path,
+                         field=key)
     if positive and not v > 0:
         raise InputError("must be positive (%s)" % where, path=path, field=key)
+    if integer and v != int(v):
+        raise InputError("'%s' is not a whole number (%s)" % (obj[key], where), path=path,
+                         field=key)
     return v
+
+
+def _items(d, key, kind, path, where=None):
+    """``d[key]`` checked to be a JSON object (kind dict) or a non-empty list
+    of objects (kind list)."""
+    v = d.get(key)
+    if kind is dict:
+        if not isinstance(v, dict):
+            raise InputError("must be an object {...}", path=path, field=where or key)
+        return v
+    if not isinstance(v, list) or not v:
+        raise InputError("must be a non-empty list [...]", path=path, field=key)
+    for k, item in enumerate(v):
+        if not isinstance(item, dict):
+            raise InputError("%s[%d] must be an object {...}" % (key, k), path=path, field=key)
+    return v
+
+
+def _point(value, path, where, field):
+    """A point [X, Y, Z] of finite numbers."""
+    try:
+        p = np.array(value, float).reshape(3)
+    except (TypeError, ValueError):
+        raise InputError("must be [X, Y, Z] (%s)" % where, path=path, field=field) from None
+    if not np.all(np.isfinite(p)):
+        raise InputError("must be finite numbers (%s)" % where, path=path, field=field)
+    return p
+
+
+def _targets(d, path):
+    """Names and coordinates of the design's targets (``targets`` or
+    ``targets_csv``)."""
+    if "targets_csv" in d:
+        from .project_files import _name, _number, read_table
+        if not isinstance(d["targets_csv"], str):
+            raise InputError("must be a file name", path=path, field="targets_csv")
+        csv_path = os.path.join(os.path.dirname(os.path.abspath(path)), d["targets_csv"])
+        src = [(_name(r, "target", csv_path, line), line,
+                [_number(r, c, csv_path, line) for c in "xyz"])
+               for line, r in read_table(csv_path, ["target", "x", "y", "z"])]
+    else:
+        csv_path, src = path, []
+        for k, t in enumerate(_items(d, "targets", list, path)):
+            where = "targets[%d]" % k
+            src.append((str(t.get("target", "T%d" % (k + 1))), where,
+                        [_num(t, c, path, where) for c in ("X", "Y", "Z")]))
+    first = {}
+    for name, where, _ in src:
+        if name in first:
+            line = where if isinstance(where, int) else None     # a line of targets_csv
+            raise InputError("target '%s' listed twice (first at %s)" % (name, first[name]),
+                             path=csv_path, line=line, field="target")
+        first[name] = where
+    if len(src) < 6:
+        raise InputError("at least 6 targets are needed, found %d" % len(src), path=csv_path,
+                         field="targets")
+    return [n for n, _, _ in src], np.array([p for _, _, p in src], float)
 
 
 def design_network(d, path="design"):
     """Camera, true EO and targets of a design, and the simulated
     (noise-free) network."""
-    cd = d["camera"]
+    cd = _items(d, "camera", dict, path)
     params = np.zeros(10)
     params[0] = _num(cd, "c_mm", path, "camera", positive=True)
-    cam = Camera(str(cd.get("name", "design")), int(_num(cd, "width_px", path, "camera", True)),
-                 int(_num(cd, "height_px", path, "camera", True)),
+    cam = Camera(str(cd.get("name", "design")),
+                 int(_num(cd, "width_px", path, "camera", True, integer=True)),
+                 int(_num(cd, "height_px", path, "camera", True, integer=True)),
                  _num(cd, "pixel_size_mm", path, "camera", True), params)
-    if "targets_csv" in d:
-        from .project_files import read_table
-        csv_path = os.path.join(os.path.dirname(os.path.abspath(path)), d["targets_csv"])
-        rows = read_table(csv_path, ["target", "x", "y", "z"])
-        names = [r["target"] for _, r in rows]
-        pts = np.array([[float(r[c]) for c in "xyz"] for _, r in rows])
-    else:
-        names, pts = [], []
-        for k, t in enumerate(d["targets"]):
-            where = "targets[%d]" % k
-            names.append(str(t.get("target", "T%d" % (k + 1))))
-            pts.append([_num(t, c, path, where) for c in ("X", "Y", "Z")])
-        pts = np.array(pts, float)
-    if len(pts) < 6:
-        raise InputError("at least 6 targets are needed", path=path, field="targets")
+    names, pts = _targets(d, path)
     eo, inames = [], []
-    for k, s in enumerate(d["stations"]):
+    for k, s in enumerate(_items(d, "stations", list, path)):
         where = "stations[%d]" % k
-        centre = [_num(s, c, path, where) for c in ("X", "Y", "Z")]
-        aim = s.get("aim", list(pts.mean(axis=0)))
-        for r in s.get("rolls_deg", [0.0]):
-            eo.append(look_at(centre, aim, roll=np.radians(float(r))))
-            inames.append("S%d_%d" % (k + 1, int(r)))
+        centre = np.array([_num(s, c, path, where) for c in ("X", "Y", "Z")])
+        aim = _point(s.get("aim", pts.mean(axis=0)), path, where, "aim")
+        if np.linalg.norm(aim - centre) < 1e-9 * max(1.0, np.abs(centre).max()):
+            raise InputError("%s aims at its own position (no viewing direction)" % where,
+                             path=path, field="aim")
+        rolls = s.get("rolls_deg", [0.0])
+        if not isinstance(rolls, list) or not rolls:
+            raise InputError("must be a non-empty list of angles (%s)" % where, path=path,
+                             field="rolls_deg")
+        for j in range(len(rolls)):
+            r = _num({"rolls_deg": rolls[j]}, "rolls_deg", path, "%s, roll %d" % (where, j + 1))
+            eo.append(look_at(centre, aim, roll=np.radians(r)))
+            if abs(np.cos(eo[-1][4])) < 1e-6:
+                raise InputError("%s looks straight along the Y axis: the angles omega, phi, "
+                                 "kappa are undefined there (phi = ±90°); aim it slightly "
+                                 "off the vertical" % where, path=path, field="aim")
+            inames.append("S%d_%g" % (k + 1, r))
     eo = np.array(eo)
     sigma_px = _num(d, "sigma_px", path, "design", positive=True, default=0.1)
     net, used = observe([cam], np.zeros(len(eo), int), eo, pts, sigma_px,
                         np.random.default_rng(0), image_names=inames, target_names=names)
+    if net.n_targets < 6:
+        raise InputError("only %d target(s) fall inside two photos or more (at least 6 are "
+                         "needed): check the stations' positions and aims against the targets"
+                         % net.n_targets, path=path, field="stations")
     net.obs_px = _noise_free(cam, eo, pts, net, used)
     net.scalebars = []
-    for k, b in enumerate(d.get("scalebars", [])):
+    bars = d.get("scalebars", [])
+    if not isinstance(bars, list):
+        raise InputError("must be a list [...]", path=path, field="scalebars")
+    for k, b in enumerate(bars):
+        where = "scalebars[%d]" % k
+        if not isinstance(b, dict):
+            raise InputError("%s must be an object {...}" % where, path=path, field="scalebars")
         try:
             a, c = net.target_names.index(b["from"]), net.target_names.index(b["to"])
         except (KeyError, ValueError):
-            raise InputError("scale bar %d: unknown or unseen target" % k, path=path,
-                             field="scalebars") from None
+            raise InputError("%s: unknown target, or one not seen in two photos" % where,
+                             path=path, field="scalebars") from None
+        if a == c:
+            raise InputError("%s: a scale bar needs two different targets" % where,
+                             path=path, field="scalebars")
         length = float(np.linalg.norm(pts[used[a]] - pts[used[c]]))
-        net.scalebars.append(ScaleBar(a, c, length, _num(b, "sigma_m", path, "scalebars", True)))
+        net.scalebars.append(ScaleBar(a, c, length, _num(b, "sigma_m", path, where, True)))
     return net, eo, pts[used], used, names
 
 
@@ -116,11 +197,20 @@ def predict(net, eo, points, calib=DEFAULT_CALIB, datum="inner-points"):
 
 
 def plan_from_design(d, path="design"):
-    net, eo, pts, used, names = design_network(d, path)
     calib = d.get("calib", DEFAULT_CALIB)
+    try:
+        parse_calib(calib if isinstance(calib, str) else None)
+    except ValueError as exc:
+        raise InputError(str(exc), path=path, field="calib") from None
+    if not isinstance(calib, str):
+        raise InputError("must be a text such as \"c,xp,yp,k1,k2\"", path=path, field="calib")
     datum = d.get("datum", "inner-points")
+    if datum not in DATUMS:
+        raise InputError("unknown datum %r (inner-points or inner-all)" % (datum,), path=path,
+                         field="datum")
     if datum == "control":
         raise InputError("pre-analysis supports the inner datums only", path=path, field="datum")
+    net, eo, pts, used, names = design_network(d, path)
     b, sol, pr = predict(net, eo, pts, calib, datum)
     rows, covs = point_rows(net.target_names, pts, pr.point_cov, np.ones(len(pts), bool))
     rays = np.bincount(net.obs_target, minlength=net.n_targets)

@@ -20,6 +20,8 @@ def look_at(centre, target, up=(0.0, 1.0, 0.0), roll=0.0):
     zc = centre - np.asarray(target, float)
     zc /= np.linalg.norm(zc)
     xc = np.cross(np.asarray(up, float), zc)
+    if np.linalg.norm(xc) < 1e-9:       # looking along ``up`` (a vertical photo): top to -Z
+        xc = np.cross((0.0, 0.0, -1.0), zc)
     xc /= np.linalg.norm(xc)
     yc = np.cross(zc, xc)
     m = np.stack([xc, yc, zc])          # rows: camera axes in object space
