@@ -45,8 +45,9 @@ def _read_ts(path):
     return out
 
 
-def _read_pairs(path, known):
-    """Pairs (a, b, TS distance or None) of targets in ``known``."""
+def _read_pairs(path, known, ts_xyz):
+    """Pairs (a, b, TS distance or None) of targets in ``known``; a pair
+    without a distance needs both targets in ``ts_xyz``."""
     out = []
     for line, rec in read_table(path, ["a", "b"], ["distance_m"]):
         a, b = _name(rec, "a", path, line), _name(rec, "b", path, line)
@@ -60,6 +61,9 @@ def _read_pairs(path, known):
         d = None
         if rec.get("distance_m"):
             d = _number(rec, "distance_m", path, line, positive=True)
+        elif a not in ts_xyz or b not in ts_xyz:
+            raise InputError("no distance, and no total-station coordinates (--ts) of both "
+                             "targets", path=path, line=line, field="distance_m")
         out.append((a, b, d))
     if not out:
         raise InputError("no pair listed", path=path)
@@ -80,12 +84,17 @@ def run(args):
                 covs[t] = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
     photo = {t: (x, covs[t]) for t, x in zip(names, xyz)}
     tsx = _read_ts(args.ts) if args.ts else {}
-    pairs = _read_pairs(args.pairs, photo) if args.pairs else None
+    common = [t for t in tsx if t in photo]
+    if args.ts and len(common) < 2:
+        raise InputError("only %d of its targets are in the photogrammetric points %s (at least "
+                         "2 are needed)" % (len(common), args.points), path=args.ts,
+                         field="target")
+    pairs = _read_pairs(args.pairs, photo, tsx) if args.pairs else None
     rows, summary = ts.compare_distances(photo, tsx, pairs, args.ts_sigma_mm, args.ts_ppm,
                                          args.k)
     files = {"distances.csv": analysis.csv_text(list(rows[0]), rows)}
     result = {"distances": summary}
-    if len([t for t in photo if t in tsx]) >= 3:
+    if len(common) >= 3:
         T, res, rms = ts.similarity_to_ts(photo, tsx)
         files["residuals.csv"] = analysis.csv_text(list(res[0]), res)
         result["similarity"] = {"transformation": T.to_dict(), "rms_mm": rms,

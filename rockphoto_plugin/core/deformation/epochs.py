@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.project_files import _name, _number, read_table
 
 POINT_FIELDS = ["target", "X", "Y", "Z", "sX", "sY", "sZ"]
 COV_FIELDS = ["target", "cXX", "cXY", "cXZ", "cYY", "cYZ", "cZZ"]
@@ -88,47 +89,19 @@ def format_time(t):
 
 
 def _read_table(path, fields):
+    """{target: (line, [numbers of fields[1:]])} and the targets in order, of
+    a points.csv / points_cov.csv (the columns matched without case)."""
     if not os.path.isfile(path):
         raise InputError("file missing", path=path)
-    rows = {}
-    order = []
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        reader = csv.reader(fh)
-        try:
-            header = [h.strip() for h in next(reader)]
-        except StopIteration:
-            raise InputError("empty file", path=path)
-        missing = [f for f in fields if f not in header]
-        if missing:
-            raise InputError("header lacks column(s) %s" % ",".join(missing),
-                             path=path, line=1, field=missing[0])
-        col = {f: header.index(f) for f in fields}
-        for lineno, rec in enumerate(reader, start=2):
-            if not rec or all(not c.strip() for c in rec):
-                continue
-            if len(rec) < len(header):
-                raise InputError("expected %d columns, found %d" % (len(header), len(rec)),
-                                 path=path, line=lineno)
-            name = rec[col["target"]].strip()
-            if not name:
-                raise InputError("empty target name", path=path, line=lineno, field="target")
-            if name in rows:
-                raise InputError("duplicate target %r (first on line %d)"
-                                 % (name, rows[name][0]), path=path, line=lineno,
-                                 field="target")
-            vals = []
-            for f in fields[1:]:
-                try:
-                    v = float(rec[col[f]])
-                except ValueError:
-                    raise InputError("not a number: %r" % rec[col[f]], path=path,
-                                     line=lineno, field=f)
-                if not math.isfinite(v):
-                    raise InputError("not finite: %r" % rec[col[f]], path=path,
-                                     line=lineno, field=f)
-                vals.append(v)
-            rows[name] = (lineno, vals)
-            order.append(name)
+    rows, order = {}, []
+    for lineno, rec in read_table(path, [f.lower() for f in fields]):
+        name = _name(rec, "target", path, lineno)
+        if name in rows:
+            raise InputError("duplicate target %r (first on line %d)"
+                             % (name, rows[name][0]), path=path, line=lineno,
+                             field="target")
+        rows[name] = (lineno, [_number(rec, f.lower(), path, lineno) for f in fields[1:]])
+        order.append(name)
     if not order:
         raise InputError("no targets", path=path)
     return order, rows

@@ -48,6 +48,9 @@ def compare_distances(photo, ts_xyz=None, pairs=None, sigma_mm=3.0, ppm=3.0, k=3
         xb, cb = photo[b]
         vec = np.asarray(xb) - np.asarray(xa)
         dph = float(np.linalg.norm(vec))
+        if not dph > 0:
+            raise InputError("targets %s and %s have the same photogrammetric coordinates"
+                             % (a, b), field="target")
         u = vec / dph
         s_ph = float(np.sqrt(u @ (ca + cb) @ u))
         s_ts = ts_sigma(dts, sigma_mm, ppm)
