@@ -1,12 +1,12 @@
 """``forecast``: failure time by the inverse-velocity method (Fukuzono 1985)."""
-import csv
-import os
+import datetime as _dt
+import math
 
+from rockphoto_plugin.commands.options import at_least, probability
 from rockphoto_plugin.core.deformation import analysis, forecast as fc
 from rockphoto_plugin.core.deformation.epochs import format_time, parse_time
 from rockphoto_plugin.core.errors import InputError
-import datetime as _dt
-import math
+from rockphoto_plugin.core.project_files import _name, _number, read_table
 
 
 def add_parser(subparsers):
@@ -16,52 +16,46 @@ def add_parser(subparsers):
                     "interval; refuses with a reason when the series is not accelerating.")
     p.add_argument("--series", required=True, metavar="FILE",
                    help="CSV time,displacement_m (time ISO 8601 or days)")
-    p.add_argument("--smooth", type=int, default=2, help="velocity over this many intervals")
-    p.add_argument("--min-points", type=int, default=4)
-    p.add_argument("--level", type=float, default=0.90, help="prediction interval level")
-    p.add_argument("--bootstrap", type=int, default=1000)
+    p.add_argument("--smooth", type=at_least(1), default=2,
+                   help="velocity over this many intervals")
+    p.add_argument("--min-points", type=at_least(3), default=4,
+                   help="least velocities in the accelerating phase (default 4)")
+    p.add_argument("--level", type=probability, default=0.90,
+                   help="prediction interval level")
+    p.add_argument("--bootstrap", type=at_least(10), default=1000)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", required=True, metavar="FILE")
     p.set_defaults(func=run, out_kind="file")
     return p
 
 
+def _is_number(text):
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
 def read_series(path):
-    if not os.path.isfile(path):
-        raise InputError("file missing", path=path)
+    """(times in days, displacements, first time or None) of a series CSV
+    with times in days or ISO 8601 (one form throughout), strictly
+    increasing."""
     times, disp, iso = [], [], None
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        r = csv.reader(fh)
-        header = [h.strip() for h in next(r, [])]
-        for f in ("time", "displacement_m"):
-            if f not in header:
-                raise InputError("header lacks column %s" % f, path=path, line=1, field=f)
-        it, idp = header.index("time"), header.index("displacement_m")
-        for line, rec in enumerate(r, start=2):
-            if not rec or not "".join(rec).strip():
-                continue
-            ts = rec[it].strip()
-            try:
-                t = float(ts)
-                is_iso = False
-            except ValueError:
-                t = parse_time(ts, path=path, field_name="time")
-                is_iso = True
-            if iso is None:
-                iso = is_iso
-            elif iso != is_iso:
-                raise InputError("mixed time formats (ISO and days)", path=path, line=line,
-                                 field="time")
-            try:
-                d = float(rec[idp])
-            except ValueError:
-                raise InputError("not a number: %r" % rec[idp], path=path, line=line,
-                                 field="displacement_m")
-            if times and t <= times[-1]:
-                raise InputError("times out of order or repeated", path=path, line=line,
-                                 field="time")
-            times.append(t)
-            disp.append(d)
+    for line, rec in read_table(path, ["time", "displacement_m"]):
+        text = _name(rec, "time", path, line)
+        is_iso = not _is_number(text)
+        t = parse_time(text, path, "time", line) if is_iso else _number(rec, "time", path, line)
+        if iso is None:
+            iso = is_iso
+        elif iso != is_iso:
+            raise InputError("mixed time formats (ISO and days)", path=path, line=line,
+                             field="time")
+        if times and t <= times[-1]:
+            raise InputError("times out of order or repeated", path=path, line=line,
+                             field="time")
+        times.append(t)
+        disp.append(_number(rec, "displacement_m", path, line))
     if not times:
         raise InputError("no data rows", path=path)
     if iso:
@@ -86,6 +80,11 @@ def _conv(v, t0):
 
 def run(args):
     days, disp, t0 = read_series(args.series)
+    if len(days) < args.min_points + args.smooth:
+        raise InputError("%d epoch(s): a forecast needs at least %d (--min-points %d velocities, "
+                         "each over --smooth %d intervals)" % (
+                             len(days), args.min_points + args.smooth, args.min_points,
+                             args.smooth), path=args.series)
     kw = dict(smooth=args.smooth, min_points=args.min_points, level=args.level,
               n_boot=args.bootstrap, seed=args.seed)
     res = fc.forecast(days, disp, **kw)

@@ -31,12 +31,15 @@ def non_negative(text):
     return value
 
 
-def positive_int(text):
-    """An integer >= 1."""
-    value = _number(text, int)
-    if value < 1:
-        raise argparse.ArgumentTypeError("must be 1 or more, not %s" % text)
-    return value
+def at_least(least):
+    """The type of an integer option >= ``least``."""
+    def integer(text):
+        value = _number(text, int)
+        if value < least:
+            raise argparse.ArgumentTypeError("must be %d or more, not %s" % (least, text))
+        return value
+    integer.__name__ = "integer >= %d" % least
+    return integer
 
 
 def probability(text):

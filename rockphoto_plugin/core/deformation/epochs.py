@@ -64,13 +64,13 @@ class Epoch:
                      dict(self.summary))
 
 
-def parse_time(text, path=None, field_name="epoch"):
+def parse_time(text, path=None, field_name="epoch", line=None):
     """ISO 8601 -> naive UTC datetime; None/'' -> None."""
     if text is None or (isinstance(text, str) and not text.strip()):
         return None
     if not isinstance(text, str):
         raise InputError("expected an ISO 8601 date string, got %r" % (text,),
-                         path=path, field=field_name)
+                         path=path, line=line, field=field_name)
     s = text.strip()
     if s.endswith("Z") or s.endswith("z"):
         s = s[:-1] + "+00:00"
@@ -78,7 +78,7 @@ def parse_time(text, path=None, field_name="epoch"):
         t = _dt.datetime.fromisoformat(s)
     except ValueError:
         raise InputError("not an ISO 8601 date/time: %r" % text,
-                         path=path, field=field_name)
+                         path=path, line=line, field=field_name)
     if t.tzinfo is not None:
         t = t.astimezone(_dt.timezone.utc).replace(tzinfo=None)
     return t
