@@ -25,6 +25,7 @@ COMMAND_MODULES = [
     "compare",
     "forecast",
     "tscheck",
+    "camera",
     "detect",
     "sheet",
     "pipeline",

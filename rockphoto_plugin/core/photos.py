@@ -5,7 +5,6 @@ resolution or the camera table in ``resources/camera_table.csv``).
 
 A truncated JPEG or PNG (an interrupted copy) is refused: OpenCV would
 decode a JPEG's missing part as flat grey without a word."""
-import csv
 import math
 import os
 import re
@@ -16,6 +15,7 @@ import cv2
 import numpy as np
 
 from .errors import InputError
+from .project_files import _name, _number, read_table
 
 IMAGE_EXTENSIONS = (".jpg", ".jpeg", ".tif", ".tiff", ".png")
 # Which band of a colour photo is measured.  Lateral chromatic aberration
@@ -204,17 +204,13 @@ def _norm(text):
 
 
 def load_camera_table(path=CAMERA_TABLE):
-    """{(make, model) normalised: (sensor_width_mm, sensor_height_mm)}."""
+    """{(make, model) normalised: (sensor_width_mm, sensor_height_mm)}; a bad
+    row is an InputError naming its line."""
     table = {}
-    if not os.path.exists(path):
-        return table
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        for rec in csv.DictReader(r for r in fh if not r.startswith("#")):
-            try:
-                table[(_norm(rec["make"]), _norm(rec["model"]))] = (
-                    float(rec["sensor_width_mm"]), float(rec["sensor_height_mm"]))
-            except (KeyError, TypeError, ValueError):
-                continue
+    cols = ["make", "model", "sensor_width_mm", "sensor_height_mm"]
+    for line, rec in read_table(path, cols):
+        table[(_norm(_name(rec, "make", path, line)), _norm(_name(rec, "model", path, line)))] = \
+            tuple(_number(rec, c, path, line, positive=True) for c in cols[2:])
     return table
 
 
@@ -242,8 +238,10 @@ def propose_camera(photo, table=None):
     (a list of one-line reasons)."""
     ex = photo.exif
     h, w = photo.gray.shape
-    camera = " ".join(str(v) for v in (ex.get("Make"), ex.get("Model")) if v) or \
-        ex.get("UniqueCameraModel") or None
+    make, model = str(ex.get("Make", "")).strip(), str(ex.get("Model", "")).strip()
+    if make and model.lower().startswith(make.split(" ")[0].lower()):
+        make = ""                                  # 'NIKON CORPORATION', 'NIKON D800'
+    camera = " ".join(v for v in (make, model) if v) or ex.get("UniqueCameraModel") or None
     out = dict(width_px=w, height_px=h, c_mm=ex.get("FocalLength") or None,
                pixel_size_mm=None, source=None, camera=camera, missing=[])
     unit = {2: 25.4, 3: 10.0, 4: 1.0}.get(ex.get("FocalPlaneResolutionUnit", 2), 25.4)
