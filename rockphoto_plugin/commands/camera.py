@@ -53,7 +53,7 @@ def run(args):
     photos = image_list(args.images)
     named = _camera_names(args.images)
     if args.images_out:
-        check_output(args.images_out, "file")
+        check_output(args.images_out, "file", "--images-out")
     cameras, first, incomplete, of_photo = {}, {}, 0, []
     for name, path in photos:
         prop = propose_camera(read_photo(path), table)

@@ -1,10 +1,12 @@
 """``compare``: deformation between adjust output folders (issue 4)."""
-import csv
-import os
+import math
 
+from rockphoto_plugin.commands.options import finite, non_negative, positive, probability
 from rockphoto_plugin.core.deformation import analysis, rules
 from rockphoto_plugin.core.deformation.epochs import read_epoch
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import check_output
+from rockphoto_plugin.core.project_files import _name, _number, read_table
 
 
 def add_parser(subparsers):
@@ -20,8 +22,8 @@ def add_parser(subparsers):
     p.add_argument("--rules", metavar="FILE", help="rule JSON (default: seed Table 5.1.2)")
     p.add_argument("--write-default-rules", metavar="FILE",
                    help="write the default rule file for editing, then continue")
-    p.add_argument("--alpha", type=float, default=0.05, help="significance level")
-    p.add_argument("--power", type=float, default=0.80, help="power for the MDD")
+    p.add_argument("--alpha", type=probability, default=0.05, help="significance level")
+    p.add_argument("--power", type=probability, default=0.80, help="power for the MDD")
     p.add_argument("--test", choices=["F", "chi2"], default="F",
                    help="a-posteriori F (default) or a-priori chi^2")
     p.add_argument("--familywise", choices=["holm", "bonferroni", "none"], default="holm",
@@ -29,17 +31,17 @@ def add_parser(subparsers):
                         "(default) or bonferroni keep the chance of any false alarm on a "
                         "stable slope <= alpha; none tests each target at alpha")
     p.add_argument("--transform", choices=["auto", "rigid", "similarity"], default="auto")
-    p.add_argument("--north-azimuth", type=float, default=0.0,
+    p.add_argument("--north-azimuth", type=finite, default=0.0,
                    help="true azimuth of -Z (into the face), deg; trends become compass "
                         "azimuths")
-    p.add_argument("--min-angle", type=float, default=15.0,
+    p.add_argument("--min-angle", type=non_negative, default=15.0,
                    help="strain: exclude triangles with a smaller angle (deg)")
-    p.add_argument("--max-edge", type=float, default=None,
+    p.add_argument("--max-edge", type=positive, default=None,
                    help="strain: exclude triangles with a longer edge (m)")
     p.add_argument("--lines", metavar="T1-T2,T3-T4", help="line strain between pairs")
     p.add_argument("--joints", metavar="FILE",
                    help="joint sets CSV name,dip,dip_direction for kinematic hints")
-    p.add_argument("--friction", type=float, default=30.0, help="friction angle (deg)")
+    p.add_argument("--friction", type=non_negative, default=30.0, help="friction angle (deg)")
     p.add_argument("--slope", metavar="DIP,DIPDIR",
                    help="face orientation (default: fitted plane of the targets)")
     p.add_argument("--out", required=True, metavar="DIR")
@@ -48,27 +50,30 @@ def add_parser(subparsers):
 
 
 def _read_joints(path):
-    if not os.path.isfile(path):
-        raise InputError("file missing", path=path)
-    out = {}
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        r = csv.DictReader(fh)
-        for f in ("name", "dip", "dip_direction"):
-            if f not in (r.fieldnames or []):
-                raise InputError("header lacks column %s" % f, path=path, line=1, field=f)
-        for line, row in enumerate(r, start=2):
-            try:
-                dip, dd = float(row["dip"]), float(row["dip_direction"])
-            except ValueError:
-                raise InputError("dip/dip_direction not a number", path=path, line=line)
-            if not 0 <= dip <= 90:
-                raise InputError("dip must be 0..90", path=path, line=line, field="dip")
-            out[row["name"]] = (dip, dd % 360.0)
+    """{joint set: (dip, dip direction)} in degrees."""
+    out, first = {}, {}
+    for line, rec in read_table(path, ["name", "dip", "dip_direction"]):
+        name = _name(rec, "name", path, line)
+        if name in out:
+            raise InputError("joint set '%s' listed twice (first on line %d)" % (name, first[name]),
+                             path=path, line=line, field="name")
+        dip = _number(rec, "dip", path, line)
+        if not 0 <= dip <= 90:
+            raise InputError("dip must be 0..90, got %g" % dip, path=path, line=line, field="dip")
+        out[name], first[name] = (dip, _number(rec, "dip_direction", path, line) % 360.0), line
+    if not out:
+        raise InputError("no joint set listed", path=path)
     return out
 
 
 def run(args):
+    if args.min_angle > 60:
+        raise InputError("the smallest angle of a triangle is at most 60°, so %g leaves no "
+                         "triangle" % args.min_angle, field="--min-angle")
+    if args.friction >= 90:
+        raise InputError("a friction angle is below 90°", field="--friction")
     if args.write_default_rules:
+        check_output(args.write_default_rules, "file", "--write-default-rules")
         analysis.write_json(args.write_default_rules, rules.default_rules())
     ruleset = rules.load_rules(args.rules)
     ref = read_epoch(args.reference)
@@ -83,14 +88,19 @@ def run(args):
             if len(parts) != 2 or not all(parts):
                 raise InputError("line pairs are given as A-B,C-D (got %r)" % item,
                                  field="lines")
+            if parts[0] == parts[1]:
+                raise InputError("line %s needs two different targets" % item.strip(),
+                                 field="lines")
             lines.append(tuple(parts))
     slope = None
     if args.slope:
         try:
             slope = tuple(float(v) for v in args.slope.split(","))
-            assert len(slope) == 2
-        except (ValueError, AssertionError):
-            raise InputError("--slope is DIP,DIPDIR in degrees", field="slope")
+        except ValueError:
+            slope = ()
+        if len(slope) != 2 or not all(map(math.isfinite, slope)) or not 0 <= slope[0] <= 90:
+            raise InputError("--slope is DIP,DIPDIR in degrees, dip 0..90 (got %r)" % args.slope,
+                             field="slope")
     joints = _read_joints(args.joints) if args.joints else None
     res = analysis.compare(ref, eps, stable, ruleset, args.alpha, args.test, args.power,
                            args.transform, args.north_azimuth, args.min_angle,

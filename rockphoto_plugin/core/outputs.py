@@ -19,25 +19,25 @@ import numpy as np
 from .errors import InputError
 
 
-def check_output(path, kind="folder"):
-    """Fail before any computation when ``path`` (``kind`` folder or file)
-    cannot be written: a file where a folder is wanted or the reverse, a
-    file in place of a parent folder, or no permission to write in the
-    nearest existing folder."""
+def check_output(path, kind="folder", option="--out"):
+    """Fail before any computation when ``path`` (``kind`` folder or file,
+    given by ``option``) cannot be written: a file where a folder is wanted
+    or the reverse, a file in place of a parent folder, or no permission to
+    write in the nearest existing folder."""
     target = os.path.abspath(path)
     if kind == "folder" and os.path.exists(target) and not os.path.isdir(target):
-        raise InputError("is a file, not a folder", path=path, field="--out")
+        raise InputError("is a file, not a folder", path=path, field=option)
     if kind == "file" and os.path.isdir(target):
-        raise InputError("is a folder, not a file", path=path, field="--out")
+        raise InputError("is a folder, not a file", path=path, field=option)
     folder = target if kind == "folder" else os.path.dirname(target)
     while not os.path.exists(folder):
         folder = os.path.dirname(folder)
     if not os.path.isdir(folder):
         raise InputError("'%s' is a file, so no folder can be made under it" % folder,
-                         path=path, field="--out")
+                         path=path, field=option)
     if not os.access(folder, os.W_OK | os.X_OK):
         raise InputError("no permission to write in the folder '%s'" % folder, path=path,
-                         field="--out")
+                         field=option)
 
 
 def _mkstemp(path):

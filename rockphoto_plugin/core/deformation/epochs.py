@@ -147,6 +147,8 @@ def read_epoch(folder, label=None):
             summary = json.load(fh)
     except ValueError as exc:
         raise InputError("invalid JSON: %s" % exc, path=p_sum)
+    if not isinstance(summary, dict):
+        raise InputError("not the summary of an adjust output (a JSON object)", path=p_sum)
     sigma0 = summary.get("sigma0")
     if not isinstance(sigma0, (int, float)) or not sigma0 > 0:
         raise InputError("sigma0 must be a positive number, got %r" % (sigma0,),
