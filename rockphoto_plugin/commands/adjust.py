@@ -1,6 +1,7 @@
 """``adjust``: self-calibrating bundle adjustment of one survey."""
 import sys
 
+from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
 from rockphoto_plugin.core.errors import AdjustmentError
@@ -21,11 +22,11 @@ def add_parser(sub):
     p.add_argument("--calib", default=DEFAULT_CALIB,
                    help="free interior parameters, e.g. c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for "
                         "affinity; name=sigma weights one; 'none' for a calibrated camera)")
-    p.add_argument("--sigma-px", type=float, default=0.1,
+    p.add_argument("--sigma-px", type=positive, default=0.1,
                    help="a-priori image sigma where observations give none (default 0.1)")
     p.add_argument("--no-reject", action="store_true",
                    help="report blunders but do not reject them")
-    p.add_argument("--critical-value", type=float, default=4.0,
+    p.add_argument("--critical-value", type=positive, default=4.0,
                    help="data-snooping critical value of the normalised residual (default 4)")
     p.add_argument("--out", required=True, help="output folder")
     p.set_defaults(func=run, out_kind="folder")

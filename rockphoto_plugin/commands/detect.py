@@ -34,11 +34,23 @@ def detection_codes(args):
     if args.max_diameter_px <= args.min_diameter_px:
         raise InputError("must be larger than --min-diameter-px (%g)" % args.min_diameter_px,
                          field="--max-diameter-px")
-    codes = [c.strip().lower() for c in args.codes.split(",") if c.strip()]
-    codes = [c for c in codes if c != "none"]
-    for c in codes:
-        if c not in ("ring12", "ring14") and not c.startswith("aruco"):
-            raise InputError("unknown code family '%s' (ring12, ring14, aruco)" % c,
+    from rockphoto_plugin.core.targets import aruco
+    codes = []
+    for c in (c.strip() for c in args.codes.split(",")):
+        family, sep, dictionary = c.partition(":")
+        family = family.lower()
+        if family in ("", "none"):
+            continue
+        if family == "aruco":
+            try:
+                aruco._dictionary(dictionary.upper() or "DICT_4X4_50")
+            except ValueError as exc:
+                raise InputError(str(exc), field="--codes") from None
+            codes.append(family + sep + dictionary.upper())
+        elif family in ("ring12", "ring14") and not sep:
+            codes.append(family)
+        else:
+            raise InputError("unknown code family '%s' (ring12, ring14, aruco[:DICT_4X4_50])" % c,
                              field="--codes")
     return tuple(codes)
 
@@ -66,6 +78,11 @@ def run(args):
         raise InputError("--min-contrast is a fraction of the full scale, 0 to 1, not %g"
                          % args.min_contrast, field="--min-contrast")
     images = image_list(args.images)
+    seen = set()
+    for name, _ in images:
+        if name in seen:
+            raise InputError("image '%s' listed twice" % name, path=args.images, field="image")
+        seen.add(name)
     out_rows, failed, tilts = [], [], []
     for name, path in images:
         try:

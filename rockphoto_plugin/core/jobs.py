@@ -1,5 +1,7 @@
 """File-level jobs shared by the command line and the Processing
 algorithms: read the input files, run the engine, write the output folder."""
+import math
+
 from .adjustment import adjust
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .errors import InputError
@@ -9,16 +11,21 @@ from .outputs import json_text, write_folder
 from .results_files import adjustment_files
 
 
-def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
-               datum=None, calib=DEFAULT_CALIB, sigma_px=0.1, feedback=None, reject=True,
-               critical_value=4.0):
-    """``adjust``: returns the summary (the content of summary.json)."""
+def check_options(calib=DEFAULT_CALIB, sigma_px=0.1):
+    """InputError naming ``--calib`` or ``--sigma-px`` when it is bad."""
     try:
         parse_calib(calib)
     except ValueError as exc:
         raise InputError(str(exc), field="--calib") from None
-    if not sigma_px > 0:
-        raise InputError("must be positive", field="--sigma-px")
+    if not (sigma_px > 0 and math.isfinite(sigma_px)):
+        raise InputError("must be a positive number", field="--sigma-px")
+
+
+def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
+               datum=None, calib=DEFAULT_CALIB, sigma_px=0.1, feedback=None, reject=True,
+               critical_value=4.0):
+    """``adjust``: returns the summary (the content of summary.json)."""
+    check_options(calib, sigma_px)
     net = read_network(cameras, images, observations, scalebars, control, sigma_px)
     result = adjust(net, datum=datum, calib=calib, reject=reject,
                     critical_value=critical_value, feedback=feedback)

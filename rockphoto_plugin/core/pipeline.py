@@ -9,7 +9,7 @@ import numpy as np
 
 from .camera_model import DEFAULT_CALIB
 from .errors import AdjustmentError, InputError
-from .jobs import run_adjust
+from .jobs import check_options, run_adjust
 from .outputs import json_text, staged_folder, write_file
 from .project_files import _name, _number, read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
@@ -130,6 +130,7 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     engine's summary with ``matching``, ``detection`` and ``eccentricity``
     added.  The output folder is written whole at the end, or not at all
     (an earlier result in it is kept when the run fails)."""
+    check_options(calib, sigma_px)
     with staged_folder(out_dir, stale=("scalebars.csv",)) as stage:
         return _pipeline(images, cameras, stage, scalebars, bars_library, control, polarity,
                          codes, min_diameter_px, max_diameter_px, centre, datum, calib, sigma_px,
@@ -142,6 +143,8 @@ def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polari
     """:func:`run_pipeline` writing into ``out_dir`` file by file."""
     cams = read_cameras(cameras)
     lib = bars_mod.read_bar_library(bars_library) if bars_library else []
+    if bars_library and not lib:
+        raise InputError("no bar listed", path=bars_library)
     engine_bars = _engine_bars(scalebars) if scalebars else []
     names, cam_idx, rows, report, warnings = detect_all(
         images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback,
