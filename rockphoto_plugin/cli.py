@@ -56,7 +56,12 @@ def main(argv=None):
     args = parser.parse_args(argv)
     # NumPy's overflow/invalid-value notices are not for the user: the engine
     # checks its results and reports in its own words
-    warnings.simplefilter("ignore", RuntimeWarning)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _run(args)
+
+
+def _run(args):
     try:
         if getattr(args, "out_kind", None):
             check_output(args.out, args.out_kind)

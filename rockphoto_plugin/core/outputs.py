@@ -35,9 +35,12 @@ def check_output(path, kind="folder", option="--out"):
     if not os.path.isdir(folder):
         raise InputError("'%s' is a file, so no folder can be made under it" % folder,
                          path=path, field=option)
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise InputError("no permission to write in the folder '%s'" % folder, path=path,
-                         field=option)
+    try:                             # (a trial file: also right for root and read-only mounts)
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as exc:
+        raise InputError("cannot write in the folder '%s' (%s)" % (folder, exc.strerror),
+                         path=path, field=option) from None
 
 
 def _mkstemp(path):
