@@ -206,7 +206,7 @@ def test_tscheck_writes_report(rockphoto_provider, tmp_path):
     with pytest.raises(QgsProcessingException, match="total-station"):
         run_algorithm("rockphoto:tscheck", {"POINTS": points, "OUTPUT": str(out_dir)})
     ts.write_text("target,X,Y\nT01,1,2\n", encoding="utf-8")
-    with pytest.raises(QgsProcessingException, match="ts.csv:1: field 'Z'"):
+    with pytest.raises(QgsProcessingException, match="ts.csv:1: field 'z'"):
         run_algorithm("rockphoto:tscheck", {"POINTS": points, "TS": str(ts),
                                             "OUTPUT": str(out_dir)})
 
@@ -276,8 +276,13 @@ def test_detect_writes_observations(rockphoto_provider, tmp_path):
     with pytest.raises(QgsProcessingException, match="ring99"):
         run_algorithm("rockphoto:detect", {"IMAGES": str(images), "CODES": "ring99",
                                            "OUTPUT": str(out)})
+    # the only photo, unreadable: the error names it
     images.write_text("image,camera,path\nbad,c,photos/broken.jpg\n", encoding="utf-8")
-    with pytest.raises(QgsProcessingException, match="images.csv"):
+    with pytest.raises(QgsProcessingException, match="broken.jpg: cannot read the photo"):
+        run_algorithm("rockphoto:detect", {"IMAGES": str(images), "OUTPUT": str(out)})
+    images.write_text("image,camera,path\nbad,c,photos/broken.jpg\nbad2,c,photos/broken.jpg\n",
+                      encoding="utf-8")
+    with pytest.raises(QgsProcessingException, match="images.csv: none of the 2 photos"):
         run_algorithm("rockphoto:detect", {"IMAGES": str(images), "OUTPUT": str(out)})
 
 
