@@ -15,7 +15,6 @@ The covariance in ``points_cov.csv`` is taken as the a-posteriori covariance
 ``C = sigma0^2 Q`` (consistent with ``sX = sqrt(cXX)``); the cofactor used by
 the a-priori chi^2 test is ``Q = C / sigma0^2``.
 """
-import csv
 import datetime as _dt
 import json
 import math
@@ -25,7 +24,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import json_text, write_folder
 from rockphoto_plugin.core.project_files import _name, _number, read_table
+from rockphoto_plugin.core.results_files import _csv_text
 
 POINT_FIELDS = ["target", "X", "Y", "Z", "sX", "sY", "sZ"]
 COV_FIELDS = ["target", "cXX", "cXY", "cXZ", "cYY", "cYZ", "cZZ"]
@@ -168,27 +169,19 @@ def read_epoch(folder, label=None):
 
 def write_epoch(folder, ep):
     """Write an epoch in the ``adjust`` output format (used by :mod:`simulate`)."""
-    os.makedirs(folder, exist_ok=True)
-    with open(os.path.join(folder, "points.csv"), "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(POINT_FIELDS)
-        for t, x, c in zip(ep.targets, ep.xyz, ep.cov):
-            w.writerow([t] + ["%.6f" % v for v in x]
-                       + ["%.6f" % math.sqrt(c[k, k]) for k in range(3)])
-    with open(os.path.join(folder, "points_cov.csv"), "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(COV_FIELDS)
-        for t, c in zip(ep.targets, ep.cov):
-            w.writerow([t] + ["%.9e" % v for v in
-                              (c[0, 0], c[0, 1], c[0, 2], c[1, 1], c[1, 2], c[2, 2])])
+    points = [[t] + ["%.6f" % v for v in x] + ["%.6f" % math.sqrt(c[k, k]) for k in range(3)]
+              for t, x, c in zip(ep.targets, ep.xyz, ep.cov)]
+    covs = [[t] + ["%.9e" % v for v in (c[0, 0], c[0, 1], c[0, 2], c[1, 1], c[1, 2], c[2, 2])]
+            for t, c in zip(ep.targets, ep.cov)]
     summary = dict(ep.summary)
     summary.update({"sigma0": ep.sigma0, "redundancy": int(ep.redundancy),
                     "datum": ep.datum, "scale_defined": bool(ep.scale_defined),
                     "epoch": format_time(ep.time)})
     sd = np.sqrt(np.mean(ep.cov[:, [0, 1, 2], [0, 1, 2]], axis=0))
     summary.setdefault("sigma_XYZ", [float(v) for v in sd])
-    with open(os.path.join(folder, "summary.json"), "w") as fh:
-        json.dump(summary, fh, indent=2)
+    write_folder(folder, {"points.csv": _csv_text(POINT_FIELDS, points),
+                          "points_cov.csv": _csv_text(COV_FIELDS, covs),
+                          "summary.json": json_text(summary)})
 
 
 def check_order(epochs):
