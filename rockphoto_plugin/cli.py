@@ -12,11 +12,12 @@ solved.  ``--out`` is checked before any computation.
 """
 import argparse
 import importlib
+import os
 import sys
 import warnings
 
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.outputs import check_output
+from rockphoto_plugin.core.outputs import check_output, protecting
 
 #: sub-command modules, in the order ``--help`` lists them
 COMMAND_MODULES = [
@@ -61,11 +62,22 @@ def main(argv=None):
         return _run(args)
 
 
+def _inputs(args):
+    """The existing files named by the arguments, outputs excepted."""
+    return [v for k, v in vars(args).items() if k not in OUTPUT_OPTIONS
+            and isinstance(v, str) and os.path.isfile(v)]
+
+
+#: options naming what a command writes
+OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules")
+
+
 def _run(args):
     try:
         if getattr(args, "out_kind", None):
             check_output(args.out, args.out_kind)
-        return int(args.func(args) or 0)
+        with protecting(_inputs(args)):
+            return int(args.func(args) or 0)
     except InputError as exc:
         print("rockphoto: error: %s" % exc, file=sys.stderr)
         return 2

@@ -43,6 +43,28 @@ def check_output(path, kind="folder", option="--out"):
                          path=path, field=option) from None
 
 
+#: real paths of the input files of the running command (see :func:`protecting`)
+_PROTECTED = set()
+
+
+@contextlib.contextmanager
+def protecting(paths):
+    """While the block runs, refuse to write over any of ``paths`` (the input
+    files of a command: ``--out .`` beside them must not replace them)."""
+    added = {os.path.realpath(p) for p in paths} - _PROTECTED
+    _PROTECTED.update(added)
+    try:
+        yield
+    finally:
+        _PROTECTED.difference_update(added)
+
+
+def _guard(path):
+    if os.path.realpath(path) in _PROTECTED:
+        raise InputError("the result would overwrite this input file: give another output",
+                         path=path)
+
+
 def _mkstemp(path):
     """A temporary file beside ``path`` with the permissions of a plain
     ``open`` (mkstemp's are owner-only)."""
@@ -70,6 +92,8 @@ def write_folder(out_dir, files, stale=()):
     texts first under temporary names, then each moved into place.  Files
     named in ``stale`` that an earlier run left and this one does not write
     are removed."""
+    for name in files:
+        _guard(os.path.join(out_dir, name))
     _make_folder(out_dir)
     tmp_names = []
     try:
@@ -95,6 +119,7 @@ def write_folder(out_dir, files, stale=()):
 def atomic_path(path):
     """A temporary path beside ``path`` for a writer that takes a path; moved
     to ``path`` when the block ends without an error, removed otherwise."""
+    _guard(path)
     folder = os.path.dirname(os.path.abspath(path))
     _make_folder(folder)
     try:

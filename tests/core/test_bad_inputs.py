@@ -435,3 +435,20 @@ def test_hostile_options_and_files(capsys, inputs, tmp_path):
         assert exc.value.code == 2
         err = [ln for ln in capsys.readouterr().err.splitlines() if ln.strip()]
         assert len(err) == 1 and ": error: argument " in err[0], err
+
+
+def test_results_never_replace_the_inputs(capsys, tmp_path):
+    """``--out .`` beside the input files: adjust's cameras.csv and images.csv
+    would replace the inputs of the same name; refused, the inputs kept."""
+    import shutil
+    for name in ("cameras", "images", "observations"):
+        shutil.copy(os.path.join(EX, name + ".csv"), tmp_path)
+    before = digest(tmp_path)
+    assert error(capsys, "adjust", "--cameras", tmp_path / "cameras.csv", "--images",
+                 tmp_path / "images.csv", "--observations", tmp_path / "observations.csv",
+                 "--out", tmp_path) == ("%s: the result would overwrite this input file: give "
+                                        "another output" % (tmp_path / "cameras.csv"))
+    assert digest(tmp_path) == before
+    photo = disc_photo(tmp_path / "p.png")
+    assert error(capsys, "detect", "--images", photo, "--out", photo) == \
+        "%s: the result would overwrite this input file: give another output" % photo
