@@ -38,9 +38,10 @@ def parse_ids(text):
             raise InputError("'%s' is not an id or a range a-b" % part, field="--ids") from None
         if hi < lo:
             raise InputError("range '%s' runs backwards" % part, field="--ids")
-        if lo < 1 or hi - lo > 10000:
-            raise InputError("range '%s' is not a range of target ids (1 …)" % part,
-                             field="--ids")
+        if lo < 1:
+            raise InputError("'%s': ids start at 1" % part, field="--ids")
+        if hi - lo >= 10000:
+            raise InputError("'%s': more than 10000 ids" % part, field="--ids")
         out.extend(range(lo, hi + 1))
     if not out:
         raise InputError("no id given", field="--ids")

@@ -394,8 +394,18 @@ def test_hostile_options_and_files(capsys, inputs, tmp_path):
     (tmp_path / "empty.csv").write_text("")
     (tmp_path / "joints.csv").write_text("name,dip,dip_direction\nJ1,95,20\n")
     (tmp_path / "dup.csv").write_text("image,path\na,good.jpg\na,good.jpg\n")
+    (tmp_path / "rules1.json").write_text('{"rules": [1]}')
+    (tmp_path / "rules2.json").write_text('{"rules": [{"level": "II", "all": [{"quantity": '
+                                          '"displacement", "threshold_mm": NaN, '
+                                          '"window_days": 5}]}]}')
     o = tmp_path / "o"
     cases = [
+        (args["compare"] + ["--rules", tmp_path / "rules1.json", "--out", o],
+         "%s: field 'rules[0]': a rule must be an object {...}" % (tmp_path / "rules1.json")),
+        (args["compare"] + ["--rules", tmp_path / "rules2.json", "--out", o],
+         "%s: field 'rules[0].all[0].threshold': threshold must be a positive number (mm)"
+         % (tmp_path / "rules2.json")),
+        (["sheet", "--ids", "0-3", "--out", o], "field '--ids': '0-3': ids start at 1"),
         (["forecast", "--series", tmp_path / "latin1.csv", "--out", o],
          "%s: not UTF-8 text (invalid continuation byte)" % (tmp_path / "latin1.csv")),
         (["forecast", "--series", tmp_path / "semi.csv", "--out", o],

@@ -30,6 +30,7 @@ after the reference can never fire.
 """
 import copy
 import json
+import math
 import os
 
 from rockphoto_plugin.core.errors import InputError
@@ -104,6 +105,8 @@ def validate(rules, path=None):
         raise InputError("rule file must be an object with a 'rules' list", path=path,
                          field="rules")
     levels = rules.get("levels") or DEFAULT_RULES["levels"]
+    if not isinstance(levels, list) or not all(isinstance(lv, dict) for lv in levels):
+        raise InputError("'levels' must be a list of objects", path=path, field="levels")
     names = [lv.get("level") for lv in levels]
     if names != LEVELS:
         raise InputError("'levels' must list I, II, III, IV in order", path=path,
@@ -112,6 +115,8 @@ def validate(rules, path=None):
     out = {"levels": levels, "rules": [], "persist_epochs": persist}
     for k, r in enumerate(rules["rules"]):
         where = "rules[%d]" % k
+        if not isinstance(r, dict):
+            raise InputError("a rule must be an object {...}", path=path, field=where)
         if r.get("level") not in LEVELS:
             raise InputError("level must be one of I, II, III, IV", path=path,
                              field=where + ".level")
@@ -122,6 +127,8 @@ def validate(rules, path=None):
         nc = []
         for m, c in enumerate(conds):
             fw = "%s.all[%d]" % (where, m)
+            if not isinstance(c, dict):
+                raise InputError("a condition must be an object {...}", path=path, field=fw)
             q = c.get("quantity")
             if q not in UNITS:
                 raise InputError("quantity must be displacement, velocity or "
@@ -129,10 +136,10 @@ def validate(rules, path=None):
             thr = c.get("threshold", c.get("threshold_mm", c.get("threshold_mm_per_day",
                                                                   c.get("threshold_day_per_mm"))))
             w = c.get("window_days")
-            if not isinstance(thr, (int, float)) or thr <= 0:
+            if not _positive(thr):
                 raise InputError("threshold must be a positive number (%s)" % UNITS[q],
                                  path=path, field=fw + ".threshold")
-            if not isinstance(w, (int, float)) or w <= 0:
+            if not _positive(w):
                 raise InputError("window_days must be a positive number", path=path,
                                  field=fw + ".window_days")
             nc.append({"quantity": q, "window_days": float(w), "threshold": float(thr)})
@@ -141,6 +148,12 @@ def validate(rules, path=None):
                              "persist_epochs": _persist(r.get("persist_epochs", persist),
                                                         path, where + ".persist_epochs")})
     return out
+
+
+def _positive(value):
+    """A positive finite JSON number (not true/false)."""
+    return isinstance(value, (int, float)) and not isinstance(value, bool) \
+        and math.isfinite(value) and value > 0
 
 
 def _persist(value, path, field):
