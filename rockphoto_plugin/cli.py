@@ -2,14 +2,22 @@
 
 Each sub-command lives in ``rockphoto_plugin/commands/<name>.py`` and exposes
 ``add_parser(subparsers)`` (which registers the sub-parser and sets
-``func=run``) and ``run(args) -> int``.  The commands hold no logic of their
-own: they parse files and call the engine in ``rockphoto_plugin.core``.
+``func=run`` and ``out_kind``, folder or file, of its ``--out``) and
+``run(args) -> int``.  The commands hold no logic of their own: they parse
+files and call the engine in ``rockphoto_plugin.core``.
+
+Every bad input is answered by one line on stderr and a non-zero exit: 2 for
+bad input (a file, line and field named), 3 when the network cannot be
+solved.  ``--out`` is checked before any computation.
 """
 import argparse
 import importlib
+import os
 import sys
+import warnings
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import check_output, protecting
 
 #: sub-command modules, in the order ``--help`` lists them
 COMMAND_MODULES = [
@@ -18,14 +26,22 @@ COMMAND_MODULES = [
     "compare",
     "forecast",
     "tscheck",
+    "camera",
     "detect",
     "sheet",
     "pipeline",
 ]
 
 
+class _Parser(argparse.ArgumentParser):
+    """Usage errors in one line (``--help`` gives the usage)."""
+
+    def error(self, message):
+        self.exit(2, "%s: error: %s (see --help)\n" % (self.prog, message))
+
+
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="python -m rockphoto_plugin.cli",
         description="rockphoto: close-range photogrammetry for rock-slope monitoring",
     )
@@ -39,10 +55,35 @@ def build_parser():
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
+    # NumPy's overflow/invalid-value notices are not for the user: the engine
+    # checks its results and reports in its own words
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return _run(args)
+
+
+def _inputs(args):
+    """The existing files named by the arguments, outputs excepted."""
+    return [v for k, v in vars(args).items() if k not in OUTPUT_OPTIONS
+            and isinstance(v, str) and os.path.isfile(v)]
+
+
+#: options naming what a command writes
+OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules")
+
+
+def _run(args):
     try:
-        return int(args.func(args) or 0)
+        if getattr(args, "out_kind", None):
+            check_output(args.out, args.out_kind)
+        with protecting(_inputs(args)):
+            return int(args.func(args) or 0)
     except InputError as exc:
         print("rockphoto: error: %s" % exc, file=sys.stderr)
+        return 2
+    except OSError as exc:               # a file system refusal the checks did not foresee
+        where = exc.filename if exc.filename is not None else ""
+        print("rockphoto: error: %s: %s" % (where, exc.strerror or exc), file=sys.stderr)
         return 2
 
 

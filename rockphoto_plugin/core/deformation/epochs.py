@@ -15,7 +15,6 @@ The covariance in ``points_cov.csv`` is taken as the a-posteriori covariance
 ``C = sigma0^2 Q`` (consistent with ``sX = sqrt(cXX)``); the cofactor used by
 the a-priori chi^2 test is ``Q = C / sigma0^2``.
 """
-import csv
 import datetime as _dt
 import json
 import math
@@ -25,6 +24,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import json_text, write_folder
+from rockphoto_plugin.core.project_files import _name, _number, read_table
+from rockphoto_plugin.core.results_files import _csv_text
 
 POINT_FIELDS = ["target", "X", "Y", "Z", "sX", "sY", "sZ"]
 COV_FIELDS = ["target", "cXX", "cXY", "cXZ", "cYY", "cYZ", "cZZ"]
@@ -63,13 +65,13 @@ class Epoch:
                      dict(self.summary))
 
 
-def parse_time(text, path=None, field_name="epoch"):
+def parse_time(text, path=None, field_name="epoch", line=None):
     """ISO 8601 -> naive UTC datetime; None/'' -> None."""
     if text is None or (isinstance(text, str) and not text.strip()):
         return None
     if not isinstance(text, str):
         raise InputError("expected an ISO 8601 date string, got %r" % (text,),
-                         path=path, field=field_name)
+                         path=path, line=line, field=field_name)
     s = text.strip()
     if s.endswith("Z") or s.endswith("z"):
         s = s[:-1] + "+00:00"
@@ -77,7 +79,7 @@ def parse_time(text, path=None, field_name="epoch"):
         t = _dt.datetime.fromisoformat(s)
     except ValueError:
         raise InputError("not an ISO 8601 date/time: %r" % text,
-                         path=path, field=field_name)
+                         path=path, line=line, field=field_name)
     if t.tzinfo is not None:
         t = t.astimezone(_dt.timezone.utc).replace(tzinfo=None)
     return t
@@ -88,47 +90,19 @@ def format_time(t):
 
 
 def _read_table(path, fields):
+    """{target: (line, [numbers of fields[1:]])} and the targets in order, of
+    a points.csv / points_cov.csv (the columns matched without case)."""
     if not os.path.isfile(path):
         raise InputError("file missing", path=path)
-    rows = {}
-    order = []
-    with open(path, newline="", encoding="utf-8-sig") as fh:
-        reader = csv.reader(fh)
-        try:
-            header = [h.strip() for h in next(reader)]
-        except StopIteration:
-            raise InputError("empty file", path=path)
-        missing = [f for f in fields if f not in header]
-        if missing:
-            raise InputError("header lacks column(s) %s" % ",".join(missing),
-                             path=path, line=1, field=missing[0])
-        col = {f: header.index(f) for f in fields}
-        for lineno, rec in enumerate(reader, start=2):
-            if not rec or all(not c.strip() for c in rec):
-                continue
-            if len(rec) < len(header):
-                raise InputError("expected %d columns, found %d" % (len(header), len(rec)),
-                                 path=path, line=lineno)
-            name = rec[col["target"]].strip()
-            if not name:
-                raise InputError("empty target name", path=path, line=lineno, field="target")
-            if name in rows:
-                raise InputError("duplicate target %r (first on line %d)"
-                                 % (name, rows[name][0]), path=path, line=lineno,
-                                 field="target")
-            vals = []
-            for f in fields[1:]:
-                try:
-                    v = float(rec[col[f]])
-                except ValueError:
-                    raise InputError("not a number: %r" % rec[col[f]], path=path,
-                                     line=lineno, field=f)
-                if not math.isfinite(v):
-                    raise InputError("not finite: %r" % rec[col[f]], path=path,
-                                     line=lineno, field=f)
-                vals.append(v)
-            rows[name] = (lineno, vals)
-            order.append(name)
+    rows, order = {}, []
+    for lineno, rec in read_table(path, [f.lower() for f in fields]):
+        name = _name(rec, "target", path, lineno)
+        if name in rows:
+            raise InputError("duplicate target %r (first on line %d)"
+                             % (name, rows[name][0]), path=path, line=lineno,
+                             field="target")
+        rows[name] = (lineno, [_number(rec, f.lower(), path, lineno) for f in fields[1:]])
+        order.append(name)
     if not order:
         raise InputError("no targets", path=path)
     return order, rows
@@ -174,6 +148,8 @@ def read_epoch(folder, label=None):
             summary = json.load(fh)
     except ValueError as exc:
         raise InputError("invalid JSON: %s" % exc, path=p_sum)
+    if not isinstance(summary, dict):
+        raise InputError("not the summary of an adjust output (a JSON object)", path=p_sum)
     sigma0 = summary.get("sigma0")
     if not isinstance(sigma0, (int, float)) or not sigma0 > 0:
         raise InputError("sigma0 must be a positive number, got %r" % (sigma0,),
@@ -193,27 +169,19 @@ def read_epoch(folder, label=None):
 
 def write_epoch(folder, ep):
     """Write an epoch in the ``adjust`` output format (used by :mod:`simulate`)."""
-    os.makedirs(folder, exist_ok=True)
-    with open(os.path.join(folder, "points.csv"), "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(POINT_FIELDS)
-        for t, x, c in zip(ep.targets, ep.xyz, ep.cov):
-            w.writerow([t] + ["%.6f" % v for v in x]
-                       + ["%.6f" % math.sqrt(c[k, k]) for k in range(3)])
-    with open(os.path.join(folder, "points_cov.csv"), "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(COV_FIELDS)
-        for t, c in zip(ep.targets, ep.cov):
-            w.writerow([t] + ["%.9e" % v for v in
-                              (c[0, 0], c[0, 1], c[0, 2], c[1, 1], c[1, 2], c[2, 2])])
+    points = [[t] + ["%.6f" % v for v in x] + ["%.6f" % math.sqrt(c[k, k]) for k in range(3)]
+              for t, x, c in zip(ep.targets, ep.xyz, ep.cov)]
+    covs = [[t] + ["%.9e" % v for v in (c[0, 0], c[0, 1], c[0, 2], c[1, 1], c[1, 2], c[2, 2])]
+            for t, c in zip(ep.targets, ep.cov)]
     summary = dict(ep.summary)
     summary.update({"sigma0": ep.sigma0, "redundancy": int(ep.redundancy),
                     "datum": ep.datum, "scale_defined": bool(ep.scale_defined),
                     "epoch": format_time(ep.time)})
     sd = np.sqrt(np.mean(ep.cov[:, [0, 1, 2], [0, 1, 2]], axis=0))
     summary.setdefault("sigma_XYZ", [float(v) for v in sd])
-    with open(os.path.join(folder, "summary.json"), "w") as fh:
-        json.dump(summary, fh, indent=2)
+    write_folder(folder, {"points.csv": _csv_text(POINT_FIELDS, points),
+                          "points_cov.csv": _csv_text(COV_FIELDS, covs),
+                          "summary.json": json_text(summary)})
 
 
 def check_order(epochs):
