@@ -184,8 +184,8 @@ def rendered(tmp_path_factory):
 
 
 def test_failed_pipeline_keeps_the_earlier_result(capsys, rendered, tmp_path):
-    """A bad bar library (read before any work) or a failure at the end (an
-    unknown control target, found in the adjustment) leave an earlier result
+    """A bad bar library (read before any work) or a failure at the end (no
+    control target in any photo, found in the adjustment) leave an earlier result
     folder exactly as it was, with no temporary files."""
     s, folder = rendered
     out = tmp_path / "result"
@@ -203,7 +203,7 @@ def test_failed_pipeline_keeps_the_earlier_result(capsys, rendered, tmp_path):
     control.write_text("target,X,Y,Z\nnot_there,0,0,0\n")
     assert error(capsys, *args, "--bars-library", s["bars"], "--control", control,
                  "--out", out) == \
-        "%s:2: field 'target': control target 'not_there' has no image observation" % control
+        "%s: none of the control points is in a photo" % control
     assert digest(out) == before
     assert sorted(os.listdir(tmp_path)) == ["bars.csv", "control.csv", "result"]
 
