@@ -4,8 +4,9 @@ import sys
 
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import CHANNELS
-from rockphoto_plugin.core.targets.photo_targets import (background_warning, detect_photo,
-                                                         image_list, write_observations)
+from rockphoto_plugin.core.targets.photo_targets import (background_warning, check_codes,
+                                                         detect_photo, image_list,
+                                                         write_observations)
 
 
 def add_channel_argument(p):
@@ -24,7 +25,8 @@ def add_parser(subparsers):
     p.add_argument("--polarity", choices=("bright", "dark", "auto"), default="bright")
     add_channel_argument(p)
     p.add_argument("--codes", default="ring12",
-                   help="coded families: ring12, ring14, aruco[:DICT_4X4_50], none")
+                   help="coded families: ring12, ring14, mmvii14 (MicMac MMVII's 14-bit "
+                        "numbering), aruco[:DICT_4X4_50], none")
     p.add_argument("--min-diameter-px", type=float, default=5.0,
                    help="seed's size rule: smaller targets are left out (default 5)")
     p.add_argument("--max-diameter-px", type=float, default=60.0)
@@ -51,10 +53,7 @@ def run(args):
     if args.min_snr <= 0:
         raise InputError("--min-snr must be positive, not %g" % args.min_snr,
                          field="--min-snr")
-    for c in codes:
-        if c not in ("ring12", "ring14") and not c.startswith("aruco"):
-            raise InputError("unknown code family '%s' (ring12, ring14, aruco)" % c,
-                             field="--codes")
+    codes = check_codes(codes)
     images = image_list(args.images)
     out_rows, failed, tilts = [], 0, []
     for name, path in images:

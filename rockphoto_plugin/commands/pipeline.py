@@ -24,7 +24,8 @@ def add_parser(sub):
     p.add_argument("--polarity", choices=("bright", "dark", "auto"), default="bright")
     add_channel_argument(p)
     p.add_argument("--codes", default="ring12",
-                   help="coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated)")
+                   help="coded families: ring12, ring14, mmvii14 (MicMac MMVII's 14-bit "
+                        "numbering), aruco[:DICT_4X4_50] (comma-separated)")
     p.add_argument("--min-diameter-px", type=float, default=5.0)
     p.add_argument("--max-diameter-px", type=float, default=60.0)
     p.add_argument("--centre", choices=("centroid", "ellipse"), default="ellipse")
@@ -46,11 +47,8 @@ def add_parser(sub):
 def run(args):
     from rockphoto_plugin.commands.adjust import print_summary
     from rockphoto_plugin.core.pipeline import run_pipeline
-    codes = [c.strip().lower() for c in args.codes.split(",") if c.strip()]
-    for c in codes:
-        if c not in ("ring12", "ring14") and not c.startswith("aruco"):
-            raise InputError("unknown code family '%s' (ring12, ring14, aruco)" % c,
-                             field="--codes")
+    from rockphoto_plugin.core.targets.photo_targets import check_codes
+    codes = check_codes(args.codes.split(","))
     if not args.sigma_floor_px > 0:
         raise InputError("must be positive", field="--sigma-floor-px")
     try:

@@ -9,7 +9,9 @@ def add_parser(sub):
     p = sub.add_parser("sheet", help="printable sheets of ring-coded targets (SVG)",
                        description="Writes true-size SVG pages of ring-coded targets (print at "
                                    "100 %%, no scaling); the id is printed beside each target.")
-    p.add_argument("--kind", choices=("ring12", "ring14"), default="ring12")
+    p.add_argument("--kind", default="ring12",
+                   help="ring12, ring14 (our numbering) or mmvii14 (MicMac MMVII's 14-bit "
+                        "targets: their numbering and black square; default ring12)")
     p.add_argument("--ids", required=True, help="ids, e.g. 1-24 or 1,2,5-9")
     p.add_argument("--dot-mm", type=float, default=10.0,
                    help="diameter of the centre dot in mm (default 10)")
@@ -55,8 +57,10 @@ def parse_page(text):
 def run(args):
     from rockphoto_plugin.core.targets import ringcodes
     ids = parse_ids(args.ids)
-    n = ringcodes.KINDS[args.kind]
-    available = len(ringcodes.code_table(n))
+    if args.kind not in ringcodes.KINDS:
+        raise InputError("unknown kind '%s' (%s)" % (args.kind, ", ".join(ringcodes.KINDS)),
+                         field="--kind")
+    available = len(ringcodes.code_table(args.kind))
     bad = [i for i in ids if not 1 <= i <= available]
     if bad:
         raise InputError("%s has ids 1 … %d; %s is out of range" % (args.kind, available, bad[0]),
@@ -64,7 +68,7 @@ def run(args):
     if not args.dot_mm > 0:
         raise InputError("must be positive", field="--dot-mm")
     page = parse_page(args.page)
-    per_page = ringcodes.sheet_capacity(args.dot_mm, page)
+    per_page = ringcodes.sheet_capacity(args.dot_mm, page, kind=args.kind)
     if per_page == 0:
         raise InputError("a %.1f mm target does not fit on the page" % args.dot_mm,
                          field="--dot-mm")

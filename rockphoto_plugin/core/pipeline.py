@@ -1,10 +1,12 @@
 """Photos to coordinates: detect → identify codes → scale bars from the bar
-library → orient from the coded targets → match the uncoded targets →
+library → orient from the coded targets → check the coded targets' rays
+(misreads, duplicates) → match the uncoded targets →
 observations.csv (+ scalebars.csv) → the engine's bundle adjustment.
 
 Used by ``python -m rockphoto_plugin.cli pipeline`` and the demo."""
 import json
 import os
+from collections import Counter
 
 import numpy as np
 
@@ -13,8 +15,10 @@ from .errors import AdjustmentError, InputError
 from .jobs import run_adjust
 from .project_files import read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
+from .targets.coded_check import check_coded
 from .targets.matching import match_uncoded, orient_from_coded
-from .targets.photo_targets import background_warning, detect_photo, write_observations
+from .targets.photo_targets import (background_warning, check_codes, detect_photo,
+                                    write_observations)
 
 
 def _say(feedback, text):
@@ -76,10 +80,22 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
     for r in rows:
         if r[6] == "uncoded":
             unc[index[r[0]]].append(r)
-    ori = orient_from_coded(cameras, names, cam_idx,
-                            [(index[r[0]], r[1], r[2], r[3]) for r in coded], calib=orient_calib)
+
+    def orient(obs):
+        return orient_from_coded(cameras, names, cam_idx,
+                                 [(index[r[0]], r[1], r[2], r[3]) for r in obs],
+                                 calib=orient_calib)
+    reads = Counter((r[0], r[1]) for r in coded)     # an id read twice in a photo waits
+    ori = orient([r for r in coded if reads[(r[0], r[1])] == 1])
+    coded, back, check, check_warnings = check_coded(cameras, cam_idx, ori, index, coded)
+    if back or check["reassigned"]:
+        ori = orient(coded)                # again, without the misreads
+    for r in back:
+        unc[index[r[0]]].append(r)
     _say(feedback, "oriented %d of %d photos from %d coded targets (RMS %.2f px, calib %s)"
          % (ori.oriented().sum(), len(names), len(ori.points), ori.rms_px, ori.calib))
+    for w in check_warnings:
+        _say(feedback, w)
     det = [np.array([[r[2], r[3]] for r in u]).reshape(-1, 2) for u in unc]
     m = match_uncoded(cameras, cam_idx, ori, det, tol_px=tol_px)
     out = list(coded)
@@ -88,7 +104,8 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
         out.append((r[0], name) + tuple(r[2:]))
     stats = dict(m.stats, coded_targets=len(ori.points), orientation_rms_px=ori.rms_px,
                  orientation_calib=ori.calib,
-                 unmatched_detections=m.stats["uncoded_detections"] - len(m.labels))
+                 unmatched_detections=m.stats["uncoded_detections"] - len(m.labels),
+                 coded_check=check)
     flagged = []
     for f in m.flagged:
         if f["kind"] == "ray":
@@ -99,7 +116,7 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
     _say(feedback, "matched %d uncoded targets (%d detections); %d ambiguous point(s) and %d "
          "ambiguous ray(s) left out" % (stats["tracks"], stats["matched_detections"],
                                         stats["ambiguous_points"], stats["ambiguous_rays"]))
-    return out, stats, flagged, ori.warnings
+    return out, stats, flagged, check_warnings + ori.warnings
 
 
 def _engine_bars(path):
@@ -127,6 +144,7 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     estimated from a first adjustment, and adjusted again.  Returns the
     engine's summary with ``matching``, ``detection`` and ``eccentricity``
     added."""
+    codes = check_codes(codes)
     cams = read_cameras(cameras)
     names, cam_idx, rows, report, warnings = detect_all(
         images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback,

@@ -26,7 +26,8 @@ import numpy as np
 from .camera_model import correct
 from .collinearity import pixels_of
 from .rotation import angles_from_matrix, rotation_matrix
-from .targets.ringcodes import RING_INNER, RING_OUTER, SURROUND  # the target design
+from .targets import ringcodes  # the target design
+from .targets.ringcodes import RING_INNER, RING_OUTER, SQUARE_HALF
 
 
 
@@ -34,7 +35,7 @@ from .targets.ringcodes import RING_INNER, RING_OUTER, SURROUND  # the target de
 class Target:
     """A flat circular target: dot radius in metres; ``code`` is the ring's
     bit pattern (bit k = sector k, counter-clockwise from the plane's e1)
-    for kind ``ring12``/``ring14``."""
+    for the ring families (:data:`ringcodes.KINDS`)."""
     name: str
     centre: np.ndarray
     normal: np.ndarray
@@ -50,11 +51,16 @@ class Target:
 
     @property
     def n_sectors(self):
-        return int(self.kind[4:]) if self.kind.startswith("ring") else 0
+        return ringcodes.KINDS.get(self.kind, 0)
+
+    @property
+    def square(self):
+        """The dark surround is a square (MMVII's design), not a disc."""
+        return self.n_sectors > 0 and ringcodes.square_surround(self.kind)
 
     def extent(self):
         """Outer radius of the printed target, in dot radii."""
-        return SURROUND if self.n_sectors else 1.0
+        return ringcodes.outer_radius(self.kind) if self.n_sectors else 1.0
 
 
 class Plane:
@@ -158,11 +164,15 @@ def _target_values(t, u, v, step=None):
     O(1/ss²) instead of O(1/ss).  The code ring's sector edges stay sampled."""
     rho = np.sqrt(u * u + v * v)
 
-    def within(edge):
+    def within(edge, r=rho):
         if step is None:
-            return (rho <= edge).astype(float)
-        return np.clip(0.5 - (rho - edge) / step, 0.0, 1.0)
-    inside = within(t.extent())
+            return (r <= edge).astype(float)
+        return np.clip(0.5 - (r - edge) / step, 0.0, 1.0)
+    if t.square:           # turned with the ring; |Δ max(|u'|,|v'|)| ≤ Δρ, close enough
+        cr, sr = math.cos(t.rotation), math.sin(t.rotation)
+        inside = within(SQUARE_HALF, np.maximum(np.abs(cr * u + sr * v), np.abs(cr * v - sr * u)))
+    else:
+        inside = within(t.extent())
     dot = within(1.0)
     if not t.n_sectors:
         return inside, dot, dot

@@ -39,6 +39,25 @@ def image_list(path):
     return out
 
 
+def check_codes(codes):
+    """The coded families asked for (``ringcodes.KINDS``, ``aruco[:DICT_…]``)
+    as a tuple; InputError (field ``--codes``) for an unknown family or two
+    families printed with the same ring (their tables share words)."""
+    out = tuple(c.strip().lower() for c in codes if c.strip())
+    known = ", ".join(list(ringcodes.KINDS) + ["aruco"])
+    for c in out:
+        if c not in ringcodes.KINDS and not c.startswith("aruco"):
+            raise InputError("unknown code family '%s' (%s)" % (c, known), field="--codes")
+    rings = [c for c in out if c in ringcodes.KINDS]
+    for a in rings:
+        same = [b for b in rings if b != a and ringcodes.KINDS[b] == ringcodes.KINDS[a]]
+        if same:
+            raise InputError("%s and %s have the same %d-sector ring and cannot be read "
+                             "together: use one" % (a, same[0], ringcodes.KINDS[a]),
+                             field="--codes")
+    return out
+
+
 def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", min_contrast=0.03, min_snr=8.0):
     """Rows (image, target, col, row, sigma, diameter, kind, minor, angle in
@@ -60,13 +79,12 @@ def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_
         img = np.asarray(gray, np.float32)
         if ts.polarity == "dark":
             img = -img
-        for i, kind, ident, _ in ringcodes.decode(img, ts, kinds=tuple(rings)):
+        decoded = ringcodes.decode(img, ts, kinds=tuple(rings))
+        for i, kind, ident, _ in decoded:
             rows.append((name, "%s_%d" % (kind, ident), col[i], row[i], ts.sigma[i],
                          ts.diameter[i], kind, ts.minor[i], ts.angle[i]))
             used[i] = True
-            # blobs of the code ring are not targets
-            d = np.hypot(ts.col - ts.col[i], ts.row - ts.row[i])
-            used |= (d < ringcodes.SURROUND * 0.5 * ts.diameter[i]) & (d > 0)
+        used |= _ring_fragments(img, ts, decoded)
     for c in codes:
         if c.startswith("aruco"):
             dic = c.split(":", 1)[1] if ":" in c else "DICT_4X4_50"
@@ -83,6 +101,25 @@ def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_
     tilt = float(np.median(ts.background_tilt)) if len(ts) and ts.polarity == "bright" \
         else float("nan")
     return rows, small, tilt
+
+
+def _ring_fragments(img, ts, decoded):
+    """Dots that are pieces of a coded target (code-ring sectors, MMVII's
+    corner digits): anything within a decoded target's printed extent, and
+    the small dots in the code annulus of a dot that carries a ring it
+    could not read (a shadowed ring, another family)."""
+    out = np.zeros(len(ts), bool)
+    done = set()
+    for i, kind, _, _ in decoded:
+        out |= ringcodes.within_target(ts, i, 1.1 * ringcodes.outer_radius(kind))
+        done.add(i)
+    margin = 0.3
+    for i in np.flatnonzero(ringcodes.ring_bearing(img, ts)):
+        if i not in done:
+            out |= (ringcodes.within_target(ts, i, ringcodes.RING_OUTER + margin,
+                                            ringcodes.RING_INNER - margin)
+                    & (ts.minor < 0.75 * ts.diameter[i]))
+    return out
 
 
 #: median background tilt (change of the background across a target's radius

@@ -2,15 +2,32 @@
 
 Geometry, in units of the centre dot's radius R: the dot (ρ ≤ 1), a dark
 gap, the code ring RING_INNER < ρ ≤ RING_OUTER divided into n equal
-sectors (bright = 1), a dark surround to SURROUND.
+sectors (bright = 1, sector k counter-clockwise from k·360°/n as seen on
+the print), a dark surround: a disc to SURROUND for our families, a square
+of half-side SQUARE_HALF for ``mmvii14``.
 
-Code table: a code is the set of n-bit words equal up to rotation (the
-target may be photographed at any roll); its canonical form is the smallest
-of its n rotations.  Only aperiodic words (n distinct rotations) of even
-weight between 2 and n − 2 are used: even parity makes any two codes differ
-in at least two sectors in every relative rotation, so a single misread
-sector can never turn one valid code into another — it fails the check and
-the target is dropped, never guessed.
+Families (:data:`KINDS`) and their code tables; a code is the set of n-bit
+words equal up to rotation (the target may be photographed at any roll),
+its canonical form the smallest of its n rotations:
+
+* ``ring12``, ``ring14`` (our numbering): aperiodic words (n distinct
+  rotations) of even weight between 2 and n − 2, id = rank + 1 among the
+  canonical forms.
+* ``mmvii14``: the 14-bit circular code table of MicMac MMVII (CERN type,
+  ``14bit_lookup.txt``), which is the coding rule of the expired patent
+  DE19733466A1: words of even weight with at least one pair of
+  diametrically opposite sectors both bright, all-bright excluded; id =
+  rank + 1 among the canonical forms (516 codes).  It includes 18
+  rotation-symmetric words: their roll is ambiguous, their id is not.
+  Bit k lies counter-clockwise from 3 o'clock on the printed target, as
+  MMVII's generator draws it (its ``AntiClockWiseBit = false`` counts angles
+  in image rows-down axes); the geometry is ours (dot R, ring 2R–3R), the
+  surround MMVII's black square of side 8R.
+
+Even parity makes any two codes differ in at least two sectors in every
+relative rotation, so a single misread sector can never turn one valid
+code into another — it fails the check and the target is dropped, never
+guessed.
 
 The decoder samples the ring along ellipses derived from the dot's fitted
 ellipse (affine approximation of the perspective), reads each sector
@@ -27,8 +44,29 @@ import numpy as np
 RING_INNER = 2.0
 RING_OUTER = 3.0
 SURROUND = 3.6
+#: half-side of the black square of an MMVII target (its image spans ±4R)
+SQUARE_HALF = 4.0
 
-KINDS = {"ring12": 12, "ring14": 14}
+#: code families and their number of sectors
+KINDS = {"ring12": 12, "ring14": 14, "mmvii14": 14}
+
+
+def family(kind):
+    """Family name of ``kind`` ("ring12", …; an int n stands for "ring<n>")."""
+    name = "ring%d" % kind if isinstance(kind, (int, np.integer)) else kind
+    if name not in KINDS:
+        raise ValueError("unknown ring code family '%s' (%s)" % (kind, ", ".join(KINDS)))
+    return name
+
+
+def square_surround(kind):
+    """True when the family's dark surround is a square (MMVII's design)."""
+    return family(kind) == "mmvii14"
+
+
+def outer_radius(kind):
+    """Largest radius of the printed target, in dot radii."""
+    return SQUARE_HALF * math.sqrt(2.0) if square_surround(kind) else SURROUND
 
 
 def rotations(word, n):
@@ -41,36 +79,41 @@ def canonical(word, n):
     return min(rotations(word, n))
 
 
+def _in_family(name, w, n):
+    """The family's rule for a canonical n-bit word w."""
+    wt = bin(w).count("1")
+    if wt % 2:
+        return False
+    if name == "mmvii14":
+        half = n // 2
+        return w != (1 << n) - 1 and (w & (w >> half) & ((1 << half) - 1)) != 0
+    return 2 <= wt <= n - 2 and len(set(rotations(w, n))) == n
+
+
 _TABLES = {}
 
 
-def code_table(n):
-    """Sorted canonical codes of the n-sector family; id = index + 1."""
-    if n not in _TABLES:
-        out = []
-        for w in range(1 << n):
-            wt = bin(w).count("1")
-            if wt % 2 or wt < 2 or wt > n - 2:
-                continue
-            rots = rotations(w, n)
-            if w != min(rots) or len(set(rots)) != n:
-                continue
-            out.append(w)
-        _TABLES[n] = out
-    return _TABLES[n]
+def code_table(kind):
+    """Sorted canonical codes of the family; id = index + 1."""
+    name = family(kind)
+    if name not in _TABLES:
+        n = KINDS[name]
+        _TABLES[name] = [w for w in range(1 << n)
+                         if w == canonical(w, n) and _in_family(name, w, n)]
+    return _TABLES[name]
 
 
-def code_of_id(n, ident):
-    table = code_table(n)
+def code_of_id(kind, ident):
+    table = code_table(kind)
     if not 1 <= ident <= len(table):
-        raise ValueError("ring%d ids run from 1 to %d, not %s" % (n, len(table), ident))
+        raise ValueError("%s ids run from 1 to %d, not %s" % (family(kind), len(table), ident))
     return table[ident - 1]
 
 
-def id_of_code(n, word):
+def id_of_code(kind, word):
     """Id of a word read in any rotation, or None when not in the table."""
-    c = canonical(word, n)
-    table = code_table(n)
+    c = canonical(word, KINDS[family(kind)])
+    table = code_table(kind)
     i = int(np.searchsorted(table, c))
     return i + 1 if i < len(table) and table[i] == c else None
 
@@ -92,14 +135,27 @@ def _sector_path(cx, cy, r1, r2, a0, a1):
 
 def target_svg_elements(cx, cy, kind, ident, dot_diameter_mm, label=True, ink="#000",
                         paper="#fff"):
-    """SVG elements of one target centred at (cx, cy) mm: a dark surround disc,
-    a bright dot and bright code sectors (for retro film: cut or print the
-    bright parts)."""
-    n = KINDS[kind]
-    word = code_of_id(n, ident)
+    """SVG elements of one target centred at (cx, cy) mm: a dark surround
+    (disc, or MMVII's square with its 3-digit name split between the top-left
+    and, turned 180°, the bottom-right corner), a bright dot and bright code
+    sectors (for retro film: cut or print the bright parts)."""
+    n = KINDS[family(kind)]
+    word = code_of_id(kind, ident)
     r = dot_diameter_mm / 2.0
-    el = ['<circle cx="%.4f" cy="%.4f" r="%.4f" fill="%s"/>' % (cx, cy, SURROUND * r, ink),
-          '<circle cx="%.4f" cy="%.4f" r="%.4f" fill="%s"/>' % (cx, cy, r, paper)]
+    if square_surround(kind):
+        h = SQUARE_HALF * r
+        el = ['<rect x="%.4f" y="%.4f" width="%.4f" height="%.4f" fill="%s"/>'
+              % (cx - h, cy - h, 2 * h, 2 * h, ink)]
+        name = "%03d" % ident
+        corner, size = (SQUARE_HALF - 0.1) * r, 1.2 * r
+        for part, rot in ((name[:2], ""), (name[2:], ' transform="rotate(180 %.4f %.4f)"'
+                                          % (cx, cy))):
+            el.append('<text x="%.4f" y="%.4f" font-family="sans-serif" font-size="%.3f" '
+                      'fill="%s"%s>%s</text>' % (cx - corner, cy - corner + 0.75 * size, size,
+                                                 paper, rot, part))
+    else:
+        el = ['<circle cx="%.4f" cy="%.4f" r="%.4f" fill="%s"/>' % (cx, cy, SURROUND * r, ink)]
+    el.append('<circle cx="%.4f" cy="%.4f" r="%.4f" fill="%s"/>' % (cx, cy, r, paper))
     step = 2 * math.pi / n
     for k in range(n):
         if (word >> k) & 1:
@@ -110,28 +166,33 @@ def target_svg_elements(cx, cy, kind, ident, dot_diameter_mm, label=True, ink="#
         size = _label_mm(dot_diameter_mm)[0]
         el.append('<text x="%.3f" y="%.3f" font-family="sans-serif" font-size="%.2f" '
                   'fill="#000">%s %d</text>'
-                  % (cx + SURROUND * r + 1.0, cy + 0.35 * size, size, kind, ident))
+                  % (cx + _half_width(kind) * r + 1.0, cy + 0.35 * size, size, kind, ident))
     return el
 
 
+def _half_width(kind):
+    """Half the printed target's width, in dot radii."""
+    return SQUARE_HALF if square_surround(kind) else SURROUND
+
+
 def _label_mm(dot_diameter_mm):
-    """Font size and the width kept for a label such as 'ring14 576'."""
+    """Font size and the width kept for a label such as 'mmvii14 516'."""
     size = max(2.5, 0.3 * dot_diameter_mm)
-    return size, 10 * 0.5 * size + 1.5
+    return size, 11 * 0.5 * size + 1.5
 
 
-def _cells(dot_diameter_mm, page_mm, margin_mm):
+def _cells(dot_diameter_mm, page_mm, margin_mm, kind="ring12"):
     size, label_w = _label_mm(dot_diameter_mm)
-    cell_w = SURROUND * dot_diameter_mm + label_w
-    cell_h = SURROUND * dot_diameter_mm + 4.0
+    cell_w = _half_width(kind) * dot_diameter_mm + label_w
+    cell_h = _half_width(kind) * dot_diameter_mm + 4.0
     ncol = int((page_mm[0] - 2 * margin_mm) // cell_w)
     nrow = int((page_mm[1] - 2 * margin_mm - 6.0) // cell_h)      # 6 mm for the footer
     return cell_w, cell_h, max(ncol, 0), max(nrow, 0)
 
 
-def sheet_capacity(dot_diameter_mm, page_mm=(210.0, 297.0), margin_mm=10.0):
+def sheet_capacity(dot_diameter_mm, page_mm=(210.0, 297.0), margin_mm=10.0, kind="ring12"):
     """How many targets of that dot diameter fit on one page."""
-    _, _, ncol, nrow = _cells(dot_diameter_mm, page_mm, margin_mm)
+    _, _, ncol, nrow = _cells(dot_diameter_mm, page_mm, margin_mm, kind)
     return ncol * nrow
 
 
@@ -139,15 +200,16 @@ def sheet_svg(path, kind, ids, dot_diameter_mm=10.0, page_mm=(210.0, 297.0), mar
     """Write a printable true-size SVG sheet (page in mm, viewBox in mm) of
     ring-coded targets with the id printed beside each.  Returns the number
     of targets placed; raises ValueError when they do not fit."""
-    cell_w, cell_h, ncol, nrow = _cells(dot_diameter_mm, page_mm, margin_mm)
+    cell_w, cell_h, ncol, nrow = _cells(dot_diameter_mm, page_mm, margin_mm, kind)
     ids = list(ids)
     if len(ids) > ncol * nrow:
         raise ValueError("%d targets of %.1f mm do not fit on one %gx%g mm page (max %d)"
                          % (len(ids), dot_diameter_mm, page_mm[0], page_mm[1], ncol * nrow))
     body = []
     for k, ident in enumerate(ids):
-        cx = margin_mm + (k % ncol) * cell_w + SURROUND * dot_diameter_mm / 2
-        cy = margin_mm + (k // ncol) * cell_h + SURROUND * dot_diameter_mm / 2 + 2.0
+        half = _half_width(kind) * dot_diameter_mm / 2
+        cx = margin_mm + (k % ncol) * cell_w + half
+        cy = margin_mm + (k // ncol) * cell_h + half + 2.0
         body += target_svg_elements(cx, cy, kind, ident, dot_diameter_mm)
     svg = ('<?xml version="1.0" encoding="UTF-8"?>\n'
            '<svg xmlns="http://www.w3.org/2000/svg" width="%gmm" height="%gmm" '
@@ -216,6 +278,10 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
     family's table (even parity, aperiodic); exactly one family gives a
     valid id, and every scale at which the ring reads gives the same id.
     """
+    sectors = [KINDS[family(k)] for k in kinds]
+    if len(set(sectors)) != len(sectors):
+        raise ValueError("families with the same ring (%s) cannot be read together: their "
+                         "tables share codes" % ", ".join(kinds))
     img = np.asarray(image, np.float32)
     if len(targets) == 0:
         return []
@@ -244,7 +310,7 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
             s = _sample_ring(img, col, row, scale * a, scale * b, theta, radii, m)
             for i in np.nonzero(resolved)[0]:
                 w = _read_one(s[i], dot[i], n, min_margin)
-                ident = id_of_code(n, w) if w is not None else None
+                ident = id_of_code(kind, w) if w is not None else None
                 if ident is not None:
                     reads.setdefault(i, []).append((si, ident, canonical(w, n)))
         for i, got in reads.items():
@@ -259,6 +325,46 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
             continue                        # the scales disagree: drop
         ident, word = next(iter(got))
         out.append((i, kind, ident, word))
+    return out
+
+
+def ring_bearing(image, targets):
+    """Mask of the dots that carry a code ring, decodable or not: the gap
+    (1.5R) dark, some of the ring (2R–3R) bright, the surround (3.3R) dark,
+    all against the dot's own contrast.  ``image`` as for :func:`decode`."""
+    img = np.asarray(image, np.float32)
+    n = len(targets)
+    if n == 0:
+        return np.zeros(0, bool)
+    fit = np.isfinite(targets.col_ellipse) & np.isfinite(targets.row_ellipse)
+    col = np.where(fit, targets.col_ellipse, targets.col)
+    row = np.where(fit, targets.row_ellipse, targets.row)
+    radii = (1.5, 2.25, 2.5, 2.75, 0.5 * (RING_OUTER + SURROUND))
+    s = _sample_ring(img, col, row, targets.diameter / 2, targets.minor / 2, targets.angle,
+                     radii, 96)
+    gap, ring, outer = s[:, 0], s[:, 1:-1].max(1), s[:, -1]
+    with np.errstate(invalid="ignore"):
+        dark = np.median(np.concatenate([gap, outer], 1), 1)
+        contrast = targets.background + targets.amplitude - dark
+        return ((contrast > 0) & (gap.max(1) < dark + 0.35 * contrast)
+                & (ring.max(1) > dark + 0.5 * contrast)
+                & (np.percentile(outer, 90, axis=1) < dark + 0.35 * contrast))
+
+
+def within_target(targets, host, radius, inner=0.0):
+    """Mask of the other dots whose centre lies between ``inner`` and
+    ``radius`` dot radii from dot ``host``'s centre (in the metric of its
+    imaged ellipse): parts of that target, not targets."""
+    fit = np.isfinite(targets.col_ellipse) & np.isfinite(targets.row_ellipse)
+    col = np.where(fit, targets.col_ellipse, targets.col)
+    row = np.where(fit, targets.row_ellipse, targets.row)
+    dc, dr = col - col[host], row - row[host]
+    ct, st = math.cos(targets.angle[host]), math.sin(targets.angle[host])
+    u = (dc * ct + dr * st) / (targets.diameter[host] / 2)
+    v = (-dc * st + dr * ct) / (targets.minor[host] / 2)
+    rho = np.hypot(u, v)
+    out = (rho > inner) & (rho < radius)
+    out[host] = False
     return out
 
 
@@ -326,20 +432,27 @@ def _read_one(s, dot_level, n, min_margin, max_boundary_dev=1.5):
     x = j + mid[j] / (mid[j] - nxt[j]) + 0.5          # boundary position, samples
     phi = 2 * np.pi * x / (n * k)                      # boundary angle on the target
 
-    def grid_dev(nn):
+    def grid(nn):
         """Largest deviation (in samples of k per sector of nn) of the
-        boundaries from a grid of nn equal sectors."""
+        boundaries from the best grid of nn equal sectors, and the word read
+        on that grid."""
         ang = nn * phi
         mean = np.angle(np.mean(np.exp(1j * ang)))
-        return float(np.max(np.abs(np.angle(np.exp(1j * (ang - mean)))))) * k / (2 * np.pi)
-    dev = grid_dev(n)
+        dev = float(np.max(np.abs(np.angle(np.exp(1j * (ang - mean)))))) * k / (2 * np.pi)
+        centre = (mean + 2 * np.pi * (np.arange(nn) + 0.5)) / nn      # sector centres
+        j = np.round(centre * n * k / (2 * np.pi) - 0.5).astype(int) % (n * k)
+        return dev, int(sum(1 << b for b in range(nn) if mid[j[b]] > 0))
+    dev = grid(n)[0]
     if dev > max_boundary_dev:
         return None
-    # the other families' grids must fit the boundaries clearly worse: with
-    # few transitions a ring of 14 sectors can pass as one of 12 (the same
-    # bit pattern), and such a target is dropped, never guessed
-    for nn in KINDS.values():
-        if nn != n and grid_dev(nn) < dev + 1.0:
+    # another family's grid must fit the boundaries clearly worse, or read
+    # no valid code of that family: with few transitions a ring of 14
+    # sectors can pass as one of 12 (the same bit pattern), and such a
+    # target is dropped, never guessed
+    for nn in set(KINDS.values()) - {n}:
+        dev_other, other = grid(nn)
+        if dev_other < dev + 1.0 and any(id_of_code(f, other) for f, m in KINDS.items()
+                                         if m == nn):
             return None
     word = int(sum(1 << j for j in range(n) if on[j]))
     return word
