@@ -74,7 +74,7 @@ def run(args):
             if small else ""))
     if failed == len(images):
         raise InputError("none of the %d photos could be read" % failed, path=args.images)
-    write_observations(args.out, out_rows, 0.005)
+    write_observations(args.out, out_rows)
     warning = background_warning(tilts)
     if warning:
         print("rockphoto: warning: %s" % warning, file=sys.stderr)

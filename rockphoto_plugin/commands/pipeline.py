@@ -6,6 +6,7 @@ from rockphoto_plugin.commands.detect import add_channel_argument
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
 from rockphoto_plugin.core.errors import AdjustmentError, InputError
+from rockphoto_plugin.core.targets.photo_targets import SIGMA_FLOOR_PX
 
 
 def add_parser(sub):
@@ -31,8 +32,9 @@ def add_parser(sub):
     p.add_argument("--centre", choices=("centroid", "ellipse"), default="ellipse")
     p.add_argument("--datum", choices=DATUMS)
     p.add_argument("--calib", default=DEFAULT_CALIB, help="free interior parameters (as adjust)")
-    p.add_argument("--sigma-floor-px", type=float, default=0.02,
-                   help="lower bound of the detector's sigma per observation (default 0.02)")
+    p.add_argument("--sigma-floor-px", type=float, default=SIGMA_FLOOR_PX,
+                   help="lower bound of the detector's sigma per observation (default "
+                        "%(default)s px, as detect)")
     p.add_argument("--match-tol-px", type=float,
                    help="matching tolerance (default: from the coded orientation's RMS)")
     p.add_argument("--no-reject", action="store_true", help="report blunders, do not reject")

@@ -17,8 +17,8 @@ from .project_files import read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
 from .targets.coded_check import check_coded
 from .targets.matching import match_uncoded, orient_from_coded
-from .targets.photo_targets import (background_warning, check_codes, detect_photo,
-                                    write_observations)
+from .targets.photo_targets import (SIGMA_FLOOR_PX, background_warning, check_codes,
+                                    detect_photo, write_observations)
 
 
 def _say(feedback, text):
@@ -135,8 +135,8 @@ def _engine_bars(path):
 def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, control=None,
                  polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", datum=None, calib=DEFAULT_CALIB,
-                 sigma_px=0.1, sigma_floor_px=0.02, tol_px=None, reject=True, feedback=None,
-                 channel="green", eccentricity=True):
+                 sigma_px=0.1, sigma_floor_px=SIGMA_FLOOR_PX, tol_px=None, reject=True,
+                 feedback=None, channel="green", eccentricity=True):
     """The whole chain; writes the engine's output folder plus
     observations.csv, scalebars.csv (when bars are found) and matching.json.
     With ``eccentricity`` the observations are corrected for the perspective

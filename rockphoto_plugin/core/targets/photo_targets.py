@@ -144,7 +144,18 @@ def background_warning(tilts):
             "a dark mask avoid it" % (100 * np.median(t), len(t)))
 
 
-def write_observations(path, rows, sigma_floor_px=0.005, extra=None):
+#: least sigma_px written for a detected target (``detect``, ``pipeline`` and
+#: their Processing algorithms).  The detector's sigma propagates the pixel
+#: noise only; on rendered targets the true error per axis is 0.010 px for
+#: 7 px dots, 0.007 px for 15 px, 0.005 px for 30 px at 1 % noise, and at 0.3 %
+#: noise the stated sigma of 15 px dots is 0.004 px against 0.0045 px true.
+#: On the rendered slope survey (``make demo``) the pipeline's sigma0 is 1.30
+#: with a floor of 0.005 px, 0.97 with 0.009, 0.90 with 0.01, 0.47 with 0.02
+#: (coordinate error / predicted sigma 1.07, 0.995, 0.99, 1.01).
+SIGMA_FLOOR_PX = 0.01
+
+
+def write_observations(path, rows, sigma_floor_px=SIGMA_FLOOR_PX, extra=None):
     """observations.csv (:data:`OBS_COLUMNS`) of detection rows; sigma_px is
     the detector's estimate, at least ``sigma_floor_px``.  ``extra`` adds
     columns: {name: per-row values (numbers, NaN written empty)}."""

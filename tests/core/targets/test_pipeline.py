@@ -99,7 +99,7 @@ def test_coordinates_within_predicted_sigma(run):
     assert len(est) >= 58
     err = est - similarity_fit(tru, est, with_scale=False)
     ratio = np.sqrt(np.mean((err / sig) ** 2))
-    # measured 1.006 (1.066 without the eccentricity correction); one
+    # measured 0.99 (sigma floor 0.01 px; 1.006 with 0.02); one
     # realisation of a correct model scatters 0.8–1.3 (the points share the
     # camera's and the datum's errors), so the bound is loose on purpose
     assert 0.7 < ratio < 1.25, ratio
@@ -146,3 +146,23 @@ def test_eccentricity_matches_the_renderers_truth(run):
     assert len(est) >= 500
     assert np.sqrt(np.mean(tru ** 2)) > 0.004                     # worth correcting
     assert np.sqrt(np.mean((est - tru) ** 2)) < 0.0006            # measured 0.0002 px
+
+
+def test_detect_and_pipeline_share_the_sigma_floor(run, tmp_path):
+    """One floor of sigma_px (photo_targets.SIGMA_FLOOR_PX) for detect and
+    pipeline: the same detections get the same sigma_px."""
+    from rockphoto_plugin.core.targets.photo_targets import SIGMA_FLOOR_PX
+    s, out = run
+    assert cli.main(["detect", "--images", s["images"], "--out", str(tmp_path / "o.csv")]) == 0
+    with open(tmp_path / "o.csv", newline="") as fh:
+        det = list(csv.DictReader(fh))
+    with open(out / "observations.csv", newline="") as fh:
+        pip = list(csv.DictReader(fh))
+    assert min(float(r["sigma_px"]) for r in det) == SIGMA_FLOOR_PX
+    assert min(float(r["sigma_px"]) for r in pip) == SIGMA_FLOOR_PX
+    for image in {r["image"] for r in pip}:
+        a = [r for r in det if r["image"] == image]
+        tree = cKDTree([(float(r["col_px"]), float(r["row_px"])) for r in a])
+        for r in (r for r in pip if r["image"] == image):
+            d, j = tree.query((float(r["col_px"]), float(r["row_px"])))
+            assert d < 0.2 and a[j]["sigma_px"] == r["sigma_px"]
