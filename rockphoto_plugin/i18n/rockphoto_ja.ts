@@ -315,11 +315,6 @@
         <translation>写真から円形ターゲットを検出してコード付きターゲットを読み取り、バンドル調整用の画像観測ファイル（image,target,col_px,row_px,sigma_px,diameter_px,kind）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../processing/detect_algorithm.py" line="63"/>
-        <source>Images: images.csv (image,camera,path; paths relative to its folder) or one photo. Coded families: ring12, ring14, aruco[:DICT_4X4_50] (comma-separated) or none. Photos that cannot be read are skipped with a warning.</source>
-        <translation>画像：images.csv（image,camera,path；パスはそのフォルダからの相対パス）または写真1枚。コードの種類：ring12、ring14、aruco[:DICT_4X4_50]（カンマ区切り）または none。読み込めない写真は警告を出して飛ばします。</translation>
-    </message>
-    <message>
         <location filename="../processing/detect_algorithm.py" line="74"/>
         <source>Images file (CSV) or one photo</source>
         <translation>画像ファイル (CSV) または写真1枚</translation>
@@ -393,6 +388,11 @@
         <location filename="../processing/detect_algorithm.py" line="81"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
+    </message>
+    <message>
+        <location filename="../processing/detect_algorithm.py" line="63"/>
+        <source>Images: images.csv (image,camera,path; paths relative to its folder) or one photo. Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated) or none. Photos that cannot be read are skipped with a warning.</source>
+        <translation>画像：images.csv（image,camera,path；パスはそのフォルダからの相対パス）または写真1枚。コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）または none。読み込めない写真は警告を出して飛ばします。</translation>
     </message>
 </context>
 <context>
@@ -516,72 +516,72 @@
         <translation>写真中の標点を検出・解読し、コード標点から基準尺ライブラリの基準尺を見つけ、コード標点で写真を標定し、コードなし標点を写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="76"/>
+        <location filename="../processing/pipeline_algorithm.py" line="80"/>
         <source>Images file (CSV: image,camera,path)</source>
         <translation>画像ファイル（CSV: image,camera,path）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="78"/>
+        <location filename="../processing/pipeline_algorithm.py" line="82"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="80"/>
+        <location filename="../processing/pipeline_algorithm.py" line="84"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
         <translation>基準尺ライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="83"/>
+        <location filename="../processing/pipeline_algorithm.py" line="87"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="85"/>
+        <location filename="../processing/pipeline_algorithm.py" line="89"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="87"/>
+        <location filename="../processing/pipeline_algorithm.py" line="91"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="93"/>
+        <location filename="../processing/pipeline_algorithm.py" line="97"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="95"/>
+        <location filename="../processing/pipeline_algorithm.py" line="99"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="100"/>
+        <location filename="../processing/pipeline_algorithm.py" line="104"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="102"/>
+        <location filename="../processing/pipeline_algorithm.py" line="106"/>
         <source>sigma0 (px)</source>
         <translation>sigma0（画素）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="103"/>
+        <location filename="../processing/pipeline_algorithm.py" line="107"/>
         <source>sigma XYZ (m)</source>
         <translation>sigma XYZ（m）</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="104"/>
+        <location filename="../processing/pipeline_algorithm.py" line="108"/>
         <source>Uncoded targets matched</source>
         <translation>対応付けたコードなし標点</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="117"/>
+        <location filename="../processing/pipeline_algorithm.py" line="121"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="90"/>
+        <location filename="../processing/pipeline_algorithm.py" line="94"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
@@ -596,9 +596,14 @@
         <translation>調整結果フォルダに加えて observations.csv（適用した補正量を含む）、scalebars.csv、matching.json（対応付けと偏心補正の統計、警告、除外した曖昧な対応）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../processing/pipeline_algorithm.py" line="97"/>
+        <location filename="../processing/pipeline_algorithm.py" line="101"/>
         <source>Correct the perspective eccentricity of the targets</source>
         <translation>標点の透視偏心を補正する</translation>
+    </message>
+    <message>
+        <location filename="../processing/pipeline_algorithm.py" line="62"/>
+        <source>Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated). Once the photos are oriented, a coded target read as a wrong code (a ring partly in shadow) is found by its ray and given back to the target it images.</source>
+        <translation>コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）。写真の標定後、誤ったコードとして読まれたコード付きターゲット（リングの一部が影になった場合など）をその光線から見つけ、実際に写っているターゲットに戻します。</translation>
     </message>
 </context>
 <context>

@@ -65,9 +65,9 @@ class DetectAlgorithm(QgsProcessingAlgorithm):
                     "the image observations file (image,target,col_px,row_px,sigma_px,"
                     "diameter_px,kind) for the bundle adjustment."),
             self.tr("Images: images.csv (image,camera,path; paths relative to its folder) "
-                    "or one photo. Coded families: ring12, ring14, aruco[:DICT_4X4_50] "
-                    "(comma-separated) or none. Photos that cannot be read are skipped "
-                    "with a warning."),
+                    "or one photo. Coded families: ring12, ring14, mmvii14 (MicMac MMVII's "
+                    "14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated) "
+                    "or none. Photos that cannot be read are skipped with a warning."),
         ])
 
     def initAlgorithm(self, config=None):

@@ -67,6 +67,10 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
             self.tr("The perspective eccentricity of the circular targets (the centre of a "
                     "target's imaged ellipse is not the image of its centre) is estimated "
                     "from a first adjustment and removed before the final one."),
+            self.tr("Coded families: ring12, ring14, mmvii14 (MicMac MMVII's 14-bit targets, "
+                    "their numbering), aruco[:DICT_4X4_50] (comma-separated). Once the photos "
+                    "are oriented, a coded target read as a wrong code (a ring partly in "
+                    "shadow) is found by its ray and given back to the target it images."),
             self.tr("Writes the adjust output folder plus observations.csv (with the applied "
                     "correction), scalebars.csv and matching.json (matching and eccentricity "
                     "statistics, warnings, the ambiguous cases left out)."),
