@@ -146,34 +146,41 @@ def check_coded(cameras, image_camera, orientation, image_index, coded):
     # 2. duplicates: two ids whose rays are one target's
     ids = sorted(by_id, key=lambda i: (-(by_id[i] >= 0).sum(), i))
     mem = np.array([by_id[i] for i in ids]).reshape(-1, n_img)
-    nray = (mem >= 0).sum(1)
     own = points(mem)
     size = np.array([_target_size(cameras, image_camera, orientation, rows, k_of,
                                   mem[n][mem[n] >= 0], own[n]) for n in range(len(ids))])
-    pa, pb = np.triu_indices(len(ids), 1)
-    apart = ~np.any((mem[pa] >= 0) & (mem[pb] >= 0), 1) & (nray[pa] > 0) & (nray[pb] > 0)
-    pa, pb = pa[apart], pb[apart]
-    union = np.where(mem[pa] >= 0, mem[pa], mem[pb])
-    x = points(union)
-    one_target, _ = within_tol(union, x)
-    dist = np.linalg.norm(own[pa] - own[pb], axis=1)
-    near = np.isfinite(dist) & (nray[pa] >= 2) & (nray[pb] >= 2) & (dist < size[pa])
     report_dup, gone, moved = [], set(), {}
-    for p_ in np.flatnonzero(one_target | near):
-        a, b = pa[p_], pb[p_]
-        if a in gone or b in gone or (mem[a] >= 0).sum() != nray[a]:
-            continue                              # each target takes one duplicate a pass
-        gone.add(b)
-        report_dup.append(dict(kept=ids[a], dropped=ids[b],
-                               distance_m=round(float(dist[p_]), 6)
-                               if np.isfinite(dist[p_]) else None,
-                               rays_kept=int(nray[a]), rays_dropped=int(nray[b]),
-                               by="rays" if one_target[p_] else "distance"))
-        members = [int(j) for j in mem[b][mem[b] >= 0]]
-        dropped += members
-        if one_target[p_]:                        # one target: its rays are a's
-            moved.update({j: ids[a] for j in members})
-            mem[a], own[a] = union[p_], x[p_]
+    merged = True
+    while merged:                     # again after each pass: a target may have several
+        merged, taken = False, set()
+        nray = (mem >= 0).sum(1)
+        pa, pb = np.triu_indices(len(ids), 1)
+        live = np.array([n not in gone for n in range(len(ids))], bool)
+        apart = (~np.any((mem[pa] >= 0) & (mem[pb] >= 0), 1) & (nray[pa] > 0) & (nray[pb] > 0)
+                 & live[pa] & live[pb])
+        pa, pb = pa[apart], pb[apart]
+        union = np.where(mem[pa] >= 0, mem[pa], mem[pb])
+        x = points(union)
+        one_target, _ = within_tol(union, x)
+        dist = np.linalg.norm(own[pa] - own[pb], axis=1)
+        near = np.isfinite(dist) & (nray[pa] >= 2) & (nray[pb] >= 2) & (dist < size[pa])
+        for p_ in np.flatnonzero(one_target | near):
+            a, b = pa[p_], pb[p_]
+            if a in taken or b in taken:
+                continue                          # one merge per target and pass
+            taken.update((a, b))
+            gone.add(b)
+            merged = True
+            report_dup.append(dict(kept=ids[a], dropped=ids[b],
+                                   distance_m=round(float(dist[p_]), 6)
+                                   if np.isfinite(dist[p_]) else None,
+                                   rays_kept=int(nray[a]), rays_dropped=int(nray[b]),
+                                   by="rays" if one_target[p_] else "distance"))
+            members = [int(j) for j in mem[b][mem[b] >= 0]]
+            dropped += members
+            if one_target[p_]:                    # one target: its rays are a's
+                moved.update({j: ids[a] for j in members})
+                mem[a], own[a] = union[p_], x[p_]
     keep = [n for n in range(len(ids)) if n not in gone and (mem[n] >= 0).sum() >= 2
             and np.isfinite(own[n, 0])]
     # 3. re-identification of the other dropped observations

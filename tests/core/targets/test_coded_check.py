@@ -73,3 +73,14 @@ def test_wrong_existing_code_is_given_back(survey):
     assert rays[0]["residual_px"] > 10 * rays[0]["tol_px"]
     assert stats["coded_check"]["duplicates"] == []
     assert sorted(obs) == sorted(clean[0])
+
+
+def test_two_misreads_of_one_target(survey):
+    names, cam_idx, cams, rows, clean = survey
+    target, seen = _most_seen(rows)
+    bad = _rename(_rename(rows, target, set(seen[target][0:6:2]), "ring12_98"), target,
+                  set(seen[target][5:9:2]), "ring12_99")
+    obs, stats, _, _ = identify(names, cam_idx, cams, bad)
+    assert sorted(d["dropped"] for d in stats["coded_check"]["duplicates"]) == \
+        ["ring12_98", "ring12_99"]
+    assert sorted(obs) == sorted(clean[0])
