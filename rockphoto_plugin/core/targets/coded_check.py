@@ -104,8 +104,9 @@ def check_coded(cameras, image_camera, orientation, image_index, coded):
     for j, r in enumerate(rows):
         k = k_of[j]
         if ok_img[k]:
-            if (r[1], k) in twice or by_id[r[1]][k] >= 0:
-                twice[(r[1], k)] += [j] + [int(by_id[r[1]][k])] * (by_id[r[1]][k] >= 0)
+            prev = int(by_id[r[1]][k])
+            if (r[1], k) in twice or prev >= 0:
+                twice[(r[1], k)] += [j] + ([prev] if prev >= 0 else [])
                 by_id[r[1]][k] = -1
             else:
                 by_id[r[1]][k] = j

@@ -141,3 +141,4 @@ def test_sheet_mmvii14(tmp_path):
     # MMVII's name: 3 digits, split between two corners
     assert ">04</text>" in text and ">9</text>" in text
     assert cli.main(["sheet", "--kind", "mmvii14", "--ids", "517", "--out", str(out)]) == 2
+    assert cli.main(["sheet", "--kind", "ring13", "--ids", "1", "--out", str(out)]) == 2
