@@ -6,8 +6,9 @@ from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import atomic_path
 from rockphoto_plugin.core.photos import CHANNELS
-from rockphoto_plugin.core.targets.photo_targets import (background_warning, detect_photo,
-                                                         image_list, write_observations)
+from rockphoto_plugin.core.targets.photo_targets import (background_warning, check_codes,
+                                                         detect_photo, image_list,
+                                                         write_observations)
 
 
 def add_detection_arguments(p):
@@ -19,8 +20,8 @@ def add_detection_arguments(p):
                         "chromatic aberration shifts red and blue), red, blue, or luma (grey "
                         "mix)")
     p.add_argument("--codes", default="ring12",
-                   help="coded families, comma-separated: ring12, ring14, aruco[:DICT_4X4_50], "
-                        "none")
+                   help="coded families, comma-separated: ring12, ring14, mmvii14 (MicMac "
+                        "MMVII's 14-bit numbering), aruco[:DICT_4X4_50], none")
     p.add_argument("--min-diameter-px", type=positive, default=5.0,
                    help="seed's size rule: smaller targets are left out (default 5)")
     p.add_argument("--max-diameter-px", type=positive, default=60.0)
@@ -34,7 +35,7 @@ def detection_codes(args):
     if args.max_diameter_px <= args.min_diameter_px:
         raise InputError("must be larger than --min-diameter-px (%g)" % args.min_diameter_px,
                          field="--max-diameter-px")
-    from rockphoto_plugin.core.targets import aruco
+    from rockphoto_plugin.core.targets import aruco, ringcodes
     codes = []
     for c in (c.strip() for c in args.codes.split(",")):
         family, sep, dictionary = c.partition(":")
@@ -47,12 +48,12 @@ def detection_codes(args):
             except ValueError as exc:
                 raise InputError(str(exc), field="--codes") from None
             codes.append(family + sep + dictionary.upper())
-        elif family in ("ring12", "ring14") and not sep:
+        elif family in ringcodes.KINDS and not sep:
             codes.append(family)
         else:
-            raise InputError("unknown code family '%s' (ring12, ring14, aruco[:DICT_4X4_50])" % c,
-                             field="--codes")
-    return tuple(codes)
+            raise InputError("unknown code family '%s' (%s, aruco[:DICT_4X4_50])"
+                             % (c, ", ".join(ringcodes.KINDS)), field="--codes")
+    return check_codes(codes)
 
 
 def add_parser(subparsers):
@@ -105,7 +106,7 @@ def run(args):
     if len(failed) == len(images):
         raise InputError("none of the %d photos could be read" % len(failed), path=args.images)
     with atomic_path(args.out) as tmp:
-        write_observations(tmp, out_rows, 0.005)
+        write_observations(tmp, out_rows)
     warning = background_warning(tilts)
     if warning:
         print("rockphoto: warning: %s" % warning, file=sys.stderr)

@@ -7,6 +7,7 @@ from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
 from rockphoto_plugin.core.errors import AdjustmentError
+from rockphoto_plugin.core.targets.photo_targets import SIGMA_FLOOR_PX
 
 
 def add_parser(sub):
@@ -25,8 +26,9 @@ def add_parser(sub):
     add_detection_arguments(p)
     p.add_argument("--datum", choices=DATUMS)
     p.add_argument("--calib", default=DEFAULT_CALIB, help="free interior parameters (as adjust)")
-    p.add_argument("--sigma-floor-px", type=positive, default=0.02,
-                   help="lower bound of the detector's sigma per observation (default 0.02)")
+    p.add_argument("--sigma-floor-px", type=positive, default=SIGMA_FLOOR_PX,
+                   help="lower bound of the detector's sigma per observation (default "
+                        "%(default)s px, as detect)")
     p.add_argument("--match-tol-px", type=positive,
                    help="matching tolerance (default: from the coded orientation's RMS)")
     p.add_argument("--no-reject", action="store_true", help="report blunders, do not reject")

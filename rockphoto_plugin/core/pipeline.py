@@ -1,9 +1,11 @@
 """Photos to coordinates: detect → identify codes → scale bars from the bar
-library → orient from the coded targets → match the uncoded targets →
+library → orient from the coded targets → check the coded targets' rays
+(misreads, duplicates) → match the uncoded targets →
 observations.csv (+ scalebars.csv) → the engine's bundle adjustment.
 
 Used by ``python -m rockphoto_plugin.cli pipeline`` and the demo."""
 import os
+from collections import Counter
 
 import numpy as np
 
@@ -13,8 +15,10 @@ from .jobs import check_options, run_adjust
 from .outputs import json_text, staged_folder, write_file
 from .project_files import _name, _number, read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
+from .targets.coded_check import check_coded
 from .targets.matching import match_uncoded, orient_from_coded
-from .targets.photo_targets import background_warning, detect_photo, write_observations
+from .targets.photo_targets import (SIGMA_FLOOR_PX, background_warning, check_codes,
+                                    detect_photo, write_observations)
 
 
 def _say(feedback, text):
@@ -82,10 +86,22 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
     for r in rows:
         if r[6] == "uncoded":
             unc[index[r[0]]].append(r)
-    ori = orient_from_coded(cameras, names, cam_idx,
-                            [(index[r[0]], r[1], r[2], r[3]) for r in coded], calib=orient_calib)
+
+    def orient(obs):
+        return orient_from_coded(cameras, names, cam_idx,
+                                 [(index[r[0]], r[1], r[2], r[3]) for r in obs],
+                                 calib=orient_calib)
+    reads = Counter((r[0], r[1]) for r in coded)     # an id read twice in a photo waits
+    ori = orient([r for r in coded if reads[(r[0], r[1])] == 1])
+    coded, back, check, check_warnings = check_coded(cameras, cam_idx, ori, index, coded)
+    if back or check["reassigned"]:
+        ori = orient(coded)                # again, without the misreads
+    for r in back:
+        unc[index[r[0]]].append(r)
     _say(feedback, "oriented %d of %d photos from %d coded targets (RMS %.2f px, calib %s)"
          % (ori.oriented().sum(), len(names), len(ori.points), ori.rms_px, ori.calib))
+    for w in check_warnings:
+        _say(feedback, w)
     det = [np.array([[r[2], r[3]] for r in u]).reshape(-1, 2) for u in unc]
     m = match_uncoded(cameras, cam_idx, ori, det, tol_px=tol_px)
     out = list(coded)
@@ -94,7 +110,8 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
         out.append((r[0], name) + tuple(r[2:]))
     stats = dict(m.stats, coded_targets=len(ori.points), orientation_rms_px=ori.rms_px,
                  orientation_calib=ori.calib,
-                 unmatched_detections=m.stats["uncoded_detections"] - len(m.labels))
+                 unmatched_detections=m.stats["uncoded_detections"] - len(m.labels),
+                 coded_check=check)
     flagged = []
     for f in m.flagged:
         if f["kind"] == "ray":
@@ -105,7 +122,7 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
     _say(feedback, "matched %d uncoded targets (%d detections); %d ambiguous point(s) and %d "
          "ambiguous ray(s) left out" % (stats["tracks"], stats["matched_detections"],
                                         stats["ambiguous_points"], stats["ambiguous_rays"]))
-    return out, stats, flagged, ori.warnings
+    return out, stats, flagged, check_warnings + ori.warnings
 
 
 def _engine_bars(path):
@@ -120,8 +137,8 @@ def _engine_bars(path):
 def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, control=None,
                  polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", datum=None, calib=DEFAULT_CALIB,
-                 sigma_px=0.1, sigma_floor_px=0.02, tol_px=None, reject=True, feedback=None,
-                 channel="green", eccentricity=True):
+                 sigma_px=0.1, sigma_floor_px=SIGMA_FLOOR_PX, tol_px=None, reject=True,
+                 feedback=None, channel="green", eccentricity=True):
     """The whole chain; writes the engine's output folder plus
     observations.csv, scalebars.csv (when bars are found) and matching.json.
     With ``eccentricity`` the observations are corrected for the perspective
@@ -131,6 +148,7 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     added.  The output folder is written whole at the end, or not at all
     (an earlier result in it is kept when the run fails)."""
     check_options(calib, sigma_px)
+    codes = check_codes(codes)
     with staged_folder(out_dir, stale=("scalebars.csv",)) as stage:
         return _pipeline(images, cameras, stage, scalebars, bars_library, control, polarity,
                          codes, min_diameter_px, max_diameter_px, centre, datum, calib, sigma_px,
