@@ -1,6 +1,7 @@
 """``plan``: network pre-analysis of a survey design (seed 4.1.2, 4.1.4)."""
 import sys
 
+from rockphoto_plugin.commands.adjust import precision_unit
 from rockphoto_plugin.core.errors import AdjustmentError
 
 
@@ -22,9 +23,13 @@ def run(args):
         return 3
     print("%d photos, %d of %d targets seen in two photos or more, %.1f rays per target"
           % (s["photos"], s["targets_seen"], s["targets"], s["rays_per_target_mean"]))
-    print("predicted precision  sX %.2f  sY %.2f  sZ %.2f  sXYZ %.2f mm (image sigma %.3g px)"
-          % (s["sigma_X"] * 1e3, s["sigma_Y"] * 1e3, s["sigma_Z"] * 1e3, s["sigma_XYZ"] * 1e3,
-             s["sigma_px"]))
+    sig = [s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")]
+    unit, f = precision_unit(max(sig))
+    print("predicted precision  sX %s  sY %s  sZ %s  sXYZ %s %s (image sigma %.3g px)"
+          % (*("%#.3g" % (v * f) for v in sig), unit, s["sigma_px"]))
     if s["targets_not_seen_twice"]:
         print("warning: not seen in two photos: %s" % ", ".join(s["targets_not_seen_twice"]))
+    if s["targets_undetermined"]:
+        print("warning: seen along parallel rays only (from one station), not determined: %s"
+              % ", ".join(s["targets_undetermined"]))
     return 0

@@ -207,7 +207,8 @@ def _tmm(a, b):
 
 def invert_blocks(n_pp):
     """Inverse of the 3×3 point blocks by cofactors (vectorised); a singular
-    block means a point whose rays do not intersect (returned in ``bad``)."""
+    block means a point whose rays do not intersect (returned in ``bad``,
+    its inverse set to 0)."""
     a = n_pp
     cof = np.empty_like(a)
     cof[:, 0, 0] = a[:, 1, 1] * a[:, 2, 2] - a[:, 1, 2] * a[:, 2, 1]
@@ -227,7 +228,9 @@ def invert_blocks(n_pp):
     bad = np.abs(det) <= 1e-10 * scale
     det[bad] = 1.0
     inv = cof / det[:, None, None]
-    inv[bad] = np.eye(3)
+    # an undetermined point must not steer the photos: it drops out of the
+    # Schur complement (and stays where it is) until it is left out
+    inv[bad] = 0.0
     return inv, bad
 
 

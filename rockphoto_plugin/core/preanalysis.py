@@ -14,7 +14,7 @@ import numpy as np
 
 from . import precision as precision_mod
 from .camera_model import DEFAULT_CALIB, Camera, parse_calib
-from .datum import DATUMS
+from .datum import DATUMS, select_datum_points
 from .errors import InputError
 from .results_files import _csv_text, point_rows
 from .simulate import look_at, observe
@@ -192,7 +192,10 @@ def predict(net, eo, points, calib=DEFAULT_CALIB, datum="inner-points"):
     opt = Options(datum=datum, calib=parse_calib(calib), max_iterations=1)
     b = Bundle(net, opt)
     interior = np.array([c.params for c in net.cameras])
-    sol = b.run(State(interior, eo.copy(), points.copy()))
+    st = State(interior, eo.copy(), points.copy())
+    # the datum of the adjustment to come: its well-determined points
+    b.datum_points, _ = select_datum_points(*precision_mod.intersection_covariance(b, st))
+    sol = b.run(st)
     return b, sol, precision_mod.compute(b, sol, sigma0_apriori=1.0)
 
 
@@ -222,7 +225,8 @@ def plan_from_design(d, path="design"):
                "sigma_px": float(net.obs_sigma_px[0]), "calib": calib, "datum": datum,
                "scale_defined": bool(net.scalebars),
                "sigma_X": sx, "sigma_Y": sy, "sigma_Z": sz, "sigma_XYZ": sxyz,
-               "max_point_sigma": float(np.sqrt(np.einsum("nii->n", pr.point_cov)).max())}
+               "max_point_sigma": float(np.nanmax(np.sqrt(np.einsum("nii->n", pr.point_cov)))),
+               "targets_undetermined": [net.target_names[t] for t in sol.undetermined]}
     files = {"points.csv": _csv_text(["target", "X", "Y", "Z", "sX", "sY", "sZ"], rows),
              "points_cov.csv": _csv_text(["target", "cXX", "cXY", "cXZ", "cYY", "cYZ", "cZZ"],
                                          covs)}

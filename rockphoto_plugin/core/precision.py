@@ -44,6 +44,8 @@ def _q_cc(fact):
 def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     """Precision of a solved bundle; with ``sigma0_apriori`` the covariance is
     scaled by that value instead of the a-posteriori sigma0 (pre-analysis)."""
+    if sol.factor is None:
+        raise sol.singular
     lay = bundle.layout
     stc = bundle.struct
     st = sol.state
@@ -109,6 +111,8 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     for t in np.flatnonzero(~elim):
         c3 = lay.pt_red_cols[t]
         point_cov[t] = s2 * q_red[np.ix_(c3, c3)]
+    if sol.undetermined is not None and len(sol.undetermined):
+        point_cov[sol.undetermined] = np.nan       # no precision: rays do not intersect
     ncam = len(bundle.net.cameras)
     nf = len(lay.free_interior)
     interior_cov = np.zeros((ncam, nf, nf))
@@ -165,6 +169,7 @@ def sigma_summary(point_cov, mask):
     """(σX, σY, σZ, σXYZ) over the points of ``mask``: root mean square of
     the variances (eq. 3.6.7) and of the three (eq. 3.6.8)."""
     var = np.einsum("nii->ni", point_cov[mask])
+    var = var[np.all(np.isfinite(var), axis=1)]
     sx, sy, sz = np.sqrt(var.mean(axis=0)) if len(var) else (np.nan,) * 3
     sxyz = float(np.sqrt((sx ** 2 + sy ** 2 + sz ** 2) / 3.0))
     return float(sx), float(sy), float(sz), sxyz

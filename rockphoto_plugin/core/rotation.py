@@ -67,11 +67,19 @@ def rotation_and_derivatives(omega, phi, kappa):
 def angles_from_matrix(m):
     """(ω, φ, κ) of a rotation matrix in the seed's convention (eq. 2.3.7:
     m31 = cosφ sinω, m32 = sinφ, m33 = cosφ cosω, m12 = sinκ cosφ,
-    m22 = cosκ cosφ)."""
+    m22 = cosκ cosφ).  At φ = ±90° (a camera looking straight along Y) only
+    κ ± ω is defined: ω is set to 0 and κ taken from m11 and m13 (m11 =
+    cos(κ ± ω), m13 = ∓sin(κ ± ω)), so the matrix is always reproduced."""
     m = np.asarray(m, dtype=float)
     phi = np.arcsin(np.clip(m[..., 2, 1], -1.0, 1.0))
     omega = np.arctan2(m[..., 2, 0], m[..., 2, 2])
     kappa = np.arctan2(m[..., 0, 1], m[..., 1, 1])
+    # |cos φ| below 1e-8: the angles' own terms are lost in rounding there
+    lock = np.hypot(m[..., 2, 0], m[..., 2, 2]) < 1e-8
+    if np.any(lock):
+        omega = np.where(lock, 0.0, omega)
+        kappa = np.where(lock, np.arctan2(-np.sign(m[..., 2, 1]) * m[..., 0, 2], m[..., 0, 0]),
+                         kappa)
     return omega, phi, kappa
 
 

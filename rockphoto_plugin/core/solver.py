@@ -54,6 +54,7 @@ class Solution:
     normals: object = None
     factor: object = None          # (cho_factor, scaling, N_pp⁻¹, Gc, Gc weight)
     undetermined: object = None    # targets whose rays do not intersect (singular 3×3 block)
+    singular: object = None        # AdjustmentError of the final factorisation, if it failed
     warnings: List[str] = field(default_factory=list)
 
 
@@ -335,8 +336,14 @@ class Bundle:
             st = finalize(self, st)
             nrm, f, q3 = self.normals(st)
             sol.state, sol.f, sol.cost = st, f, nrm.cost
-        # final undamped factorisation, kept for the precision
-        dc, dp, bad, fact = self.solve_step(nrm, st, 0.0)
+        # final undamped factorisation, kept for the precision; a network
+        # singular at this stage (e.g. before its last targets are
+        # intersected) fails only if its precision is asked for
+        try:
+            dc, dp, bad, fact = self.solve_step(nrm, st, 0.0)
+        except AdjustmentError as exc:
+            fact, sol.singular = None, exc
+            bad = invert_blocks(nrm.n_pp)[1]
         sol.normals = nrm
         sol.factor = fact
         seen = self._points_seen() & (self.layout.pt_block >= 0)

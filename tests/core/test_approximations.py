@@ -85,4 +85,4 @@ def test_a_point_on_parallel_rays_is_flagged_and_not_inverted():
     inv, bad = invert_blocks(np.stack([2 * p, good]))
     assert list(bad) == [True, False]
     np.testing.assert_allclose(inv[1], np.linalg.inv(good))
-    np.testing.assert_allclose(inv[0], np.eye(3))
+    np.testing.assert_allclose(inv[0], 0.0)          # out of the Schur complement

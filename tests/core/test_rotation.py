@@ -107,3 +107,13 @@ def test_angle_rates_for_object_rotation(ang):
     theta = np.array([2e-6, -1e-6, 1.5e-6])
     new = R.rotation_matrix(*(np.array(ang) + rates @ theta))
     np.testing.assert_allclose(new, m @ (np.eye(3) - R.skew(theta)), atol=1e-10)
+
+
+@pytest.mark.parametrize("phi", [np.pi / 2, -np.pi / 2])
+@pytest.mark.parametrize("roll", [0.0, 0.7, np.pi / 2, -2.5])
+def test_vertical_views_keep_their_roll(phi, roll):
+    """At φ = ±90° only κ ± ω is defined: the angles read back must still
+    give the same matrix (they once lost the roll of a vertical photo)."""
+    m = R.rotation_matrix(0.4, phi, 0.4 + roll)
+    back = R.angles_from_matrix(m)
+    np.testing.assert_allclose(R.rotation_matrix(*back), m, atol=1e-12)
