@@ -106,16 +106,23 @@ def nearest_mark(marks, col, row, max_px):
     return best
 
 
-def next_rejected(marks, current=None):
-    """The rejected mark after ``current`` (a target id) in id order, wrapping
-    round; None when the photo has none."""
-    rej = sorted((m for m in marks if m.rejected), key=lambda m: m.target)
-    if not rej:
+def next_rejected(store, epoch, photo, current=None, run=None):
+    """The rejected observation (of the latest run) after target ``current``
+    of ``photo``, in photo then target order over the whole epoch, wrapping
+    round: (photo, target), or None when there is none.  Observations
+    deleted since the run are passed over."""
+    if run is None:
+        run = latest_run(store, epoch)
+    if run is None:
         return None
-    for m in rej:
-        if current is None or m.target > current:
-            return m
-    return rej[0]
+    existing = {(o.photo, o.target) for o in store.observations(epoch)}
+    rej = sorted((r["photo"], r["target"]) for r in store.residuals(run)
+                 if r["rejected"] and (r["photo"], r["target"]) in existing)
+    for key in rej:
+        if (current is None and key >= (photo, "")) or (current is not None
+                                                        and key > (photo, current)):
+            return key
+    return rej[0] if rej else None
 
 
 def next_free_id(store, epoch, prefix="P"):

@@ -42,15 +42,6 @@ def test_marks_and_status(site):
     assert E.nearest_mark(list(marks.values()), 30, 40, 5) is None
 
 
-def test_next_rejected_wraps_round():
-    marks = [E.Mark(t, 0, 0, "detected", "", "x", rejected=r)
-             for t, r in (("A", True), ("B", False), ("C", True))]
-    assert E.next_rejected(marks).target == "A"
-    assert E.next_rejected(marks, "A").target == "C"
-    assert E.next_rejected(marks, "C").target == "A"
-    assert E.next_rejected(marks[1:2]) is None
-
-
 def test_next_free_id_looks_at_the_whole_epoch(site):
     assert E.next_free_id(site, "e1") == "P005"
 

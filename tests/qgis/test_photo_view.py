@@ -1,0 +1,360 @@
+"""The photo view in a real, headless QGIS (issue 9): a rendered photo with
+known target centres, its targets drawn from the site, clicks and drags on
+the canvas turned into undoable edits of the site, keyboard navigation, and
+a clear message for a photo that cannot be read."""
+import os
+
+import cv2
+import numpy as np
+import pytest
+
+from rockphoto_plugin.app.site_store import Epoch, Observation, Photo, create_site, open_site
+from rockphoto_plugin.core import render as R
+from rockphoto_plugin.core.camera_model import Camera
+
+from rockphoto_qgis_helpers import REPO_ROOT, process_deferred_deletes
+
+EPOCH = "2026-10"
+CAMERA = Camera("sim", 800, 600, 0.01, [8.0, 0, 0, 0, 0, 0, 0, 0, 0, 0])
+
+
+def _render(path, eye, seed):
+    scene = R.flat_panel_scene(5, 4, 0.1, 0.012)
+    img, truth = R.render_photo(scene, CAMERA, R.look_at(eye, (0, 0, 0)), noise=0.005,
+                                blur_px=0.8, seed=seed)
+    cv2.imwrite(str(path), img)
+    return {t["name"]: t for t in truth}
+
+
+def _fake_run(site, rows):
+    """A run with residuals (photo, target, v_col, v_row, rejected), as an
+    adjustment would have left it."""
+    with site.transaction():
+        run = site._db.execute(
+            "INSERT INTO rockphoto_runs (epoch_id, created, kind, summary) VALUES "
+            "(?, '2026-10-02T00:00:00+00:00', 'adjust', '{}')",
+            (site._epoch_id(EPOCH),)).lastrowid
+        site._db.executemany("INSERT INTO rockphoto_result_residuals VALUES (?, ?, ?, ?, ?, ?)",
+                             [(run, *r) for r in rows])
+    return run
+
+
+class _Bot:
+    """The few pytest-qt ``qtbot`` calls these tests need, on QTest (pytest-qt is
+    not installed here; pytest-qgis gives ``qgis_bot``, which has no mouse or
+    key helpers)."""
+
+    def __init__(self):
+        self.widgets = []
+
+    def addWidget(self, w):
+        self.widgets.append(w)
+
+    def waitExposed(self, w, timeout=2000):
+        from qgis.PyQt.QtTest import QTest
+        assert QTest.qWaitForWindowExposed(w, timeout)
+
+    def wait(self, ms):
+        from qgis.PyQt.QtTest import QTest
+        QTest.qWait(ms)
+
+    def mouseClick(self, w, button, modifier=None, pos=None):
+        from qgis.PyQt.QtCore import Qt
+        from qgis.PyQt.QtTest import QTest
+        QTest.mouseClick(w, button, modifier or Qt.NoModifier, pos)
+
+    def mousePress(self, w, button, modifier=None, pos=None):
+        from qgis.PyQt.QtCore import Qt
+        from qgis.PyQt.QtTest import QTest
+        QTest.mousePress(w, button, modifier or Qt.NoModifier, pos)
+
+    def mouseRelease(self, w, button, modifier=None, pos=None):
+        from qgis.PyQt.QtCore import Qt
+        from qgis.PyQt.QtTest import QTest
+        QTest.mouseRelease(w, button, modifier or Qt.NoModifier, pos)
+
+    def mouseMove(self, w, pos=None):
+        from qgis.PyQt.QtTest import QTest
+        QTest.mouseMove(w, pos)
+
+    def keyClick(self, w, key, modifier=None):
+        from qgis.PyQt.QtCore import Qt
+        from qgis.PyQt.QtTest import QTest
+        QTest.keyClick(w, key, modifier or Qt.NoModifier)
+
+
+@pytest.fixture
+def qtbot(qgis_app):
+    bot = _Bot()
+    yield bot
+    for w in bot.widgets:
+        w.close()
+        w.deleteLater()
+
+
+@pytest.fixture
+def site(tmp_path):
+    """Photos a and b of a 5×4 panel; a lacks T007 (to be clicked) and has T008
+    imported 4 px off; the latest run rejects a/T003 and b/T010."""
+    truths = {"a": _render(tmp_path / "a.png", (0.1, 0.05, 1.2), 3),
+              "b": _render(tmp_path / "b.png", (-0.15, 0.0, 1.25), 4)}
+    with create_site(tmp_path / "site.gpkg", "panel") as s:
+        s.put_camera(CAMERA)
+        s.add_epoch(Epoch(EPOCH, "2026-10-01"))
+        rows = []
+        for name, truth in truths.items():
+            s.add_photo(Photo(EPOCH, name, "sim", str(tmp_path / (name + ".png"))))
+            for t in truth.values():
+                if name == "a" and t["name"] == "T007":
+                    continue
+                dc = 4.0 if (name, t["name"]) == ("a", "T008") else 0.0
+                s.set_observation(Observation(EPOCH, name, t["name"], t["col_area_px"] + dc,
+                                              t["row_area_px"], 0.05, "detected", "uncoded"))
+                rej = (name, t["name"]) in (("a", "T003"), ("b", "T010"))
+                rows.append((name, t["name"], 0.3 if rej else 0.02, -0.01, int(rej)))
+        _fake_run(s, rows)
+        path = s.path
+    return path, truths, tmp_path
+
+
+@pytest.fixture
+def view(qgis_app, qtbot, site, tmp_path):
+    from rockphoto_plugin.gui.photo_view import PhotoView
+
+    v = PhotoView(site[0], EPOCH, cache_dir=str(tmp_path / "cache"))
+    qtbot.addWidget(v)
+    v.resize(1000, 760)
+    v.show()
+    qtbot.waitExposed(v)
+    v.zoom_full()
+    v.canvas.waitWhileRendering()
+    yield v
+    v.close_store()
+    process_deferred_deletes()
+
+
+def _screen(view, col, row):
+    from qgis.core import QgsPointXY
+    from qgis.PyQt.QtCore import QPoint
+
+    from rockphoto_plugin.app.photo_edits import pixel_to_map
+
+    p = view.canvas.getCoordinateTransform().transform(QgsPointXY(*pixel_to_map(col, row)))
+    return QPoint(int(round(p.x())), int(round(p.y())))
+
+
+def _click(qtbot, view, col, row):
+    from qgis.PyQt.QtCore import Qt
+    qtbot.mouseClick(view.canvas.viewport(), Qt.LeftButton, pos=_screen(view, col, row))
+
+
+def _obs(path, photo):
+    with open_site(path) as s:
+        return {o.target: o for o in s.observations(EPOCH, photo)}
+
+
+def test_targets_layer_holds_the_observations_in_pixel_space(view, site):
+    from rockphoto_plugin.app.photo_edits import map_to_pixel
+
+    assert view.photo == "a" and view.raster is not None and not view.message.isVisible()
+    feats = {f["target"]: f for f in view.targets_layer.getFeatures()}
+    obs = _obs(site[0], "a")
+    assert set(feats) == set(obs) and len(feats) == 19
+    p = feats["T001"].geometry().asPoint()
+    assert map_to_pixel(p.x(), p.y()) == pytest.approx((obs["T001"].col_px, obs["T001"].row_px))
+    assert feats["T003"]["status"] == "rejected" and feats["T001"]["status"] == "uncoded"
+    # the raster's top row is at the top of the map (rows down, y up)
+    ext = view.raster.extent()
+    assert (ext.xMinimum(), ext.yMinimum(), ext.xMaximum(), ext.yMaximum()) == \
+        (0, -600, 800, 0)
+    # residual vectors: one per observation, 500× longer
+    lines = {f["target"]: f.geometry().asPolyline() for f in view.residuals_layer.getFeatures()}
+    assert len(lines) == 19
+    a, b = lines["T003"]
+    assert (b.x() - a.x(), b.y() - a.y()) == pytest.approx((150.0, 5.0))
+    view.exaggeration.setValue(100)
+    a, b = next(f.geometry().asPolyline() for f in view.residuals_layer.getFeatures()
+                if f["target"] == "T003")
+    assert b.x() - a.x() == pytest.approx(30.0)
+
+
+def test_click_adds_the_sub_pixel_centre_undo_redo(view, site, qtbot):
+    path, truths, _ = site
+    t = truths["a"]["T007"]
+    view.set_tool("add")
+    edited = []
+    view.observationsEdited.connect(lambda: edited.append(1))
+    _click(qtbot, view, t["col_area_px"] + 2.6, t["row_area_px"] - 1.9)
+    obs = _obs(path, "a")
+    new = [o for o in obs.values() if o.source == "clicked"]
+    assert len(new) == 1, view.status.text()
+    o = new[0]
+    assert np.hypot(o.col_px - t["col_area_px"], o.row_px - t["row_area_px"]) < 0.05
+    assert o.target == "P001" and edited == [1]
+    assert "P001" in {f["target"] for f in view.targets_layer.getFeatures()}
+    qtbot.keyClick(view.canvas, "z", modifier=_ctrl())
+    assert "P001" not in _obs(path, "a")
+    assert "P001" not in {f["target"] for f in view.targets_layer.getFeatures()}
+    qtbot.keyClick(view.canvas, "z", modifier=_ctrl() | _shift())
+    assert _obs(path, "a")["P001"].col_px == pytest.approx(o.col_px)
+    # a click between targets adds nothing and says so
+    _click(qtbot, view, t["col_area_px"] + 60, t["row_area_px"] + 45)
+    assert len(_obs(path, "a")) == 20
+    assert "No target found" in view.status.text()
+
+
+def _ctrl():
+    from qgis.PyQt.QtCore import Qt
+    return Qt.ControlModifier
+
+
+def _shift():
+    from qgis.PyQt.QtCore import Qt
+    return Qt.ShiftModifier
+
+
+def test_drag_moves_a_target_and_marks_it_edited(view, site, qtbot):
+    from qgis.PyQt.QtCore import Qt
+
+    path, truths, _ = site
+    t = truths["a"]["T008"]                  # imported 4 px right of its centre
+    before = _obs(path, "a")["T008"]
+    view.set_tool("move")
+    vp = view.canvas.viewport()
+    qtbot.mousePress(vp, Qt.LeftButton, pos=_screen(view, before.col_px, before.row_px))
+    qtbot.mouseMove(vp, pos=_screen(view, t["col_area_px"] + 1, t["row_area_px"]))
+    qtbot.mouseRelease(vp, Qt.LeftButton, pos=_screen(view, t["col_area_px"] + 1,
+                                                      t["row_area_px"]))
+    got = _obs(path, "a")["T008"]
+    assert got.source == "edited"
+    # snapped to the target's centre
+    assert np.hypot(got.col_px - t["col_area_px"], got.row_px - t["row_area_px"]) < 0.05
+    view.undo()
+    assert _obs(path, "a")["T008"].source == "detected"
+    # without snapping the target goes where it is dropped
+    view.snap.setChecked(False)
+    assert view.move_target("T008", 300.25, 200.75, snap=view.snap.isChecked())
+    got = _obs(path, "a")["T008"]
+    assert (got.col_px, got.row_px, got.source) == (300.25, 200.75, "edited")
+
+
+def test_delete_key_and_rename_dialog(view, site, qtbot):
+    from qgis.PyQt.QtCore import Qt
+
+    path, truths, _ = site
+    t = truths["a"]["T001"]
+    view.set_tool("rename")
+    _click(qtbot, view, t["col_area_px"], t["row_area_px"])
+    assert view.dialog is not None
+    view.dialog.edit.setText("A1")
+    view.dialog.accept()
+    obs = _obs(path, "a")
+    assert "A1" in obs and "T001" not in obs and obs["A1"].source == "edited"
+    assert view.selected == "A1"
+    qtbot.keyClick(view.canvas, Qt.Key_Delete)
+    assert "A1" not in _obs(path, "a")
+    view.undo()
+    view.undo()
+    assert _obs(path, "a")["T001"].source == "detected"
+
+
+def test_two_clicks_in_scale_bar_mode_and_the_dialog_make_a_bar(view, site, qtbot):
+    from qgis.PyQt.QtCore import Qt
+
+    path, truths, _ = site
+    a, b = truths["a"]["T000"], truths["a"]["T004"]
+    view.set_tool("scalebar")
+    _click(qtbot, view, a["col_area_px"], a["row_area_px"])
+    assert view.dialog is None and view.bar_marker.isVisible()
+    _click(qtbot, view, b["col_area_px"], b["row_area_px"])
+    dlg = view.dialog
+    assert dlg is not None and (dlg.start, dlg.end) == ("T000", "T004")
+    dlg.length.setValue(0.4)
+    dlg.sigma.setValue(0.05)
+    dlg.accept()
+    with open_site(path) as s:
+        bars = s.scalebars()
+    assert [(x.start, x.end) for x in bars] == [("T000", "T004")]
+    assert bars[0].length_m == pytest.approx(0.4) and bars[0].sigma_m == pytest.approx(5e-5)
+    qtbot.keyClick(view.canvas, Qt.Key_Escape)
+    assert view.mode == "pan"
+    view.undo()
+    with open_site(path) as s:
+        assert s.scalebars() == []
+
+
+def test_page_down_and_n_navigate(view, qtbot):
+    from qgis.PyQt.QtCore import Qt
+
+    changed = []
+    view.photoChanged.connect(changed.append)
+    qtbot.keyClick(view.canvas, Qt.Key_N)
+    assert (view.photo, view.selected) == ("a", "T003") and view.highlight.isVisible()
+    c = view.canvas.center()
+    m = view.mark("T003")
+    assert (c.x(), c.y()) == pytest.approx((m.col + 0.5, -m.row - 0.5), abs=1.0)
+    qtbot.keyClick(view.canvas, Qt.Key_N)          # the next one is in photo b
+    assert (view.photo, view.selected) == ("b", "T010") and changed == ["b"]
+    qtbot.keyClick(view.canvas, Qt.Key_PageUp)
+    assert view.photo == "a" and changed == ["b", "a"]
+    qtbot.keyClick(view.canvas, Qt.Key_PageDown)
+    assert view.photo == "b"
+    qtbot.keyClick(view.canvas, Qt.Key_PageDown)
+    assert view.photo == "b" and "last photo" in view.status.text()
+    scale = view.canvas.scale()
+    qtbot.keyClick(view.canvas, Qt.Key_Plus)
+    assert view.canvas.scale() == pytest.approx(scale / 2)
+    qtbot.keyClick(view.canvas, Qt.Key_Minus)
+    assert view.canvas.scale() == pytest.approx(scale)
+
+
+@pytest.mark.parametrize("kind", ["missing", "corrupt"])
+def test_an_unreadable_photo_gives_a_message(qgis_app, qtbot, site, kind):
+    from rockphoto_plugin.gui.photo_view import PhotoView
+
+    path, _, folder = site
+    if kind == "missing":
+        os.remove(folder / "a.png")
+    else:
+        (folder / "a.png").write_bytes(b"\x89PNG\r\n\x1a\n" + b"not really" * 50)
+    v = PhotoView(path, EPOCH, cache_dir=str(folder / "cache"))
+    qtbot.addWidget(v)
+    v.show()
+    assert v.photo == "a" and v.raster is None and v.message.isVisible()
+    text = v.message.text()
+    assert ("not found" if kind == "missing" else "corrupt") in text and "a.png" in text
+    assert v.targets_layer.featureCount() == 19       # the targets are still shown
+    v.set_tool("add")
+    assert not v.add_target_at(100, 100)
+    assert "Cannot measure" in v.status.text()
+    v.close_store()
+
+
+def test_open_photo_view_docks_it(qgis_iface, site, tmp_path):
+    from rockphoto_plugin.gui.photo_view import PhotoView, open_photo_view
+
+    view = open_photo_view(qgis_iface, site[0], EPOCH, "b")
+    assert isinstance(view, PhotoView) and view.photo == "b"
+    assert view.parent().windowTitle() == view.windowTitle()
+    view.parent().close()
+    process_deferred_deletes()
+
+
+def test_screenshot(view, site, qtbot):
+    """build/screenshots/photo_view.png, to look at."""
+    view.resize(1100, 800)
+    qtbot.keyClick(view.canvas, "n")
+    view.zoom_full()
+    view.select_target("T003")
+    view.canvas.waitWhileRendering()
+    qtbot.wait(50)
+    out = REPO_ROOT / "build" / "screenshots"
+    out.mkdir(parents=True, exist_ok=True)
+    assert view.grab().save(str(out / "photo_view.png"))
+    view.zoom_full()
+    view.canvas.zoomScale(view.canvas.scale() / 4)
+    view.canvas.setCenter(view.canvas.center())
+    view.select_target("T003", centre=True)
+    view.canvas.waitWhileRendering()
+    qtbot.wait(50)
+    assert view.grab().save(str(out / "photo_view_zoom.png"))
