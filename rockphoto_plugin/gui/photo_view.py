@@ -18,7 +18,6 @@ import sqlite3
 import time
 
 from qgis.core import QgsCoordinateReferenceSystem, QgsRasterLayer, QgsRectangle, QgsPointXY
-from qgis.core import QgsBilinearRasterResampler
 from qgis.gui import QgsDockWidget, QgsMapCanvas, QgsMapTool, QgsMapToolPan, QgsVertexMarker
 from qgis.PyQt.QtCore import QEvent, Qt, pyqtSignal
 from qgis.PyQt.QtGui import QColor, QKeySequence
@@ -374,9 +373,8 @@ class PhotoView(QWidget):
         if not layer.isValid() or layer.width() <= 0:
             return None, self.tr("Cannot read the photo (not a JPEG/TIFF/PNG image, or "
                                  "corrupt): {}").format(path)
-        rf = layer.resampleFilter()
-        rf.setZoomedOutResampler(QgsBilinearRasterResampler())   # zoomed in: nearest
-        rf.setMaxOversampling(2.0)
+        # nearest neighbour both ways: zoomed in a surveyor sees the true pixels, zoomed
+        # out the overviews are averaged already (bilinear here doubled the redraw time)
         return layer, None
 
     def next_photo(self, step=1):
