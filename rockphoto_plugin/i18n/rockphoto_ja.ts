@@ -499,6 +499,359 @@
     </message>
 </context>
 <context>
+    <name>PhotoView</name>
+    <message>
+        <location filename="../gui/photo_view.py" line="174"/>
+        <source>Epoch {} has no photo.</source>
+        <translation>エポック {} に写真がありません。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="188"/>
+        <source>Targets</source>
+        <translation>ターゲット</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="189"/>
+        <source>Residuals</source>
+        <translation>残差</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="205"/>
+        <source>Pan and zoom</source>
+        <translation>移動・ズーム</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="205"/>
+        <source>Pan with the mouse, zoom with the wheel or +/-</source>
+        <translation>マウスで移動、ホイールまたは +/- でズーム</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="207"/>
+        <source>Add target</source>
+        <translation>ターゲットを追加</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="207"/>
+        <source>Click near a target: its sub-pixel centre is measured</source>
+        <translation>ターゲットの近くをクリック: サブピクセル精度で中心を計測します</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="209"/>
+        <source>Move target</source>
+        <translation>ターゲットを移動</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="209"/>
+        <source>Drag a target to where it belongs</source>
+        <translation>ターゲットを正しい位置へドラッグします</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="211"/>
+        <source>Delete target</source>
+        <translation>ターゲットを削除</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="211"/>
+        <source>Click a target to delete its observation (or select it and press Delete)</source>
+        <translation>クリックしたターゲットの観測を削除します (選択して Delete キーでも可)</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="214"/>
+        <source>Rename target</source>
+        <translation>ターゲット名の変更</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="214"/>
+        <source>Click a target to give it another id</source>
+        <translation>クリックしたターゲットの ID を変更します</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="216"/>
+        <source>Scale bar</source>
+        <translation>スケールバー</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="216"/>
+        <source>Click the two end targets of a scale bar</source>
+        <translation>スケールバーの両端のターゲットをクリックします</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="227"/>
+        <source>Undo</source>
+        <translation>元に戻す</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="229"/>
+        <source>Undo (Ctrl+Z)</source>
+        <translation>元に戻す (Ctrl+Z)</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="230"/>
+        <source>Redo</source>
+        <translation>やり直し</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="232"/>
+        <source>Redo (Ctrl+Shift+Z)</source>
+        <translation>やり直し (Ctrl+Shift+Z)</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="236"/>
+        <source>Zoom in (+)</source>
+        <translation>ズームイン (+)</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="236"/>
+        <source>Zoom out (-)</source>
+        <translation>ズームアウト (-)</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="236"/>
+        <source>Whole photo</source>
+        <translation>写真全体</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="236"/>
+        <source>One photo pixel per screen pixel</source>
+        <translation>写真の 1 画素を画面の 1 画素に</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="250"/>
+        <source>Photo of the epoch (PageUp / PageDown)</source>
+        <translation>エポックの写真 (PageUp / PageDown)</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="258"/>
+        <source>Residual vectors are drawn this many times longer</source>
+        <translation>残差ベクトルをこの倍率で拡大して表示します</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="261"/>
+        <source>Snap</source>
+        <translation>スナップ</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="263"/>
+        <source>A dragged target snaps to the centre of the target under it</source>
+        <translation>ドラッグしたターゲットを下にあるターゲットの中心に合わせます</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="266"/>
+        <source>Photo:</source>
+        <translation>写真:</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="268"/>
+        <source>Residuals:</source>
+        <translation>残差:</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="311"/>
+        <source>coded</source>
+        <translation>コード付き</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="311"/>
+        <source>uncoded</source>
+        <translation>コードなし</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="312"/>
+        <source>clicked/edited</source>
+        <translation>クリック/編集</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="312"/>
+        <source>rejected</source>
+        <translation>棄却</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="326"/>
+        <source>No photo {} in epoch {}.</source>
+        <translation>エポック {1} に写真 {0} はありません。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="360"/>
+        <source>Photo {} — epoch {}</source>
+        <translation>写真 {} — エポック {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="367"/>
+        <source>This photo has no file in the site.</source>
+        <translation>この写真にはサイト内のファイルがありません。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="369"/>
+        <source>Photo file not found: {}</source>
+        <translation>写真ファイルが見つかりません: {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="374"/>
+        <source>Cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt): {}</source>
+        <translation>写真を読み込めません (JPEG/TIFF/PNG 画像でないか、破損しています): {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="386"/>
+        <source>This is the last photo of the epoch.</source>
+        <translation>エポックの最後の写真です。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="386"/>
+        <source>This is the first photo of the epoch.</source>
+        <translation>エポックの最初の写真です。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="405"/>
+        <source>{} targets</source>
+        <translation>ターゲット {} 点</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="407"/>
+        <source>no adjustment run</source>
+        <translation>調整計算なし</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="409"/>
+        <source>run {}: {} rejected</source>
+        <translation>計算 {}: 棄却 {} 点</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="439"/>
+        <source>No rejected observation in this epoch&apos;s latest run.</source>
+        <translation>このエポックの最新の計算に棄却された観測はありません。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="446"/>
+        <source>Rejected: {} in photo {} (residual {:.2f} px)</source>
+        <translation>棄却: 写真 {1} の {0} (残差 {2:.2f} px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="461"/>
+        <source>Pan and zoom.</source>
+        <translation>移動・ズーム。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="462"/>
+        <source>Click near a target to measure it.</source>
+        <translation>ターゲットの近くをクリックすると計測します。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="463"/>
+        <source>Drag a target to move it.</source>
+        <translation>ターゲットをドラッグして移動します。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="464"/>
+        <source>Click a target to delete it.</source>
+        <translation>削除するターゲットをクリックします。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="465"/>
+        <source>Click a target to rename it.</source>
+        <translation>名前を変更するターゲットをクリックします。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="466"/>
+        <source>Click the first target of the scale bar.</source>
+        <translation>スケールバーの 1 点目のターゲットをクリックします。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="483"/>
+        <source>No target here.</source>
+        <translation>ここにターゲットはありません。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="499"/>
+        <source>Scale bar from {}: click its other end.</source>
+        <translation>スケールバーの始点 {}: もう一方の端をクリックします。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="501"/>
+        <source>Click another target for the other end.</source>
+        <translation>もう一方の端には別のターゲットをクリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="531"/>
+        <source>Cannot measure in this photo: {}</source>
+        <translation>この写真では計測できません: {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="536"/>
+        <source>No target found near column {:.1f}, row {:.1f}: nothing added.</source>
+        <translation>列 {:.1f}、行 {:.1f} の近くにターゲットが見つかりません: 追加しませんでした。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="542"/>
+        <source>This target is measured already as {}.</source>
+        <translation>このターゲットは {} として計測済みです。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="546"/>
+        <source>Add target {}</source>
+        <translation>ターゲット {} を追加</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="548"/>
+        <source>Added {} at column {:.2f}, row {:.2f} (σ {:.3f} px).</source>
+        <translation>{} を列 {:.2f}、行 {:.2f} に追加しました (σ {:.3f} px)。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="564"/>
+        <source>Move target {}</source>
+        <translation>ターゲット {} を移動</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="566"/>
+        <source>Moved {} to column {:.2f}, row {:.2f}.</source>
+        <translation>{} を列 {:.2f}、行 {:.2f} に移動しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="573"/>
+        <source>Select a target first.</source>
+        <translation>先にターゲットを選択してください。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="579"/>
+        <source>Delete target {}</source>
+        <translation>ターゲット {} を削除</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="581"/>
+        <source>Deleted {}.</source>
+        <translation>{} を削除しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="589"/>
+        <source>Rename {} to {}</source>
+        <translation>{} を {} に名前変更</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="599"/>
+        <source>Scale bar {}–{}</source>
+        <translation>スケールバー {}–{}</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="601"/>
+        <source>Scale bar {}–{}: {:.5f} m ± {:.3f} mm.</source>
+        <translation>スケールバー {}–{}: {:.5f} m ± {:.3f} mm。</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="643"/>
+        <source>Not done: {}</source>
+        <translation>実行できません: {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="653"/>
+        <source>Last edit: {}</source>
+        <translation>最後の編集: {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="680"/>
+        <source>col {:.1f}  row {:.1f}</source>
+        <translation>列 {:.1f}  行 {:.1f}</translation>
+    </message>
+</context>
+<context>
     <name>PipelineAlgorithm</name>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="53"/>
@@ -635,6 +988,19 @@
     </message>
 </context>
 <context>
+    <name>RenameDialog</name>
+    <message>
+        <location filename="../gui/photo_view.py" line="98"/>
+        <source>Rename target</source>
+        <translation>ターゲット名の変更</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="102"/>
+        <source>Target id of {}:</source>
+        <translation>{} のターゲット ID:</translation>
+    </message>
+</context>
+<context>
     <name>RockPhotoPlugin</name>
     <message>
         <location filename="../plugin.py" line="89"/>
@@ -678,6 +1044,29 @@
         <location filename="../processing/provider.py" line="30"/>
         <source>RockPhoto close-range photogrammetry</source>
         <translation>RockPhoto 近接写真測量</translation>
+    </message>
+</context>
+<context>
+    <name>ScaleBarDialog</name>
+    <message>
+        <location filename="../gui/photo_view.py" line="118"/>
+        <source>New scale bar</source>
+        <translation>新しいスケールバー</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="130"/>
+        <source>Scale bar from {} to {}</source>
+        <translation>スケールバー {} – {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="131"/>
+        <source>Length:</source>
+        <translation>長さ:</translation>
+    </message>
+    <message>
+        <location filename="../gui/photo_view.py" line="132"/>
+        <source>Sigma of the length:</source>
+        <translation>長さの標準偏差:</translation>
     </message>
 </context>
 <context>

@@ -358,3 +358,39 @@ def test_screenshot(view, site, qtbot):
     view.canvas.waitWhileRendering()
     qtbot.wait(50)
     assert view.grab().save(str(out / "photo_view_zoom.png"))
+
+
+def test_japanese_translation(qgis_app, site, tmp_path):
+    """The view's strings come out in Japanese with the plugin's .qm, and every
+    translation takes the same format arguments as its source."""
+    import string
+    import xml.etree.ElementTree as ET
+
+    from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+
+    from rockphoto_plugin.gui.photo_view import PhotoView
+
+    ts = REPO_ROOT / "rockphoto_plugin" / "i18n" / "rockphoto_ja.ts"
+    for ctx in ET.parse(ts).getroot():
+        if ctx.find("name").text not in ("PhotoView", "RenameDialog", "ScaleBarDialog"):
+            continue
+        for m in ctx.findall("message"):
+            src, tra = m.find("source").text, m.find("translation").text
+            assert tra, src
+            n = sum(1 for _, f, _, _ in string.Formatter().parse(src) if f is not None)
+            args = [1.5] * n if "{:" in src else ["x"] * n
+            tra.format(*args)
+    qm = REPO_ROOT / "rockphoto_plugin" / "i18n" / "rockphoto_ja.qm"
+    tr = QTranslator()
+    assert tr.load(str(qm))
+    QCoreApplication.installTranslator(tr)
+    try:
+        v = PhotoView(site[0], EPOCH, cache_dir=str(tmp_path / "cache"))
+        assert v.tool_actions["add"].text() == "ターゲットを追加"
+        assert v.tool_actions["scalebar"].text() == "スケールバー"
+        assert "棄却" in v.summary.text()
+        v.close_store()
+        v.deleteLater()
+    finally:
+        QCoreApplication.removeTranslator(tr)
+    process_deferred_deletes()
