@@ -2,12 +2,13 @@
 points, labelled with their ids, coloured by status) and the residual
 vectors of the latest run (memory lines, exaggerated).  Styling only; what
 goes into them comes from :mod:`rockphoto_plugin.app.photo_edits`."""
-from qgis.core import (QgsArrowSymbolLayer, QgsCategorizedSymbolRenderer, QgsFeature,
+from qgis.core import (QgsCategorizedSymbolRenderer, QgsFeature,
                        QgsGeometry, QgsLineSymbol, QgsMarkerSymbol, QgsPalLayerSettings,
                        QgsPointXY, QgsProperty, QgsRendererCategory, QgsSimpleMarkerSymbolLayer,
-                       QgsSimpleMarkerSymbolLayerBase,
+                       QgsSimpleMarkerSymbolLayerBase, QgsSimpleLineSymbolLayer,
                        QgsTextBufferSettings, QgsTextFormat, QgsUnitTypes, QgsVectorLayer,
                        QgsVectorLayerSimpleLabeling)
+from qgis.PyQt.QtCore import Qt
 from qgis.PyQt.QtGui import QColor, QFont
 
 from rockphoto_plugin.app.photo_edits import pixel_to_map, residual_segment
@@ -83,7 +84,7 @@ def _marker(colour, shapes):
 
 
 def _style_marks(layer):
-    circle = (QgsSimpleMarkerSymbolLayerBase.Circle, 4.0)
+    circle = (QgsSimpleMarkerSymbolLayerBase.Circle, 3.5)
     cross = (QgsSimpleMarkerSymbolLayerBase.Cross2, 5.5)
     cats = [QgsRendererCategory(status, _marker(colour, [circle, cross] if
                                                 status == "rejected" else [circle]), status)
@@ -108,7 +109,7 @@ def _style_marks(layer):
     pal.setFormat(fmt)
     pal.placement = QgsPalLayerSettings.OverPoint
     pal.quadOffset = QgsPalLayerSettings.QuadrantAboveRight
-    pal.xOffset, pal.yOffset = 1.5, -1.5
+    pal.xOffset, pal.yOffset = 2.0, -2.0
     pal.offsetUnits = QgsUnitTypes.RenderMillimeters
     # crowded ids are left out rather than drawn over each other (zoom in to read
     # them); rejected and hand-measured targets keep theirs first
@@ -120,26 +121,20 @@ def _style_marks(layer):
     layer.setLabelsEnabled(True)
 
 
-def _arrow(colour, dashed=False):
-    arrow = QgsArrowSymbolLayer()
-    arrow.setArrowWidth(0.5)
-    arrow.setArrowStartWidth(0.5)
-    arrow.setHeadLength(2.0)
-    arrow.setHeadThickness(1.2)
-    arrow.setIsCurved(False)
-    arrow.setIsRepeated(False)
-    fill = arrow.subSymbol()
-    fill.setColor(colour)
-    fill.symbolLayer(0).setStrokeColor(QColor(0, 0, 0, 180))
-    fill.symbolLayer(0).setStrokeWidth(0.15)
-    if dashed:
-        fill.setOpacity(0.9)
+def _line(colour, dashed=False):
+    """A residual: a plain line from the target's centre (an arrow head would be
+    bigger than a short vector and point the eye the wrong way)."""
     sym = QgsLineSymbol()
-    sym.changeSymbolLayer(0, arrow)
+    halo = QgsSimpleLineSymbolLayer(QColor(0, 0, 0, 170), 1.0)
+    line = QgsSimpleLineSymbolLayer(colour, 0.5)
+    if dashed:
+        line.setPenStyle(Qt.DashLine)
+    sym.changeSymbolLayer(0, halo)
+    sym.appendSymbolLayer(line)
     return sym
 
 
 def _style_residuals(layer):
-    cats = [QgsRendererCategory(0, _arrow(RESIDUAL_COLOUR), "residual"),
-            QgsRendererCategory(1, _arrow(STATUS_COLOURS["rejected"], True), "rejected")]
+    cats = [QgsRendererCategory(0, _line(RESIDUAL_COLOUR), "residual"),
+            QgsRendererCategory(1, _line(STATUS_COLOURS["rejected"]), "rejected")]
     layer.setRenderer(QgsCategorizedSymbolRenderer("rejected", cats))

@@ -17,8 +17,10 @@ import os
 import sqlite3
 import time
 
-from qgis.core import QgsCoordinateReferenceSystem, QgsRasterLayer, QgsRectangle, QgsPointXY
-from qgis.gui import QgsDockWidget, QgsMapCanvas, QgsMapTool, QgsMapToolPan, QgsVertexMarker
+from qgis.core import (QgsCoordinateReferenceSystem, QgsGeometry, QgsPointXY, QgsRasterLayer,
+                       QgsRectangle, QgsWkbTypes)
+from qgis.gui import (QgsDockWidget, QgsMapCanvas, QgsMapTool, QgsMapToolPan, QgsRubberBand,
+                      QgsVertexMarker)
 from qgis.PyQt.QtCore import QEvent, Qt, pyqtSignal
 from qgis.PyQt.QtGui import QColor, QKeySequence
 from qgis.PyQt.QtWidgets import (QAction, QActionGroup, QCheckBox, QComboBox, QDialog,
@@ -194,9 +196,14 @@ class PhotoView(QWidget):
         self.point_tool.moved.connect(self._moved)
         self.point_tool.released.connect(self._released)
 
-        self.highlight = self._marker(QgsVertexMarker.ICON_BOX, QColor(255, 255, 0), 26)
+        self.highlight = self._marker(QgsVertexMarker.ICON_BOX, QColor(255, 255, 0), 44, 2)
         self.bar_marker = self._marker(QgsVertexMarker.ICON_CIRCLE, QColor(255, 0, 255), 30)
         self.drag_marker = self._marker(QgsVertexMarker.ICON_CROSS, QColor(255, 150, 0), 30)
+        self.frame = QgsRubberBand(self.canvas, QgsWkbTypes.PolygonGeometry)
+        self.frame.setStrokeColor(QColor(200, 200, 200))
+        self.frame.setFillColor(QColor(0, 0, 0, 0))
+        self.frame.setLineStyle(Qt.DashLine)
+        self.frame.setWidth(1)
 
         bar = QToolBar(self)
         bar.setIconSize(bar.iconSize() * 0.8)
@@ -285,8 +292,10 @@ class PhotoView(QWidget):
         bottom = QHBoxLayout()
         bottom.addWidget(self.legend)
         bottom.addStretch(1)
-        bottom.addWidget(self.summary)
         bottom.addWidget(self.coords)
+        last = QHBoxLayout()
+        last.addWidget(self.status, 1)
+        last.addWidget(self.summary)
 
         lay = QVBoxLayout(self)
         lay.setContentsMargins(2, 2, 2, 2)
@@ -295,15 +304,15 @@ class PhotoView(QWidget):
         lay.addWidget(self.message)
         lay.addWidget(self.canvas, 1)
         lay.addLayout(bottom)
-        lay.addWidget(self.status)
+        lay.addLayout(last)
         self.set_tool("pan")
 
-    def _marker(self, icon, colour, size):
+    def _marker(self, icon, colour, size, pen=3):
         m = QgsVertexMarker(self.canvas)
         m.setIconType(icon)
         m.setColor(colour)
         m.setIconSize(size)
-        m.setPenWidth(3)
+        m.setPenWidth(pen)
         m.hide()
         return m
 
@@ -351,6 +360,9 @@ class PhotoView(QWidget):
             self.photo_extent = QgsRectangle(*E.photo_map_extent(cam.width_px, cam.height_px))
         else:
             self.photo_extent = self.targets_layer.extent()
+        # without the photo, its frame shows where the targets sit in it
+        self.frame.setToGeometry(QgsGeometry.fromRect(self.photo_extent), None)
+        self.frame.setVisible(self.raster is None)
         self.zoom_full()
         self.photo_combo.blockSignals(True)
         self.photo_combo.clear()

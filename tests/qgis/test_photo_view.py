@@ -94,6 +94,10 @@ def qtbot(qgis_app):
 
 @pytest.fixture
 def site(tmp_path):
+    return make_site(tmp_path)
+
+
+def make_site(tmp_path):
     """Photos a and b of a 5×4 panel; a lacks T007 (to be clicked) and has T008
     imported 4 px off; the latest run rejects a/T003 and b/T010."""
     truths = {"a": _render(tmp_path / "a.png", (0.1, 0.05, 1.2), 3),
