@@ -88,3 +88,28 @@ def test_scalebar_edit_keeps_earlier_bars_on_undo(site):
     assert [(b.length_m, b.sigma_m) for b in site.scalebars()] == [(1.0, 0.001)]
     with pytest.raises(SiteError):
         E.AddScaleBar(Bar("T1", "T1", 1.0, 0.001))
+
+
+def _fake_run(site, rows):
+    with site.transaction():
+        run = site._db.execute(
+            "INSERT INTO rockphoto_runs (epoch_id, created, kind, summary) VALUES "
+            "(?, '2026-10-02T00:00:00+00:00', 'adjust', '{}')",
+            (site._epoch_id("e1"),)).lastrowid
+        site._db.executemany("INSERT INTO rockphoto_result_residuals VALUES (?, ?, ?, ?, ?, ?)",
+                             [(run, *r) for r in rows])
+    return run
+
+
+def test_next_rejected_goes_through_the_epoch_and_wraps_round(site):
+    assert E.next_rejected(site, "e1", "a") is None           # no run yet
+    _fake_run(site, [("a", "T1", 0.01, 0.0, 0), ("a", "C5", 0.5, 0.1, 1),
+                     ("b", "P004", -0.4, 0.0, 1), ("b", "GONE", 0.3, 0.0, 1)])
+    marks = {m.target: m for m in E.photo_marks(site, "e1", "a")}
+    assert marks["C5"].status == "rejected" and marks["C5"].v_col == 0.5
+    assert marks["T1"].status == "uncoded" and not marks["T1"].rejected
+    assert E.next_rejected(site, "e1", "a") == ("a", "C5")
+    assert E.next_rejected(site, "e1", "a", "C5") == ("b", "P004")
+    # b/GONE was deleted since the run: passed over
+    assert E.next_rejected(site, "e1", "b", "P004") == ("a", "C5")
+    assert E.next_rejected(site, "e1", "b") == ("b", "P004")

@@ -398,3 +398,23 @@ def test_japanese_translation(qgis_app, site, tmp_path):
     finally:
         QCoreApplication.removeTranslator(tr)
     process_deferred_deletes()
+
+
+def test_a_large_photo_is_shown_through_cached_overviews(qgis_app, site, tmp_path):
+    from qgis.core import QgsRasterLayer
+
+    from rockphoto_plugin.gui.photo_raster import display_source
+
+    photo = str(site[2] / "a.png")
+    cache = str(tmp_path / "ovr")
+    src = display_source(photo, cache, min_pixels=1000)
+    assert src.endswith(".vrt") and os.path.isfile(src + ".ovr")
+    assert display_source(photo, cache, min_pixels=1000) == src          # cached
+    assert display_source(photo, cache) == photo                         # small: as it is
+    layer = QgsRasterLayer(src, "a", "gdal")
+    assert layer.isValid() and layer.dataProvider().hasPyramids()
+    ext = layer.extent()
+    assert (ext.xMinimum(), ext.yMinimum(), ext.xMaximum(), ext.yMaximum()) == \
+        (0, -600, 800, 0)
+    os.utime(photo, ns=(1, 1))                       # the photo changed: new overviews
+    assert display_source(photo, cache, min_pixels=1000) != src
