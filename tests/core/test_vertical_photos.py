@@ -60,7 +60,8 @@ def test_plan_names_targets_seen_from_one_station(tmp_path):
                            "Y": float(4.5 + rng.normal(0, 0.3)), "Z": float(rng.uniform(-6, 0))}
                           for i in range(40)],
               "stations": [{"X": x, "Y": 0.0, "Z": z, "aim": [x + 0.05, 4.5, z],
-                            "rolls_deg": [0, 90, -90]} for x, z in [(-1, -2), (1, -2), (0, -4), (-1, -5), (1, -5)]]}
+                            "rolls_deg": [0, 90, -90]}
+                           for x, z in [(-1, -2), (1, -2), (0, -4), (-1, -5), (1, -5)]]}
     path = tmp_path / "design.json"
     path.write_text(json.dumps(design), encoding="utf-8")
     s = run_plan(str(path), str(tmp_path / "out"))
