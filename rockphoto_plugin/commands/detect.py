@@ -2,13 +2,10 @@
 extra columns ``sigma_px,diameter_px,kind``."""
 import sys
 
+from rockphoto_plugin.app.detect_job import DetectFilesRequest, detect_files
 from rockphoto_plugin.commands.options import positive
-from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.outputs import atomic_path
 from rockphoto_plugin.core.photos import CHANNELS
-from rockphoto_plugin.core.targets.photo_targets import (background_warning, check_codes,
-                                                         detect_photo, image_list,
-                                                         write_observations)
+from rockphoto_plugin.core.targets.photo_targets import parse_codes
 
 
 def add_detection_arguments(p):
@@ -32,28 +29,7 @@ def add_detection_arguments(p):
 
 def detection_codes(args):
     """The checked coded families of ``--codes`` (and the diameter range)."""
-    if args.max_diameter_px <= args.min_diameter_px:
-        raise InputError("must be larger than --min-diameter-px (%g)" % args.min_diameter_px,
-                         field="--max-diameter-px")
-    from rockphoto_plugin.core.targets import aruco, ringcodes
-    codes = []
-    for c in (c.strip() for c in args.codes.split(",")):
-        family, sep, dictionary = c.partition(":")
-        family = family.lower()
-        if family in ("", "none"):
-            continue
-        if family == "aruco":
-            try:
-                aruco._dictionary(dictionary.upper() or "DICT_4X4_50")
-            except ValueError as exc:
-                raise InputError(str(exc), field="--codes") from None
-            codes.append(family + sep + dictionary.upper())
-        elif family in ringcodes.KINDS and not sep:
-            codes.append(family)
-        else:
-            raise InputError("unknown code family '%s' (%s, aruco[:DICT_4X4_50])"
-                             % (c, ", ".join(ringcodes.KINDS)), field="--codes")
-    return check_codes(codes)
+    return parse_codes(args.codes, args.min_diameter_px, args.max_diameter_px)
 
 
 def add_parser(subparsers):
@@ -73,41 +49,11 @@ def add_parser(subparsers):
 
 
 def run(args):
-    from rockphoto_plugin.core.photos import min_photo_side, read_photo
-    codes = detection_codes(args)
-    if not 0.0 <= args.min_contrast < 1.0:
-        raise InputError("--min-contrast is a fraction of the full scale, 0 to 1, not %g"
-                         % args.min_contrast, field="--min-contrast")
-    images = image_list(args.images)
-    seen = set()
-    for name, _ in images:
-        if name in seen:
-            raise InputError("image '%s' listed twice" % name, path=args.images, field="image")
-        seen.add(name)
-    out_rows, failed, tilts = [], [], []
-    for name, path in images:
-        try:
-            photo = read_photo(path, args.channel, min_photo_side(args.max_diameter_px))
-        except InputError as exc:
-            if len(images) == 1:
-                raise
-            print("rockphoto: warning: %s (photo '%s' skipped)" % (exc, name), file=sys.stderr)
-            failed.append(name)
-            continue
-        rows, small, tilt = detect_photo(photo.gray, name, args.polarity, codes,
-                                         args.min_diameter_px, args.max_diameter_px, args.centre,
-                                         min_contrast=args.min_contrast, min_snr=args.min_snr)
-        out_rows += rows
-        tilts.append(tilt)
-        print("%s: %d targets (%d coded)%s" % (
-            name, len(rows), sum(r[6] != "uncoded" for r in rows),
-            ", %d below the %.0f px size rule left out" % (small, args.min_diameter_px)
-            if small else ""))
-    if len(failed) == len(images):
-        raise InputError("none of the %d photos could be read" % len(failed), path=args.images)
-    with atomic_path(args.out) as tmp:
-        write_observations(tmp, out_rows)
-    warning = background_warning(tilts)
-    if warning:
-        print("rockphoto: warning: %s" % warning, file=sys.stderr)
-    return 1 if failed else 0
+    res = detect_files(DetectFilesRequest(
+        args.images, args.out, args.polarity, args.channel, args.codes, args.min_diameter_px,
+        args.max_diameter_px, args.centre, args.min_contrast, args.min_snr))
+    for line in res.messages:
+        print(line)
+    for line in res.warnings:
+        print("rockphoto: warning: %s" % line, file=sys.stderr)
+    return 1 if res.skipped else 0

@@ -1,17 +1,14 @@
 """Processing algorithms of the deformation engine (issue 4).
 
 ``rockphoto:compare``, ``rockphoto:forecast`` and ``rockphoto:tscheck`` are thin
-wrappers: they read the parameters, call the code the command line calls
-(``rockphoto_plugin.core.deformation`` for compare; the ``forecast`` and ``tscheck``
-commands' own ``run()``, whose bodies assemble the outputs) and turn the engine's
-``InputError``/``AdjustmentError`` into ``QgsProcessingException`` with the same
-message.  The engine is imported inside ``processAlgorithm`` so that the provider
-lists its algorithms even if the engine cannot be imported.
+wrappers: they read the parameters into the typed request of the job the command
+line calls too (``rockphoto_plugin.core.deformation`` for compare;
+``app.forecast_job`` and ``app.tscheck_job``), run it through :func:`run_job`, which
+turns the engine's ``InputError``/``AdjustmentError`` into ``QgsProcessingException``
+with the same message, and return the result object's numbers.  The engine is
+imported inside ``processAlgorithm`` so that the provider lists its algorithms
+even if the engine cannot be imported.
 """
-import argparse
-import contextlib
-import io
-import json
 import os
 import re
 
@@ -82,33 +79,21 @@ def parse_stable(text):
     return [t.strip() for t in text.split(",") if t.strip()]
 
 
-def cli_args(module, argv):
-    """The command's own argparse namespace (its defaults and checks) for ``argv``."""
-    parser = argparse.ArgumentParser(prog="rockphoto")
-    module.add_parser(parser.add_subparsers())
-    try:
-        return parser.parse_args(argv)
-    except SystemExit:
-        raise QgsProcessingException("invalid arguments: %s" % " ".join(argv))
-
-
-def run_command(module, args, feedback):
-    """``module.run(args)`` with its printed lines forwarded to the feedback log
-    (stdout as information, stderr as warnings).  Returns (exit code, stderr lines)."""
+def run_job(job, request, feedback):
+    """``job(request, progress)`` of the application layer with the engine's
+    errors as ``QgsProcessingException`` (same one-line message) and the
+    job's messages in the log."""
     from rockphoto_plugin.core.errors import AdjustmentError, InputError
 
-    out, err = io.StringIO(), io.StringIO()
     try:
-        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-            rc = module.run(args)
+        result = job(request, ProcessingFeedbackAdapter(feedback))
     except (InputError, AdjustmentError) as exc:
         raise QgsProcessingException(str(exc))
-    finally:
-        for line in out.getvalue().splitlines():
-            feedback.pushInfo(line)
-        for line in err.getvalue().splitlines():
-            feedback.pushWarning(line)
-    return rc, err.getvalue().splitlines()
+    for line in getattr(result, "messages", []):
+        feedback.pushInfo(line)
+    for line in getattr(result, "warnings", []):
+        feedback.pushWarning(line)
+    return result
 
 
 def _number(value):
@@ -121,11 +106,6 @@ def _number(value):
 
 def _text(value):
     return None if value is None else str(value)
-
-
-def _read_json(path):
-    with open(path, encoding="utf-8") as handle:
-        return json.load(handle)
 
 
 def _advanced(parameter):
@@ -422,33 +402,30 @@ class ForecastAlgorithm(QgsProcessingAlgorithm):
         self.addOutput(QgsProcessingOutputString(self.REASON, self.tr("Reason")))
 
     def processAlgorithm(self, parameters, context, feedback):
-        from rockphoto_plugin.commands import forecast
+        from rockphoto_plugin.app.forecast_job import ForecastRequest, run_forecast
 
         series = self.parameterAsFile(parameters, self.SERIES, context)
         out = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
         if not out:
             raise QgsProcessingException(self.tr("No output file given"))
-        parent = os.path.dirname(os.path.abspath(out))
-        os.makedirs(parent, exist_ok=True)
-        argv = ["forecast", "--series", series, "--out", out,
-                "--smooth", str(self.parameterAsInt(parameters, self.SMOOTH, context)),
-                "--min-points", str(self.parameterAsInt(parameters, self.MIN_POINTS, context)),
-                "--level", repr(self.parameterAsDouble(parameters, self.LEVEL, context)),
-                "--bootstrap", str(self.parameterAsInt(parameters, self.BOOTSTRAP, context)),
-                "--seed", str(self.parameterAsInt(parameters, self.SEED, context))]
+        request = ForecastRequest(
+            series, out, smooth=self.parameterAsInt(parameters, self.SMOOTH, context),
+            min_points=self.parameterAsInt(parameters, self.MIN_POINTS, context),
+            level=self.parameterAsDouble(parameters, self.LEVEL, context),
+            bootstrap=self.parameterAsInt(parameters, self.BOOTSTRAP, context),
+            seed=self.parameterAsInt(parameters, self.SEED, context))
         feedback.setProgressText(self.tr("Fitting the inverse velocity"))
-        run_command(forecast, cli_args(forecast, argv), feedback)
+        res = run_job(run_forecast, request, feedback)
         feedback.setProgress(100)
-        data = _read_json(out)
-        if not data.get("accelerating"):
-            feedback.pushWarning(self.tr("No forecast: {}").format(data.get("reason")))
+        if not res.accelerating:
+            feedback.pushWarning(self.tr("No forecast: {}").format(res.reason))
         return {
             self.OUTPUT: out,
-            self.ACCELERATING: bool(data.get("accelerating")),
-            self.FAILURE_TIME: _text(data.get("failure_time")),
-            self.LOWER: _text(data.get("lower")),
-            self.UPPER: _text(data.get("upper")),
-            self.REASON: _text(data.get("reason")),
+            self.ACCELERATING: res.accelerating,
+            self.FAILURE_TIME: _text(res.failure_time),
+            self.LOWER: _text(res.lower),
+            self.UPPER: _text(res.upper),
+            self.REASON: _text(res.reason),
         }
 
 
@@ -524,7 +501,7 @@ class TsCheckAlgorithm(QgsProcessingAlgorithm):
             self.addOutput(QgsProcessingOutputFile(key, filename))
 
     def processAlgorithm(self, parameters, context, feedback):
-        from rockphoto_plugin.commands import tscheck
+        from rockphoto_plugin.app.tscheck_job import TsCheckRequest, run_tscheck
 
         points = self.parameterAsFile(parameters, self.POINTS, context)
         ts = self.parameterAsFile(parameters, self.TS, context)
@@ -536,27 +513,20 @@ class TsCheckAlgorithm(QgsProcessingAlgorithm):
         out_dir = self.parameterAsString(parameters, self.OUTPUT, context)
         if not out_dir:
             raise QgsProcessingException(self.tr("No output folder given"))
-        argv = ["tscheck", "--points", points, "--out", out_dir,
-                "--ts-sigma-mm", repr(self.parameterAsDouble(parameters, self.TS_SIGMA_MM,
-                                                             context)),
-                "--ts-ppm", repr(self.parameterAsDouble(parameters, self.TS_PPM, context)),
-                "--k", repr(self.parameterAsDouble(parameters, self.K, context))]
-        if ts:
-            argv += ["--ts", ts]
-        if pairs:
-            argv += ["--pairs", pairs]
+        request = TsCheckRequest(
+            points, out_dir, ts or None, pairs or None,
+            ts_sigma_mm=self.parameterAsDouble(parameters, self.TS_SIGMA_MM, context),
+            ts_ppm=self.parameterAsDouble(parameters, self.TS_PPM, context),
+            k=self.parameterAsDouble(parameters, self.K, context))
         feedback.setProgressText(self.tr("Comparing with the total station"))
-        run_command(tscheck, cli_args(tscheck, argv), feedback)
+        res = run_job(run_tscheck, request, feedback)
         feedback.setProgress(100)
-        report = _read_json(os.path.join(out_dir, "tscheck.json"))
-        distances = report.get("distances") or {}
-        similarity = report.get("similarity") or {}
         results = {
             self.OUTPUT: out_dir,
-            self.PAIR_COUNT: _number(distances.get("pairs")),
-            self.RMS_MM: _number(distances.get("rms_mm")),
-            self.OUTLIERS: len(distances.get("outliers") or []),
-            self.SIMILARITY_RMS_MM: _number(similarity.get("rms_mm")),
+            self.PAIR_COUNT: _number(res.pairs),
+            self.RMS_MM: _number(res.rms_mm),
+            self.OUTLIERS: len(res.outliers),
+            self.SIMILARITY_RMS_MM: _number(res.similarity_rms_mm),
         }
         for key, filename in TSCHECK_FILES.items():
             path = os.path.join(out_dir, filename)

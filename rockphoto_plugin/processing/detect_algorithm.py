@@ -4,8 +4,6 @@ Thin wrapper over the ``detect`` command's ``run()`` (its parser supplies the
 defaults and checks); ``InputError`` becomes ``QgsProcessingException`` with the
 same message, photos that cannot be read are reported as warnings.
 """
-import csv
-import os
 
 from qgis.core import (
     QgsProcessingAlgorithm,
@@ -19,7 +17,7 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QCoreApplication
 
-from rockphoto_plugin.processing.deformation_algorithms import cli_args, run_command
+from rockphoto_plugin.processing.deformation_algorithms import run_job
 
 POLARITIES = ["bright", "dark", "auto"]
 # = core.photos.CHANNELS, written out: importing core.photos would load OpenCV
@@ -100,32 +98,27 @@ class DetectAlgorithm(QgsProcessingAlgorithm):
         self.addOutput(QgsProcessingOutputNumber(self.SKIPPED, self.tr("Photos skipped")))
 
     def processAlgorithm(self, parameters, context, feedback):
-        from rockphoto_plugin.commands import detect
+        from rockphoto_plugin.app.detect_job import DetectFilesRequest, detect_files
 
         images = self.parameterAsFile(parameters, self.IMAGES, context)
         out = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
         if not out:
             raise QgsProcessingException(self.tr("No output file given"))
-        os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-        polarity = POLARITIES[self.parameterAsEnum(parameters, self.POLARITY, context)]
-        centre = CENTRES[self.parameterAsEnum(parameters, self.CENTRE, context)]
         codes = (self.parameterAsString(parameters, self.CODES, context) or "").strip()
-        channel = CHANNELS[self.parameterAsEnum(parameters, self.CHANNEL, context)]
-        argv = ["detect", "--images", images, "--out", out, "--polarity", polarity,
-                "--channel", channel,
-                "--codes", codes or "none", "--centre", centre,
-                "--min-diameter-px",
-                repr(self.parameterAsDouble(parameters, self.MIN_DIAMETER_PX, context)),
-                "--max-diameter-px",
-                repr(self.parameterAsDouble(parameters, self.MAX_DIAMETER_PX, context))]
+        request = DetectFilesRequest(
+            images, out,
+            polarity=POLARITIES[self.parameterAsEnum(parameters, self.POLARITY, context)],
+            channel=CHANNELS[self.parameterAsEnum(parameters, self.CHANNEL, context)],
+            codes=codes or "none",
+            min_diameter_px=self.parameterAsDouble(parameters, self.MIN_DIAMETER_PX, context),
+            max_diameter_px=self.parameterAsDouble(parameters, self.MAX_DIAMETER_PX, context),
+            centre=CENTRES[self.parameterAsEnum(parameters, self.CENTRE, context)])
         feedback.setProgressText(self.tr("Detecting targets"))
-        _rc, warnings = run_command(detect, cli_args(detect, argv), feedback)
+        res = run_job(detect_files, request, feedback)
         feedback.setProgress(100)
-        with open(out, newline="", encoding="utf-8") as handle:
-            rows = list(csv.DictReader(handle))
         return {
             self.OUTPUT: out,
-            self.OBSERVATIONS: len(rows),
-            self.CODED: sum(1 for r in rows if r.get("kind") != "uncoded"),
-            self.SKIPPED: sum(1 for w in warnings if "skipped" in w),
+            self.OBSERVATIONS: res.observations,
+            self.CODED: res.coded,
+            self.SKIPPED: len(res.skipped),
         }

@@ -58,6 +58,32 @@ def check_codes(codes):
     return out
 
 
+def parse_codes(text, min_diameter_px=5.0, max_diameter_px=60.0):
+    """The checked coded families of a ``--codes`` text (comma-separated;
+    ``none`` or empty for none), and the diameter range."""
+    if max_diameter_px <= min_diameter_px:
+        raise InputError("must be larger than --min-diameter-px (%g)" % min_diameter_px,
+                         field="--max-diameter-px")
+    codes = []
+    for c in (c.strip() for c in (text or "").split(",")):
+        family, sep, dictionary = c.partition(":")
+        family = family.lower()
+        if family in ("", "none"):
+            continue
+        if family == "aruco":
+            try:
+                aruco._dictionary(dictionary.upper() or "DICT_4X4_50")
+            except ValueError as exc:
+                raise InputError(str(exc), field="--codes") from None
+            codes.append(family + sep + dictionary.upper())
+        elif family in ringcodes.KINDS and not sep:
+            codes.append(family)
+        else:
+            raise InputError("unknown code family '%s' (%s, aruco[:DICT_4X4_50])"
+                             % (c, ", ".join(ringcodes.KINDS)), field="--codes")
+    return check_codes(codes)
+
+
 def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", min_contrast=0.03, min_snr=8.0):
     """Rows (image, target, col, row, sigma, diameter, kind, minor, angle in
