@@ -1,54 +1,15 @@
 """The QGIS plugin object: RockPhoto menu, toolbar button, Processing provider."""
 import os
 
-from qgis.core import QgsApplication, QgsSettings
-from qgis.PyQt.QtCore import QCoreApplication, QLocale, QTranslator
+from qgis.core import QgsApplication
+from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 from qgis.PyQt.QtWidgets import QAction, QMenu
 
+from rockphoto_plugin.translation import install_translator, remove_translator
+
 PLUGIN_DIR = os.path.dirname(os.path.abspath(__file__))
 ICON_PATH = os.path.join(PLUGIN_DIR, "resources", "icon.png")
-I18N_DIR = os.path.join(PLUGIN_DIR, "i18n")
-
-#: the one translator installed for this process (shared by plugin and provider)
-_TRANSLATOR = None
-
-
-def user_locale():
-    """Locale chosen in QGIS (``locale/userLocale``), else the system's, e.g. 'ja_JP'."""
-    value = QgsSettings().value("locale/userLocale", QLocale().name())
-    return str(value or QLocale().name() or "en")
-
-
-def translation_file(locale=None):
-    """Path of ``i18n/rockphoto_<locale>.qm`` for the locale (full name, then language)."""
-    locale = locale or user_locale()
-    for name in (locale, locale[:2]):
-        path = os.path.join(I18N_DIR, "rockphoto_{}.qm".format(name))
-        if os.path.exists(path):
-            return path
-    return None
-
-
-def install_translator(locale=None):
-    """Install the plugin's QTranslator once; return it, or None without a .qm file."""
-    global _TRANSLATOR
-    if _TRANSLATOR is not None:
-        return _TRANSLATOR
-    path = translation_file(locale)
-    if path is None:
-        return None
-    translator = QTranslator()
-    if translator.load(path) and QCoreApplication.installTranslator(translator):
-        _TRANSLATOR = translator
-    return _TRANSLATOR
-
-
-def remove_translator():
-    global _TRANSLATOR
-    if _TRANSLATOR is not None:
-        QCoreApplication.removeTranslator(_TRANSLATOR)
-        _TRANSLATOR = None
 
 
 class RockPhotoPlugin:

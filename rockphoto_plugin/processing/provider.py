@@ -62,7 +62,7 @@ def register_provider():
     when the provider is used without the GUI plugin (e.g. in qgis_process).
     """
     global _PROVIDER
-    from rockphoto_plugin.plugin import install_translator
+    from rockphoto_plugin.translation import install_translator
 
     install_translator()
     registry = QgsApplication.processingRegistry()

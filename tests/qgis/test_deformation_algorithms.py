@@ -289,7 +289,7 @@ def test_detect_writes_observations(rockphoto_provider, tmp_path):
 def test_japanese_names_of_new_algorithms():
     from qgis.PyQt.QtCore import QTranslator
 
-    from rockphoto_plugin.plugin import translation_file
+    from rockphoto_plugin.translation import translation_file
 
     translator = QTranslator()
     assert translator.load(translation_file("ja_JP")), "run make setup (lrelease)"

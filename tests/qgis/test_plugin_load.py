@@ -1,5 +1,6 @@
 """Loading and unloading the plugin in a real (headless) QGIS."""
 import configparser
+import os
 
 import pytest
 
@@ -198,7 +199,7 @@ def test_japanese_translation_is_complete_and_loads():
 
     from qgis.PyQt.QtCore import QTranslator
 
-    from rockphoto_plugin.plugin import translation_file
+    from rockphoto_plugin.translation import translation_file
 
     ts = ET.parse(PLUGIN_DIR / "i18n" / "rockphoto_ja.ts").getroot()
     unfinished = [m.findtext("source") for m in ts.iter("message")
@@ -213,3 +214,21 @@ def test_japanese_translation_is_complete_and_loads():
     assert translator.translate("AdjustAlgorithm", "Bundle adjustment") == "バンドル調整"
     assert translator.translate("RockPhotoPlugin", "&RockPhoto") == "RockPhoto(&R)"
     assert translator.translate("PlanAlgorithm", "Design file (JSON)") == "設計ファイル (JSON)"
+
+
+def test_provider_does_not_import_the_plugin_object():
+    """No plugin ↔ provider import circle (issue 9): the provider and its
+    algorithms load without rockphoto_plugin.plugin."""
+    import subprocess
+    import sys
+
+    code = ("import sys; sys.path.insert(0, %r)\n"
+            "from qgis.core import QgsApplication\n"
+            "app = QgsApplication([], False); app.initQgis()\n"
+            "import rockphoto_plugin.processing.provider as p\n"
+            "p.register_provider(); p.RockPhotoProvider().loadAlgorithms()\n"
+            "print('rockphoto_plugin.plugin' in sys.modules)" % str(PLUGIN_DIR.parent))
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env=dict(os.environ, QT_QPA_PLATFORM="offscreen"))
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "False"
