@@ -186,10 +186,33 @@ def example_demo(out_dir):
     print("results written to %s" % os.path.normpath(out_dir))
 
 
+def site_demo(root):
+    """Section 3: the rendered survey as a site GeoPackage (photos,
+    detected observations, the scale bar and the adjustment run), to open
+    in QGIS with the RockPhoto dock.  Made anew on every run."""
+    from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+    from rockphoto_plugin.app.site_store import create_site, import_project_files
+    path = os.path.join(root, "demo_site.gpkg")
+    if os.path.exists(path):
+        os.remove(path)
+    res = os.path.join(root, "result")
+    with create_site(path, "rockphoto demo slope") as site:
+        import_project_files(site, "2026-10", os.path.join(root, "cameras.csv"),
+                             os.path.join(root, "images.csv"),
+                             os.path.join(res, "observations.csv"),
+                             scalebars=os.path.join(res, "scalebars.csv"), source="detected")
+    out = adjust_epoch(AdjustEpochRequest(path, "2026-10"))
+    print("\nrockphoto demo 3: site %s (epoch 2026-10: %d photos, run %d, sigma0 %.3f); open "
+          "it in QGIS with RockPhoto > Site dock > Open site" % (
+              os.path.normpath(path), len(out.result.network.image_names), out.run_id,
+              out.summary["sigma0"]))
+
+
 def main(out_dir=None):
     root = out_dir or os.path.join(HERE, "..", "demo_out")
     photo_demo(root)
     example_demo(os.path.join(root, "slope"))
+    site_demo(root)
     return 0
 
 

@@ -701,14 +701,21 @@ def create_site(path, name, crs=""):
 
 
 def import_project_files(store, epoch, cameras, images, observations, scalebars=None,
-                         control=None):
+                         control=None, source="imported"):
     """Read the command line's CSV files (checked as ``adjust`` checks them)
-    into the site: cameras, the epoch's photos and observations, scale bars
-    and control — one transaction."""
+    into the site: cameras, the epoch's photos (paths relative to the images
+    file) and observations (with ``source``, and the ``kind`` column of
+    ``detect``/``pipeline`` when there is one), scale bars and control — one
+    transaction."""
     from rockphoto_plugin.core.project_files import (read_cameras, read_control, read_images,
-                                                     read_observations, read_scalebars)
+                                                     read_observations, read_scalebars,
+                                                     read_table)
     cams = read_cameras(cameras)
     names, cam_idx, epochs, paths = read_images(images, cams)
+    base = os.path.dirname(os.path.abspath(images))
+    paths = [p if not p or os.path.isabs(p) else os.path.join(base, p) for p in paths]
+    kinds = {(r["image"], r["target"]): r.get("kind") or ""
+             for _, r in read_table(observations, ["image", "target"], ["kind"])}
     # rows without sigma_px keep none (NaN here): the run's a-priori sigma applies
     targets, oi, ot, px, sg = read_observations(observations, names, cams, cam_idx,
                                                 float("nan"))
@@ -725,7 +732,8 @@ def import_project_files(store, epoch, cameras, images, observations, scalebars=
         for k in range(len(oi)):
             store.set_observation(Observation(epoch, names[oi[k]], targets[ot[k]],
                                               float(px[k, 0]), float(px[k, 1]),
-                                              _finite(sg[k]), "imported"))
+                                              _finite(sg[k]), source,
+                                              kinds.get((names[oi[k]], targets[ot[k]]), "")))
         if scalebars:
             existing = {(b.start, b.end, b.length_m) for b in store.scalebars()}
             for b in read_scalebars(scalebars, targets):
