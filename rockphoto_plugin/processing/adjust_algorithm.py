@@ -22,6 +22,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
+from rockphoto_plugin.processing.report_lines import push_summary
 
 #: datum choices, in the order of the DATUM enum; "auto" (None for the engine)
 #: is the control datum when a control file is given, else inner-points
@@ -168,12 +169,7 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
             raise QgsProcessingException(str(exc))
         summary = summary or {}
 
-        for warning in summary.get("warnings") or []:
-            feedback.pushWarning(str(warning))
-        for key in ("sigma0", "sigma0_px", "rms_px", "iterations", "converged",
-                    "redundancy", "sigma_XYZ", "rejected"):
-            if key in summary:
-                feedback.pushInfo("{} = {}".format(key, summary[key]))
+        push_summary(feedback, summary)
 
         results = {
             self.OUTPUT: out_dir,

@@ -22,6 +22,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.processing.detect_algorithm import CHANNELS, POLARITIES
+from rockphoto_plugin.processing.report_lines import push_summary
 
 
 class PipelineAlgorithm(QgsProcessingAlgorithm):
@@ -137,8 +138,7 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
                                                                   context))
         except (InputError, AdjustmentError) as exc:
             raise QgsProcessingException(str(exc))
-        for w in s.get("warnings", []):
-            feedback.reportError(w, fatalError=False)
+        push_summary(feedback, s)
         feedback.setProgress(100)
         return {self.OUTPUT: out, self.SIGMA0_PX: s["sigma0_px"], self.SIGMA_XYZ: s["sigma_XYZ"],
                 self.MATCHED: s["matching"]["tracks"]}

@@ -138,10 +138,15 @@ class _Recorder:
             def __init__(self):
                 super().__init__()
                 self.warnings = []
+                self.infos = []
 
             def pushWarning(self, text):
                 self.warnings.append(text)
                 super().pushWarning(text)
+
+            def pushInfo(self, text):
+                self.infos.append(text)
+                super().pushInfo(text)
         return Feedback()
 
 
@@ -189,3 +194,22 @@ def test_contradicting_scale_bars_are_refused(rockphoto_provider, tmp_path):
     with pytest.raises(QgsProcessingException, match="contradict each other"):
         run_algorithm("rockphoto:adjust", adjust_parameters(paths, tmp_path / "out"))
     assert not (tmp_path / "out" / "summary.json").exists()
+
+
+def test_run_log_is_readable(rockphoto_provider, tmp_path):
+    """The log gives σ0, the internal precision with its unit and the
+    rejections as sentences, not raw dicts and lists (issue 9)."""
+    import processing
+    from qgis.core import QgsProcessingContext, QgsProject
+
+    paths, _ = write_synthetic_network(tmp_path / "in")
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    feedback = _Recorder()
+    processing.run("rockphoto:adjust", adjust_parameters(paths, tmp_path / "out"),
+                   context=context, feedback=feedback)
+    # (QGIS itself adds a "Results: {...}" line after the algorithm)
+    text = "\n".join(t for t in feedback.infos if not t.startswith("Results:"))
+    assert "σ0 " in text and "px" in text
+    assert "Internal precision σX" in text and (" mm" in text or " µm" in text)
+    assert "{" not in text and "[" not in text, text

@@ -1,0 +1,48 @@
+"""The run log of the adjustment algorithms: a summary as a few readable,
+translated lines (not raw dicts and lists)."""
+from qgis.PyQt.QtCore import QCoreApplication
+
+
+def _tr(text):
+    return QCoreApplication.translate("RockPhotoReport", text)
+
+
+def _sigma_text(values):
+    """σ values (m) with three significant digits, in µm below 0.1 mm."""
+    finite = [v for v in values if v == v]
+    big = max(finite) if finite else 0.0
+    unit, f = ("mm", 1e3) if big >= 1e-4 else ("µm", 1e6)
+    return ["%#.3g" % (v * f) if v == v else "–" for v in values], unit
+
+
+def summary_lines(s):
+    """(information lines, warning lines) of an adjustment summary."""
+    info = []
+    line = _tr("σ0 {0:.3f} ({1:.4f} px), RMS {2:.4f} px, {3} iterations").format(
+        s.get("sigma0", float("nan")), s.get("sigma0_px", float("nan")),
+        s.get("rms_px", float("nan")), s.get("iterations", 0))
+    if not s.get("converged", True):
+        line += " " + _tr("(not converged)")
+    info.append(line)
+    values, unit = _sigma_text([s.get(k, float("nan"))
+                                for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")])
+    info.append(_tr("Internal precision σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}").format(
+        *values, unit) + ("" if s.get("scale_defined", True) else
+                          " " + _tr("(scale arbitrary: no scale bar or control)")))
+    info.append(_tr("Datum {0}; redundancy {1}; {2} observations").format(
+        s.get("datum", ""), s.get("redundancy", ""), s.get("observations", "")))
+    if s.get("datum_points") is not None:
+        info.append(_tr("{0} well-determined targets define the datum").format(
+            len(s["datum_points"])))
+    for r in s.get("rejected") or []:
+        info.append(_tr("Rejected: photo {0}, target {1} (w = {2:.1f})").format(
+            r["image"], r["target"], r["w"]))
+    return info, [str(w) for w in s.get("warnings") or []]
+
+
+def push_summary(feedback, summary):
+    info, warnings = summary_lines(summary)
+    for line in info:
+        feedback.pushInfo(line)
+    for line in warnings:
+        feedback.pushWarning(line)
