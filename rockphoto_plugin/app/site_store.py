@@ -679,6 +679,12 @@ class GeoPackageSiteStore(SiteStore):
             args.append(photo)
         return self._rows(sql + " ORDER BY photo, target", args)
 
+    def result_cameras(self, run):
+        """The run's interior orientations: rows (camera, param, value, sigma);
+        sigma is None for a parameter held fixed."""
+        return self._rows("SELECT camera, param, value, sigma FROM rockphoto_result_cameras "
+                          "WHERE run_id = ? ORDER BY camera", (run,))
+
 
 def _json_default(x):
     if isinstance(x, (np.integer,)):
