@@ -152,3 +152,19 @@ def test_what_is_not_a_site_is_refused(tmp_path):
         open_site(foreign)
     with pytest.raises(SiteError, match="exists already"):
         create_site(foreign, "x")
+
+
+def test_relative_photo_paths_are_relative_to_images_csv(tmp_path, monkeypatch):
+    data = tmp_path / "survey"
+    data.mkdir()
+    (data / "cameras.csv").write_text("camera,width_px,height_px,pixel_size_mm,c_mm\n"
+                                      "cam,600,400,0.01,8\n")
+    (data / "images.csv").write_text("image,camera,path\nA,cam,photos/A.png\nB,cam,\n")
+    (data / "observations.csv").write_text("image,target,col_px,row_px\nA,T1,10,20\n")
+    monkeypatch.chdir(tmp_path)                    # not the folder of images.csv
+    with create_site(tmp_path/ "s.gpkg",
+                     "s") as site:
+        import_project_files(site, "e", str(data / "cameras.csv"), "survey/images.csv",
+                             str(data / "observations.csv"))
+        paths = {p.name: site.photo_path(p) for p in site.photos("e")}
+    assert paths == {"A": str(data / "photos" / "A.png"), "B": ""}
