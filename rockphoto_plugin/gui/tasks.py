@@ -133,6 +133,17 @@ def error_message(exc, trace="", what=""):
     return line
 
 
+def _guarded(callback):
+    """The callback, with an exception it raises logged (with its traceback)
+    instead of reaching Qt, which would abort outside QGIS."""
+    def call(*args):
+        try:
+            callback(*args)
+        except Exception as exc:
+            error_message(exc, traceback.format_exc())
+    return call
+
+
 def run_job(job, request, on_done=None, on_error=None, description="", on_cancelled=None,
             manager=None):
     """Start ``job(request, feedback)`` in the background; returns the
@@ -140,11 +151,11 @@ def run_job(job, request, on_done=None, on_error=None, description="", on_cancel
     ``on_cancelled()`` are called on the UI thread."""
     task = JobTask(job, request, description)
     if on_done is not None:
-        task.succeeded.connect(on_done)
+        task.succeeded.connect(_guarded(on_done))
     if on_error is not None:
-        task.failed.connect(on_error)
+        task.failed.connect(_guarded(on_error))
     if on_cancelled is not None:
-        task.cancelled.connect(on_cancelled)
+        task.cancelled.connect(_guarded(on_cancelled))
     _RUNNING.add(task)
     (manager or QgsApplication.taskManager()).addTask(task)
     return task

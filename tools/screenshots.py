@@ -1,0 +1,216 @@
+"""``make screenshots``: PNGs of the plugin's widgets on a demo site, for a
+person to look at (run under Xvfb: ``xvfb-run -a python tools/screenshots.py``).
+
+* a site from the bundled ``examples/slope`` CSVs, adjusted with
+  ``adjust_epoch`` (through ``run_job``, as the desktop runs it): the results
+  panel (one PNG per tab) and a map canvas of the run's targets;
+* a site of rendered photos (``rockphoto_plugin.demo.render_slope_set``, the
+  render's target centres with 0.05 px noise and one blunder as the
+  observations): the photo view on the rejected target.
+
+Output: ``build/screenshots/*.png`` (and the demo sites next to them).
+"""
+import argparse
+import csv
+import os
+import shutil
+import sys
+import time
+
+import numpy as np
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+sys.path.insert(0, ROOT)
+EXAMPLE = os.path.join(ROOT, "examples", "slope")
+EPOCH = "2026-10"
+
+
+def _wait(predicate, timeout=30.0):
+    from qgis.core import QgsApplication
+    end = time.monotonic() + timeout
+    while not predicate() and time.monotonic() < end:
+        QgsApplication.processEvents()
+        time.sleep(0.01)
+    QgsApplication.processEvents()
+
+
+def _settle(widget, ms=300):
+    from qgis.core import QgsApplication
+    end = time.monotonic() + ms / 1000.0
+    while time.monotonic() < end:
+        QgsApplication.processEvents()
+        time.sleep(0.01)
+
+
+def _wait_canvas(canvas):
+    canvas.refresh()
+    _settle(canvas, 200)
+    _wait(lambda: not canvas.isDrawing())
+    _settle(canvas, 200)
+
+
+def _save(widget, path):
+    widget.grab().save(path)
+    print("screenshots:", os.path.relpath(path, ROOT))
+
+
+def example_site(folder):
+    """The examples/slope site, adjusted in a QgsTask; returns (path, run_id)."""
+    from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+    from rockphoto_plugin.app.site_store import create_site, import_project_files
+    from rockphoto_plugin.gui.tasks import run_job
+    path = os.path.join(folder, "slope_site.gpkg")
+    if os.path.exists(path):
+        os.remove(path)
+    files = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images",
+                                                         "observations", "scalebars")]
+    with create_site(path, "slope (example)") as site:
+        import_project_files(site, EPOCH, *files[:3], scalebars=files[3])
+    out = {}
+    task = run_job(adjust_epoch, AdjustEpochRequest(path, EPOCH),
+                   on_done=lambda r: out.update(result=r), description="adjust")
+    _wait(lambda: task.outcome is not None, 120)
+    if task.outcome != "done":
+        raise SystemExit("screenshots: the adjustment failed: %s" % task.message)
+    return path, out["result"].run_id
+
+
+def rendered_site(folder):
+    """Rendered photos with their true centres (+0.05 px noise, one blunder)
+    as observations, adjusted; returns (path, run_id, epoch)."""
+    from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+    from rockphoto_plugin.app.site_store import create_site, import_project_files
+    from rockphoto_plugin.demo import render_slope_set
+    render = os.path.join(folder, "rendered")
+    s = render_slope_set(render)
+    rng = np.random.default_rng(7)
+    obs = os.path.join(render, "observations.csv")
+    with open(s["truth"], newline="", encoding="utf-8") as fh, \
+            open(obs, "w", newline="", encoding="utf-8") as out:
+        w = csv.writer(out)
+        w.writerow(["image", "target", "col_px", "row_px"])
+        for k, r in enumerate(csv.DictReader(fh)):
+            dc, dr = rng.normal(0, 0.05, 2)
+            if r["image"] == "IMG_03" and k % 7 == 3 and not rendered_site.blunder:
+                dc, dr = 2.5, -1.5                # one blunder, to be rejected
+                rendered_site.blunder = r["target"]
+            w.writerow([r["image"], r["target"], "%.4f" % (float(r["col_px"]) + dc),
+                        "%.4f" % (float(r["row_px"]) + dr)])
+    bars = os.path.join(render, "scalebars.csv")
+    a, b, length = s["bar"]
+    with open(bars, "w", encoding="utf-8") as fh:
+        fh.write("from,to,length_m,sigma_m\n%s,%s,%.6f,0.0002\n" % (a, b, length))
+    path = os.path.join(folder, "rendered_site.gpkg")
+    if os.path.exists(path):
+        os.remove(path)
+    epoch = "2026-11"
+    with create_site(path, "slope (rendered)") as site:
+        import_project_files(site, epoch, s["cameras"], s["images"], obs, scalebars=bars)
+    res = adjust_epoch(AdjustEpochRequest(path, epoch, calib="c,xp,yp,k1,p1"))
+    return path, res.run_id, epoch
+
+
+rendered_site.blunder = None
+
+
+def shoot_results(path, run_id, out):
+    from rockphoto_plugin.gui.results_panel import ResultsPanel
+    opened = []
+    panel = ResultsPanel(path, EPOCH, run_id, opener=lambda *a: opened.append(a))
+    panel.resize(560, 860)
+    panel.show()
+    _settle(panel, 500)
+    names = ("residuals", "photos", "camera", "checks", "warnings")
+    for k, name in enumerate(names):
+        panel.tabs.setCurrentIndex(k)
+        _settle(panel, 400)
+        _save(panel, os.path.join(out, "results_panel_%d_%s.png" % (k + 1, name)))
+    panel.close()
+
+
+def shoot_map(path, run_id, out):
+    from qgis.core import QgsMarkerSymbol, QgsLineSymbol, QgsRuleBasedRenderer
+    from qgis.gui import QgsMapCanvas
+    from qgis.PyQt.QtGui import QColor
+    from rockphoto_plugin.app.run_report import load_report
+    from rockphoto_plugin.app.site_store import open_site
+    from rockphoto_plugin.gui.result_layers import result_points_layer, scalebars_layer
+    with open_site(path) as site:
+        rep = load_report(site, EPOCH, run_id)
+        pts = result_points_layer(site, run_id, datum_targets=rep.get("datum_points"))
+        bars = scalebars_layer(site, run_id)
+    sym = QgsMarkerSymbol.createSimple({"name": "circle", "color": "#d7301f",
+                                        "outline_color": "white", "size": "2.6"})
+    root = QgsRuleBasedRenderer.Rule(None)
+    for label, expr, colour in (("datum target", '"datum" = 1', "#d7301f"),
+                                ("other target", '"datum" = 0', "#3182bd")):
+        s = sym.clone()
+        s.setColor(QColor(colour))
+        root.appendChild(QgsRuleBasedRenderer.Rule(s, 0, 0, expr, label))
+    pts.setRenderer(QgsRuleBasedRenderer(root))
+    bars.setRenderer(bars.renderer().__class__(QgsLineSymbol.createSimple(
+        {"line_color": "#31a354", "line_width": "0.6", "line_style": "dash"})))
+    canvas = QgsMapCanvas()
+    canvas.setCanvasColor(QColor("white"))
+    canvas.resize(1000, 700)
+    canvas.setLayers([pts, bars])
+    ext = pts.extent()
+    ext.grow(0.08 * max(ext.width(), ext.height()))
+    canvas.setExtent(ext)
+    canvas.show()
+    _wait_canvas(canvas)
+    _save(canvas, os.path.join(out, "map_targets.png"))
+    canvas.close()
+    return pts, bars
+
+
+def shoot_photo(path, epoch, run_id, out):
+    from rockphoto_plugin.app.run_report import load_report
+    from rockphoto_plugin.app.site_store import open_site
+    from rockphoto_plugin.gui.photo_view import PhotoView
+    with open_site(path) as site:
+        rep = load_report(site, epoch, run_id)
+    rej = rep.rejected
+    photo, target = (rej[0].photo, rej[0].target) if rej else (rep.photos[0].photo, None)
+    view = PhotoView(path, epoch)
+    view.resize(1100, 800)
+    view.show()
+    view.show_photo(photo)
+    _settle(view, 300)
+    _wait_canvas(view.canvas)
+    _save(view, os.path.join(out, "photo_view_full.png"))
+    if target:
+        view.select_target(target, centre=True)
+        view.zoom_native()
+        view.select_target(target, centre=True)
+        _wait_canvas(view.canvas)
+        _save(view, os.path.join(out, "photo_view_rejected_target.png"))
+    view.close()
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "screenshots"))
+    ap.add_argument("--no-render", action="store_true",
+                    help="skip the rendered photos (no photo view screenshot)")
+    args = ap.parse_args(argv)
+    from qgis.core import QgsApplication
+    app = QgsApplication([], True)
+    app.initQgis()
+    out = os.path.abspath(args.out)
+    if os.path.isdir(out):
+        shutil.rmtree(out)
+    os.makedirs(out)
+    path, run_id = example_site(out)
+    shoot_results(path, run_id, out)
+    layers = shoot_map(path, run_id, out)
+    if not args.no_render:
+        rpath, rrun, repoch = rendered_site(out)
+        shoot_photo(rpath, repoch, rrun, out)
+    del layers
+    app.exitQgis()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
