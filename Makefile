@@ -14,7 +14,7 @@ BUILD_DIR := build/package
 
 DEB_PACKAGES := qgis python3-qgis python3-numpy python3-scipy python3-opencv \
                 python3-pyproj python3-venv poppler-utils fonts-noto-cjk \
-                pyqt5-dev-tools qttools5-dev-tools
+                pyqt5-dev-tools qttools5-dev-tools python3-matplotlib xvfb xauth
 
 # Qt 5 tools (the /usr/bin wrappers go through qtchooser)
 LRELEASE  := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease) lrelease)
@@ -29,7 +29,8 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 export QT_QPA_PLATFORM ?= offscreen
 
-.PHONY: setup system-deps translations test demo bench package lint i18n-update clean
+.PHONY: setup system-deps translations test demo bench package lint i18n-update clean \
+        screenshots
 
 ## setup: Debian packages (only the missing ones), .venv, pinned dev deps, .qm files
 setup: system-deps $(STAMP) translations
@@ -80,6 +81,11 @@ demo: setup
 bench: setup
 	$(PY) bench/run_bench.py
 
+## screenshots: PNGs of the results panel, photo view and map on a demo site
+## (build/screenshots/), in a real QGIS GUI under Xvfb
+screenshots: setup
+	QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1600x1200x24" $(PY) tools/screenshots.py
+
 ## package: dist/rockphoto_plugin-<version>.zip with one top folder rockphoto_plugin/
 package: translations
 	@test -n "$(VERSION)" || { echo "package: no version in $(PLUGIN)/metadata.txt"; exit 1; }
@@ -97,7 +103,7 @@ package: translations
 	@echo "package: $(DIST_ZIP)"
 
 lint: $(STAMP)
-	$(PY) -m ruff check $(PLUGIN) tests bench
+	$(PY) -m ruff check $(PLUGIN) tests bench tools
 
 clean:
 	rm -rf build dist .pytest_cache .ruff_cache .hypothesis .qgis-settings bench/out

@@ -150,17 +150,30 @@ def shoot_map(path, run_id, out):
     pts.setRenderer(QgsRuleBasedRenderer(root))
     bars.setRenderer(bars.renderer().__class__(QgsLineSymbol.createSimple(
         {"line_color": "#31a354", "line_width": "0.6", "line_style": "dash"})))
+    from qgis.PyQt.QtWidgets import QLabel, QVBoxLayout, QWidget
+    frame = QWidget()
+    lay = QVBoxLayout(frame)
     canvas = QgsMapCanvas()
     canvas.setCanvasColor(QColor("white"))
-    canvas.resize(1000, 700)
+    ext0 = pts.extent()
+    caption = QLabel(
+        "<b>%s</b> — %d targets, face view (X right, Y up, metres): X %.1f … %.1f m, "
+        "Y %.1f … %.1f m.<br><span style='color:#d7301f'>●</span> datum target "
+        "<span style='color:#3182bd'>●</span> other target "
+        "<span style='color:#31a354'>- - -</span> scale bar" % (
+            pts.name(), pts.featureCount(), ext0.xMinimum(), ext0.xMaximum(),
+            ext0.yMinimum(), ext0.yMaximum()))
+    lay.addWidget(caption)
+    lay.addWidget(canvas, 1)
+    frame.resize(1000, 760)
     canvas.setLayers([pts, bars])
     ext = pts.extent()
     ext.grow(0.08 * max(ext.width(), ext.height()))
     canvas.setExtent(ext)
-    canvas.show()
+    frame.show()
     _wait_canvas(canvas)
-    _save(canvas, os.path.join(out, "map_targets.png"))
-    canvas.close()
+    _save(frame, os.path.join(out, "map_targets.png"))
+    frame.close()
     return pts, bars
 
 

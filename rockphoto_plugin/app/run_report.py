@@ -65,6 +65,39 @@ def format_length(metres, digits=3):
     return "%s mm" % format_number(mm, digits)
 
 
+def format_px(x, decimals=3):
+    """Pixels with fixed decimals (a column of them lines up); "—" for none."""
+    x = _finite(x)
+    return "—" if x is None else "%.*f" % (decimals, x)
+
+
+def format_value_sigma(value, sigma):
+    """(value, sigma) as text: sigma with 2 significant digits and the value
+    rounded to the same last digit (exponent notation below 0.001)."""
+    v, s = _finite(value), _finite(sigma)
+    if v is None:
+        return "—", format_number(s, 2)
+    if s is None or not s > 0:
+        return format_number(v, 4), "—"
+    last = math.floor(math.log10(s)) - 1
+    if v == 0 or abs(v) >= 1e-3:
+        d = max(0, -last)
+        return "%.*f" % (d, v), "%.*f" % (d, s)
+    d = max(0, math.floor(math.log10(abs(v))) - last)
+    return "%.*e" % (d, v), "%.1e" % s
+
+
+def format_created(iso):
+    """An ISO 8601 time stamp as 'YYYY-MM-DD HH:MM' (UTC when it says so)."""
+    text = str(iso or "")
+    m = re.match(r"(\d{4}-\d{2}-\d{2})[T ](\d{2}:\d{2})(?::\d{2}(?:\.\d+)?)?(.*)$", text)
+    if not m:
+        return text
+    zone = m.group(3)
+    zone = " UTC" if zone in ("+00:00", "Z") else (" " + zone if zone else "")
+    return "%s %s%s" % (m.group(1), m.group(2), zone)
+
+
 @dataclass
 class PhotoRow:
     photo: str

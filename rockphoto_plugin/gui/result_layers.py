@@ -69,9 +69,8 @@ def scalebars_layer(store, run_id, name=None, crs=""):
 def label_by(layer, field, size=8):
     s = QgsPalLayerSettings()
     s.fieldName = field
-    s.placement = QgsPalLayerSettings.OverPoint
-    s.quadOffset = QgsPalLayerSettings.QuadrantAboveRight
-    s.yOffset, s.xOffset = -1.0, 1.0
+    s.placement = QgsPalLayerSettings.AroundPoint
+    s.dist = 0.8
     fmt = QgsTextFormat()
     fmt.setFont(QFont("Sans", size))
     fmt.setSize(size)

@@ -27,7 +27,8 @@ from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QFormLayout, QHBo
                                  QPushButton, QSizePolicy, QSplitter, QTableWidget,
                                  QTableWidgetItem, QTabWidget, QVBoxLayout, QWidget)
 
-from rockphoto_plugin.app.run_report import (format_length, format_number, load_report,
+from rockphoto_plugin.app.run_report import (format_created, format_length, format_number,
+                                             format_px, format_value_sigma, load_report,
                                              residual_plot)
 from rockphoto_plugin.app.site_store import open_site
 from rockphoto_plugin.core.errors import InputError
@@ -58,6 +59,27 @@ class _Item(QTableWidgetItem):
 
 def _px(x, digits=3):
     return format_number(x, digits)
+
+
+def _fit_rows(table, max_rows):
+    """A table no taller than its rows (at most ``max_rows``), so the space
+    below goes to the next one."""
+    rows = min(max(table.rowCount(), 1), max_rows)
+    h = table.horizontalHeader().sizeHint().height() + 2 * table.frameWidth()
+    h += sum(table.rowHeight(i) for i in range(min(rows, table.rowCount()))) or \
+        table.verticalHeader().defaultSectionSize()
+    if table.horizontalScrollBar().isVisible() or table.rowCount() > max_rows:
+        h += table.horizontalScrollBar().sizeHint().height()
+    table.setMaximumHeight(h + 2)
+    box = table.parentWidget()
+    if box is not None and hasattr(box, "title_label"):
+        lay = box.layout()
+        m = lay.contentsMargins()
+        extra = m.top() + m.bottom()
+        for w in [box.title_label] + [getattr(box, "note", None)]:
+            if w is not None:
+                extra += w.sizeHint().height() + lay.spacing()
+        box.setMaximumHeight((h + 2 if not table.isHidden() else 0) + extra + 4)
 
 
 class ResidualPlotCanvas(QWidget):
@@ -156,6 +178,7 @@ class ResultsPanel(QWidget):
 
         self.message = QLabel()
         self.message.setWordWrap(True)
+        self.message.setVisible(False)
         lay.addWidget(self.message)
 
         self.form = QFormLayout()
@@ -185,7 +208,14 @@ class ResultsPanel(QWidget):
         res = QSplitter(Qt.Vertical)
         self.rejected_table = self._table(self._residual_headers())
         self.worst_table = self._table(self._residual_headers())
-        res.addWidget(self._titled(self.tr("Rejected observations"), self.rejected_table))
+        self.rejected_box = self._titled(self.tr("Rejected observations"),
+                                         self.rejected_table)
+        self.rejected_box.note = QLabel(self.tr(
+            "w: normalised residual (data snooping); a rejected observation is left out of "
+            "the adjustment."))
+        self.rejected_box.note.setWordWrap(True)
+        self.rejected_box.layout().addWidget(self.rejected_box.note)
+        res.addWidget(self.rejected_box)
         res.addWidget(self._titled(self.tr("Largest residuals (kept observations)"),
                                    self.worst_table))
         for t in (self.rejected_table, self.worst_table):
@@ -214,8 +244,10 @@ class ResultsPanel(QWidget):
                                            self.tr("|value|/σ"), self.tr("Unit")])
         self.correlation_table = self._table([self.tr("Camera"), self.tr("Parameters"),
                                               self.tr("Correlation")])
+        self.correlation_box = self._titled(self.tr("High correlations"),
+                                            self.correlation_table)
         cam.addWidget(self._titled(self.tr("Interior orientation"), self.interior_table))
-        cam.addWidget(self._titled(self.tr("High correlations"), self.correlation_table))
+        cam.addWidget(self.correlation_box)
         self.tabs.addTab(cam, self.tr("Camera"))
 
         # checks: scale bars and control points
@@ -304,9 +336,11 @@ class ResultsPanel(QWidget):
             self.message.setText(self.tr("No result to show: {}").format(self.error))
             self.message.setVisible(True)
             return
+        self.message.setVisible(False)
         self.title.setText(self.tr("Epoch {0} — run {1}").format(rep.epoch, rep.run_id))
         for run, created in rep.runs:
-            self.run_box.addItem(self.tr("Run {0} ({1})").format(run, created), run)
+            self.run_box.addItem(self.tr("Run {0} · {1}").format(run, format_created(created)),
+                                 run)
         self.run_box.setCurrentIndex(self.run_box.findData(rep.run_id))
         self._fill_summary(rep)
         self._fill_residuals(rep)
@@ -359,11 +393,9 @@ class ResultsPanel(QWidget):
     def _residual_rows(self, rows, bad=False):
         out = []
         for r in rows:
-            cells = [_Item(r.photo), _Item(r.target),
-                     _Item(_px(r.v_col, 2) if r.v_col is not None else "—", r.v_col),
-                     _Item(_px(r.v_row, 2) if r.v_row is not None else "—", r.v_row),
-                     _Item(_px(r.norm) if r.norm is not None else "—", r.norm),
-                     _Item(_px(r.w) if r.w is not None else "—", r.w)]
+            cells = [_Item(r.photo), _Item(r.target), _Item(format_px(r.v_col), r.v_col),
+                     _Item(format_px(r.v_row), r.v_row), _Item(format_px(r.norm), r.norm),
+                     _Item(format_px(r.w, 1), r.w)]
             cells[0].setData(KEY_ROLE, (r.photo, r.target))
             if bad:
                 for c in cells:
@@ -376,15 +408,22 @@ class ResultsPanel(QWidget):
         self._fill_table(self.worst_table, self._residual_rows(rep.worst()))
         self.rejected_table.sortItems(5, Qt.DescendingOrder)
         self.worst_table.sortItems(4, Qt.DescendingOrder)
-        if not rep.rejected:
-            self.rejected_table.setToolTip(self.tr("No observation was rejected."))
+        # the run keeps no residual of a rejected observation: hide empty columns
+        for j, attr in ((2, "v_col"), (3, "v_row"), (4, "norm")):
+            self.rejected_table.setColumnHidden(
+                j, all(getattr(r, attr) is None for r in rep.rejected))
+        self.rejected_box.title_label.setText(
+            self.tr("Rejected observations ({})").format(len(rep.rejected)) if rep.rejected
+            else self.tr("Rejected observations: none"))
+        self.rejected_table.setVisible(bool(rep.rejected))
+        _fit_rows(self.rejected_table, 8)
 
     def _fill_photos(self, rep):
         rows = []
         for p in rep.photos:
             cells = [_Item(p.photo), _Item(str(p.observations), p.observations),
                      _Item(str(p.rejected), p.rejected),
-                     _Item(_px(p.rms_px), p.rms_px), _Item(_px(p.max_px), p.max_px)]
+                     _Item(format_px(p.rms_px), p.rms_px), _Item(format_px(p.max_px), p.max_px)]
             if p.rejected:
                 cells[2].setForeground(QBrush(BAD))
             cells[0].setData(KEY_ROLE, (p.photo, ""))
@@ -400,8 +439,9 @@ class ResultsPanel(QWidget):
         rows = []
         for r in rep.interior:
             sig = r.significance
-            cells = [_Item(r.camera), _Item(r.param), _Item(_px(r.value, 4), r.value),
-                     _Item(_px(r.sigma, 2) if r.free else self.tr("fixed"), r.sigma),
+            value, sigma = format_value_sigma(r.value, r.sigma)
+            cells = [_Item(r.camera), _Item(r.param), _Item(value, r.value),
+                     _Item(sigma if r.free else self.tr("fixed"), r.sigma),
                      _Item(_px(sig, 3) if sig is not None else "—", sig), _Item(r.unit)]
             if sig is not None and sig < 3:
                 cells[4].setForeground(QBrush(BAD))
@@ -414,6 +454,13 @@ class ResultsPanel(QWidget):
         self._fill_table(self.correlation_table, [
             [_Item(c), _Item("%s – %s" % (p, q)), _Item("%.3f" % rho, abs(rho))]
             for c, p, q, rho in rep.correlations])
+        self.correlation_table.sortItems(2, Qt.DescendingOrder)
+        self.correlation_box.title_label.setText(
+            self.tr("High correlations") if rep.correlations
+            else self.tr("High correlations: none"))
+        self.correlation_table.setVisible(bool(rep.correlations))
+        _fit_rows(self.interior_table, 12)
+        _fit_rows(self.correlation_table, 8)
 
     def _fill_checks(self, rep):
         bars = []
@@ -449,6 +496,7 @@ class ResultsPanel(QWidget):
                  self.tr("Control points: none in this run"))):
             box.title_label.setText(title if table.rowCount() else none)
             table.setVisible(table.rowCount() > 0)
+            _fit_rows(table, 10)
 
     def _fill_warnings(self, rep):
         self.warning_list.clear()

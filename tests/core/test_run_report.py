@@ -43,6 +43,18 @@ def test_format_number():
     assert RR.format_number(0.0999) == "0.0999"
 
 
+def test_value_sigma_px_created():
+    assert RR.format_value_sigma(18.001954, 0.00147) == ("18.0020", "0.0015")
+    assert RR.format_value_sigma(0.0489096, 0.000747) == ("0.04891", "0.00075")
+    assert RR.format_value_sigma(-2.5027e-4, 9.68e-7) == ("-2.5027e-04", "9.7e-07")
+    assert RR.format_value_sigma(-4.74e-11, 5.74e-11) == ("-4.7e-11", "5.7e-11")
+    assert RR.format_value_sigma(0.0, None) == ("0", "—")
+    assert RR.format_px(-0.0761) == "-0.076" and RR.format_px(None) == "—"
+    assert RR.format_created("2026-12-16T15:03:04+00:00") == "2026-12-16 15:03 UTC"
+    assert RR.format_created("2026-10-01T10:00:00+09:00") == "2026-10-01 10:00 +09:00"
+    assert RR.format_created("whenever") == "whenever"
+
+
 def test_nice_step():
     assert [RR.nice_step(x) for x in (0.13, 0.27, 0.7, 1.0, 34)] == [0.1, 0.2, 0.5, 1.0, 20]
 
