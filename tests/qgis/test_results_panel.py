@@ -1,0 +1,147 @@
+"""The results panel in a headless QGIS (issue 9): a run of the example
+site shown as a surveyor reads it; sortable tables; a double-click on a
+rejected observation opens its photo on the target; a site without a run
+says so; the run's targets as a map layer."""
+import os
+
+import pytest
+from qgis.PyQt.QtCore import Qt
+
+from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+from rockphoto_plugin.app.run_report import format_length
+from rockphoto_plugin.app.site_store import create_site, import_project_files, open_site
+from rockphoto_plugin.gui.result_layers import result_points_layer, scalebars_layer
+from rockphoto_plugin.gui.results_panel import ResultsPanel
+
+from rockphoto_qgis_helpers import REPO_ROOT, process_deferred_deletes
+
+EXAMPLE = os.path.join(REPO_ROOT, "examples", "slope")
+FILES = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations",
+                                                     "scalebars")]
+EPOCH = "2026-10"
+
+
+@pytest.fixture(scope="module")
+def adjusted(tmp_path_factory):
+    path = str(tmp_path_factory.mktemp("site") / "site.gpkg")
+    with create_site(path, "slope") as site:
+        import_project_files(site, EPOCH, *FILES[:3], scalebars=FILES[3])
+    out = adjust_epoch(AdjustEpochRequest(path, EPOCH))
+    return path, out
+
+
+class _View:
+    def __init__(self, photo):
+        self.photo = photo
+        self.store = object()
+        self.selected = []
+
+    def show_photo(self, photo):
+        self.photo = photo
+
+    def select_target(self, target, centre=False):
+        self.selected.append((self.photo, target, centre))
+
+
+@pytest.fixture
+def panel(adjusted):
+    opened = []
+
+    def opener(path, epoch, photo):
+        opened.append((path, epoch, photo))
+        return _View(photo)
+    p = ResultsPanel(adjusted[0], EPOCH, opener=opener)
+    p.opened = opened
+    yield p
+    p.close()
+    p.deleteLater()
+    process_deferred_deletes()
+
+
+def _column(table, j):
+    return [table.item(i, j).text() for i in range(table.rowCount())]
+
+
+def test_summary_numbers(panel, adjusted):
+    _, out = adjusted
+    s = out.summary
+    v = {k: lab.text() for k, lab in panel.values.items()}
+    assert v["sigma0"].startswith("%.3f" % s["sigma0"]) and "px" in v["sigma0"]
+    assert v["sigma"].split("   ") == [format_length(s["sigma_" + a]) for a in "XYZ"]
+    assert v["sigma_xyz"] == format_length(s["sigma_XYZ"]) and v["sigma_xyz"].endswith(" mm")
+    assert v["redundancy"] == str(s["redundancy"])
+    assert "converged" in v["iterations"] and "NOT" not in v["iterations"]
+    assert "inner-points" in v["datum"] and "60" in v["datum"]
+    assert v["rejected"].startswith("3")
+    assert panel.run_box.count() == 1 and panel.run_box.currentData() == out.run_id
+    assert panel.warning_list.count() == len(s["warnings"])
+    assert panel.tabs.tabText(panel.tabs.indexOf(panel.warning_list)).endswith("(2)")
+
+
+def test_rejected_table_and_double_click(panel, adjusted):
+    _, out = adjusted
+    t = panel.rejected_table
+    assert [(a, b) for a, b in zip(_column(t, 0), _column(t, 1))] == [
+        (r["image"], r["target"]) for r in out.summary["rejected"]]
+    assert _column(t, 5) == ["%.1f" % r["w"] for r in out.summary["rejected"]]
+    t.cellDoubleClicked.emit(1, 0)
+    assert panel.opened == [(adjusted[0], EPOCH, "IMG_010")]
+    assert panel.view.selected == [("IMG_010", "T0021", True)]
+    # a second double-click reuses the open view
+    panel.worst_table.cellDoubleClicked.emit(0, 1)
+    photo, target = panel.worst_table.item(0, 0).data(Qt.UserRole + 1)
+    assert len(panel.opened) == 1 and panel.view.selected[-1] == (photo, target, True)
+
+
+def test_tables_sort_by_number(panel):
+    t = panel.photo_table
+    assert t.rowCount() == 15 and t.isSortingEnabled()
+    t.sortItems(3, Qt.AscendingOrder)
+    rms = [float(x) for x in _column(t, 3)]
+    assert rms == sorted(rms)
+    t.sortItems(1, Qt.DescendingOrder)
+    n = [int(x) for x in _column(t, 1)]
+    assert n == sorted(n, reverse=True) and n[0] == 60
+    worst = [float(x) for x in _column(panel.worst_table, 4)]
+    assert worst == sorted(worst, reverse=True)
+
+
+def test_camera_checks_and_plot(panel):
+    params = _column(panel.interior_table, 1)
+    assert params == ["c", "xp", "yp", "k1", "k2", "k3", "p1", "p2", "b1", "b2"]
+    assert _column(panel.interior_table, 3)[-1] == "fixed"
+    assert panel.correlation_table.rowCount() == 2
+    assert panel.scalebar_table.rowCount() == 2 and panel.control_table.rowCount() == 0
+    assert "none" in panel.control_box.title_label.text()
+    photo = panel.photo_table.item(2, 0).text()
+    panel.photo_table.selectRow(2)
+    assert panel.plot.plot is not None and panel.plot.plot.photo == photo
+    assert len(panel.plot.figure.axes) == 1
+
+
+def test_a_site_without_a_run(tmp_path):
+    path = str(tmp_path / "empty.gpkg")
+    with create_site(path, "slope") as site:
+        import_project_files(site, EPOCH, *FILES[:3])
+    p = ResultsPanel(path, EPOCH, opener=lambda *a: None)
+    try:
+        assert p.report is None and "no adjustment run" in p.message.text()
+        assert p.tabs.isHidden()
+        adjust_epoch(AdjustEpochRequest(path, EPOCH))
+        p.refresh()
+        assert p.report is not None and not p.tabs.isHidden() and p.message.isHidden()
+    finally:
+        p.close()
+
+
+def test_result_layers(adjusted):
+    path, out = adjusted
+    with open_site(path) as site:
+        pts = result_points_layer(site, out.run_id,
+                                  datum_targets=out.summary["datum_points"][:10])
+        bars = scalebars_layer(site, out.run_id)
+    assert pts.isValid() and pts.featureCount() == 60
+    f = next(pts.getFeatures())
+    assert f["sx_mm"] > 0 and f.geometry().constGet().z() == pytest.approx(f["z"])
+    assert sum(x["datum"] for x in pts.getFeatures()) == 10
+    assert bars.featureCount() == 2
