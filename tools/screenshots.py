@@ -113,7 +113,7 @@ def rendered_site(folder):
 rendered_site.blunder = None
 
 
-def shoot_results(path, run_id, out):
+def shoot_results(path, run_id, out, suffix="", tabs=None):
     from rockphoto_plugin.gui.results_panel import ResultsPanel
     opened = []
     panel = ResultsPanel(path, EPOCH, run_id, opener=lambda *a: opened.append(a))
@@ -122,10 +122,23 @@ def shoot_results(path, run_id, out):
     _settle(panel, 500)
     names = ("residuals", "photos", "camera", "checks", "warnings")
     for k, name in enumerate(names):
+        if tabs is not None and name not in tabs:
+            continue
         panel.tabs.setCurrentIndex(k)
         _settle(panel, 400)
-        _save(panel, os.path.join(out, "results_panel_%d_%s.png" % (k + 1, name)))
+        _save(panel, os.path.join(out, "results_panel%s_%d_%s.png" % (suffix, k + 1, name)))
     panel.close()
+
+
+def japanese():
+    """Install the plugin's Japanese translation; returns the translator."""
+    from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+    tr = QTranslator()
+    if tr.load(os.path.join(ROOT, "rockphoto_plugin", "i18n", "rockphoto_ja.qm")):
+        QCoreApplication.installTranslator(tr)
+        return tr
+    print("screenshots: no rockphoto_ja.qm (make translations); Japanese skipped")
+    return None
 
 
 def shoot_map(path, run_id, out):
@@ -217,6 +230,10 @@ def main(argv=None):
     path, run_id = example_site(out)
     shoot_results(path, run_id, out)
     layers = shoot_map(path, run_id, out)
+    tr = japanese()
+    if tr is not None:
+        shoot_results(path, run_id, out, "_ja", ("residuals", "photos", "camera"))
+        app.removeTranslator(tr)
     if not args.no_render:
         rpath, rrun, repoch = rendered_site(out)
         shoot_photo(rpath, repoch, rrun, out)

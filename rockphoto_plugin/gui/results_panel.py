@@ -34,6 +34,9 @@ from rockphoto_plugin.app.site_store import open_site
 from rockphoto_plugin.core.errors import InputError
 
 BAD = QColor(192, 32, 32)
+#: the plot's fonts: Latin first, then a CJK font for translated labels (matplotlib
+#: >= 3.6 falls back glyph by glyph); set per text, not in the global rcParams
+PLOT_FONTS = ["DejaVu Sans", "Noto Sans CJK JP", "IPAexGothic", "sans-serif"]
 KEY_ROLE = Qt.UserRole + 1           # (photo, target) of a residual row
 
 
@@ -109,7 +112,7 @@ class ResidualPlotCanvas(QWidget):
         if plot is None or not len(plot.col):
             ax.set_axis_off()
             ax.text(0.5, 0.5, self.tr("No residuals"), ha="center", va="center",
-                    transform=ax.transAxes)
+                    transform=ax.transAxes, fontfamily=PLOT_FONTS)
             self.canvas.draw_idle()
             return
         w, h = plot.width, plot.height
@@ -122,18 +125,20 @@ class ResidualPlotCanvas(QWidget):
         if plot.rejected.any():
             ax.plot(plot.col[plot.rejected], plot.row[plot.rejected], "x", ms=7, mew=1.6,
                     color="#c02020", label=self.tr("rejected"))
-            ax.legend(loc="lower right", fontsize=7, framealpha=0.8)
+            ax.legend(loc="lower right", framealpha=0.8,
+                      prop={"family": PLOT_FONTS, "size": 7})
         ax.quiverkey(q, 0.08, 1.04, plot.arrow_px * plot.scale,
                      self.tr("{} px").format(format_number(plot.arrow_px)),
-                     labelpos="E", coordinates="axes", fontproperties={"size": 8})
+                     labelpos="E", coordinates="axes",
+                     fontproperties={"size": 8, "family": PLOT_FONTS})
         margin = 0.03 * max(w, h)
         ax.set_xlim(-margin, w + margin)
         ax.set_ylim(h + margin, -margin)          # rows grow downwards, as in the photo
         ax.set_aspect("equal")
-        ax.set_xlabel(self.tr("column (px)"), fontsize=7)
-        ax.set_ylabel(self.tr("row (px)"), fontsize=7)
+        ax.set_xlabel(self.tr("column (px)"), fontsize=7, fontfamily=PLOT_FONTS)
+        ax.set_ylabel(self.tr("row (px)"), fontsize=7, fontfamily=PLOT_FONTS)
         if title:
-            ax.set_title(title, fontsize=8, loc="right")
+            ax.set_title(title, fontsize=8, loc="right", fontfamily=PLOT_FONTS)
         self.canvas.draw_idle()
 
 

@@ -499,354 +499,367 @@
     </message>
 </context>
 <context>
+    <name>JobTask</name>
+    <message>
+        <location filename="../gui/tasks.py" line="121"/>
+        <source>The task ended without a result.</source>
+        <translation>タスクは結果なしで終了しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/tasks.py" line="127"/>
+        <source>Unexpected error ({0}): {1} — details in the RockPhoto log</source>
+        <translation>予期しないエラー ({0}): {1} — 詳細は RockPhoto のログを参照</translation>
+    </message>
+</context>
+<context>
     <name>PhotoView</name>
     <message>
-        <location filename="../gui/photo_view.py" line="174"/>
+        <location filename="../gui/photo_view.py" line="176"/>
         <source>Epoch {} has no photo.</source>
         <translation>エポック {} に写真がありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="188"/>
+        <location filename="../gui/photo_view.py" line="190"/>
         <source>Targets</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="189"/>
+        <location filename="../gui/photo_view.py" line="191"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="205"/>
+        <location filename="../gui/photo_view.py" line="212"/>
         <source>Pan and zoom</source>
         <translation>移動・ズーム</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="205"/>
+        <location filename="../gui/photo_view.py" line="212"/>
         <source>Pan with the mouse, zoom with the wheel or +/-</source>
         <translation>マウスで移動、ホイールまたは +/- でズーム</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="207"/>
+        <location filename="../gui/photo_view.py" line="214"/>
         <source>Add target</source>
         <translation>ターゲットを追加</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="207"/>
+        <location filename="../gui/photo_view.py" line="214"/>
         <source>Click near a target: its sub-pixel centre is measured</source>
         <translation>ターゲットの近くをクリック: サブピクセル精度で中心を計測します</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="209"/>
+        <location filename="../gui/photo_view.py" line="216"/>
         <source>Move target</source>
         <translation>ターゲットを移動</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="209"/>
+        <location filename="../gui/photo_view.py" line="216"/>
         <source>Drag a target to where it belongs</source>
         <translation>ターゲットを正しい位置へドラッグします</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="211"/>
+        <location filename="../gui/photo_view.py" line="218"/>
         <source>Delete target</source>
         <translation>ターゲットを削除</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="211"/>
+        <location filename="../gui/photo_view.py" line="218"/>
         <source>Click a target to delete its observation (or select it and press Delete)</source>
         <translation>クリックしたターゲットの観測を削除します (選択して Delete キーでも可)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="214"/>
+        <location filename="../gui/photo_view.py" line="221"/>
         <source>Rename target</source>
         <translation>ターゲット名の変更</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="214"/>
+        <location filename="../gui/photo_view.py" line="221"/>
         <source>Click a target to give it another id</source>
         <translation>クリックしたターゲットの ID を変更します</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="216"/>
+        <location filename="../gui/photo_view.py" line="223"/>
         <source>Scale bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="216"/>
+        <location filename="../gui/photo_view.py" line="223"/>
         <source>Click the two end targets of a scale bar</source>
         <translation>スケールバーの両端のターゲットをクリックします</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="227"/>
+        <location filename="../gui/photo_view.py" line="234"/>
         <source>Undo</source>
         <translation>元に戻す</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="229"/>
+        <location filename="../gui/photo_view.py" line="236"/>
         <source>Undo (Ctrl+Z)</source>
         <translation>元に戻す (Ctrl+Z)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="230"/>
+        <location filename="../gui/photo_view.py" line="237"/>
         <source>Redo</source>
         <translation>やり直し</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="232"/>
+        <location filename="../gui/photo_view.py" line="239"/>
         <source>Redo (Ctrl+Shift+Z)</source>
         <translation>やり直し (Ctrl+Shift+Z)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="236"/>
+        <location filename="../gui/photo_view.py" line="243"/>
         <source>Zoom in (+)</source>
         <translation>ズームイン (+)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="236"/>
+        <location filename="../gui/photo_view.py" line="243"/>
         <source>Zoom out (-)</source>
         <translation>ズームアウト (-)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="236"/>
+        <location filename="../gui/photo_view.py" line="243"/>
         <source>Whole photo</source>
         <translation>写真全体</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="236"/>
+        <location filename="../gui/photo_view.py" line="243"/>
         <source>One photo pixel per screen pixel</source>
         <translation>写真の 1 画素を画面の 1 画素に</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="250"/>
+        <location filename="../gui/photo_view.py" line="257"/>
         <source>Photo of the epoch (PageUp / PageDown)</source>
         <translation>エポックの写真 (PageUp / PageDown)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="258"/>
+        <location filename="../gui/photo_view.py" line="265"/>
         <source>Residual vectors are drawn this many times longer</source>
         <translation>残差ベクトルをこの倍率で拡大して表示します</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="261"/>
+        <location filename="../gui/photo_view.py" line="268"/>
         <source>Snap</source>
         <translation>スナップ</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="263"/>
+        <location filename="../gui/photo_view.py" line="270"/>
         <source>A dragged target snaps to the centre of the target under it</source>
         <translation>ドラッグしたターゲットを下にあるターゲットの中心に合わせます</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="266"/>
+        <location filename="../gui/photo_view.py" line="273"/>
         <source>Photo:</source>
         <translation>写真:</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="268"/>
+        <location filename="../gui/photo_view.py" line="275"/>
         <source>Residuals:</source>
         <translation>残差:</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="311"/>
+        <location filename="../gui/photo_view.py" line="320"/>
         <source>coded</source>
         <translation>コード付き</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="311"/>
+        <location filename="../gui/photo_view.py" line="320"/>
         <source>uncoded</source>
         <translation>コードなし</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="312"/>
+        <location filename="../gui/photo_view.py" line="321"/>
         <source>clicked/edited</source>
         <translation>クリック/編集</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="312"/>
+        <location filename="../gui/photo_view.py" line="321"/>
         <source>rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="326"/>
+        <location filename="../gui/photo_view.py" line="335"/>
         <source>No photo {} in epoch {}.</source>
         <translation>エポック {1} に写真 {0} はありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="360"/>
+        <location filename="../gui/photo_view.py" line="372"/>
         <source>Photo {} — epoch {}</source>
         <translation>写真 {} — エポック {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="367"/>
+        <location filename="../gui/photo_view.py" line="379"/>
         <source>This photo has no file in the site.</source>
         <translation>この写真にはサイト内のファイルがありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="369"/>
+        <location filename="../gui/photo_view.py" line="381"/>
         <source>Photo file not found: {}</source>
         <translation>写真ファイルが見つかりません: {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="374"/>
+        <location filename="../gui/photo_view.py" line="386"/>
         <source>Cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt): {}</source>
         <translation>写真を読み込めません (JPEG/TIFF/PNG 画像でないか、破損しています): {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="386"/>
+        <location filename="../gui/photo_view.py" line="398"/>
         <source>This is the last photo of the epoch.</source>
         <translation>エポックの最後の写真です。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="386"/>
+        <location filename="../gui/photo_view.py" line="398"/>
         <source>This is the first photo of the epoch.</source>
         <translation>エポックの最初の写真です。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="405"/>
+        <location filename="../gui/photo_view.py" line="417"/>
         <source>{} targets</source>
         <translation>ターゲット {} 点</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="407"/>
+        <location filename="../gui/photo_view.py" line="419"/>
         <source>no adjustment run</source>
         <translation>調整計算なし</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="409"/>
+        <location filename="../gui/photo_view.py" line="421"/>
         <source>run {}: {} rejected</source>
         <translation>計算 {}: 棄却 {} 点</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="439"/>
+        <location filename="../gui/photo_view.py" line="451"/>
         <source>No rejected observation in this epoch&apos;s latest run.</source>
         <translation>このエポックの最新の計算に棄却された観測はありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="446"/>
+        <location filename="../gui/photo_view.py" line="458"/>
         <source>Rejected: {} in photo {} (residual {:.2f} px)</source>
         <translation>棄却: 写真 {1} の {0} (残差 {2:.2f} px)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="461"/>
+        <location filename="../gui/photo_view.py" line="473"/>
         <source>Pan and zoom.</source>
         <translation>移動・ズーム。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="462"/>
+        <location filename="../gui/photo_view.py" line="474"/>
         <source>Click near a target to measure it.</source>
         <translation>ターゲットの近くをクリックすると計測します。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="463"/>
+        <location filename="../gui/photo_view.py" line="475"/>
         <source>Drag a target to move it.</source>
         <translation>ターゲットをドラッグして移動します。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="464"/>
+        <location filename="../gui/photo_view.py" line="476"/>
         <source>Click a target to delete it.</source>
         <translation>削除するターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="465"/>
+        <location filename="../gui/photo_view.py" line="477"/>
         <source>Click a target to rename it.</source>
         <translation>名前を変更するターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="466"/>
+        <location filename="../gui/photo_view.py" line="478"/>
         <source>Click the first target of the scale bar.</source>
         <translation>スケールバーの 1 点目のターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="483"/>
+        <location filename="../gui/photo_view.py" line="495"/>
         <source>No target here.</source>
         <translation>ここにターゲットはありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="499"/>
+        <location filename="../gui/photo_view.py" line="511"/>
         <source>Scale bar from {}: click its other end.</source>
         <translation>スケールバーの始点 {}: もう一方の端をクリックします。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="501"/>
+        <location filename="../gui/photo_view.py" line="513"/>
         <source>Click another target for the other end.</source>
         <translation>もう一方の端には別のターゲットをクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="531"/>
+        <location filename="../gui/photo_view.py" line="543"/>
         <source>Cannot measure in this photo: {}</source>
         <translation>この写真では計測できません: {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="536"/>
+        <location filename="../gui/photo_view.py" line="548"/>
         <source>No target found near column {:.1f}, row {:.1f}: nothing added.</source>
         <translation>列 {:.1f}、行 {:.1f} の近くにターゲットが見つかりません: 追加しませんでした。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="542"/>
+        <location filename="../gui/photo_view.py" line="554"/>
         <source>This target is measured already as {}.</source>
         <translation>このターゲットは {} として計測済みです。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="546"/>
+        <location filename="../gui/photo_view.py" line="558"/>
         <source>Add target {}</source>
         <translation>ターゲット {} を追加</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="548"/>
+        <location filename="../gui/photo_view.py" line="560"/>
         <source>Added {} at column {:.2f}, row {:.2f} (σ {:.3f} px).</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に追加しました (σ {:.3f} px)。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="564"/>
+        <location filename="../gui/photo_view.py" line="576"/>
         <source>Move target {}</source>
         <translation>ターゲット {} を移動</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="566"/>
+        <location filename="../gui/photo_view.py" line="578"/>
         <source>Moved {} to column {:.2f}, row {:.2f}.</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に移動しました。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="573"/>
+        <location filename="../gui/photo_view.py" line="585"/>
         <source>Select a target first.</source>
         <translation>先にターゲットを選択してください。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="579"/>
+        <location filename="../gui/photo_view.py" line="591"/>
         <source>Delete target {}</source>
         <translation>ターゲット {} を削除</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="581"/>
+        <location filename="../gui/photo_view.py" line="593"/>
         <source>Deleted {}.</source>
         <translation>{} を削除しました。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="589"/>
+        <location filename="../gui/photo_view.py" line="601"/>
         <source>Rename {} to {}</source>
         <translation>{} を {} に名前変更</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="599"/>
+        <location filename="../gui/photo_view.py" line="611"/>
         <source>Scale bar {}–{}</source>
         <translation>スケールバー {}–{}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="601"/>
+        <location filename="../gui/photo_view.py" line="613"/>
         <source>Scale bar {}–{}: {:.5f} m ± {:.3f} mm.</source>
         <translation>スケールバー {}–{}: {:.5f} m ± {:.3f} mm。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="643"/>
+        <location filename="../gui/photo_view.py" line="655"/>
         <source>Not done: {}</source>
         <translation>実行できません: {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="653"/>
+        <location filename="../gui/photo_view.py" line="665"/>
         <source>Last edit: {}</source>
         <translation>最後の編集: {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="680"/>
+        <location filename="../gui/photo_view.py" line="692"/>
         <source>col {:.1f}  row {:.1f}</source>
         <translation>列 {:.1f}  行 {:.1f}</translation>
     </message>
@@ -995,14 +1008,443 @@
 <context>
     <name>RenameDialog</name>
     <message>
-        <location filename="../gui/photo_view.py" line="98"/>
+        <location filename="../gui/photo_view.py" line="100"/>
         <source>Rename target</source>
         <translation>ターゲット名の変更</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="102"/>
+        <location filename="../gui/photo_view.py" line="104"/>
         <source>Target id of {}:</source>
         <translation>{} のターゲット ID:</translation>
+    </message>
+</context>
+<context>
+    <name>ResidualPlotCanvas</name>
+    <message>
+        <location filename="../gui/results_panel.py" line="111"/>
+        <source>No residuals</source>
+        <translation>残差なし</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="123"/>
+        <source>rejected</source>
+        <translation>棄却</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="126"/>
+        <source>{} px</source>
+        <translation>{} px</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="133"/>
+        <source>column (px)</source>
+        <translation>列 (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="134"/>
+        <source>row (px)</source>
+        <translation>行 (px)</translation>
+    </message>
+</context>
+<context>
+    <name>ResultLayers</name>
+    <message>
+        <location filename="../gui/result_layers.py" line="22"/>
+        <source>Targets of run {}</source>
+        <translation>実行 {} のターゲット</translation>
+    </message>
+    <message>
+        <location filename="../gui/result_layers.py" line="48"/>
+        <source>Scale bars</source>
+        <translation>スケールバー</translation>
+    </message>
+</context>
+<context>
+    <name>ResultsPanel</name>
+    <message>
+        <location filename="../gui/results_panel.py" line="162"/>
+        <source>RockPhoto results</source>
+        <translation>RockPhoto 調整結果</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="171"/>
+        <source>Adjustment run of this epoch</source>
+        <translation>この計測回の調整実行</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="174"/>
+        <source>Refresh</source>
+        <translation>更新</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="187"/>
+        <source>σ0</source>
+        <translation>σ0</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="187"/>
+        <source>σX σY σZ</source>
+        <translation>σX σY σZ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="187"/>
+        <source>σXYZ</source>
+        <translation>σXYZ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="187"/>
+        <source>RMS of residuals</source>
+        <translation>残差の RMS</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="187"/>
+        <source>Redundancy</source>
+        <translation>冗長度</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="187"/>
+        <source>Iterations</source>
+        <translation>反復回数</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="187"/>
+        <source>Datum</source>
+        <translation>データム</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="258"/>
+        <source>Rejected</source>
+        <translation>棄却</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="211"/>
+        <source>Rejected observations</source>
+        <translation>棄却された観測</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="213"/>
+        <source>w: normalised residual (data snooping); a rejected observation is left out of the adjustment.</source>
+        <translation>w: 正規化残差 (データスヌーピング)。棄却された観測は調整から除外されます。</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="219"/>
+        <source>Largest residuals (kept observations)</source>
+        <translation>大きい残差 (採用された観測)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="223"/>
+        <source>Double-click: show the target in its photo</source>
+        <translation>ダブルクリック: 写真上でターゲットを表示</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="224"/>
+        <source>Residuals</source>
+        <translation>残差</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="273"/>
+        <source>Photo</source>
+        <translation>写真</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="228"/>
+        <source>Obs.</source>
+        <translation>観測数</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="228"/>
+        <source>RMS (px)</source>
+        <translation>RMS (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="228"/>
+        <source>max |v| (px)</source>
+        <translation>最大 |v| (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="233"/>
+        <source>Double-click: open the photo</source>
+        <translation>ダブルクリック: 写真を開く</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="236"/>
+        <source>Residual vectors in the photo</source>
+        <translation>写真上の残差ベクトル</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="238"/>
+        <source>Photos</source>
+        <translation>写真</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="251"/>
+        <source>Camera</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="242"/>
+        <source>Parameter</source>
+        <translation>パラメータ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="242"/>
+        <source>Value</source>
+        <translation>値</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="242"/>
+        <source>σ</source>
+        <translation>σ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="242"/>
+        <source>|value|/σ</source>
+        <translation>|値|/σ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="242"/>
+        <source>Unit</source>
+        <translation>単位</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="245"/>
+        <source>Parameters</source>
+        <translation>パラメータ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="245"/>
+        <source>Correlation</source>
+        <translation>相関</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="458"/>
+        <source>High correlations</source>
+        <translation>高い相関</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="249"/>
+        <source>Interior orientation</source>
+        <translation>内部標定要素</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="255"/>
+        <source>From</source>
+        <translation>始点</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="255"/>
+        <source>To</source>
+        <translation>終点</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="255"/>
+        <source>Length (m)</source>
+        <translation>長さ (m)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="255"/>
+        <source>Adjusted (m)</source>
+        <translation>調整値 (m)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="255"/>
+        <source>v</source>
+        <translation>v</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="274"/>
+        <source>w</source>
+        <translation>w</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="258"/>
+        <source>Control point</source>
+        <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="258"/>
+        <source>dX</source>
+        <translation>dX</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="258"/>
+        <source>dY</source>
+        <translation>dY</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="258"/>
+        <source>dZ</source>
+        <translation>dZ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="258"/>
+        <source>Test</source>
+        <translation>検定量</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="258"/>
+        <source>Limit</source>
+        <translation>限界値</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="492"/>
+        <source>Scale bars</source>
+        <translation>スケールバー</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="492"/>
+        <source>Control points</source>
+        <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="265"/>
+        <source>Checks</source>
+        <translation>検査</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="270"/>
+        <source>Warnings</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="273"/>
+        <source>Target</source>
+        <translation>ターゲット</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="273"/>
+        <source>v col (px)</source>
+        <translation>v 列 (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="274"/>
+        <source>v row (px)</source>
+        <translation>v 行 (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="274"/>
+        <source>|v| (px)</source>
+        <translation>|v| (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="335"/>
+        <source>Epoch {}</source>
+        <translation>計測回 {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="336"/>
+        <source>No result to show: {}</source>
+        <translation>表示する結果がありません: {}</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="340"/>
+        <source>Epoch {0} — run {1}</source>
+        <translation>計測回 {0} — 実行 {1}</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="342"/>
+        <source>Run {0} · {1}</source>
+        <translation>実行 {0} · {1}</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="360"/>
+        <source>{0}  ({1} px)</source>
+        <translation>{0}  ({1} px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="360"/>
+        <source>A posteriori standard deviation of unit weight; about 1 when the a-priori image sigma was right</source>
+        <translation>単位重みの事後標準偏差。事前の画像σが適切なら約 1</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="364"/>
+        <source>Mean standard deviations of the target coordinates</source>
+        <translation>ターゲット座標の標準偏差の平均</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="367"/>
+        <source>{} px</source>
+        <translation>{} px</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="370"/>
+        <source>{}, converged</source>
+        <translation>{}、収束</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="370"/>
+        <source>{}, NOT converged</source>
+        <translation>{}、収束せず</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="376"/>
+        <source>{0}, defined by {1} targets</source>
+        <translation>{0}、{1} 点のターゲットで定義</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="379"/>
+        <source>{} observation(s)</source>
+        <translation>{} 観測</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="380"/>
+        <source>Warnings ({})</source>
+        <translation>警告 ({})</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="415"/>
+        <source>Rejected observations ({})</source>
+        <translation>棄却された観測 ({})</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="415"/>
+        <source>Rejected observations: none</source>
+        <translation>棄却された観測: なし</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="444"/>
+        <source>fixed</source>
+        <translation>固定</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="448"/>
+        <source>Not significant: |value| &lt; 3 σ</source>
+        <translation>有意でない: |値| &lt; 3σ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="458"/>
+        <source>High correlations: none</source>
+        <translation>高い相関: なし</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="486"/>
+        <source>yes</source>
+        <translation>はい</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="486"/>
+        <source>no</source>
+        <translation>いいえ</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="492"/>
+        <source>Scale bars: none in this run</source>
+        <translation>スケールバー: この実行にはなし</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="492"/>
+        <source>Control points: none in this run</source>
+        <translation>基準点: この実行にはなし</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="508"/>
+        <source>No warnings.</source>
+        <translation>警告はありません。</translation>
+    </message>
+    <message>
+        <location filename="../gui/results_panel.py" line="528"/>
+        <source>{0}: RMS {1} px</source>
+        <translation>{0}: RMS {1} px</translation>
     </message>
 </context>
 <context>
@@ -1054,22 +1496,22 @@
 <context>
     <name>ScaleBarDialog</name>
     <message>
-        <location filename="../gui/photo_view.py" line="118"/>
+        <location filename="../gui/photo_view.py" line="120"/>
         <source>New scale bar</source>
         <translation>新しいスケールバー</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="130"/>
+        <location filename="../gui/photo_view.py" line="132"/>
         <source>Scale bar from {} to {}</source>
         <translation>スケールバー {} – {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="131"/>
+        <location filename="../gui/photo_view.py" line="133"/>
         <source>Length:</source>
         <translation>長さ:</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="132"/>
+        <location filename="../gui/photo_view.py" line="134"/>
         <source>Sigma of the length:</source>
         <translation>長さの標準偏差:</translation>
     </message>

@@ -145,3 +145,36 @@ def test_result_layers(adjusted):
     assert f["sx_mm"] > 0 and f.geometry().constGet().z() == pytest.approx(f["z"])
     assert sum(x["datum"] for x in pts.getFeatures()) == 10
     assert bars.featureCount() == 2
+
+
+def test_japanese(adjusted):
+    import string
+    import xml.etree.ElementTree as ET
+
+    from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+
+    ts = os.path.join(REPO_ROOT, "rockphoto_plugin", "i18n", "rockphoto_ja.ts")
+    for ctx in ET.parse(ts).getroot():
+        if ctx.find("name").text not in ("ResultsPanel", "ResidualPlotCanvas", "ResultLayers",
+                                         "JobTask"):
+            continue
+        for m in ctx.findall("message"):
+            src, tra = m.find("source").text, m.find("translation").text
+            assert tra, src
+            fields = [f for _, f, _, _ in string.Formatter().parse(src) if f is not None]
+            assert sorted(fields) == sorted(f for _, f, _, _ in string.Formatter().parse(tra)
+                                            if f is not None), src
+    tr = QTranslator()
+    assert tr.load(os.path.join(REPO_ROOT, "rockphoto_plugin", "i18n", "rockphoto_ja.qm"))
+    QCoreApplication.installTranslator(tr)
+    try:
+        p = ResultsPanel(adjusted[0], EPOCH, opener=lambda *a: None)
+        labels = [p.form.itemAt(i, p.form.LabelRole).widget().text()
+                  for i in range(p.form.rowCount())]
+        assert "冗長度" in labels and "σ0" in labels
+        assert p.tabs.tabText(0) == "残差" and p.values["rejected"].text() == "3 観測"
+        assert p.title.text().startswith("計測回 ")
+        p.close()
+    finally:
+        QCoreApplication.removeTranslator(tr)
+    process_deferred_deletes()
