@@ -18,7 +18,9 @@ is QgsTask's own virtual method, which this class overrides.)
 
 Each task is kept in a module-level registry until it ends, so that Python
 does not collect it (or its feedback) mid-run.  Nothing here touches a widget
-from the task's thread.
+from the task's thread.  Once it has ended the task manager deletes the C++
+task: read only its Python attributes then (``outcome``, ``result``,
+``message``, ``error``), not QgsTask methods.
 """
 import traceback
 

@@ -131,3 +131,24 @@ def test_an_unexpected_error_is_one_line_and_the_traceback_goes_to_the_log():
     [((message,), _)] = err.calls
     assert "\n" not in message and "KeyError" in message and "log" in message
     assert any(tag == "RockPhoto" and "Traceback" in m and "buggy" in m for m, tag in logged)
+
+
+def test_cancel_at_once_and_progress_text(site_path):
+    """Cancelled before or as it starts: still ``cancelled``, still nothing
+    written, the registry empty again; progress texts reach the UI thread."""
+    cancelled = _Calls()
+    task = T.run_job(adjust_epoch, AdjustEpochRequest(site_path, EPOCH),
+                     on_cancelled=cancelled)
+    task.cancel()
+    _wait(task)
+    assert task.outcome == "cancelled" and len(cancelled.calls) == 1
+    assert task not in T.running_tasks()
+    with open_site(site_path) as site:
+        assert site.runs(EPOCH) == []
+    texts = []
+    task = T.run_job(adjust_epoch, AdjustEpochRequest(site_path, EPOCH))
+    task.progressText.connect(lambda t: texts.append(
+        (t, QThread.currentThread() is QgsApplication.instance().thread())))
+    _wait(task)
+    assert task.outcome == "done" and texts and all(ui for _, ui in texts)
+    assert texts[-1][0] == "done"
