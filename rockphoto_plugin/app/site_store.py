@@ -679,6 +679,12 @@ class GeoPackageSiteStore(SiteStore):
             args.append(photo)
         return self._rows(sql + " ORDER BY photo, target", args)
 
+    def result_cameras(self, run):
+        """The run's interior orientations: rows (camera, param, value, sigma);
+        sigma is None for a parameter held fixed."""
+        return self._rows("SELECT camera, param, value, sigma FROM rockphoto_result_cameras "
+                          "WHERE run_id = ? ORDER BY camera", (run,))
+
 
 def _json_default(x):
     if isinstance(x, (np.integer,)):
@@ -727,8 +733,13 @@ def import_project_files(store, epoch, cameras, images, observations, scalebars=
         if epoch not in {e.name for e in store.epochs()}:
             dates = sorted(e for e in epochs if e)
             store.add_epoch(Epoch(epoch, dates[-1] if dates else None))
+        base = os.path.dirname(os.path.abspath(images))
         for j, name in enumerate(names):
-            store.add_photo(Photo(epoch, name, cams[cam_idx[j]].name, paths[j] or ""))
+            # a relative photo path is relative to images.csv, as in the pipeline
+            path = paths[j] or ""
+            if path and not os.path.isabs(path):
+                path = os.path.join(base, path)
+            store.add_photo(Photo(epoch, name, cams[cam_idx[j]].name, path))
         for k in range(len(oi)):
             store.set_observation(Observation(epoch, names[oi[k]], targets[ot[k]],
                                               float(px[k, 0]), float(px[k, 1]),
