@@ -733,13 +733,8 @@ def import_project_files(store, epoch, cameras, images, observations, scalebars=
         if epoch not in {e.name for e in store.epochs()}:
             dates = sorted(e for e in epochs if e)
             store.add_epoch(Epoch(epoch, dates[-1] if dates else None))
-        base = os.path.dirname(os.path.abspath(images))
         for j, name in enumerate(names):
-            # a relative photo path is relative to images.csv, as in the pipeline
-            path = paths[j] or ""
-            if path and not os.path.isabs(path):
-                path = os.path.join(base, path)
-            store.add_photo(Photo(epoch, name, cams[cam_idx[j]].name, path))
+            store.add_photo(Photo(epoch, name, cams[cam_idx[j]].name, paths[j] or ""))
         for k in range(len(oi)):
             store.set_observation(Observation(epoch, names[oi[k]], targets[ot[k]],
                                               float(px[k, 0]), float(px[k, 1]),
