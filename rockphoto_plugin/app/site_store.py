@@ -133,6 +133,19 @@ class SiteStore(abc.ABC):
         """Add or replace an :class:`Observation`."""
 
     @abc.abstractmethod
+    def delete_observations(self, epoch, photo, source):
+        """Remove one photo's observations of one source (e.g. all 'detected')."""
+        self._write("DELETE FROM rockphoto_observations WHERE photo_id = ? AND source = ?",
+                    (self._photo_id(epoch, photo), source))
+
+    def observation_counts(self, epoch):
+        """{photo name: number of observations} of an epoch (photos without any: 0)."""
+        rows = self._db.execute(
+            "SELECT p.name, COUNT(o.id) FROM rockphoto_photos p LEFT JOIN "
+            "rockphoto_observations o ON o.photo_id = p.id WHERE p.epoch_id = ? "
+            "GROUP BY p.id", (self._epoch_id(epoch),)).fetchall()
+        return dict(rows)
+
     def delete_observation(self, epoch, photo, target):
         """Remove one observation."""
 
@@ -416,14 +429,34 @@ class GeoPackageSiteStore(SiteStore):
                               params))
         return out
 
+    def camera_details(self):
+        """{camera name: {make, model, lens}} (the body a camera was proposed from)."""
+        return {r["name"]: {"make": r["make"], "model": r["model"], "lens": r["lens"]}
+                for r in self._rows("SELECT name, make, model, lens FROM rockphoto_cameras")}
+
+    def delete_camera(self, name):
+        """Remove a camera no photo uses (SiteError when one does)."""
+        self._write("DELETE FROM rockphoto_cameras WHERE name = ?", (name,))
+
     # --- epochs -------------------------------------------------------------------------
-    def add_epoch(self, epoch):
-        if epoch.date:
+    def update_epoch(self, name, epoch):
+        """Change an epoch's name, date, operator, weather and notes."""
+        self._check_date(epoch.date)
+        self._write("UPDATE rockphoto_epochs SET name = ?, date = ?, operator = ?, weather = ?, "
+                    "notes = ? WHERE id = ?", (epoch.name, epoch.date, epoch.operator,
+                                               epoch.weather, epoch.notes, self._epoch_id(name)))
+
+    @staticmethod
+    def _check_date(date):
+        if date:
             try:
-                datetime.fromisoformat(epoch.date.replace("Z", "+00:00"))
+                datetime.fromisoformat(date.replace("Z", "+00:00"))
             except ValueError:
-                raise SiteError("'%s' is not an ISO 8601 date/time" % epoch.date,
+                raise SiteError("'%s' is not an ISO 8601 date/time" % date,
                                 field="date") from None
+
+    def add_epoch(self, epoch):
+        self._check_date(epoch.date)
         cur = self._write("INSERT INTO rockphoto_epochs (name, date, operator, weather, notes) "
                           "VALUES (?, ?, ?, ?, ?)", (epoch.name, epoch.date, epoch.operator,
                                                      epoch.weather, epoch.notes))
@@ -512,6 +545,19 @@ class GeoPackageSiteStore(SiteStore):
                     "source = excluded.source, kind = excluded.kind, extra = excluded.extra",
                     (pid, obs.target, col, row, _finite(obs.sigma_px), obs.source, obs.kind,
                      json.dumps(obs.extra, ensure_ascii=False, allow_nan=False)))
+
+    def delete_observations(self, epoch, photo, source):
+        """Remove one photo's observations of one source (e.g. all 'detected')."""
+        self._write("DELETE FROM rockphoto_observations WHERE photo_id = ? AND source = ?",
+                    (self._photo_id(epoch, photo), source))
+
+    def observation_counts(self, epoch):
+        """{photo name: number of observations} of an epoch (photos without any: 0)."""
+        rows = self._db.execute(
+            "SELECT p.name, COUNT(o.id) FROM rockphoto_photos p LEFT JOIN "
+            "rockphoto_observations o ON o.photo_id = p.id WHERE p.epoch_id = ? "
+            "GROUP BY p.id", (self._epoch_id(epoch),)).fetchall()
+        return dict(rows)
 
     def delete_observation(self, epoch, photo, target):
         self._write("DELETE FROM rockphoto_observations WHERE photo_id = ? AND target = ?",

@@ -1,0 +1,322 @@
+"""The site workflow behind the RockPhoto dock (issue 9): photos into an
+epoch (with their cameras from EXIF), targets detected in an epoch's photos,
+control points, scale bars and a bar library imported into the site.  No Qt,
+no QGIS: the dock collects a request and shows the result; the command line
+and tests call the same functions.
+
+Every function writes in one transaction: a failure or a cancel leaves the
+site as it was.  A photo that cannot be used is named in the result's
+``warnings`` and the others go on.
+"""
+import math
+import os
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+from rockphoto_plugin.core.camera_model import Camera
+from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.photos import min_photo_side, propose_camera, read_photo
+
+from .jobs import Cancelled, NoFeedback, _check_cancel
+from .site_store import Bar, ControlPoint, Observation, Photo, SiteError, open_site
+
+#: relative difference of focal lengths below which two photos share a camera
+FOCAL_TOLERANCE = 0.005
+
+
+def _json_value(v):
+    if isinstance(v, (bool, int, str)):
+        return v
+    if isinstance(v, float):
+        return v if math.isfinite(v) else None
+    return None
+
+
+def _exif_record(photo):
+    """The EXIF tags worth keeping (JSON values only) and the decoded size."""
+    out = {k: _json_value(v) for k, v in photo.exif.items()}
+    out = {k: v for k, v in out.items() if v is not None and v != ""}
+    h, w = photo.gray.shape[:2]
+    out["width_px"], out["height_px"] = int(w), int(h)
+    return out
+
+
+def _norm(text):
+    return " ".join(str(text or "").lower().split())
+
+
+def camera_name(proposal):
+    """The name a proposed camera gets: body and focal length, as the
+    ``camera`` command names it ('NIKON D800 24mm')."""
+    return " ".join([proposal["camera"] or "camera"]
+                    + (["%gmm" % proposal["c_mm"]] if proposal["c_mm"] else []))
+
+
+# --- photos --------------------------------------------------------------------------------
+
+@dataclass
+class AddPhotosResult:
+    added: List[str] = field(default_factory=list)           # photo names
+    camera_of: Dict[str, str] = field(default_factory=dict)  # photo name: camera
+    new_cameras: List[str] = field(default_factory=list)
+    warnings: List[str] = field(default_factory=list)
+
+
+def _match_camera(cameras, details, proposal, exif):
+    """The site camera a photo belongs to: same body (EXIF Make/Model) and
+    focal length and size; for a photo without EXIF body and focal length,
+    the one site camera of its size.  None when there is none."""
+    w, h = proposal["width_px"], proposal["height_px"]
+    same_size = [c for c in cameras if (c.width_px, c.height_px) == (w, h)]
+    if proposal["camera"] and proposal["c_mm"]:
+        name = camera_name(proposal)
+        for c in same_size:
+            if c.name == name:
+                return c.name
+        make, model = _norm(exif.get("Make")), _norm(exif.get("Model"))
+        for c in same_size:
+            d = details.get(c.name, {})
+            if (_norm(d.get("make")), _norm(d.get("model"))) == (make, model) and \
+                    _norm(d.get("lens")) == _norm("%gmm" % proposal["c_mm"]):
+                return c.name
+        return None
+    if not proposal["camera"] and not proposal["c_mm"] and len(same_size) == 1:
+        return same_size[0].name
+    return None
+
+
+def add_photos(store, epoch, paths, camera=None, feedback=None):
+    """Add photo files to an epoch of an open site: each is read (a corrupt,
+    truncated or unreadable one is named in ``warnings`` and left out), its
+    camera is ``camera`` when given, else the site camera of the same body,
+    focal length and size, else a new camera proposed from its EXIF
+    (:func:`propose_camera`; stored with the body and focal length).  A photo
+    whose camera cannot be found or proposed is named and left out.  The
+    photo's name is its file name without extension.  One transaction, at
+    the end (a cancel writes nothing)."""
+    feedback = feedback or NoFeedback()
+    out = AddPhotosResult()
+    cameras = list(store.cameras())
+    if camera is not None and camera not in {c.name for c in cameras}:
+        raise SiteError("camera '%s' is not in this site" % camera, field="camera")
+    details = store.camera_details()
+    taken = {p.name for p in store.photos(epoch)}
+    pending_cams, pending_photos = [], []
+    paths = [os.fspath(p) for p in paths]
+    for k, path in enumerate(paths):
+        _check_cancel(feedback)
+        feedback.progress(k / max(len(paths), 1), os.path.basename(path))
+        name = os.path.splitext(os.path.basename(path))[0]
+        if name in taken:
+            out.warnings.append("%s: epoch '%s' has a photo named '%s' already; it was left "
+                                "out" % (path, epoch, name))
+            continue
+        try:
+            photo = read_photo(path)
+        except InputError as exc:
+            out.warnings.append(str(exc))
+            continue
+        proposal = propose_camera(photo)
+        cam = camera or _match_camera(cameras, details, proposal, photo.exif)
+        if cam is None:
+            if proposal["missing"]:
+                out.warnings.append("%s: no camera for this photo (%s); add one in the camera "
+                                    "table and choose it" % (path, "; ".join(proposal["missing"])))
+                continue
+            cam = camera_name(proposal)
+            known = {c.name: c for c in cameras}
+            if cam in known:          # same name, another size: a crop or a rotated photo
+                cam = "%s %dx%d" % (cam, proposal["width_px"], proposal["height_px"])
+            if cam not in known:
+                new = Camera(cam, proposal["width_px"], proposal["height_px"],
+                             proposal["pixel_size_mm"], [proposal["c_mm"]] + [0.0] * 9)
+                cameras.append(new)
+                details[cam] = {"make": str(photo.exif.get("Make", "")),
+                                "model": str(photo.exif.get("Model", "")),
+                                "lens": "%gmm" % proposal["c_mm"]}
+                pending_cams.append((new, details[cam]))
+                out.new_cameras.append(cam)
+        taken.add(name)
+        pending_photos.append(Photo(epoch, name, cam, path, _exif_record(photo)))
+    _check_cancel(feedback)
+    with store.transaction():
+        for cam, d in pending_cams:
+            store.put_camera(cam, d["make"], d["model"], d["lens"])
+        for p in pending_photos:
+            store.add_photo(p)
+            out.added.append(p.name)
+            out.camera_of[p.name] = p.camera
+    feedback.progress(1.0, "done")
+    return out
+
+
+@dataclass
+class AddPhotosRequest:
+    site: str
+    epoch: str
+    paths: Sequence[str]
+    camera: Optional[str] = None
+
+
+def add_photos_job(request, feedback=None):
+    """:func:`add_photos` as a job (opens the site itself: a task's thread
+    cannot share the dock's connection)."""
+    with open_site(request.site) as site:
+        return add_photos(site, request.epoch, request.paths, request.camera, feedback)
+
+
+# --- detection -----------------------------------------------------------------------------
+
+@dataclass
+class DetectEpochRequest:
+    site: str                               # site file
+    epoch: str
+    photos: Optional[Sequence[str]] = None  # None: every photo of the epoch
+    polarity: str = "bright"                # bright (retro-reflective) or dark (printed)
+    codes: Sequence[str] = ("ring12",)
+    channel: str = "green"
+    min_diameter_px: float = 5.0
+    max_diameter_px: float = 60.0
+    min_contrast: float = 0.03
+    sigma_floor_px: Optional[float] = None  # None: SIGMA_FLOOR_PX
+
+
+@dataclass
+class DetectEpochResult:
+    counts: Dict[str, int] = field(default_factory=dict)   # photo: targets stored
+    kept: Dict[str, int] = field(default_factory=dict)     # photo: clicked/edited kept
+    failed: List[str] = field(default_factory=list)        # photos that could not be read
+    warnings: List[str] = field(default_factory=list)
+
+
+def detect_epoch(request, feedback=None):
+    """Detect the targets in the photos of an epoch (seed 4.1.1, with the
+    coded families asked for) and store them with source ``detected``,
+    sigma at least :data:`SIGMA_FLOOR_PX`.  A photo's earlier *detected*
+    observations are replaced; clicked, edited and imported ones are kept,
+    and a detection within half a target diameter of one of them is left out.
+    Everything is written in one transaction at the end: a cancel
+    (:class:`Cancelled`) writes nothing.  A photo that cannot be read is named
+    in ``warnings`` and the others go on."""
+    from rockphoto_plugin.core.targets.photo_targets import (SIGMA_FLOOR_PX, background_warning,
+                                                             check_codes, detect_photo)
+    feedback = feedback or NoFeedback()
+    codes = check_codes(request.codes)
+    if request.polarity not in ("bright", "dark"):
+        raise InputError("polarity must be bright or dark", field="polarity")
+    floor = SIGMA_FLOOR_PX if request.sigma_floor_px is None else request.sigma_floor_px
+    out = DetectEpochResult()
+    with open_site(request.site) as site:
+        photos = site.photos(request.epoch)
+        if request.photos is not None:
+            wanted = set(request.photos)
+            unknown = wanted - {p.name for p in photos}
+            if unknown:
+                raise SiteError("no photo %s in epoch '%s'" % (", ".join(sorted(unknown)),
+                                                                 request.epoch), field="photos")
+            photos = [p for p in photos if p.name in wanted]
+        found, tilts = {}, []
+        for k, p in enumerate(photos):
+            _check_cancel(feedback)
+            feedback.progress(k / max(len(photos), 1), p.name)
+            try:
+                img = read_photo(site.photo_path(p), request.channel,
+                                 min_photo_side(request.max_diameter_px))
+                rows, _, tilt = detect_photo(img.gray, p.name, request.polarity, codes,
+                                             request.min_diameter_px, request.max_diameter_px,
+                                             min_contrast=request.min_contrast)
+            except (InputError, OSError, ValueError, MemoryError) as exc:
+                out.failed.append(p.name)
+                out.warnings.append("photo '%s': %s" % (p.name, exc))
+                continue
+            found[p.name] = rows
+            tilts.append(tilt)
+        _check_cancel(feedback)
+        feedback.progress(0.95, "writing")
+        with site.transaction():
+            for name, rows in found.items():
+                manual = [o for o in site.observations(request.epoch, name)
+                          if o.source != "detected"]
+                site.delete_observations(request.epoch, name, "detected")
+                ids = {o.target for o in manual}
+                xy = np.array([[o.col_px, o.row_px] for o in manual], float).reshape(-1, 2)
+                n = 0
+                for r in rows:
+                    _, target, col, row, sigma, diam, kind, minor, angle = r
+                    near = len(xy) and np.min(np.hypot(xy[:, 0] - col, xy[:, 1] - row)) < \
+                        max(2.0, 0.5 * (diam if np.isfinite(diam) else 0.0))
+                    if target in ids or near:
+                        continue
+                    extra = {k: round(float(v), 4) for k, v in (
+                        ("diameter_px", diam), ("minor_px", minor),
+                        ("angle_deg", math.degrees(angle) if np.isfinite(angle) else angle))
+                        if np.isfinite(v)}
+                    site.set_observation(Observation(
+                        request.epoch, name, target, float(col), float(row),
+                        max(float(sigma), floor), "detected", kind, extra))
+                    n += 1
+                out.counts[name] = n
+                out.kept[name] = len(manual)
+    bg = background_warning(tilts)
+    if bg:
+        out.warnings.append(bg)
+    feedback.progress(1.0, "done")
+    return out
+
+
+# --- control, scale bars -------------------------------------------------------------------
+
+def _names_in(path, columns):
+    from rockphoto_plugin.core.project_files import read_table
+    rows = read_table(path, columns)
+    return sorted({rec[c] for _, rec in rows for c in columns if rec.get(c)})
+
+
+def import_control(store, path):
+    """Control points of a CSV (target,X,Y,Z and optionally sX,sY,sZ; checked
+    as ``adjust`` checks them) into the site, replacing those of the same
+    targets; returns the number imported.  One transaction."""
+    from rockphoto_plugin.core.project_files import read_control
+    targets = _names_in(path, ["target"])
+    idx, xyz, sig = read_control(path, targets)
+    with store.transaction():
+        for t, x, s in zip(idx, xyz, sig):
+            store.put_control(ControlPoint(targets[t], tuple(map(float, x)),
+                                           tuple(map(float, s))))
+    return len(idx)
+
+
+def _add_bars(store, bars):
+    existing = {(b.start, b.end, b.length_m) for b in store.scalebars()}
+    n = 0
+    with store.transaction():
+        for b in bars:
+            if (b.start, b.end, b.length_m) not in existing:
+                store.add_scalebar(b)
+                existing.add((b.start, b.end, b.length_m))
+                n += 1
+    return n
+
+
+def import_scalebars(store, path):
+    """Scale bars of a CSV (from,to,length_m,sigma_m) into the site (a bar
+    already there is not added twice); returns the number added."""
+    from rockphoto_plugin.core.project_files import read_scalebars
+    targets = _names_in(path, ["from", "to"])
+    return _add_bars(store, [Bar(targets[b.start], targets[b.end], b.length_m, b.sigma_m)
+                             for b in read_scalebars(path, targets)])
+
+
+def import_bar_library(store, path):
+    """A scale-bar library (bar,from_id,to_id,length_m,sigma_m: bars between
+    two coded targets) into the site; returns the number added."""
+    from rockphoto_plugin.core.targets.scalebars import read_bar_library
+    return _add_bars(store, [Bar(b["from_id"], b["to_id"], b["length_m"], b["sigma_m"],
+                                 b["bar"]) for b in read_bar_library(path)])
+
+
+__all__ = ["AddPhotosRequest", "AddPhotosResult", "Cancelled", "DetectEpochRequest",
+           "DetectEpochResult", "add_photos", "add_photos_job", "camera_name", "detect_epoch",
+           "import_bar_library", "import_control", "import_scalebars"]
