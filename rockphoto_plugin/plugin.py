@@ -1,13 +1,15 @@
-"""The QGIS plugin object: RockPhoto menu, toolbar button, Processing provider."""
+"""The QGIS plugin object: RockPhoto menu (site dock, Processing entries,
+settings), toolbar buttons, the site dock, Processing provider."""
 import os
 
 from qgis.core import QgsApplication, QgsSettings
-from qgis.PyQt.QtCore import QCoreApplication, QLocale, QTranslator
+from qgis.PyQt.QtCore import QCoreApplication, QLocale, Qt, QTranslator
 from qgis.PyQt.QtGui import QIcon
 from qgis.PyQt.QtWidgets import QAction, QMenu
 
 PLUGIN_DIR = os.path.dirname(os.path.abspath(__file__))
 ICON_PATH = os.path.join(PLUGIN_DIR, "resources", "icon.png")
+RESOURCES = os.path.join(PLUGIN_DIR, "resources")
 I18N_DIR = os.path.join(PLUGIN_DIR, "i18n")
 
 #: the one translator installed for this process (shared by plugin and provider)
@@ -63,6 +65,8 @@ class RockPhotoPlugin:
         self.menu = None
         self.toolbar = None
         self.actions = []
+        self.dock = None
+        self.dock_action = None
         self._dialogs = []
         install_translator()
 
@@ -84,25 +88,41 @@ class RockPhotoPlugin:
         if self.iface is None:
             return
         main_window = self.iface.mainWindow()
-        icon = QIcon(ICON_PATH)
 
-        self.menu = QMenu(self.tr("&RockPhoto"), main_window)
+        # the accelerator K: QGIS 3.22's main menus take J (Project), E, V, L, S, P,
+        # O (Vector), R (Raster), D, W, M, C (Processing) and H, in English and Japanese
+        self.menu = QMenu(self.tr("Roc&kPhoto"), main_window)
         self.menu.setObjectName(self.MENU_OBJECT_NAME)
         self.toolbar = self.iface.addToolBar(self.tr("RockPhoto"))
         self.toolbar.setObjectName(self.TOOLBAR_OBJECT_NAME)
 
-        adjust = QAction(icon, self.tr("Bundle adjustment…"), main_window)
+        dock = QAction(_icon("site_dock.svg"), self.tr("Site dock"), main_window)
+        dock.setObjectName("mActionRockPhotoSiteDock")
+        dock.setCheckable(True)
+        dock.setToolTip(self.tr("Show or hide the RockPhoto site dock (epochs, photos, "
+                                "targets, adjustment)"))
+        dock.toggled.connect(self.show_dock)
+        self.dock_action = dock
+        adjust = QAction(_icon("adjust.svg"), self.tr("Bundle adjustment…"), main_window)
         adjust.setObjectName("mActionRockPhotoAdjust")
         adjust.setToolTip(self.tr("Adjust one epoch of target photographs"))
         adjust.triggered.connect(lambda: self.open_algorithm("rockphoto:adjust"))
-        plan = QAction(icon, self.tr("Network pre-analysis…"), main_window)
+        plan = QAction(_icon("plan.svg"), self.tr("Network pre-analysis…"), main_window)
         plan.setObjectName("mActionRockPhotoPlan")
         plan.setToolTip(self.tr("Predict the precision of a planned camera network"))
         plan.triggered.connect(lambda: self.open_algorithm("rockphoto:plan"))
+        settings = QAction(_icon("settings.svg"), self.tr("Settings…"), main_window)
+        settings.setObjectName("mActionRockPhotoSettings")
+        settings.triggered.connect(self.edit_settings)
 
+        self.menu.addAction(dock)
+        self.menu.addSeparator()
         for action in (adjust, plan):
             self.menu.addAction(action)
-            self.actions.append(action)
+        self.menu.addSeparator()
+        self.menu.addAction(settings)
+        self.actions.extend([dock, adjust, plan, settings])
+        self.toolbar.addAction(dock)
         self.toolbar.addAction(adjust)
 
         menu_bar = main_window.menuBar()
@@ -120,6 +140,35 @@ class RockPhotoPlugin:
             return None
         return menu.menuAction() if isinstance(menu, QMenu) else None
 
+    # -- the site dock ----------------------------------------------------------------
+    def show_dock(self, visible=True):
+        """Show (creating it the first time) or hide the site dock."""
+        if self.iface is None:
+            return None
+        if self.dock is None:
+            if not visible:
+                return None
+            from rockphoto_plugin.gui.dock import RockPhotoDock
+
+            self.dock = RockPhotoDock(self.iface, self.iface.mainWindow())
+            self.dock.visibilityChanged.connect(self._dock_visibility)
+            self.iface.addDockWidget(Qt.RightDockWidgetArea, self.dock)
+        self.dock.setUserVisible(visible)
+        return self.dock
+
+    def _dock_visibility(self, visible):
+        if self.dock_action is not None and self.dock is not None:
+            self.dock_action.blockSignals(True)
+            self.dock_action.setChecked(self.dock.isUserVisible())
+            self.dock_action.blockSignals(False)
+
+    def edit_settings(self):
+        from rockphoto_plugin.gui.settings import SettingsDialog, load_settings, save_settings
+
+        dialog = SettingsDialog(load_settings(), self.iface.mainWindow())
+        if dialog.exec_():
+            save_settings(dialog.values())
+
     def open_algorithm(self, algorithm_id):
         """Open the Processing dialog of one of our algorithms (non-modal)."""
         import processing
@@ -133,6 +182,15 @@ class RockPhotoPlugin:
         return dialog
 
     def unload(self):
+        if self.dock is not None:
+            if _alive(self.dock):
+                self.dock.cancel_job()
+                self.dock.close_site()
+                if self.iface is not None:
+                    self.iface.removeDockWidget(self.dock)
+                self.dock.deleteLater()
+            self.dock = None
+        self.dock_action = None
         for dialog in self._dialogs:
             if _alive(dialog):
                 dialog.close()
@@ -161,6 +219,11 @@ class RockPhotoPlugin:
                 unregister_provider(self.provider)
             self.provider = None
         remove_translator()
+
+
+def _icon(name):
+    path = os.path.join(RESOURCES, name)
+    return QIcon(path if os.path.exists(path) else ICON_PATH)
 
 
 def _alive(obj):

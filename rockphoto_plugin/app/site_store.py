@@ -436,6 +436,11 @@ class GeoPackageSiteStore(SiteStore):
 
     def delete_camera(self, name):
         """Remove a camera no photo uses (SiteError when one does)."""
+        n = self._db.execute("SELECT COUNT(*) FROM rockphoto_photos WHERE camera = ?",
+                             (name,)).fetchone()[0]
+        if n:
+            raise SiteError("camera '%s' is used by %d photo(s); give them another camera "
+                            "first" % (name, n), field="camera")
         self._write("DELETE FROM rockphoto_cameras WHERE name = ?", (name,))
 
     # --- epochs -------------------------------------------------------------------------
@@ -520,6 +525,9 @@ class GeoPackageSiteStore(SiteStore):
         return r[0]
 
     def set_photo_camera(self, epoch, photo, camera):
+        if self._db.execute("SELECT 1 FROM rockphoto_cameras WHERE name = ?",
+                            (camera,)).fetchone() is None:
+            raise SiteError("camera '%s' is not in this site" % camera, field="camera")
         self._write("UPDATE rockphoto_photos SET camera = ? WHERE id = ?",
                     (camera, self._photo_id(epoch, photo)))
 

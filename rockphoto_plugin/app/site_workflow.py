@@ -317,6 +317,25 @@ def import_bar_library(store, path):
                                  b["bar"]) for b in read_bar_library(path)])
 
 
+def replace_control(store, points):
+    """The site's control points become ``points`` (one transaction)."""
+    with store.transaction():
+        for c in store.control():
+            store.delete_control(c.target)
+        for p in points:
+            store.put_control(p)
+
+
+def replace_scalebars(store, bars):
+    """The site's scale bars become ``bars`` (one transaction)."""
+    with store.transaction():
+        for b in store.scalebars():
+            store.delete_scalebar(b.start, b.end)
+        for b in bars:
+            store.add_scalebar(b)
+
+
 __all__ = ["AddPhotosRequest", "AddPhotosResult", "Cancelled", "DetectEpochRequest",
            "DetectEpochResult", "add_photos", "add_photos_job", "camera_name", "detect_epoch",
-           "import_bar_library", "import_control", "import_scalebars"]
+           "import_bar_library", "import_control", "import_scalebars",
+           "replace_control", "replace_scalebars"]

@@ -58,3 +58,68 @@ def loaded_plugin(qgis_iface, qgis_processing, no_rockphoto_provider):
     if plugin.provider is not None or plugin.menu is not None:
         plugin.unload()
     process_deferred_deletes()
+
+
+class _Bot:
+    """The few pytest-qt ``qtbot`` calls these tests need, on QTest (pytest-qt is
+    not installed here; pytest-qgis gives ``qgis_bot``, which has no mouse or
+    key helpers)."""
+
+    def __init__(self):
+        self.widgets = []
+
+    def addWidget(self, w):
+        self.widgets.append(w)
+
+    def waitExposed(self, w, timeout=2000):
+        from qgis.PyQt.QtTest import QTest
+        assert QTest.qWaitForWindowExposed(w, timeout)
+
+    def wait(self, ms):
+        from qgis.PyQt.QtTest import QTest
+        QTest.qWait(ms)
+
+    def waitUntil(self, condition, timeout=5000):  # noqa: N802 - pytest-qt's name
+        """Process events until ``condition()`` is true (AssertionError after
+        ``timeout`` ms)."""
+        import time
+
+        from qgis.PyQt.QtTest import QTest
+        end = time.monotonic() + timeout / 1000.0
+        while not condition():
+            if time.monotonic() > end:
+                raise AssertionError("condition not met within %d ms" % timeout)
+            QTest.qWait(20)
+
+    def mouseClick(self, w, button, modifier=None, pos=None):
+        from qgis.PyQt.QtCore import Qt
+        from qgis.PyQt.QtTest import QTest
+        QTest.mouseClick(w, button, modifier or Qt.NoModifier, pos)
+
+    def mousePress(self, w, button, modifier=None, pos=None):
+        from qgis.PyQt.QtCore import Qt
+        from qgis.PyQt.QtTest import QTest
+        QTest.mousePress(w, button, modifier or Qt.NoModifier, pos)
+
+    def mouseRelease(self, w, button, modifier=None, pos=None):
+        from qgis.PyQt.QtCore import Qt
+        from qgis.PyQt.QtTest import QTest
+        QTest.mouseRelease(w, button, modifier or Qt.NoModifier, pos)
+
+    def mouseMove(self, w, pos=None):
+        from qgis.PyQt.QtTest import QTest
+        QTest.mouseMove(w, pos)
+
+    def keyClick(self, w, key, modifier=None):
+        from qgis.PyQt.QtCore import Qt
+        from qgis.PyQt.QtTest import QTest
+        QTest.keyClick(w, key, modifier or Qt.NoModifier)
+
+
+@pytest.fixture
+def qtbot(qgis_app):
+    bot = _Bot()
+    yield bot
+    for w in bot.widgets:
+        w.close()
+        w.deleteLater()

@@ -39,59 +39,6 @@ def _fake_run(site, rows):
     return run
 
 
-class _Bot:
-    """The few pytest-qt ``qtbot`` calls these tests need, on QTest (pytest-qt is
-    not installed here; pytest-qgis gives ``qgis_bot``, which has no mouse or
-    key helpers)."""
-
-    def __init__(self):
-        self.widgets = []
-
-    def addWidget(self, w):
-        self.widgets.append(w)
-
-    def waitExposed(self, w, timeout=2000):
-        from qgis.PyQt.QtTest import QTest
-        assert QTest.qWaitForWindowExposed(w, timeout)
-
-    def wait(self, ms):
-        from qgis.PyQt.QtTest import QTest
-        QTest.qWait(ms)
-
-    def mouseClick(self, w, button, modifier=None, pos=None):
-        from qgis.PyQt.QtCore import Qt
-        from qgis.PyQt.QtTest import QTest
-        QTest.mouseClick(w, button, modifier or Qt.NoModifier, pos)
-
-    def mousePress(self, w, button, modifier=None, pos=None):
-        from qgis.PyQt.QtCore import Qt
-        from qgis.PyQt.QtTest import QTest
-        QTest.mousePress(w, button, modifier or Qt.NoModifier, pos)
-
-    def mouseRelease(self, w, button, modifier=None, pos=None):
-        from qgis.PyQt.QtCore import Qt
-        from qgis.PyQt.QtTest import QTest
-        QTest.mouseRelease(w, button, modifier or Qt.NoModifier, pos)
-
-    def mouseMove(self, w, pos=None):
-        from qgis.PyQt.QtTest import QTest
-        QTest.mouseMove(w, pos)
-
-    def keyClick(self, w, key, modifier=None):
-        from qgis.PyQt.QtCore import Qt
-        from qgis.PyQt.QtTest import QTest
-        QTest.keyClick(w, key, modifier or Qt.NoModifier)
-
-
-@pytest.fixture
-def qtbot(qgis_app):
-    bot = _Bot()
-    yield bot
-    for w in bot.widgets:
-        w.close()
-        w.deleteLater()
-
-
 @pytest.fixture
 def site(tmp_path):
     return make_site(tmp_path)

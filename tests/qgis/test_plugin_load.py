@@ -72,18 +72,75 @@ def test_initgui_adds_menu_toolbar_and_provider(loaded_plugin, qgis_iface):
     main_window = qgis_iface.mainWindow()
     menus = rockphoto_menus(main_window)
     assert len(menus) == 1
-    texts = [a.text() for a in menus[0].actions()]
-    assert len(texts) == 2 and all(texts)
+    actions = [a for a in menus[0].actions() if not a.isSeparator()]
+    assert [a.objectName() for a in actions] == [
+        "mActionRockPhotoSiteDock", "mActionRockPhotoAdjust", "mActionRockPhotoPlan",
+        "mActionRockPhotoSettings"]
+    assert all(a.text() and not a.icon().isNull() for a in actions)
+    assert actions[0].isCheckable()
     toolbars = rockphoto_toolbars(main_window)
     assert len(toolbars) == 1
     tool_actions = toolbars[0].actions()
-    assert len(tool_actions) == 1
-    assert not tool_actions[0].icon().isNull()
+    assert len(tool_actions) == 2
+    assert all(not a.icon().isNull() for a in tool_actions)
 
     provider = QgsApplication.processingRegistry().providerById("rockphoto")
     assert provider is not None
     assert algorithm_ids(provider) == ALGORITHM_IDS
     assert not provider.icon().isNull()
+
+
+#: QGIS 3.22's main menus (context MainWindow of its own translations; Processing's
+#: menu comes from its plugin) and their accelerators in English and Japanese
+QGIS_MENUS = [("MainWindow", t) for t in ("Pro&ject", "&Edit", "&View", "&Layer", "&Settings",
+                                          "&Plugins", "Vect&or", "&Raster", "&Mesh", "&Help")] \
+    + [("QgisApp", "&Database"), ("QgisApp", "&Web"), ("ProcessingPlugin", "Pro&cessing")]
+
+
+def _accelerator(text):
+    import re
+
+    m = re.search(r"&([^&])", text)
+    return m.group(1).lower() if m else None
+
+
+def test_menu_accelerator_is_free_in_english_and_japanese(loaded_plugin, qgis_iface):
+    from qgis.PyQt.QtCore import QTranslator
+
+    from rockphoto_plugin.plugin import translation_file
+
+    ours = rockphoto_menus(qgis_iface.mainWindow())[0].title()
+    english = {_accelerator(t) for _, t in QGIS_MENUS}
+    assert _accelerator(ours) not in english, (ours, sorted(english))
+    qgis_ja = QTranslator()
+    assert qgis_ja.load("/usr/share/qgis/i18n/qgis_ja.qm")
+    japanese = {_accelerator(qgis_ja.translate(c, t) or t) for c, t in QGIS_MENUS}
+    assert "r" in japanese and "j" in japanese          # ラスタ(&R), プロジェクト(&J)
+    ours_ja = QTranslator()
+    assert ours_ja.load(translation_file("ja_JP"))
+    title_ja = ours_ja.translate("RockPhotoPlugin", "Roc&kPhoto")
+    assert title_ja == "RockPhoto(&K)" and _accelerator(title_ja) not in japanese
+    # and none of the menus in this (test) main window shares it
+    others = [a.text() for a in qgis_iface.mainWindow().menuBar().actions()
+              if a.text() != ours]
+    assert _accelerator(ours) not in {_accelerator(t) for t in others}
+
+
+def test_site_dock_action_toggles_the_dock(loaded_plugin, qgis_iface):
+    from rockphoto_plugin.gui.dock import RockPhotoDock
+
+    action = loaded_plugin.dock_action
+    assert loaded_plugin.dock is None                       # made when first asked for
+    action.setChecked(True)
+    dock = loaded_plugin.dock
+    assert isinstance(dock, RockPhotoDock) and dock.isUserVisible()
+    action.setChecked(False)
+    assert not dock.isUserVisible()
+    dock.setUserVisible(True)                               # closed or shown elsewhere
+    assert action.isChecked()
+    loaded_plugin.unload()
+    process_deferred_deletes()
+    assert loaded_plugin.dock is None and loaded_plugin.actions == []
 
 
 def test_unload_removes_everything(loaded_plugin, qgis_iface):
@@ -211,5 +268,7 @@ def test_japanese_translation_is_complete_and_loads():
     translator = QTranslator()
     assert translator.load(path)
     assert translator.translate("AdjustAlgorithm", "Bundle adjustment") == "バンドル調整"
-    assert translator.translate("RockPhotoPlugin", "&RockPhoto") == "RockPhoto(&R)"
+    assert translator.translate("RockPhotoPlugin", "Roc&kPhoto") == "RockPhoto(&K)"
+    assert translator.translate("RockPhotoDock", "Detect targets") == "ターゲット検出"
+    assert translator.translate("EpochDialog", "Edit epoch") == "計測回の編集"
     assert translator.translate("PlanAlgorithm", "Design file (JSON)") == "設計ファイル (JSON)"

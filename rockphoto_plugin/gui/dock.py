@@ -1,0 +1,1000 @@
+"""The RockPhoto dock (issue 9): a site's epochs, photos, cameras, control
+points and scale bars, and the buttons that run its jobs (detect, adjust) in
+QGIS tasks.
+
+The widgets hold no logic: they collect a request for ``rockphoto_plugin.app``
+and show its result.  Jobs run through :func:`run_job` in a ``QgsTask``; only
+the finished callback (in the UI thread) and queued signals touch widgets.
+"""
+import os
+import traceback
+
+from qgis.core import Qgis, QgsApplication, QgsMessageLog, QgsTask
+from qgis.gui import QgsDockWidget
+from qgis.PyQt.QtCore import QDateTime, QObject, QSize, Qt, pyqtSignal
+from qgis.PyQt.QtGui import QIcon, QImageReader, QPixmap
+from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QDialog,
+                                 QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
+                                 QHeaderView, QLabel, QLineEdit, QListWidget, QListWidgetItem,
+                                 QPlainTextEdit, QProgressBar, QPushButton,
+                                 QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
+                                 QTabWidget, QToolButton, QVBoxLayout, QWidget)
+
+from rockphoto_plugin.app.jobs import AdjustEpochRequest, Cancelled, adjust_epoch
+from rockphoto_plugin.app.site_store import (Bar, ControlPoint, Epoch, SiteError, create_site,
+                                             open_site)
+from rockphoto_plugin.app.site_workflow import (AddPhotosRequest, DetectEpochRequest,
+                                                add_photos_job, detect_epoch,
+                                                import_bar_library, import_control,
+                                                import_scalebars, replace_control,
+                                                replace_scalebars)
+from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
+from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
+
+from .settings import SettingsDialog, load_settings, save_settings
+
+RESOURCES = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
+                         "resources")
+THUMB = QSize(64, 48)
+
+
+def _icon(name):
+    path = os.path.join(RESOURCES, name)
+    return QIcon(path) if os.path.exists(path) else QgsApplication.getThemeIcon(name)
+
+
+# --- background jobs -----------------------------------------------------------------------
+
+#: the running tasks (a QgsTask without a Python reference is garbage-collected mid-run)
+_RUNNING = []
+
+
+class _Relay(QObject):
+    """Carries a job's progress text from the task's thread to the UI thread
+    (a queued signal: the relay lives in the UI thread)."""
+    progressed = pyqtSignal(float, str)
+
+
+class _TaskFeedback:
+    """The job's ``feedback``: progress to the task (and the relay), cancel
+    from the task."""
+
+    def __init__(self, task, relay):
+        self.task, self.relay = task, relay
+
+    def progress(self, fraction, text=None):
+        self.task.setProgress(100.0 * max(0.0, min(1.0, float(fraction))))
+        self.relay.progressed.emit(float(fraction), str(text or ""))
+
+    def is_canceled(self):
+        return self.task.isCanceled()
+
+
+def run_job(job, request, on_done, description="RockPhoto", on_progress=None):
+    """Run ``job(request, feedback)`` in a ``QgsTask`` (cancellable, progress
+    shown in QGIS's task manager).  ``on_done(result, error)`` is called in
+    the UI thread when it ends: ``error`` None on success, a
+    :class:`Cancelled` when cancelled, else the exception raised.
+    ``on_progress(fraction, text)`` (optional) is called in the UI thread.
+    Returns the task; a reference is kept until it ends."""
+    relay = _Relay()
+    if on_progress is not None:
+        relay.progressed.connect(on_progress, Qt.QueuedConnection)
+
+    def work(task):
+        return job(request, _TaskFeedback(task, relay))
+
+    def finished(exception, result=None):
+        canceled = task.isCanceled()
+        entry = (task, relay)
+        if entry in _RUNNING:
+            _RUNNING.remove(entry)
+        if canceled and (exception is not None or result is None):
+            exception = exception if isinstance(exception, Cancelled) else \
+                Cancelled("cancelled by the user")
+        try:
+            on_done(result if exception is None else None, exception)
+        except Exception:  # noqa: BLE001 - QgsTaskWrapper would swallow it silently
+            QgsMessageLog.logMessage(traceback.format_exc(), "RockPhoto",
+                                     Qgis.MessageLevel.Critical)
+            raise
+
+    task = QgsTask.fromFunction(description, work, on_finished=finished)
+    _RUNNING.append((task, relay))
+    QgsApplication.taskManager().addTask(task)
+    return task
+
+
+def running_tasks():
+    return [t for t, _ in _RUNNING]
+
+
+# --- dialogs -------------------------------------------------------------------------------
+
+class EpochDialog(QDialog):
+    """Name, date, operator, weather and notes of an epoch."""
+
+    def __init__(self, epoch=None, parent=None):
+        super().__init__(parent)
+        self.setWindowTitle(self.tr("Epoch") if epoch is None else self.tr("Edit epoch"))
+        self.setMinimumWidth(380)
+        form = QFormLayout(self)
+        self.name = QLineEdit(epoch.name if epoch else "")
+        self.name.setPlaceholderText(self.tr("e.g. 2026-10 or 1st survey"))
+        self.date = QDateTimeEdit()
+        self.date.setCalendarPopup(True)
+        self.date.setDisplayFormat("yyyy-MM-dd HH:mm")
+        when = QDateTime.fromString(epoch.date, Qt.ISODate) if epoch and epoch.date else None
+        self.date.setDateTime(when if when is not None and when.isValid()
+                              else QDateTime.currentDateTime())
+        self.operator = QLineEdit(epoch.operator if epoch else "")
+        self.weather = QLineEdit(epoch.weather if epoch else "")
+        self.weather.setPlaceholderText(self.tr("e.g. overcast, 12 °C"))
+        self.notes = QPlainTextEdit(epoch.notes if epoch else "")
+        self.notes.setMinimumHeight(60)
+        form.addRow(self.tr("Name:"), self.name)
+        form.addRow(self.tr("Date and time:"), self.date)
+        form.addRow(self.tr("Operator:"), self.operator)
+        form.addRow(self.tr("Weather:"), self.weather)
+        form.addRow(self.tr("Notes:"), self.notes)
+        self.buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel)
+        self.buttons.accepted.connect(self.accept)
+        self.buttons.rejected.connect(self.reject)
+        form.addRow(self.buttons)
+        self.name.textChanged.connect(self._check)
+        self._check()
+
+    def _check(self):
+        self.buttons.button(QDialogButtonBox.Ok).setEnabled(bool(self.name.text().strip()))
+
+    def epoch(self):
+        return Epoch(self.name.text().strip(), self.date.dateTime().toString(Qt.ISODate),
+                     self.operator.text().strip(), self.weather.text().strip(),
+                     self.notes.toPlainText().strip())
+
+
+class CameraDialog(QDialog):
+    """The site's cameras: name, size, pixel size, c and the distortion
+    starting values; ``cameras()`` gives the table's cameras (InputError
+    naming the row and column of a bad value)."""
+
+    def __init__(self, cameras, parent=None):
+        super().__init__(parent)
+        self.setWindowTitle(self.tr("Cameras of the site"))
+        self.resize(900, 300)
+        layout = QVBoxLayout(self)
+        self.columns = ["name", "width_px", "height_px", "pixel_size_mm"] + list(INTERIOR_PARAMS)
+        heads = [self.tr("Name"), self.tr("Width (px)"), self.tr("Height (px)"),
+                 self.tr("Pixel size (mm)"), self.tr("c (mm)"), self.tr("xp (mm)"),
+                 self.tr("yp (mm)")] + list(INTERIOR_PARAMS[3:])
+        self.table = QTableWidget(0, len(self.columns))
+        self.table.setHorizontalHeaderLabels(heads)
+        self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeToContents)
+        self.table.horizontalHeader().setStretchLastSection(True)
+        for cam in cameras:
+            self._add_row(cam)
+        layout.addWidget(self.table)
+        row = QHBoxLayout()
+        add = QPushButton(self.tr("Add camera"))
+        add.clicked.connect(lambda: self._add_row(None))
+        remove = QPushButton(self.tr("Remove camera"))
+        remove.clicked.connect(self._remove_row)
+        row.addWidget(add)
+        row.addWidget(remove)
+        row.addStretch(1)
+        layout.addLayout(row)
+        buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel)
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        layout.addWidget(buttons)
+
+    def _add_row(self, cam):
+        r = self.table.rowCount()
+        self.table.insertRow(r)
+        values = ([cam.name, cam.width_px, cam.height_px, cam.pixel_size_mm]
+                  + [float(v) for v in cam.params]) if cam else [""] * len(self.columns)
+        for k, v in enumerate(values):
+            self.table.setItem(r, k, QTableWidgetItem("%.10g" % v if isinstance(v, float)
+                                                      else str(v)))
+
+    def _remove_row(self):
+        rows = sorted({i.row() for i in self.table.selectedItems()}, reverse=True)
+        for r in rows:
+            self.table.removeRow(r)
+
+    def cameras(self):
+        out = []
+        for r in range(self.table.rowCount()):
+            cells = [(self.table.item(r, k).text().strip() if self.table.item(r, k) else "")
+                     for k in range(len(self.columns))]
+            if not any(cells):
+                continue
+            values = {"name": cells[0]}
+            for k, col in enumerate(self.columns[1:], start=1):
+                try:
+                    values[col] = float(cells[k] or ("0" if k > 4 else "nan"))
+                except ValueError:
+                    values[col] = float("nan")
+            bad = [c for c in self.columns[1:5] if not values[c] > 0] + \
+                [c for c in self.columns[5:] if values[c] != values[c]]
+            if not cells[0] or bad:
+                raise InputError(self.tr("row {}: a name and positive width, height, pixel "
+                                         "size and c are needed").format(r + 1),
+                                 field=(bad or ["name"])[0])
+            out.append(Camera(cells[0], int(values["width_px"]), int(values["height_px"]),
+                              values["pixel_size_mm"],
+                              [values[p] for p in INTERIOR_PARAMS]))
+        return out
+
+
+class _CameraDelegate(QStyledItemDelegate):
+    """The photos table's camera column: a combo of the site's cameras."""
+
+    def __init__(self, dock):
+        super().__init__(dock)
+        self.dock = dock
+
+    def createEditor(self, parent, option, index):  # noqa: N802 - Qt API
+        combo = QComboBox(parent)
+        combo.addItems(self.dock.camera_names())
+        return combo
+
+    def setEditorData(self, editor, index):  # noqa: N802 - Qt API
+        editor.setCurrentText(index.data() or "")
+
+    def setModelData(self, editor, model, index):  # noqa: N802 - Qt API
+        model.setData(index, editor.currentText())
+
+
+class PhotoTable(QTableWidget):
+    """The photos of an epoch; photo files dropped on it are offered to the
+    dock (``files_dropped``)."""
+    files_dropped = pyqtSignal(list)
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        self.setAcceptDrops(True)
+        self.viewport().setAcceptDrops(True)
+        self.setDragDropMode(QAbstractItemView.DropOnly)
+
+    @staticmethod
+    def _photo_files(event):
+        md = event.mimeData()
+        if not md.hasUrls():
+            return []
+        return [u.toLocalFile() for u in md.urls() if u.isLocalFile()
+                and u.toLocalFile().lower().endswith(IMAGE_EXTENSIONS)]
+
+    def dragEnterEvent(self, event):  # noqa: N802 - Qt API
+        if self._photo_files(event):
+            event.acceptProposedAction()
+        else:
+            event.ignore()
+
+    def dragMoveEvent(self, event):  # noqa: N802 - Qt API
+        if self._photo_files(event):
+            event.acceptProposedAction()
+        else:
+            event.ignore()
+
+    def dropEvent(self, event):  # noqa: N802 - Qt API
+        files = self._photo_files(event)
+        if files:
+            event.acceptProposedAction()
+            self.files_dropped.emit(files)
+        else:
+            event.ignore()
+
+
+# --- the dock ------------------------------------------------------------------------------
+
+class RockPhotoDock(QgsDockWidget):
+    """The site dock.  ``store`` is the open site (None before one is opened)."""
+
+    PHOTO_COLUMNS = ("thumbnail", "name", "camera", "size", "focal", "observations", "status")
+
+    def __init__(self, iface=None, parent=None):
+        super().__init__(parent)
+        self.setWindowTitle(self.tr("RockPhoto site"))
+        self.setObjectName("RockPhotoSiteDock")
+        self.iface = iface
+        self.store = None
+        self.task = None                 # the running job's task
+        self._job_name = ""
+        self._filling = False
+        self._thumbs = {}
+        self.photo_views = []
+        self._build()
+        self._set_site_label()
+        self._update_buttons()
+
+    # -- building -------------------------------------------------------------------------
+    def _build(self):
+        body = QWidget()
+        outer = QVBoxLayout(body)
+        outer.setContentsMargins(6, 6, 6, 6)
+
+        top = QHBoxLayout()
+        self.new_button = QPushButton(_icon("mActionNewGeoPackageLayer.svg"),
+                                      self.tr("New site…"))
+        self.new_button.clicked.connect(self.new_site)
+        self.open_button = QPushButton(_icon("mActionFileOpen.svg"), self.tr("Open site…"))
+        self.open_button.clicked.connect(self.open_site_dialog)
+        self.settings_button = QToolButton()
+        self.settings_button.setIcon(_icon("settings.svg"))
+        self.settings_button.setToolTip(self.tr("RockPhoto settings…"))
+        self.settings_button.clicked.connect(self.edit_settings)
+        top.addWidget(self.new_button)
+        top.addWidget(self.open_button)
+        top.addStretch(1)
+        top.addWidget(self.settings_button)
+        outer.addLayout(top)
+        self.site_label = QLabel()
+        self.site_label.setWordWrap(True)
+        self.site_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        outer.addWidget(self.site_label)
+
+        split = QSplitter(Qt.Vertical)
+        # epochs
+        epochs = QWidget()
+        el = QVBoxLayout(epochs)
+        el.setContentsMargins(0, 0, 0, 0)
+        eh = QHBoxLayout()
+        eh.addWidget(QLabel(self.tr("Epochs")))
+        eh.addStretch(1)
+        self.add_epoch_button = QPushButton(self.tr("Add epoch…"))
+        self.add_epoch_button.clicked.connect(self.add_epoch)
+        self.edit_epoch_button = QPushButton(self.tr("Edit epoch…"))
+        self.edit_epoch_button.clicked.connect(self.edit_epoch)
+        eh.addWidget(self.add_epoch_button)
+        eh.addWidget(self.edit_epoch_button)
+        el.addLayout(eh)
+        self.epoch_list = QListWidget()
+        self.epoch_list.currentItemChanged.connect(lambda *_: self._epoch_changed())
+        self.epoch_list.itemDoubleClicked.connect(lambda *_: self.edit_epoch())
+        el.addWidget(self.epoch_list)
+        split.addWidget(epochs)
+
+        self.tabs = QTabWidget()
+        self.tabs.addTab(self._photos_tab(), self.tr("Photos"))
+        self.tabs.addTab(self._control_tab(), self.tr("Control points"))
+        self.tabs.addTab(self._bars_tab(), self.tr("Scale bars"))
+        split.addWidget(self.tabs)
+        split.setStretchFactor(0, 1)
+        split.setStretchFactor(1, 4)
+        outer.addWidget(split, 1)
+
+        run = QHBoxLayout()
+        self.detect_button = QPushButton(_icon("detect.svg"), self.tr("Detect targets"))
+        self.detect_button.setToolTip(self.tr("Find the targets in the epoch's photos "
+                                              "(clicked and edited targets are kept)"))
+        self.detect_button.clicked.connect(self.detect)
+        self.view_button = QPushButton(_icon("photo.svg"), self.tr("Open photo view"))
+        self.view_button.clicked.connect(self.open_photo_view)
+        self.adjust_button = QPushButton(_icon("adjust.svg"), self.tr("Adjust"))
+        self.adjust_button.setToolTip(self.tr("Bundle adjustment of the epoch (kept as a new run)"))
+        self.adjust_button.clicked.connect(self.adjust)
+        for b in (self.detect_button, self.view_button, self.adjust_button):
+            run.addWidget(b)
+        outer.addLayout(run)
+        prog = QHBoxLayout()
+        self.progress = QProgressBar()
+        self.progress.setRange(0, 100)
+        self.progress.setTextVisible(True)
+        self.cancel_button = QPushButton(self.tr("Cancel"))
+        self.cancel_button.clicked.connect(self.cancel_job)
+        prog.addWidget(self.progress, 1)
+        prog.addWidget(self.cancel_button)
+        outer.addLayout(prog)
+        self.result_label = QLabel()
+        self.result_label.setWordWrap(True)
+        self.result_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        outer.addWidget(self.result_label)
+        self.message = QLabel()
+        self.message.setWordWrap(True)
+        self.message.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        outer.addWidget(self.message)
+        self.setWidget(body)
+
+    def _photos_tab(self):
+        w = QWidget()
+        lay = QVBoxLayout(w)
+        lay.setContentsMargins(2, 4, 2, 2)
+        row = QHBoxLayout()
+        self.add_photos_button = QPushButton(_icon("mActionAddRasterLayer.svg"),
+                                             self.tr("Add photos…"))
+        self.add_photos_button.clicked.connect(self.add_photos_dialog)
+        self.cameras_button = QPushButton(self.tr("Cameras…"))
+        self.cameras_button.clicked.connect(self.edit_cameras)
+        row.addWidget(self.add_photos_button)
+        row.addWidget(self.cameras_button)
+        row.addStretch(1)
+        lay.addLayout(row)
+        self.photo_table = PhotoTable()
+        heads = [self.tr("Photo"), self.tr("Name"), self.tr("Camera"), self.tr("Size (px)"),
+                 self.tr("Focal length"), self.tr("Targets"), self.tr("Status")]
+        self.photo_table.setColumnCount(len(heads))
+        self.photo_table.setHorizontalHeaderLabels(heads)
+        self.photo_table.setIconSize(THUMB)
+        self.photo_table.verticalHeader().setVisible(False)
+        self.photo_table.verticalHeader().setDefaultSectionSize(THUMB.height() + 6)
+        self.photo_table.setSelectionBehavior(QAbstractItemView.SelectRows)
+        self.photo_table.setEditTriggers(QAbstractItemView.DoubleClicked
+                                         | QAbstractItemView.SelectedClicked)
+        hh = self.photo_table.horizontalHeader()
+        hh.setSectionResizeMode(QHeaderView.ResizeToContents)
+        hh.setSectionResizeMode(len(heads) - 1, QHeaderView.Stretch)
+        hh.setMinimumSectionSize(40)
+        self.photo_table.setItemDelegateForColumn(2, _CameraDelegate(self))
+        self.photo_table.itemChanged.connect(self._photo_item_changed)
+        self.photo_table.itemDoubleClicked.connect(self._photo_double_clicked)
+        self.photo_table.files_dropped.connect(self.add_photos)
+        self.photo_table.setToolTip(self.tr("Drop photo files here to add them to the epoch"))
+        lay.addWidget(self.photo_table)
+        return w
+
+    def _table_tab(self, heads, import_buttons):
+        w = QWidget()
+        lay = QVBoxLayout(w)
+        lay.setContentsMargins(2, 4, 2, 2)
+        row = QHBoxLayout()
+        table = QTableWidget(0, len(heads))
+        table.setHorizontalHeaderLabels(heads)
+        table.verticalHeader().setVisible(False)
+        table.horizontalHeader().setSectionResizeMode(QHeaderView.Stretch)
+        add = QPushButton(self.tr("Add row"))
+        add.clicked.connect(lambda: table.insertRow(table.rowCount()))
+        remove = QPushButton(self.tr("Delete rows"))
+        row.addWidget(add)
+        row.addWidget(remove)
+        row.addStretch(1)
+        for b in import_buttons:
+            row.addWidget(b)
+        lay.addLayout(row)
+        lay.addWidget(table)
+        return w, table, remove
+
+    def _control_tab(self):
+        self.import_control_button = QPushButton(self.tr("Import CSV…"))
+        self.import_control_button.clicked.connect(self.import_control_dialog)
+        w, self.control_table, remove = self._table_tab(
+            [self.tr("Target"), "X (m)", "Y (m)", "Z (m)", "σX (m)", "σY (m)", "σZ (m)"],
+            [self.import_control_button])
+        self.control_table.setToolTip(self.tr("A sigma of 0 holds that coordinate fixed"))
+        remove.clicked.connect(lambda: self._delete_rows(self.control_table, self.save_control))
+        self.control_table.itemChanged.connect(lambda *_: self.save_control())
+        return w
+
+    def _bars_tab(self):
+        self.import_bars_button = QPushButton(self.tr("Import CSV…"))
+        self.import_bars_button.clicked.connect(self.import_scalebars_dialog)
+        self.import_library_button = QPushButton(self.tr("Import bar library…"))
+        self.import_library_button.clicked.connect(self.import_bar_library_dialog)
+        w, self.bar_table, remove = self._table_tab(
+            [self.tr("Bar"), self.tr("From"), self.tr("To"), self.tr("Length (m)"),
+             self.tr("σ (mm)")], [self.import_bars_button, self.import_library_button])
+        remove.clicked.connect(lambda: self._delete_rows(self.bar_table, self.save_scalebars))
+        self.bar_table.itemChanged.connect(lambda *_: self.save_scalebars())
+        return w
+
+    # -- messages -------------------------------------------------------------------------
+    def show_message(self, text, level=Qgis.MessageLevel.Info):
+        colour = {Qgis.MessageLevel.Warning: "#8a5300",
+                  Qgis.MessageLevel.Critical: "#b00020"}.get(level)
+        self.message.setStyleSheet("color: %s" % colour if colour else "")
+        self.message.setText(text)
+        if self.iface is not None and level != Qgis.MessageLevel.Info:
+            try:
+                self.iface.messageBar().pushMessage("RockPhoto", text.split("\n")[0], level, 8)
+            except Exception:  # noqa: BLE001 - a stub interface
+                pass
+
+    def _error(self, exc):
+        self.show_message(str(exc), Qgis.MessageLevel.Critical)
+
+    # -- site -----------------------------------------------------------------------------
+    def _set_site_label(self):
+        if self.store is None:
+            self.site_label.setText(self.tr("No site open: create one or open a site file "
+                                            "(.gpkg)."))
+            return
+        info = self.store.info()
+        crs = info.get("crs") or self.tr("local (face view)")
+        self.site_label.setText(self.tr("Site: {name}   CRS: {crs}   File: {file}").format(
+            name=info.get("name", ""), crs=crs, file=os.path.basename(self.store.path)))
+        self.site_label.setToolTip(self.store.path)
+
+    def new_site(self):
+        path, _ = QFileDialog.getSaveFileName(self, self.tr("New site"), "",
+                                              self.tr("Site GeoPackage (*.gpkg)"))
+        if not path:
+            return None
+        if not path.lower().endswith(".gpkg"):
+            path += ".gpkg"
+        name = os.path.splitext(os.path.basename(path))[0]
+        try:
+            store = create_site(path, name)
+        except (SiteError, OSError) as exc:
+            self._error(exc)
+            return None
+        self._set_store(store)
+        self.show_message(self.tr("Site created: {}").format(store.path))
+        return store.path
+
+    def open_site_dialog(self):
+        path, _ = QFileDialog.getOpenFileName(self, self.tr("Open site"), "",
+                                              self.tr("Site GeoPackage (*.gpkg)"))
+        return self.open_site(path) if path else None
+
+    def open_site(self, path):
+        try:
+            store = open_site(path)
+        except (SiteError, OSError) as exc:
+            self._error(exc)
+            return None
+        self._set_store(store)
+        self.show_message(self.tr("Site opened: {}").format(store.path))
+        return store.path
+
+    def _set_store(self, store):
+        self.close_site()
+        self.store = store
+        self._set_site_label()
+        self.refresh()
+
+    def close_site(self):
+        if self.store is not None:
+            self.store.close()
+            self.store = None
+        self._thumbs.clear()
+
+    @property
+    def site_path(self):
+        return self.store.path if self.store is not None else None
+
+    def refresh(self):
+        """Fill every list and table from the site."""
+        current = self.current_epoch()
+        self.epoch_list.blockSignals(True)
+        self.epoch_list.clear()
+        if self.store is not None:
+            for e in self.store.epochs():
+                text = "   ".join(t for t in (e.name, (e.date or "")[:16].replace("T", " "),
+                                                   e.operator, e.weather) if t)
+                item = QListWidgetItem(text)
+                item.setData(Qt.UserRole, e.name)
+                tip = [t for t in (e.operator, e.weather, e.notes) if t]
+                item.setToolTip("\n".join(tip))
+                self.epoch_list.addItem(item)
+                if e.name == current:
+                    self.epoch_list.setCurrentItem(item)
+            if self.epoch_list.currentItem() is None and self.epoch_list.count():
+                self.epoch_list.setCurrentRow(self.epoch_list.count() - 1)
+        self.epoch_list.blockSignals(False)
+        self.fill_photos()
+        self.fill_control()
+        self.fill_scalebars()
+        self._update_buttons()
+
+    def _update_buttons(self):
+        site, busy = self.store is not None, self.task is not None
+        epoch = self.current_epoch() is not None
+        self.add_epoch_button.setEnabled(site)
+        self.edit_epoch_button.setEnabled(epoch)
+        for b in (self.add_photos_button, self.detect_button, self.view_button,
+                  self.adjust_button):
+            b.setEnabled(epoch and not busy)
+        self.cameras_button.setEnabled(site)
+        for b in (self.import_control_button, self.import_bars_button,
+                  self.import_library_button):
+            b.setEnabled(site)
+        self.new_button.setEnabled(not busy)
+        self.open_button.setEnabled(not busy)
+        self.cancel_button.setEnabled(busy)
+        self.progress.setVisible(busy)
+        self.cancel_button.setVisible(busy)
+
+    # -- epochs ---------------------------------------------------------------------------
+    def current_epoch(self):
+        item = self.epoch_list.currentItem()
+        return item.data(Qt.UserRole) if item is not None else None
+
+    def select_epoch(self, name):
+        for i in range(self.epoch_list.count()):
+            if self.epoch_list.item(i).data(Qt.UserRole) == name:
+                self.epoch_list.setCurrentRow(i)
+                return True
+        return False
+
+    def _epoch_changed(self):
+        self.fill_photos()
+        self._update_buttons()
+
+    def epoch_dialog(self, epoch=None):
+        """The epoch dialog (a hook for tests)."""
+        return EpochDialog(epoch, self)
+
+    def add_epoch(self):
+        if self.store is None:
+            return None
+        dlg = self.epoch_dialog()
+        if dlg.exec_() != QDialog.Accepted:
+            return None
+        epoch = dlg.epoch()
+        try:
+            self.store.add_epoch(epoch)
+        except SiteError as exc:
+            self._error(exc)
+            return None
+        self.refresh()
+        self.select_epoch(epoch.name)
+        return epoch.name
+
+    def edit_epoch(self):
+        name = self.current_epoch()
+        if self.store is None or name is None:
+            return None
+        old = next(e for e in self.store.epochs() if e.name == name)
+        dlg = self.epoch_dialog(old)
+        if dlg.exec_() != QDialog.Accepted:
+            return None
+        epoch = dlg.epoch()
+        try:
+            self.store.update_epoch(name, epoch)
+        except SiteError as exc:
+            self._error(exc)
+            return None
+        self.refresh()
+        self.select_epoch(epoch.name)
+        return epoch.name
+
+    # -- photos ---------------------------------------------------------------------------
+    def camera_names(self):
+        return [c.name for c in self.store.cameras()] if self.store is not None else []
+
+    def _thumbnail(self, path):
+        if path in self._thumbs:
+            return self._thumbs[path]
+        reader = QImageReader(path)
+        size = reader.size()
+        if size.isValid():
+            reader.setScaledSize(size.scaled(THUMB, Qt.KeepAspectRatio))
+        image = reader.read()
+        pix = QPixmap.fromImage(image) if not image.isNull() else None
+        self._thumbs[path] = pix
+        return pix
+
+    def fill_photos(self):
+        epoch = self.current_epoch()
+        self._filling = True
+        self.photo_table.setRowCount(0)
+        if self.store is not None and epoch is not None:
+            cams = {c.name: c for c in self.store.cameras()}
+            counts = self.store.observation_counts(epoch)
+            for p in self.store.photos(epoch):
+                r = self.photo_table.rowCount()
+                self.photo_table.insertRow(r)
+                path = self.store.photo_path(p)
+                exists = bool(path) and os.path.isfile(path)
+                thumb = QTableWidgetItem()
+                pix = self._thumbnail(path) if exists else None
+                if pix is not None:
+                    thumb.setData(Qt.DecorationRole, pix)
+                thumb.setToolTip(path)
+                cam = cams.get(p.camera)
+                w = p.exif.get("width_px", cam.width_px if cam else None)
+                h = p.exif.get("height_px", cam.height_px if cam else None)
+                focal = p.exif.get("FocalLength")
+                n = counts.get(p.name, 0)
+                if not exists:
+                    status = self.tr("file missing")
+                elif n == 0:
+                    status = self.tr("not measured")
+                elif n < 6:
+                    status = self.tr("too few targets")
+                else:
+                    status = self.tr("measured")
+                cells = [thumb, QTableWidgetItem(p.name), QTableWidgetItem(p.camera),
+                         QTableWidgetItem("%s × %s" % (w, h) if w and h else ""),
+                         QTableWidgetItem("%g mm" % focal if focal else "–"),
+                         QTableWidgetItem(str(n)), QTableWidgetItem(status)]
+                for k, item in enumerate(cells):
+                    if k != 2:
+                        item.setFlags(item.flags() & ~Qt.ItemIsEditable)
+                    self.photo_table.setItem(r, k, item)
+                cells[1].setData(Qt.UserRole, p.name)
+                cells[2].setToolTip(self.tr("Double-click to choose another camera"))
+                for k in (3, 4, 5):
+                    cells[k].setTextAlignment(Qt.AlignRight | Qt.AlignVCenter)
+                if not exists:
+                    cells[6].setForeground(Qt.red)
+        self._filling = False
+
+    def photo_names(self):
+        return [self.photo_table.item(r, 1).text() for r in range(self.photo_table.rowCount())]
+
+    def selected_photo(self):
+        rows = sorted({i.row() for i in self.photo_table.selectedItems()})
+        return self.photo_table.item(rows[0], 1).text() if rows else None
+
+    def _photo_item_changed(self, item):
+        if self._filling or item.column() != 2 or self.store is None:
+            return
+        name = self.photo_table.item(item.row(), 1).text()
+        try:
+            self.store.set_photo_camera(self.current_epoch(), name, item.text())
+        except SiteError as exc:
+            self._error(exc)
+        self.fill_photos()
+
+    def _photo_double_clicked(self, item):
+        if item.column() != 2:
+            self.open_photo_view()
+
+    def add_photos_dialog(self):
+        filt = self.tr("Photos ({})").format(" ".join("*" + e for e in IMAGE_EXTENSIONS))
+        paths, _ = QFileDialog.getOpenFileNames(self, self.tr("Add photos to the epoch"), "",
+                                                filt)
+        return self.add_photos(paths) if paths else None
+
+    def add_photos(self, paths):
+        """Add photo files to the current epoch (in a task)."""
+        epoch = self.current_epoch()
+        if self.store is None or epoch is None or not paths:
+            return None
+        req = AddPhotosRequest(self.store.path, epoch, list(paths))
+        return self._start(add_photos_job, req, self._photos_added, self.tr("Adding photos"))
+
+    def _photos_added(self, result):
+        text = self.tr("{n} photo(s) added.").format(n=len(result.added))
+        if result.new_cameras:
+            text += " " + self.tr("New camera(s) from EXIF: {}. Check them in Cameras….").format(
+                ", ".join(result.new_cameras))
+        if result.warnings:
+            text += "\n" + self.tr("Left out:") + "\n" + "\n".join(result.warnings)
+        self.show_message(text, Qgis.MessageLevel.Warning if result.warnings
+                          else Qgis.MessageLevel.Success)
+
+    def edit_cameras(self):
+        if self.store is None:
+            return None
+        dlg = CameraDialog(self.store.cameras(), self)
+        if dlg.exec_() != QDialog.Accepted:
+            return None
+        return self.save_cameras(dlg)
+
+    def save_cameras(self, dlg):
+        try:
+            cams = dlg.cameras()
+            details = self.store.camera_details()
+            with self.store.transaction():
+                keep = {c.name for c in cams}
+                for name in details:
+                    if name not in keep:
+                        self.store.delete_camera(name)
+                for c in cams:
+                    d = details.get(c.name, {})
+                    self.store.put_camera(c, d.get("make", ""), d.get("model", ""),
+                                          d.get("lens", ""))
+        except (InputError, SiteError) as exc:
+            self._error(exc)
+            return None
+        self.fill_photos()
+        return [c.name for c in cams]
+
+    # -- control and scale bars -----------------------------------------------------------
+    @staticmethod
+    def _cell(table, r, k):
+        item = table.item(r, k)
+        return item.text().strip() if item is not None else ""
+
+    def _rows(self, table):
+        return [[self._cell(table, r, k) for k in range(table.columnCount())]
+                for r in range(table.rowCount())]
+
+    def _fill(self, table, rows):
+        self._filling = True
+        table.setRowCount(0)
+        for values in rows:
+            r = table.rowCount()
+            table.insertRow(r)
+            for k, v in enumerate(values):
+                table.setItem(r, k, QTableWidgetItem(v))
+        self._filling = False
+
+    def _delete_rows(self, table, save):
+        for r in sorted({i.row() for i in table.selectedItems()}, reverse=True):
+            table.removeRow(r)
+        save()
+
+    def fill_control(self):
+        rows = [] if self.store is None else [
+            [c.target] + ["%.4f" % v for v in c.xyz] + ["%.4f" % v for v in c.sigma]
+            for c in self.store.control()]
+        self._fill(self.control_table, rows)
+
+    def fill_scalebars(self):
+        rows = [] if self.store is None else [
+            [b.name, b.start, b.end, "%.5f" % b.length_m, "%.3f" % (1000 * b.sigma_m)]
+            for b in self.store.scalebars()]
+        self._fill(self.bar_table, rows)
+
+    def _numbers(self, values, k0, r, heads):
+        out = []
+        for k, text in enumerate(values[k0:], start=k0):
+            try:
+                out.append(float(text or ("0" if k >= 4 else "x")))
+            except ValueError:
+                raise InputError(self.tr("row {}, {}: '{}' is not a number").format(
+                    r + 1, heads[k], text)) from None
+        return out
+
+    def save_control(self):
+        """Write the control table to the site (complete rows; a row being
+        typed is kept in the table until it is complete)."""
+        if self._filling or self.store is None:
+            return False
+        heads = [self.control_table.horizontalHeaderItem(k).text() for k in range(7)]
+        points = []
+        try:
+            for r, values in enumerate(self._rows(self.control_table)):
+                if not values[0] or not all(values[1:4]):
+                    continue
+                nums = self._numbers(values, 1, r, heads)
+                points.append(ControlPoint(values[0], tuple(nums[:3]), tuple(nums[3:])))
+            replace_control(self.store, points)
+        except (InputError, SiteError) as exc:
+            self._error(exc)
+            return False
+        self.message.clear()
+        return True
+
+    def save_scalebars(self):
+        if self._filling or self.store is None:
+            return False
+        heads = [self.bar_table.horizontalHeaderItem(k).text() for k in range(5)]
+        bars = []
+        try:
+            for r, values in enumerate(self._rows(self.bar_table)):
+                if not all(values[1:5]):
+                    continue
+                length, sigma_mm = self._numbers(values, 3, r, heads)
+                bars.append(Bar(values[1], values[2], length, sigma_mm / 1000.0, values[0]))
+            replace_scalebars(self.store, bars)
+        except (InputError, SiteError) as exc:
+            self._error(exc)
+            return False
+        self.message.clear()
+        return True
+
+    def _csv_dialog(self, title):
+        path, _ = QFileDialog.getOpenFileName(self, title, "", self.tr("CSV files (*.csv)"))
+        return path
+
+    def _import(self, func, path, done_text, fill):
+        if self.store is None or not path:
+            return None
+        try:
+            n = func(self.store, path)
+        except (InputError, SiteError) as exc:
+            self._error(exc)
+            return None
+        fill()
+        self.show_message(done_text.format(n=n))
+        return n
+
+    def import_control_dialog(self):
+        return self._import(import_control, self._csv_dialog(self.tr("Import control points")),
+                            self.tr("{n} control point(s) imported."), self.fill_control)
+
+    def import_scalebars_dialog(self):
+        return self._import(import_scalebars, self._csv_dialog(self.tr("Import scale bars")),
+                            self.tr("{n} scale bar(s) added."), self.fill_scalebars)
+
+    def import_bar_library_dialog(self):
+        return self._import(import_bar_library,
+                            self._csv_dialog(self.tr("Import a scale-bar library")),
+                            self.tr("{n} scale bar(s) added from the library."),
+                            self.fill_scalebars)
+
+    # -- jobs -----------------------------------------------------------------------------
+    def _start(self, job, request, on_result, text):
+        if self.task is not None:
+            self.show_message(self.tr("Another job is running; wait for it or cancel it."),
+                              Qgis.MessageLevel.Warning)
+            return None
+        self._job_name = text
+        self.progress.setValue(0)
+        self.progress.setFormat(text + " %p%")
+
+        def done(result, error):
+            self.task = None
+            self._update_buttons()
+            if isinstance(error, Cancelled):
+                self.show_message(self.tr("{} cancelled: nothing was written.").format(text),
+                                  Qgis.MessageLevel.Warning)
+            elif error is not None:
+                self.show_message(self.tr("{} failed: {}").format(text, error),
+                                  Qgis.MessageLevel.Critical)
+            else:
+                on_result(result)
+            self.refresh()
+
+        self.task = run_job(job, request, done, "RockPhoto: " + text, self._on_progress)
+        self._update_buttons()
+        return self.task
+
+    def _on_progress(self, fraction, text):
+        self.progress.setValue(int(round(100 * fraction)))
+        if text:
+            self.progress.setFormat("%s: %s %%p%%" % (self._job_name, text))
+
+    def cancel_job(self):
+        if self.task is not None:
+            self.task.cancel()
+
+    def detect(self):
+        epoch = self.current_epoch()
+        if self.store is None or epoch is None:
+            return None
+        s = load_settings()
+        req = DetectEpochRequest(self.store.path, epoch, polarity=s.polarity,
+                                 codes=s.code_families(), min_diameter_px=s.min_diameter_px)
+        return self._start(detect_epoch, req, self._detected, self.tr("Detecting targets"))
+
+    def _detected(self, result):
+        total = sum(result.counts.values())
+        text = self.tr("{total} target(s) detected in {n} photo(s).").format(
+            total=total, n=len(result.counts))
+        kept = sum(result.kept.values())
+        if kept:
+            text += " " + self.tr("{} clicked or edited target(s) kept.").format(kept)
+        if result.warnings:
+            text += "\n" + "\n".join(result.warnings)
+        self.show_message(text, Qgis.MessageLevel.Warning if result.warnings
+                          else Qgis.MessageLevel.Success)
+
+    def adjust(self):
+        epoch = self.current_epoch()
+        if self.store is None or epoch is None:
+            return None
+        s = load_settings()
+        req = AdjustEpochRequest(self.store.path, epoch, sigma_px=s.sigma_px)
+        return self._start(adjust_epoch, req, self._adjusted, self.tr("Adjusting"))
+
+    def _adjusted(self, result):
+        s = result.summary
+        mm = [1000 * (s.get(k) or float("nan")) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
+        self.result_label.setText(self.tr(
+            "Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})\n"
+            "σX = {sx:.2f} mm, σY = {sy:.2f} mm, σZ = {sz:.2f} mm").format(
+            run=result.run_id, s0=s["sigma0"], it=s["iterations"],
+            conv="" if s["converged"] else self.tr(", not converged"),
+            sx=mm[0], sy=mm[1], sz=mm[2]))
+        if result.warnings:
+            self.show_message("\n".join(result.warnings), Qgis.MessageLevel.Warning)
+        else:
+            self.show_message(self.tr("Adjustment kept as run {}.").format(result.run_id),
+                              Qgis.MessageLevel.Success)
+
+    # -- photo view, settings -------------------------------------------------------------
+    def open_photo_view(self):
+        epoch = self.current_epoch()
+        if self.store is None or epoch is None:
+            return None
+        from .photo_view import open_photo_view
+        view = open_photo_view(self.iface, self.store.path, epoch, self.selected_photo())
+        self.photo_views.append(view)
+        return view
+
+    def edit_settings(self):
+        dlg = SettingsDialog(load_settings(), self)
+        if dlg.exec_() == QDialog.Accepted:
+            save_settings(dlg.values())
+            return dlg.values()
+        return None
+
+    def closeEvent(self, event):  # noqa: N802 - Qt API
+        self.cancel_job()
+        super().closeEvent(event)

@@ -1,0 +1,266 @@
+"""The RockPhoto dock in a real, headless QGIS (issue 9): a site with a
+non-ASCII path created through the dock, an epoch through its dialog, photos
+added through the file dialog and by drag-and-drop (a truncated JPEG named,
+the rest added), targets detected and the epoch adjusted in QGIS tasks, a
+cancelled job that writes nothing, and the site found again on reopening."""
+import os
+
+import cv2
+import pytest
+
+from rockphoto_plugin.app.site_store import create_site, import_project_files, open_site
+from rockphoto_plugin.core import render as R
+from rockphoto_plugin.core.camera_model import Camera
+
+from rockphoto_qgis_helpers import REPO_ROOT, process_deferred_deletes
+
+CAMERA = Camera("sim", 400, 300, 0.02, [8.0, 0, 0, 0, 0, 0, 0, 0, 0, 0])
+EPOCH = "第1回"
+EXAMPLE = os.path.join(REPO_ROOT, "examples", "slope")
+EYES = [(0.1, 0.05, 1.0), (-0.12, 0.0, 1.05), (0.0, -0.1, 1.0), (0.08, 0.1, 0.95)]
+
+
+def _render(path, eye, seed):
+    scene = R.flat_panel_scene(4, 3, 0.1, 0.012)
+    img, _ = R.render_photo(scene, CAMERA, R.look_at(eye, (0, 0, 0)), noise=0.005,
+                            blur_px=0.8, seed=seed)
+    cv2.imwrite(str(path), img)
+    return str(path)
+
+
+@pytest.fixture
+def photos(tmp_path):
+    folder = tmp_path / "写真"
+    folder.mkdir()
+    paths = [_render(folder / ("p%d.%s" % (k, "jpg" if k % 2 else "png")), eye, k)
+             for k, eye in enumerate(EYES)]
+    data = open(paths[1], "rb").read()
+    bad = folder / "途中まで.jpg"
+    bad.write_bytes(data[:len(data) // 2])
+    return paths, str(bad)
+
+
+@pytest.fixture
+def settings():
+    from qgis.core import QgsSettings
+
+    from rockphoto_plugin.gui.settings import PREFIX, Settings, load_settings, save_settings
+    old = load_settings()
+    save_settings(Settings(0.1, "none", 5.0, "bright"))
+    yield load_settings
+    save_settings(old)
+    assert QgsSettings().value(PREFIX + "codes") == old.codes
+
+
+@pytest.fixture
+def dock(qgis_app, qgis_iface, qtbot, settings):
+    from rockphoto_plugin.gui.dock import RockPhotoDock
+
+    d = RockPhotoDock(qgis_iface)
+    qtbot.addWidget(d)
+    d.resize(620, 860)
+    d.show()
+    qtbot.waitExposed(d)
+    yield d
+    d.cancel_job()
+    qtbot.waitUntil(lambda: d.task is None, 20000)
+    d.close_site()
+    process_deferred_deletes()
+
+
+def _wait_job(qtbot, dock, timeout=60000):
+    assert dock.task is not None
+    qtbot.waitUntil(lambda: dock.task is None, timeout)
+
+
+def _accept_with(monkeypatch, cls, fill):
+    """Make ``cls.exec_`` fill the dialog's fields and accept it."""
+    from qgis.PyQt.QtWidgets import QDialog
+
+    def exec_(self):
+        fill(self)
+        return QDialog.Accepted
+    monkeypatch.setattr(cls, "exec_", exec_)
+
+
+def _drop(widget, paths):
+    from qgis.PyQt.QtCore import QMimeData, QPoint, Qt, QUrl
+    from qgis.PyQt.QtGui import QDragEnterEvent, QDropEvent
+    from qgis.PyQt.QtWidgets import QApplication
+
+    mime = QMimeData()
+    mime.setUrls([QUrl.fromLocalFile(p) for p in paths])
+    pos = QPoint(20, 20)
+    enter = QDragEnterEvent(pos, Qt.CopyAction, mime, Qt.LeftButton, Qt.NoModifier)
+    QApplication.sendEvent(widget, enter)
+    drop = QDropEvent(pos, Qt.CopyAction, mime, Qt.LeftButton, Qt.NoModifier)
+    QApplication.sendEvent(widget, drop)
+    return enter.isAccepted(), drop.isAccepted()
+
+
+def test_site_workflow_through_the_dock(dock, qtbot, monkeypatch, tmp_path, photos, repo_root):
+    from qgis.PyQt.QtCore import QDateTime, Qt
+    from qgis.PyQt.QtWidgets import QFileDialog
+
+    from rockphoto_plugin.gui import dock as dock_module
+    from rockphoto_plugin.gui import photo_view
+
+    site_path = str(tmp_path / "計測_結果.gpkg")
+    monkeypatch.setattr(QFileDialog, "getSaveFileName",
+                        staticmethod(lambda *a, **k: (site_path[:-5], "")))
+    dock.new_button.click()
+    assert dock.site_path == site_path and os.path.isfile(site_path)
+    assert "計測_結果" in dock.site_label.text()
+    assert not dock.add_photos_button.isEnabled()          # no epoch yet
+
+    def epoch(d):
+        d.name.setText(EPOCH)
+        d.date.setDateTime(QDateTime.fromString("2026-10-01T09:30:00", Qt.ISODate))
+        d.operator.setText("山田")
+        d.weather.setText("曇り")
+        d.notes.setPlainText("北側斜面")
+    _accept_with(monkeypatch, dock_module.EpochDialog, epoch)
+    dock.add_epoch_button.click()
+    assert dock.current_epoch() == EPOCH and dock.add_photos_button.isEnabled()
+
+    def camera(d):
+        d._add_row(CAMERA)
+    _accept_with(monkeypatch, dock_module.CameraDialog, camera)
+    dock.cameras_button.click()
+    assert dock.camera_names() == ["sim"]
+
+    paths, bad = photos
+    monkeypatch.setattr(QFileDialog, "getOpenFileNames",
+                        staticmethod(lambda *a, **k: ([paths[0], bad, paths[1]], "")))
+    dock.add_photos_button.click()
+    _wait_job(qtbot, dock)
+    assert dock.photo_names() == ["p0", "p1"]
+    assert "途中まで.jpg" in dock.message.text() and "truncated" in dock.message.text()
+
+    # drag and drop onto the table: photo files taken, other files ignored
+    txt = tmp_path / "notes.txt"
+    txt.write_text("x")
+    assert _drop(dock.photo_table.viewport(), [str(txt)]) == (False, False)
+    assert dock.task is None
+    assert _drop(dock.photo_table.viewport(), paths[2:]) == (True, True)
+    _wait_job(qtbot, dock)
+    assert dock.photo_names() == ["p0", "p1", "p2", "p3"]
+    row = [dock.photo_table.item(0, k).text() for k in range(1, 7)]
+    assert row == ["p0", "sim", "400 × 300", "–", "0", dock.tr("not measured")]
+    assert dock.photo_table.item(0, 0).data(Qt.DecorationRole) is not None
+
+    # detection in a task; the UI is not blocked meanwhile
+    dock.detect_button.click()
+    assert dock.cancel_button.isEnabled() and not dock.detect_button.isEnabled()
+    _wait_job(qtbot, dock)
+    assert "48" in dock.message.text()
+    with open_site(site_path) as site:
+        obs = site.observations(EPOCH)
+    assert len(obs) == 48 and {o.source for o in obs} == {"detected"}
+    assert min(o.sigma_px for o in obs) >= 0.01
+    assert [dock.photo_table.item(r, 5).text() for r in range(4)] == ["12"] * 4
+    assert dock.photo_table.item(0, 6).text() == dock.tr("measured")
+
+    shots = os.path.join(repo_root, "build", "screenshots")
+    os.makedirs(shots, exist_ok=True)
+    assert dock.grab().save(os.path.join(shots, "dock.png"))
+
+    # the camera column is edited through the site's cameras
+    assert dock.photo_table.itemDelegateForColumn(2) is not None
+    dock.photo_table.item(0, 2).setText("nope")             # not a camera: refused
+    assert "nope" in dock.message.text()
+    assert dock.photo_table.item(0, 2).text() == "sim"
+
+    # the photo view opens on the selected photo
+    calls = []
+    monkeypatch.setattr(photo_view, "open_photo_view", lambda *a: calls.append(a) or "view")
+    dock.photo_table.selectRow(1)
+    dock.view_button.click()
+    assert calls == [(dock.iface, site_path, EPOCH, "p1")]
+
+    # reopened: everything is there
+    dock.close_site()
+    assert dock.store is None
+    monkeypatch.setattr(QFileDialog, "getOpenFileName",
+                        staticmethod(lambda *a, **k: (site_path, "")))
+    dock.open_button.click()
+    assert dock.current_epoch() == EPOCH and dock.photo_names() == ["p0", "p1", "p2", "p3"]
+    e = dock.store.epochs()[0]
+    assert (e.date, e.operator, e.weather, e.notes) == ("2026-10-01T09:30:00", "山田", "曇り",
+                                                         "北側斜面")
+    assert len(dock.store.observations(EPOCH)) == 48
+
+
+def test_adjust_in_a_task_and_a_cancelled_one_writes_nothing(dock, qtbot, tmp_path):
+    files = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations",
+                                                         "scalebars")]
+    folder = tmp_path / "現場"
+    folder.mkdir()
+    with create_site(folder / "斜面.gpkg", "斜面") as site:
+        import_project_files(site, "2026-10", *files[:3], scalebars=files[3])
+        path = site.path
+    dock.open_site(path)
+    assert dock.current_epoch() == "2026-10" and len(dock.photo_names()) == 15
+    dock.adjust_button.click()
+    _wait_job(qtbot, dock)
+    text = dock.result_label.text()
+    assert "σ0 = " in text and "σX = " in text and " mm" in text, dock.message.text()
+    with open_site(path) as site:
+        assert len(site.runs("2026-10")) == 1
+
+    task = dock.adjust()
+    assert task is not None
+    dock.cancel_button.click()            # a queued task may end at once
+    qtbot.waitUntil(lambda: dock.task is None, 60000)
+    assert dock.tr("nothing was written") in dock.message.text()
+    with open_site(path) as site:
+        assert len(site.runs("2026-10")) == 1
+
+
+def test_control_and_scale_bar_tables(dock, monkeypatch, tmp_path):
+    from qgis.PyQt.QtWidgets import QFileDialog, QTableWidgetItem
+
+    with create_site(tmp_path / "s.gpkg", "s") as site:
+        path = site.path
+    dock.open_site(path)
+    ctrl = tmp_path / "基準点.csv"
+    ctrl.write_text("target,X,Y,Z,sX,sY,sZ\nT1,0,0,0,0,0,0\nT2,1.5,0,0.2,0.001,0.001,0.002\n",
+                    encoding="utf-8")
+    monkeypatch.setattr(QFileDialog, "getOpenFileName",
+                        staticmethod(lambda *a, **k: (str(ctrl), "")))
+    dock.import_control_button.click()
+    assert dock.control_table.rowCount() == 2
+    assert [c.target for c in dock.store.control()] == ["T1", "T2"]
+    dock.control_table.item(1, 1).setText("1.25")
+    assert dock.store.control()[1].xyz[0] == 1.25
+    dock.control_table.item(1, 2).setText("abc")
+    assert "abc" in dock.message.text()
+    assert dock.store.control()[1].xyz[1] == 0.0             # the bad edit is not kept
+
+    bars = tmp_path / "bars.csv"
+    bars.write_text("from,to,length_m,sigma_m\nT1,T2,1.0,0.0001\n", encoding="utf-8")
+    monkeypatch.setattr(QFileDialog, "getOpenFileName",
+                        staticmethod(lambda *a, **k: (str(bars), "")))
+    dock.import_bars_button.click()
+    assert dock.bar_table.rowCount() == 1
+    assert dock.bar_table.item(0, 4).text() == "0.100"       # σ in mm
+    t = dock.bar_table
+    t.insertRow(1)
+    for k, v in enumerate(["B2", "T1", "T3", "2.0", "0.2"]):
+        t.setItem(1, k, QTableWidgetItem(v))
+    assert [(b.name, b.end, b.sigma_m) for b in dock.store.scalebars()] == [
+        ("", "T2", 0.0001), ("B2", "T3", 0.0002)]
+
+
+def test_settings_dialog_round_trip(qgis_app, settings):
+    from rockphoto_plugin.gui.settings import SettingsDialog, save_settings
+
+    d = SettingsDialog(settings())
+    d.sigma.setValue(0.25)
+    d.codes.setCurrentIndex(d.codes.findData("ring14"))
+    d.polarity.setCurrentIndex(d.polarity.findData("dark"))
+    save_settings(d.values())
+    got = settings()
+    assert (got.sigma_px, got.codes, got.polarity, got.code_families()) == \
+        (0.25, "ring14", "dark", ("ring14",))
+    d.deleteLater()
