@@ -36,7 +36,9 @@ from .settings import SettingsDialog, load_settings, save_settings
 
 RESOURCES = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                          "resources")
-THUMB = QSize(64, 48)
+THUMB = QSize(56, 42)
+#: columns of the photos table
+COL_THUMB, COL_NAME, COL_TARGETS, COL_STATUS, COL_CAMERA, COL_SIZE, COL_FOCAL = range(7)
 
 
 def _icon(name):
@@ -117,7 +119,7 @@ class EpochDialog(QDialog):
 
     def __init__(self, epoch=None, parent=None):
         super().__init__(parent)
-        self.setWindowTitle(self.tr("Epoch") if epoch is None else self.tr("Edit epoch"))
+        self.setWindowTitle(self.tr("New epoch") if epoch is None else self.tr("Edit epoch"))
         self.setMinimumWidth(380)
         form = QFormLayout(self)
         self.name = QLineEdit(epoch.name if epoch else "")
@@ -292,8 +294,6 @@ class PhotoTable(QTableWidget):
 class RockPhotoDock(QgsDockWidget):
     """The site dock.  ``store`` is the open site (None before one is opened)."""
 
-    PHOTO_COLUMNS = ("thumbnail", "name", "camera", "size", "focal", "observations", "status")
-
     def __init__(self, iface=None, parent=None):
         super().__init__(parent)
         self.setWindowTitle(self.tr("RockPhoto site"))
@@ -335,6 +335,11 @@ class RockPhotoDock(QgsDockWidget):
         self.site_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
         outer.addWidget(self.site_label)
 
+        self.view_button = QPushButton(_icon("photo.svg"), self.tr("Photo view…"))
+        self.view_button.setToolTip(self.tr("Measure and edit the targets of the selected "
+                                            "photo"))
+        self.view_button.clicked.connect(self.open_photo_view)
+
         split = QSplitter(Qt.Vertical)
         # epochs
         epochs = QWidget()
@@ -363,6 +368,7 @@ class RockPhotoDock(QgsDockWidget):
         split.addWidget(self.tabs)
         split.setStretchFactor(0, 1)
         split.setStretchFactor(1, 4)
+        split.setSizes([110, 500])
         outer.addWidget(split, 1)
 
         run = QHBoxLayout()
@@ -370,12 +376,10 @@ class RockPhotoDock(QgsDockWidget):
         self.detect_button.setToolTip(self.tr("Find the targets in the epoch's photos "
                                               "(clicked and edited targets are kept)"))
         self.detect_button.clicked.connect(self.detect)
-        self.view_button = QPushButton(_icon("photo.svg"), self.tr("Open photo view"))
-        self.view_button.clicked.connect(self.open_photo_view)
         self.adjust_button = QPushButton(_icon("adjust.svg"), self.tr("Adjust"))
         self.adjust_button.setToolTip(self.tr("Bundle adjustment of the epoch (kept as a new run)"))
         self.adjust_button.clicked.connect(self.adjust)
-        for b in (self.detect_button, self.view_button, self.adjust_button):
+        for b in (self.detect_button, self.adjust_button):
             run.addWidget(b)
         outer.addLayout(run)
         prog = QHBoxLayout()
@@ -402,18 +406,18 @@ class RockPhotoDock(QgsDockWidget):
         lay = QVBoxLayout(w)
         lay.setContentsMargins(2, 4, 2, 2)
         row = QHBoxLayout()
-        self.add_photos_button = QPushButton(_icon("mActionAddRasterLayer.svg"),
-                                             self.tr("Add photos…"))
+        self.add_photos_button = QPushButton(self.tr("Add photos…"))
         self.add_photos_button.clicked.connect(self.add_photos_dialog)
         self.cameras_button = QPushButton(self.tr("Cameras…"))
         self.cameras_button.clicked.connect(self.edit_cameras)
         row.addWidget(self.add_photos_button)
         row.addWidget(self.cameras_button)
         row.addStretch(1)
+        row.addWidget(self.view_button)
         lay.addLayout(row)
         self.photo_table = PhotoTable()
-        heads = [self.tr("Photo"), self.tr("Name"), self.tr("Camera"), self.tr("Size (px)"),
-                 self.tr("Focal length"), self.tr("Targets"), self.tr("Status")]
+        heads = [self.tr("Photo"), self.tr("Name"), self.tr("Targets"), self.tr("Status"),
+                 self.tr("Camera"), self.tr("Size (px)"), self.tr("Focal length")]
         self.photo_table.setColumnCount(len(heads))
         self.photo_table.setHorizontalHeaderLabels(heads)
         self.photo_table.setIconSize(THUMB)
@@ -426,7 +430,7 @@ class RockPhotoDock(QgsDockWidget):
         hh.setSectionResizeMode(QHeaderView.ResizeToContents)
         hh.setSectionResizeMode(len(heads) - 1, QHeaderView.Stretch)
         hh.setMinimumSectionSize(40)
-        self.photo_table.setItemDelegateForColumn(2, _CameraDelegate(self))
+        self.photo_table.setItemDelegateForColumn(COL_CAMERA, _CameraDelegate(self))
         self.photo_table.itemChanged.connect(self._photo_item_changed)
         self.photo_table.itemDoubleClicked.connect(self._photo_double_clicked)
         self.photo_table.files_dropped.connect(self.add_photos)
@@ -449,9 +453,13 @@ class RockPhotoDock(QgsDockWidget):
         row.addWidget(add)
         row.addWidget(remove)
         row.addStretch(1)
+        lay.addLayout(row)
+        if len(import_buttons) > 1:         # a second row keeps the dock narrow
+            row = QHBoxLayout()
+            row.addStretch(1)
+            lay.addLayout(row)
         for b in import_buttons:
             row.addWidget(b)
-        lay.addLayout(row)
         lay.addWidget(table)
         return w, table, remove
 
@@ -501,7 +509,7 @@ class RockPhotoDock(QgsDockWidget):
             return
         info = self.store.info()
         crs = info.get("crs") or self.tr("local (face view)")
-        self.site_label.setText(self.tr("Site: {name}   CRS: {crs}   File: {file}").format(
+        self.site_label.setText(self.tr("Site: {name}   CRS: {crs}\nFile: {file}").format(
             name=info.get("name", ""), crs=crs, file=os.path.basename(self.store.path)))
         self.site_label.setToolTip(self.store.path)
 
@@ -519,7 +527,7 @@ class RockPhotoDock(QgsDockWidget):
             self._error(exc)
             return None
         self._set_store(store)
-        self.show_message(self.tr("Site created: {}").format(store.path))
+        self.show_message(self.tr("Site created: {}").format(os.path.basename(store.path)))
         return store.path
 
     def open_site_dialog(self):
@@ -534,7 +542,7 @@ class RockPhotoDock(QgsDockWidget):
             self._error(exc)
             return None
         self._set_store(store)
-        self.show_message(self.tr("Site opened: {}").format(store.path))
+        self.show_message(self.tr("Site opened: {}").format(os.path.basename(store.path)))
         return store.path
 
     def _set_store(self, store):
@@ -695,33 +703,33 @@ class RockPhotoDock(QgsDockWidget):
                     status = self.tr("too few targets")
                 else:
                     status = self.tr("measured")
-                cells = [thumb, QTableWidgetItem(p.name), QTableWidgetItem(p.camera),
-                         QTableWidgetItem("%s × %s" % (w, h) if w and h else ""),
-                         QTableWidgetItem("%g mm" % focal if focal else "–"),
-                         QTableWidgetItem(str(n)), QTableWidgetItem(status)]
+                cells = [thumb, QTableWidgetItem(p.name), QTableWidgetItem(str(n)),
+                         QTableWidgetItem(status), QTableWidgetItem(p.camera),
+                         QTableWidgetItem("%s×%s" % (w, h) if w and h else ""),
+                         QTableWidgetItem("%g mm" % focal if focal else "–")]
                 for k, item in enumerate(cells):
-                    if k != 2:
+                    if k != COL_CAMERA:
                         item.setFlags(item.flags() & ~Qt.ItemIsEditable)
                     self.photo_table.setItem(r, k, item)
-                cells[1].setData(Qt.UserRole, p.name)
-                cells[2].setToolTip(self.tr("Double-click to choose another camera"))
-                for k in (3, 4, 5):
+                cells[COL_CAMERA].setToolTip(self.tr("Double-click to choose another camera"))
+                for k in (COL_TARGETS, COL_SIZE, COL_FOCAL):
                     cells[k].setTextAlignment(Qt.AlignRight | Qt.AlignVCenter)
                 if not exists:
-                    cells[6].setForeground(Qt.red)
+                    cells[COL_STATUS].setForeground(Qt.red)
         self._filling = False
 
     def photo_names(self):
-        return [self.photo_table.item(r, 1).text() for r in range(self.photo_table.rowCount())]
+        t = self.photo_table
+        return [t.item(r, COL_NAME).text() for r in range(t.rowCount())]
 
     def selected_photo(self):
         rows = sorted({i.row() for i in self.photo_table.selectedItems()})
-        return self.photo_table.item(rows[0], 1).text() if rows else None
+        return self.photo_table.item(rows[0], COL_NAME).text() if rows else None
 
     def _photo_item_changed(self, item):
-        if self._filling or item.column() != 2 or self.store is None:
+        if self._filling or item.column() != COL_CAMERA or self.store is None:
             return
-        name = self.photo_table.item(item.row(), 1).text()
+        name = self.photo_table.item(item.row(), COL_NAME).text()
         try:
             self.store.set_photo_camera(self.current_epoch(), name, item.text())
         except SiteError as exc:
@@ -729,7 +737,7 @@ class RockPhotoDock(QgsDockWidget):
         self.fill_photos()
 
     def _photo_double_clicked(self, item):
-        if item.column() != 2:
+        if item.column() != COL_CAMERA:
             self.open_photo_view()
 
     def add_photos_dialog(self):
@@ -927,6 +935,7 @@ class RockPhotoDock(QgsDockWidget):
 
     def _on_progress(self, fraction, text):
         self.progress.setValue(int(round(100 * fraction)))
+        text = {"writing": self.tr("writing to the site"), "done": ""}.get(text, text)
         if text:
             self.progress.setFormat("%s: %s %%p%%" % (self._job_name, text))
 

@@ -111,7 +111,7 @@
     <message>
         <location filename="../processing/adjust_algorithm.py" line="78"/>
         <source>Adjusts one epoch of target photographs by a self-calibrating bundle adjustment and writes points.csv, points_cov.csv, cameras.csv, images.csv, residuals.csv and summary.json into the output folder.</source>
-        <translation>1 回分 (1 エポック) のターゲット写真をセルフキャリブレーション付きバンドル調整で解き、points.csv、points_cov.csv、cameras.csv、images.csv、residuals.csv、summary.json を出力フォルダに書き出します。</translation>
+        <translation>1 計測回分のターゲット写真をセルフキャリブレーション付きバンドル調整で解き、points.csv、points_cov.csv、cameras.csv、images.csv、residuals.csv、summary.json を出力フォルダに書き出します。</translation>
     </message>
     <message>
         <location filename="../processing/adjust_algorithm.py" line="78"/>
@@ -130,11 +130,69 @@
     </message>
 </context>
 <context>
+    <name>CameraDialog</name>
+    <message>
+        <location filename="../gui/dock.py" line="166"/>
+        <source>Cameras of the site</source>
+        <translation>現場のカメラ</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="170"/>
+        <source>Name</source>
+        <translation>名前</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="170"/>
+        <source>Width (px)</source>
+        <translation>幅 (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="170"/>
+        <source>Height (px)</source>
+        <translation>高さ (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="171"/>
+        <source>Pixel size (mm)</source>
+        <translation>画素寸法 (mm)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="171"/>
+        <source>c (mm)</source>
+        <translation>c (mm)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="171"/>
+        <source>xp (mm)</source>
+        <translation>xp (mm)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="172"/>
+        <source>yp (mm)</source>
+        <translation>yp (mm)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="181"/>
+        <source>Add camera</source>
+        <translation>カメラを追加</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="183"/>
+        <source>Remove camera</source>
+        <translation>カメラを削除</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="224"/>
+        <source>row {}: a name and positive width, height, pixel size and c are needed</source>
+        <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
+    </message>
+</context>
+<context>
     <name>CompareAlgorithm</name>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="164"/>
         <source>Compare epochs (displacements and alert levels)</source>
-        <translation>エポック比較（変位と管理レベル）</translation>
+        <translation>計測回比較（変位と管理レベル）</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="167"/>
@@ -144,12 +202,12 @@
     <message>
         <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Aligns later epochs on the stable points of the reference epoch, tests each target&apos;s displacement, computes strain and the management level (I-IV) of the latest epoch.</source>
-        <translation>後続エポックを基準エポックの不動点に合わせ、各ターゲットの変位を検定し、ひずみと最新エポックの管理レベル（I〜IV）を求めます。</translation>
+        <translation>後続計測回を基準計測回の不動点に合わせ、各ターゲットの変位を検定し、ひずみと最新計測回の管理レベル（I〜IV）を求めます。</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Each epoch is an adjust output folder (points.csv, points_cov.csv, summary.json). Give the later epochs in time order, one folder per line or separated by &apos;;&apos;.</source>
-        <translation>各エポックはバンドル調整の出力フォルダ（points.csv、points_cov.csv、summary.json）です。後続エポックを時刻順に、1行に1フォルダまたは「;」区切りで指定してください。</translation>
+        <translation>各計測回はバンドル調整の出力フォルダ（points.csv、points_cov.csv、summary.json）です。後続計測回を時刻順に、1行に1フォルダまたは「;」区切りで指定してください。</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="173"/>
@@ -159,22 +217,22 @@
     <message>
         <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Multiple testing: with Holm (default) or Bonferroni the chance that any stable target of an epoch is flagged stays at the significance level; with None each target is tested at that level, so with many targets some stable target is flagged in most epochs. The minimal detectable displacement is reported at the family-wise level too.</source>
-        <translation>多重検定：Holm（既定）または Bonferroni では、あるエポックで不動のターゲットのどれかが誤って有意と判定される確率が有意水準以下に保たれます。「なし」では各ターゲットをその水準で個別に検定するため、ターゲットが多いとほとんどのエポックでいずれかの不動ターゲットが有意と判定されます。最小検出変位はファミリー全体の水準でも出力されます。</translation>
+        <translation>多重検定：Holm（既定）または Bonferroni では、ある計測回で不動のターゲットのどれかが誤って有意と判定される確率が有意水準以下に保たれます。「なし」では各ターゲットをその水準で個別に検定するため、ターゲットが多いとほとんどの計測回でいずれかの不動ターゲットが有意と判定されます。最小検出変位はファミリー全体の水準でも出力されます。</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="173"/>
         <source>Writes displacements.csv, alignment.json, strain.csv, alerts.json and, for dated epochs, velocity.csv. The optional point layer holds the displacements at the reference position (X, Y of the face view).</source>
-        <translation>displacements.csv、alignment.json、strain.csv、alerts.json と、日時付きのエポックでは velocity.csv を書き出します。任意のポイントレイヤには基準位置（正面図の X, Y）での変位が入ります。</translation>
+        <translation>displacements.csv、alignment.json、strain.csv、alerts.json と、日時付きの計測回では velocity.csv を書き出します。任意のポイントレイヤには基準位置（正面図の X, Y）での変位が入ります。</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="194"/>
         <source>Reference epoch folder</source>
-        <translation>基準エポックフォルダ</translation>
+        <translation>基準計測回フォルダ</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="197"/>
         <source>Later epoch folders (one per line or separated by &apos;;&apos;)</source>
-        <translation>後続エポックフォルダ（1行に1つ、または「;」区切り）</translation>
+        <translation>後続計測回フォルダ（1行に1つ、または「;」区切り）</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="200"/>
@@ -224,7 +282,7 @@
     <message>
         <location filename="../processing/deformation_algorithms.py" line="220"/>
         <source>Transformation between epochs</source>
-        <translation>エポック間の座標変換</translation>
+        <translation>計測回間の座標変換</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="223"/>
@@ -254,17 +312,17 @@
     <message>
         <location filename="../processing/deformation_algorithms.py" line="235"/>
         <source>Latest epoch</source>
-        <translation>最新エポック</translation>
+        <translation>最新計測回</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="236"/>
         <source>Targets with a significant displacement (latest epoch)</source>
-        <translation>有意な変位のあるターゲット数（最新エポック）</translation>
+        <translation>有意な変位のあるターゲット数（最新計測回）</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="250"/>
         <source>Give at least one later epoch folder</source>
-        <translation>後続エポックフォルダを1つ以上指定してください</translation>
+        <translation>後続計測回フォルダを1つ以上指定してください</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="261"/>
@@ -274,12 +332,12 @@
     <message>
         <location filename="../processing/deformation_algorithms.py" line="270"/>
         <source>Reading epoch {}</source>
-        <translation>エポック {} を読み込み中</translation>
+        <translation>計測回 {} を読み込み中</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="274"/>
         <source>Aligning epochs and testing displacements</source>
-        <translation>エポックの位置合わせと変位の検定中</translation>
+        <translation>計測回の位置合わせと変位の検定中</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="279"/>
@@ -289,7 +347,7 @@
     <message>
         <location filename="../processing/deformation_algorithms.py" line="289"/>
         <source>{} epoch(s); latest {}: {} significant target(s); overall level {} ({})</source>
-        <translation>{} エポック；最新 {}：有意なターゲット {} 点；全体の管理レベル {}（{}）</translation>
+        <translation>計測回 {} 回；最新 {}：有意なターゲット {} 点；全体の管理レベル {}（{}）</translation>
     </message>
     <message>
         <location filename="../processing/deformation_algorithms.py" line="307"/>
@@ -393,6 +451,54 @@
         <location filename="../processing/detect_algorithm.py" line="63"/>
         <source>Images: images.csv (image,camera,path; paths relative to its folder) or one photo. Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated) or none. Photos that cannot be read are skipped with a warning.</source>
         <translation>画像：images.csv（image,camera,path；パスはそのフォルダからの相対パス）または写真1枚。コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）または none。読み込めない写真は警告を出して飛ばします。</translation>
+    </message>
+</context>
+<context>
+    <name>EpochDialog</name>
+    <message>
+        <location filename="../gui/dock.py" line="122"/>
+        <source>Edit epoch</source>
+        <translation>計測回の編集</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="126"/>
+        <source>e.g. 2026-10 or 1st survey</source>
+        <translation>例：2026-10、第1回</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="135"/>
+        <source>e.g. overcast, 12 °C</source>
+        <translation>例：曇り、12 °C</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="138"/>
+        <source>Name:</source>
+        <translation>名前：</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="139"/>
+        <source>Date and time:</source>
+        <translation>日時：</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="140"/>
+        <source>Operator:</source>
+        <translation>計測者：</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="141"/>
+        <source>Weather:</source>
+        <translation>天候：</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="142"/>
+        <source>Notes:</source>
+        <translation>備考：</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="122"/>
+        <source>New epoch</source>
+        <translation>新しい計測回</translation>
     </message>
 </context>
 <context>
@@ -501,352 +607,352 @@
 <context>
     <name>PhotoView</name>
     <message>
-        <location filename="../gui/photo_view.py" line="174"/>
+        <location filename="../gui/photo_view.py" line="176"/>
         <source>Epoch {} has no photo.</source>
-        <translation>エポック {} に写真がありません。</translation>
+        <translation>計測回 {} に写真がありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="188"/>
+        <location filename="../gui/photo_view.py" line="190"/>
         <source>Targets</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="189"/>
+        <location filename="../gui/photo_view.py" line="191"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="205"/>
+        <location filename="../gui/photo_view.py" line="212"/>
         <source>Pan and zoom</source>
         <translation>移動・ズーム</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="205"/>
+        <location filename="../gui/photo_view.py" line="212"/>
         <source>Pan with the mouse, zoom with the wheel or +/-</source>
         <translation>マウスで移動、ホイールまたは +/- でズーム</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="207"/>
+        <location filename="../gui/photo_view.py" line="214"/>
         <source>Add target</source>
         <translation>ターゲットを追加</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="207"/>
+        <location filename="../gui/photo_view.py" line="214"/>
         <source>Click near a target: its sub-pixel centre is measured</source>
         <translation>ターゲットの近くをクリック: サブピクセル精度で中心を計測します</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="209"/>
+        <location filename="../gui/photo_view.py" line="216"/>
         <source>Move target</source>
         <translation>ターゲットを移動</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="209"/>
+        <location filename="../gui/photo_view.py" line="216"/>
         <source>Drag a target to where it belongs</source>
         <translation>ターゲットを正しい位置へドラッグします</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="211"/>
+        <location filename="../gui/photo_view.py" line="218"/>
         <source>Delete target</source>
         <translation>ターゲットを削除</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="211"/>
+        <location filename="../gui/photo_view.py" line="218"/>
         <source>Click a target to delete its observation (or select it and press Delete)</source>
         <translation>クリックしたターゲットの観測を削除します (選択して Delete キーでも可)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="214"/>
+        <location filename="../gui/photo_view.py" line="221"/>
         <source>Rename target</source>
         <translation>ターゲット名の変更</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="214"/>
+        <location filename="../gui/photo_view.py" line="221"/>
         <source>Click a target to give it another id</source>
         <translation>クリックしたターゲットの ID を変更します</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="216"/>
+        <location filename="../gui/photo_view.py" line="223"/>
         <source>Scale bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="216"/>
+        <location filename="../gui/photo_view.py" line="223"/>
         <source>Click the two end targets of a scale bar</source>
         <translation>スケールバーの両端のターゲットをクリックします</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="227"/>
+        <location filename="../gui/photo_view.py" line="234"/>
         <source>Undo</source>
         <translation>元に戻す</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="229"/>
+        <location filename="../gui/photo_view.py" line="236"/>
         <source>Undo (Ctrl+Z)</source>
         <translation>元に戻す (Ctrl+Z)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="230"/>
+        <location filename="../gui/photo_view.py" line="237"/>
         <source>Redo</source>
         <translation>やり直し</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="232"/>
+        <location filename="../gui/photo_view.py" line="239"/>
         <source>Redo (Ctrl+Shift+Z)</source>
         <translation>やり直し (Ctrl+Shift+Z)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="236"/>
+        <location filename="../gui/photo_view.py" line="243"/>
         <source>Zoom in (+)</source>
         <translation>ズームイン (+)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="236"/>
+        <location filename="../gui/photo_view.py" line="243"/>
         <source>Zoom out (-)</source>
         <translation>ズームアウト (-)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="236"/>
+        <location filename="../gui/photo_view.py" line="243"/>
         <source>Whole photo</source>
         <translation>写真全体</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="236"/>
+        <location filename="../gui/photo_view.py" line="243"/>
         <source>One photo pixel per screen pixel</source>
         <translation>写真の 1 画素を画面の 1 画素に</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="250"/>
+        <location filename="../gui/photo_view.py" line="257"/>
         <source>Photo of the epoch (PageUp / PageDown)</source>
-        <translation>エポックの写真 (PageUp / PageDown)</translation>
+        <translation>計測回の写真 (PageUp / PageDown)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="258"/>
+        <location filename="../gui/photo_view.py" line="265"/>
         <source>Residual vectors are drawn this many times longer</source>
         <translation>残差ベクトルをこの倍率で拡大して表示します</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="261"/>
+        <location filename="../gui/photo_view.py" line="268"/>
         <source>Snap</source>
         <translation>スナップ</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="263"/>
+        <location filename="../gui/photo_view.py" line="270"/>
         <source>A dragged target snaps to the centre of the target under it</source>
         <translation>ドラッグしたターゲットを下にあるターゲットの中心に合わせます</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="266"/>
+        <location filename="../gui/photo_view.py" line="273"/>
         <source>Photo:</source>
         <translation>写真:</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="268"/>
+        <location filename="../gui/photo_view.py" line="275"/>
         <source>Residuals:</source>
         <translation>残差:</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="311"/>
+        <location filename="../gui/photo_view.py" line="320"/>
         <source>coded</source>
         <translation>コード付き</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="311"/>
+        <location filename="../gui/photo_view.py" line="320"/>
         <source>uncoded</source>
         <translation>コードなし</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="312"/>
+        <location filename="../gui/photo_view.py" line="321"/>
         <source>clicked/edited</source>
         <translation>クリック/編集</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="312"/>
+        <location filename="../gui/photo_view.py" line="321"/>
         <source>rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="326"/>
+        <location filename="../gui/photo_view.py" line="335"/>
         <source>No photo {} in epoch {}.</source>
-        <translation>エポック {1} に写真 {0} はありません。</translation>
+        <translation>計測回 {1} に写真 {0} はありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="360"/>
+        <location filename="../gui/photo_view.py" line="372"/>
         <source>Photo {} — epoch {}</source>
-        <translation>写真 {} — エポック {}</translation>
+        <translation>写真 {} — 計測回 {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="367"/>
+        <location filename="../gui/photo_view.py" line="379"/>
         <source>This photo has no file in the site.</source>
         <translation>この写真にはサイト内のファイルがありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="369"/>
+        <location filename="../gui/photo_view.py" line="381"/>
         <source>Photo file not found: {}</source>
         <translation>写真ファイルが見つかりません: {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="374"/>
+        <location filename="../gui/photo_view.py" line="386"/>
         <source>Cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt): {}</source>
         <translation>写真を読み込めません (JPEG/TIFF/PNG 画像でないか、破損しています): {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="386"/>
+        <location filename="../gui/photo_view.py" line="398"/>
         <source>This is the last photo of the epoch.</source>
-        <translation>エポックの最後の写真です。</translation>
+        <translation>計測回の最後の写真です。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="386"/>
+        <location filename="../gui/photo_view.py" line="398"/>
         <source>This is the first photo of the epoch.</source>
-        <translation>エポックの最初の写真です。</translation>
+        <translation>計測回の最初の写真です。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="405"/>
+        <location filename="../gui/photo_view.py" line="417"/>
         <source>{} targets</source>
         <translation>ターゲット {} 点</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="407"/>
+        <location filename="../gui/photo_view.py" line="419"/>
         <source>no adjustment run</source>
         <translation>調整計算なし</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="409"/>
+        <location filename="../gui/photo_view.py" line="421"/>
         <source>run {}: {} rejected</source>
         <translation>計算 {}: 棄却 {} 点</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="439"/>
+        <location filename="../gui/photo_view.py" line="451"/>
         <source>No rejected observation in this epoch&apos;s latest run.</source>
-        <translation>このエポックの最新の計算に棄却された観測はありません。</translation>
+        <translation>この計測回の最新の計算に棄却された観測はありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="446"/>
+        <location filename="../gui/photo_view.py" line="458"/>
         <source>Rejected: {} in photo {} (residual {:.2f} px)</source>
         <translation>棄却: 写真 {1} の {0} (残差 {2:.2f} px)</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="461"/>
+        <location filename="../gui/photo_view.py" line="473"/>
         <source>Pan and zoom.</source>
         <translation>移動・ズーム。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="462"/>
+        <location filename="../gui/photo_view.py" line="474"/>
         <source>Click near a target to measure it.</source>
         <translation>ターゲットの近くをクリックすると計測します。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="463"/>
+        <location filename="../gui/photo_view.py" line="475"/>
         <source>Drag a target to move it.</source>
         <translation>ターゲットをドラッグして移動します。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="464"/>
+        <location filename="../gui/photo_view.py" line="476"/>
         <source>Click a target to delete it.</source>
         <translation>削除するターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="465"/>
+        <location filename="../gui/photo_view.py" line="477"/>
         <source>Click a target to rename it.</source>
         <translation>名前を変更するターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="466"/>
+        <location filename="../gui/photo_view.py" line="478"/>
         <source>Click the first target of the scale bar.</source>
         <translation>スケールバーの 1 点目のターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="483"/>
+        <location filename="../gui/photo_view.py" line="495"/>
         <source>No target here.</source>
         <translation>ここにターゲットはありません。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="499"/>
+        <location filename="../gui/photo_view.py" line="511"/>
         <source>Scale bar from {}: click its other end.</source>
         <translation>スケールバーの始点 {}: もう一方の端をクリックします。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="501"/>
+        <location filename="../gui/photo_view.py" line="513"/>
         <source>Click another target for the other end.</source>
         <translation>もう一方の端には別のターゲットをクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="531"/>
+        <location filename="../gui/photo_view.py" line="543"/>
         <source>Cannot measure in this photo: {}</source>
         <translation>この写真では計測できません: {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="536"/>
+        <location filename="../gui/photo_view.py" line="548"/>
         <source>No target found near column {:.1f}, row {:.1f}: nothing added.</source>
         <translation>列 {:.1f}、行 {:.1f} の近くにターゲットが見つかりません: 追加しませんでした。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="542"/>
+        <location filename="../gui/photo_view.py" line="554"/>
         <source>This target is measured already as {}.</source>
         <translation>このターゲットは {} として計測済みです。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="546"/>
+        <location filename="../gui/photo_view.py" line="558"/>
         <source>Add target {}</source>
         <translation>ターゲット {} を追加</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="548"/>
+        <location filename="../gui/photo_view.py" line="560"/>
         <source>Added {} at column {:.2f}, row {:.2f} (σ {:.3f} px).</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に追加しました (σ {:.3f} px)。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="564"/>
+        <location filename="../gui/photo_view.py" line="576"/>
         <source>Move target {}</source>
         <translation>ターゲット {} を移動</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="566"/>
+        <location filename="../gui/photo_view.py" line="578"/>
         <source>Moved {} to column {:.2f}, row {:.2f}.</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に移動しました。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="573"/>
+        <location filename="../gui/photo_view.py" line="585"/>
         <source>Select a target first.</source>
         <translation>先にターゲットを選択してください。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="579"/>
+        <location filename="../gui/photo_view.py" line="591"/>
         <source>Delete target {}</source>
         <translation>ターゲット {} を削除</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="581"/>
+        <location filename="../gui/photo_view.py" line="593"/>
         <source>Deleted {}.</source>
         <translation>{} を削除しました。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="589"/>
+        <location filename="../gui/photo_view.py" line="601"/>
         <source>Rename {} to {}</source>
         <translation>{} を {} に名前変更</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="599"/>
+        <location filename="../gui/photo_view.py" line="611"/>
         <source>Scale bar {}–{}</source>
         <translation>スケールバー {}–{}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="601"/>
+        <location filename="../gui/photo_view.py" line="613"/>
         <source>Scale bar {}–{}: {:.5f} m ± {:.3f} mm.</source>
         <translation>スケールバー {}–{}: {:.5f} m ± {:.3f} mm。</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="643"/>
+        <location filename="../gui/photo_view.py" line="655"/>
         <source>Not done: {}</source>
         <translation>実行できません: {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="653"/>
+        <location filename="../gui/photo_view.py" line="665"/>
         <source>Last edit: {}</source>
         <translation>最後の編集: {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="680"/>
+        <location filename="../gui/photo_view.py" line="692"/>
         <source>col {:.1f}  row {:.1f}</source>
         <translation>列 {:.1f}  行 {:.1f}</translation>
     </message>
@@ -995,47 +1101,449 @@
 <context>
     <name>RenameDialog</name>
     <message>
-        <location filename="../gui/photo_view.py" line="98"/>
+        <location filename="../gui/photo_view.py" line="100"/>
         <source>Rename target</source>
         <translation>ターゲット名の変更</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="102"/>
+        <location filename="../gui/photo_view.py" line="104"/>
         <source>Target id of {}:</source>
         <translation>{} のターゲット ID:</translation>
     </message>
 </context>
 <context>
-    <name>RockPhotoPlugin</name>
+    <name>RockPhotoDock</name>
     <message>
-        <location filename="../plugin.py" line="89"/>
-        <source>&amp;RockPhoto</source>
-        <translation>RockPhoto(&amp;R)</translation>
+        <location filename="../gui/dock.py" line="299"/>
+        <source>RockPhoto site</source>
+        <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../plugin.py" line="91"/>
+        <location filename="../gui/dock.py" line="319"/>
+        <source>New site…</source>
+        <translation>新しい現場…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="322"/>
+        <source>Open site…</source>
+        <translation>現場を開く…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="326"/>
+        <source>RockPhoto settings…</source>
+        <translation>RockPhoto の設定…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="349"/>
+        <source>Epochs</source>
+        <translation>計測回</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="351"/>
+        <source>Add epoch…</source>
+        <translation>計測回を追加…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="353"/>
+        <source>Edit epoch…</source>
+        <translation>計測回を編集…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="365"/>
+        <source>Photos</source>
+        <translation>写真</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="366"/>
+        <source>Control points</source>
+        <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="367"/>
+        <source>Scale bars</source>
+        <translation>スケールバー</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="375"/>
+        <source>Detect targets</source>
+        <translation>ターゲット検出</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="376"/>
+        <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
+        <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="379"/>
+        <source>Adjust</source>
+        <translation>調整計算</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="380"/>
+        <source>Bundle adjustment of the epoch (kept as a new run)</source>
+        <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="389"/>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="409"/>
+        <source>Add photos…</source>
+        <translation>写真を追加…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="411"/>
+        <source>Cameras…</source>
+        <translation>カメラ…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="419"/>
+        <source>Photo</source>
+        <translation>写真</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="419"/>
+        <source>Name</source>
+        <translation>名前</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="420"/>
+        <source>Camera</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="420"/>
+        <source>Size (px)</source>
+        <translation>サイズ (px)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="420"/>
+        <source>Focal length</source>
+        <translation>焦点距離</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="419"/>
+        <source>Targets</source>
+        <translation>ターゲット数</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="419"/>
+        <source>Status</source>
+        <translation>状態</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="437"/>
+        <source>Drop photo files here to add them to the epoch</source>
+        <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="450"/>
+        <source>Add row</source>
+        <translation>行を追加</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="452"/>
+        <source>Delete rows</source>
+        <translation>行を削除</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="478"/>
+        <source>Import CSV…</source>
+        <translation>CSV を読み込む…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="469"/>
+        <source>Target</source>
+        <translation>ターゲット</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="472"/>
+        <source>A sigma of 0 holds that coordinate fixed</source>
+        <translation>σ = 0 の座標は固定されます</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="480"/>
+        <source>Import bar library…</source>
+        <translation>スケールバー台帳を読み込む…</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="482"/>
+        <source>Bar</source>
+        <translation>スケールバー</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="482"/>
+        <source>From</source>
+        <translation>始点</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="482"/>
+        <source>To</source>
+        <translation>終点</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="482"/>
+        <source>Length (m)</source>
+        <translation>長さ (m)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="482"/>
+        <source>σ (mm)</source>
+        <translation>σ (mm)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="507"/>
+        <source>No site open: create one or open a site file (.gpkg).</source>
+        <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="511"/>
+        <source>local (face view)</source>
+        <translation>ローカル（正面図）</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="517"/>
+        <source>New site</source>
+        <translation>新しい現場</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="534"/>
+        <source>Site GeoPackage (*.gpkg)</source>
+        <translation>現場 GeoPackage (*.gpkg)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="530"/>
+        <source>Site created: {}</source>
+        <translation>現場を作成しました：{}</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="534"/>
+        <source>Open site</source>
+        <translation>現場を開く</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="545"/>
+        <source>Site opened: {}</source>
+        <translation>現場を開きました：{}</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="699"/>
+        <source>file missing</source>
+        <translation>ファイルなし</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="701"/>
+        <source>not measured</source>
+        <translation>未計測</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="703"/>
+        <source>too few targets</source>
+        <translation>ターゲット不足</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="705"/>
+        <source>measured</source>
+        <translation>計測済み</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="714"/>
+        <source>Double-click to choose another camera</source>
+        <translation>ダブルクリックでカメラを変更</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="743"/>
+        <source>Photos ({})</source>
+        <translation>写真 ({})</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="744"/>
+        <source>Add photos to the epoch</source>
+        <translation>計測回に写真を追加</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="754"/>
+        <source>Adding photos</source>
+        <translation>写真の追加</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="757"/>
+        <source>{n} photo(s) added.</source>
+        <translation>写真を {n} 枚追加しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="759"/>
+        <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
+        <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="762"/>
+        <source>Left out:</source>
+        <translation>追加されなかったもの：</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="836"/>
+        <source>row {}, {}: &apos;{}&apos; is not a number</source>
+        <translation>{} 行目、{}：「{}」は数値ではありません</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="879"/>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV ファイル (*.csv)</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="895"/>
+        <source>Import control points</source>
+        <translation>基準点を読み込む</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="895"/>
+        <source>{n} control point(s) imported.</source>
+        <translation>基準点を {n} 点読み込みました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="899"/>
+        <source>Import scale bars</source>
+        <translation>スケールバーを読み込む</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="899"/>
+        <source>{n} scale bar(s) added.</source>
+        <translation>スケールバーを {n} 本追加しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="903"/>
+        <source>Import a scale-bar library</source>
+        <translation>スケールバー台帳を読み込む</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="903"/>
+        <source>{n} scale bar(s) added from the library.</source>
+        <translation>台帳からスケールバーを {n} 本追加しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="911"/>
+        <source>Another job is running; wait for it or cancel it.</source>
+        <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="922"/>
+        <source>{} cancelled: nothing was written.</source>
+        <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="925"/>
+        <source>{} failed: {}</source>
+        <translation>{}に失敗しました：{}</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="952"/>
+        <source>Detecting targets</source>
+        <translation>ターゲット検出</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="956"/>
+        <source>{total} target(s) detected in {n} photo(s).</source>
+        <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="960"/>
+        <source>{} clicked or edited target(s) kept.</source>
+        <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="972"/>
+        <source>Adjusting</source>
+        <translation>調整計算</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="977"/>
+        <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
+σX = {sx:.2f} mm, σY = {sy:.2f} mm, σZ = {sz:.2f} mm</source>
+        <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
+σX = {sx:.2f} mm、σY = {sy:.2f} mm、σZ = {sz:.2f} mm</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="977"/>
+        <source>, not converged</source>
+        <translation>、収束せず</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="986"/>
+        <source>Adjustment kept as run {}.</source>
+        <translation>調整計算の結果を計算 {} として保存しました。</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="937"/>
+        <source>writing to the site</source>
+        <translation>現場ファイルに書き込み中</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="339"/>
+        <source>Measure and edit the targets of the selected photo</source>
+        <translation>選択した写真のターゲットを計測・編集します</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="512"/>
+        <source>Site: {name}   CRS: {crs}
+File: {file}</source>
+        <translation>現場：{name}   座標系：{crs}
+ファイル：{file}</translation>
+    </message>
+    <message>
+        <location filename="../gui/dock.py" line="338"/>
+        <source>Photo view…</source>
+        <translation>写真ビュー…</translation>
+    </message>
+</context>
+<context>
+    <name>RockPhotoPlugin</name>
+    <message>
+        <location filename="../plugin.py" line="96"/>
         <source>RockPhoto</source>
         <translation>RockPhoto</translation>
     </message>
     <message>
-        <location filename="../plugin.py" line="94"/>
+        <location filename="../plugin.py" line="106"/>
         <source>Bundle adjustment…</source>
         <translation>バンドル調整…</translation>
     </message>
     <message>
-        <location filename="../plugin.py" line="96"/>
+        <location filename="../plugin.py" line="108"/>
         <source>Adjust one epoch of target photographs</source>
-        <translation>1 エポックのターゲット写真を調整します</translation>
+        <translation>1 計測回分のターゲット写真を調整します</translation>
     </message>
     <message>
-        <location filename="../plugin.py" line="98"/>
+        <location filename="../plugin.py" line="110"/>
         <source>Network pre-analysis…</source>
         <translation>撮影計画の事前解析…</translation>
     </message>
     <message>
-        <location filename="../plugin.py" line="100"/>
+        <location filename="../plugin.py" line="112"/>
         <source>Predict the precision of a planned camera network</source>
         <translation>計画した撮影配置の精度を予測します</translation>
+    </message>
+    <message>
+        <location filename="../plugin.py" line="94"/>
+        <source>Roc&amp;kPhoto</source>
+        <translation>RockPhoto(&amp;K)</translation>
+    </message>
+    <message>
+        <location filename="../plugin.py" line="99"/>
+        <source>Site dock</source>
+        <translation>現場ドック</translation>
+    </message>
+    <message>
+        <location filename="../plugin.py" line="102"/>
+        <source>Show or hide the RockPhoto site dock (epochs, photos, targets, adjustment)</source>
+        <translation>RockPhoto 現場ドック（計測回・写真・ターゲット・調整計算）の表示／非表示</translation>
+    </message>
+    <message>
+        <location filename="../plugin.py" line="114"/>
+        <source>Settings…</source>
+        <translation>設定…</translation>
     </message>
 </context>
 <context>
@@ -1054,24 +1562,92 @@
 <context>
     <name>ScaleBarDialog</name>
     <message>
-        <location filename="../gui/photo_view.py" line="118"/>
+        <location filename="../gui/photo_view.py" line="120"/>
         <source>New scale bar</source>
         <translation>新しいスケールバー</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="130"/>
+        <location filename="../gui/photo_view.py" line="132"/>
         <source>Scale bar from {} to {}</source>
         <translation>スケールバー {} – {}</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="131"/>
+        <location filename="../gui/photo_view.py" line="133"/>
         <source>Length:</source>
         <translation>長さ:</translation>
     </message>
     <message>
-        <location filename="../gui/photo_view.py" line="132"/>
+        <location filename="../gui/photo_view.py" line="134"/>
         <source>Sigma of the length:</source>
         <translation>長さの標準偏差:</translation>
+    </message>
+</context>
+<context>
+    <name>SettingsDialog</name>
+    <message>
+        <location filename="../gui/settings.py" line="63"/>
+        <source>RockPhoto settings</source>
+        <translation>RockPhoto の設定</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="71"/>
+        <source>Used for observations that carry no sigma of their own</source>
+        <translation>個別の σ を持たない観測に使われます</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="73"/>
+        <source>Ring code, 12 sectors</source>
+        <translation>リングコード（12 分割）</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="74"/>
+        <source>Ring code, 14 sectors</source>
+        <translation>リングコード（14 分割）</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="75"/>
+        <source>MicMac (MMVII) 14-bit code</source>
+        <translation>MicMac (MMVII) 14 ビットコード</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="76"/>
+        <source>ArUco markers</source>
+        <translation>ArUco マーカー</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="77"/>
+        <source>None (uncoded targets only)</source>
+        <translation>なし（コードなしターゲットのみ）</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="87"/>
+        <source>Bright targets on a dark ground (retro-reflective)</source>
+        <translation>暗い背景に明るいターゲット（再帰反射）</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="89"/>
+        <source>Dark targets on a bright ground (printed)</source>
+        <translation>明るい背景に暗いターゲット（印刷）</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="91"/>
+        <source>A-priori image sigma:</source>
+        <translation>画像観測の事前 σ：</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="92"/>
+        <source>Coded targets:</source>
+        <translation>コードターゲット：</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="93"/>
+        <source>Least target diameter:</source>
+        <translation>ターゲットの最小直径：</translation>
+    </message>
+    <message>
+        <location filename="../gui/settings.py" line="94"/>
+        <source>Targets:</source>
+        <translation>ターゲット：</translation>
     </message>
 </context>
 <context>

@@ -58,7 +58,7 @@ def dock(qgis_app, qgis_iface, qtbot, settings):
 
     d = RockPhotoDock(qgis_iface)
     qtbot.addWidget(d)
-    d.resize(620, 860)
+    d.resize(420, 860)
     d.show()
     qtbot.waitExposed(d)
     yield d
@@ -98,11 +98,41 @@ def _drop(widget, paths):
     return enter.isAccepted(), drop.isAccepted()
 
 
+def _japanese_screenshot(dock, path):
+    """The same site in a dock made with the Japanese translation installed."""
+    from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+
+    from rockphoto_plugin.gui.dock import RockPhotoDock
+    from rockphoto_plugin.plugin import translation_file
+
+    translator = QTranslator()
+    assert translator.load(translation_file("ja_JP"))
+    QCoreApplication.installTranslator(translator)
+    try:
+        ja = RockPhotoDock(dock.iface)
+        ja.resize(dock.size())
+        ja.open_site(dock.site_path)
+        ja.result_label.setText(ja.tr(
+            "Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})\n"
+            "σX = {sx:.2f} mm, σY = {sy:.2f} mm, σZ = {sz:.2f} mm").format(
+            run=1, s0=1.02, it=5, conv="", sx=0.31, sy=0.29, sz=0.84))
+        assert ja.detect_button.text() == "ターゲット検出"
+        assert ja.tabs.tabText(0) == "写真"
+        ja.show()
+        assert ja.grab().save(path)
+        ja.close_site()
+        ja.close()
+        ja.deleteLater()
+    finally:
+        QCoreApplication.removeTranslator(translator)
+
+
 def test_site_workflow_through_the_dock(dock, qtbot, monkeypatch, tmp_path, photos, repo_root):
     from qgis.PyQt.QtCore import QDateTime, Qt
     from qgis.PyQt.QtWidgets import QFileDialog
 
     from rockphoto_plugin.gui import dock as dock_module
+    from rockphoto_plugin.gui.dock import COL_CAMERA, COL_STATUS, COL_TARGETS
     from rockphoto_plugin.gui import photo_view
 
     site_path = str(tmp_path / "計測_結果.gpkg")
@@ -146,7 +176,7 @@ def test_site_workflow_through_the_dock(dock, qtbot, monkeypatch, tmp_path, phot
     _wait_job(qtbot, dock)
     assert dock.photo_names() == ["p0", "p1", "p2", "p3"]
     row = [dock.photo_table.item(0, k).text() for k in range(1, 7)]
-    assert row == ["p0", "sim", "400 × 300", "–", "0", dock.tr("not measured")]
+    assert row == ["p0", "0", dock.tr("not measured"), "sim", "400×300", "–"]
     assert dock.photo_table.item(0, 0).data(Qt.DecorationRole) is not None
 
     # detection in a task; the UI is not blocked meanwhile
@@ -158,18 +188,20 @@ def test_site_workflow_through_the_dock(dock, qtbot, monkeypatch, tmp_path, phot
         obs = site.observations(EPOCH)
     assert len(obs) == 48 and {o.source for o in obs} == {"detected"}
     assert min(o.sigma_px for o in obs) >= 0.01
-    assert [dock.photo_table.item(r, 5).text() for r in range(4)] == ["12"] * 4
-    assert dock.photo_table.item(0, 6).text() == dock.tr("measured")
+    assert [dock.photo_table.item(r, COL_TARGETS).text() for r in range(4)] == ["12"] * 4
+    assert dock.photo_table.item(0, COL_STATUS).text() == dock.tr("measured")
 
     shots = os.path.join(repo_root, "build", "screenshots")
     os.makedirs(shots, exist_ok=True)
     assert dock.grab().save(os.path.join(shots, "dock.png"))
+    assert dock.minimumSizeHint().width() <= 420            # fits a QGIS side dock
+    _japanese_screenshot(dock, os.path.join(shots, "dock_ja.png"))
 
     # the camera column is edited through the site's cameras
-    assert dock.photo_table.itemDelegateForColumn(2) is not None
-    dock.photo_table.item(0, 2).setText("nope")             # not a camera: refused
+    assert dock.photo_table.itemDelegateForColumn(COL_CAMERA) is not None
+    dock.photo_table.item(0, COL_CAMERA).setText("nope")             # not a camera: refused
     assert "nope" in dock.message.text()
-    assert dock.photo_table.item(0, 2).text() == "sim"
+    assert dock.photo_table.item(0, COL_CAMERA).text() == "sim"
 
     # the photo view opens on the selected photo
     calls = []

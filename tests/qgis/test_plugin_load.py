@@ -126,9 +126,13 @@ def test_menu_accelerator_is_free_in_english_and_japanese(loaded_plugin, qgis_if
     assert _accelerator(ours) not in {_accelerator(t) for t in others}
 
 
-def test_site_dock_action_toggles_the_dock(loaded_plugin, qgis_iface):
+def test_site_dock_action_toggles_the_dock(loaded_plugin, qgis_iface, monkeypatch):
     from rockphoto_plugin.gui.dock import RockPhotoDock
 
+    main_window = qgis_iface.mainWindow()      # the stub iface does not dock: do it here
+    monkeypatch.setattr(qgis_iface, "addDockWidget", main_window.addDockWidget)
+    monkeypatch.setattr(qgis_iface, "removeDockWidget", main_window.removeDockWidget)
+    main_window.show()
     action = loaded_plugin.dock_action
     assert loaded_plugin.dock is None                       # made when first asked for
     action.setChecked(True)
@@ -141,6 +145,7 @@ def test_site_dock_action_toggles_the_dock(loaded_plugin, qgis_iface):
     loaded_plugin.unload()
     process_deferred_deletes()
     assert loaded_plugin.dock is None and loaded_plugin.actions == []
+    main_window.hide()
 
 
 def test_unload_removes_everything(loaded_plugin, qgis_iface):
@@ -239,7 +244,8 @@ def test_toolbar_action_opens_adjust_dialog(loaded_plugin, qgis_iface, monkeypat
     # real Processing dialog rejects: give it a real browser model.
     model = QgsBrowserGuiModel()
     monkeypatch.setattr(qgis_iface, "browserModel", lambda: model, raising=False)
-    action = loaded_plugin.toolbar.actions()[0]
+    action = next(a for a in loaded_plugin.toolbar.actions()
+                  if a.objectName() == "mActionRockPhotoAdjust")
     action.trigger()
     dialog = loaded_plugin._dialogs[-1] if loaded_plugin._dialogs else None
     assert dialog is not None
