@@ -113,8 +113,20 @@ class SiteStore(abc.ABC):
         """[Camera]"""
 
     @abc.abstractmethod
+    def camera_details(self):
+        """{camera name: {make, model, lens}}"""
+
+    @abc.abstractmethod
+    def delete_camera(self, name):
+        """Remove a camera no photo uses."""
+
+    @abc.abstractmethod
     def add_epoch(self, epoch):
         """Add an :class:`Epoch`; returns its id."""
+
+    @abc.abstractmethod
+    def update_epoch(self, name, epoch):
+        """Change an epoch's name, date, operator, weather and notes."""
 
     @abc.abstractmethod
     def epochs(self):
@@ -135,17 +147,12 @@ class SiteStore(abc.ABC):
     @abc.abstractmethod
     def delete_observations(self, epoch, photo, source):
         """Remove one photo's observations of one source (e.g. all 'detected')."""
-        self._write("DELETE FROM rockphoto_observations WHERE photo_id = ? AND source = ?",
-                    (self._photo_id(epoch, photo), source))
 
+    @abc.abstractmethod
     def observation_counts(self, epoch):
-        """{photo name: number of observations} of an epoch (photos without any: 0)."""
-        rows = self._db.execute(
-            "SELECT p.name, COUNT(o.id) FROM rockphoto_photos p LEFT JOIN "
-            "rockphoto_observations o ON o.photo_id = p.id WHERE p.epoch_id = ? "
-            "GROUP BY p.id", (self._epoch_id(epoch),)).fetchall()
-        return dict(rows)
+        """{photo name: number of observations} of an epoch."""
 
+    @abc.abstractmethod
     def delete_observation(self, epoch, photo, target):
         """Remove one observation."""
 

@@ -626,30 +626,22 @@ class RockPhotoDock(QgsDockWidget):
     def add_epoch(self):
         if self.store is None:
             return None
-        dlg = self.epoch_dialog()
-        if dlg.exec_() != QDialog.Accepted:
-            return None
-        epoch = dlg.epoch()
-        try:
-            self.store.add_epoch(epoch)
-        except SiteError as exc:
-            self._error(exc)
-            return None
-        self.refresh()
-        self.select_epoch(epoch.name)
-        return epoch.name
+        return self._epoch_from_dialog(None, self.store.add_epoch)
 
     def edit_epoch(self):
         name = self.current_epoch()
         if self.store is None or name is None:
             return None
         old = next(e for e in self.store.epochs() if e.name == name)
+        return self._epoch_from_dialog(old, lambda e: self.store.update_epoch(name, e))
+
+    def _epoch_from_dialog(self, old, write):
         dlg = self.epoch_dialog(old)
         if dlg.exec_() != QDialog.Accepted:
             return None
         epoch = dlg.epoch()
         try:
-            self.store.update_epoch(name, epoch)
+            write(epoch)
         except SiteError as exc:
             self._error(exc)
             return None

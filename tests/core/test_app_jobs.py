@@ -13,6 +13,8 @@ from rockphoto_plugin.app.site_store import SiteError, create_site, import_proje
 from rockphoto_plugin.core import render as R
 from rockphoto_plugin.core.camera_model import Camera
 
+from job_feedback import Feedback
+
 EXAMPLE = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "slope")
 FILES = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations",
                                                      "scalebars")]
@@ -25,20 +27,8 @@ def site_path(tmp_path):
         return site.path
 
 
-class _Feedback:
-    def __init__(self, cancel_after=None):
-        self.steps = []
-        self.cancel_after = cancel_after
-
-    def progress(self, fraction, text=None):
-        self.steps.append((fraction, text))
-
-    def is_canceled(self):
-        return self.cancel_after is not None and len(self.steps) >= self.cancel_after
-
-
 def test_adjust_epoch_keeps_a_run(site_path):
-    fb = _Feedback()
+    fb = Feedback()
     out = adjust_epoch(AdjustEpochRequest(site_path, "2026-10"), fb)
     assert out.summary["converged"] and 0.9 < out.summary["sigma0"] < 1.1
     assert fb.steps[-1] == (1.0, "done")
@@ -50,7 +40,7 @@ def test_adjust_epoch_keeps_a_run(site_path):
 
 def test_cancelled_adjustment_writes_nothing(site_path):
     with pytest.raises(Cancelled):
-        adjust_epoch(AdjustEpochRequest(site_path, "2026-10"), _Feedback(cancel_after=2))
+        adjust_epoch(AdjustEpochRequest(site_path, "2026-10"), Feedback(cancel_after=2))
     with open_site(site_path) as site:
         assert site.runs("2026-10") == []
 

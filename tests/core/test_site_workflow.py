@@ -15,6 +15,7 @@ from rockphoto_plugin.core.camera_model import Camera
 from rockphoto_plugin.core.errors import InputError
 
 from exif_jpeg import exif_jpeg
+from job_feedback import Feedback
 
 EPOCH = "2026-10"
 CAMERA = Camera("sim", 400, 300, 0.02, [8.0, 0, 0, 0, 0, 0, 0, 0, 0, 0])
@@ -33,18 +34,6 @@ def _truncated(path, src):
     with open(path, "wb") as fh:
         fh.write(data[:len(data) // 2])
     return str(path)
-
-
-class _Feedback:
-    def __init__(self, cancel_after=None):
-        self.steps = []
-        self.cancel_after = cancel_after
-
-    def progress(self, fraction, text=None):
-        self.steps.append((fraction, text))
-
-    def is_canceled(self):
-        return self.cancel_after is not None and len(self.steps) >= self.cancel_after
 
 
 @pytest.fixture
@@ -105,7 +94,7 @@ def test_bad_photos_are_named_and_the_rest_go_on(site, photos, tmp_path):
         add_photos(site, EPOCH, [e], camera="nope")
     assert add_photos(site, EPOCH, [e], camera="sim").added == ["noexif"]
     with pytest.raises(Cancelled):
-        add_photos(site, EPOCH, [good[2]], feedback=_Feedback(cancel_after=1))
+        add_photos(site, EPOCH, [good[2]], feedback=Feedback(cancel_after=1))
     assert [p.name for p in site.photos(EPOCH)] == ["noexif", "p0", "p1"]
 
 
@@ -124,9 +113,9 @@ def test_detect_replaces_detected_keeps_clicked_and_cancel_writes_nothing(site, 
     site.set_observation(Observation(EPOCH, "p0", "old", 5.0, 5.0, 0.5, "detected"))
     req = DetectEpochRequest(site.path, EPOCH, codes=())
     with pytest.raises(Cancelled):
-        detect_epoch(req, _Feedback(cancel_after=2))
+        detect_epoch(req, Feedback(cancel_after=2))
     assert len(site.observations(EPOCH)) == 2
-    fb = _Feedback()
+    fb = Feedback()
     out = detect_epoch(req, fb)
     assert fb.steps[-1] == (1.0, "done")
     assert out.failed == ["p2"] and "bad.jpg" in out.warnings[0]
