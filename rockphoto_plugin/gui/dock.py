@@ -11,6 +11,7 @@ import traceback
 
 from qgis.core import Qgis, QgsApplication, QgsMessageLog, QgsTask
 from qgis.gui import QgsDockWidget
+from qgis.PyQt import sip
 from qgis.PyQt.QtCore import QDateTime, QObject, QSize, Qt, pyqtSignal
 from qgis.PyQt.QtGui import QIcon, QImageReader, QPixmap
 from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QDialog,
@@ -909,6 +910,8 @@ class RockPhotoDock(QgsDockWidget):
         self.progress.setFormat(text + " %p%")
 
         def done(result, error):
+            if sip.isdeleted(self):         # the dock went away (plugin unloaded)
+                return
             self.task = None
             self._update_buttons()
             if isinstance(error, Cancelled):
