@@ -370,7 +370,7 @@
     <message>
         <location filename="../processing/detect_algorithm.py" line="61"/>
         <source>Detects circular targets in photos, decodes coded targets and writes the image observations file (image,target,col_px,row_px,sigma_px,diameter_px,kind) for the bundle adjustment.</source>
-        <translation>写真から円形ターゲットを検出してコード付きターゲットを読み取り、バンドル調整用の画像観測ファイル（image,target,col_px,row_px,sigma_px,diameter_px,kind）を書き出します。</translation>
+        <translation>写真から円形ターゲットを検出してコードターゲットを読み取り、バンドル調整用の画像観測ファイル（image,target,col_px,row_px,sigma_px,diameter_px,kind）を書き出します。</translation>
     </message>
     <message>
         <location filename="../processing/detect_algorithm.py" line="72"/>
@@ -985,7 +985,7 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="63"/>
         <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
-        <translation>写真中の標点を検出・解読し、コード標点から基準尺ライブラリの基準尺を見つけ、コード標点で写真を標定し、コードなし標点を写真間で対応付けて、バンドル調整を実行します。</translation>
+        <translation>写真中のターゲットを検出・解読し、コードターゲットからスケールバーライブラリのスケールバーを見つけ、コードターゲットで写真を標定し、コードなしターゲットを写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="81"/>
@@ -1000,7 +1000,7 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="85"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
-        <translation>基準尺ライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
+        <translation>スケールバーライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="88"/>
@@ -1035,7 +1035,7 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="107"/>
         <source>sigma0 (px)</source>
-        <translation>sigma0（画素）</translation>
+        <translation>σ0（画素）</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="108"/>
@@ -1045,7 +1045,7 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="109"/>
         <source>Uncoded targets matched</source>
-        <translation>対応付けたコードなし標点</translation>
+        <translation>対応付けたコードなしターゲット</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="122"/>
@@ -1060,7 +1060,7 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="63"/>
         <source>The perspective eccentricity of the circular targets (the centre of a target&apos;s imaged ellipse is not the image of its centre) is estimated from a first adjustment and removed before the final one.</source>
-        <translation>円形標点の透視偏心（写った楕円の中心は標点中心の像と一致しない）を最初の調整結果から推定し、最終の調整の前に補正します。</translation>
+        <translation>円形ターゲットの透視偏心（写った楕円の中心はターゲット中心の像と一致しない）を最初の調整結果から推定し、最終の調整の前に補正します。</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="63"/>
@@ -1070,12 +1070,12 @@
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="102"/>
         <source>Correct the perspective eccentricity of the targets</source>
-        <translation>標点の透視偏心を補正する</translation>
+        <translation>ターゲットの透視偏心を補正する</translation>
     </message>
     <message>
         <location filename="../processing/pipeline_algorithm.py" line="63"/>
         <source>Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated). Once the photos are oriented, a coded target read as a wrong code (a ring partly in shadow) is found by its ray and given back to the target it images.</source>
-        <translation>コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）。写真の標定後、誤ったコードとして読まれたコード付きターゲット（リングの一部が影になった場合など）をその光線から見つけ、実際に写っているターゲットに戻します。</translation>
+        <translation>コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）。写真の標定後、誤ったコードとして読まれたコードターゲット（リングの一部が影になった場合など）をその光線から見つけ、実際に写っているターゲットに戻します。</translation>
     </message>
 </context>
 <context>

@@ -1,0 +1,29 @@
+"""One Japanese term per concept (issue 9): every translation in the .ts
+file uses the glossary's term and none of the variants it lists to avoid."""
+import csv
+import os
+import xml.etree.ElementTree as ET
+
+import pytest
+
+I18N = os.path.join(os.path.dirname(__file__), "..", "..", "rockphoto_plugin", "i18n")
+
+
+def _glossary():
+    with open(os.path.join(I18N, "glossary_ja.csv"), newline="", encoding="utf-8") as fh:
+        return list(csv.DictReader(fh))
+
+
+def _messages():
+    root = ET.parse(os.path.join(I18N, "rockphoto_ja.ts")).getroot()
+    for ctx in root.findall("context"):
+        for m in ctx.findall("message"):
+            yield (ctx.find("name").text, m.find("source").text or "",
+                   m.find("translation").text or "")
+
+
+@pytest.mark.parametrize("row", _glossary(), ids=lambda r: r["english"])
+def test_translations_follow_the_glossary(row):
+    avoid = [a for a in row["avoid"].split(";") if a]
+    bad = [(c, s, t) for c, s, t in _messages() if any(a in t for a in avoid)]
+    assert not bad, "%s: use %s, not %s: %s" % (row["english"], row["japanese"], avoid, bad[:3])
