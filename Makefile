@@ -8,7 +8,7 @@ VENV      := .venv
 PY        := $(VENV)/bin/python
 SYS_PY    := /usr/bin/python3
 STAMP     := $(VENV)/.requirements-dev.stamp
-VERSION   := $(shell sed -n 's/^version[[:space:]]*=[[:space:]]*//p' $(PLUGIN)/metadata.txt)
+VERSION   := $(shell sed -n 's/^version[[:space:]]*=[[:space:]]*//p' metadata.txt)
 DIST_ZIP  := dist/$(PLUGIN)-$(VERSION).zip
 BUILD_DIR := build/package
 
@@ -19,7 +19,7 @@ DEB_PACKAGES := qgis python3-qgis python3-numpy python3-scipy python3-opencv \
 # Qt 5 tools (the /usr/bin wrappers go through qtchooser)
 LRELEASE  := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease) lrelease)
 PYLUPDATE := pylupdate5
-TS_FILES  := $(wildcard $(PLUGIN)/i18n/*.ts)
+TS_FILES  := $(wildcard i18n/*.ts)
 QM_FILES  := $(TS_FILES:.ts=.qm)
 # sources scanned for translatable strings (self.tr / translate)
 I18N_SOURCES := $(PLUGIN)/plugin.py $(wildcard $(PLUGIN)/processing/*.py) \
@@ -29,7 +29,8 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 export QT_QPA_PLATFORM ?= offscreen
 
-.PHONY: setup system-deps translations test demo bench package lint i18n-update clean \
+.PHONY: setup system-deps translations test demo bench package plugin-folder dev-install lint \
+        i18n-update clean \
         screenshots
 
 ## setup: Debian packages (only the missing ones), .venv, pinned dev deps, .qm files
@@ -58,7 +59,7 @@ $(STAMP): requirements-dev.txt | $(PY)
 
 translations: $(QM_FILES)
 
-$(PLUGIN)/i18n/%.qm: $(PLUGIN)/i18n/%.ts | system-deps
+i18n/%.qm: i18n/%.ts | system-deps
 	QT_SELECT=5 $(LRELEASE) -silent $< -qm $@
 
 ## i18n-update: refresh the .ts files from the sources (keeps existing translations)
@@ -86,21 +87,42 @@ bench: setup
 screenshots: setup
 	QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1600x1200x24" $(PY) tools/screenshots.py
 
-## package: dist/rockphoto_plugin-<version>.zip with one top folder rockphoto_plugin/
-package: translations
-	@test -n "$(VERSION)" || { echo "package: no version in $(PLUGIN)/metadata.txt"; exit 1; }
-	rm -rf $(BUILD_DIR) $(DIST_ZIP)
-	mkdir -p $(BUILD_DIR) dist
-	tar -C . --exclude='__pycache__' --exclude='*.py[cod]' --exclude='*.ts' \
+## plugin-folder: the installable plugin assembled in build/package/rockphoto_plugin from
+## the code (rockphoto_plugin/), metadata.txt, resources/, the compiled i18n/*.qm, LICENSE
+plugin-folder: translations
+	@test -n "$(VERSION)" || { echo "package: no version in metadata.txt"; exit 1; }
+	rm -rf $(BUILD_DIR)
+	mkdir -p $(BUILD_DIR)/$(PLUGIN)/i18n
+	tar -C . --exclude='__pycache__' --exclude='*.py[cod]' \
 	    --exclude='tests' --exclude='test_*.py' --exclude='.*' \
-	    -cf - $(PLUGIN) | tar -C $(BUILD_DIR) -xf -
-	cp LICENSE $(BUILD_DIR)/$(PLUGIN)/LICENSE
+	    -cf - $(PLUGIN) resources | tar -C $(BUILD_DIR) -xf -
+	mv $(BUILD_DIR)/resources $(BUILD_DIR)/$(PLUGIN)/resources
+	cp metadata.txt LICENSE $(BUILD_DIR)/$(PLUGIN)/
+	cp $(QM_FILES) $(BUILD_DIR)/$(PLUGIN)/i18n/
 	@for f in metadata.txt __init__.py LICENSE resources/icon.png; do \
 	  test -f $(BUILD_DIR)/$(PLUGIN)/$$f || { echo "package: missing $$f"; exit 1; }; \
 	done
 	@ls $(BUILD_DIR)/$(PLUGIN)/i18n/*.qm >/dev/null 2>&1 || { echo "package: no .qm"; exit 1; }
+
+## package: dist/rockphoto_plugin-<version>.zip with one top folder rockphoto_plugin/
+package: plugin-folder
+	rm -f $(DIST_ZIP)
+	mkdir -p dist
 	cd $(BUILD_DIR) && $(SYS_PY) -m zipfile -c $(CURDIR)/$(DIST_ZIP) $(PLUGIN)
 	@echo "package: $(DIST_ZIP)"
+
+## dev-install: link the source tree into a QGIS profile as an installed plugin would
+## look (PROFILE=default; QGIS_PROFILES to override the profiles folder); edits are live
+QGIS_PROFILES ?= $(HOME)/.local/share/QGIS/QGIS3/profiles
+PROFILE ?= default
+DEV_DIR := $(QGIS_PROFILES)/$(PROFILE)/python/plugins/$(PLUGIN)
+dev-install: translations
+	rm -rf "$(DEV_DIR)"
+	mkdir -p "$(DEV_DIR)/i18n"
+	for f in $(CURDIR)/$(PLUGIN)/*; do ln -s "$$f" "$(DEV_DIR)/"; done
+	ln -s $(CURDIR)/resources $(CURDIR)/metadata.txt $(CURDIR)/LICENSE "$(DEV_DIR)/"
+	for f in $(QM_FILES); do ln -s "$(CURDIR)/$$f" "$(DEV_DIR)/i18n/"; done
+	@echo "dev-install: $(DEV_DIR) (enable RockPhoto in QGIS's plugin manager)"
 
 lint: $(STAMP)
 	$(PY) -m ruff check $(PLUGIN) tests bench tools

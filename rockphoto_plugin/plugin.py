@@ -7,11 +7,11 @@ from qgis.PyQt.QtCore import QCoreApplication, Qt
 from qgis.PyQt.QtGui import QIcon
 from qgis.PyQt.QtWidgets import QAction, QMenu
 
+from rockphoto_plugin.paths import resource
 from rockphoto_plugin.translation import install_translator, remove_translator
 
 PLUGIN_DIR = os.path.dirname(os.path.abspath(__file__))
-ICON_PATH = os.path.join(PLUGIN_DIR, "resources", "icon.png")
-RESOURCES = os.path.join(PLUGIN_DIR, "resources")
+ICON_PATH = resource("icon.png")
 
 
 class RockPhotoPlugin:
@@ -183,7 +183,7 @@ class RockPhotoPlugin:
 
 
 def _icon(name):
-    path = os.path.join(RESOURCES, name)
+    path = resource(name)
     return QIcon(path if os.path.exists(path) else ICON_PATH)
 
 

@@ -6,7 +6,7 @@ import os
 from qgis.core import QgsSettings
 from qgis.PyQt.QtCore import QCoreApplication, QLocale, QTranslator
 
-I18N_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "i18n")
+from rockphoto_plugin.paths import I18N_DIR
 
 #: the one translator installed for this process (shared by plugin and provider)
 _TRANSLATOR = None

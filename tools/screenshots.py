@@ -134,7 +134,7 @@ def japanese():
     """Install the plugin's Japanese translation; returns the translator."""
     from qgis.PyQt.QtCore import QCoreApplication, QTranslator
     tr = QTranslator()
-    if tr.load(os.path.join(ROOT, "rockphoto_plugin", "i18n", "rockphoto_ja.qm")):
+    if tr.load(os.path.join(ROOT, "i18n", "rockphoto_ja.qm")):
         QCoreApplication.installTranslator(tr)
         return tr
     print("screenshots: no rockphoto_ja.qm (make translations); Japanese skipped")

@@ -6,7 +6,6 @@ resolution or the camera table in ``resources/camera_table.csv``).
 A truncated JPEG or PNG (an interrupted copy) is refused: OpenCV would
 decode a JPEG's missing part as flat grey without a word."""
 import math
-import os
 import re
 import struct
 from dataclasses import dataclass, field
@@ -14,6 +13,7 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
+from ..paths import resource
 from .errors import InputError
 from .project_files import _name, _number, read_table
 
@@ -25,8 +25,7 @@ IMAGE_EXTENSIONS = (".jpg", ".jpeg", ".tif", ".tiff", ".png")
 # is the default: half the photosites of a Bayer sensor, the best SNR.
 CHANNELS = ("green", "red", "blue", "luma")
 _BAND = {"blue": 0, "green": 1, "red": 2}
-CAMERA_TABLE = os.path.join(os.path.dirname(os.path.dirname(__file__)), "resources",
-                            "camera_table.csv")
+CAMERA_TABLE = resource("camera_table.csv")
 _TAGS = {0x010F: "Make", 0x0110: "Model", 0x0100: "ImageWidth", 0x0101: "ImageLength",
          0x8769: "ExifIFD", 0x920A: "FocalLength", 0xA002: "PixelXDimension",
          0xA003: "PixelYDimension", 0xA20E: "FocalPlaneXResolution",

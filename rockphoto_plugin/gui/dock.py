@@ -33,17 +33,17 @@ from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
 
 from . import tasks
+from rockphoto_plugin.paths import resource
+
 from .settings import SettingsDialog, load_settings, save_settings
 
-RESOURCES = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                         "resources")
 THUMB = QSize(56, 42)
 #: columns of the photos table
 COL_THUMB, COL_NAME, COL_TARGETS, COL_STATUS, COL_CAMERA, COL_SIZE, COL_FOCAL = range(7)
 
 
 def _icon(name):
-    path = os.path.join(RESOURCES, name)
+    path = resource(name)
     return QIcon(path) if os.path.exists(path) else QgsApplication.getThemeIcon(name)
 
 

@@ -2,18 +2,19 @@
 
 ``register_provider()`` works without ``iface`` (qgis_process, scripts, tests).
 """
-import os
 
 from qgis.core import QgsApplication, QgsProcessingProvider
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
+
+from rockphoto_plugin.paths import resource
 
 PROVIDER_ID = "rockphoto"
 
 #: Python reference to the registered provider: the registry owns the C++ object, but
 #: without a live Python wrapper the overridden methods (id, loadAlgorithms...) are lost.
 _PROVIDER = None
-ICON_PATH = os.path.join(os.path.dirname(os.path.dirname(__file__)), "resources", "icon.png")
+ICON_PATH = resource("icon.png")
 
 
 class RockPhotoProvider(QgsProcessingProvider):

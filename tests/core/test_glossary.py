@@ -6,7 +6,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-I18N = os.path.join(os.path.dirname(__file__), "..", "..", "rockphoto_plugin", "i18n")
+I18N = os.path.join(os.path.dirname(__file__), "..", "..", "i18n")
 
 
 def _glossary():

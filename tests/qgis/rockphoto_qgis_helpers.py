@@ -7,6 +7,23 @@ import numpy as np
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 PLUGIN_DIR = REPO_ROOT / "rockphoto_plugin"
+I18N_DIR = REPO_ROOT / "i18n"
+
+
+def link_plugin_folder(dest):
+    """``dest`` made to look like the installed plugin (as ``make
+    dev-install`` does): links to the code, metadata.txt, resources/,
+    LICENSE and the compiled translations."""
+    dest = Path(dest)
+    (dest / "i18n").mkdir(parents=True)
+    for item in PLUGIN_DIR.iterdir():
+        if item.name != "__pycache__":
+            (dest / item.name).symlink_to(item)
+    for name in ("metadata.txt", "resources", "LICENSE"):
+        (dest / name).symlink_to(REPO_ROOT / name)
+    for qm in I18N_DIR.glob("*.qm"):
+        (dest / "i18n" / qm.name).symlink_to(qm)
+    return dest
 
 
 def process_deferred_deletes():

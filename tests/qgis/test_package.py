@@ -17,7 +17,7 @@ def package_zip():
                             text=True, timeout=300, stdin=subprocess.DEVNULL)
     assert result.returncode == 0, result.stdout + result.stderr
     parser = configparser.ConfigParser(interpolation=None)
-    parser.read(PLUGIN_DIR / "metadata.txt", encoding="utf-8")
+    parser.read(PLUGIN_DIR.parent / "metadata.txt", encoding="utf-8")
     version = parser["general"]["version"]
     path = REPO_ROOT / "dist" / ("rockphoto_plugin-%s.zip" % version)
     assert path.is_file()

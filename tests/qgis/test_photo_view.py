@@ -321,7 +321,7 @@ def test_japanese_translation(qgis_app, site, tmp_path):
 
     from rockphoto_plugin.gui.photo_view import PhotoView
 
-    ts = REPO_ROOT / "rockphoto_plugin" / "i18n" / "rockphoto_ja.ts"
+    ts = REPO_ROOT / "i18n" / "rockphoto_ja.ts"
     for ctx in ET.parse(ts).getroot():
         if ctx.find("name").text not in ("PhotoView", "RenameDialog", "ScaleBarDialog"):
             continue
@@ -331,7 +331,7 @@ def test_japanese_translation(qgis_app, site, tmp_path):
             n = sum(1 for _, f, _, _ in string.Formatter().parse(src) if f is not None)
             args = [1.5] * n if "{:" in src else ["x"] * n
             tra.format(*args)
-    qm = REPO_ROOT / "rockphoto_plugin" / "i18n" / "rockphoto_ja.qm"
+    qm = REPO_ROOT / "i18n" / "rockphoto_ja.qm"
     tr = QTranslator()
     assert tr.load(str(qm))
     QCoreApplication.installTranslator(tr)

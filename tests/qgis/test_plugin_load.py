@@ -16,7 +16,7 @@ REQUIRED_METADATA = ["name", "description", "version", "qgisMinimumVersion", "au
 def read_metadata():
     parser = configparser.ConfigParser(interpolation=None)
     parser.optionxform = str  # keys are case-sensitive (qgisMinimumVersion)
-    with open(PLUGIN_DIR / "metadata.txt", encoding="utf-8") as handle:
+    with open(PLUGIN_DIR.parent / "metadata.txt", encoding="utf-8") as handle:
         parser.read_file(handle)
     return parser["general"]
 
@@ -49,7 +49,7 @@ def test_metadata_has_required_fields():
     assert meta["hasProcessingProvider"] == "yes"
     assert meta["tracker"].startswith("https://")
     assert meta["repository"].startswith("https://")
-    assert (PLUGIN_DIR / meta["icon"]).is_file()
+    assert (PLUGIN_DIR.parent / meta["icon"]).is_file()   # resources/ at the top level
 
 
 def test_metadata_version_accepted_by_this_qgis():
@@ -62,7 +62,7 @@ def test_metadata_version_accepted_by_this_qgis():
 def test_icon_is_64px_png():
     from qgis.PyQt.QtGui import QImage
 
-    image = QImage(str(PLUGIN_DIR / "resources" / "icon.png"))
+    image = QImage(str(PLUGIN_DIR.parent / "resources" / "icon.png"))
     assert not image.isNull()
     assert (image.width(), image.height()) == (64, 64)
 
@@ -264,7 +264,7 @@ def test_japanese_translation_is_complete_and_loads():
 
     from rockphoto_plugin.translation import translation_file
 
-    ts = ET.parse(PLUGIN_DIR / "i18n" / "rockphoto_ja.ts").getroot()
+    ts = ET.parse(PLUGIN_DIR.parent / "i18n" / "rockphoto_ja.ts").getroot()
     unfinished = [m.findtext("source") for m in ts.iter("message")
                   if m.find("translation").get("type") == "unfinished"
                   or not (m.findtext("translation") or "").strip()]

@@ -6,7 +6,7 @@ import subprocess
 
 import pytest
 
-from rockphoto_qgis_helpers import PLUGIN_DIR, write_synthetic_network
+from rockphoto_qgis_helpers import link_plugin_folder, write_synthetic_network
 
 # Debian's qgis_process wrapper passes --noversioncheck, which the binary rejects.
 QGIS_PROCESS = shutil.which("qgis_process.bin") or "/usr/bin/qgis_process.bin"
@@ -21,7 +21,7 @@ def qgis_process_env(tmp_path_factory):
     base = tmp_path_factory.mktemp("qgis_process")
     plugins = base / "plugins"
     plugins.mkdir()
-    (plugins / "rockphoto_plugin").symlink_to(PLUGIN_DIR, target_is_directory=True)
+    link_plugin_folder(plugins / "rockphoto_plugin")
     home = base / "home"
     home.mkdir()
     env = dict(os.environ)

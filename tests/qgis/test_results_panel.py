@@ -153,7 +153,7 @@ def test_japanese(adjusted):
 
     from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 
-    ts = os.path.join(REPO_ROOT, "rockphoto_plugin", "i18n", "rockphoto_ja.ts")
+    ts = os.path.join(REPO_ROOT, "i18n", "rockphoto_ja.ts")
     for ctx in ET.parse(ts).getroot():
         if ctx.find("name").text not in ("ResultsPanel", "ResidualPlotCanvas", "ResultLayers",
                                          "JobTask"):
@@ -165,7 +165,7 @@ def test_japanese(adjusted):
             assert sorted(fields) == sorted(f for _, f, _, _ in string.Formatter().parse(tra)
                                             if f is not None), src
     tr = QTranslator()
-    assert tr.load(os.path.join(REPO_ROOT, "rockphoto_plugin", "i18n", "rockphoto_ja.qm"))
+    assert tr.load(os.path.join(REPO_ROOT, "i18n", "rockphoto_ja.qm"))
     QCoreApplication.installTranslator(tr)
     try:
         p = ResultsPanel(adjusted[0], EPOCH, opener=lambda *a: None)
