@@ -44,67 +44,67 @@
         <translation>座標系の基準 (データム)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="114"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="113"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>A-priori image sigma (px)</source>
         <translation>画像座標の事前標準偏差 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="118"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="121"/>
         <source>Open the adjusted points as a layer</source>
         <translation>調整済みの点をレイヤとして開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="121"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="124"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="124"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="127"/>
         <source>Sigma naught</source>
         <translation>単位重みの標準偏差 σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="125"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="128"/>
         <source>Sigma naught (px)</source>
         <translation>単位重みの標準偏差 σ0 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="127"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="130"/>
         <source>RMS of residuals (px)</source>
         <translation>残差の RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="128"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="131"/>
         <source>Mean point sigma XYZ (m)</source>
         <translation>点の平均標準偏差 XYZ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="150"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="153"/>
         <source>Invalid datum index: {}</source>
         <translation>無効なデータム番号です: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="158"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="161"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="161"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="164"/>
         <source>Datum: {}; free interior parameters: {}</source>
         <translation>データム: {}、推定する内部標定要素: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="198"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="201"/>
         <source>RockPhoto points</source>
         <translation>RockPhoto 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="195"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="198"/>
         <source>Could not open {} as a layer</source>
         <translation>{} をレイヤとして開けませんでした</translation>
     </message>
@@ -127,6 +127,21 @@
         <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
         <source>auto (control if a control file is given)</source>
         <translation>自動（基準点ファイルがあれば基準点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <source>inner constraints on the targets (G3)</source>
+        <translation>ターゲットへの内部拘束（G3）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <source>inner constraints on the photos and targets (G1G3)</source>
+        <translation>写真とターゲットへの内部拘束（G1G3）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <source>control points</source>
+        <translation>基準点</translation>
     </message>
 </context>
 <context>
@@ -285,170 +300,185 @@
         <translation>計測回間の座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="203"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="204"/>
         <source>True azimuth of -Z (into the face), degrees</source>
         <translation>-Z（斜面の奥向き）の真方位（度）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="207"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="208"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="209"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="210"/>
         <source>Displacements (face view X, Y)</source>
         <translation>変位（正面図 X, Y）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="213"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="214"/>
         <source>Overall level</source>
         <translation>全体の管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="214"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="215"/>
         <source>Overall state</source>
         <translation>全体の状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="215"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="216"/>
         <source>Latest epoch</source>
         <translation>最新計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="216"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="217"/>
         <source>Targets with a significant displacement (latest epoch)</source>
         <translation>有意な変位のあるターゲット数（最新計測回）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="230"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="231"/>
         <source>Give at least one later epoch folder</source>
         <translation>後続計測回フォルダを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="241"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="242"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="250"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="251"/>
         <source>Reading epoch {}</source>
         <translation>計測回 {} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="254"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="255"/>
         <source>Aligning epochs and testing displacements</source>
         <translation>計測回の位置合わせと変位の検定中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="259"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="260"/>
         <source>Writing results</source>
         <translation>結果を書き出し中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="269"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="270"/>
         <source>{} epoch(s); latest {}: {} significant target(s); overall level {} ({})</source>
         <translation>計測回 {} 回；最新 {}：有意なターゲット {} 点；全体の管理レベル {}（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="287"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="288"/>
         <source>Writing the displacement layer</source>
         <translation>変位レイヤを書き出し中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
+        <source>automatic</source>
+        <translation>自動</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
+        <source>rigid</source>
+        <translation>剛体変換</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
+        <source>similarity</source>
+        <translation>相似変換</translation>
     </message>
 </context>
 <context>
     <name>DetectAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="52"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="75"/>
         <source>Detect targets in photos</source>
         <translation>写真からターゲットを検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="55"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="78"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="61"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="84"/>
         <source>Detects circular targets in photos, decodes coded targets and writes the image observations file (image,target,col_px,row_px,sigma_px,diameter_px,kind) for the bundle adjustment.</source>
         <translation>写真から円形ターゲットを検出してコードターゲットを読み取り、バンドル調整用の画像観測ファイル（image,target,col_px,row_px,sigma_px,diameter_px,kind）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="72"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="95"/>
         <source>Images file (CSV) or one photo</source>
         <translation>画像ファイル (CSV) または写真1枚</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="72"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="95"/>
         <source>Image lists and photos (*.csv *.jpg *.jpeg *.png *.tif *.tiff);;All files (*.*)</source>
         <translation>画像一覧と写真 (*.csv *.jpg *.jpeg *.png *.tif *.tiff);;すべてのファイル (*.*)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="76"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="99"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="82"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="105"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="84"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="107"/>
         <source>Minimum target diameter (px)</source>
         <translation>ターゲットの最小直径 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="87"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="110"/>
         <source>Maximum target diameter (px)</source>
         <translation>ターゲットの最大直径 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="90"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="113"/>
         <source>Target centre</source>
         <translation>ターゲット中心の求め方</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="92"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="115"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="92"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="115"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="95"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="118"/>
         <source>Image observations</source>
         <translation>画像観測数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="97"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="120"/>
         <source>Coded observations</source>
         <translation>コード付き観測数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="98"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="121"/>
         <source>Photos skipped</source>
         <translation>飛ばした写真の数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="106"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="129"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="116"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="139"/>
         <source>Detecting targets</source>
         <translation>ターゲットを検出中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="79"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="102"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="61"/>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="84"/>
         <source>Images: images.csv (image,camera,path; paths relative to its folder) or one photo. Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated) or none. Photos that cannot be read are skipped with a warning.</source>
         <translation>画像：images.csv（image,camera,path；パスはそのフォルダからの相対パス）または写真1枚。コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）または none。読み込めない写真は警告を出して飛ばします。</translation>
     </message>
@@ -504,102 +534,102 @@
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="358"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="359"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="361"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="362"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="367"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="368"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="367"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="368"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="376"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="377"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="378"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="379"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="381"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="382"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="384"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="385"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="388"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="389"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="391"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="392"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="394"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="395"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="394"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="395"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="398"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="399"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="399"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="410"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="411"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="417"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="418"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="421"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="422"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -973,107 +1003,107 @@
 <context>
     <name>PipelineAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="54"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="55"/>
         <source>Photos to coordinates (detect, match, adjust)</source>
         <translation>写真から座標へ（検出・対応付け・調整）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="57"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="58"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="63"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
         <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
         <translation>写真中のターゲットを検出・解読し、コードターゲットからスケールバーライブラリのスケールバーを見つけ、コードターゲットで写真を標定し、コードなしターゲットを写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="81"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="82"/>
         <source>Images file (CSV: image,camera,path)</source>
         <translation>画像ファイル（CSV: image,camera,path）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="83"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="84"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="85"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="86"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
         <translation>スケールバーライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="88"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="89"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="90"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="91"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="92"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="93"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="98"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="99"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="100"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="101"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="105"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="106"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="108"/>
         <source>sigma0 (px)</source>
         <translation>σ0（画素）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="109"/>
         <source>sigma XYZ (m)</source>
         <translation>sigma XYZ（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="109"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
         <source>Uncoded targets matched</source>
         <translation>対応付けたコードなしターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="122"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="123"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="95"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="96"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="63"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
         <source>The perspective eccentricity of the circular targets (the centre of a target&apos;s imaged ellipse is not the image of its centre) is estimated from a first adjustment and removed before the final one.</source>
         <translation>円形ターゲットの透視偏心（写った楕円の中心はターゲット中心の像と一致しない）を最初の調整結果から推定し、最終の調整の前に補正します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="63"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
         <source>Writes the adjust output folder plus observations.csv (with the applied correction), scalebars.csv and matching.json (matching and eccentricity statistics, warnings, the ambiguous cases left out).</source>
         <translation>調整結果フォルダに加えて observations.csv（適用した補正量を含む）、scalebars.csv、matching.json（対応付けと偏心補正の統計、警告、除外した曖昧な対応）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="102"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="103"/>
         <source>Correct the perspective eccentricity of the targets</source>
         <translation>ターゲットの透視偏心を補正する</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="63"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
         <source>Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated). Once the photos are oriented, a coded target read as a wrong code (a ring partly in shadow) is found by its ray and given back to the target it images.</source>
         <translation>コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）。写真の標定後、誤ったコードとして読まれたコードターゲット（リングの一部が影になった場合など）をその光線から見つけ、実際に写っているターゲットに戻します。</translation>
     </message>
@@ -1941,6 +1971,54 @@ File: {file}</source>
     </message>
 </context>
 <context>
+    <name>RockPhotoOptions</name>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="32"/>
+        <source>bright (retro-reflective)</source>
+        <translation>明るい（再帰反射）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="33"/>
+        <source>dark (printed on white)</source>
+        <translation>暗い（白地に印刷）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="34"/>
+        <source>automatic</source>
+        <translation>自動</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="40"/>
+        <source>green</source>
+        <translation>緑</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="40"/>
+        <source>red</source>
+        <translation>赤</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="41"/>
+        <source>blue</source>
+        <translation>青</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="42"/>
+        <source>luma (grey mix)</source>
+        <translation>輝度（グレー合成）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="48"/>
+        <source>ellipse fit</source>
+        <translation>楕円当てはめ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="49"/>
+        <source>centroid (eq. 4.1.1)</source>
+        <translation>重心（式 4.1.1）</translation>
+    </message>
+</context>
+<context>
     <name>RockPhotoPlugin</name>
     <message>
         <location filename="../rockphoto_plugin/plugin.py" line="57"/>
@@ -1991,12 +2069,12 @@ File: {file}</source>
 <context>
     <name>RockPhotoProvider</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/provider.py" line="29"/>
+        <location filename="../rockphoto_plugin/processing/provider.py" line="28"/>
         <source>RockPhoto</source>
         <translation>RockPhoto</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/provider.py" line="32"/>
+        <location filename="../rockphoto_plugin/processing/provider.py" line="31"/>
         <source>RockPhoto close-range photogrammetry</source>
         <translation>RockPhoto 近接写真測量</translation>
     </message>
@@ -2133,97 +2211,97 @@ File: {file}</source>
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="455"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="456"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="458"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="459"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="464"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="465"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="464"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="465"/>
         <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
         <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="464"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="465"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="476"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="477"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="478"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="479"/>
         <source>Total-station coordinates (CSV)</source>
         <translation>トータルステーション座標 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="481"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="482"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="483"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="484"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="486"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="487"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="489"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="490"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="492"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="493"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="495"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="496"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="496"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="499"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="510"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="511"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="515"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="516"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="521"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="522"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
     </message>

@@ -106,7 +106,10 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
             optional=True))
         self.addParameter(QgsProcessingParameterEnum(
             self.DATUM, self.tr("Datum"),
-            options=DATUMS[:3] + [self.tr("auto (control if a control file is given)")],
+            options=[self.tr("inner constraints on the targets (G3)"),
+                     self.tr("inner constraints on the photos and targets (G1G3)"),
+                     self.tr("control points"),
+                     self.tr("auto (control if a control file is given)")],
             defaultValue=3))
         self.addParameter(QgsProcessingParameterString(
             self.CALIB, self.tr("Free interior parameters"), defaultValue=DEFAULT_CALIB))

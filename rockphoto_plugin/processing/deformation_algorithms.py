@@ -199,7 +199,8 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
             self.TEST, self.tr("Test"), options=list(TESTS), defaultValue=0)))
         self.addParameter(_advanced(QgsProcessingParameterEnum(
             self.TRANSFORM, self.tr("Transformation between epochs"),
-            options=list(TRANSFORMS), defaultValue=0)))
+            options=[self.tr("automatic"), self.tr("rigid"), self.tr("similarity")],
+            defaultValue=0)))
         self.addParameter(_advanced(QgsProcessingParameterNumber(
             self.NORTH_AZIMUTH, self.tr("True azimuth of -Z (into the face), degrees"),
             type=QgsProcessingParameterNumber.Double, defaultValue=0.0,

@@ -26,6 +26,29 @@ CHANNELS = ["green", "red", "blue", "luma"]
 CENTRES = ["ellipse", "centroid"]
 
 
+def polarity_labels():
+    """The translated labels of POLARITIES (same order)."""
+    translate = QCoreApplication.translate
+    return [translate("RockPhotoOptions", "bright (retro-reflective)"),
+            translate("RockPhotoOptions", "dark (printed on white)"),
+            translate("RockPhotoOptions", "automatic")]
+
+
+def channel_labels():
+    """The translated labels of CHANNELS (same order)."""
+    translate = QCoreApplication.translate
+    return [translate("RockPhotoOptions", "green"), translate("RockPhotoOptions", "red"),
+            translate("RockPhotoOptions", "blue"),
+            translate("RockPhotoOptions", "luma (grey mix)")]
+
+
+def centre_labels():
+    """The translated labels of CENTRES (same order)."""
+    translate = QCoreApplication.translate
+    return [translate("RockPhotoOptions", "ellipse fit"),
+            translate("RockPhotoOptions", "centroid (eq. 4.1.1)")]
+
+
 class DetectAlgorithm(QgsProcessingAlgorithm):
     IMAGES = "IMAGES"
     POLARITY = "POLARITY"
@@ -74,11 +97,11 @@ class DetectAlgorithm(QgsProcessingAlgorithm):
             fileFilter=self.tr("Image lists and photos (*.csv *.jpg *.jpeg *.png *.tif "
                                "*.tiff);;All files (*.*)")))
         self.addParameter(QgsProcessingParameterEnum(
-            self.POLARITY, self.tr("Target polarity"), options=list(POLARITIES),
+            self.POLARITY, self.tr("Target polarity"), options=polarity_labels(),
             defaultValue=0))
         self.addParameter(QgsProcessingParameterEnum(
             self.CHANNEL, self.tr("Colour band measured (green avoids lateral chromatic "
-                                  "aberration)"), options=list(CHANNELS), defaultValue=0))
+                                  "aberration)"), options=channel_labels(), defaultValue=0))
         self.addParameter(QgsProcessingParameterString(
             self.CODES, self.tr("Coded target families"), defaultValue="ring12"))
         self.addParameter(QgsProcessingParameterNumber(
@@ -88,7 +111,7 @@ class DetectAlgorithm(QgsProcessingAlgorithm):
             self.MAX_DIAMETER_PX, self.tr("Maximum target diameter (px)"),
             type=QgsProcessingParameterNumber.Double, defaultValue=60.0, minValue=1.0))
         self.addParameter(QgsProcessingParameterEnum(
-            self.CENTRE, self.tr("Target centre"), options=list(CENTRES), defaultValue=0))
+            self.CENTRE, self.tr("Target centre"), options=centre_labels(), defaultValue=0))
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT, self.tr("Image observations file (CSV)"),
             fileFilter=self.tr("CSV files (*.csv)")))

@@ -21,7 +21,8 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
-from rockphoto_plugin.processing.detect_algorithm import CHANNELS, POLARITIES
+from rockphoto_plugin.processing.detect_algorithm import (CHANNELS, POLARITIES, channel_labels,
+                                                          polarity_labels)
 from rockphoto_plugin.processing.report_lines import push_summary
 
 
@@ -90,11 +91,11 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
         self.addParameter(QgsProcessingParameterFile(
             self.CONTROL, self.tr("Control points file (CSV)"), extension="csv", optional=True))
         self.addParameter(QgsProcessingParameterEnum(
-            self.POLARITY, self.tr("Target polarity"), options=list(POLARITIES),
+            self.POLARITY, self.tr("Target polarity"), options=polarity_labels(),
             defaultValue=0))
         self.addParameter(QgsProcessingParameterEnum(
             self.CHANNEL, self.tr("Colour band measured (green avoids lateral chromatic "
-                                  "aberration)"), options=list(CHANNELS), defaultValue=0))
+                                  "aberration)"), options=channel_labels(), defaultValue=0))
         self.addParameter(QgsProcessingParameterString(
             self.CODES, self.tr("Coded target families"), defaultValue="ring12"))
         self.addParameter(QgsProcessingParameterString(

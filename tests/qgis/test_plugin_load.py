@@ -222,8 +222,9 @@ def test_algorithm_parameters(rockphoto_provider):
     for name in ("CAMERAS", "IMAGES", "OBSERVATIONS", "SCALEBARS", "CONTROL", "DATUM",
                  "CALIB", "SIGMA_PX", "OUTPUT"):
         assert name in names
-    assert adjust.parameterDefinition("DATUM").options()[:3] == [
-        "inner-points", "inner-all", "control"]
+    # the options are translated labels of inner-points (G3), inner-all (G1G3), control
+    labels = adjust.parameterDefinition("DATUM").options()
+    assert "G3" in labels[0] and "G1G3" in labels[1] and len(labels) == 4
     assert adjust.parameterDefinition("DATUM").options()[3].startswith("auto")
     assert adjust.parameterDefinition("DATUM").defaultValue() == 3
     assert adjust.parameterDefinition("CALIB").defaultValue() == "c,xp,yp,k1,k2,k3,p1,p2"
