@@ -69,7 +69,7 @@ i18n-update: | system-deps
 ## test: engine tests without QGIS, then QGIS tests (pytest exit 5 = no tests is fine)
 test: setup
 	@rc_core=0; rc_qgis=0; \
-	$(PY) -m pytest -p no:qgis tests/core || rc_core=$$?; \
+	$(PY) -m pytest -p no:qgis -p no:pytest-qt tests/core || rc_core=$$?; \
 	[ $$rc_core -eq 5 ] && rc_core=0; \
 	$(PY) -m pytest tests/qgis || rc_qgis=$$?; \
 	[ $$rc_qgis -eq 5 ] && rc_qgis=0; \

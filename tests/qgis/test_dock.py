@@ -63,14 +63,14 @@ def dock(qgis_app, qgis_iface, qtbot, settings):
     qtbot.waitExposed(d)
     yield d
     d.cancel_job()
-    qtbot.waitUntil(lambda: d.task is None, 20000)
+    qtbot.waitUntil(lambda: d.task is None, timeout=20000)
     d.close_site()
     process_deferred_deletes()
 
 
 def _wait_job(qtbot, dock, timeout=60000):
     assert dock.task is not None
-    qtbot.waitUntil(lambda: dock.task is None, timeout)
+    qtbot.waitUntil(lambda: dock.task is None, timeout=timeout)
 
 
 def _accept_with(monkeypatch, cls, fill):
@@ -243,7 +243,7 @@ def test_adjust_in_a_task_and_a_cancelled_one_writes_nothing(dock, qtbot, tmp_pa
     task = dock.adjust()
     assert task is not None
     dock.cancel_button.click()            # a queued task may end at once
-    qtbot.waitUntil(lambda: dock.task is None, 60000)
+    qtbot.waitUntil(lambda: dock.task is None, timeout=60000)
     assert dock.tr("nothing was written") in dock.message.text()
     with open_site(path) as site:
         assert len(site.runs("2026-10")) == 1
