@@ -34,8 +34,13 @@ def read_table(path, required, optional=()):
             header = [h.strip().lower() for h in row]
             missing = [c for c in required if c not in header]
             if missing:
-                raise InputError("missing column(s) %s in the header (found: %s)"
-                                 % (", ".join(missing), ", ".join(header)),
+                found = ", ".join(h for h in header if h)
+                found = "".join(ch if ch.isprintable() else "?" for ch in found)[:200]
+                hint = ""
+                if len(header) == 1 and any(sep in row[0] for sep in ";\t|"):
+                    hint = "; the columns must be separated by commas"
+                raise InputError("missing column(s) %s in the header (found: %s)%s"
+                                 % (", ".join(missing), found, hint),
                                  path=path, line=lineno, field=missing[0])
             continue
         rec = {}
@@ -173,7 +178,7 @@ def read_observations(path, image_names, cameras, image_camera, default_sigma_px
 
 
 def read_scalebars(path, targets):
-    bars = []
+    bars, seen = [], {}
     known = set(targets)
     for line, rec in read_table(path, ["from", "to", "length_m", "sigma_m"]):
         a = _name(rec, "from", path, line)
@@ -185,9 +190,18 @@ def read_scalebars(path, targets):
         if a == b:
             raise InputError("a scale bar needs two different targets", path=path,
                              line=line, field="to")
-        bars.append(ScaleBar(targets.index(a), targets.index(b),
-                             _number(rec, "length_m", path, line, positive=True),
+        length = _number(rec, "length_m", path, line, positive=True)
+        key = (frozenset((a, b)), length)
+        if key in seen:
+            # the same bar twice would count twice (two different lengths between
+            # the same targets are kept: the adjustment tests them against each other)
+            raise InputError("the scale bar %s-%s of %g m is listed twice (first on line %d)"
+                             % (a, b, length, seen[key]), path=path, line=line, field="to")
+        seen[key] = line
+        bars.append(ScaleBar(targets.index(a), targets.index(b), length,
                              _number(rec, "sigma_m", path, line, positive=True)))
+    if not bars:
+        raise InputError("no scale bar listed", path=path)
     return bars
 
 

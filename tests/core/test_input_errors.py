@@ -300,3 +300,19 @@ def test_failed_run_leaves_earlier_results_intact(tmp_path, texts):
                    datum="control")
     after = {p: (out / p).read_bytes() for p in sorted(os.listdir(out))}
     assert after == before                      # same names (no temp files) and bytes
+
+
+def test_scale_bar_file_checks(tmp_path, texts):
+    """A bar listed twice (either way round) is refused; a header-only file
+    is refused; semicolon-separated columns get a hint."""
+    twice = "from,to,length_m,sigma_m\nT0038,T0017,63.8291,0.001\nT0017,T0038,63.8291,0.001\n"
+    with pytest.raises(InputError, match="listed twice") as e:
+        read(write(tmp_path, texts, scalebars=twice))
+    assert e.value.line == 3
+    with pytest.raises(InputError, match="no scale bar listed"):
+        read(write(tmp_path, texts, scalebars="from,to,length_m,sigma_m\n"))
+    with pytest.raises(InputError, match="separated by commas"):
+        read(write(tmp_path, texts, scalebars="from;to;length_m;sigma_m\nT0038;T0017;63.8;0.001\n"))
+    # two lengths between the same targets are kept for the adjustment to test
+    two = "from,to,length_m,sigma_m\nT0038,T0017,63.8291,0.001\nT0038,T0017,50,0.001\n"
+    assert len(read(write(tmp_path, texts, scalebars=two)).scalebars) == 2
