@@ -410,7 +410,7 @@ def test_hostile_options_and_files(capsys, inputs, tmp_path):
          "%s: not UTF-8 text (invalid continuation byte)" % (tmp_path / "latin1.csv")),
         (["forecast", "--series", tmp_path / "semi.csv", "--out", o],
          "%s:1: field 'time': missing column(s) time, displacement_m in the header (found: "
-         "time;displacement_m)" % (tmp_path / "semi.csv")),
+         "time;displacement_m); the columns must be separated by commas" % (tmp_path / "semi.csv")),
         (["tscheck", "--points", tmp_path / "empty.csv", "--ts", d / "ts.csv", "--out", o],
          "%s: the file is empty (no header row)" % (tmp_path / "empty.csv")),
         (args["compare"] + ["--joints", tmp_path / "joints.csv", "--out", o],
