@@ -147,57 +147,57 @@
 <context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="101"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="104"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="105"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="108"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="105"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="108"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="105"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="108"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="107"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="119"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="118"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="121"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="159"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="162"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
     </message>
@@ -205,182 +205,182 @@
 <context>
     <name>CompareAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="144"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="145"/>
         <source>Compare epochs (displacements and alert levels)</source>
         <translation>計測回比較（変位と管理レベル）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="147"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="148"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="153"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
         <source>Aligns later epochs on the stable points of the reference epoch, tests each target&apos;s displacement, computes strain and the management level (I-IV) of the latest epoch.</source>
         <translation>後続計測回を基準計測回の不動点に合わせ、各ターゲットの変位を検定し、ひずみと最新計測回の管理レベル（I〜IV）を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="153"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
         <source>Each epoch is an adjust output folder (points.csv, points_cov.csv, summary.json). Give the later epochs in time order, one folder per line or separated by &apos;;&apos;.</source>
         <translation>各計測回はバンドル調整の出力フォルダ（points.csv、points_cov.csv、summary.json）です。後続計測回を時刻順に、1行に1フォルダまたは「;」区切りで指定してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="153"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
         <source>Stable points: auto (all common points, unstable ones removed) or a comma-separated list such as T01,T02,T05. Without a rule file the default rules (seed Table 5.1.2) are used.</source>
         <translation>不動点：auto（共通点すべてから不安定な点を除外）または T01,T02,T05 のようなカンマ区切りの一覧。ルールファイルを指定しない場合は既定のルール（表5.1.2）を使います。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="153"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
         <source>Multiple testing: with Holm (default) or Bonferroni the chance that any stable target of an epoch is flagged stays at the significance level; with None each target is tested at that level, so with many targets some stable target is flagged in most epochs. The minimal detectable displacement is reported at the family-wise level too.</source>
         <translation>多重検定：Holm（既定）または Bonferroni では、ある計測回で不動のターゲットのどれかが誤って有意と判定される確率が有意水準以下に保たれます。「なし」では各ターゲットをその水準で個別に検定するため、ターゲットが多いとほとんどの計測回でいずれかの不動ターゲットが有意と判定されます。最小検出変位はファミリー全体の水準でも出力されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="153"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
         <source>Writes displacements.csv, alignment.json, strain.csv, alerts.json and, for dated epochs, velocity.csv. The optional point layer holds the displacements at the reference position (X, Y of the face view).</source>
         <translation>displacements.csv、alignment.json、strain.csv、alerts.json と、日時付きの計測回では velocity.csv を書き出します。任意のポイントレイヤには基準位置（正面図の X, Y）での変位が入ります。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="174"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="175"/>
         <source>Reference epoch folder</source>
         <translation>基準計測回フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="177"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="178"/>
         <source>Later epoch folders (one per line or separated by &apos;;&apos;)</source>
         <translation>後続計測回フォルダ（1行に1つ、または「;」区切り）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="180"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="181"/>
         <source>Stable points (auto or T01,T02,...)</source>
         <translation>不動点（auto または T01,T02,...）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="183"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="184"/>
         <source>Rule file (JSON)</source>
         <translation>ルールファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="185"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="186"/>
         <source>Significance level</source>
         <translation>有意水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="189"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
         <source>Multiple-testing control over the targets</source>
         <translation>ターゲット間の多重検定の制御</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="189"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
         <source>Holm (family-wise)</source>
         <translation>Holm（ファミリーワイズ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="189"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
         <source>Bonferroni (family-wise)</source>
         <translation>Bonferroni（ファミリーワイズ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="189"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
         <source>None (each target at the significance level)</source>
         <translation>なし（各ターゲットを有意水準で個別に検定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="194"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="195"/>
         <source>Power for the minimal detectable displacement</source>
         <translation>最小検出変位の検出力</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="198"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="199"/>
         <source>Test</source>
         <translation>検定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
         <source>Transformation between epochs</source>
         <translation>計測回間の座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="204"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="205"/>
         <source>True azimuth of -Z (into the face), degrees</source>
         <translation>-Z（斜面の奥向き）の真方位（度）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="208"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="209"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="210"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="211"/>
         <source>Displacements (face view X, Y)</source>
         <translation>変位（正面図 X, Y）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="214"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="215"/>
         <source>Overall level</source>
         <translation>全体の管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="215"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="216"/>
         <source>Overall state</source>
         <translation>全体の状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="216"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="217"/>
         <source>Latest epoch</source>
         <translation>最新計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="217"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="218"/>
         <source>Targets with a significant displacement (latest epoch)</source>
         <translation>有意な変位のあるターゲット数（最新計測回）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="231"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="232"/>
         <source>Give at least one later epoch folder</source>
         <translation>後続計測回フォルダを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="242"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="243"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="251"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="252"/>
         <source>Reading epoch {}</source>
         <translation>計測回 {} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="255"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="256"/>
         <source>Aligning epochs and testing displacements</source>
         <translation>計測回の位置合わせと変位の検定中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="260"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="261"/>
         <source>Writing results</source>
         <translation>結果を書き出し中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="270"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="271"/>
         <source>{} epoch(s); latest {}: {} significant target(s); overall level {} ({})</source>
         <translation>計測回 {} 回；最新 {}：有意なターゲット {} 点；全体の管理レベル {}（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="288"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="289"/>
         <source>Writing the displacement layer</source>
         <translation>変位レイヤを書き出し中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
         <source>automatic</source>
         <translation>自動</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
         <source>rigid</source>
         <translation>剛体変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
         <source>similarity</source>
         <translation>相似変換</translation>
     </message>
@@ -484,49 +484,127 @@
     </message>
 </context>
 <context>
+    <name>EngineMessages</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="19"/>
+        <source>target &apos;{t}&apos; is seen in one photo only and was left out</source>
+        <translation>ターゲット '{t}' は1枚の写真にしか写っていないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="22"/>
+        <source>photo &apos;{p}&apos; has only {n} target(s) (at least {k} needed) and was left out</source>
+        <translation>写真 '{p}' のターゲットは {n} 点だけです（{k} 点以上必要）。この写真を除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="26"/>
+        <source>camera &apos;{c}&apos;: parameters {a} and {b} are correlated ({r})</source>
+        <translation>カメラ '{c}'：内部標定要素 {a} と {b} の相関が高い（{r}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="30"/>
+        <source>the adjustment did not converge in {n} iterations</source>
+        <translation>調整計算は {n} 回の反復で収束しませんでした</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="32"/>
+        <source>{n} target(s) are seen under an intersection angle below {a}° (weak geometry): {names}</source>
+        <translation>{n} 点のターゲットは交会角が {a}° 未満です（弱い幾何条件）：{names}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="37"/>
+        <source>target &apos;{t}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
+        <translation>ターゲット '{t}'：光線がほぼ平行で交わらないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="43"/>
+        <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
+        <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="48"/>
+        <source>scale bar {bar} disagrees with the network: adjusted {l} m, residual {v} m (w = {w}); it was rejected</source>
+        <translation>スケールバー {bar} はネットワークと合いません：調整値 {l} m、残差 {v} m（w = {w}）。棄却しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="53"/>
+        <source>control point &apos;{t}&apos; disagrees with the photogrammetric network and the other control points by {d} (test {x} &gt; {lim}); it was used as a tie point only</source>
+        <translation>基準点 '{t}' は写真測量ネットワークおよび他の基準点と {d} 食い違います（検定量 {x} &gt; {lim}）。タイポイントとしてのみ使いました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="59"/>
+        <source>the control fixes the network weakly: its geometry alone gives the targets a sigma of up to {s} m against an internal precision of {i} m; {why} — add control points that surround the targets</source>
+        <translation>基準点によるネットワークの固定が弱い：基準点の配置だけでターゲットに最大 {s} m の標準偏差が生じます（内部精度は {i} m）。{why} — ターゲットを囲むように基準点を追加してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="66"/>
+        <source>{n} target(s) are far less precise than the others (3D sigma more than {k} x the median {m}) and are left out of the datum and of the summary&apos;s sigma: {names}</source>
+        <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {m} の {k} 倍超）、データムと集計の σ から除外しました：{names}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="73"/>
+        <source>control points only place the free network; they do not constrain it with datum &apos;{d}&apos;</source>
+        <translation>データム '{d}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="78"/>
+        <source>the scale bars {bars} contradict each other ({detail}) and the data cannot tell which is wrong: check their lengths and end targets</source>
+        <translation>スケールバー {bars} が互いに矛盾しています（{detail}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="83"/>
+        <source>the control points {names} lie on one line ({d}): they do not fix the rotation about it; add a control point away from that line, or use the inner-points datum with scale bars</source>
+        <translation>基準点 {names} はほぼ一直線上にあります（{d}）：その直線まわりの回転が決まりません。直線から離れた基準点を追加するか、スケールバーと inner-points データムを使ってください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="40"/>
+        <source>target &apos;{t}&apos; could not be intersected and was left out</source>
+        <translation>ターゲット '{t}' は前方交会できなかったため除外しました</translation>
+    </message>
+</context>
+<context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="57"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="60"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="61"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="64"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="70"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="73"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="76"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="74"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="77"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="75"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="76"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="79"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="77"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="57"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="60"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -534,102 +612,102 @@
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="359"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="360"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="362"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="363"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="368"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="368"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="377"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="378"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="379"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="380"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="382"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="383"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="385"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="386"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="389"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="392"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="393"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="395"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="395"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="399"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="411"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="412"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="418"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="419"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="422"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -1157,27 +1235,27 @@
 <context>
     <name>ResidualPlotCanvas</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="116"/>
         <source>No residuals</source>
         <translation>残差なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="128"/>
         <source>rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="130"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="132"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="138"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="140"/>
         <source>column (px)</source>
         <translation>列 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="139"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="141"/>
         <source>row (px)</source>
         <translation>行 (px)</translation>
     </message>
@@ -1198,387 +1276,387 @@
 <context>
     <name>ResultsPanel</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="169"/>
         <source>RockPhoto results</source>
         <translation>RockPhoto 調整結果</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="176"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="178"/>
         <source>Adjustment run of this epoch</source>
         <translation>この計測回の調整実行</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="179"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="181"/>
         <source>Refresh</source>
         <translation>更新</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="192"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
         <source>σ0</source>
         <translation>σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="192"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
         <source>σX σY σZ</source>
         <translation>σX σY σZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="192"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
         <source>σXYZ</source>
         <translation>σXYZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="192"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
         <source>RMS of residuals</source>
         <translation>残差の RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="192"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
         <source>Redundancy</source>
         <translation>冗長度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="192"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
         <source>Iterations</source>
         <translation>反復回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="192"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
         <source>Datum</source>
         <translation>データム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="216"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="218"/>
         <source>Rejected observations</source>
         <translation>棄却された観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="218"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="220"/>
         <source>w: normalised residual (data snooping); a rejected observation is left out of the adjustment.</source>
         <translation>w: 正規化残差 (データスヌーピング)。棄却された観測は調整から除外されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="224"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="226"/>
         <source>Largest residuals (kept observations)</source>
         <translation>大きい残差 (採用された観測)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="228"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="230"/>
         <source>Double-click: show the target in its photo</source>
         <translation>ダブルクリック: 写真上でターゲットを表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="229"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="231"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="280"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="233"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="235"/>
         <source>Obs.</source>
         <translation>観測数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="233"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="235"/>
         <source>RMS (px)</source>
         <translation>RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="233"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="235"/>
         <source>max |v| (px)</source>
         <translation>最大 |v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="238"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="240"/>
         <source>Double-click: open the photo</source>
         <translation>ダブルクリック: 写真を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="243"/>
         <source>Residual vectors in the photo</source>
         <translation>写真上の残差ベクトル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="245"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="256"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="258"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
         <source>|value|/σ</source>
         <translation>|値|/σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="252"/>
         <source>Parameters</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="252"/>
         <source>Correlation</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="465"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="254"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="256"/>
         <source>Interior orientation</source>
         <translation>内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
         <source>Adjusted (m)</source>
         <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
         <source>v</source>
         <translation>v</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="279"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
         <source>w</source>
         <translation>w</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>dX</source>
         <translation>dX</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>dY</source>
         <translation>dY</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>dZ</source>
         <translation>dZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Test</source>
         <translation>検定量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Limit</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="497"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="497"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="270"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="272"/>
         <source>Checks</source>
         <translation>検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="277"/>
         <source>Warnings</source>
         <translation>警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="280"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="280"/>
         <source>v col (px)</source>
         <translation>v 列 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="279"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
         <source>v row (px)</source>
         <translation>v 行 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="279"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
         <source>|v| (px)</source>
         <translation>|v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="340"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="342"/>
         <source>Epoch {}</source>
         <translation>計測回 {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="341"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="343"/>
         <source>No result to show: {}</source>
         <translation>表示する結果がありません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="345"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="347"/>
         <source>Epoch {0} — run {1}</source>
         <translation>計測回 {0} — 実行 {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="347"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="349"/>
         <source>Run {0} · {1}</source>
         <translation>実行 {0} · {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="367"/>
         <source>{0}  ({1} px)</source>
         <translation>{0}  ({1} px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="367"/>
         <source>A posteriori standard deviation of unit weight; about 1 when the a-priori image sigma was right</source>
         <translation>単位重みの事後標準偏差。事前の画像σが適切なら約 1</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="369"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="371"/>
         <source>Mean standard deviations of the target coordinates</source>
         <translation>ターゲット座標の標準偏差の平均</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="374"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="377"/>
         <source>{}, converged</source>
         <translation>{}、収束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="377"/>
         <source>{}, NOT converged</source>
         <translation>{}、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="381"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="383"/>
         <source>{0}, defined by {1} targets</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="386"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="385"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="387"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="420"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="422"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="420"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="422"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="449"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="451"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="453"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="455"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="465"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="491"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="493"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="491"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="493"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="497"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
         <source>Scale bars: none in this run</source>
         <translation>スケールバー: この実行にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="497"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
         <source>Control points: none in this run</source>
         <translation>基準点: この実行にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="513"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="515"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="533"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="535"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
     </message>
@@ -1586,388 +1664,388 @@
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="234"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="237"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="254"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="257"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="260"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="261"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="264"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="284"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="287"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="286"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="289"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="288"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="291"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="300"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="303"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="301"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="304"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="302"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="305"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="310"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="313"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="311"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="314"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="314"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="317"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="318"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="327"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="344"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="346"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="349"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="385"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="388"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="387"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="390"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="413"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="416"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="404"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="407"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="407"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="410"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="415"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="418"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="442"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="445"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="449"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="455"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="469"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="472"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="465"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="468"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="469"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="472"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="480"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="483"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="626"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="629"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="628"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="631"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="630"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="633"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="632"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="635"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="641"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="644"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="671"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="674"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="672"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="675"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="682"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="685"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="685"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="688"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="687"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="764"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="767"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="807"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="810"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="823"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="826"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="823"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="826"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="827"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="830"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="827"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="830"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="831"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="834"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="831"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="834"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="839"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="842"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="852"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="855"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="855"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="858"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="889"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="892"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="893"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="896"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="900"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="909"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="912"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="914"/>
-        <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
-σX = {sx:.2f} mm, σY = {sy:.2f} mm, σZ = {sz:.2f} mm</source>
-        <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
-σX = {sx:.2f} mm、σY = {sy:.2f} mm、σZ = {sz:.2f} mm</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="914"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="917"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="923"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="927"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="874"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="877"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="274"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="277"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="447"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="273"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="276"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="917"/>
+        <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
+σX = {sx}, σY = {sy}, σZ = {sz}</source>
+        <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
+σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
 </context>
 <context>
@@ -2082,37 +2160,37 @@ File: {file}</source>
 <context>
     <name>RockPhotoReport</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="19"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="21"/>
         <source>σ0 {0:.3f} ({1:.4f} px), RMS {2:.4f} px, {3} iterations</source>
         <translation>σ0 {0:.3f}（{1:.4f} 画素）、残差 RMS {2:.4f} 画素、反復 {3} 回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="24"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="26"/>
         <source>(not converged)</source>
         <translation>（収束せず）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="28"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="30"/>
         <source>Internal precision σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</source>
         <translation>内部精度 σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="32"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="34"/>
         <source>(scale arbitrary: no scale bar or control)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="34"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="36"/>
         <source>Datum {0}; redundancy {1}; {2} observations</source>
         <translation>データム {0}、冗長度 {1}、観測数 {2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="37"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="39"/>
         <source>{0} well-determined targets define the datum</source>
         <translation>精度の良いターゲット {0} 点でデータムを定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="41"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="43"/>
         <source>Rejected: photo {0}, target {1} (w = {2:.1f})</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
     </message>
@@ -2211,97 +2289,97 @@ File: {file}</source>
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="456"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="457"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="459"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="460"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="465"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="465"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
         <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
         <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="465"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="477"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="478"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="479"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="480"/>
         <source>Total-station coordinates (CSV)</source>
         <translation>トータルステーション座標 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="482"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="483"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="484"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="485"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="487"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="488"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="490"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="491"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="493"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="494"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="496"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="499"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="499"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="500"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="511"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="512"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="516"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="517"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="522"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="523"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
     </message>

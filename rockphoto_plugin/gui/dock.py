@@ -32,7 +32,10 @@ from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
 
+from rockphoto_plugin.app.run_report import format_length
+
 from . import tasks
+from .engine_messages import localize
 from rockphoto_plugin.paths import resource
 
 from .settings import SettingsDialog, load_settings, save_settings
@@ -852,7 +855,7 @@ class RockPhotoDock(QgsDockWidget):
                 self.show_message(self.tr("{} cancelled: nothing was written.").format(text),
                                   Qgis.MessageLevel.Warning)
             elif error is not None:
-                self.show_message(self.tr("{} failed: {}").format(text, error),
+                self.show_message(self.tr("{} failed: {}").format(text, localize(error)),
                                   Qgis.MessageLevel.Critical)
             else:
                 on_result(result)
@@ -910,15 +913,16 @@ class RockPhotoDock(QgsDockWidget):
 
     def _adjusted(self, result):
         s = result.summary
-        mm = [1000 * (s.get(k) or float("nan")) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
+        sig = [format_length(s.get(k)) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
         self.result_label.setText(self.tr(
             "Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})\n"
-            "σX = {sx:.2f} mm, σY = {sy:.2f} mm, σZ = {sz:.2f} mm").format(
+            "σX = {sx}, σY = {sy}, σZ = {sz}").format(
             run=result.run_id, s0=s["sigma0"], it=s["iterations"],
             conv="" if s["converged"] else self.tr(", not converged"),
-            sx=mm[0], sy=mm[1], sz=mm[2]))
+            sx=sig[0], sy=sig[1], sz=sig[2]))
         if result.warnings:
-            self.show_message("\n".join(result.warnings), Qgis.MessageLevel.Warning)
+            self.show_message("\n".join(localize(w) for w in result.warnings),
+                              Qgis.MessageLevel.Warning)
         else:
             self.show_message(self.tr("Adjustment kept as run {}.").format(result.run_id),
                               Qgis.MessageLevel.Success)

@@ -33,6 +33,8 @@ from rockphoto_plugin.app.run_report import (format_created, format_length, form
 from rockphoto_plugin.app.site_store import open_site
 from rockphoto_plugin.core.errors import InputError
 
+from .engine_messages import localize
+
 BAD = QColor(192, 32, 32)
 #: the plot's fonts: Latin first, then a CJK font for translated labels (matplotlib
 #: >= 3.6 falls back glyph by glyph); set per text, not in the global rcParams
@@ -506,8 +508,8 @@ class ResultsPanel(QWidget):
     def _fill_warnings(self, rep):
         self.warning_list.clear()
         for w in rep.warnings:
-            item = QListWidgetItem(w)
-            item.setToolTip(w)
+            item = QListWidgetItem(localize(w))
+            item.setToolTip(w)                  # the engine's own wording
             self.warning_list.addItem(item)
         if not rep.warnings:
             item = QListWidgetItem(self.tr("No warnings."))

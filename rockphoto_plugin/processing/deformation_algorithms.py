@@ -85,10 +85,11 @@ def run_job(job, request, feedback):
     job's messages in the log."""
     from rockphoto_plugin.core.errors import AdjustmentError, InputError
 
+    from rockphoto_plugin.gui.engine_messages import localize
     try:
         result = job(request, ProcessingFeedbackAdapter(feedback))
     except (InputError, AdjustmentError) as exc:
-        raise QgsProcessingException(str(exc))
+        raise QgsProcessingException(localize(exc))
     for line in getattr(result, "messages", []):
         feedback.pushInfo(line)
     for line in getattr(result, "warnings", []):

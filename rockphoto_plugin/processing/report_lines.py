@@ -2,6 +2,8 @@
 translated lines (not raw dicts and lists)."""
 from qgis.PyQt.QtCore import QCoreApplication
 
+from rockphoto_plugin.gui.engine_messages import localize
+
 
 def _sigma_text(values):
     """σ values (m) with three significant digits, in µm below 0.1 mm."""
@@ -41,7 +43,7 @@ def summary_lines(s):
         info.append(translate("RockPhotoReport",
                               "Rejected: photo {0}, target {1} (w = {2:.1f})").format(
             r["image"], r["target"], r["w"]))
-    return info, [str(w) for w in s.get("warnings") or []]
+    return info, [localize(w) for w in s.get("warnings") or []]
 
 
 def push_summary(feedback, summary):
