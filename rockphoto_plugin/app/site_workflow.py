@@ -181,6 +181,7 @@ class DetectEpochRequest:
     max_diameter_px: float = 60.0
     min_contrast: float = 0.03
     sigma_floor_px: Optional[float] = None  # None: SIGMA_FLOOR_PX
+    match: bool = True                      # orient from the coded targets, match the others
 
 
 @dataclass
@@ -189,6 +190,35 @@ class DetectEpochResult:
     kept: Dict[str, int] = field(default_factory=dict)     # photo: clicked/edited kept
     failed: List[str] = field(default_factory=list)        # photos that could not be read
     warnings: List[str] = field(default_factory=list)
+    matching: Dict = field(default_factory=dict)           # statistics of the matching
+
+
+def _match(site, epoch, found, out, feedback):
+    """Uncoded targets named across the photos (as the pipeline does):
+    orient from the coded targets, then match; rows of unmatched uncoded
+    targets are dropped (a target seen once is no observation).  When the
+    coded targets cannot orient the photos the provisional ids are kept and
+    the reason is a warning."""
+    from rockphoto_plugin.core.errors import AdjustmentError
+    from rockphoto_plugin.core.pipeline import identify
+    photos = {p.name: p for p in site.photos(epoch)}
+    cams = site.cameras()
+    cam_index = {c.name: k for k, c in enumerate(cams)}
+    names = sorted(found)
+    rows = [r for n in names for r in found[n]]
+    try:
+        named, stats, _flagged, warnings = identify(
+            names, np.array([cam_index[photos[n].camera] for n in names], int), cams, rows)
+    except (AdjustmentError, InputError, ValueError, np.linalg.LinAlgError) as exc:
+        out.warnings.append("uncoded targets not matched across the photos (%s); they keep "
+                            "their provisional ids" % exc)
+        return found
+    out.warnings.extend(warnings)
+    out.matching = {k: v for k, v in stats.items() if isinstance(v, (int, float, str))}
+    by_photo = {n: [] for n in names}
+    for r in named:
+        by_photo[r[0]].append(r)
+    return by_photo
 
 
 def detect_epoch(request, feedback=None):
@@ -197,6 +227,8 @@ def detect_epoch(request, feedback=None):
     sigma at least :data:`SIGMA_FLOOR_PX`.  A photo's earlier *detected*
     observations are replaced; clicked, edited and imported ones are kept,
     and a detection within half a target diameter of one of them is left out.
+    With ``match`` the photos are oriented from the coded targets and the
+    uncoded ones get one name across the photos (:func:`core.pipeline.identify`).
     Everything is written in one transaction at the end: a cancel
     (:class:`Cancelled`) writes nothing.  A photo that cannot be read is named
     in ``warnings`` and the others go on."""
@@ -234,6 +266,10 @@ def detect_epoch(request, feedback=None):
             found[p.name] = rows
             tilts.append(tilt)
         _check_cancel(feedback)
+        if request.match and len(found) >= 2:
+            feedback.progress(0.85, "matching")
+            found = _match(site, request.epoch, found, out, feedback)
+            _check_cancel(feedback)
         feedback.progress(0.95, "writing")
         with site.transaction():
             for name, rows in found.items():
