@@ -147,57 +147,57 @@
 <context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="105"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="108"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="108"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="108"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="120"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="121"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="122"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="162"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="163"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
     </message>
@@ -564,47 +564,47 @@
 <context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="60"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="61"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="64"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="74"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="76"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="77"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="77"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="79"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="79"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="60"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="61"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -1664,388 +1664,418 @@
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="237"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="238"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="258"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="261"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="264"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="265"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="287"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="288"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="289"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="290"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="291"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="292"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="303"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="304"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="304"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="305"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="305"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="306"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="313"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="314"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="314"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="315"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="317"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="318"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="318"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="319"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="327"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="332"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="352"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="349"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="363"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="363"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="363"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="380"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="388"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="393"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="390"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="395"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="416"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="407"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="412"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="410"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="415"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="418"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="445"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="449"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="454"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="455"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="460"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="472"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="468"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="473"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="472"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="483"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="488"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="629"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="635"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="631"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="637"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="639"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="635"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="641"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="644"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="650"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="674"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="680"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="675"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="681"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="685"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="688"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="694"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="696"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="699"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="767"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="773"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="810"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="816"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="826"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="832"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="826"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="832"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="830"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="830"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="834"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="834"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="842"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="848"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="855"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="861"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="858"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="864"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="892"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="898"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="896"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="902"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="900"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="906"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="912"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="918"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="917"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="923"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="927"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="933"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="877"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="883"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="277"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="278"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="455"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="276"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="277"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="917"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="923"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
 σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
 σX = {sx}、σY = {sy}、σZ = {sz}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
+        <source>Compare…</source>
+        <translation>比較…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
+        <source>Displacements and management levels of this epoch against an earlier one (latest runs)</source>
+        <translation>この計測回と以前の計測回の変位と管理レベル（最新の調整計算どうし）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="945"/>
+        <source>Compare</source>
+        <translation>比較</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="945"/>
+        <source>Reference epoch:</source>
+        <translation>基準の計測回：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="951"/>
+        <source>Comparing</source>
+        <translation>比較中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="954"/>
+        <source>Management level {0}: {1} target(s) moved significantly{2}</source>
+        <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
 </context>
 <context>

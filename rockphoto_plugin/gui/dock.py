@@ -15,7 +15,8 @@ from qgis.PyQt.QtCore import QDateTime, QSize, Qt, pyqtSignal
 from qgis.PyQt.QtGui import QIcon, QImageReader, QPixmap
 from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QDialog,
                                  QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
-                                 QHeaderView, QLabel, QLineEdit, QListWidget, QListWidgetItem,
+                                 QHeaderView, QInputDialog, QLabel, QLineEdit, QListWidget,
+                                 QListWidgetItem,
                                  QPlainTextEdit, QProgressBar, QPushButton,
                                  QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
                                  QTabWidget, QToolButton, QVBoxLayout, QWidget)
@@ -317,7 +318,11 @@ class RockPhotoDock(QgsDockWidget):
         self.adjust_button = QPushButton(_icon("adjust.svg"), self.tr("Adjust"))
         self.adjust_button.setToolTip(self.tr("Bundle adjustment of the epoch (kept as a new run)"))
         self.adjust_button.clicked.connect(self.adjust)
-        for b in (self.detect_button, self.adjust_button):
+        self.compare_button = QPushButton(self.tr("Compare…"))
+        self.compare_button.setToolTip(self.tr("Displacements and management levels of this "
+                                               "epoch against an earlier one (latest runs)"))
+        self.compare_button.clicked.connect(lambda: self.compare())
+        for b in (self.detect_button, self.adjust_button, self.compare_button):
             run.addWidget(b)
         outer.addLayout(run)
         prog = QHBoxLayout()
@@ -531,6 +536,7 @@ class RockPhotoDock(QgsDockWidget):
         for b in (self.add_photos_button, self.detect_button, self.view_button,
                   self.adjust_button):
             b.setEnabled(epoch and not busy)
+        self.compare_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
         self.cameras_button.setEnabled(site)
         for b in (self.import_control_button, self.import_bars_button,
                   self.import_library_button):
@@ -926,6 +932,32 @@ class RockPhotoDock(QgsDockWidget):
         else:
             self.show_message(self.tr("Adjustment kept as run {}.").format(result.run_id),
                               Qgis.MessageLevel.Success)
+
+    def compare(self, reference=None):
+        """Compare the selected epoch with ``reference`` (asked for when
+        None) in a task; the result is a message (the map comes with the
+        monitoring layers)."""
+        epoch = self.current_epoch()
+        if self.store is None or epoch is None:
+            return None
+        if reference is None:
+            others = [e.name for e in self.store.epochs() if e.name != epoch]
+            reference, ok = QInputDialog.getItem(self, self.tr("Compare"),
+                                                 self.tr("Reference epoch:"), others, 0, False)
+            if not ok:
+                return None
+        from rockphoto_plugin.app.compare_job import CompareEpochsRequest, compare_epochs
+        req = CompareEpochsRequest(self.store.path, reference, [epoch])
+        return self._start(compare_epochs, req, self._compared, self.tr("Comparing"))
+
+    def _compared(self, result):
+        text = self.tr("Management level {0}: {1} target(s) moved significantly{2}").format(
+            result.overall_level, len(result.significant),
+            (" (" + ", ".join(result.significant[:8]) + ")") if result.significant else "")
+        for w in result.warnings:
+            text += "\n" + localize(w)
+        self.show_message(text, Qgis.MessageLevel.Warning if result.overall_level != "I"
+                          else Qgis.MessageLevel.Success)
 
     # -- photo view, settings -------------------------------------------------------------
     def open_photo_view(self):

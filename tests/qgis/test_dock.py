@@ -296,3 +296,34 @@ def test_settings_dialog_round_trip(qgis_app, settings):
     assert (got.sigma_px, got.codes, got.polarity, got.code_families()) == \
         (0.25, "ring14", "dark", ("ring14",))
     d.deleteLater()
+
+
+def test_compare_epochs_in_a_task(dock, qtbot, monkeypatch, tmp_path):
+    """Two adjusted epochs of the same photos: Compare… asks for the
+    reference epoch and reports the management level (issue 9: comparison
+    runs as a task)."""
+    from qgis.PyQt.QtWidgets import QInputDialog
+
+    from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+
+    files = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations",
+                                                         "scalebars")]
+    from rockphoto_plugin.app.site_store import Epoch
+
+    with create_site(tmp_path / "two.gpkg", "two") as site:
+        site.add_epoch(Epoch("2026-09", "2026-09-01T10:00:00+09:00"))
+        import_project_files(site, "2026-09", *files[:3], scalebars=files[3])
+        import_project_files(site, "2026-10", *files[:3])
+        path = site.path
+    for e in ("2026-09", "2026-10"):
+        adjust_epoch(AdjustEpochRequest(path, e))
+    dock.open_site(path)
+    dock.epoch_list.setCurrentRow(1)
+    assert dock.current_epoch() == "2026-10" and dock.compare_button.isEnabled()
+    monkeypatch.setattr(QInputDialog, "getItem",
+                        staticmethod(lambda *a, **k: ("2026-09", True)))
+    dock.compare_button.click()
+    _wait_job(qtbot, dock)
+    # the same observations: nothing moved
+    assert "I" in dock.message.text() and "0 target" in dock.message.text(), \
+        dock.message.text()

@@ -1,0 +1,93 @@
+"""Displacements, strain and alert levels between epochs of a site (seed
+ch. 5): each epoch's latest adjustment run, compared with a reference epoch
+by the deformation engine (``core.deformation.analysis.compare``, the code of
+the ``compare`` command), as a typed job the desktop runs in a task."""
+from dataclasses import dataclass, field
+from typing import List, Optional, Sequence
+
+import numpy as np
+
+from rockphoto_plugin.core.deformation import analysis, rules as rules_mod
+from rockphoto_plugin.core.deformation.epochs import Epoch, parse_time
+from rockphoto_plugin.core.errors import InputError
+
+from .jobs import Cancelled, NoFeedback
+from .site_store import SiteError, open_site
+
+
+@dataclass
+class CompareEpochsRequest:
+    site: str
+    reference: str                      # the reference epoch
+    epochs: Sequence[str]               # the epochs compared with it, oldest first
+    out: Optional[str] = None           # also write the compare command's output folder
+    stable: object = "auto"             # "auto" or target names
+    alpha: float = 0.05
+    familywise: str = "holm"
+    rules: Optional[str] = None         # rules JSON (None: the seed's Tables 5.1.1/5.1.2)
+
+
+@dataclass
+class CompareEpochsResult:
+    overall_level: str
+    significant: List[str]              # targets moved significantly in the latest epoch
+    displacements: list                 # rows as in displacements.csv
+    alerts: dict
+    report: dict = field(default_factory=dict)
+    warnings: List[str] = field(default_factory=list)
+    messages: List[str] = field(default_factory=list)
+
+
+def epoch_from_site(site, name):
+    """The latest adjustment run of an epoch as the deformation engine's
+    :class:`Epoch` (coordinates and 3×3 covariances of every target)."""
+    runs = site.runs(name)
+    if not runs:
+        raise SiteError("epoch '%s' has no adjustment run yet: adjust it first" % name,
+                        field="epoch")
+    run = runs[-1]
+    s = run["summary"]
+    pts = site.result_points(run["id"])
+    if not pts:
+        raise SiteError("the run of epoch '%s' holds no target" % name, field="epoch")
+    names = sorted(pts)
+    xyz = np.array([pts[t][0] for t in names])
+    cov = np.array([pts[t][1] for t in names])
+    date = next((e.date for e in site.epochs() if e.name == name), None) or s.get("epoch")
+    return Epoch(names, xyz, cov, float(s.get("sigma0") or 1.0), int(s.get("redundancy") or 0),
+                 s.get("datum", "inner-all"), bool(s.get("scale_defined", True)),
+                 parse_time(date) if date else None, name, None, s)
+
+
+def compare_epochs(request, feedback=None):
+    """Compare the epochs' latest runs with the reference's; nothing is
+    written to the site (``request.out`` gets the compare command's files)."""
+    feedback = feedback or NoFeedback()
+    if not request.epochs:
+        raise InputError("choose at least one epoch to compare with the reference",
+                         field="epochs")
+    if request.reference in request.epochs:
+        raise InputError("the reference epoch '%s' is also among the compared ones"
+                         % request.reference, field="epochs")
+    with open_site(request.site) as site:
+        ref = epoch_from_site(site, request.reference)
+        eps = [epoch_from_site(site, e) for e in request.epochs]
+    if feedback.is_canceled():
+        raise Cancelled("cancelled by the user")
+    feedback.progress(0.2, "comparing")
+    res = analysis.compare(ref, eps, request.stable, rules_mod.load_rules(request.rules),
+                           request.alpha, familywise=request.familywise)
+    if feedback.is_canceled():
+        raise Cancelled("cancelled by the user")
+    if request.out:
+        analysis.write_outputs(request.out, res)
+    alerts = res["alerts"]
+    latest = eps[-1].label
+    sig = [r["target"] for r in res["displacements"]
+           if r["epoch"] == latest and r["significant"]]
+    level = alerts["overall"].get("level", "I")
+    feedback.progress(1.0, "done")
+    msg = "compare: %s against %s: %d target(s) moved significantly; management level %s" % (
+        latest, ref.label, len(sig), level)
+    return CompareEpochsResult(level, sig, res["displacements"], alerts, res,
+                               list(alerts.get("warnings", [])), [msg])
