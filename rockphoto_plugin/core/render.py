@@ -426,3 +426,15 @@ def write_truth(path, truth, image_name):
 def _exists(path):
     import os
     return os.path.exists(path)
+
+
+def write_panel_photo(path, camera, eye, n_cols=5, n_rows=4, seed=0, spacing=0.1,
+                      radius=0.012):
+    """Render a flat panel of dots seen from ``eye`` (looking at its centre)
+    and write it to ``path`` (PNG/JPEG by the name); returns the truth
+    {target name: truth record of :func:`render_photo`}."""
+    scene = flat_panel_scene(n_cols, n_rows, spacing, radius)
+    img, truth = render_photo(scene, camera, look_at(eye, (0, 0, 0)), noise=0.005,
+                              blur_px=0.8, seed=seed)
+    cv2.imwrite(str(path), img)
+    return {t["name"]: t for t in truth}

@@ -2,7 +2,6 @@
 their cameras from EXIF, detection of an epoch's targets (clicked and edited
 ones kept, a cancel writes nothing), control and scale bars imported."""
 
-import cv2
 import pytest
 
 from rockphoto_plugin.app.jobs import Cancelled
@@ -22,11 +21,7 @@ CAMERA = Camera("sim", 400, 300, 0.02, [8.0, 0, 0, 0, 0, 0, 0, 0, 0, 0])
 
 
 def _render(path, eye, seed):
-    scene = R.flat_panel_scene(4, 3, 0.1, 0.012)
-    img, truth = R.render_photo(scene, CAMERA, R.look_at(eye, (0, 0, 0)), noise=0.005,
-                                blur_px=0.8, seed=seed)
-    cv2.imwrite(str(path), img)
-    return {t["name"]: t for t in truth}
+    return R.write_panel_photo(path, CAMERA, eye, 4, 3, seed)
 
 
 def _truncated(path, src):

@@ -4,7 +4,6 @@ the canvas turned into undoable edits of the site, keyboard navigation, and
 a clear message for a photo that cannot be read."""
 import os
 
-import cv2
 import numpy as np
 import pytest
 
@@ -19,11 +18,7 @@ CAMERA = Camera("sim", 800, 600, 0.01, [8.0, 0, 0, 0, 0, 0, 0, 0, 0, 0])
 
 
 def _render(path, eye, seed):
-    scene = R.flat_panel_scene(5, 4, 0.1, 0.012)
-    img, truth = R.render_photo(scene, CAMERA, R.look_at(eye, (0, 0, 0)), noise=0.005,
-                                blur_px=0.8, seed=seed)
-    cv2.imwrite(str(path), img)
-    return {t["name"]: t for t in truth}
+    return R.write_panel_photo(path, CAMERA, eye, 5, 4, seed)
 
 
 def _fake_run(site, rows):
