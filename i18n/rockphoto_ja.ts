@@ -560,6 +560,81 @@
         <source>target &apos;{t}&apos; could not be intersected and was left out</source>
         <translation>ターゲット '{t}' は前方交会できなかったため除外しました</translation>
     </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="94"/>
+        <source>value missing</source>
+        <translation>値がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="95"/>
+        <source>&apos;{v}&apos; is not a number</source>
+        <translation>&apos;{v}&apos; は数値ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="96"/>
+        <source>&apos;{v}&apos; is not a finite number</source>
+        <translation>&apos;{v}&apos; は有限の数値ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="98"/>
+        <source>must be positive, got {v}</source>
+        <translation>正の値が必要です（{v}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="100"/>
+        <source>file not found</source>
+        <translation>ファイルが見つかりません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="101"/>
+        <source>photo not found</source>
+        <translation>写真が見つかりません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="102"/>
+        <source>not UTF-8 text ({why})</source>
+        <translation>UTF-8 のテキストではありません（{why}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="104"/>
+        <source>the file is empty (no header row)</source>
+        <translation>ファイルが空です（見出し行がありません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="106"/>
+        <source>missing column(s) {cols} in the header (found: {found}); the columns must be separated by commas</source>
+        <translation>見出し行に列 {cols} がありません（あった列：{found}）。列はカンマで区切ってください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="111"/>
+        <source>missing column(s) {cols} in the header (found: {found})</source>
+        <translation>見出し行に列 {cols} がありません（あった列：{found}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="114"/>
+        <source>&apos;{n}&apos; listed twice (first on line {l})</source>
+        <translation>&apos;{n}&apos; が2回あります（最初は {l} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="117"/>
+        <source>the photo is {w}×{h} px: too small to hold a target (at least {k} px a side)</source>
+        <translation>写真が {w}×{h} 画素しかなく、ターゲットを写すには小さすぎます（一辺 {k} 画素以上が必要）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="122"/>
+        <source>truncated or corrupt JPEG (the data end before the end-of-image marker)</source>
+        <translation>JPEG が途中で切れているか壊れています（画像終了マーカーの前でデータが終わっています）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="126"/>
+        <source>cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)</source>
+        <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="155"/>
+        <source>field &apos;{0}&apos;: </source>
+        <translation>項目 &apos;{0}&apos;：</translation>
+    </message>
 </context>
 <context>
     <name>EpochDialog</name>

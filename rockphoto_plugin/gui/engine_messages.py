@@ -88,14 +88,71 @@ PATTERNS = [
                 "rotation about it; add a control point away from that line, or use the "
                 "inner-points datum with scale bars")),
 ]
+#: the problems of bad input (InputError.problem; its file, line and field are
+#: added around them)
+INPUT_PATTERNS = [
+    (r"value missing", lambda: translate("EngineMessages", "value missing")),
+    (r"'(?P<v>.*)' is not a number", lambda: translate("EngineMessages", "'{v}' is not a number")),
+    (r"'(?P<v>.*)' is not a finite number",
+     lambda: translate("EngineMessages", "'{v}' is not a finite number")),
+    (r"must be positive, got (?P<v>.*)",
+     lambda: translate("EngineMessages", "must be positive, got {v}")),
+    (r"file not found", lambda: translate("EngineMessages", "file not found")),
+    (r"photo not found", lambda: translate("EngineMessages", "photo not found")),
+    (r"not UTF-8 text \((?P<why>.*)\)",
+     lambda: translate("EngineMessages", "not UTF-8 text ({why})")),
+    (r"the file is empty \(no header row\)",
+     lambda: translate("EngineMessages", "the file is empty (no header row)")),
+    (r"missing column\(s\) (?P<cols>.*) in the header \(found: (?P<found>.*)\); the columns "
+     r"must be separated by commas",
+     lambda: translate("EngineMessages",
+                       "missing column(s) {cols} in the header (found: {found}); the columns "
+                       "must be separated by commas")),
+    (r"missing column\(s\) (?P<cols>.*) in the header \(found: (?P<found>.*)\)",
+     lambda: translate("EngineMessages",
+                       "missing column(s) {cols} in the header (found: {found})")),
+    (r"(?P<what>camera|image|target|control target) '(?P<n>[^']+)' listed twice "
+     r"\(first on line (?P<l>\d+)\)",
+     lambda: translate("EngineMessages", "'{n}' listed twice (first on line {l})")),
+    (r"the photo is (?P<w>\d+)×(?P<h>\d+) px: too small to hold a target \(at least "
+     r"(?P<k>\d+) px a side\)",
+     lambda: translate("EngineMessages",
+                       "the photo is {w}×{h} px: too small to hold a target (at least {k} px a "
+                       "side)")),
+    (r"truncated or corrupt JPEG \(the data end before the end-of-image marker\)",
+     lambda: translate("EngineMessages",
+                       "truncated or corrupt JPEG (the data end before the end-of-image "
+                       "marker)")),
+    (r"cannot read the photo \(not a JPEG/TIFF/PNG image, or corrupt\)",
+     lambda: translate("EngineMessages",
+                       "cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)")),
+]
 _COMPILED = [(re.compile(p + r"\Z"), t) for p, t in PATTERNS]
+_INPUT = [(re.compile(p + r"\Z"), t) for p, t in INPUT_PATTERNS]
 
 
-def localize(message):
-    """``message`` translated when a pattern knows it, else unchanged."""
-    text = str(message)
-    for pattern, template in _COMPILED:
+def _known(text, compiled):
+    for pattern, template in compiled:
         m = pattern.match(text)
         if m:
             return template().format(**m.groupdict())
-    return text
+    return None
+
+
+def localize(message):
+    """``message`` (text or exception) translated when a pattern knows it,
+    else unchanged.  A bad-input error keeps its file and line; its field
+    and problem are translated."""
+    problem = getattr(message, "problem", None)
+    if problem is not None:                      # an InputError: path, line, field, problem
+        where = ""
+        if message.path is not None:
+            where = str(message.path)
+            if message.line is not None:
+                where += ":%d" % message.line
+            where += ": "
+        if message.field is not None:
+            where += translate("EngineMessages", "field '{0}': ").format(message.field)
+        return where + (_known(problem, _INPUT) or _known(problem, _COMPILED) or problem)
+    text = str(message)
+    return _known(text, _COMPILED) or _known(text, _INPUT) or text

@@ -125,7 +125,8 @@ def error_message(exc, trace="", what=""):
     if isinstance(exc, (InputError, AdjustmentError)):
         QgsMessageLog.logMessage("%s: %s" % (what, text) if what else text, LOG_TAG,
                                  Qgis.MessageLevel.Warning)
-        return text
+        from .engine_messages import localize
+        return " ".join(localize(exc).split())       # in the user's language
     line = QCoreApplication.translate(
         "JobTask", "Unexpected error ({0}): {1} — details in the RockPhoto log").format(
         type(exc).__name__, text)

@@ -23,6 +23,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
 from rockphoto_plugin.processing.report_lines import push_summary
+from rockphoto_plugin.gui.engine_messages import localize
 
 #: datum choices, in the order of the DATUM enum; "auto" (None for the engine)
 #: is the control datum when a control file is given, else inner-points
@@ -169,7 +170,7 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
                 scalebars=scalebars, control=control, datum=datum, calib=calib,
                 sigma_px=sigma_px, feedback=ProcessingFeedbackAdapter(feedback))
         except (InputError, AdjustmentError) as exc:
-            raise QgsProcessingException(str(exc))
+            raise QgsProcessingException(localize(exc))
         summary = summary or {}
 
         push_summary(feedback, summary)

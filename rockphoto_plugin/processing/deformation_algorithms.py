@@ -40,6 +40,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication, QVariant
 
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
+from rockphoto_plugin.gui.engine_messages import localize
 
 GROUP_ID = "deformation"
 TESTS = ["F", "chi2"]
@@ -85,7 +86,6 @@ def run_job(job, request, feedback):
     job's messages in the log."""
     from rockphoto_plugin.core.errors import AdjustmentError, InputError
 
-    from rockphoto_plugin.gui.engine_messages import localize
     try:
         result = job(request, ProcessingFeedbackAdapter(feedback))
     except (InputError, AdjustmentError) as exc:
@@ -261,7 +261,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
             progress.progress(0.85, self.tr("Writing results"))
             analysis.write_outputs(out_dir, res)
         except (InputError, AdjustmentError) as exc:
-            raise QgsProcessingException(str(exc))
+            raise QgsProcessingException(localize(exc))
 
         alerts = res["alerts"]
         overall = alerts["overall"]

@@ -24,6 +24,7 @@ from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.processing.detect_algorithm import (CHANNELS, POLARITIES, channel_labels,
                                                           polarity_labels)
 from rockphoto_plugin.processing.report_lines import push_summary
+from rockphoto_plugin.gui.engine_messages import localize
 
 
 class PipelineAlgorithm(QgsProcessingAlgorithm):
@@ -138,7 +139,7 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
                              eccentricity=self.parameterAsBoolean(parameters, self.ECCENTRICITY,
                                                                   context))
         except (InputError, AdjustmentError) as exc:
-            raise QgsProcessingException(str(exc))
+            raise QgsProcessingException(localize(exc))
         push_summary(feedback, s)
         feedback.setProgress(100)
         return {self.OUTPUT: out, self.SIGMA0_PX: s["sigma0_px"], self.SIGMA_XYZ: s["sigma_XYZ"],

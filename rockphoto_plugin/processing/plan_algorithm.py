@@ -14,6 +14,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
+from rockphoto_plugin.gui.engine_messages import localize
 
 
 class PlanAlgorithm(QgsProcessingAlgorithm):
@@ -65,7 +66,7 @@ class PlanAlgorithm(QgsProcessingAlgorithm):
         try:
             summary = run_plan(design, out_dir, feedback=ProcessingFeedbackAdapter(feedback))
         except (InputError, AdjustmentError) as exc:
-            raise QgsProcessingException(str(exc))
+            raise QgsProcessingException(localize(exc))
         for key, value in sorted((summary or {}).items()):
             if isinstance(value, (int, float, str, bool)):
                 feedback.pushInfo("{} = {}".format(key, value))

@@ -133,3 +133,31 @@ def test_messages_come_out_in_japanese(qgis_app, messages):
                 assert text == m
     finally:
         QCoreApplication.removeTranslator(tr)
+
+
+def test_bad_input_keeps_its_place_and_is_translated(qgis_app, tmp_path):
+    """An InputError keeps its file and line; its field and problem come out
+    in Japanese (issue 9: error messages translated)."""
+    from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+
+    from rockphoto_plugin.core.errors import InputError
+    from rockphoto_plugin.core.project_files import read_cameras
+    from rockphoto_plugin.gui.engine_messages import localize
+    from rockphoto_plugin.translation import translation_file
+
+    bad = tmp_path / "cameras.csv"
+    bad.write_text("camera,width_px,height_px,pixel_size_mm,c_mm\nC,6000,4000,abc,18\n")
+    with pytest.raises(InputError) as e:
+        read_cameras(str(bad))
+    assert localize(e.value) == str(e.value)          # no translator: the engine's words
+    tr = QTranslator()
+    assert tr.load(translation_file("ja_JP"))
+    QCoreApplication.installTranslator(tr)
+    try:
+        text = localize(e.value)
+        assert text.startswith("%s:2: " % bad)
+        assert "項目 'pixel_size_mm'" in text and "'abc' は数値ではありません" in text, text
+        assert localize("something the patterns do not know") == \
+            "something the patterns do not know"
+    finally:
+        QCoreApplication.removeTranslator(tr)
