@@ -12,8 +12,9 @@ from typing import List, Optional
 import numpy as np
 
 from rockphoto_plugin.core.adjustment import adjust
-from rockphoto_plugin.core.camera_model import DEFAULT_CALIB, parse_calib
-from rockphoto_plugin.core.errors import AdjustmentError, InputError
+from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
+from rockphoto_plugin.core.errors import AdjustmentError
+from rockphoto_plugin.core.jobs import check_options
 
 from .site_store import open_site
 
@@ -61,12 +62,7 @@ def adjust_epoch(request, feedback=None):
     transaction, after the adjustment: a failed or cancelled run leaves the
     site as it was)."""
     feedback = feedback or NoFeedback()
-    try:
-        parse_calib(request.calib)
-    except ValueError as exc:
-        raise InputError(str(exc), field="calib") from None
-    if not request.sigma_px > 0:
-        raise InputError("must be positive", field="sigma_px")
+    check_options(request.calib, request.sigma_px)
     with open_site(request.site) as site:
         net = site.network(request.epoch, request.sigma_px)
         _check_cancel(feedback)

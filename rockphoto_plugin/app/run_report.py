@@ -65,6 +65,16 @@ def format_length(metres, digits=3):
     return "%s mm" % format_number(mm, digits)
 
 
+def sigma_columns(values):
+    """σ values (m) printed side by side in one unit: three significant digits
+    (trailing zeros kept), in mm, or in µm when the largest is below 0.1 mm
+    (a panel's 0.004 mm is not '0.00'); "–" for a missing one.  Returns
+    (texts, unit)."""
+    finite = [v for v in values if _finite(v) is not None]
+    unit, f = ("mm", 1e3) if not finite or max(finite) >= 1e-4 else ("µm", 1e6)
+    return ["%#.3g" % (v * f) if _finite(v) is not None else "–" for v in values], unit
+
+
 def format_px(x, decimals=3):
     """Pixels with fixed decimals (a column of them lines up); "—" for none."""
     x = _finite(x)

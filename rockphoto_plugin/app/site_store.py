@@ -767,6 +767,20 @@ def create_site(path, name, crs=""):
     return GeoPackageSiteStore.create(path, name, crs)
 
 
+def add_new_scalebars(store, bars):
+    """Add the :class:`Bar` s the site does not hold yet (same ends and
+    length), in one transaction; returns how many were added."""
+    existing = {(b.start, b.end, b.length_m) for b in store.scalebars()}
+    n = 0
+    with store.transaction():
+        for b in bars:
+            if (b.start, b.end, b.length_m) not in existing:
+                store.add_scalebar(b)
+                existing.add((b.start, b.end, b.length_m))
+                n += 1
+    return n
+
+
 def import_project_files(store, epoch, cameras, images, observations, scalebars=None,
                          control=None, source="imported"):
     """Read the command line's CSV files (checked as ``adjust`` checks them)
@@ -802,11 +816,8 @@ def import_project_files(store, epoch, cameras, images, observations, scalebars=
                                               _finite(sg[k]), source,
                                               kinds.get((names[oi[k]], targets[ot[k]]), "")))
         if scalebars:
-            existing = {(b.start, b.end, b.length_m) for b in store.scalebars()}
-            for b in read_scalebars(scalebars, targets):
-                key = (targets[b.start], targets[b.end], b.length_m)
-                if key not in existing:
-                    store.add_scalebar(Bar(*key, b.sigma_m))
+            add_new_scalebars(store, [Bar(targets[b.start], targets[b.end], b.length_m,
+                                          b.sigma_m) for b in read_scalebars(scalebars, targets)])
         if control:
             idx, xyz, sig = read_control(control, targets)
             for t, x, s in zip(idx, xyz, sig):

@@ -20,7 +20,8 @@ from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import min_photo_side, propose_camera, read_photo
 
 from .jobs import Cancelled, NoFeedback, _check_cancel
-from .site_store import Bar, ControlPoint, Observation, Photo, SiteError, open_site
+from .site_store import (Bar, ControlPoint, Observation, Photo, SiteError, add_new_scalebars,
+                         open_site)
 
 #: relative difference of focal lengths below which two photos share a camera
 FOCAL_TOLERANCE = 0.005
@@ -324,33 +325,21 @@ def import_control(store, path):
     return len(idx)
 
 
-def _add_bars(store, bars):
-    existing = {(b.start, b.end, b.length_m) for b in store.scalebars()}
-    n = 0
-    with store.transaction():
-        for b in bars:
-            if (b.start, b.end, b.length_m) not in existing:
-                store.add_scalebar(b)
-                existing.add((b.start, b.end, b.length_m))
-                n += 1
-    return n
-
-
 def import_scalebars(store, path):
     """Scale bars of a CSV (from,to,length_m,sigma_m) into the site (a bar
     already there is not added twice); returns the number added."""
     from rockphoto_plugin.core.project_files import read_scalebars
     targets = _names_in(path, ["from", "to"])
-    return _add_bars(store, [Bar(targets[b.start], targets[b.end], b.length_m, b.sigma_m)
-                             for b in read_scalebars(path, targets)])
+    return add_new_scalebars(store, [Bar(targets[b.start], targets[b.end], b.length_m,
+                                         b.sigma_m) for b in read_scalebars(path, targets)])
 
 
 def import_bar_library(store, path):
     """A scale-bar library (bar,from_id,to_id,length_m,sigma_m: bars between
     two coded targets) into the site; returns the number added."""
     from rockphoto_plugin.core.targets.scalebars import read_bar_library
-    return _add_bars(store, [Bar(b["from_id"], b["to_id"], b["length_m"], b["sigma_m"],
-                                 b["bar"]) for b in read_bar_library(path)])
+    return add_new_scalebars(store, [Bar(b["from_id"], b["to_id"], b["length_m"], b["sigma_m"],
+                                         b["bar"]) for b in read_bar_library(path)])
 
 
 def replace_control(store, points):

@@ -1,6 +1,7 @@
 """``adjust``: self-calibrating bundle adjustment of one survey."""
 import sys
 
+from rockphoto_plugin.app.run_report import sigma_columns
 from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
@@ -46,12 +47,6 @@ def run(args):
     return 0
 
 
-def precision_unit(metres):
-    """The unit (and factor from metres) in which to print a sigma of this
-    size: mm down to 0.1 mm, then µm (a panel's 0.004 mm is not '0.00')."""
-    return ("mm", 1e3) if not metres < 1e-4 else ("µm", 1e6)
-
-
 def print_summary(s, stream=None):
     out = stream or sys.stdout
     scale = "" if s["scale_defined"] else "  (scale arbitrary: no scale bar or control)"
@@ -61,10 +56,9 @@ def print_summary(s, stream=None):
     print("sigma0 %.4f (%.4f px), RMS %.4f px, %d iterations%s"
           % (s["sigma0"], s["sigma0_px"], s["rms_px"], s["iterations"],
              "" if s["converged"] else " (NOT converged)"), file=out)
-    sig = [s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")]
-    unit, f = precision_unit(max(sig))
-    print("internal precision  sX %s  sY %s  sZ %s  sXYZ %s %s%s"
-          % (*("%#.3g" % (v * f) for v in sig), unit, scale), file=out)
+    texts, unit = sigma_columns([s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")])
+    print("internal precision  sX %s  sY %s  sZ %s  sXYZ %s %s%s" % (*texts, unit, scale),
+          file=out)
     for r in s["rejected"]:
         print("rejected: photo %s target %s (w = %.1f)" % (r["image"], r["target"], r["w"]),
               file=out)

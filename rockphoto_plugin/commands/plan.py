@@ -1,7 +1,7 @@
 """``plan``: network pre-analysis of a survey design (seed 4.1.2, 4.1.4)."""
 import sys
 
-from rockphoto_plugin.commands.adjust import precision_unit
+from rockphoto_plugin.app.run_report import sigma_columns
 from rockphoto_plugin.core.errors import AdjustmentError
 
 
@@ -23,10 +23,9 @@ def run(args):
         return 3
     print("%d photos, %d of %d targets seen in two photos or more, %.1f rays per target"
           % (s["photos"], s["targets_seen"], s["targets"], s["rays_per_target_mean"]))
-    sig = [s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")]
-    unit, f = precision_unit(max(sig))
+    texts, unit = sigma_columns([s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")])
     print("predicted precision  sX %s  sY %s  sZ %s  sXYZ %s %s (image sigma %.3g px)"
-          % (*("%#.3g" % (v * f) for v in sig), unit, s["sigma_px"]))
+          % (*texts, unit, s["sigma_px"]))
     if s["targets_not_seen_twice"]:
         print("warning: not seen in two photos: %s" % ", ".join(s["targets_not_seen_twice"]))
     if s["targets_undetermined"]:

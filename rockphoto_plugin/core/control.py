@@ -169,7 +169,6 @@ def check_against_network(names, free_xyz, free_cov, ctrl_xyz, ctrl_sigma, netwo
             break
         found = []
         if len(idx) >= 4:
-            lateral, extent = 0.0, 1.0
             for k, i in enumerate(idx):
                 rest = np.delete(idx, k)
                 lateral, extent = _line_spread(dst[rest])
@@ -206,27 +205,26 @@ def check_against_network(names, free_xyz, free_cov, ctrl_xyz, ctrl_sigma, netwo
                         "check the control or give it realistic sigmas"
                         % (np.sqrt(variance_factor), worst))
         break
-    check = ControlCheck(names, np.zeros((len(names), 3)), np.zeros(len(names)), limit, tr[0],
-                         rejected, warnings, tr)
     # every control point, the rejected ones included, against the final fit
     s, r, cs, cd = tr
-    check.residual_m = dst - (s * (src - cs) @ r.T + cd)
+    residual = dst - (s * (src - cs) @ r.T + cd)
     cfull = cov_dst + s * s * np.einsum("ij,njk,lk->nil", r, cov_src, r)
-    check.test = np.array([float(d @ np.linalg.inv(ci) @ d)
-                           for d, ci in zip(check.residual_m, cfull)])
-    check.test[keep] = t
-    _datum_strength(check, cov_x, network_xyz, network_sigma, dst[keep], names, keep)
+    test = np.array([float(d @ np.linalg.inv(ci) @ d) for d, ci in zip(residual, cfull)])
+    test[keep] = t
+    check = ControlCheck(names, residual, test, limit, s, rejected, warnings, tr)
+    _datum_strength(check, cov_x, network_xyz, network_sigma, src[keep], dst[keep])
     return check
 
 
-def _datum_strength(check, cov_x, network_xyz, network_sigma, ctrl_kept, names, keep):
+def _datum_strength(check, cov_x, network_xyz, network_sigma, src_kept, ctrl_kept):
     """Warn when the control's own uncertainty (the similarity's σ) moves
     some target far more than the network's internal σ."""
     s, r, cs, cd = check.transform
     moved = s * (np.asarray(network_xyz, float) - cs) @ r.T + cd
+    # the similarity's parameters are motions about the centroid of the kept
+    # control points moved by it (see _fit)
     a, _ = null_space_blocks(moved, np.zeros((0, 6)), True,
-                             ctrl_kept.mean(axis=0) if len(ctrl_kept) else None)
-    # the similarity's parameters were estimated about the kept control's centroid
+                             (s * (src_kept - cs) @ r.T + cd).mean(axis=0))
     sig = np.sqrt(np.einsum("nkd,de,nke->n", a, cov_x, a))
     check.datum_sigma_max_m = float(sig.max()) if len(sig) else float("nan")
     internal = s * np.median(network_sigma) if len(network_sigma) else 0.0

@@ -122,8 +122,8 @@ DATUM_MIN_RAYS = 3
 DATUM_MAX_SIGMA_RATIO = 4.0
 
 
-def select_datum_points(intersection_cov, rays, undetermined=None,
-                        min_rays=DATUM_MIN_RAYS, max_ratio=DATUM_MAX_SIGMA_RATIO):
+def select_datum_points(intersection_cov, rays, min_rays=DATUM_MIN_RAYS,
+                        max_ratio=DATUM_MAX_SIGMA_RATIO):
     """The points that define an inner-constraint datum (G3, G1G3): seen in
     at least ``min_rays`` photos and intersected (photos held, so the measure
     does not depend on the datum) with √trace σ no worse than ``max_ratio``
@@ -132,15 +132,14 @@ def select_datum_points(intersection_cov, rays, undetermined=None,
     minimise the trace over their points (seed 3.4.6–3.4.9), and one weak
     point in that sum would pull the whole datum towards itself.
 
-    ``intersection_cov``: (n, 3, 3) or NaN where a point is not intersected;
+    ``intersection_cov``: (n, 3, 3), NaN where a point is not intersected
+    (parallel rays included);
     ``rays``: (n,) number of active observations.  Returns (mask, rule) where
     rule is a short description for reports; when fewer than three points
     qualify every intersected point with two or more rays is used."""
     rays = np.asarray(rays)
     tr = np.einsum("nii->n", intersection_cov)
     ok = np.isfinite(tr) & (tr > 0) & (rays >= 2)
-    if undetermined is not None:
-        ok &= ~np.asarray(undetermined, bool)
     cand = ok & (rays >= min_rays)
     if cand.sum() >= 3:
         s = np.sqrt(tr[cand])

@@ -18,7 +18,7 @@ import scipy.linalg as sla
 
 from . import datum as datum_mod
 from .camera_model import INTERIOR_PARAMS
-from .normal_equations import _chunk_bounds as _chunks, _sum_by
+from .normal_equations import _chunk_bounds as _chunks, _sum_by, invert_blocks
 
 
 @dataclass
@@ -180,7 +180,6 @@ def intersection_covariance(bundle, st):
     with the photos and the camera held (N_pp⁻¹ of the point alone): a
     measure of how well a point is determined that does not depend on the
     datum.  NaN for points with fewer than two rays or parallel rays."""
-    from .normal_equations import invert_blocks
     f, jp, je, ji, _ = bundle.misclosures(st)
     w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
     pt = bundle.net.obs_target[bundle.active]

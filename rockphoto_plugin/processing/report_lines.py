@@ -2,15 +2,8 @@
 translated lines (not raw dicts and lists)."""
 from qgis.PyQt.QtCore import QCoreApplication
 
+from rockphoto_plugin.app.run_report import sigma_columns
 from rockphoto_plugin.gui.engine_messages import localize
-
-
-def _sigma_text(values):
-    """σ values (m) with three significant digits, in µm below 0.1 mm."""
-    finite = [v for v in values if v == v]
-    big = max(finite) if finite else 0.0
-    unit, f = ("mm", 1e3) if big >= 1e-4 else ("µm", 1e6)
-    return ["%#.3g" % (v * f) if v == v else "–" for v in values], unit
 
 
 def summary_lines(s):
@@ -25,7 +18,7 @@ def summary_lines(s):
     if not s.get("converged", True):
         line += " " + translate("RockPhotoReport", "(not converged)")
     info.append(line)
-    values, unit = _sigma_text([s.get(k, nan)
+    values, unit = sigma_columns([s.get(k, nan)
                                 for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")])
     line = translate("RockPhotoReport",
                      "Internal precision σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}").format(
