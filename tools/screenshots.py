@@ -88,14 +88,14 @@ def rendered_site(folder):
     with open(s["truth"], newline="", encoding="utf-8") as fh, \
             open(obs, "w", newline="", encoding="utf-8") as out:
         w = csv.writer(out)
-        w.writerow(["image", "target", "col_px", "row_px"])
+        w.writerow(["image", "target", "col_px", "row_px", "kind"])
         for k, r in enumerate(csv.DictReader(fh)):
             dc, dr = rng.normal(0, 0.05, 2)
             if r["image"] == "IMG_03" and k % 7 == 3 and not rendered_site.blunder:
                 dc, dr = 2.5, -1.5                # one blunder, to be rejected
                 rendered_site.blunder = r["target"]
             w.writerow([r["image"], r["target"], "%.4f" % (float(r["col_px"]) + dc),
-                        "%.4f" % (float(r["row_px"]) + dr)])
+                        "%.4f" % (float(r["row_px"]) + dr), r["kind"]])
     bars = os.path.join(render, "scalebars.csv")
     a, b, length = s["bar"]
     with open(bars, "w", encoding="utf-8") as fh:
@@ -214,6 +214,20 @@ def shoot_photo(path, epoch, run_id, out):
     view.close()
 
 
+def shoot_dock(path, out, suffix=""):
+    """The site dock on a site, its latest epoch selected, at a dock's width."""
+    from rockphoto_plugin.gui.dock import RockPhotoDock
+    dock = RockPhotoDock(None)
+    dock.resize(420, 860)
+    dock.show()
+    dock.open_site(path)
+    dock.epoch_list.setCurrentRow(dock.epoch_list.count() - 1)
+    _settle(dock, 500)
+    _save(dock, os.path.join(out, "dock%s.png" % suffix))
+    dock.close_site()
+    dock.close()
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "screenshots"))
@@ -232,11 +246,16 @@ def main(argv=None):
     layers = shoot_map(path, run_id, out)
     tr = japanese()
     if tr is not None:
-        shoot_results(path, run_id, out, "_ja", ("residuals", "photos", "camera"))
+        shoot_results(path, run_id, out, "_ja", ("residuals", "photos", "camera", "warnings"))
         app.removeTranslator(tr)
     if not args.no_render:
         rpath, rrun, repoch = rendered_site(out)
         shoot_photo(rpath, repoch, rrun, out)
+        shoot_dock(rpath, out)
+        tr = japanese()
+        if tr is not None:
+            shoot_dock(rpath, out, "_ja")
+            app.removeTranslator(tr)
     del layers
     app.exitQgis()
     return 0
