@@ -3,8 +3,9 @@
     QT_QPA_PLATFORM=offscreen .venv/bin/python bench/bench_photo_view.py [--no-overviews]
 
 Writes a rendered photo of a target panel (with rock-like texture) and a site
-in a temporary folder, opens the view twice (cold: overviews are built;
-warm: they come from the cache), and times redraws at the whole photo, 1:4,
+in a temporary folder, opens the view twice (cold: the photo is shown as it
+is at once while its overviews are built in a background task, then swapped
+in; warm: they come from the cache), and times redraws at the whole photo, 1:4,
 1:1 and panning at 1:1.  Times are wall-clock seconds of
 ``refresh()`` + ``waitWhileRendering()`` in an 1100 × 800 view.
 """
@@ -57,16 +58,17 @@ def main():
     from qgis.core import QgsApplication, QgsPointXY
     app = QgsApplication([], False)
     app.initQgis()
-    import rockphoto_plugin.gui.photo_raster as PR
     from rockphoto_plugin.gui.photo_view import PhotoView
-    if "--no-overviews" in sys.argv:
-        PR.LARGE_PHOTO_PIXELS = 10 ** 12
+    no_overviews = "--no-overviews" in sys.argv
     with tempfile.TemporaryDirectory() as folder:
         site, n, size = make_site(folder)
         print("photo 6000 x 4000 JPEG, %.1f MB, %d targets" % (size / 1e6, n))
-        for label in ("cold (overviews built)", "warm (overviews cached)"):
+        for label in ("cold (overviews in the background)", "warm (overviews cached)"):
             t0 = time.perf_counter()
             view = PhotoView(site, "e", cache_dir=os.path.join(folder, "cache"))
+            if no_overviews:
+                view.overview_min_pixels = 10 ** 12
+                view.show_photo("photo")
             view.resize(1100, 800)
             view.show()
             app.processEvents()
@@ -74,6 +76,15 @@ def main():
             view.canvas.waitWhileRendering()
             print("open, %s: %.3f s (raster layer %.3f s)" % (label, time.perf_counter() - t0,
                                                                 view.open_seconds))
+            if view._overview_tasks:
+                swapped = []
+                view.overviewsSwapped.connect(swapped.append)
+                while not swapped:
+                    app.processEvents()
+                    time.sleep(0.01)
+                view.canvas.waitWhileRendering()
+                print("  overviews ready (background): %.3f s after opening"
+                      % (time.perf_counter() - t0))
             c = view.canvas
             print("  redraw whole photo: %.3f s" % timed(c))
             print("  zoom to 1:4:        %.3f s" % timed(c, lambda: c.zoomScale(

@@ -12,7 +12,7 @@ from qgis.core import Qgis, QgsApplication
 from qgis.gui import QgsDockWidget
 from qgis.PyQt import sip
 from qgis.PyQt.QtCore import QDateTime, QSize, Qt, pyqtSignal
-from qgis.PyQt.QtGui import QIcon, QImageReader, QPixmap
+from qgis.PyQt.QtGui import QIcon, QPixmap
 from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QDialog,
                                  QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
                                  QHeaderView, QInputDialog, QLabel, QLineEdit, QListWidget,
@@ -40,6 +40,7 @@ from .engine_messages import localize
 from rockphoto_plugin.paths import resource
 
 from .settings import SettingsDialog, load_settings, save_settings
+from .thumbnails import ThumbnailRequest, thumbnail_job
 
 THUMB = QSize(56, 42)
 #: columns of the photos table
@@ -242,7 +243,8 @@ class RockPhotoDock(QgsDockWidget):
         self.task = None                 # the running job's task
         self._job_name = ""
         self._filling = False
-        self._thumbs = {}
+        self._thumbs = {}                # photo path -> QPixmap (None: unreadable)
+        self._thumb_task = None          # the background thumbnail task while it runs
         self.photo_views = []
         self._build()
         self._set_site_label()
@@ -499,6 +501,7 @@ class RockPhotoDock(QgsDockWidget):
             self.store.close()
             self.store = None
         self._thumbs.clear()
+        self._cancel_thumbnails()
 
     @property
     def site_path(self):
@@ -598,16 +601,52 @@ class RockPhotoDock(QgsDockWidget):
         return [c.name for c in self.store.cameras()] if self.store is not None else []
 
     def _thumbnail(self, path):
-        if path in self._thumbs:
-            return self._thumbs[path]
-        reader = QImageReader(path)
-        size = reader.size()
-        if size.isValid():
-            reader.setScaledSize(size.scaled(THUMB, Qt.KeepAspectRatio))
-        image = reader.read()
-        pix = QPixmap.fromImage(image) if not image.isNull() else None
-        self._thumbs[path] = pix
-        return pix
+        """The cached thumbnail; None (and queued for the background) when
+        not read yet."""
+        return self._thumbs.get(path)
+
+    def _start_thumbnails(self, paths):
+        """Read the thumbnails not cached yet in one background task."""
+        paths = [p for p in dict.fromkeys(paths) if p not in self._thumbs]
+        if not paths or self._thumb_task is not None:
+            return
+        self._thumb_task = tasks.run_job(
+            thumbnail_job, ThumbnailRequest(paths, THUMB), on_done=self._thumbnails_ready,
+            on_error=lambda message: self._thumbnails_ended(),
+            on_cancelled=self._thumbnails_ended,
+            description=self.tr("Photo thumbnails"))
+
+    def _thumbnails_ended(self):
+        self._thumb_task = None
+
+    def _cancel_thumbnails(self):
+        task = self._thumb_task
+        self._thumb_task = None
+        if task is not None and task.outcome is None:
+            try:
+                task.cancel()
+            except RuntimeError:          # the task manager deleted it already
+                pass
+
+    def _thumbnails_ready(self, images):
+        self._thumb_task = None
+        if self.store is None:
+            return
+        for path, image in images.items():
+            self._thumbs[path] = QPixmap.fromImage(image) if not image.isNull() else None
+        t = self.photo_table
+        for r in range(t.rowCount()):
+            item = t.item(r, COL_THUMB)
+            pix = self._thumbs.get(item.toolTip()) if item is not None else None
+            if pix is not None:
+                item.setData(Qt.DecorationRole, pix)
+        # photos added while the task ran
+        self._start_thumbnails(self._photo_paths_shown())
+
+    def _photo_paths_shown(self):
+        t = self.photo_table
+        return [t.item(r, COL_THUMB).toolTip() for r in range(t.rowCount())
+                if t.item(r, COL_THUMB) is not None and t.item(r, COL_THUMB).data(Qt.UserRole)]
 
     def fill_photos(self):
         epoch = self.current_epoch()
@@ -616,6 +655,7 @@ class RockPhotoDock(QgsDockWidget):
         if self.store is not None and epoch is not None:
             cams = {c.name: c for c in self.store.cameras()}
             counts = self.store.observation_counts(epoch)
+            missing = []
             for p in self.store.photos(epoch):
                 r = self.photo_table.rowCount()
                 self.photo_table.insertRow(r)
@@ -626,6 +666,9 @@ class RockPhotoDock(QgsDockWidget):
                 if pix is not None:
                     thumb.setData(Qt.DecorationRole, pix)
                 thumb.setToolTip(path)
+                thumb.setData(Qt.UserRole, exists)
+                if exists and path not in self._thumbs:
+                    missing.append(path)
                 cam = cams.get(p.camera)
                 w = p.exif.get("width_px", cam.width_px if cam else None)
                 h = p.exif.get("height_px", cam.height_px if cam else None)
@@ -652,6 +695,7 @@ class RockPhotoDock(QgsDockWidget):
                     cells[k].setTextAlignment(Qt.AlignRight | Qt.AlignVCenter)
                 if not exists:
                     cells[COL_STATUS].setForeground(Qt.red)
+            self._start_thumbnails(missing)
         self._filling = False
 
     def photo_names(self):
@@ -978,4 +1022,5 @@ class RockPhotoDock(QgsDockWidget):
 
     def closeEvent(self, event):  # noqa: N802 - Qt API
         self.cancel_job()
+        self._cancel_thumbnails()
         super().closeEvent(event)

@@ -36,7 +36,8 @@ from rockphoto_plugin.core.photos import read_photo
 
 from .photo_layers import STATUS_COLOURS, fill_marks, fill_residuals, marks_layer, \
     residuals_layer
-from .photo_raster import display_source
+from .photo_raster import LARGE_PHOTO_PIXELS, OverviewRequest, cached_source, overview_job
+from .tasks import run_job
 
 PICK_SCREEN_PX = 12          # how near (screen pixels) a click must be to pick a target
 SNAP_SEARCH_PX = 6.0         # a dragged target snaps to a target centre this near (pixels)
@@ -145,6 +146,7 @@ class PhotoView(QWidget):
     """One photo of a site epoch with its targets, residuals and edit tools."""
     photoChanged = pyqtSignal(str)
     observationsEdited = pyqtSignal()
+    overviewsSwapped = pyqtSignal(str)     # a large photo now shows through its overviews
 
     MODES = ("pan", "add", "move", "delete", "rename", "scalebar")
 
@@ -162,6 +164,8 @@ class PhotoView(QWidget):
         self.path = ""
         self.photo_extent = QgsRectangle()
         self.open_seconds = None             # time to open the last photo's raster
+        self._overview_tasks = {}            # photo path -> its overview task while it runs
+        self.overview_min_pixels = LARGE_PHOTO_PIXELS   # photos this large get overviews
         self._gray, self._gray_error = None, None
         self._drag = None
         self._bar_start = None
@@ -380,7 +384,13 @@ class PhotoView(QWidget):
         if not os.path.isfile(path):
             return None, self.tr("Photo file not found: {}").format(path)
         t0 = time.perf_counter()
-        layer = QgsRasterLayer(display_source(path, self.cache_dir), self.photo, "gdal")
+        source = cached_source(path, self.cache_dir, self.overview_min_pixels)
+        if source is None:
+            # first look at a large photo: shown as it is now, its overviews are
+            # built in the background and swapped in when ready
+            source = path
+            self._start_overviews(path)
+        layer = QgsRasterLayer(source, self.photo, "gdal")
         self.open_seconds = time.perf_counter() - t0
         if not layer.isValid() or layer.width() <= 0:
             return None, self.tr("Cannot read the photo (not a JPEG/TIFF/PNG image, or "
@@ -388,6 +398,38 @@ class PhotoView(QWidget):
         # nearest neighbour both ways: zoomed in a surveyor sees the true pixels, zoomed
         # out the overviews are averaged already (bilinear here doubled the redraw time)
         return layer, None
+
+    def _start_overviews(self, path):
+        if path in self._overview_tasks:
+            return
+        task = run_job(overview_job, OverviewRequest(path, self.cache_dir,
+                                                     self.overview_min_pixels),
+                       on_done=self._overviews_ready,
+                       on_error=lambda message: self._overview_tasks.pop(path, None),
+                       on_cancelled=lambda: self._overview_tasks.pop(path, None),
+                       description=self.tr("Overviews of {}").format(os.path.basename(path)))
+        self._overview_tasks[path] = task
+
+    def _overviews_ready(self, result):
+        """The background overviews of ``path`` are built: show the photo
+        through them if it is still the one on screen (same extent)."""
+        path, source = result
+        self._overview_tasks.pop(path, None)
+        if self.store is None or path != self.path or self.raster is None \
+                or source == path:
+            return
+        layer = QgsRasterLayer(source, self.photo, "gdal")
+        if not layer.isValid():
+            return
+        extent = self.canvas.extent()
+        old = self.raster
+        self.canvas.stopRendering()
+        self.raster = layer
+        self.canvas.setLayers([lay if lay is not old else layer
+                               for lay in self.canvas.layers()])
+        self.canvas.setExtent(extent)
+        self.canvas.refresh()
+        self.overviewsSwapped.emit(path)
 
     def next_photo(self, step=1):
         names = self.photo_names()

@@ -177,7 +177,12 @@ def test_site_workflow_through_the_dock(dock, qtbot, monkeypatch, tmp_path, phot
     assert dock.photo_names() == ["p0", "p1", "p2", "p3"]
     row = [dock.photo_table.item(0, k).text() for k in range(1, 7)]
     assert row == ["p0", "0", dock.tr("not measured"), "sim", "400×300", "–"]
-    assert dock.photo_table.item(0, 0).data(Qt.DecorationRole) is not None
+    # thumbnails are read in a background task, then shown
+    qtbot.waitUntil(lambda: dock._thumb_task is None and all(
+        dock.photo_table.item(r, 0).data(Qt.DecorationRole) is not None for r in range(4)),
+        timeout=20000)
+    pix = dock.photo_table.item(0, 0).data(Qt.DecorationRole)
+    assert (pix.width(), pix.height()) == (56, 42)          # 400×300 scaled into 56×42
 
     # detection in a task; the UI is not blocked meanwhile
     dock.detect_button.click()

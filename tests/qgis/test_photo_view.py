@@ -360,3 +360,42 @@ def test_a_large_photo_is_shown_through_cached_overviews(qgis_app, site, tmp_pat
         (0, -600, 800, 0)
     os.utime(photo, ns=(1, 1))                       # the photo changed: new overviews
     assert display_source(photo, cache, min_pixels=1000) != src
+
+
+def test_overviews_are_built_in_the_background_and_swapped_in(view, site, qtbot):
+    """A large photo opens at once as it is; its overviews come from a task
+    and replace it on screen, the zoom kept; the next opening uses the cache."""
+    view.overview_min_pixels = 1000                   # the 800×600 test photos count as large
+    names = view.photo_names()
+    with qtbot.waitSignal(view.overviewsSwapped, timeout=30000) as sig:
+        assert view.show_photo(names[1])
+        assert view.raster.source() == view.path      # shown at once, as it is
+        view.canvas.zoomByFactor(0.5)
+        extent = view.canvas.extent()
+    assert sig.args == [view.path]
+    assert view.raster.source().endswith(".vrt") and view.raster.dataProvider().hasPyramids()
+    assert view.raster in view.canvas.layers()
+    assert view.canvas.extent() == extent
+    assert not view._overview_tasks
+    with qtbot.waitSignal(view.overviewsSwapped, timeout=30000):
+        view.show_photo(names[0])
+    view.show_photo(names[1])                          # cached now: no task
+    assert view.raster.source().endswith(".vrt") and not view._overview_tasks
+
+
+def test_overview_cache_is_pruned_oldest_first(qgis_app, site, tmp_path):
+    from rockphoto_plugin.gui.photo_raster import build_overviews, prune_cache
+
+    cache = str(tmp_path / "ovr")
+    srcs = []
+    for k, name in enumerate(("a.png", "b.png")):
+        src = build_overviews(str(site[2] / name), cache, min_pixels=1000)
+        for f in (src, src + ".ovr"):
+            os.utime(f, (1000 + k, 1000 + k))            # a used before b
+        srcs.append(src)
+    size = sum(os.path.getsize(f) for s in srcs for f in (s, s + ".ovr"))
+    assert prune_cache(cache, limit_bytes=size) == 0
+    assert prune_cache(cache, limit_bytes=size - 1) == 1
+    assert not os.path.exists(srcs[0]) and not os.path.exists(srcs[0] + ".ovr")
+    assert os.path.isfile(srcs[1]) and os.path.isfile(srcs[1] + ".ovr")
+    assert prune_cache(cache, limit_bytes=0, keep=[srcs[1]]) == 0
