@@ -191,12 +191,22 @@ def test_delete_key_and_rename_dialog(view, site, qtbot):
     t = truths["a"]["T001"]
     view.set_tool("rename")
     _click(qtbot, view, t["col_area_px"], t["row_area_px"])
-    assert view.dialog is not None
-    view.dialog.edit.setText("A1")
-    view.dialog.accept()
+    dlg = view.dialog
+    assert dlg is not None and dlg.isVisible()
+    qtbot.waitExposed(dlg)
+    assert dlg.edit.text() == "T001"                 # the current id, ready to be typed over
+    dlg.edit.selectAll()
+    qtbot.keyClicks(dlg.edit, "A1")
+    qtbot.keyClick(dlg.edit, Qt.Key_Return)          # Enter accepts
+    assert view.dialog is None and not dlg.isVisible()
     obs = _obs(path, "a")
     assert "A1" in obs and "T001" not in obs and obs["A1"].source == "edited"
     assert view.selected == "A1"
+    _click(qtbot, view, t["col_area_px"], t["row_area_px"])      # again, then Escape
+    qtbot.waitExposed(view.dialog)
+    qtbot.keyClicks(view.dialog.edit, "ZZ")
+    qtbot.keyClick(view.dialog.edit, Qt.Key_Escape)
+    assert view.dialog is None and "A1" in _obs(path, "a") and "A1ZZ" not in _obs(path, "a")
     qtbot.keyClick(view.canvas, Qt.Key_Delete)
     assert "A1" not in _obs(path, "a")
     view.undo()
@@ -215,9 +225,13 @@ def test_two_clicks_in_scale_bar_mode_and_the_dialog_make_a_bar(view, site, qtbo
     _click(qtbot, view, b["col_area_px"], b["row_area_px"])
     dlg = view.dialog
     assert dlg is not None and (dlg.start, dlg.end) == ("T000", "T004")
-    dlg.length.setValue(0.4)
-    dlg.sigma.setValue(0.05)
-    dlg.accept()
+    qtbot.waitExposed(dlg)
+    for box, text in ((dlg.length, "0.4"), (dlg.sigma, "0.05")):
+        box.setFocus()
+        box.selectAll()
+        qtbot.keyClicks(box, text)
+    qtbot.keyClick(dlg.sigma, Qt.Key_Return)
+    assert view.dialog is None
     with open_site(path) as s:
         bars = s.scalebars()
     assert [(x.start, x.end) for x in bars] == [("T000", "T004")]
