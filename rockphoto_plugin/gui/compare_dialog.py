@@ -1,0 +1,224 @@
+"""The comparison dialog (issue 10): the reference epoch, the epochs compared
+with it, the stable points (found automatically or chosen), the tests'
+significance and family-wise rule, the management-level rules, and the
+georeferencing of the map layers (total-station file, CRS, similarity or
+rigid, arrow exaggeration).  It holds no logic: ``choices()`` gives what was
+entered as a :class:`CompareChoices`, which the dock turns into the app job's
+request."""
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+from qgis.core import QgsCoordinateReferenceSystem
+from qgis.gui import QgsFileWidget
+from qgis.PyQt.QtCore import Qt
+from qgis.PyQt.QtWidgets import (QButtonGroup, QComboBox, QDialog, QDialogButtonBox,
+                                 QDoubleSpinBox, QFormLayout, QGroupBox, QHBoxLayout, QLabel,
+                                 QListWidget, QListWidgetItem, QRadioButton, QVBoxLayout)
+
+from rockphoto_plugin.core.deformation.displacement import FAMILYWISE
+
+#: JGD2011 Japan Plane Rectangular CS I–XIX, offered first
+JGD2011_PLANE = ["EPSG:%d" % code for code in range(6669, 6688)]
+ROMAN = ("I II III IV V VI VII VIII IX X XI XII XIII XIV XV XVI XVII XVIII XIX").split()
+
+
+@dataclass
+class CompareChoices:
+    reference: str
+    epochs: List[str]                       # oldest first
+    stable: object = "auto"                 # "auto" or a list of target names
+    alpha: float = 0.05
+    familywise: str = "holm"
+    rules: Optional[str] = None             # a rules JSON file (None: the seed's tables)
+    crs: str = ""                           # "" : face frame only, no georeferencing
+    georef: Optional[str] = None            # total-station CSV of common targets
+    axis_order: str = "auto"                # how X,Y columns of the TS file are read
+    transform: str = "similarity"           # or "rigid"
+    exaggeration: float = 100.0
+    extra: dict = field(default_factory=dict)
+
+
+class CompareDialog(QDialog):
+    """``epochs``: (name, date) of the site's epochs with an adjustment run,
+    oldest first; ``targets``: the reference run's targets (for a chosen
+    stable set); ``crs``: the site's CRS (preselected)."""
+
+    def __init__(self, epochs, targets=(), crs="", parent=None):
+        super().__init__(parent)
+        self.setWindowTitle(self.tr("Compare epochs"))
+        self.setMinimumWidth(520)
+        self._epochs = list(epochs)
+        layout = QVBoxLayout(self)
+
+        what = QGroupBox(self.tr("Epochs"))
+        form = QFormLayout(what)
+        self.reference = QComboBox()
+        for name, date in self._epochs:
+            self.reference.addItem("%s  (%s)" % (name, date[:10]) if date else name, name)
+        self.reference.setToolTip(self.tr("The epoch every other one is compared with "
+                                          "(usually the first survey)"))
+        form.addRow(self.tr("Reference epoch:"), self.reference)
+        self.epoch_list = QListWidget()
+        self.epoch_list.setMaximumHeight(120)
+        form.addRow(self.tr("Compared epochs:"), self.epoch_list)
+        layout.addWidget(what)
+
+        stable = QGroupBox(self.tr("Stable points (datum of the comparison)"))
+        sl = QVBoxLayout(stable)
+        self.stable_auto = QRadioButton(self.tr("Found automatically (targets that did not "
+                                                "move significantly)"))
+        self.stable_chosen = QRadioButton(self.tr("Chosen:"))
+        group = QButtonGroup(self)
+        group.addButton(self.stable_auto)
+        group.addButton(self.stable_chosen)
+        self.stable_auto.setChecked(True)
+        self.target_list = QListWidget()
+        self.target_list.setMaximumHeight(110)
+        for t in targets:
+            item = QListWidgetItem(t)
+            item.setFlags(item.flags() | Qt.ItemIsUserCheckable)
+            item.setCheckState(Qt.Unchecked)
+            self.target_list.addItem(item)
+        self.target_list.setEnabled(False)
+        self.stable_chosen.toggled.connect(self.target_list.setEnabled)
+        sl.addWidget(self.stable_auto)
+        sl.addWidget(self.stable_chosen)
+        sl.addWidget(self.target_list)
+        layout.addWidget(stable)
+
+        tests = QGroupBox(self.tr("Tests and management levels"))
+        tf = QFormLayout(tests)
+        self.alpha = QDoubleSpinBox()
+        self.alpha.setDecimals(3)
+        self.alpha.setRange(0.001, 0.2)
+        self.alpha.setSingleStep(0.01)
+        self.alpha.setValue(0.05)
+        tf.addRow(self.tr("Significance level α:"), self.alpha)
+        self.familywise = QComboBox()
+        names = {"holm": self.tr("Holm (recommended)"), "bonferroni": self.tr("Bonferroni"),
+                 "none": self.tr("None (each target alone)")}
+        for f in FAMILYWISE:
+            self.familywise.addItem(names.get(f, f), f)
+        tf.addRow(self.tr("Family-wise control:"), self.familywise)
+        self.rules = QgsFileWidget()
+        self.rules.setFilter(self.tr("Rules (*.json)"))
+        self.rules.setToolTip(self.tr("Empty: the seed's Tables 5.1.1 and 5.1.2"))
+        tf.addRow(self.tr("Level rules (JSON):"), self.rules)
+        layout.addWidget(tests)
+
+        geo = QGroupBox(self.tr("Map (georeferencing)"))
+        gf = QFormLayout(geo)
+        self.crs = QComboBox()
+        self.crs.addItem(self.tr("Face view only (no georeferencing)"), "")
+        for k, authid in enumerate(JGD2011_PLANE):
+            self.crs.addItem(self.tr("JGD2011 / Japan Plane Rectangular CS {}").format(
+                ROMAN[k]) + "  (%s)" % authid, authid)
+        if crs and crs not in JGD2011_PLANE:
+            desc = QgsCoordinateReferenceSystem(crs).description() or crs
+            self.crs.addItem("%s  (%s)" % (desc, crs), crs)
+        k = self.crs.findData(crs)
+        self.crs.setCurrentIndex(max(k, 0))
+        gf.addRow(self.tr("Map CRS:"), self.crs)
+        self.georef = QgsFileWidget()
+        self.georef.setFilter(self.tr("Total-station points (*.csv *.txt)"))
+        self.georef.setToolTip(self.tr("Targets measured by total station in the map CRS "
+                                       "(at least three)"))
+        gf.addRow(self.tr("Total-station file:"), self.georef)
+        self.axis_order = QComboBox()
+        self.axis_order.addItem(self.tr("From the column names (X,Y = north,east in the "
+                                        "Japan Plane CSs)"), "auto")
+        self.axis_order.addItem(self.tr("X = east, Y = north"), "en")
+        self.axis_order.addItem(self.tr("X = north, Y = east"), "ne")
+        gf.addRow(self.tr("Columns X, Y:"), self.axis_order)
+        self.transform = QComboBox()
+        self.transform.addItem(self.tr("Similarity (7 parameters, scale from the "
+                                       "total station)"), "similarity")
+        self.transform.addItem(self.tr("Rigid (6 parameters, scale from the scale bars)"),
+                               "rigid")
+        gf.addRow(self.tr("Transformation:"), self.transform)
+        self.exaggeration = QDoubleSpinBox()
+        self.exaggeration.setRange(1, 100000)
+        self.exaggeration.setDecimals(0)
+        self.exaggeration.setValue(100)
+        self.exaggeration.setSuffix(" ×")
+        self.exaggeration.setToolTip(self.tr("Displacement arrows are drawn this many times "
+                                             "their length"))
+        gf.addRow(self.tr("Arrow exaggeration:"), self.exaggeration)
+        self.heights_note = QLabel(self.tr("Heights stay as the total station gives them "
+                                           "(no geoid model is applied)."))
+        self.heights_note.setWordWrap(True)
+        gf.addRow(self.heights_note)
+        layout.addWidget(geo)
+
+        self.problem = QLabel()
+        self.problem.setStyleSheet("color: #b00020")
+        self.problem.setWordWrap(True)
+        layout.addWidget(self.problem)
+        self.buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel)
+        self.buttons.button(QDialogButtonBox.Ok).setText(self.tr("Compare"))
+        self.buttons.accepted.connect(self.accept)
+        self.buttons.rejected.connect(self.reject)
+        layout.addWidget(self.buttons)
+
+        self.reference.currentIndexChanged.connect(self._fill_epochs)
+        self.epoch_list.itemChanged.connect(self._check)
+        self.target_list.itemChanged.connect(self._check)
+        self.stable_chosen.toggled.connect(self._check)
+        self.crs.currentIndexChanged.connect(self._check)
+        self.georef.fileChanged.connect(self._check)
+        self._fill_epochs()
+
+    def _fill_epochs(self):
+        ref = self.reference.currentData()
+        self.epoch_list.blockSignals(True)
+        self.epoch_list.clear()
+        for name, date in self._epochs:
+            if name == ref:
+                continue
+            item = QListWidgetItem("%s  (%s)" % (name, date[:10]) if date else name)
+            item.setData(Qt.UserRole, name)
+            item.setFlags(item.flags() | Qt.ItemIsUserCheckable)
+            later = [n for n, _ in self._epochs].index(name) > \
+                [n for n, _ in self._epochs].index(ref)
+            item.setCheckState(Qt.Checked if later else Qt.Unchecked)
+            self.epoch_list.addItem(item)
+        self.epoch_list.blockSignals(False)
+        self._check()
+
+    def _checked(self, widget, role=None):
+        out = []
+        for k in range(widget.count()):
+            item = widget.item(k)
+            if item.checkState() == Qt.Checked:
+                out.append(item.data(role) if role is not None else item.text())
+        return out
+
+    def _check(self):
+        problem = ""
+        if not self._checked(self.epoch_list, Qt.UserRole):
+            problem = self.tr("Choose at least one epoch to compare with the reference.")
+        elif self.stable_chosen.isChecked() and len(self._checked(self.target_list)) < 3:
+            problem = self.tr("Choose at least three stable targets (or let them be found "
+                              "automatically).")
+        elif self.georef.filePath() and not self.crs.currentData():
+            problem = self.tr("Choose the map CRS of the total-station file.")
+        self.problem.setText(problem)
+        self.problem.setVisible(bool(problem))
+        self.buttons.button(QDialogButtonBox.Ok).setEnabled(not problem)
+        geo = bool(self.crs.currentData())
+        for w in (self.georef, self.axis_order, self.transform):
+            w.setEnabled(geo)
+
+    def choices(self):
+        order = [n for n, _ in self._epochs]
+        epochs = sorted(self._checked(self.epoch_list, Qt.UserRole), key=order.index)
+        crs = self.crs.currentData() or ""
+        return CompareChoices(
+            reference=self.reference.currentData(), epochs=epochs,
+            stable=self._checked(self.target_list) if self.stable_chosen.isChecked()
+            else "auto",
+            alpha=self.alpha.value(), familywise=self.familywise.currentData(),
+            rules=self.rules.filePath() or None, crs=crs,
+            georef=(self.georef.filePath() or None) if crs else None,
+            axis_order=self.axis_order.currentData(),
+            transform=self.transform.currentData(), exaggeration=self.exaggeration.value())

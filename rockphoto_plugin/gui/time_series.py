@@ -1,0 +1,130 @@
+"""A target's displacement over the epochs, and a triangle's strain, as small
+matplotlib windows (issue 10): opened when the surveyor clicks a target or a
+triangle of the monitoring map.  They draw what they are given (rows read
+from the site's layers by :mod:`rockphoto_plugin.app.monitoring_series`);
+no computation here."""
+from datetime import datetime
+
+from qgis.PyQt.QtCore import QCoreApplication
+from qgis.PyQt.QtWidgets import QDialog, QLabel, QVBoxLayout
+
+from .results_panel import PLOT_FONTS
+
+LEVEL_COLOURS = {"I": "#2e7d32", "II": "#f9a825", "III": "#ef6c00", "IV": "#c62828"}
+
+
+def _when(row, k):
+    date = row.get("date")
+    if date:
+        try:
+            return datetime.fromisoformat(str(date)[:19])
+        except ValueError:
+            pass
+    return k
+
+
+class _PlotDialog(QDialog):
+    def __init__(self, title, parent=None):
+        super().__init__(parent)
+        from matplotlib.backends.backend_qt5agg import FigureCanvasQTAgg
+        from matplotlib.figure import Figure
+        self.setWindowTitle(title)
+        self.resize(640, 440)
+        self.figure = Figure(figsize=(6.4, 4.0), dpi=100)
+        self.canvas = FigureCanvasQTAgg(self.figure)
+        self.caption = QLabel()
+        self.caption.setWordWrap(True)
+        lay = QVBoxLayout(self)
+        lay.addWidget(self.canvas, 1)
+        lay.addWidget(self.caption)
+
+
+class TimeSeriesDialog(_PlotDialog):
+    """``rows``: the target's displacement from the reference per epoch,
+    oldest first, each with ``epoch``, ``date`` (ISO or None), ``d_mm``,
+    ``sigma_mm``, ``mdd_mm``, ``significant``, ``level`` and the components
+    ``de_mm``, ``dn_mm``, ``du_mm`` (map axes) when known."""
+
+    def __init__(self, target, rows, reference="", parent=None):
+        super().__init__(QCoreApplication.translate(
+            "TimeSeriesDialog", "Target {} — displacement over time").format(target), parent)
+        self.target, self.rows = target, list(rows)
+        ax = self.figure.add_subplot(111)
+        xs = [_when(r, k + 1) for k, r in enumerate(self.rows)]
+        x0 = [_when({"date": self.rows[0].get("reference_date")}, 0)] if self.rows else []
+        d = [r["d_mm"] for r in self.rows]
+        s = [r.get("sigma_mm") or 0.0 for r in self.rows]
+        ax.axhline(0.0, color="#9e9e9e", lw=0.8)
+        mdd = [r.get("mdd_mm") for r in self.rows]
+        if all(m is not None for m in mdd) and self.rows:
+            ax.fill_between(xs, 0, mdd, color="#bdbdbd", alpha=0.35, step="mid",
+                            label=self.tr("smallest detectable (MDD)"))
+        ax.errorbar(xs, d, yerr=[2 * v for v in s], fmt="-", color="#37474f", lw=1.2,
+                    capsize=4, label=self.tr("|d| ± 2σ"))
+        for x, r in zip(xs, self.rows):
+            colour = LEVEL_COLOURS.get(r.get("level"), "#37474f")
+            ax.plot([x], [r["d_mm"]], "o", ms=7, mfc=colour if r.get("significant") else "white",
+                    mec=colour, mew=1.6)
+        for key, label, colour in (("de_mm", self.tr("east"), "#1565c0"),
+                                   ("dn_mm", self.tr("north"), "#6a1b9a"),
+                                   ("du_mm", self.tr("up"), "#00838f")):
+            vals = [r.get(key) for r in self.rows]
+            if self.rows and all(v is not None for v in vals):
+                ax.plot(xs, vals, "--", lw=0.9, color=colour, label=label)
+        if x0 and not isinstance(x0[0], int):
+            ax.plot(x0, [0.0], "s", color="#9e9e9e", ms=6)
+        ax.set_ylabel(self.tr("displacement (mm)"), fontfamily=PLOT_FONTS)
+        ax.set_title(self.tr("{t}: from reference epoch {r}").format(t=target, r=reference)
+                     if reference else target, fontsize=10, fontfamily=PLOT_FONTS)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", prop={"family": PLOT_FONTS, "size": 8})
+        self.figure.autofmt_xdate()
+        self.figure.tight_layout()
+        if self.rows:
+            last = self.rows[-1]
+            self.caption.setText(self.tr(
+                "Latest ({e}): |d| = {d:.2f} mm, σ = {s:.2f} mm, {sig}; management level "
+                "{lvl}. Filled markers: significant.").format(
+                e=last["epoch"], d=last["d_mm"], s=last.get("sigma_mm") or 0.0,
+                sig=self.tr("significant") if last.get("significant")
+                else self.tr("not significant"), lvl=last.get("level") or "–"))
+        self.canvas.draw()
+
+
+class StrainDialog(_PlotDialog):
+    """``rows``: one triangle's strain per epoch, oldest first, each with
+    ``epoch``, ``date``, ``area_strain``, ``sigma_area_strain``, ``e1``,
+    ``e2``, ``gamma_max`` (dimensionless) and ``significant``; plotted in
+    µstrain (10⁻⁶)."""
+
+    def __init__(self, triangle, corners, rows, parent=None):
+        super().__init__(QCoreApplication.translate(
+            "StrainDialog", "Triangle {0} ({1}) — strain").format(triangle, "–".join(corners)),
+            parent)
+        self.rows = list(rows)
+        ax = self.figure.add_subplot(111)
+        xs = [_when(r, k + 1) for k, r in enumerate(self.rows)]
+        u = 1e6
+        ax.axhline(0.0, color="#9e9e9e", lw=0.8)
+        ax.errorbar(xs, [u * r["area_strain"] for r in self.rows],
+                    yerr=[2 * u * (r.get("sigma_area_strain") or 0) for r in self.rows],
+                    fmt="o-", capsize=4, color="#37474f", label=self.tr("area strain ± 2σ"))
+        for key, label, colour in (("e1", "ε1", "#c62828"), ("e2", "ε2", "#1565c0"),
+                                   ("gamma_max", "γmax", "#6a1b9a")):
+            vals = [r.get(key) for r in self.rows]
+            if self.rows and all(v is not None for v in vals):
+                ax.plot(xs, [u * v for v in vals], "--", lw=0.9, color=colour, label=label)
+        ax.set_ylabel(self.tr("strain (10⁻⁶)"), fontfamily=PLOT_FONTS)
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", prop={"family": PLOT_FONTS, "size": 8})
+        self.figure.autofmt_xdate()
+        self.figure.tight_layout()
+        if self.rows:
+            last = self.rows[-1]
+            self.caption.setText(self.tr(
+                "Latest ({e}): area strain {a:.0f} × 10⁻⁶ (σ {s:.0f}), {sig}.").format(
+                e=last["epoch"], a=u * last["area_strain"],
+                s=u * (last.get("sigma_area_strain") or 0),
+                sig=self.tr("significant") if last.get("significant")
+                else self.tr("not significant")))
+        self.canvas.draw()
