@@ -1,6 +1,7 @@
-"""The engine's messages shown translated (issue 9): every pattern of
-gui.engine_messages matches a message the engine really produces, and with
-the Japanese translation it comes out in Japanese with its names and numbers."""
+"""The engine's messages shown translated (issue 9): every message the
+engine really produces in these runs is known to gui.engine_messages, and
+with the Japanese translation it comes out in Japanese with its names and
+numbers."""
 import os
 
 import numpy as np
@@ -104,11 +105,14 @@ def messages():
     return _engine_messages()
 
 
-def test_every_pattern_matches_a_real_message(qgis_app, messages):
+def test_every_real_message_is_known(qgis_app, messages):
+    """Every message of the real runs has its template in the catalogue
+    (test_engine_message_coverage.py checks the catalogue against every
+    message of the sources)."""
     from rockphoto_plugin.gui.engine_messages import _COMPILED
-    unmatched = [p.pattern for p, _ in _COMPILED
-                 if not any(p.match(m) for m in messages)]
-    assert not unmatched, (unmatched, messages)
+    assert len(messages) > 15
+    unknown = [m for m in messages if not any(p.match(m) for p, _ in _COMPILED)]
+    assert not unknown, unknown
 
 
 def test_messages_come_out_in_japanese(qgis_app, messages):
