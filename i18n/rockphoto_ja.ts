@@ -531,7 +531,7 @@
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="116"/>
         <source>field &apos;{0}&apos;: </source>
         <translation>項目 '{0}'：</translation>
     </message>
@@ -1057,8 +1057,8 @@
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="278"/>
-        <source>the normal equations are singular (the network does not determine every unknown); weakest: {weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
-        <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
+        <source>the normal equations are singular (the network does not determine every unknown); weakest: {msgl_weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
+        <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{msgl_weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="283"/>
@@ -1312,13 +1312,13 @@
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="398"/>
-        <source>coded target {target} is a misread of {s} in {n} photo(s) ({s2}): {s3} dropped, its observations given to {s4}</source>
-        <translation>コードターゲット {target} は {n} 枚の写真（{s2}）で {s} の読み違いです：{s3} を除き、その観測を {s4} に付け替えました</translation>
+        <source>coded target {target} is a misread of {s} in {n} photo(s) ({msg_why}): {s3} dropped, its observations given to {s4}</source>
+        <translation>コードターゲット {target} は {n} 枚の写真で {s} の読み違いです（{msg_why}）：{s3} を除き、その観測を {s4} に付け替えました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="402"/>
-        <source>photo &apos;{photo}&apos;: the target read as {s} is {x} px from that target&apos;s other rays (tolerance {x2} px): {s2}</source>
-        <translation>写真 &apos;{photo}&apos;：{s} と読んだターゲットはそのターゲットの他の光線から {x} 画素離れています（許容 {x2} 画素）：{s2}</translation>
+        <source>photo &apos;{photo}&apos;: the target read as {s} is {x} px from that target&apos;s other rays (tolerance {x2} px): {msg_now}</source>
+        <translation>写真 &apos;{photo}&apos;：{s} と読んだターゲットはそのターゲットの他の光線から {x} 画素離れています（許容 {x2} 画素）：{msg_now}</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="407"/>
@@ -1747,16 +1747,56 @@
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="596"/>
+        <source>its rays meet that target&apos;s in one point</source>
+        <translation>その光線がそのターゲットの光線と1点で交わります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="597"/>
+        <source>its point lies {x} mm from it</source>
+        <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
+        <source>given to {target}</source>
+        <translation>{target} に付け替えました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <source>left to the uncoded targets</source>
+        <translation>コードなしターゲットとして残しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="600"/>
+        <source>camera &apos;{camera}&apos; parameter {p}</source>
+        <translation>カメラ &apos;{camera}&apos; のパラメータ {p}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="601"/>
+        <source>photo &apos;{photo}&apos; {p}</source>
+        <translation>写真 &apos;{photo}&apos; の {p}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="602"/>
+        <source>target &apos;{target}&apos; {p}</source>
+        <translation>ターゲット &apos;{target}&apos; の {p}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="603"/>
+        <source>unknown</source>
+        <translation>不明</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="604"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="600"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="601"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="609"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>

@@ -278,7 +278,7 @@ MESSAGES = [
     lambda translate: translate(
         "EngineMessages",
         "the normal equations are singular (the network does not determine every unknown); "
-        "weakest: {weakest}. Check the datum (control points or scale bars), fix camera "
+        "weakest: {msgl_weakest}. Check the datum (control points or scale bars), fix camera "
         "parameters the photos cannot determine, or add photos"),
     lambda translate: translate("EngineMessages", "cancelled by the user"),
     lambda translate: translate(
@@ -397,12 +397,12 @@ MESSAGES = [
     # core/targets/coded_check.py
     lambda translate: translate(
         "EngineMessages",
-        "coded target {target} is a misread of {s} in {n} photo(s) ({s2}): {s3} dropped, its "
-        "observations given to {s4}"),
+        "coded target {target} is a misread of {s} in {n} photo(s) ({msg_why}): {s3} dropped, "
+        "its observations given to {s4}"),
     lambda translate: translate(
         "EngineMessages",
         "photo '{photo}': the target read as {s} is {x} px from that target's other rays "
-        "(tolerance {x2} px): {s2}"),
+        "(tolerance {x2} px): {msg_now}"),
     # core/targets/detection.py
     lambda translate: translate(
         "EngineMessages",
@@ -593,6 +593,14 @@ CLAUSES = [
         "EngineMessages",
         "they lie nearly on one line ({x} m from it over {x2} m)"),
     lambda translate: translate("EngineMessages", "their spread is small against the network's"),
+    lambda translate: translate("EngineMessages", "its rays meet that target's in one point"),
+    lambda translate: translate("EngineMessages", "its point lies {x} mm from it"),
+    lambda translate: translate("EngineMessages", "given to {target}"),
+    lambda translate: translate("EngineMessages", "left to the uncoded targets"),
+    lambda translate: translate("EngineMessages", "camera '{camera}' parameter {p}"),
+    lambda translate: translate("EngineMessages", "photo '{photo}' {p}"),
+    lambda translate: translate("EngineMessages", "target '{target}' {p}"),
+    lambda translate: translate("EngineMessages", "unknown"),
     lambda translate: translate(
         "EngineMessages",
         "pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not "

@@ -45,46 +45,53 @@ def _compile():
     for entry in MESSAGES + CLAUSES:
         english = entry(_english)
         literal = len(re.sub(r"\{\w+\}", "", english))
-        entries.append((literal, _pattern(english), entry))
+        entries.append((literal, _pattern(english), entry, entry in CLAUSES))
     # the most specific first: a template with more literal text wins over a
     # shorter one that would also match (e.g. "photo '{photo}': {msg}")
     entries.sort(key=lambda e: -e[0])
-    return [(p, e) for _, p, e in entries], [n for n, _, _ in entries]
+    return ([(p, e) for _, p, e, _ in entries], [n for n, _, _, _ in entries],
+            [c for _, _, _, c in entries])
 
 
-#: (compiled pattern, entry) of every catalogue message, most specific first,
-#: and the number of literal characters of each
-_COMPILED, _LITERAL = _compile()
+#: (compiled pattern, entry) of every catalogue message, most specific first;
+#: the number of literal characters of each; whether it is a clause
+_COMPILED, _LITERAL, _CLAUSE = _compile()
 
 
-def _list(value):
-    """A ``"; "``-joined list of messages (which may hold "; " themselves),
-    each part translated: the longest known run of parts at a time."""
-    parts, out, i = value.split("; "), [], 0
+def _list(value, sep):
+    """A list of messages joined by ``sep`` (which may hold ``sep``
+    themselves), each translated: the longest known run of parts at a time."""
+    parts, out, i = value.split(sep), [], 0
     while i < len(parts):
         for j in range(len(parts), i, -1):
-            known = _match("; ".join(parts[i:j]))
+            known = _match(sep.join(parts[i:j]), True)
             if known is not None or j == i + 1:
                 out.append(known[0] if known is not None else parts[i])
                 i = j
                 break
-    return "; ".join(out)
+    return sep.join(out)
 
 
 def _part(name, value):
-    """(text, literal characters recognised) of a variable part: a message of
-    its own (``msg...``) translated, a list of them (``msgs...``) likewise."""
+    """(text, literal characters recognised) of a variable part: a message or
+    clause of its own (``msg...``) translated, a list of them (``msgs...``
+    joined by "; ", ``msgl...`` by ", ") likewise."""
     if name.startswith("msgs"):
-        return _list(value), 0
+        return _list(value, "; "), 0
+    if name.startswith("msgl"):
+        return _list(value, ", "), 0
     if name.startswith("msg") and value:
-        return _text(value)
+        return _text(value, True)
     return value, 0
 
 
-def _match(text):
+def _match(text, clauses=False):
     """(translation, literal characters recognised) when a template matches
-    all of ``text``, else None."""
-    for (pattern, entry), literal in zip(_COMPILED, _LITERAL):
+    all of ``text`` (a clause's only when ``clauses``: a part of a
+    message), else None."""
+    for (pattern, entry), literal, clause in zip(_COMPILED, _LITERAL, _CLAUSE):
+        if clause and not clauses:
+            continue
         m = pattern.match(text)
         if m:
             parts, score = {}, literal
@@ -113,12 +120,12 @@ def _where(path, line, field):
 _LOCATED = re.compile(r"field '(?P<field>[^']*)': (?P<problem>.*)\Z", re.S)
 
 
-def _text(text):
+def _text(text, clauses=False):
     """(translation, literal characters recognised) of a message: the whole
     when a template knows it, or its tail after a location (``file:line:
     field 'x': ``, as a bad-input error forwarded as text has it) — whichever
     recognises more of it; else the text as it is."""
-    best = _match(text) or (text, 0)
+    best = _match(text, clauses) or (text, 0)
     start = 0
     while True:
         k = text.find(": ", start)
@@ -127,12 +134,12 @@ def _text(text):
         head, tail = text[:k + 2], text[k + 2:]
         m = _LOCATED.match(tail)
         if m:
-            problem = _match(m.group("problem"))
+            problem = _match(m.group("problem"), clauses)
             score = problem[1] + len("field '': ") if problem is not None else 0
             if score > best[1]:
                 best = (head + _where(None, None, m.group("field")) + problem[0], score)
         elif tail:
-            known = _match(tail)
+            known = _match(tail, clauses)
             if known is not None and known[1] > best[1]:
                 best = (head + known[0], known[1])
         start = k + 1

@@ -235,9 +235,10 @@ class _Builder:
         return ["".join(a) + self._literal(template[last:]) for a in alternatives]
 
     def _clauses(self, arg):
-        """The texts a variable holds when all its values are literal
-        texts (with samples), else None."""
-        if not isinstance(arg, ast.Name) or arg.id not in self.assigns:
+        """The texts an argument can be when it is made of literal texts (a
+        variable holding clauses, an if-expression of two...), else None."""
+        if not isinstance(arg, (ast.Name, ast.IfExp, ast.BinOp, ast.JoinedStr, ast.Constant)) \
+                or isinstance(arg, ast.Name) and arg.id not in self.assigns:
             return None
         try:
             return self.evaluate(arg)
