@@ -486,47 +486,47 @@
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="53"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="60"/>
         <source>the adjustment did not converge in {n} iterations</source>
         <translation>調整計算は {n} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="71"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="78"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="237"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="244"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="240"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="247"/>
         <source>must be positive, got {v}</source>
         <translation>正の値が必要です（{v}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="190"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="197"/>
         <source>file not found</source>
         <translation>ファイルが見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="161"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="168"/>
         <source>photo not found</source>
         <translation>写真が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="236"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="243"/>
         <source>the file is empty (no header row)</source>
         <translation>ファイルが空です（見出し行がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="163"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="170"/>
         <source>truncated or corrupt JPEG (the data end before the end-of-image marker)</source>
         <translation>JPEG が途中で切れているか壊れています（画像終了マーカーの前でデータが終わっています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="174"/>
         <source>cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)</source>
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
@@ -536,1267 +536,1267 @@
         <translation>項目 '{0}'：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="25"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="32"/>
         <source>photo &apos;{photo}&apos; has only {n} target(s) (at least {n2} needed) and was left out</source>
         <translation>写真 &apos;{photo}&apos; のターゲットは {n} 点だけです（{n2} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="28"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="35"/>
         <source>target &apos;{target}&apos; is seen in one photo only and was left out</source>
         <translation>ターゲット &apos;{target}&apos; は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="31"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="38"/>
         <source>unknown datum &apos;{datum}&apos; (use {known})</source>
         <translation>不明なデータム &apos;{datum}&apos; です（{known} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="32"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="39"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="35"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="42"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム &apos;{datum}&apos; では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="39"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="46"/>
         <source>control point &apos;{target}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
         <translation>基準点 &apos;{target}&apos; は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="43"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="50"/>
         <source>no usable observation is left (every photo has fewer than {k} targets or every target fewer than two rays)</source>
         <translation>使える観測が残っていません（どの写真もターゲットが {k} 点未満か、どのターゲットも光線が2本未満です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="47"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="54"/>
         <source>target &apos;{target}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
         <translation>ターゲット &apos;{target}&apos;：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="50"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="57"/>
         <source>target &apos;{target}&apos; could not be intersected and was left out</source>
         <translation>ターゲット &apos;{target}&apos; は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="63"/>
         <source>camera &apos;{camera}&apos;: parameters {a} and {b} are correlated ({x})</source>
         <translation>カメラ &apos;{camera}&apos;：内部標定要素 {a} と {b} の相関が高い（{x}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="59"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="66"/>
         <source>scale bar {bar} was left out: its target {target} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="62"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="69"/>
         <source>the scale bars {s} contradict each other (scale bar {bar}: adjusted {x} m, residual {x2} m, w = {x3}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {s} が互いに矛盾しています（スケールバー {bar}：調整値 {x} m、残差 {x2} m、w = {x3}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="67"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="74"/>
         <source>scale bar {bar} disagrees with the network: adjusted {x} m, residual {x2} m (w = {x3}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {x} m、残差 {x2} m（w = {x3}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="74"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="81"/>
         <source>scale bar {bar} fails its test: adjusted {x} m, residual {x2} m (w = {x3})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {x} m、残差 {x2} m（w = {x3}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="77"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="84"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {k} x the median {m}) and are left out of the datum and of the summary&apos;s sigma: {names}{msg_more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {m} の {k} 倍超）、データムと集計の標準偏差から除外しました：{names}{msg_more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="81"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="88"/>
         <source>{n} target(s) are seen under an intersection angle below {x}° (weak geometry): {names}{msg_more}</source>
         <translation>{n} 点のターゲットは交会角が {x}° 未満です（弱い幾何条件）：{names}{msg_more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="86"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="93"/>
         <source>photo &apos;{photo}&apos; could not be resected</source>
         <translation>写真 &apos;{photo}&apos; は後方交会できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="87"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="94"/>
         <source>photo &apos;{photo}&apos; sees too few oriented targets and was left out</source>
         <translation>写真 &apos;{photo}&apos; には標定済みのターゲットが少なすぎるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="90"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="97"/>
         <source>no two photos share 8 or more targets: the network cannot be oriented from scratch</source>
         <translation>共通のターゲットを8点以上持つ写真の組がありません：ネットワークを初めから標定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="93"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="100"/>
         <source>relative orientation failed for every photo pair</source>
         <translation>どの写真の組でも相互標定に失敗しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="103"/>
         <source>the best photo pair ('{photo}', '{photo2}') has a small parallax ({x}°); the approximate values may be poor</source>
         <translation>最良の写真の組（&apos;{photo}&apos;、&apos;{photo2}&apos;）でも視差が小さい（{x}°）ため、概略値が不正確なおそれがあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="101"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="108"/>
         <source>unknown interior parameter &apos;{parameter}&apos; (known: {known})</source>
         <translation>不明な内部標定要素 &apos;{parameter}&apos; です（使えるもの：{known}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="111"/>
         <source>sigma of &apos;{parameter}&apos; must be positive</source>
         <translation>&apos;{parameter}&apos; の標準偏差は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="113"/>
         <source>{n} control point(s) ({s}) cannot fix the datum: three or more not on one line are needed (or use --datum inner-points with scale bars)</source>
         <translation>基準点 {n} 点（{s}）ではデータムを固定できません：一直線上にない3点以上が必要です（またはスケールバーと --datum inner-points を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="117"/>
         <source>the control points {names} lie on one line ({line} m from a line over {x} m): they do not fix the rotation about it; add a control point away from that line, or use --datum inner-points with scale bars</source>
         <translation>基準点 {names} はほぼ一直線上にあります（長さ {x} m の直線から {line} m）：その直線まわりの回転が決まりません。直線から離れた基準点を追加するか、スケールバーと --datum inner-points を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="122"/>
         <source>control point &apos;{target}&apos; disagrees with the photogrammetric network and the other control points by {d} (test {x} &gt; {x2}); it was used as a tie point only</source>
         <translation>基準点 &apos;{target}&apos; は写真測量ネットワークおよび他の基準点と {d} 食い違います（検定量 {x} &gt; {x2}）。タイポイントとしてのみ使いました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="119"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="126"/>
         <source>the control points do not fit the photogrammetric network (residuals {x} × their sigma; worst: {worst}): {msg_why} — check their coordinates and names</source>
         <translation>基準点が写真測量ネットワークに合いません（残差が標準偏差の {x} 倍、最大：{worst}）：{msg_why} — 座標と名前を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="123"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="130"/>
         <source>the control points fit the photogrammetric network {x} × worse than their sigma and the free network's precision predict (worst: {worst}); check the control or give it realistic sigmas</source>
         <translation>基準点と写真測量ネットワークの合い方が、基準点の標準偏差と自由網の精度から予想されるより {x} 倍悪くなっています（最大：{worst}）。基準点を確認するか、現実的な標準偏差を与えてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="135"/>
         <source>the control fixes the network weakly: its geometry alone gives the targets a sigma of up to {x} m against an internal precision of {x2} m; {msg_why} — add control points that surround the targets</source>
         <translation>基準点によるネットワークの固定が弱い：基準点の配置だけでターゲットに最大 {x} m の標準偏差が生じます（内部精度は {x2} m）。{msg_why} — ターゲットを囲むように基準点を追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="134"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="141"/>
         <source>the 3D DLT needs at least 6 known points, got {v}</source>
         <translation>3次元 DLT には既知点が6点以上必要です（{v} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="137"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="144"/>
         <source>the known points are coplanar or collinear: use the planar DLT</source>
         <translation>既知点が同一平面上または一直線上にあります：平面 DLT を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="140"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="147"/>
         <source>the planar DLT needs at least 4 known points, got {v}</source>
         <translation>平面 DLT には既知点が4点以上必要です（{v} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="143"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="150"/>
         <source>planar resection failed: the points are behind the camera</source>
         <translation>平面の後方交会に失敗しました：点がカメラの後ろにあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="147"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="154"/>
         <source>must be a positive number</source>
         <translation>正の数値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="149"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="156"/>
         <source>is a file, not a folder</source>
         <translation>フォルダーではなくファイルです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="150"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="157"/>
         <source>is a folder, not a file</source>
         <translation>ファイルではなくフォルダーです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="151"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="158"/>
         <source>&apos;{s}&apos; is a file, so no folder can be made under it</source>
         <translation>&apos;{s}&apos; はファイルなので、その下にフォルダーを作れません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="154"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="161"/>
         <source>cannot write in the folder &apos;{s}&apos; ({s2})</source>
         <translation>フォルダー &apos;{s}&apos; に書き込めません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="155"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="162"/>
         <source>the result would overwrite this input file: give another output</source>
         <translation>結果がこの入力ファイルを上書きしてしまいます：別の出力先を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="158"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="165"/>
         <source>cannot write: {s}</source>
         <translation>書き込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="160"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="167"/>
         <source>unknown colour channel &apos;{channel}&apos; ({s})</source>
         <translation>不明な色チャンネル &apos;{channel}&apos; です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="162"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="169"/>
         <source>cannot read the photo: {s}</source>
         <translation>写真を読み込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="166"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="173"/>
         <source>truncated PNG (no IEND chunk)</source>
         <translation>PNG が途中で切れています（IEND チャンクがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="170"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="177"/>
         <source>the photo is {n}×{n2} px: too small to hold a target (at least {n3} px a side)</source>
         <translation>写真が {n}×{n2} 画素しかなく、ターゲットを写すには小さすぎます（一辺 {n3} 画素以上が必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="174"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="181"/>
         <source>{msg} (photo &apos;{photo}&apos; skipped)</source>
         <translation>{msg}（写真 &apos;{photo}&apos; を飛ばしました）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="175"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="182"/>
         <source>photo '{photo}' is {n}×{n2} px but camera '{camera}' is {n3}×{n4} px</source>
         <translation>写真 &apos;{photo}&apos; は {n}×{n2} 画素ですが、カメラ &apos;{camera}&apos; は {n3}×{n4} 画素です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="178"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="185"/>
         <source>none of the {n} photos could be read (first: {s})</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした（最初の写真：{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="181"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="188"/>
         <source>no target was detected in any photo</source>
         <translation>どの写真でもターゲットが検出されませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="182"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="189"/>
         <source>no bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="183"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="190"/>
         <source>scale bar(s) {s} of the library not seen in two photos</source>
         <translation>ライブラリのスケールバー {s} は2枚以上の写真に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="186"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="193"/>
         <source>bundle adjustment of the matched observations failed: {msg}</source>
         <translation>対応付けた観測のバンドル調整に失敗しました：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="191"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="198"/>
         <source>not UTF-8 text ({s})</source>
         <translation>UTF-8 のテキストではありません（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="192"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="199"/>
         <source>not valid JSON: {s}</source>
         <translation>正しい JSON ではありません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="193"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="200"/>
         <source>cannot read: {s}</source>
         <translation>読み込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="201"/>
         <source>the design must be a JSON object</source>
         <translation>計画は JSON オブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="202"/>
         <source>missing key</source>
         <translation>キーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="196"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="203"/>
         <source>missing in {s}</source>
         <translation>{s} にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="197"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="204"/>
         <source>&apos;{s}&apos; is not a number ({s2})</source>
         <translation>&apos;{s}&apos; は数値ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="198"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="205"/>
         <source>&apos;{s}&apos; is not a finite number ({s2})</source>
         <translation>&apos;{s}&apos; は有限の数値ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="199"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="206"/>
         <source>must be positive ({s})</source>
         <translation>正の値が必要です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="200"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="207"/>
         <source>&apos;{s}&apos; is not a whole number ({s2})</source>
         <translation>&apos;{s}&apos; は整数ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="201"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="208"/>
         <source>must be an object {{...}}</source>
         <translation>オブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="202"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="209"/>
         <source>must be a non-empty list [...]</source>
         <translation>空でないリスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="203"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="210"/>
         <source>{s}[{n}] must be an object {{...}}</source>
         <translation>{s}[{n}] はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="204"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="211"/>
         <source>must be [X, Y, Z] ({s})</source>
         <translation>[X, Y, Z] である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="205"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="212"/>
         <source>must be finite numbers ({s})</source>
         <translation>有限の数値である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="206"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="213"/>
         <source>must be a file name</source>
         <translation>ファイル名である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="207"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="214"/>
         <source>target &apos;{target}&apos; listed twice (first at {s})</source>
         <translation>ターゲット &apos;{target}&apos; が2回あります（最初は {s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="208"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="215"/>
         <source>at least 6 targets are needed, found {found}</source>
         <translation>ターゲットが6点以上必要です（{found} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="209"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="216"/>
         <source>{s} aims at its own position (no viewing direction)</source>
         <translation>{s} は自分の位置を向いています（視線方向がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="212"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="219"/>
         <source>must be a non-empty list of angles ({s})</source>
         <translation>空でない角度のリストである必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="213"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="220"/>
         <source>{s} looks straight along the Y axis: the angles omega, phi, kappa are undefined there (phi = ±90°); aim it slightly off the vertical</source>
         <translation>{s} は Y 軸の真上を向いています：そこでは角度 omega、phi、kappa が定まりません（phi = ±90°）。鉛直から少しずらして向けてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="217"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="224"/>
         <source>only {n} target(s) fall inside two photos or more (at least 6 are needed): check the stations&apos; positions and aims against the targets</source>
         <translation>2枚以上の写真に入るターゲットが {n} 点しかありません（6点以上必要）：撮影点の位置と向きをターゲットと照らし合わせて確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="221"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="228"/>
         <source>must be a list [...]</source>
         <translation>リスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="222"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="229"/>
         <source>{s} must be an object {{...}}</source>
         <translation>{s} はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="223"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="230"/>
         <source>{s}: unknown target, or one not seen in two photos</source>
         <translation>{s}：不明なターゲットか、2枚以上の写真に写っていないターゲットです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="226"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="233"/>
         <source>{s}: a scale bar needs two different targets</source>
         <translation>{s}：スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="227"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="234"/>
         <source>must be a text such as &quot;c,xp,yp,k1,k2&quot;</source>
         <translation>&quot;c,xp,yp,k1,k2&quot; のようなテキストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="228"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="235"/>
         <source>unknown datum &apos;{datum}&apos; (inner-points or inner-all)</source>
         <translation>不明なデータム &apos;{datum}&apos; です（inner-points または inner-all）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="231"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="238"/>
         <source>pre-analysis supports the inner datums only</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="233"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="240"/>
         <source>missing column(s) {cols} in the header (found: {found}){msg_hint}</source>
         <translation>見出し行に列 {cols} がありません（あった列：{found}）{msg_hint}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="238"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="245"/>
         <source>&apos;{s}&apos; is not a number</source>
         <translation>&apos;{s}&apos; は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="239"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="246"/>
         <source>&apos;{s}&apos; is not a finite number</source>
         <translation>&apos;{s}&apos; は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="248"/>
         <source>camera &apos;{camera}&apos; listed twice (first on line {line})</source>
         <translation>カメラ &apos;{camera}&apos; が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="244"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="251"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="245"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="252"/>
         <source>image &apos;{photo}&apos; listed twice (first on line {line})</source>
         <translation>写真 &apos;{photo}&apos; が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="248"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="255"/>
         <source>camera &apos;{camera}&apos; is not in the cameras file</source>
         <translation>カメラ &apos;{camera}&apos; はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="249"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="256"/>
         <source>&apos;{s}&apos; is not an ISO 8601 date/time</source>
         <translation>&apos;{s}&apos; は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="257"/>
         <source>no image listed</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="251"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="258"/>
         <source>image &apos;{photo}&apos; is not in the images file</source>
         <translation>写真 &apos;{photo}&apos; は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="252"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="259"/>
         <source>column {column} is outside photo '{photo}' (0 … {n})</source>
         <translation>列座標 {column} が写真 &apos;{photo}&apos; の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="255"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="262"/>
         <source>row {row} is outside photo '{photo}' (0 … {n})</source>
         <translation>行座標 {row} が写真 &apos;{photo}&apos; の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="256"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="263"/>
         <source>target &apos;{target}&apos; measured twice in photo &apos;{photo}&apos; (first on line {line})</source>
         <translation>ターゲット &apos;{target}&apos; が写真 &apos;{photo}&apos; で2回測定されています（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="259"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="266"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="267"/>
         <source>target &apos;{target}&apos; has no image observation</source>
         <translation>ターゲット &apos;{target}&apos; には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="261"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="268"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="262"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="269"/>
         <source>the scale bar {bar}-{bar2} of {x} m is listed twice (first on line {line})</source>
         <translation>長さ {x} m のスケールバー {bar}-{bar2} が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="272"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="273"/>
         <source>control target &apos;{target}&apos; listed twice (first on line {line})</source>
         <translation>基準点 &apos;{target}&apos; が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="269"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="276"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="270"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="277"/>
         <source>{path}, line {line}: control point &apos;{target}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 &apos;{target}&apos; はどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="273"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="280"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="274"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="281"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="276"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="283"/>
         <source>target {target} is not in photo {photo}</source>
         <translation>ターゲット {target} は写真 {photo} に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="285"/>
         <source>the normal equations are singular (the network does not determine every unknown); weakest: {msgl_weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
         <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{msgl_weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="283"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="290"/>
         <source>cancelled by the user</source>
         <translation>ユーザーが中止しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="284"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="291"/>
         <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target}&apos; in photo &apos;{photo}&apos;</source>
         <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 &apos;{photo}&apos; のターゲット &apos;{target}&apos;）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="288"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="295"/>
         <source>transform must be auto, rigid or similarity</source>
         <translation>transform は auto、rigid、similarity のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="289"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="296"/>
         <source>reference points are collinear or coincident: the {n}-parameter alignment is not determined</source>
         <translation>参照点が一直線上にあるか重なっています：{n} パラメータの位置合わせが決まりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="293"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="300"/>
         <source>reference point(s) {s} not in both epochs</source>
         <translation>参照点 {s} が両方の計測回にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="301"/>
         <source>too few common points to align: {n} (need at least {n2}; reference {s}, epoch {epoch})</source>
         <translation>位置合わせに使える共通点が少なすぎます：{n} 点（{n2} 点以上必要。基準計測回 {s}、計測回 {epoch}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="297"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="304"/>
         <source>no congruent set of at least {n} reference points found; the alignment uses the last {n2} points and is unreliable</source>
         <translation>{n} 点以上の合同な参照点の組が見つかりません。位置合わせは最後に残った {n2} 点を使っており、信頼できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="301"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="308"/>
         <source>congruency test failed on the named reference points: at least one of them moved (use --stable auto to identify it)</source>
         <translation>指定した参照点の合同性検定が不合格です：少なくとも1点が動いています（特定するには --stable auto を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="306"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="313"/>
         <source>familywise must be one of {s} (got &apos;{v}&apos;)</source>
         <translation>familywise は {s} のいずれかである必要があります（&apos;{v}&apos;）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="307"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="314"/>
         <source>give at least one --epoch to compare with the reference</source>
         <translation>基準計測回と比較する --epoch を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="310"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="317"/>
         <source>line {line}-{line2}: target not in both epochs</source>
         <translation>測線 {line}-{line2}：ターゲットが両方の計測回にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="311"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="318"/>
         <source>epoch dates missing: time-window rules and velocities not evaluated</source>
         <translation>計測回の日付がありません：期間の規則と速度は評価していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="314"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="321"/>
         <source>rule &apos;{rule}&apos;: the survey cannot support this alarm for some targets (minimal detectable displacement at the family-wise level larger than the threshold)</source>
         <translation>規則 &apos;{rule}&apos;：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="319"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="326"/>
         <source>expected an ISO 8601 date string, got &apos;{v}&apos;</source>
         <translation>ISO 8601 の日付文字列が必要です（&apos;{v}&apos;）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="320"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="327"/>
         <source>not an ISO 8601 date/time: &apos;{s}&apos;</source>
         <translation>ISO 8601 の日付・時刻ではありません：&apos;{s}&apos;</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="328"/>
         <source>file missing</source>
         <translation>ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="322"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="329"/>
         <source>duplicate target &apos;{target}&apos; (first on line {line})</source>
         <translation>ターゲット &apos;{target}&apos; が重複しています（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="332"/>
         <source>no targets</source>
         <translation>ターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="326"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="333"/>
         <source>not a folder (expected an adjust output folder)</source>
         <translation>フォルダーではありません（調整計算の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="329"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="336"/>
         <source>covariance file points_cov.csv missing: the deformation tests need each target&apos;s 3x3 covariance</source>
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="333"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="340"/>
         <source>target &apos;{target}&apos; of points.csv has no covariance row</source>
         <translation>points.csv のターゲット &apos;{target}&apos; に共分散の行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="336"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="343"/>
         <source>covariance of &apos;{s}&apos; is not positive definite</source>
         <translation>&apos;{s}&apos; の共分散が正定値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="337"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="344"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="338"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="345"/>
         <source>not the summary of an adjust output (a JSON object)</source>
         <translation>調整計算の出力の概要（JSON オブジェクト）ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="341"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="348"/>
         <source>sigma0 must be a positive number, got &apos;{v}&apos;</source>
         <translation>σ0 は正の数値である必要があります（&apos;{v}&apos;）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="342"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="349"/>
         <source>redundancy must be a non-negative integer</source>
         <translation>冗長度は0以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="343"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="350"/>
         <source>epoch dates out of order: {s} is not after {s2} ({s3}); give the reference first and the epochs in time order</source>
         <translation>計測回の日付の順序が正しくありません：{s} が {s2} より後ではありません（{s3}）。基準計測回を先に、計測回を時刻順に指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="348"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="355"/>
         <source>time and displacement must be equal-length lists</source>
         <translation>時刻と変位は同じ長さのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="351"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="358"/>
         <source>times must increase strictly (row {row})</source>
         <translation>時刻は狭義単調増加である必要があります（{row} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="359"/>
         <source>smooth must be &gt;= 1</source>
         <translation>smooth は1以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="361"/>
         <source>rule file must be an object with a &apos;rules&apos; list</source>
         <translation>規則ファイルは &apos;rules&apos; リストを持つオブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="357"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="364"/>
         <source>&apos;levels&apos; must be a list of objects</source>
         <translation>&apos;levels&apos; はオブジェクトのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="365"/>
         <source>&apos;levels&apos; must list I, II, III, IV in order</source>
         <translation>&apos;levels&apos; は I、II、III、IV を順に並べる必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="359"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="366"/>
         <source>a rule must be an object {{...}}</source>
         <translation>規則はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="360"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="367"/>
         <source>level must be one of I, II, III, IV</source>
         <translation>level は I、II、III、IV のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="361"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="368"/>
         <source>&apos;all&apos; must be a non-empty list of conditions</source>
         <translation>&apos;all&apos; は空でない条件のリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="369"/>
         <source>a condition must be an object {{...}}</source>
         <translation>条件はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="370"/>
         <source>quantity must be displacement, velocity or inverse_velocity</source>
         <translation>quantity は displacement（変位）、velocity（速度）、inverse_velocity（逆速度）のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="366"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="373"/>
         <source>threshold must be a positive number ({s})</source>
         <translation>threshold は正の数値である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="367"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="374"/>
         <source>window_days must be a positive number</source>
         <translation>window_days は正の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="368"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="375"/>
         <source>persist_epochs must be a whole number &gt;= 1</source>
         <translation>persist_epochs は1以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="369"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="376"/>
         <source>rule file missing</source>
         <translation>規則ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="371"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="378"/>
         <source>strain needs at least 3 common targets, got {v}</source>
         <translation>ひずみには共通のターゲットが3点以上必要です（{v} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="382"/>
         <source>fewer than 2 targets common to the photogrammetric points and the total-station coordinates</source>
         <translation>写真測量の点とトータルステーションの座標に共通するターゲットが2点未満です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="379"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="386"/>
         <source>target &apos;{target}&apos; of the pair {pair}-{pair2} is not in the photogrammetric points</source>
         <translation>ペア {pair}-{pair2} のターゲット &apos;{target}&apos; が写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="382"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="389"/>
         <source>pair {pair}-{pair2} has no total-station distance and no TS coordinates for both targets</source>
         <translation>ペア {pair}-{pair2} にはトータルステーションの距離も、両ターゲットの TS 座標もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="385"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="392"/>
         <source>targets {target} and {target2} have the same photogrammetric coordinates</source>
         <translation>ターゲット {target} と {target2} の写真測量座標が同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="388"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="395"/>
         <source>a 3D similarity to the total-station frame needs at least 3 common targets, found {found}</source>
         <translation>トータルステーション座標系への3次元相似変換には共通のターゲットが3点以上必要です（{found} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="393"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="400"/>
         <source>unknown ArUco dictionary &apos;{dictionary}&apos;</source>
         <translation>不明な ArUco 辞書 &apos;{dictionary}&apos; です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="394"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="401"/>
         <source>this OpenCV has no aruco module (install opencv contrib)</source>
         <translation>この OpenCV には aruco モジュールがありません（opencv contrib をインストールしてください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="398"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="405"/>
         <source>coded target {target} is a misread of {s} in {n} photo(s) ({msg_why}): {s3} dropped, its observations given to {s4}</source>
         <translation>コードターゲット {target} は {n} 枚の写真で {s} の読み違いです（{msg_why}）：{s3} を除き、その観測を {s4} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="402"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="409"/>
         <source>photo &apos;{photo}&apos;: the target read as {s} is {x} px from that target&apos;s other rays (tolerance {x2} px): {msg_now}</source>
         <translation>写真 &apos;{photo}&apos;：{s} と読んだターゲットはそのターゲットの他の光線から {x} 画素離れています（許容 {x2} 画素）：{msg_now}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="407"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="414"/>
         <source>an image must be 2-D (grey) or 3-D (colour), got shape {shape}</source>
         <translation>画像は2次元（グレー）か3次元（カラー）である必要があります（形状 {shape}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="410"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="417"/>
         <source>polarity must be bright, dark or auto, not &apos;{v}&apos;</source>
         <translation>極性は bright、dark、auto のいずれかである必要があります（&apos;{v}&apos; は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="414"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="421"/>
         <source>only {n} coded target(s) found in the photos: at least 6 (8 shared by two photos) are needed to orient them</source>
         <translation>写真で見つかったコードターゲットは {n} 点だけです：標定には6点以上（2枚の写真に共通するもの8点）が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="418"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="425"/>
         <source>orientation from the coded targets did not converge (RMS {x} px)</source>
         <translation>コードターゲットからの標定が収束しませんでした（RMS {x} 画素）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="421"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="428"/>
         <source>the photos cannot be oriented from the coded targets: {msg}</source>
         <translation>コードターゲットから写真を標定できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="431"/>
         <source>photo &apos;{photo}&apos; could not be oriented from the coded targets; its uncoded targets are not matched</source>
         <translation>写真 &apos;{photo}&apos; はコードターゲットから標定できませんでした。この写真のコードなしターゲットは対応付けていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="428"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="435"/>
         <source>more than {k} candidate matches: the orientation is too poor or the tolerance ({x} px) too wide</source>
         <translation>対応候補が {k} を超えています：標定が悪すぎるか、許容値（{x} 画素）が広すぎます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="440"/>
         <source>no path for image &apos;{photo}&apos;</source>
         <translation>写真 &apos;{photo}&apos; のパスがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="434"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="441"/>
         <source>unknown code family &apos;{family}&apos; ({s})</source>
         <translation>不明なコードファミリー &apos;{family}&apos; です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="435"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="442"/>
         <source>{family} and {family2} have the same {n}-sector ring and cannot be read together: use one</source>
         <translation>{family} と {family2} は同じ {n} 分割のリングを持つため同時に読み取れません：どちらか一方を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="439"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="446"/>
         <source>must be larger than --min-diameter-px ({x})</source>
         <translation>--min-diameter-px（{x}）より大きい必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="440"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="447"/>
         <source>unknown code family &apos;{family}&apos; ({s}, aruco[:DICT_4X4_50])</source>
         <translation>不明なコードファミリー &apos;{family}&apos; です（{s}、aruco[:DICT_4X4_50]）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="443"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="450"/>
         <source>the surface around the targets is bright and uneven (its brightness changes by {d} % of the targets&apos; contrast across a target&apos;s radius, median of {n} photos): this biases each target&apos;s centre the same way in every photo, which the adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on rendered surveys of this kind); flash-lit retro-reflective targets or targets on a dark mask avoid it</source>
         <translation>ターゲットの周囲の面が明るく不均一です（ターゲット半径の範囲で明るさがターゲットのコントラストの {d} % 変化します。{n} 枚の写真の中央値）：これはどの写真でも各ターゲットの中心を同じ向きにずらし、調整計算では検出できないため、予測される標準偏差が楽観的になるおそれがあります（この種の描画した計測では 1.2〜1.4 倍）。フラッシュで照らした再帰反射ターゲットか、暗いマスク上のターゲットを使えば避けられます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="451"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="458"/>
         <source>unknown ring code family &apos;{family}&apos; ({s})</source>
         <translation>不明なリングコードファミリー &apos;{family}&apos; です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="452"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="459"/>
         <source>{s} ids run from 1 to {n}, not {v}</source>
         <translation>{s} の ID は1から {n} までです（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="453"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="460"/>
         <source>{n} targets of {x} mm do not fit on one {x2}x{x3} mm page (max {n2})</source>
         <translation>{x} mm のターゲット {n} 点は {x2}x{x3} mm の1ページに収まりません（最大 {n2} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="456"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="463"/>
         <source>families with the same ring ({ring}) cannot be read together: their tables share codes</source>
         <translation>同じリング（{ring}）のファミリーは同時に読み取れません：コード表が重なっています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="460"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="467"/>
         <source>a bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="462"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="469"/>
         <source>controls {controls} not found</source>
         <translation>識別マーク {controls} が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="470"/>
         <source>no combination of the control candidates fits the sheet</source>
         <translation>識別マーク候補のどの組み合わせもシートに合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="466"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="473"/>
         <source>ambiguous: {n} and {b} dots labelled by two control choices</source>
         <translation>あいまいです：2通りの識別マークの選び方でそれぞれ {n} 個と {b} 個のドットにラベルが付きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="470"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="477"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet: adjust it first</source>
         <translation>計測回 &apos;{epoch}&apos; はまだ調整計算されていません：先に調整計算してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="473"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="480"/>
         <source>the run of epoch &apos;{epoch}&apos; holds no target</source>
         <translation>計測回 &apos;{epoch}&apos; の計算結果にはターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="474"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="481"/>
         <source>choose at least one epoch to compare with the reference</source>
         <translation>基準計測回と比較する計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="477"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="484"/>
         <source>the reference epoch &apos;{epoch}&apos; is also among the compared ones</source>
         <translation>基準計測回 &apos;{epoch}&apos; が比較する計測回にも含まれています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="481"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="488"/>
         <source>unknown polarity &apos;{polarity}&apos; (bright, dark, auto)</source>
         <translation>不明な極性 &apos;{polarity}&apos; です（bright、dark、auto）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="484"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="491"/>
         <source>unknown centre &apos;{centre}&apos; (ellipse, centroid)</source>
         <translation>不明な中心の求め方 &apos;{centre}&apos; です（ellipse、centroid）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="485"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="492"/>
         <source>must be positive, not {v}</source>
         <translation>正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="486"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="493"/>
         <source>--min-contrast is a fraction of the full scale, 0 to 1, not {v}</source>
         <translation>--min-contrast はフルスケールに対する割合（0〜1）です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="489"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="496"/>
         <source>image &apos;{photo}&apos; listed twice</source>
         <translation>写真 &apos;{photo}&apos; が2回あります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="490"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="497"/>
         <source>none of the {n} photos could be read</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="492"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="499"/>
         <source>must be a whole number of {n} or more, not {v}</source>
         <translation>{n} 以上の整数が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="493"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="500"/>
         <source>must lie between 0 and 1 (exclusive), not {v}</source>
         <translation>0 より大きく 1 より小さい値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="494"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="501"/>
         <source>mixed time formats (ISO and days)</source>
         <translation>時刻の形式が混在しています（ISO と日数）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="495"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="502"/>
         <source>times out of order or repeated</source>
         <translation>時刻の順序が正しくないか、重複しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="496"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="503"/>
         <source>no data rows</source>
         <translation>データ行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="497"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="504"/>
         <source>{n} epoch(s): a forecast needs at least {n2} (--min-points {n4} velocities, each over --smooth {n3} intervals)</source>
         <translation>計測回は {n} 回です：予測には {n2} 回以上が必要です（--min-points {n4} 個の速度、それぞれ --smooth {n3} 区間）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="502"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="509"/>
         <source>photo &apos;{photo}&apos; has no observation of &apos;{target}&apos;</source>
         <translation>写真 &apos;{photo}&apos; には &apos;{target}&apos; の観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="512"/>
         <source>photo &apos;{photo}&apos; has &apos;{target}&apos; already</source>
         <translation>写真 &apos;{photo}&apos; にはすでに &apos;{target}&apos; があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="513"/>
         <source>a target id cannot be empty</source>
         <translation>ターゲットの ID は空にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="507"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="514"/>
         <source>the new id is the old one</source>
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="509"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="516"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 &apos;{epoch}&apos; はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="510"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="517"/>
         <source>epoch &apos;{epoch}&apos; has no run {run}</source>
         <translation>計測回 &apos;{epoch}&apos; には計算結果 {run} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="512"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="519"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="515"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="522"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="523"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="517"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="524"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="518"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="525"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="519"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="526"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="520"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="527"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="523"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="530"/>
         <source>made by a newer rockphoto (site schema {n}, this one reads up to {n2})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {n}。このバージョンが読めるのは {n2} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="526"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="533"/>
         <source>camera &apos;{camera}&apos; is used by {d} photo(s); give them another camera first</source>
         <translation>カメラ &apos;{camera}&apos; は {d} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="529"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
         <source>no epoch &apos;{epoch}&apos; in this site</source>
         <translation>この現場には計測回 &apos;{epoch}&apos; がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="530"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="537"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ &apos;{camera}&apos; はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="531"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="538"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 &apos;{epoch}&apos; に写真 &apos;{photo}&apos; はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="532"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="539"/>
         <source>unknown source &apos;{source}&apos; (use {known})</source>
         <translation>不明な出所 &apos;{source}&apos; です（{known} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="533"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="540"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="534"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="541"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="535"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="542"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="543"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 &apos;{target}&apos;：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="539"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="546"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 &apos;{epoch}&apos; には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="540"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="547"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 &apos;{epoch}&apos; には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="541"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="548"/>
         <source>scale bar {bar}-{bar2}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {bar}-{bar2}：ターゲットが計測回 &apos;{epoch}&apos; のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="544"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="551"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 &apos;{target}&apos; は計測回 &apos;{epoch}&apos; のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="548"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="555"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{photo}&apos; already; it was left out</source>
         <translation>{path}：計測回 &apos;{epoch}&apos; にはすでに &apos;{photo}&apos; という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="551"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
         <source>{path}: no camera for this photo ({msgs_missing}); add one in the camera table and choose it</source>
         <translation>{path}：この写真のカメラがありません（{msgs_missing}）。カメラ表に追加して選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="555"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="562"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="565"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="559"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="566"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 &apos;{epoch}&apos; に写真 {photo} はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="560"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="567"/>
         <source>photo &apos;{photo}&apos;: {msg}</source>
         <translation>写真 &apos;{photo}&apos;：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="562"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="569"/>
         <source>target &apos;{target}&apos; listed twice (first on line {line})</source>
         <translation>ターゲット &apos;{target}&apos; が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="565"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
         <source>no target listed</source>
         <translation>ターゲットが1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="566"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="573"/>
         <source>target &apos;{target}&apos; is not in the photogrammetric points</source>
         <translation>ターゲット &apos;{target}&apos; は写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="576"/>
         <source>a pair needs two different targets</source>
         <translation>ペアには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="570"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
         <source>no distance, and no total-station coordinates (--ts) of both targets</source>
         <translation>距離も、両ターゲットのトータルステーション座標（--ts）もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="573"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
         <source>no pair listed</source>
         <translation>ペアが1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="574"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="581"/>
         <source>give --ts coordinates and/or --pairs with measured distances</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="584"/>
         <source>must be 0 or more, not {v}</source>
         <translation>0以上である必要があります（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="578"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
         <source>only {n} of its targets are in the photogrammetric points {names} (at least 2 are needed)</source>
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="586"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="593"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="587"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="594"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="595"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="592"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="595"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="602"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="596"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="603"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="597"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="604"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="605"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="606"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="600"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="607"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
         <translation>カメラ &apos;{camera}&apos; のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="601"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
         <source>photo &apos;{photo}&apos; {p}</source>
         <translation>写真 &apos;{photo}&apos; の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="602"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="609"/>
         <source>target &apos;{target}&apos; {p}</source>
         <translation>ターゲット &apos;{target}&apos; の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="603"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="610"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="604"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="611"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="615"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="609"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="616"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>

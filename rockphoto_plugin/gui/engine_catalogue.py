@@ -9,15 +9,22 @@ its literal text must match exactly and every ``{name}`` matches any text
 
 A part whose name starts with ``msg`` is a message of its own (an
 exception's text, a clause) and is translated in turn; one starting with
-``msgs`` is a list of messages joined by ``"; "``.
+``msgs`` is a list of messages joined by ``"; "``, ``msgl`` by ``", "``.
+``{msg_more}`` (" and 3 more") and ``{msg_hint}`` match only their clause.
+
+To add a message: add its template here, run ``make i18n-update``,
+translate the new ``EngineMessages`` entries of ``i18n/rockphoto_ja.ts``
+with the terms of ``i18n/glossary_ja.csv`` (every ``{name}`` kept), and
+``make translations``.
 
 The literal ``translate("EngineMessages", "...")`` form is what pylupdate5
 extracts into ``i18n/rockphoto_ja.ts`` (``make i18n-update``).  The
 entries follow the engine's sources (file by file, as the comments say);
 ``tests/qgis/test_engine_message_coverage.py`` checks that every message
 the engine builds for the user is here, and that every entry here is
-still built somewhere; :data:`CLAUSES` are the parts built apart (a
-reason, a list item) that a message carries in a ``{msg...}`` part.
+still built somewhere.  :data:`CLAUSES` are the parts built apart (a
+reason, a list item) that a message carries in a ``{msg...}`` part; they
+are recognised only there.
 """
 
 MESSAGES = [
