@@ -4,142 +4,142 @@
 <context>
     <name>AdjustAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="70"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="71"/>
         <source>Bundle adjustment</source>
         <translation>バンドル調整</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="73"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="74"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="95"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="96"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="97"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="98"/>
         <source>Images file (CSV)</source>
         <translation>画像ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="99"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="100"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="101"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="102"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="104"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="105"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>Datum</source>
         <translation>座標系の基準 (データム)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="114"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="115"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="117"/>
         <source>A-priori image sigma (px)</source>
         <translation>画像座標の事前標準偏差 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="121"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="122"/>
         <source>Open the adjusted points as a layer</source>
         <translation>調整済みの点をレイヤとして開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="124"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="125"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="127"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="128"/>
         <source>Sigma naught</source>
         <translation>単位重みの標準偏差 σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="128"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="129"/>
         <source>Sigma naught (px)</source>
         <translation>単位重みの標準偏差 σ0 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="130"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="131"/>
         <source>RMS of residuals (px)</source>
         <translation>残差の RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="131"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="132"/>
         <source>Mean point sigma XYZ (m)</source>
         <translation>点の平均標準偏差 XYZ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="153"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="154"/>
         <source>Invalid datum index: {}</source>
         <translation>無効なデータム番号です: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="161"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="162"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="164"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="165"/>
         <source>Datum: {}; free interior parameters: {}</source>
         <translation>データム: {}、推定する内部標定要素: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="202"/>
         <source>RockPhoto points</source>
         <translation>RockPhoto 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="198"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="199"/>
         <source>Could not open {} as a layer</source>
         <translation>{} をレイヤとして開けませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="79"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
         <source>Adjusts one epoch of target photographs by a self-calibrating bundle adjustment and writes points.csv, points_cov.csv, cameras.csv, images.csv, residuals.csv and summary.json into the output folder.</source>
         <translation>1 計測回分のターゲット写真をセルフキャリブレーション付きバンドル調整で解き、points.csv、points_cov.csv、cameras.csv、images.csv、residuals.csv、summary.json を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="79"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
         <source>Input files are UTF-8 CSV with one header row: cameras (camera,width_px,height_px,pixel_size_mm,c_mm,...), images (image,camera,...), observations (image,target,col_px,row_px[,sigma_px]), optional scale bars (from,to,length_m,sigma_m) and control points (target,X,Y,Z,sX,sY,sZ).</source>
         <translation>入力ファイルはヘッダ行 1 行付きの UTF-8 CSV です: カメラ (camera,width_px,height_px,pixel_size_mm,c_mm,...)、画像 (image,camera,...)、観測 (image,target,col_px,row_px[,sigma_px])、任意でスケールバー (from,to,length_m,sigma_m) と基準点 (target,X,Y,Z,sX,sY,sZ)。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="79"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
         <source>Free interior parameters: a comma-separated list such as c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for affinity), or none for a calibrated camera.</source>
         <translation>推定する内部標定要素: c,xp,yp,k1,k2,k3,p1,p2 のようなカンマ区切りの一覧 (アフィン歪みには b1,b2 を追加)。検定済みカメラでは none。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>auto (control if a control file is given)</source>
         <translation>自動（基準点ファイルがあれば基準点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>inner constraints on the targets (G3)</source>
         <translation>ターゲットへの内部拘束（G3）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>inner constraints on the photos and targets (G1G3)</source>
         <translation>写真とターゲットへの内部拘束（G1G3）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>control points</source>
         <translation>基準点</translation>
     </message>
@@ -147,57 +147,57 @@
 <context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="105"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="106"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="120"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="121"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="122"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="123"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="163"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="164"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
     </message>
@@ -386,6 +386,199 @@
     </message>
 </context>
 <context>
+    <name>CompareDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="48"/>
+        <source>Compare epochs</source>
+        <translation>計測回の比較</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="53"/>
+        <source>Epochs</source>
+        <translation>計測回</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="58"/>
+        <source>The epoch every other one is compared with (usually the first survey)</source>
+        <translation>他のすべての計測回を比較する基準の計測回（通常は初回計測）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="60"/>
+        <source>Reference epoch:</source>
+        <translation>基準計測回:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="63"/>
+        <source>Compared epochs:</source>
+        <translation>比較する計測回:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="66"/>
+        <source>Stable points (datum of the comparison)</source>
+        <translation>不動点（比較の座標基準）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="68"/>
+        <source>Found automatically (targets that did not move significantly)</source>
+        <translation>自動で選ぶ（有意に動いていないターゲット）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="70"/>
+        <source>Chosen:</source>
+        <translation>指定:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="89"/>
+        <source>Tests and management levels</source>
+        <translation>検定と管理レベル</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="96"/>
+        <source>Significance level α:</source>
+        <translation>有意水準 α:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="98"/>
+        <source>Holm (recommended)</source>
+        <translation>Holm（推奨）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="98"/>
+        <source>Bonferroni</source>
+        <translation>Bonferroni</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="99"/>
+        <source>None (each target alone)</source>
+        <translation>なし（ターゲットごとに検定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="102"/>
+        <source>Family-wise control:</source>
+        <translation>多重検定の補正:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="104"/>
+        <source>Rules (*.json)</source>
+        <translation>規則 (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="105"/>
+        <source>Empty: the seed&apos;s Tables 5.1.1 and 5.1.2</source>
+        <translation>空欄: 表5.1.1・表5.1.2の規則</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="106"/>
+        <source>Level rules (JSON):</source>
+        <translation>管理レベルの規則 (JSON):</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="109"/>
+        <source>Map (georeferencing)</source>
+        <translation>地図（座標変換）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="112"/>
+        <source>Face view only (no georeferencing)</source>
+        <translation>法面座標のみ（座標変換なし）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="114"/>
+        <source>JGD2011 / Japan Plane Rectangular CS {}</source>
+        <translation>JGD2011 / 平面直角座標系 第{}系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="121"/>
+        <source>Map CRS:</source>
+        <translation>地図の座標系:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="123"/>
+        <source>Total-station points (*.csv *.txt)</source>
+        <translation>トータルステーション点 (*.csv *.txt)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="124"/>
+        <source>Targets measured by total station in the map CRS (at least three)</source>
+        <translation>地図の座標系でトータルステーションにより測ったターゲット（3点以上）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="126"/>
+        <source>Total-station file:</source>
+        <translation>トータルステーションのファイル:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="128"/>
+        <source>From the column names (X,Y = north,east in the Japan Plane CSs)</source>
+        <translation>列名から判断（平面直角座標系では X,Y = 北,東）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="130"/>
+        <source>X = east, Y = north</source>
+        <translation>X = 東、Y = 北</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
+        <source>X = north, Y = east</source>
+        <translation>X = 北、Y = 東</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="132"/>
+        <source>Columns X, Y:</source>
+        <translation>X・Y 列:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="134"/>
+        <source>Similarity (7 parameters, scale from the total station)</source>
+        <translation>相似変換（7パラメータ、縮尺はトータルステーションから）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="136"/>
+        <source>Rigid (6 parameters, scale from the scale bars)</source>
+        <translation>剛体変換（6パラメータ、縮尺はスケールバーから）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="138"/>
+        <source>Transformation:</source>
+        <translation>変換:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="144"/>
+        <source>Displacement arrows are drawn this many times their length</source>
+        <translation>変位の矢印をこの倍率で描きます</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="146"/>
+        <source>Arrow exaggeration:</source>
+        <translation>矢印の拡大率:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="147"/>
+        <source>Heights stay as the total station gives them (no geoid model is applied).</source>
+        <translation>高さはトータルステーションの値のままです（ジオイドモデルは適用しません）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="158"/>
+        <source>Compare</source>
+        <translation>比較</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="199"/>
+        <source>Choose at least one epoch to compare with the reference.</source>
+        <translation>基準と比較する計測回を1つ以上選んでください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="201"/>
+        <source>Choose at least three stable targets (or let them be found automatically).</source>
+        <translation>不動点のターゲットを3つ以上選んでください（または自動で選びます）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="204"/>
+        <source>Choose the map CRS of the total-station file.</source>
+        <translation>トータルステーションのファイルの座標系を選んでください。</translation>
+    </message>
+</context>
+<context>
     <name>DetectAlgorithm</name>
     <message>
         <location filename="../rockphoto_plugin/processing/detect_algorithm.py" line="75"/>
@@ -538,17 +731,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="32"/>
         <source>photo &apos;{photo}&apos; has only {n} target(s) (at least {n2} needed) and was left out</source>
-        <translation>写真 &apos;{photo}&apos; のターゲットは {n} 点だけです（{n2} 点以上必要）。この写真を除外しました</translation>
+        <translation>写真 '{photo}' のターゲットは {n} 点だけです（{n2} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="35"/>
         <source>target &apos;{target}&apos; is seen in one photo only and was left out</source>
-        <translation>ターゲット &apos;{target}&apos; は1枚の写真にしか写っていないため除外しました</translation>
+        <translation>ターゲット '{target}' は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="38"/>
         <source>unknown datum &apos;{datum}&apos; (use {known})</source>
-        <translation>不明なデータム &apos;{datum}&apos; です（{known} のいずれかを指定してください）</translation>
+        <translation>不明なデータム '{datum}' です（{known} のいずれかを指定してください）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="39"/>
@@ -558,12 +751,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="42"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
-        <translation>データム &apos;{datum}&apos; では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
+        <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="46"/>
         <source>control point &apos;{target}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
-        <translation>基準点 &apos;{target}&apos; は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
+        <translation>基準点 '{target}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="50"/>
@@ -573,17 +766,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="54"/>
         <source>target &apos;{target}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
-        <translation>ターゲット &apos;{target}&apos;：光線がほぼ平行で交わらないため除外しました</translation>
+        <translation>ターゲット '{target}'：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="57"/>
         <source>target &apos;{target}&apos; could not be intersected and was left out</source>
-        <translation>ターゲット &apos;{target}&apos; は前方交会できなかったため除外しました</translation>
+        <translation>ターゲット '{target}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="63"/>
         <source>camera &apos;{camera}&apos;: parameters {a} and {b} are correlated ({x})</source>
-        <translation>カメラ &apos;{camera}&apos;：内部標定要素 {a} と {b} の相関が高い（{x}）</translation>
+        <translation>カメラ '{camera}'：内部標定要素 {a} と {b} の相関が高い（{x}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="66"/>
@@ -618,12 +811,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="93"/>
         <source>photo &apos;{photo}&apos; could not be resected</source>
-        <translation>写真 &apos;{photo}&apos; は後方交会できませんでした</translation>
+        <translation>写真 '{photo}' は後方交会できませんでした</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="94"/>
         <source>photo &apos;{photo}&apos; sees too few oriented targets and was left out</source>
-        <translation>写真 &apos;{photo}&apos; には標定済みのターゲットが少なすぎるため除外しました</translation>
+        <translation>写真 '{photo}' には標定済みのターゲットが少なすぎるため除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="97"/>
@@ -638,17 +831,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="103"/>
         <source>the best photo pair ('{photo}', '{photo2}') has a small parallax ({x}°); the approximate values may be poor</source>
-        <translation>最良の写真の組（&apos;{photo}&apos;、&apos;{photo2}&apos;）でも視差が小さい（{x}°）ため、概略値が不正確なおそれがあります</translation>
+        <translation>最良の写真の組（'{photo}'、'{photo2}'）でも視差が小さい（{x}°）ため、概略値が不正確なおそれがあります</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="108"/>
         <source>unknown interior parameter &apos;{parameter}&apos; (known: {known})</source>
-        <translation>不明な内部標定要素 &apos;{parameter}&apos; です（使えるもの：{known}）</translation>
+        <translation>不明な内部標定要素 '{parameter}' です（使えるもの：{known}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="111"/>
         <source>sigma of &apos;{parameter}&apos; must be positive</source>
-        <translation>&apos;{parameter}&apos; の標準偏差は正の値が必要です</translation>
+        <translation>'{parameter}' の標準偏差は正の値が必要です</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="113"/>
@@ -663,7 +856,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="122"/>
         <source>control point &apos;{target}&apos; disagrees with the photogrammetric network and the other control points by {d} (test {x} &gt; {x2}); it was used as a tie point only</source>
-        <translation>基準点 &apos;{target}&apos; は写真測量ネットワークおよび他の基準点と {d} 食い違います（検定量 {x} &gt; {x2}）。タイポイントとしてのみ使いました</translation>
+        <translation>基準点 '{target}' は写真測量ネットワークおよび他の基準点と {d} 食い違います（検定量 {x} &gt; {x2}）。タイポイントとしてのみ使いました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="126"/>
@@ -718,12 +911,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="158"/>
         <source>&apos;{s}&apos; is a file, so no folder can be made under it</source>
-        <translation>&apos;{s}&apos; はファイルなので、その下にフォルダーを作れません</translation>
+        <translation>'{s}' はファイルなので、その下にフォルダーを作れません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="161"/>
         <source>cannot write in the folder &apos;{s}&apos; ({s2})</source>
-        <translation>フォルダー &apos;{s}&apos; に書き込めません（{s2}）</translation>
+        <translation>フォルダー '{s}' に書き込めません（{s2}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="162"/>
@@ -738,7 +931,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="167"/>
         <source>unknown colour channel &apos;{channel}&apos; ({s})</source>
-        <translation>不明な色チャンネル &apos;{channel}&apos; です（{s}）</translation>
+        <translation>不明な色チャンネル '{channel}' です（{s}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="169"/>
@@ -758,12 +951,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="181"/>
         <source>{msg} (photo &apos;{photo}&apos; skipped)</source>
-        <translation>{msg}（写真 &apos;{photo}&apos; を飛ばしました）</translation>
+        <translation>{msg}（写真 '{photo}' を飛ばしました）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="182"/>
         <source>photo '{photo}' is {n}×{n2} px but camera '{camera}' is {n3}×{n4} px</source>
-        <translation>写真 &apos;{photo}&apos; は {n}×{n2} 画素ですが、カメラ &apos;{camera}&apos; は {n3}×{n4} 画素です</translation>
+        <translation>写真 '{photo}' は {n}×{n2} 画素ですが、カメラ '{camera}' は {n3}×{n4} 画素です</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="185"/>
@@ -823,12 +1016,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="204"/>
         <source>&apos;{s}&apos; is not a number ({s2})</source>
-        <translation>&apos;{s}&apos; は数値ではありません（{s2}）</translation>
+        <translation>'{s}' は数値ではありません（{s2}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="205"/>
         <source>&apos;{s}&apos; is not a finite number ({s2})</source>
-        <translation>&apos;{s}&apos; は有限の数値ではありません（{s2}）</translation>
+        <translation>'{s}' は有限の数値ではありません（{s2}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="206"/>
@@ -838,7 +1031,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="207"/>
         <source>&apos;{s}&apos; is not a whole number ({s2})</source>
-        <translation>&apos;{s}&apos; は整数ではありません（{s2}）</translation>
+        <translation>'{s}' は整数ではありません（{s2}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="208"/>
@@ -873,7 +1066,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="214"/>
         <source>target &apos;{target}&apos; listed twice (first at {s})</source>
-        <translation>ターゲット &apos;{target}&apos; が2回あります（最初は {s}）</translation>
+        <translation>ターゲット '{target}' が2回あります（最初は {s}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="215"/>
@@ -928,7 +1121,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="235"/>
         <source>unknown datum &apos;{datum}&apos; (inner-points or inner-all)</source>
-        <translation>不明なデータム &apos;{datum}&apos; です（inner-points または inner-all）</translation>
+        <translation>不明なデータム '{datum}' です（inner-points または inner-all）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="238"/>
@@ -943,17 +1136,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="245"/>
         <source>&apos;{s}&apos; is not a number</source>
-        <translation>&apos;{s}&apos; は数値ではありません</translation>
+        <translation>'{s}' は数値ではありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="246"/>
         <source>&apos;{s}&apos; is not a finite number</source>
-        <translation>&apos;{s}&apos; は有限の数値ではありません</translation>
+        <translation>'{s}' は有限の数値ではありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="248"/>
         <source>camera &apos;{camera}&apos; listed twice (first on line {line})</source>
-        <translation>カメラ &apos;{camera}&apos; が2回あります（最初は {line} 行目）</translation>
+        <translation>カメラ '{camera}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="251"/>
@@ -963,17 +1156,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="252"/>
         <source>image &apos;{photo}&apos; listed twice (first on line {line})</source>
-        <translation>写真 &apos;{photo}&apos; が2回あります（最初は {line} 行目）</translation>
+        <translation>写真 '{photo}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="255"/>
         <source>camera &apos;{camera}&apos; is not in the cameras file</source>
-        <translation>カメラ &apos;{camera}&apos; はカメラファイルにありません</translation>
+        <translation>カメラ '{camera}' はカメラファイルにありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="256"/>
         <source>&apos;{s}&apos; is not an ISO 8601 date/time</source>
-        <translation>&apos;{s}&apos; は ISO 8601 の日付・時刻ではありません</translation>
+        <translation>'{s}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="257"/>
@@ -983,22 +1176,22 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="258"/>
         <source>image &apos;{photo}&apos; is not in the images file</source>
-        <translation>写真 &apos;{photo}&apos; は写真ファイルにありません</translation>
+        <translation>写真 '{photo}' は写真ファイルにありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="259"/>
         <source>column {column} is outside photo '{photo}' (0 … {n})</source>
-        <translation>列座標 {column} が写真 &apos;{photo}&apos; の範囲外です（0 … {n}）</translation>
+        <translation>列座標 {column} が写真 '{photo}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="262"/>
         <source>row {row} is outside photo '{photo}' (0 … {n})</source>
-        <translation>行座標 {row} が写真 &apos;{photo}&apos; の範囲外です（0 … {n}）</translation>
+        <translation>行座標 {row} が写真 '{photo}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="263"/>
         <source>target &apos;{target}&apos; measured twice in photo &apos;{photo}&apos; (first on line {line})</source>
-        <translation>ターゲット &apos;{target}&apos; が写真 &apos;{photo}&apos; で2回測定されています（最初は {line} 行目）</translation>
+        <translation>ターゲット '{target}' が写真 '{photo}' で2回測定されています（最初は {line} 行目）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="266"/>
@@ -1008,7 +1201,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="267"/>
         <source>target &apos;{target}&apos; has no image observation</source>
-        <translation>ターゲット &apos;{target}&apos; には画像観測がありません</translation>
+        <translation>ターゲット '{target}' には画像観測がありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="268"/>
@@ -1028,7 +1221,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="273"/>
         <source>control target &apos;{target}&apos; listed twice (first on line {line})</source>
-        <translation>基準点 &apos;{target}&apos; が2回あります（最初は {line} 行目）</translation>
+        <translation>基準点 '{target}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="276"/>
@@ -1038,7 +1231,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="277"/>
         <source>{path}, line {line}: control point &apos;{target}&apos; is in no photo; it was left out</source>
-        <translation>{path}、{line} 行目：基準点 &apos;{target}&apos; はどの写真にも写っていないため除外しました</translation>
+        <translation>{path}、{line} 行目：基準点 '{target}' はどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="280"/>
@@ -1068,7 +1261,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="291"/>
         <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target}&apos; in photo &apos;{photo}&apos;</source>
-        <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 &apos;{photo}&apos; のターゲット &apos;{target}&apos;）</translation>
+        <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 '{photo}' のターゲット '{target}'）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="295"/>
@@ -1103,7 +1296,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="313"/>
         <source>familywise must be one of {s} (got &apos;{v}&apos;)</source>
-        <translation>familywise は {s} のいずれかである必要があります（&apos;{v}&apos;）</translation>
+        <translation>familywise は {s} のいずれかである必要があります（'{v}'）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="314"/>
@@ -1123,17 +1316,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="321"/>
         <source>rule &apos;{rule}&apos;: the survey cannot support this alarm for some targets (minimal detectable displacement at the family-wise level larger than the threshold)</source>
-        <translation>規則 &apos;{rule}&apos;：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
+        <translation>規則 '{rule}'：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="326"/>
         <source>expected an ISO 8601 date string, got &apos;{v}&apos;</source>
-        <translation>ISO 8601 の日付文字列が必要です（&apos;{v}&apos;）</translation>
+        <translation>ISO 8601 の日付文字列が必要です（'{v}'）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="327"/>
         <source>not an ISO 8601 date/time: &apos;{s}&apos;</source>
-        <translation>ISO 8601 の日付・時刻ではありません：&apos;{s}&apos;</translation>
+        <translation>ISO 8601 の日付・時刻ではありません：'{s}'</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="328"/>
@@ -1143,7 +1336,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="329"/>
         <source>duplicate target &apos;{target}&apos; (first on line {line})</source>
-        <translation>ターゲット &apos;{target}&apos; が重複しています（最初は {line} 行目）</translation>
+        <translation>ターゲット '{target}' が重複しています（最初は {line} 行目）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="332"/>
@@ -1163,12 +1356,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="340"/>
         <source>target &apos;{target}&apos; of points.csv has no covariance row</source>
-        <translation>points.csv のターゲット &apos;{target}&apos; に共分散の行がありません</translation>
+        <translation>points.csv のターゲット '{target}' に共分散の行がありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="343"/>
         <source>covariance of &apos;{s}&apos; is not positive definite</source>
-        <translation>&apos;{s}&apos; の共分散が正定値ではありません</translation>
+        <translation>'{s}' の共分散が正定値ではありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="344"/>
@@ -1183,7 +1376,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="348"/>
         <source>sigma0 must be a positive number, got &apos;{v}&apos;</source>
-        <translation>σ0 は正の数値である必要があります（&apos;{v}&apos;）</translation>
+        <translation>σ0 は正の数値である必要があります（'{v}'）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="349"/>
@@ -1213,17 +1406,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="361"/>
         <source>rule file must be an object with a &apos;rules&apos; list</source>
-        <translation>規則ファイルは &apos;rules&apos; リストを持つオブジェクトである必要があります</translation>
+        <translation>規則ファイルは 'rules' リストを持つオブジェクトである必要があります</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="364"/>
         <source>&apos;levels&apos; must be a list of objects</source>
-        <translation>&apos;levels&apos; はオブジェクトのリストである必要があります</translation>
+        <translation>'levels' はオブジェクトのリストである必要があります</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="365"/>
         <source>&apos;levels&apos; must list I, II, III, IV in order</source>
-        <translation>&apos;levels&apos; は I、II、III、IV を順に並べる必要があります</translation>
+        <translation>'levels' は I、II、III、IV を順に並べる必要があります</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="366"/>
@@ -1238,7 +1431,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="368"/>
         <source>&apos;all&apos; must be a non-empty list of conditions</source>
-        <translation>&apos;all&apos; は空でない条件のリストである必要があります</translation>
+        <translation>'all' は空でない条件のリストである必要があります</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="369"/>
@@ -1283,7 +1476,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="386"/>
         <source>target &apos;{target}&apos; of the pair {pair}-{pair2} is not in the photogrammetric points</source>
-        <translation>ペア {pair}-{pair2} のターゲット &apos;{target}&apos; が写真測量の点にありません</translation>
+        <translation>ペア {pair}-{pair2} のターゲット '{target}' が写真測量の点にありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="389"/>
@@ -1303,7 +1496,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="400"/>
         <source>unknown ArUco dictionary &apos;{dictionary}&apos;</source>
-        <translation>不明な ArUco 辞書 &apos;{dictionary}&apos; です</translation>
+        <translation>不明な ArUco 辞書 '{dictionary}' です</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="401"/>
@@ -1318,7 +1511,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="409"/>
         <source>photo &apos;{photo}&apos;: the target read as {s} is {x} px from that target&apos;s other rays (tolerance {x2} px): {msg_now}</source>
-        <translation>写真 &apos;{photo}&apos;：{s} と読んだターゲットはそのターゲットの他の光線から {x} 画素離れています（許容 {x2} 画素）：{msg_now}</translation>
+        <translation>写真 '{photo}'：{s} と読んだターゲットはそのターゲットの他の光線から {x} 画素離れています（許容 {x2} 画素）：{msg_now}</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="414"/>
@@ -1328,7 +1521,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="417"/>
         <source>polarity must be bright, dark or auto, not &apos;{v}&apos;</source>
-        <translation>極性は bright、dark、auto のいずれかである必要があります（&apos;{v}&apos; は不可）</translation>
+        <translation>極性は bright、dark、auto のいずれかである必要があります（'{v}' は不可）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="421"/>
@@ -1348,7 +1541,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="431"/>
         <source>photo &apos;{photo}&apos; could not be oriented from the coded targets; its uncoded targets are not matched</source>
-        <translation>写真 &apos;{photo}&apos; はコードターゲットから標定できませんでした。この写真のコードなしターゲットは対応付けていません</translation>
+        <translation>写真 '{photo}' はコードターゲットから標定できませんでした。この写真のコードなしターゲットは対応付けていません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="435"/>
@@ -1358,12 +1551,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="440"/>
         <source>no path for image &apos;{photo}&apos;</source>
-        <translation>写真 &apos;{photo}&apos; のパスがありません</translation>
+        <translation>写真 '{photo}' のパスがありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="441"/>
         <source>unknown code family &apos;{family}&apos; ({s})</source>
-        <translation>不明なコードファミリー &apos;{family}&apos; です（{s}）</translation>
+        <translation>不明なコードファミリー '{family}' です（{s}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="442"/>
@@ -1378,7 +1571,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="447"/>
         <source>unknown code family &apos;{family}&apos; ({s}, aruco[:DICT_4X4_50])</source>
-        <translation>不明なコードファミリー &apos;{family}&apos; です（{s}、aruco[:DICT_4X4_50]）</translation>
+        <translation>不明なコードファミリー '{family}' です（{s}、aruco[:DICT_4X4_50]）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="450"/>
@@ -1388,7 +1581,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="458"/>
         <source>unknown ring code family &apos;{family}&apos; ({s})</source>
-        <translation>不明なリングコードファミリー &apos;{family}&apos; です（{s}）</translation>
+        <translation>不明なリングコードファミリー '{family}' です（{s}）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="459"/>
@@ -1428,12 +1621,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="477"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet: adjust it first</source>
-        <translation>計測回 &apos;{epoch}&apos; はまだ調整計算されていません：先に調整計算してください</translation>
+        <translation>計測回 '{epoch}' はまだ調整計算されていません：先に調整計算してください</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="480"/>
         <source>the run of epoch &apos;{epoch}&apos; holds no target</source>
-        <translation>計測回 &apos;{epoch}&apos; の計算結果にはターゲットがありません</translation>
+        <translation>計測回 '{epoch}' の計算結果にはターゲットがありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="481"/>
@@ -1443,17 +1636,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="484"/>
         <source>the reference epoch &apos;{epoch}&apos; is also among the compared ones</source>
-        <translation>基準計測回 &apos;{epoch}&apos; が比較する計測回にも含まれています</translation>
+        <translation>基準計測回 '{epoch}' が比較する計測回にも含まれています</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="488"/>
         <source>unknown polarity &apos;{polarity}&apos; (bright, dark, auto)</source>
-        <translation>不明な極性 &apos;{polarity}&apos; です（bright、dark、auto）</translation>
+        <translation>不明な極性 '{polarity}' です（bright、dark、auto）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="491"/>
         <source>unknown centre &apos;{centre}&apos; (ellipse, centroid)</source>
-        <translation>不明な中心の求め方 &apos;{centre}&apos; です（ellipse、centroid）</translation>
+        <translation>不明な中心の求め方 '{centre}' です（ellipse、centroid）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="492"/>
@@ -1468,7 +1661,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="496"/>
         <source>image &apos;{photo}&apos; listed twice</source>
-        <translation>写真 &apos;{photo}&apos; が2回あります</translation>
+        <translation>写真 '{photo}' が2回あります</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="497"/>
@@ -1508,12 +1701,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="509"/>
         <source>photo &apos;{photo}&apos; has no observation of &apos;{target}&apos;</source>
-        <translation>写真 &apos;{photo}&apos; には &apos;{target}&apos; の観測がありません</translation>
+        <translation>写真 '{photo}' には '{target}' の観測がありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="512"/>
         <source>photo &apos;{photo}&apos; has &apos;{target}&apos; already</source>
-        <translation>写真 &apos;{photo}&apos; にはすでに &apos;{target}&apos; があります</translation>
+        <translation>写真 '{photo}' にはすでに '{target}' があります</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="513"/>
@@ -1528,12 +1721,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="516"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
-        <translation>計測回 &apos;{epoch}&apos; はまだ調整計算されていません</translation>
+        <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="517"/>
         <source>epoch &apos;{epoch}&apos; has no run {run}</source>
-        <translation>計測回 &apos;{epoch}&apos; には計算結果 {run} がありません</translation>
+        <translation>計測回 '{epoch}' には計算結果 {run} がありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="519"/>
@@ -1578,27 +1771,27 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="533"/>
         <source>camera &apos;{camera}&apos; is used by {d} photo(s); give them another camera first</source>
-        <translation>カメラ &apos;{camera}&apos; は {d} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
+        <translation>カメラ '{camera}' は {d} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
         <source>no epoch &apos;{epoch}&apos; in this site</source>
-        <translation>この現場には計測回 &apos;{epoch}&apos; がありません</translation>
+        <translation>この現場には計測回 '{epoch}' がありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="537"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
-        <translation>カメラ &apos;{camera}&apos; はこの現場にありません</translation>
+        <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="538"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
-        <translation>計測回 &apos;{epoch}&apos; に写真 &apos;{photo}&apos; はありません</translation>
+        <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="539"/>
         <source>unknown source &apos;{source}&apos; (use {known})</source>
-        <translation>不明な出所 &apos;{source}&apos; です（{known} のいずれかを指定してください）</translation>
+        <translation>不明な出所 '{source}' です（{known} のいずれかを指定してください）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="540"/>
@@ -1618,32 +1811,32 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="543"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
-        <translation>基準点 &apos;{target}&apos;：座標は有限、標準偏差は0以上である必要があります</translation>
+        <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="546"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
-        <translation>計測回 &apos;{epoch}&apos; には写真がありません</translation>
+        <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="547"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
-        <translation>計測回 &apos;{epoch}&apos; には観測がありません</translation>
+        <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="548"/>
         <source>scale bar {bar}-{bar2}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
-        <translation>スケールバー {bar}-{bar2}：ターゲットが計測回 &apos;{epoch}&apos; のどの写真にも写っていないため除外しました</translation>
+        <translation>スケールバー {bar}-{bar2}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="551"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
-        <translation>基準点 &apos;{target}&apos; は計測回 &apos;{epoch}&apos; のどの写真にも写っていないため除外しました</translation>
+        <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="555"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{photo}&apos; already; it was left out</source>
-        <translation>{path}：計測回 &apos;{epoch}&apos; にはすでに &apos;{photo}&apos; という名前の写真があるため除外しました</translation>
+        <translation>{path}：計測回 '{epoch}' にはすでに '{photo}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
@@ -1663,17 +1856,17 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="566"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
-        <translation>計測回 &apos;{epoch}&apos; に写真 {photo} はありません</translation>
+        <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="567"/>
         <source>photo &apos;{photo}&apos;: {msg}</source>
-        <translation>写真 &apos;{photo}&apos;：{msg}</translation>
+        <translation>写真 '{photo}'：{msg}</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="569"/>
         <source>target &apos;{target}&apos; listed twice (first on line {line})</source>
-        <translation>ターゲット &apos;{target}&apos; が2回あります（最初は {line} 行目）</translation>
+        <translation>ターゲット '{target}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
@@ -1683,7 +1876,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="573"/>
         <source>target &apos;{target}&apos; is not in the photogrammetric points</source>
-        <translation>ターゲット &apos;{target}&apos; は写真測量の点にありません</translation>
+        <translation>ターゲット '{target}' は写真測量の点にありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="576"/>
@@ -1716,135 +1909,220 @@
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="593"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="628"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="594"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="629"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="595"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="630"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="633"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="634"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="602"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="637"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="603"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="638"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="604"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="639"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="605"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="640"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="606"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="641"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="607"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="642"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
-        <translation>カメラ &apos;{camera}&apos; のパラメータ {p}</translation>
+        <translation>カメラ '{camera}' のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="643"/>
         <source>photo &apos;{photo}&apos; {p}</source>
-        <translation>写真 &apos;{photo}&apos; の {p}</translation>
+        <translation>写真 '{photo}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="609"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="644"/>
         <source>target &apos;{target}&apos; {p}</source>
-        <translation>ターゲット &apos;{target}&apos; の {p}</translation>
+        <translation>ターゲット '{target}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="610"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="645"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="611"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="646"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="615"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="650"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="616"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="651"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="590"/>
+        <source>approximate values</source>
+        <translation>近似値</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
+        <source>precision</source>
+        <translation>精度</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="592"/>
+        <source>done</source>
+        <translation>完了</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="593"/>
+        <source>iteration {n}</source>
+        <translation>反復 {n}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="594"/>
+        <source>comparing</source>
+        <translation>比較中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="595"/>
+        <source>forecast history</source>
+        <translation>予測の履歴</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="596"/>
+        <source>matching</source>
+        <translation>対応付け</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="597"/>
+        <source>writing</source>
+        <translation>書き込み中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
+        <source>{photo}: {n} targets ({k} coded)</source>
+        <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <source>{photo}: {n} targets ({k} coded), {m} below the {size} px size rule left out</source>
+        <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）、大きさの規則 {size} 画素未満の {m} 個を除外</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="602"/>
+        <source>oriented {n} of {m} photos from {k} coded targets (RMS {rms} px, calib {calib})</source>
+        <translation>コードターゲット {k} 個から写真 {m} 枚中 {n} 枚を標定（RMS {rms} 画素、内部標定要素 {calib}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="605"/>
+        <source>matched {n} uncoded targets ({k} detections); {p} ambiguous point(s) and {r} ambiguous ray(s) left out</source>
+        <translation>コードなしターゲット {n} 個を対応付け（検出 {k} 件）、曖昧な点 {p} 個と曖昧な光線 {r} 本を除外</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="609"/>
+        <source>perspective eccentricity: {n} observations of {k} targets corrected, RMS {rms} px, max {max} px</source>
+        <translation>透視偏心: ターゲット {k} 個の観測 {n} 件を補正、RMS {rms} 画素、最大 {max} 画素</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="613"/>
+        <source>compare: {epoch} against {reference}: {n} target(s) moved significantly; management level {level}</source>
+        <translation>比較: {epoch}（基準 {reference}）: 有意に変位したターゲット {n} 個、管理レベル {level}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="617"/>
+        <source>forecast: failure {when} ({p}% interval {lower} .. {upper})</source>
+        <translation>予測: 崩壊時期 {when}（{p}% 区間 {lower} 〜 {upper}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="619"/>
+        <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)</source>
+        <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="621"/>
+        <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm</source>
+        <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個、相似変換後 RMS {srms} mm</translation>
     </message>
 </context>
 <context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="61"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="62"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="66"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="74"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="75"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="77"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="79"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="79"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="61"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="62"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -1960,7 +2238,7 @@
         <translation>タスクは結果なしで終了しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/tasks.py" line="129"/>
+        <location filename="../rockphoto_plugin/gui/tasks.py" line="130"/>
         <source>Unexpected error ({0}): {1} — details in the RockPhoto log</source>
         <translation>予期しないエラー ({0}): {1} — 詳細は RockPhoto のログを参照</translation>
     </message>
@@ -1968,352 +2246,352 @@
 <context>
     <name>PhotoView</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="176"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="180"/>
         <source>Epoch {} has no photo.</source>
         <translation>計測回 {} に写真がありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="190"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="194"/>
         <source>Targets</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="191"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="195"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="212"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="216"/>
         <source>Pan and zoom</source>
         <translation>移動・ズーム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="212"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="216"/>
         <source>Pan with the mouse, zoom with the wheel or +/-</source>
         <translation>マウスで移動、ホイールまたは +/- でズーム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="214"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="218"/>
         <source>Add target</source>
         <translation>ターゲットを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="214"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="218"/>
         <source>Click near a target: its sub-pixel centre is measured</source>
         <translation>ターゲットの近くをクリック: サブピクセル精度で中心を計測します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="216"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="220"/>
         <source>Move target</source>
         <translation>ターゲットを移動</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="216"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="220"/>
         <source>Drag a target to where it belongs</source>
         <translation>ターゲットを正しい位置へドラッグします</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="218"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="222"/>
         <source>Delete target</source>
         <translation>ターゲットを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="218"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="222"/>
         <source>Click a target to delete its observation (or select it and press Delete)</source>
         <translation>クリックしたターゲットの観測を削除します (選択して Delete キーでも可)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="221"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="225"/>
         <source>Rename target</source>
         <translation>ターゲット名の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="221"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="225"/>
         <source>Click a target to give it another id</source>
         <translation>クリックしたターゲットの ID を変更します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="223"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="227"/>
         <source>Scale bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="223"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="227"/>
         <source>Click the two end targets of a scale bar</source>
         <translation>スケールバーの両端のターゲットをクリックします</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="234"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="238"/>
         <source>Undo</source>
         <translation>元に戻す</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="236"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="240"/>
         <source>Undo (Ctrl+Z)</source>
         <translation>元に戻す (Ctrl+Z)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="237"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="241"/>
         <source>Redo</source>
         <translation>やり直し</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="239"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="243"/>
         <source>Redo (Ctrl+Shift+Z)</source>
         <translation>やり直し (Ctrl+Shift+Z)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="247"/>
         <source>Zoom in (+)</source>
         <translation>ズームイン (+)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="247"/>
         <source>Zoom out (-)</source>
         <translation>ズームアウト (-)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="247"/>
         <source>Whole photo</source>
         <translation>写真全体</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="247"/>
         <source>One photo pixel per screen pixel</source>
         <translation>写真の 1 画素を画面の 1 画素に</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="261"/>
         <source>Photo of the epoch (PageUp / PageDown)</source>
         <translation>計測回の写真 (PageUp / PageDown)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="269"/>
         <source>Residual vectors are drawn this many times longer</source>
         <translation>残差ベクトルをこの倍率で拡大して表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="268"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="272"/>
         <source>Snap</source>
         <translation>スナップ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="270"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="274"/>
         <source>A dragged target snaps to the centre of the target under it</source>
         <translation>ドラッグしたターゲットを下にあるターゲットの中心に合わせます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="273"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="277"/>
         <source>Photo:</source>
         <translation>写真:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="279"/>
         <source>Residuals:</source>
         <translation>残差:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="320"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="324"/>
         <source>coded</source>
         <translation>コード付き</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="320"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="324"/>
         <source>uncoded</source>
         <translation>コードなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="325"/>
         <source>clicked/edited</source>
         <translation>クリック/編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="325"/>
         <source>rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="335"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="339"/>
         <source>No photo {} in epoch {}.</source>
         <translation>計測回 {1} に写真 {0} はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="376"/>
         <source>Photo {} — epoch {}</source>
         <translation>写真 {} — 計測回 {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="379"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="383"/>
         <source>This photo has no file in the site.</source>
         <translation>この写真にはサイト内のファイルがありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="381"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="385"/>
         <source>Photo file not found: {}</source>
         <translation>写真ファイルが見つかりません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="386"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="396"/>
         <source>Cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt): {}</source>
         <translation>写真を読み込めません (JPEG/TIFF/PNG 画像でないか、破損しています): {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="398"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="440"/>
         <source>This is the last photo of the epoch.</source>
         <translation>計測回の最後の写真です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="398"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="440"/>
         <source>This is the first photo of the epoch.</source>
         <translation>計測回の最初の写真です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="417"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="459"/>
         <source>{} targets</source>
         <translation>ターゲット {} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="419"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="461"/>
         <source>no adjustment run</source>
         <translation>調整計算なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="421"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="463"/>
         <source>run {}: {} rejected</source>
         <translation>計算 {}: 棄却 {} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="451"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="493"/>
         <source>No rejected observation in this epoch&apos;s latest run.</source>
         <translation>この計測回の最新の計算に棄却された観測はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="458"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="500"/>
         <source>Rejected: {} in photo {} (residual {:.2f} px)</source>
         <translation>棄却: 写真 {1} の {0} (残差 {2:.2f} px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="473"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="515"/>
         <source>Pan and zoom.</source>
         <translation>移動・ズーム。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="474"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="516"/>
         <source>Click near a target to measure it.</source>
         <translation>ターゲットの近くをクリックすると計測します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="517"/>
         <source>Drag a target to move it.</source>
         <translation>ターゲットをドラッグして移動します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="476"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="518"/>
         <source>Click a target to delete it.</source>
         <translation>削除するターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="477"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="519"/>
         <source>Click a target to rename it.</source>
         <translation>名前を変更するターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="478"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="520"/>
         <source>Click the first target of the scale bar.</source>
         <translation>スケールバーの 1 点目のターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="495"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="537"/>
         <source>No target here.</source>
         <translation>ここにターゲットはありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="511"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="553"/>
         <source>Scale bar from {}: click its other end.</source>
         <translation>スケールバーの始点 {}: もう一方の端をクリックします。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="513"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="555"/>
         <source>Click another target for the other end.</source>
         <translation>もう一方の端には別のターゲットをクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="543"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="585"/>
         <source>Cannot measure in this photo: {}</source>
         <translation>この写真では計測できません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="548"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="590"/>
         <source>No target found near column {:.1f}, row {:.1f}: nothing added.</source>
         <translation>列 {:.1f}、行 {:.1f} の近くにターゲットが見つかりません: 追加しませんでした。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="554"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="596"/>
         <source>This target is measured already as {}.</source>
         <translation>このターゲットは {} として計測済みです。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="558"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="600"/>
         <source>Add target {}</source>
         <translation>ターゲット {} を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="560"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="602"/>
         <source>Added {} at column {:.2f}, row {:.2f} (σ {:.3f} px).</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に追加しました (σ {:.3f} px)。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="576"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="618"/>
         <source>Move target {}</source>
         <translation>ターゲット {} を移動</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="578"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="620"/>
         <source>Moved {} to column {:.2f}, row {:.2f}.</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に移動しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="585"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="627"/>
         <source>Select a target first.</source>
         <translation>先にターゲットを選択してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="591"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="633"/>
         <source>Delete target {}</source>
         <translation>ターゲット {} を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="593"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="635"/>
         <source>Deleted {}.</source>
         <translation>{} を削除しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="601"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="643"/>
         <source>Rename {} to {}</source>
         <translation>{} を {} に名前変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="611"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="653"/>
         <source>Scale bar {}–{}</source>
         <translation>スケールバー {}–{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="613"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="655"/>
         <source>Scale bar {}–{}: {:.5f} m ± {:.3f} mm.</source>
         <translation>スケールバー {}–{}: {:.5f} m ± {:.3f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="655"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="697"/>
         <source>Not done: {}</source>
         <translation>実行できません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="665"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="707"/>
         <source>Last edit: {}</source>
         <translation>最後の編集: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="692"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="734"/>
         <source>col {:.1f}  row {:.1f}</source>
         <translation>列 {:.1f}  行 {:.1f}</translation>
     </message>
@@ -2326,107 +2604,107 @@
 <context>
     <name>PipelineAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="55"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="56"/>
         <source>Photos to coordinates (detect, match, adjust)</source>
         <translation>写真から座標へ（検出・対応付け・調整）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="58"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="59"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
         <translation>写真中のターゲットを検出・解読し、コードターゲットからスケールバーライブラリのスケールバーを見つけ、コードターゲットで写真を標定し、コードなしターゲットを写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="82"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="83"/>
         <source>Images file (CSV: image,camera,path)</source>
         <translation>画像ファイル（CSV: image,camera,path）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="84"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="85"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="86"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="87"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
         <translation>スケールバーライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="89"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="90"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="91"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="92"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="93"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="94"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="99"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="100"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="101"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="102"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="106"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="107"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="109"/>
         <source>sigma0 (px)</source>
         <translation>σ0（画素）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="109"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
         <source>sigma XYZ (m)</source>
         <translation>sigma XYZ（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="111"/>
         <source>Uncoded targets matched</source>
         <translation>対応付けたコードなしターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="123"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="124"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="96"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="97"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>The perspective eccentricity of the circular targets (the centre of a target&apos;s imaged ellipse is not the image of its centre) is estimated from a first adjustment and removed before the final one.</source>
         <translation>円形ターゲットの透視偏心（写った楕円の中心はターゲット中心の像と一致しない）を最初の調整結果から推定し、最終の調整の前に補正します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Writes the adjust output folder plus observations.csv (with the applied correction), scalebars.csv and matching.json (matching and eccentricity statistics, warnings, the ambiguous cases left out).</source>
         <translation>調整結果フォルダに加えて observations.csv（適用した補正量を含む）、scalebars.csv、matching.json（対応付けと偏心補正の統計、警告、除外した曖昧な対応）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="103"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="104"/>
         <source>Correct the perspective eccentricity of the targets</source>
         <translation>ターゲットの透視偏心を補正する</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated). Once the photos are oriented, a coded target read as a wrong code (a ring partly in shadow) is found by its ray and given back to the target it images.</source>
         <translation>コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）。写真の標定後、誤ったコードとして読まれたコードターゲット（リングの一部が影になった場合など）をその光線から見つけ、実際に写っているターゲットに戻します。</translation>
     </message>
@@ -2434,32 +2712,32 @@
 <context>
     <name>PlanAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="34"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="35"/>
         <source>Network pre-analysis (plan)</source>
         <translation>撮影計画の事前解析 (plan)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="37"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="38"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="43"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="44"/>
         <source>Predicts the precision of a planned camera network before going to the site: reads a design file (JSON) and writes the expected point precisions into the output folder.</source>
         <translation>現場に行く前に、計画した撮影配置の精度を予測します: 設計ファイル (JSON) を読み込み、予想される点の精度を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="50"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="51"/>
         <source>Design file (JSON)</source>
         <translation>設計ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="52"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="53"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="63"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="64"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
@@ -2467,12 +2745,12 @@
 <context>
     <name>RenameDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="100"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="101"/>
         <source>Rename target</source>
         <translation>ターゲット名の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="105"/>
         <source>Target id of {}:</source>
         <translation>{} のターゲット ID:</translation>
     </message>
@@ -2909,416 +3187,416 @@
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="238"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="239"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="258"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="260"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="261"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="263"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="267"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="288"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="290"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="290"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="292"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="292"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="304"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="306"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="305"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="307"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="306"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="308"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="314"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="316"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="317"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="318"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="320"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="319"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="332"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="334"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="356"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="380"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="382"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="393"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="395"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="395"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="397"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="412"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="414"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="415"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="454"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="456"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="460"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="462"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="479"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="473"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="479"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="488"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="490"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="635"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="678"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="637"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="680"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="639"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="682"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="641"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="684"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="650"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="680"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="724"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="681"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="725"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="735"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="694"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="738"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="696"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="740"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="699"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="743"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="773"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="817"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="816"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="860"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="832"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="876"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="832"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="876"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="880"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="880"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="884"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="884"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="848"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="892"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="861"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="864"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="908"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="898"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="942"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="902"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="906"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="950"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="918"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="962"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="923"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="967"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="933"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="977"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="883"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="927"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="280"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="455"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="457"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="277"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="279"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="923"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="967"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
 σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
 σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
         <source>Displacements and management levels of this epoch against an earlier one (latest runs)</source>
         <translation>この計測回と以前の計測回の変位と管理レベル（最新の調整計算どうし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="945"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="989"/>
         <source>Compare</source>
         <translation>比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="945"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="989"/>
         <source>Reference epoch:</source>
         <translation>基準の計測回：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="951"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="995"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="954"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="998"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
@@ -3440,37 +3718,37 @@ File: {file}</source>
 <context>
     <name>RockPhotoReport</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="21"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="14"/>
         <source>σ0 {0:.3f} ({1:.4f} px), RMS {2:.4f} px, {3} iterations</source>
         <translation>σ0 {0:.3f}（{1:.4f} 画素）、残差 RMS {2:.4f} 画素、反復 {3} 回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="26"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="19"/>
         <source>(not converged)</source>
         <translation>（収束せず）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="30"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="23"/>
         <source>Internal precision σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</source>
         <translation>内部精度 σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="34"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="27"/>
         <source>(scale arbitrary: no scale bar or control)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="36"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="29"/>
         <source>Datum {0}; redundancy {1}; {2} observations</source>
         <translation>データム {0}、冗長度 {1}、観測数 {2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="39"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="32"/>
         <source>{0} well-determined targets define the datum</source>
         <translation>精度の良いターゲット {0} 点でデータムを定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="43"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="36"/>
         <source>Rejected: photo {0}, target {1} (w = {2:.1f})</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
     </message>
@@ -3478,22 +3756,22 @@ File: {file}</source>
 <context>
     <name>ScaleBarDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="120"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="121"/>
         <source>New scale bar</source>
         <translation>新しいスケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="132"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="133"/>
         <source>Scale bar from {} to {}</source>
         <translation>スケールバー {} – {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="133"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="134"/>
         <source>Length:</source>
         <translation>長さ:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="134"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="135"/>
         <source>Sigma of the length:</source>
         <translation>長さの標準偏差:</translation>
     </message>
@@ -3564,6 +3842,97 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/gui/settings.py" line="94"/>
         <source>Targets:</source>
         <translation>ターゲット：</translation>
+    </message>
+</context>
+<context>
+    <name>StrainDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="101"/>
+        <source>Triangle {0} ({1}) — strain</source>
+        <translation>三角形 {0}（{1}）— ひずみ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="109"/>
+        <source>area strain ± 2σ</source>
+        <translation>面積ひずみ ± 2σ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="117"/>
+        <source>strain (10⁻⁶)</source>
+        <translation>ひずみ (10⁻⁶)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
+        <source>Latest ({e}): area strain {a:.0f} × 10⁻⁶ (σ {s:.0f}), {sig}.</source>
+        <translation>最新 ({e}): 面積ひずみ {a:.0f} × 10⁻⁶（σ {s:.0f}）、{sig}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
+        <source>significant</source>
+        <translation>有意</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
+        <source>not significant</source>
+        <translation>有意でない</translation>
+    </message>
+</context>
+<context>
+    <name>TimeSeriesDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="49"/>
+        <source>Target {} — displacement over time</source>
+        <translation>ターゲット {} — 変位の経時変化</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="60"/>
+        <source>smallest detectable (MDD)</source>
+        <translation>最小検出変位 (MDD)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="62"/>
+        <source>|d| ± 2σ</source>
+        <translation>|d| ± 2σ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="68"/>
+        <source>east</source>
+        <translation>東</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="68"/>
+        <source>north</source>
+        <translation>北</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="68"/>
+        <source>up</source>
+        <translation>上</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="76"/>
+        <source>displacement (mm)</source>
+        <translation>変位 (mm)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="77"/>
+        <source>{t}: from reference epoch {r}</source>
+        <translation>{t}: 基準計測回 {r} からの変位</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="85"/>
+        <source>Latest ({e}): |d| = {d:.2f} mm, σ = {s:.2f} mm, {sig}; management level {lvl}. Filled markers: significant.</source>
+        <translation>最新 ({e}): |d| = {d:.2f} mm、σ = {s:.2f} mm、{sig}、管理レベル {lvl}。塗りつぶしの印は有意。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="85"/>
+        <source>significant</source>
+        <translation>有意</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="85"/>
+        <source>not significant</source>
+        <translation>有意でない</translation>
     </message>
 </context>
 <context>

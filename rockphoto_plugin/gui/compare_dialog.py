@@ -12,7 +12,7 @@ from qgis.core import QgsCoordinateReferenceSystem
 from qgis.gui import QgsFileWidget
 from qgis.PyQt.QtCore import Qt
 from qgis.PyQt.QtWidgets import (QButtonGroup, QComboBox, QDialog, QDialogButtonBox,
-                                 QDoubleSpinBox, QFormLayout, QGroupBox, QHBoxLayout, QLabel,
+                                 QDoubleSpinBox, QFormLayout, QGroupBox, QLabel,
                                  QListWidget, QListWidgetItem, QRadioButton, QVBoxLayout)
 
 from rockphoto_plugin.core.deformation.displacement import FAMILYWISE

@@ -740,7 +740,8 @@ class RockPhotoDock(QgsDockWidget):
             text += " " + self.tr("New camera(s) from EXIF: {}. Check them in Cameras….").format(
                 ", ".join(result.new_cameras))
         if result.warnings:
-            text += "\n" + self.tr("Left out:") + "\n" + "\n".join(result.warnings)
+            text += "\n" + self.tr("Left out:") + "\n" + "\n".join(
+                localize(w) for w in result.warnings)
         self.show_message(text, Qgis.MessageLevel.Warning if result.warnings
                           else Qgis.MessageLevel.Success)
 
@@ -924,7 +925,10 @@ class RockPhotoDock(QgsDockWidget):
     def _on_progress(self, fraction, text):
         if fraction is not None:
             self.progress.setValue(int(round(100 * fraction)))
-        text = {"writing": self.tr("writing to the site"), "done": ""}.get(text, text)
+        if text in ("writing", "done"):
+            text = {"writing": self.tr("writing to the site"), "done": ""}[text]
+        elif text:
+            text = localize(text)
         if text:
             self.progress.setFormat("%s: %s %%p%%" % (self._job_name, text))
 
@@ -949,7 +953,7 @@ class RockPhotoDock(QgsDockWidget):
         if kept:
             text += " " + self.tr("{} clicked or edited target(s) kept.").format(kept)
         if result.warnings:
-            text += "\n" + "\n".join(result.warnings)
+            text += "\n" + "\n".join(localize(w) for w in result.warnings)
         self.show_message(text, Qgis.MessageLevel.Warning if result.warnings
                           else Qgis.MessageLevel.Success)
 

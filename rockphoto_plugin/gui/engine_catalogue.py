@@ -586,6 +586,41 @@ MESSAGES = [
         "EngineMessages",
         "only {n} of its targets are in the photogrammetric points {names} (at least 2 are "
         "needed)"),
+    # progress texts, the pipeline's log lines and the jobs' one-line messages
+    lambda translate: translate("EngineMessages", "approximate values"),
+    lambda translate: translate("EngineMessages", "precision"),
+    lambda translate: translate("EngineMessages", "done"),
+    lambda translate: translate("EngineMessages", "iteration {n}"),
+    lambda translate: translate("EngineMessages", "comparing"),
+    lambda translate: translate("EngineMessages", "forecast history"),
+    lambda translate: translate("EngineMessages", "matching"),
+    lambda translate: translate("EngineMessages", "writing"),
+    lambda translate: translate("EngineMessages", "{photo}: {n} targets ({k} coded)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{photo}: {n} targets ({k} coded), {m} below the {size} px size rule left out"),
+    lambda translate: translate(
+        "EngineMessages",
+        "oriented {n} of {m} photos from {k} coded targets (RMS {rms} px, calib {calib})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "matched {n} uncoded targets ({k} detections); {p} ambiguous point(s) and {r} "
+        "ambiguous ray(s) left out"),
+    lambda translate: translate(
+        "EngineMessages",
+        "perspective eccentricity: {n} observations of {k} targets corrected, RMS {rms} px, "
+        "max {max} px"),
+    lambda translate: translate(
+        "EngineMessages",
+        "compare: {epoch} against {reference}: {n} target(s) moved significantly; "
+        "management level {level}"),
+    lambda translate: translate(
+        "EngineMessages", "forecast: failure {when} ({p}% interval {lower} .. {upper})"),
+    lambda translate: translate(
+        "EngineMessages", "tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm"),
 ]
 
 #: clauses and list parts that the messages above embed in a ``{msg...}`` part

@@ -91,9 +91,9 @@ def run_job(job, request, feedback):
     except (InputError, AdjustmentError) as exc:
         raise QgsProcessingException(localize(exc))
     for line in getattr(result, "messages", []):
-        feedback.pushInfo(line)
+        feedback.pushInfo(localize(line))
     for line in getattr(result, "warnings", []):
-        feedback.pushWarning(line)
+        feedback.pushWarning(localize(line))
     return result
 
 
@@ -272,7 +272,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
                                   "overall level {} ({})").format(
             len(eps), latest, n_sig, overall["level"], overall.get("state_en", "")))
         for warning in alerts.get("warnings") or []:
-            feedback.pushWarning(str(warning))
+            feedback.pushWarning(localize(str(warning)))
 
         results = {
             self.OUTPUT: out_dir,

@@ -2,7 +2,10 @@
 
 The engine (``rockphoto_plugin.core``) knows nothing about QGIS; it accepts any
 object with ``progress(fraction_0_to_1, text)`` and ``is_canceled() -> bool``.
+Its progress texts and log lines are English; both classes here show them
+in the user's language (:func:`gui.engine_messages.localize`).
 """
+from rockphoto_plugin.gui.engine_messages import localize
 
 
 class ProcessingFeedbackAdapter:
@@ -25,7 +28,7 @@ class ProcessingFeedbackAdapter:
         value = min(1.0, max(0.0, value))
         self._feedback.setProgress(100.0 * value)
         if text and text != self._last_text:
-            self._feedback.setProgressText(str(text))
+            self._feedback.setProgressText(localize(str(text)))
             self._last_text = text
 
     def is_canceled(self):
@@ -34,8 +37,29 @@ class ProcessingFeedbackAdapter:
     # Optional extras an engine may use if present (not part of the protocol).
     def info(self, text):
         if self._feedback is not None:
-            self._feedback.pushInfo(str(text))
+            self._feedback.pushInfo(localize(str(text)))
 
     def warning(self, text):
         if self._feedback is not None:
-            self._feedback.pushWarning(str(text))
+            self._feedback.pushWarning(localize(str(text)))
+
+
+class LocalizedFeedback:
+    """A ``QgsProcessingFeedback`` handed to engine code that logs through
+    ``pushInfo``/``pushWarning``/``setProgressText`` itself (the pipeline):
+    those texts are translated, everything else is the feedback's own."""
+
+    def __init__(self, feedback):
+        self._feedback = feedback
+
+    def pushInfo(self, text):  # noqa: N802 - QGIS API
+        self._feedback.pushInfo(localize(str(text)))
+
+    def pushWarning(self, text):  # noqa: N802 - QGIS API
+        self._feedback.pushWarning(localize(str(text)))
+
+    def setProgressText(self, text):  # noqa: N802 - QGIS API
+        self._feedback.setProgressText(localize(str(text)))
+
+    def __getattr__(self, name):
+        return getattr(self._feedback, name)

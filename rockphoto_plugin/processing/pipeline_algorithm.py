@@ -23,6 +23,7 @@ from qgis.PyQt.QtCore import QCoreApplication
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.processing.detect_algorithm import (CHANNELS, POLARITIES, channel_labels,
                                                           polarity_labels)
+from rockphoto_plugin.processing.feedback import LocalizedFeedback
 from rockphoto_plugin.processing.report_lines import push_summary
 from rockphoto_plugin.gui.engine_messages import localize
 
@@ -135,7 +136,7 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
                                                                       context)],
                              channel=CHANNELS[self.parameterAsEnum(parameters, self.CHANNEL,
                                                                    context)],
-                             codes=codes, calib=calib, feedback=feedback,
+                             codes=codes, calib=calib, feedback=LocalizedFeedback(feedback),
                              eccentricity=self.parameterAsBoolean(parameters, self.ECCENTRICITY,
                                                                   context))
         except (InputError, AdjustmentError) as exc:

@@ -71,6 +71,6 @@ class PlanAlgorithm(QgsProcessingAlgorithm):
             if isinstance(value, (int, float, str, bool)):
                 feedback.pushInfo("{} = {}".format(key, value))
         for warning in (summary or {}).get("warnings") or []:
-            feedback.pushWarning(str(warning))
+            feedback.pushWarning(localize(str(warning)))
         path = os.path.join(out_dir, "summary.json")
         return {self.OUTPUT: out_dir, self.SUMMARY: path if os.path.exists(path) else None}

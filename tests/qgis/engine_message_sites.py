@@ -7,7 +7,10 @@ with :mod:`ast` and yields every message built for the user:
   ``SheetIdentificationError`` made anywhere (raised, kept, returned), and of
   a raised ``ValueError`` / ``RuntimeError``;
 * every ``<...>warnings.append(...)`` / ``warn.append(...)`` and the texts a
-  ``*_warning`` function returns.
+  ``*_warning`` function returns;
+* the progress texts (``feedback.progress(f, "...")``), the pipeline's log
+  lines (``_say(feedback, "...")``) and the jobs' one-line messages
+  (``msg = "..."``, ``<...>messages.append("...")``) built from a literal.
 
 Each message is rebuilt from its literal (``"..." % (...)``, f-strings,
 ``"...".format(...)``, implicit and explicit concatenation, a variable set
@@ -345,6 +348,19 @@ class _Visitor(ast.NodeVisitor):
             self.sites.append(Site(self.path, node.lineno, kind, t,
                                    [v for v in b.values if v in t], code))
 
+    def _add_literal(self, node, kind, expr):
+        """A progress text, log line or job message: a site when it is built
+        from a literal (a bare name or file name passed on is not a message)."""
+        b = _Builder(self.scopes[-1], self.functions, self.placeholders)
+        try:
+            texts = b.evaluate(expr)
+        except _Unresolved:
+            return
+        code = " ".join((ast.get_source_segment(self.source, expr) or "").split())
+        for t in dict.fromkeys(texts):
+            self.sites.append(Site(self.path, node.lineno, kind, t,
+                                   [v for v in b.values if v in t], code))
+
     def visit_Call(self, node):
         name = _call_name(node.func)
         if name in USER_ERRORS and node.args:
@@ -352,6 +368,20 @@ class _Visitor(ast.NodeVisitor):
         elif name == "append" and isinstance(node.func, ast.Attribute) \
                 and _is_warning_list(node.func.value) and node.args:
             self._add(node, "warning", node.args[0])
+        elif name == "append" and isinstance(node.func, ast.Attribute) \
+                and (_call_name(node.func.value) or "").endswith("messages") and node.args:
+            self._add_literal(node, "message", node.args[0])
+        elif name == "progress" and isinstance(node.func, ast.Attribute) \
+                and len(node.args) >= 2:
+            self._add_literal(node, "progress", node.args[1])
+        elif name == "_say" and len(node.args) >= 2:
+            self._add_literal(node, "log", node.args[1])
+        self.generic_visit(node)
+
+    def visit_Assign(self, node):
+        # a job's one-line message (``msg = ...``, returned in its ``messages``)
+        if any(isinstance(t, ast.Name) and t.id == "msg" for t in node.targets):
+            self._add_literal(node, "message", node.value)
         self.generic_visit(node)
 
     def visit_Raise(self, node):
