@@ -30,6 +30,7 @@ COMMAND_MODULES = [
     "detect",
     "sheet",
     "pipeline",
+    "export",
 ]
 
 
@@ -69,7 +70,7 @@ def _inputs(args):
 
 
 #: options naming what a command writes
-OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules")
+OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report")
 
 
 def _run(args):

@@ -133,3 +133,60 @@ def write_scenario(out_dir, epochs):
         write_epoch(p, ep)
         paths.append(p)
     return paths
+
+
+def map_transform(azimuth_deg=135.0, dip_deg=60.0, scale=1.0004,
+                  origin=(-5200.0, -35100.0, 152.0)):
+    """A true engine -> map (east, north, height) similarity for a face whose
+    outward normal has the given azimuth and which dips ``dip_deg``: returns
+    (s, R, t) with map = s R y + t."""
+    a = np.radians(azimuth_deg)
+    n = np.array([np.sin(a), np.cos(a), 0.0])            # horizontal outward normal
+    up = np.array([0.0, 0.0, 1.0])
+    x = np.cross(up, n)
+    R_az = np.column_stack([x, up, n])                   # engine X, Y, Z -> map (vertical face)
+    # tilt: the face leans back, its normal turns upward by 90 - dip
+    R_tilt = rotation_about([1.0, 0, 0], -np.radians(90.0 - dip_deg))
+    return float(scale), R_az @ R_tilt, np.asarray(origin, float)
+
+
+def site_scenario(out_dir, seed=3, block=("T01", "T02", "T09", "T10"),
+                  block_shift=(0.0, -0.010, 0.015), georef_targets=("T03", "T06", "T19",
+                                                                   "T22", "T35", "T38",
+                                                                   "T40"),
+                  check_targets=("T12", "T28", "T33"), ts_sigma=0.002, days=(0, 30)):
+    """Two dated epochs of a slope with a sliding block, written as adjust
+    folders, their ``compare`` folder, and total-station files in a JGD2011
+    plane CS written X = north, Y = east (``ts_georef.csv``,
+    ``ts_check.csv``).  Returns a dict with the paths and the truth: map
+    positions of the reference targets and the block's map displacement."""
+    from rockphoto_plugin.core.deformation import analysis
+
+    velocity = np.asarray(block_shift, float) / float(days[-1])
+    epochs, truth = scenario(seed=seed, days=days, block=list(block),
+                             block_velocity=tuple(velocity), n_cols=8, n_rows=5)
+    paths = write_scenario(os.path.join(str(out_dir), "epochs"), epochs)
+    from rockphoto_plugin.core.deformation.epochs import read_epoch
+    eps = [read_epoch(p) for p in paths]
+    res = analysis.compare(eps[0], eps[1:])
+    cmp_dir = os.path.join(str(out_dir), "compare")
+    analysis.write_outputs(cmp_dir, res)
+    s, R, t = map_transform()
+    names = truth["targets"]
+    xyz_map = s * truth["xyz0"] @ R.T + t
+    rng = np.random.default_rng(seed + 77)
+    files = {}
+    for kind, sel in (("georef", georef_targets), ("check", check_targets)):
+        lines = ["target,X,Y,H"]
+        for name in sel:
+            e, n, h = xyz_map[names.index(name)] + rng.normal(0, ts_sigma, 3)
+            lines.append("%s,%.4f,%.4f,%.4f" % (name, n, e, h))
+        p = os.path.join(str(out_dir), "ts_%s.csv" % kind)
+        with open(p, "w", encoding="utf-8") as fh:
+            fh.write("\n".join(lines) + "\n")
+        files[kind] = p
+    disp_map = [s * d @ R.T for d in truth["disp"]]
+    return {"epochs": paths, "compare": cmp_dir, "ts_georef": files["georef"],
+            "ts_check": files["check"], "targets": names, "xyz_map": xyz_map,
+            "disp_map": disp_map[-1], "block": list(block), "transform": (s, R, t),
+            "crs": "EPSG:6677", "truth": truth, "result": res}

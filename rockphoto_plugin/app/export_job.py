@@ -1,0 +1,199 @@
+"""Export the deformation results as GeoPackage layers (issue 10): the typed
+job the ``export`` command, the Processing algorithm and the desktop share.
+
+Reads ``adjust`` output folders (points.csv, points_cov.csv, summary.json,
+images.csv), an optional ``compare`` output folder (displacements.csv,
+strain.csv, alignment.json), total-station files for georeferencing and for
+the check, builds the layers (:mod:`map_layers`) and writes them into the
+GeoPackage in one transaction (:mod:`gpkg_layers`), with ``georef.json``
+beside it (the transformation, residuals per target and their RMS).
+"""
+import csv
+import json
+import os
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence
+
+import numpy as np
+
+from rockphoto_plugin.core.crs import crs_info
+from rockphoto_plugin.core.deformation.alignment import Transform
+from rockphoto_plugin.core.deformation.epochs import read_epoch
+from rockphoto_plugin.core.deformation.tsfile import read_ts_points
+from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import check_output, json_text, write_file
+from rockphoto_plugin.core.project_files import read_table
+
+from .gpkg_layers import Srs, write_layers
+from .jobs import Cancelled, NoFeedback
+from .map_layers import CompareData, LayerInputs, LayerOptions, build_layers
+
+TRANSFORMS = ("similarity", "rigid")
+
+
+@dataclass
+class ExportLayersRequest:
+    epochs: Sequence[str]                 # adjust output folders (the reference first)
+    out: str                              # GeoPackage: new, or existing (layers replaced)
+    crs: Optional[str] = None             # EPSG:NNNN of the map layers
+    compare: Optional[str] = None         # compare output folder
+    georef: Optional[str] = None          # total-station coordinates of >= 3 targets
+    ts: Optional[str] = None              # total-station points to check against
+    transform: str = "similarity"         # or rigid
+    ts_xy: str = "auto"                   # X,Y columns: auto (by the CRS), ne, en
+    ts_sigma_mm: float = 3.0
+    exaggeration: Optional[float] = None  # None: a round automatic factor
+    ellipses: bool = False
+    face: bool = True
+    epochs_in_crs: bool = False           # the adjustment's control was in the CRS already
+    reject: bool = True
+    report: Optional[str] = None          # georef.json (default: beside ``out``)
+
+
+@dataclass
+class ExportLayersResult:
+    out: str
+    layers: Dict[str, int]                # layer name -> number of features
+    exaggeration: float
+    georef_rms_mm: Optional[float] = None
+    georef_excluded: List[str] = field(default_factory=list)
+    report_path: Optional[str] = None
+    report: dict = field(default_factory=dict)
+    warnings: List[str] = field(default_factory=list)
+    messages: List[str] = field(default_factory=list)
+
+
+def srs_of(info) -> Srs:
+    """gpkg_spatial_ref_sys row of a :class:`core.crs.CrsInfo`."""
+    return Srs(info.code if info.auth == "EPSG" else 980000 + info.code % 10000, info.name,
+               info.auth, info.code, info.wkt, info.name)
+
+
+def _num(v):
+    if v in ("", None):
+        return float("nan")
+    if v in ("true", "false"):
+        return v == "true"
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def read_compare_folder(folder) -> CompareData:
+    """A ``compare`` output folder as :class:`CompareData`."""
+    folder = str(folder)
+    if not os.path.isdir(folder):
+        raise InputError("not a folder (expected a compare output folder)", path=folder,
+                         field="--compare")
+    p_al = os.path.join(folder, "alignment.json")
+    try:
+        with open(p_al, encoding="utf-8") as fh:
+            al = json.load(fh)
+    except FileNotFoundError:
+        raise InputError("file missing (not a compare output folder?)", path=p_al) from None
+    except ValueError as exc:
+        raise InputError("invalid JSON: %s" % exc, path=p_al) from None
+    tr, paths = {}, {}
+    try:
+        for e in al["epochs"]:
+            t = e["transformation"]
+            tr[e["epoch"]] = Transform(float(t["scale"]), np.array(t["rotation"], float),
+                                       np.array(t["translation_m"], float))
+            paths[e["epoch"]] = e.get("path")
+        reference = al["reference"]
+    except (KeyError, TypeError, ValueError) as exc:
+        raise InputError("not the alignment of a compare output (%s)" % exc,
+                         path=p_al) from None
+
+    def rows(name, text_fields):
+        p = os.path.join(folder, name)
+        if not os.path.isfile(p):
+            raise InputError("file missing", path=p)
+        with open(p, newline="", encoding="utf-8") as fh:
+            out = []
+            for r in csv.DictReader(fh):
+                out.append({k: (v if k in text_fields else _num(v)) for k, v in r.items()})
+            return out
+    disp = rows("displacements.csv", ("target", "epoch", "level", "test", "familywise"))
+    strain = rows("strain.csv", ("triangle", "a", "b", "c", "epoch"))
+    return CompareData(reference, tr, disp, strain, float(al.get("alpha", 0.05)), paths)
+
+
+def read_stations(folder, label):
+    """Camera positions (image, xyz) of an adjust folder's images.csv (none if absent)."""
+    p = os.path.join(folder, "images.csv")
+    if not os.path.isfile(p):
+        return []
+    out = []
+    for _line, rec in read_table(p, ["image", "x0", "y0", "z0"]):
+        try:
+            out.append((rec["image"], np.array([float(rec[k]) for k in ("x0", "y0", "z0")])))
+        except ValueError:
+            continue
+    return out
+
+
+def _label_epochs(epochs, cmp):
+    """Give the epochs the labels the comparison used (matched by folder)."""
+    if cmp is None:
+        return
+    by_path = {os.path.realpath(p): lab for lab, p in cmp.paths.items() if p}
+    for ep in epochs:
+        lab = by_path.get(os.path.realpath(ep.path))
+        if lab is not None:
+            ep.label = lab
+
+
+def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersResult:
+    """Read, build and write every layer; see the module doc."""
+    feedback = feedback or NoFeedback()
+    if not request.epochs:
+        raise InputError("give at least one epoch folder", field="--epochs")
+    if request.transform not in TRANSFORMS:
+        raise InputError("similarity or rigid, not %r" % request.transform, field="--transform")
+    if not request.ts_sigma_mm > 0:
+        raise InputError("must be positive, not %s" % request.ts_sigma_mm, field="--ts-sigma-mm")
+    check_output(request.out, "file")
+    info = crs_info(request.crs) if request.crs else None
+    if info is None and (request.georef or request.ts or request.epochs_in_crs):
+        raise InputError("give the CRS of the total-station coordinates (e.g. EPSG:6677)",
+                         field="--crs")
+    epochs = []
+    for i, folder in enumerate(request.epochs):
+        if feedback.is_canceled():
+            raise Cancelled("cancelled by the user")
+        feedback.progress(0.05 * i / len(request.epochs), "reading %s" % folder)
+        epochs.append(read_epoch(folder))
+    cmp = read_compare_folder(request.compare) if request.compare else None
+    _label_epochs(epochs, cmp)
+    north = info.first_axis_north if info else True
+    inputs = LayerInputs(
+        epochs, cmp, {e.label: read_stations(e.path, e.label) for e in epochs},
+        read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
+        read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
+    inputs.stations = {k: v for k, v in inputs.stations.items() if v}
+    options = LayerOptions(transform=request.transform, ts_sigma_mm=request.ts_sigma_mm,
+                           exaggeration=request.exaggeration, ellipses=request.ellipses,
+                           face=request.face, epochs_in_crs=request.epochs_in_crs,
+                           reject=request.reject)
+    build = build_layers(inputs, srs_of(info) if info else None, options, feedback)
+    if feedback.is_canceled():
+        raise Cancelled("cancelled by the user")
+    feedback.progress(0.85, "writing %s" % request.out)
+    write_layers(request.out, build.layers)
+    report_path = None
+    if build.georef is not None or request.epochs_in_crs:
+        report_path = request.report or os.path.join(
+            os.path.dirname(os.path.abspath(request.out)), "georef.json")
+        write_file(report_path, json_text(dict(build.report, gpkg=request.out)))
+    feedback.progress(1.0, "done")
+    counts = {lyr.name: len(lyr.features) for lyr in build.layers}
+    msgs = list(build.messages) + ["export: %d layers written to %s (%s); arrows ×%s" % (
+        len(counts), request.out, ", ".join("%s %d" % kv for kv in counts.items()),
+        "%g" % build.exaggeration)]
+    fit = build.georef
+    return ExportLayersResult(request.out, counts, build.exaggeration,
+                              None if fit is None else fit.rms_m * 1e3,
+                              [] if fit is None else [t for t, _ in fit.excluded],
+                              report_path, build.report, list(build.warnings), msgs)

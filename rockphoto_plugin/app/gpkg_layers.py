@@ -1,0 +1,258 @@
+"""Feature layers written into a GeoPackage with sqlite3 (no GDAL, no QGIS).
+
+Geometries are GeoPackage blobs: the 'GP' header (version 0, little endian,
+an XYZ envelope, the srs_id) followed by ISO WKB with Z (PointZ 1001,
+LineStringZ 1002, PolygonZ 1003).  Coordinates are (x, y, z) = (east,
+north, height) in a map CRS whatever the CRS's own axis order (the GIS
+order GDAL and QGIS read GeoPackages in).  Each layer's default style (QML)
+goes into the ``layer_styles`` table with ``useAsDefault`` so QGIS loads it.
+No R-tree index is made (QGIS reads the layers without one).
+
+All layers are written in one transaction: into an existing GeoPackage
+(a site: its other tables stay as they are, layers of the same name are
+replaced) or into a new file built beside its place and moved there.
+"""
+import os
+import sqlite3
+import struct
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+import numpy as np
+
+from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.outputs import atomic_path
+
+GPKG_APPLICATION_ID = 0x47504B47
+GPKG_USER_VERSION = 10300
+WKB_TYPES = {"POINT": 1001, "LINESTRING": 1002, "POLYGON": 1003}
+
+_CORE = """
+CREATE TABLE IF NOT EXISTS gpkg_spatial_ref_sys (
+    srs_name TEXT NOT NULL, srs_id INTEGER NOT NULL PRIMARY KEY,
+    organization TEXT NOT NULL, organization_coordsys_id INTEGER NOT NULL,
+    definition TEXT NOT NULL, description TEXT);
+CREATE TABLE IF NOT EXISTS gpkg_contents (
+    table_name TEXT NOT NULL PRIMARY KEY, data_type TEXT NOT NULL, identifier TEXT UNIQUE,
+    description TEXT DEFAULT '',
+    last_change DATETIME NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')),
+    min_x DOUBLE, min_y DOUBLE, max_x DOUBLE, max_y DOUBLE,
+    srs_id INTEGER REFERENCES gpkg_spatial_ref_sys(srs_id));
+CREATE TABLE IF NOT EXISTS gpkg_geometry_columns (
+    table_name TEXT NOT NULL, column_name TEXT NOT NULL, geometry_type_name TEXT NOT NULL,
+    srs_id INTEGER NOT NULL, z TINYINT NOT NULL, m TINYINT NOT NULL,
+    CONSTRAINT pk_geom_cols PRIMARY KEY (table_name, column_name),
+    CONSTRAINT fk_gc_tn FOREIGN KEY (table_name) REFERENCES gpkg_contents(table_name),
+    CONSTRAINT fk_gc_srs FOREIGN KEY (srs_id) REFERENCES gpkg_spatial_ref_sys (srs_id));
+INSERT OR IGNORE INTO gpkg_spatial_ref_sys VALUES
+    ('Undefined cartesian SRS', -1, 'NONE', -1, 'undefined', 'undefined cartesian'),
+    ('Undefined geographic SRS', 0, 'NONE', 0, 'undefined', 'undefined geographic');
+"""
+
+_STYLES = """
+CREATE TABLE IF NOT EXISTS layer_styles (
+    id INTEGER PRIMARY KEY AUTOINCREMENT, f_table_catalog TEXT(256),
+    f_table_schema TEXT(256), f_table_name TEXT(256), f_geometry_column TEXT(256),
+    styleName TEXT(30), styleQML TEXT, styleSLD TEXT, useAsDefault BOOLEAN,
+    description TEXT, owner TEXT(30), ui TEXT(30),
+    update_time DATETIME DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')))
+"""
+
+
+@dataclass
+class Srs:
+    """A row of gpkg_spatial_ref_sys."""
+    srs_id: int
+    name: str
+    organization: str
+    code: int
+    wkt: str
+    description: str = ""
+
+
+#: the face frame: a local engineering frame in metres (no map CRS)
+FACE_SRS = Srs(990001, "rockphoto face frame", "NONE", 990001,
+               'LOCAL_CS["rockphoto face frame (X along the face, Y up the dip, Z out of '
+               'the face)",LOCAL_DATUM["face",0],UNIT["metre",1,AUTHORITY["EPSG","9001"]],'
+               'AXIS["X",EAST],AXIS["Y",NORTH]]',
+               "local engineering frame on the face: origin at the targets' centroid, "
+               "X horizontal along the face, Y up the dip, Z out of the face (m)")
+
+
+@dataclass
+class FeatureLayer:
+    """One layer: fields as (name, SQL type: TEXT, REAL, INTEGER, BOOLEAN,
+    DATETIME); features as (geometry, {field: value}) with a point (3,), a
+    line (n,3) or a polygon [ring (n,3), ...]."""
+    name: str
+    geometry_type: str                  # POINT, LINESTRING, POLYGON (all with Z)
+    fields: list
+    srs: Srs
+    features: list = field(default_factory=list)
+    description: str = ""
+    style_qml: Optional[str] = None
+    style_name: str = "rockphoto"
+
+    def field_names(self):
+        return [f for f, _t in self.fields]
+
+
+def _coords(geometry_type, g):
+    if geometry_type == "POINT":
+        return np.asarray(g, float).reshape(1, 3)
+    if geometry_type == "LINESTRING":
+        return np.asarray(g, float).reshape(-1, 3)
+    return np.vstack([np.asarray(r, float).reshape(-1, 3) for r in g])
+
+
+def gpkg_blob(geometry_type, g, srs_id):
+    """GeoPackage geometry blob of a Z geometry (see module doc)."""
+    pts = _coords(geometry_type, g)
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    head = b"GP" + bytes([0, (2 << 1) | 1]) + struct.pack("<i", srs_id) + \
+        struct.pack("<6d", lo[0], hi[0], lo[1], hi[1], lo[2], hi[2])
+    wkb = struct.pack("<BI", 1, WKB_TYPES[geometry_type])
+    if geometry_type == "POINT":
+        wkb += struct.pack("<3d", *pts[0])
+    elif geometry_type == "LINESTRING":
+        wkb += struct.pack("<I", len(pts)) + pts.astype("<f8").tobytes()
+    else:
+        rings = [np.asarray(r, float).reshape(-1, 3) for r in g]
+        wkb += struct.pack("<I", len(rings))
+        for r in rings:
+            if not np.array_equal(r[0], r[-1]):
+                r = np.vstack([r, r[:1]])
+            wkb += struct.pack("<I", len(r)) + r.astype("<f8").tobytes()
+    return head + wkb
+
+
+def _value(v, sqltype):
+    if v is None:
+        return None
+    if sqltype == "BOOLEAN":
+        return 1 if bool(v) else 0
+    if sqltype == "REAL":
+        v = float(v)
+        return v if np.isfinite(v) else None
+    if sqltype == "INTEGER":
+        return int(v)
+    return str(v)
+
+
+def _drop_layer(db, name):
+    db.execute('DROP TABLE IF EXISTS "%s"' % name)
+    db.execute('DROP TABLE IF EXISTS "rtree_%s_geom"' % name)
+    tables = {r[0] for r in db.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    if "gpkg_extensions" in tables:
+        db.execute("DELETE FROM gpkg_extensions WHERE table_name = ?", (name,))
+    if "gpkg_ogr_contents" in tables:
+        db.execute("DELETE FROM gpkg_ogr_contents WHERE table_name = ?", (name,))
+    db.execute("DELETE FROM gpkg_geometry_columns WHERE table_name = ?", (name,))
+    db.execute("DELETE FROM gpkg_contents WHERE table_name = ?", (name,))
+    db.execute("DELETE FROM layer_styles WHERE f_table_name = ?", (name,))
+
+
+def write_layers_into(db, layers):
+    """Write ``layers`` through an open sqlite3 connection to a GeoPackage,
+    inside the caller's transaction (the site store's, or
+    :func:`write_layers`'s).  Layers of the same name are replaced."""
+    for statement in _CORE.split(";"):       # (executescript would commit)
+        if statement.strip():
+            db.execute(statement)
+    db.execute(_STYLES)
+    exists = db.execute("SELECT 1 FROM gpkg_contents WHERE table_name = 'layer_styles'")
+    if exists.fetchone() is None:
+        db.execute("INSERT INTO gpkg_contents (table_name, data_type, identifier, description)"
+                   " VALUES ('layer_styles', 'attributes', 'layer_styles', "
+                   "'QGIS layer styles')")
+    for layer in layers:
+        s = layer.srs
+        row = db.execute("SELECT definition FROM gpkg_spatial_ref_sys WHERE srs_id = ?",
+                         (s.srs_id,)).fetchone()
+        if row is None:
+            db.execute("INSERT INTO gpkg_spatial_ref_sys VALUES (?, ?, ?, ?, ?, ?)",
+                       (s.name, s.srs_id, s.organization, s.code, s.wkt, s.description))
+        _drop_layer(db, layer.name)
+        cols = ", ".join('"%s" %s' % (f, t) for f, t in layer.fields)
+        db.execute('CREATE TABLE "%s" (fid INTEGER PRIMARY KEY AUTOINCREMENT, geom %s%s)'
+                   % (layer.name, layer.geometry_type, ", " + cols if cols else ""))
+        names = layer.field_names()
+        sql = 'INSERT INTO "%s" (geom%s) VALUES (?%s)' % (
+            layer.name, "".join(', "%s"' % f for f in names), ", ?" * len(names))
+        lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
+        rows = []
+        for g, attrs in layer.features:
+            pts = _coords(layer.geometry_type, g)
+            lo, hi = np.minimum(lo, pts.min(axis=0)), np.maximum(hi, pts.max(axis=0))
+            rows.append([gpkg_blob(layer.geometry_type, g, s.srs_id)]
+                        + [_value(attrs.get(f), t) for f, t in layer.fields])
+        db.executemany(sql, rows)
+        ext = (None,) * 4 if not rows else (lo[0], lo[1], hi[0], hi[1])
+        db.execute("INSERT INTO gpkg_contents (table_name, data_type, identifier, description,"
+                   " min_x, min_y, max_x, max_y, srs_id) VALUES (?, 'features', ?, ?, ?, ?, "
+                   "?, ?, ?)", (layer.name, layer.name, layer.description) + tuple(
+                       None if v is None else float(v) for v in ext) + (s.srs_id,))
+        db.execute("INSERT INTO gpkg_geometry_columns VALUES (?, 'geom', ?, ?, 1, 0)",
+                   (layer.name, layer.geometry_type, s.srs_id))
+        if layer.style_qml:
+            db.execute("INSERT INTO layer_styles (f_table_catalog, f_table_schema, "
+                       "f_table_name, f_geometry_column, styleName, styleQML, styleSLD, "
+                       "useAsDefault, description, owner, ui) VALUES ('', '', ?, 'geom', ?, "
+                       "?, '', 1, ?, '', '')",
+                       (layer.name, layer.style_name, layer.style_qml,
+                        "rockphoto default style of %s" % layer.name))
+
+
+def _is_gpkg(db):
+    try:
+        return db.execute("PRAGMA application_id").fetchone()[0] == GPKG_APPLICATION_ID
+    except sqlite3.DatabaseError:
+        return False
+
+
+def write_layers(path, layers):
+    """Write ``layers`` into the GeoPackage ``path``: an existing one gets
+    them in one transaction (its other tables untouched), a new one is
+    built under a temporary name and moved into place.  Nothing is half
+    written: a failure leaves the file as it was."""
+    path = os.fspath(path)
+    try:
+        if os.path.exists(path):
+            db = sqlite3.connect(path, isolation_level=None)
+            try:
+                if not _is_gpkg(db):
+                    raise InputError("exists and is not a GeoPackage: give a new file or a "
+                                     "GeoPackage (a site)", path=path, field="--out")
+                db.execute("BEGIN IMMEDIATE")
+                try:
+                    write_layers_into(db, layers)
+                except BaseException:
+                    db.execute("ROLLBACK")
+                    raise
+                db.execute("COMMIT")
+            finally:
+                db.close()
+            return
+        with atomic_path(path) as tmp:
+            db = sqlite3.connect(tmp, isolation_level=None)
+            try:
+                db.execute("PRAGMA application_id = %d" % GPKG_APPLICATION_ID)
+                db.execute("PRAGMA user_version = %d" % GPKG_USER_VERSION)
+                db.execute("BEGIN")
+                write_layers_into(db, layers)
+                db.execute("COMMIT")
+            finally:
+                db.close()
+    except sqlite3.Error as exc:
+        raise InputError("cannot write the GeoPackage: %s" % exc, path=path) from None
+
+
+def layer_names(path) -> List[str]:
+    """The feature layers of a GeoPackage (for tests and the GUI)."""
+    db = sqlite3.connect(path)
+    try:
+        return [r[0] for r in db.execute(
+            "SELECT table_name FROM gpkg_contents WHERE data_type = 'features' "
+            "ORDER BY table_name")]
+    finally:
+        db.close()
