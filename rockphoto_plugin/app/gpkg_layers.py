@@ -256,3 +256,40 @@ def layer_names(path) -> List[str]:
             "ORDER BY table_name")]
     finally:
         db.close()
+
+
+def parse_blob(blob):
+    """(geometry type, coordinates (n,3)) of a blob written by :func:`gpkg_blob`
+    (all rings of a polygon together)."""
+    flags = blob[3]
+    env = {0: 0, 1: 32, 2: 48, 3: 48, 4: 64}[(flags >> 1) & 7]
+    wkb = blob[8 + env:]
+    _order, code = struct.unpack("<BI", wkb[:5])
+    kind = {v: k for k, v in WKB_TYPES.items()}[code]
+    if kind == "POINT":
+        return kind, np.frombuffer(wkb[5:29], "<f8").reshape(1, 3)
+    if kind == "LINESTRING":
+        n = struct.unpack("<I", wkb[5:9])[0]
+        return kind, np.frombuffer(wkb[9:9 + 24 * n], "<f8").reshape(n, 3)
+    nr = struct.unpack("<I", wkb[5:9])[0]
+    off, pts = 9, []
+    for _ in range(nr):
+        n = struct.unpack("<I", wkb[off:off + 4])[0]
+        pts.append(np.frombuffer(wkb[off + 4:off + 4 + 24 * n], "<f8").reshape(n, 3))
+        off += 4 + 24 * n
+    return kind, np.vstack(pts)
+
+
+def read_features(path, name):
+    """[(coordinates (n,3), {field: value})] of a layer (tests, scripts)."""
+    db = sqlite3.connect(path)
+    try:
+        cur = db.execute('SELECT * FROM "%s"' % name)
+        cols = [d[0] for d in cur.description]
+        out = []
+        for row in cur.fetchall():
+            rec = dict(zip(cols, row))
+            out.append((parse_blob(rec.pop("geom"))[1], rec))
+        return out
+    finally:
+        db.close()

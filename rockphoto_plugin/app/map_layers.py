@@ -307,6 +307,13 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
             fit = _georeference(inputs, ref, options)
             T = fit.transform
             warnings.extend(fit.warnings)
+            own = [math.sqrt(np.trace(T.apply_cov(np.zeros((3, 3)), p))) for p in ref.xyz]
+            k = int(np.argmax(own))
+            if own[k] > 5 * options.ts_sigma_mm / 1000.0:
+                warnings.append("the georeferencing targets fix the transformation weakly: its "
+                                "own uncertainty reaches %.1f mm at target %s (targets nearly "
+                                "on one line or far from the others?)"
+                                % (own[k] * 1e3, ref.targets[k]))
             messages.append("georeferencing (%s, %d targets): residual RMS %.1f mm "
                             "(E %.1f, N %.1f, H %.1f)%s" % (
                                 options.transform, len(fit.used), fit.rms_m * 1e3,
