@@ -173,27 +173,89 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
         read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
         read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
     inputs.stations = {k: v for k, v in inputs.stations.items() if v}
-    options = LayerOptions(transform=request.transform, ts_sigma_mm=request.ts_sigma_mm,
-                           exaggeration=request.exaggeration, ellipses=request.ellipses,
-                           face=request.face, epochs_in_crs=request.epochs_in_crs,
-                           reject=request.reject)
-    build = build_layers(inputs, srs_of(info) if info else None, options, feedback)
+    return _build_and_write(inputs, info, request, request.out, feedback)
+
+
+def _options(request):
+    return LayerOptions(transform=request.transform, ts_sigma_mm=request.ts_sigma_mm,
+                        exaggeration=request.exaggeration, ellipses=request.ellipses,
+                        face=request.face, epochs_in_crs=request.epochs_in_crs,
+                        reject=request.reject)
+
+
+def _build_and_write(inputs, info, request, out, feedback, site=None):
+    build = build_layers(inputs, srs_of(info) if info else None, _options(request), feedback)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
-    feedback.progress(0.85, "writing %s" % request.out)
-    write_layers(request.out, build.layers)
+    feedback.progress(0.85, "writing %s" % out)
+    if site is not None:
+        site.write_map_layers(build.layers)
+    else:
+        write_layers(out, build.layers)
     report_path = None
     if build.georef is not None or request.epochs_in_crs:
         report_path = request.report or os.path.join(
-            os.path.dirname(os.path.abspath(request.out)), "georef.json")
-        write_file(report_path, json_text(dict(build.report, gpkg=request.out)))
+            os.path.dirname(os.path.abspath(out)), "georef.json")
+        write_file(report_path, json_text(dict(build.report, gpkg=out)))
     feedback.progress(1.0, "done")
     counts = {lyr.name: len(lyr.features) for lyr in build.layers}
     msgs = list(build.messages) + ["export: %d layers written to %s (%s); arrows ×%s" % (
-        len(counts), request.out, ", ".join("%s %d" % kv for kv in counts.items()),
+        len(counts), out, ", ".join("%s %d" % kv for kv in counts.items()),
         "%g" % build.exaggeration)]
     fit = build.georef
-    return ExportLayersResult(request.out, counts, build.exaggeration,
+    return ExportLayersResult(out, counts, build.exaggeration,
                               None if fit is None else fit.rms_m * 1e3,
                               [] if fit is None else [t for t, _ in fit.excluded],
                               report_path, build.report, list(build.warnings), msgs)
+
+
+@dataclass
+class SiteLayersRequest:
+    """The layers of a site's epochs written into the site file itself."""
+    site: str                             # site GeoPackage
+    epochs: Sequence[str]                 # epoch names (their latest runs), the reference first
+    compare: Optional[dict] = None        # CompareEpochsResult.report (analysis.compare's dict)
+    crs: Optional[str] = None             # None: the site's CRS (site info "crs")
+    georef: Optional[str] = None
+    ts: Optional[str] = None
+    transform: str = "similarity"
+    ts_xy: str = "auto"
+    ts_sigma_mm: float = 3.0
+    exaggeration: Optional[float] = None
+    ellipses: bool = False
+    face: bool = True
+    epochs_in_crs: bool = False
+    reject: bool = True
+    report: Optional[str] = None          # georef.json (default: beside the site file)
+
+
+def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult:
+    """Build the layers from the site's latest runs (and a comparison made by
+    ``compare_job.compare_epochs``) and write them into the site file in one
+    transaction."""
+    from .compare_job import epoch_from_site
+    from .map_layers import compare_data_from_result
+    from .site_store import open_site
+
+    feedback = feedback or NoFeedback()
+    if not request.epochs:
+        raise InputError("choose at least one epoch", field="epochs")
+    with open_site(request.site) as site:
+        crs = request.crs or site.info().get("crs") or None
+        info = crs_info(crs, "crs") if crs else None
+        if info is None and (request.georef or request.ts or request.epochs_in_crs):
+            raise InputError("the site has no CRS: choose one (e.g. EPSG:6677)", field="crs")
+        epochs, stations = [], {}
+        for name in request.epochs:
+            ep = epoch_from_site(site, name)
+            epochs.append(ep)
+            st = site.result_stations(site.runs(name)[-1]["id"])
+            if st:
+                stations[ep.label] = st
+        north = info.first_axis_north if info else True
+        inputs = LayerInputs(
+            epochs, compare_data_from_result(request.compare) if request.compare else None,
+            stations,
+            read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
+            read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
+        return _build_and_write(inputs, info, request, request.site, feedback, site)

@@ -740,6 +740,21 @@ class GeoPackageSiteStore(SiteStore):
             args.append(photo)
         return self._rows(sql + " ORDER BY photo, target", args)
 
+    def result_stations(self, run):
+        """[(photo, camera position (3,))] of one run (the adjusted X0, Y0, Z0)."""
+        return [(r["photo"], np.array([r["x0"], r["y0"], r["z0"]], float)) for r in self._rows(
+            "SELECT * FROM rockphoto_result_photos WHERE run_id = ? ORDER BY photo", (run,))]
+
+    def write_map_layers(self, layers):
+        """Write feature layers (:class:`app.gpkg_layers.FeatureLayer`, e.g.
+        ``app.map_layers.build_layers(...).layers``) into the site file with
+        their default styles, in one transaction; layers of the same name are
+        replaced, the site's own tables stay as they are."""
+        from .gpkg_layers import write_layers_into
+
+        with self.transaction():
+            write_layers_into(self._db, layers)
+
     def result_cameras(self, run):
         """The run's interior orientations: rows (camera, param, value, sigma);
         sigma is None for a parameter held fixed."""

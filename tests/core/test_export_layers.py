@@ -248,3 +248,24 @@ def test_cli_export(site, tmp_path, capsys):
                "--crs", "EPSG:4326", "--out", out])
     assert rc == 2
     assert "not a projected CRS" in capsys.readouterr().err
+
+
+def test_site_store_writes_built_layers(site, tmp_path):
+    """What the desktop does: build the layers, write them through the site store."""
+    from rockphoto_plugin.app.export_job import read_compare_folder, srs_of
+    from rockphoto_plugin.app.map_layers import LayerInputs, build_layers
+    from rockphoto_plugin.app.site_store import create_site
+    from rockphoto_plugin.core.crs import crs_info
+    from rockphoto_plugin.core.deformation.epochs import read_epoch
+    from rockphoto_plugin.core.deformation.tsfile import read_ts_points
+    sc, _out, _res = site
+    path = str(tmp_path / "s.gpkg")
+    eps = [read_epoch(p) for p in sc["epochs"]]
+    build = build_layers(LayerInputs(eps, read_compare_folder(sc["compare"]),
+                                     georef=read_ts_points(sc["ts_georef"])),
+                         srs_of(crs_info("EPSG:6677")))
+    assert build.georef.rms_m < 0.006 and build.layer("targets") is not None
+    with create_site(path, "s") as s:
+        s.write_map_layers(build.layers)
+        assert s.info()["name"] == "s"
+    assert "displacements" in layer_names(path)
