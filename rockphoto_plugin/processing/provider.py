@@ -44,6 +44,7 @@ class RockPhotoProvider(QgsProcessingProvider):
             TsCheckAlgorithm,
         )
         from rockphoto_plugin.processing.detect_algorithm import DetectAlgorithm
+        from rockphoto_plugin.processing.export_algorithm import ExportLayersAlgorithm
         from rockphoto_plugin.processing.pipeline_algorithm import PipelineAlgorithm
         from rockphoto_plugin.processing.plan_algorithm import PlanAlgorithm
 
@@ -54,6 +55,7 @@ class RockPhotoProvider(QgsProcessingProvider):
         self.addAlgorithm(TsCheckAlgorithm())
         self.addAlgorithm(DetectAlgorithm())
         self.addAlgorithm(PipelineAlgorithm())
+        self.addAlgorithm(ExportLayersAlgorithm())
 
 
 def register_provider():

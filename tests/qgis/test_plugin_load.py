@@ -6,7 +6,7 @@ import pytest
 
 from rockphoto_qgis_helpers import PLUGIN_DIR, process_deferred_deletes
 
-ALGORITHM_IDS = ["rockphoto:adjust", "rockphoto:compare", "rockphoto:detect",
+ALGORITHM_IDS = ["rockphoto:adjust", "rockphoto:compare", "rockphoto:detect", "rockphoto:export",
                  "rockphoto:forecast", "rockphoto:pipeline", "rockphoto:plan",
                  "rockphoto:tscheck"]
 REQUIRED_METADATA = ["name", "description", "version", "qgisMinimumVersion", "author",
