@@ -4,142 +4,142 @@
 <context>
     <name>AdjustAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="70"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="71"/>
         <source>Bundle adjustment</source>
         <translation>バンドル調整</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="73"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="74"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="95"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="96"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="97"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="98"/>
         <source>Images file (CSV)</source>
         <translation>画像ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="99"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="100"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="101"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="102"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="104"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="105"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>Datum</source>
         <translation>座標系の基準 (データム)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="114"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="115"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="117"/>
         <source>A-priori image sigma (px)</source>
         <translation>画像座標の事前標準偏差 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="121"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="122"/>
         <source>Open the adjusted points as a layer</source>
         <translation>調整済みの点をレイヤとして開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="124"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="125"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="127"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="128"/>
         <source>Sigma naught</source>
         <translation>単位重みの標準偏差 σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="128"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="129"/>
         <source>Sigma naught (px)</source>
         <translation>単位重みの標準偏差 σ0 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="130"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="131"/>
         <source>RMS of residuals (px)</source>
         <translation>残差の RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="131"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="132"/>
         <source>Mean point sigma XYZ (m)</source>
         <translation>点の平均標準偏差 XYZ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="153"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="154"/>
         <source>Invalid datum index: {}</source>
         <translation>無効なデータム番号です: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="161"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="162"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="164"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="165"/>
         <source>Datum: {}; free interior parameters: {}</source>
         <translation>データム: {}、推定する内部標定要素: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="202"/>
         <source>RockPhoto points</source>
         <translation>RockPhoto 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="198"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="199"/>
         <source>Could not open {} as a layer</source>
         <translation>{} をレイヤとして開けませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="79"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
         <source>Adjusts one epoch of target photographs by a self-calibrating bundle adjustment and writes points.csv, points_cov.csv, cameras.csv, images.csv, residuals.csv and summary.json into the output folder.</source>
         <translation>1 計測回分のターゲット写真をセルフキャリブレーション付きバンドル調整で解き、points.csv、points_cov.csv、cameras.csv、images.csv、residuals.csv、summary.json を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="79"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
         <source>Input files are UTF-8 CSV with one header row: cameras (camera,width_px,height_px,pixel_size_mm,c_mm,...), images (image,camera,...), observations (image,target,col_px,row_px[,sigma_px]), optional scale bars (from,to,length_m,sigma_m) and control points (target,X,Y,Z,sX,sY,sZ).</source>
         <translation>入力ファイルはヘッダ行 1 行付きの UTF-8 CSV です: カメラ (camera,width_px,height_px,pixel_size_mm,c_mm,...)、画像 (image,camera,...)、観測 (image,target,col_px,row_px[,sigma_px])、任意でスケールバー (from,to,length_m,sigma_m) と基準点 (target,X,Y,Z,sX,sY,sZ)。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="79"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
         <source>Free interior parameters: a comma-separated list such as c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for affinity), or none for a calibrated camera.</source>
         <translation>推定する内部標定要素: c,xp,yp,k1,k2,k3,p1,p2 のようなカンマ区切りの一覧 (アフィン歪みには b1,b2 を追加)。検定済みカメラでは none。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>auto (control if a control file is given)</source>
         <translation>自動（基準点ファイルがあれば基準点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>inner constraints on the targets (G3)</source>
         <translation>ターゲットへの内部拘束（G3）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>inner constraints on the photos and targets (G1G3)</source>
         <translation>写真とターゲットへの内部拘束（G1G3）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>control points</source>
         <translation>基準点</translation>
     </message>
@@ -568,12 +568,12 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_messages.py" line="95"/>
         <source>&apos;{v}&apos; is not a number</source>
-        <translation>&apos;{v}&apos; は数値ではありません</translation>
+        <translation>'{v}' は数値ではありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_messages.py" line="96"/>
         <source>&apos;{v}&apos; is not a finite number</source>
-        <translation>&apos;{v}&apos; は有限の数値ではありません</translation>
+        <translation>'{v}' は有限の数値ではありません</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_messages.py" line="98"/>
@@ -613,7 +613,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_messages.py" line="114"/>
         <source>&apos;{n}&apos; listed twice (first on line {l})</source>
-        <translation>&apos;{n}&apos; が2回あります（最初は {l} 行目）</translation>
+        <translation>'{n}' が2回あります（最初は {l} 行目）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_messages.py" line="117"/>
@@ -633,7 +633,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_messages.py" line="155"/>
         <source>field &apos;{0}&apos;: </source>
-        <translation>項目 &apos;{0}&apos;：</translation>
+        <translation>項目 '{0}'：</translation>
     </message>
 </context>
 <context>
@@ -682,6 +682,159 @@
         <location filename="../rockphoto_plugin/gui/dock.py" line="61"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
+    </message>
+</context>
+<context>
+    <name>ExportLayersAlgorithm</name>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="68"/>
+        <source>Export deformation layers (GeoPackage)</source>
+        <translation>変状解析レイヤの出力（GeoPackage）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="71"/>
+        <source>Deformation</source>
+        <translation>変状解析</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <source>Writes the targets, camera stations, displacement arrows, strain triangles and total-station points of adjust (and compare) output folders as GeoPackage layers with default styles, in a projected CRS and in the face view (X along the face, Y up the dip, Z out of the face).</source>
+        <translation>バンドル調整（と計測回比較）の出力フォルダから、ターゲット、撮影位置、変位ベクトル、ひずみの三角形、トータルステーションの点を、既定のスタイル付きの GeoPackage レイヤとして、投影座標系と正面図（X は法面に沿って水平、Y は傾斜方向の上向き、Z は法面の外向き）に書き出します。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <source>Georeferencing: a 3D similarity (or rigid transformation) from at least 3 targets with total-station coordinates; the residual of every target and their RMS are reported and written to georef.json beside the GeoPackage, and a target that does not fit the others is named and left out.</source>
+        <translation>座標変換：トータルステーション座標のある3点以上のターゲットから3次元相似変換（または剛体変換）を求めます。各ターゲットの残差とその RMS を表示し、GeoPackage と同じフォルダの georef.json に書き出します。他と合わないターゲットは名前を示して除外します。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <source>Total-station files: target,E,N,H or target,N,E,H are read by their labels; target,X,Y,H follows the CRS: under JGD2011 / Japan Plane Rectangular CS (EPSG:6669-6687) X is north and Y east. Heights are taken as given (no geoid conversion).</source>
+        <translation>トータルステーションのファイル：target,E,N,H と target,N,E,H は列名どおりに読みます。target,X,Y,H は座標系に従い、JGD2011 / 平面直角座標系（EPSG:6669〜6687）では X が北、Y が東です。高さはファイルの値のまま使います（ジオイド変換はしません）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <source>Without georeferencing only the face-view layers are written.</source>
+        <translation>座標変換がない場合は正面図のレイヤだけを書き出します。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="96"/>
+        <source>Epoch folders, the reference first (one per line or separated by &apos;;&apos;)</source>
+        <translation>計測回フォルダ（基準計測回を先頭に、1行に1つ、または「;」区切り）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="99"/>
+        <source>Compare output folder</source>
+        <translation>計測回比較の出力フォルダ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="102"/>
+        <source>Total-station coordinates for georeferencing (CSV)</source>
+        <translation>座標変換用のトータルステーション座標（CSV）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="105"/>
+        <source>Total-station check points (CSV)</source>
+        <translation>トータルステーションの検査点（CSV）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="108"/>
+        <source>Coordinate reference system</source>
+        <translation>座標参照系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <source>Georeferencing transformation</source>
+        <translation>座標変換の種類</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <source>similarity (7 parameters)</source>
+        <translation>相似変換（7パラメータ）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <source>rigid (6 parameters)</source>
+        <translation>剛体変換（6パラメータ）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <source>X,Y columns of the total-station files</source>
+        <translation>トータルステーションのファイルの X,Y 列</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <source>by the CRS&apos;s axis order</source>
+        <translation>座標系の軸の順序に従う</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <source>X north, Y east</source>
+        <translation>X が北、Y が東</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <source>X east, Y north</source>
+        <translation>X が東、Y が北</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="119"/>
+        <source>Sigma of a total-station coordinate (mm)</source>
+        <translation>トータルステーション座標の標準偏差（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="122"/>
+        <source>Arrow exaggeration (0: automatic)</source>
+        <translation>矢印の拡大倍率（0：自動）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="125"/>
+        <source>Error ellipses</source>
+        <translation>誤差楕円</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="127"/>
+        <source>Face-view layers</source>
+        <translation>正面図のレイヤ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="129"/>
+        <source>Open the layers when done</source>
+        <translation>終了後にレイヤを開く</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="131"/>
+        <source>GeoPackage</source>
+        <translation>GeoPackage</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="133"/>
+        <source>Georeferencing report</source>
+        <translation>座標変換の報告</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="134"/>
+        <source>Georeferencing residual RMS (mm)</source>
+        <translation>座標変換の残差 RMS（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="136"/>
+        <source>Layers written</source>
+        <translation>書き出したレイヤ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="143"/>
+        <source>Give at least one epoch folder</source>
+        <translation>計測回フォルダを1つ以上指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="150"/>
+        <source>No output GeoPackage given</source>
+        <translation>出力 GeoPackage が指定されていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="164"/>
+        <source>Georeferencing residual RMS {:.1f} mm</source>
+        <translation>座標変換の残差 RMS {:.1f} mm</translation>
     </message>
 </context>
 <context>
@@ -795,7 +948,7 @@
         <translation>タスクは結果なしで終了しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/tasks.py" line="129"/>
+        <location filename="../rockphoto_plugin/gui/tasks.py" line="130"/>
         <source>Unexpected error ({0}): {1} — details in the RockPhoto log</source>
         <translation>予期しないエラー ({0}): {1} — 詳細は RockPhoto のログを参照</translation>
     </message>
@@ -1156,107 +1309,107 @@
 <context>
     <name>PipelineAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="55"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="56"/>
         <source>Photos to coordinates (detect, match, adjust)</source>
         <translation>写真から座標へ（検出・対応付け・調整）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="58"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="59"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
         <translation>写真中のターゲットを検出・解読し、コードターゲットからスケールバーライブラリのスケールバーを見つけ、コードターゲットで写真を標定し、コードなしターゲットを写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="82"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="83"/>
         <source>Images file (CSV: image,camera,path)</source>
         <translation>画像ファイル（CSV: image,camera,path）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="84"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="85"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="86"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="87"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
         <translation>スケールバーライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="89"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="90"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="91"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="92"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="93"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="94"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="99"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="100"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="101"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="102"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="106"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="107"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="109"/>
         <source>sigma0 (px)</source>
         <translation>σ0（画素）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="109"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
         <source>sigma XYZ (m)</source>
         <translation>sigma XYZ（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="111"/>
         <source>Uncoded targets matched</source>
         <translation>対応付けたコードなしターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="123"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="124"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="96"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="97"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>The perspective eccentricity of the circular targets (the centre of a target&apos;s imaged ellipse is not the image of its centre) is estimated from a first adjustment and removed before the final one.</source>
         <translation>円形ターゲットの透視偏心（写った楕円の中心はターゲット中心の像と一致しない）を最初の調整結果から推定し、最終の調整の前に補正します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Writes the adjust output folder plus observations.csv (with the applied correction), scalebars.csv and matching.json (matching and eccentricity statistics, warnings, the ambiguous cases left out).</source>
         <translation>調整結果フォルダに加えて observations.csv（適用した補正量を含む）、scalebars.csv、matching.json（対応付けと偏心補正の統計、警告、除外した曖昧な対応）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="103"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="104"/>
         <source>Correct the perspective eccentricity of the targets</source>
         <translation>ターゲットの透視偏心を補正する</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated). Once the photos are oriented, a coded target read as a wrong code (a ring partly in shadow) is found by its ray and given back to the target it images.</source>
         <translation>コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）。写真の標定後、誤ったコードとして読まれたコードターゲット（リングの一部が影になった場合など）をその光線から見つけ、実際に写っているターゲットに戻します。</translation>
     </message>
@@ -1264,32 +1417,32 @@
 <context>
     <name>PlanAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="34"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="35"/>
         <source>Network pre-analysis (plan)</source>
         <translation>撮影計画の事前解析 (plan)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="37"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="38"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="43"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="44"/>
         <source>Predicts the precision of a planned camera network before going to the site: reads a design file (JSON) and writes the expected point precisions into the output folder.</source>
         <translation>現場に行く前に、計画した撮影配置の精度を予測します: 設計ファイル (JSON) を読み込み、予想される点の精度を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="50"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="51"/>
         <source>Design file (JSON)</source>
         <translation>設計ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="52"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="53"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="63"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="64"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
@@ -2265,37 +2418,37 @@ File: {file}</source>
 <context>
     <name>RockPhotoReport</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="21"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="14"/>
         <source>σ0 {0:.3f} ({1:.4f} px), RMS {2:.4f} px, {3} iterations</source>
         <translation>σ0 {0:.3f}（{1:.4f} 画素）、残差 RMS {2:.4f} 画素、反復 {3} 回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="26"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="19"/>
         <source>(not converged)</source>
         <translation>（収束せず）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="30"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="23"/>
         <source>Internal precision σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</source>
         <translation>内部精度 σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="34"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="27"/>
         <source>(scale arbitrary: no scale bar or control)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="36"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="29"/>
         <source>Datum {0}; redundancy {1}; {2} observations</source>
         <translation>データム {0}、冗長度 {1}、観測数 {2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="39"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="32"/>
         <source>{0} well-determined targets define the datum</source>
         <translation>精度の良いターゲット {0} 点でデータムを定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="43"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="36"/>
         <source>Rejected: photo {0}, target {1} (w = {2:.1f})</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
     </message>
