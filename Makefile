@@ -31,7 +31,7 @@ export QT_QPA_PLATFORM ?= offscreen
 
 .PHONY: setup system-deps translations test demo bench package plugin-folder dev-install lint \
         i18n-update clean \
-        screenshots
+        screenshots map
 
 ## setup: Debian packages (only the missing ones), .venv, pinned dev deps, .qm files
 setup: system-deps $(STAMP) translations
@@ -78,6 +78,10 @@ test: setup
 
 demo: setup
 	$(PY) -m $(PLUGIN).demo
+
+## map: export the simulated slope and render its plan and face views to build/map_*.png
+map: setup
+	$(PY) tools/render_map.py
 
 bench: setup
 	$(PY) bench/run_bench.py

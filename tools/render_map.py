@@ -124,12 +124,13 @@ def render(layers, path, title, note, size=(1100, 850), dpi=110, north=False):
 def main(argv):
     app = QgsApplication([], False)
     app.initQgis()
+    if REPO not in sys.path:
+        sys.path.insert(0, REPO)
     out_dir = argv[2] if len(argv) > 2 else os.path.join(REPO, "build")
     os.makedirs(out_dir, exist_ok=True)
     if len(argv) > 1:
         gpkg = argv[1]
     else:
-        sys.path.insert(0, REPO)
         from rockphoto_plugin.app.export_job import ExportLayersRequest, export_layers
         from rockphoto_plugin.core.deformation import simulate
         work = tempfile.mkdtemp(prefix="rockphoto_map_")

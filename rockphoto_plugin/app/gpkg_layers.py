@@ -170,7 +170,9 @@ def write_layers_into(db, layers):
         row = db.execute("SELECT definition FROM gpkg_spatial_ref_sys WHERE srs_id = ?",
                          (s.srs_id,)).fetchone()
         if row is None:
-            db.execute("INSERT INTO gpkg_spatial_ref_sys VALUES (?, ?, ?, ?, ?, ?)",
+            db.execute("INSERT INTO gpkg_spatial_ref_sys (srs_name, srs_id, organization, "
+                       "organization_coordsys_id, definition, description) "
+                       "VALUES (?, ?, ?, ?, ?, ?)",
                        (s.name, s.srs_id, s.organization, s.code, s.wkt, s.description))
         _drop_layer(db, layer.name)
         cols = ", ".join('"%s" %s' % (f, t) for f, t in layer.fields)
@@ -192,7 +194,8 @@ def write_layers_into(db, layers):
                    " min_x, min_y, max_x, max_y, srs_id) VALUES (?, 'features', ?, ?, ?, ?, "
                    "?, ?, ?)", (layer.name, layer.name, layer.description) + tuple(
                        None if v is None else float(v) for v in ext) + (s.srs_id,))
-        db.execute("INSERT INTO gpkg_geometry_columns VALUES (?, 'geom', ?, ?, 1, 0)",
+        db.execute("INSERT INTO gpkg_geometry_columns (table_name, column_name, "
+                   "geometry_type_name, srs_id, z, m) VALUES (?, 'geom', ?, ?, 1, 0)",
                    (layer.name, layer.geometry_type, s.srs_id))
         if layer.style_qml:
             db.execute("INSERT INTO layer_styles (f_table_catalog, f_table_schema, "
