@@ -112,6 +112,15 @@ def test_face_layers_in_face_frame(site):
     assert face["T01"][0][0][0] < -10 and face["T01"][0][0][1] < -5
 
 
+def test_stations(site):
+    sc, out, _res = site
+    st = read_features(out, "stations")
+    assert [a["image"] for _g, a in st] == ["IMG_001", "IMG_002", "IMG_003"]
+    for (g, a), true in zip(st, sc["stations_map"]):
+        assert np.linalg.norm(g[0] - true) < 0.03            # 25 m in front of the face
+        assert a["epoch_date"].startswith("2024-04-01T00:00:00.000")
+
+
 def test_ts_points_and_check(site):
     _sc, out, res = site
     ts = read_features(out, "ts_points")

@@ -166,6 +166,12 @@ def site_scenario(out_dir, seed=3, block=("T01", "T02", "T09", "T10"),
     epochs, truth = scenario(seed=seed, days=days, block=list(block),
                              block_velocity=tuple(velocity), n_cols=8, n_rows=5)
     paths = write_scenario(os.path.join(str(out_dir), "epochs"), epochs)
+    # camera stations of the reference epoch (its frame is the true one)
+    stations = np.array([[5.0, 10.0, 25.0], [15.0, 10.0, 28.0], [25.0, 10.0, 25.0]])
+    with open(os.path.join(paths[0], "images.csv"), "w", encoding="utf-8") as fh:
+        fh.write("image,X0,Y0,Z0,omega,phi,kappa\n")
+        for k, c in enumerate(stations):
+            fh.write("IMG_%03d,%.4f,%.4f,%.4f,0,0,0\n" % ((k + 1,) + tuple(c)))
     from rockphoto_plugin.core.deformation.epochs import read_epoch
     eps = [read_epoch(p) for p in paths]
     res = analysis.compare(eps[0], eps[1:])
@@ -189,4 +195,5 @@ def site_scenario(out_dir, seed=3, block=("T01", "T02", "T09", "T10"),
     return {"epochs": paths, "compare": cmp_dir, "ts_georef": files["georef"],
             "ts_check": files["check"], "targets": names, "xyz_map": xyz_map,
             "disp_map": disp_map[-1], "block": list(block), "transform": (s, R, t),
-            "crs": "EPSG:6677", "truth": truth, "result": res}
+            "crs": "EPSG:6677", "truth": truth, "result": res,
+            "stations_map": s * stations @ R.T + t}
