@@ -238,23 +238,42 @@ def _georeference(inputs, ref, options):
     y = ref.xyz[[iref[t] for t in common]]
     cy = ref.cov[[iref[t] for t in common]]
     sig = options.ts_sigma_mm / 1000.0
-    fit = fit_georef(common, x, y, options.transform, sig, cy, reject=options.reject,
-                     path=ts.path)
+
+    def swapped_hint(rms_all):
+        """The error to raise when east and north exchanged fit far better."""
+        _T, r_s, _c, _S = fit_transform(x[:, [1, 0, 2]], y, options.transform, sig, cy)
+        rms_s = float(np.sqrt((r_s ** 2).sum() / len(common)))
+        if rms_s >= 0.2 * rms_all:
+            return None
+        other = ("X = east, Y = north (--ts-xy en)" if "X = north" in ts.columns else
+                 "X = north, Y = east (--ts-xy ne)" if "X = east" in ts.columns else
+                 "with the east and north columns exchanged")
+        return InputError("the georeferencing residuals are large (RMS %.1f mm) but with east "
+                          "and north exchanged they would be %.1f mm: the columns were read "
+                          "as %s; the file seems to have %s"
+                          % (rms_all * 1e3, rms_s * 1e3, ts.columns, other),
+                          path=ts.path, field="target")
+
+    try:
+        fit = fit_georef(common, x, y, options.transform, sig, cy, reject=options.reject,
+                         path=ts.path)
+    except InputError as exc:
+        if "cannot be identified" not in exc.problem:
+            raise
+        _T, r, _c, _S = fit_transform(x, y, options.transform, sig, cy)
+        hint = swapped_hint(float(np.sqrt((r ** 2).sum() / len(common))))
+        raise (hint or exc) from None
     if not fit.global_passed or fit.suspect is not None:
         # swapped east/north: a mirror image no rotation fits
-        xs = x[:, [1, 0, 2]]
-        _T, r_s, chi2_s, _S = fit_transform(xs, y, options.transform, sig, cy)
-        rms_s = float(np.sqrt((r_s ** 2).sum() / len(common)))
-        rms_all = float(np.sqrt((fit.residuals ** 2).sum() / len(common)))
-        if rms_s < 0.2 * rms_all:
-            other = ("X = east, Y = north (--ts-xy en)" if "X = north" in ts.columns else
-                     "X = north, Y = east (--ts-xy ne)" if "X = east" in ts.columns else
-                     "with the east and north columns exchanged")
-            raise InputError("the georeferencing residuals are large (RMS %.1f mm) but with "
-                             "east and north exchanged they would be %.1f mm: the columns were "
-                             "read as %s; the file seems to have %s"
-                             % (rms_all * 1e3, rms_s * 1e3, ts.columns, other),
-                             path=ts.path, field="target")
+        hint = swapped_hint(float(np.sqrt((fit.residuals ** 2).sum() / len(common))))
+        if hint is not None:
+            raise hint
+    if len(common) == 3 and ts.xy_swapped_possible:
+        # a triangle and its mirror image are congruent: no residual shows swapped axes
+        warnings.append("%s: with 3 targets east and north read the wrong way round would "
+                        "fit as well (a triangle and its mirror image are congruent): check "
+                        "that the columns are %s, or give a fourth target"
+                        % (ts.path, ts.columns.split(" (")[0]))
     fit.warnings[:0] = warnings
     return fit
 

@@ -195,6 +195,9 @@ def test_bad_ts_files(site, tmp_path):
     with pytest.raises(InputError, match="exchanged") as e:
         run(p)
     assert "--ts-xy en" in str(e.value) and e.value.path == p
+    # three targets only: a mirror triangle fits, so only a warning can say it
+    p3 = _ts(tmp_path, sc, _lines(sc, ["T03", "T22", "T38"], swap=True), "swapped3.csv")
+    assert any("mirror image" in w and "X = north" in w for w in run(p3).warnings)
     # the same file read with --ts-xy en works
     res = export_layers(ExportLayersRequest(sc["epochs"], out, sc["crs"], sc["compare"], p,
                                             ts_xy="en"))
