@@ -339,6 +339,12 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
                                 *(fit.rms_axes_m * 1e3),
                                 "; left out: " + ", ".join(t for t, _ in fit.excluded)
                                 if fit.excluded else ""))
+            for row in fit.rows():
+                messages.append("  %-10s rE %+6.1f  rN %+6.1f  rH %+6.1f  r %5.1f mm  "
+                                "(predicted from the others: %5.1f mm)%s" % (
+                                    row["target"], row["rE_mm"], row["rN_mm"], row["rH_mm"],
+                                    row["r_mm"], row["loo_r_mm"],
+                                    "" if row["used"] else "  NOT USED"))
             messages.append("heights are taken as given in %s (no geoid conversion)"
                             % inputs.georef.path)
     iref = ref.index()
