@@ -2128,6 +2128,159 @@
     </message>
 </context>
 <context>
+    <name>ExportLayersAlgorithm</name>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="68"/>
+        <source>Export deformation layers (GeoPackage)</source>
+        <translation>変状解析レイヤの出力（GeoPackage）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="71"/>
+        <source>Deformation</source>
+        <translation>変状解析</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <source>Writes the targets, camera stations, displacement arrows, strain triangles and total-station points of adjust (and compare) output folders as GeoPackage layers with default styles, in a projected CRS and in the face view (X along the face, Y up the dip, Z out of the face).</source>
+        <translation>バンドル調整（と計測回比較）の出力フォルダから、ターゲット、撮影位置、変位ベクトル、ひずみの三角形、トータルステーションの点を、既定のスタイル付きの GeoPackage レイヤとして、投影座標系と正面図（X は法面に沿って水平、Y は傾斜方向の上向き、Z は法面の外向き）に書き出します。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <source>Georeferencing: a 3D similarity (or rigid transformation) from at least 3 targets with total-station coordinates; the residual of every target and their RMS are reported and written to georef.json beside the GeoPackage, and a target that does not fit the others is named and left out.</source>
+        <translation>座標変換：トータルステーション座標のある3点以上のターゲットから3次元相似変換（または剛体変換）を求めます。各ターゲットの残差とその RMS を表示し、GeoPackage と同じフォルダの georef.json に書き出します。他と合わないターゲットは名前を示して除外します。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <source>Total-station files: target,E,N,H or target,N,E,H are read by their labels; target,X,Y,H follows the CRS: under JGD2011 / Japan Plane Rectangular CS (EPSG:6669-6687) X is north and Y east. Heights are taken as given (no geoid conversion).</source>
+        <translation>トータルステーションのファイル：target,E,N,H と target,N,E,H は列名どおりに読みます。target,X,Y,H は座標系に従い、JGD2011 / 平面直角座標系（EPSG:6669〜6687）では X が北、Y が東です。高さはファイルの値のまま使います（ジオイド変換はしません）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <source>Without georeferencing only the face-view layers are written.</source>
+        <translation>座標変換がない場合は正面図のレイヤだけを書き出します。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="96"/>
+        <source>Epoch folders, the reference first (one per line or separated by &apos;;&apos;)</source>
+        <translation>計測回フォルダ（基準計測回を先頭に、1行に1つ、または「;」区切り）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="99"/>
+        <source>Compare output folder</source>
+        <translation>計測回比較の出力フォルダ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="102"/>
+        <source>Total-station coordinates for georeferencing (CSV)</source>
+        <translation>座標変換用のトータルステーション座標（CSV）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="105"/>
+        <source>Total-station check points (CSV)</source>
+        <translation>トータルステーションの検査点（CSV）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="108"/>
+        <source>Coordinate reference system</source>
+        <translation>座標参照系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <source>Georeferencing transformation</source>
+        <translation>座標変換の種類</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <source>similarity (7 parameters)</source>
+        <translation>相似変換（7パラメータ）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <source>rigid (6 parameters)</source>
+        <translation>剛体変換（6パラメータ）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <source>X,Y columns of the total-station files</source>
+        <translation>トータルステーションのファイルの X,Y 列</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <source>by the CRS&apos;s axis order</source>
+        <translation>座標系の軸の順序に従う</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <source>X north, Y east</source>
+        <translation>X が北、Y が東</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <source>X east, Y north</source>
+        <translation>X が東、Y が北</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="119"/>
+        <source>Sigma of a total-station coordinate (mm)</source>
+        <translation>トータルステーション座標の標準偏差（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="122"/>
+        <source>Arrow exaggeration (0: automatic)</source>
+        <translation>矢印の拡大倍率（0：自動）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="125"/>
+        <source>Error ellipses</source>
+        <translation>誤差楕円</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="127"/>
+        <source>Face-view layers</source>
+        <translation>正面図のレイヤ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="129"/>
+        <source>Open the layers when done</source>
+        <translation>終了後にレイヤを開く</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="131"/>
+        <source>GeoPackage</source>
+        <translation>GeoPackage</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="133"/>
+        <source>Georeferencing report</source>
+        <translation>座標変換の報告</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="134"/>
+        <source>Georeferencing residual RMS (mm)</source>
+        <translation>座標変換の残差 RMS（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="136"/>
+        <source>Layers written</source>
+        <translation>書き出したレイヤ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="143"/>
+        <source>Give at least one epoch folder</source>
+        <translation>計測回フォルダを1つ以上指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="150"/>
+        <source>No output GeoPackage given</source>
+        <translation>出力 GeoPackage が指定されていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="164"/>
+        <source>Georeferencing residual RMS {:.1f} mm</source>
+        <translation>座標変換の残差 RMS {:.1f} mm</translation>
+    </message>
+</context>
+<context>
     <name>ForecastAlgorithm</name>
     <message>
         <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="360"/>
@@ -2604,107 +2757,107 @@
 <context>
     <name>PipelineAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="56"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="57"/>
         <source>Photos to coordinates (detect, match, adjust)</source>
         <translation>写真から座標へ（検出・対応付け・調整）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="59"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="60"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="66"/>
         <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
         <translation>写真中のターゲットを検出・解読し、コードターゲットからスケールバーライブラリのスケールバーを見つけ、コードターゲットで写真を標定し、コードなしターゲットを写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="83"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="84"/>
         <source>Images file (CSV: image,camera,path)</source>
         <translation>画像ファイル（CSV: image,camera,path）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="85"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="86"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="87"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="88"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
         <translation>スケールバーライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="90"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="91"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="92"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="93"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="94"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="95"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="100"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="101"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="102"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="103"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="107"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="108"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="109"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
         <source>sigma0 (px)</source>
         <translation>σ0（画素）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="111"/>
         <source>sigma XYZ (m)</source>
         <translation>sigma XYZ（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="112"/>
         <source>Uncoded targets matched</source>
         <translation>対応付けたコードなしターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="124"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="125"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="97"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="98"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="66"/>
         <source>The perspective eccentricity of the circular targets (the centre of a target&apos;s imaged ellipse is not the image of its centre) is estimated from a first adjustment and removed before the final one.</source>
         <translation>円形ターゲットの透視偏心（写った楕円の中心はターゲット中心の像と一致しない）を最初の調整結果から推定し、最終の調整の前に補正します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="66"/>
         <source>Writes the adjust output folder plus observations.csv (with the applied correction), scalebars.csv and matching.json (matching and eccentricity statistics, warnings, the ambiguous cases left out).</source>
         <translation>調整結果フォルダに加えて observations.csv（適用した補正量を含む）、scalebars.csv、matching.json（対応付けと偏心補正の統計、警告、除外した曖昧な対応）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="104"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="105"/>
         <source>Correct the perspective eccentricity of the targets</source>
         <translation>ターゲットの透視偏心を補正する</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="66"/>
         <source>Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated). Once the photos are oriented, a coded target read as a wrong code (a ring partly in shadow) is found by its ray and given back to the target it images.</source>
         <translation>コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）。写真の標定後、誤ったコードとして読まれたコードターゲット（リングの一部が影になった場合など）をその光線から見つけ、実際に写っているターゲットに戻します。</translation>
     </message>
@@ -3457,92 +3610,92 @@
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="817"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="818"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="860"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="861"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="876"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="877"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="876"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="877"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="880"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="880"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="884"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="885"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="884"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="885"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="892"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="893"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="906"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="908"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="909"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="942"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="950"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="950"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="954"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="962"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="966"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="967"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="971"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="977"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="981"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="927"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="929"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -3564,7 +3717,7 @@ File: {file}</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="967"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="971"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
 σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
@@ -3581,22 +3734,22 @@ File: {file}</source>
         <translation>この計測回と以前の計測回の変位と管理レベル（最新の調整計算どうし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="989"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="993"/>
         <source>Compare</source>
         <translation>比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="989"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="993"/>
         <source>Reference epoch:</source>
         <translation>基準の計測回：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="995"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="999"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="998"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
