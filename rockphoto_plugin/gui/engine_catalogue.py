@@ -137,6 +137,16 @@ MESSAGES = [
         "the control fixes the network weakly: its geometry alone gives the targets a sigma of "
         "up to {x} m against an internal precision of {x2} m; {msg_why} — add control points "
         "that surround the targets"),
+    # core/crs.py
+    lambda translate: translate(
+        "EngineMessages",
+        "not a coordinate reference system: '{s}' ({s2})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{s} ({s2}) is not a projected CRS: give a projected one in metres, e.g. "
+        "EPSG:6669-6687 (JGD2011 / Japan Plane Rectangular CS I-XIX)"),
+    lambda translate: translate("EngineMessages", "{s} ({s2}) does not have its axes in metres"),
+    lambda translate: translate("EngineMessages", "{s} has no authority code (EPSG:NNNN)"),
     # core/dlt.py
     lambda translate: translate(
         "EngineMessages",
@@ -150,6 +160,36 @@ MESSAGES = [
     lambda translate: translate(
         "EngineMessages",
         "planar resection failed: the points are behind the camera"),
+    # core/faceframe.py
+    lambda translate: translate(
+        "EngineMessages",
+        "the face frame needs at least 3 targets, got {v}"),
+    lambda translate: translate("EngineMessages", "the targets lie on one line: no face plane"),
+    # core/georef.py
+    lambda translate: translate(
+        "EngineMessages",
+        "the georeferencing targets {targets} lie (nearly) on one line: the rotation "
+        "about it is not determined; give a target off that line"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the georeferencing transformation is similarity or rigid, not '{v}'"),
+    lambda translate: translate(
+        "EngineMessages",
+        "georeferencing needs at least 3 targets with total-station coordinates that "
+        "the photogrammetry also has; found {found} ({names})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "georeferencing target {target} does not fit the others: its residual "
+        "predicted from them is {x} mm (test {x2} > {x3})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the 3 georeferencing targets do not fit one {s} transformation (RMS {x} mm "
+        "against an expected {x2} mm; residuals {residuals}), and with 3 targets the "
+        "wrong one cannot be identified: check the coordinates, or give a fourth target"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the georeferencing targets fit {x} times worse than their stated sigmas (RMS "
+        "{x2} mm; residuals {residuals})"),
     # core/jobs.py
     lambda translate: translate("EngineMessages", "must be a positive number"),
     # core/outputs.py
@@ -396,6 +436,19 @@ MESSAGES = [
         "EngineMessages",
         "a 3D similarity to the total-station frame needs at least 3 common targets, found "
         "{found}"),
+    # core/deformation/tsfile.py
+    lambda translate: translate(
+        "EngineMessages",
+        "the X,Y order is auto, ne (X north) or en (X east), not '{v}'"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no target column (one of {s}) in the header (found: {found})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no height column (H, Z or height) in the header (found: {found})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no coordinate columns: give E,N,H, N,E,H or X,Y,H (found: {found})"),
     # core/targets/aruco.py
     lambda translate: translate("EngineMessages", "unknown ArUco dictionary '{dictionary}'"),
     lambda translate: translate(
@@ -495,6 +548,21 @@ MESSAGES = [
         "--min-contrast is a fraction of the full scale, 0 to 1, not {v}"),
     lambda translate: translate("EngineMessages", "image '{photo}' listed twice"),
     lambda translate: translate("EngineMessages", "none of the {n} photos could be read"),
+    # app/export_job.py
+    lambda translate: translate(
+        "EngineMessages",
+        "not a folder (expected a compare output folder)"),
+    lambda translate: translate("EngineMessages", "file missing (not a compare output folder?)"),
+    lambda translate: translate("EngineMessages", "not the alignment of a compare output ({s})"),
+    lambda translate: translate("EngineMessages", "give at least one epoch folder"),
+    lambda translate: translate("EngineMessages", "similarity or rigid, not '{v}'"),
+    lambda translate: translate(
+        "EngineMessages",
+        "give the CRS of the total-station coordinates (e.g. EPSG:6677)"),
+    lambda translate: translate("EngineMessages", "choose at least one epoch"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the site has no CRS: choose one (e.g. EPSG:6677)"),
     # app/forecast_job.py
     lambda translate: translate("EngineMessages", "must be a whole number of {n} or more, not {v}"),
     lambda translate: translate("EngineMessages", "must lie between 0 and 1 (exclusive), not {v}"),
@@ -505,6 +573,64 @@ MESSAGES = [
         "EngineMessages",
         "{n} epoch(s): a forecast needs at least {n2} (--min-points {n4} velocities, each over "
         "--smooth {n3} intervals)"),
+    # app/gpkg_layers.py
+    lambda translate: translate(
+        "EngineMessages",
+        "exists and is not a GeoPackage: give a new file or a GeoPackage (a site)"),
+    lambda translate: translate("EngineMessages", "cannot write the GeoPackage: {s}"),
+    # app/map_layers.py
+    lambda translate: translate(
+        "EngineMessages",
+        "georeferencing needs at least 3 targets that are both in this file and in the "
+        "reference epoch {epoch}; found {found} ({names}){msg_unknown}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the georeferencing residuals are large (RMS {x} mm) but with east and north "
+        "exchanged they would be {x2} mm: the columns were read as {columns}; the file "
+        "seems to have {msg_other}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{path}: with 3 targets east and north read the wrong way round would fit as "
+        "well (a triangle and its mirror image are congruent): check that the columns "
+        "are {columns}, or give a fourth target"),
+    lambda translate: translate(
+        "EngineMessages",
+        "give at least one epoch (an adjust output folder)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the reference epoch of the comparison, {epoch}, is not among the epochs given "
+        "({s})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no georeferencing (total-station coordinates of >= 3 targets): only the "
+        "face-view layers are written"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the georeferencing targets fix the transformation weakly: its own uncertainty "
+        "reaches {x} mm at target {target} (targets nearly on one line or far from the "
+        "others?)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "georeferencing ({s}, {n} targets): residual RMS {x} mm (E {x2}, N {x3}, H "
+        "{x4}){msg_left}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  (predicted from the others: "
+        "{x5} mm){msg_used}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "heights are taken as given in {path} (no geoid conversion)"),
+    lambda translate: translate("EngineMessages", "the exaggeration must be positive, not {v}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the check points are the georeferencing targets ({path}): the check is not "
+        "independent"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{path}:{line}: check point '{target}' is not among the photogrammetric targets"),
+    lambda translate: translate(
+        "EngineMessages",
+        "total-station check: {n} points, RMS {x} mm, {n2} outlier(s)"),
     # app/photo_edits.py
     lambda translate: translate(
         "EngineMessages",
@@ -595,6 +721,11 @@ MESSAGES = [
     lambda translate: translate("EngineMessages", "forecast history"),
     lambda translate: translate("EngineMessages", "matching"),
     lambda translate: translate("EngineMessages", "writing"),
+    lambda translate: translate("EngineMessages", "reading {s}"),
+    lambda translate: translate("EngineMessages", "writing {s}"),
+    lambda translate: translate("EngineMessages", "georeferencing"),
+    lambda translate: translate("EngineMessages", "total-station points"),
+    lambda translate: translate("EngineMessages", "layers ready"),
     lambda translate: translate("EngineMessages", "{photo}: {n} targets ({k} coded)"),
     lambda translate: translate(
         "EngineMessages",
@@ -652,4 +783,10 @@ CLAUSES = [
         "EngineMessages",
         "focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens's focal length) "
         "by hand"),
+    lambda translate: translate("EngineMessages", "; not in the photogrammetry: {names}"),
+    lambda translate: translate("EngineMessages", "X = east, Y = north (--ts-xy en)"),
+    lambda translate: translate("EngineMessages", "X = north, Y = east (--ts-xy ne)"),
+    lambda translate: translate("EngineMessages", "with the east and north columns exchanged"),
+    lambda translate: translate("EngineMessages", "; left out: {names}"),
+    lambda translate: translate("EngineMessages", "  NOT USED"),
 ]
