@@ -1619,462 +1619,462 @@
         <translation>あいまいです：2通りの識別マークの選び方でそれぞれ {n} 個と {b} 個のドットにラベルが付きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="530"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="533"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet: adjust it first</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません：先に調整計算してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="533"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
         <source>the run of epoch &apos;{epoch}&apos; holds no target</source>
         <translation>計測回 '{epoch}' の計算結果にはターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="534"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="537"/>
         <source>choose at least one epoch to compare with the reference</source>
         <translation>基準計測回と比較する計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="540"/>
         <source>the reference epoch &apos;{epoch}&apos; is also among the compared ones</source>
         <translation>基準計測回 '{epoch}' が比較する計測回にも含まれています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="541"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="544"/>
         <source>unknown polarity &apos;{polarity}&apos; (bright, dark, auto)</source>
         <translation>不明な極性 '{polarity}' です（bright、dark、auto）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="544"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="547"/>
         <source>unknown centre &apos;{centre}&apos; (ellipse, centroid)</source>
         <translation>不明な中心の求め方 '{centre}' です（ellipse、centroid）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="545"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="548"/>
         <source>must be positive, not {v}</source>
         <translation>正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="546"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="549"/>
         <source>--min-contrast is a fraction of the full scale, 0 to 1, not {v}</source>
         <translation>--min-contrast はフルスケールに対する割合（0〜1）です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="549"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="552"/>
         <source>image &apos;{photo}&apos; listed twice</source>
         <translation>写真 '{photo}' が2回あります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="550"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="553"/>
         <source>none of the {n} photos could be read</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="567"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="570"/>
         <source>must be a whole number of {n} or more, not {v}</source>
         <translation>{n} 以上の整数が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="568"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="571"/>
         <source>must lie between 0 and 1 (exclusive), not {v}</source>
         <translation>0 より大きく 1 より小さい値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
         <source>mixed time formats (ISO and days)</source>
         <translation>時刻の形式が混在しています（ISO と日数）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="570"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="573"/>
         <source>times out of order or repeated</source>
         <translation>時刻の順序が正しくないか、重複しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="571"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="574"/>
         <source>no data rows</source>
         <translation>データ行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="575"/>
         <source>{n} epoch(s): a forecast needs at least {n2} (--min-points {n4} velocities, each over --smooth {n3} intervals)</source>
         <translation>計測回は {n} 回です：予測には {n2} 回以上が必要です（--min-points {n4} 個の速度、それぞれ --smooth {n3} 区間）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="635"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="638"/>
         <source>photo &apos;{photo}&apos; has no observation of &apos;{target}&apos;</source>
         <translation>写真 '{photo}' には '{target}' の観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="638"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="641"/>
         <source>photo &apos;{photo}&apos; has &apos;{target}&apos; already</source>
         <translation>写真 '{photo}' にはすでに '{target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="639"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="642"/>
         <source>a target id cannot be empty</source>
         <translation>ターゲットの ID は空にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="640"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="643"/>
         <source>the new id is the old one</source>
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="642"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="645"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="643"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="646"/>
         <source>epoch &apos;{epoch}&apos; has no run {run}</source>
         <translation>計測回 '{epoch}' には計算結果 {run} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="645"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="648"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="648"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="651"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="649"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="652"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="650"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="653"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="651"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="654"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="652"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="655"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="653"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="656"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="656"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="659"/>
         <source>made by a newer rockphoto (site schema {n}, this one reads up to {n2})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {n}。このバージョンが読めるのは {n2} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="659"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="662"/>
         <source>camera &apos;{camera}&apos; is used by {d} photo(s); give them another camera first</source>
         <translation>カメラ '{camera}' は {d} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="662"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="665"/>
         <source>no epoch &apos;{epoch}&apos; in this site</source>
         <translation>この現場には計測回 '{epoch}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="663"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="666"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="664"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="665"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="668"/>
         <source>unknown source &apos;{source}&apos; (use {known})</source>
         <translation>不明な出所 '{source}' です（{known} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="666"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="669"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="670"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="668"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="671"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="669"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="672"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="672"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="675"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="673"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="676"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="674"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="677"/>
         <source>scale bar {bar}-{bar2}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {bar}-{bar2}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="677"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="680"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="681"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="684"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{photo}&apos; already; it was left out</source>
         <translation>{path}：計測回 '{epoch}' にはすでに '{photo}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="684"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="687"/>
         <source>{path}: no camera for this photo ({msgs_missing}); add one in the camera table and choose it</source>
         <translation>{path}：この写真のカメラがありません（{msgs_missing}）。カメラ表に追加して選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="688"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="694"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="692"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="695"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="693"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="696"/>
         <source>photo &apos;{photo}&apos;: {msg}</source>
         <translation>写真 '{photo}'：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="695"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="698"/>
         <source>target &apos;{target}&apos; listed twice (first on line {line})</source>
         <translation>ターゲット '{target}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="698"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="701"/>
         <source>no target listed</source>
         <translation>ターゲットが1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="699"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="702"/>
         <source>target &apos;{target}&apos; is not in the photogrammetric points</source>
         <translation>ターゲット '{target}' は写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="702"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="705"/>
         <source>a pair needs two different targets</source>
         <translation>ペアには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="703"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="706"/>
         <source>no distance, and no total-station coordinates (--ts) of both targets</source>
         <translation>距離も、両ターゲットのトータルステーション座標（--ts）もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="706"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="709"/>
         <source>no pair listed</source>
         <translation>ペアが1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="707"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="710"/>
         <source>give --ts coordinates and/or --pairs with measured distances</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="710"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="713"/>
         <source>must be 0 or more, not {v}</source>
         <translation>0以上である必要があります（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="711"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="714"/>
         <source>only {n} of its targets are in the photogrammetric points {names} (at least 2 are needed)</source>
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="759"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="762"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="760"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="763"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="761"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="764"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="764"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="767"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="765"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="768"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="768"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="771"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="769"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="772"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="770"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="773"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="771"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="774"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="772"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="775"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="773"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="776"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
         <translation>カメラ '{camera}' のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="774"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="777"/>
         <source>photo &apos;{photo}&apos; {p}</source>
         <translation>写真 '{photo}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="775"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="778"/>
         <source>target &apos;{target}&apos; {p}</source>
         <translation>ターゲット '{target}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="776"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="779"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="777"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="780"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="781"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="784"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="782"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="785"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="716"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="719"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="717"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="720"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="718"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="721"/>
         <source>done</source>
         <translation>完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="719"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="722"/>
         <source>iteration {n}</source>
         <translation>反復 {n}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="720"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="723"/>
         <source>comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="721"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="724"/>
         <source>forecast history</source>
         <translation>予測の履歴</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="722"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="725"/>
         <source>matching</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="723"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="726"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="729"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="732"/>
         <source>{photo}: {n} targets ({k} coded)</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="730"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="733"/>
         <source>{photo}: {n} targets ({k} coded), {m} below the {size} px size rule left out</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）、大きさの規則 {size} 画素未満の {m} 個を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="733"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="736"/>
         <source>oriented {n} of {m} photos from {k} coded targets (RMS {rms} px, calib {calib})</source>
         <translation>コードターゲット {k} 個から写真 {m} 枚中 {n} 枚を標定（RMS {rms} 画素、内部標定要素 {calib}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="736"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="739"/>
         <source>matched {n} uncoded targets ({k} detections); {p} ambiguous point(s) and {r} ambiguous ray(s) left out</source>
         <translation>コードなしターゲット {n} 個を対応付け（検出 {k} 件）、曖昧な点 {p} 個と曖昧な光線 {r} 本を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="740"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="743"/>
         <source>perspective eccentricity: {n} observations of {k} targets corrected, RMS {rms} px, max {max} px</source>
         <translation>透視偏心: ターゲット {k} 個の観測 {n} 件を補正、RMS {rms} 画素、最大 {max} 画素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="744"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="747"/>
         <source>compare: {epoch} against {reference}: {n} target(s) moved significantly; management level {level}</source>
         <translation>比較: {epoch}（基準 {reference}）: 有意に変位したターゲット {n} 個、管理レベル {level}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="748"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="751"/>
         <source>forecast: failure {when} ({p}% interval {lower} .. {upper})</source>
         <translation>予測: 崩壊時期 {when}（{p}% 区間 {lower} 〜 {upper}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="750"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="753"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="752"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="755"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個、相似変換後 RMS {srms} mm</translation>
     </message>
@@ -2159,179 +2159,184 @@
         <translation>座標の列がありません：E,N,H、N,E,H、X,Y,H のいずれかを指定してください（あった列：{found}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="552"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="555"/>
         <source>not a folder (expected a compare output folder)</source>
         <translation>フォルダーではありません（計測回比較の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="555"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
         <source>file missing (not a compare output folder?)</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="556"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="559"/>
         <source>not the alignment of a compare output ({s})</source>
         <translation>計測回比較の出力の位置合わせではありません（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="557"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="560"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="561"/>
         <source>similarity or rigid, not &apos;{v}&apos;</source>
         <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="559"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="562"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="562"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="565"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="563"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="566"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="583"/>
         <source>cannot write the GeoPackage: {s}</source>
         <translation>GeoPackage に書き込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="582"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
         <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {epoch}; found {found} ({names}){msg_unknown}</source>
         <translation>座標変換には、このファイルと基準計測回 {epoch} の両方にあるターゲットが3点以上必要です（{found} 点：{names}）{msg_unknown}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="586"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="589"/>
         <source>the georeferencing residuals are large (RMS {x} mm) but with east and north exchanged they would be {x2} mm: the columns were read as {columns}; the file seems to have {msg_other}</source>
         <translation>座標変換の残差が大きく（RMS {x} mm）、東と北を入れ替えると {x2} mm になります：列は {columns} として読みましたが、ファイルは {msg_other} のようです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="594"/>
         <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {columns}, or give a fourth target</source>
         <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {columns} であることを確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="596"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="602"/>
         <source>the reference epoch of the comparison, {epoch}, is not among the epochs given ({s})</source>
         <translation>比較の基準計測回 {epoch} が、指定した計測回（{s}）の中にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="603"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="606"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="607"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="610"/>
         <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x} mm at target {target} (targets nearly on one line or far from the others?)</source>
         <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {target} で {x} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="612"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="615"/>
         <source>georeferencing ({s}, {n} targets): residual RMS {x} mm (E {x2}, N {x3}, H {x4}){msg_left}</source>
         <translation>座標変換（{s}、ターゲット {n} 点）：残差 RMS {x} mm（E {x2}、N {x3}、H {x4}）{msg_left}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="616"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="619"/>
         <source>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  (predicted from the others: {x5} mm){msg_used}</source>
         <translation>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  （他の点からの予測：{x5} mm）{msg_used}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="620"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="623"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="623"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="626"/>
         <source>the exaggeration must be positive, not {v}</source>
         <translation>拡大率は正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="624"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="627"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="628"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="631"/>
         <source>{path}:{line}: check point &apos;{target}&apos; is not among the photogrammetric targets</source>
         <translation>{path}:{line}：検査点 '{target}' は写真測量のターゲットにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="631"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="634"/>
         <source>total-station check: {n} points, RMS {x} mm, {n2} outlier(s)</source>
         <translation>トータルステーションによる検査：{n} 点、RMS {x} mm、外れ値 {n2} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="724"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="727"/>
         <source>reading {s}</source>
         <translation>{s} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="725"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="728"/>
         <source>writing {s}</source>
         <translation>{s} を書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="726"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="729"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="727"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="730"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="728"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="731"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="786"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="789"/>
         <source>; not in the photogrammetry: {names}</source>
         <translation>。写真測量にないもの：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="787"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="790"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="788"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="791"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="789"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="792"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="790"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="793"/>
         <source>; left out: {names}</source>
         <translation>、除外：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="791"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="530"/>
+        <source>choose the map CRS of the total-station file</source>
+        <translation>トータルステーションのファイルの地図座標系を選んでください</translation>
     </message>
 </context>
 <context>
@@ -2649,6 +2654,59 @@
         <location filename="../rockphoto_plugin/gui/tasks.py" line="130"/>
         <source>Unexpected error ({0}): {1} — details in the RockPhoto log</source>
         <translation>予期しないエラー ({0}): {1} — 詳細は RockPhoto のログを参照</translation>
+    </message>
+</context>
+<context>
+    <name>MonitoringMap</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="33"/>
+        <source>Displacements</source>
+        <translation>変位</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="34"/>
+        <source>Area strain</source>
+        <translation>面積ひずみ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="35"/>
+        <source>Targets</source>
+        <translation>ターゲット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="36"/>
+        <source>Camera stations</source>
+        <translation>カメラ位置</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="37"/>
+        <source>Total-station points</source>
+        <translation>トータルステーション点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="38"/>
+        <source>Total-station distances</source>
+        <translation>トータルステーション距離</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="39"/>
+        <source>Error ellipses</source>
+        <translation>誤差楕円</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="65"/>
+        <source>RockPhoto — {}</source>
+        <translation>RockPhoto — {}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="70"/>
+        <source>Map</source>
+        <translation>地図</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="71"/>
+        <source>Face view</source>
+        <translation>正面図</translation>
     </message>
 </context>
 <context>
@@ -3600,418 +3658,438 @@
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="264"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="267"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="267"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="271"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="290"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="292"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="296"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="298"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="306"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="310"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="307"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="311"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="312"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="316"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="320"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="317"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="320"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="325"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="334"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="345"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="356"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="367"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="382"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="393"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="395"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="406"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="397"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="408"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="434"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="414"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="428"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="436"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="463"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="456"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="467"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="462"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="473"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="479"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="490"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="486"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="479"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="490"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="490"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="501"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="678"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="689"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="680"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="682"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="684"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="695"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="704"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="724"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="735"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="725"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="736"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="735"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="746"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="738"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="749"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="740"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="751"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="743"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="754"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="818"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="829"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="861"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="872"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="877"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="888"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="877"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="888"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="892"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="892"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="885"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="896"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="885"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="896"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="893"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="904"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="906"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="917"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="909"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="920"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="957"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="950"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="961"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="954"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="965"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="966"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="977"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="971"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="982"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="981"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="929"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="940"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="280"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="284"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="457"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="468"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="279"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="283"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="971"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="982"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
 σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
 σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="327"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
-        <source>Displacements and management levels of this epoch against an earlier one (latest runs)</source>
-        <translation>この計測回と以前の計測回の変位と管理レベル（最新の調整計算どうし）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="993"/>
-        <source>Compare</source>
-        <translation>比較</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="993"/>
-        <source>Reference epoch:</source>
-        <translation>基準の計測回：</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="999"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1034"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1038"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="613"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="624"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="328"/>
+        <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
+        <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="334"/>
+        <source>Time series on the map</source>
+        <translation>地図上で経時変化を見る</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="337"/>
+        <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
+        <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1010"/>
+        <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
+        <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1042"/>
+        <source>Georeferenced: residual RMS {:.1f} mm.</source>
+        <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1071"/>
+        <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
+        <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1083"/>
+        <source>Target {} has no displacement in the site&apos;s layers.</source>
+        <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
 </context>
 <context>
@@ -4255,32 +4333,32 @@ File: {file}</source>
 <context>
     <name>StrainDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="101"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="112"/>
         <source>Triangle {0} ({1}) — strain</source>
         <translation>三角形 {0}（{1}）— ひずみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="120"/>
         <source>area strain ± 2σ</source>
         <translation>面積ひずみ ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="117"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="128"/>
         <source>strain (10⁻⁶)</source>
         <translation>ひずみ (10⁻⁶)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
         <source>Latest ({e}): area strain {a:.0f} × 10⁻⁶ (σ {s:.0f}), {sig}.</source>
         <translation>最新 ({e}): 面積ひずみ {a:.0f} × 10⁻⁶（σ {s:.0f}）、{sig}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
@@ -4293,52 +4371,52 @@ File: {file}</source>
         <translation>ターゲット {} — 変位の経時変化</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="60"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="64"/>
         <source>smallest detectable (MDD)</source>
         <translation>最小検出変位 (MDD)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="62"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="66"/>
         <source>|d| ± 2σ</source>
         <translation>|d| ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="68"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
         <source>east</source>
         <translation>東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="68"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
         <source>north</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="68"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
         <source>up</source>
         <translation>上</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="76"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="88"/>
         <source>displacement (mm)</source>
         <translation>変位 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="77"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="89"/>
         <source>{t}: from reference epoch {r}</source>
         <translation>{t}: 基準計測回 {r} からの変位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="85"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
         <source>Latest ({e}): |d| = {d:.2f} mm, σ = {s:.2f} mm, {sig}; management level {lvl}. Filled markers: significant.</source>
         <translation>最新 ({e}): |d| = {d:.2f} mm、σ = {s:.2f} mm、{sig}、管理レベル {lvl}。塗りつぶしの印は有意。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="85"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="85"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>

@@ -15,7 +15,7 @@ from qgis.PyQt.QtCore import QDateTime, QSize, Qt, pyqtSignal
 from qgis.PyQt.QtGui import QIcon, QPixmap
 from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QDialog,
                                  QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
-                                 QHeaderView, QInputDialog, QLabel, QLineEdit, QListWidget,
+                                 QHeaderView, QLabel, QLineEdit, QListWidget,
                                  QListWidgetItem,
                                  QPlainTextEdit, QProgressBar, QPushButton,
                                  QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
@@ -246,6 +246,10 @@ class RockPhotoDock(QgsDockWidget):
         self._thumbs = {}                # photo path -> QPixmap (None: unreadable)
         self._thumb_task = None          # the background thumbnail task while it runs
         self.photo_views = []
+        self.map_layers = {}                 # the monitoring layers on the map
+        self.info_tool = None                # the map tool that opens time series
+        self.plot_windows = []
+        self.compare_dialog = None
         self._build()
         self._set_site_label()
         self._update_buttons()
@@ -321,12 +325,19 @@ class RockPhotoDock(QgsDockWidget):
         self.adjust_button.setToolTip(self.tr("Bundle adjustment of the epoch (kept as a new run)"))
         self.adjust_button.clicked.connect(self.adjust)
         self.compare_button = QPushButton(self.tr("Compare…"))
-        self.compare_button.setToolTip(self.tr("Displacements and management levels of this "
-                                               "epoch against an earlier one (latest runs)"))
+        self.compare_button.setToolTip(self.tr("Displacements, strain and management levels "
+                                               "between epochs (latest runs), as map layers"))
         self.compare_button.clicked.connect(lambda: self.compare())
         for b in (self.detect_button, self.adjust_button, self.compare_button):
             run.addWidget(b)
         outer.addLayout(run)
+        self.inspect_button = QPushButton(self.tr("Time series on the map"))
+        self.inspect_button.setCheckable(True)
+        self.inspect_button.setEnabled(False)
+        self.inspect_button.setToolTip(self.tr("Click a target or a strain triangle of the "
+                                               "monitoring layers to see it over the epochs"))
+        self.inspect_button.toggled.connect(self.inspect_map)
+        outer.addWidget(self.inspect_button)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
@@ -981,31 +992,114 @@ class RockPhotoDock(QgsDockWidget):
             self.show_message(self.tr("Adjustment kept as run {}.").format(result.run_id),
                               Qgis.MessageLevel.Success)
 
-    def compare(self, reference=None):
-        """Compare the selected epoch with ``reference`` (asked for when
-        None) in a task; the result is a message (the map comes with the
-        monitoring layers)."""
-        epoch = self.current_epoch()
-        if self.store is None or epoch is None:
+    def adjusted_epochs(self):
+        """(name, date) of the site's epochs that have an adjustment run, in
+        the site's order."""
+        if self.store is None:
+            return []
+        return [(e.name, e.date or "") for e in self.store.epochs() if self.store.runs(e.name)]
+
+    def compare(self, choices=None):
+        """Compare epochs and put the monitoring layers on the map, in a task:
+        the comparison dialog asks what to compare (``choices``, a
+        :class:`CompareChoices`, skips it)."""
+        if self.store is None:
             return None
-        if reference is None:
-            others = [e.name for e in self.store.epochs() if e.name != epoch]
-            reference, ok = QInputDialog.getItem(self, self.tr("Compare"),
-                                                 self.tr("Reference epoch:"), others, 0, False)
-            if not ok:
+        epochs = self.adjusted_epochs()
+        if len(epochs) < 2:
+            self.show_message(self.tr("Comparing needs two adjusted epochs: adjust the "
+                                      "epochs first."), Qgis.MessageLevel.Warning)
+            return None
+        if choices is None:
+            from .compare_dialog import CompareDialog
+            ref_run = self.store.runs(epochs[0][0])[-1]["id"]
+            dlg = CompareDialog(epochs, sorted(self.store.result_points(ref_run)),
+                                self.store.info().get("crs", ""), self)
+            current = self.current_epoch()
+            if current and current != epochs[0][0]:
+                for k in range(dlg.epoch_list.count()):
+                    item = dlg.epoch_list.item(k)
+                    if item.data(Qt.UserRole) != current and len(epochs) > 2:
+                        item.setCheckState(Qt.Unchecked)
+            self.compare_dialog = dlg
+            if dlg.exec_() != QDialog.Accepted:
                 return None
-        from rockphoto_plugin.app.compare_job import CompareEpochsRequest, compare_epochs
-        req = CompareEpochsRequest(self.store.path, reference, [epoch])
-        return self._start(compare_epochs, req, self._compared, self.tr("Comparing"))
+            choices = dlg.choices()
+        from rockphoto_plugin.app.monitoring_job import MonitoringRequest, monitor_epochs
+        req = MonitoringRequest(
+            self.store.path, choices.reference, list(choices.epochs), stable=choices.stable,
+            alpha=choices.alpha, familywise=choices.familywise, rules=choices.rules,
+            crs=choices.crs or None, georef=choices.georef, ts_xy=choices.axis_order,
+            transform=choices.transform, exaggeration=choices.exaggeration)
+        return self._start(monitor_epochs, req, self._compared, self.tr("Comparing"))
 
     def _compared(self, result):
+        cmp = result.compare
         text = self.tr("Management level {0}: {1} target(s) moved significantly{2}").format(
-            result.overall_level, len(result.significant),
-            (" (" + ", ".join(result.significant[:8]) + ")") if result.significant else "")
+            cmp.overall_level, len(cmp.significant),
+            (" (" + ", ".join(cmp.significant[:8]) + ")") if cmp.significant else "")
+        if result.layers.georef_rms_mm is not None:
+            text += "\n" + self.tr("Georeferenced: residual RMS {:.1f} mm.").format(
+                result.layers.georef_rms_mm)
         for w in result.warnings:
             text += "\n" + localize(w)
-        self.show_message(text, Qgis.MessageLevel.Warning if result.overall_level != "I"
-                          else Qgis.MessageLevel.Success)
+        self.show_message(text, Qgis.MessageLevel.Warning if cmp.overall_level != "I"
+                          or result.warnings else Qgis.MessageLevel.Success)
+        from .monitoring_map import add_monitoring_layers
+        canvas = self.iface.mapCanvas() if self.iface is not None else None
+        self.map_layers = add_monitoring_layers(
+            result.site, self.store.info().get("name") or os.path.basename(result.site),
+            result.layers.exaggeration, canvas=canvas)
+        self.inspect_button.setEnabled(bool(self.map_layers) and canvas is not None)
+
+    # -- the monitoring map: click a target or a triangle ---------------------------------
+    def inspect_map(self, on=True):
+        """Arm (or disarm) the map tool that opens a clicked target's time
+        series or a triangle's strain."""
+        canvas = self.iface.mapCanvas() if self.iface is not None else None
+        if canvas is None:
+            return None
+        if not on:
+            if self.info_tool is not None and canvas.mapTool() is self.info_tool:
+                canvas.unsetMapTool(self.info_tool)
+            return None
+        from .monitoring_map import MonitoringInfoTool
+        if self.info_tool is None:
+            self.info_tool = MonitoringInfoTool(canvas)
+            self.info_tool.targetClicked.connect(self.show_target_series)
+            self.info_tool.triangleClicked.connect(self.show_triangle_strain)
+            self.info_tool.missed.connect(lambda: self.show_message(
+                self.tr("Click a target, an arrow or a strain triangle of the RockPhoto "
+                        "layers."), Qgis.MessageLevel.Info))
+            self.info_tool.deactivated.connect(lambda: self.inspect_button.setChecked(False))
+        canvas.setMapTool(self.info_tool)
+        return self.info_tool
+
+    def show_target_series(self, site, target, face=False):
+        from rockphoto_plugin.app.monitoring_job import target_series
+        from .time_series import TimeSeriesDialog
+        rows = target_series(site, target, face)
+        if not rows:
+            self.show_message(self.tr("Target {} has no displacement in the site's layers.")
+                              .format(target), Qgis.MessageLevel.Warning)
+            return None
+        dlg = TimeSeriesDialog(target, rows, rows[0].get("reference", ""), self)
+        dlg.setAttribute(Qt.WA_DeleteOnClose)
+        dlg.show()
+        self.plot_windows.append(dlg)
+        return dlg
+
+    def show_triangle_strain(self, site, triangle, face=False):
+        from rockphoto_plugin.app.monitoring_job import triangle_series
+        from .time_series import StrainDialog
+        corners, rows = triangle_series(site, triangle, face)
+        if not rows:
+            return None
+        dlg = StrainDialog(triangle, corners, rows, self)
+        dlg.setAttribute(Qt.WA_DeleteOnClose)
+        dlg.show()
+        self.plot_windows.append(dlg)
+        return dlg
 
     # -- photo view, settings -------------------------------------------------------------
     def open_photo_view(self):

@@ -526,6 +526,9 @@ MESSAGES = [
     lambda translate: translate(
         "EngineMessages",
         "ambiguous: {n} and {b} dots labelled by two control choices"),
+    # app/monitoring_job.py
+    lambda translate: translate(
+        "EngineMessages", "choose the map CRS of the total-station file"),
     # app/compare_job.py
     lambda translate: translate(
         "EngineMessages",

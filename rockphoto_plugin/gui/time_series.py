@@ -50,35 +50,46 @@ class TimeSeriesDialog(_PlotDialog):
             "TimeSeriesDialog", "Target {} — displacement over time").format(target), parent)
         self.target, self.rows = target, list(rows)
         ax = self.figure.add_subplot(111)
+        # the series starts at the reference epoch, where the displacement is 0 by definition
+        x0 = _when({"date": self.rows[0].get("reference_date")}, 0) if self.rows else 0
         xs = [_when(r, k + 1) for k, r in enumerate(self.rows)]
-        x0 = [_when({"date": self.rows[0].get("reference_date")}, 0)] if self.rows else []
-        d = [r["d_mm"] for r in self.rows]
-        s = [r.get("sigma_mm") or 0.0 for r in self.rows]
+        if isinstance(x0, int) != all(isinstance(x, int) for x in xs):
+            x0, xs = 0, list(range(1, len(self.rows) + 1))       # dates missing: epoch order
+        allx = [x0] + xs
+        d = [0.0] + [r["d_mm"] for r in self.rows]
+        s = [0.0] + [r.get("sigma_mm") or 0.0 for r in self.rows]
         ax.axhline(0.0, color="#9e9e9e", lw=0.8)
         mdd = [r.get("mdd_mm") for r in self.rows]
-        if all(m is not None for m in mdd) and self.rows:
-            ax.fill_between(xs, 0, mdd, color="#bdbdbd", alpha=0.35, step="mid",
+        if self.rows and all(m is not None for m in mdd):
+            ax.fill_between(allx, 0, [mdd[0]] + mdd, color="#bdbdbd", alpha=0.35,
                             label=self.tr("smallest detectable (MDD)"))
-        ax.errorbar(xs, d, yerr=[2 * v for v in s], fmt="-", color="#37474f", lw=1.2,
-                    capsize=4, label=self.tr("|d| ± 2σ"))
+        ax.errorbar(allx, d, yerr=[2 * v for v in s], fmt="-", color="#37474f", lw=1.4,
+                    capsize=4, label=self.tr("|d| ± 2σ"), zorder=3)
+        ax.plot([x0], [0.0], "s", color="#616161", ms=6, zorder=4)
         for x, r in zip(xs, self.rows):
             colour = LEVEL_COLOURS.get(r.get("level"), "#37474f")
-            ax.plot([x], [r["d_mm"]], "o", ms=7, mfc=colour if r.get("significant") else "white",
-                    mec=colour, mew=1.6)
+            ax.plot([x], [r["d_mm"]], "o", ms=8, mfc=colour if r.get("significant") else "white",
+                    mec=colour, mew=1.8, zorder=5)
         for key, label, colour in (("de_mm", self.tr("east"), "#1565c0"),
                                    ("dn_mm", self.tr("north"), "#6a1b9a"),
                                    ("du_mm", self.tr("up"), "#00838f")):
             vals = [r.get(key) for r in self.rows]
             if self.rows and all(v is not None for v in vals):
-                ax.plot(xs, vals, "--", lw=0.9, color=colour, label=label)
-        if x0 and not isinstance(x0[0], int):
-            ax.plot(x0, [0.0], "s", color="#9e9e9e", ms=6)
+                ax.plot(allx, [0.0] + vals, "--", lw=1.0, color=colour, label=label)
+        if not isinstance(x0, int):
+            import matplotlib.dates as mdates
+            loc = mdates.AutoDateLocator(maxticks=7)
+            ax.xaxis.set_major_locator(loc)
+            ax.xaxis.set_major_formatter(mdates.ConciseDateFormatter(loc))
+        else:
+            ax.set_xticks(allx)
+            ax.set_xticklabels([self.rows[0].get("reference", "")] +
+                               [r["epoch"] for r in self.rows])
         ax.set_ylabel(self.tr("displacement (mm)"), fontfamily=PLOT_FONTS)
         ax.set_title(self.tr("{t}: from reference epoch {r}").format(t=target, r=reference)
                      if reference else target, fontsize=10, fontfamily=PLOT_FONTS)
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", prop={"family": PLOT_FONTS, "size": 8})
-        self.figure.autofmt_xdate()
         self.figure.tight_layout()
         if self.rows:
             last = self.rows[-1]

@@ -304,17 +304,17 @@ def test_settings_dialog_round_trip(qgis_app, settings):
 
 
 def test_compare_epochs_in_a_task(dock, qtbot, monkeypatch, tmp_path):
-    """Two adjusted epochs of the same photos: Compare… asks for the
-    reference epoch and reports the management level (issue 9: comparison
-    runs as a task)."""
-    from qgis.PyQt.QtWidgets import QInputDialog
+    """Two adjusted epochs of the same photos: Compare… opens the comparison
+    dialog, runs as a task and reports the management level; without a
+    total-station file the face-view layers come on the map."""
+    from qgis.core import QgsProject
 
     from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+    from rockphoto_plugin.app.site_store import Epoch
+    from rockphoto_plugin.gui.compare_dialog import CompareDialog
 
     files = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations",
                                                          "scalebars")]
-    from rockphoto_plugin.app.site_store import Epoch
-
     with create_site(tmp_path / "two.gpkg", "two") as site:
         site.add_epoch(Epoch("2026-09", "2026-09-01T10:00:00+09:00"))
         import_project_files(site, "2026-09", *files[:3], scalebars=files[3])
@@ -325,10 +325,26 @@ def test_compare_epochs_in_a_task(dock, qtbot, monkeypatch, tmp_path):
     dock.open_site(path)
     dock.epoch_list.setCurrentRow(1)
     assert dock.current_epoch() == "2026-10" and dock.compare_button.isEnabled()
-    monkeypatch.setattr(QInputDialog, "getItem",
-                        staticmethod(lambda *a, **k: ("2026-09", True)))
+    seen = {}
+
+    def fill(d):
+        seen["reference"] = d.reference.currentData()
+        seen["epochs"] = d.choices().epochs
+        d.stable_chosen.click()                       # fewer than 3 chosen: refused
+        assert not d.buttons.button(d.buttons.Ok).isEnabled() and d.problem.text()
+        d.stable_auto.click()
+        assert d.buttons.button(d.buttons.Ok).isEnabled()
+    _accept_with(monkeypatch, CompareDialog, fill)
+    QgsProject.instance().clear()
     dock.compare_button.click()
     _wait_job(qtbot, dock)
+    assert seen == {"reference": "2026-09", "epochs": ["2026-10"]}
     # the same observations: nothing moved
     assert "I" in dock.message.text() and "0 target" in dock.message.text(), \
         dock.message.text()
+    assert {"face_targets", "face_displacements", "face_strain"} <= set(dock.map_layers)
+    assert all(lay.isValid() and lay.featureCount() for lay in dock.map_layers.values())
+    group = QgsProject.instance().layerTreeRoot().findGroup("RockPhoto — two")
+    assert group is not None and group.findGroup("Face view").isVisible()
+    assert QgsProject.instance().crs() == dock.map_layers["face_targets"].crs()
+    QgsProject.instance().clear()

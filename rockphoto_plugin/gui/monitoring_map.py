@@ -1,0 +1,170 @@
+"""The monitoring layers of a site on the QGIS map (issue 10).
+
+:func:`add_monitoring_layers` opens the layers the monitoring job wrote into
+the site file (each with its default style from the file, temporal settings
+included) in a layer-tree group per site, with the map view (projected CRS)
+and the face view as sub-groups; the project takes the map CRS when it has
+none yet, and the map zooms to the targets.  :class:`MonitoringInfoTool` is
+the map tool that opens a target's time series or a triangle's strain when
+the surveyor clicks one.
+"""
+import os
+
+from qgis.core import (QgsCoordinateReferenceSystem, QgsLayerTreeGroup, QgsMapLayer, QgsProject,
+                       QgsRectangle, QgsVectorLayer)
+from qgis.gui import QgsMapToolIdentify
+from qgis.PyQt.QtCore import QCoreApplication, Qt, pyqtSignal
+
+from rockphoto_plugin.app.gpkg_layers import layer_names
+
+#: layer name in the site file -> its name on the map (translated in layer_title)
+MAP_LAYERS = ("displacements", "strain", "targets", "stations", "ts_points", "ts_distances",
+              "ellipses")
+FACE_LAYERS = ("face_displacements", "face_strain", "face_targets", "face_ellipses")
+#: custom property marking a layer as RockPhoto's: (site file, layer name in it)
+PROP_SITE, PROP_NAME = "rockphoto/site", "rockphoto/layer"
+
+
+translate = QCoreApplication.translate       # the name pylupdate5 looks for
+
+
+def layer_title(name, exaggeration=None):
+    titles = {
+        "displacements": translate("MonitoringMap", "Displacements"),
+        "strain": translate("MonitoringMap", "Area strain"),
+        "targets": translate("MonitoringMap", "Targets"),
+        "stations": translate("MonitoringMap", "Camera stations"),
+        "ts_points": translate("MonitoringMap", "Total-station points"),
+        "ts_distances": translate("MonitoringMap", "Total-station distances"),
+        "ellipses": translate("MonitoringMap", "Error ellipses"),
+    }
+    base = name[5:] if name.startswith("face_") else name
+    title = titles.get(base, base)
+    if base == "displacements" and exaggeration:
+        title += " (×%g)" % exaggeration
+    return title
+
+
+def _group(parent, name):
+    g = parent.findGroup(name)
+    return g if g is not None else parent.addGroup(name)
+
+
+def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
+                          canvas=None):
+    """Open the site file's monitoring layers on the map; returns the layers
+    added ({name in the site file: QgsVectorLayer}).  Layers of an earlier
+    run of the same site are replaced, the rest of the project is kept."""
+    project = project or QgsProject.instance()
+    present = set(layer_names(site_path))
+    root = project.layerTreeRoot()
+    # drop this site's layers of an earlier run (the file's layers were replaced)
+    for layer in list(project.mapLayers().values()):
+        if layer.customProperty(PROP_SITE) == os.path.abspath(site_path):
+            project.removeMapLayer(layer.id())
+    site_group = _group(root, translate("MonitoringMap", "RockPhoto — {}").format(site_name))
+    for child in list(site_group.children()):
+        if isinstance(child, QgsLayerTreeGroup) and not child.children():
+            site_group.removeChildNode(child)
+    added = {}
+    map_title = translate("MonitoringMap", "Map")
+    parts = [(MAP_LAYERS, map_title), (FACE_LAYERS, translate("MonitoringMap", "Face view"))]
+    georeferenced = any(n in present for n in MAP_LAYERS)
+    for names, title in parts:
+        names = [n for n in names if n in present]
+        if not names:
+            continue
+        group = _group(site_group, title)
+        for name in names:
+            layer = QgsVectorLayer("%s|layername=%s" % (site_path, name),
+                                   layer_title(name, exaggeration), "ogr")
+            if not layer.isValid():
+                continue
+            layer.loadDefaultStyle()          # renderer, labels and temporal settings
+            layer.setCustomProperty(PROP_SITE, os.path.abspath(site_path))
+            layer.setCustomProperty(PROP_NAME, name)
+            project.addMapLayer(layer, False)
+            group.addLayer(layer)
+            added[name] = layer
+        # two views of one slope in two frames: the map shows one at a time
+        group.setItemVisibilityChecked(title == map_title or not georeferenced)
+        group.setExpanded(title == map_title or not georeferenced)
+    shown = [added[n] for n in (MAP_LAYERS if georeferenced else FACE_LAYERS) if n in added]
+    if shown:
+        crs = shown[0].crs()
+        if not project.crs().isValid() or not project.mapLayers() or \
+                project.crs() == QgsCoordinateReferenceSystem("EPSG:4326") or \
+                not georeferenced:
+            project.setCrs(crs)
+        if canvas is not None:
+            extent = QgsRectangle()
+            for layer in shown:
+                if layer.featureCount():
+                    extent.combineExtentWith(layer.extent())
+            if not extent.isEmpty():
+                extent.scale(1.15)
+                canvas.setDestinationCrs(crs)
+                canvas.setExtent(extent)
+                canvas.refresh()
+    return added
+
+
+def rockphoto_layer(layer):
+    """(site file, layer name in it) of a RockPhoto monitoring layer, else None."""
+    if layer is None or layer.type() != QgsMapLayer.VectorLayer:
+        return None
+    site = layer.customProperty(PROP_SITE)
+    name = layer.customProperty(PROP_NAME)
+    return (site, name) if site and name else None
+
+
+class MonitoringInfoTool(QgsMapToolIdentify):
+    """Click a target (point or arrow) or a strain triangle of RockPhoto's
+    layers: ``targetClicked(site, target, face)`` / ``triangleClicked(site,
+    triangle, face)``; a click beside them says so in ``missed``."""
+
+    targetClicked = pyqtSignal(str, str, bool)
+    triangleClicked = pyqtSignal(str, str, bool)
+    missed = pyqtSignal()
+
+    def __init__(self, canvas):
+        super().__init__(canvas)
+        self.setCursor(Qt.WhatsThisCursor)
+
+    def _layers(self):
+        return [lay for lay in self.canvas().layers() if rockphoto_layer(lay)]
+
+    def canvasReleaseEvent(self, event):  # noqa: N802 - Qt API
+        self.identify_at(event.x(), event.y())
+
+    def identify_at(self, x, y):
+        """Identify at screen position (x, y); returns what was emitted."""
+        layers = self._layers()
+        hits = self.identify(x, y, layers, QgsMapToolIdentify.TopDownAll) if layers else []
+        # points and arrows first: a target sits on top of its triangles
+        order = {"targets": 0, "displacements": 1, "ts_points": 2, "strain": 3}
+        best = None
+        for hit in hits:
+            site, name = rockphoto_layer(hit.mLayer)
+            base = name[5:] if name.startswith("face_") else name
+            if base not in order:
+                continue
+            key = order[base]
+            if best is None or key < best[0]:
+                best = (key, site, name, base, hit.mFeature)
+        if best is None:
+            self.missed.emit()
+            return None
+        _k, site, name, base, feature = best
+        face = name.startswith("face_")
+        if base == "strain":
+            triangle = str(feature["triangle"])
+            self.triangleClicked.emit(site, triangle, face)
+            return ("triangle", triangle)
+        field = "target"
+        if field not in feature.fields().names():
+            self.missed.emit()
+            return None
+        target = str(feature[field])
+        self.targetClicked.emit(site, target, face)
+        return ("target", target)
