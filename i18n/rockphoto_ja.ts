@@ -563,19 +563,24 @@
         <translation>比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="199"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="200"/>
         <source>Choose at least one epoch to compare with the reference.</source>
         <translation>基準と比較する計測回を1つ以上選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="201"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="202"/>
         <source>Choose at least three stable targets (or let them be found automatically).</source>
         <translation>不動点のターゲットを3つ以上選んでください（または自動で選びます）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="204"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="205"/>
         <source>Choose the map CRS of the total-station file.</source>
         <translation>トータルステーションのファイルの座標系を選んでください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="159"/>
+        <source>Cancel</source>
+        <translation>キャンセル</translation>
     </message>
 </context>
 <context>
@@ -2657,6 +2662,79 @@
     </message>
 </context>
 <context>
+    <name>MonitoringLegend</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="51"/>
+        <source>level I stable</source>
+        <translation>管理レベル I 安定</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="52"/>
+        <source>level II caution</source>
+        <translation>管理レベル II 注意</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="53"/>
+        <source>level III abnormal</source>
+        <translation>管理レベル III 異常</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="54"/>
+        <source>level IV limit</source>
+        <translation>管理レベル IV 限界</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <source>reference epoch / no level</source>
+        <translation>基準計測回／管理レベルなし</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <source>area strain &lt; −1000 µε (shortening)</source>
+        <translation>面積ひずみ &lt; −1000 µε（縮み）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <source>area strain &gt; +1000 µε (extension)</source>
+        <translation>面積ひずみ &gt; +1000 µε（伸び）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <source>total station: georeferencing target</source>
+        <translation>トータルステーション: 座標変換に使うターゲット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <source>total station: target left out (does not fit)</source>
+        <translation>トータルステーション: 除外したターゲット（整合しない）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <source>total station: check point</source>
+        <translation>トータルステーション: 検査点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <source>photogrammetry − total station within 3σ</source>
+        <translation>写真測量 − トータルステーション 3σ 以内</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <source>outlier (&gt; 3σ)</source>
+        <translation>外れ値（&gt; 3σ）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="87"/>
+        <source>not significant (arrows ×{})</source>
+        <translation>有意でない（矢印 ×{}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="89"/>
+        <source>significant, {level} (arrows ×{x})</source>
+        <translation>有意、{level}（矢印 ×{x}）</translation>
+    </message>
+</context>
+<context>
     <name>MonitoringMap</name>
     <message>
         <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="33"/>
@@ -2694,17 +2772,17 @@
         <translation>誤差楕円</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="122"/>
         <source>RockPhoto — {}</source>
         <translation>RockPhoto — {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="70"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="127"/>
         <source>Map</source>
         <translation>地図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="71"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="128"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>

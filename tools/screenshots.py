@@ -4,6 +4,9 @@ person to look at (run under Xvfb: ``xvfb-run -a python tools/screenshots.py``).
 * a site from the bundled ``examples/slope`` CSVs, adjusted with
   ``adjust_epoch`` (through ``run_job``, as the desktop runs it): the results
   panel (one PNG per tab) and a map canvas of the run's targets;
+* a simulated two-epoch slope with a sliding block and total-station points:
+  the comparison dialog, the monitoring layers on a map beside the layer
+  tree (plan and face view) and a target's time series (also in Japanese);
 * a site of rendered photos (``rockphoto_plugin.demo.render_slope_set``, the
   render's target centres with 0.05 px noise and one blunder as the
   observations): the photo view on the rejected target.
@@ -228,6 +231,84 @@ def shoot_dock(path, out, suffix=""):
     dock.close()
 
 
+def shoot_monitoring(out, suffix=""):
+    """The comparison dialog, the monitoring layers on a map beside the
+    layer tree (plan view in JGD2011 IX, then the face view) and a target's
+    time series, on a simulated two-epoch slope with a sliding block."""
+    from qgis.core import QgsProject
+    from qgis.gui import QgsLayerTreeMapCanvasBridge, QgsLayerTreeView, QgsMapCanvas
+    from qgis.core import QgsLayerTreeModel
+    from qgis.PyQt.QtGui import QColor
+    from qgis.PyQt.QtWidgets import QHBoxLayout, QWidget
+    from rockphoto_plugin.app.monitoring_job import (MonitoringRequest, monitor_epochs,
+                                                     target_series)
+    from rockphoto_plugin.app.site_store import open_site
+    from rockphoto_plugin.core.deformation import simulate
+    from rockphoto_plugin.gui.compare_dialog import CompareDialog
+    from rockphoto_plugin.gui.monitoring_map import add_monitoring_layers
+    from rockphoto_plugin.gui.time_series import TimeSeriesDialog
+    from tests.site_fixtures import site_with_runs
+
+    folder = os.path.join(out, "monitoring")
+    sc = simulate.site_scenario(folder)
+    path = os.path.join(folder, "north_slope%s.gpkg" % suffix)
+    names = site_with_runs(path, sc)
+    with open_site(path) as site:
+        run = site.runs(names[0])[-1]["id"]
+        targets = sorted(site.result_points(run))
+    dlg = CompareDialog([(n, n + "-01") for n in names], targets, "EPSG:6677")
+    dlg.georef.setFilePath(sc["ts_georef"])
+    dlg.show()
+    _settle(dlg, 300)
+    _save(dlg, os.path.join(out, "compare_dialog%s.png" % suffix))
+    c = dlg.choices()
+    dlg.close()
+    res = monitor_epochs(MonitoringRequest(path, c.reference, c.epochs, crs=c.crs,
+                                           georef=c.georef, exaggeration=c.exaggeration))
+    project = QgsProject.instance()
+    project.clear()
+    frame = QWidget()
+    row = QHBoxLayout(frame)
+    tree = QgsLayerTreeView()
+    model = QgsLayerTreeModel(project.layerTreeRoot())
+    model.setFlag(QgsLayerTreeModel.AllowNodeChangeVisibility)
+    tree.setModel(model)
+    canvas = QgsMapCanvas()
+    canvas.setCanvasColor(QColor("white"))
+    bridge = QgsLayerTreeMapCanvasBridge(project.layerTreeRoot(), canvas)
+    row.addWidget(tree, 2)
+    row.addWidget(canvas, 5)
+    frame.resize(1400, 820)
+    frame.show()
+    _settle(frame, 200)
+    layers = add_monitoring_layers(path, "north slope", res.layers.exaggeration, project,
+                                   canvas)
+    tree.expandAll()
+    _wait_canvas(canvas)
+    _save(frame, os.path.join(out, "map_monitoring_plan%s.png" % suffix))
+    # the face view: the other group shown, the canvas in the face frame
+    site_group = project.layerTreeRoot().children()[0]
+    plan, face = site_group.children()[0], site_group.children()[1]
+    plan.setItemVisibilityChecked(False)
+    face.setItemVisibilityChecked(True)
+    face.setExpanded(True)
+    plan.setExpanded(False)
+    canvas.setDestinationCrs(layers["face_targets"].crs())
+    ext = layers["face_targets"].extent()
+    ext.scale(1.15)
+    canvas.setExtent(ext)
+    _wait_canvas(canvas)
+    _save(frame, os.path.join(out, "map_monitoring_face%s.png" % suffix))
+    series = TimeSeriesDialog("T01", target_series(path, "T01"), names[0])
+    series.show()
+    _settle(series, 300)
+    _save(series, os.path.join(out, "time_series%s.png" % suffix))
+    series.close()
+    frame.close()
+    del bridge
+    project.clear()
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "screenshots"))
@@ -247,6 +328,11 @@ def main(argv=None):
     tr = japanese()
     if tr is not None:
         shoot_results(path, run_id, out, "_ja", ("residuals", "photos", "camera", "warnings"))
+        app.removeTranslator(tr)
+    shoot_monitoring(out)
+    tr = japanese()
+    if tr is not None:
+        shoot_monitoring(out, "_ja")
         app.removeTranslator(tr)
     if not args.no_render:
         rpath, rrun, repoch = rendered_site(out)

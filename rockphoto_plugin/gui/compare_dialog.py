@@ -59,7 +59,7 @@ class CompareDialog(QDialog):
                                           "(usually the first survey)"))
         form.addRow(self.tr("Reference epoch:"), self.reference)
         self.epoch_list = QListWidget()
-        self.epoch_list.setMaximumHeight(120)
+        self.epoch_list.setMaximumHeight(min(120, 24 + 20 * max(len(self._epochs) - 1, 1)))
         form.addRow(self.tr("Compared epochs:"), self.epoch_list)
         layout.addWidget(what)
 
@@ -156,6 +156,7 @@ class CompareDialog(QDialog):
         layout.addWidget(self.problem)
         self.buttons = QDialogButtonBox(QDialogButtonBox.Ok | QDialogButtonBox.Cancel)
         self.buttons.button(QDialogButtonBox.Ok).setText(self.tr("Compare"))
+        self.buttons.button(QDialogButtonBox.Cancel).setText(self.tr("Cancel"))
         self.buttons.accepted.connect(self.accept)
         self.buttons.rejected.connect(self.reject)
         layout.addWidget(self.buttons)

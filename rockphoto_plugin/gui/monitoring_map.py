@@ -13,7 +13,7 @@ import os
 from qgis.core import (QgsCoordinateReferenceSystem, QgsLayerTreeGroup, QgsMapLayer, QgsProject,
                        QgsRectangle, QgsVectorLayer)
 from qgis.gui import QgsMapToolIdentify
-from qgis.PyQt.QtCore import QCoreApplication, Qt, pyqtSignal
+from qgis.PyQt.QtCore import QCoreApplication, Qt, QTimer, pyqtSignal
 
 from rockphoto_plugin.app.gpkg_layers import layer_names
 
@@ -43,6 +43,63 @@ def layer_title(name, exaggeration=None):
     if base == "displacements" and exaggeration:
         title += " (×%g)" % exaggeration
     return title
+
+
+def _legend_labels():
+    """The default styles' legend labels (resources/styles/*.qml, English)
+    in the user's language: {English label: translated}."""
+    levels = {"I stable": translate("MonitoringLegend", "level I stable"),
+              "II caution": translate("MonitoringLegend", "level II caution"),
+              "III abnormal": translate("MonitoringLegend", "level III abnormal"),
+              "IV limit": translate("MonitoringLegend", "level IV limit")}
+    out = {"level " + k: v for k, v in levels.items()}
+    out.update({
+        "reference epoch / no level": translate("MonitoringLegend",
+                                                "reference epoch / no level"),
+        "area strain < −1000 µε (shortening)": translate(
+            "MonitoringLegend", "area strain < −1000 µε (shortening)"),
+        "area strain > +1000 µε (extension)": translate(
+            "MonitoringLegend", "area strain > +1000 µε (extension)"),
+        "total station: georeferencing target": translate(
+            "MonitoringLegend", "total station: georeferencing target"),
+        "total station: target left out (does not fit)": translate(
+            "MonitoringLegend", "total station: target left out (does not fit)"),
+        "total station: check point": translate("MonitoringLegend",
+                                                "total station: check point"),
+        "photogrammetry − total station within 3σ": translate(
+            "MonitoringLegend", "photogrammetry − total station within 3σ"),
+        "outlier (> 3σ)": translate("MonitoringLegend", "outlier (> 3σ)"),
+    })
+    return out, levels
+
+
+def translate_legend(layer):
+    """Put the layer's legend labels (from its default style) in the user's
+    language; labels it does not know stay as they are."""
+    import re
+    labels, levels = _legend_labels()
+    arrows = re.compile(r"(not significant|significant, level (.+)) \(arrows ×(.+)\)\Z")
+
+    def tr(label):
+        m = arrows.match(label)
+        if m:
+            if m.group(2) is None:
+                return translate("MonitoringLegend", "not significant (arrows ×{})").format(
+                    m.group(3))
+            return translate("MonitoringLegend", "significant, {level} (arrows ×{x})").format(
+                level=levels.get(m.group(2), m.group(2)), x=m.group(3))
+        return labels.get(label, label)
+    r = layer.renderer()
+    kind = r.type() if r is not None else ""
+    if kind == "RuleRenderer":
+        for rule in r.rootRule().children():
+            rule.setLabel(tr(rule.label()))
+    elif kind == "categorizedSymbol":
+        for k, cat in enumerate(r.categories()):
+            r.updateCategoryLabel(k, tr(cat.label()))
+    elif kind == "graduatedSymbol":
+        for k, rng in enumerate(r.ranges()):
+            r.updateRangeLabel(k, tr(rng.label()))
 
 
 def _group(parent, name):
@@ -81,6 +138,7 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
             if not layer.isValid():
                 continue
             layer.loadDefaultStyle()          # renderer, labels and temporal settings
+            translate_legend(layer)
             layer.setCustomProperty(PROP_SITE, os.path.abspath(site_path))
             layer.setCustomProperty(PROP_NAME, name)
             project.addMapLayer(layer, False)
@@ -103,9 +161,15 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
                     extent.combineExtentWith(layer.extent())
             if not extent.isEmpty():
                 extent.scale(1.15)
-                canvas.setDestinationCrs(crs)
-                canvas.setExtent(extent)
-                canvas.refresh()
+
+                def zoom(canvas=canvas, crs=crs, extent=extent):
+                    canvas.setDestinationCrs(crs)
+                    canvas.setExtent(extent)
+                    canvas.refresh()
+                zoom()
+                # the layer tree's canvas bridge may still set the canvas up for the new
+                # layers once events are processed: zoom again after it
+                QTimer.singleShot(0, zoom)
     return added
 
 

@@ -179,3 +179,32 @@ def test_bad_total_station_file_is_named_and_nothing_written(dock, slope_site, m
     _compare_with_ts(dock, monkeypatch, qtbot, str(bad))
     assert "failed" in dock.message.text() and "at least 3 targets" in dock.message.text()
     assert layer_names(path) == before and not dock.map_layers
+
+
+def test_legend_in_japanese(qgis_app, slope_site):
+    """The default styles' legend (English in the QML) shown in the user's language."""
+    from qgis.core import QgsProject
+    from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+
+    from rockphoto_plugin.app.monitoring_job import MonitoringRequest, monitor_epochs
+    from rockphoto_plugin.gui.monitoring_map import add_monitoring_layers
+    from rockphoto_plugin.translation import translation_file
+
+    sc, path, names = slope_site
+    res = monitor_epochs(MonitoringRequest(path, names[0], names[1:], crs="EPSG:6677",
+                                           georef=sc["ts_georef"], exaggeration=50))
+    tr = QTranslator()
+    assert tr.load(translation_file("ja_JP"))
+    QCoreApplication.installTranslator(tr)
+    try:
+        project = QgsProject()
+        layers = add_monitoring_layers(path, "北斜面", res.layers.exaggeration, project)
+        labels = [r.label() for r in layers["displacements"].renderer().rootRule().children()]
+        assert labels[0] == "有意でない（矢印 ×50）"
+        assert "有意、管理レベル II 注意（矢印 ×50）" in labels
+        cats = [c.label() for c in layers["targets"].renderer().categories()]
+        assert "管理レベル I 安定" in cats
+        assert layers["displacements"].name() == "変位 (×50)"
+        assert project.layerTreeRoot().findGroup("RockPhoto — 北斜面").findGroup("地図")
+    finally:
+        QCoreApplication.removeTranslator(tr)
