@@ -388,199 +388,214 @@
 <context>
     <name>CompareDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="48"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="49"/>
         <source>Compare epochs</source>
         <translation>計測回の比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="53"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="54"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="58"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="59"/>
         <source>The epoch every other one is compared with (usually the first survey)</source>
         <translation>他のすべての計測回を比較する基準の計測回（通常は初回計測）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="60"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="61"/>
         <source>Reference epoch:</source>
         <translation>基準計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="63"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="64"/>
         <source>Compared epochs:</source>
         <translation>比較する計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="66"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="67"/>
         <source>Stable points (datum of the comparison)</source>
         <translation>不動点（比較の座標基準）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="68"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="69"/>
         <source>Found automatically (targets that did not move significantly)</source>
         <translation>自動で選ぶ（有意に動いていないターゲット）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="70"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="71"/>
         <source>Chosen:</source>
         <translation>指定:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="89"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="90"/>
         <source>Tests and management levels</source>
         <translation>検定と管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="97"/>
         <source>Significance level α:</source>
         <translation>有意水準 α:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="98"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="99"/>
         <source>Holm (recommended)</source>
         <translation>Holm（推奨）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="98"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="99"/>
         <source>Bonferroni</source>
         <translation>Bonferroni</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="99"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="100"/>
         <source>None (each target alone)</source>
         <translation>なし（ターゲットごとに検定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="102"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
         <source>Family-wise control:</source>
         <translation>多重検定の補正:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="105"/>
         <source>Rules (*.json)</source>
         <translation>規則 (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="105"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="106"/>
         <source>Empty: the seed&apos;s Tables 5.1.1 and 5.1.2</source>
         <translation>空欄: 表5.1.1・表5.1.2の規則</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="107"/>
         <source>Level rules (JSON):</source>
         <translation>管理レベルの規則 (JSON):</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="110"/>
         <source>Map (georeferencing)</source>
         <translation>地図（座標変換）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="112"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="113"/>
         <source>Face view only (no georeferencing)</source>
         <translation>法面座標のみ（座標変換なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="115"/>
         <source>JGD2011 / Japan Plane Rectangular CS {}</source>
         <translation>JGD2011 / 平面直角座標系 第{}系</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="121"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="122"/>
         <source>Map CRS:</source>
         <translation>地図の座標系:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="123"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="141"/>
         <source>Total-station points (*.csv *.txt)</source>
         <translation>トータルステーション点 (*.csv *.txt)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="124"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="125"/>
         <source>Targets measured by total station in the map CRS (at least three)</source>
         <translation>地図の座標系でトータルステーションにより測ったターゲット（3点以上）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="127"/>
         <source>Total-station file:</source>
         <translation>トータルステーションのファイル:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="129"/>
         <source>From the column names (X,Y = north,east in the Japan Plane CSs)</source>
         <translation>列名から判断（平面直角座標系では X,Y = 北,東）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="130"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
         <source>X = east, Y = north</source>
         <translation>X = 東、Y = 北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="132"/>
         <source>X = north, Y = east</source>
         <translation>X = 北、Y = 東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="132"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="133"/>
         <source>Columns X, Y:</source>
         <translation>X・Y 列:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="134"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="135"/>
         <source>Similarity (7 parameters, scale from the total station)</source>
         <translation>相似変換（7パラメータ、縮尺はトータルステーションから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="136"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="137"/>
         <source>Rigid (6 parameters, scale from the scale bars)</source>
         <translation>剛体変換（6パラメータ、縮尺はスケールバーから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="138"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="139"/>
         <source>Transformation:</source>
         <translation>変換:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="144"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="151"/>
         <source>Displacement arrows are drawn this many times their length</source>
         <translation>変位の矢印をこの倍率で描きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="146"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="153"/>
         <source>Arrow exaggeration:</source>
         <translation>矢印の拡大率:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="147"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="156"/>
         <source>Heights stay as the total station gives them (no geoid model is applied).</source>
         <translation>高さはトータルステーションの値のままです（ジオイドモデルは適用しません）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="158"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="167"/>
         <source>Compare</source>
         <translation>比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="200"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="209"/>
         <source>Choose at least one epoch to compare with the reference.</source>
         <translation>基準と比較する計測回を1つ以上選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="202"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="211"/>
         <source>Choose at least three stable targets (or let them be found automatically).</source>
         <translation>不動点のターゲットを3つ以上選んでください（または自動で選びます）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="205"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="214"/>
         <source>Choose the map CRS of the total-station file.</source>
         <translation>トータルステーションのファイルの座標系を選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="159"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="168"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="142"/>
+        <source>Targets measured by total station to check the photogrammetry against (not used for the transformation)</source>
+        <translation>写真測量の結果を照合するためにトータルステーションで測ったターゲット（座標変換には使いません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="145"/>
+        <source>Check points (optional):</source>
+        <translation>検査点（任意）:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="154"/>
+        <source>Error ellipses (95 %) as a layer</source>
+        <translation>誤差楕円（95 %）をレイヤにする</translation>
     </message>
 </context>
 <context>
@@ -4120,12 +4135,12 @@ File: {file}</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1034"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1035"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1038"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1039"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
@@ -4155,17 +4170,17 @@ File: {file}</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1042"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1043"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1071"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1072"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1083"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1084"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>

@@ -35,6 +35,8 @@ class MonitoringRequest:
     ts_xy: str = "auto"                 # X,Y columns: auto (by the CRS), "ne" or "en"
     transform: str = "similarity"       # or "rigid"
     exaggeration: Optional[float] = None
+    check: Optional[str] = None         # total-station check points (seed Table 5.2.2)
+    ellipses: bool = False              # 95 % error ellipses as a layer
 
 
 @dataclass
@@ -79,7 +81,8 @@ def monitor_epochs(request, feedback=None):
     layers = site_layers(SiteLayersRequest(
         request.site, [request.reference] + list(request.epochs), compare=cmp.report,
         crs=request.crs or None, georef=request.georef, transform=request.transform,
-        ts_xy=request.ts_xy, exaggeration=request.exaggeration), _Part(feedback, 0.5, 1.0))
+        ts=request.check, ts_xy=request.ts_xy, exaggeration=request.exaggeration,
+        ellipses=request.ellipses), _Part(feedback, 0.5, 1.0))
     return MonitoringResult(request.site, cmp, layers, georef)
 
 

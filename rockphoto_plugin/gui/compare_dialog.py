@@ -5,13 +5,13 @@ georeferencing of the map layers (total-station file, CRS, similarity or
 rigid, arrow exaggeration).  It holds no logic: ``choices()`` gives what was
 entered as a :class:`CompareChoices`, which the dock turns into the app job's
 request."""
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import List, Optional
 
 from qgis.core import QgsCoordinateReferenceSystem
 from qgis.gui import QgsFileWidget
 from qgis.PyQt.QtCore import Qt
-from qgis.PyQt.QtWidgets import (QButtonGroup, QComboBox, QDialog, QDialogButtonBox,
+from qgis.PyQt.QtWidgets import (QButtonGroup, QCheckBox, QComboBox, QDialog, QDialogButtonBox,
                                  QDoubleSpinBox, QFormLayout, QGroupBox, QLabel,
                                  QListWidget, QListWidgetItem, QRadioButton, QVBoxLayout)
 
@@ -35,7 +35,8 @@ class CompareChoices:
     axis_order: str = "auto"                # how X,Y columns of the TS file are read
     transform: str = "similarity"           # or "rigid"
     exaggeration: float = 100.0
-    extra: dict = field(default_factory=dict)
+    check: Optional[str] = None             # total-station check points (Table 5.2.2)
+    ellipses: bool = False                  # 95 % error ellipses as a layer
 
 
 class CompareDialog(QDialog):
@@ -136,6 +137,12 @@ class CompareDialog(QDialog):
         self.transform.addItem(self.tr("Rigid (6 parameters, scale from the scale bars)"),
                                "rigid")
         gf.addRow(self.tr("Transformation:"), self.transform)
+        self.check = QgsFileWidget()
+        self.check.setFilter(self.tr("Total-station points (*.csv *.txt)"))
+        self.check.setToolTip(self.tr("Targets measured by total station to check the "
+                                      "photogrammetry against (not used for the "
+                                      "transformation)"))
+        gf.addRow(self.tr("Check points (optional):"), self.check)
         self.exaggeration = QDoubleSpinBox()
         self.exaggeration.setRange(1, 100000)
         self.exaggeration.setDecimals(0)
@@ -144,6 +151,8 @@ class CompareDialog(QDialog):
         self.exaggeration.setToolTip(self.tr("Displacement arrows are drawn this many times "
                                              "their length"))
         gf.addRow(self.tr("Arrow exaggeration:"), self.exaggeration)
+        self.ellipses = QCheckBox(self.tr("Error ellipses (95 %) as a layer"))
+        gf.addRow(self.ellipses)
         self.heights_note = QLabel(self.tr("Heights stay as the total station gives them "
                                            "(no geoid model is applied)."))
         self.heights_note.setWordWrap(True)
@@ -207,7 +216,7 @@ class CompareDialog(QDialog):
         self.problem.setVisible(bool(problem))
         self.buttons.button(QDialogButtonBox.Ok).setEnabled(not problem)
         geo = bool(self.crs.currentData())
-        for w in (self.georef, self.axis_order, self.transform):
+        for w in (self.georef, self.axis_order, self.transform, self.check):
             w.setEnabled(geo)
 
     def choices(self):
@@ -222,4 +231,6 @@ class CompareDialog(QDialog):
             rules=self.rules.filePath() or None, crs=crs,
             georef=(self.georef.filePath() or None) if crs else None,
             axis_order=self.axis_order.currentData(),
-            transform=self.transform.currentData(), exaggeration=self.exaggeration.value())
+            transform=self.transform.currentData(), exaggeration=self.exaggeration.value(),
+            check=(self.check.filePath() or None) if crs else None,
+            ellipses=self.ellipses.isChecked())

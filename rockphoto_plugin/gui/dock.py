@@ -1030,7 +1030,8 @@ class RockPhotoDock(QgsDockWidget):
             self.store.path, choices.reference, list(choices.epochs), stable=choices.stable,
             alpha=choices.alpha, familywise=choices.familywise, rules=choices.rules,
             crs=choices.crs or None, georef=choices.georef, ts_xy=choices.axis_order,
-            transform=choices.transform, exaggeration=choices.exaggeration)
+            transform=choices.transform, exaggeration=choices.exaggeration,
+            check=choices.check, ellipses=choices.ellipses)
         return self._start(monitor_epochs, req, self._compared, self.tr("Comparing"))
 
     def _compared(self, result):

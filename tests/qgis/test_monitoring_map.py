@@ -49,7 +49,7 @@ def dock(qgis_app, qgis_iface, qtbot):
     process_deferred_deletes()
 
 
-def _compare_with_ts(dock, monkeypatch, qtbot, ts_file, crs="EPSG:6677"):
+def _compare_with_ts(dock, monkeypatch, qtbot, ts_file, crs="EPSG:6677", check=None):
     from qgis.PyQt.QtWidgets import QDialog
 
     from rockphoto_plugin.gui.compare_dialog import CompareDialog
@@ -57,6 +57,9 @@ def _compare_with_ts(dock, monkeypatch, qtbot, ts_file, crs="EPSG:6677"):
     def exec_(d):
         d.crs.setCurrentIndex(d.crs.findData(crs))
         d.georef.setFilePath(ts_file)
+        if check:
+            d.check.setFilePath(check)
+        d.ellipses.setChecked(True)
         d.exaggeration.setValue(200)
         assert d.buttons.button(d.buttons.Ok).isEnabled(), d.problem.text()
         d.buttons.button(d.buttons.Ok).click()
@@ -81,14 +84,16 @@ def test_monitoring_layers_on_the_map_and_time_series(dock, slope_site, monkeypa
     sc, path, names = slope_site
     dock.open_site(path)
     assert dock.adjusted_epochs()[0][0] == "2024-04"
-    _compare_with_ts(dock, monkeypatch, qtbot, sc["ts_georef"])
+    _compare_with_ts(dock, monkeypatch, qtbot, sc["ts_georef"], check=sc["ts_check"])
     text = dock.message.text()
     assert "Management level II" in text and "4 target" in text, text
     assert "Georeferenced: residual RMS" in text
 
     layers = dock.map_layers
-    assert {"targets", "displacements", "strain", "stations", "ts_points",
-            "face_targets"} <= set(layers)
+    assert {"targets", "displacements", "strain", "stations", "ts_points", "ts_distances",
+            "ellipses", "face_targets"} <= set(layers)
+    roles = {f["role"] for f in layers["ts_points"].getFeatures()}
+    assert roles == {"georef", "check"}
     project = QgsProject.instance()
     assert project.crs().authid() == "EPSG:6677"
     for name in ("targets", "displacements", "strain"):
