@@ -1,7 +1,7 @@
 """Monte-Carlo helpers shared by the tests (fixed seeds, modest draws)."""
 import numpy as np
 
-from rockphoto_plugin.core.deformation import alignment, displacement, simulate
+from rockphoto_plugin.core.deformation import alignment, displacement, simulate, strain
 
 BLOCK = ["T01", "T02", "T09", "T10"]
 DIRECTION = np.array([0.0, -1.0, 1.0]) / np.sqrt(2.0)
@@ -80,3 +80,41 @@ def run_moved_reference(shift_factor=3.0, draws=200, alpha=0.05):
         ok += "T20" in rej
         others += len([r for r in rej if r != "T20"])
     return ok / draws, others / draws, mdd
+
+
+SITE_BLOCK_SHIFT = np.array([0.0, -0.010, 0.015])      # simulate.site_scenario, 30 days
+
+
+def run_strain(triangles, draws=200, seed0=20000, geometry_seed=3, moving=True):
+    """Strain of the named triangles (sets of 3 target names) over ``draws``
+    realisations of the site slope (simulate.site_scenario's geometry, the
+    block sliding 18 mm or nothing moving), through the engine as ``compare``
+    runs it: alignment on the auto-identified stable points, S-transformed
+    displacements, ``strain.strain_field`` with their full covariance.
+    Returns {quantity: (draws, k) values}, {sigma_quantity: (draws, k)} and
+    the true area strain of each triangle (noise-free displacements)."""
+    vel = tuple(SITE_BLOCK_SHIFT / 30.0) if moving else (0.0, 0.0, 0.0)
+    names = truth = None
+    vals, sigs = {}, {}
+    for k in range(draws):
+        eps, truth = simulate.scenario(seed=seed0 + k, geometry_seed=geometry_seed,
+                                       days=(0, 30), block=BLOCK, block_velocity=vel)
+        if names is None:
+            names = truth["targets"]
+            tri_all, _ex = strain.triangulate(truth["xyz0"])
+            by_name = {frozenset(names[i] for i in t): t for t in tri_all}
+            tris = [by_name[frozenset(t)] for t in triangles]
+        al = alignment.align(eps[0], eps[1])
+        D = displacement.displacements(eps[0], al.epoch, al.stable, al.u)
+        di = D.index()
+        sel = [di[t] for t in names]
+        ix = np.concatenate([np.arange(3 * s, 3 * s + 3) for s in sel])
+        C = D.C[np.ix_(ix, ix)]
+        for r in strain.strain_field(eps[0].xyz, D.d[sel], C, tris):
+            for q, v in r.items():
+                if q != "vertices":
+                    (sigs if q.startswith("sigma_") else vals).setdefault(q, []).append(v)
+    vals = {q: np.array(v).reshape(draws, -1) for q, v in vals.items()}
+    sigs = {q: np.array(v).reshape(draws, -1) for q, v in sigs.items()}
+    true = strain.strain_field(truth["xyz0"], truth["disp"][1], np.zeros_like(C), tris)
+    return vals, sigs, np.array([r["area_strain"] for r in true])
