@@ -173,7 +173,7 @@ def strain():
             QgsSymbolLayer.PropertyFillColor,
             QgsProperty.fromExpression(
                 "if(\"significant\", @symbol_color, set_color_part(@symbol_color, "
-                "'alpha', 70))"))
+                "'alpha', 25))"))
         ranges.append(QgsRendererRange(lo * 1e-6, hi * 1e-6, sym, label))
     r = QgsGraduatedSymbolRenderer("area_strain", ranges)
     lyr.setRenderer(r)
