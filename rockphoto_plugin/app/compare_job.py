@@ -13,6 +13,7 @@ from rockphoto_plugin.core.errors import InputError
 
 from .jobs import Cancelled, NoFeedback
 from .site_store import SiteError, open_site
+from .target_names import names_not_carried_over
 
 
 @dataclass
@@ -61,7 +62,12 @@ def epoch_from_site(site, name):
 
 def compare_epochs(request, feedback=None):
     """Compare the epochs' latest runs with the reference's; nothing is
-    written to the site (``request.out`` gets the compare command's files)."""
+    written to the site (``request.out`` gets the compare command's files).
+    Targets are paired by name: an epoch whose auto-named (U0001…) targets
+    were not named after the reference's (:func:`target_names.
+    names_not_carried_over`) is refused with a SiteError asking for
+    :func:`target_names.name_targets_after` (not run here: the comparison
+    writes nothing to the site)."""
     feedback = feedback or NoFeedback()
     if not request.epochs:
         raise InputError("choose at least one epoch to compare with the reference",
@@ -69,9 +75,12 @@ def compare_epochs(request, feedback=None):
     if request.reference in request.epochs:
         raise InputError("the reference epoch '%s' is also among the compared ones"
                          % request.reference, field="epochs")
+    warnings = []
     with open_site(request.site) as site:
         ref = epoch_from_site(site, request.reference)
         eps = [epoch_from_site(site, e) for e in request.epochs]
+        for e in request.epochs:
+            warnings += _check_names(site, request.reference, e)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
     feedback.progress(0.2, "comparing")
@@ -90,4 +99,26 @@ def compare_epochs(request, feedback=None):
     msg = "compare: %s against %s: %d target(s) moved significantly; management level %s" % (
         latest, ref.label, len(sig), level)
     return CompareEpochsResult(level, sig, res["displacements"], alerts, res,
-                               list(alerts.get("warnings", [])), [msg])
+                               warnings + list(alerts.get("warnings", [])), [msg])
+
+
+def _check_names(site, reference, epoch):
+    """Refuse to pair targets by name when an epoch's auto-named (U0001…)
+    targets were not named after the reference's: the same name on two
+    different targets would be reported as a huge displacement.  Returns the
+    warnings (when the check cannot be made)."""
+    checked, bad, limit = names_not_carried_over(site, reference, epoch)
+    if bad:
+        bad.sort(key=lambda b: -b[1])
+        raise SiteError(
+            "the uncoded targets of epoch '%s' are not named after those of '%s': %d "
+            "target(s) of the same name lie more than %.3f m apart after the alignment on the "
+            "coded targets (%s); name them after the reference first (Name targets after "
+            "the reference)" % (epoch, reference, len(bad), limit,
+                                ", ".join("%s %.2f m" % b for b in bad[:5])), field="epochs")
+    warnings = []
+    if not checked:
+        warnings.append("epochs '%s' and '%s' have fewer than 3 coded targets in common: "
+                        "whether their uncoded targets carry the same names could not be "
+                        "checked" % (reference, epoch))
+    return warnings

@@ -188,6 +188,19 @@ class SiteStore(abc.ABC):
     def runs(self, epoch):
         """The epoch's runs, oldest first, with their summaries."""
 
+    @abc.abstractmethod
+    def rename_targets(self, epoch, mapping, run_id=None, record=None):
+        """Rename targets of one epoch, {old: new}, in one transaction: its
+        observations (source kept, the old name noted in ``extra``) and one
+        run's result points and residuals (``run_id``; None: the epoch's
+        latest run), so no re-adjustment is needed.  Swaps (A↔B) work.
+        ``record`` (a dict) is kept in that run's summary as ``target_names``."""
+
+    @abc.abstractmethod
+    def target_names_in_use(self, exclude_epoch=None):
+        """Every target name the site uses (observations and run results of
+        every epoch but ``exclude_epoch``, scale bars, control)."""
+
 
 _SCHEMA = """
 CREATE TABLE rockphoto_site (key TEXT PRIMARY KEY, value TEXT NOT NULL);
@@ -722,6 +735,84 @@ class GeoPackageSiteStore(SiteStore):
         return [dict(r, summary=json.loads(r["summary"])) for r in self._rows(
             "SELECT id, created, kind, summary FROM rockphoto_runs WHERE epoch_id = ? "
             "ORDER BY id", (eid,))]
+
+    def rename_targets(self, epoch, mapping, run_id=None, record=None):
+        """Rename targets of one epoch, {old: new}, in one transaction: the
+        epoch's observations (their source kept, the old name added to
+        ``extra["renamed_from"]``) and the result points and residuals of one
+        run (``run_id``; None: the epoch's latest run, if any).  Two phases
+        through temporary names, so swaps (A↔B) and cycles work.  A new name
+        already held by a target of the epoch that is not renamed is refused.
+        ``record`` (a dict) is kept in the run's summary as ``target_names``.
+        Returns the number of observations renamed."""
+        mapping = {str(o): str(n) for o, n in mapping.items() if o != n}
+        if len(set(mapping.values())) != len(mapping):
+            raise SiteError("two targets of epoch '%s' would get the same name" % epoch,
+                            field="target")
+        eid = self._epoch_id(epoch)
+        if run_id is None:
+            r = self._db.execute("SELECT MAX(id) FROM rockphoto_runs WHERE epoch_id = ?",
+                                 (eid,)).fetchone()
+            run_id = r[0]
+        elif self._db.execute("SELECT 1 FROM rockphoto_runs WHERE id = ? AND epoch_id = ?",
+                              (run_id, eid)).fetchone() is None:
+            raise SiteError("run %s is not a run of epoch '%s'" % (run_id, epoch), field="run")
+        obs = self._rows("SELECT o.id, o.target, o.extra FROM rockphoto_observations o JOIN "
+                         "rockphoto_photos p ON o.photo_id = p.id WHERE p.epoch_id = ?", (eid,))
+        names = {r["target"] for r in obs}
+        if run_id is not None:
+            names |= {r[0] for r in self._db.execute(
+                "SELECT target FROM rockphoto_result_points WHERE run_id = ?", (run_id,))}
+        kept = names - set(mapping)
+        clash = sorted(set(mapping.values()) & kept)
+        if clash:
+            raise SiteError("epoch '%s' already holds target(s) %s, which are not renamed"
+                            % (epoch, ", ".join(clash)), field="target")
+        tmp = {old: "__rockphoto_rename_%d__" % k for k, old in enumerate(sorted(mapping))}
+        n = 0
+        with self.transaction():
+            for r in obs:
+                old = r["target"]
+                if old in mapping:
+                    extra = json.loads(r["extra"] or "{}")
+                    extra.setdefault("renamed_from", old)
+                    self._db.execute("UPDATE rockphoto_observations SET target = ?, extra = ? "
+                                     "WHERE id = ?", (tmp[old], json.dumps(
+                                         extra, ensure_ascii=False, allow_nan=False), r["id"]))
+                    n += 1
+            if run_id is not None:
+                for table in ("rockphoto_result_points", "rockphoto_result_residuals"):
+                    self._db.executemany("UPDATE %s SET target = ? WHERE run_id = ? AND "
+                                         "target = ?" % table,
+                                         [(tmp[o], run_id, o) for o in mapping])
+            for old, new in mapping.items():
+                self._db.execute("UPDATE rockphoto_observations SET target = ? WHERE "
+                                 "target = ? AND photo_id IN (SELECT id FROM rockphoto_photos "
+                                 "WHERE epoch_id = ?)", (new, tmp[old], eid))
+                if run_id is not None:
+                    for table in ("rockphoto_result_points", "rockphoto_result_residuals"):
+                        self._db.execute("UPDATE %s SET target = ? WHERE run_id = ? AND "
+                                         "target = ?" % table, (new, run_id, tmp[old]))
+            if run_id is not None and record is not None:
+                summary = json.loads(self._db.execute(
+                    "SELECT summary FROM rockphoto_runs WHERE id = ?", (run_id,)).fetchone()[0])
+                summary["target_names"] = record
+                self._db.execute("UPDATE rockphoto_runs SET summary = ? WHERE id = ?",
+                                 (json.dumps(summary, ensure_ascii=False, allow_nan=False,
+                                             default=_json_default), run_id))
+        return n
+
+    def target_names_in_use(self, exclude_epoch=None):
+        """Every target name the site uses: the observations and run results
+        of every epoch (but ``exclude_epoch``), the scale bars, the control."""
+        eid = self._epoch_id(exclude_epoch) if exclude_epoch is not None else -1
+        sql = ("SELECT o.target FROM rockphoto_observations o JOIN rockphoto_photos p ON "
+               "o.photo_id = p.id WHERE p.epoch_id <> ? UNION SELECT r.target FROM "
+               "rockphoto_result_points r JOIN rockphoto_runs u ON r.run_id = u.id WHERE "
+               "u.epoch_id <> ? UNION SELECT start_target FROM rockphoto_scalebars UNION "
+               "SELECT end_target FROM rockphoto_scalebars UNION SELECT target FROM "
+               "rockphoto_control")
+        return {r[0] for r in self._db.execute(sql, (eid, eid))}
 
     def result_points(self, run):
         """{target: (xyz (3,), covariance (3, 3))} of one run."""

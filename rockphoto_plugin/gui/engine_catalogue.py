@@ -540,6 +540,16 @@ MESSAGES = [
     lambda translate: translate(
         "EngineMessages",
         "the reference epoch '{epoch}' is also among the compared ones"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the uncoded targets of epoch '{epoch}' are not named after those of '{reference}': "
+        "{n} target(s) of the same name lie more than {x} m apart after the alignment on the "
+        "coded targets ({targets}); name them after the reference first (Name targets after "
+        "the reference)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "epochs '{reference}' and '{epoch}' have fewer than 3 coded targets in common: "
+        "whether their uncoded targets carry the same names could not be checked"),
     # app/detect_job.py
     lambda translate: translate(
         "EngineMessages",
@@ -680,6 +690,13 @@ MESSAGES = [
     lambda translate: translate(
         "EngineMessages",
         "control point '{target}' is in no photo of epoch '{epoch}'; it was left out"),
+    lambda translate: translate(
+        "EngineMessages",
+        "two targets of epoch '{epoch}' would get the same name"),
+    lambda translate: translate("EngineMessages", "run {run} is not a run of epoch '{epoch}'"),
+    lambda translate: translate(
+        "EngineMessages",
+        "epoch '{epoch}' already holds target(s) {targets}, which are not renamed"),
     # app/site_workflow.py
     lambda translate: translate(
         "EngineMessages",
@@ -694,6 +711,47 @@ MESSAGES = [
     lambda translate: translate("EngineMessages", "polarity must be bright or dark"),
     lambda translate: translate("EngineMessages", "no photo {photo} in epoch '{epoch}'"),
     lambda translate: translate("EngineMessages", "photo '{photo}': {msg}"),
+    # app/target_names.py
+    lambda translate: translate(
+        "EngineMessages",
+        "epochs '{reference}' and '{epoch}' have {n} coded (or hand-named) target(s) in "
+        "common; at least 3, not on one line, are needed to align them: give the epochs coded "
+        "targets in common"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the coded targets common to epochs '{reference}' and '{epoch}' ({targets}) lie "
+        "(nearly) on one line: they cannot align the epochs"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no other epoch of the site has an adjustment run to name the targets of '{epoch}' "
+        "after"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the ratio of the second nearest target must be at least 1"),
+    lambda translate: translate("EngineMessages", "the tolerance must be a positive distance (m)"),
+    lambda translate: translate("EngineMessages", "epoch '{epoch}' cannot be named after itself"),
+    lambda translate: translate("EngineMessages", "aligning"),
+    lambda translate: translate(
+        "EngineMessages",
+        "coded target '{target}' does not fit the others after the alignment ({x} mm): it was "
+        "left out of the alignment"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{n} target(s) of epoch '{epoch}' are near more than one target of '{reference}', or "
+        "not each other's nearest ({targets}): they got names no other target uses"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{n} target(s) of epoch '{epoch}' have no target of '{reference}' within {x} m "
+        "({targets}): they got names no other target uses"),
+    lambda translate: translate(
+        "EngineMessages",
+        "target '{target}' was renamed in epoch '{epoch}', but the site's scale bars or "
+        "control points name it too: they were left as they are"),
+    lambda translate: translate("EngineMessages", "renaming"),
+    lambda translate: translate(
+        "EngineMessages",
+        "named the targets of {epoch} after {reference}: {n} matched, {n2} new name(s), {n3} "
+        "ambiguous; alignment RMS {x} mm on {n4} coded target(s)"),
     # app/tscheck_job.py
     lambda translate: translate(
         "EngineMessages",
