@@ -3906,292 +3906,292 @@
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="345"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="353"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="373"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="367"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="393"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="401"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="406"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="414"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="408"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="416"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="434"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="442"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="428"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="436"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="436"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="444"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="438"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="471"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="467"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="473"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="481"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="490"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="498"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="486"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="494"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="490"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="498"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="501"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="509"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="689"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="698"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="702"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="695"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="704"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="704"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="713"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="735"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="744"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="736"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="745"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="746"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="755"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="749"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="758"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="751"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="760"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="754"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="763"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="829"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="872"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="888"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="888"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="892"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="901"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="892"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="901"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="896"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="896"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="904"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="913"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="917"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="926"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="920"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="929"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="957"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="966"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="961"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="970"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="965"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="974"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="977"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="986"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="982"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="940"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="949"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -4201,7 +4201,7 @@
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="468"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="476"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
@@ -4213,7 +4213,7 @@ File: {file}</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="982"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
 σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
@@ -4225,17 +4225,17 @@ File: {file}</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1035"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1081"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1039"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="624"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="633"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
@@ -4255,24 +4255,44 @@ File: {file}</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1010"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1056"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1043"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1089"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1072"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1118"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1084"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="340"/>
+        <source>Name targets</source>
+        <translation>ターゲット名の引継ぎ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="341"/>
+        <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
+        <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1028"/>
+        <source>Naming targets</source>
+        <translation>ターゲット名の引継ぎ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1032"/>
+        <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
+        <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
 </context>
 <context>
@@ -4448,69 +4468,99 @@ File: {file}</source>
 <context>
     <name>SettingsDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="63"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="72"/>
         <source>RockPhoto settings</source>
         <translation>RockPhoto の設定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="71"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="80"/>
         <source>Used for observations that carry no sigma of their own</source>
         <translation>個別の σ を持たない観測に使われます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="82"/>
         <source>Ring code, 12 sectors</source>
         <translation>リングコード（12 分割）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="74"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="83"/>
         <source>Ring code, 14 sectors</source>
         <translation>リングコード（14 分割）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="75"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="84"/>
         <source>MicMac (MMVII) 14-bit code</source>
         <translation>MicMac (MMVII) 14 ビットコード</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="76"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="85"/>
         <source>ArUco markers</source>
         <translation>ArUco マーカー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="77"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="86"/>
         <source>None (uncoded targets only)</source>
         <translation>なし（コードなしターゲットのみ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="87"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="96"/>
         <source>Bright targets on a dark ground (retro-reflective)</source>
         <translation>暗い背景に明るいターゲット（再帰反射）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="89"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="98"/>
         <source>Dark targets on a bright ground (printed)</source>
         <translation>明るい背景に暗いターゲット（印刷）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="91"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="113"/>
         <source>A-priori image sigma:</source>
         <translation>画像観測の事前 σ：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="92"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="115"/>
         <source>Coded targets:</source>
         <translation>コードターゲット：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="93"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="116"/>
         <source>Least target diameter:</source>
         <translation>ターゲットの最小直径：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="94"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="117"/>
         <source>Targets:</source>
         <translation>ターゲット：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="101"/>
+        <source>Full self-calibration (c, xp, yp, k1–k3, p1, p2)</source>
+        <translation>セルフキャリブレーション（c, xp, yp, k1〜k3, p1, p2）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="102"/>
+        <source>c, xp, yp, k1, k2</source>
+        <translation>c, xp, yp, k1, k2</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="103"/>
+        <source>c, xp, yp only</source>
+        <translation>c, xp, yp のみ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="104"/>
+        <source>None: the camera table&apos;s values are held (calibrated camera)</source>
+        <translation>なし: カメラ表の値に固定（キャリブレーション済みカメラ）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="109"/>
+        <source>For monitoring, a camera calibrated once and held fixed (or the same few parameters in every epoch) keeps a weak calibration from showing up as displacement</source>
+        <translation>計測では、一度キャリブレーションしたカメラを固定する（または各計測回で同じ少数の要素だけ推定する）と、弱いキャリブレーションが変位として現れるのを防げます</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="114"/>
+        <source>Camera parameters estimated:</source>
+        <translation>推定する内部標定要素:</translation>
     </message>
 </context>
 <context>

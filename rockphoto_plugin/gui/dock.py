@@ -337,7 +337,15 @@ class RockPhotoDock(QgsDockWidget):
         self.inspect_button.setToolTip(self.tr("Click a target or a strain triangle of the "
                                                "monitoring layers to see it over the epochs"))
         self.inspect_button.toggled.connect(self.inspect_map)
-        outer.addWidget(self.inspect_button)
+        self.names_button = QPushButton(self.tr("Name targets"))
+        self.names_button.setToolTip(self.tr("Give the epoch's uncoded targets the names they "
+                                             "have in the reference epoch (done after each "
+                                             "adjustment of a later epoch)"))
+        self.names_button.clicked.connect(lambda: self.name_targets())
+        more = QHBoxLayout()
+        more.addWidget(self.names_button)
+        more.addWidget(self.inspect_button, 1)
+        outer.addLayout(more)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
@@ -551,6 +559,7 @@ class RockPhotoDock(QgsDockWidget):
                   self.adjust_button):
             b.setEnabled(epoch and not busy)
         self.compare_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
+        self.names_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
         self.cameras_button.setEnabled(site)
         for b in (self.import_control_button, self.import_bars_button,
                   self.import_library_button):
@@ -973,10 +982,11 @@ class RockPhotoDock(QgsDockWidget):
         if self.store is None or epoch is None:
             return None
         s = load_settings()
-        req = AdjustEpochRequest(self.store.path, epoch, sigma_px=s.sigma_px)
-        return self._start(adjust_epoch, req, self._adjusted, self.tr("Adjusting"))
+        req = AdjustEpochRequest(self.store.path, epoch, sigma_px=s.sigma_px, calib=s.calib)
+        return self._start(adjust_epoch, req, lambda result: self._adjusted(result, epoch),
+                           self.tr("Adjusting"))
 
-    def _adjusted(self, result):
+    def _adjusted(self, result, epoch=None):
         s = result.summary
         sig = [format_length(s.get(k)) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
         self.result_label.setText(self.tr(
@@ -991,6 +1001,42 @@ class RockPhotoDock(QgsDockWidget):
         else:
             self.show_message(self.tr("Adjustment kept as run {}.").format(result.run_id),
                               Qgis.MessageLevel.Success)
+        # a later epoch: its detection numbered the uncoded targets anew; carry the
+        # reference epoch's names over at once, so that the comparison pairs them right
+        if self._needs_names(epoch):
+            self.name_targets(epoch)
+
+    def _needs_names(self, epoch):
+        from rockphoto_plugin.app.target_names import is_auto_name
+        if self.store is None or not epoch:
+            return False
+        adjusted = [n for n, _ in self.adjusted_epochs()]
+        # the first adjusted epoch is the reference: its names are the ones carried over
+        if epoch not in adjusted or adjusted.index(epoch) == 0:
+            return False
+        runs = self.store.runs(epoch)
+        return bool(runs and any(
+            is_auto_name(t) for t in self.store.result_points(runs[-1]["id"])))
+
+    def name_targets(self, epoch=None):
+        """Rename the epoch's uncoded targets after the reference epoch's (the
+        first adjusted one), in a task."""
+        from rockphoto_plugin.app.target_names import NameTargetsRequest, name_targets_after
+        epoch = epoch or self.current_epoch()
+        if self.store is None or epoch is None:
+            return None
+        return self._start(name_targets_after, NameTargetsRequest(self.store.path, epoch),
+                           self._named, self.tr("Naming targets"))
+
+    def _named(self, result):
+        text = self.tr("Targets of {e} named after {r}: {m} carried over, {n} new ({new}); "
+                       "alignment RMS {rms:.1f} mm.").format(
+            e=result.epoch, r=result.reference, m=result.matched, n=len(result.new_names),
+            new=", ".join(result.new_names[:6]) or "–", rms=result.alignment_rms_mm)
+        for w in result.warnings:
+            text += "\n" + localize(w)
+        self.show_message(text, Qgis.MessageLevel.Warning if result.warnings or
+                          result.ambiguous else Qgis.MessageLevel.Success)
 
     def adjusted_epochs(self):
         """(name, date) of the site's epochs that have an adjustment run, in

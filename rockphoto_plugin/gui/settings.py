@@ -1,16 +1,21 @@
 """RockPhoto settings in ``QgsSettings`` under ``rockphoto/`` (issue 9): the
-a-priori image sigma, the coded-target family, the least target diameter and
-the target polarity, read by the dock's jobs; and a small dialog to edit them."""
+a-priori image sigma, the coded-target family, the least target diameter,
+the target polarity and the camera parameters the adjustment estimates, read
+by the dock's jobs; and a small dialog to edit them."""
 from dataclasses import dataclass
 
 from qgis.core import QgsSettings
 from qgis.PyQt.QtWidgets import (QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox,
                                  QFormLayout)
 
+from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
+
 PREFIX = "rockphoto/"
 #: code families offered (``none``: uncoded targets only)
 CODE_FAMILIES = ("ring12", "ring14", "mmvii14", "aruco", "none")
 POLARITIES = ("bright", "dark")
+#: the camera parameters the adjustment estimates (self-calibration) offered
+CALIBS = (DEFAULT_CALIB, "c,xp,yp,k1,k2", "c,xp,yp", "none")
 
 
 @dataclass
@@ -19,6 +24,7 @@ class Settings:
     codes: str = "ring12"            # one of CODE_FAMILIES
     min_diameter_px: float = 5.0
     polarity: str = "bright"         # bright: retro-reflective; dark: printed black
+    calib: str = CALIBS[0]           # free interior parameters of the adjustment
 
     def code_families(self):
         """The ``codes`` argument of the detector."""
@@ -39,11 +45,13 @@ def load_settings(settings=None):
     d = Settings()
     codes = str(s.value(PREFIX + "codes", d.codes))
     polarity = str(s.value(PREFIX + "polarity", d.polarity))
+    calib = str(s.value(PREFIX + "calib", d.calib))
     return Settings(_float(s.value(PREFIX + "sigma_px", d.sigma_px), d.sigma_px),
                     codes if codes in CODE_FAMILIES else d.codes,
                     _float(s.value(PREFIX + "min_diameter_px", d.min_diameter_px),
                            d.min_diameter_px),
-                    polarity if polarity in POLARITIES else d.polarity)
+                    polarity if polarity in POLARITIES else d.polarity,
+                    calib if calib in CALIBS else d.calib)
 
 
 def save_settings(values, settings=None):
@@ -52,6 +60,7 @@ def save_settings(values, settings=None):
     s.setValue(PREFIX + "codes", values.codes)
     s.setValue(PREFIX + "min_diameter_px", float(values.min_diameter_px))
     s.setValue(PREFIX + "polarity", values.polarity)
+    s.setValue(PREFIX + "calib", values.calib)
 
 
 class SettingsDialog(QDialog):
@@ -88,7 +97,21 @@ class SettingsDialog(QDialog):
                               "bright")
         self.polarity.addItem(self.tr("Dark targets on a bright ground (printed)"), "dark")
         self.polarity.setCurrentIndex(POLARITIES.index(values.polarity))
+        self.calib = QComboBox()
+        names = {CALIBS[0]: self.tr("Full self-calibration (c, xp, yp, k1–k3, p1, p2)"),
+                 CALIBS[1]: self.tr("c, xp, yp, k1, k2"),
+                 CALIBS[2]: self.tr("c, xp, yp only"),
+                 CALIBS[3]: self.tr("None: the camera table's values are held (calibrated "
+                                    "camera)")}
+        for key in CALIBS:
+            self.calib.addItem(names[key], key)
+        self.calib.setCurrentIndex(CALIBS.index(values.calib))
+        self.calib.setToolTip(self.tr("For monitoring, a camera calibrated once and held "
+                                      "fixed (or the same few parameters in every epoch) "
+                                      "keeps a weak calibration from showing up as "
+                                      "displacement"))
         form.addRow(self.tr("A-priori image sigma:"), self.sigma)
+        form.addRow(self.tr("Camera parameters estimated:"), self.calib)
         form.addRow(self.tr("Coded targets:"), self.codes)
         form.addRow(self.tr("Least target diameter:"), self.min_diameter)
         form.addRow(self.tr("Targets:"), self.polarity)
@@ -99,4 +122,4 @@ class SettingsDialog(QDialog):
 
     def values(self):
         return Settings(self.sigma.value(), self.codes.currentData(), self.min_diameter.value(),
-                        self.polarity.currentData())
+                        self.polarity.currentData(), self.calib.currentData())

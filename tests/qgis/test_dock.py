@@ -296,10 +296,11 @@ def test_settings_dialog_round_trip(qgis_app, settings):
     d.sigma.setValue(0.25)
     d.codes.setCurrentIndex(d.codes.findData("ring14"))
     d.polarity.setCurrentIndex(d.polarity.findData("dark"))
+    d.calib.setCurrentIndex(d.calib.findData("c,xp,yp"))
     save_settings(d.values())
     got = settings()
-    assert (got.sigma_px, got.codes, got.polarity, got.code_families()) == \
-        (0.25, "ring14", "dark", ("ring14",))
+    assert (got.sigma_px, got.codes, got.polarity, got.code_families(), got.calib) == \
+        (0.25, "ring14", "dark", ("ring14",), "c,xp,yp")
     d.deleteLater()
 
 

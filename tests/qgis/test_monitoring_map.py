@@ -4,6 +4,7 @@ through the comparison dialog with a total-station file in JGD2011 / Japan
 Plane Rectangular CS IX written X = north; the layers land on the map in
 that CRS, grouped per site, time-enabled; clicking a target opens its time
 series, clicking a triangle its strain; the map is rendered to PNG."""
+import dataclasses
 import os
 
 import numpy as np
@@ -213,3 +214,43 @@ def test_legend_in_japanese(qgis_app, slope_site):
         assert project.layerTreeRoot().findGroup("RockPhoto — 北斜面").findGroup("地図")
     finally:
         QCoreApplication.removeTranslator(tr)
+
+
+def test_later_epoch_adjusted_in_the_dock_carries_the_names_over(dock, qtbot, monkeypatch,
+                                                                   tmp_path, request):
+    """The second epoch's detection numbered the uncoded targets anew: adjusting
+    it in the dock names them after the reference at once, and the comparison
+    then finds exactly the moved block."""
+    from rockphoto_plugin.app.site_store import open_site
+    from rockphoto_plugin.gui.compare_dialog import CompareDialog
+    from tests.site_fixtures import site_with_renumbered_targets
+
+    from rockphoto_plugin.gui.settings import load_settings, save_settings
+    path = str(tmp_path / "renumbered.gpkg")
+    truth, moved, _gone = site_with_renumbered_targets(path)
+    old = load_settings()
+    save_settings(dataclasses.replace(old, calib="none", sigma_px=0.1))   # a calibrated camera
+    request.addfinalizer(lambda: save_settings(old))
+    dock.open_site(path)
+    dock.epoch_list.setCurrentRow(0)              # both epochs adjusted the same way
+    dock.adjust_button.click()
+    qtbot.waitUntil(lambda: dock.task is None, timeout=60000)
+    dock.epoch_list.setCurrentRow(1)
+    assert dock.current_epoch() == "2026-10"
+    dock.adjust_button.click()
+    qtbot.waitUntil(lambda: dock.task is None and "named after" in dock.message.text(),
+                    timeout=60000)
+    assert "29 carried over, 1 new" in dock.message.text(), dock.message.text()
+    with open_site(path) as site:
+        names = set(site.result_points(site.runs("2026-10")[-1]["id"]))
+    carried = {t for t in truth.values() if t is not None}
+    assert carried <= names and len(names - carried) == 1
+
+    def fill(d):
+        d.buttons.button(d.buttons.Ok).click()
+        return d.result()
+    monkeypatch.setattr(CompareDialog, "exec_", fill)
+    dock.compare_button.click()
+    qtbot.waitUntil(lambda: dock.task is None, timeout=60000)
+    text = dock.message.text()
+    assert "4 target(s) moved significantly" in text and all(t in text for t in moved), text
