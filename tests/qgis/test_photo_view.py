@@ -413,3 +413,20 @@ def test_overview_cache_is_pruned_oldest_first(qgis_app, site, tmp_path):
     assert not os.path.exists(srcs[0]) and not os.path.exists(srcs[0] + ".ovr")
     assert os.path.isfile(srcs[1]) and os.path.isfile(srcs[1] + ".ovr")
     assert prune_cache(cache, limit_bytes=0, keep=[srcs[1]]) == 0
+
+
+def test_closing_the_view_while_its_overviews_are_built(qgis_app, qtbot, site, tmp_path):
+    """The view goes away before its background overviews are ready: the task
+    ends on its own and the finished overviews touch nothing of the view."""
+    from rockphoto_plugin.gui import tasks
+    from rockphoto_plugin.gui.photo_view import PhotoView
+
+    v = PhotoView(site[0], EPOCH, cache_dir=str(tmp_path / "cache2"))
+    v.overview_min_pixels = 1000
+    assert v.show_photo(v.photo_names()[1]) and v._overview_tasks
+    task = next(iter(v._overview_tasks.values()))
+    v.close_store()
+    v.deleteLater()
+    process_deferred_deletes()
+    qtbot.waitUntil(lambda: task not in tasks.running_tasks(), timeout=30000)
+    assert task.outcome == "done"
