@@ -110,12 +110,15 @@ def code_of_id(kind, ident):
     return table[ident - 1]
 
 
+_IDS = {}
+
+
 def id_of_code(kind, word):
     """Id of a word read in any rotation, or None when not in the table."""
-    c = canonical(word, KINDS[family(kind)])
-    table = code_table(kind)
-    i = int(np.searchsorted(table, c))
-    return i + 1 if i < len(table) and table[i] == c else None
+    name = family(kind)
+    if name not in _IDS:
+        _IDS[name] = {w: i + 1 for i, w in enumerate(code_table(name))}
+    return _IDS[name].get(canonical(word, KINDS[name]))
 
 
 # ------------------------------------------------------------------- sheet generator
@@ -253,7 +256,7 @@ def _sample_ring(img, col, row, a, b, theta, radii, m):
     return out.reshape(shp)
 
 
-def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
+def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2, batched=True):
     """Read ring codes around detected dots.
 
     ``image`` grey (bright-target polarity: pass the negated image for dark
@@ -277,6 +280,10 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
     transition sits on a sector boundary of the family; the word is in the
     family's table (even parity, aperiodic); exactly one family gives a
     valid id, and every scale at which the ring reads gives the same id.
+
+    ``batched``: all rings of a scale read at once (:func:`_read_batch`);
+    False reads them one by one (:func:`_read_one`, the reference): the
+    same words, bit for bit.
     """
     sectors = [KINDS[family(k)] for k in kinds]
     if len(set(sectors)) != len(sectors):
@@ -305,11 +312,15 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2):
         # 0.92 and 1.1; a reading counts when it is at the dot's own scale or
         # confirmed at a second scale, and all valid readings must agree
         reads = {}
-        resolved = 2 * np.pi * rmid * b / n >= MIN_SECTOR_PX
-        for si, scale in enumerate(SCALES):
-            s = _sample_ring(img, col, row, scale * a, scale * b, theta, radii, m)
-            for i in np.nonzero(resolved)[0]:
-                w = _read_one(s[i], dot[i], n, min_margin)
+        idx = np.flatnonzero(2 * np.pi * rmid * b / n >= MIN_SECTOR_PX)     # resolved
+        for si, scale in enumerate(SCALES if len(idx) else ()):
+            s = _sample_ring(img, col[idx], row[idx], scale * a[idx], scale * b[idx],
+                             theta[idx], radii, m)
+            if batched:
+                words = _read_batch(s, dot[idx], n, min_margin)
+            else:
+                words = [_read_one(s[q], dot[i], n, min_margin) for q, i in enumerate(idx)]
+            for i, w in zip(idx.tolist(), words):
                 ident = id_of_code(kind, w) if w is not None else None
                 if ident is not None:
                     reads.setdefault(i, []).append((si, ident, canonical(w, n)))
@@ -421,6 +432,13 @@ def _read_one(s, dot_level, n, min_margin, max_boundary_dev=1.5):
     if best is None:
         return None
     _, on, thr = best
+    return _ring_word(prof, on, thr, n, max_boundary_dev)
+
+
+def _ring_word(prof, on, thr, n, max_boundary_dev):
+    """The reader's last checks on the ring profile ``prof`` cut at ``thr``
+    (``on``: the sectors read bright) and the word read, or None."""
+    k = SAMPLES_PER_SECTOR
     # every on/off transition of the ring profile must sit on a sector
     # boundary of this family (the same sub-sample offset modulo the
     # sector): a ring of the other family, or no ring at all, fails here
@@ -456,3 +474,114 @@ def _read_one(s, dot_level, n, min_margin, max_boundary_dev=1.5):
             return None
     word = int(sum(1 << j for j in range(n) if on[j]))
     return word
+
+
+def _sum_f32(a, length=None):
+    """Sums of ``a[..., :length]`` (float32) in numpy's own order of
+    additions for float32 (its pairwise summation: sequential below 8
+    terms, else eight partial sums, then the rest one by one), so that
+    ``_sum_f32(a, L) / L`` is, bit for bit, ``a[:L].mean()`` of each row;
+    ``length`` (per row, at most 15; default all) may differ from row to row."""
+    n = a.shape[-1]
+    if n > 15:
+        raise ValueError("at most 15 terms")
+    L = np.full(a.shape[:-1], n) if length is None else np.asarray(length)
+    zero = np.float32(0.0)
+    terms = [a[..., i] if length is None else np.where(i < L, a[..., i], zero)
+             for i in range(n)]
+    seq = np.zeros(a.shape[:-1], np.float32)
+    for t in terms[:min(n, 7)]:
+        seq = seq + t
+    if n < 8:
+        return seq
+    blk = (((terms[0] + terms[1]) + (terms[2] + terms[3]))
+           + ((terms[4] + terms[5]) + (terms[6] + terms[7])))
+    for t in terms[8:]:
+        blk = blk + t
+    return np.where(L < 8, seq, blk)
+
+
+def _mean_f32(a, length=None):
+    """numpy's float32 mean of ``a[..., :length]`` (see :func:`_sum_f32`)."""
+    L = a.shape[-1] if length is None else np.maximum(length, 1)
+    return (_sum_f32(a, length) / np.asarray(L, np.float32)).astype(np.float32)
+
+
+def _phase_index(n, k):
+    """Indices into a ring profile of ``n * k`` samples: for each phase p
+    the central samples 2 … k−3 of each sector (the reader's sectors start
+    p samples later)."""
+    base = np.arange(n)[:, None] * k + np.arange(2, k - 2)[None, :]
+    return (base[None] + np.arange(k)[:, None, None]) % (n * k)           # (k, n, k−4)
+
+
+def _read_batch(S, dot_level, n, min_margin, max_boundary_dev=1.5):
+    """:func:`_read_one` for a stack of samples S (K, radii, m), bit for bit:
+    the words read (K,) as Python ints, None where a check fails.  Every
+    step of the scalar reader is taken for all targets and phases at once,
+    in the same float32/float64 arithmetic (numpy's order of additions for
+    its means, float64 thresholds rounded to float32 where the scalar reader
+    compares them with float32 arrays)."""
+    K = len(S)
+    out = [None] * K
+    if K == 0:
+        return out
+    k = SAMPLES_PER_SECTOR
+    S = np.asarray(S, np.float32)
+    fin = np.isfinite(S).all(axis=(1, 2))
+    with np.errstate(invalid="ignore"):
+        gap, ring, outer = S[:, 0], S[:, 1:-1], S[:, -1]
+        dark = np.median(np.concatenate([gap, outer], 1), axis=1).astype(np.float64)
+        contrast = dot_level - dark
+        ok = fin & (contrast > 0)
+        ok &= ~(gap.max(1) > dark + 0.35 * contrast)
+        ok &= ~((outer.max(1) > dark + 0.6 * contrast)
+                | (np.percentile(outer, 90, axis=1) > dark + 0.35 * contrast))
+    live = np.flatnonzero(ok)
+    if not len(live):
+        return out
+    prof = ring[live].max(axis=1)                                # (K', m)
+    contrast = contrast[live]
+    R = prof[:, _phase_index(n, k)]                              # (K', k, n, k−4)
+    sec = _mean_f32(R)                                           # (K', k, n)
+    # Otsu's two-class split of each phase's sector means (_otsu)
+    v = np.sort(sec, axis=-1)
+    between = np.empty(v.shape[:-1] + (n - 1,))
+    for j in range(1, n):
+        w0, w1 = j, n - j
+        hi_ = _mean_f32(v[..., j:])
+        lo_ = _mean_f32(v[..., :j])
+        d = (hi_ - lo_).astype(np.float64)
+        between[..., j - 1] = float(w0 * w1) * d * d
+    jb = np.argmax(between, axis=-1) + 1                         # first best split
+    vj = np.take_along_axis(v, jb[..., None], -1)[..., 0]
+    vj1 = np.take_along_axis(v, (jb - 1)[..., None], -1)[..., 0]
+    thr = 0.5 * (vj1 + vj).astype(np.float64)                    # float64, as _otsu's
+    thr32 = thr.astype(np.float32)
+    on = sec > thr32[..., None]
+    n_on = on.sum(-1)
+    valid = (n_on > 0) & (n_on < n)
+    # means of the on and off sectors in sector order
+    order_on = np.argsort(~on, axis=-1, kind="stable")
+    order_off = np.argsort(on, axis=-1, kind="stable")
+    m_on = _mean_f32(np.take_along_axis(sec, order_on, -1), n_on)
+    m_off = _mean_f32(np.take_along_axis(sec, order_off, -1), n - n_on)
+    sep = (m_on - m_off).astype(np.float64)
+    valid &= ~(sep < contrast[:, None] / 3.0)
+    lo, hi = R.min(-1), R.max(-1)                                # (K', k, n)
+    up = (thr + min_margin * sep).astype(np.float32)
+    down = (thr - min_margin * sep).astype(np.float32)
+    good = np.where(on, lo > up[..., None], hi < down[..., None]).all(-1)
+    valid &= good
+    with np.errstate(invalid="ignore", divide="ignore"):
+        marg = np.where(on, lo - thr32[..., None], thr32[..., None] - hi).min(-1)
+        marg = marg.astype(np.float64) / sep
+    marg = np.where(valid, marg, -np.inf)
+    best = np.argmax(marg, axis=1)                               # first best phase
+    has = valid.any(1)
+    rows = np.arange(len(live))
+    on_b = on[rows, best]
+    thr_b = thr[rows, best]
+    for q in np.flatnonzero(has):
+        out[live[q]] = _ring_word(prof[q], on_b[q], thr_b[q], n, max_boundary_dev)
+    return out

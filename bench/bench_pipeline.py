@@ -1,0 +1,148 @@
+"""Benchmark: photos to coordinates on a close-range coded panel (issue 11).
+
+A rendered 39-photo project of the close-range panel of
+:func:`rockphoto_plugin.core.simulate.panel` (2000×1333 px, a 0.8 m grid of
+16 × 12 targets 1 m away, every other one ring14-coded, a scale bar) goes
+through ``cli pipeline --codes ring14``: ours (the default worker count)
+against the same pipeline run sequentially in one process (``--workers 1``),
+side by side, with the wall time and the peak memory (RSS) of each run, in
+a fresh process each.
+
+    python bench/bench_pipeline.py [--quick]
+
+The photos are rendered once into ``bench/out/panel39`` (git-ignored).
+"""
+import json
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+sys.path.insert(0, REPO)
+
+OUT = os.path.join(HERE, "out", "panel39")
+#: dot radius (m): 16 px dots at 1 m, rings of 14 sectors of 6–9 px
+DOT_RADIUS = 0.006
+
+
+def panel_project(folder=OUT, n_photos=39, seed=0):
+    """Render the coded panel project into ``folder`` once (photos/,
+    images.csv, cameras.csv with the nominal c only, bars.csv, truth.csv);
+    returns its paths."""
+    import cv2
+    import numpy as np
+
+    from rockphoto_plugin.core import render as R
+    from rockphoto_plugin.core import simulate
+    from rockphoto_plugin.core.targets import ringcodes as RC
+    paths = dict(folder=folder, images=os.path.join(folder, "images.csv"),
+                 cameras=os.path.join(folder, "cameras.csv"),
+                 bars=os.path.join(folder, "bars.csv"), truth=os.path.join(folder, "truth.csv"))
+    stamp = os.path.join(folder, "done-%d-%d" % (n_photos, seed))
+    if os.path.exists(stamp):
+        return paths
+    os.makedirs(os.path.join(folder, "photos"), exist_ok=True)
+    sim = simulate.panel(seed=seed, n_photos=n_photos, n_scalebars=0)
+    cam = sim.network.cameras[0]
+    rng = np.random.default_rng(seed)
+    surface = R.Plane((0, 0, 0), (0, 0, 1), albedo=0.06, texture=0.3, seed=seed)
+    scene = R.Scene(surface)
+    coded = []
+    for k, p in enumerate(sim.true_points):
+        if k % 2 == 0:
+            ident = 1 + 3 * (k // 2)
+            name = "ring14_%d" % ident
+            scene.targets.append(R.Target(name, p, (0, 0, 1), DOT_RADIUS, "ring14",
+                                          RC.code_of_id("ring14", ident),
+                                          rng.uniform(0, 2 * np.pi)))
+            coded.append(scene.targets[-1])
+        else:
+            scene.targets.append(R.Target("T%03d" % k, p, (0, 0, 1), DOT_RADIUS))
+    if os.path.exists(paths["truth"]):
+        os.remove(paths["truth"])
+    names = []
+    for k, eo in enumerate(sim.true_eo):
+        name = "P%02d" % (k + 1)
+        img, truth = R.render_photo(scene, cam, eo, seed=1000 + k, blur_px=0.7, noise=0.01,
+                                    hotspot=0.3)
+        cv2.imwrite(os.path.join(folder, "photos", name + ".png"), img)
+        R.write_truth(paths["truth"], truth, name)
+        names.append(name)
+    with open(paths["images"], "w", encoding="utf-8") as fh:
+        fh.write("image,camera,path\n")
+        for n in names:
+            fh.write("%s,%s,photos/%s.png\n" % (n, cam.name, n))
+    with open(paths["cameras"], "w", encoding="utf-8") as fh:
+        fh.write("camera,width_px,height_px,pixel_size_mm,c_mm\n%s,%d,%d,%g,%g\n"
+                 % (cam.name, cam.width_px, cam.height_px, cam.pixel_size_mm, 16.0))
+    a, b = coded[0], coded[-1]
+    with open(paths["bars"], "w", encoding="utf-8") as fh:
+        fh.write("bar,from_id,to_id,length_m,sigma_m\nBAR1,%s,%s,%.6f,0.00002\n"
+                 % (a.name, b.name, float(np.linalg.norm(a.centre - b.centre))))
+    open(stamp, "w").close()
+    return paths
+
+
+_CHILD = r"""
+import json, resource, sys, time
+sys.path.insert(0, %(repo)r)
+from rockphoto_plugin import cli
+t0 = time.perf_counter()
+rc = cli.main(%(argv)r)
+dt = time.perf_counter() - t0
+self_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+child_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+print("BENCH " + json.dumps(dict(rc=rc, seconds=dt, rss_mb=self_kb / 1024.0,
+                                 workers_rss_mb=child_kb / 1024.0)))
+"""
+
+
+def run_cli(paths, out, workers=None, extra=()):
+    """``cli pipeline`` in a fresh process: (seconds, peak RSS MB of the main
+    process, largest peak RSS MB of a worker process, summary.json)."""
+    argv = ["pipeline", "--images", paths["images"], "--cameras", paths["cameras"],
+            "--bars-library", paths["bars"], "--codes", "ring14", "--out", out] + list(extra)
+    if workers is not None:
+        argv += ["--workers", str(workers)]
+    code = _CHILD % dict(repo=REPO, argv=argv)
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       env=dict(os.environ, PYTHONPATH=REPO))
+    line = [x for x in p.stdout.splitlines() if x.startswith("BENCH ")]
+    if p.returncode or not line:
+        raise RuntimeError("pipeline run failed:\n%s\n%s" % (p.stdout[-3000:], p.stderr[-3000:]))
+    r = json.loads(line[-1][6:])
+    with open(os.path.join(out, "summary.json"), encoding="utf-8") as fh:
+        summ = json.load(fh)
+    return r, summ
+
+
+def _obs(out):
+    with open(os.path.join(out, "observations.csv"), encoding="utf-8") as fh:
+        return fh.read()
+
+
+def run(quick=False):
+    """Ours (default workers) against the sequential run; printed and returned."""
+    t0 = time.perf_counter()
+    paths = panel_project()
+    print("coded panel: 39 photos 2000x1333 in %s (ready in %.1f s)" % (OUT,
+                                                                     time.perf_counter() - t0))
+    ours, s_ours = run_cli(paths, os.path.join(OUT, "run_ours"))
+    seq, s_seq = run_cli(paths, os.path.join(OUT, "run_seq"), workers=1)
+    same = _obs(os.path.join(OUT, "run_ours")) == _obs(os.path.join(OUT, "run_seq"))
+    n_obs = _obs(os.path.join(OUT, "run_ours")).count("\n") - 1
+    print("%-40s %8s %10s %12s %9s" % ("pipeline --codes ring14", "time s", "RSS MB",
+                                        "worker MB", "sigma0"))
+    for name, r, s in (("ours (default workers)", ours, s_ours),
+                       ("sequential, one process (--workers 1)", seq, s_seq)):
+        print("%-40s %8.2f %10.0f %12.0f %9.4f" % (name, r["seconds"], r["rss_mb"],
+                                                    r["workers_rss_mb"], s["sigma0"]))
+    print("ratio sequential/ours: %.2fx; %d observations, identical files: %s"
+          % (seq["seconds"] / ours["seconds"], n_obs, same))
+    return dict(ours=ours, sequential=seq, identical=same, observations=n_obs)
+
+
+if __name__ == "__main__":
+    run(quick="--quick" in sys.argv)
