@@ -3,10 +3,11 @@ the coded targets → match the uncoded targets → bundle adjustment."""
 import sys
 
 from rockphoto_plugin.commands.detect import add_detection_arguments, detection_codes
-from rockphoto_plugin.commands.options import positive
+from rockphoto_plugin.commands.options import at_least, positive
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
 from rockphoto_plugin.core.errors import AdjustmentError
+from rockphoto_plugin.core.parallel import MAX_DEFAULT_WORKERS
 from rockphoto_plugin.core.targets.photo_targets import SIGMA_FLOOR_PX
 
 
@@ -36,6 +37,10 @@ def add_parser(sub):
                    help="do not correct the perspective eccentricity of the circular targets "
                         "(estimated from a first adjustment: disc normal and radius from the "
                         "imaged ellipses)")
+    p.add_argument("--workers", type=at_least(0), default=0,
+                   help="photos detected at once (default 0: one per core, at most %d; 1: "
+                        "one by one in this process); the result does not depend on it"
+                   % MAX_DEFAULT_WORKERS)
     p.add_argument("--out", required=True, help="output folder")
     p.set_defaults(func=run, out_kind="folder")
 
@@ -53,7 +58,7 @@ def run(args):
                          datum=args.datum, calib=args.calib,
                          sigma_floor_px=args.sigma_floor_px, tol_px=args.match_tol_px,
                          reject=not args.no_reject, eccentricity=not args.no_eccentricity,
-                         feedback=print)
+                         feedback=print, workers=args.workers)
     except AdjustmentError as exc:
         print("rockphoto: pipeline failed: %s" % exc, file=sys.stderr)
         return 3

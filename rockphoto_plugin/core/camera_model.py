@@ -68,15 +68,9 @@ def correct(x, y, params):
     return xc, yc
 
 
-def correction_jacobians(x, y, params):
-    """Corrected coordinates and their derivatives.
-
-    Returns ``xc, yc, d_int, d_meas`` where ``d_int`` is (n, 2, 10): the
-    derivatives with respect to the interior parameters in
-    :data:`INTERIOR_PARAMS` order (the c column is zero: c enters through
-    the collinearity side), and ``d_meas`` is (n, 2, 2), the derivatives
-    with respect to the measured x, y.
-    """
+def _corrected_and_derivatives(x, y, params):
+    """u, v, r², corrected coordinates and their derivatives with respect to
+    the measured coordinates (of :func:`correction_jacobians`)."""
     c, xp, yp, k1, k2, k3, p1, p2, b1, b2 = params
     u = np.asarray(x, float) - xp
     v = np.asarray(y, float) - yp
@@ -90,6 +84,20 @@ def correction_jacobians(x, y, params):
     dxc_dv = u * drad_dr2 * 2 * v + p1 * 2 * v + 2 * p2 * u + b2
     dyc_du = v * drad_dr2 * 2 * u + 2 * p1 * v + p2 * 2 * u
     dyc_dv = 1 + radial + v * drad_dr2 * 2 * v + 2 * p1 * u + p2 * 6 * v
+    return u, v, r2, r4, xc, yc, dxc_du, dxc_dv, dyc_du, dyc_dv
+
+
+def correction_jacobians(x, y, params):
+    """Corrected coordinates and their derivatives.
+
+    Returns ``xc, yc, d_int, d_meas`` where ``d_int`` is (n, 2, 10): the
+    derivatives with respect to the interior parameters in
+    :data:`INTERIOR_PARAMS` order (the c column is zero: c enters through
+    the collinearity side), and ``d_meas`` is (n, 2, 2), the derivatives
+    with respect to the measured x, y.
+    """
+    u, v, r2, r4, xc, yc, dxc_du, dxc_dv, dyc_du, dyc_dv = _corrected_and_derivatives(
+        x, y, params)
     n = u.shape[0]
     d = np.zeros((n, 2, 10))
     d[:, 0, 1], d[:, 0, 2] = -dxc_du, -dxc_dv
@@ -113,17 +121,18 @@ def distort(xc, yc, params, iterations=20):
     predicted points on photos."""
     xc = np.asarray(xc, float)
     yc = np.asarray(yc, float)
-    x = xc + params[1]
-    y = yc + params[2]
+    x = np.atleast_1d(xc + params[1])
+    y = np.atleast_1d(yc + params[2])
+    xc1, yc1 = np.atleast_1d(xc), np.atleast_1d(yc)
     for _ in range(iterations):
-        fx, fy, _, dm = correction_jacobians(np.atleast_1d(x), np.atleast_1d(y), params)
-        ex = np.atleast_1d(xc) - fx
-        ey = np.atleast_1d(yc) - fy
-        det = dm[:, 0, 0] * dm[:, 1, 1] - dm[:, 0, 1] * dm[:, 1, 0]
-        dx = (dm[:, 1, 1] * ex - dm[:, 0, 1] * ey) / det
-        dy = (-dm[:, 1, 0] * ex + dm[:, 0, 0] * ey) / det
-        x = np.atleast_1d(x) + dx
-        y = np.atleast_1d(y) + dy
+        _, _, _, _, fx, fy, m00, m01, m10, m11 = _corrected_and_derivatives(x, y, params)
+        ex = xc1 - fx
+        ey = yc1 - fy
+        det = m00 * m11 - m01 * m10
+        dx = (m11 * ex - m01 * ey) / det
+        dy = (-m10 * ex + m00 * ey) / det
+        x = x + dx
+        y = y + dy
         if np.max(np.abs(dx), initial=0) < 1e-12 and np.max(np.abs(dy), initial=0) < 1e-12:
             break
     return x.reshape(xc.shape), y.reshape(yc.shape)

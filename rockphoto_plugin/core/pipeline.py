@@ -13,12 +13,13 @@ from .camera_model import DEFAULT_CALIB
 from .errors import AdjustmentError, InputError
 from .jobs import check_options, run_adjust
 from .outputs import json_text, staged_folder, write_file
+from .parallel import check_workers, ordered_map
 from .project_files import _name, _number, read_cameras, read_images, read_table
 from .targets import scalebars as bars_mod
 from .targets.coded_check import check_coded
 from .targets.matching import match_uncoded, orient_from_coded
 from .targets.photo_targets import (SIGMA_FLOOR_PX, background_warning, check_codes,
-                                    detect_photo, write_observations)
+                                    detect_file, write_observations)
 
 
 def _say(feedback, text):
@@ -29,33 +30,41 @@ def _say(feedback, text):
 
 
 def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
-               max_diameter_px=60.0, centre="ellipse", feedback=None, channel="green"):
+               max_diameter_px=60.0, centre="ellipse", feedback=None, channel="green",
+               workers=None):
     """Detect and decode targets in every photo of ``images_csv`` (paths
     relative to its folder).  Returns (image names, camera index per image,
     rows (image, target, col, row, sigma, diameter, kind), per-photo report,
     warnings).  An unreadable photo is reported and skipped; a photo whose
-    size differs from its camera's raises InputError naming it."""
-    from .photos import min_photo_side, read_photo
+    size differs from its camera's raises InputError naming it.  The photos
+    are detected by ``workers`` (None: :func:`.parallel.default_workers`;
+    1: one by one) with :func:`.parallel.ordered_map`: the same rows in the
+    same order whatever the number."""
+    from .photos import min_photo_side
     names, cam_idx, _, paths = read_images(images_csv, cameras)
     base = os.path.dirname(os.path.abspath(images_csv))
     rows, report, warnings, tilts, unread = [], {}, [], [], []
+    jobs = []
     for k, name in enumerate(names):
         p = paths[k] or name
         p = p if os.path.isabs(p) else os.path.join(base, p)
-        try:
-            photo = read_photo(p, channel, min_photo_side(max_diameter_px))
-        except InputError as exc:
+        cam = cameras[cam_idx[k]]
+        jobs.append((p, name, channel, min_photo_side(max_diameter_px),
+                     (cam.width_px, cam.height_px), polarity, tuple(codes), min_diameter_px,
+                     max_diameter_px, centre))
+    for k, res in enumerate(ordered_map(detect_file, jobs, workers)):
+        name, p, cam = names[k], jobs[k][0], cameras[cam_idx[k]]
+        if res[0] == "error":
+            exc = InputError(*res[1:])
             unread.append(exc)
             warnings.append("%s (photo '%s' skipped)" % (exc, name))
             report[name] = dict(read=False)
             continue
-        cam = cameras[cam_idx[k]]
-        h, w = photo.gray.shape
-        if (w, h) != (cam.width_px, cam.height_px):
+        if res[0] == "size":
             raise InputError("photo '%s' is %d×%d px but camera '%s' is %d×%d px"
-                             % (name, w, h, cam.name, cam.width_px, cam.height_px), path=p)
-        r, small, tilt = detect_photo(photo.gray, name, polarity, codes, min_diameter_px,
-                                      max_diameter_px, centre)
+                             % (name, res[1], res[2], cam.name, cam.width_px, cam.height_px),
+                             path=p)
+        _, r, small, tilt = res
         rows += r
         tilts.append(tilt)
         report[name] = dict(read=True, targets=len(r), coded=sum(x[6] != "uncoded" for x in r),
@@ -76,10 +85,11 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
 
 
 def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k1,k2",
-             feedback=None):
+             feedback=None, workers=1):
     """Orient from the coded targets and name the uncoded ones.  Returns
     (observation rows with final target names, matching statistics, the
-    flagged ambiguous cases, warnings)."""
+    flagged ambiguous cases, warnings).  ``workers``: threads of the
+    matching (the same result for any number)."""
     index = {n: k for k, n in enumerate(names)}
     coded = [r for r in rows if r[6] != "uncoded"]
     unc = [[] for _ in names]
@@ -103,7 +113,7 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
     for w in check_warnings:
         _say(feedback, w)
     det = [np.array([[r[2], r[3]] for r in u]).reshape(-1, 2) for u in unc]
-    m = match_uncoded(cameras, cam_idx, ori, det, tol_px=tol_px)
+    m = match_uncoded(cameras, cam_idx, ori, det, tol_px=tol_px, workers=workers)
     out = list(coded)
     for (k, d), name in sorted(m.labels.items()):
         r = unc[k][d]
@@ -138,7 +148,7 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
                  polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", datum=None, calib=DEFAULT_CALIB,
                  sigma_px=0.1, sigma_floor_px=SIGMA_FLOOR_PX, tol_px=None, reject=True,
-                 feedback=None, channel="green", eccentricity=True):
+                 feedback=None, channel="green", eccentricity=True, workers=None):
     """The whole chain; writes the engine's output folder plus
     observations.csv, scalebars.csv (when bars are found) and matching.json.
     With ``eccentricity`` the observations are corrected for the perspective
@@ -146,18 +156,23 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     estimated from a first adjustment, and adjusted again.  Returns the
     engine's summary with ``matching``, ``detection`` and ``eccentricity``
     added.  The output folder is written whole at the end, or not at all
-    (an earlier result in it is kept when the run fails)."""
+    (an earlier result in it is kept when the run fails).  ``workers``:
+    photos detected at once (None: one per core, at most
+    :data:`.parallel.MAX_DEFAULT_WORKERS`; 1: one by one in this process);
+    the result does not depend on it."""
     check_options(calib, sigma_px)
     codes = check_codes(codes)
+    workers = check_workers(workers)
     with staged_folder(out_dir, stale=("scalebars.csv",)) as stage:
         return _pipeline(images, cameras, stage, scalebars, bars_library, control, polarity,
                          codes, min_diameter_px, max_diameter_px, centre, datum, calib, sigma_px,
-                         sigma_floor_px, tol_px, reject, feedback, channel, eccentricity)
+                         sigma_floor_px, tol_px, reject, feedback, channel, eccentricity,
+                         workers)
 
 
 def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polarity, codes,
               min_diameter_px, max_diameter_px, centre, datum, calib, sigma_px, sigma_floor_px,
-              tol_px, reject, feedback, channel, eccentricity):
+              tol_px, reject, feedback, channel, eccentricity, workers):
     """:func:`run_pipeline` writing into ``out_dir`` file by file."""
     cams = read_cameras(cameras)
     lib = bars_mod.read_bar_library(bars_library) if bars_library else []
@@ -166,8 +181,9 @@ def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polari
     engine_bars = _engine_bars(scalebars) if scalebars else []
     names, cam_idx, rows, report, warnings = detect_all(
         images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback,
-        channel)
-    obs, stats, flagged, w2 = identify(names, cam_idx, cams, rows, tol_px, feedback=feedback)
+        channel, workers)
+    obs, stats, flagged, w2 = identify(names, cam_idx, cams, rows, tol_px, feedback=feedback,
+                                       workers=workers)
     warnings += w2
     obs_path = os.path.join(out_dir, "observations.csv")
     write_observations(obs_path, obs, sigma_floor_px)

@@ -35,10 +35,10 @@ from scipy.spatial import cKDTree
 from scipy.stats import f as f_dist
 
 from ..adjustment import adjust
-from ..camera_model import Camera, correct
-from ..collinearity import pixels_of
+from ..camera_model import Camera, correct, distort
 from ..errors import AdjustmentError
 from ..network import Network
+from ..parallel import ordered_map
 from ..rotation import rotation_matrix
 
 
@@ -122,14 +122,24 @@ def _rays(cam, interior, eo, col, row):
 
 
 def _project(cam, interior, eo, pts):
-    """Pixel positions of points (n, 3) and a mask of those in front."""
-    col, row, q3 = pixels_of(cam, interior, pts, eo)
-    return np.stack([col, row], 1), q3 < 0
+    """Pixel positions of points (n, 3) and a mask of those in front: as
+    :func:`collinearity.pixels_of` with one EO, its rotation computed once."""
+    pts = np.atleast_2d(pts)
+    m = rotation_matrix(eo[3], eo[4], eo[5])
+    q = np.einsum("nij,nj->ni", np.broadcast_to(m, (len(pts), 3, 3)), pts - eo[:3])
+    c = np.full(len(pts), interior[0])
+    x, y = -c * q[:, 0] / q[:, 2], -c * q[:, 1] / q[:, 2]
+    col, row = cam.image_to_pixel(*distort(x, y, interior))
+    return np.stack([col, row], 1), q[:, 2] < 0
 
 
-def _intersect(centres, dirs):
+def _intersect(centres, dirs, chunk=2048):
     """Least-squares intersection of rays: centres, dirs (m, k, 3) with
-    zero dirs for unused rays.  Returns (m, 3)."""
+    zero dirs for unused rays.  Returns (m, 3); ``chunk`` points at a time
+    (the normal matrices of all rays of all points need not be held)."""
+    if len(centres) > chunk:
+        return np.concatenate([_intersect(centres[i:i + chunk], dirs[i:i + chunk], chunk)
+                               for i in range(0, len(centres), chunk)]).reshape(-1, 3)
     p = np.eye(3)[None, None] - dirs[..., :, None] * dirs[..., None, :]
     use = (np.abs(dirs).sum(-1) > 0)[..., None, None]
     p = np.where(use, p, 0.0)
@@ -145,14 +155,15 @@ def _intersect(centres, dirs):
 
 def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
                   min_baseline_ratio=0.05, depth_margin=2.0, max_hypotheses=200000,
-                  noise_floor_px=0.02, alpha=1e-3, name_format="U%04d"):
+                  noise_floor_px=0.02, alpha=1e-3, name_format="U%04d", workers=1):
     """Match uncoded detections across oriented photos.
 
     ``detections``: list (per image) of (n_k, 2) arrays of pixel positions
     (col, row) of the uncoded targets.  ``tol_px``: matching tolerance in
     pixels (default: 5 × the orientation's RMS, at least 1 px, at most 6 px).
     Returns a :class:`MatchResult`; track members are (image, detection)
-    index pairs, track names follow ``name_format``."""
+    index pairs, track names follow ``name_format``.  ``workers``: threads
+    projecting into the photos (the same result for any number)."""
     eo, interior = orientation.eo, orientation.interior
     n_img = len(detections)
     ok_img = orientation.oriented()
@@ -230,23 +241,26 @@ def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
     # ---- 3. confirmation by reprojection into every oriented photo
     x = np.array([s[4] for s in seeds])
     seed_members = [((s[0], s[1]), (s[2], s[3])) for s in seeds]
+    # (the hypotheses of one target soon share their rays, and so their
+    # point, bit for bit: each distinct point is projected and each distinct
+    # set of rays intersected once)
     for _ in range(3):
-        member, amb = _verify(x, oriented, cams, intr, eo, dets, trees, tol_px, n_img)
+        first, inv = _distinct_rows(x)
+        member = _verify(x[first], oriented, cams, intr, eo, dets, trees, tol_px, n_img,
+                         workers)[0][inv]
         # re-intersect from the supporting rays
-        cen = np.zeros((len(x), n_img, 3))
-        dirs = np.zeros((len(x), n_img, 3))
-        for k in oriented:
-            sel = member[:, k] >= 0
-            cen[sel, k] = eo[k, :3]
-            dirs[sel, k] = rays[k][member[sel, k]]
         nray = (member >= 0).sum(1)
-        x2 = _intersect(cen, dirs)
+        first_m, inv_m = _distinct_rows(member)
+        x2 = _reintersect(member[first_m], oriented, eo, rays, n_img)[inv_m]
         upd = (nray >= 2) & np.isfinite(x2[:, 0])
         x = np.where(upd[:, None], x2, x)
-    member, amb = _verify(x, oriented, cams, intr, eo, dets, trees, tol_px, n_img)
+    first, inv = _distinct_rows(x)
+    member = _verify(x[first], oriented, cams, intr, eo, dets, trees, tol_px, n_img,
+                     workers)[0][inv]
     nray = (member >= 0).sum(1)
-    expected = _expected(x, oriented, cams, intr, eo, n_img)
-    rms = _misfit(x, member, oriented, cams, intr, eo, dets)
+    expected = _expected(x[first], oriented, cams, intr, eo, n_img, workers=workers)[inv]
+    first_c, inv_c = _distinct_rows(np.concatenate([x.view(np.int64), member], 1))
+    rms = _misfit(x[first_c], member[first_c], oriented, cams, intr, eo, dets, workers)[inv_c]
 
     # ---- 4. selection
     keep = (nray >= 2) & np.isfinite(rms)
@@ -260,8 +274,7 @@ def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
         if key not in uniq or rms[m] < rms[uniq[key]]:
             uniq[key] = m
     floor = max(orientation.rms_px, noise_floor_px)
-    nsta = np.array([len({station[k] for k in np.flatnonzero(member[m] >= 0)})
-                     for m in range(len(x))])
+    nsta = _stations(member, station)
     fit = np.maximum(rms, floor)
     cand = sorted(uniq.values(), key=lambda m: (-nsta[m], fit[m], -nray[m]))
     claimed = {}                  # (k, det) -> accepted index
@@ -309,15 +322,50 @@ def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
             labels[d] = name
     # ambiguous rays of the accepted points: two detections within tolerance
     n_amb_rays = 0
-    for name, xx, mem in tracks:
-        _, am = _verify(xx[None], oriented, cams, intr, eo, dets, trees, tol_px, n_img)
-        for k in np.flatnonzero(am[0]):
+    xt = np.array([t[1] for t in tracks]).reshape(-1, 3)
+    _, am_all = _verify(xt, oriented, cams, intr, eo, dets, trees, tol_px, n_img, workers)
+    for (name, xx, mem), am in zip(tracks, am_all):
+        for k in np.flatnonzero(am):
             n_amb_rays += 1
             flagged.append(dict(kind="ray", target=name, image=int(k)))
     stats.update(tracks=len(tracks), matched_detections=len(labels), ambiguous_rays=n_amb_rays,
                  ambiguous_points=len(ambiguous),
                  rays_per_track={int(k): v for k, v in sorted(rays_hist.items())})
     return MatchResult(tracks, flagged, stats, labels)
+
+
+def _reintersect(member, oriented, eo, rays, n_img, chunk=2048):
+    """Points (m, 3) intersected from the rays of their members (m, n_img;
+    -1 none), ``chunk`` points at a time."""
+    out = []
+    for i in range(0, len(member), chunk):
+        mem = member[i:i + chunk]
+        cen = np.zeros((len(mem), n_img, 3))
+        dirs = np.zeros((len(mem), n_img, 3))
+        for k in oriented:
+            sel = mem[:, k] >= 0
+            cen[sel, k] = eo[k, :3]
+            dirs[sel, k] = rays[k][mem[sel, k]]
+        out.append(_intersect(cen, dirs, chunk))
+    return np.concatenate(out).reshape(-1, 3) if out else np.zeros((0, 3))
+
+
+def _distinct_rows(a):
+    """Indices of the first of each distinct row of ``a`` (bit for bit) and,
+    for every row, the index of its distinct row: ``a[first][inverse]`` is
+    ``a``."""
+    a = np.ascontiguousarray(a)
+    v = a.view(np.dtype((np.void, a.dtype.itemsize * a.shape[1]))).ravel()
+    _, first, inverse = np.unique(v, return_index=True, return_inverse=True)
+    return first, inverse.ravel()
+
+
+def _stations(member, station):
+    """Number of distinct camera stations among each point's members."""
+    st = np.sort(np.where(member >= 0, station[None, :], -1), axis=1)
+    new = np.ones(st.shape, bool)
+    new[:, 1:] = st[:, 1:] != st[:, :-1]
+    return ((st >= 0) & new).sum(1)
 
 
 def _gsd(x, oriented, cams, intr, eo):
@@ -327,19 +375,20 @@ def _gsd(x, oriented, cams, intr, eo):
     return d * cams[k].pixel_size_mm / intr[k][0]
 
 
-def _verify(x, oriented, cams, intr, eo, dets, trees, tol_px, n_img):
+def _verify(x, oriented, cams, intr, eo, dets, trees, tol_px, n_img, workers=1):
     """Members (m, n_img): detection index supporting each point in each
     photo (-1 none), and the ambiguity mask (two detections within tol)."""
     member = -np.ones((len(x), n_img), int)
     amb = np.zeros((len(x), n_img), bool)
     fin = np.isfinite(x[:, 0])
-    for k in oriented:
+
+    def photo(k):
         if trees[k] is None:
-            continue
+            return None
         px, front = _project(cams[k], intr[k], eo[k], np.where(fin[:, None], x, 0.0))
         ok = front & fin & np.all(np.isfinite(px), 1)
         if not ok.any():
-            continue
+            return None
         nk = min(2, len(dets[k]))
         d, j = trees[k].query(px[ok], k=nk, distance_upper_bound=tol_px)
         d = d.reshape(len(d), -1)
@@ -347,35 +396,51 @@ def _verify(x, oriented, cams, intr, eo, dets, trees, tol_px, n_img):
         one = np.isfinite(d[:, 0]) & (~np.isfinite(d[:, 1]) if nk == 2 else True)
         two = np.isfinite(d[:, 1]) if nk == 2 else np.zeros(len(d), bool)
         idx = np.flatnonzero(ok)
-        member[idx[one], k] = j[one, 0]
-        amb[idx[two], k] = True
+        return idx[one], j[one, 0], idx[two]
+    for k, r in zip(oriented, _per_photo(photo, oriented, workers)):
+        if r is not None:
+            member[r[0], k] = r[1]
+            amb[r[2], k] = True
     return member, amb
 
 
-def _expected(x, oriented, cams, intr, eo, n_img, margin_px=10):
+def _per_photo(fn, photos, workers):
+    """``fn(k)`` for each photo k, in order, in ``workers`` threads."""
+    if workers <= 1 or len(photos) < 2:
+        return [fn(k) for k in photos]
+    return list(ordered_map(fn, photos, workers, mode="thread"))
+
+
+def _expected(x, oriented, cams, intr, eo, n_img, margin_px=10, workers=1):
     """Number of oriented photos into whose frame each point projects."""
     cnt = np.zeros(len(x), int)
     fin = np.isfinite(x[:, 0])
-    for k in oriented:
+
+    def photo(k):
         px, front = _project(cams[k], intr[k], eo[k], np.where(fin[:, None], x, 0.0))
         c = cams[k]
-        inside = (front & fin & (px[:, 0] > margin_px) & (px[:, 1] > margin_px)
-                  & (px[:, 0] < c.width_px - margin_px) & (px[:, 1] < c.height_px - margin_px))
+        return (front & fin & (px[:, 0] > margin_px) & (px[:, 1] > margin_px)
+                & (px[:, 0] < c.width_px - margin_px) & (px[:, 1] < c.height_px - margin_px))
+    for inside in _per_photo(photo, oriented, workers):
         cnt += inside
     return cnt
 
 
-def _misfit(x, member, oriented, cams, intr, eo, dets):
+def _misfit(x, member, oriented, cams, intr, eo, dets, workers=1):
     """RMS reprojection misfit (px) of each point over its members."""
     s2 = np.zeros(len(x))
     n = np.zeros(len(x))
     fin = np.isfinite(x[:, 0])
-    for k in oriented:
+
+    def photo(k):
         sel = (member[:, k] >= 0) & fin
         if not sel.any():
-            continue
+            return None
         px, _ = _project(cams[k], intr[k], eo[k], x[sel])
-        s2[sel] += np.sum((px - dets[k][member[sel, k]]) ** 2, 1)
-        n[sel] += 1
+        return sel, np.sum((px - dets[k][member[sel, k]]) ** 2, 1)
+    for r in _per_photo(photo, oriented, workers):
+        if r is not None:
+            s2[r[0]] += r[1]
+            n[r[0]] += 1
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(n > 0, np.sqrt(s2 / np.maximum(n, 1)), np.nan)

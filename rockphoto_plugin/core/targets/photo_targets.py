@@ -129,6 +129,27 @@ def detect_photo(gray, name, polarity="bright", codes=("ring12",), min_diameter_
     return rows, small, tilt
 
 
+def detect_file(job):
+    """:func:`detect_photo` on a photo file, for a worker of
+    :func:`..parallel.ordered_map`: ``job`` is (path, name, channel,
+    least photo side, (width, height) expected or None, then the arguments of
+    :func:`detect_photo` after ``name``).  Returns ("ok", rows, small, tilt),
+    ("size", width, height) when the photo is not of the expected size, or
+    ("error", message, path, line, field) for a photo that cannot be read
+    (the parts of its InputError)."""
+    from ..photos import read_photo
+    path, name, channel, min_side, expect = job[:5]
+    try:
+        photo = read_photo(path, channel, min_side)
+    except InputError as exc:
+        return ("error", exc.problem, exc.path, exc.line, exc.field)
+    h, w = photo.gray.shape
+    if expect is not None and (w, h) != tuple(expect):
+        return ("size", w, h)
+    rows, small, tilt = detect_photo(photo.gray, name, *job[5:])
+    return ("ok", rows, small, tilt)
+
+
 def _ring_fragments(img, ts, decoded):
     """Dots that are pieces of a coded target (code-ring sectors, MMVII's
     corner digits): anything within a decoded target's printed extent, and
