@@ -38,9 +38,12 @@ def add_parser(sub):
                         "(estimated from a first adjustment: disc normal and radius from the "
                         "imaged ellipses)")
     p.add_argument("--workers", type=at_least(0), default=0,
-                   help="photos detected at once (default 0: one per core, at most %d; 1: "
-                        "one by one in this process); the result does not depend on it"
+                   help="photos detected at once, in threads (default 0: one per core, at "
+                        "most %d; 1: one by one); the result does not depend on it"
                    % MAX_DEFAULT_WORKERS)
+    p.add_argument("--processes", action="store_true",
+                   help="detect in worker processes instead of threads (each loads its own "
+                        "numpy and OpenCV, ~150 MB); the result is the same")
     p.add_argument("--out", required=True, help="output folder")
     p.set_defaults(func=run, out_kind="folder")
 
@@ -58,7 +61,8 @@ def run(args):
                          datum=args.datum, calib=args.calib,
                          sigma_floor_px=args.sigma_floor_px, tol_px=args.match_tol_px,
                          reject=not args.no_reject, eccentricity=not args.no_eccentricity,
-                         feedback=print, workers=args.workers)
+                         feedback=print, workers=args.workers,
+                         processes=args.processes)
     except AdjustmentError as exc:
         print("rockphoto: pipeline failed: %s" % exc, file=sys.stderr)
         return 3

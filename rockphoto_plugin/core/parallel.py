@@ -1,21 +1,26 @@
 """Independent jobs (one per photo) on several cores, results in order.
 
-:func:`ordered_map` runs a top-level function over its items in a pool of
-worker processes started by *spawn* (safe from any thread, the same on
-every platform) when that is possible, else in a pool of threads (OpenCV
-and numpy release the GIL in their long calls), else one by one in the
-caller.  Processes are not used inside QGIS (its ``sys.executable`` is QGIS
-itself, not a Python that could be spawned), in a frozen application, or
-when the pool cannot start; the result is the same in every case: each
-job's result, in the items' order, whatever the order they finish in.  At
-most ``2 × workers`` jobs are in flight, so a photo's decoded image lives
-only in the job that reads it.
+:func:`ordered_map` runs a function over its items in a pool of threads
+(OpenCV and numpy release the GIL in their long calls; one copy of the
+libraries and no start-up cost: the default) or, on request, of worker
+processes started by *spawn* (safe from any thread, the same on every
+platform; each process loads its own numpy and OpenCV, ~150 MB).
+Processes are not used inside QGIS (its ``sys.executable`` is QGIS itself,
+not a Python that could be spawned), in a frozen application, from a
+script that a spawned worker would run again, or when the pool cannot
+start: threads are used instead.  The result is the same in every case:
+each job's result, in the items' order, whatever the order they finish in.
+At most ``2 × workers`` jobs are in flight, so a photo's decoded image
+lives only in the job that reads it.
 """
 import concurrent.futures as cf
 from concurrent.futures.process import BrokenProcessPool
 import multiprocessing
 import os
 import sys
+
+#: kinds of pool of :func:`ordered_map`
+MODES = ("thread", "process")
 
 #: default number of workers (also the cap of the default: each worker
 #: process holds its own numpy/OpenCV and one photo's work arrays)
@@ -60,13 +65,15 @@ def processes_allowed():
 SAFE_MAIN = ("rockphoto_plugin.", "pytest", "_pytest")
 
 
-def ordered_map(fn, items, workers=None, mode="auto"):
+def ordered_map(fn, items, workers=None, mode="thread"):
     """Yield ``fn(item)`` for each item, in order.  ``workers``: the pool
     size (None: :func:`default_workers`; 1: in the caller); ``mode``:
-    ``auto`` (processes where :func:`processes_allowed`, else threads),
-    ``process``, ``thread``.  ``fn`` and the items must be picklable for
-    processes (a module-level function).  An exception raised by ``fn``
-    reaches the caller when its item's turn comes."""
+    ``thread`` or ``process`` (where :func:`processes_allowed`, else
+    threads; ``fn`` and the items must then be picklable: a module-level
+    function).  An exception raised by ``fn`` reaches the caller when its
+    item's turn comes."""
+    if mode not in MODES:
+        raise ValueError("mode must be one of %s, not %r" % (", ".join(MODES), mode))
     items = list(items)
     workers = min(check_workers(workers), len(items))
     if workers <= 1:
@@ -92,7 +99,7 @@ def ordered_map(fn, items, workers=None, mode="auto"):
 
 
 def _pool(mode, workers):
-    if mode in ("auto", "process") and (mode == "process" or processes_allowed()):
+    if mode == "process" and processes_allowed():
         try:
             return cf.ProcessPoolExecutor(workers,
                                           mp_context=multiprocessing.get_context("spawn"))

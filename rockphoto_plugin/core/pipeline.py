@@ -31,15 +31,16 @@ def _say(feedback, text):
 
 def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                max_diameter_px=60.0, centre="ellipse", feedback=None, channel="green",
-               workers=None):
+               workers=None, processes=False):
     """Detect and decode targets in every photo of ``images_csv`` (paths
     relative to its folder).  Returns (image names, camera index per image,
     rows (image, target, col, row, sigma, diameter, kind), per-photo report,
     warnings).  An unreadable photo is reported and skipped; a photo whose
     size differs from its camera's raises InputError naming it.  The photos
     are detected by ``workers`` (None: :func:`.parallel.default_workers`;
-    1: one by one) with :func:`.parallel.ordered_map`: the same rows in the
-    same order whatever the number."""
+    1: one by one), threads or, with ``processes``, worker processes
+    (:func:`.parallel.ordered_map`): the same rows in the same order
+    whatever the number and kind."""
     from .photos import min_photo_side
     names, cam_idx, _, paths = read_images(images_csv, cameras)
     base = os.path.dirname(os.path.abspath(images_csv))
@@ -52,7 +53,8 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
         jobs.append((p, name, channel, min_photo_side(max_diameter_px),
                      (cam.width_px, cam.height_px), polarity, tuple(codes), min_diameter_px,
                      max_diameter_px, centre))
-    for k, res in enumerate(ordered_map(detect_file, jobs, workers)):
+    mode = "process" if processes else "thread"
+    for k, res in enumerate(ordered_map(detect_file, jobs, workers, mode)):
         name, p, cam = names[k], jobs[k][0], cameras[cam_idx[k]]
         if res[0] == "error":
             exc = InputError(*res[1:])
@@ -148,7 +150,8 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
                  polarity="bright", codes=("ring12",), min_diameter_px=5.0,
                  max_diameter_px=60.0, centre="ellipse", datum=None, calib=DEFAULT_CALIB,
                  sigma_px=0.1, sigma_floor_px=SIGMA_FLOOR_PX, tol_px=None, reject=True,
-                 feedback=None, channel="green", eccentricity=True, workers=None):
+                 feedback=None, channel="green", eccentricity=True, workers=None,
+                 processes=False):
     """The whole chain; writes the engine's output folder plus
     observations.csv, scalebars.csv (when bars are found) and matching.json.
     With ``eccentricity`` the observations are corrected for the perspective
@@ -158,8 +161,9 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
     added.  The output folder is written whole at the end, or not at all
     (an earlier result in it is kept when the run fails).  ``workers``:
     photos detected at once (None: one per core, at most
-    :data:`.parallel.MAX_DEFAULT_WORKERS`; 1: one by one in this process);
-    the result does not depend on it."""
+    :data:`.parallel.MAX_DEFAULT_WORKERS`; 1: one by one), in threads or,
+    with ``processes``, in worker processes where they can be spawned (see
+    :mod:`.parallel`); the result does not depend on either."""
     check_options(calib, sigma_px)
     codes = check_codes(codes)
     workers = check_workers(workers)
@@ -167,12 +171,12 @@ def run_pipeline(images, cameras, out_dir, scalebars=None, bars_library=None, co
         return _pipeline(images, cameras, stage, scalebars, bars_library, control, polarity,
                          codes, min_diameter_px, max_diameter_px, centre, datum, calib, sigma_px,
                          sigma_floor_px, tol_px, reject, feedback, channel, eccentricity,
-                         workers)
+                         workers, processes)
 
 
 def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polarity, codes,
               min_diameter_px, max_diameter_px, centre, datum, calib, sigma_px, sigma_floor_px,
-              tol_px, reject, feedback, channel, eccentricity, workers):
+              tol_px, reject, feedback, channel, eccentricity, workers, processes):
     """:func:`run_pipeline` writing into ``out_dir`` file by file."""
     cams = read_cameras(cameras)
     lib = bars_mod.read_bar_library(bars_library) if bars_library else []
@@ -181,7 +185,7 @@ def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polari
     engine_bars = _engine_bars(scalebars) if scalebars else []
     names, cam_idx, rows, report, warnings = detect_all(
         images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback,
-        channel, workers)
+        channel, workers, processes)
     obs, stats, flagged, w2 = identify(names, cam_idx, cams, rows, tol_px, feedback=feedback,
                                        workers=workers)
     warnings += w2
