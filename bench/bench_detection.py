@@ -1,11 +1,19 @@
-"""Detection speed and accuracy on a rendered 24-megapixel photo: rockphoto's
-detector against cv2.SimpleBlobDetector on the same photo, side by side.
+"""Detection speed and accuracy, side by side with a peer:
+
+* a rendered 24-megapixel photo (6000×4000 px, a textured slope with ~600
+  retro-reflective targets 6–25 px across, flash hot-spot, vignetting,
+  noise): rockphoto's detector against cv2.SimpleBlobDetector;
+* 2.7-megapixel photos of the coded panel of ``bench_pipeline.py``
+  (2000×1333 px, 192 targets, half of them ring14-coded): detection with
+  ring14 decoding (``detect_photo``, as the pipeline) against the same with
+  the reference ring reader (one target at a time, the implementation
+  before issue 11) -- the same detections and codes, checked -- and
+  detection without codes.
 
     python bench/bench_detection.py
 
 Times are the minimum of several runs (the machine may be shared); the
-photo (6000×4000 px, a textured slope with ~600 retro-reflective targets
-6–25 px across, flash hot-spot, vignetting, noise) is rendered once.
+photos are rendered once (the panel into bench/out/panel39).
 """
 import os
 import sys
@@ -14,6 +22,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 from rockphoto_plugin.core import render as R  # noqa: E402
 from rockphoto_plugin.core.camera_model import Camera  # noqa: E402
@@ -43,8 +52,61 @@ def _best_time(fn, repeat=5):
     return best, out
 
 
+def coded_case(quick=False):
+    """Detection with ring14 decoding per 2.7-MP panel photo: ours, the
+    reference reader, without codes; rows (also printed)."""
+    import bench_pipeline
+    from rockphoto_plugin.core.photos import read_photo
+    from rockphoto_plugin.core.targets import ringcodes
+    from rockphoto_plugin.core.targets.photo_targets import detect_photo
+    paths = bench_pipeline.panel_project()
+    names = ("P01", "P14", "P27") if not quick else ("P01",)
+    photos = [read_photo(os.path.join(paths["folder"], "photos", n + ".png"), "green").gray
+              for n in names]
+    rep = 2 if quick else 3
+
+    def per_photo(codes, batched=True):
+        orig = ringcodes.decode
+        ringcodes.decode = lambda *a, **k: orig(*a, **dict(k, batched=batched))
+        try:
+            best, out = float("inf"), None
+            for _ in range(rep):
+                t0 = time.perf_counter()
+                out = [detect_photo(g, n, "bright", codes) for g, n in zip(photos, names)]
+                best = min(best, time.perf_counter() - t0)
+        finally:
+            ringcodes.decode = orig
+        return best / len(photos), out
+    per_photo(("ring14",))                                                  # warm-up
+    t_fast, fast = per_photo(("ring14",))
+    t_ref, ref = per_photo(("ring14",), batched=False)
+    t_none, none = per_photo(())
+    same = all(a[0] == b[0] for a, b in zip(fast, ref))
+    n_det = sum(len(r[0]) for r in fast) / len(photos)
+    n_code = sum(sum(x[6] == "ring14" for x in r[0]) for r in fast) / len(photos)
+    print("\n2.7-MP coded panel photos %s (2000x1333), %.0f targets of which %.0f ring14 "
+          "decoded per photo; best of %d runs" % (",".join(names), n_det, n_code, rep))
+    print("%-58s %10s %8s" % ("detect_photo per photo", "time s", "x ours"))
+    rows = [dict(method="rockphoto, ring14 decoding (batched reader)", seconds=t_fast),
+            dict(method="peer: reference scalar reader (before issue 11)", seconds=t_ref),
+            dict(method="rockphoto, no codes (%.0f dots incl. ring sectors)"
+                        % (sum(len(r[0]) for r in none) / len(photos)), seconds=t_none)]
+    for r in rows:
+        r["ratio_to_ours"] = r["seconds"] / t_fast
+        print("%-58s %10.3f %8.2f" % (r["method"], r["seconds"], r["ratio_to_ours"]))
+    print("same detections, codes and centres as the reference: %s" % same)
+    rows.append(dict(method="identical", same=same))
+    return rows
+
+
 def run(quick=False):
     """Rows of the comparison (also printed as a table)."""
+    rows = blob_case(quick)
+    return rows + coded_case(quick)
+
+
+def blob_case(quick=False):
+    """The 24-MP photo: ours against SimpleBlobDetector."""
     img, tr = make_photo()
     tc = np.array([t["col_area_px"] for t in tr])
     trr = np.array([t["row_area_px"] for t in tr])
@@ -83,4 +145,4 @@ def run(quick=False):
 
 
 if __name__ == "__main__":
-    run()
+    run(quick="--quick" in sys.argv)

@@ -459,7 +459,7 @@ def _ring_word(prof, on, thr, n, max_boundary_dev):
         dev = float(np.max(np.abs(np.angle(np.exp(1j * (ang - mean)))))) * k / (2 * np.pi)
         centre = (mean + 2 * np.pi * (np.arange(nn) + 0.5)) / nn      # sector centres
         j = np.round(centre * n * k / (2 * np.pi) - 0.5).astype(int) % (n * k)
-        return dev, int(sum(1 << b for b in range(nn) if mid[j[b]] > 0))
+        return dev, _bits_word(mid[j[:nn]] > 0)
     dev = grid(n)[0]
     if dev > max_boundary_dev:
         return None
@@ -472,8 +472,12 @@ def _ring_word(prof, on, thr, n, max_boundary_dev):
         if dev_other < dev + 1.0 and any(id_of_code(f, other) for f, m in KINDS.items()
                                          if m == nn):
             return None
-    word = int(sum(1 << j for j in range(n) if on[j]))
-    return word
+    return _bits_word(on[:n])
+
+
+def _bits_word(bits):
+    """The word whose bit k is ``bits[k]``."""
+    return sum(1 << b for b in np.flatnonzero(bits).tolist())
 
 
 def _sum_f32(a, length=None):
