@@ -4,11 +4,14 @@ A rendered 39-photo project of the close-range panel of
 :func:`rockphoto_plugin.core.simulate.panel` (2000×1333 px, a 0.8 m grid of
 16 × 12 targets 1 m away, every other one ring14-coded, a scale bar) goes
 through ``cli pipeline --codes ring14``: ours (the default worker count)
-against the same pipeline run sequentially in one process (``--workers 1``),
-side by side, with the wall time and the peak memory (RSS) of each run, in
-a fresh process each.
+against the same pipeline run sequentially (``--workers 1``), side by side,
+each in a fresh process, with its wall time, CPU time and peak memory (RSS
+of the process; worker processes, with ``--processes``, apart).  With
+``--previous`` the implementation before issue 11 (commit
+:data:`PREVIOUS`, exported by ``git archive``) is run on the same photos
+too.  The observations written must be identical.
 
-    python bench/bench_pipeline.py [--quick]
+    python bench/bench_pipeline.py [--quick] [--previous]
 
 The photos are rendered once into ``bench/out/panel39`` (git-ignored).
 """
@@ -23,6 +26,8 @@ REPO = os.path.dirname(HERE)
 sys.path.insert(0, REPO)
 
 OUT = os.path.join(HERE, "out", "panel39")
+#: the last commit before issue 11's changes
+PREVIOUS = "8fab387"
 #: dot radius (m): 16 px dots at 1 m, rings of 14 sectors of 6–9 px
 DOT_RADIUS = 0.006
 
@@ -92,23 +97,25 @@ from rockphoto_plugin import cli
 t0 = time.perf_counter()
 rc = cli.main(%(argv)r)
 dt = time.perf_counter() - t0
-self_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-child_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-print("BENCH " + json.dumps(dict(rc=rc, seconds=dt, rss_mb=self_kb / 1024.0,
-                                 workers_rss_mb=child_kb / 1024.0)))
+me = resource.getrusage(resource.RUSAGE_SELF)
+ch = resource.getrusage(resource.RUSAGE_CHILDREN)
+print("BENCH " + json.dumps(dict(rc=rc, seconds=dt, rss_mb=me.ru_maxrss / 1024.0,
+                                 workers_rss_mb=ch.ru_maxrss / 1024.0,
+                                 cpu_s=me.ru_utime + me.ru_stime + ch.ru_utime + ch.ru_stime)))
 """
 
 
-def run_cli(paths, out, workers=None, extra=()):
-    """``cli pipeline`` in a fresh process: (seconds, peak RSS MB of the main
-    process, largest peak RSS MB of a worker process, summary.json)."""
+def run_cli(paths, out, workers=None, extra=(), repo=REPO):
+    """``cli pipeline`` (of the sources in ``repo``) in a fresh process:
+    ({seconds, rss_mb: peak RSS of the process, workers_rss_mb: the largest
+    of a worker process, cpu_s}, summary.json)."""
     argv = ["pipeline", "--images", paths["images"], "--cameras", paths["cameras"],
             "--bars-library", paths["bars"], "--codes", "ring14", "--out", out] + list(extra)
     if workers is not None:
         argv += ["--workers", str(workers)]
-    code = _CHILD % dict(repo=REPO, argv=argv)
+    code = _CHILD % dict(repo=repo, argv=argv)
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       env=dict(os.environ, PYTHONPATH=REPO))
+                       env=dict(os.environ, PYTHONPATH=repo))
     line = [x for x in p.stdout.splitlines() if x.startswith("BENCH ")]
     if p.returncode or not line:
         raise RuntimeError("pipeline run failed:\n%s\n%s" % (p.stdout[-3000:], p.stderr[-3000:]))
@@ -123,26 +130,62 @@ def _obs(out):
         return fh.read()
 
 
-def run(quick=False):
-    """Ours (default workers) against the sequential run; printed and returned."""
+def previous_sources():
+    """The sources of :data:`PREVIOUS` in bench/out/previous (once), or None
+    without git."""
+    dest = os.path.join(HERE, "out", "previous-%s" % PREVIOUS)
+    if os.path.isdir(os.path.join(dest, "rockphoto_plugin")):
+        return dest
+    os.makedirs(dest, exist_ok=True)
+    try:
+        arch = subprocess.run(["git", "-C", REPO, "archive", PREVIOUS, "rockphoto_plugin"],
+                              capture_output=True, check=True).stdout
+        subprocess.run(["tar", "-x", "-C", dest], input=arch, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return dest
+
+
+def run(quick=False, previous=False):
+    """Ours (default workers, threads) against the sequential run (and the
+    previous implementation); printed and returned."""
     t0 = time.perf_counter()
     paths = panel_project()
-    print("coded panel: 39 photos 2000x1333 in %s (ready in %.1f s)" % (OUT,
-                                                                     time.perf_counter() - t0))
-    ours, s_ours = run_cli(paths, os.path.join(OUT, "run_ours"))
-    seq, s_seq = run_cli(paths, os.path.join(OUT, "run_seq"), workers=1)
-    same = _obs(os.path.join(OUT, "run_ours")) == _obs(os.path.join(OUT, "run_seq"))
-    n_obs = _obs(os.path.join(OUT, "run_ours")).count("\n") - 1
-    print("%-40s %8s %10s %12s %9s" % ("pipeline --codes ring14", "time s", "RSS MB",
-                                        "worker MB", "sigma0"))
-    for name, r, s in (("ours (default workers)", ours, s_ours),
-                       ("sequential, one process (--workers 1)", seq, s_seq)):
-        print("%-40s %8.2f %10.0f %12.0f %9.4f" % (name, r["seconds"], r["rss_mb"],
-                                                    r["workers_rss_mb"], s["sigma0"]))
-    print("ratio sequential/ours: %.2fx; %d observations, identical files: %s"
-          % (seq["seconds"] / ours["seconds"], n_obs, same))
-    return dict(ours=ours, sequential=seq, identical=same, observations=n_obs)
+    print("coded panel: 39 photos 2000x1333 in %s (ready in %.1f s), %d CPU(s)"
+          % (OUT, time.perf_counter() - t0, os.cpu_count()))
+    cases = [("ours (default workers: threads)", "run_ours", {}),
+             ("peer: sequential (--workers 1)", "run_seq", dict(workers=1))]
+    if not quick:
+        cases.insert(1, ("ours, worker processes (--processes)", "run_proc",
+                         dict(extra=("--processes",))))
+    if previous:
+        src = previous_sources()
+        if src is None:
+            print("previous implementation: git archive failed — skipped")
+        else:
+            cases.append(("peer: previous implementation (%s)" % PREVIOUS, "run_prev",
+                          dict(repo=src)))
+    results = []
+    for name, folder, kw in cases:
+        r, s = run_cli(paths, os.path.join(OUT, folder), **kw)
+        results.append((name, folder, r, s))
+    ref = _obs(os.path.join(OUT, "run_ours"))
+    n_obs = ref.count("\n") - 1
+    print("%-44s %8s %8s %8s %10s %9s %6s" % ("pipeline --codes ring14", "time s", "x ours",
+                                              "CPU s", "RSS MB", "sigma0", "same"))
+    base = results[0][2]["seconds"]
+    out = {}
+    for name, folder, r, s in results:
+        same = _obs(os.path.join(OUT, folder)) == ref
+        rss = "%.0f" % r["rss_mb"] + (" +%.0f/w" % r["workers_rss_mb"]
+                                      if r["workers_rss_mb"] else "")
+        print("%-44s %8.2f %8.2f %8.1f %10s %9.4f %6s" % (name, r["seconds"],
+                                                          r["seconds"] / base, r["cpu_s"],
+                                                          rss, s["sigma0"], same))
+        out[folder] = dict(r, name=name, identical=same, ratio=r["seconds"] / base)
+    print("%d observations; 'same': observations.csv identical to ours" % n_obs)
+    return out
 
 
 if __name__ == "__main__":
-    run(quick="--quick" in sys.argv)
+    run(quick="--quick" in sys.argv, previous="--previous" in sys.argv)

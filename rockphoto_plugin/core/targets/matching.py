@@ -28,6 +28,7 @@
 
 The engine's data snooping in the final bundle is the last guard.
 """
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -125,12 +126,20 @@ def _project(cam, interior, eo, pts):
     """Pixel positions of points (n, 3) and a mask of those in front: as
     :func:`collinearity.pixels_of` with one EO, its rotation computed once."""
     pts = np.atleast_2d(pts)
-    m = rotation_matrix(eo[3], eo[4], eo[5])
+    m = _rotation(float(eo[3]), float(eo[4]), float(eo[5]))
     q = np.einsum("nij,nj->ni", np.broadcast_to(m, (len(pts), 3, 3)), pts - eo[:3])
     c = np.full(len(pts), interior[0])
     x, y = -c * q[:, 0] / q[:, 2], -c * q[:, 1] / q[:, 2]
     col, row = cam.image_to_pixel(*distort(x, y, interior))
     return np.stack([col, row], 1), q[:, 2] < 0
+
+
+@functools.lru_cache(maxsize=256)
+def _rotation(omega, phi, kappa):
+    """:func:`rotation_matrix` of one photo, kept for its next projection."""
+    m = rotation_matrix(omega, phi, kappa)
+    m.flags.writeable = False
+    return m
 
 
 def _intersect(centres, dirs, chunk=2048):
