@@ -184,3 +184,11 @@ def test_worker_counts():
     assert parallel.default_workers() <= min(os.cpu_count() or 1, parallel.MAX_DEFAULT_WORKERS)
     with pytest.raises(ValueError):
         parallel.check_workers(-1)
+
+
+def test_cli_workers_option(capsys):
+    from rockphoto_plugin import cli
+    with pytest.raises(SystemExit) as e:
+        cli.main(["pipeline", "--images", "i.csv", "--cameras", "c.csv", "--out", "o",
+                  "--workers", "-1"])
+    assert e.value.code == 2 and "--workers" in capsys.readouterr().err
