@@ -526,6 +526,10 @@ MESSAGES = [
     lambda translate: translate(
         "EngineMessages",
         "ambiguous: {n} and {b} dots labelled by two control choices"),
+    # core/parallel.py, core/targets/ringcodes.py
+    lambda translate: translate("EngineMessages", "the number of workers cannot be negative"),
+    lambda translate: translate("EngineMessages", "mode must be one of {modes}, not {mode}"),
+    lambda translate: translate("EngineMessages", "at most 15 terms"),
     # app/monitoring_job.py
     lambda translate: translate(
         "EngineMessages", "choose the map CRS of the total-station file"),

@@ -25,6 +25,9 @@ EXCEPTIONS = {
     ("rockphoto_plugin/app/site_store.py", "str(exc)"):
         "the text of a sqlite3.IntegrityError: SQLite's own wording of a broken table "
         "constraint, which the store's checks prevent (a programming error, not the user's)",
+    ("rockphoto_plugin/core/pipeline.py", "*res[1:]"):
+        "an InputError raised in a detection worker, rebuilt from its arguments in the "
+        "caller: the same message as the worker's own (covered where it is raised)",
 }
 
 TS = os.path.join(REPO, "i18n", "rockphoto_ja.ts")
