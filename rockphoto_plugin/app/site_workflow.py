@@ -183,6 +183,7 @@ class DetectEpochRequest:
     min_contrast: float = 0.03
     sigma_floor_px: Optional[float] = None  # None: SIGMA_FLOOR_PX
     match: bool = True                      # orient from the coded targets, match the others
+    workers: Optional[int] = None           # photos detected side by side (None: one per core)
 
 
 @dataclass
@@ -235,6 +236,7 @@ def detect_epoch(request, feedback=None):
     in ``warnings`` and the others go on."""
     from rockphoto_plugin.core.targets.photo_targets import (SIGMA_FLOOR_PX, background_warning,
                                                              check_codes, detect_photo)
+    from rockphoto_plugin.core.parallel import ordered_map
     feedback = feedback or NoFeedback()
     codes = check_codes(request.codes)
     if request.polarity not in ("bright", "dark"):
@@ -251,20 +253,32 @@ def detect_epoch(request, feedback=None):
                                                                  request.epoch), field="photos")
             photos = [p for p in photos if p.name in wanted]
         found, tilts = {}, []
-        for k, p in enumerate(photos):
-            _check_cancel(feedback)
-            feedback.progress(k / max(len(photos), 1), p.name)
+        paths = [site.photo_path(p) for p in photos]    # the store stays in this thread
+
+        def detect_one(k):
+            # photos are independent: detected side by side in threads (OpenCV and
+            # numpy release the GIL); a photo that cannot be read is reported, not raised
             try:
-                img = read_photo(site.photo_path(p), request.channel,
+                img = read_photo(paths[k], request.channel,
                                  min_photo_side(request.max_diameter_px))
-                rows, _, tilt = detect_photo(img.gray, p.name, request.polarity, codes,
-                                             request.min_diameter_px, request.max_diameter_px,
+                rows, _, tilt = detect_photo(img.gray, photos[k].name, request.polarity,
+                                             codes, request.min_diameter_px,
+                                             request.max_diameter_px,
                                              min_contrast=request.min_contrast)
             except (InputError, OSError, ValueError, MemoryError) as exc:
+                return None, exc
+            return (rows, tilt), None
+
+        results = ordered_map(detect_one, range(len(photos)), request.workers, "thread")
+        for k, (ok, exc) in enumerate(results):
+            _check_cancel(feedback)
+            p = photos[k]
+            feedback.progress((k + 1) / max(len(photos), 1) * 0.8, p.name)
+            if exc is not None:
                 out.failed.append(p.name)
                 out.warnings.append("photo '%s': %s" % (p.name, exc))
                 continue
-            found[p.name] = rows
+            found[p.name], tilt = ok
             tilts.append(tilt)
         _check_cancel(feedback)
         if request.match and len(found) >= 2:
