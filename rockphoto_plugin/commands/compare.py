@@ -30,7 +30,11 @@ def add_parser(subparsers):
                    help="multiple-testing control over the targets of one epoch: holm "
                         "(default) or bonferroni keep the chance of any false alarm on a "
                         "stable slope <= alpha; none tests each target at alpha")
-    p.add_argument("--transform", choices=["auto", "rigid", "similarity"], default="auto")
+    p.add_argument("--transform", choices=["auto", "rigid", "similarity"], default="auto",
+                   help="alignment on the stable points: auto = similarity (takes out each "
+                        "epoch's scale error, common to all targets); rigid keeps the "
+                        "epochs' scale and suits only a scale known far better than the "
+                        "targets' sigma")
     p.add_argument("--north-azimuth", type=finite, default=0.0,
                    help="true azimuth of -Z (into the face), deg; trends become compass "
                         "azimuths")

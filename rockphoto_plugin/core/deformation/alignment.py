@@ -16,7 +16,9 @@
   repeat until congruent), every step reported.
 
 Covariances are per-point 3x3 blocks (cross-point covariances not available
-from the adjustment, see :mod:`epochs`), so P is block-diagonal.
+from the adjustment, see :mod:`epochs`), so P is block-diagonal; that is why
+the automatic alignment is the similarity (7 parameters) even when the
+epochs' scale is defined (:func:`choose_dof`).
 """
 from dataclasses import dataclass, field
 
@@ -145,8 +147,25 @@ def test_statistic(omega, h, s2, f, alpha, test):
 
 
 def choose_dof(ref, ep, transform):
+    """The alignment's kind and parameters.  ``auto`` is the similarity (7),
+    whether or not the epochs' scale is defined: each epoch's scale comes
+    from its own scale bars or control and its error is one error common to
+    every target (on the simulated slope of ``site_with_renumbered_targets``
+    one 14 m bar gives each epoch a scale error of ~1e-4, ~3 mm at the edge
+    of the face, as large as the targets' σ).  The per-target 3×3 blocks
+    carry that error in each target's σ but not its correlation between
+    targets; only an S-transformation that also takes out the scale leaves
+    a remainder for which the block-diagonal approximation is conservative
+    (:mod:`epochs`).  With ``rigid`` the scale difference of the two epochs
+    stays in the differences of the stable points, the congruency test
+    rejects stable points one by one (none singled out by its own test)
+    and the datum left on the survivors flags stable targets as moved: 5 of
+    40 simulated pairs, 29 false alarms, against 2 and 2 for the similarity
+    (the nominal 5 %), with the same detection and MDD (12.2 / 12.3 mm).
+    ``rigid`` is kept for a frame whose scale is known far better than the
+    targets' σ over the face."""
     if transform == "auto":
-        transform = "rigid" if (ref.scale_defined and ep.scale_defined) else "similarity"
+        transform = "similarity"
     if transform not in ("rigid", "similarity"):
         raise InputError("transform must be auto, rigid or similarity", field="transform")
     return transform, (6 if transform == "rigid" else 7)

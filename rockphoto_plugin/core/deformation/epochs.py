@@ -9,7 +9,11 @@ adjustment; cross-point covariances are taken as zero (block-diagonal).  For
 a free network this drops the datum correlations between points; since the
 similarity part is projected out again by the S-transformation
 (:mod:`alignment`), the effect is a slightly conservative congruency and
-displacement test.
+displacement test.  This holds for the whole similarity only: the scale an
+epoch takes from its scale bars or control is uncertain too, by one error
+common to every target, so a rigid (6-parameter) alignment leaves that
+correlated error in the tests (false alarms); the automatic alignment is
+therefore the similarity (:func:`alignment.choose_dof`).
 
 The covariance in ``points_cov.csv`` is taken as the a-posteriori covariance
 ``C = sigma0^2 Q`` (consistent with ``sX = sqrt(cXX)``); the cofactor used by
