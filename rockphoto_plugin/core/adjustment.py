@@ -10,7 +10,7 @@ from . import datum as datum_mod
 from . import precision as precision_mod
 from .approximations import initial_state
 from . import control as control_mod
-from .blunders import snoop, worst_scalebar
+from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .errors import AdjustmentError
 from .solver import Bundle, Options, State
@@ -42,6 +42,7 @@ class AdjustmentResult:
     datum_rule: str = ""
     well_determined: object = None   # (n_pt,) bool: the points of the summary's σ
     control_check: object = None     # control.ControlCheck (control datum)
+    snooping: object = None          # dict: rounds, level, stop, sigma0 before/after
 
     def summary(self):
         pr = self.precision
@@ -68,6 +69,7 @@ class AdjustmentResult:
             "epoch": self.network.epoch(),
             "rejected": [{"image": i, "target": t, "w": round(float(w), 2)}
                          for i, t, w in self.rejected],
+            **({"snooping": self.snooping} if self.snooping is not None else {}),
             **self._pseudo_observations_summary(),
             "warnings": list(self.warnings),
             "seconds": round(self.seconds, 3),
@@ -276,10 +278,13 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
                                                  bundle.defect == 7, mask)
         return State(st.interior, eo2, pts)
 
-    for _ in range(max_rounds):
+    final_fn = to_inner_datum if inner else None
+    snooper = _Snooping(critical_value, max_rounds) if reject else None
+    while True:
         net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
-        sol = bundle.run(state, feedback, finalize=to_inner_datum if inner else None)
+        # snooping rounds stay in the iteration datum; only the last is moved
+        sol = bundle.run(state, feedback, finalize=None if reject else final_fn)
         iterations += sol.iterations
         state = sol.state
         pr = None
@@ -293,10 +298,9 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
                 continue
         if not reject:
             break
-        pr = precision_mod.compute(bundle, sol)
-        new = snoop(bundle, sol, pr, critical_value)
-        bar = worst_scalebar(pr.scalebar_tests, critical_value)
-        if bar is not None and (not new or bar[1] >= max(w for _, w in new)):
+        new, bar, pr = snooper.round(bundle, sol, final_fn)
+        state = sol.state
+        if bar is not None:
             net = _reject_scalebar(net, pr, bar, warnings)
             continue
         if not new:
@@ -305,15 +309,21 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             active[o] = False
             rejected.append((net.image_names[net.obs_image[o]],
                              net.target_names[net.obs_target[o]], w))
+        before = active.copy()
         active = prune(net, active, warnings)
-    else:
-        # the last round still rejected: adjust once more without those
-        net = _usable_bars(net, active, warnings)
-        bundle = Bundle(net, opt, active=active.copy())
-        sol = bundle.run(state, feedback, finalize=to_inner_datum if inner else None)
-        iterations += sol.iterations
-        state = sol.state
-        pr = None
+        snooper.rejected(net, [o for o, _ in new], before & ~active)
+        if snooper.stop:
+            # the round limit: adjust once more without the last rejections
+            net = _usable_bars(net, active, warnings)
+            bundle = Bundle(net, opt, active=active.copy())
+            sol = bundle.run(state, feedback, finalize=final_fn)
+            iterations += sol.iterations
+            state = sol.state
+            pr = None
+            warnings.append("data snooping stopped after %d rounds with observations still "
+                            "above its level |w| > %.2f (the round limit)"
+                            % (snooper.rounds, snooper.level))
+            break
     if sol.undetermined is not None and len(sol.undetermined):
         for t in sol.undetermined:
             warnings.append("target '%s': its rays do not intersect (nearly parallel); it was "
@@ -354,12 +364,122 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
     _scalebar_warnings(net, pr, critical_value, datum, warnings)
     _geometry_warnings(net, state, active, warnings)
     residual = _residuals_px(net, state, active)
+    snooping = snooper.summary(len(rejected), pr.sigma0) if snooper is not None else None
     return AdjustmentResult(net, state, pr, active, rejected, residual, datum,
                             bool(net.scalebars) or datum == datum_mod.DATUM_CONTROL,
                             iterations, sol.converged, bundle.n_unknowns,
                             sol.n_equations, bundle.defect, time.perf_counter() - t0,
                             used_pt, used_img, bundle.layout.free_names(), warnings,
-                            datum_info.get("mask"), datum_info.get("rule", ""), well)
+                            datum_info.get("mask"), datum_info.get("rule", ""), well,
+                            snooping=snooping)
+
+
+class _Snooping:
+    """The rounds of data snooping (see :mod:`blunders`), warm-started: each
+    round continues from the previous solution.  The redundancy numbers are
+    computed exactly once at the start; after that only those of the points
+    that lost an observation and of the observations near the level are
+    recomputed, the others are kept (a few rejections among many barely move
+    them).  A round that rejects nothing is checked with the exact numbers
+    of the final precision: the rounds end at a fixed point (nothing above the
+    level with exact numbers) or at the round limit, reported as ``stop``."""
+
+    NEAR = 0.8          # observations above NEAR × level get exact numbers
+
+    def __init__(self, critical_value, max_rounds):
+        self.critical_value = critical_value
+        self.max_rounds = max_rounds
+        self.rounds = 0
+        self.exact_rounds = 0
+        self.r_full = None              # (n_obs, 2) last redundancy numbers
+        self.touched = np.zeros(0, int)  # targets that lost an observation
+        self.sigma0_first = None
+        self.level = float(critical_value)
+        self.k = self.s = float("nan")
+        self.stop = None
+
+    def round(self, bundle, sol, final_fn):
+        """(rejections, scale bar to reject, precision or None) of one round."""
+        self.rounds += 1
+        net = bundle.net
+        obs = np.flatnonzero(bundle.active)
+        sig = bundle.obs_sigma[bundle.active]
+        pr = None
+        if net.scalebars or self.r_full is None:
+            # exact: the first round (and every round with scale bars, which
+            # are tested from the full precision)
+            if net.scalebars:
+                pr = self._exact(bundle, sol, final_fn)
+                sigma0, rnum = pr.sigma0, pr.redundancy_numbers
+            else:
+                sigma0, _, rnum = precision_mod.redundancy_numbers(bundle, sol)
+                self.exact_rounds += 1
+        else:
+            sigma0 = _sigma0(bundle, sol)
+            rnum = self.r_full[obs]
+            w = normalised_coordinates(sol.f, sig, rnum, sigma0)
+            level = rejection_level(w, self.critical_value)[0]
+            wo = np.fmax(w[:, 0], w[:, 1])
+            near = (wo > self.NEAR * level) | np.isin(net.obs_target[obs], self.touched)
+            blocks = np.zeros(bundle.layout.n_blocks, bool)
+            pb = bundle.layout.pt_block[net.obs_target[obs[near]]]
+            blocks[pb[pb >= 0]] = True
+            exact = precision_mod.redundancy_numbers(bundle, sol, blocks)[2]
+            rnum = np.where(np.isfinite(exact), exact, rnum)
+        if self.sigma0_first is None:
+            self.sigma0_first = float(sigma0)
+        new, bar = self._test(bundle, sol, sigma0, rnum, obs, sig, pr)
+        if not new and bar is None and pr is None:
+            # a fixed point with the kept numbers: check it with exact ones
+            pr = self._exact(bundle, sol, final_fn)
+            new, bar = self._test(bundle, sol, pr.sigma0, pr.redundancy_numbers, obs, sig, pr)
+            rnum = pr.redundancy_numbers
+        self.r_full = np.full((net.n_obs, 2), np.nan)
+        self.r_full[obs] = rnum
+        if not new and bar is None:
+            self.stop = "fixed point"
+        elif new and self.rounds >= self.max_rounds:
+            self.stop = "round limit"
+        return new, bar, pr
+
+    def _exact(self, bundle, sol, final_fn):
+        if final_fn is not None:
+            bundle.finish(sol, final_fn)
+        self.exact_rounds += 1
+        return precision_mod.compute(bundle, sol)
+
+    def _test(self, bundle, sol, sigma0, rnum, obs, sig, pr):
+        w = normalised_coordinates(sol.f, sig, rnum, sigma0)
+        self.level, self.k, self.s = rejection_level(w, self.critical_value)
+        wo = np.nan_to_num(np.fmax(w[:, 0], w[:, 1]), nan=0.0)
+        new = snoop(bundle.net, obs, wo, self.level)
+        bar = None
+        if pr is not None:
+            bar = worst_scalebar(pr.scalebar_tests, self.critical_value)
+            if bar is not None and new and bar[1] < max(w for _, w in new):
+                bar = None
+            if bar is not None:
+                new = []
+        return new, bar
+
+    def rejected(self, net, obs, pruned):
+        """Note the targets whose redundancy numbers the rejections change."""
+        self.touched = np.unique(np.concatenate([net.obs_target[obs],
+                                                 net.obs_target[pruned]]))
+
+    def summary(self, n_rejected, sigma0):
+        return {"rounds": self.rounds, "stop": self.stop,
+                "level": round(self.level, 3), "critical_value": self.critical_value,
+                "bonferroni": None if not np.isfinite(self.k) else round(self.k, 3),
+                "tail_stretch": round(self.s, 3), "rejected": n_rejected,
+                "exact_redundancy_rounds": self.exact_rounds,
+                "sigma0_before": self.sigma0_first, "sigma0_after": float(sigma0)}
+
+
+def _sigma0(bundle, sol):
+    """sigma0 (3.6.14) of a solution."""
+    red = sol.normals.n_equations - bundle.n_unknowns + sol.defect
+    return float(np.sqrt(sol.normals.cost / red)) if red > 0 else float("nan")
 
 
 def _recover_targets(net, state, retry, bad_img, tolerance=2e-3):

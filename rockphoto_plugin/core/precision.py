@@ -305,3 +305,68 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     hkc = h_c @ k
     q_red = q_cc - hkc @ u_c.T - u_c @ hkc.T + h_c @ c @ h_c.T
     return q_pp, q_red
+
+
+class _Sub:
+    """The eliminated observations of a subset of the point blocks, with the
+    blocks renumbered 0…nb−1 (what :func:`_e_q_dense` needs)."""
+
+    def __init__(self, stc, lay, keep_blocks):
+        sel = np.flatnonzero(keep_blocks[stc.e_blk])            # stays sorted by block
+        blocks = np.flatnonzero(keep_blocks)
+        renum = -np.ones(lay.n_blocks, int)
+        renum[blocks] = np.arange(len(blocks))
+        self.sel = sel
+        self.blocks = blocks
+        self.e_blk = renum[stc.e_blk[sel]]
+        self.e_cols = stc.e_cols[sel]
+        self.n_blocks = len(blocks)
+        self.n_red = lay.n_red
+
+
+def redundancy_numbers(bundle, sol, blocks=None):
+    """sigma0 (3.6.14) and the redundancy numbers r = 1 − w (A Q Aᵀ)_ii of the
+    active observations (n_active, 2) — the part of :func:`compute` that data
+    snooping needs.  With ``blocks`` (bool per eliminated point block) only the
+    observations of those points (and of the points in the reduced block) are
+    computed, the others are NaN: after a few rejections only the numbers near
+    the rejected observations change."""
+    if sol.factor is None:
+        raise sol.singular
+    lay = bundle.layout
+    stc = bundle.struct
+    nrm = sol.normals
+    cf, d, binv, gc, scale = sol.factor
+    redundancy = nrm.n_equations - bundle.n_unknowns + sol.defect
+    sigma0 = np.sqrt(nrm.cost / redundancy) if redundancy > 0 else float("nan")
+    q_cc = _q_cc(sol.factor)
+    if blocks is None:
+        blocks = np.ones(lay.n_blocks, bool)
+    sub = _Sub(stc, lay, blocks)
+    f, jp, je, ji, _ = bundle.misclosures(sol.state)
+    jp = jp * (~lay.fixed[stc.pt])[:, None, :]
+    jc = np.concatenate([je, ji[:, :, lay.free_interior]], axis=2)
+    w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
+    rnum = np.full((len(f), 2), np.nan)
+    if len(sub.sel):
+        e = stc.elim[sub.sel]
+        g = np.matmul(binv[stc.e_blk[sub.sel]], np.swapaxes(nrm.w_cp[sub.sel], 1, 2))
+        if len(sub.sel) == len(stc.elim) and not _dense_is_cheaper(stc, lay):
+            r_o = _e_q_pairs(stc, g, q_cc, 40000)
+        else:
+            r_o = _e_q_dense(sub, sub, g, q_cc)
+        q_pp = binv[sub.blocks] + _sum_by(sub.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)),
+                                          sub.n_blocks)
+        qcc_o = q_cc[sub.e_cols[:, :, None], sub.e_cols[:, None, :]]
+        jpe, jce = jp[e], jc[e]
+        t2 = np.matmul(np.matmul(jpe, -r_o), np.swapaxes(jce, 1, 2))
+        aqa = _abat(jpe, q_pp[sub.e_blk]) + t2 + np.transpose(t2, (0, 2, 1)) + _abat(jce, qcc_o)
+        rnum[e] = 1.0 - w[e, None] * np.einsum("naa->na", aqa)
+    r = stc.red_obs
+    if len(r):
+        pc = lay.pt_red_cols[stc.pt[r]]
+        aa = np.concatenate([jc[r], jp[r]], axis=2)
+        cc = np.concatenate([stc.cols[r], pc], axis=1)
+        aqa = _abat(aa, q_cc[cc[:, :, None], cc[:, None, :]])
+        rnum[r] = 1.0 - w[r, None] * np.einsum("naa->na", aqa)
+    return float(sigma0), int(redundancy), rnum

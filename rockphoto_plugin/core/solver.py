@@ -332,6 +332,18 @@ class Bundle:
                 "%d observation(s) lie behind their photo, e.g. target '%s' in photo '%s'"
                 % (len(a), self.net.target_names[self.net.obs_target[k]],
                    self.net.image_names[self.net.obs_image[k]]))
+        self._final_factor(sol, nrm, finalize)
+        return sol
+
+    def finish(self, sol, finalize):
+        """Move a solution run without ``finalize`` (see :meth:`run`) and
+        factorise it again: data snooping tests its rounds in the iteration
+        datum (residuals and redundancy numbers do not depend on it) and moves
+        only the last one."""
+        self._final_factor(sol, sol.normals, finalize)
+
+    def _final_factor(self, sol, nrm, finalize):
+        st = sol.state
         if finalize is not None:
             st = finalize(self, st)
             nrm, f, q3 = self.normals(st)
@@ -339,6 +351,7 @@ class Bundle:
         # final undamped factorisation, kept for the precision; a network
         # singular at this stage (e.g. before its last targets are
         # intersected) fails only if its precision is asked for
+        sol.singular = None
         try:
             dc, dp, bad, fact = self.solve_step(nrm, st, 0.0)
         except AdjustmentError as exc:
@@ -348,4 +361,3 @@ class Bundle:
         sol.factor = fact
         seen = self._points_seen() & (self.layout.pt_block >= 0)
         sol.undetermined = np.flatnonzero(seen & bad[np.maximum(self.layout.pt_block, 0)])
-        return sol
