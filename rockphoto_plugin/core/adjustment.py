@@ -16,6 +16,7 @@ from .errors import AdjustmentError
 from .solver import Bundle, Options, State
 
 MIN_POINTS_PER_PHOTO = 6
+WARM_LAMBDA = 1e-8          # first damping of a run that continues from a solution
 
 
 @dataclass
@@ -280,11 +281,14 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
 
     final_fn = to_inner_datum if inner else None
     snooper = _Snooping(critical_value, max_rounds) if reject else None
+    warm = False
     while True:
         net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
-        # snooping rounds stay in the iteration datum; only the last is moved
-        sol = bundle.run(state, feedback, finalize=None if reject else final_fn)
+        # snooping rounds stay in the iteration datum; only the last is moved.
+        # Rounds after the first start from the last solution, nearly undamped
+        sol = bundle.run(state, feedback, finalize=None if reject else final_fn,
+                         lambda0=WARM_LAMBDA if warm else None)
         iterations += sol.iterations
         state = sol.state
         pr = None
@@ -300,6 +304,7 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             break
         new, bar, pr = snooper.round(bundle, sol, final_fn)
         state = sol.state
+        warm = True
         if bar is not None:
             net = _reject_scalebar(net, pr, bar, warnings)
             continue
@@ -316,7 +321,7 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             # the round limit: adjust once more without the last rejections
             net = _usable_bars(net, active, warnings)
             bundle = Bundle(net, opt, active=active.copy())
-            sol = bundle.run(state, feedback, finalize=final_fn)
+            sol = bundle.run(state, feedback, finalize=final_fn, lambda0=WARM_LAMBDA)
             iterations += sol.iterations
             state = sol.state
             pr = None

@@ -16,8 +16,9 @@ import numpy as np
 import scipy.linalg as sla
 
 from . import datum as datum_mod
-from .camera_model import INTERIOR_PARAMS
+from .camera_model import INTERIOR_PARAMS, correct
 from .collinearity import misclosures_and_jacobians
+from .dlt import intersect_many
 from .errors import AdjustmentError
 from .normal_equations import Layout, Structure, assemble, back_substitute, invert_blocks, schur
 
@@ -173,6 +174,59 @@ class Bundle:
                                                         for e in extra)
         return f, jp, je, ji, q3, w, extra, cost
 
+    def keep_points(self, st, trial, ev, f_prev):
+        """A trial step that raised the cost, with the eliminated points whose
+        own Σ w F² it raised intersected again from their rays (eq. 2.7.11)
+        with the moved photos and lens, where that fits them better.  A point
+        seen along nearly parallel rays moves far along its linearisation and
+        can alone outweigh the gain of the whole step (on ROMA from the
+        nominal lens, five such points raised the cost 40-fold); intersected
+        again, the step is accepted at the damping tried.  Returns (state,
+        evaluation) or None."""
+        lay = self.layout
+        f, jp, je, ji, q3, w, extra, cost = ev
+        pt = self.struct.pt
+        nt = self.net.n_targets
+        c_new = np.bincount(pt, weights=w * np.sum(f * f, axis=1), minlength=nt)
+        c_old = np.bincount(pt, weights=w * np.sum(f_prev * f_prev, axis=1), minlength=nt)
+        worse = (c_new > c_old) & (lay.pt_block >= 0)
+        for kind, idx, *_ in extra:
+            if kind == "blk":                       # weighted control: part of extra
+                worse[np.flatnonzero(lay.pt_block >= 0)[idx]] = False
+        if not worse.any():
+            return None
+        mixed = trial.copy()
+        sel = np.flatnonzero(worse[pt])
+        a = np.flatnonzero(self.active)[sel]
+        img, cam = self.net.obs_image[a], self.net.image_camera[self.net.obs_image[a]]
+        xy = np.empty((len(a), 2))
+        for k in np.unique(cam):
+            m = cam == k
+            xy[m, 0], xy[m, 1] = correct(self.obs_xy[a[m], 0], self.obs_xy[a[m], 1],
+                                         trial.interior[k])
+        groups = np.unique(pt[sel], return_inverse=True)
+        x, _, _ = intersect_many(groups[1], xy, trial.eo[img], trial.interior[cam, 0])
+        ok = np.isfinite(x[:, 0])
+        worse[:] = False
+        worse[groups[0][ok]] = True
+        mixed.points[groups[0][ok]] = x[ok]
+        f2, jp2, je2, ji2, q32 = misclosures_and_jacobians(
+            self.obs_xy[a], img, self.net.obs_target[a], cam, mixed.points, mixed.eo,
+            mixed.interior)
+        c_back = np.bincount(pt[sel], weights=w[sel] * np.sum(f2 * f2, axis=1), minlength=nt)
+        back = worse & (c_back < c_new)
+        if not back.any():
+            return None
+        mixed.points[worse & ~back] = trial.points[worse & ~back]
+        take = back[pt[sel]]
+        o = sel[take]
+        f, jp, je, ji, q3 = f.copy(), jp.copy(), je.copy(), ji.copy(), q3.copy()
+        f[o], jp[o], je[o], q3[o] = f2[take], jp2[take], je2[take], q32[take]
+        ji[o] = ji2[take] * self.int_scale[cam[take]][:, None, :]
+        cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
+                                                        for e in extra)
+        return mixed, (f, jp, je, ji, q3, w, extra, cost)
+
     def normals(self, st, ev=None):
         f, jp, je, ji, q3, w, extra, _ = ev if ev is not None else self.evaluate(st)
         nrm = assemble(self.struct, f, jp, je, ji, w, extra)
@@ -280,14 +334,16 @@ class Bundle:
                 "fix camera parameters the photos cannot determine, or add photos" % worst)
 
     # ------------------------------------------------------------------
-    def run(self, st, feedback=None, finalize=None):
+    def run(self, st, feedback=None, finalize=None, lambda0=None):
         """Iterate to convergence.  ``finalize`` ((bundle, state) → state) may
         move the converged solution (e.g. into the inner datum) before the final,
-        undamped factorisation that the precision uses."""
+        undamped factorisation that the precision uses.  ``lambda0``: the first
+        damping when not ``Options.lambda0`` (small for a warm start, near the
+        solution)."""
         # fixed control coordinates are never updated: start them at their values
         st = st.copy()
         st.points[self.fixed] = self.fixed_value[self.fixed]
-        lam = self.opt.lambda0
+        lam = self.opt.lambda0 if lambda0 is None else lambda0
         nrm, f, q3 = self.normals(st)
         cost = nrm.cost
         converged = False
@@ -308,6 +364,11 @@ class Bundle:
                 trial = self.apply(st, dc, dp)
                 ev = self.evaluate(trial)
                 if np.isfinite(ev[-1]) and ev[-1] <= cost * (1 + 1e-12):
+                    accepted = True
+                    break
+                kept = self.keep_points(st, trial, ev, f) if np.isfinite(ev[-1]) else None
+                if kept is not None and kept[1][-1] <= cost * (1 + 1e-12):
+                    trial, ev = kept
                     accepted = True
                     break
                 lam *= 10.0
