@@ -174,28 +174,29 @@ class Bundle:
                                                         for e in extra)
         return f, jp, je, ji, q3, w, extra, cost
 
-    def keep_points(self, st, trial, ev, f_prev):
-        """A trial step that raised the cost, with the eliminated points whose
-        own Σ w F² it raised intersected again from their rays (eq. 2.7.11)
-        with the moved photos and lens, where that fits them better.  A point
-        seen along nearly parallel rays moves far along its linearisation and
-        can alone outweigh the gain of the whole step (on ROMA from the
-        nominal lens, five such points raised the cost 40-fold); intersected
-        again, the step is accepted at the damping tried.  Returns (state,
-        evaluation) or None."""
+    def keep_points(self, st, trial, ev, f_prev, q3_prev):
+        """A trial step with the eliminated points that it moved badly —
+        their own Σ w F² more than doubled, or moved behind a photo that sees
+        them — placed better: intersected again from their rays (eq. 2.7.11)
+        with the moved photos and lens, or left where they were, whichever
+        fits them best in front of their photos.  A point seen along nearly
+        parallel rays moves far along its linearisation and can alone
+        outweigh the gain of the whole step, or run off to infinity behind its
+        photos and bend them (on ROMA from the nominal lens five such points
+        raised the cost 40-fold).  Returns (state, evaluation) or None."""
         lay = self.layout
         f, jp, je, ji, q3, w, extra, cost = ev
         pt = self.struct.pt
         nt = self.net.n_targets
         c_new = np.bincount(pt, weights=w * np.sum(f * f, axis=1), minlength=nt)
         c_old = np.bincount(pt, weights=w * np.sum(f_prev * f_prev, axis=1), minlength=nt)
-        worse = (c_new > c_old) & (lay.pt_block >= 0)
+        flipped = np.bincount(pt, weights=(q3 >= 0) & (q3_prev < 0), minlength=nt) > 0
+        worse = ((c_new > 2.0 * c_old + 1.0) | flipped) & (lay.pt_block >= 0)
         for kind, idx, *_ in extra:
             if kind == "blk":                       # weighted control: part of extra
                 worse[np.flatnonzero(lay.pt_block >= 0)[idx]] = False
         if not worse.any():
             return None
-        mixed = trial.copy()
         sel = np.flatnonzero(worse[pt])
         a = np.flatnonzero(self.active)[sel]
         img, cam = self.net.obs_image[a], self.net.image_camera[self.net.obs_image[a]]
@@ -204,28 +205,43 @@ class Bundle:
             m = cam == k
             xy[m, 0], xy[m, 1] = correct(self.obs_xy[a[m], 0], self.obs_xy[a[m], 1],
                                          trial.interior[k])
-        groups = np.unique(pt[sel], return_inverse=True)
-        x, _, _ = intersect_many(groups[1], xy, trial.eo[img], trial.interior[cam, 0])
-        ok = np.isfinite(x[:, 0])
-        worse[:] = False
-        worse[groups[0][ok]] = True
-        mixed.points[groups[0][ok]] = x[ok]
-        f2, jp2, je2, ji2, q32 = misclosures_and_jacobians(
-            self.obs_xy[a], img, self.net.obs_target[a], cam, mixed.points, mixed.eo,
-            mixed.interior)
-        c_back = np.bincount(pt[sel], weights=w[sel] * np.sum(f2 * f2, axis=1), minlength=nt)
-        back = worse & (c_back < c_new)
-        if not back.any():
+        targets, groups = np.unique(pt[sel], return_inverse=True)
+        x, _, _ = intersect_many(groups, xy, trial.eo[img], trial.interior[cam, 0])
+        x = np.where(np.isfinite(x), x, st.points[targets])
+        # candidates per point: 0 the trial, 1 intersected again, 2 where it was
+        cands = [trial.points[targets], x, st.points[targets]]
+        evs, costs = [], []
+        for k, pts in enumerate(cands):
+            if k == 0:
+                sub = (f[sel], jp[sel], je[sel], ji[sel], q3[sel])
+            else:
+                full = trial.points.copy()
+                full[targets] = pts
+                sub = misclosures_and_jacobians(self.obs_xy[a], img, self.net.obs_target[a],
+                                                cam, full, trial.eo, trial.interior)
+                sub = sub[:3] + (sub[3] * self.int_scale[cam][:, None, :], sub[4])
+            c = np.bincount(groups, weights=w[sel] * np.sum(sub[0] ** 2, axis=1),
+                            minlength=len(targets))
+            behind = np.bincount(groups, weights=sub[4] >= 0, minlength=len(targets)) > 0
+            c[behind & (flipped[targets] if k == 0 else True)] = np.inf
+            evs.append(sub)
+            costs.append(c)
+        best = np.argmin(np.stack(costs), axis=0)
+        if not (best > 0).any():
             return None
-        mixed.points[worse & ~back] = trial.points[worse & ~back]
-        take = back[pt[sel]]
-        o = sel[take]
+        out = trial.copy()
         f, jp, je, ji, q3 = f.copy(), jp.copy(), je.copy(), ji.copy(), q3.copy()
-        f[o], jp[o], je[o], q3[o] = f2[take], jp2[take], je2[take], q32[take]
-        ji[o] = ji2[take] * self.int_scale[cam[take]][:, None, :]
+        for k in (1, 2):
+            m = best == k
+            if not m.any():
+                continue
+            out.points[targets[m]] = cands[k][m]
+            take = m[groups]
+            o = sel[take]
+            f[o], jp[o], je[o], ji[o], q3[o] = (e[take] for e in evs[k])
         cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
                                                         for e in extra)
-        return mixed, (f, jp, je, ji, q3, w, extra, cost)
+        return out, (f, jp, je, ji, q3, w, extra, cost)
 
     def normals(self, st, ev=None):
         f, jp, je, ji, q3, w, extra, _ = ev if ev is not None else self.evaluate(st)
@@ -363,12 +379,10 @@ class Bundle:
                     continue
                 trial = self.apply(st, dc, dp)
                 ev = self.evaluate(trial)
-                if np.isfinite(ev[-1]) and ev[-1] <= cost * (1 + 1e-12):
-                    accepted = True
-                    break
-                kept = self.keep_points(st, trial, ev, f) if np.isfinite(ev[-1]) else None
-                if kept is not None and kept[1][-1] <= cost * (1 + 1e-12):
+                kept = self.keep_points(st, trial, ev, f, q3) if np.isfinite(ev[-1]) else None
+                if kept is not None:
                     trial, ev = kept
+                if np.isfinite(ev[-1]) and ev[-1] <= cost * (1 + 1e-12):
                     accepted = True
                     break
                 lam *= 10.0
