@@ -89,6 +89,9 @@ class Structure:
         self.e_img = img[self.elim]
         self.e_cam = cam[self.elim]
         self.e_cols = self.cols[self.elim]
+        self.e_img_order = np.argsort(self.e_img, kind="stable")
+        self.e_img_starts = _segments(self.e_img[self.e_img_order])
+        self.e_img_ids = self.e_img[self.e_img_order][self.e_img_starts]
         starts = _segments(self.e_blk)
         counts = np.diff(np.r_[starts, len(self.elim)])
         # every ordered pair (a, b) of eliminated observations of the same point
@@ -146,15 +149,19 @@ def assemble(st, f, j_pt, j_eo, j_int, w, extra):
     on one point block."""
     lay = st.layout
     n_red, n_blk = lay.n_red, lay.n_blocks
-    jp = j_pt * (~lay.fixed[st.pt])[:, None, :]
+    jp = j_pt * (~lay.fixed[st.pt])[:, None, :] if lay.fixed.any() else j_pt
     jc = np.concatenate([j_eo, j_int[:, :, lay.free_interior]], axis=2)
     wjc = jc * w[:, None, None]
     width = st.width
 
     n_cc = np.zeros((n_red, n_red))
-    # the observations of one photo share their columns: sum per photo first
+    # the observations of one photo share their columns: one product per photo
     o = st.img_order
-    blocks = np.add.reduceat(_tmm(wjc[o], jc[o]), st.img_starts, axis=0)
+    a = wjc[o].reshape(-1, width)
+    b = jc[o].reshape(-1, width)
+    bounds = 2 * np.r_[st.img_starts, len(o)]
+    blocks = np.array([a[bounds[k]:bounds[k + 1]].T @ b[bounds[k]:bounds[k + 1]]
+                       for k in range(len(st.img_starts))]).reshape(-1, width, width)
     bcols = st.cols[o][st.img_starts]
     np.add.at(n_cc, (bcols[:, :, None], bcols[:, None, :]), blocks)   # interior cols repeat
     b_c = np.zeros(n_red)
@@ -201,8 +208,13 @@ def assemble(st, f, j_pt, j_eo, j_int, w, extra):
 
 
 def _tmm(a, b):
-    """aᵀ b for stacks of small matrices (n, k, i), (n, k, j) → (n, i, j)."""
-    return np.matmul(np.swapaxes(a, 1, 2), b)
+    """aᵀ b for stacks of small matrices (n, k, i), (n, k, j) → (n, i, j), as
+    a sum of k outer products (k = 2 image coordinates: faster than a
+    stacked matmul of tiny matrices)."""
+    out = a[:, 0, :, None] * b[:, 0, None, :]
+    for k in range(1, a.shape[1]):
+        out += a[:, k, :, None] * b[:, k, None, :]
+    return out
 
 
 def invert_blocks(n_pp):
@@ -236,49 +248,61 @@ def invert_blocks(n_pp):
 
 def schur(st, nrm, n_cc, binv, chunk=200000):
     """Reduced camera system S = N_cc − N_cp N_pp⁻¹ N_pc and its right-hand
-    side b_c − N_cp N_pp⁻¹ b_p."""
+    side b_c − N_cp N_pp⁻¹ b_p.
+
+    Every block of S is a sum of small products over observations; each is
+    formed as one matrix product (BLAS) of the observations' blocks laid
+    side by side: photo i × photo j over the pairs of observations of the
+    same point, photo i × camera c over the observations of photo i, and
+    camera × camera over the points."""
     lay = st.layout
     s = n_cc.copy()
     if len(st.elim) == 0:
         return s, nrm.b_c.copy()
-    v = np.matmul(nrm.w_cp, binv[st.e_blk])                          # W_e N_pp⁻¹
-    veo = v[:, :6]
-    weo_t = np.swapaxes(nrm.w_cp[:, :6], 1, 2)
+    # per observation, 3 × 6 (rows of the point, columns of the photo):
+    # vt = N_pp⁻¹ W_eoᵀ and wt = W_eoᵀ, so that a run of observations read as
+    # (3k, 6) gives the block of S as one product vtᵀ wt with no copy
+    wt = np.ascontiguousarray(np.swapaxes(nrm.w_cp[:, :6], 1, 2))
+    vt = np.matmul(binv[st.e_blk], wt)
     # exterior–exterior: sum over pairs of observations of the same point
     starts = st.pair_starts
-    bounds = _chunk_bounds(starts, len(st.pair_a), chunk)
-    for g0, g1 in bounds:
+    eo0 = lay.eo_cols[:, 0]
+    for g0, g1 in _chunk_bounds(starts, len(st.pair_a), chunk):
         p0 = starts[g0]
         p1 = starts[g1] if g1 < len(starts) else len(st.pair_a)
-        pa, pb = st.pair_a[p0:p1], st.pair_b[p0:p1]
-        prod = np.matmul(veo[pa], weo_t[pb])
-        sums = np.add.reduceat(prod, starts[g0:g1] - p0, axis=0)
-        ia, ib = st.pair_img_a[g0:g1], st.pair_img_b[g0:g1]
-        ra, rb = lay.eo_cols[ia], lay.eo_cols[ib]
-        s[ra[:, :, None], rb[:, None, :]] -= sums
-        off = ia != ib
-        s[rb[off][:, :, None], ra[off][:, None, :]] -= np.swapaxes(sums[off], 1, 2)
+        a = vt[st.pair_a[p0:p1]].reshape(-1, 6)
+        b = wt[st.pair_b[p0:p1]].reshape(-1, 6)
+        bounds = 3 * (np.r_[starts[g0:g1], p1] - p0)
+        for k, g in enumerate(range(g0, g1)):
+            q0, q1 = bounds[k], bounds[k + 1]
+            blk = a[q0:q1].T @ b[q0:q1]
+            ra, rb = eo0[st.pair_img_a[g]], eo0[st.pair_img_b[g]]
+            s[ra:ra + 6, rb:rb + 6] -= blk
+            if ra != rb:
+                s[rb:rb + 6, ra:ra + 6] -= blk.T
     nf = len(lay.free_interior)
     if nf:
-        # per point and camera: Σ of the interior rows of N_cp
-        key = st.e_blk * st.n_cam + st.e_cam
-        z = _sum_by(key, nrm.w_cp[:, 6:], lay.n_blocks * st.n_cam).reshape(
-            lay.n_blocks, st.n_cam, nf, 3)
-        zb = np.einsum("bcir,brs->bcis", z, binv)
-        ii = np.einsum("bcis,bdjs->cidj", zb, z)
-        for c in range(st.n_cam):
-            for d in range(st.n_cam):
-                s[lay.cam_cols[c][:, None], lay.cam_cols[d][None, :]] -= ii[c, :, d, :]
-        for c in range(st.n_cam):
-            t = np.matmul(veo, np.swapaxes(z[st.e_blk, c], 1, 2))          # (n, 6, nf)
-            per_img = _sum_by(st.e_img, t, st.n_img)
-            rows = lay.eo_cols[:, :, None]
-            cols = lay.cam_cols[c][None, None, :]
-            s[rows, cols] -= per_img
-            s[cols.transpose(0, 2, 1), rows.transpose(0, 2, 1)] -= per_img.transpose(0, 2, 1)
-    u = np.einsum("nij,nj->ni", binv, nrm.b_p)[st.e_blk]
+        # per point and camera: Σ of the interior rows of N_cp, as 3 × (nc·nf)
+        nc = st.n_cam
+        key = st.e_blk * nc + st.e_cam
+        z = _sum_by(key, nrm.w_cp[:, 6:], lay.n_blocks * nc).reshape(lay.n_blocks, nc * nf, 3)
+        zt = np.ascontiguousarray(np.swapaxes(z, 1, 2))                 # (n_blk, 3, nc·nf)
+        zbt = np.matmul(binv, zt)
+        cc = lay.cam_cols.ravel()
+        s[cc[:, None], cc[None, :]] -= zbt.reshape(-1, nc * nf).T @ zt.reshape(-1, nc * nf)
+        # exterior–interior: per photo, its observations side by side
+        o = st.e_img_order
+        ve = vt[o].reshape(-1, 6)
+        zo = zt[st.e_blk[o]].reshape(-1, nc * nf)
+        bounds = 3 * np.r_[st.e_img_starts, len(o)]
+        for k, j in enumerate(st.e_img_ids):
+            blk = ve[bounds[k]:bounds[k + 1]].T @ zo[bounds[k]:bounds[k + 1]]
+            r0 = eo0[j]
+            s[r0:r0 + 6, cc] -= blk
+            s[cc, r0:r0 + 6] -= blk.T
+    u = np.matmul(binv, nrm.b_p[:, :, None])[st.e_blk]
     rhs = nrm.b_c.copy()
-    _scatter_add_vec(rhs, st.e_cols, -np.einsum("nir,nr->ni", nrm.w_cp, u))
+    _scatter_add_vec(rhs, st.e_cols, -np.matmul(nrm.w_cp, u)[:, :, 0])
     return s, rhs
 
 
