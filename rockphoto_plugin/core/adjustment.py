@@ -288,7 +288,7 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
         # snooping rounds stay in the iteration datum; only the last is moved.
         # Rounds after the first start from the last solution, nearly undamped
         sol = bundle.run(state, feedback, finalize=None if reject else final_fn,
-                         lambda0=WARM_LAMBDA if warm else None)
+                         lambda0=WARM_LAMBDA if warm else None, factor=not retry.any())
         iterations += sol.iterations
         state = sol.state
         pr = None
@@ -300,6 +300,8 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
                 active |= ~bad_img[net.obs_image] & np.isin(net.obs_target, back)
                 active = prune(net, active, warnings)
                 continue
+        if sol.factor is None and sol.singular is None:
+            bundle.factorise(sol)           # nothing recovered: this run is the last
         if not reject:
             break
         new, bar, pr = snooper.round(bundle, sol, final_fn)

@@ -18,7 +18,7 @@ import scipy.linalg as sla
 
 from . import datum as datum_mod
 from .camera_model import INTERIOR_PARAMS
-from .normal_equations import _chunk_bounds as _chunks, _sum_by, invert_blocks
+from .normal_equations import _chunk_bounds as _chunks, _segments, _sum_by, invert_blocks
 
 
 @dataclass
@@ -70,7 +70,7 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     if _dense_is_cheaper(stc, lay):
         r_o = _e_q_dense(stc, lay, g, q_cc)
     else:
-        r_o = _e_q_pairs(stc, g, q_cc, chunk_pairs)
+        r_o = _e_q_photo_pairs(stc, g, q_cc)
     q_pp = binv.copy()
     if len(e):
         q_pp += _sum_by(stc.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)), n_blk)
@@ -216,6 +216,42 @@ def _e_q_pairs(stc, g, q_cc, chunk_pairs):
     return r_o
 
 
+def _e_q_photo_pairs(stc, g, q_cc, chunk_pairs=100000):
+    """The same as :func:`_e_q_pairs`, one matrix product per pair of
+    photos: every pair (s, o) of observations of one point in photos (i, j)
+    uses the same block Q_cc[cols i, cols j], so g_s of all such pairs side by
+    side times that block gives their terms at once; the terms are then
+    summed per observation o."""
+    n, w3 = len(g), g.shape[1] * g.shape[2]
+    sa, so = stc.pairb_a, stc.pairb_b
+    n_img = stc.n_img
+    key = stc.e_img[sa].astype(np.int64) * n_img + stc.e_img[so]
+    order = np.argsort(key, kind="stable")
+    sa, so, key = sa[order], so[order], key[order]
+    starts = _segments(key)
+    first = np.zeros(n_img, int)
+    first[stc.e_img[::-1]] = np.arange(n)[::-1]            # one observation per photo
+    width = g.shape[2]
+    out = np.zeros((w3, n))
+    for g0, g1 in _chunks(starts, len(sa), chunk_pairs):
+        p0 = starts[g0]
+        p1 = starts[g1] if g1 < len(starts) else len(sa)
+        gs = g[sa[p0:p1]].reshape(-1, width)                 # (3k, W)
+        h = np.empty_like(gs)
+        bounds = 3 * (np.r_[starts[g0:g1], p1] - p0)
+        for k in range(g1 - g0):
+            q0, q1 = bounds[k], bounds[k + 1]
+            kk = key[p0 + q0 // 3]
+            ci = stc.e_cols[first[kk // n_img]]
+            cj = stc.e_cols[first[kk % n_img]]
+            h[q0:q1] = gs[q0:q1] @ q_cc[ci[:, None], cj[None, :]]
+        h = h.reshape(p1 - p0, w3)
+        dst = so[p0:p1]
+        for c in range(w3):
+            out[c] += np.bincount(dst, weights=h[:, c], minlength=n)
+    return out.T.reshape(g.shape).copy()
+
+
 def _e_q_dense(stc, lay, g, q_cc, chunk_blocks=3000):
     """The same as :func:`_e_q_pairs` through the dense product E·Q_cc,
     block chunk by block chunk."""
@@ -352,7 +388,7 @@ def redundancy_numbers(bundle, sol, blocks=None):
         e = stc.elim[sub.sel]
         g = np.matmul(binv[stc.e_blk[sub.sel]], np.swapaxes(nrm.w_cp[sub.sel], 1, 2))
         if len(sub.sel) == len(stc.elim) and not _dense_is_cheaper(stc, lay):
-            r_o = _e_q_pairs(stc, g, q_cc, 40000)
+            r_o = _e_q_photo_pairs(stc, g, q_cc)
         else:
             r_o = _e_q_dense(sub, sub, g, q_cc)
         q_pp = binv[sub.blocks] + _sum_by(sub.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)),

@@ -350,12 +350,13 @@ class Bundle:
                 "fix camera parameters the photos cannot determine, or add photos" % worst)
 
     # ------------------------------------------------------------------
-    def run(self, st, feedback=None, finalize=None, lambda0=None):
+    def run(self, st, feedback=None, finalize=None, lambda0=None, factor=True):
         """Iterate to convergence.  ``finalize`` ((bundle, state) → state) may
         move the converged solution (e.g. into the inner datum) before the final,
         undamped factorisation that the precision uses.  ``lambda0``: the first
         damping when not ``Options.lambda0`` (small for a warm start, near the
-        solution)."""
+        solution).  ``factor=False`` skips the final factorisation (a run that
+        another follows)."""
         # fixed control coordinates are never updated: start them at their values
         st = st.copy()
         st.points[self.fixed] = self.fixed_value[self.fixed]
@@ -407,7 +408,10 @@ class Bundle:
                 "%d observation(s) lie behind their photo, e.g. target '%s' in photo '%s'"
                 % (len(a), self.net.target_names[self.net.obs_target[k]],
                    self.net.image_names[self.net.obs_image[k]]))
-        self._final_factor(sol, nrm, finalize)
+        if factor:
+            self._final_factor(sol, nrm, finalize)
+        elif finalize is not None:
+            sol.state = finalize(self, st)
         return sol
 
     def finish(self, sol, finalize):
@@ -416,6 +420,12 @@ class Bundle:
         datum (residuals and redundancy numbers do not depend on it) and moves
         only the last one."""
         self._final_factor(sol, sol.normals, finalize)
+
+    def factorise(self, sol):
+        """The final factorisation of a run made with ``factor=False``."""
+        nrm, f, q3 = self.normals(sol.state)
+        sol.f, sol.cost = f, nrm.cost
+        self._final_factor(sol, nrm, None)
 
     def _final_factor(self, sol, nrm, finalize):
         st = sol.state
