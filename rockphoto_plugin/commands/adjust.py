@@ -59,6 +59,12 @@ def print_summary(s, stream=None):
     texts, unit = sigma_columns([s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")])
     print("internal precision  sX %s  sY %s  sZ %s  sXYZ %s %s%s" % (*texts, unit, scale),
           file=out)
+    sn = s.get("snooping")
+    if sn:
+        print("data snooping: %d rejected in %d round(s), level |w| > %.2f, sigma0 %.4f -> "
+              "%.4f, stopped: %s" % (sn["rejected"], sn["rounds"], sn["level"],
+                                     sn["sigma0_before"], sn["sigma0_after"], sn["stop"]),
+              file=out)
     for r in s["rejected"]:
         print("rejected: photo %s target %s (w = %.1f)" % (r["image"], r["target"], r["w"]),
               file=out)
