@@ -80,7 +80,7 @@ demo: setup
 	$(PY) -m $(PLUGIN).demo
 
 bench: setup
-	$(PY) bench/run_bench.py
+	$(PY) bench/run_bench.py --scipy-cap 120
 
 ## screenshots: PNGs of the results panel, photo view and map on a demo site
 ## (build/screenshots/), in a real QGIS GUI under Xvfb

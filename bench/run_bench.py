@@ -11,10 +11,16 @@ given to
   the sparsity pattern, as the brief asks), no covariances.
 
 Cases: (a) ROMA (DBAT, 60 photos, 26,321 points) when ``../shared/datasets``
-is present, started from our own approximations; (b) a synthetic slope of
-200 photos × 2,000 targets (each target in ~20–60 photos), started from the
-perturbed truth.  ``--quick`` runs a small synthetic network only.  If
-``bench/bench_detection.py`` exists its ``run()`` is run too.
+is present, from the nominal lens (c only, K1 = K2 = 0): our whole
+``adjustment.adjust`` with the default options (data snooping on), the
+same with ``reject=False`` (``--no-reject``), both timed from the raw
+observations (approximations included), and scipy from our approximations;
+(b) a synthetic slope of 200 photos × 2,000 targets (each target in ~20–60
+photos) and (c) one of 300 photos × 3,000 targets (each in ~55), both started
+from the perturbed truth.  ``--quick`` runs a small synthetic network only.
+If ``bench/bench_detection.py`` (and ``bench/bench_pipeline.py``) exist their
+``run()`` is run too.  A scipy run stopped at ``--scipy-cap`` gives a lower
+bound of the ratio (printed with ">").
 
 Usage: PYTHONPATH=. python3 bench/run_bench.py [--quick] [--scipy-cap SECONDS]
 """
@@ -175,11 +181,16 @@ def compare(name, bundle, state, sigma_px, cap_seconds, with_scipy=True):
              "  [stopped at the %.0f s cap: NOT converged, cost at the cap]" % cap_seconds
              if sc["capped"] else ""))
     rel = (sc["cost"] - ours["cost"]) / ours["cost"]
-    print("ratio scipy/ours: %.1f×   cost difference (scipy − ours)/ours: %+.2e%s"
-          % (sc["seconds"] / ours["seconds"], rel,
+    print("ratio scipy/ours: %s   cost difference (scipy − ours)/ours: %+.2e%s"
+          % (_ratio(sc, ours["seconds"]), rel,
              "  (agree)" if abs(rel) < 1e-4 else "  (COSTS DIFFER)"))
     out["scipy"] = sc
     return out
+
+
+def _ratio(sc, seconds):
+    """scipy/ours; a lower bound (">") when scipy was stopped at its cap."""
+    return "%s%.1f×" % (">" if sc["capped"] else "", sc["seconds"] / seconds)
 
 
 # ----------------------------------------------------------------------
@@ -207,8 +218,8 @@ def synthetic_network(n_photos=200, n_targets=2000, seed=1, sigma_px=0.1, width=
     return net, pts[used], eo, np.array([cam.params])
 
 
-def case_synthetic(quick, cap_seconds, seed=1):
-    n_photos, n_targets = (40, 300) if quick else (200, 2000)
+def case_synthetic(quick, cap_seconds, seed=1, size=(200, 2000)):
+    n_photos, n_targets = (40, 300) if quick else size
     net, pts, eo, interior = synthetic_network(n_photos, n_targets, seed)
     rays = np.bincount(net.obs_target)
     print("\nsynthetic: rays per target min %d, median %d, max %d"
@@ -246,52 +257,87 @@ def _compact(net, interior, eo, points):
                                                            len(net.target_names) - len(tgt_used))
 
 
-def case_roma(cap_seconds, start="approximations"):
+def _roma_network(lens):
     import tempfile
 
+    import dbat_data
+    from rockphoto_plugin.core.project_files import read_network
+    with tempfile.TemporaryDirectory() as tmp:
+        f = dbat_data.write_roma(tmp, prior_lens=(lens == "prior"))
+        return read_network(f["cameras"], f["images"], f["observations"], sigma_px=1.0)
+
+
+def case_roma(cap_seconds, start="approximations", lens="nominal"):
+    """ROMA: our whole adjustment with the default options (snooping on) and
+    with --no-reject, then scipy on the bundle from our approximations."""
     import dbat_data
     if dbat_data.data_root() is None:
         print("\nROMA: DBAT data not found in ../shared/datasets — skipped")
         return None
-    from rockphoto_plugin.core.project_files import read_network
-    with tempfile.TemporaryDirectory() as tmp:
-        f = dbat_data.write_roma(tmp)
-        net = read_network(f["cameras"], f["images"], f["observations"], sigma_px=1.0)
-    t0 = time.perf_counter()
+    from rockphoto_plugin.core.adjustment import adjust
+    net = _roma_network(lens)
+    print("\n== ROMA (DBAT published sigma0 0.582769 px), %s lens: %d photos, %d targets, "
+          "%d observations" % (lens, net.n_images, net.n_targets, 2 * net.n_obs))
+    runs = {}
+    for name, reject in (("default (snooping on)", True), ("--no-reject", False)):
+        t0 = time.perf_counter()
+        r = adjust(net, datum="inner-points", calib="c,xp,yp,k1,k2", reject=reject)
+        dt = time.perf_counter() - t0
+        sm = r.summary()
+        sn = sm.get("snooping")
+        extra = ""
+        if sn:
+            extra = (", snooping %d round(s), %d rejected (level |w| > %.2f), sigma0 %.6f -> "
+                     "%.6f px, stop: %s" % (sn["rounds"], sn["rejected"], sn["level"],
+                                             sn["sigma0_before"], sn["sigma0_after"],
+                                             sn["stop"]))
+        print("ours %-22s: %6.2f s (approximations, bundle, precision of every point), "
+              "%d iterations, sigma0 %.6f px%s" % (name, dt, sm["iterations"], sm["sigma0_px"],
+                                                   extra))
+        runs[name] = dt
     interior = np.array([c.params for c in net.cameras])
+    t0 = time.perf_counter()
     if start == "approximations":
-        try:
-            from rockphoto_plugin.core.approximations import initial_state
-            interior, eo, points = initial_state(net)[:3]
-        except ImportError:
-            start = "prior"
-    if start == "prior":
+        from rockphoto_plugin.core.approximations import initial_state
+        interior, eo, points = initial_state(net)[:3]
+    else:
         eo = dbat_data.roma_prior_eo(net.image_names)
         points = dbat_data.intersect(net, eo, interior)
     net, interior, eo, points, dropped = _compact(net, interior, eo, points)
-    print("\nROMA: starting values from %s in %.1f s (not timed below); left out %d photos, "
-          "%d targets" % (start, time.perf_counter() - t0, *dropped))
+    print("starting values for the bundle-only comparison from %s in %.1f s (not timed "
+          "below); left out %d photos, %d targets" % (start, time.perf_counter() - t0, *dropped))
     bundle = Bundle(net, Options(datum="inner-points", calib=parse_calib("c,xp,yp,k1,k2")))
-    out = compare("ROMA (DBAT published sigma0 0.582769 px)", bundle,
-                  State(interior, eo, points), 1.0, cap_seconds)
+    out = compare("ROMA bundle only (%s lens)" % lens, bundle, State(interior, eo, points), 1.0,
+                  cap_seconds)
+    sc = out.get("scipy")
+    if sc is not None:
+        for name, dt in runs.items():
+            print("ratio scipy bundle / ours whole adjustment %-22s: %s"
+                  % (name, _ratio(sc, dt)))
+    out["adjust"] = runs
     return out
 
 
-def case_detection(quick):
-    path = os.path.join(HERE, "bench_detection.py")
+def _hook(quick, module, title):
+    """run() of bench/<module>.py when that file exists (written elsewhere)."""
+    path = os.path.join(HERE, module + ".py")
     if not os.path.exists(path):
-        print("\nbench_detection.py: not present — skipped")
+        print("\n%s.py: not present — skipped" % module)
         return None
-    sys.path.insert(0, HERE)
-    try:
-        import bench_detection
-    except ImportError:
-        if not os.path.exists(path):
-            return None
-        raise
-    print("\n== detection (bench/bench_detection.py)")
-    params = inspect.signature(bench_detection.run).parameters
-    return bench_detection.run(quick=quick) if "quick" in params else bench_detection.run()
+    if HERE not in sys.path:
+        sys.path.insert(0, HERE)
+    mod = __import__(module)
+    print("\n== %s (bench/%s.py)" % (title, module))
+    params = inspect.signature(mod.run).parameters
+    return mod.run(quick=quick) if "quick" in params else mod.run()
+
+
+def case_detection(quick):
+    return _hook(quick, "bench_detection", "detection")
+
+
+def case_pipeline(quick):
+    return _hook(quick, "bench_pipeline", "pipeline")
 
 
 def main(argv=None):
@@ -303,16 +349,24 @@ def main(argv=None):
                     default="approximations",
                     help="ROMA starting values: our approximations from scratch (default) "
                          "or DBAT's prior EO + intersection")
-    ap.add_argument("--case", choices=("all", "roma", "synthetic", "detection"), default="all")
+    ap.add_argument("--roma-lens", choices=("nominal", "prior"), default="nominal",
+                    help="ROMA starting lens: the nominal c with K1 = K2 = 0 (default) or "
+                         "DBAT's loaded K1 K2")
+    ap.add_argument("--case", choices=("all", "roma", "synthetic", "synthetic300", "detection",
+                                       "pipeline"), default="all")
     a = ap.parse_args(argv)
     print("numpy %s, scipy %s, %d CPU(s)" % (np.__version__, __import__("scipy").__version__,
                                             os.cpu_count()))
     if a.case in ("all", "roma") and not a.quick:
-        case_roma(a.scipy_cap, a.roma_start)
+        case_roma(a.scipy_cap, a.roma_start, a.roma_lens)
     if a.case in ("all", "synthetic"):
         case_synthetic(a.quick, a.scipy_cap)
+    if a.case in ("all", "synthetic300") and not a.quick:
+        case_synthetic(False, a.scipy_cap, size=(300, 3000))
     if a.case in ("all", "detection"):
         case_detection(a.quick)
+    if a.case in ("all", "pipeline"):
+        case_pipeline(a.quick)
 
 
 if __name__ == "__main__":

@@ -384,11 +384,12 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
 class _Snooping:
     """The rounds of data snooping (see :mod:`blunders`), warm-started: each
     round continues from the previous solution.  The redundancy numbers are
-    computed exactly once at the start; after that only those of the points
-    that lost an observation and of the observations near the level are
-    recomputed, the others are kept (a few rejections among many barely move
-    them).  A round that rejects nothing is checked with the exact numbers
-    of the final precision: the rounds end at a fixed point (nothing above the
+    computed exactly in the first round (with the full precision, the result
+    if nothing is rejected); after that only those of the points that lost an
+    observation and of the observations near the level are recomputed, the
+    others are kept (a few rejections among many barely move them).  A
+    round that rejects nothing is checked with the exact numbers of the
+    final precision: the rounds end at a fixed point (nothing above the
     level with exact numbers) or at the round limit, reported as ``stop``."""
 
     NEAR = 0.8          # observations above NEAR × level get exact numbers
@@ -413,14 +414,11 @@ class _Snooping:
         sig = bundle.obs_sigma[bundle.active]
         pr = None
         if net.scalebars or self.r_full is None:
-            # exact: the first round (and every round with scale bars, which
+            # exact: the first round (the full precision, which is the result
+            # when nothing is rejected) and every round with scale bars (they
             # are tested from the full precision)
-            if net.scalebars:
-                pr = self._exact(bundle, sol, final_fn)
-                sigma0, rnum = pr.sigma0, pr.redundancy_numbers
-            else:
-                sigma0, _, rnum = precision_mod.redundancy_numbers(bundle, sol)
-                self.exact_rounds += 1
+            pr = self._exact(bundle, sol, final_fn)
+            sigma0, rnum = pr.sigma0, pr.redundancy_numbers
         else:
             sigma0 = _sigma0(bundle, sol)
             rnum = self.r_full[obs]
