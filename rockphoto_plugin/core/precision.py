@@ -320,18 +320,25 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     g_p = _blocks_in_datum(h_p, lay, in_datum)
     k = np.linalg.inv(g_c.T @ h_c + np.einsum("nid,nie->de", g_p, h_p))
     # E_tᵀ G_p = N_cp N_pp⁻¹ G_p, one W×d block per observation
+    # the observations of one photo share their columns: per photo, its
+    # observations' blocks side by side make each sum one matrix product
+    o = stc.e_img_order
+    width = g.shape[2]
+    g_o = g[o].reshape(-1, width)                                         # (3n, W)
+    bounds = 3 * np.r_[stc.e_img_starts, len(o)]
+    cols = stc.e_cols[o[stc.e_img_starts]] if len(o) else np.zeros((0, width), int)
     et_gp = np.zeros((lay.n_red, d))
-    if len(stc.elim):
-        per_obs = np.matmul(np.swapaxes(g, 1, 2), g_p[stc.e_blk])            # (n, W, d)
-        flat = stc.e_cols.ravel()
-        for col in range(d):
-            et_gp[:, col] += np.bincount(flat, weights=per_obs[:, :, col].ravel(),
-                                         minlength=lay.n_red)
+    if len(o):
+        gp_o = g_p[stc.e_blk[o]].reshape(-1, d)                           # (3n, d)
+        for j in range(len(cols)):
+            et_gp[cols[j]] += g_o[bounds[j]:bounds[j + 1]].T @ gp_o[bounds[j]:bounds[j + 1]]
     u_c = q_cc @ (g_c - et_gp)
     u_p = np.matmul(binv, g_p)
-    if len(stc.elim):
-        eu = np.matmul(g, u_c[stc.e_cols])
-        u_p -= _sum_by(stc.e_blk, eu, lay.n_blocks)
+    if len(o):
+        eu = np.empty((len(g_o), d))
+        for j in range(len(cols)):
+            eu[bounds[j]:bounds[j + 1]] = g_o[bounds[j]:bounds[j + 1]] @ u_c[cols[j]]
+        u_p -= _sum_by(stc.e_blk[o], eu.reshape(-1, 3, d), lay.n_blocks)
     gu = g_c.T @ u_c + np.einsum("nid,nie->de", g_p, u_p)
     c = k @ gu @ k.T
     hk = h_p @ k
