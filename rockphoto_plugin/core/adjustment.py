@@ -17,6 +17,7 @@ from .solver import Bundle, Options, State
 
 MIN_POINTS_PER_PHOTO = 6
 WARM_LAMBDA = 1e-8          # first damping of a run that continues from a solution
+RETRY_LAMBDA = 1e-6         # … with targets added, intersected from the adjusted photos
 
 
 @dataclass
@@ -281,14 +282,15 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
 
     final_fn = to_inner_datum if inner else None
     snooper = _Snooping(critical_value, max_rounds) if reject else None
-    warm = False
+    warm = recovered = False
     while True:
         net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
         # snooping rounds stay in the iteration datum; only the last is moved.
         # Rounds after the first start from the last solution, nearly undamped
         sol = bundle.run(state, feedback, finalize=None if reject else final_fn,
-                         lambda0=WARM_LAMBDA if warm else None, factor=not retry.any())
+                         lambda0=WARM_LAMBDA if warm else (RETRY_LAMBDA if recovered else None),
+                         factor=not retry.any())
         iterations += sol.iterations
         state = sol.state
         pr = None
@@ -299,6 +301,7 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
                 ref_points[back] = state.points[back]
                 active |= ~bad_img[net.obs_image] & np.isin(net.obs_target, back)
                 active = prune(net, active, warnings)
+                recovered = True
                 continue
         if sol.factor is None and sol.singular is None:
             bundle.factorise(sol)           # nothing recovered: this run is the last
