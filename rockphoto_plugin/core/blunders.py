@@ -4,13 +4,16 @@ automatic rejection of blunders, worst first.
 
 The rejection level of a round is not the per-observation critical value
 alone.  With n tested coordinates a blunder-free set exceeds 4.0 about
-n·6e-5 times (11 times on ROMA's 181,122 coordinates, with Gaussian noise),
-so the level is raised to the Bonferroni value k = Φ⁻¹(1 − α/2n) for a
-global α = 5 % (Baarda's global test level, 5.13 on ROMA), and stretched by
-how much wider than Gaussian the bulk of the residuals is at its 99 % point
-(s = Q99(|w|) / 2.576, at least 1; 1.31 on ROMA): an observation is
-rejected when |w| exceeds the critical value and k·s, i.e. when it stands
-clearly apart from the bulk of a heavy-tailed but blunder-free set.
+n·6e-5 times (11 times on ROMA's 172,197 tested coordinates with Gaussian
+noise), so the level is raised to the Bonferroni value k = Φ⁻¹(1 − α/2n)
+for a global α = 5 % (Baarda's global test level; 5.13 on ROMA), and
+stretched by how much wider than Gaussian the bulk of the residuals is at
+its 99 % point (s = Q99(|w|) / 2.576, at least 1; 1.32 on ROMA): an
+observation is rejected when |w| exceeds the critical value and k·s, i.e.
+when it stands clearly apart from the bulk of a heavy-tailed but
+blunder-free set.  The 99 % point is not moved by blunders as long as they
+are fewer than ~0.5 % of the coordinates; with more, the first rounds take
+only the worst and the level falls as they go.
 """
 import numpy as np
 from scipy import stats
