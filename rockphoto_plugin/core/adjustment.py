@@ -286,9 +286,12 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
     while True:
         net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
-        # snooping rounds stay in the iteration datum; only the last is moved.
-        # Rounds after the first start from the last solution, nearly undamped
-        sol = bundle.run(state, feedback, finalize=None if reject else final_fn,
+        # snooping rounds stay in the iteration datum; only the last is moved
+        # (and a run after which targets are intersected again, as without
+        # snooping).  Rounds after the first start from the last solution,
+        # nearly undamped
+        sol = bundle.run(state, feedback,
+                         finalize=final_fn if not reject or retry.any() else None,
                          lambda0=WARM_LAMBDA if warm else (RETRY_LAMBDA if recovered else None),
                          factor=not retry.any())
         iterations += sol.iterations
