@@ -191,7 +191,9 @@ class Bundle:
         c_new = np.bincount(pt, weights=w * np.sum(f * f, axis=1), minlength=nt)
         c_old = np.bincount(pt, weights=w * np.sum(f_prev * f_prev, axis=1), minlength=nt)
         flipped = np.bincount(pt, weights=(q3 >= 0) & (q3_prev < 0), minlength=nt) > 0
-        worse = ((c_new > 2.0 * c_old + 1.0) | flipped) & (lay.pt_block >= 0)
+        # control coordinates held fixed are never moved
+        worse = (((c_new > 2.0 * c_old + 1.0) | flipped) & (lay.pt_block >= 0) &
+                 ~self.fixed.any(axis=1))
         for kind, idx, *_ in extra:
             if kind == "blk":                       # weighted control: part of extra
                 worse[np.flatnonzero(lay.pt_block >= 0)[idx]] = False
