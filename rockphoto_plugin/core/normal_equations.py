@@ -165,12 +165,12 @@ def assemble(st, f, j_pt, j_eo, j_int, w, extra):
     bcols = st.cols[o][st.img_starts]
     np.add.at(n_cc, (bcols[:, :, None], bcols[:, None, :]), blocks)   # interior cols repeat
     b_c = np.zeros(n_red)
-    _scatter_add_vec(b_c, st.cols, -np.einsum("nai,na->ni", wjc, f))
+    _scatter_add_vec(b_c, st.cols, -_tmv(wjc, f))
 
     e = st.elim
     wjp = jp[e] * w[e, None, None]
     n_pp = _sum_by(st.e_blk, _tmm(wjp, jp[e]), n_blk)
-    b_p = _sum_by(st.e_blk, -np.einsum("nai,na->ni", wjp, f[e]), n_blk)
+    b_p = _sum_by(st.e_blk, -_tmv(wjp, f[e]), n_blk)
     w_cp = _tmm(wjc[e], jp[e])
     r = st.red_obs
     if len(r):
@@ -208,13 +208,18 @@ def assemble(st, f, j_pt, j_eo, j_int, w, extra):
 
 
 def _tmm(a, b):
-    """aᵀ b for stacks of small matrices (n, k, i), (n, k, j) → (n, i, j), as
-    a sum of k outer products (k = 2 image coordinates: faster than a
-    stacked matmul of tiny matrices)."""
-    out = a[:, 0, :, None] * b[:, 0, None, :]
-    for k in range(1, a.shape[1]):
-        out += a[:, k, :, None] * b[:, k, None, :]
-    return out
+    """aᵀ b for stacks of small matrices (n, k, i), (n, k, j) → (n, i, j)."""
+    return np.matmul(np.swapaxes(a, 1, 2), b)
+
+
+def _tmv(a, f):
+    """aᵀ f for stacks (n, k, i), (n, k) → (n, i) (matmul: faster than einsum)."""
+    return np.matmul(np.swapaxes(a, 1, 2), f[:, :, None])[:, :, 0]
+
+
+def _mv(a, x):
+    """a x for stacks (n, i, j), (n, j) → (n, i)."""
+    return np.matmul(a, x[:, :, None])[:, :, 0]
 
 
 def invert_blocks(n_pp):
@@ -326,6 +331,6 @@ def back_substitute(st, nrm, binv, dc):
     """dp = N_pp⁻¹ (b_p − N_pc dc)."""
     if len(st.elim) == 0:
         return np.zeros((st.layout.n_blocks, 3))
-    v = np.einsum("nir,ni->nr", nrm.w_cp, dc[st.e_cols])
+    v = _tmv(nrm.w_cp, dc[st.e_cols])
     rhs = nrm.b_p - _sum_by(st.e_blk, v, st.layout.n_blocks)
-    return np.einsum("nij,nj->ni", binv, rhs)
+    return _mv(binv, rhs)

@@ -183,7 +183,7 @@ def intersection_covariance(bundle, st):
     f, jp, je, ji, _ = bundle.misclosures(st)
     w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
     pt = bundle.net.obs_target[bundle.active]
-    n = _sum_by(pt, np.einsum("nai,naj->nij", jp * w[:, None, None], jp),
+    n = _sum_by(pt, np.matmul(np.swapaxes(jp * w[:, None, None], 1, 2), jp),
                 bundle.net.n_targets)
     inv, bad = invert_blocks(n)
     rays = np.bincount(pt, minlength=bundle.net.n_targets)
