@@ -293,7 +293,7 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
         sol = bundle.run(state, feedback,
                          finalize=final_fn if not reject or retry.any() else None,
                          lambda0=WARM_LAMBDA if warm else (RETRY_LAMBDA if recovered else None),
-                         factor=not retry.any())
+                         factor=not (retry.any() or reject))
         iterations += sol.iterations
         state = sol.state
         pr = None
@@ -306,7 +306,7 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
                 active = prune(net, active, warnings)
                 recovered = True
                 continue
-        if sol.factor is None and sol.singular is None:
+        if sol.factor is None and sol.singular is None and not reject:
             bundle.factorise(sol)           # nothing recovered: this run is the last
         if not reject:
             break
@@ -426,6 +426,9 @@ class _Snooping:
             pr = self._exact(bundle, sol, final_fn)
             sigma0, rnum = pr.sigma0, pr.redundancy_numbers
         else:
+            # moved into the datum and factorised once: for the numbers near
+            # the level now, and for the precision if this is the last round
+            self._finish(bundle, sol, final_fn)
             sigma0 = _sigma0(bundle, sol)
             rnum = self.r_full[obs]
             w = normalised_coordinates(sol.f, sig, rnum, sigma0)
@@ -453,9 +456,18 @@ class _Snooping:
             self.stop = "round limit"
         return new, bar, pr
 
-    def _exact(self, bundle, sol, final_fn):
+    @staticmethod
+    def _finish(bundle, sol, final_fn):
+        """The run's solution moved into the datum (if inner) and factorised."""
         if final_fn is not None:
             bundle.finish(sol, final_fn)
+        elif sol.factor is None and sol.singular is None:
+            bundle.factorise(sol)
+        sol.finished = True
+
+    def _exact(self, bundle, sol, final_fn):
+        if not getattr(sol, "finished", False):
+            self._finish(bundle, sol, final_fn)
         self.exact_rounds += 1
         return precision_mod.compute(bundle, sol)
 
