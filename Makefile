@@ -84,7 +84,7 @@ map: setup
 	$(PY) tools/render_map.py
 
 bench: setup
-	$(PY) bench/run_bench.py
+	$(PY) bench/run_bench.py --scipy-cap 120
 
 ## screenshots: PNGs of the results panel, photo view and map on a demo site
 ## (build/screenshots/), in a real QGIS GUI under Xvfb

@@ -18,7 +18,7 @@ import scipy.linalg as sla
 
 from . import datum as datum_mod
 from .camera_model import INTERIOR_PARAMS
-from .normal_equations import _chunk_bounds as _chunks, _sum_by, invert_blocks
+from .normal_equations import _chunk_bounds as _chunks, _segments, _sum_by, invert_blocks
 
 
 @dataclass
@@ -70,7 +70,7 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     if _dense_is_cheaper(stc, lay):
         r_o = _e_q_dense(stc, lay, g, q_cc)
     else:
-        r_o = _e_q_pairs(stc, g, q_cc, chunk_pairs)
+        r_o = _e_q_photo_pairs(stc, g, q_cc)
     q_pp = binv.copy()
     if len(e):
         q_pp += _sum_by(stc.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)), n_blk)
@@ -183,7 +183,7 @@ def intersection_covariance(bundle, st):
     f, jp, je, ji, _ = bundle.misclosures(st)
     w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
     pt = bundle.net.obs_target[bundle.active]
-    n = _sum_by(pt, np.einsum("nai,naj->nij", jp * w[:, None, None], jp),
+    n = _sum_by(pt, np.matmul(np.swapaxes(jp * w[:, None, None], 1, 2), jp),
                 bundle.net.n_targets)
     inv, bad = invert_blocks(n)
     rays = np.bincount(pt, minlength=bundle.net.n_targets)
@@ -214,6 +214,42 @@ def _e_q_pairs(stc, g, q_cc, chunk_pairs):
         h = np.matmul(g[sa], qso)
         r_o[so[starts[g0:g1] - p0]] = np.add.reduceat(h, starts[g0:g1] - p0, axis=0)
     return r_o
+
+
+def _e_q_photo_pairs(stc, g, q_cc, chunk_pairs=100000):
+    """The same as :func:`_e_q_pairs`, one matrix product per pair of
+    photos: every pair (s, o) of observations of one point in photos (i, j)
+    uses the same block Q_cc[cols i, cols j], so g_s of all such pairs side by
+    side times that block gives their terms at once; the terms are then
+    summed per observation o."""
+    n, w3 = len(g), g.shape[1] * g.shape[2]
+    sa, so = stc.pairb_a, stc.pairb_b
+    n_img = stc.n_img
+    key = stc.e_img[sa].astype(np.int64) * n_img + stc.e_img[so]
+    order = np.argsort(key, kind="stable")
+    sa, so, key = sa[order], so[order], key[order]
+    starts = _segments(key)
+    first = np.zeros(n_img, int)
+    first[stc.e_img[::-1]] = np.arange(n)[::-1]            # one observation per photo
+    width = g.shape[2]
+    out = np.zeros((w3, n))
+    for g0, g1 in _chunks(starts, len(sa), chunk_pairs):
+        p0 = starts[g0]
+        p1 = starts[g1] if g1 < len(starts) else len(sa)
+        gs = g[sa[p0:p1]].reshape(-1, width)                 # (3k, W)
+        h = np.empty_like(gs)
+        bounds = 3 * (np.r_[starts[g0:g1], p1] - p0)
+        for k in range(g1 - g0):
+            q0, q1 = bounds[k], bounds[k + 1]
+            kk = key[p0 + q0 // 3]
+            ci = stc.e_cols[first[kk // n_img]]
+            cj = stc.e_cols[first[kk % n_img]]
+            h[q0:q1] = gs[q0:q1] @ q_cc[ci[:, None], cj[None, :]]
+        h = h.reshape(p1 - p0, w3)
+        dst = so[p0:p1]
+        for c in range(w3):
+            out[c] += np.bincount(dst, weights=h[:, c], minlength=n)
+    return out.T.reshape(g.shape).copy()
 
 
 def _e_q_dense(stc, lay, g, q_cc, chunk_blocks=3000):
@@ -284,18 +320,25 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     g_p = _blocks_in_datum(h_p, lay, in_datum)
     k = np.linalg.inv(g_c.T @ h_c + np.einsum("nid,nie->de", g_p, h_p))
     # E_tᵀ G_p = N_cp N_pp⁻¹ G_p, one W×d block per observation
+    # the observations of one photo share their columns: per photo, its
+    # observations' blocks side by side make each sum one matrix product
+    o = stc.e_img_order
+    width = g.shape[2]
+    g_o = g[o].reshape(-1, width)                                         # (3n, W)
+    bounds = 3 * np.r_[stc.e_img_starts, len(o)]
+    cols = stc.e_cols[o[stc.e_img_starts]] if len(o) else np.zeros((0, width), int)
     et_gp = np.zeros((lay.n_red, d))
-    if len(stc.elim):
-        per_obs = np.matmul(np.swapaxes(g, 1, 2), g_p[stc.e_blk])            # (n, W, d)
-        flat = stc.e_cols.ravel()
-        for col in range(d):
-            et_gp[:, col] += np.bincount(flat, weights=per_obs[:, :, col].ravel(),
-                                         minlength=lay.n_red)
+    if len(o):
+        gp_o = g_p[stc.e_blk[o]].reshape(-1, d)                           # (3n, d)
+        for j in range(len(cols)):
+            et_gp[cols[j]] += g_o[bounds[j]:bounds[j + 1]].T @ gp_o[bounds[j]:bounds[j + 1]]
     u_c = q_cc @ (g_c - et_gp)
     u_p = np.matmul(binv, g_p)
-    if len(stc.elim):
-        eu = np.matmul(g, u_c[stc.e_cols])
-        u_p -= _sum_by(stc.e_blk, eu, lay.n_blocks)
+    if len(o):
+        eu = np.empty((len(g_o), d))
+        for j in range(len(cols)):
+            eu[bounds[j]:bounds[j + 1]] = g_o[bounds[j]:bounds[j + 1]] @ u_c[cols[j]]
+        u_p -= _sum_by(stc.e_blk[o], eu.reshape(-1, 3, d), lay.n_blocks)
     gu = g_c.T @ u_c + np.einsum("nid,nie->de", g_p, u_p)
     c = k @ gu @ k.T
     hk = h_p @ k
@@ -305,3 +348,68 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     hkc = h_c @ k
     q_red = q_cc - hkc @ u_c.T - u_c @ hkc.T + h_c @ c @ h_c.T
     return q_pp, q_red
+
+
+class _Sub:
+    """The eliminated observations of a subset of the point blocks, with the
+    blocks renumbered 0…nb−1 (what :func:`_e_q_dense` needs)."""
+
+    def __init__(self, stc, lay, keep_blocks):
+        sel = np.flatnonzero(keep_blocks[stc.e_blk])            # stays sorted by block
+        blocks = np.flatnonzero(keep_blocks)
+        renum = -np.ones(lay.n_blocks, int)
+        renum[blocks] = np.arange(len(blocks))
+        self.sel = sel
+        self.blocks = blocks
+        self.e_blk = renum[stc.e_blk[sel]]
+        self.e_cols = stc.e_cols[sel]
+        self.n_blocks = len(blocks)
+        self.n_red = lay.n_red
+
+
+def redundancy_numbers(bundle, sol, blocks=None):
+    """sigma0 (3.6.14) and the redundancy numbers r = 1 − w (A Q Aᵀ)_ii of the
+    active observations (n_active, 2) — the part of :func:`compute` that data
+    snooping needs.  With ``blocks`` (bool per eliminated point block) only the
+    observations of those points (and of the points in the reduced block) are
+    computed, the others are NaN: after a few rejections only the numbers near
+    the rejected observations change."""
+    if sol.factor is None:
+        raise sol.singular
+    lay = bundle.layout
+    stc = bundle.struct
+    nrm = sol.normals
+    cf, d, binv, gc, scale = sol.factor
+    redundancy = nrm.n_equations - bundle.n_unknowns + sol.defect
+    sigma0 = np.sqrt(nrm.cost / redundancy) if redundancy > 0 else float("nan")
+    q_cc = _q_cc(sol.factor)
+    if blocks is None:
+        blocks = np.ones(lay.n_blocks, bool)
+    sub = _Sub(stc, lay, blocks)
+    f, jp, je, ji, _ = bundle.misclosures(sol.state)
+    jp = jp * (~lay.fixed[stc.pt])[:, None, :]
+    jc = np.concatenate([je, ji[:, :, lay.free_interior]], axis=2)
+    w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
+    rnum = np.full((len(f), 2), np.nan)
+    if len(sub.sel):
+        e = stc.elim[sub.sel]
+        g = np.matmul(binv[stc.e_blk[sub.sel]], np.swapaxes(nrm.w_cp[sub.sel], 1, 2))
+        if len(sub.sel) == len(stc.elim) and not _dense_is_cheaper(stc, lay):
+            r_o = _e_q_photo_pairs(stc, g, q_cc)
+        else:
+            r_o = _e_q_dense(sub, sub, g, q_cc)
+        q_pp = binv[sub.blocks] + _sum_by(sub.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)),
+                                          sub.n_blocks)
+        qcc_o = q_cc[sub.e_cols[:, :, None], sub.e_cols[:, None, :]]
+        jpe, jce = jp[e], jc[e]
+        t2 = np.matmul(np.matmul(jpe, -r_o), np.swapaxes(jce, 1, 2))
+        aqa = _abat(jpe, q_pp[sub.e_blk]) + t2 + np.transpose(t2, (0, 2, 1)) + _abat(jce, qcc_o)
+        rnum[e] = 1.0 - w[e, None] * np.einsum("naa->na", aqa)
+    r = stc.red_obs
+    if len(r):
+        pc = lay.pt_red_cols[stc.pt[r]]
+        aa = np.concatenate([jc[r], jp[r]], axis=2)
+        cc = np.concatenate([stc.cols[r], pc], axis=1)
+        aqa = _abat(aa, q_cc[cc[:, :, None], cc[:, None, :]])
+        rnum[r] = 1.0 - w[r, None] * np.einsum("naa->na", aqa)
+    return float(sigma0), int(redundancy), rnum

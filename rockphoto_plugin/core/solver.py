@@ -16,8 +16,9 @@ import numpy as np
 import scipy.linalg as sla
 
 from . import datum as datum_mod
-from .camera_model import INTERIOR_PARAMS
+from .camera_model import INTERIOR_PARAMS, correct
 from .collinearity import misclosures_and_jacobians
+from .dlt import intersect_many
 from .errors import AdjustmentError
 from .normal_equations import Layout, Structure, assemble, back_substitute, invert_blocks, schur
 
@@ -173,6 +174,77 @@ class Bundle:
                                                         for e in extra)
         return f, jp, je, ji, q3, w, extra, cost
 
+    def keep_points(self, st, trial, ev, f_prev, q3_prev):
+        """A trial step with the eliminated points that it moved badly —
+        their own Σ w F² more than doubled, or moved behind a photo that sees
+        them — placed better: intersected again from their rays (eq. 2.7.11)
+        with the moved photos and lens, or left where they were, whichever
+        fits them best in front of their photos.  A point seen along nearly
+        parallel rays moves far along its linearisation and can alone
+        outweigh the gain of the whole step, or run off to infinity behind its
+        photos and bend them (on ROMA from the nominal lens five such points
+        raised the cost 40-fold).  Returns (state, evaluation) or None."""
+        lay = self.layout
+        f, jp, je, ji, q3, w, extra, cost = ev
+        pt = self.struct.pt
+        nt = self.net.n_targets
+        c_new = np.bincount(pt, weights=w * np.sum(f * f, axis=1), minlength=nt)
+        c_old = np.bincount(pt, weights=w * np.sum(f_prev * f_prev, axis=1), minlength=nt)
+        flipped = np.bincount(pt, weights=(q3 >= 0) & (q3_prev < 0), minlength=nt) > 0
+        # control coordinates held fixed are never moved
+        worse = (((c_new > 2.0 * c_old + 1.0) | flipped) & (lay.pt_block >= 0) &
+                 ~self.fixed.any(axis=1))
+        for kind, idx, *_ in extra:
+            if kind == "blk":                       # weighted control: part of extra
+                worse[np.flatnonzero(lay.pt_block >= 0)[idx]] = False
+        if not worse.any():
+            return None
+        sel = np.flatnonzero(worse[pt])
+        a = np.flatnonzero(self.active)[sel]
+        img, cam = self.net.obs_image[a], self.net.image_camera[self.net.obs_image[a]]
+        xy = np.empty((len(a), 2))
+        for k in np.unique(cam):
+            m = cam == k
+            xy[m, 0], xy[m, 1] = correct(self.obs_xy[a[m], 0], self.obs_xy[a[m], 1],
+                                         trial.interior[k])
+        targets, groups = np.unique(pt[sel], return_inverse=True)
+        x, _, _ = intersect_many(groups, xy, trial.eo[img], trial.interior[cam, 0])
+        x = np.where(np.isfinite(x), x, st.points[targets])
+        # candidates per point: 0 the trial, 1 intersected again, 2 where it was
+        cands = [trial.points[targets], x, st.points[targets]]
+        evs, costs = [], []
+        for k, pts in enumerate(cands):
+            if k == 0:
+                sub = (f[sel], jp[sel], je[sel], ji[sel], q3[sel])
+            else:
+                full = trial.points.copy()
+                full[targets] = pts
+                sub = misclosures_and_jacobians(self.obs_xy[a], img, self.net.obs_target[a],
+                                                cam, full, trial.eo, trial.interior)
+                sub = sub[:3] + (sub[3] * self.int_scale[cam][:, None, :], sub[4])
+            c = np.bincount(groups, weights=w[sel] * np.sum(sub[0] ** 2, axis=1),
+                            minlength=len(targets))
+            behind = np.bincount(groups, weights=sub[4] >= 0, minlength=len(targets)) > 0
+            c[behind & (flipped[targets] if k == 0 else True)] = np.inf
+            evs.append(sub)
+            costs.append(c)
+        best = np.argmin(np.stack(costs), axis=0)
+        if not (best > 0).any():
+            return None
+        out = trial.copy()
+        f, jp, je, ji, q3 = f.copy(), jp.copy(), je.copy(), ji.copy(), q3.copy()
+        for k in (1, 2):
+            m = best == k
+            if not m.any():
+                continue
+            out.points[targets[m]] = cands[k][m]
+            take = m[groups]
+            o = sel[take]
+            f[o], jp[o], je[o], ji[o], q3[o] = (e[take] for e in evs[k])
+        cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
+                                                        for e in extra)
+        return out, (f, jp, je, ji, q3, w, extra, cost)
+
     def normals(self, st, ev=None):
         f, jp, je, ji, q3, w, extra, _ = ev if ev is not None else self.evaluate(st)
         nrm = assemble(self.struct, f, jp, je, ji, w, extra)
@@ -280,14 +352,17 @@ class Bundle:
                 "fix camera parameters the photos cannot determine, or add photos" % worst)
 
     # ------------------------------------------------------------------
-    def run(self, st, feedback=None, finalize=None):
+    def run(self, st, feedback=None, finalize=None, lambda0=None, factor=True):
         """Iterate to convergence.  ``finalize`` ((bundle, state) → state) may
         move the converged solution (e.g. into the inner datum) before the final,
-        undamped factorisation that the precision uses."""
+        undamped factorisation that the precision uses.  ``lambda0``: the first
+        damping when not ``Options.lambda0`` (small for a warm start, near the
+        solution).  ``factor=False`` skips the final factorisation (a run that
+        another follows)."""
         # fixed control coordinates are never updated: start them at their values
         st = st.copy()
         st.points[self.fixed] = self.fixed_value[self.fixed]
-        lam = self.opt.lambda0
+        lam = self.opt.lambda0 if lambda0 is None else lambda0
         nrm, f, q3 = self.normals(st)
         cost = nrm.cost
         converged = False
@@ -307,6 +382,9 @@ class Bundle:
                     continue
                 trial = self.apply(st, dc, dp)
                 ev = self.evaluate(trial)
+                kept = self.keep_points(st, trial, ev, f, q3) if np.isfinite(ev[-1]) else None
+                if kept is not None:
+                    trial, ev = kept
                 if np.isfinite(ev[-1]) and ev[-1] <= cost * (1 + 1e-12):
                     accepted = True
                     break
@@ -332,6 +410,27 @@ class Bundle:
                 "%d observation(s) lie behind their photo, e.g. target '%s' in photo '%s'"
                 % (len(a), self.net.target_names[self.net.obs_target[k]],
                    self.net.image_names[self.net.obs_image[k]]))
+        if factor:
+            self._final_factor(sol, nrm, finalize)
+        elif finalize is not None:
+            sol.state = finalize(self, st)
+        return sol
+
+    def finish(self, sol, finalize):
+        """Move a solution run without ``finalize`` (see :meth:`run`) and
+        factorise it again: data snooping tests its rounds in the iteration
+        datum (residuals and redundancy numbers do not depend on it) and moves
+        only the last one."""
+        self._final_factor(sol, sol.normals, finalize)
+
+    def factorise(self, sol):
+        """The final factorisation of a run made with ``factor=False``."""
+        nrm, f, q3 = self.normals(sol.state)
+        sol.f, sol.cost = f, nrm.cost
+        self._final_factor(sol, nrm, None)
+
+    def _final_factor(self, sol, nrm, finalize):
+        st = sol.state
         if finalize is not None:
             st = finalize(self, st)
             nrm, f, q3 = self.normals(st)
@@ -339,6 +438,7 @@ class Bundle:
         # final undamped factorisation, kept for the precision; a network
         # singular at this stage (e.g. before its last targets are
         # intersected) fails only if its precision is asked for
+        sol.singular = None
         try:
             dc, dp, bad, fact = self.solve_step(nrm, st, 0.0)
         except AdjustmentError as exc:
@@ -348,4 +448,3 @@ class Bundle:
         sol.factor = fact
         seen = self._points_seen() & (self.layout.pt_block >= 0)
         sol.undetermined = np.flatnonzero(seen & bad[np.maximum(self.layout.pt_block, 0)])
-        return sol
