@@ -1639,462 +1639,462 @@
         <translation>あいまいです：2通りの識別マークの選び方でそれぞれ {n} 個と {b} 個のドットにラベルが付きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="542"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet: adjust it first</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません：先に調整計算してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="540"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="545"/>
         <source>the run of epoch &apos;{epoch}&apos; holds no target</source>
         <translation>計測回 '{epoch}' の計算結果にはターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="541"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="546"/>
         <source>choose at least one epoch to compare with the reference</source>
         <translation>基準計測回と比較する計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="544"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="549"/>
         <source>the reference epoch &apos;{epoch}&apos; is also among the compared ones</source>
         <translation>基準計測回 '{epoch}' が比較する計測回にも含まれています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="563"/>
         <source>unknown polarity &apos;{polarity}&apos; (bright, dark, auto)</source>
         <translation>不明な極性 '{polarity}' です（bright、dark、auto）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="561"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="566"/>
         <source>unknown centre &apos;{centre}&apos; (ellipse, centroid)</source>
         <translation>不明な中心の求め方 '{centre}' です（ellipse、centroid）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="562"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="567"/>
         <source>must be positive, not {v}</source>
         <translation>正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="563"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="568"/>
         <source>--min-contrast is a fraction of the full scale, 0 to 1, not {v}</source>
         <translation>--min-contrast はフルスケールに対する割合（0〜1）です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="566"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="571"/>
         <source>image &apos;{photo}&apos; listed twice</source>
         <translation>写真 '{photo}' が2回あります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="567"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
         <source>none of the {n} photos could be read</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="584"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="589"/>
         <source>must be a whole number of {n} or more, not {v}</source>
         <translation>{n} 以上の整数が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="590"/>
         <source>must lie between 0 and 1 (exclusive), not {v}</source>
         <translation>0 より大きく 1 より小さい値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="586"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
         <source>mixed time formats (ISO and days)</source>
         <translation>時刻の形式が混在しています（ISO と日数）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="587"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="592"/>
         <source>times out of order or repeated</source>
         <translation>時刻の順序が正しくないか、重複しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="593"/>
         <source>no data rows</source>
         <translation>データ行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="589"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="594"/>
         <source>{n} epoch(s): a forecast needs at least {n2} (--min-points {n4} velocities, each over --smooth {n3} intervals)</source>
         <translation>計測回は {n} 回です：予測には {n2} 回以上が必要です（--min-points {n4} 個の速度、それぞれ --smooth {n3} 区間）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="652"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="657"/>
         <source>photo &apos;{photo}&apos; has no observation of &apos;{target}&apos;</source>
         <translation>写真 '{photo}' には '{target}' の観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="655"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="660"/>
         <source>photo &apos;{photo}&apos; has &apos;{target}&apos; already</source>
         <translation>写真 '{photo}' にはすでに '{target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="656"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="661"/>
         <source>a target id cannot be empty</source>
         <translation>ターゲットの ID は空にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="657"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="662"/>
         <source>the new id is the old one</source>
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="659"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="664"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="660"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="665"/>
         <source>epoch &apos;{epoch}&apos; has no run {run}</source>
         <translation>計測回 '{epoch}' には計算結果 {run} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="662"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="665"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="670"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="666"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="671"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="672"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="668"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="673"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="669"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="674"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="670"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="675"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="673"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="678"/>
         <source>made by a newer rockphoto (site schema {n}, this one reads up to {n2})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {n}。このバージョンが読めるのは {n2} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="676"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="681"/>
         <source>camera &apos;{camera}&apos; is used by {d} photo(s); give them another camera first</source>
         <translation>カメラ '{camera}' は {d} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="679"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="684"/>
         <source>no epoch &apos;{epoch}&apos; in this site</source>
         <translation>この現場には計測回 '{epoch}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="680"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="685"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="681"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="686"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="682"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="687"/>
         <source>unknown source &apos;{source}&apos; (use {known})</source>
         <translation>不明な出所 '{source}' です（{known} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="683"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="688"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="684"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="689"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="685"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="690"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="686"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="689"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="694"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="695"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="696"/>
         <source>scale bar {bar}-{bar2}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {bar}-{bar2}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="694"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="699"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="705"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="710"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{photo}&apos; already; it was left out</source>
         <translation>{path}：計測回 '{epoch}' にはすでに '{photo}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="708"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="713"/>
         <source>{path}: no camera for this photo ({msgs_missing}); add one in the camera table and choose it</source>
         <translation>{path}：この写真のカメラがありません（{msgs_missing}）。カメラ表に追加して選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="712"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="717"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="715"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="720"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="716"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="721"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="717"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="722"/>
         <source>photo &apos;{photo}&apos;: {msg}</source>
         <translation>写真 '{photo}'：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="760"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="765"/>
         <source>target &apos;{target}&apos; listed twice (first on line {line})</source>
         <translation>ターゲット '{target}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="763"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="768"/>
         <source>no target listed</source>
         <translation>ターゲットが1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="764"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="769"/>
         <source>target &apos;{target}&apos; is not in the photogrammetric points</source>
         <translation>ターゲット '{target}' は写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="767"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="772"/>
         <source>a pair needs two different targets</source>
         <translation>ペアには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="768"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="773"/>
         <source>no distance, and no total-station coordinates (--ts) of both targets</source>
         <translation>距離も、両ターゲットのトータルステーション座標（--ts）もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="771"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="776"/>
         <source>no pair listed</source>
         <translation>ペアが1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="772"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="777"/>
         <source>give --ts coordinates and/or --pairs with measured distances</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="775"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="780"/>
         <source>must be 0 or more, not {v}</source>
         <translation>0以上である必要があります（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="776"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="781"/>
         <source>only {n} of its targets are in the photogrammetric points {names} (at least 2 are needed)</source>
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="824"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="829"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="825"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="830"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="826"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="831"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="829"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="834"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="830"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="833"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="838"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="834"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="839"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="837"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="842"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="838"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="843"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
         <translation>カメラ '{camera}' のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="839"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="844"/>
         <source>photo &apos;{photo}&apos; {p}</source>
         <translation>写真 '{photo}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
         <source>target &apos;{target}&apos; {p}</source>
         <translation>ターゲット '{target}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="842"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="781"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="786"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="782"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="787"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="783"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="788"/>
         <source>done</source>
         <translation>完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="784"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="789"/>
         <source>iteration {n}</source>
         <translation>反復 {n}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="785"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="790"/>
         <source>comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="786"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="791"/>
         <source>forecast history</source>
         <translation>予測の履歴</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="787"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="792"/>
         <source>matching</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="788"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="793"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="799"/>
         <source>{photo}: {n} targets ({k} coded)</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="800"/>
         <source>{photo}: {n} targets ({k} coded), {m} below the {size} px size rule left out</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）、大きさの規則 {size} 画素未満の {m} 個を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="803"/>
         <source>oriented {n} of {m} photos from {k} coded targets (RMS {rms} px, calib {calib})</source>
         <translation>コードターゲット {k} 個から写真 {m} 枚中 {n} 枚を標定（RMS {rms} 画素、内部標定要素 {calib}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="801"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="806"/>
         <source>matched {n} uncoded targets ({k} detections); {p} ambiguous point(s) and {r} ambiguous ray(s) left out</source>
         <translation>コードなしターゲット {n} 個を対応付け（検出 {k} 件）、曖昧な点 {p} 個と曖昧な光線 {r} 本を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="805"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="810"/>
         <source>perspective eccentricity: {n} observations of {k} targets corrected, RMS {rms} px, max {max} px</source>
         <translation>透視偏心: ターゲット {k} 個の観測 {n} 件を補正、RMS {rms} 画素、最大 {max} 画素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="809"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="814"/>
         <source>compare: {epoch} against {reference}: {n} target(s) moved significantly; management level {level}</source>
         <translation>比較: {epoch}（基準 {reference}）: 有意に変位したターゲット {n} 個、管理レベル {level}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="813"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="818"/>
         <source>forecast: failure {when} ({p}% interval {lower} .. {upper})</source>
         <translation>予測: 崩壊時期 {when}（{p}% 区間 {lower} 〜 {upper}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="815"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="820"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="817"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="822"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個、相似変換後 RMS {srms} mm</translation>
     </message>
@@ -2179,289 +2179,294 @@
         <translation>座標の列がありません：E,N,H、N,E,H、X,Y,H のいずれかを指定してください（あった列：{found}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="574"/>
         <source>not a folder (expected a compare output folder)</source>
         <translation>フォルダーではありません（計測回比較の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
         <source>file missing (not a compare output folder?)</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="573"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="578"/>
         <source>not the alignment of a compare output ({s})</source>
         <translation>計測回比較の出力の位置合わせではありません（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="574"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="579"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="575"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
         <source>similarity or rigid, not &apos;{v}&apos;</source>
         <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="576"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="581"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="579"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="584"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="594"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="597"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="602"/>
         <source>cannot write the GeoPackage: {s}</source>
         <translation>GeoPackage に書き込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="604"/>
         <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {epoch}; found {found} ({names}){msg_unknown}</source>
         <translation>座標変換には、このファイルと基準計測回 {epoch} の両方にあるターゲットが3点以上必要です（{found} 点：{names}）{msg_unknown}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="603"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
         <source>the georeferencing residuals are large (RMS {x} mm) but with east and north exchanged they would be {x2} mm: the columns were read as {columns}; the file seems to have {msg_other}</source>
         <translation>座標変換の残差が大きく（RMS {x} mm）、東と北を入れ替えると {x2} mm になります：列は {columns} として読みましたが、ファイルは {msg_other} のようです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="613"/>
         <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {columns}, or give a fourth target</source>
         <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {columns} であることを確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="613"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="618"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="616"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="621"/>
         <source>the reference epoch of the comparison, {epoch}, is not among the epochs given ({s})</source>
         <translation>比較の基準計測回 {epoch} が、指定した計測回（{s}）の中にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="620"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="625"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="624"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="629"/>
         <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x} mm at target {target} (targets nearly on one line or far from the others?)</source>
         <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {target} で {x} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="629"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="634"/>
         <source>georeferencing ({s}, {n} targets): residual RMS {x} mm (E {x2}, N {x3}, H {x4}){msg_left}</source>
         <translation>座標変換（{s}、ターゲット {n} 点）：残差 RMS {x} mm（E {x2}、N {x3}、H {x4}）{msg_left}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="638"/>
         <source>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  (predicted from the others: {x5} mm){msg_used}</source>
         <translation>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  （他の点からの予測：{x5} mm）{msg_used}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="637"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="642"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="640"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="645"/>
         <source>the exaggeration must be positive, not {v}</source>
         <translation>拡大率は正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="641"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="646"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="645"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="650"/>
         <source>{path}:{line}: check point &apos;{target}&apos; is not among the photogrammetric targets</source>
         <translation>{path}:{line}：検査点 '{target}' は写真測量のターゲットにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="648"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="653"/>
         <source>total-station check: {n} points, RMS {x} mm, {n2} outlier(s)</source>
         <translation>トータルステーションによる検査：{n} 点、RMS {x} mm、外れ値 {n2} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="789"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
         <source>reading {s}</source>
         <translation>{s} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="790"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
         <source>writing {s}</source>
         <translation>{s} を書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="791"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="796"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="792"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="797"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="793"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="856"/>
         <source>; not in the photogrammetry: {names}</source>
         <translation>。写真測量にないもの：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="854"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="859"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="855"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="860"/>
         <source>; left out: {names}</source>
         <translation>、除外：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="856"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="861"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="534"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="539"/>
         <source>choose the map CRS of the total-station file</source>
         <translation>トータルステーションのファイルの地図座標系を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="547"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="552"/>
         <source>the uncoded targets of epoch &apos;{epoch}&apos; are not named after those of &apos;{reference}&apos;: {n} target(s) of the same name lie more than {x} m apart after the alignment on the coded targets ({targets}); name them after the reference first (Name targets after the reference)</source>
         <translation>計測回 '{epoch}' のコードなしターゲットは '{reference}' のものに合わせて命名されていません：コードターゲットで位置合わせした後、同じ名前のターゲット {n} 点が {x} m 以上離れています（{targets}）。先に基準計測回に合わせて命名してください（基準計測回に合わせてターゲットを命名）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="553"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
         <source>epochs &apos;{reference}&apos; and &apos;{epoch}&apos; have fewer than 3 coded targets in common: whether their uncoded targets carry the same names could not be checked</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="697"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="702"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="700"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="705"/>
         <source>run {run} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="701"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="706"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {targets}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {targets} が既にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="719"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="724"/>
         <source>epochs &apos;{reference}&apos; and &apos;{epoch}&apos; have {n} coded (or hand-named) target(s) in common; at least 3, not on one line, are needed to align them: give the epochs coded targets in common</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（または手動で命名したターゲット）は {n} 点です。位置合わせには一直線上にない 3 点以上が必要です：両計測回に共通のコードターゲットを設けてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="724"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="729"/>
         <source>the coded targets common to epochs &apos;{reference}&apos; and &apos;{epoch}&apos; ({targets}) lie (nearly) on one line: they cannot align the epochs</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（{targets}）が（ほぼ）一直線上にあるため、計測回を位置合わせできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="728"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="733"/>
         <source>no other epoch of the site has an adjustment run to name the targets of &apos;{epoch}&apos; after</source>
         <translation>'{epoch}' のターゲットの命名に使える、調整計算済みの計測回がこの現場に他にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="732"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="737"/>
         <source>the ratio of the second nearest target must be at least 1</source>
         <translation>2 番目に近いターゲットとの距離比は 1 以上にしてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="735"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="740"/>
         <source>the tolerance must be a positive distance (m)</source>
         <translation>許容値は正の距離（m）にしてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="736"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="741"/>
         <source>epoch &apos;{epoch}&apos; cannot be named after itself</source>
         <translation>計測回 '{epoch}' を自分自身に合わせて命名することはできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="737"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="742"/>
         <source>aligning</source>
         <translation>位置合わせ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="738"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="743"/>
         <source>coded target &apos;{target}&apos; does not fit the others after the alignment ({x} mm): it was left out of the alignment</source>
         <translation>コードターゲット '{target}' は位置合わせ後に他と合いません（{x} mm）：位置合わせから除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="742"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="747"/>
         <source>{n} target(s) of epoch &apos;{epoch}&apos; are near more than one target of &apos;{reference}&apos;, or not each other&apos;s nearest ({targets}): they got names no other target uses</source>
         <translation>計測回 '{epoch}' のターゲット {n} 点は '{reference}' の複数のターゲットに近いか、互いに最近傍ではありません（{targets}）：他のターゲットが使っていない名前を付けました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="746"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="751"/>
         <source>{n} target(s) of epoch &apos;{epoch}&apos; have no target of &apos;{reference}&apos; within {x} m ({targets}): they got names no other target uses</source>
         <translation>計測回 '{epoch}' のターゲット {n} 点は {x} m 以内に '{reference}' のターゲットがありません（{targets}）：他のターゲットが使っていない名前を付けました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="750"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="755"/>
         <source>target &apos;{target}&apos; was renamed in epoch &apos;{epoch}&apos;, but the site&apos;s scale bars or control points name it too: they were left as they are</source>
         <translation>ターゲット '{target}' は計測回 '{epoch}' で名前を変更しましたが、現場のスケールバーまたは基準点もこの名前を使っています：それらはそのままにしました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="754"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="759"/>
         <source>renaming</source>
         <translation>名前の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="755"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="760"/>
         <source>named the targets of {epoch} after {reference}: {n} matched, {n2} new name(s), {n3} ambiguous; alignment RMS {x} mm on {n4} coded target(s)</source>
         <translation>{epoch} のターゲットを {reference} に合わせて命名：対応 {n} 点、新しい名前 {n2} 点、あいまい {n3} 点；コードターゲット {n4} 点での位置合わせ RMS {x} mm</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="530"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="535"/>
         <source>the number of workers cannot be negative</source>
         <translation>ワーカー数は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="531"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
         <source>mode must be one of {modes}, not {mode}</source>
         <translation>モードは {modes} のいずれかです（{mode} ではありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="532"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="537"/>
         <source>at most 15 terms</source>
         <translation>項は最大 15 個です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="530"/>
+        <source>data snooping stopped after {n} rounds with observations still above its level |w| &gt; {w} (the round limit)</source>
+        <translation>データスヌーピングは {n} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {w} を超える観測がまだ残っています</translation>
     </message>
 </context>
 <context>

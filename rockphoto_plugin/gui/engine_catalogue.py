@@ -526,6 +526,11 @@ MESSAGES = [
     lambda translate: translate(
         "EngineMessages",
         "ambiguous: {n} and {b} dots labelled by two control choices"),
+    # core/adjustment.py (data snooping)
+    lambda translate: translate(
+        "EngineMessages",
+        "data snooping stopped after {n} rounds with observations still above its level "
+        "|w| > {w} (the round limit)"),
     # core/parallel.py, core/targets/ringcodes.py
     lambda translate: translate("EngineMessages", "the number of workers cannot be negative"),
     lambda translate: translate("EngineMessages", "mode must be one of {modes}, not {mode}"),
