@@ -14,6 +14,8 @@ from typing import List, Optional
 
 import numpy as np
 
+from rockphoto_plugin.core.units import _finite, format_length, format_number  # noqa: F401
+
 from .site_store import SiteError
 
 #: units of the interior parameters (image coordinates in mm, see core.camera_model)
@@ -22,47 +24,6 @@ PARAM_UNITS = {"c": "mm", "xp": "mm", "yp": "mm", "k1": "mm⁻²", "k2": "mm⁻�
 _CORRELATION = re.compile(r"camera '(.*)': parameters (\w+) and (\w+) are correlated "
                           r"\((-?[0-9.]+)\)")
 WORST_RESIDUALS = 15
-
-
-def _finite(x):
-    try:
-        x = float(x)
-    except (TypeError, ValueError):
-        return None
-    return x if math.isfinite(x) else None
-
-
-def format_number(x, digits=3):
-    """``x`` with ``digits`` significant digits, no exponent for ordinary
-    magnitudes; "—" for none."""
-    x = _finite(x)
-    if x is None:
-        return "—"
-    if x == 0:
-        return "0"
-    mag = math.floor(math.log10(abs(x)))
-    if mag >= 6 or mag < -4:
-        return "%.*e" % (digits - 1, x)
-    decimals = max(0, digits - 1 - mag)
-    text = "%.*f" % (decimals, x)
-    # rounding may add a digit (0.0999 -> 0.100): keep the significant count
-    if len(text.replace("-", "").replace(".", "").lstrip("0")) > digits and decimals > 0:
-        text = "%.*f" % (decimals - 1, x)
-    return text
-
-
-def format_length(metres, digits=3):
-    """A length (or a sigma) given in metres: mm with 3 significant digits,
-    µm below 0.1 mm; "—" for none."""
-    m = _finite(metres)
-    if m is None:
-        return "—"
-    mm = m * 1000.0
-    if abs(mm) < 0.1:
-        um = format_number(mm * 1000.0, digits)
-        if abs(float(um)) < 100:           # 99.96 µm rounds to 0.100 mm
-            return "%s µm" % um
-    return "%s mm" % format_number(mm, digits)
 
 
 def sigma_columns(values):

@@ -12,6 +12,7 @@ from .approximations import initial_state
 from . import control as control_mod
 from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
 from .camera_model import DEFAULT_CALIB, parse_calib
+from .units import format_length
 from .errors import AdjustmentError
 from .solver import Bundle, Options, State
 
@@ -609,19 +610,6 @@ def _weak_point_warnings(net, pr, used, well, warnings, ratio=datum_mod.DATUM_MA
                         "than %g x the median %s) and are left out of the datum and of the "
                         "summary's sigma: %s%s" % (len(weak), ratio, format_length(limit / ratio),
                                                    names, more))
-
-
-def format_length(metres):
-    """A length or sigma for a report: m, mm or µm with three significant
-    digits, so that 0.004 mm is not printed as 0.00."""
-    a = abs(metres)
-    if not np.isfinite(a):
-        return "%s m" % metres
-    if a >= 1.0:
-        return "%.3g m" % metres
-    if a >= 1e-3:
-        return "%.3g mm" % (metres * 1e3)
-    return "%.3g µm" % (metres * 1e6)
 
 
 def _geometry_warnings(net, state, active, warnings, min_angle_deg=3.0):
