@@ -208,11 +208,45 @@ def site_demo(root):
               out.summary["sigma0"]))
 
 
+def monitoring_demo(root):
+    """Section 4: two epochs of a slope with a sliding block, compared and
+    georeferenced into JGD2011 / Japan Plane Rectangular CS IX by a
+    total-station file written X = north; the map layers (with their styles)
+    in a GeoPackage to open in QGIS."""
+    from rockphoto_plugin.app.export_job import ExportLayersRequest, export_layers
+    from rockphoto_plugin.core.deformation import simulate
+    folder = os.path.join(root, "monitoring")
+    if os.path.isdir(folder):
+        shutil.rmtree(folder)
+    sc = simulate.site_scenario(folder)
+    out = os.path.join(root, "monitoring_map.gpkg")
+    if os.path.exists(out):
+        os.remove(out)
+    res = export_layers(ExportLayersRequest(sc["epochs"], out, sc["crs"], sc["compare"],
+                                            sc["ts_georef"], sc["ts_check"]))
+    moved = sorted(sc["block"])
+    sig = sorted({a for a, s in _significant(out)})
+    print("\nrockphoto demo 4: monitoring map %s (%s): georeferenced on %d total-station "
+          "targets, residual RMS %.1f mm; significant displacements: %s (moved in the "
+          "simulation: %s); layers %s; open it in QGIS (Layer > Add Layer > Add Vector "
+          "Layer) or through the site dock's Compare..." % (
+              os.path.normpath(out), sc["crs"], len(res.report["georeferencing"]["targets_used"]),
+              res.georef_rms_mm, ", ".join(sig) or "none", ", ".join(moved),
+              ", ".join("%s (%d)" % kv for kv in sorted(res.layers.items()))))
+
+
+def _significant(gpkg):
+    from rockphoto_plugin.app.gpkg_layers import read_features
+    return [(a["target"], a["significant"]) for _g, a in read_features(gpkg, "displacements")
+            if a["significant"]]
+
+
 def main(out_dir=None):
     root = out_dir or os.path.join(HERE, "..", "demo_out")
     photo_demo(root)
     example_demo(os.path.join(root, "slope"))
     site_demo(root)
+    monitoring_demo(root)
     return 0
 
 
