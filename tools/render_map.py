@@ -139,6 +139,13 @@ def main(argv):
         res = export_layers(ExportLayersRequest(sc["epochs"], gpkg, sc["crs"], sc["compare"],
                                                 sc["ts_georef"], sc["ts_check"]))
         print("\n".join(res.messages))
+    _render_all(gpkg, out_dir)
+    import gc
+    gc.collect()                  # every layer gone before QGIS exits (else it crashes)
+    app.exitQgis()
+
+
+def _render_all(gpkg, out_dir):
     from rockphoto_plugin.app.gpkg_layers import layer_names
     names = set(layer_names(gpkg))
     exag = None
@@ -153,7 +160,6 @@ def main(argv):
                "Plan view — %s" % crs.description(), note, north=True)
     render([load(gpkg, n) for n in FACE if n in names], os.path.join(out_dir, "map_face.png"),
            "Face view — X along the face, Y up the dip (m)", note)
-    app.exitQgis()
 
 
 if __name__ == "__main__":
