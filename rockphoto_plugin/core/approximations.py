@@ -248,14 +248,19 @@ def triangulate(net, nxy, eo, points, vis, max_reprojection, targets=None,
     if not sel.any():
         return
     oi, ot = net.obs_image[sel], net.obs_target[sel]
+    # the targets concerned, numbered 0 … ng−1: arrays of their size only
+    tg, ot = np.unique(ot, return_inverse=True)
+    ng = len(tg)
     xy = np.c_[nxy[sel, 0], -nxy[sel, 1]]
+    m_img = np.full((len(eo), 3, 3), np.nan)
+    m_img[ok_img] = rotation_matrix(eo[ok_img, 3], eo[ok_img, 4], eo[ok_img, 5])
     for _ in range(2):
-        x, amax, n = intersect_many(ot, xy, eo[oi], np.ones(len(oi)))
-        if len(x) < net.n_targets:
-            x = np.vstack([x, np.full((net.n_targets - len(x), 3), np.nan)])
-            amax = np.r_[amax, np.zeros(net.n_targets - len(amax))]
+        m = m_img[oi]
+        x, amax, n = intersect_many(ot, xy, eo[oi], np.ones(len(oi)), m)
+        if len(x) < ng:
+            x = np.vstack([x, np.full((ng - len(x), 3), np.nan)])
+            amax = np.r_[amax, np.zeros(ng - len(amax))]
         # reprojection check
-        m = rotation_matrix(eo[oi, 3], eo[oi, 4], eo[oi, 5])
         q = np.einsum("nij,nj->ni", m, x[ot] - eo[oi, :3])
         pr = np.c_[-q[:, 0] / q[:, 2], -q[:, 1] / q[:, 2]]
         err = np.linalg.norm(pr - xy, axis=1)
@@ -264,10 +269,10 @@ def triangulate(net, nxy, eo, points, vis, max_reprojection, targets=None,
             break
         keep = ~bad
         oi, ot, xy = oi[keep], ot[keep], xy[keep]
-    good = (amax[:net.n_targets] > min_angle_deg) & np.isfinite(x[:net.n_targets, 0])
-    cnt = np.bincount(ot, minlength=net.n_targets) if len(ot) else np.zeros(net.n_targets, int)
+    good = (amax[:ng] > min_angle_deg) & np.isfinite(x[:ng, 0])
+    cnt = np.bincount(ot, minlength=ng) if len(ot) else np.zeros(ng, int)
     good &= cnt >= 2
-    points[good] = x[good]
+    points[tg[good]] = x[good]
 
 
 def _fit_datum(net, eo, points, warnings):

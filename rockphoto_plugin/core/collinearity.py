@@ -64,7 +64,14 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
     the camera has q3 < 0.
     """
     m, dmo, dmp, dmk = rotation_and_derivatives(eo[:, 3], eo[:, 4], eo[:, 5])
-    mi, doi, dpi, dki = m[obs_img], dmo[obs_img], dmp[obs_img], dmk[obs_img]
+    # dM/dα · d = (dM/dα Mᵀ) q = b_α × q: dM/dα Mᵀ is skew (M orthogonal),
+    # b_α its axial vector, one per photo and angle
+    b = np.empty((len(eo), 3, 3))                     # (photo, angle, axis)
+    for a, dm in enumerate((dmo, dmp, dmk)):
+        s = dm @ np.swapaxes(m, 1, 2)
+        b[:, a] = 0.5 * np.stack([s[:, 2, 1] - s[:, 1, 2], s[:, 0, 2] - s[:, 2, 0],
+                                  s[:, 1, 0] - s[:, 0, 1]], axis=1)
+    mi = m[obs_img]
     d = points[obs_pt] - eo[obs_img, :3]
     q = _mv(mi, d)
     par = interior[obs_cam]
@@ -72,23 +79,31 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
     inv3 = 1.0 / q[:, 2]
     px = -c * q[:, 0] * inv3
     py = -c * q[:, 1] * inv3
-    # derivatives of the projection with respect to q
-    dp_dq = np.zeros((len(c), 2, 3))
-    dp_dq[:, 0, 0] = -c * inv3
-    dp_dq[:, 0, 2] = c * q[:, 0] * inv3 * inv3
-    dp_dq[:, 1, 1] = -c * inv3
-    dp_dq[:, 1, 2] = c * q[:, 1] * inv3 * inv3
-
-    j_pt = -np.matmul(dp_dq, mi)
-    j_eo = np.empty((len(c), 2, 6))
+    # derivatives of the projection with respect to q, dp/dq = c/q3 ·
+    # [[-1, 0, u], [0, -1, v]] (u = q1/q3, v = q2/q3), applied row by row
+    ci = (c * inv3)[:, None]
+    u = (q[:, 0] * inv3)[:, None]
+    v = (q[:, 1] * inv3)[:, None]
+    n = len(c)
+    j_pt = np.empty((n, 2, 3))
+    j_pt[:, 0] = ci * (mi[:, 0] - u * mi[:, 2])
+    j_pt[:, 1] = ci * (mi[:, 1] - v * mi[:, 2])
+    j_eo = np.empty((n, 2, 6))
     j_eo[:, :, :3] = -j_pt
-    dq_dang = np.stack([_mv(doi, d), _mv(dpi, d), _mv(dki, d)], axis=2)    # (n, 3, 3)
-    j_eo[:, :, 3:] = -np.matmul(dp_dq, dq_dang)
+    bi = b[obs_img]                                   # (n, angle, axis)
+    q0, q1, q2 = q[:, 0:1], q[:, 1:2], q[:, 2:3]
+    dq2 = bi[:, :, 0] * q1 - bi[:, :, 1] * q0          # third row of b × q, (n, angle)
+    j_eo[:, 0, 3:] = ci * (bi[:, :, 1] * q2 - bi[:, :, 2] * q1 - u * dq2)
+    j_eo[:, 1, 3:] = ci * (bi[:, :, 2] * q0 - bi[:, :, 0] * q2 - v * dq2)
 
     xc = np.empty(len(c))
     yc = np.empty(len(c))
     j_int = np.empty((len(c), 2, 10))
-    for cam in np.unique(obs_cam):
+    cams = np.unique(obs_cam)
+    if len(cams) == 1:                  # one camera: no selection to copy
+        xc, yc, j_int, _ = correction_jacobians(obs_xy[:, 0], obs_xy[:, 1], interior[cams[0]])
+        j_int = np.asarray(j_int, dtype=float)
+    for cam in cams if len(cams) > 1 else ():
         sel = obs_cam == cam
         xc[sel], yc[sel], j_int[sel], _ = correction_jacobians(
             obs_xy[sel, 0], obs_xy[sel, 1], interior[cam])

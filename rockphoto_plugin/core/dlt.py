@@ -146,11 +146,14 @@ def intersect(xy, eo, c, min_angle_deg=0.0):
     return x, float(np.degrees(np.arccos(cosang.min())))
 
 
-def intersect_many(groups, xy, eo_per_obs, c_per_obs):
+def intersect_many(groups, xy, eo_per_obs, c_per_obs, m_per_obs=None):
     """Vectorised forward intersection for many points.  ``groups`` (n_obs,)
-    gives the point of each ray.  Returns points (n_groups, 3), the largest
-    ray angle (deg) per point and the number of rays."""
-    m = rotation_matrix(eo_per_obs[:, 3], eo_per_obs[:, 4], eo_per_obs[:, 5])
+    gives the point of each ray; ``m_per_obs`` optionally the rotation
+    matrices of the rays' photos (computed from ``eo_per_obs`` otherwise).
+    Returns points (n_groups, 3), the largest ray angle (deg) per point and
+    the number of rays."""
+    m = (rotation_matrix(eo_per_obs[:, 3], eo_per_obs[:, 4], eo_per_obs[:, 5])
+         if m_per_obs is None else m_per_obs)
     d = np.einsum("nji,nj->ni", m, np.c_[xy, -c_per_obs])
     d /= np.linalg.norm(d, axis=1)[:, None]
     p = np.eye(3)[None] - d[:, :, None] * d[:, None, :]
@@ -174,5 +177,9 @@ def intersect_many(groups, xy, eo_per_obs, c_per_obs):
     mean /= np.maximum(np.linalg.norm(mean, axis=1), 1e-12)[:, None]
     ang = np.degrees(np.arccos(np.clip(np.einsum("ni,ni->n", d, mean[groups]), -1, 1)))
     amax = np.zeros(ng)
-    np.maximum.at(amax, groups, ang)
+    if len(groups):
+        order = np.argsort(groups, kind="stable")
+        gs = groups[order]
+        start = np.flatnonzero(np.r_[True, gs[1:] != gs[:-1]])
+        amax[gs[start]] = np.maximum(np.maximum.reduceat(ang[order], start), 0.0)
     return x, 2 * amax, n

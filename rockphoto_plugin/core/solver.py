@@ -280,14 +280,15 @@ class Bundle:
         points), used while iterating; None for a control datum."""
         if self.defect == 0:
             return None
-        hp, he = datum_mod.null_space_blocks(st.points, st.eo, self.defect == 7,
-                                             st.points[self._points_seen()].mean(axis=0))
         lay = self.layout
+        red = lay.pt_red_cols[:, 0] >= 0
+        # only the photos and the reduced points enter Gc: the motions of those
+        hp, he = datum_mod.null_space_blocks(st.points[red], st.eo, self.defect == 7,
+                                             st.points[self._points_seen()].mean(axis=0))
         g = np.zeros((self.defect, lay.n_red))
         g[:, lay.eo_cols.ravel()] = he.reshape(-1, self.defect).T
-        red = lay.pt_red_cols[:, 0] >= 0
         if red.any():
-            g[:, lay.pt_red_cols[red].ravel()] = hp[red].reshape(-1, self.defect).T
+            g[:, lay.pt_red_cols[red].ravel()] = hp.reshape(-1, self.defect).T
         return g
 
     # ------------------------------------------------------------------
