@@ -106,7 +106,8 @@ class Bundle:
         img, pt, cam = self._obs()
         f, jp, je, ji, q3 = misclosures_and_jacobians(self.obs_xy[a], img, pt, cam, st.points,
                                                       st.eo, st.interior)
-        return f, jp, je, ji * self.int_scale[cam][:, None, :], q3
+        scale = self.int_scale[0] if len(self.int_scale) == 1 else self.int_scale[cam][:, None, :]
+        return f, jp, je, ji * scale, q3
 
     def interior_scale(self):
         """Unit of each interior parameter in the solver: k1 in r0⁻², k2 in r0⁻⁴,
