@@ -106,7 +106,8 @@ class Bundle:
         img, pt, cam = self._obs()
         f, jp, je, ji, q3 = misclosures_and_jacobians(self.obs_xy[a], img, pt, cam, st.points,
                                                       st.eo, st.interior)
-        return f, jp, je, ji * self.int_scale[cam][:, None, :], q3
+        scale = self.int_scale[0] if len(self.int_scale) == 1 else self.int_scale[cam][:, None, :]
+        return f, jp, je, ji * scale, q3
 
     def interior_scale(self):
         """Unit of each interior parameter in the solver: k1 in r0⁻², k2 in r0⁻⁴,
@@ -280,14 +281,15 @@ class Bundle:
         points), used while iterating; None for a control datum."""
         if self.defect == 0:
             return None
-        hp, he = datum_mod.null_space_blocks(st.points, st.eo, self.defect == 7,
-                                             st.points[self._points_seen()].mean(axis=0))
         lay = self.layout
+        red = lay.pt_red_cols[:, 0] >= 0
+        # only the photos and the reduced points enter Gc: the motions of those
+        hp, he = datum_mod.null_space_blocks(st.points[red], st.eo, self.defect == 7,
+                                             st.points[self._points_seen()].mean(axis=0))
         g = np.zeros((self.defect, lay.n_red))
         g[:, lay.eo_cols.ravel()] = he.reshape(-1, self.defect).T
-        red = lay.pt_red_cols[:, 0] >= 0
         if red.any():
-            g[:, lay.pt_red_cols[red].ravel()] = hp[red].reshape(-1, self.defect).T
+            g[:, lay.pt_red_cols[red].ravel()] = hp.reshape(-1, self.defect).T
         return g
 
     # ------------------------------------------------------------------
