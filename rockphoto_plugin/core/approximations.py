@@ -7,6 +7,8 @@ forward intersection (eq. 2.7.11) of the points it adds.  When control points
 exist the result is moved onto them by a similarity transformation; when
 scale bars exist, it is scaled to them.
 """
+import contextlib
+
 import numpy as np
 import cv2
 
@@ -65,13 +67,29 @@ def _obs_lookup(net):
     return lut
 
 
+@contextlib.contextmanager
+def repeatable_ransac(seed=20030401):
+    """OpenCV's RANSAC with a fixed random seed in one thread, so that the
+    same data give the same start values every time (its multi-threaded
+    RANSAC drew differently from run to run; the inner-constraint datum of a
+    free network follows the start values)."""
+    threads = cv2.getNumThreads()
+    cv2.setNumThreads(1)
+    cv2.setRNGSeed(seed)
+    try:
+        yield
+    finally:
+        cv2.setNumThreads(threads)
+
+
 def relative_orientation(p1, p2, threshold=4e-3):
     """Relative orientation of two photos from normalised coordinates:
     R, t (unit baseline), inlier mask and the median parallax angle (deg).
     The threshold (normalised units) tolerates the lens distortion that is
     not yet known."""
-    e, mask = cv2.findEssentialMat(p1, p2, np.eye(3), method=cv2.RANSAC, prob=0.999,
-                                   threshold=threshold)
+    with repeatable_ransac():
+        e, mask = cv2.findEssentialMat(p1, p2, np.eye(3), method=cv2.RANSAC, prob=0.999,
+                                       threshold=threshold)
     if e is None or e.shape != (3, 3):
         return None
     _, r, t, mask2 = cv2.recoverPose(e, p1, p2, np.eye(3), mask=mask)
@@ -91,9 +109,10 @@ def resect(nxy_obs, xyz, eo_guess=None):
     coordinates): OpenCV's RANSAC PnP, with the DLT of eq. 2.7.2 as fallback."""
     obj = (_D @ xyz.T).T.astype(np.float64)
     img = nxy_obs.astype(np.float64)
-    ok, rvec, tvec, inl = cv2.solvePnPRansac(obj, img, np.eye(3), None,
-                                             reprojectionError=8e-3, iterationsCount=200,
-                                             flags=cv2.SOLVEPNP_EPNP)
+    with repeatable_ransac():
+        ok, rvec, tvec, inl = cv2.solvePnPRansac(obj, img, np.eye(3), None,
+                                                 reprojectionError=8e-3, iterationsCount=200,
+                                                 flags=cv2.SOLVEPNP_EPNP)
     if ok and inl is not None and len(inl) >= 6:
         inl = inl.ravel()
         rvec, tvec = cv2.solvePnPRefineLM(obj[inl], img[inl], np.eye(3), None, rvec, tvec)

@@ -86,3 +86,19 @@ def test_a_point_on_parallel_rays_is_flagged_and_not_inverted():
     assert list(bad) == [True, False]
     np.testing.assert_allclose(inv[1], np.linalg.inv(good))
     np.testing.assert_allclose(inv[0], 0.0)          # out of the Schur complement
+
+
+def test_start_values_repeat_exactly():
+    """The same data give the same start values every time (OpenCV's RANSAC
+    runs seeded in one thread): a free network's datum follows them."""
+    sim = simulate.slope(seed=4, n_targets=60, n_stations=5, n_scalebars=0)
+    net = sim.network
+    # a few gross observations, so that RANSAC has outliers to draw around
+    net.obs_px[::37] += 25.0
+    import cv2
+    threads = cv2.getNumThreads()
+    states = [ap.initial_state(net) for _ in range(3)]
+    assert cv2.getNumThreads() == threads               # OpenCV's thread count given back
+    for s in states[1:]:
+        for a, b in zip(s[:3], states[0][:3]):          # interior, EO, points
+            np.testing.assert_array_equal(np.nan_to_num(a), np.nan_to_num(b))
