@@ -99,7 +99,11 @@ rc = cli.main(%(argv)r)
 dt = time.perf_counter() - t0
 me = resource.getrusage(resource.RUSAGE_SELF)
 ch = resource.getrusage(resource.RUSAGE_CHILDREN)
-print("BENCH " + json.dumps(dict(rc=rc, seconds=dt, rss_mb=me.ru_maxrss / 1024.0,
+# the peak RSS of this process's own memory: ru_maxrss keeps the parent's RSS
+# at fork time across exec (a big parent, as make bench after ROMA, showed 5 GB)
+hwm = [l for l in open("/proc/self/status") if l.startswith("VmHWM:")]
+peak = float(hwm[0].split()[1]) / 1024.0 if hwm else me.ru_maxrss / 1024.0
+print("BENCH " + json.dumps(dict(rc=rc, seconds=dt, rss_mb=peak,
                                  workers_rss_mb=ch.ru_maxrss / 1024.0,
                                  cpu_s=me.ru_utime + me.ru_stime + ch.ru_utime + ch.ru_stime)))
 """
