@@ -502,8 +502,7 @@ class _Snooping:
 
 def _sigma0(bundle, sol):
     """sigma0 (3.6.14) of a solution."""
-    red = sol.normals.n_equations - bundle.n_unknowns + sol.defect
-    return float(np.sqrt(sol.normals.cost / red)) if red > 0 else float("nan")
+    return float(precision_mod.redundancy_and_sigma0(bundle, sol)[1])
 
 
 def _recover_targets(net, state, retry, bad_img, tolerance=2e-3):

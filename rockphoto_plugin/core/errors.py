@@ -1,6 +1,20 @@
 """Errors the engine raises for bad input or an unsolvable network."""
 
 
+def location(path=None, line=None, field=None, field_text="field '{0}': "):
+    """The ``file:line: field 'name': `` prefix of a located message
+    (``field_text``: how the field is named, e.g. translated)."""
+    where = ""
+    if path is not None:
+        where = str(path)
+        if line is not None:
+            where += ":%d" % line
+        where += ": "
+    if field is not None:
+        where += field_text.format(field)
+    return where
+
+
 class InputError(ValueError):
     """Bad input, located as precisely as possible.
 
@@ -12,15 +26,7 @@ class InputError(ValueError):
         self.line = line
         self.field = field
         self.problem = message
-        where = ""
-        if path is not None:
-            where = str(path)
-            if line is not None:
-                where += ":%d" % line
-            where += ": "
-        if field is not None:
-            where += "field '%s': " % field
-        super().__init__(where + message)
+        super().__init__(location(path, line, field) + message)
 
 
 class AdjustmentError(RuntimeError):

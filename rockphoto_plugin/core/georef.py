@@ -86,28 +86,23 @@ class GeorefTransform:
     def apply_cov(self, cov, y=None):
         """Point covariances (n,3,3) -> map; with ``y`` (n,3) the
         transformation's own uncertainty is added at each point."""
-        cov = np.asarray(cov, float)
-        single = cov.ndim == 2
-        c = cov[None] if single else cov
-        out = self.s ** 2 * np.einsum("ij,njk,lk->nil", self.R, c, self.R)
-        if y is not None and self.cov_params is not None:
-            ys = np.atleast_2d(np.asarray(y, float))
-            for k, yk in enumerate(ys):
-                J = self._jac(self.s * self.R @ (yk - self.yc))
-                out[k] += J @ self.cov_params @ J.T
-        return out[0] if single else out
+        return self._map_cov(cov, None if y is None else np.asarray(y, float) - self.yc, True)
 
     def apply_vector_cov(self, cov, d=None):
         """Covariances (n,3,3) of difference vectors -> map; with ``d`` the
         rotation and scale uncertainty is added (the translation cancels)."""
+        return self._map_cov(cov, d, False)
+
+    def _map_cov(self, cov, v, with_translation):
+        """s² R C Rᵀ for each covariance, plus J Σ_params Jᵀ at each vector of
+        ``v`` (relative to the centroid; None: the parameters' part left out)."""
         cov = np.asarray(cov, float)
         single = cov.ndim == 2
         c = cov[None] if single else cov
         out = self.s ** 2 * np.einsum("ij,njk,lk->nil", self.R, c, self.R)
-        if d is not None and self.cov_params is not None:
-            ds = np.atleast_2d(np.asarray(d, float))
-            for k, dk in enumerate(ds):
-                J = self._jac(self.s * self.R @ dk, with_translation=False)
+        if v is not None and self.cov_params is not None:
+            for k, vk in enumerate(np.atleast_2d(np.asarray(v, float))):
+                J = self._jac(self.s * self.R @ vk, with_translation=with_translation)
                 out[k] += J @ self.cov_params @ J.T
         return out[0] if single else out
 

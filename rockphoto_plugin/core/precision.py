@@ -41,6 +41,14 @@ def _q_cc(fact):
     return inv / d[:, None] / d[None, :]
 
 
+def redundancy_and_sigma0(bundle, sol):
+    """(redundancy, sigma0) of a solution: r = n − u + d and sigma0 = √(vᵀPv / r)
+    (3.6.14); NaN without redundancy."""
+    redundancy = sol.normals.n_equations - bundle.n_unknowns + sol.defect
+    sigma0 = np.sqrt(sol.normals.cost / redundancy) if redundancy > 0 else float("nan")
+    return redundancy, sigma0
+
+
 def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     """Precision of a solved bundle; with ``sigma0_apriori`` the covariance is
     scaled by that value instead of the a-posteriori sigma0 (pre-analysis)."""
@@ -51,8 +59,7 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     st = sol.state
     nrm = sol.normals
     cf, d, binv, gc, scale = sol.factor
-    redundancy = nrm.n_equations - bundle.n_unknowns + sol.defect
-    sigma0 = np.sqrt(nrm.cost / redundancy) if redundancy > 0 else float("nan")
+    redundancy, sigma0 = redundancy_and_sigma0(bundle, sol)
     q_cc = _q_cc(sol.factor)
     n_blk = lay.n_blocks
     fixed_blk = lay.fixed[lay.pt_block >= 0] if n_blk else np.zeros((0, 3), bool)
@@ -380,8 +387,7 @@ def redundancy_numbers(bundle, sol, blocks=None):
     stc = bundle.struct
     nrm = sol.normals
     cf, d, binv, gc, scale = sol.factor
-    redundancy = nrm.n_equations - bundle.n_unknowns + sol.defect
-    sigma0 = np.sqrt(nrm.cost / redundancy) if redundancy > 0 else float("nan")
+    redundancy, sigma0 = redundancy_and_sigma0(bundle, sol)
     q_cc = _q_cc(sol.factor)
     if blocks is None:
         blocks = np.ones(lay.n_blocks, bool)

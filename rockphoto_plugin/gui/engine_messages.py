@@ -15,6 +15,8 @@ import re
 
 from qgis.PyQt.QtCore import QCoreApplication
 
+from rockphoto_plugin.core.errors import location
+
 from .engine_catalogue import CLAUSES, MESSAGES
 
 translate = QCoreApplication.translate       # the name pylupdate5 looks for
@@ -106,15 +108,7 @@ def _match(text, clauses=False):
 
 
 def _where(path, line, field):
-    where = ""
-    if path is not None:
-        where = str(path)
-        if line is not None:
-            where += ":%d" % line
-        where += ": "
-    if field is not None:
-        where += translate("EngineMessages", "field '{0}': ").format(field)
-    return where
+    return location(path, line, field, translate("EngineMessages", "field '{0}': "))
 
 
 _LOCATED = re.compile(r"field '(?P<field>[^']*)': (?P<problem>.*)\Z", re.S)
