@@ -1,5 +1,7 @@
 """Sites for tests of the core and of QGIS (a module: both test folders
 import it as ``tests.site_fixtures``)."""
+import os
+
 import numpy as np
 
 from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
@@ -96,3 +98,16 @@ def site_with_renumbered_targets(path, n_coded=10):
     for e in ("2026-09", "2026-10"):
         adjust_epoch(AdjustEpochRequest(path, e, calib="none"))
     return (dict(zip(names1, truth)), [ref_names[i] for i in block], ref_names[gone])
+
+
+def exported_scenario(folder, **options):
+    """The simulated two-epoch slope (``simulate.site_scenario``) exported with
+    its total-station files into ``folder/site.gpkg``: (scenario, gpkg path,
+    ExportLayersResult); ``options`` go to the ExportLayersRequest."""
+    from rockphoto_plugin.app.export_job import ExportLayersRequest, export_layers
+    from rockphoto_plugin.core.deformation import simulate as deformation_simulate
+    sc = deformation_simulate.site_scenario(str(folder))
+    out = os.path.join(str(folder), "site.gpkg")
+    res = export_layers(ExportLayersRequest(sc["epochs"], out, sc["crs"], sc["compare"],
+                                            sc["ts_georef"], sc["ts_check"], **options))
+    return sc, out, res

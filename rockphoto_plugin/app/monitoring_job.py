@@ -19,6 +19,7 @@ from rockphoto_plugin.core.errors import InputError
 from .compare_job import CompareEpochsRequest, CompareEpochsResult, compare_epochs
 from .export_job import ExportLayersResult, SiteLayersRequest, site_layers
 from .jobs import NoFeedback
+from .site_store import open_site
 
 
 @dataclass
@@ -101,13 +102,8 @@ def _rows(site, layer, where, args, order="epoch_date, epoch_to"):
 
 
 def _epoch_dates(site):
-    db = sqlite3.connect(site)
-    try:
-        return {n: d for n, d in db.execute("SELECT name, date FROM rockphoto_epochs")}
-    except sqlite3.Error:
-        return {}
-    finally:
-        db.close()
+    with open_site(site) as store:
+        return {e.name: e.date for e in store.epochs()}
 
 
 def target_series(site, target, face=False):

@@ -51,23 +51,29 @@ def _vrt_path(path, cache_dir):
     return os.path.join(cache_dir or default_cache_dir(), _key(path) + ".vrt")
 
 
+def _lookup(path, cache_dir, min_pixels):
+    """(source to show now or None, the photo's (width, height, byte) when
+    its overviews are to be built)."""
+    try:
+        info = _needs_overviews(path, min_pixels)
+    except (OSError, RuntimeError):
+        return path, None
+    if info is None or not info[0]:
+        return path, None
+    try:
+        vrt = _vrt_path(path, cache_dir)
+    except OSError:
+        return path, None
+    if os.path.isfile(vrt) and os.path.isfile(vrt + ".ovr"):
+        return vrt, None
+    return None, info[1:]
+
+
 def cached_source(path, cache_dir=None, min_pixels=LARGE_PHOTO_PIXELS):
     """What to show now, without building anything: the cached VRT when it
     exists, the photo itself when it needs no overviews (small, or carrying
     its own) or cannot be read, ``None`` when overviews should be built."""
-    try:
-        info = _needs_overviews(path, min_pixels)
-    except (OSError, RuntimeError):
-        return path
-    if info is None or not info[0]:
-        return path
-    try:
-        vrt = _vrt_path(path, cache_dir)
-    except OSError:
-        return path
-    if os.path.isfile(vrt) and os.path.isfile(vrt + ".ovr"):
-        return vrt
-    return None
+    return _lookup(path, cache_dir, min_pixels)[0]
 
 
 def build_overviews(path, cache_dir=None, min_pixels=LARGE_PHOTO_PIXELS):
@@ -76,10 +82,10 @@ def build_overviews(path, cache_dir=None, min_pixels=LARGE_PHOTO_PIXELS):
     Written under a temporary name and renamed, so a half-built cache entry
     is never used."""
     from osgeo import gdal
-    src = cached_source(path, cache_dir, min_pixels)
+    src, info = _lookup(path, cache_dir, min_pixels)
     if src is not None:
         return src
-    _, w, h, byte = _needs_overviews(path, min_pixels)
+    w, h, byte = info
     cache_dir = cache_dir or default_cache_dir()
     try:
         os.makedirs(cache_dir, exist_ok=True)

@@ -10,19 +10,13 @@ import pytest
 
 from rockphoto_plugin.app.export_job import ExportLayersRequest, export_layers
 from rockphoto_plugin.app.gpkg_layers import layer_names, read_features
-from rockphoto_plugin.core.deformation import simulate
 from rockphoto_plugin.core.errors import InputError
-from tests.site_fixtures import site_with_runs
+from tests.site_fixtures import exported_scenario, site_with_runs
 
 
 @pytest.fixture(scope="module")
 def site(tmp_path_factory):
-    d = tmp_path_factory.mktemp("georef")
-    sc = simulate.site_scenario(str(d))
-    out = str(d / "site.gpkg")
-    res = export_layers(ExportLayersRequest(sc["epochs"], out, sc["crs"], sc["compare"],
-                                            sc["ts_georef"], sc["ts_check"], ellipses=True))
-    return sc, out, res
+    return exported_scenario(tmp_path_factory.mktemp("georef"), ellipses=True)
 
 
 def _by_target(feats, **where):

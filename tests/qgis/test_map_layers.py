@@ -11,15 +11,9 @@ from rockphoto_qgis_helpers import run_algorithm
 
 @pytest.fixture(scope="module")
 def exported(tmp_path_factory):
-    from rockphoto_plugin.app.export_job import ExportLayersRequest, export_layers
-    from rockphoto_plugin.core.deformation import simulate
+    from tests.site_fixtures import exported_scenario
 
-    d = tmp_path_factory.mktemp("maplayers")
-    sc = simulate.site_scenario(str(d))
-    out = str(d / "site.gpkg")
-    res = export_layers(ExportLayersRequest(sc["epochs"], out, sc["crs"], sc["compare"],
-                                            sc["ts_georef"], sc["ts_check"]))
-    return sc, out, res
+    return exported_scenario(tmp_path_factory.mktemp("maplayers"))
 
 
 def _layer(path, name):
