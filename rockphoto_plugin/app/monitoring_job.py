@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import List, Optional, Sequence
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.feedback import ProgressPart
 
 from .compare_job import CompareEpochsRequest, CompareEpochsResult, compare_epochs
 from .export_job import ExportLayersResult, SiteLayersRequest, site_layers
@@ -56,19 +57,6 @@ class MonitoringResult:
         return list(self.compare.messages) + list(self.layers.messages)
 
 
-class _Part:
-    """Progress of one step mapped into [a, b] of the whole."""
-
-    def __init__(self, feedback, a, b):
-        self.f, self.a, self.b = feedback, a, b
-
-    def progress(self, fraction, text=None):
-        self.f.progress(self.a + (self.b - self.a) * float(fraction or 0.0), text)
-
-    def is_canceled(self):
-        return self.f.is_canceled()
-
-
 def monitor_epochs(request, feedback=None):
     """Compare, then write the site's monitoring layers (one transaction)."""
     feedback = feedback or NoFeedback()
@@ -77,13 +65,13 @@ def monitor_epochs(request, feedback=None):
     cmp = compare_epochs(CompareEpochsRequest(
         request.site, request.reference, list(request.epochs), stable=request.stable,
         alpha=request.alpha, familywise=request.familywise, rules=request.rules),
-        _Part(feedback, 0.0, 0.5))
+        ProgressPart(feedback, 0.0, 0.5))
     georef = bool(request.georef)
     layers = site_layers(SiteLayersRequest(
         request.site, [request.reference] + list(request.epochs), compare=cmp.report,
         crs=request.crs or None, georef=request.georef, transform=request.transform,
         ts=request.check, ts_xy=request.ts_xy, exaggeration=request.exaggeration,
-        ellipses=request.ellipses), _Part(feedback, 0.5, 1.0))
+        ellipses=request.ellipses), ProgressPart(feedback, 0.5, 1.0))
     return MonitoringResult(request.site, cmp, layers, georef)
 
 

@@ -12,6 +12,7 @@ from .approximations import initial_state
 from . import control as control_mod
 from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
 from .camera_model import DEFAULT_CALIB, parse_calib
+from .feedback import ProgressPart
 from .units import format_length
 from .errors import AdjustmentError
 from .solver import Bundle, Options, State
@@ -175,19 +176,6 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     return result
 
 
-class _Part:
-    """Progress of one stage mapped into [start, end] of the whole."""
-
-    def __init__(self, feedback, start, end):
-        self.f, self.a, self.b = feedback, start, end
-
-    def progress(self, frac, text):
-        self.f.progress(self.a + (self.b - self.a) * frac, text)
-
-    def is_canceled(self):
-        return self.f.is_canceled()
-
-
 def _adjust_on_control(net, warnings, feedback, calib, reject, critical_value, max_rounds):
     """Control datum: geometry check, free network, control check
     (:mod:`control`), then the controlled adjustment."""
@@ -195,7 +183,7 @@ def _adjust_on_control(net, warnings, feedback, calib, reject, critical_value, m
     control_mod.check_geometry(names, net.control_xyz)
 
     def part(start, end):
-        return None if feedback is None else _Part(feedback, start, end)
+        return None if feedback is None else ProgressPart(feedback, start, end)
     free = _adjust_network(net, datum_mod.DATUM_INNER_POINTS, [], part(0.0, 0.45), calib=calib,
                            reject=reject, critical_value=critical_value, max_rounds=max_rounds)
     seen = free.point_used[net.control_target]
