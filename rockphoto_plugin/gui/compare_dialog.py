@@ -180,6 +180,7 @@ class CompareDialog(QDialog):
 
     def _fill_epochs(self):
         ref = self.reference.currentData()
+        order = [n for n, _ in self._epochs]
         self.epoch_list.blockSignals(True)
         self.epoch_list.clear()
         for name, date in self._epochs:
@@ -188,8 +189,7 @@ class CompareDialog(QDialog):
             item = QListWidgetItem("%s  (%s)" % (name, date[:10]) if date else name)
             item.setData(Qt.UserRole, name)
             item.setFlags(item.flags() | Qt.ItemIsUserCheckable)
-            later = [n for n, _ in self._epochs].index(name) > \
-                [n for n, _ in self._epochs].index(ref)
+            later = order.index(name) > order.index(ref)
             item.setCheckState(Qt.Checked if later else Qt.Unchecked)
             self.epoch_list.addItem(item)
         self.epoch_list.blockSignals(False)
