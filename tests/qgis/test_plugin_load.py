@@ -44,7 +44,8 @@ def test_metadata_has_required_fields():
     for key in REQUIRED_METADATA:
         assert meta.get(key, "").strip(), "metadata.txt lacks %s" % key
     assert meta["name"] == "RockPhoto"
-    assert meta["version"] == "0.1.0"
+    assert meta["version"] == "0.2.0"
+    assert meta["changelog"].startswith(meta["version"] + " - ")   # the newest entry first
     assert meta["qgisMinimumVersion"] == "3.22"
     assert meta["hasProcessingProvider"] == "yes"
     assert meta["tracker"].startswith("https://")
