@@ -20,6 +20,7 @@ from .solver import Bundle, Options, State
 MIN_POINTS_PER_PHOTO = 6
 WARM_LAMBDA = 1e-8          # first damping of a run that continues from a solution
 RETRY_LAMBDA = 1e-6         # … with targets added, intersected from the adjusted photos
+RETRY_TOLERANCE = 1e-3      # relative change of the cost that ends the run before them
 
 
 @dataclass
@@ -279,24 +280,26 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
         # (and a run after which targets are intersected again, as without
         # snooping).  Rounds after the first start from the last solution,
         # nearly undamped
+        # with targets still to intersect again the run only prepares the
+        # next one: it ends at a looser tolerance, undatumed, unfactorised
+        preparing = retry.any()
         sol = bundle.run(state, feedback,
-                         finalize=final_fn if not reject or retry.any() else None,
+                         finalize=final_fn if not (reject or preparing) else None,
                          lambda0=WARM_LAMBDA if warm else (RETRY_LAMBDA if recovered else None),
-                         factor=not (retry.any() or reject))
+                         factor=not (preparing or reject),
+                         tolerance=RETRY_TOLERANCE if preparing else None)
         iterations += sol.iterations
         state = sol.state
         pr = None
-        if retry.any():
+        if preparing:
             back = _recover_targets(net, state, retry, bad_img)
             retry[:] = False
             if len(back):
                 ref_points[back] = state.points[back]
                 active |= ~bad_img[net.obs_image] & np.isin(net.obs_target, back)
                 active = prune(net, active, warnings)
-                recovered = True
-                continue
-        if sol.factor is None and sol.singular is None and not reject:
-            bundle.factorise(sol)           # nothing recovered: this run is the last
+            recovered = True
+            continue
         if not reject:
             break
         new, bar, pr = snooper.round(bundle, sol, final_fn)

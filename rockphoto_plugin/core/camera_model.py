@@ -96,20 +96,38 @@ def correction_jacobians(x, y, params):
     the collinearity side), and ``d_meas`` is (n, 2, 2), the derivatives
     with respect to the measured x, y.
     """
+    xc, yc, rows, d_meas = correction_jacobian_rows(x, y, params)
+    return xc, yc, np.ascontiguousarray(rows.T).reshape(-1, 2, 10), d_meas
+
+
+def correction_jacobian_rows(x, y, params):
+    """:func:`correction_jacobians` with the derivatives laid out (20, n):
+    row 10·i + k is d(corrected coordinate i)/d(parameter k), each row
+    contiguous (what the vectorised collinearity needs)."""
     u, v, r2, r4, xc, yc, dxc_du, dxc_dv, dyc_du, dyc_dv = _corrected_and_derivatives(
         x, y, params)
-    n = u.shape[0]
-    d = np.zeros((n, 2, 10))
-    d[:, 0, 1], d[:, 0, 2] = -dxc_du, -dxc_dv
-    d[:, 1, 1], d[:, 1, 2] = -dyc_du, -dyc_dv
-    d[:, 0, 3], d[:, 1, 3] = u * r2, v * r2
-    d[:, 0, 4], d[:, 1, 4] = u * r4, v * r4
-    d[:, 0, 5], d[:, 1, 5] = u * r4 * r2, v * r4 * r2
-    d[:, 0, 6], d[:, 1, 6] = r2 + 2 * u * u, 2 * u * v
-    d[:, 0, 7], d[:, 1, 7] = 2 * u * v, r2 + 2 * v * v
-    d[:, 0, 8] = u
-    d[:, 0, 9] = v
-    d_meas = np.empty((n, 2, 2))
+    d = np.empty((20, u.shape[0]))
+    d[0] = d[10] = 0.0
+    np.negative(dxc_du, out=d[1])
+    np.negative(dxc_dv, out=d[2])
+    np.negative(dyc_du, out=d[11])
+    np.negative(dyc_dv, out=d[12])
+    np.multiply(u, r2, out=d[3])
+    np.multiply(v, r2, out=d[13])
+    np.multiply(u, r4, out=d[4])
+    np.multiply(v, r4, out=d[14])
+    np.multiply(d[4], r2, out=d[5])
+    np.multiply(d[14], r2, out=d[15])
+    uv2 = 2 * u * v
+    d[6] = r2 + 2 * u * u
+    d[16] = uv2
+    d[7] = uv2
+    d[17] = r2 + 2 * v * v
+    d[8] = u
+    d[18] = 0.0
+    d[9] = v
+    d[19] = 0.0
+    d_meas = np.empty((u.shape[0], 2, 2))
     d_meas[:, 0, 0], d_meas[:, 0, 1] = dxc_du, dxc_dv
     d_meas[:, 1, 0], d_meas[:, 1, 1] = dyc_du, dyc_dv
     return xc, yc, d, d_meas

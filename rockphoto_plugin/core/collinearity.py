@@ -10,13 +10,8 @@ All functions are vectorised over observations.
 """
 import numpy as np
 
-from .camera_model import correction_jacobians, distort
+from .camera_model import correction_jacobian_rows, distort
 from .rotation import rotation_and_derivatives, rotation_matrix
-
-
-def _mv(m, v):
-    """Matrix–vector products of stacks (n, 3, 3) · (n, 3)."""
-    return np.matmul(m, v[:, :, None])[:, :, 0]
 
 
 def camera_coordinates(points, eo):
@@ -55,6 +50,20 @@ def pixels_of_observations(cameras, interior, obs_cam, eo, points):
     return out
 
 
+def _photo_table(eo):
+    """Per photo, as rows (21, n_img): M (9, row-major), the axial vectors
+    b_α of dM/dα Mᵀ for α = ω, φ, κ (9), and X0 (3).  dM/dα · d = (dM/dα Mᵀ) q
+    = b_α × q since dM/dα Mᵀ is skew (M orthogonal)."""
+    m, dmo, dmp, dmk = rotation_and_derivatives(eo[:, 3], eo[:, 4], eo[:, 5])
+    b = np.empty((len(eo), 3, 3))                     # (photo, angle, axis)
+    mt = np.swapaxes(m, 1, 2)
+    for a, dm in enumerate((dmo, dmp, dmk)):
+        s = dm @ mt
+        b[:, a] = 0.5 * np.stack([s[:, 2, 1] - s[:, 1, 2], s[:, 0, 2] - s[:, 2, 0],
+                                  s[:, 1, 0] - s[:, 0, 1]], axis=1)
+    return np.concatenate([m.reshape(-1, 9), b.reshape(-1, 9), eo[:, :3]], axis=1).T.copy()
+
+
 def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, interior):
     """Misclosures F (n, 2) and the Jacobians of F with respect to the point
     (n, 2, 3), the exterior orientation (n, 2, 6) and the interior parameters
@@ -62,52 +71,51 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
 
     Also returns q3 (n,), the depth along the camera axis: a point in front of
     the camera has q3 < 0.
-    """
-    m, dmo, dmp, dmk = rotation_and_derivatives(eo[:, 3], eo[:, 4], eo[:, 5])
-    # dM/dα · d = (dM/dα Mᵀ) q = b_α × q: dM/dα Mᵀ is skew (M orthogonal),
-    # b_α its axial vector, one per photo and angle
-    b = np.empty((len(eo), 3, 3))                     # (photo, angle, axis)
-    for a, dm in enumerate((dmo, dmp, dmk)):
-        s = dm @ np.swapaxes(m, 1, 2)
-        b[:, a] = 0.5 * np.stack([s[:, 2, 1] - s[:, 1, 2], s[:, 0, 2] - s[:, 2, 0],
-                                  s[:, 1, 0] - s[:, 0, 1]], axis=1)
-    mi = m[obs_img]
-    d = points[obs_pt] - eo[obs_img, :3]
-    q = _mv(mi, d)
-    par = interior[obs_cam]
-    c = par[:, 0]
-    inv3 = 1.0 / q[:, 2]
-    px = -c * q[:, 0] * inv3
-    py = -c * q[:, 1] * inv3
-    # derivatives of the projection with respect to q, dp/dq = c/q3 ·
-    # [[-1, 0, u], [0, -1, v]] (u = q1/q3, v = q2/q3), applied row by row
-    ci = (c * inv3)[:, None]
-    u = (q[:, 0] * inv3)[:, None]
-    v = (q[:, 1] * inv3)[:, None]
-    n = len(c)
-    j_pt = np.empty((n, 2, 3))
-    j_pt[:, 0] = ci * (mi[:, 0] - u * mi[:, 2])
-    j_pt[:, 1] = ci * (mi[:, 1] - v * mi[:, 2])
-    j_eo = np.empty((n, 2, 6))
-    j_eo[:, :, :3] = -j_pt
-    bi = b[obs_img]                                   # (n, angle, axis)
-    q0, q1, q2 = q[:, 0:1], q[:, 1:2], q[:, 2:3]
-    dq2 = bi[:, :, 0] * q1 - bi[:, :, 1] * q0          # third row of b × q, (n, angle)
-    j_eo[:, 0, 3:] = ci * (bi[:, :, 1] * q2 - bi[:, :, 2] * q1 - u * dq2)
-    j_eo[:, 1, 3:] = ci * (bi[:, :, 2] * q0 - bi[:, :, 0] * q2 - v * dq2)
 
-    xc = np.empty(len(c))
-    yc = np.empty(len(c))
-    j_int = np.empty((len(c), 2, 10))
+    Every quantity is computed as contiguous rows over the observations
+    (component by component) and the Jacobians are transposed into place
+    once at the end.
+    """
+    n = len(obs_img)
+    t = np.take(_photo_table(eo), obs_img, axis=1)           # (21, n)
+    m, b = t[:9], t[9:18]
+    d = np.take(points.T, obs_pt, axis=1) - t[18:21]        # X − X0, (3, n)
+    q0 = m[0] * d[0] + m[1] * d[1] + m[2] * d[2]
+    q1 = m[3] * d[0] + m[4] * d[1] + m[5] * d[2]
+    q2 = m[6] * d[0] + m[7] * d[1] + m[8] * d[2]
     cams = np.unique(obs_cam)
-    if len(cams) == 1:                  # one camera: no selection to copy
-        xc, yc, j_int, _ = correction_jacobians(obs_xy[:, 0], obs_xy[:, 1], interior[cams[0]])
-        j_int = np.asarray(j_int, dtype=float)
-    for cam in cams if len(cams) > 1 else ():
-        sel = obs_cam == cam
-        xc[sel], yc[sel], j_int[sel], _ = correction_jacobians(
-            obs_xy[sel, 0], obs_xy[sel, 1], interior[cam])
-    j_int[:, 0, 0] = q[:, 0] * inv3
-    j_int[:, 1, 0] = q[:, 1] * inv3
-    f = np.stack([xc - px, yc - py], axis=1)
-    return f, j_pt, j_eo, j_int, q[:, 2]
+    c = interior[cams[0], 0] if len(cams) == 1 else interior[obs_cam, 0]
+    inv3 = 1.0 / q2
+    u = q0 * inv3
+    v = q1 * inv3
+    ci = c * inv3
+    # dp/dq = c/q3 · [[-1, 0, u], [0, -1, v]] applied to the rows of M (point)
+    # and to b_α × q (angles); the projection centre enters as −point
+    jp = np.empty((6, n))                                    # row 3·i + k
+    je = np.empty((12, n))                                   # row 6·i + k
+    for k in range(3):
+        np.multiply(ci, m[k] - u * m[6 + k], out=jp[k])
+        np.multiply(ci, m[3 + k] - v * m[6 + k], out=jp[3 + k])
+        np.negative(jp[k], out=je[k])
+        np.negative(jp[3 + k], out=je[6 + k])
+    for a in range(3):
+        b0, b1, b2 = b[3 * a], b[3 * a + 1], b[3 * a + 2]
+        dq2 = b0 * q1 - b1 * q0                              # third row of b × q
+        np.multiply(ci, b1 * q2 - b2 * q1 - u * dq2, out=je[3 + a])
+        np.multiply(ci, b2 * q0 - b0 * q2 - v * dq2, out=je[9 + a])
+    if len(cams) == 1:
+        xc, yc, ji, _ = correction_jacobian_rows(obs_xy[:, 0], obs_xy[:, 1], interior[cams[0]])
+    else:
+        xc, yc, ji = np.empty(n), np.empty(n), np.empty((20, n))
+        for cam in cams:
+            sel = obs_cam == cam
+            xc[sel], yc[sel], ji[:, sel], _ = correction_jacobian_rows(
+                obs_xy[sel, 0], obs_xy[sel, 1], interior[cam])
+    ji[0] = u
+    ji[10] = v
+    f = np.empty((n, 2))
+    f[:, 0] = xc + c * u
+    f[:, 1] = yc + c * v
+    return (f, np.ascontiguousarray(jp.T).reshape(n, 2, 3),
+            np.ascontiguousarray(je.T).reshape(n, 2, 6),
+            np.ascontiguousarray(ji.T).reshape(n, 2, 10), q2)

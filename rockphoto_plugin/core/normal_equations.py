@@ -19,6 +19,7 @@ interior part — which is what keeps a 90,000-observation network fast.
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sparse
 
 from .camera_model import INTERIOR_PARAMS
 
@@ -82,24 +83,29 @@ class Structure:
         self.img_order = np.argsort(img, kind="stable")
         self.img_starts = _segments(img[self.img_order])
         self.img_ids = img[self.img_order][self.img_starts]
-        e = np.flatnonzero(blk >= 0)
-        self.elim = e[np.argsort(blk[e], kind="stable")]      # eliminated obs, by block
+        # eliminated observations in the observations' own order (so that
+        # without scale bars the per-observation arrays need no reordering)
+        self.elim = np.flatnonzero(blk >= 0)
+        self.elim_all = len(self.elim) == len(pt)
         self.red_obs = np.flatnonzero(blk < 0)
         self.e_blk = blk[self.elim]
         self.e_img = img[self.elim]
         self.e_cam = cam[self.elim]
         self.e_cols = self.cols[self.elim]
         self.e_img_order = np.argsort(self.e_img, kind="stable")
+        self.e_img_sorted = bool(np.all(np.diff(self.e_img) >= 0))
         self.e_img_starts = _segments(self.e_img[self.e_img_order])
         self.e_img_ids = self.e_img[self.e_img_order][self.e_img_starts]
-        starts = _segments(self.e_blk)
-        counts = np.diff(np.r_[starts, len(self.elim)])
         # every ordered pair (a, b) of eliminated observations of the same point
+        by_blk = np.argsort(self.e_blk, kind="stable")
+        starts = _segments(self.e_blk[by_blk])
+        counts = np.diff(np.r_[starts, len(self.elim)])
         own_start = np.repeat(starts, counts)
         own_count = np.repeat(counts, counts)
         a = np.repeat(np.arange(len(self.elim)), own_count)
         offs = np.arange(len(a)) - np.repeat(np.cumsum(own_count) - own_count, own_count)
         b = np.repeat(own_start, own_count) + offs
+        a, b = by_blk[a], by_blk[b]
         # S is symmetric: the exterior blocks need the pairs with img(a) ≤ img(b) only
         upper = self.e_img[a] <= self.e_img[b]
         ua, ub = a[upper], b[upper]
@@ -115,17 +121,42 @@ class Structure:
         order_b = np.argsort(b, kind="stable")
         self.pairb_a, self.pairb_b = a[order_b], b[order_b]
         self.pairb_starts = _segments(b[order_b])
+        # sums over observations as sparse products (one C loop for all columns)
+        self.img_sorted = bool(np.all(np.diff(img) >= 0))
+        self.e_sum = _summation(self.e_blk, layout.n_blocks)
+        self.e_blkcam_sum = (self.e_sum if n_cam == 1 else
+                             _summation(self.e_blk * n_cam + self.e_cam, layout.n_blocks * n_cam))
+
+    def sum_by_block(self, values):
+        """Σ of per-eliminated-observation ``values`` (n_elim, ...) over each
+        point block → (n_blocks, ...)."""
+        out = self.e_sum @ values.reshape(len(values), -1)
+        return out.reshape((self.layout.n_blocks,) + values.shape[1:])
+
+
+def _summation(index, n):
+    """Sparse (n × len(index)) matrix of ones: ``m @ values`` sums the rows of
+    ``values`` with equal ``index``."""
+    k = len(index)
+    return sparse.csr_matrix((np.ones(k), (np.asarray(index, np.int64), np.arange(k))),
+                             shape=(n, k))
 
 
 @dataclass
 class Normals:
     n_cc: np.ndarray                 # dense (n_red, n_red)
-    w_cp: np.ndarray                 # (n_elim, W, 3): N_cp block of each eliminated obs
+    w_pe: np.ndarray                 # (n_elim, 3, 6): N_pc block of each eliminated obs, EO part
+    w_pi: np.ndarray                 # (n_elim, 3, n_free): its interior part
     n_pp: np.ndarray                 # (n_blocks, 3, 3)
     b_c: np.ndarray
     b_p: np.ndarray                  # (n_blocks, 3)
     cost: float                      # Σ w F²
     n_equations: int
+
+    @property
+    def w_pc(self):
+        """(n_elim, 3, W): the N_pc block of each eliminated observation."""
+        return np.concatenate([self.w_pe, self.w_pi], axis=2)
 
 
 def _sum_by(index, values, n):
@@ -148,30 +179,46 @@ def assemble(st, f, j_pt, j_eo, j_int, w, extra):
     reduced columns or ("blk", block (k,), values (k, 3), weights, misclosures)
     on one point block."""
     lay = st.layout
-    n_red, n_blk = lay.n_red, lay.n_blocks
+    n_red = lay.n_red
     jp = j_pt * (~lay.fixed[st.pt])[:, None, :] if lay.fixed.any() else j_pt
-    jc = np.concatenate([j_eo, j_int[:, :, lay.free_interior]], axis=2)
-    wjc = jc * w[:, None, None]
     width = st.width
+    n = len(f)
+    jc = np.empty((n, 2, width))
+    jc[:, :, :6] = j_eo
+    jc[:, :, 6:] = j_int[:, :, lay.free_interior]
+    wjc = jc * w[:, None, None]
 
-    n_cc = np.zeros((n_red, n_red))
     # the observations of one photo share their columns: one product per photo
-    o = st.img_order
-    a = wjc[o].reshape(-1, width)
-    b = jc[o].reshape(-1, width)
-    bounds = 2 * np.r_[st.img_starts, len(o)]
-    blocks = np.array([a[bounds[k]:bounds[k + 1]].T @ b[bounds[k]:bounds[k + 1]]
-                       for k in range(len(st.img_starts))]).reshape(-1, width, width)
-    bcols = st.cols[o][st.img_starts]
+    # (rows of observations side by side), for N_cc and for b_c
+    if st.img_sorted:
+        a, b, fr = wjc.reshape(-1, width), jc.reshape(-1, width), f.reshape(-1)
+    else:
+        o = st.img_order
+        a, b, fr = wjc[o].reshape(-1, width), jc[o].reshape(-1, width), f[o].reshape(-1)
+    bounds = 2 * np.r_[st.img_starts, n]
+    n_ph = len(st.img_starts)
+    blocks = np.empty((n_ph, width, width))
+    bvec = np.empty((n_ph, width))
+    for k in range(n_ph):
+        ak = a[bounds[k]:bounds[k + 1]]
+        blocks[k] = ak.T @ b[bounds[k]:bounds[k + 1]]
+        bvec[k] = ak.T @ fr[bounds[k]:bounds[k + 1]]
+    bcols = st.cols[st.img_order[st.img_starts]]
+    n_cc = np.zeros((n_red, n_red))
     np.add.at(n_cc, (bcols[:, :, None], bcols[:, None, :]), blocks)   # interior cols repeat
     b_c = np.zeros(n_red)
-    _scatter_add_vec(b_c, st.cols, -_tmv(wjc, f))
+    np.add.at(b_c, bcols, -bvec)
 
     e = st.elim
-    wjp = jp[e] * w[e, None, None]
-    n_pp = _sum_by(st.e_blk, _tmm(wjp, jp[e]), n_blk)
-    b_p = _sum_by(st.e_blk, -_tmv(wjp, f[e]), n_blk)
-    w_cp = _tmm(wjc[e], jp[e])
+    if st.elim_all:
+        jpe, fe, we, jce = jp, f, w, jc
+    else:
+        jpe, fe, we, jce = jp[e], f[e], w[e], jc[e]
+    wjpt = np.ascontiguousarray(np.swapaxes(jpe * we[:, None, None], 1, 2))   # (n_e, 3, 2)
+    n_pp = st.sum_by_block(np.matmul(wjpt, jpe))
+    b_p = -st.sum_by_block(wjpt[:, :, 0] * fe[:, 0, None] + wjpt[:, :, 1] * fe[:, 1, None])
+    w_pe = np.matmul(wjpt, j_eo if st.elim_all else j_eo[e])
+    w_pi = np.matmul(wjpt, jce[:, :, 6:])
     r = st.red_obs
     if len(r):
         # points in the reduced block (scale-bar ends): their columns join jc
@@ -202,9 +249,9 @@ def assemble(st, f, j_pt, j_eo, j_int, w, extra):
         n_pp[bi, :, ci] = 0.0
         n_pp[bi, ci, ci] = 1.0
         b_p[bi, ci] = 0.0
-        fixed_e = lay.fixed[st.pt[e]]
-        w_cp = w_cp * (~fixed_e)[:, None, :]
-    return Normals(n_cc, w_cp, n_pp, b_c, b_p, cost, n_eq)
+        keep = (~lay.fixed[st.pt[e]])[:, :, None]
+        w_pe, w_pi = w_pe * keep, w_pi * keep
+    return Normals(n_cc, w_pe, w_pi, n_pp, b_c, b_p, cost, n_eq)
 
 
 def _tmm(a, b):
@@ -251,7 +298,7 @@ def invert_blocks(n_pp):
     return inv, bad
 
 
-def schur(st, nrm, n_cc, binv, chunk=200000):
+def schur(st, nrm, n_cc, binv, chunk=5000):
     """Reduced camera system S = N_cc − N_cp N_pp⁻¹ N_pc and its right-hand
     side b_c − N_cp N_pp⁻¹ b_p.
 
@@ -259,24 +306,28 @@ def schur(st, nrm, n_cc, binv, chunk=200000):
     formed as one matrix product (BLAS) of the observations' blocks laid
     side by side: photo i × photo j over the pairs of observations of the
     same point, photo i × camera c over the observations of photo i, and
-    camera × camera over the points."""
+    camera × camera over the points.  The pairs are gathered ``chunk`` at a
+    time into buffers that stay in the cache."""
     lay = st.layout
     s = n_cc.copy()
     if len(st.elim) == 0:
         return s, nrm.b_c.copy()
     # per observation, 3 × 6 (rows of the point, columns of the photo):
-    # vt = N_pp⁻¹ W_eoᵀ and wt = W_eoᵀ, so that a run of observations read as
-    # (3k, 6) gives the block of S as one product vtᵀ wt with no copy
-    wt = np.ascontiguousarray(np.swapaxes(nrm.w_cp[:, :6], 1, 2))
+    # vt = N_pp⁻¹ W_pe and wt = W_pe, so that a run of observations read as
+    # (3k, 6) gives the block of S as one product vtᵀ wt
+    wt = nrm.w_pe
     vt = np.matmul(binv[st.e_blk], wt)
     # exterior–exterior: sum over pairs of observations of the same point
     starts = st.pair_starts
     eo0 = lay.eo_cols[:, 0]
+    buf_a = buf_b = np.empty((0, 3, 6))
     for g0, g1 in _chunk_bounds(starts, len(st.pair_a), chunk):
         p0 = starts[g0]
         p1 = starts[g1] if g1 < len(starts) else len(st.pair_a)
-        a = vt[st.pair_a[p0:p1]].reshape(-1, 6)
-        b = wt[st.pair_b[p0:p1]].reshape(-1, 6)
+        if p1 - p0 > len(buf_a):
+            buf_a, buf_b = np.empty((p1 - p0, 3, 6)), np.empty((p1 - p0, 3, 6))
+        a = np.take(vt, st.pair_a[p0:p1], axis=0, out=buf_a[:p1 - p0]).reshape(-1, 6)
+        b = np.take(wt, st.pair_b[p0:p1], axis=0, out=buf_b[:p1 - p0]).reshape(-1, 6)
         bounds = 3 * (np.r_[starts[g0:g1], p1] - p0)
         for k, g in enumerate(range(g0, g1)):
             q0, q1 = bounds[k], bounds[k + 1]
@@ -285,29 +336,41 @@ def schur(st, nrm, n_cc, binv, chunk=200000):
             s[ra:ra + 6, rb:rb + 6] -= blk
             if ra != rb:
                 s[rb:rb + 6, ra:ra + 6] -= blk.T
+    o = st.e_img_order
+    bounds = 3 * np.r_[st.e_img_starts, len(o)]
     nf = len(lay.free_interior)
     if nf:
-        # per point and camera: Σ of the interior rows of N_cp, as 3 × (nc·nf)
+        # per point and camera: Σ of the interior rows of N_pc, as 3 × (nc·nf)
         nc = st.n_cam
-        key = st.e_blk * nc + st.e_cam
-        z = _sum_by(key, nrm.w_cp[:, 6:], lay.n_blocks * nc).reshape(lay.n_blocks, nc * nf, 3)
-        zt = np.ascontiguousarray(np.swapaxes(z, 1, 2))                 # (n_blk, 3, nc·nf)
+        z = st.e_blkcam_sum @ nrm.w_pi.reshape(len(st.elim), 3 * nf)
+        zt = np.ascontiguousarray(z.reshape(lay.n_blocks, nc, 3, nf).transpose(0, 2, 1, 3)
+                                  ).reshape(lay.n_blocks, 3, nc * nf)   # (n_blk, 3, nc·nf)
         zbt = np.matmul(binv, zt)
         cc = lay.cam_cols.ravel()
         s[cc[:, None], cc[None, :]] -= zbt.reshape(-1, nc * nf).T @ zt.reshape(-1, nc * nf)
         # exterior–interior: per photo, its observations side by side
-        o = st.e_img_order
-        ve = vt[o].reshape(-1, 6)
+        ve = (vt if st.e_img_sorted else vt[o]).reshape(-1, 6)
         zo = zt[st.e_blk[o]].reshape(-1, nc * nf)
-        bounds = 3 * np.r_[st.e_img_starts, len(o)]
         for k, j in enumerate(st.e_img_ids):
             blk = ve[bounds[k]:bounds[k + 1]].T @ zo[bounds[k]:bounds[k + 1]]
             r0 = eo0[j]
             s[r0:r0 + 6, cc] -= blk
             s[cc, r0:r0 + 6] -= blk.T
-    u = np.matmul(binv, nrm.b_p[:, :, None])[st.e_blk]
+    # right-hand side − N_cp N_pp⁻¹ b_p: per photo, u of its observations
+    # side by side times their blocks
+    u = np.matmul(binv, nrm.b_p[:, :, None])[st.e_blk, :, 0]
     rhs = nrm.b_c.copy()
-    _scatter_add_vec(rhs, st.e_cols, -np.matmul(nrm.w_cp, u)[:, :, 0])
+    if st.e_img_sorted:
+        uo, wo, io = u.reshape(-1), nrm.w_pe.reshape(-1, 6), nrm.w_pi.reshape(3 * len(o), nf)
+    else:
+        uo, wo, io = (u[o].reshape(-1), nrm.w_pe[o].reshape(-1, 6),
+                      nrm.w_pi[o].reshape(3 * len(o), nf))
+    cols = st.e_cols[o[st.e_img_starts]]
+    for k in range(len(cols)):
+        uk = uo[bounds[k]:bounds[k + 1]]
+        rhs[cols[k, :6]] -= uk @ wo[bounds[k]:bounds[k + 1]]
+        if nf:
+            rhs[cols[k, 6:]] -= uk @ io[bounds[k]:bounds[k + 1]]
     return s, rhs
 
 
@@ -328,9 +391,25 @@ def _chunk_bounds(starts, total, chunk):
 
 
 def back_substitute(st, nrm, binv, dc):
-    """dp = N_pp⁻¹ (b_p − N_pc dc)."""
+    """dp = N_pp⁻¹ (b_p − N_pc dc): N_pc dc per photo, its observations'
+    blocks side by side times its columns of dc."""
     if len(st.elim) == 0:
         return np.zeros((st.layout.n_blocks, 3))
-    v = _tmv(nrm.w_cp, dc[st.e_cols])
-    rhs = nrm.b_p - _sum_by(st.e_blk, v, st.layout.n_blocks)
+    o = st.e_img_order
+    bounds = 3 * np.r_[st.e_img_starts, len(o)]
+    nf = nrm.w_pi.shape[2]
+    if st.e_img_sorted:
+        wo, io = nrm.w_pe.reshape(-1, 6), nrm.w_pi.reshape(3 * len(o), nf)
+    else:
+        wo, io = nrm.w_pe[o].reshape(-1, 6), nrm.w_pi[o].reshape(3 * len(o), nf)
+    cols = st.e_cols[o[st.e_img_starts]]
+    v = np.empty(3 * len(o))
+    for k in range(len(cols)):
+        v[bounds[k]:bounds[k + 1]] = wo[bounds[k]:bounds[k + 1]] @ dc[cols[k, :6]]
+        if nf:
+            v[bounds[k]:bounds[k + 1]] += io[bounds[k]:bounds[k + 1]] @ dc[cols[k, 6:]]
+    v = v.reshape(-1, 3)
+    if not st.e_img_sorted:
+        v[o] = v.copy()
+    rhs = nrm.b_p - st.sum_by_block(v)
     return _mv(binv, rhs)

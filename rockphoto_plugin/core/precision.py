@@ -73,7 +73,7 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     # --- point blocks: Q_pp = N_pp⁻¹ + E Q_cc Eᵀ with E = N_pp⁻¹ N_pc, and
     #     Q_pc = −E Q_cc, accumulated over pairs of observations of a point
     e = stc.elim
-    g = np.matmul(binv[stc.e_blk], np.swapaxes(nrm.w_cp, 1, 2))          # (n_e, 3, W)
+    g = np.matmul(binv[stc.e_blk], nrm.w_pc)          # (n_e, 3, W)
     if _dense_is_cheaper(stc, lay):
         r_o = _e_q_dense(stc, lay, g, q_cc)
     else:
@@ -264,19 +264,21 @@ def _e_q_dense(stc, lay, g, q_cc, chunk_blocks=3000):
     block chunk by block chunk."""
     r_o = np.zeros_like(g)
     n_red = lay.n_red
-    starts = np.searchsorted(stc.e_blk, np.arange(0, lay.n_blocks + chunk_blocks, chunk_blocks))
+    by_blk = np.argsort(stc.e_blk, kind="stable")
+    blk_sorted = stc.e_blk[by_blk]
+    starts = np.searchsorted(blk_sorted, np.arange(0, lay.n_blocks + chunk_blocks, chunk_blocks))
     for c, b0 in enumerate(range(0, lay.n_blocks, chunk_blocks)):
         nb = min(chunk_blocks, lay.n_blocks - b0)
-        o0, o1 = starts[c], starts[c + 1]
-        if o1 == o0:
+        o = by_blk[starts[c]:starts[c + 1]]
+        if len(o) == 0:
             continue
-        loc = stc.e_blk[o0:o1] - b0
+        loc = blk_sorted[starts[c]:starts[c + 1]] - b0
+        cols = stc.e_cols[o]
         rows = (3 * loc)[:, None, None] + np.arange(3)[None, :, None]
-        flat = (rows * n_red + stc.e_cols[o0:o1][:, None, :]).ravel()
-        e = np.bincount(flat, weights=g[o0:o1].ravel(), minlength=3 * nb * n_red)
+        flat = (rows * n_red + cols[:, None, :]).ravel()
+        e = np.bincount(flat, weights=g[o].ravel(), minlength=3 * nb * n_red)
         z = (e.reshape(3 * nb, n_red) @ q_cc).reshape(nb, 3, n_red)
-        r_o[o0:o1] = z[loc[:, None, None], np.arange(3)[None, :, None],
-                       stc.e_cols[o0:o1][:, None, :]]
+        r_o[o] = z[loc[:, None, None], np.arange(3)[None, :, None], cols[:, None, :]]
     return r_o
 
 
@@ -362,7 +364,7 @@ class _Sub:
     blocks renumbered 0…nb−1 (what :func:`_e_q_dense` needs)."""
 
     def __init__(self, stc, lay, keep_blocks):
-        sel = np.flatnonzero(keep_blocks[stc.e_blk])            # stays sorted by block
+        sel = np.flatnonzero(keep_blocks[stc.e_blk])
         blocks = np.flatnonzero(keep_blocks)
         renum = -np.ones(lay.n_blocks, int)
         renum[blocks] = np.arange(len(blocks))
@@ -399,7 +401,7 @@ def redundancy_numbers(bundle, sol, blocks=None):
     rnum = np.full((len(f), 2), np.nan)
     if len(sub.sel):
         e = stc.elim[sub.sel]
-        g = np.matmul(binv[stc.e_blk[sub.sel]], np.swapaxes(nrm.w_cp[sub.sel], 1, 2))
+        g = np.matmul(binv[stc.e_blk[sub.sel]], nrm.w_pc[sub.sel])
         if len(sub.sel) == len(stc.elim) and not _dense_is_cheaper(stc, lay):
             r_o = _e_q_photo_pairs(stc, g, q_cc)
         else:

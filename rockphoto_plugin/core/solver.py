@@ -354,19 +354,25 @@ class Bundle:
                 "fix camera parameters the photos cannot determine, or add photos" % worst)
 
     # ------------------------------------------------------------------
-    def run(self, st, feedback=None, finalize=None, lambda0=None, factor=True):
+    def run(self, st, feedback=None, finalize=None, lambda0=None, factor=True, tolerance=None):
         """Iterate to convergence.  ``finalize`` ((bundle, state) → state) may
         move the converged solution (e.g. into the inner datum) before the final,
         undamped factorisation that the precision uses.  ``lambda0``: the first
         damping when not ``Options.lambda0`` (small for a warm start, near the
         solution).  ``factor=False`` skips the final factorisation (a run that
-        another follows)."""
+        another follows).  ``tolerance``: the relative change of the cost that
+        ends the run, when not ``Options.tolerance`` (looser for a run that only
+        prepares another)."""
         # fixed control coordinates are never updated: start them at their values
         st = st.copy()
         st.points[self.fixed] = self.fixed_value[self.fixed]
         lam = self.opt.lambda0 if lambda0 is None else lambda0
+        tol = self.opt.tolerance if tolerance is None else tolerance
+        # the normal equations of the converged state are formed again after
+        # finalize, or not at all without the final factorisation
+        last_normals = factor and finalize is None
         nrm, f, q3 = self.normals(st)
-        cost = nrm.cost
+        cost, n_eq = nrm.cost, nrm.n_equations
         converged = False
         it = 0
         for it in range(1, self.opt.max_iterations + 1):
@@ -396,15 +402,19 @@ class Bundle:
                     raise failure
                 break
             rel = (cost - ev[-1]) / max(cost, 1e-300)
-            nrm, f, q3 = self.normals(trial, ev)
-            st, cost = trial, nrm.cost
+            converged = rel < tol
+            if converged and not last_normals:
+                nrm, f, q3 = None, ev[0], ev[4]
+                st, cost = trial, ev[-1]
+            else:
+                nrm, f, q3 = self.normals(trial, ev)
+                st, cost, n_eq = trial, nrm.cost, nrm.n_equations
             lam = max(lam / 10.0, 1e-12)
             if feedback is not None:
                 feedback.progress(min(0.9, it / 15.0), "iteration %d" % it)
-            if rel < self.opt.tolerance:
-                converged = True
+            if converged:
                 break
-        sol = Solution(st, self.layout, it, converged, cost, nrm.n_equations, self.defect, f)
+        sol = Solution(st, self.layout, it, converged, cost, n_eq, self.defect, f)
         if (q3 >= 0).any():
             a = np.flatnonzero(self.active)[q3 >= 0]
             k = a[0]

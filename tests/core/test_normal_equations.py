@@ -1,0 +1,94 @@
+"""The normal equations, their Schur complement and the back substitution
+(normal_equations.py) against the same quantities formed densely from the
+Jacobian, on random Jacobians of a small network with every special case:
+two cameras, observations in no particular order, points in the reduced
+block (scale-bar ends) and fixed control coordinates."""
+import numpy as np
+import pytest
+
+from rockphoto_plugin.core.normal_equations import (Layout, Structure, assemble,
+                                                    back_substitute, invert_blocks, schur)
+
+
+def _network(rng, n_img=7, n_pt=30, shuffle=True, reduced=(3, 8), free=(0, 1, 2, 3, 4)):
+    img, pt = [], []
+    for t in range(n_pt):
+        for i in rng.choice(n_img, size=rng.integers(2, 6), replace=False):
+            img.append(i)
+            pt.append(t)
+    img, pt = np.array(img), np.array(pt)
+    order = rng.permutation(len(img)) if shuffle else np.lexsort((pt, img))
+    img, pt = img[order], pt[order]
+    cam = img % 2
+    fixed = np.zeros((n_pt, 3), bool)
+    fixed[5] = True
+    fixed[9, 2] = True
+    fixed[reduced[0] if reduced else 0, 1] = True
+    lay = Layout.build(2, n_img, n_pt, list(free), reduced, fixed)
+    return lay, Structure(lay, img, pt, cam, n_img, 2)
+
+
+def _dense(lay, st, f, jp, je, ji, w):
+    """N and b over all unknowns: the reduced block, then 3 per point block."""
+    n_red = lay.n_red
+    n = n_red + 3 * lay.n_blocks
+    a = np.zeros((2 * len(f), n))
+    jc = np.concatenate([je, ji[:, :, lay.free_interior]], axis=2)
+    for i in range(len(f)):
+        rows = slice(2 * i, 2 * i + 2)
+        a[rows, st.cols[i]] += jc[i]
+        t = st.pt[i]
+        jpt = jp[i] * ~lay.fixed[t]
+        if lay.pt_block[t] >= 0:
+            a[rows, n_red + 3 * lay.pt_block[t] + np.arange(3)] += jpt
+        else:
+            a[rows, lay.pt_red_cols[t]] += jpt
+    wr = np.repeat(w, 2)
+    big_n = a.T @ (wr[:, None] * a)
+    big_b = -a.T @ (wr * f.ravel())
+    # fixed coordinates of eliminated points: a unit row/column (as assemble)
+    for t in np.flatnonzero(lay.pt_block >= 0):
+        for k in np.flatnonzero(lay.fixed[t]):
+            j = n_red + 3 * lay.pt_block[t] + k
+            big_n[j, :] = big_n[:, j] = 0.0
+            big_n[j, j] = 1.0
+    return big_n, big_b
+
+
+@pytest.mark.parametrize("shuffle,reduced,free", [(True, (3, 8), (0, 1, 2, 3, 4)),
+                                                  (False, (), (0, 1, 2, 3, 4)),
+                                                  (True, (), (0, 3, 6)), (False, (2,), ())])
+def test_schur_and_back_substitution_match_dense_elimination(shuffle, reduced, free):
+    rng = np.random.default_rng(7)
+    lay, st = _network(rng, shuffle=shuffle, reduced=reduced, free=free)
+    n = len(st.pt)
+    f = rng.standard_normal((n, 2))
+    jp = rng.standard_normal((n, 2, 3))
+    je = rng.standard_normal((n, 2, 6))
+    ji = rng.standard_normal((n, 2, 10))
+    w = rng.uniform(0.5, 2.0, n)
+    nrm = assemble(st, f, jp, je, ji, w, [])
+    big_n, big_b = _dense(lay, st, f, jp, je, ji, w)
+    n_red = lay.n_red
+    cc, pp = slice(0, n_red), slice(n_red, None)
+    np.testing.assert_allclose(nrm.n_cc, big_n[cc, cc], atol=1e-12)
+    np.testing.assert_allclose(nrm.b_c, big_b[cc], atol=1e-12)
+    blocks = np.array([big_n[pp, pp][3 * k:3 * k + 3, 3 * k:3 * k + 3]
+                       for k in range(lay.n_blocks)])
+    np.testing.assert_allclose(nrm.n_pp, blocks, atol=1e-12)
+    np.testing.assert_allclose(nrm.b_p.ravel(), big_b[pp], atol=1e-12)
+    assert nrm.cost == pytest.approx(float(np.sum(w[:, None] * f * f)))
+
+    binv, bad = invert_blocks(nrm.n_pp)
+    assert not bad.any()
+    s, rhs = schur(st, nrm, nrm.n_cc, binv, chunk=7)        # several chunks of pairs
+    n_pp_inv = np.linalg.inv(big_n[pp, pp])
+    s_ref = big_n[cc, cc] - big_n[cc, pp] @ n_pp_inv @ big_n[pp, cc]
+    rhs_ref = big_b[cc] - big_n[cc, pp] @ n_pp_inv @ big_b[pp]
+    np.testing.assert_allclose(s, s_ref, atol=1e-9 * np.abs(s_ref).max())
+    np.testing.assert_allclose(rhs, rhs_ref, atol=1e-9 * np.abs(rhs_ref).max())
+
+    dc = rng.standard_normal(n_red)
+    dp = back_substitute(st, nrm, binv, dc)
+    dp_ref = n_pp_inv @ (big_b[pp] - big_n[pp, cc] @ dc)
+    np.testing.assert_allclose(dp.ravel(), dp_ref, atol=1e-9 * np.abs(dp_ref).max())
