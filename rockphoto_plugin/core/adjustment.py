@@ -281,10 +281,12 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
         # snooping).  Rounds after the first start from the last solution,
         # nearly undamped
         # with targets still to intersect again the run only prepares the
-        # next one: it ends at a looser tolerance, undatumed, unfactorised
+        # next one: it ends at a looser tolerance and is not factorised; it is
+        # moved into the datum so that the targets intersected from it are in
+        # the frame of the approximations (they join the datum's reference)
         preparing = retry.any()
         sol = bundle.run(state, feedback,
-                         finalize=final_fn if not (reject or preparing) else None,
+                         finalize=final_fn if not reject or preparing else None,
                          lambda0=WARM_LAMBDA if warm else (RETRY_LAMBDA if recovered else None),
                          factor=not (preparing or reject),
                          tolerance=RETRY_TOLERANCE if preparing else None)

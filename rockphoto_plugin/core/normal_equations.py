@@ -127,6 +127,20 @@ class Structure:
         self.e_blkcam_sum = (self.e_sum if n_cam == 1 else
                              _summation(self.e_blk * n_cam + self.e_cam, layout.n_blocks * n_cam))
 
+    def precision_pairs(self):
+        """Every ordered pair (s, o) of eliminated observations of one point
+        (s = o included), grouped by photo pair: (s, o, group starts, photo of
+        s, photo of o per group); computed once."""
+        if getattr(self, "_precision_pairs", None) is None:
+            sa, so = self.pairb_a, self.pairb_b
+            key = self.e_img[sa].astype(np.int64) * self.n_img + self.e_img[so]
+            order = np.argsort(key, kind="stable")
+            sa, so, key = sa[order], so[order], key[order]
+            starts = _segments(key)
+            self._precision_pairs = (sa, so, starts, key[starts] // self.n_img,
+                                     key[starts] % self.n_img)
+        return self._precision_pairs
+
     def sum_by_block(self, values):
         """Σ of per-eliminated-observation ``values`` (n_elim, ...) over each
         point block → (n_blocks, ...)."""

@@ -18,7 +18,7 @@ import scipy.linalg as sla
 
 from . import datum as datum_mod
 from .camera_model import INTERIOR_PARAMS
-from .normal_equations import _chunk_bounds as _chunks, _segments, _sum_by, invert_blocks
+from .normal_equations import _segments, _sum_by, invert_blocks
 
 
 @dataclass
@@ -49,7 +49,7 @@ def redundancy_and_sigma0(bundle, sol):
     return redundancy, sigma0
 
 
-def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
+def compute(bundle, sol, sigma0_apriori=None):
     """Precision of a solved bundle; with ``sigma0_apriori`` the covariance is
     scaled by that value instead of the a-posteriori sigma0 (pre-analysis)."""
     if sol.factor is None:
@@ -64,36 +64,29 @@ def compute(bundle, sol, chunk_pairs=40000, sigma0_apriori=None):
     n_blk = lay.n_blocks
     fixed_blk = lay.fixed[lay.pt_block >= 0] if n_blk else np.zeros((0, 3), bool)
 
-    f, jp, je, ji, _ = bundle.misclosures(st)
-    jp = jp * (~lay.fixed[stc.pt])[:, None, :]
-    jc = np.concatenate([je, ji[:, :, lay.free_interior]], axis=2)
+    jp, jc = _jacobians(bundle, sol)
     w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
-    aqa = np.zeros((len(f), 2, 2))
+    aqa = np.zeros((len(jp), 2))          # diagonal of A Q Aᵀ per observation
 
     # --- point blocks: Q_pp = N_pp⁻¹ + E Q_cc Eᵀ with E = N_pp⁻¹ N_pc, and
     #     Q_pc = −E Q_cc, accumulated over pairs of observations of a point
     e = stc.elim
-    g = np.matmul(binv[stc.e_blk], nrm.w_pc)          # (n_e, 3, W)
+    g = _e_blocks(stc, nrm, binv)                                       # (n_e, 3, W)
     if _dense_is_cheaper(stc, lay):
         r_o = _e_q_dense(stc, lay, g, q_cc)
     else:
         r_o = _e_q_photo_pairs(stc, g, q_cc)
     q_pp = binv.copy()
     if len(e):
-        q_pp += _sum_by(stc.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)), n_blk)
-        qcc_o = q_cc[stc.e_cols[:, :, None], stc.e_cols[:, None, :]]
-        jpe, jce = jp[e], jc[e]
-        t1 = _abat(jpe, q_pp[stc.e_blk])
-        t2 = np.matmul(np.matmul(jpe, -r_o), np.swapaxes(jce, 1, 2))
-        t3 = _abat(jce, qcc_o)
-        aqa[e] = t1 + t2 + np.transpose(t2, (0, 2, 1)) + t3
+        q_pp += stc.sum_by_block(np.matmul(r_o, np.swapaxes(g, 1, 2)))
+        aqa[e] = _aqa_diagonal(stc, jp, jc, q_pp[stc.e_blk], r_o, q_cc)
     r = stc.red_obs
     if len(r):
         pc = lay.pt_red_cols[stc.pt[r]]
         aa = np.concatenate([jc[r], jp[r]], axis=2)
         cc = np.concatenate([stc.cols[r], pc], axis=1)
-        aqa[r] = _abat(aa, q_cc[cc[:, :, None], cc[:, None, :]])
-    rnum = 1.0 - w[:, None] * np.einsum("naa->na", aqa)
+        aqa[r] = np.einsum("naa->na", _abat(aa, q_cc[cc[:, :, None], cc[:, None, :]]))
+    rnum = 1.0 - w[:, None] * aqa
 
     # --- S-transformation into the datum asked for
     q_red = q_cc
@@ -199,64 +192,87 @@ def intersection_covariance(bundle, st):
 
 
 def _dense_is_cheaper(stc, lay):
-    """Pairs of observations cost ~W² gathered numbers each, at memory speed;
-    the dense product E·Q_cc costs 3·n_points·n_red² at BLAS speed.  Networks
-    where every target is in many photos are faster dense."""
+    """Pairs of observations cost ~3·W² multiply-adds each in small BLAS
+    products plus their gathering; the dense product E·Q_cc costs
+    3·n_points·n_red² at full BLAS speed.  Networks where every target is in
+    many photos are faster dense."""
     w = stc.width
-    pairs = len(stc.pairb_a) * w * w * 3 / 1.5e8
+    pairs = len(stc.pairb_a) * (3 * w * w / 2e9 + 3 * w * 4e-9)
     dense = 3.0 * lay.n_blocks * lay.n_red ** 2 / 8e9
     return dense < pairs
 
 
-def _e_q_pairs(stc, g, q_cc, chunk_pairs):
-    """(E Q_cc)[point of o, cols of o] for every eliminated observation o,
-    summed over the pairs (s, o) of observations of the same point."""
-    r_o = np.zeros_like(g)
-    starts = stc.pairb_starts
-    for g0, g1 in _chunks(starts, len(stc.pairb_a), chunk_pairs):
-        p0 = starts[g0]
-        p1 = starts[g1] if g1 < len(starts) else len(stc.pairb_a)
-        sa, so = stc.pairb_a[p0:p1], stc.pairb_b[p0:p1]
-        qso = q_cc[stc.e_cols[sa][:, :, None], stc.e_cols[so][:, None, :]]
-        h = np.matmul(g[sa], qso)
-        r_o[so[starts[g0:g1] - p0]] = np.add.reduceat(h, starts[g0:g1] - p0, axis=0)
-    return r_o
+def _jacobians(bundle, sol):
+    """J_p (masked by the fixed coordinates) and J_c (exterior, then the free
+    interior columns) of the active observations at the solution: those of
+    its final factorisation when kept there, else evaluated again."""
+    lay = bundle.layout
+    ev = getattr(sol, "jacobians", None)
+    f, jp, je, ji = ev if ev is not None else bundle.misclosures(sol.state)[:4]
+    if lay.fixed.any():
+        jp = jp * (~lay.fixed[bundle.struct.pt])[:, None, :]
+    jc = np.empty(je.shape[:2] + (6 + len(lay.free_interior),))
+    jc[:, :, :6] = je
+    jc[:, :, 6:] = ji[:, :, lay.free_interior]
+    return jp, jc
 
 
-def _e_q_photo_pairs(stc, g, q_cc, chunk_pairs=100000):
-    """The same as :func:`_e_q_pairs`, one matrix product per pair of
-    photos: every pair (s, o) of observations of one point in photos (i, j)
-    uses the same block Q_cc[cols i, cols j], so g_s of all such pairs side by
-    side times that block gives their terms at once; the terms are then
-    summed per observation o."""
-    n, w3 = len(g), g.shape[1] * g.shape[2]
-    sa, so = stc.pairb_a, stc.pairb_b
-    n_img = stc.n_img
-    key = stc.e_img[sa].astype(np.int64) * n_img + stc.e_img[so]
-    order = np.argsort(key, kind="stable")
-    sa, so, key = sa[order], so[order], key[order]
-    starts = _segments(key)
-    first = np.zeros(n_img, int)
-    first[stc.e_img[::-1]] = np.arange(n)[::-1]            # one observation per photo
-    width = g.shape[2]
-    out = np.zeros((w3, n))
-    for g0, g1 in _chunks(starts, len(sa), chunk_pairs):
-        p0 = starts[g0]
-        p1 = starts[g1] if g1 < len(starts) else len(sa)
-        gs = g[sa[p0:p1]].reshape(-1, width)                 # (3k, W)
-        h = np.empty_like(gs)
-        bounds = 3 * (np.r_[starts[g0:g1], p1] - p0)
-        for k in range(g1 - g0):
-            q0, q1 = bounds[k], bounds[k + 1]
-            kk = key[p0 + q0 // 3]
-            ci = stc.e_cols[first[kk // n_img]]
-            cj = stc.e_cols[first[kk % n_img]]
-            h[q0:q1] = gs[q0:q1] @ q_cc[ci[:, None], cj[None, :]]
-        h = h.reshape(p1 - p0, w3)
-        dst = so[p0:p1]
-        for c in range(w3):
-            out[c] += np.bincount(dst, weights=h[:, c], minlength=n)
-    return out.T.reshape(g.shape).copy()
+def _e_blocks(stc, nrm, binv, sel=None):
+    """E = N_pp⁻¹ N_pc per eliminated observation, (n_e, 3, W) (or of the
+    observations ``sel``)."""
+    blk = stc.e_blk if sel is None else stc.e_blk[sel]
+    bi = binv[blk]
+    w_pe = nrm.w_pe if sel is None else nrm.w_pe[sel]
+    w_pi = nrm.w_pi if sel is None else nrm.w_pi[sel]
+    return np.concatenate([np.matmul(bi, w_pe), np.matmul(bi, w_pi)], axis=2)
+
+
+def _photo_blocks(stc, q_cc, gi, gj):
+    """Q_cc[cols of photo i, cols of photo j] for the photo pairs (gi, gj)."""
+    cols = np.zeros((stc.n_img, stc.width), int)
+    cols[stc.e_img] = stc.e_cols
+    return q_cc[cols[gi][:, :, None], cols[gj][:, None, :]]
+
+
+def _aqa_diagonal(stc, jp, jc, q_pp_o, r_o, q_cc, sel=None):
+    """Diagonal of A Q Aᵀ (n, 2) for eliminated observations (all, or the
+    positions ``sel`` among them): J_p Q_pp J_pᵀ + 2 J_p Q_pc J_cᵀ + J_c Q_cc J_cᵀ,
+    the last per photo as one product with its block of Q_cc."""
+    e = stc.elim if sel is None else stc.elim[sel]
+    jpe, jce = jp[e], jc[e]
+    out = np.einsum("nai,nai->na", np.matmul(jpe, q_pp_o), jpe)
+    out -= 2.0 * np.einsum("nai,nai->na", np.matmul(jpe, r_o), jce)
+    img = stc.e_img if sel is None else stc.e_img[sel]
+    photos = np.unique(img)
+    qb = _photo_blocks(stc, q_cc, photos, photos)
+    order = np.argsort(img, kind="stable")
+    starts = _segments(img[order])
+    bounds = np.r_[starts, len(order)]
+    width = jce.shape[2]
+    for k in range(len(photos)):
+        o = order[bounds[k]:bounds[k + 1]]
+        jk = jce[o].reshape(-1, width)
+        out[o] += np.einsum("ni,ni->n", jk @ qb[k], jk).reshape(-1, 2)
+    return out
+
+
+def _e_q_photo_pairs(stc, g, q_cc):
+    """(E Q_cc)[point of o, cols of o] = Σ_s g_s Q_cc[cols s, cols o] for every
+    eliminated observation o, over the observations s of the same point.
+    Every pair (s, o) in photos (i, j) uses the same block Q_cc[cols i, cols j]:
+    the g_s of all such pairs side by side times that block give their terms
+    at once; within one photo pair each o has one s, so the terms are added
+    into their rows of the result directly."""
+    n, width = len(g), g.shape[2]
+    sa, so, starts, gi, gj = stc.precision_pairs()
+    qb = _photo_blocks(stc, q_cc, gi, gj)
+    out = np.zeros((n, 3 * width))
+    bounds = np.r_[starts, len(sa)]
+    for k in range(len(starts)):
+        p0, p1 = bounds[k], bounds[k + 1]
+        gs = g[sa[p0:p1]].reshape(-1, width)
+        out[so[p0:p1]] += (gs @ qb[k]).reshape(p1 - p0, 3 * width)
+    return out.reshape(n, 3, width)
 
 
 def _e_q_dense(stc, lay, g, q_cc, chunk_blocks=3000):
@@ -333,7 +349,7 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     # observations' blocks side by side make each sum one matrix product
     o = stc.e_img_order
     width = g.shape[2]
-    g_o = g[o].reshape(-1, width)                                         # (3n, W)
+    g_o = (g if stc.e_img_sorted else g[o]).reshape(-1, width)            # (3n, W)
     bounds = 3 * np.r_[stc.e_img_starts, len(o)]
     cols = stc.e_cols[o[stc.e_img_starts]] if len(o) else np.zeros((0, width), int)
     et_gp = np.zeros((lay.n_red, d))
@@ -347,7 +363,10 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
         eu = np.empty((len(g_o), d))
         for j in range(len(cols)):
             eu[bounds[j]:bounds[j + 1]] = g_o[bounds[j]:bounds[j + 1]] @ u_c[cols[j]]
-        u_p -= _sum_by(stc.e_blk[o], eu.reshape(-1, 3, d), lay.n_blocks)
+        eu = eu.reshape(-1, 3, d)
+        if not stc.e_img_sorted:
+            eu[o] = eu.copy()
+        u_p -= stc.sum_by_block(eu)
     gu = g_c.T @ u_c + np.einsum("nid,nie->de", g_p, u_p)
     c = k @ gu @ k.T
     hk = h_p @ k
@@ -394,25 +413,21 @@ def redundancy_numbers(bundle, sol, blocks=None):
     if blocks is None:
         blocks = np.ones(lay.n_blocks, bool)
     sub = _Sub(stc, lay, blocks)
-    f, jp, je, ji, _ = bundle.misclosures(sol.state)
-    jp = jp * (~lay.fixed[stc.pt])[:, None, :]
-    jc = np.concatenate([je, ji[:, :, lay.free_interior]], axis=2)
+    jp, jc = _jacobians(bundle, sol)
     w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
-    rnum = np.full((len(f), 2), np.nan)
+    rnum = np.full((len(jp), 2), np.nan)
     if len(sub.sel):
         e = stc.elim[sub.sel]
-        g = np.matmul(binv[stc.e_blk[sub.sel]], nrm.w_pc[sub.sel])
-        if len(sub.sel) == len(stc.elim) and not _dense_is_cheaper(stc, lay):
+        full = len(sub.sel) == len(stc.elim)
+        g = _e_blocks(stc, nrm, binv, None if full else sub.sel)
+        if full and not _dense_is_cheaper(stc, lay):
             r_o = _e_q_photo_pairs(stc, g, q_cc)
         else:
             r_o = _e_q_dense(sub, sub, g, q_cc)
         q_pp = binv[sub.blocks] + _sum_by(sub.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)),
                                           sub.n_blocks)
-        qcc_o = q_cc[sub.e_cols[:, :, None], sub.e_cols[:, None, :]]
-        jpe, jce = jp[e], jc[e]
-        t2 = np.matmul(np.matmul(jpe, -r_o), np.swapaxes(jce, 1, 2))
-        aqa = _abat(jpe, q_pp[sub.e_blk]) + t2 + np.transpose(t2, (0, 2, 1)) + _abat(jce, qcc_o)
-        rnum[e] = 1.0 - w[e, None] * np.einsum("naa->na", aqa)
+        aqa = _aqa_diagonal(stc, jp, jc, q_pp[sub.e_blk], r_o, q_cc, sub.sel)
+        rnum[e] = 1.0 - w[e, None] * aqa
     r = stc.red_obs
     if len(r):
         pc = lay.pt_red_cols[stc.pt[r]]

@@ -56,6 +56,7 @@ class Solution:
     factor: object = None          # (cho_factor, scaling, N_pp⁻¹, Gc, Gc weight)
     undetermined: object = None    # targets whose rays do not intersect (singular 3×3 block)
     singular: object = None        # AdjustmentError of the final factorisation, if it failed
+    jacobians: object = None       # (F, J_p, J_eo, J_int) at ``state`` (kept for the precision)
     warnings: List[str] = field(default_factory=list)
 
 
@@ -371,7 +372,8 @@ class Bundle:
         # the normal equations of the converged state are formed again after
         # finalize, or not at all without the final factorisation
         last_normals = factor and finalize is None
-        nrm, f, q3 = self.normals(st)
+        ev_st = self.evaluate(st)                     # the evaluation at st
+        nrm, f, q3 = self.normals(st, ev_st)
         cost, n_eq = nrm.cost, nrm.n_equations
         converged = False
         it = 0
@@ -405,16 +407,17 @@ class Bundle:
             converged = rel < tol
             if converged and not last_normals:
                 nrm, f, q3 = None, ev[0], ev[4]
-                st, cost = trial, ev[-1]
             else:
                 nrm, f, q3 = self.normals(trial, ev)
-                st, cost, n_eq = trial, nrm.cost, nrm.n_equations
+                n_eq = nrm.n_equations
+            st, cost, ev_st = trial, ev[-1], ev
             lam = max(lam / 10.0, 1e-12)
             if feedback is not None:
                 feedback.progress(min(0.9, it / 15.0), "iteration %d" % it)
             if converged:
                 break
         sol = Solution(st, self.layout, it, converged, cost, n_eq, self.defect, f)
+        sol.jacobians = ev_st[:4]
         if (q3 >= 0).any():
             a = np.flatnonzero(self.active)[q3 >= 0]
             k = a[0]
@@ -437,16 +440,18 @@ class Bundle:
 
     def factorise(self, sol):
         """The final factorisation of a run made with ``factor=False``."""
-        nrm, f, q3 = self.normals(sol.state)
-        sol.f, sol.cost = f, nrm.cost
+        ev = self.evaluate(sol.state)
+        nrm, f, q3 = self.normals(sol.state, ev)
+        sol.f, sol.cost, sol.jacobians = f, nrm.cost, ev[:4]
         self._final_factor(sol, nrm, None)
 
     def _final_factor(self, sol, nrm, finalize):
         st = sol.state
         if finalize is not None:
             st = finalize(self, st)
-            nrm, f, q3 = self.normals(st)
-            sol.state, sol.f, sol.cost = st, f, nrm.cost
+            ev = self.evaluate(st)
+            nrm, f, q3 = self.normals(st, ev)
+            sol.state, sol.f, sol.cost, sol.jacobians = st, f, nrm.cost, ev[:4]
         # final undamped factorisation, kept for the precision; a network
         # singular at this stage (e.g. before its last targets are
         # intersected) fails only if its precision is asked for

@@ -167,3 +167,36 @@ def test_roma_from_nominal_camera_only(tmp_path):
     assert _close(summary["sigma0_px"], pub["sigma0_px"], 0.01), summary["sigma0_px"]
     assert abs(p["c"][0] - pub["c"]) < 0.01, p["c"]
     assert _close(p["k1"][0], pub["k1"], 0.005), (p["k1"], pub["k1"])
+
+
+# the default adjustment of ROMA from the nominal lens as the code before the
+# speed work of issue 11 gave it (a regression guard for the faster kernels:
+# same sigma0, same point covariances to 1e-6, same rejections)
+ROMA_NOMINAL = {
+    False: dict(sigma0=0.5827686102751468, rejected=0,
+                sigma_xyz=(0.002024334997250551, 0.0020654644286224634, 0.002480991001605635)),
+    True: dict(sigma0=0.5823694680667244, rejected=2,
+               sigma_xyz=(0.002022149287612968, 0.0020634252632546193, 0.0024782830709374265)),
+}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("reject", [False, True], ids=["no-reject", "snooping"])
+def test_roma_default_adjustment_unchanged(tmp_path, reject):
+    """sigma0 to 1e-9, σX σY σZ to 1e-6 relative, the same rejections, and the
+    redundancy numbers adding up to the redundancy (eq. 3.6.14)."""
+    from rockphoto_plugin.core.adjustment import adjust
+    from rockphoto_plugin.core.project_files import read_network
+    files = dbat_data.write_roma(str(tmp_path / "in"), prior_lens=False)
+    net = read_network(files["cameras"], files["images"], files["observations"], sigma_px=1.0)
+    res = adjust(net, datum="inner-points", calib="c,xp,yp,k1,k2", reject=reject)
+    ref = ROMA_NOMINAL[reject]
+    pr = res.precision
+    assert abs(pr.sigma0 - ref["sigma0"]) < 1e-9 * ref["sigma0"], pr.sigma0
+    np.testing.assert_allclose(pr.sigma_xyz[:3], ref["sigma_xyz"], rtol=1e-6)
+    assert len(res.rejected) == ref["rejected"]
+    assert abs(np.nansum(pr.redundancy_numbers) - pr.redundancy) < 1e-6 * pr.redundancy
+    if reject:
+        sn = res.summary()["snooping"]
+        assert sn["stop"] == "fixed point"
+        assert abs(sn["sigma0_before"] - ROMA_NOMINAL[False]["sigma0"]) < 1e-9
