@@ -13,7 +13,7 @@ import numpy as np
 import cv2
 
 from .camera_model import correct
-from .dlt import dlt_resection, intersect_many, planar_resection
+from .dlt import dlt_resection, intersect_rays, planar_resection, ray_terms
 from .datum import fit_similarity, transform_state
 from .errors import AdjustmentError
 from .rotation import angles_from_matrix, rotation_matrix
@@ -50,15 +50,16 @@ def _cv_from_eo(eo):
     return cv2.Rodrigues(r)[0], t
 
 
-def _pair_scores(net, nxy, max_pairs=15):
-    n = net.n_images
-    vis = np.zeros((n, net.n_targets), bool)
-    vis[net.obs_image, net.obs_target] = True
-    common = vis.astype(np.int32) @ vis.T.astype(np.int32)
+def _pair_scores(vis, max_pairs=15):
+    """The photo pairs sharing most targets (at least 8), most first:
+    (i, j, number shared)."""
+    n = len(vis)
+    v = vis.astype(np.float64)                  # a BLAS product: exact for these counts
+    common = (v @ v.T).astype(np.int32)
     np.fill_diagonal(common, 0)
     iu = np.triu_indices(n, 1)
     order = np.argsort(-common[iu])[:max_pairs]
-    return [(iu[0][k], iu[1][k], common[iu][k]) for k in order if common[iu][k] >= 8], vis
+    return [(iu[0][k], iu[1][k], common[iu][k]) for k in order if common[iu][k] >= 8]
 
 
 def _obs_lookup(net):
@@ -136,19 +137,23 @@ def initial_state(net, max_reprojection=1.5e-2):
     nxy = normalised_coordinates(net, interior)
     lut = _obs_lookup(net)
     vis = lut >= 0
+    rays = _Rays(net, nxy)
     eo, points, oriented = _start_from_control(net, nxy, interior, vis, lut)
-    if oriented:
-        triangulate(net, nxy, eo, points, vis, max_reprojection)
-        points[net.control_target] = net.control_xyz
-    else:
+    from_control = bool(oriented)
+    if not from_control:
         eo, points, oriented = _start_from_pair(net, nxy, vis, lut, warnings)
-        triangulate(net, nxy, eo, points, vis, max_reprojection)
+    rays.add(eo)
+    rays.intersect(np.arange(net.n_targets), points, max_reprojection)
+    if from_control:
+        points[net.control_target] = net.control_xyz
+    known = ~np.isnan(points[:, 0])
+    vis_t = np.ascontiguousarray(vis.T)
+    counts = vis_t[known].sum(axis=0)           # known targets per photo, kept up to date
     while len(oriented) < net.n_images:
-        known = ~np.isnan(points[:, 0])
-        counts = (vis & known[None]).sum(axis=1)
-        counts[list(oriented)] = -1
-        k = int(np.argmax(counts))
-        if counts[k] < 6:
+        c = counts.copy()
+        c[list(oriented)] = -1
+        k = int(np.argmax(c))
+        if c[k] < 6:
             break
         tg = np.flatnonzero(vis[k] & known)
         try:
@@ -160,10 +165,16 @@ def initial_state(net, max_reprojection=1.5e-2):
             warnings.append("photo '%s' could not be resected" % net.image_names[k])
             continue
         eo[k] = eo_k
-        triangulate(net, nxy, eo, points, vis, max_reprojection, targets=vis[k])
+        rays.add(eo)
+        # the targets photo k sees, intersected again with its ray (those
+        # with this one ray only wait for a second)
+        tk = np.flatnonzero(vis[k])
+        rays.intersect(tk, points, max_reprojection)
+        new = tk[~known[tk] & ~np.isnan(points[tk, 0])]
+        known[new] = True
+        counts += vis_t[new].sum(axis=0)
     # last pass: points seen under small angles are weak but still usable
-    triangulate(net, nxy, eo, points, vis, max_reprojection, targets=np.isnan(points[:, 0]),
-                 min_angle_deg=0.05)
+    rays.intersect(np.flatnonzero(~known), points, max_reprojection, min_angle_deg=0.05)
     for k in range(net.n_images):
         if np.isnan(eo[k, 0]):
             warnings.append("photo '%s' sees too few oriented targets and was left out"
@@ -178,12 +189,14 @@ def initial_state(net, max_reprojection=1.5e-2):
 def _start_from_pair(net, nxy, vis, lut, warnings):
     """Relative orientation of the best conditioned photo pair: the first
     photo defines the frame (its camera axes), the baseline the unit."""
-    pairs, _ = _pair_scores(net, nxy)
+    pairs = _pair_scores(vis)
     if not pairs:
         raise AdjustmentError("no two photos share 8 or more targets: the network cannot be "
                               "oriented from scratch")
     best = None
     for i, j, n in pairs:
+        if best is not None and best[0] >= 8.0 * n:
+            break               # score ≤ n · 8°: no pair further down can do better
         common = np.flatnonzero(vis[i] & vis[j])
         ro = relative_orientation(nxy[lut[i, common]], nxy[lut[j, common]])
         if ro is None:
@@ -260,38 +273,91 @@ def triangulate(net, nxy, eo, points, vis, max_reprojection, targets=None,
     """Intersect the targets (all, or those flagged in ``targets``) with ≥ 2
     rays from oriented photos (2.7.11), rejecting rays that miss the point by
     more than ``max_reprojection`` (normalised units)."""
-    ok_img = ~np.isnan(eo[:, 0])
-    sel = ok_img[net.obs_image]
-    if targets is not None:
-        sel &= targets[net.obs_target]
-    if not sel.any():
-        return
-    oi, ot = net.obs_image[sel], net.obs_target[sel]
-    # the targets concerned, numbered 0 … ng−1: arrays of their size only
-    tg, ot = np.unique(ot, return_inverse=True)
-    ng = len(tg)
-    xy = np.c_[nxy[sel, 0], -nxy[sel, 1]]
-    m_img = np.full((len(eo), 3, 3), np.nan)
-    m_img[ok_img] = rotation_matrix(eo[ok_img, 3], eo[ok_img, 4], eo[ok_img, 5])
-    for _ in range(2):
-        m = m_img[oi]
-        x, amax, n = intersect_many(ot, xy, eo[oi], np.ones(len(oi)), m)
-        if len(x) < ng:
-            x = np.vstack([x, np.full((ng - len(x), 3), np.nan)])
-            amax = np.r_[amax, np.zeros(ng - len(amax))]
-        # reprojection check
-        q = np.einsum("nij,nj->ni", m, x[ot] - eo[oi, :3])
-        pr = np.c_[-q[:, 0] / q[:, 2], -q[:, 1] / q[:, 2]]
-        err = np.linalg.norm(pr - xy, axis=1)
-        bad = ~(err < max_reprojection) | ~(q[:, 2] < 0)
-        if not bad.any():
-            break
-        keep = ~bad
-        oi, ot, xy = oi[keep], ot[keep], xy[keep]
-    good = (amax[:ng] > min_angle_deg) & np.isfinite(x[:ng, 0])
-    cnt = np.bincount(ot, minlength=ng) if len(ot) else np.zeros(ng, int)
-    good &= cnt >= 2
-    points[tg[good]] = x[good]
+    rays = _Rays(net, nxy)
+    rays.add(eo)
+    rays.intersect(np.arange(net.n_targets) if targets is None else np.flatnonzero(targets),
+                   points, max_reprojection, min_angle_deg)
+
+
+class _Rays:
+    """The rays of the oriented photos, grouped by target, for repeated
+    forward intersections (2.7.11): each ray's terms (dlt.ray_terms) are
+    computed once, when a target it sees is first intersected."""
+
+    def __init__(self, net, nxy):
+        self.obs_image, self.obs_target = net.obs_image, net.obs_target
+        self.xy = np.c_[nxy[:, 0], -nxy[:, 1]]              # seed image coordinates, c = 1
+        self.by_target, self.first = _grouped(net.obs_target, net.n_targets)
+        self.by_image, self.first_obs = _grouped(net.obs_image, net.n_images)
+        self.terms = np.empty((net.n_obs, 12))
+        self.have = np.zeros(net.n_obs, bool)                # terms computed
+        self.eo = np.full((net.n_images, 6), np.nan)
+        self.m = np.full((net.n_images, 3, 3), np.nan)
+        self.on = np.zeros(net.n_images, bool)               # photos whose rays count
+        self.n_rays = np.zeros(net.n_targets, int)           # their rays per target
+
+    def add(self, eo):
+        """Take in the photos of ``eo`` oriented since the last call."""
+        new = ~np.isnan(eo[:, 0]) & ~self.on
+        if not new.any():
+            return
+        self.eo[new] = eo[new]
+        self.m[new] = rotation_matrix(eo[new, 3], eo[new, 4], eo[new, 5])
+        self.on |= new
+        obs = np.concatenate([self.by_image[self.first_obs[k]:self.first_obs[k + 1]]
+                              for k in np.flatnonzero(new)])
+        self.n_rays += np.bincount(self.obs_target[obs], minlength=len(self.n_rays))
+
+    def intersect(self, targets, points, max_reprojection, min_angle_deg=1.0):
+        """Intersect ``targets`` (ascending indices) that have ≥ 2 rays, rays
+        missing the point by more than ``max_reprojection`` left out (one
+        more intersection for the points that lost rays); the points found
+        (ray angle above ``min_angle_deg``, ≥ 2 rays left) are written into
+        ``points``, the others left as they were."""
+        t = targets[self.n_rays[targets] >= 2]
+        if not len(t):
+            return
+        lo, cnt = self.first[t], self.first[t + 1] - self.first[t]
+        obs = self.by_target[np.repeat(lo - np.cumsum(cnt) + cnt, cnt) + np.arange(cnt.sum())]
+        obs = obs[self.on[self.obs_image[obs]]]
+        groups = np.repeat(np.arange(len(t)), self.n_rays[t])
+        todo = obs[~self.have[obs]]
+        if len(todo):
+            oi = self.obs_image[todo]
+            self.terms[todo] = ray_terms(self.xy[todo], self.eo[oi], np.ones(len(todo)),
+                                         self.m[oi])
+            self.have[todo] = True
+        x, amax, n = intersect_rays(groups, self.terms[obs], len(t))
+        bad = self._misses(obs, x[groups], max_reprojection)
+        if bad.any():
+            # the points that lost rays, intersected once more from the rest
+            redo = np.unique(groups[bad])
+            sel = np.isin(groups, redo) & ~bad
+            obs2 = obs[sel]
+            g2 = np.searchsorted(redo, groups[sel])
+            x2, amax2, _ = intersect_rays(g2, self.terms[obs2], len(redo))
+            x[redo], amax[redo] = x2, amax2
+            bad2 = self._misses(obs2, x2[g2], max_reprojection)
+            n[redo] = np.bincount(g2[~bad2], minlength=len(redo))
+        good = (amax > min_angle_deg) & np.isfinite(x[:, 0]) & (n >= 2)
+        points[t[good]] = x[good]
+
+    def _misses(self, obs, x, max_reprojection):
+        """The rays whose reprojection misses x by more than the tolerance,
+        or which see x behind the photo."""
+        oi = self.obs_image[obs]
+        q = np.einsum("nij,nj->ni", self.m[oi], x - self.eo[oi, :3])
+        xy = self.xy[obs]
+        dx = -q[:, 0] / q[:, 2] - xy[:, 0]
+        dy = -q[:, 1] / q[:, 2] - xy[:, 1]
+        return ~(np.sqrt(dx * dx + dy * dy) < max_reprojection) | ~(q[:, 2] < 0)
+
+
+def _grouped(index, n):
+    """The observations ordered by ``index`` (stable) and where each of the
+    n groups starts in that order (n + 1 offsets)."""
+    return (np.argsort(index, kind="stable"),
+            np.r_[0, np.cumsum(np.bincount(index, minlength=n))])
 
 
 def _fit_datum(net, eo, points, warnings):

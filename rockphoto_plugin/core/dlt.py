@@ -152,17 +152,38 @@ def intersect_many(groups, xy, eo_per_obs, c_per_obs, m_per_obs=None):
     matrices of the rays' photos (computed from ``eo_per_obs`` otherwise).
     Returns points (n_groups, 3), the largest ray angle (deg) per point and
     the number of rays."""
+    return intersect_rays(groups, ray_terms(xy, eo_per_obs, c_per_obs, m_per_obs))
+
+
+def ray_terms(xy, eo_per_obs, c_per_obs, m_per_obs=None):
+    """The terms one ray adds to the normal equations of eq. 2.7.11, per ray
+    (n_obs, 12): the six distinct elements of P = I − ddᵀ (d its unit
+    direction), P·X0, and d."""
     m = (rotation_matrix(eo_per_obs[:, 3], eo_per_obs[:, 4], eo_per_obs[:, 5])
          if m_per_obs is None else m_per_obs)
     d = np.einsum("nji,nj->ni", m, np.c_[xy, -c_per_obs])
     d /= np.linalg.norm(d, axis=1)[:, None]
     p = np.eye(3)[None] - d[:, :, None] * d[:, None, :]
-    ng = int(groups.max()) + 1 if len(groups) else 0
     pc = np.einsum("nij,nj->ni", p, eo_per_obs[:, :3])
-    a = np.stack([np.bincount(groups, weights=p[:, i, j], minlength=ng)
-                  for i in range(3) for j in range(3)], axis=1).reshape(ng, 3, 3)
-    b = np.stack([np.bincount(groups, weights=pc[:, i], minlength=ng) for i in range(3)],
-                 axis=1)
+    return np.concatenate([p.reshape(-1, 9)[:, _UPPER], pc, d], axis=1)
+
+
+_UPPER = [0, 1, 2, 4, 5, 8]                  # P's upper triangle in the flattened 3×3
+_FULL = [0, 1, 2, 1, 3, 4, 2, 4, 5]          # and back
+
+
+def intersect_rays(groups, terms, ng=None):
+    """Forward intersection (eq. 2.7.11) of the points ``groups`` from the
+    rays' :func:`ray_terms`: points (ng, 3), NaN with fewer than two rays or
+    a singular system, the largest ray angle (deg) per point and the number
+    of rays.  ``ng`` defaults to ``groups.max() + 1``."""
+    if ng is None:
+        ng = int(groups.max()) + 1 if len(groups) else 0
+    # one pass for all twelve sums per point, each summed in the order of the rays
+    s = np.bincount((groups[:, None] * 12 + np.arange(12)).ravel(), weights=terms.ravel(),
+                    minlength=12 * ng).astype(float, copy=False).reshape(ng, 12)
+    a = s[:, _FULL].reshape(ng, 3, 3)
+    b = s[:, 6:9].copy()
     n = np.bincount(groups, minlength=ng)
     ok = n >= 2
     x = np.full((ng, 3), np.nan)
@@ -172,14 +193,17 @@ def intersect_many(groups, xy, eo_per_obs, c_per_obs, m_per_obs=None):
         idx = np.flatnonzero(ok)[good]
         x[idx] = np.linalg.solve(a[idx], b[idx][:, :, None])[:, :, 0]
     # largest angle to the mean direction, a cheap proxy of the intersection angle
-    mean = np.stack([np.bincount(groups, weights=d[:, i], minlength=ng) for i in range(3)],
-                    axis=1).astype(float)
+    mean = s[:, 9:12].copy()
     mean /= np.maximum(np.linalg.norm(mean, axis=1), 1e-12)[:, None]
+    d = np.ascontiguousarray(terms[:, 9:12])
     ang = np.degrees(np.arccos(np.clip(np.einsum("ni,ni->n", d, mean[groups]), -1, 1)))
     amax = np.zeros(ng)
     if len(groups):
-        order = np.argsort(groups, kind="stable")
-        gs = groups[order]
+        if np.all(groups[1:] >= groups[:-1]):
+            gs, ang_s = groups, ang
+        else:
+            order = np.argsort(groups, kind="stable")
+            gs, ang_s = groups[order], ang[order]
         start = np.flatnonzero(np.r_[True, gs[1:] != gs[:-1]])
-        amax[gs[start]] = np.maximum(np.maximum.reduceat(ang[order], start), 0.0)
+        amax[gs[start]] = np.maximum(np.maximum.reduceat(ang_s, start), 0.0)
     return x, 2 * amax, n

@@ -102,3 +102,54 @@ def test_start_values_repeat_exactly():
     for s in states[1:]:
         for a, b in zip(s[:3], states[0][:3]):          # interior, EO, points
             np.testing.assert_array_equal(np.nan_to_num(a), np.nan_to_num(b))
+
+
+def _triangulate_reference(net, nxy, eo, points, max_reprojection, targets, min_angle_deg):
+    """The intersection as it was before the rays were kept (every flagged
+    target's rays intersected afresh, twice at most): the reference."""
+    from rockphoto_plugin.core.dlt import intersect_many
+    from rockphoto_plugin.core.rotation import rotation_matrix
+    sel = ~np.isnan(eo[net.obs_image, 0]) & targets[net.obs_target]
+    oi = net.obs_image[sel]
+    tg, ot = np.unique(net.obs_target[sel], return_inverse=True)
+    xy = np.c_[nxy[sel, 0], -nxy[sel, 1]]
+    for _ in range(2):
+        m = rotation_matrix(eo[oi, 3], eo[oi, 4], eo[oi, 5])
+        x, amax, _ = intersect_many(ot, xy, eo[oi], np.ones(len(oi)), m)
+        x = np.vstack([x, np.full((len(tg) - len(x), 3), np.nan)])
+        amax = np.r_[amax, np.zeros(len(tg) - len(amax))]
+        q = np.einsum("nij,nj->ni", m, x[ot] - eo[oi, :3])
+        err = np.linalg.norm(np.c_[-q[:, 0] / q[:, 2], -q[:, 1] / q[:, 2]] - xy, axis=1)
+        bad = ~(err < max_reprojection) | ~(q[:, 2] < 0)
+        if not bad.any():
+            break
+        oi, ot, xy = oi[~bad], ot[~bad], xy[~bad]
+    good = ((amax > min_angle_deg) & np.isfinite(x[:, 0])
+            & (np.bincount(ot, minlength=len(tg)) >= 2))
+    points[tg[good]] = x[good]
+
+
+def test_kept_rays_intersect_as_intersecting_afresh():
+    """Photos oriented one by one, the targets each one sees intersected
+    with the rays kept so far (approximations._Rays) give the points that
+    intersecting all their rays afresh gives, gross rays rejected alike."""
+    sim = simulate.slope(seed=7, n_targets=150, n_stations=5, n_scalebars=0)
+    net = sim.network
+    net.obs_px[::19] += 150.0                    # rays that miss their point
+    nxy = ap.normalised_coordinates(net, sim.true_interior)
+    vis = ap._obs_lookup(net) >= 0
+    eo = np.full_like(sim.true_eo, np.nan)
+    rays = ap._Rays(net, nxy)
+    kept, fresh = (np.full((net.n_targets, 3), np.nan) for _ in range(2))
+    order = np.random.default_rng(1).permutation(net.n_images)
+    for k in order:
+        eo[k] = sim.true_eo[k]
+        rays.add(eo)
+        rays.intersect(np.flatnonzero(vis[k]), kept, 1.5e-2)
+        _triangulate_reference(net, nxy, eo, fresh, 1.5e-2, vis[k], 1.0)
+        np.testing.assert_array_equal(np.isnan(kept), np.isnan(fresh))
+        np.testing.assert_allclose(kept, fresh, rtol=0, atol=1e-9)
+    assert np.isfinite(kept[:, 0]).mean() > 0.9
+    # the gross rays were there to reject, and were rejected
+    resid = np.linalg.norm(kept[net.obs_target] - sim.true_points[net.obs_target], axis=1)
+    assert np.nanmax(resid) < 0.1
