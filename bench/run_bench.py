@@ -1,6 +1,7 @@
 """Benchmark: our bundle adjustment against scipy.optimize.least_squares.
 
-For each case, the same model (``collinearity.misclosures_and_jacobians``),
+For each case, the same model (``collinearity``: scipy gets the misclosures
+alone, ``collinearity.misclosures``, ours their analytic Jacobians too),
 the same data, the same free parameters and the same starting values are
 given to
 
@@ -42,7 +43,7 @@ sys.path.insert(0, os.path.join(REPO, "tests"))
 from rockphoto_plugin.core import precision as precision_mod  # noqa: E402
 from rockphoto_plugin.core import simulate  # noqa: E402
 from rockphoto_plugin.core.camera_model import parse_calib  # noqa: E402
-from rockphoto_plugin.core.collinearity import misclosures_and_jacobians  # noqa: E402
+from rockphoto_plugin.core.collinearity import misclosures  # noqa: E402
 from rockphoto_plugin.core.network import Network  # noqa: E402
 from rockphoto_plugin.core.solver import Bundle, Options, State  # noqa: E402
 
@@ -51,7 +52,7 @@ from rockphoto_plugin.core.solver import Bundle, Options, State  # noqa: E402
 class ScipyProblem:
     """The bundle as a plain least-squares problem for scipy: parameters
     (free interior per camera, EO per photo, free point coordinates), residuals
-    F / sigma from misclosures_and_jacobians."""
+    F / sigma from collinearity.misclosures."""
 
     def __init__(self, bundle, state):
         self.b = bundle
@@ -82,8 +83,7 @@ class ScipyProblem:
     def fun(self, x):
         self.nfev += 1
         st = self.unpack(x)
-        f = misclosures_and_jacobians(self.xy, self.img, self.pt, self.cam, st.points, st.eo,
-                                      st.interior)[0]
+        f = misclosures(self.xy, self.img, self.pt, self.cam, st.points, st.eo, st.interior)
         return (f / self.sig[:, None]).ravel()
 
     def sparsity(self):

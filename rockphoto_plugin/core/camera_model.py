@@ -68,7 +68,7 @@ def correct(x, y, params):
     return xc, yc
 
 
-def _corrected_and_derivatives(x, y, params):
+def corrected_and_derivatives(x, y, params):
     """u, v, r², corrected coordinates and their derivatives with respect to
     the measured coordinates (of :func:`correction_jacobians`)."""
     c, xp, yp, k1, k2, k3, p1, p2, b1, b2 = params
@@ -96,41 +96,46 @@ def correction_jacobians(x, y, params):
     the collinearity side), and ``d_meas`` is (n, 2, 2), the derivatives
     with respect to the measured x, y.
     """
-    xc, yc, rows, d_meas = correction_jacobian_rows(x, y, params)
-    return xc, yc, np.ascontiguousarray(rows.T).reshape(-1, 2, 10), d_meas
-
-
-def correction_jacobian_rows(x, y, params):
-    """:func:`correction_jacobians` with the derivatives laid out (20, n):
-    row 10·i + k is d(corrected coordinate i)/d(parameter k), each row
-    contiguous (what the vectorised collinearity needs)."""
-    u, v, r2, r4, xc, yc, dxc_du, dxc_dv, dyc_du, dyc_dv = _corrected_and_derivatives(
+    u, v, r2, r4, xc, yc, dxc_du, dxc_dv, dyc_du, dyc_dv = corrected_and_derivatives(
         x, y, params)
-    d = np.empty((20, u.shape[0]))
-    d[0] = d[10] = 0.0
-    np.negative(dxc_du, out=d[1])
-    np.negative(dxc_dv, out=d[2])
-    np.negative(dyc_du, out=d[11])
-    np.negative(dyc_dv, out=d[12])
-    np.multiply(u, r2, out=d[3])
-    np.multiply(v, r2, out=d[13])
-    np.multiply(u, r4, out=d[4])
-    np.multiply(v, r4, out=d[14])
-    np.multiply(d[4], r2, out=d[5])
-    np.multiply(d[14], r2, out=d[15])
-    uv2 = 2 * u * v
-    d[6] = r2 + 2 * u * u
-    d[16] = uv2
-    d[7] = uv2
-    d[17] = r2 + 2 * v * v
-    d[8] = u
-    d[18] = 0.0
-    d[9] = v
-    d[19] = 0.0
+    rows = np.empty((2, 10, u.shape[0]))
+    correction_rows(u, v, r2, r4, dxc_du, dxc_dv, dyc_du, dyc_dv, range(10), rows)
     d_meas = np.empty((u.shape[0], 2, 2))
     d_meas[:, 0, 0], d_meas[:, 0, 1] = dxc_du, dxc_dv
     d_meas[:, 1, 0], d_meas[:, 1, 1] = dyc_du, dyc_dv
-    return xc, yc, d, d_meas
+    return xc, yc, np.ascontiguousarray(rows.transpose(2, 0, 1)), d_meas
+
+
+def correction_rows(u, v, r2, r4, dxc_du, dxc_dv, dyc_du, dyc_dv, params, out):
+    """The derivatives of the corrected coordinates (eq. 2.4.8) with respect
+    to the interior parameters ``params`` (indices into INTERIOR_PARAMS),
+    written as contiguous rows ``out[i, j]`` (coordinate i, j-th parameter)
+    from the terms of :func:`corrected_and_derivatives`.  The c rows are
+    zero: c enters through the collinearity side."""
+    for j, k in enumerate(params):
+        ox, oy = out[0, j], out[1, j]
+        if k == 0:
+            ox[:] = 0.0
+            oy[:] = 0.0
+        elif k == 1:
+            np.negative(dxc_du, out=ox)
+            np.negative(dyc_du, out=oy)
+        elif k == 2:
+            np.negative(dxc_dv, out=ox)
+            np.negative(dyc_dv, out=oy)
+        elif k in (3, 4, 5):
+            rk = r2 if k == 3 else (r4 if k == 4 else r4 * r2)
+            np.multiply(u, rk, out=ox)
+            np.multiply(v, rk, out=oy)
+        elif k == 6:
+            np.add(r2, 2 * u * u, out=ox)
+            np.multiply(2 * u, v, out=oy)
+        elif k == 7:
+            np.multiply(2 * u, v, out=ox)
+            np.add(r2, 2 * v * v, out=oy)
+        else:
+            ox[:] = u if k == 8 else v
+            oy[:] = 0.0
 
 
 def distort(xc, yc, params, iterations=20):
@@ -143,7 +148,7 @@ def distort(xc, yc, params, iterations=20):
     y = np.atleast_1d(yc + params[2])
     xc1, yc1 = np.atleast_1d(xc), np.atleast_1d(yc)
     for _ in range(iterations):
-        _, _, _, _, fx, fy, m00, m01, m10, m11 = _corrected_and_derivatives(x, y, params)
+        _, _, _, _, fx, fy, m00, m01, m10, m11 = corrected_and_derivatives(x, y, params)
         ex = xc1 - fx
         ey = yc1 - fy
         det = m00 * m11 - m01 * m10

@@ -10,7 +10,7 @@ All functions are vectorised over observations.
 """
 import numpy as np
 
-from .camera_model import correction_jacobian_rows, distort
+from .camera_model import corrected_and_derivatives, correct, correction_rows, distort
 from .rotation import rotation_and_derivatives, rotation_matrix
 
 
@@ -71,12 +71,27 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
 
     Also returns q3 (n,), the depth along the camera axis: a point in front of
     the camera has q3 < 0.
+    """
+    f, jp, jc, q3 = misclosures_and_reduced_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points,
+                                                      eo, interior, range(10))
+    return f, jp, np.ascontiguousarray(jc[:, :, :6]), np.ascontiguousarray(jc[:, :, 6:]), q3
+
+
+def misclosures_and_reduced_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, interior,
+                                      free, scale=None):
+    """Misclosures F (n, 2), the point Jacobian (n, 2, 3), and the Jacobian of
+    the reduced block (n, 2, 6 + len(free)): the exterior orientation, then
+    the interior parameters ``free`` (indices into INTERIOR_PARAMS), each
+    multiplied by ``scale`` (n_cam, 10) when given — what the bundle's normal
+    equations use.  Returns (F, J_p, J_c, q3).
 
     Every quantity is computed as contiguous rows over the observations
     (component by component) and the Jacobians are transposed into place
     once at the end.
     """
     n = len(obs_img)
+    free = list(free)
+    width = 6 + len(free)
     t = np.take(_photo_table(eo), obs_img, axis=1)           # (21, n)
     m, b = t[:9], t[9:18]
     d = np.take(points.T, obs_pt, axis=1) - t[18:21]        # X − X0, (3, n)
@@ -91,31 +106,60 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
     ci = c * inv3
     # dp/dq = c/q3 · [[-1, 0, u], [0, -1, v]] applied to the rows of M (point)
     # and to b_α × q (angles); the projection centre enters as −point
-    jp = np.empty((6, n))                                    # row 3·i + k
-    je = np.empty((12, n))                                   # row 6·i + k
+    jp = np.empty((2, 3, n))
+    jc = np.empty((2, width, n))
     for k in range(3):
-        np.multiply(ci, m[k] - u * m[6 + k], out=jp[k])
-        np.multiply(ci, m[3 + k] - v * m[6 + k], out=jp[3 + k])
-        np.negative(jp[k], out=je[k])
-        np.negative(jp[3 + k], out=je[6 + k])
+        np.multiply(ci, m[k] - u * m[6 + k], out=jp[0, k])
+        np.multiply(ci, m[3 + k] - v * m[6 + k], out=jp[1, k])
+        np.negative(jp[0, k], out=jc[0, k])
+        np.negative(jp[1, k], out=jc[1, k])
     for a in range(3):
         b0, b1, b2 = b[3 * a], b[3 * a + 1], b[3 * a + 2]
         dq2 = b0 * q1 - b1 * q0                              # third row of b × q
-        np.multiply(ci, b1 * q2 - b2 * q1 - u * dq2, out=je[3 + a])
-        np.multiply(ci, b2 * q0 - b0 * q2 - v * dq2, out=je[9 + a])
-    if len(cams) == 1:
-        xc, yc, ji, _ = correction_jacobian_rows(obs_xy[:, 0], obs_xy[:, 1], interior[cams[0]])
-    else:
-        xc, yc, ji = np.empty(n), np.empty(n), np.empty((20, n))
-        for cam in cams:
-            sel = obs_cam == cam
-            xc[sel], yc[sel], ji[:, sel], _ = correction_jacobian_rows(
-                obs_xy[sel, 0], obs_xy[sel, 1], interior[cam])
-    ji[0] = u
-    ji[10] = v
+        np.multiply(ci, b1 * q2 - b2 * q1 - u * dq2, out=jc[0, 3 + a])
+        np.multiply(ci, b2 * q0 - b0 * q2 - v * dq2, out=jc[1, 3 + a])
+    xc, yc = np.empty(n), np.empty(n)
+    for cam in cams:
+        sel = slice(None) if len(cams) == 1 else obs_cam == cam
+        terms = corrected_and_derivatives(obs_xy[sel, 0], obs_xy[sel, 1], interior[cam])
+        xc[sel], yc[sel] = terms[4], terms[5]
+        if free:
+            if len(cams) == 1:
+                correction_rows(*terms[:4], *terms[6:], free, jc[:, 6:])
+            else:
+                rows = np.empty((2, len(free), len(terms[0])))
+                correction_rows(*terms[:4], *terms[6:], free, rows)
+                jc[:, 6:, sel] = rows
+    if 0 in free:                                            # c: the collinearity side
+        jc[0, 6 + free.index(0)] = u
+        jc[1, 6 + free.index(0)] = v
+    if scale is not None and free:
+        sc = scale[:, free]
+        if len(cams) == 1:
+            jc[:, 6:] *= sc[cams[0]][None, :, None]
+        else:
+            jc[:, 6:] *= sc[obs_cam].T[None]
     f = np.empty((n, 2))
     f[:, 0] = xc + c * u
     f[:, 1] = yc + c * v
-    return (f, np.ascontiguousarray(jp.T).reshape(n, 2, 3),
-            np.ascontiguousarray(je.T).reshape(n, 2, 6),
-            np.ascontiguousarray(ji.T).reshape(n, 2, 10), q2)
+    return (f, np.ascontiguousarray(jp.transpose(2, 0, 1)),
+            np.ascontiguousarray(jc.transpose(2, 0, 1)), q2)
+
+
+def misclosures(obs_xy, obs_img, obs_pt, obs_cam, points, eo, interior):
+    """Misclosures F (n, 2) alone (eq. 2.5.1), without the Jacobians."""
+    n = len(obs_img)
+    t = np.take(_photo_table(eo), obs_img, axis=1)
+    m = t[:9]
+    d = np.take(points.T, obs_pt, axis=1) - t[18:21]
+    q0 = m[0] * d[0] + m[1] * d[1] + m[2] * d[2]
+    q1 = m[3] * d[0] + m[4] * d[1] + m[5] * d[2]
+    q2 = m[6] * d[0] + m[7] * d[1] + m[8] * d[2]
+    f = np.empty((n, 2))
+    for cam in np.unique(obs_cam):
+        sel = obs_cam == cam
+        xc, yc = correct(obs_xy[sel, 0], obs_xy[sel, 1], interior[cam])
+        cq = interior[cam, 0] / q2[sel]
+        f[sel, 0] = xc + cq * q0[sel]
+        f[sel, 1] = yc + cq * q1[sel]
+    return f

@@ -186,9 +186,11 @@ def _scatter_add_vec(target, cols, values):
     target += np.bincount(cols.ravel(), weights=values.ravel(), minlength=len(target))
 
 
-def assemble(st, f, j_pt, j_eo, j_int, w, extra):
+def assemble(st, f, j_pt, jc, w, extra):
     """Normal equations from image misclosures ``f`` (n, 2) with weights
-    ``w`` (n,) and Jacobians, plus ``extra`` pseudo-observations: tuples
+    ``w`` (n,) and the Jacobians of the point ``j_pt`` (n, 2, 3) and of the
+    reduced block's columns ``jc`` (n, 2, W: exterior, free interior), plus
+    ``extra`` pseudo-observations: tuples
     ("red", cols (k, q), values (k, q), weights (k,), misclosures (k,)) on
     reduced columns or ("blk", block (k,), values (k, 3), weights, misclosures)
     on one point block."""
@@ -197,9 +199,6 @@ def assemble(st, f, j_pt, j_eo, j_int, w, extra):
     jp = j_pt * (~lay.fixed[st.pt])[:, None, :] if lay.fixed.any() else j_pt
     width = st.width
     n = len(f)
-    jc = np.empty((n, 2, width))
-    jc[:, :, :6] = j_eo
-    jc[:, :, 6:] = j_int[:, :, lay.free_interior]
     wjc = jc * w[:, None, None]
 
     # the observations of one photo share their columns: one product per photo
@@ -231,7 +230,7 @@ def assemble(st, f, j_pt, j_eo, j_int, w, extra):
     wjpt = np.ascontiguousarray(np.swapaxes(jpe * we[:, None, None], 1, 2))   # (n_e, 3, 2)
     n_pp = st.sum_by_block(np.matmul(wjpt, jpe))
     b_p = -st.sum_by_block(wjpt[:, :, 0] * fe[:, 0, None] + wjpt[:, :, 1] * fe[:, 1, None])
-    w_pe = np.matmul(wjpt, j_eo if st.elim_all else j_eo[e])
+    w_pe = np.matmul(wjpt, jce[:, :, :6])
     w_pi = np.matmul(wjpt, jce[:, :, 6:])
     r = st.red_obs
     if len(r):

@@ -180,7 +180,7 @@ def intersection_covariance(bundle, st):
     with the photos and the camera held (N_pp⁻¹ of the point alone): a
     measure of how well a point is determined that does not depend on the
     datum.  NaN for points with fewer than two rays or parallel rays."""
-    f, jp, je, ji, _ = bundle.misclosures(st)
+    f, jp, _, _ = bundle.misclosures(st)
     w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
     pt = bundle.net.obs_target[bundle.active]
     n = _sum_by(pt, np.matmul(np.swapaxes(jp * w[:, None, None], 1, 2), jp),
@@ -208,12 +208,9 @@ def _jacobians(bundle, sol):
     its final factorisation when kept there, else evaluated again."""
     lay = bundle.layout
     ev = getattr(sol, "jacobians", None)
-    f, jp, je, ji = ev if ev is not None else bundle.misclosures(sol.state)[:4]
+    f, jp, jc = ev if ev is not None else bundle.misclosures(sol.state)[:3]
     if lay.fixed.any():
         jp = jp * (~lay.fixed[bundle.struct.pt])[:, None, :]
-    jc = np.empty(je.shape[:2] + (6 + len(lay.free_interior),))
-    jc[:, :, :6] = je
-    jc[:, :, 6:] = ji[:, :, lay.free_interior]
     return jp, jc
 
 

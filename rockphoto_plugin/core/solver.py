@@ -17,7 +17,7 @@ import scipy.linalg as sla
 
 from . import datum as datum_mod
 from .camera_model import INTERIOR_PARAMS, correct
-from .collinearity import misclosures_and_jacobians
+from .collinearity import misclosures_and_reduced_jacobians
 from .dlt import intersect_many
 from .errors import AdjustmentError
 from .normal_equations import Layout, Structure, assemble, back_substitute, invert_blocks, schur
@@ -56,7 +56,7 @@ class Solution:
     factor: object = None          # (cho_factor, scaling, N_pp⁻¹, Gc, Gc weight)
     undetermined: object = None    # targets whose rays do not intersect (singular 3×3 block)
     singular: object = None        # AdjustmentError of the final factorisation, if it failed
-    jacobians: object = None       # (F, J_p, J_eo, J_int) at ``state`` (kept for the precision)
+    jacobians: object = None       # (F, J_p, J_c) at ``state`` (kept for the precision)
     warnings: List[str] = field(default_factory=list)
 
 
@@ -100,15 +100,18 @@ class Bundle:
         img = self.net.obs_image[a]
         return img, self.net.obs_target[a], self.net.image_camera[img]
 
-    def misclosures(self, st):
-        """Misclosures and Jacobians; the interior columns are in the scaled
-        units of :meth:`interior_scale`."""
-        a = self.active
-        img, pt, cam = self._obs()
-        f, jp, je, ji, q3 = misclosures_and_jacobians(self.obs_xy[a], img, pt, cam, st.points,
-                                                      st.eo, st.interior)
-        scale = self.int_scale[0] if len(self.int_scale) == 1 else self.int_scale[cam][:, None, :]
-        return f, jp, je, ji * scale, q3
+    def misclosures(self, st, sel=None):
+        """Misclosures F, the point Jacobian J_p and the Jacobian J_c of the
+        reduced block's columns of each observation — exterior, then the free
+        interior parameters in the scaled units of :meth:`interior_scale` —
+        and q3, of the active observations (or of their positions ``sel``)."""
+        a = np.flatnonzero(self.active)
+        if sel is not None:
+            a = a[sel]
+        img = self.net.obs_image[a]
+        return misclosures_and_reduced_jacobians(
+            self.obs_xy[a], img, self.net.obs_target[a], self.net.image_camera[img], st.points,
+            st.eo, st.interior, self.layout.free_interior, self.int_scale)
 
     def interior_scale(self):
         """Unit of each interior parameter in the solver: k1 in r0⁻², k2 in r0⁻⁴,
@@ -169,12 +172,12 @@ class Bundle:
     def evaluate(self, st):
         """Misclosures, Jacobians, pseudo-observations and the cost Σ w F² at
         ``st`` — everything but the normal equations."""
-        f, jp, je, ji, q3 = self.misclosures(st)
+        f, jp, jc, q3 = self.misclosures(st)
         w = 1.0 / self.obs_sigma[self.active] ** 2
         extra = self._extra(st)
         cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
                                                         for e in extra)
-        return f, jp, je, ji, q3, w, extra, cost
+        return f, jp, jc, q3, w, extra, cost
 
     def keep_points(self, st, trial, ev, f_prev, q3_prev):
         """A trial step with the eliminated points that it moved badly —
@@ -187,7 +190,7 @@ class Bundle:
         photos and bend them (on ROMA from the nominal lens five such points
         raised the cost 40-fold).  Returns (state, evaluation) or None."""
         lay = self.layout
-        f, jp, je, ji, q3, w, extra, cost = ev
+        f, jp, jc, q3, w, extra, cost = ev
         pt = self.struct.pt
         nt = self.net.n_targets
         c_new = np.bincount(pt, weights=w * np.sum(f * f, axis=1), minlength=nt)
@@ -217,16 +220,14 @@ class Bundle:
         evs, costs = [], []
         for k, pts in enumerate(cands):
             if k == 0:
-                sub = (f[sel], jp[sel], je[sel], ji[sel], q3[sel])
+                sub = (f[sel], jp[sel], jc[sel], q3[sel])
             else:
                 full = trial.points.copy()
                 full[targets] = pts
-                sub = misclosures_and_jacobians(self.obs_xy[a], img, self.net.obs_target[a],
-                                                cam, full, trial.eo, trial.interior)
-                sub = sub[:3] + (sub[3] * self.int_scale[cam][:, None, :], sub[4])
+                sub = self.misclosures(State(trial.interior, trial.eo, full), sel)
             c = np.bincount(groups, weights=w[sel] * np.sum(sub[0] ** 2, axis=1),
                             minlength=len(targets))
-            behind = np.bincount(groups, weights=sub[4] >= 0, minlength=len(targets)) > 0
+            behind = np.bincount(groups, weights=sub[3] >= 0, minlength=len(targets)) > 0
             c[behind & (flipped[targets] if k == 0 else True)] = np.inf
             evs.append(sub)
             costs.append(c)
@@ -234,7 +235,7 @@ class Bundle:
         if not (best > 0).any():
             return None
         out = trial.copy()
-        f, jp, je, ji, q3 = f.copy(), jp.copy(), je.copy(), ji.copy(), q3.copy()
+        # the trial's own evaluation, updated in place (nothing else holds it)
         for k in (1, 2):
             m = best == k
             if not m.any():
@@ -242,14 +243,14 @@ class Bundle:
             out.points[targets[m]] = cands[k][m]
             take = m[groups]
             o = sel[take]
-            f[o], jp[o], je[o], ji[o], q3[o] = (e[take] for e in evs[k])
+            f[o], jp[o], jc[o], q3[o] = (e[take] for e in evs[k])
         cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
                                                         for e in extra)
-        return out, (f, jp, je, ji, q3, w, extra, cost)
+        return out, (f, jp, jc, q3, w, extra, cost)
 
     def normals(self, st, ev=None):
-        f, jp, je, ji, q3, w, extra, _ = ev if ev is not None else self.evaluate(st)
-        nrm = assemble(self.struct, f, jp, je, ji, w, extra)
+        f, jp, jc, q3, w, extra, _ = ev if ev is not None else self.evaluate(st)
+        nrm = assemble(self.struct, f, jp, jc, w, extra)
         # unknowns of photos/cameras without any active observation stay put
         idle = np.flatnonzero(np.diag(nrm.n_cc) == 0.0)
         nrm.n_cc[idle, idle] = 1.0
@@ -406,7 +407,7 @@ class Bundle:
             rel = (cost - ev[-1]) / max(cost, 1e-300)
             converged = rel < tol
             if converged and not last_normals:
-                nrm, f, q3 = None, ev[0], ev[4]
+                nrm, f, q3 = None, ev[0], ev[3]
             else:
                 nrm, f, q3 = self.normals(trial, ev)
                 n_eq = nrm.n_equations
@@ -417,7 +418,7 @@ class Bundle:
             if converged:
                 break
         sol = Solution(st, self.layout, it, converged, cost, n_eq, self.defect, f)
-        sol.jacobians = ev_st[:4]
+        sol.jacobians = ev_st[:3]
         if (q3 >= 0).any():
             a = np.flatnonzero(self.active)[q3 >= 0]
             k = a[0]
@@ -442,7 +443,7 @@ class Bundle:
         """The final factorisation of a run made with ``factor=False``."""
         ev = self.evaluate(sol.state)
         nrm, f, q3 = self.normals(sol.state, ev)
-        sol.f, sol.cost, sol.jacobians = f, nrm.cost, ev[:4]
+        sol.f, sol.cost, sol.jacobians = f, nrm.cost, ev[:3]
         self._final_factor(sol, nrm, None)
 
     def _final_factor(self, sol, nrm, finalize):
@@ -451,7 +452,7 @@ class Bundle:
             st = finalize(self, st)
             ev = self.evaluate(st)
             nrm, f, q3 = self.normals(st, ev)
-            sol.state, sol.f, sol.cost, sol.jacobians = st, f, nrm.cost, ev[:4]
+            sol.state, sol.f, sol.cost, sol.jacobians = st, f, nrm.cost, ev[:3]
         # final undamped factorisation, kept for the precision; a network
         # singular at this stage (e.g. before its last targets are
         # intersected) fails only if its precision is asked for

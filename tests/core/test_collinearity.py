@@ -102,3 +102,25 @@ def test_perfect_observation_has_zero_misclosure(problem):
         xy[s, 0], xy[s, 1] = distort(x, y, INTERIOR[c])
     f, *_ = misclosures_and_jacobians(xy, img, pt, cam, pts, eo, INTERIOR)
     np.testing.assert_allclose(f, 0.0, atol=1e-11)
+
+
+def test_reduced_jacobians_and_misclosures_alone_agree(problem):
+    """The bundle's layout (exterior, then the free interior columns times
+    their scale) and the misclosures without Jacobians are the same numbers
+    as the full Jacobians, for two cameras and any order of free columns."""
+    from rockphoto_plugin.core.collinearity import (misclosures,
+                                                    misclosures_and_reduced_jacobians)
+    xy, img, pt, cam, pts, eo = problem
+    f, jp, je, ji, q3 = misclosures_and_jacobians(xy, img, pt, cam, pts, eo, INTERIOR)
+    free = [4, 0, 1, 7, 9]
+    scale = np.random.default_rng(2).uniform(0.5, 2.0, (2, 10))
+    f2, jp2, jc, q32 = misclosures_and_reduced_jacobians(xy, img, pt, cam, pts, eo, INTERIOR,
+                                                         free, scale)
+    np.testing.assert_array_equal(f2, f)
+    np.testing.assert_array_equal(jp2, jp)
+    np.testing.assert_array_equal(q32, q3)
+    np.testing.assert_array_equal(jc[:, :, :6], je)
+    np.testing.assert_allclose(jc[:, :, 6:], ji[:, :, free] * scale[cam][:, None, free],
+                               rtol=1e-15)
+    np.testing.assert_allclose(misclosures(xy, img, pt, cam, pts, eo, INTERIOR), f,
+                               rtol=1e-12, atol=1e-15)

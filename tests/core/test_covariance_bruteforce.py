@@ -15,15 +15,15 @@ def _dense_normals(b, st):
     """N = JᵀWJ of the whole bundle, unknowns ordered as the reduced block
     (interior, EO) then the points."""
     lay = b.layout
-    f, jp, je, ji, _ = b.misclosures(st)
+    f, jp, jc, _ = b.misclosures(st)
     img, pt, cam = b._obs()
     n_red = lay.n_red
     j = np.zeros((2 * len(f), n_red + 3 * lay.n_blocks))
     for o in range(len(f)):
         for a in range(2):
             r = 2 * o + a
-            j[r, lay.eo_cols[img[o]]] = je[o, a]
-            j[r, lay.cam_cols[cam[o]]] = ji[o, a, lay.free_interior]
+            j[r, lay.eo_cols[img[o]]] = jc[o, a, :6]
+            j[r, lay.cam_cols[cam[o]]] = jc[o, a, 6:]
             j[r, n_red + 3 * lay.pt_block[pt[o]] + np.arange(3)] = jp[o, a]
     w = np.repeat(1.0 / b.obs_sigma[b.active] ** 2, 2)
     return j.T @ (w[:, None] * j)

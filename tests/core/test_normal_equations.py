@@ -28,12 +28,11 @@ def _network(rng, n_img=7, n_pt=30, shuffle=True, reduced=(3, 8), free=(0, 1, 2,
     return lay, Structure(lay, img, pt, cam, n_img, 2)
 
 
-def _dense(lay, st, f, jp, je, ji, w):
+def _dense(lay, st, f, jp, jc, w):
     """N and b over all unknowns: the reduced block, then 3 per point block."""
     n_red = lay.n_red
     n = n_red + 3 * lay.n_blocks
     a = np.zeros((2 * len(f), n))
-    jc = np.concatenate([je, ji[:, :, lay.free_interior]], axis=2)
     for i in range(len(f)):
         rows = slice(2 * i, 2 * i + 2)
         a[rows, st.cols[i]] += jc[i]
@@ -67,8 +66,9 @@ def test_schur_and_back_substitution_match_dense_elimination(shuffle, reduced, f
     je = rng.standard_normal((n, 2, 6))
     ji = rng.standard_normal((n, 2, 10))
     w = rng.uniform(0.5, 2.0, n)
-    nrm = assemble(st, f, jp, je, ji, w, [])
-    big_n, big_b = _dense(lay, st, f, jp, je, ji, w)
+    jc = np.concatenate([je, ji[:, :, lay.free_interior]], axis=2)
+    nrm = assemble(st, f, jp, jc, w, [])
+    big_n, big_b = _dense(lay, st, f, jp, jc, w)
     n_red = lay.n_red
     cc, pp = slice(0, n_red), slice(n_red, None)
     np.testing.assert_allclose(nrm.n_cc, big_n[cc, cc], atol=1e-12)
