@@ -77,6 +77,37 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
     return f, jp, np.ascontiguousarray(jc[:, :, :6]), np.ascontiguousarray(jc[:, :, 6:]), q3
 
 
+def _projection(obs_img, obs_pt, points, eo, c):
+    """q = M (X − X0) per observation as rows, u = q1/q3, v = q2/q3, c/q3,
+    and the point Jacobian as rows (2, 3, n): dp/dq = c/q3 · [[-1, 0, u],
+    [0, -1, v]] applied to the rows of M.  Also the rows b (9, n) of the
+    photos' axial vectors (see :func:`_photo_table`)."""
+    n = len(obs_img)
+    t = np.take(_photo_table(eo), obs_img, axis=1)           # (21, n)
+    m, b = t[:9], t[9:18]
+    d = np.take(points.T, obs_pt, axis=1) - t[18:21]        # X − X0, (3, n)
+    q0 = m[0] * d[0] + m[1] * d[1] + m[2] * d[2]
+    q1 = m[3] * d[0] + m[4] * d[1] + m[5] * d[2]
+    q2 = m[6] * d[0] + m[7] * d[1] + m[8] * d[2]
+    inv3 = 1.0 / q2
+    u = q0 * inv3
+    v = q1 * inv3
+    ci = c * inv3
+    jp = np.empty((2, 3, n))
+    for k in range(3):
+        np.multiply(ci, m[k] - u * m[6 + k], out=jp[0, k])
+        np.multiply(ci, m[3 + k] - v * m[6 + k], out=jp[1, k])
+    return b, q0, q1, q2, u, v, ci, jp
+
+
+def point_jacobians(obs_img, obs_pt, obs_cam, points, eo, interior):
+    """The Jacobian of the misclosures with respect to the point alone,
+    (n, 2, 3) (eq. 2.5.5), without the rest of the linearisation."""
+    c = interior[obs_cam, 0]
+    jp = _projection(obs_img, obs_pt, points, eo, c)[-1]
+    return np.ascontiguousarray(jp.transpose(2, 0, 1))
+
+
 def misclosures_and_reduced_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, interior,
                                       free, scale=None):
     """Misclosures F (n, 2), the point Jacobian (n, 2, 3), and the Jacobian of
@@ -92,27 +123,12 @@ def misclosures_and_reduced_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, 
     n = len(obs_img)
     free = list(free)
     width = 6 + len(free)
-    t = np.take(_photo_table(eo), obs_img, axis=1)           # (21, n)
-    m, b = t[:9], t[9:18]
-    d = np.take(points.T, obs_pt, axis=1) - t[18:21]        # X − X0, (3, n)
-    q0 = m[0] * d[0] + m[1] * d[1] + m[2] * d[2]
-    q1 = m[3] * d[0] + m[4] * d[1] + m[5] * d[2]
-    q2 = m[6] * d[0] + m[7] * d[1] + m[8] * d[2]
     cams = np.unique(obs_cam)
     c = interior[cams[0], 0] if len(cams) == 1 else interior[obs_cam, 0]
-    inv3 = 1.0 / q2
-    u = q0 * inv3
-    v = q1 * inv3
-    ci = c * inv3
-    # dp/dq = c/q3 · [[-1, 0, u], [0, -1, v]] applied to the rows of M (point)
-    # and to b_α × q (angles); the projection centre enters as −point
-    jp = np.empty((2, 3, n))
+    b, q0, q1, q2, u, v, ci, jp = _projection(obs_img, obs_pt, points, eo, c)
+    # the angles: dp/dq applied to b_α × q; the projection centre enters as −point
     jc = np.empty((2, width, n))
-    for k in range(3):
-        np.multiply(ci, m[k] - u * m[6 + k], out=jp[0, k])
-        np.multiply(ci, m[3 + k] - v * m[6 + k], out=jp[1, k])
-        np.negative(jp[0, k], out=jc[0, k])
-        np.negative(jp[1, k], out=jc[1, k])
+    np.negative(jp, out=jc[:, :3])
     for a in range(3):
         b0, b1, b2 = b[3 * a], b[3 * a + 1], b[3 * a + 2]
         dq2 = b0 * q1 - b1 * q0                              # third row of b × q

@@ -96,19 +96,21 @@ class Structure:
         self.e_img_sorted = bool(np.all(np.diff(self.e_img) >= 0))
         self.e_img_starts = _segments(self.e_img[self.e_img_order])
         self.e_img_ids = self.e_img[self.e_img_order][self.e_img_starts]
-        # every ordered pair (a, b) of eliminated observations of the same point
+        # the pairs (a, b) of eliminated observations of the same point with
+        # img(a) ≤ img(b) (S is symmetric: its exterior blocks need no more),
+        # both orders for two observations of one point in one photo
         by_blk = np.argsort(self.e_blk, kind="stable")
         starts = _segments(self.e_blk[by_blk])
-        counts = np.diff(np.r_[starts, len(self.elim)])
-        own_start = np.repeat(starts, counts)
-        own_count = np.repeat(counts, counts)
-        a = np.repeat(np.arange(len(self.elim)), own_count)
-        offs = np.arange(len(a)) - np.repeat(np.cumsum(own_count) - own_count, own_count)
-        b = np.repeat(own_start, own_count) + offs
+        ends = np.repeat(np.r_[starts[1:], len(by_blk)], np.diff(np.r_[starts, len(by_blk)]))
+        count = ends - np.arange(len(by_blk))                 # partners at or after i
+        a = np.repeat(np.arange(len(by_blk)), count)
+        b = a + (np.arange(len(a)) - np.repeat(np.cumsum(count) - count, count))
         a, b = by_blk[a], by_blk[b]
-        # S is symmetric: the exterior blocks need the pairs with img(a) ≤ img(b) only
-        upper = self.e_img[a] <= self.e_img[b]
-        ua, ub = a[upper], b[upper]
+        swap = self.e_img[a] > self.e_img[b]
+        a, b = np.where(swap, b, a), np.where(swap, a, b)
+        twin = (self.e_img[a] == self.e_img[b]) & (a != b)
+        ua, ub = np.r_[a, b[twin]], np.r_[b, a[twin]]
+        self.has_twins = bool(twin.any())
         key = self.e_img[ua].astype(np.int64) * n_img + self.e_img[ub]
         order = np.argsort(key, kind="stable")
         self.pair_a, self.pair_b = ua[order], ub[order]
@@ -117,10 +119,9 @@ class Structure:
         self.pair_starts = gs
         self.pair_img_a = self.e_img[self.pair_a[gs]]
         self.pair_img_b = self.e_img[self.pair_b[gs]]
-        # the same pairs grouped by their second observation (for the precision)
-        order_b = np.argsort(b, kind="stable")
-        self.pairb_a, self.pairb_b = a[order_b], b[order_b]
-        self.pairb_starts = _segments(b[order_b])
+        sizes = np.diff(np.r_[gs, len(key)])
+        self._strict = np.repeat(self.pair_img_a < self.pair_img_b, sizes)
+        self.n_ordered_pairs = len(key) + int(self._strict.sum())
         # sums over observations as sparse products (one C loop for all columns)
         self.img_sorted = bool(np.all(np.diff(img) >= 0))
         self.e_sum = _summation(self.e_blk, layout.n_blocks)
@@ -130,16 +131,18 @@ class Structure:
     def precision_pairs(self):
         """Every ordered pair (s, o) of eliminated observations of one point
         (s = o included), grouped by photo pair: (s, o, group starts, photo of
-        s, photo of o per group); computed once."""
-        if getattr(self, "_precision_pairs", None) is None:
-            sa, so = self.pairb_a, self.pairb_b
-            key = self.e_img[sa].astype(np.int64) * self.n_img + self.e_img[so]
-            order = np.argsort(key, kind="stable")
-            sa, so, key = sa[order], so[order], key[order]
-            starts = _segments(key)
-            self._precision_pairs = (sa, so, starts, key[starts] // self.n_img,
-                                     key[starts] % self.n_img)
-        return self._precision_pairs
+        s, photo of o per group) — the pairs of the Schur complement and,
+        reversed, those between two different photos."""
+        strict = self._strict
+        gs = self.pair_starts
+        g_strict = self.pair_img_a < self.pair_img_b
+        sizes = np.diff(np.r_[gs, len(self.pair_a)])[g_strict]
+        sa = np.r_[self.pair_a, self.pair_b[strict]]
+        so = np.r_[self.pair_b, self.pair_a[strict]]
+        starts = np.r_[gs, len(self.pair_a) + np.cumsum(np.r_[0, sizes])[:-1]].astype(int)
+        gi = np.r_[self.pair_img_a, self.pair_img_b[g_strict]]
+        gj = np.r_[self.pair_img_b, self.pair_img_a[g_strict]]
+        return sa, so, starts, gi, gj
 
     def sum_by_block(self, values):
         """Σ of per-eliminated-observation ``values`` (n_elim, ...) over each

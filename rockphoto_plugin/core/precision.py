@@ -18,6 +18,7 @@ import scipy.linalg as sla
 
 from . import datum as datum_mod
 from .camera_model import INTERIOR_PARAMS
+from .collinearity import point_jacobians
 from .normal_equations import _segments, _sum_by, invert_blocks
 
 
@@ -180,9 +181,9 @@ def intersection_covariance(bundle, st):
     with the photos and the camera held (N_pp⁻¹ of the point alone): a
     measure of how well a point is determined that does not depend on the
     datum.  NaN for points with fewer than two rays or parallel rays."""
-    f, jp, _, _ = bundle.misclosures(st)
+    img, pt, cam = bundle._obs()
+    jp = point_jacobians(img, pt, cam, st.points, st.eo, st.interior)
     w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
-    pt = bundle.net.obs_target[bundle.active]
     n = _sum_by(pt, np.matmul(np.swapaxes(jp * w[:, None, None], 1, 2), jp),
                 bundle.net.n_targets)
     inv, bad = invert_blocks(n)
@@ -197,7 +198,7 @@ def _dense_is_cheaper(stc, lay):
     3·n_points·n_red² at full BLAS speed.  Networks where every target is in
     many photos are faster dense."""
     w = stc.width
-    pairs = len(stc.pairb_a) * (3 * w * w / 2e9 + 3 * w * 4e-9)
+    pairs = stc.n_ordered_pairs * (3 * w * w / 2e9 + 3 * w * 4e-9)
     dense = 3.0 * lay.n_blocks * lay.n_red ** 2 / 8e9
     return dense < pairs
 
@@ -258,8 +259,9 @@ def _e_q_photo_pairs(stc, g, q_cc):
     eliminated observation o, over the observations s of the same point.
     Every pair (s, o) in photos (i, j) uses the same block Q_cc[cols i, cols j]:
     the g_s of all such pairs side by side times that block give their terms
-    at once; within one photo pair each o has one s, so the terms are added
-    into their rows of the result directly."""
+    at once; within one photo pair each o has one s (unless a target was
+    measured twice in one photo), so the terms are added into their rows of
+    the result directly."""
     n, width = len(g), g.shape[2]
     sa, so, starts, gi, gj = stc.precision_pairs()
     qb = _photo_blocks(stc, q_cc, gi, gj)
@@ -267,8 +269,11 @@ def _e_q_photo_pairs(stc, g, q_cc):
     bounds = np.r_[starts, len(sa)]
     for k in range(len(starts)):
         p0, p1 = bounds[k], bounds[k + 1]
-        gs = g[sa[p0:p1]].reshape(-1, width)
-        out[so[p0:p1]] += (gs @ qb[k]).reshape(p1 - p0, 3 * width)
+        h = (g[sa[p0:p1]].reshape(-1, width) @ qb[k]).reshape(p1 - p0, 3 * width)
+        if stc.has_twins:
+            np.add.at(out, so[p0:p1], h)
+        else:
+            out[so[p0:p1]] += h
     return out.reshape(n, 3, width)
 
 

@@ -2,7 +2,8 @@
 (normal_equations.py) against the same quantities formed densely from the
 Jacobian, on random Jacobians of a small network with every special case:
 two cameras, observations in no particular order, points in the reduced
-block (scale-bar ends) and fixed control coordinates."""
+block (scale-bar ends), fixed control coordinates and a point observed twice
+in one photo."""
 import numpy as np
 import pytest
 
@@ -16,7 +17,8 @@ def _network(rng, n_img=7, n_pt=30, shuffle=True, reduced=(3, 8), free=(0, 1, 2,
         for i in rng.choice(n_img, size=rng.integers(2, 6), replace=False):
             img.append(i)
             pt.append(t)
-    img, pt = np.array(img), np.array(pt)
+    # two observations of one point in one photo (a point measured twice)
+    img, pt = np.array(img + [img[0], img[5]]), np.array(pt + [pt[0], pt[5]])
     order = rng.permutation(len(img)) if shuffle else np.lexsort((pt, img))
     img, pt = img[order], pt[order]
     cam = img % 2
@@ -92,3 +94,52 @@ def test_schur_and_back_substitution_match_dense_elimination(shuffle, reduced, f
     dp = back_substitute(st, nrm, binv, dc)
     dp_ref = n_pp_inv @ (big_b[pp] - big_n[pp, cc] @ dc)
     np.testing.assert_allclose(dp.ravel(), dp_ref, atol=1e-9 * np.abs(dp_ref).max())
+
+
+def test_precision_pairs_are_every_ordered_pair_once_grouped_by_photo_pair():
+    rng = np.random.default_rng(3)
+    lay, st = _network(rng, reduced=(3,))
+    sa, so, starts, gi, gj = st.precision_pairs()
+    got = sorted(zip(sa.tolist(), so.tolist()))
+    want = sorted((s, o) for s in range(len(st.elim)) for o in range(len(st.elim))
+                  if st.e_blk[s] == st.e_blk[o])
+    assert got == want
+    assert st.n_ordered_pairs == len(want)
+    bounds = np.r_[starts, len(sa)]
+    for k in range(len(starts)):
+        s_k, o_k = sa[bounds[k]:bounds[k + 1]], so[bounds[k]:bounds[k + 1]]
+        assert np.all(st.e_img[s_k] == gi[k]) and np.all(st.e_img[o_k] == gj[k])
+        assert len(np.unique(o_k)) == len(o_k) or st.has_twins
+
+
+def test_precision_with_a_target_measured_twice_in_one_photo():
+    """The photo-pair and the dense paths of the precision agree when a
+    target has two observations in one photo (the pairs of one photo pair
+    then share their destination)."""
+    from dataclasses import replace
+
+    from rockphoto_plugin.core import precision, simulate
+    from rockphoto_plugin.core.camera_model import parse_calib
+    from rockphoto_plugin.core.solver import Bundle, Options, State
+    sim = simulate.slope(seed=4, n_targets=30, n_scalebars=0)
+    net = sim.network
+    k = 7
+    add = lambda a: np.r_[a, a[k:k + 1]]          # noqa: E731
+    net = replace(net, obs_image=add(net.obs_image), obs_target=add(net.obs_target),
+                  obs_px=np.r_[net.obs_px, net.obs_px[k:k + 1] + 0.3],
+                  obs_sigma_px=add(net.obs_sigma_px))
+    b = Bundle(net, Options(calib=parse_calib("c,k1")))
+    assert b.struct.has_twins
+    sol = b.run(State(sim.true_interior.copy(), sim.true_eo.copy(), sim.true_points.copy()))
+    dense = precision._dense_is_cheaper
+    try:
+        precision._dense_is_cheaper = lambda stc, lay: False
+        p_pairs = precision.compute(b, sol)
+        precision._dense_is_cheaper = lambda stc, lay: True
+        p_dense = precision.compute(b, sol)
+    finally:
+        precision._dense_is_cheaper = dense
+    np.testing.assert_allclose(p_pairs.point_cov, p_dense.point_cov, rtol=1e-8, atol=1e-16)
+    np.testing.assert_allclose(p_pairs.redundancy_numbers, p_dense.redundancy_numbers,
+                               atol=1e-10)
+    assert abs(p_pairs.redundancy_numbers.sum() - p_pairs.redundancy) < 1e-6
