@@ -60,6 +60,20 @@ class Solution:
     warnings: List[str] = field(default_factory=list)
 
 
+def _predicted_decrease(nrm, dc, dp, lam, fact):
+    """Decrease of Σ w F² that the linearised model predicts for the damped
+    step (N + λD + s GᵀG) dx = b: dxᵀb + λ dxᵀD dx + s |G dx|² (D = diag N,
+    the datum constraints G on the reduced block)."""
+    gc, scale = fact[3], fact[4]
+    out = float(dc @ nrm.b_c + np.sum(dp * nrm.b_p))
+    if lam > 0:
+        out += lam * float(np.sum(np.diag(nrm.n_cc) * dc * dc) +
+                           np.sum(np.einsum("nii->ni", nrm.n_pp) * dp * dp))
+    if gc is not None:
+        out += scale * float(np.sum((gc @ dc) ** 2))
+    return out
+
+
 class Bundle:
     """One bundle problem: the network, what is free, the datum."""
 
@@ -383,15 +397,22 @@ class Bundle:
                 raise AdjustmentError("cancelled by the user")
             accepted = False
             failure = None
+            final_step = False
             for _ in range(12):
                 try:
-                    dc, dp, bad, _ = self.solve_step(nrm, st, lam)
+                    dc, dp, bad, fact = self.solve_step(nrm, st, lam)
                 except AdjustmentError as exc:
                     # numerically indefinite at this damping (a poor start): damp more
                     failure = exc
                     lam *= 10.0
                     continue
                 trial = self.apply(st, dc, dp)
+                if not last_normals and _predicted_decrease(nrm, dc, dp, lam, fact) < tol * cost:
+                    # the step's own linear model says it changes the cost by less
+                    # than the tolerance: taken unevaluated (what follows evaluates
+                    # the state again: finalize, or the final factorisation)
+                    final_step = True
+                    break
                 ev = self.evaluate(trial)
                 kept = self.keep_points(st, trial, ev, f, q3) if np.isfinite(ev[-1]) else None
                 if kept is not None:
@@ -400,6 +421,9 @@ class Bundle:
                     accepted = True
                     break
                 lam *= 10.0
+            if final_step:
+                st, ev_st, converged = trial, None, True
+                break
             if not accepted:
                 if failure is not None and it == 1:
                     raise failure
@@ -418,7 +442,7 @@ class Bundle:
             if converged:
                 break
         sol = Solution(st, self.layout, it, converged, cost, n_eq, self.defect, f)
-        sol.jacobians = ev_st[:3]
+        sol.jacobians = None if ev_st is None else ev_st[:3]
         if (q3 >= 0).any():
             a = np.flatnonzero(self.active)[q3 >= 0]
             k = a[0]
