@@ -12,9 +12,12 @@ VERSION   := $(shell sed -n 's/^version[[:space:]]*=[[:space:]]*//p' metadata.tx
 DIST_ZIP  := dist/$(PLUGIN)-$(VERSION).zip
 BUILD_DIR := build/package
 
+# libopenblas0-pthread: without it Debian's NumPy/SciPy use the reference BLAS
+# (a 1000² matrix product 22× slower here; the ROMA adjustment 1.4× slower)
 DEB_PACKAGES := qgis python3-qgis python3-numpy python3-scipy python3-opencv \
                 python3-pyproj python3-venv poppler-utils fonts-noto-cjk \
-                pyqt5-dev-tools qttools5-dev-tools python3-matplotlib xvfb xauth
+                pyqt5-dev-tools qttools5-dev-tools python3-matplotlib xvfb xauth \
+                libopenblas0-pthread
 
 # Qt 5 tools (the /usr/bin wrappers go through qtchooser)
 LRELEASE  := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease) lrelease)

@@ -15,7 +15,8 @@ Cases: (a) ROMA (DBAT, 60 photos, 26,321 points) when ``../shared/datasets``
 is present, from the nominal lens (c only, K1 = K2 = 0): our whole
 ``adjustment.adjust`` with the default options (data snooping on), the
 same with ``reject=False`` (``--no-reject``), both timed from the raw
-observations (approximations included), and scipy from our approximations;
+observations (approximations included, best of three runs, all printed), and
+scipy from our approximations;
 (b) a synthetic slope of 200 photos × 2,000 targets (each target in ~20–60
 photos) and (c) one of 300 photos × 3,000 targets (each in ~55), both started
 from the perturbed truth.  ``--quick`` runs a small synthetic network only.
@@ -267,7 +268,7 @@ def _roma_network(lens):
         return read_network(f["cameras"], f["images"], f["observations"], sigma_px=1.0)
 
 
-def case_roma(cap_seconds, start="approximations", lens="nominal"):
+def case_roma(cap_seconds, start="approximations", lens="nominal", repeat=3):
     """ROMA: our whole adjustment with the default options (snooping on) and
     with --no-reject, then scipy on the bundle from our approximations."""
     import dbat_data
@@ -280,9 +281,12 @@ def case_roma(cap_seconds, start="approximations", lens="nominal"):
           "%d observations" % (lens, net.n_images, net.n_targets, 2 * net.n_obs))
     runs = {}
     for name, reject in (("default (snooping on)", True), ("--no-reject", False)):
-        t0 = time.perf_counter()
-        r = adjust(net, datum="inner-points", calib="c,xp,yp,k1,k2", reject=reject)
-        dt = time.perf_counter() - t0
+        times = []
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            r = adjust(net, datum="inner-points", calib="c,xp,yp,k1,k2", reject=reject)
+            times.append(time.perf_counter() - t0)
+        dt = min(times)
         sm = r.summary()
         sn = sm.get("snooping")
         extra = ""
@@ -291,9 +295,10 @@ def case_roma(cap_seconds, start="approximations", lens="nominal"):
                      "%.6f px, stop: %s" % (sn["rounds"], sn["rejected"], sn["level"],
                                              sn["sigma0_before"], sn["sigma0_after"],
                                              sn["stop"]))
-        print("ours %-22s: %6.2f s (approximations, bundle, precision of every point), "
-              "%d iterations, sigma0 %.6f px%s" % (name, dt, sm["iterations"], sm["sigma0_px"],
-                                                   extra))
+        print("ours %-22s: %6.2f s (best of %d: %s; approximations, bundle, precision of "
+              "every point), %d iterations, sigma0 %.6f px%s"
+              % (name, dt, repeat, " ".join("%.2f" % t for t in times), sm["iterations"],
+                 sm["sigma0_px"], extra))
         runs[name] = dt
     interior = np.array([c.params for c in net.cameras])
     t0 = time.perf_counter()

@@ -10,11 +10,15 @@ Unknowns are split in two blocks:
     [N_cc  N_cp] [dc]   [b_c]
     [N_pc  N_pp] [dp] = [b_p]
 
-``S = N_cc − N_cp N_pp⁻¹ N_pc`` is the reduced camera system.  N_cp is
-never formed as a matrix: it is kept as one W×3 block per observation
-(W = 6 exterior + the free interior parameters), and S is accumulated from
-those blocks — photo pairs for the exterior part, per-point sums for the
-interior part — which is what keeps a 90,000-observation network fast.
+``S = N_cc − N_cp N_pp⁻¹ N_pc`` is the reduced camera system.  N_pc is
+never formed as a matrix: it is kept as one 3×W block per observation
+(W = 6 exterior + the free interior parameters, stored as its 3×6 and 3×nf
+parts), and S is accumulated from those blocks — photo pairs for the
+exterior part, per-point sums for the interior part — which is what keeps a
+90,000-observation network fast.  Everything per observation is a product
+of contiguous stacks (BLAS or one numpy loop), sums over the observations
+of a point are sparse products, and the sums over the observations of a
+photo are one matrix product of its observations' rows side by side.
 """
 from dataclasses import dataclass
 
@@ -268,16 +272,6 @@ def assemble(st, f, j_pt, jc, w, extra):
         keep = (~lay.fixed[st.pt[e]])[:, :, None]
         w_pe, w_pi = w_pe * keep, w_pi * keep
     return Normals(n_cc, w_pe, w_pi, n_pp, b_c, b_p, cost, n_eq)
-
-
-def _tmm(a, b):
-    """aᵀ b for stacks of small matrices (n, k, i), (n, k, j) → (n, i, j)."""
-    return np.matmul(np.swapaxes(a, 1, 2), b)
-
-
-def _tmv(a, f):
-    """aᵀ f for stacks (n, k, i), (n, k) → (n, i) (matmul: faster than einsum)."""
-    return np.matmul(np.swapaxes(a, 1, 2), f[:, :, None])[:, :, 0]
 
 
 def _mv(a, x):
