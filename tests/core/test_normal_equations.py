@@ -143,3 +143,33 @@ def test_precision_with_a_target_measured_twice_in_one_photo():
     np.testing.assert_allclose(p_pairs.redundancy_numbers, p_dense.redundancy_numbers,
                                atol=1e-10)
     assert abs(p_pairs.redundancy_numbers.sum() - p_pairs.redundancy) < 1e-6
+
+
+@pytest.mark.parametrize("lam", [0.0, 1e-3, 1.0])
+def test_predicted_decrease_is_the_linear_model_of_the_step(lam):
+    """solver._predicted_decrease (which ends a run without evaluating its last
+    step) against Σ w (F + J dx)² evaluated directly, for an undamped and damped
+    step with the datum constraints, scale bars and weighted control."""
+    from rockphoto_plugin.core import simulate
+    from rockphoto_plugin.core.camera_model import parse_calib
+    from rockphoto_plugin.core.solver import Bundle, Options, State, _predicted_decrease
+    sim = simulate.slope(seed=2, n_targets=25)
+    b = Bundle(sim.network, Options(calib=parse_calib("c,k1")))
+    rng = np.random.default_rng(0)
+    st = State(sim.true_interior.copy(), sim.true_eo + rng.normal(0, 1e-3, sim.true_eo.shape),
+               sim.true_points + rng.normal(0, 5e-3, sim.true_points.shape))
+    ev = b.evaluate(st)
+    nrm = b.normals(st, ev)[0]
+    dc, dp, bad, fact = b.solve_step(nrm, st, lam)
+    # the linear model of the cost: Σ w F² − 2 dxᵀb + dxᵀ N dx with the undamped,
+    # unconstrained N: dcᵀN_cc dc + 2 dpᵀN_pc dc + dpᵀN_pp dp
+    st_ = b.struct
+    v = np.einsum("nij,nj->ni", nrm.w_pe, dc[b.layout.eo_cols[st_.e_img]])
+    v += np.einsum("nij,nj->ni", nrm.w_pi, dc[b.layout.cam_cols[st_.e_cam]])   # N_pc dc
+    dxndx = (dc @ nrm.n_cc @ dc + 2 * np.sum(v * dp[st_.e_blk]) +
+             np.einsum("ni,nij,nj->", dp, nrm.n_pp, dp))
+    linear = 2 * (dc @ nrm.b_c + np.sum(dp * nrm.b_p)) - dxndx
+    # and it is what the cost does for a small step
+    actual = ev[-1] - b.evaluate(b.apply(st, dc, dp))[-1]
+    assert actual == pytest.approx(linear, rel=2e-2)
+    assert _predicted_decrease(nrm, dc, dp, lam, fact) == pytest.approx(linear, rel=1e-6)
