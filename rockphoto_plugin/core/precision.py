@@ -193,13 +193,16 @@ def intersection_covariance(bundle, st):
 
 
 def _dense_is_cheaper(stc, lay):
-    """Pairs of observations cost ~3·W² multiply-adds each in small BLAS
-    products plus their gathering; the dense product E·Q_cc costs
-    3·n_points·n_red² at full BLAS speed.  Networks where every target is in
-    many photos are faster dense."""
+    """Pairs of observations cost ~3·W·(W + 4) multiply-adds each in small
+    BLAS products, gathers and sums (~4e-10 s each here); the dense product
+    E·Q_cc costs 3·n_points·n_red² at full BLAS speed (~2.5e10 per second
+    here).  Networks where every target is in many photos are faster dense
+    (measured: ROMA, 3.4 rays per target, pairs 0.1 s; 200 photos × 2,000
+    targets, 36 rays, dense 0.44 s against 0.55 s; 300 × 3,000, 55 rays,
+    dense 0.92 s against 1.68 s)."""
     w = stc.width
-    pairs = stc.n_ordered_pairs * (3 * w * w / 2e9 + 3 * w * 4e-9)
-    dense = 3.0 * lay.n_blocks * lay.n_red ** 2 / 8e9
+    pairs = stc.n_ordered_pairs * 3 * w * (w + 4) * 4e-10
+    dense = 3.0 * lay.n_blocks * lay.n_red ** 2 / 2.5e10
     return dense < pairs
 
 
