@@ -276,13 +276,11 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
     while True:
         net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
-        # snooping rounds stay in the iteration datum; only the last is moved
-        # (and a run after which targets are intersected again, as without
-        # snooping).  Rounds after the first start from the last solution,
-        # nearly undamped
-        # with targets still to intersect again the run only prepares the
-        # next one: it ends at a looser tolerance and is not factorised; it is
-        # moved into the datum so that the targets intersected from it are in
+        # snooping rounds stay in the iteration datum; only the last is moved.
+        # Rounds after the first start from the last solution, nearly undamped.
+        # With targets still to intersect again a run only prepares the next
+        # one: it ends at a looser tolerance and is not factorised, but it is
+        # moved into the datum, so that the targets intersected from it are in
         # the frame of the approximations (they join the datum's reference)
         preparing = retry.any()
         sol = bundle.run(state, feedback,
