@@ -148,3 +148,39 @@ def test_residuals_and_rms(simulated):
     per = r.rms_per_photo()
     assert set(per) == set(sim.network.image_names)
     assert all(0.03 < v < 0.15 for v in per.values())
+
+
+@pytest.mark.parametrize("reject", [False, True])
+def test_targets_the_approximations_miss_are_intersected_after_a_looser_first_run(
+        monkeypatch, reject):
+    """Targets without start values are intersected again once the photos and
+    the lens are adjusted (as on ROMA from the nominal lens).  The run before
+    that ends at a looser tolerance (adjustment.RETRY_TOLERANCE): the result
+    is the one of a first run converged to the end."""
+    from rockphoto_plugin.core import adjustment as adj
+    sim = simulate.slope(seed=3, n_targets=60)
+    real = adj.initial_state
+    missed = [4, 17, 33, 48]
+
+    def without_some(net):
+        interior, eo, points, w = real(net)
+        points[missed] = np.nan
+        return interior, eo, points, w
+
+    monkeypatch.setattr(adj, "initial_state", without_some)
+    recovered = []
+    recover = adj._recover_targets
+    monkeypatch.setattr(adj, "_recover_targets",
+                        lambda *a, **k: recovered.append(recover(*a, **k)) or recovered[-1])
+    results = []
+    for tol in (adj.RETRY_TOLERANCE, 1e-12):
+        monkeypatch.setattr(adj, "RETRY_TOLERANCE", tol)
+        results.append(adj.adjust(sim.network, calib="c,xp,yp,k1,k2", reject=reject))
+    loose, tight = results
+    assert [sorted(r.tolist()) for r in recovered] == [missed, missed]
+    assert loose.point_used[missed].all() and loose.converged
+    assert loose.precision.sigma0 == pytest.approx(tight.precision.sigma0, rel=1e-9)
+    np.testing.assert_allclose(loose.precision.point_cov[loose.point_used],
+                               tight.precision.point_cov[tight.point_used], rtol=1e-6)
+    np.testing.assert_array_equal(loose.active, tight.active)
+    assert abs(loose.precision.sigma0 - 1.0) < 0.15
