@@ -704,47 +704,47 @@
         <translation>調整計算は {n} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="78"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="84"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="284"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="290"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="287"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="293"/>
         <source>must be positive, got {v}</source>
         <translation>正の値が必要です（{v}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="237"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="243"/>
         <source>file not found</source>
         <translation>ファイルが見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="208"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="214"/>
         <source>photo not found</source>
         <translation>写真が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="283"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="289"/>
         <source>the file is empty (no header row)</source>
         <translation>ファイルが空です（見出し行がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="210"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="216"/>
         <source>truncated or corrupt JPEG (the data end before the end-of-image marker)</source>
         <translation>JPEG が途中で切れているか壊れています（画像終了マーカーの前でデータが終わっています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="214"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="220"/>
         <source>cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)</source>
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="116"/>
+        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="111"/>
         <source>field &apos;{0}&apos;: </source>
         <translation>項目 '{0}'：</translation>
     </message>
@@ -794,1679 +794,1684 @@
         <translation>ターゲット '{target}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="63"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="69"/>
         <source>camera &apos;{camera}&apos;: parameters {a} and {b} are correlated ({x})</source>
         <translation>カメラ '{camera}'：内部標定要素 {a} と {b} の相関が高い（{x}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="66"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="72"/>
         <source>scale bar {bar} was left out: its target {target} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="69"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="75"/>
         <source>the scale bars {s} contradict each other (scale bar {bar}: adjusted {x} m, residual {x2} m, w = {x3}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {s} が互いに矛盾しています（スケールバー {bar}：調整値 {x} m、残差 {x2} m、w = {x3}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="74"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="80"/>
         <source>scale bar {bar} disagrees with the network: adjusted {x} m, residual {x2} m (w = {x3}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {x} m、残差 {x2} m（w = {x3}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="81"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="87"/>
         <source>scale bar {bar} fails its test: adjusted {x} m, residual {x2} m (w = {x3})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {x} m、残差 {x2} m（w = {x3}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="84"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="90"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {k} x the median {m}) and are left out of the datum and of the summary&apos;s sigma: {names}{msg_more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {m} の {k} 倍超）、データムと集計の標準偏差から除外しました：{names}{msg_more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="88"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="94"/>
         <source>{n} target(s) are seen under an intersection angle below {x}° (weak geometry): {names}{msg_more}</source>
         <translation>{n} 点のターゲットは交会角が {x}° 未満です（弱い幾何条件）：{names}{msg_more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="93"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="99"/>
         <source>photo &apos;{photo}&apos; could not be resected</source>
         <translation>写真 '{photo}' は後方交会できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="94"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="100"/>
         <source>photo &apos;{photo}&apos; sees too few oriented targets and was left out</source>
         <translation>写真 '{photo}' には標定済みのターゲットが少なすぎるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="97"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="103"/>
         <source>no two photos share 8 or more targets: the network cannot be oriented from scratch</source>
         <translation>共通のターゲットを8点以上持つ写真の組がありません：ネットワークを初めから標定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="100"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="106"/>
         <source>relative orientation failed for every photo pair</source>
         <translation>どの写真の組でも相互標定に失敗しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="109"/>
         <source>the best photo pair ('{photo}', '{photo2}') has a small parallax ({x}°); the approximate values may be poor</source>
         <translation>最良の写真の組（'{photo}'、'{photo2}'）でも視差が小さい（{x}°）ため、概略値が不正確なおそれがあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="108"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="114"/>
         <source>unknown interior parameter &apos;{parameter}&apos; (known: {known})</source>
         <translation>不明な内部標定要素 '{parameter}' です（使えるもの：{known}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="117"/>
         <source>sigma of &apos;{parameter}&apos; must be positive</source>
         <translation>'{parameter}' の標準偏差は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="119"/>
         <source>{n} control point(s) ({s}) cannot fix the datum: three or more not on one line are needed (or use --datum inner-points with scale bars)</source>
         <translation>基準点 {n} 点（{s}）ではデータムを固定できません：一直線上にない3点以上が必要です（またはスケールバーと --datum inner-points を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="117"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="123"/>
         <source>the control points {names} lie on one line ({line} m from a line over {x} m): they do not fix the rotation about it; add a control point away from that line, or use --datum inner-points with scale bars</source>
         <translation>基準点 {names} はほぼ一直線上にあります（長さ {x} m の直線から {line} m）：その直線まわりの回転が決まりません。直線から離れた基準点を追加するか、スケールバーと --datum inner-points を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="122"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="128"/>
         <source>control point &apos;{target}&apos; disagrees with the photogrammetric network and the other control points by {d} (test {x} &gt; {x2}); it was used as a tie point only</source>
         <translation>基準点 '{target}' は写真測量ネットワークおよび他の基準点と {d} 食い違います（検定量 {x} &gt; {x2}）。タイポイントとしてのみ使いました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="132"/>
         <source>the control points do not fit the photogrammetric network (residuals {x} × their sigma; worst: {worst}): {msg_why} — check their coordinates and names</source>
         <translation>基準点が写真測量ネットワークに合いません（残差が標準偏差の {x} 倍、最大：{worst}）：{msg_why} — 座標と名前を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="130"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="136"/>
         <source>the control points fit the photogrammetric network {x} × worse than their sigma and the free network's precision predict (worst: {worst}); check the control or give it realistic sigmas</source>
         <translation>基準点と写真測量ネットワークの合い方が、基準点の標準偏差と自由網の精度から予想されるより {x} 倍悪くなっています（最大：{worst}）。基準点を確認するか、現実的な標準偏差を与えてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="141"/>
         <source>the control fixes the network weakly: its geometry alone gives the targets a sigma of up to {x} m against an internal precision of {x2} m; {msg_why} — add control points that surround the targets</source>
         <translation>基準点によるネットワークの固定が弱い：基準点の配置だけでターゲットに最大 {x} m の標準偏差が生じます（内部精度は {x2} m）。{msg_why} — ターゲットを囲むように基準点を追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="151"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="157"/>
         <source>the 3D DLT needs at least 6 known points, got {v}</source>
         <translation>3次元 DLT には既知点が6点以上必要です（{v} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="154"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="160"/>
         <source>the known points are coplanar or collinear: use the planar DLT</source>
         <translation>既知点が同一平面上または一直線上にあります：平面 DLT を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="157"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="163"/>
         <source>the planar DLT needs at least 4 known points, got {v}</source>
         <translation>平面 DLT には既知点が4点以上必要です（{v} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="160"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="166"/>
         <source>planar resection failed: the points are behind the camera</source>
         <translation>平面の後方交会に失敗しました：点がカメラの後ろにあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="200"/>
         <source>must be a positive number</source>
         <translation>正の数値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="196"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="202"/>
         <source>is a file, not a folder</source>
         <translation>フォルダーではなくファイルです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="197"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="203"/>
         <source>is a folder, not a file</source>
         <translation>ファイルではなくフォルダーです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="198"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="204"/>
         <source>&apos;{s}&apos; is a file, so no folder can be made under it</source>
         <translation>'{s}' はファイルなので、その下にフォルダーを作れません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="201"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="207"/>
         <source>cannot write in the folder &apos;{s}&apos; ({s2})</source>
         <translation>フォルダー '{s}' に書き込めません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="202"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="208"/>
         <source>the result would overwrite this input file: give another output</source>
         <translation>結果がこの入力ファイルを上書きしてしまいます：別の出力先を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="205"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="211"/>
         <source>cannot write: {s}</source>
         <translation>書き込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="207"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="213"/>
         <source>unknown colour channel &apos;{channel}&apos; ({s})</source>
         <translation>不明な色チャンネル '{channel}' です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="209"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="215"/>
         <source>cannot read the photo: {s}</source>
         <translation>写真を読み込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="213"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="219"/>
         <source>truncated PNG (no IEND chunk)</source>
         <translation>PNG が途中で切れています（IEND チャンクがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="217"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="223"/>
         <source>the photo is {n}×{n2} px: too small to hold a target (at least {n3} px a side)</source>
         <translation>写真が {n}×{n2} 画素しかなく、ターゲットを写すには小さすぎます（一辺 {n3} 画素以上が必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="221"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="227"/>
         <source>{msg} (photo &apos;{photo}&apos; skipped)</source>
         <translation>{msg}（写真 '{photo}' を飛ばしました）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="222"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="228"/>
         <source>photo '{photo}' is {n}×{n2} px but camera '{camera}' is {n3}×{n4} px</source>
         <translation>写真 '{photo}' は {n}×{n2} 画素ですが、カメラ '{camera}' は {n3}×{n4} 画素です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="225"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="231"/>
         <source>none of the {n} photos could be read (first: {s})</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした（最初の写真：{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="228"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="234"/>
         <source>no target was detected in any photo</source>
         <translation>どの写真でもターゲットが検出されませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="229"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="235"/>
         <source>no bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="230"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="236"/>
         <source>scale bar(s) {s} of the library not seen in two photos</source>
         <translation>ライブラリのスケールバー {s} は2枚以上の写真に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="233"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="239"/>
         <source>bundle adjustment of the matched observations failed: {msg}</source>
         <translation>対応付けた観測のバンドル調整に失敗しました：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="238"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="244"/>
         <source>not UTF-8 text ({s})</source>
         <translation>UTF-8 のテキストではありません（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="239"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="245"/>
         <source>not valid JSON: {s}</source>
         <translation>正しい JSON ではありません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="240"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="246"/>
         <source>cannot read: {s}</source>
         <translation>読み込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="247"/>
         <source>the design must be a JSON object</source>
         <translation>計画は JSON オブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="242"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="248"/>
         <source>missing key</source>
         <translation>キーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="249"/>
         <source>missing in {s}</source>
         <translation>{s} にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="244"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="250"/>
         <source>&apos;{s}&apos; is not a number ({s2})</source>
         <translation>'{s}' は数値ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="245"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="251"/>
         <source>&apos;{s}&apos; is not a finite number ({s2})</source>
         <translation>'{s}' は有限の数値ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="246"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="252"/>
         <source>must be positive ({s})</source>
         <translation>正の値が必要です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="253"/>
         <source>&apos;{s}&apos; is not a whole number ({s2})</source>
         <translation>'{s}' は整数ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="248"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="254"/>
         <source>must be an object {{...}}</source>
         <translation>オブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="249"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="255"/>
         <source>must be a non-empty list [...]</source>
         <translation>空でないリスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="256"/>
         <source>{s}[{n}] must be an object {{...}}</source>
         <translation>{s}[{n}] はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="251"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="257"/>
         <source>must be [X, Y, Z] ({s})</source>
         <translation>[X, Y, Z] である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="252"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="258"/>
         <source>must be finite numbers ({s})</source>
         <translation>有限の数値である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="253"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="259"/>
         <source>must be a file name</source>
         <translation>ファイル名である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="254"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="260"/>
         <source>target &apos;{target}&apos; listed twice (first at {s})</source>
         <translation>ターゲット '{target}' が2回あります（最初は {s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="255"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="261"/>
         <source>at least 6 targets are needed, found {found}</source>
         <translation>ターゲットが6点以上必要です（{found} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="256"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="262"/>
         <source>{s} aims at its own position (no viewing direction)</source>
         <translation>{s} は自分の位置を向いています（視線方向がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="259"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="265"/>
         <source>must be a non-empty list of angles ({s})</source>
         <translation>空でない角度のリストである必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="266"/>
         <source>{s} looks straight along the Y axis: the angles omega, phi, kappa are undefined there (phi = ±90°); aim it slightly off the vertical</source>
         <translation>{s} は Y 軸の真上を向いています：そこでは角度 omega、phi、kappa が定まりません（phi = ±90°）。鉛直から少しずらして向けてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="264"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="270"/>
         <source>only {n} target(s) fall inside two photos or more (at least 6 are needed): check the stations&apos; positions and aims against the targets</source>
         <translation>2枚以上の写真に入るターゲットが {n} 点しかありません（6点以上必要）：撮影点の位置と向きをターゲットと照らし合わせて確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="268"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="274"/>
         <source>must be a list [...]</source>
         <translation>リスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="269"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="275"/>
         <source>{s} must be an object {{...}}</source>
         <translation>{s} はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="270"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="276"/>
         <source>{s}: unknown target, or one not seen in two photos</source>
         <translation>{s}：不明なターゲットか、2枚以上の写真に写っていないターゲットです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="273"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="279"/>
         <source>{s}: a scale bar needs two different targets</source>
         <translation>{s}：スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="274"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="280"/>
         <source>must be a text such as &quot;c,xp,yp,k1,k2&quot;</source>
         <translation>&quot;c,xp,yp,k1,k2&quot; のようなテキストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="281"/>
         <source>unknown datum &apos;{datum}&apos; (inner-points or inner-all)</source>
         <translation>不明なデータム '{datum}' です（inner-points または inner-all）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="284"/>
         <source>pre-analysis supports the inner datums only</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="280"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="286"/>
         <source>missing column(s) {cols} in the header (found: {found}){msg_hint}</source>
         <translation>見出し行に列 {cols} がありません（あった列：{found}）{msg_hint}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="285"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="291"/>
         <source>&apos;{s}&apos; is not a number</source>
         <translation>'{s}' は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="286"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="292"/>
         <source>&apos;{s}&apos; is not a finite number</source>
         <translation>'{s}' は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="288"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="294"/>
         <source>camera &apos;{camera}&apos; listed twice (first on line {line})</source>
         <translation>カメラ '{camera}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="291"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="297"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="292"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="298"/>
         <source>image &apos;{photo}&apos; listed twice (first on line {line})</source>
         <translation>写真 '{photo}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="295"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="301"/>
         <source>camera &apos;{camera}&apos; is not in the cameras file</source>
         <translation>カメラ '{camera}' はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="296"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="302"/>
         <source>&apos;{s}&apos; is not an ISO 8601 date/time</source>
         <translation>'{s}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="297"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="303"/>
         <source>no image listed</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="304"/>
         <source>image &apos;{photo}&apos; is not in the images file</source>
         <translation>写真 '{photo}' は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="299"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="305"/>
         <source>column {column} is outside photo '{photo}' (0 … {n})</source>
         <translation>列座標 {column} が写真 '{photo}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="302"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="308"/>
         <source>row {row} is outside photo '{photo}' (0 … {n})</source>
         <translation>行座標 {row} が写真 '{photo}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="303"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="309"/>
         <source>target &apos;{target}&apos; measured twice in photo &apos;{photo}&apos; (first on line {line})</source>
         <translation>ターゲット '{target}' が写真 '{photo}' で2回測定されています（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="306"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="312"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="307"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="313"/>
         <source>target &apos;{target}&apos; has no image observation</source>
         <translation>ターゲット '{target}' には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="314"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="309"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="315"/>
         <source>the scale bar {bar}-{bar2} of {x} m is listed twice (first on line {line})</source>
         <translation>長さ {x} m のスケールバー {bar}-{bar2} が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="318"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="313"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="319"/>
         <source>control target &apos;{target}&apos; listed twice (first on line {line})</source>
         <translation>基準点 '{target}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="316"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="322"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="317"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="323"/>
         <source>{path}, line {line}: control point &apos;{target}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 '{target}' はどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="320"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="326"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="327"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="323"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="329"/>
         <source>target {target} is not in photo {photo}</source>
         <translation>ターゲット {target} は写真 {photo} に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="331"/>
         <source>the normal equations are singular (the network does not determine every unknown); weakest: {msgl_weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
         <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{msgl_weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="330"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="336"/>
         <source>cancelled by the user</source>
         <translation>ユーザーが中止しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="331"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="337"/>
         <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target}&apos; in photo &apos;{photo}&apos;</source>
         <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 '{photo}' のターゲット '{target}'）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="335"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="341"/>
         <source>transform must be auto, rigid or similarity</source>
         <translation>transform は auto、rigid、similarity のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="336"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="342"/>
         <source>reference points are collinear or coincident: the {n}-parameter alignment is not determined</source>
         <translation>参照点が一直線上にあるか重なっています：{n} パラメータの位置合わせが決まりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="340"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="346"/>
         <source>reference point(s) {s} not in both epochs</source>
         <translation>参照点 {s} が両方の計測回にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="341"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="347"/>
         <source>too few common points to align: {n} (need at least {n2}; reference {s}, epoch {epoch})</source>
         <translation>位置合わせに使える共通点が少なすぎます：{n} 点（{n2} 点以上必要。基準計測回 {s}、計測回 {epoch}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="344"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="350"/>
         <source>no congruent set of at least {n} reference points found; the alignment uses the last {n2} points and is unreliable</source>
         <translation>{n} 点以上の合同な参照点の組が見つかりません。位置合わせは最後に残った {n2} 点を使っており、信頼できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="348"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="354"/>
         <source>congruency test failed on the named reference points: at least one of them moved (use --stable auto to identify it)</source>
         <translation>指定した参照点の合同性検定が不合格です：少なくとも1点が動いています（特定するには --stable auto を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="353"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="359"/>
         <source>familywise must be one of {s} (got &apos;{v}&apos;)</source>
         <translation>familywise は {s} のいずれかである必要があります（'{v}'）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="360"/>
         <source>give at least one --epoch to compare with the reference</source>
         <translation>基準計測回と比較する --epoch を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="357"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="363"/>
         <source>line {line}-{line2}: target not in both epochs</source>
         <translation>測線 {line}-{line2}：ターゲットが両方の計測回にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="364"/>
         <source>epoch dates missing: time-window rules and velocities not evaluated</source>
         <translation>計測回の日付がありません：期間の規則と速度は評価していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="361"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="367"/>
         <source>rule &apos;{rule}&apos;: the survey cannot support this alarm for some targets (minimal detectable displacement at the family-wise level larger than the threshold)</source>
         <translation>規則 '{rule}'：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="366"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="372"/>
         <source>expected an ISO 8601 date string, got &apos;{v}&apos;</source>
         <translation>ISO 8601 の日付文字列が必要です（'{v}'）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="367"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="373"/>
         <source>not an ISO 8601 date/time: &apos;{s}&apos;</source>
         <translation>ISO 8601 の日付・時刻ではありません：'{s}'</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="368"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="374"/>
         <source>file missing</source>
         <translation>ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="369"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="375"/>
         <source>duplicate target &apos;{target}&apos; (first on line {line})</source>
         <translation>ターゲット '{target}' が重複しています（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="378"/>
         <source>no targets</source>
         <translation>ターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="373"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="379"/>
         <source>not a folder (expected an adjust output folder)</source>
         <translation>フォルダーではありません（調整計算の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="382"/>
         <source>covariance file points_cov.csv missing: the deformation tests need each target&apos;s 3x3 covariance</source>
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="380"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="386"/>
         <source>target &apos;{target}&apos; of points.csv has no covariance row</source>
         <translation>points.csv のターゲット '{target}' に共分散の行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="389"/>
         <source>covariance of &apos;{s}&apos; is not positive definite</source>
         <translation>'{s}' の共分散が正定値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="390"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="385"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="391"/>
         <source>not the summary of an adjust output (a JSON object)</source>
         <translation>調整計算の出力の概要（JSON オブジェクト）ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="388"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="394"/>
         <source>sigma0 must be a positive number, got &apos;{v}&apos;</source>
         <translation>σ0 は正の数値である必要があります（'{v}'）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="389"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="395"/>
         <source>redundancy must be a non-negative integer</source>
         <translation>冗長度は0以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="390"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="396"/>
         <source>epoch dates out of order: {s} is not after {s2} ({s3}); give the reference first and the epochs in time order</source>
         <translation>計測回の日付の順序が正しくありません：{s} が {s2} より後ではありません（{s3}）。基準計測回を先に、計測回を時刻順に指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="395"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="401"/>
         <source>time and displacement must be equal-length lists</source>
         <translation>時刻と変位は同じ長さのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="398"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="404"/>
         <source>times must increase strictly (row {row})</source>
         <translation>時刻は狭義単調増加である必要があります（{row} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="399"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="405"/>
         <source>smooth must be &gt;= 1</source>
         <translation>smooth は1以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="401"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="407"/>
         <source>rule file must be an object with a &apos;rules&apos; list</source>
         <translation>規則ファイルは 'rules' リストを持つオブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="404"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="410"/>
         <source>&apos;levels&apos; must be a list of objects</source>
         <translation>'levels' はオブジェクトのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="405"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="411"/>
         <source>&apos;levels&apos; must list I, II, III, IV in order</source>
         <translation>'levels' は I、II、III、IV を順に並べる必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="406"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="412"/>
         <source>a rule must be an object {{...}}</source>
         <translation>規則はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="407"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="413"/>
         <source>level must be one of I, II, III, IV</source>
         <translation>level は I、II、III、IV のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="408"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="414"/>
         <source>&apos;all&apos; must be a non-empty list of conditions</source>
         <translation>'all' は空でない条件のリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="409"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="415"/>
         <source>a condition must be an object {{...}}</source>
         <translation>条件はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="410"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="416"/>
         <source>quantity must be displacement, velocity or inverse_velocity</source>
         <translation>quantity は displacement（変位）、velocity（速度）、inverse_velocity（逆速度）のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="413"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="419"/>
         <source>threshold must be a positive number ({s})</source>
         <translation>threshold は正の数値である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="414"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="420"/>
         <source>window_days must be a positive number</source>
         <translation>window_days は正の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="415"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="421"/>
         <source>persist_epochs must be a whole number &gt;= 1</source>
         <translation>persist_epochs は1以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="416"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="422"/>
         <source>rule file missing</source>
         <translation>規則ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="418"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="424"/>
         <source>strain needs at least 3 common targets, got {v}</source>
         <translation>ひずみには共通のターゲットが3点以上必要です（{v} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="428"/>
         <source>fewer than 2 targets common to the photogrammetric points and the total-station coordinates</source>
         <translation>写真測量の点とトータルステーションの座標に共通するターゲットが2点未満です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="426"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="432"/>
         <source>target &apos;{target}&apos; of the pair {pair}-{pair2} is not in the photogrammetric points</source>
         <translation>ペア {pair}-{pair2} のターゲット '{target}' が写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="429"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="435"/>
         <source>pair {pair}-{pair2} has no total-station distance and no TS coordinates for both targets</source>
         <translation>ペア {pair}-{pair2} にはトータルステーションの距離も、両ターゲットの TS 座標もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="438"/>
         <source>targets {target} and {target2} have the same photogrammetric coordinates</source>
         <translation>ターゲット {target} と {target2} の写真測量座標が同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="435"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="441"/>
         <source>a 3D similarity to the total-station frame needs at least 3 common targets, found {found}</source>
         <translation>トータルステーション座標系への3次元相似変換には共通のターゲットが3点以上必要です（{found} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="453"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="459"/>
         <source>unknown ArUco dictionary &apos;{dictionary}&apos;</source>
         <translation>不明な ArUco 辞書 '{dictionary}' です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="454"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="460"/>
         <source>this OpenCV has no aruco module (install opencv contrib)</source>
         <translation>この OpenCV には aruco モジュールがありません（opencv contrib をインストールしてください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="458"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="464"/>
         <source>coded target {target} is a misread of {s} in {n} photo(s) ({msg_why}): {s3} dropped, its observations given to {s4}</source>
         <translation>コードターゲット {target} は {n} 枚の写真で {s} の読み違いです（{msg_why}）：{s3} を除き、その観測を {s4} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="462"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="468"/>
         <source>photo &apos;{photo}&apos;: the target read as {s} is {x} px from that target&apos;s other rays (tolerance {x2} px): {msg_now}</source>
         <translation>写真 '{photo}'：{s} と読んだターゲットはそのターゲットの他の光線から {x} 画素離れています（許容 {x2} 画素）：{msg_now}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="467"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="473"/>
         <source>an image must be 2-D (grey) or 3-D (colour), got shape {shape}</source>
         <translation>画像は2次元（グレー）か3次元（カラー）である必要があります（形状 {shape}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="470"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="476"/>
         <source>polarity must be bright, dark or auto, not &apos;{v}&apos;</source>
         <translation>極性は bright、dark、auto のいずれかである必要があります（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="474"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="480"/>
         <source>only {n} coded target(s) found in the photos: at least 6 (8 shared by two photos) are needed to orient them</source>
         <translation>写真で見つかったコードターゲットは {n} 点だけです：標定には6点以上（2枚の写真に共通するもの8点）が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="478"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="484"/>
         <source>orientation from the coded targets did not converge (RMS {x} px)</source>
         <translation>コードターゲットからの標定が収束しませんでした（RMS {x} 画素）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="481"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="487"/>
         <source>the photos cannot be oriented from the coded targets: {msg}</source>
         <translation>コードターゲットから写真を標定できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="484"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="490"/>
         <source>photo &apos;{photo}&apos; could not be oriented from the coded targets; its uncoded targets are not matched</source>
         <translation>写真 '{photo}' はコードターゲットから標定できませんでした。この写真のコードなしターゲットは対応付けていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="488"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="494"/>
         <source>more than {k} candidate matches: the orientation is too poor or the tolerance ({x} px) too wide</source>
         <translation>対応候補が {k} を超えています：標定が悪すぎるか、許容値（{x} 画素）が広すぎます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="493"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="499"/>
         <source>no path for image &apos;{photo}&apos;</source>
         <translation>写真 '{photo}' のパスがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="494"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="500"/>
         <source>unknown code family &apos;{family}&apos; ({s})</source>
         <translation>不明なコードファミリー '{family}' です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="495"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="501"/>
         <source>{family} and {family2} have the same {n}-sector ring and cannot be read together: use one</source>
         <translation>{family} と {family2} は同じ {n} 分割のリングを持つため同時に読み取れません：どちらか一方を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="499"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="505"/>
         <source>must be larger than --min-diameter-px ({x})</source>
         <translation>--min-diameter-px（{x}）より大きい必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="500"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="506"/>
         <source>unknown code family &apos;{family}&apos; ({s}, aruco[:DICT_4X4_50])</source>
         <translation>不明なコードファミリー '{family}' です（{s}、aruco[:DICT_4X4_50]）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="503"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="509"/>
         <source>the surface around the targets is bright and uneven (its brightness changes by {d} % of the targets&apos; contrast across a target&apos;s radius, median of {n} photos): this biases each target&apos;s centre the same way in every photo, which the adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on rendered surveys of this kind); flash-lit retro-reflective targets or targets on a dark mask avoid it</source>
         <translation>ターゲットの周囲の面が明るく不均一です（ターゲット半径の範囲で明るさがターゲットのコントラストの {d} % 変化します。{n} 枚の写真の中央値）：これはどの写真でも各ターゲットの中心を同じ向きにずらし、調整計算では検出できないため、予測される標準偏差が楽観的になるおそれがあります（この種の描画した計測では 1.2〜1.4 倍）。フラッシュで照らした再帰反射ターゲットか、暗いマスク上のターゲットを使えば避けられます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="511"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="517"/>
         <source>unknown ring code family &apos;{family}&apos; ({s})</source>
         <translation>不明なリングコードファミリー '{family}' です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="512"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="518"/>
         <source>{s} ids run from 1 to {n}, not {v}</source>
         <translation>{s} の ID は1から {n} までです（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="513"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="519"/>
         <source>{n} targets of {x} mm do not fit on one {x2}x{x3} mm page (max {n2})</source>
         <translation>{x} mm のターゲット {n} 点は {x2}x{x3} mm の1ページに収まりません（最大 {n2} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="522"/>
         <source>families with the same ring ({ring}) cannot be read together: their tables share codes</source>
         <translation>同じリング（{ring}）のファミリーは同時に読み取れません：コード表が重なっています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="520"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="526"/>
         <source>a bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="522"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="528"/>
         <source>controls {controls} not found</source>
         <translation>識別マーク {controls} が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="523"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="529"/>
         <source>no combination of the control candidates fits the sheet</source>
         <translation>識別マーク候補のどの組み合わせもシートに合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="526"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="532"/>
         <source>ambiguous: {n} and {b} dots labelled by two control choices</source>
         <translation>あいまいです：2通りの識別マークの選び方でそれぞれ {n} 個と {b} 個のドットにラベルが付きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="542"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="548"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet: adjust it first</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません：先に調整計算してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="545"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="551"/>
         <source>the run of epoch &apos;{epoch}&apos; holds no target</source>
         <translation>計測回 '{epoch}' の計算結果にはターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="546"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="552"/>
         <source>choose at least one epoch to compare with the reference</source>
         <translation>基準計測回と比較する計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="549"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="555"/>
         <source>the reference epoch &apos;{epoch}&apos; is also among the compared ones</source>
         <translation>基準計測回 '{epoch}' が比較する計測回にも含まれています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="563"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="569"/>
         <source>unknown polarity &apos;{polarity}&apos; (bright, dark, auto)</source>
         <translation>不明な極性 '{polarity}' です（bright、dark、auto）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="566"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
         <source>unknown centre &apos;{centre}&apos; (ellipse, centroid)</source>
         <translation>不明な中心の求め方 '{centre}' です（ellipse、centroid）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="567"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="573"/>
         <source>must be positive, not {v}</source>
         <translation>正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="568"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="574"/>
         <source>--min-contrast is a fraction of the full scale, 0 to 1, not {v}</source>
         <translation>--min-contrast はフルスケールに対する割合（0〜1）です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="571"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
         <source>image &apos;{photo}&apos; listed twice</source>
         <translation>写真 '{photo}' が2回あります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="578"/>
         <source>none of the {n} photos could be read</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="589"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="595"/>
         <source>must be a whole number of {n} or more, not {v}</source>
         <translation>{n} 以上の整数が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="590"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="596"/>
         <source>must lie between 0 and 1 (exclusive), not {v}</source>
         <translation>0 より大きく 1 より小さい値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="597"/>
         <source>mixed time formats (ISO and days)</source>
         <translation>時刻の形式が混在しています（ISO と日数）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="592"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
         <source>times out of order or repeated</source>
         <translation>時刻の順序が正しくないか、重複しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="593"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
         <source>no data rows</source>
         <translation>データ行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="594"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="600"/>
         <source>{n} epoch(s): a forecast needs at least {n2} (--min-points {n4} velocities, each over --smooth {n3} intervals)</source>
         <translation>計測回は {n} 回です：予測には {n2} 回以上が必要です（--min-points {n4} 個の速度、それぞれ --smooth {n3} 区間）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="657"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="663"/>
         <source>photo &apos;{photo}&apos; has no observation of &apos;{target}&apos;</source>
         <translation>写真 '{photo}' には '{target}' の観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="660"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="666"/>
         <source>photo &apos;{photo}&apos; has &apos;{target}&apos; already</source>
         <translation>写真 '{photo}' にはすでに '{target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="661"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
         <source>a target id cannot be empty</source>
         <translation>ターゲットの ID は空にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="662"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="668"/>
         <source>the new id is the old one</source>
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="664"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="670"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="665"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="671"/>
         <source>epoch &apos;{epoch}&apos; has no run {run}</source>
         <translation>計測回 '{epoch}' には計算結果 {run} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="673"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="670"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="676"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="671"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="677"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="672"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="678"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="673"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="679"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="674"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="680"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="675"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="681"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="678"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="684"/>
         <source>made by a newer rockphoto (site schema {n}, this one reads up to {n2})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {n}。このバージョンが読めるのは {n2} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="681"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="687"/>
         <source>camera &apos;{camera}&apos; is used by {d} photo(s); give them another camera first</source>
         <translation>カメラ '{camera}' は {d} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="684"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="690"/>
         <source>no epoch &apos;{epoch}&apos; in this site</source>
         <translation>この現場には計測回 '{epoch}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="685"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="686"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="692"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="687"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="693"/>
         <source>unknown source &apos;{source}&apos; (use {known})</source>
         <translation>不明な出所 '{source}' です（{known} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="688"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="694"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="689"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="695"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="696"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="697"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="694"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="700"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="695"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="701"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="696"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="702"/>
         <source>scale bar {bar}-{bar2}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {bar}-{bar2}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="699"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="705"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="710"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="716"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{photo}&apos; already; it was left out</source>
         <translation>{path}：計測回 '{epoch}' にはすでに '{photo}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="713"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="719"/>
         <source>{path}: no camera for this photo ({msgs_missing}); add one in the camera table and choose it</source>
         <translation>{path}：この写真のカメラがありません（{msgs_missing}）。カメラ表に追加して選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="717"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="723"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="720"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="726"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="721"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="727"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="722"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="728"/>
         <source>photo &apos;{photo}&apos;: {msg}</source>
         <translation>写真 '{photo}'：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="765"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="771"/>
         <source>target &apos;{target}&apos; listed twice (first on line {line})</source>
         <translation>ターゲット '{target}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="768"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="774"/>
         <source>no target listed</source>
         <translation>ターゲットが1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="769"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="775"/>
         <source>target &apos;{target}&apos; is not in the photogrammetric points</source>
         <translation>ターゲット '{target}' は写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="772"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="778"/>
         <source>a pair needs two different targets</source>
         <translation>ペアには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="773"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="779"/>
         <source>no distance, and no total-station coordinates (--ts) of both targets</source>
         <translation>距離も、両ターゲットのトータルステーション座標（--ts）もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="776"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="782"/>
         <source>no pair listed</source>
         <translation>ペアが1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="777"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="783"/>
         <source>give --ts coordinates and/or --pairs with measured distances</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="780"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="786"/>
         <source>must be 0 or more, not {v}</source>
         <translation>0以上である必要があります（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="781"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="787"/>
         <source>only {n} of its targets are in the photogrammetric points {names} (at least 2 are needed)</source>
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="829"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="830"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="831"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="837"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="834"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="838"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="844"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="839"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="842"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="848"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="843"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
         <translation>カメラ '{camera}' のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="850"/>
         <source>photo &apos;{photo}&apos; {p}</source>
         <translation>写真 '{photo}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
         <source>target &apos;{target}&apos; {p}</source>
         <translation>ターゲット '{target}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="786"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="792"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="787"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="793"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="788"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
         <source>done</source>
         <translation>完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="789"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
         <source>iteration {n}</source>
         <translation>反復 {n}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="790"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="796"/>
         <source>comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="791"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="797"/>
         <source>forecast history</source>
         <translation>予測の履歴</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="792"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
         <source>matching</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="793"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="799"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="799"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="805"/>
         <source>{photo}: {n} targets ({k} coded)</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="800"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="806"/>
         <source>{photo}: {n} targets ({k} coded), {m} below the {size} px size rule left out</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）、大きさの規則 {size} 画素未満の {m} 個を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="803"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="809"/>
         <source>oriented {n} of {m} photos from {k} coded targets (RMS {rms} px, calib {calib})</source>
         <translation>コードターゲット {k} 個から写真 {m} 枚中 {n} 枚を標定（RMS {rms} 画素、内部標定要素 {calib}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="806"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="812"/>
         <source>matched {n} uncoded targets ({k} detections); {p} ambiguous point(s) and {r} ambiguous ray(s) left out</source>
         <translation>コードなしターゲット {n} 個を対応付け（検出 {k} 件）、曖昧な点 {p} 個と曖昧な光線 {r} 本を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="810"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="816"/>
         <source>perspective eccentricity: {n} observations of {k} targets corrected, RMS {rms} px, max {max} px</source>
         <translation>透視偏心: ターゲット {k} 個の観測 {n} 件を補正、RMS {rms} 画素、最大 {max} 画素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="814"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="820"/>
         <source>compare: {epoch} against {reference}: {n} target(s) moved significantly; management level {level}</source>
         <translation>比較: {epoch}（基準 {reference}）: 有意に変位したターゲット {n} 個、管理レベル {level}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="818"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="824"/>
         <source>forecast: failure {when} ({p}% interval {lower} .. {upper})</source>
         <translation>予測: 崩壊時期 {when}（{p}% 区間 {lower} 〜 {upper}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="820"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="826"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="822"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="828"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個、相似変換後 RMS {srms} mm</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="141"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="147"/>
         <source>not a coordinate reference system: &apos;{s}&apos; ({s2})</source>
         <translation>座標系ではありません：'{s}'（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="144"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="150"/>
         <source>{s} ({s2}) is not a projected CRS: give a projected one in metres, e.g. EPSG:6669-6687 (JGD2011 / Japan Plane Rectangular CS I-XIX)</source>
         <translation>{s}（{s2}）は投影座標系ではありません：メートル単位の投影座標系を指定してください（例：EPSG:6669〜6687、JGD2011 / 平面直角座標系 I〜XIX）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="148"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="154"/>
         <source>{s} ({s2}) does not have its axes in metres</source>
         <translation>{s}（{s2}）の軸はメートル単位ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="149"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="155"/>
         <source>{s} has no authority code (EPSG:NNNN)</source>
         <translation>{s} には機関コード（EPSG:NNNN）がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="164"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="170"/>
         <source>the face frame needs at least 3 targets, got {v}</source>
         <translation>法面の座標系には3点以上のターゲットが必要です（{v} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="173"/>
         <source>the targets lie on one line: no face plane</source>
         <translation>ターゲットが一直線上にあります：法面の平面が決まりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="169"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="175"/>
         <source>the georeferencing targets {targets} lie (nearly) on one line: the rotation about it is not determined; give a target off that line</source>
         <translation>座標変換のターゲット {targets} が（ほぼ）一直線上にあります：その直線まわりの回転が決まりません。直線から離れたターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="173"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="179"/>
         <source>the georeferencing transformation is similarity or rigid, not &apos;{v}&apos;</source>
         <translation>座標変換の種類は similarity（相似変換）か rigid（剛体変換）です（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="176"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="182"/>
         <source>georeferencing needs at least 3 targets with total-station coordinates that the photogrammetry also has; found {found} ({names})</source>
         <translation>座標変換には、トータルステーション座標があり写真測量にもあるターゲットが3点以上必要です（{found} 点：{names}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="180"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="186"/>
         <source>georeferencing target {target} does not fit the others: its residual predicted from them is {x} mm (test {x2} &gt; {x3})</source>
         <translation>座標変換のターゲット {target} は他と合いません：他の点から予測した残差は {x} mm です（検定量 {x2} &gt; {x3}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="184"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="190"/>
         <source>the 3 georeferencing targets do not fit one {s} transformation (RMS {x} mm against an expected {x2} mm; residuals {residuals}), and with 3 targets the wrong one cannot be identified: check the coordinates, or give a fourth target</source>
         <translation>座標変換の3点のターゲットが1つの {s} 変換に合いません（RMS {x} mm、予想 {x2} mm。残差 {residuals}）。3点では誤ったターゲットを特定できません：座標を確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="189"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="195"/>
         <source>the georeferencing targets fit {x} times worse than their stated sigmas (RMS {x2} mm; residuals {residuals})</source>
         <translation>座標変換のターゲットの合い方が、指定した標準偏差より {x} 倍悪くなっています（RMS {x2} mm。残差 {residuals}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="440"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="446"/>
         <source>the X,Y order is auto, ne (X north) or en (X east), not &apos;{v}&apos;</source>
         <translation>X,Y の順序は auto、ne（X が北）、en（X が東）のいずれかです（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="443"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="449"/>
         <source>no target column (one of {s}) in the header (found: {found})</source>
         <translation>見出し行にターゲットの列（{s} のいずれか）がありません（あった列：{found}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="452"/>
         <source>no height column (H, Z or height) in the header (found: {found})</source>
         <translation>見出し行に高さの列（H、Z、height）がありません（あった列：{found}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="449"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="455"/>
         <source>no coordinate columns: give E,N,H, N,E,H or X,Y,H (found: {found})</source>
         <translation>座標の列がありません：E,N,H、N,E,H、X,Y,H のいずれかを指定してください（あった列：{found}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="574"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
         <source>not a folder (expected a compare output folder)</source>
         <translation>フォルダーではありません（計測回比較の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="583"/>
         <source>file missing (not a compare output folder?)</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="578"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="584"/>
         <source>not the alignment of a compare output ({s})</source>
         <translation>計測回比較の出力の位置合わせではありません（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="579"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="586"/>
         <source>similarity or rigid, not &apos;{v}&apos;</source>
         <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="581"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="587"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="584"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="590"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="605"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="602"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
         <source>cannot write the GeoPackage: {s}</source>
         <translation>GeoPackage に書き込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="604"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="610"/>
         <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {epoch}; found {found} ({names}){msg_unknown}</source>
         <translation>座標変換には、このファイルと基準計測回 {epoch} の両方にあるターゲットが3点以上必要です（{found} 点：{names}）{msg_unknown}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="614"/>
         <source>the georeferencing residuals are large (RMS {x} mm) but with east and north exchanged they would be {x2} mm: the columns were read as {columns}; the file seems to have {msg_other}</source>
         <translation>座標変換の残差が大きく（RMS {x} mm）、東と北を入れ替えると {x2} mm になります：列は {columns} として読みましたが、ファイルは {msg_other} のようです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="613"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="619"/>
         <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {columns}, or give a fourth target</source>
         <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {columns} であることを確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="624"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="621"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="627"/>
         <source>the reference epoch of the comparison, {epoch}, is not among the epochs given ({s})</source>
         <translation>比較の基準計測回 {epoch} が、指定した計測回（{s}）の中にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="625"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="631"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="629"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="635"/>
         <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x} mm at target {target} (targets nearly on one line or far from the others?)</source>
         <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {target} で {x} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="634"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="640"/>
         <source>georeferencing ({s}, {n} targets): residual RMS {x} mm (E {x2}, N {x3}, H {x4}){msg_left}</source>
         <translation>座標変換（{s}、ターゲット {n} 点）：残差 RMS {x} mm（E {x2}、N {x3}、H {x4}）{msg_left}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="638"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="644"/>
         <source>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  (predicted from the others: {x5} mm){msg_used}</source>
         <translation>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  （他の点からの予測：{x5} mm）{msg_used}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="642"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="648"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="645"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="651"/>
         <source>the exaggeration must be positive, not {v}</source>
         <translation>拡大率は正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="646"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="652"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="650"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="656"/>
         <source>{path}:{line}: check point &apos;{target}&apos; is not among the photogrammetric targets</source>
         <translation>{path}:{line}：検査点 '{target}' は写真測量のターゲットにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="653"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="659"/>
         <source>total-station check: {n} points, RMS {x} mm, {n2} outlier(s)</source>
         <translation>トータルステーションによる検査：{n} 点、RMS {x} mm、外れ値 {n2} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="800"/>
         <source>reading {s}</source>
         <translation>{s} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="801"/>
         <source>writing {s}</source>
         <translation>{s} を書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="796"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="802"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="797"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="803"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="804"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="856"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="862"/>
         <source>; not in the photogrammetry: {names}</source>
         <translation>。写真測量にないもの：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="863"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="859"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="860"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="866"/>
         <source>; left out: {names}</source>
         <translation>、除外：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="861"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="539"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="545"/>
         <source>choose the map CRS of the total-station file</source>
         <translation>トータルステーションのファイルの地図座標系を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="552"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
         <source>the uncoded targets of epoch &apos;{epoch}&apos; are not named after those of &apos;{reference}&apos;: {n} target(s) of the same name lie more than {x} m apart after the alignment on the coded targets ({targets}); name them after the reference first (Name targets after the reference)</source>
         <translation>計測回 '{epoch}' のコードなしターゲットは '{reference}' のものに合わせて命名されていません：コードターゲットで位置合わせした後、同じ名前のターゲット {n} 点が {x} m 以上離れています（{targets}）。先に基準計測回に合わせて命名してください（基準計測回に合わせてターゲットを命名）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="564"/>
         <source>epochs &apos;{reference}&apos; and &apos;{epoch}&apos; have fewer than 3 coded targets in common: whether their uncoded targets carry the same names could not be checked</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="702"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="708"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="705"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="711"/>
         <source>run {run} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="706"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="712"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {targets}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {targets} が既にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="724"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="730"/>
         <source>epochs &apos;{reference}&apos; and &apos;{epoch}&apos; have {n} coded (or hand-named) target(s) in common; at least 3, not on one line, are needed to align them: give the epochs coded targets in common</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（または手動で命名したターゲット）は {n} 点です。位置合わせには一直線上にない 3 点以上が必要です：両計測回に共通のコードターゲットを設けてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="729"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="735"/>
         <source>the coded targets common to epochs &apos;{reference}&apos; and &apos;{epoch}&apos; ({targets}) lie (nearly) on one line: they cannot align the epochs</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（{targets}）が（ほぼ）一直線上にあるため、計測回を位置合わせできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="733"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="739"/>
         <source>no other epoch of the site has an adjustment run to name the targets of &apos;{epoch}&apos; after</source>
         <translation>'{epoch}' のターゲットの命名に使える、調整計算済みの計測回がこの現場に他にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="737"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="743"/>
         <source>the ratio of the second nearest target must be at least 1</source>
         <translation>2 番目に近いターゲットとの距離比は 1 以上にしてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="740"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="746"/>
         <source>the tolerance must be a positive distance (m)</source>
         <translation>許容値は正の距離（m）にしてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="741"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="747"/>
         <source>epoch &apos;{epoch}&apos; cannot be named after itself</source>
         <translation>計測回 '{epoch}' を自分自身に合わせて命名することはできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="742"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="748"/>
         <source>aligning</source>
         <translation>位置合わせ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="743"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="749"/>
         <source>coded target &apos;{target}&apos; does not fit the others after the alignment ({x} mm): it was left out of the alignment</source>
         <translation>コードターゲット '{target}' は位置合わせ後に他と合いません（{x} mm）：位置合わせから除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="747"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="753"/>
         <source>{n} target(s) of epoch &apos;{epoch}&apos; are near more than one target of &apos;{reference}&apos;, or not each other&apos;s nearest ({targets}): they got names no other target uses</source>
         <translation>計測回 '{epoch}' のターゲット {n} 点は '{reference}' の複数のターゲットに近いか、互いに最近傍ではありません（{targets}）：他のターゲットが使っていない名前を付けました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="751"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="757"/>
         <source>{n} target(s) of epoch &apos;{epoch}&apos; have no target of &apos;{reference}&apos; within {x} m ({targets}): they got names no other target uses</source>
         <translation>計測回 '{epoch}' のターゲット {n} 点は {x} m 以内に '{reference}' のターゲットがありません（{targets}）：他のターゲットが使っていない名前を付けました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="755"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="761"/>
         <source>target &apos;{target}&apos; was renamed in epoch &apos;{epoch}&apos;, but the site&apos;s scale bars or control points name it too: they were left as they are</source>
         <translation>ターゲット '{target}' は計測回 '{epoch}' で名前を変更しましたが、現場のスケールバーまたは基準点もこの名前を使っています：それらはそのままにしました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="759"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="765"/>
         <source>renaming</source>
         <translation>名前の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="760"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="766"/>
         <source>named the targets of {epoch} after {reference}: {n} matched, {n2} new name(s), {n3} ambiguous; alignment RMS {x} mm on {n4} coded target(s)</source>
         <translation>{epoch} のターゲットを {reference} に合わせて命名：対応 {n} 点、新しい名前 {n2} 点、あいまい {n3} 点；コードターゲット {n4} 点での位置合わせ RMS {x} mm</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="535"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="541"/>
         <source>the number of workers cannot be negative</source>
         <translation>ワーカー数は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="542"/>
         <source>mode must be one of {modes}, not {mode}</source>
         <translation>モードは {modes} のいずれかです（{mode} ではありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="543"/>
         <source>at most 15 terms</source>
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="530"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
         <source>data snooping stopped after {n} rounds with observations still above its level |w| &gt; {w} (the round limit)</source>
         <translation>データスヌーピングは {n} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {w} を超える観測がまだ残っています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="63"/>
+        <source>sigma0 is {x}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
+        <translation>σ0 が {x} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
 </context>
 <context>

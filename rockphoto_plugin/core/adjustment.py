@@ -21,6 +21,8 @@ MIN_POINTS_PER_PHOTO = 6
 WARM_LAMBDA = 1e-8          # first damping of a run that continues from a solution
 RETRY_LAMBDA = 1e-6         # … with targets added, intersected from the adjusted photos
 RETRY_TOLERANCE = 1e-3      # relative change of the cost that ends the run before them
+#: sigma0 above this is reported: the residuals are that many times the image sigma
+SIGMA0_WARNING = 3.0
 
 
 @dataclass
@@ -356,6 +358,12 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
     warnings.extend(sol.warnings)
     if not sol.converged:
         warnings.append("the adjustment did not converge in %d iterations" % iterations)
+    if pr.sigma0 > SIGMA0_WARNING:
+        warnings.append("sigma0 is %.1f: the residuals are that many times the image sigma; "
+                        "either that sigma is too optimistic or the adjustment has not found "
+                        "the solution (start values far from it, a lens far from its nominal "
+                        "values, blunders): check the residuals before using the coordinates"
+                        % pr.sigma0)
     for cam, p, q, rho in pr.correlations:
         warnings.append("camera '%s': parameters %s and %s are correlated (%.3f)"
                         % (cam, p, q, rho))

@@ -62,6 +62,12 @@ MESSAGES = [
         "the adjustment did not converge in {n} iterations"),
     lambda translate: translate(
         "EngineMessages",
+        "sigma0 is {x}: the residuals are that many times the image sigma; either that sigma "
+        "is too optimistic or the adjustment has not found the solution (start values far "
+        "from it, a lens far from its nominal values, blunders): check the residuals before "
+        "using the coordinates"),
+    lambda translate: translate(
+        "EngineMessages",
         "camera '{camera}': parameters {a} and {b} are correlated ({x})"),
     lambda translate: translate(
         "EngineMessages",

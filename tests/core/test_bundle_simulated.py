@@ -184,3 +184,18 @@ def test_targets_the_approximations_miss_are_intersected_after_a_looser_first_ru
                                tight.precision.point_cov[tight.point_used], rtol=1e-6)
     np.testing.assert_array_equal(loose.active, tight.active)
     assert abs(loose.precision.sigma0 - 1.0) < 0.15
+
+
+def test_a_sigma0_far_above_one_is_reported():
+    """Residuals many times the image sigma (here the sigma is given 10×
+    too small) are named in the warnings; a normal run says nothing."""
+    from dataclasses import replace
+    sim = simulate.slope(seed=1, n_targets=40)
+    net = sim.network
+    ok = adjust(net, calib="c,xp,yp,k1,k2", reject=False)
+    assert not [w for w in ok.warnings if w.startswith("sigma0 is")]
+    tight = replace(net, obs_sigma_px=net.obs_sigma_px / 10.0)
+    r = adjust(tight, calib="c,xp,yp,k1,k2", reject=False)
+    assert r.precision.sigma0 > 8
+    msg = [w for w in r.warnings if w.startswith("sigma0 is")]
+    assert msg and "%.1f" % r.precision.sigma0 in msg[0], r.warnings
