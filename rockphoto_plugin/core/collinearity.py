@@ -77,18 +77,25 @@ def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, inte
     return f, jp, np.ascontiguousarray(jc[:, :, :6]), np.ascontiguousarray(jc[:, :, 6:]), q3
 
 
-def _projection(obs_img, obs_pt, points, eo, c):
-    """q = M (X − X0) per observation as rows, u = q1/q3, v = q2/q3, c/q3,
-    and the point Jacobian as rows (2, 3, n): dp/dq = c/q3 · [[-1, 0, u],
-    [0, -1, v]] applied to the rows of M.  Also the rows b (9, n) of the
-    photos' axial vectors (see :func:`_photo_table`)."""
-    n = len(obs_img)
+def _camera_rows(obs_img, obs_pt, points, eo):
+    """Per observation, as rows: M (9, n), the axial vectors b (9, n) of its
+    photo (see :func:`_photo_table`) and q = M (X − X0) (eq. 2.2.3)."""
     t = np.take(_photo_table(eo), obs_img, axis=1)           # (21, n)
     m, b = t[:9], t[9:18]
     d = np.take(points.T, obs_pt, axis=1) - t[18:21]        # X − X0, (3, n)
     q0 = m[0] * d[0] + m[1] * d[1] + m[2] * d[2]
     q1 = m[3] * d[0] + m[4] * d[1] + m[5] * d[2]
     q2 = m[6] * d[0] + m[7] * d[1] + m[8] * d[2]
+    return m, b, q0, q1, q2
+
+
+def _projection(obs_img, obs_pt, points, eo, c):
+    """q = M (X − X0) per observation as rows, u = q1/q3, v = q2/q3, c/q3,
+    and the point Jacobian as rows (2, 3, n): dp/dq = c/q3 · [[-1, 0, u],
+    [0, -1, v]] applied to the rows of M.  Also the rows b (9, n) of the
+    photos' axial vectors (see :func:`_photo_table`)."""
+    n = len(obs_img)
+    m, b, q0, q1, q2 = _camera_rows(obs_img, obs_pt, points, eo)
     inv3 = 1.0 / q2
     u = q0 * inv3
     v = q1 * inv3
@@ -165,12 +172,7 @@ def misclosures_and_reduced_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, 
 def misclosures(obs_xy, obs_img, obs_pt, obs_cam, points, eo, interior):
     """Misclosures F (n, 2) alone (eq. 2.5.1), without the Jacobians."""
     n = len(obs_img)
-    t = np.take(_photo_table(eo), obs_img, axis=1)
-    m = t[:9]
-    d = np.take(points.T, obs_pt, axis=1) - t[18:21]
-    q0 = m[0] * d[0] + m[1] * d[1] + m[2] * d[2]
-    q1 = m[3] * d[0] + m[4] * d[1] + m[5] * d[2]
-    q2 = m[6] * d[0] + m[7] * d[1] + m[8] * d[2]
+    _, _, q0, q1, q2 = _camera_rows(obs_img, obs_pt, points, eo)
     f = np.empty((n, 2))
     for cam in np.unique(obs_cam):
         sel = obs_cam == cam

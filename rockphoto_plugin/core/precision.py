@@ -83,10 +83,7 @@ def compute(bundle, sol, sigma0_apriori=None):
         aqa[e] = _aqa_diagonal(stc, jp, jc, q_pp[stc.e_blk], r_o, q_cc)
     r = stc.red_obs
     if len(r):
-        pc = lay.pt_red_cols[stc.pt[r]]
-        aa = np.concatenate([jc[r], jp[r]], axis=2)
-        cc = np.concatenate([stc.cols[r], pc], axis=1)
-        aqa[r] = np.einsum("naa->na", _abat(aa, q_cc[cc[:, :, None], cc[:, None, :]]))
+        aqa[r] = _aqa_reduced(stc, jp, jc, q_cc)
     rnum = 1.0 - w[:, None] * aqa
 
     # --- S-transformation into the datum asked for
@@ -255,6 +252,15 @@ def _aqa_diagonal(stc, jp, jc, q_pp_o, r_o, q_cc, sel=None):
         jk = jce[o].reshape(-1, width)
         out[o] += np.einsum("ni,ni->n", jk @ qb[k], jk).reshape(-1, 2)
     return out
+
+
+def _aqa_reduced(stc, jp, jc, q_cc):
+    """Diagonal of A Q Aᵀ (n_r, 2) for the observations of points kept in the
+    reduced block (scale-bar ends): their columns are all in Q_cc."""
+    r = stc.red_obs
+    aa = np.concatenate([jc[r], jp[r]], axis=2)
+    cc = np.concatenate([stc.cols[r], stc.layout.pt_red_cols[stc.pt[r]]], axis=1)
+    return np.einsum("naa->na", _abat(aa, q_cc[cc[:, :, None], cc[:, None, :]]))
 
 
 def _e_q_photo_pairs(stc, g, q_cc):
@@ -435,9 +441,5 @@ def redundancy_numbers(bundle, sol, blocks=None):
         rnum[e] = 1.0 - w[e, None] * aqa
     r = stc.red_obs
     if len(r):
-        pc = lay.pt_red_cols[stc.pt[r]]
-        aa = np.concatenate([jc[r], jp[r]], axis=2)
-        cc = np.concatenate([stc.cols[r], pc], axis=1)
-        aqa = _abat(aa, q_cc[cc[:, :, None], cc[:, None, :]])
-        rnum[r] = 1.0 - w[r, None] * np.einsum("naa->na", aqa)
+        rnum[r] = 1.0 - w[r, None] * _aqa_reduced(stc, jp, jc, q_cc)
     return float(sigma0), int(redundancy), rnum
