@@ -286,9 +286,10 @@ def _e_q_photo_pairs(stc, g, q_cc):
     return out.reshape(n, 3, width)
 
 
-def _e_q_dense(stc, lay, g, q_cc, chunk_blocks=3000):
-    """The same as :func:`_e_q_pairs` through the dense product E·Q_cc,
-    block chunk by block chunk."""
+def _e_q_dense(stc, lay, g, q_cc, chunk_blocks=500):
+    """The same as :func:`_e_q_photo_pairs` through the dense product E·Q_cc,
+    block chunk by block chunk (500 points: 3·500 × n_red numbers, ~21 MB
+    for 300 photos, as fast as larger chunks)."""
     r_o = np.zeros_like(g)
     n_red = lay.n_red
     by_blk = np.argsort(stc.e_blk, kind="stable")
