@@ -93,27 +93,41 @@ def restore_inner_datum(points, eo, points_ref, eo_ref, datum, with_scale, point
     """Move a converged solution by a similarity transformation until its
     departure from the approximate values (points_ref, eo_ref) satisfies the
     inner constraints G·Δ = 0 — the non-linear counterpart of solving with
-    (AᵀWA + GᵀG) at every iteration (eq. 3.5.6)."""
+    (AᵀWA + GᵀG) at every iteration (eq. 3.5.6).  The iterations move the
+    datum points (and the photos) only; the similarity they add up to is then
+    applied to everything once."""
     if point_mask is None:
         point_mask = np.ones(len(points), bool)
+    pts, ref = points[point_mask], points_ref[point_mask]
+    cur_eo = eo
+    # the composite X' = a R X + b, M' = M Rᵀ
+    a, rot, b = 1.0, np.eye(3), np.zeros(3)
     for _ in range(6):
         # H's columns are motions about the centroid of the datum points
-        cur_centre = points[point_mask].mean(axis=0)
-        hp, he = null_space_blocks(points, eo, with_scale, cur_centre)
-        hp = hp[point_mask]
-        dp = (points[point_mask] - points_ref[point_mask])
+        cur_centre = pts.mean(axis=0)
+        hp, he = null_space_blocks(pts, cur_eo, with_scale, cur_centre)
+        dp = pts - ref
         gh = np.einsum("nkd,nke->de", hp, hp)
         gd = np.einsum("nkd,nk->d", hp, dp)
         if datum == DATUM_INNER_ALL:
-            de = eo - eo_ref
+            de = cur_eo - eo_ref
             de[:, 3:] = (de[:, 3:] + np.pi) % (2 * np.pi) - np.pi
             gh += np.einsum("nkd,nke->de", he, he)
             gd += np.einsum("nkd,nk->d", he, de)
         step = -np.linalg.solve(gh, gd)
-        points, eo = apply_similarity(step, points, eo, cur_centre)
+        pts, cur_eo = apply_similarity(step, pts, cur_eo, cur_centre)
+        s_k = np.exp(step[6]) if len(step) > 6 else 1.0
+        r_k = small_rotation(step[3:6])
+        a, rot = s_k * a, r_k @ rot
+        b = s_k * (b - cur_centre) @ r_k.T + cur_centre + step[:3]
         if np.max(np.abs(step)) < 1e-13:
             break
-    return points, eo
+    new_pts = a * points @ rot.T + b
+    new_eo = eo.copy()
+    new_eo[:, :3] = a * eo[:, :3] @ rot.T + b
+    m = rotation_matrix(eo[:, 3], eo[:, 4], eo[:, 5]) @ rot.T
+    new_eo[:, 3], new_eo[:, 4], new_eo[:, 5] = angles_from_matrix(m)
+    return new_pts, new_eo
 
 
 #: datum points: at least this many rays ...
