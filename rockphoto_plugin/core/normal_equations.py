@@ -100,6 +100,12 @@ class Structure:
         self.e_img_sorted = bool(np.all(np.diff(self.e_img) >= 0))
         self.e_img_starts = _segments(self.e_img[self.e_img_order])
         self.e_img_ids = self.e_img[self.e_img_order][self.e_img_starts]
+        # the eliminated observations photo by photo: the bounds of each photo's
+        # run in rows of 3, and the reduced columns every photo's observations share
+        self.e_photo_bounds = 3 * np.r_[self.e_img_starts, len(self.elim)]
+        self.photo_cols = np.zeros((n_img, self.width), int)
+        self.photo_cols[img] = self.cols
+        self.e_photo_cols = self.photo_cols[self.e_img_ids]
         # the pairs (a, b) of eliminated observations of the same point with
         # img(a) ≤ img(b) (S is symmetric: its exterior blocks need no more),
         # both orders for two observations of one point in one photo
@@ -147,6 +153,19 @@ class Structure:
         gi = np.r_[self.pair_img_a, self.pair_img_b[g_strict]]
         gj = np.r_[self.pair_img_b, self.pair_img_a[g_strict]]
         return sa, so, starts, gi, gj
+
+    def by_photo(self, values):
+        """Per-eliminated-observation ``values`` (n_elim, ...) in photo order
+        (the runs of :attr:`e_photo_bounds`)."""
+        return values if self.e_img_sorted else values[self.e_img_order]
+
+    def from_photo_order(self, values):
+        """The inverse of :meth:`by_photo`."""
+        if self.e_img_sorted:
+            return values
+        out = np.empty_like(values)
+        out[self.e_img_order] = values
+        return out
 
     def sum_by_block(self, values):
         """Σ of per-eliminated-observation ``values`` (n_elim, ...) over each
@@ -346,8 +365,7 @@ def schur(st, nrm, n_cc, binv, chunk=5000):
             s[ra:ra + 6, rb:rb + 6] -= blk
             if ra != rb:
                 s[rb:rb + 6, ra:ra + 6] -= blk.T
-    o = st.e_img_order
-    bounds = 3 * np.r_[st.e_img_starts, len(o)]
+    bounds = st.e_photo_bounds
     nf = len(lay.free_interior)
     if nf:
         # per point and camera: Σ of the interior rows of N_pc, as 3 × (nc·nf)
@@ -359,8 +377,8 @@ def schur(st, nrm, n_cc, binv, chunk=5000):
         cc = lay.cam_cols.ravel()
         s[cc[:, None], cc[None, :]] -= zbt.reshape(-1, nc * nf).T @ zt.reshape(-1, nc * nf)
         # exterior–interior: per photo, its observations side by side
-        ve = (vt if st.e_img_sorted else vt[o]).reshape(-1, 6)
-        zo = zt[st.e_blk[o]].reshape(-1, nc * nf)
+        ve = st.by_photo(vt).reshape(-1, 6)
+        zo = zt[st.by_photo(st.e_blk)].reshape(-1, nc * nf)
         for k, j in enumerate(st.e_img_ids):
             blk = ve[bounds[k]:bounds[k + 1]].T @ zo[bounds[k]:bounds[k + 1]]
             r0 = eo0[j]
@@ -370,12 +388,10 @@ def schur(st, nrm, n_cc, binv, chunk=5000):
     # side by side times their blocks
     u = np.matmul(binv, nrm.b_p[:, :, None])[st.e_blk, :, 0]
     rhs = nrm.b_c.copy()
-    if st.e_img_sorted:
-        uo, wo, io = u.reshape(-1), nrm.w_pe.reshape(-1, 6), nrm.w_pi.reshape(3 * len(o), nf)
-    else:
-        uo, wo, io = (u[o].reshape(-1), nrm.w_pe[o].reshape(-1, 6),
-                      nrm.w_pi[o].reshape(3 * len(o), nf))
-    cols = st.e_cols[o[st.e_img_starts]]
+    uo = st.by_photo(u).reshape(-1)
+    wo = st.by_photo(nrm.w_pe).reshape(-1, 6)
+    io = st.by_photo(nrm.w_pi).reshape(len(uo), nf)
+    cols = st.e_photo_cols
     for k in range(len(cols)):
         uk = uo[bounds[k]:bounds[k + 1]]
         rhs[cols[k, :6]] -= uk @ wo[bounds[k]:bounds[k + 1]]
@@ -405,21 +421,15 @@ def back_substitute(st, nrm, binv, dc):
     blocks side by side times its columns of dc."""
     if len(st.elim) == 0:
         return np.zeros((st.layout.n_blocks, 3))
-    o = st.e_img_order
-    bounds = 3 * np.r_[st.e_img_starts, len(o)]
+    bounds = st.e_photo_bounds
     nf = nrm.w_pi.shape[2]
-    if st.e_img_sorted:
-        wo, io = nrm.w_pe.reshape(-1, 6), nrm.w_pi.reshape(3 * len(o), nf)
-    else:
-        wo, io = nrm.w_pe[o].reshape(-1, 6), nrm.w_pi[o].reshape(3 * len(o), nf)
-    cols = st.e_cols[o[st.e_img_starts]]
-    v = np.empty(3 * len(o))
+    wo = st.by_photo(nrm.w_pe).reshape(-1, 6)
+    io = st.by_photo(nrm.w_pi).reshape(len(wo), nf)
+    cols = st.e_photo_cols
+    v = np.empty(len(wo))
     for k in range(len(cols)):
         v[bounds[k]:bounds[k + 1]] = wo[bounds[k]:bounds[k + 1]] @ dc[cols[k, :6]]
         if nf:
             v[bounds[k]:bounds[k + 1]] += io[bounds[k]:bounds[k + 1]] @ dc[cols[k, 6:]]
-    v = v.reshape(-1, 3)
-    if not st.e_img_sorted:
-        v[o] = v.copy()
-    rhs = nrm.b_p - st.sum_by_block(v)
+    rhs = nrm.b_p - st.sum_by_block(st.from_photo_order(v.reshape(-1, 3)))
     return _mv(binv, rhs)

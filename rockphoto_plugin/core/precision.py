@@ -227,8 +227,7 @@ def _e_blocks(stc, nrm, binv, sel=None):
 
 def _photo_blocks(stc, q_cc, gi, gj):
     """Q_cc[cols of photo i, cols of photo j] for the photo pairs (gi, gj)."""
-    cols = np.zeros((stc.n_img, stc.width), int)
-    cols[stc.e_img] = stc.e_cols
+    cols = stc.photo_cols
     return q_cc[cols[gi][:, :, None], cols[gj][:, None, :]]
 
 
@@ -359,26 +358,21 @@ def _s_transform(bundle, st, q_pp, q_cc, binv, g, nrm):
     # E_tᵀ G_p = N_cp N_pp⁻¹ G_p, one W×d block per observation
     # the observations of one photo share their columns: per photo, its
     # observations' blocks side by side make each sum one matrix product
-    o = stc.e_img_order
-    width = g.shape[2]
-    g_o = (g if stc.e_img_sorted else g[o]).reshape(-1, width)            # (3n, W)
-    bounds = 3 * np.r_[stc.e_img_starts, len(o)]
-    cols = stc.e_cols[o[stc.e_img_starts]] if len(o) else np.zeros((0, width), int)
+    g_o = stc.by_photo(g).reshape(-1, g.shape[2])                         # (3n, W)
+    bounds = stc.e_photo_bounds
+    cols = stc.e_photo_cols
     et_gp = np.zeros((lay.n_red, d))
-    if len(o):
-        gp_o = g_p[stc.e_blk[o]].reshape(-1, d)                           # (3n, d)
+    if len(g):
+        gp_o = g_p[stc.by_photo(stc.e_blk)].reshape(-1, d)                 # (3n, d)
         for j in range(len(cols)):
             et_gp[cols[j]] += g_o[bounds[j]:bounds[j + 1]].T @ gp_o[bounds[j]:bounds[j + 1]]
     u_c = q_cc @ (g_c - et_gp)
     u_p = np.matmul(binv, g_p)
-    if len(o):
+    if len(g):
         eu = np.empty((len(g_o), d))
         for j in range(len(cols)):
             eu[bounds[j]:bounds[j + 1]] = g_o[bounds[j]:bounds[j + 1]] @ u_c[cols[j]]
-        eu = eu.reshape(-1, 3, d)
-        if not stc.e_img_sorted:
-            eu[o] = eu.copy()
-        u_p -= stc.sum_by_block(eu)
+        u_p -= stc.sum_by_block(stc.from_photo_order(eu.reshape(-1, 3, d)))
     gu = g_c.T @ u_c + np.einsum("nid,nie->de", g_p, u_p)
     c = k @ gu @ k.T
     hk = h_p @ k

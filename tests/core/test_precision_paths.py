@@ -24,3 +24,33 @@ def test_pairs_and_dense_paths_agree(monkeypatch):
 
 
 _orig = precision._e_q_dense
+
+
+def test_observations_in_any_order_give_the_same_precision(monkeypatch):
+    """The per-photo products of the Schur complement, back substitution and
+    S-transformation gather the observations into photo order when they are
+    not in it: shuffled observations give the same covariances and, per
+    observation, the same redundancy numbers (both precision paths)."""
+    from dataclasses import replace
+    sim = simulate.slope(seed=8, n_targets=30)
+    net = sim.network
+    perm = np.random.default_rng(1).permutation(net.n_obs)
+    shuffled = replace(net, obs_image=net.obs_image[perm], obs_target=net.obs_target[perm],
+                       obs_px=net.obs_px[perm], obs_sigma_px=net.obs_sigma_px[perm])
+    results = []
+    for n in (net, shuffled):
+        b = Bundle(n, Options(calib=parse_calib("c,xp,yp,k1,k2")))
+        assert b.struct.e_img_sorted == (n is net)
+        sol = b.run(State(sim.true_interior.copy(), sim.true_eo.copy(),
+                          sim.true_points.copy()))
+        for dense in (False, True):
+            monkeypatch.setattr(precision, "_dense_is_cheaper", lambda stc, lay, d=dense: d)
+            results.append(precision.compute(b, sol))
+    ref = results[0]
+    for pr in results[1:]:
+        np.testing.assert_allclose(pr.point_cov, ref.point_cov, rtol=1e-7,
+                                   atol=1e-8 * np.abs(ref.point_cov).max())
+    back = np.argsort(perm)
+    for pr in results[2:]:
+        np.testing.assert_allclose(pr.redundancy_numbers[back], ref.redundancy_numbers,
+                                   atol=1e-8)
