@@ -56,35 +56,15 @@ def compute(bundle, sol, sigma0_apriori=None):
     if sol.factor is None:
         raise sol.singular
     lay = bundle.layout
-    stc = bundle.struct
     st = sol.state
     nrm = sol.normals
-    cf, d, binv, gc, scale = sol.factor
+    binv = sol.factor[2]
     redundancy, sigma0 = redundancy_and_sigma0(bundle, sol)
     q_cc = _q_cc(sol.factor)
     n_blk = lay.n_blocks
     fixed_blk = lay.fixed[lay.pt_block >= 0] if n_blk else np.zeros((0, 3), bool)
 
-    jp, jc = _jacobians(bundle, sol)
-    w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
-    aqa = np.zeros((len(jp), 2))          # diagonal of A Q Aᵀ per observation
-
-    # --- point blocks: Q_pp = N_pp⁻¹ + E Q_cc Eᵀ with E = N_pp⁻¹ N_pc, and
-    #     Q_pc = −E Q_cc, accumulated over pairs of observations of a point
-    e = stc.elim
-    g = _e_blocks(stc, nrm, binv)                                       # (n_e, 3, W)
-    if _dense_is_cheaper(stc, lay):
-        r_o = _e_q_dense(stc, lay, g, q_cc)
-    else:
-        r_o = _e_q_photo_pairs(stc, g, q_cc)
-    q_pp = binv.copy()
-    if len(e):
-        q_pp += stc.sum_by_block(np.matmul(r_o, np.swapaxes(g, 1, 2)))
-        aqa[e] = _aqa_diagonal(stc, jp, jc, q_pp[stc.e_blk], r_o, q_cc)
-    r = stc.red_obs
-    if len(r):
-        aqa[r] = _aqa_reduced(stc, jp, jc, q_cc)
-    rnum = 1.0 - w[:, None] * aqa
+    g, q_pp, rnum = _point_terms(bundle, sol, q_cc)
 
     # --- S-transformation into the datum asked for
     q_red = q_cc
@@ -201,6 +181,42 @@ def _dense_is_cheaper(stc, lay):
     pairs = stc.n_ordered_pairs * 3 * w * (w + 4) * 4e-10
     dense = 3.0 * lay.n_blocks * lay.n_red ** 2 / 2.5e10
     return dense < pairs
+
+
+def _point_terms(bundle, sol, q_cc, blocks=None):
+    """The point part of the precision for the eliminated observations of
+    ``blocks`` (bool per point block; None: all): E = N_pp⁻¹ N_pc per
+    observation (n_e, 3, W), Q_pp = N_pp⁻¹ + E Q_cc Eᵀ of those blocks (with
+    Q_pc = −E Q_cc accumulated over pairs of observations of a point), and the
+    redundancy numbers r = 1 − w (A Q Aᵀ)_ii of the active observations, NaN
+    for the eliminated observations outside ``blocks``."""
+    lay, stc, nrm = bundle.layout, bundle.struct, sol.normals
+    binv = sol.factor[2]
+    jp, jc = _jacobians(bundle, sol)
+    w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
+    rnum = np.full((len(jp), 2), np.nan)
+    sub = None if blocks is None else _Sub(stc, lay, blocks)
+    sel = None if sub is None or len(sub.sel) == len(stc.elim) else sub.sel
+    e = stc.elim if sel is None else stc.elim[sel]
+    g = _e_blocks(stc, nrm, binv, sel)
+    if sel is None:
+        q_pp = binv.copy()
+        if len(e):
+            r_o = (_e_q_dense(stc, lay, g, q_cc) if _dense_is_cheaper(stc, lay)
+                   else _e_q_photo_pairs(stc, g, q_cc))
+            q_pp += stc.sum_by_block(np.matmul(r_o, np.swapaxes(g, 1, 2)))
+            q_pp_o = q_pp[stc.e_blk]
+    else:
+        q_pp = binv[sub.blocks]
+        if len(e):
+            r_o = _e_q_dense(sub, sub, g, q_cc)
+            q_pp += _sum_by(sub.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)), sub.n_blocks)
+            q_pp_o = q_pp[sub.e_blk]
+    if len(e):
+        rnum[e] = 1.0 - w[e, None] * _aqa_diagonal(stc, jp, jc, q_pp_o, r_o, q_cc, sel)
+    if len(stc.red_obs):
+        rnum[stc.red_obs] = 1.0 - w[stc.red_obs, None] * _aqa_reduced(stc, jp, jc, q_cc)
+    return g, q_pp, rnum
 
 
 def _jacobians(bundle, sol):
@@ -410,31 +426,6 @@ def redundancy_numbers(bundle, sol, blocks=None):
     the rejected observations change."""
     if sol.factor is None:
         raise sol.singular
-    lay = bundle.layout
-    stc = bundle.struct
-    nrm = sol.normals
-    cf, d, binv, gc, scale = sol.factor
     redundancy, sigma0 = redundancy_and_sigma0(bundle, sol)
-    q_cc = _q_cc(sol.factor)
-    if blocks is None:
-        blocks = np.ones(lay.n_blocks, bool)
-    sub = _Sub(stc, lay, blocks)
-    jp, jc = _jacobians(bundle, sol)
-    w = 1.0 / bundle.obs_sigma[bundle.active] ** 2
-    rnum = np.full((len(jp), 2), np.nan)
-    if len(sub.sel):
-        e = stc.elim[sub.sel]
-        full = len(sub.sel) == len(stc.elim)
-        g = _e_blocks(stc, nrm, binv, None if full else sub.sel)
-        if full and not _dense_is_cheaper(stc, lay):
-            r_o = _e_q_photo_pairs(stc, g, q_cc)
-        else:
-            r_o = _e_q_dense(sub, sub, g, q_cc)
-        q_pp = binv[sub.blocks] + _sum_by(sub.e_blk, np.matmul(r_o, np.swapaxes(g, 1, 2)),
-                                          sub.n_blocks)
-        aqa = _aqa_diagonal(stc, jp, jc, q_pp[sub.e_blk], r_o, q_cc, sub.sel)
-        rnum[e] = 1.0 - w[e, None] * aqa
-    r = stc.red_obs
-    if len(r):
-        rnum[r] = 1.0 - w[r, None] * _aqa_reduced(stc, jp, jc, q_cc)
+    rnum = _point_terms(bundle, sol, _q_cc(sol.factor), blocks)[2]
     return float(sigma0), int(redundancy), rnum

@@ -54,3 +54,25 @@ def test_observations_in_any_order_give_the_same_precision(monkeypatch):
     for pr in results[2:]:
         np.testing.assert_allclose(pr.redundancy_numbers[back], ref.redundancy_numbers,
                                    atol=1e-8)
+
+
+def test_redundancy_numbers_of_some_points_equal_those_of_all():
+    """precision.redundancy_numbers for a subset of the point blocks (what data
+    snooping recomputes near its rejections) gives those observations the
+    numbers of the whole computation, NaN to the other eliminated ones, and
+    all of them equal compute's."""
+    sim = simulate.slope(seed=5, n_targets=40)
+    b = Bundle(sim.network, Options(calib=parse_calib("c,xp,yp,k1,k2")))
+    sol = b.run(State(sim.true_interior.copy(), sim.true_eo.copy(), sim.true_points.copy()))
+    full = precision.compute(b, sol).redundancy_numbers
+    np.testing.assert_array_equal(precision.redundancy_numbers(b, sol)[2], full)
+    blocks = np.zeros(b.layout.n_blocks, bool)
+    blocks[::3] = True
+    part = precision.redundancy_numbers(b, sol, blocks)[2]
+    stc = b.struct
+    inside = np.zeros(len(full), bool)
+    inside[stc.elim[blocks[stc.e_blk]]] = True
+    inside[stc.red_obs] = True
+    assert 0 < inside.sum() < len(full)
+    np.testing.assert_allclose(part[inside], full[inside], atol=1e-10)
+    assert np.isnan(part[~inside]).all()
