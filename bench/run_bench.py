@@ -323,6 +323,79 @@ def case_roma(cap_seconds, start="approximations", lens="nominal", repeat=3):
     return out
 
 
+def _best_run(runs):
+    """The run (wall, engine) of least wall time, and all runs as text."""
+    return min(runs), " ".join("%.2f/%.2f" % r for r in runs)
+
+
+def _cli_adjust(files, out, reject):
+    """One ``adjust`` of ROMA in a fresh process: (wall s, engine s)."""
+    import subprocess
+    cmd = [sys.executable, "-m", "rockphoto_plugin.cli", "adjust",
+           "--cameras", files["cameras"], "--images", files["images"],
+           "--observations", files["observations"], "--sigma-px", "1",
+           "--datum", "inner-points", "--calib", "c,xp,yp,k1,k2", "--out", out]
+    if not reject:
+        cmd.append("--no-reject")
+    env = dict(os.environ, PYTHONPATH=REPO)
+    t0 = time.perf_counter()
+    run = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    if run.returncode != 0:
+        raise RuntimeError("adjust failed: %s" % run.stderr.strip())
+    engine = float(run.stdout.strip().splitlines()[-1].split()[0])     # the "%.2f s" line
+    return wall, engine
+
+
+def case_end_to_end(repeat=3):
+    """ROMA end to end: the command line's ``adjust`` (a subprocess) and a
+    site's import + ``adjust_epoch``, each beside the engine's own time."""
+    import tempfile
+
+    import dbat_data
+    if dbat_data.data_root() is None:
+        print("\nend to end: DBAT data not found in ../shared/datasets — skipped")
+        return None
+    from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+    from rockphoto_plugin.app.site_store import create_site, import_project_files
+    print("\n== ROMA end to end (nominal lens; the run of least wall time of %d, all printed)"
+          % repeat)
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        files = dbat_data.write_roma(os.path.join(tmp, "in"), prior_lens=False)
+        for name, reject in (("--no-reject", False), ("default (snooping on)", True)):
+            runs = [_cli_adjust(files, os.path.join(tmp, "out"), reject) for _ in range(repeat)]
+            (wall, engine), texts = _best_run(runs)
+            print("CLI adjust %-22s: wall %6.2f s, engine %6.2f s, wall/engine %.2f "
+                  "(runs wall/engine: %s)" % (name, wall, engine, wall / engine, texts))
+            out["cli " + name] = (wall, engine)
+        imports = []
+        for k in range(repeat):
+            path = os.path.join(tmp, "site%d.gpkg" % k)
+            t0 = time.perf_counter()
+            with create_site(path, "ROMA") as site:
+                import_project_files(site, "e1", files["cameras"], files["images"],
+                                     files["observations"])
+            imports.append(time.perf_counter() - t0)
+        t = min(imports)
+        print("site create + import_project_files       : %6.2f s (runs: %s)"
+              % (t, " ".join("%.2f" % x for x in imports)))
+        out["site import"] = t
+        for name, reject in (("--no-reject", False), ("default (snooping on)", True)):
+            runs = []
+            for _ in range(repeat):
+                t0 = time.perf_counter()
+                r = adjust_epoch(AdjustEpochRequest(path, "e1", datum="inner-points",
+                                                    calib="c,xp,yp,k1,k2", sigma_px=1.0,
+                                                    reject=reject))
+                runs.append((time.perf_counter() - t0, r.result.seconds))
+            (wall, engine), texts = _best_run(runs)
+            print("site adjust_epoch %-22s: wall %6.2f s, engine %6.2f s, wall/engine %.2f "
+                  "(runs wall/engine: %s)" % (name, wall, engine, wall / engine, texts))
+            out["site " + name] = (wall, engine)
+    return out
+
+
 def _hook(quick, module, title):
     """run() of bench/<module>.py when that file exists (written elsewhere)."""
     path = os.path.join(HERE, module + ".py")
@@ -357,13 +430,15 @@ def main(argv=None):
     ap.add_argument("--roma-lens", choices=("nominal", "prior"), default="nominal",
                     help="ROMA starting lens: the nominal c with K1 = K2 = 0 (default) or "
                          "DBAT's loaded K1 K2")
-    ap.add_argument("--case", choices=("all", "roma", "synthetic", "synthetic300", "detection",
-                                       "pipeline"), default="all")
+    ap.add_argument("--case", choices=("all", "roma", "endtoend", "synthetic", "synthetic300",
+                                       "detection", "pipeline"), default="all")
     a = ap.parse_args(argv)
     print("numpy %s, scipy %s, %d CPU(s)" % (np.__version__, __import__("scipy").__version__,
                                             os.cpu_count()))
     if a.case in ("all", "roma") and not a.quick:
         case_roma(a.scipy_cap, a.roma_start, a.roma_lens)
+    if a.case in ("all", "endtoend") and not a.quick:
+        case_end_to_end()
     if a.case in ("all", "synthetic"):
         case_synthetic(a.quick, a.scipy_cap)
     if a.case in ("all", "synthetic300") and not a.quick:
