@@ -2,56 +2,138 @@
 columns ignored).  Every problem raises :class:`InputError` naming the file,
 the line and the field."""
 import csv
+import itertools
 import math
+import operator
 
 import numpy as np
 
 from .camera_model import PARAM_COLUMNS, Camera
 from .errors import InputError
+from .gc_pause import gc_paused
 from .network import Network, ScaleBar
 
 
-def read_table(path, required, optional=()):
-    """Rows of a CSV file as dicts, with the line number of each row.
-
-    Column names are matched without case and surrounding blanks."""
+def read_text(path):
+    """The text of an input file (the one place where files are decoded:
+    UTF-8, with or without a BOM)."""
     try:
         with open(path, newline="", encoding="utf-8-sig") as fh:
-            text = fh.read()
+            return fh.read()
     except FileNotFoundError:
         raise InputError("file not found", path=path) from None
     except UnicodeDecodeError as exc:
         raise InputError("not UTF-8 text (%s)" % exc.reason, path=path) from None
     except OSError as exc:
         raise InputError("cannot read: %s" % exc.strerror, path=path) from None
-    reader = csv.reader(text.splitlines())
+
+
+def _header(row, lineno, path, required):
+    """The column names of the header row (lower case, without surrounding
+    blanks), checked for the ``required`` columns."""
+    header = [h.strip().lower() for h in row]
+    missing = [c for c in required if c not in header]
+    if missing:
+        found = ", ".join(h for h in header if h)
+        found = "".join(ch if ch.isprintable() else "?" for ch in found)[:200]
+        hint = ""
+        if len(header) == 1 and any(sep in row[0] for sep in ";\t|"):
+            hint = "; the columns must be separated by commas"
+        raise InputError("missing column(s) %s in the header (found: %s)%s"
+                         % (", ".join(missing), found, hint),
+                         path=path, line=lineno, field=missing[0])
+    return header
+
+
+def _records(text, path, required):
+    """(header, line numbers, rows) of a CSV text: the header row checked
+    for the ``required`` columns, then the data rows as lists of fields
+    (blank and ``#`` comment lines skipped)."""
+    if '"' in text:
+        reader = csv.reader(text.splitlines())
+    else:                                 # what csv reads in a text without quotes, faster
+        reader = [line.split(",") if line else [] for line in text.splitlines()]
     header = None
-    rows = []
+    lines, rows = [], []
     for lineno, row in enumerate(reader, start=1):
-        if not row or all(not c.strip() for c in row) or row[0].lstrip().startswith("#"):
+        lead = row[0][:1] if row else ""
+        if header is not None and lead and lead != "#" and not lead.isspace():
+            lines.append(lineno)                  # (the common case, checked first)
+            rows.append(row)
+            continue
+        if not row:
+            continue
+        first = row[0].lstrip()
+        if first.startswith("#") or (not first and all(not c.strip() for c in row)):
             continue
         if header is None:
-            header = [h.strip().lower() for h in row]
-            missing = [c for c in required if c not in header]
-            if missing:
-                found = ", ".join(h for h in header if h)
-                found = "".join(ch if ch.isprintable() else "?" for ch in found)[:200]
-                hint = ""
-                if len(header) == 1 and any(sep in row[0] for sep in ";\t|"):
-                    hint = "; the columns must be separated by commas"
-                raise InputError("missing column(s) %s in the header (found: %s)%s"
-                                 % (", ".join(missing), found, hint),
-                                 path=path, line=lineno, field=missing[0])
+            header = _header(row, lineno, path, required)
             continue
-        rec = {}
-        for name in list(required) + list(optional):
-            if name in header:
-                i = header.index(name)
-                rec[name] = row[i].strip() if i < len(row) else ""
-        rows.append((lineno, rec))
+        lines.append(lineno)
+        rows.append(row)
     if header is None:
         raise InputError("the file is empty (no header row)", path=path)
-    return rows
+    return header, lines, rows
+
+
+def _uniform_lines(text):
+    """The lines of ``text`` when it is a plain table — no quote, no blank or
+    comment line, no line starting with a blank or an empty field, at least
+    one row after the header and every row of the same number of fields —
+    else None (such a text is read field by field by :func:`_records`)."""
+    if '"' in text:
+        return None
+    lines = text.splitlines()
+    if len(lines) < 2:
+        return None
+    leads = {line[:1] for line in lines}
+    if leads & {"", "#", ","} or any(c.isspace() for c in leads):
+        return None
+    if len(set(map(str.count, lines[1:], itertools.repeat(",")))) != 1:
+        return None
+    return lines
+
+
+def _positions(header, required, optional):
+    """{column name: its index in the header} of the columns present."""
+    return {name: header.index(name) for name in list(required) + list(optional)
+            if name in header}
+
+
+def read_table(path, required, optional=()):
+    """Rows of a CSV file as dicts, with the line number of each row.
+
+    Column names are matched without case and surrounding blanks."""
+    with gc_paused():
+        header, lines, rows = _records(read_text(path), path, required)
+        where = _positions(header, required, optional).items()
+        return [(lineno, {name: row[i].strip() if i < len(row) else "" for name, i in where})
+                for lineno, row in zip(lines, rows)]
+
+
+def read_columns(path, required, optional=()):
+    """The table of :func:`read_table` by column: (line numbers, {column
+    name: its stripped texts, one per row}) — for files of many rows."""
+    text = read_text(path)
+    lines = _uniform_lines(text)
+    if lines is not None:                  # the rows are cut out of one list of fields
+        header = _header(lines[0].split(","), 1, path, required)
+        width = lines[1].count(",") + 1
+        fields = ",".join(lines[1:]).split(",")
+        n = len(lines) - 1
+        return list(range(2, n + 2)), {
+            name: list(map(str.strip, fields[i::width])) if i < width else [""] * n
+            for name, i in _positions(header, required, optional).items()}
+    with gc_paused():
+        header, lines, rows = _records(text, path, required)
+    shortest = min(map(len, rows), default=0)
+    columns = {}
+    for name, i in _positions(header, required, optional).items():
+        if i < shortest:
+            columns[name] = list(map(str.strip, map(operator.itemgetter(i), rows)))
+        else:
+            columns[name] = [row[i].strip() if i < len(row) else "" for row in rows]
+    return lines, columns
 
 
 def _number(rec, name, path, line, default=None, positive=False, integer=False):
@@ -134,8 +216,82 @@ def read_images(path, cameras):
     return names, np.array(cam_idx, int), epochs, paths
 
 
+#: columns of the observations file
+OBSERVATION_COLUMNS = ["image", "target", "col_px", "row_px"]
+
+
 def read_observations(path, image_names, cameras, image_camera, default_sigma_px):
-    rows = read_table(path, ["image", "target", "col_px", "row_px"], ["sigma_px"])
+    """(target names, image index, target index, (n, 2) col/row pixels,
+    sigma_px) of the observations file, every row checked: a known photo, a
+    target name, finite numbers inside the photo, a positive sigma (or the
+    default), no target twice in a photo."""
+    lines, columns = read_columns(path, OBSERVATION_COLUMNS, ["sigma_px"])
+    found = _observations_at_once(columns, image_names, cameras, image_camera,
+                                  default_sigma_px)
+    if found is not None:
+        return found
+    # something is wrong (or the file has no row): find and name it row by row
+    names = list(columns)
+    rows = [(line, dict(zip(names, values))) for line, values in zip(lines, zip(*columns.values()))]
+    return _observations_row_by_row(path, rows, image_names, cameras, image_camera,
+                                    default_sigma_px)
+
+
+def _floats(texts):
+    """The numbers of ``texts`` as an array, or None when one is not a
+    finite number (float's own reading, as in :func:`_number`)."""
+    try:
+        values = np.fromiter(map(float, texts), float, len(texts))
+    except ValueError:
+        return None
+    return values if np.isfinite(values).all() else None
+
+
+def _observations_at_once(columns, image_names, cameras, image_camera, default_sigma_px):
+    """:func:`read_observations` on whole columns; None as soon as any value
+    would be refused (the row-by-row reading then names it)."""
+    images, names = columns["image"], columns["target"]
+    n = len(images)
+    if n == 0:
+        return None
+    img_index = {name: k for k, name in enumerate(image_names)}
+    oi = np.fromiter(map(img_index.get, images, itertools.repeat(-1)), int, n)
+    if (oi < 0).any():
+        return None
+    targets = list(dict.fromkeys(names))              # in the order first seen
+    if "" in targets:
+        return None
+    t_index = {t: k for k, t in enumerate(targets)}
+    ot = np.fromiter(map(t_index.__getitem__, names), int, n)
+    col, row = _floats(columns["col_px"]), _floats(columns["row_px"])
+    if col is None or row is None:
+        return None
+    cam = np.asarray(image_camera, int)[oi]
+    width = np.array([c.width_px for c in cameras], float)[cam]
+    height = np.array([c.height_px for c in cameras], float)[cam]
+    if not ((col >= -0.5) & (col <= width - 0.5) & (row >= -0.5) & (row <= height - 0.5)).all():
+        return None
+    texts = columns.get("sigma_px", [""] * n)
+    given = np.fromiter(map(bool, texts), bool, n)
+    if given.all():
+        sigma = _floats(texts)
+    elif default_sigma_px is None:
+        return None
+    else:
+        sigma = np.full(n, default_sigma_px, float)
+        if given.any():
+            values = _floats([t for t in texts if t])
+            sigma[given] = np.nan if values is None else values
+    if sigma is None or not (sigma[given] > 0).all():
+        return None
+    if np.unique(oi * len(targets) + ot).size != n:
+        return None
+    return targets, oi, ot, np.stack([col, row], axis=1), sigma
+
+
+def _observations_row_by_row(path, rows, image_names, cameras, image_camera, default_sigma_px):
+    """:func:`read_observations` one row at a time: the first bad value met
+    raises its InputError (file, line, field)."""
     img_index = {n: k for k, n in enumerate(image_names)}
     targets, t_index = [], {}
     oi, ot, px, sg = [], [], [], []

@@ -2,10 +2,13 @@
 :func:`.outputs.write_folder`: whole or not at all)."""
 import csv
 import io
+import math
+import re
 
 import numpy as np
 
 from .camera_model import INTERIOR_PARAMS, PARAM_COLUMNS
+from .gc_pause import gc_paused
 from .outputs import json_text
 
 
@@ -38,10 +41,75 @@ def point_rows(names, points, cov, used):
     return pts, covs
 
 
+def _number_texts(values, fmts):
+    """Each row of the 2-D array ``values`` as the text of its fields, field
+    k formatted with ``fmts[k]`` (e.g. ``"%.6f"``) and "" where not finite
+    (as :func:`_f` and :func:`_g` write one number), joined by commas."""
+    values = np.asarray(values, float).reshape(-1, len(fmts))
+    texts = list(map((",".join(fmts)).__mod__, map(tuple, values.tolist())))
+    finite = math.isfinite
+    for k in np.flatnonzero(~np.isfinite(values).all(axis=1)).tolist():
+        texts[k] = ",".join(f % v if finite(v) else "" for f, v in zip(fmts, values[k].tolist()))
+    return texts
+
+
+#: texts made of these characters only are written unquoted by csv.writer
+_PLAIN = re.compile(r"[A-Za-z0-9_.+\-]*")
+
+
+def _quoted(texts):
+    """Each text as csv.writer writes it as one field of a row (quoted where
+    needed); None when a text holds a line break (its field spans lines)."""
+    joined = "".join(texts)
+    if _PLAIN.fullmatch(joined):                  # nothing csv would quote
+        return texts
+    if "\n" in joined or "\r" in joined:
+        return None
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerows([t, ""] for t in texts)
+    return [line[:-1] for line in buf.getvalue().split("\n")[:-1]]
+
+
+def _table_text(header, columns):
+    """The text :func:`_csv_text` writes, made a column at a time (for
+    tables of many rows): each of ``columns`` is a list of texts (one field
+    each) or a block of numbers (2-D array, formats; :func:`_number_texts`)."""
+    with gc_paused():
+        parts = [_number_texts(*c) if isinstance(c, tuple) else c for c in columns]
+        quoted = [p if isinstance(c, tuple) else _quoted(p) for c, p in zip(columns, parts)]
+        if any(q is None for q in quoted):       # a line break in a name: field by field
+            return _csv_text(header, [
+                [f for c, field in zip(columns, row)
+                 for f in (field.split(",") if isinstance(c, tuple) else [field])]
+                for row in zip(*parts)])
+        body = "\n".join(map(",".join, zip(*quoted)))
+    return _csv_text(header, []) + body + ("\n" if body else "")
+
+
+#: the covariance entries written (upper triangle, row by row)
+COV_ENTRIES = ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))
+
+
+def point_tables(names, points, cov, used):
+    """The texts of points.csv and points_cov.csv (the rows of
+    :func:`point_rows`)."""
+    used = np.flatnonzero(used)
+    cov = np.asarray(cov, float)[used]
+    sigma = np.sqrt(np.maximum(np.einsum("nii->ni", cov), 0.0))
+    kept = [names[t] for t in used.tolist()]
+    pts = _table_text(["target", "X", "Y", "Z", "sX", "sY", "sZ"],
+                      [kept, (np.asarray(points, float)[used], ["%.6f"] * 3),
+                       (sigma, ["%.7f"] * 3)])
+    covs = _table_text(["target", "cXX", "cXY", "cXZ", "cYY", "cYZ", "cZZ"],
+                       [kept, (np.stack([cov[:, i, j] for i, j in COV_ENTRIES], axis=1),
+                               ["%.10g"] * 6)])
+    return pts, covs
+
+
 def adjustment_files(result):
     """The output folder of ``adjust`` as {file name: text}."""
     net, st, pr = result.network, result.state, result.precision
-    pts, covs = point_rows(net.target_names, st.points, pr.point_cov, result.point_used)
+    pts, covs = point_tables(net.target_names, st.points, pr.point_cov, result.point_used)
     free = list(result.free_params)
     cam_rows = []
     for k, cam in enumerate(net.cameras):
@@ -51,24 +119,22 @@ def adjustment_files(result):
                 kk = free.index(p)
                 sigma = _g(np.sqrt(max(pr.interior_cov[k][kk, kk], 0.0)))
             cam_rows.append([cam.name, col, _g(st.interior[k, i]), sigma])
-    img_rows = []
-    for j, name in enumerate(net.image_names):
-        if result.image_used[j]:
-            e = st.eo[j]
-            img_rows.append([name, *(_f(v) for v in e[:3]), *(_f(v, 9) for v in e[3:])])
-    res_rows = []
-    for o in range(net.n_obs):
-        v = result.residual_px[o]
-        res_rows.append([net.image_names[net.obs_image[o]], net.target_names[net.obs_target[o]],
-                         _f(v[0], 4), _f(v[1], 4), "0" if result.active[o] else "1"])
+    used = np.flatnonzero(result.image_used)
+    images = _table_text(["image", "X0", "Y0", "Z0", "omega", "phi", "kappa"],
+                         [[net.image_names[j] for j in used.tolist()],
+                          (st.eo[used], ["%.6f"] * 3 + ["%.9f"] * 3)])
+    residuals = _table_text(["image", "target", "v_col_px", "v_row_px", "rejected"],
+                            [[net.image_names[j] for j in net.obs_image.tolist()],
+                             [net.target_names[t] for t in net.obs_target.tolist()],
+                             (result.residual_px, ["%.4f"] * 2),
+                             ["0" if a else "1" for a in np.asarray(result.active).tolist()]])
     summary = result.summary()
     summary["rms_px_per_photo"] = result.rms_per_photo()
     return {
-        "points.csv": _csv_text(["target", "X", "Y", "Z", "sX", "sY", "sZ"], pts),
-        "points_cov.csv": _csv_text(["target", "cXX", "cXY", "cXZ", "cYY", "cYZ", "cZZ"], covs),
+        "points.csv": pts,
+        "points_cov.csv": covs,
         "cameras.csv": _csv_text(["camera", "param", "value", "sigma"], cam_rows),
-        "images.csv": _csv_text(["image", "X0", "Y0", "Z0", "omega", "phi", "kappa"], img_rows),
-        "residuals.csv": _csv_text(["image", "target", "v_col_px", "v_row_px", "rejected"],
-                                   res_rows),
+        "images.csv": images,
+        "residuals.csv": residuals,
         "summary.json": json_text(summary),
     }
