@@ -15,6 +15,7 @@ numbers, text and JSON — and nothing in it is ever executed.
 """
 import abc
 import contextlib
+import itertools
 import json
 import math
 import os
@@ -143,6 +144,12 @@ class SiteStore(abc.ABC):
     @abc.abstractmethod
     def set_observation(self, obs):
         """Add or replace an :class:`Observation`."""
+
+    def set_observations(self, observations):
+        """Add or replace many :class:`Observation` s, all or none."""
+        with self.transaction():
+            for obs in observations:
+                self.set_observation(obs)
 
     @abc.abstractmethod
     def delete_observations(self, epoch, photo, source):
@@ -311,6 +318,14 @@ def _now():
 
 def _finite(x):
     return None if x is None or not math.isfinite(float(x)) else float(x)
+
+
+def _finite_or_none(values):
+    """:func:`_finite` of every value of an array, as a list."""
+    values = np.asarray(values, float)
+    out = values.astype(object)
+    out[~np.isfinite(values)] = None
+    return out.tolist()
 
 
 class GeoPackageSiteStore(SiteStore):
@@ -557,22 +572,39 @@ class GeoPackageSiteStore(SiteStore):
     # --- observations -------------------------------------------------------------------
     def set_observation(self, obs):
         """Add an observation, or replace the one of that target in that photo."""
-        if obs.source not in SOURCES:
-            raise SiteError("unknown source '%s' (use %s)" % (obs.source, ", ".join(SOURCES)),
-                            field="source")
-        col, row = _finite(obs.col_px), _finite(obs.row_px)
-        if col is None or row is None:
-            raise SiteError("pixel coordinates must be finite numbers", field="col_px")
-        if obs.sigma_px is not None and not (_finite(obs.sigma_px) or 0) > 0:
-            raise SiteError("sigma_px must be positive", field="sigma_px")
-        pid = self._photo_id(obs.epoch, obs.photo)
-        self._write("INSERT INTO rockphoto_observations (photo_id, target, col_px, row_px, "
+        self.set_observations([obs])
+
+    def set_observations(self, observations):
+        """Add observations, each replacing the one of its target in its
+        photo: every one checked first, then all written in one statement
+        (one transaction)."""
+        rows, photo_ids = [], {}
+        for obs in observations:
+            if obs.source not in SOURCES:
+                raise SiteError("unknown source '%s' (use %s)"
+                                % (obs.source, ", ".join(SOURCES)), field="source")
+            col, row = _finite(obs.col_px), _finite(obs.row_px)
+            if col is None or row is None:
+                raise SiteError("pixel coordinates must be finite numbers", field="col_px")
+            if obs.sigma_px is not None and not (_finite(obs.sigma_px) or 0) > 0:
+                raise SiteError("sigma_px must be positive", field="sigma_px")
+            key = (obs.epoch, obs.photo)
+            if key not in photo_ids:
+                photo_ids[key] = self._photo_id(obs.epoch, obs.photo)
+            rows.append((photo_ids[key], obs.target, col, row, _finite(obs.sigma_px), obs.source,
+                         obs.kind, json.dumps(obs.extra, ensure_ascii=False, allow_nan=False)
+                         if obs.extra else "{}"))
+        try:
+            with self.transaction():
+                self._db.executemany(
+                    "INSERT INTO rockphoto_observations (photo_id, target, col_px, row_px, "
                     "sigma_px, source, kind, extra) VALUES (?, ?, ?, ?, ?, ?, ?, ?) "
                     "ON CONFLICT (photo_id, target) DO UPDATE SET col_px = excluded.col_px, "
                     "row_px = excluded.row_px, sigma_px = excluded.sigma_px, "
                     "source = excluded.source, kind = excluded.kind, extra = excluded.extra",
-                    (pid, obs.target, col, row, _finite(obs.sigma_px), obs.source, obs.kind,
-                     json.dumps(obs.extra, ensure_ascii=False, allow_nan=False)))
+                    rows)
+        except sqlite3.IntegrityError as exc:
+            raise SiteError(str(exc), path=self.path) from None
 
     def delete_observations(self, epoch, photo, source):
         """Remove one photo's observations of one source (e.g. all 'detected')."""
@@ -656,16 +688,21 @@ class GeoPackageSiteStore(SiteStore):
         date = next((e.date for e in self.epochs() if e.name == epoch), None)
         names = [p.name for p in photos]
         img_index = {n: k for k, n in enumerate(names)}
-        obs = self.observations(epoch)
+        obs = self._db.execute(
+            "SELECT p.name, o.target, o.col_px, o.row_px, o.sigma_px FROM rockphoto_observations "
+            "o JOIN rockphoto_photos p ON o.photo_id = p.id WHERE p.epoch_id = ? "
+            "ORDER BY p.name, o.target", (self._epoch_id(epoch),)).fetchall()
         if not obs:
             raise SiteError("epoch '%s' has no observation" % epoch, path=self.path)
-        targets = sorted({o.target for o in obs})
+        photo_of, target_of, col, row, sigma = zip(*obs)
+        targets = sorted(set(target_of))
         t_index = {t: k for k, t in enumerate(targets)}
+        n = len(obs)
         net = Network(cams, names, np.array([cam_index[p.camera] for p in photos], int),
-                      targets, np.array([img_index[o.photo] for o in obs], int),
-                      np.array([t_index[o.target] for o in obs], int),
-                      np.array([[o.col_px, o.row_px] for o in obs], float),
-                      np.array([o.sigma_px or default_sigma_px for o in obs], float),
+                      targets, np.fromiter(map(img_index.__getitem__, photo_of), int, n),
+                      np.fromiter(map(t_index.__getitem__, target_of), int, n),
+                      np.stack([np.array(col, float), np.array(row, float)], axis=1),
+                      np.array([s or default_sigma_px for s in sigma], float),
                       [date] * len(names), [self.photo_path(p) for p in photos])
         for b in self.scalebars():
             if b.start in t_index and b.end in t_index:
@@ -699,14 +736,15 @@ class GeoPackageSiteStore(SiteStore):
                                    "VALUES (?, ?, 'adjust', ?)", (eid, _now(), text)).lastrowid
             datum = result.datum_points if result.datum_points is not None else \
                 np.zeros(net.n_targets, bool)
-            rows = []
-            for t in np.flatnonzero(result.point_used):
-                c = pr.point_cov[t]
-                rows.append((run, net.target_names[t], *map(float, st.points[t]),
-                             *(_finite(c[i, j]) for i, j in ((0, 0), (0, 1), (0, 2), (1, 1),
-                                                             (1, 2), (2, 2))), int(datum[t])))
-            self._db.executemany("INSERT INTO rockphoto_result_points VALUES "
-                                 "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)", rows)
+            used = np.flatnonzero(result.point_used)
+            cov = pr.point_cov[used]
+            self._db.executemany(
+                "INSERT INTO rockphoto_result_points VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+                zip(itertools.repeat(run), [net.target_names[t] for t in used.tolist()],
+                    *np.asarray(st.points[used], float).T.tolist(),
+                    *(_finite_or_none(cov[:, i, j]) for i, j in ((0, 0), (0, 1), (0, 2),
+                                                                 (1, 1), (1, 2), (2, 2))),
+                    np.asarray(datum, bool)[used].astype(int).tolist()))
             rms = result.rms_per_photo()
             self._db.executemany(
                 "INSERT INTO rockphoto_result_photos VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
@@ -725,9 +763,11 @@ class GeoPackageSiteStore(SiteStore):
                                  cam_rows)
             self._db.executemany(
                 "INSERT INTO rockphoto_result_residuals VALUES (?, ?, ?, ?, ?, ?)",
-                [(run, net.image_names[net.obs_image[o]], net.target_names[net.obs_target[o]],
-                  _finite(result.residual_px[o, 0]), _finite(result.residual_px[o, 1]),
-                  0 if result.active[o] else 1) for o in range(net.n_obs)])
+                zip(itertools.repeat(run), [net.image_names[j] for j in net.obs_image.tolist()],
+                    [net.target_names[t] for t in net.obs_target.tolist()],
+                    _finite_or_none(result.residual_px[:, 0]),
+                    _finite_or_none(result.residual_px[:, 1]),
+                    (~np.asarray(result.active, bool)).astype(int).tolist()))
         return run
 
     def runs(self, epoch):
@@ -894,15 +934,16 @@ def import_project_files(store, epoch, cameras, images, observations, scalebars=
     file) and observations (with ``source``, and the ``kind`` column of
     ``detect``/``pipeline`` when there is one), scale bars and control — one
     transaction."""
-    from rockphoto_plugin.core.project_files import (read_cameras, read_control, read_images,
-                                                     read_observations, read_scalebars,
-                                                     read_table)
+    from rockphoto_plugin.core.project_files import (read_cameras, read_columns, read_control,
+                                                     read_images, read_observations,
+                                                     read_scalebars)
     cams = read_cameras(cameras)
     names, cam_idx, epochs, paths = read_images(images, cams)
     base = os.path.dirname(os.path.abspath(images))
     paths = [p if not p or os.path.isabs(p) else os.path.join(base, p) for p in paths]
-    kinds = {(r["image"], r["target"]): r.get("kind") or ""
-             for _, r in read_table(observations, ["image", "target"], ["kind"])}
+    _, columns = read_columns(observations, ["image", "target"], ["kind"])
+    kinds = dict(zip(zip(columns["image"], columns["target"]),
+                     columns.get("kind") or itertools.repeat("")))
     # rows without sigma_px keep none (NaN here): the run's a-priori sigma applies
     targets, oi, ot, px, sg = read_observations(observations, names, cams, cam_idx,
                                                 float("nan"))
@@ -916,11 +957,12 @@ def import_project_files(store, epoch, cameras, images, observations, scalebars=
             store.add_epoch(Epoch(epoch, dates[-1] if dates else None))
         for j, name in enumerate(names):
             store.add_photo(Photo(epoch, name, cams[cam_idx[j]].name, paths[j] or ""))
-        for k in range(len(oi)):
-            store.set_observation(Observation(epoch, names[oi[k]], targets[ot[k]],
-                                              float(px[k, 0]), float(px[k, 1]),
-                                              _finite(sg[k]), source,
-                                              kinds.get((names[oi[k]], targets[ot[k]]), "")))
+        photo_of = [names[j] for j in oi.tolist()]
+        target_of = [targets[t] for t in ot.tolist()]
+        store.set_observations([
+            Observation(epoch, p, t, c, r, s, source, kinds.get((p, t), ""))
+            for p, t, c, r, s in zip(photo_of, target_of, *px.T.tolist(),
+                                     _finite_or_none(sg))])
         if scalebars:
             add_new_scalebars(store, [Bar(targets[b.start], targets[b.end], b.length_m,
                                           b.sigma_m) for b in read_scalebars(scalebars, targets)])

@@ -293,7 +293,7 @@ def detect_epoch(request, feedback=None):
                 site.delete_observations(request.epoch, name, "detected")
                 ids = {o.target for o in manual}
                 xy = np.array([[o.col_px, o.row_px] for o in manual], float).reshape(-1, 2)
-                n = 0
+                detected = []
                 for r in rows:
                     _, target, col, row, sigma, diam, kind, minor, angle = r
                     near = len(xy) and np.min(np.hypot(xy[:, 0] - col, xy[:, 1] - row)) < \
@@ -304,11 +304,11 @@ def detect_epoch(request, feedback=None):
                         ("diameter_px", diam), ("minor_px", minor),
                         ("angle_deg", math.degrees(angle) if np.isfinite(angle) else angle))
                         if np.isfinite(v)}
-                    site.set_observation(Observation(
+                    detected.append(Observation(
                         request.epoch, name, target, float(col), float(row),
                         max(float(sigma), floor), "detected", kind, extra))
-                    n += 1
-                out.counts[name] = n
+                site.set_observations(detected)
+                out.counts[name] = len(detected)
                 out.kept[name] = len(manual)
     bg = background_warning(tilts)
     if bg:
