@@ -8,6 +8,8 @@ VENV      := .venv
 PY        := $(VENV)/bin/python
 SYS_PY    := /usr/bin/python3
 STAMP     := $(VENV)/.requirements-dev.stamp
+# which checkout (and pyproject.toml) is installed in .venv
+INSTALL_STAMP := $(VENV)/.rockphoto-install.stamp
 VERSION   := $(shell sed -n 's/^version[[:space:]]*=[[:space:]]*//p' metadata.txt)
 DIST_ZIP  := dist/$(PLUGIN)-$(VERSION).zip
 BUILD_DIR := build/package
@@ -17,7 +19,7 @@ BUILD_DIR := build/package
 DEB_PACKAGES := qgis python3-qgis python3-numpy python3-scipy python3-opencv \
                 python3-pyproj python3-venv poppler-utils fonts-noto-cjk \
                 pyqt5-dev-tools qttools5-dev-tools python3-matplotlib xvfb xauth \
-                libopenblas0-pthread
+                libopenblas0-pthread python3-setuptools python3-wheel
 
 # Qt 5 tools (the /usr/bin wrappers go through qtchooser)
 LRELEASE  := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease) lrelease)
@@ -32,12 +34,13 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 export QT_QPA_PLATFORM ?= offscreen
 
-.PHONY: setup system-deps translations test demo bench package plugin-folder dev-install lint \
-        i18n-update clean \
+.PHONY: setup system-deps install-cli translations test demo bench package plugin-folder \
+        dev-install lint i18n-update clean \
         screenshots map
 
-## setup: Debian packages (only the missing ones), .venv, pinned dev deps, .qm files
-setup: system-deps $(STAMP) translations
+## setup: Debian packages (only the missing ones), .venv, pinned dev deps, this checkout
+## installed in .venv (the `rockphoto` command), .qm files
+setup: system-deps $(STAMP) install-cli translations
 
 system-deps:
 	@missing=""; \
@@ -59,6 +62,19 @@ $(PY): | system-deps
 $(STAMP): requirements-dev.txt | $(PY)
 	$(PY) -m pip install --disable-pip-version-check -q -r requirements-dev.txt
 	touch $@
+
+## install-cli: this checkout installed into .venv in editable mode (pyproject.toml), which
+## gives the `rockphoto` command; redone only when pyproject.toml or the checkout's place
+## changes.  --no-deps: NumPy, SciPy, OpenCV and pyproj stay Debian's;
+## --no-build-isolation: Debian's setuptools and wheel build it, nothing is downloaded
+install-cli: $(STAMP)
+	@want="$(CURDIR) $$(cksum < pyproject.toml)"; \
+	if [ "$$(cat $(INSTALL_STAMP) 2>/dev/null)" = "$$want" ]; then \
+	  echo "setup: rockphoto command installed"; \
+	else \
+	  $(PY) -m pip install --disable-pip-version-check -q --no-deps --no-build-isolation -e . \
+	    && echo "$$want" > $(INSTALL_STAMP) && echo "setup: installed the rockphoto command"; \
+	fi
 
 translations: $(QM_FILES)
 

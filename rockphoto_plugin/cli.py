@@ -1,10 +1,13 @@
-"""Command line of rockphoto: ``python -m rockphoto_plugin.cli <command> ...``.
+"""Command line of rockphoto: ``rockphoto <command> ...`` (installed by
+``make setup``; also ``python -m rockphoto_plugin.cli <command> ...``).
 
 Each sub-command lives in ``rockphoto_plugin/commands/<name>.py`` and exposes
 ``add_parser(subparsers)`` (which registers the sub-parser and sets
 ``func=run`` and ``out_kind``, folder or file, of its ``--out``) and
 ``run(args) -> int``.  The commands hold no logic of their own: they parse
-files and call the engine in ``rockphoto_plugin.core``.
+files and call the engine in ``rockphoto_plugin.core``.  Only the module of
+the command run is imported (and what its ``run`` needs), all of them for
+the list of commands (``--help``).
 
 Every bad input is answered by one line on stderr and a non-zero exit: 2 for
 bad input (a file, line and field named), 3 when the network cannot be
@@ -41,20 +44,29 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, "%s: error: %s (see --help)\n" % (self.prog, message))
 
 
-def build_parser():
+def build_parser(commands=COMMAND_MODULES):
+    """The parser with the sub-commands ``commands`` (default: all)."""
     parser = _Parser(
-        prog="python -m rockphoto_plugin.cli",
+        prog="rockphoto",
         description="rockphoto: close-range photogrammetry for rock-slope monitoring",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     sub.required = True
-    for name in COMMAND_MODULES:
+    for name in commands:
         importlib.import_module("rockphoto_plugin.commands." + name).add_parser(sub)
     return parser
 
 
+def _command(argv):
+    """The sub-command that ``argv`` runs, or None (``--help``, a missing or
+    unknown command: every command is then listed)."""
+    return argv[0] if argv and argv[0] in COMMAND_MODULES else None
+
+
 def main(argv=None):
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    command = _command(argv)
+    parser = build_parser([command] if command else COMMAND_MODULES)
     args = parser.parse_args(argv)
     # NumPy's overflow/invalid-value notices are not for the user: the engine
     # checks its results and reports in its own words

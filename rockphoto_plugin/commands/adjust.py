@@ -1,7 +1,6 @@
 """``adjust``: self-calibrating bundle adjustment of one survey."""
 import sys
 
-from rockphoto_plugin.app.run_report import sigma_columns
 from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
@@ -48,6 +47,7 @@ def run(args):
 
 
 def print_summary(s, stream=None):
+    from rockphoto_plugin.app.run_report import sigma_columns
     out = stream or sys.stdout
     scale = "" if s["scale_defined"] else "  (scale arbitrary: no scale bar or control)"
     print("datum %s, %d observations, %d unknowns, %d constraints, redundancy %d"

@@ -2,11 +2,7 @@
 import math
 
 from rockphoto_plugin.commands.options import finite, non_negative, positive, probability
-from rockphoto_plugin.core.deformation import analysis, rules
-from rockphoto_plugin.core.deformation.epochs import read_epoch
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.outputs import check_output
-from rockphoto_plugin.core.project_files import _name, _number, read_table
 
 
 def add_parser(subparsers):
@@ -55,6 +51,7 @@ def add_parser(subparsers):
 
 def _read_joints(path):
     """{joint set: (dip, dip direction)} in degrees."""
+    from rockphoto_plugin.core.project_files import _name, _number, read_table
     out, first = {}, {}
     for line, rec in read_table(path, ["name", "dip", "dip_direction"]):
         name = _name(rec, "name", path, line)
@@ -71,6 +68,9 @@ def _read_joints(path):
 
 
 def run(args):
+    from rockphoto_plugin.core.deformation import analysis, rules
+    from rockphoto_plugin.core.deformation.epochs import read_epoch
+    from rockphoto_plugin.core.outputs import check_output
     if args.min_angle > 60:
         raise InputError("the smallest angle of a triangle is at most 60°, so %g leaves no "
                          "triangle" % args.min_angle, field="--min-angle")

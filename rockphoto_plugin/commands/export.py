@@ -1,5 +1,4 @@
 """``export``: the deformation results as GeoPackage layers (issue 10)."""
-from rockphoto_plugin.app.export_job import ExportLayersRequest, export_layers
 from rockphoto_plugin.commands.options import positive
 
 
@@ -45,6 +44,7 @@ def add_parser(subparsers):
 
 
 def run(args):
+    from rockphoto_plugin.app.export_job import ExportLayersRequest, export_layers
     res = export_layers(ExportLayersRequest(
         args.epochs, args.out, args.crs, args.compare, args.georef, args.ts, args.transform,
         args.ts_xy, args.ts_sigma_mm, args.exaggeration, args.ellipses, not args.no_face,

@@ -1,5 +1,4 @@
 """``forecast``: failure time by the inverse-velocity method (Fukuzono 1985)."""
-from rockphoto_plugin.app.forecast_job import ForecastRequest, run_forecast
 from rockphoto_plugin.commands.options import at_least, probability
 
 
@@ -24,6 +23,7 @@ def add_parser(subparsers):
 
 
 def run(args):
+    from rockphoto_plugin.app.forecast_job import ForecastRequest, run_forecast
     res = run_forecast(ForecastRequest(args.series, args.out, args.smooth, args.min_points,
                                        args.level, args.bootstrap, args.seed))
     for line in res.messages:

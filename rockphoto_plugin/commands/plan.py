@@ -1,7 +1,6 @@
 """``plan``: network pre-analysis of a survey design (seed 4.1.2, 4.1.4)."""
 import sys
 
-from rockphoto_plugin.app.run_report import sigma_columns
 from rockphoto_plugin.core.errors import AdjustmentError
 
 
@@ -15,6 +14,7 @@ def add_parser(sub):
 
 
 def run(args):
+    from rockphoto_plugin.app.run_report import sigma_columns
     from rockphoto_plugin.core.jobs import run_plan
     try:
         s = run_plan(args.design, args.out)

@@ -1,6 +1,5 @@
 """``tscheck``: photogrammetry against total-station coordinates/distances
 (seed Table 5.2.2)."""
-from rockphoto_plugin.app.tscheck_job import TsCheckRequest, run_tscheck
 from rockphoto_plugin.commands.options import non_negative, positive
 
 
@@ -23,6 +22,7 @@ def add_parser(subparsers):
 
 
 def run(args):
+    from rockphoto_plugin.app.tscheck_job import TsCheckRequest, run_tscheck
     res = run_tscheck(TsCheckRequest(args.points, args.out, args.ts, args.pairs,
                                      args.ts_sigma_mm, args.ts_ppm, args.k))
     for line in res.messages:

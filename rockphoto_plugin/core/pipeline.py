@@ -3,7 +3,7 @@ library → orient from the coded targets → check the coded targets' rays
 (misreads, duplicates) → match the uncoded targets →
 observations.csv (+ scalebars.csv) → the engine's bundle adjustment.
 
-Used by ``python -m rockphoto_plugin.cli pipeline`` and the demo."""
+Used by ``rockphoto pipeline`` and the demo."""
 import os
 from collections import Counter
 

@@ -168,7 +168,7 @@ def test_usage_error_is_one_line_in_a_real_process(tmp_path):
                         "s.csv", "--level", "1.5", "--out", str(tmp_path / "f.json")],
                        capture_output=True, text=True, env=env, timeout=120)
     assert p.returncode == 2
-    assert p.stderr.strip() == ("python -m rockphoto_plugin.cli forecast: error: argument "
+    assert p.stderr.strip() == ("rockphoto forecast: error: argument "
                                 "--level: must lie between 0 and 1 (exclusive), not 1.5 "
                                 "(see --help)")
 
