@@ -16,10 +16,13 @@ are fewer than ~0.5 % of the coordinates; with more, the first rounds take
 only the worst and the level falls as they go.
 """
 import numpy as np
-from scipy import stats
+# the normal quantiles from scipy.special (ndtri: the inverse of the normal
+# distribution function, what scipy.stats.norm.isf computes), so that an
+# adjustment does not import scipy.stats (~0.3 s, issue 16.7)
+from scipy import special
 
 GLOBAL_ALPHA = 0.05
-Q99_GAUSS = float(stats.norm.isf(0.005))
+Q99_GAUSS = float(-special.ndtri(0.005))
 
 
 def normalised_coordinates(f, sigma, rnum, sigma0):
@@ -46,7 +49,7 @@ def rejection_level(w, critical_value=4.0, alpha=GLOBAL_ALPHA):
     tested = w[np.isfinite(w)]
     if len(tested) == 0:
         return float(critical_value), float("nan"), 1.0
-    k = float(stats.norm.isf(alpha / (2.0 * len(tested))))
+    k = float(-special.ndtri(alpha / (2.0 * len(tested))))
     s = max(1.0, float(np.quantile(tested, 0.99)) / Q99_GAUSS)
     return max(float(critical_value), k * s), k, s
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import List
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from .datum import fit_similarity, null_space_blocks
 from .errors import AdjustmentError
@@ -42,8 +42,8 @@ WEAK_FACTOR = 10.0
 def chi2_limit(critical_value, dof=3):
     """The χ² limit of a dof-dimensional test with the false-alarm rate of
     the two-sided normal test |w| > critical_value (data snooping)."""
-    alpha = 2.0 * stats.norm.sf(critical_value)
-    return float(stats.chi2.isf(alpha, dof))
+    alpha = 2.0 * special.ndtr(-critical_value)      # scipy.stats.norm.sf, without
+    return float(special.chdtri(dof, alpha))          # importing scipy.stats; chi2.isf
 
 
 def _line_spread(xyz):

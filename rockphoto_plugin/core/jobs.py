@@ -5,7 +5,6 @@ import math
 from .adjustment import adjust
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .errors import InputError
-from .preanalysis import plan_from_design, read_design
 from .project_files import read_network
 from .outputs import json_text, write_folder
 from .results_files import adjustment_files
@@ -37,6 +36,7 @@ def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=N
 
 def run_plan(design, out_dir, feedback=None):
     """``plan``: network pre-analysis of a design file (JSON)."""
+    from .preanalysis import plan_from_design, read_design
     d = read_design(design)
     files, summary = plan_from_design(d, design)
     files["summary.json"] = json_text(summary)

@@ -46,3 +46,16 @@ def test_a_command_loads_only_its_own_modules(command):
 def test_the_list_of_commands_loads_every_command():
     loaded = modules_loaded("--help")
     assert {"rockphoto_plugin.commands." + c for c in COMMAND_MODULES} <= loaded
+
+
+def test_an_adjustment_does_not_import_scipy_stats(tmp_path):
+    # scipy.stats takes ~0.3 s to import (over 1 s on a loaded machine): the
+    # adjustment's normal quantiles come from scipy.special
+    ex = os.path.join(ROOT, "examples", "slope")
+    loaded = modules_loaded("adjust", "--cameras", os.path.join(ex, "cameras.csv"),
+                            "--images", os.path.join(ex, "images.csv"),
+                            "--observations", os.path.join(ex, "observations.csv"),
+                            "--out", str(tmp_path / "out"))
+    assert "rockphoto_plugin.core.adjustment" in loaded
+    assert (tmp_path / "out" / "points.csv").exists()
+    assert "scipy.stats" not in loaded
