@@ -24,9 +24,13 @@ LRELEASE  := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease) lrelease)
 PYLUPDATE := pylupdate5
 TS_FILES  := $(wildcard i18n/*.ts)
 QM_FILES  := $(TS_FILES:.ts=.qm)
-# sources scanned for translatable strings (self.tr / translate)
+# sources scanned for translatable strings (self.tr / translate, and the engine's
+# QT_TRANSLATE_NOOP("EngineMessages", ...) message templates)
 I18N_SOURCES := $(PLUGIN)/plugin.py $(wildcard $(PLUGIN)/processing/*.py) \
-                $(wildcard $(PLUGIN)/gui/*.py)
+                $(wildcard $(PLUGIN)/gui/*.py) \
+                $(wildcard $(PLUGIN)/core/*.py) $(wildcard $(PLUGIN)/core/*/*.py) \
+                $(wildcard $(PLUGIN)/app/*.py) $(wildcard $(PLUGIN)/commands/*.py) \
+                $(PLUGIN)/cli.py
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

@@ -699,1779 +699,1994 @@
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="60"/>
-        <source>the adjustment did not converge in {n} iterations</source>
-        <translation>調整計算は {n} 回の反復で収束しませんでした</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="84"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="638"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="290"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="102"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="293"/>
-        <source>must be positive, got {v}</source>
-        <translation>正の値が必要です（{v}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="243"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="64"/>
         <source>file not found</source>
         <translation>ファイルが見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="214"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="120"/>
         <source>photo not found</source>
         <translation>写真が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="289"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="72"/>
         <source>the file is empty (no header row)</source>
         <translation>ファイルが空です（見出し行がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="216"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="96"/>
         <source>truncated or corrupt JPEG (the data end before the end-of-image marker)</source>
         <translation>JPEG が途中で切れているか壊れています（画像終了マーカーの前でデータが終わっています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="220"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="132"/>
         <source>cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)</source>
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_messages.py" line="111"/>
-        <source>field &apos;{0}&apos;: </source>
-        <translation>項目 '{0}'：</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="32"/>
-        <source>photo &apos;{photo}&apos; has only {n} target(s) (at least {n2} needed) and was left out</source>
-        <translation>写真 '{photo}' のターゲットは {n} 点だけです（{n2} 点以上必要）。この写真を除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="35"/>
-        <source>target &apos;{target}&apos; is seen in one photo only and was left out</source>
-        <translation>ターゲット '{target}' は1枚の写真にしか写っていないため除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="38"/>
-        <source>unknown datum &apos;{datum}&apos; (use {known})</source>
-        <translation>不明なデータム '{datum}' です（{known} のいずれかを指定してください）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="39"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="178"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="42"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="182"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="46"/>
-        <source>control point &apos;{target}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
-        <translation>基準点 '{target}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="50"/>
-        <source>no usable observation is left (every photo has fewer than {k} targets or every target fewer than two rays)</source>
-        <translation>使える観測が残っていません（どの写真もターゲットが {k} 点未満か、どのターゲットも光線が2本未満です）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="54"/>
-        <source>target &apos;{target}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
-        <translation>ターゲット '{target}'：光線がほぼ平行で交わらないため除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="57"/>
-        <source>target &apos;{target}&apos; could not be intersected and was left out</source>
-        <translation>ターゲット '{target}' は前方交会できなかったため除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="69"/>
-        <source>camera &apos;{camera}&apos;: parameters {a} and {b} are correlated ({x})</source>
-        <translation>カメラ '{camera}'：内部標定要素 {a} と {b} の相関が高い（{x}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="72"/>
-        <source>scale bar {bar} was left out: its target {target} has no usable ray</source>
-        <translation>スケールバー {bar} を除外しました：そのターゲット {target} に使える光線がありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="75"/>
-        <source>the scale bars {s} contradict each other (scale bar {bar}: adjusted {x} m, residual {x2} m, w = {x3}) and the data cannot tell which is wrong: check their lengths and end targets</source>
-        <translation>スケールバー {s} が互いに矛盾しています（スケールバー {bar}：調整値 {x} m、残差 {x2} m、w = {x3}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="80"/>
-        <source>scale bar {bar} disagrees with the network: adjusted {x} m, residual {x2} m (w = {x3}); it was rejected</source>
-        <translation>スケールバー {bar} はネットワークと合いません：調整値 {x} m、残差 {x2} m（w = {x3}）。棄却しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="87"/>
-        <source>scale bar {bar} fails its test: adjusted {x} m, residual {x2} m (w = {x3})</source>
-        <translation>スケールバー {bar} は検定に合格しません：調整値 {x} m、残差 {x2} m（w = {x3}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="90"/>
-        <source>{n} target(s) are far less precise than the others (3D sigma more than {k} x the median {m}) and are left out of the datum and of the summary&apos;s sigma: {names}{msg_more}</source>
-        <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {m} の {k} 倍超）、データムと集計の標準偏差から除外しました：{names}{msg_more}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="94"/>
-        <source>{n} target(s) are seen under an intersection angle below {x}° (weak geometry): {names}{msg_more}</source>
-        <translation>{n} 点のターゲットは交会角が {x}° 未満です（弱い幾何条件）：{names}{msg_more}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="99"/>
-        <source>photo &apos;{photo}&apos; could not be resected</source>
-        <translation>写真 '{photo}' は後方交会できませんでした</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="100"/>
-        <source>photo &apos;{photo}&apos; sees too few oriented targets and was left out</source>
-        <translation>写真 '{photo}' には標定済みのターゲットが少なすぎるため除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="103"/>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="201"/>
         <source>no two photos share 8 or more targets: the network cannot be oriented from scratch</source>
         <translation>共通のターゲットを8点以上持つ写真の組がありません：ネットワークを初めから標定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="106"/>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="218"/>
         <source>relative orientation failed for every photo pair</source>
         <translation>どの写真の組でも相互標定に失敗しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="109"/>
-        <source>the best photo pair ('{photo}', '{photo2}') has a small parallax ({x}°); the approximate values may be poor</source>
-        <translation>最良の写真の組（'{photo}'、'{photo2}'）でも視差が小さい（{x}°）ため、概略値が不正確なおそれがあります</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="114"/>
-        <source>unknown interior parameter &apos;{parameter}&apos; (known: {known})</source>
-        <translation>不明な内部標定要素 '{parameter}' です（使えるもの：{known}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="117"/>
-        <source>sigma of &apos;{parameter}&apos; must be positive</source>
-        <translation>'{parameter}' の標準偏差は正の値が必要です</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="119"/>
-        <source>{n} control point(s) ({s}) cannot fix the datum: three or more not on one line are needed (or use --datum inner-points with scale bars)</source>
-        <translation>基準点 {n} 点（{s}）ではデータムを固定できません：一直線上にない3点以上が必要です（またはスケールバーと --datum inner-points を使ってください）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="123"/>
-        <source>the control points {names} lie on one line ({line} m from a line over {x} m): they do not fix the rotation about it; add a control point away from that line, or use --datum inner-points with scale bars</source>
-        <translation>基準点 {names} はほぼ一直線上にあります（長さ {x} m の直線から {line} m）：その直線まわりの回転が決まりません。直線から離れた基準点を追加するか、スケールバーと --datum inner-points を使ってください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="128"/>
-        <source>control point &apos;{target}&apos; disagrees with the photogrammetric network and the other control points by {d} (test {x} &gt; {x2}); it was used as a tie point only</source>
-        <translation>基準点 '{target}' は写真測量ネットワークおよび他の基準点と {d} 食い違います（検定量 {x} &gt; {x2}）。タイポイントとしてのみ使いました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="132"/>
-        <source>the control points do not fit the photogrammetric network (residuals {x} × their sigma; worst: {worst}): {msg_why} — check their coordinates and names</source>
-        <translation>基準点が写真測量ネットワークに合いません（残差が標準偏差の {x} 倍、最大：{worst}）：{msg_why} — 座標と名前を確認してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="136"/>
-        <source>the control points fit the photogrammetric network {x} × worse than their sigma and the free network's precision predict (worst: {worst}); check the control or give it realistic sigmas</source>
-        <translation>基準点と写真測量ネットワークの合い方が、基準点の標準偏差と自由網の精度から予想されるより {x} 倍悪くなっています（最大：{worst}）。基準点を確認するか、現実的な標準偏差を与えてください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="141"/>
-        <source>the control fixes the network weakly: its geometry alone gives the targets a sigma of up to {x} m against an internal precision of {x2} m; {msg_why} — add control points that surround the targets</source>
-        <translation>基準点によるネットワークの固定が弱い：基準点の配置だけでターゲットに最大 {x} m の標準偏差が生じます（内部精度は {x2} m）。{msg_why} — ターゲットを囲むように基準点を追加してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="157"/>
-        <source>the 3D DLT needs at least 6 known points, got {v}</source>
-        <translation>3次元 DLT には既知点が6点以上必要です（{v} 点）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="160"/>
+        <location filename="../rockphoto_plugin/core/dlt.py" line="47"/>
         <source>the known points are coplanar or collinear: use the planar DLT</source>
         <translation>既知点が同一平面上または一直線上にあります：平面 DLT を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="163"/>
-        <source>the planar DLT needs at least 4 known points, got {v}</source>
-        <translation>平面 DLT には既知点が4点以上必要です（{v} 点）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="166"/>
+        <location filename="../rockphoto_plugin/core/dlt.py" line="132"/>
         <source>planar resection failed: the points are behind the camera</source>
         <translation>平面の後方交会に失敗しました：点がカメラの後ろにあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="200"/>
+        <location filename="../rockphoto_plugin/core/jobs.py" line="22"/>
         <source>must be a positive number</source>
         <translation>正の数値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="202"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="30"/>
         <source>is a file, not a folder</source>
         <translation>フォルダーではなくファイルです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="203"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="33"/>
         <source>is a folder, not a file</source>
         <translation>ファイルではなくフォルダーです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="204"/>
-        <source>&apos;{s}&apos; is a file, so no folder can be made under it</source>
-        <translation>'{s}' はファイルなので、その下にフォルダーを作れません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="207"/>
-        <source>cannot write in the folder &apos;{s}&apos; ({s2})</source>
-        <translation>フォルダー '{s}' に書き込めません（{s2}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="208"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="73"/>
         <source>the result would overwrite this input file: give another output</source>
         <translation>結果がこの入力ファイルを上書きしてしまいます：別の出力先を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="211"/>
-        <source>cannot write: {s}</source>
-        <translation>書き込めません：{s}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="213"/>
-        <source>unknown colour channel &apos;{channel}&apos; ({s})</source>
-        <translation>不明な色チャンネル '{channel}' です（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="215"/>
-        <source>cannot read the photo: {s}</source>
-        <translation>写真を読み込めません：{s}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="219"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="100"/>
         <source>truncated PNG (no IEND chunk)</source>
         <translation>PNG が途中で切れています（IEND チャンクがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="223"/>
-        <source>the photo is {n}×{n2} px: too small to hold a target (at least {n3} px a side)</source>
-        <translation>写真が {n}×{n2} 画素しかなく、ターゲットを写すには小さすぎます（一辺 {n3} 画素以上が必要）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="227"/>
-        <source>{msg} (photo &apos;{photo}&apos; skipped)</source>
-        <translation>{msg}（写真 '{photo}' を飛ばしました）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="228"/>
-        <source>photo '{photo}' is {n}×{n2} px but camera '{camera}' is {n3}×{n4} px</source>
-        <translation>写真 '{photo}' は {n}×{n2} 画素ですが、カメラ '{camera}' は {n3}×{n4} 画素です</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="231"/>
-        <source>none of the {n} photos could be read (first: {s})</source>
-        <translation>{n} 枚の写真のどれも読み込めませんでした（最初の写真：{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="234"/>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="96"/>
         <source>no target was detected in any photo</source>
         <translation>どの写真でもターゲットが検出されませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="235"/>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="210"/>
         <source>no bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="236"/>
-        <source>scale bar(s) {s} of the library not seen in two photos</source>
-        <translation>ライブラリのスケールバー {s} は2枚以上の写真に写っていません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="239"/>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="250"/>
         <source>bundle adjustment of the matched observations failed: {msg}</source>
         <translation>対応付けた観測のバンドル調整に失敗しました：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="244"/>
-        <source>not UTF-8 text ({s})</source>
-        <translation>UTF-8 のテキストではありません（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="245"/>
-        <source>not valid JSON: {s}</source>
-        <translation>正しい JSON ではありません：{s}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="246"/>
-        <source>cannot read: {s}</source>
-        <translation>読み込めません：{s}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="247"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="49"/>
         <source>the design must be a JSON object</source>
         <translation>計画は JSON オブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="248"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="54"/>
         <source>missing key</source>
         <translation>キーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="249"/>
-        <source>missing in {s}</source>
-        <translation>{s} にありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="250"/>
-        <source>&apos;{s}&apos; is not a number ({s2})</source>
-        <translation>'{s}' は数値ではありません（{s2}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="251"/>
-        <source>&apos;{s}&apos; is not a finite number ({s2})</source>
-        <translation>'{s}' は有限の数値ではありません（{s2}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="252"/>
-        <source>must be positive ({s})</source>
-        <translation>正の値が必要です（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="253"/>
-        <source>&apos;{s}&apos; is not a whole number ({s2})</source>
-        <translation>'{s}' は整数ではありません（{s2}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="254"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="101"/>
         <source>must be an object {{...}}</source>
         <translation>オブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="255"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="106"/>
         <source>must be a non-empty list [...]</source>
         <translation>空でないリスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="256"/>
-        <source>{s}[{n}] must be an object {{...}}</source>
-        <translation>{s}[{n}] はオブジェクト {{...}} である必要があります</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="257"/>
-        <source>must be [X, Y, Z] ({s})</source>
-        <translation>[X, Y, Z] である必要があります（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="258"/>
-        <source>must be finite numbers ({s})</source>
-        <translation>有限の数値である必要があります（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="259"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="141"/>
         <source>must be a file name</source>
         <translation>ファイル名である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="260"/>
-        <source>target &apos;{target}&apos; listed twice (first at {s})</source>
-        <translation>ターゲット '{target}' が2回あります（最初は {s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="261"/>
-        <source>at least 6 targets are needed, found {found}</source>
-        <translation>ターゲットが6点以上必要です（{found} 点）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="262"/>
-        <source>{s} aims at its own position (no viewing direction)</source>
-        <translation>{s} は自分の位置を向いています（視線方向がありません）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="265"/>
-        <source>must be a non-empty list of angles ({s})</source>
-        <translation>空でない角度のリストである必要があります（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="266"/>
-        <source>{s} looks straight along the Y axis: the angles omega, phi, kappa are undefined there (phi = ±90°); aim it slightly off the vertical</source>
-        <translation>{s} は Y 軸の真上を向いています：そこでは角度 omega、phi、kappa が定まりません（phi = ±90°）。鉛直から少しずらして向けてください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="270"/>
-        <source>only {n} target(s) fall inside two photos or more (at least 6 are needed): check the stations&apos; positions and aims against the targets</source>
-        <translation>2枚以上の写真に入るターゲットが {n} 点しかありません（6点以上必要）：撮影点の位置と向きをターゲットと照らし合わせて確認してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="274"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="227"/>
         <source>must be a list [...]</source>
         <translation>リスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="275"/>
-        <source>{s} must be an object {{...}}</source>
-        <translation>{s} はオブジェクト {{...}} である必要があります</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="276"/>
-        <source>{s}: unknown target, or one not seen in two photos</source>
-        <translation>{s}：不明なターゲットか、2枚以上の写真に写っていないターゲットです</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="279"/>
-        <source>{s}: a scale bar needs two different targets</source>
-        <translation>{s}：スケールバーには異なる2点のターゲットが必要です</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="280"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="280"/>
         <source>must be a text such as &quot;c,xp,yp,k1,k2&quot;</source>
         <translation>&quot;c,xp,yp,k1,k2&quot; のようなテキストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="281"/>
-        <source>unknown datum &apos;{datum}&apos; (inner-points or inner-all)</source>
-        <translation>不明なデータム '{datum}' です（inner-points または inner-all）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="284"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="292"/>
         <source>pre-analysis supports the inner datums only</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="286"/>
-        <source>missing column(s) {cols} in the header (found: {found}){msg_hint}</source>
-        <translation>見出し行に列 {cols} がありません（あった列：{found}）{msg_hint}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="291"/>
-        <source>&apos;{s}&apos; is not a number</source>
-        <translation>'{s}' は数値ではありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="292"/>
-        <source>&apos;{s}&apos; is not a finite number</source>
-        <translation>'{s}' は有限の数値ではありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="294"/>
-        <source>camera &apos;{camera}&apos; listed twice (first on line {line})</source>
-        <translation>カメラ '{camera}' が2回あります（最初は {line} 行目）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="297"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="130"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="298"/>
-        <source>image &apos;{photo}&apos; listed twice (first on line {line})</source>
-        <translation>写真 '{photo}' が2回あります（最初は {line} 行目）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="301"/>
-        <source>camera &apos;{camera}&apos; is not in the cameras file</source>
-        <translation>カメラ '{camera}' はカメラファイルにありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="302"/>
-        <source>&apos;{s}&apos; is not an ISO 8601 date/time</source>
-        <translation>'{s}' は ISO 8601 の日付・時刻ではありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="303"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="42"/>
         <source>no image listed</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="304"/>
-        <source>image &apos;{photo}&apos; is not in the images file</source>
-        <translation>写真 '{photo}' は写真ファイルにありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="305"/>
-        <source>column {column} is outside photo '{photo}' (0 … {n})</source>
-        <translation>列座標 {column} が写真 '{photo}' の範囲外です（0 … {n}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="308"/>
-        <source>row {row} is outside photo '{photo}' (0 … {n})</source>
-        <translation>行座標 {row} が写真 '{photo}' の範囲外です（0 … {n}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="309"/>
-        <source>target &apos;{target}&apos; measured twice in photo &apos;{photo}&apos; (first on line {line})</source>
-        <translation>ターゲット '{target}' が写真 '{photo}' で2回測定されています（最初は {line} 行目）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="312"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="226"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="313"/>
-        <source>target &apos;{target}&apos; has no image observation</source>
-        <translation>ターゲット '{target}' には画像観測がありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="314"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="664"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="315"/>
-        <source>the scale bar {bar}-{bar2} of {x} m is listed twice (first on line {line})</source>
-        <translation>長さ {x} m のスケールバー {bar}-{bar2} が2回あります（最初は {line} 行目）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="318"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="265"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="319"/>
-        <source>control target &apos;{target}&apos; listed twice (first on line {line})</source>
-        <translation>基準点 '{target}' が2回あります（最初は {line} 行目）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="322"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="290"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="323"/>
-        <source>{path}, line {line}: control point &apos;{target}&apos; is in no photo; it was left out</source>
-        <translation>{path}、{line} 行目：基準点 '{target}' はどの写真にも写っていないため除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="326"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="306"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="327"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="309"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="329"/>
-        <source>target {target} is not in photo {photo}</source>
-        <translation>ターゲット {target} は写真 {photo} に写っていません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="331"/>
-        <source>the normal equations are singular (the network does not determine every unknown); weakest: {msgl_weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
-        <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{msgl_weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="336"/>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="92"/>
         <source>cancelled by the user</source>
         <translation>ユーザーが中止しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="337"/>
-        <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target}&apos; in photo &apos;{photo}&apos;</source>
-        <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 '{photo}' のターゲット '{target}'）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="341"/>
+        <location filename="../rockphoto_plugin/core/deformation/alignment.py" line="171"/>
         <source>transform must be auto, rigid or similarity</source>
         <translation>transform は auto、rigid、similarity のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="342"/>
-        <source>reference points are collinear or coincident: the {n}-parameter alignment is not determined</source>
-        <translation>参照点が一直線上にあるか重なっています：{n} パラメータの位置合わせが決まりません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="346"/>
-        <source>reference point(s) {s} not in both epochs</source>
-        <translation>参照点 {s} が両方の計測回にありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="347"/>
-        <source>too few common points to align: {n} (need at least {n2}; reference {s}, epoch {epoch})</source>
-        <translation>位置合わせに使える共通点が少なすぎます：{n} 点（{n2} 点以上必要。基準計測回 {s}、計測回 {epoch}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="350"/>
-        <source>no congruent set of at least {n} reference points found; the alignment uses the last {n2} points and is unreliable</source>
-        <translation>{n} 点以上の合同な参照点の組が見つかりません。位置合わせは最後に残った {n2} 点を使っており、信頼できません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="354"/>
+        <location filename="../rockphoto_plugin/core/deformation/alignment.py" line="285"/>
         <source>congruency test failed on the named reference points: at least one of them moved (use --stable auto to identify it)</source>
         <translation>指定した参照点の合同性検定が不合格です：少なくとも1点が動いています（特定するには --stable auto を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="359"/>
-        <source>familywise must be one of {s} (got &apos;{v}&apos;)</source>
-        <translation>familywise は {s} のいずれかである必要があります（'{v}'）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="360"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="57"/>
         <source>give at least one --epoch to compare with the reference</source>
         <translation>基準計測回と比較する --epoch を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="363"/>
-        <source>line {line}-{line2}: target not in both epochs</source>
-        <translation>測線 {line}-{line2}：ターゲットが両方の計測回にありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="364"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="185"/>
         <source>epoch dates missing: time-window rules and velocities not evaluated</source>
         <translation>計測回の日付がありません：期間の規則と速度は評価していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="367"/>
-        <source>rule &apos;{rule}&apos;: the survey cannot support this alarm for some targets (minimal detectable displacement at the family-wise level larger than the threshold)</source>
-        <translation>規則 '{rule}'：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="372"/>
-        <source>expected an ISO 8601 date string, got &apos;{v}&apos;</source>
-        <translation>ISO 8601 の日付文字列が必要です（'{v}'）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="373"/>
-        <source>not an ISO 8601 date/time: &apos;{s}&apos;</source>
-        <translation>ISO 8601 の日付・時刻ではありません：'{s}'</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="374"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="124"/>
         <source>file missing</source>
         <translation>ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="375"/>
-        <source>duplicate target &apos;{target}&apos; (first on line {line})</source>
-        <translation>ターゲット '{target}' が重複しています（最初は {line} 行目）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="378"/>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="120"/>
         <source>no targets</source>
         <translation>ターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="379"/>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="135"/>
         <source>not a folder (expected an adjust output folder)</source>
         <translation>フォルダーではありません（調整計算の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="382"/>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="143"/>
         <source>covariance file points_cov.csv missing: the deformation tests need each target&apos;s 3x3 covariance</source>
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="386"/>
-        <source>target &apos;{target}&apos; of points.csv has no covariance row</source>
-        <translation>points.csv のターゲット '{target}' に共分散の行がありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="389"/>
-        <source>covariance of &apos;{s}&apos; is not positive definite</source>
-        <translation>'{s}' の共分散が正定値ではありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="390"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="102"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="391"/>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="178"/>
         <source>not the summary of an adjust output (a JSON object)</source>
         <translation>調整計算の出力の概要（JSON オブジェクト）ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="394"/>
-        <source>sigma0 must be a positive number, got &apos;{v}&apos;</source>
-        <translation>σ0 は正の数値である必要があります（'{v}'）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="395"/>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="191"/>
         <source>redundancy must be a non-negative integer</source>
         <translation>冗長度は0以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="396"/>
-        <source>epoch dates out of order: {s} is not after {s2} ({s3}); give the reference first and the epochs in time order</source>
-        <translation>計測回の日付の順序が正しくありません：{s} が {s2} より後ではありません（{s3}）。基準計測回を先に、計測回を時刻順に指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="401"/>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="69"/>
         <source>time and displacement must be equal-length lists</source>
         <translation>時刻と変位は同じ長さのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="404"/>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="74"/>
         <source>times must increase strictly (row {row})</source>
         <translation>時刻は狭義単調増加である必要があります（{row} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="405"/>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="80"/>
         <source>smooth must be &gt;= 1</source>
         <translation>smooth は1以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="407"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="106"/>
         <source>rule file must be an object with a &apos;rules&apos; list</source>
         <translation>規則ファイルは 'rules' リストを持つオブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="410"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="112"/>
         <source>&apos;levels&apos; must be a list of objects</source>
         <translation>'levels' はオブジェクトのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="411"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="117"/>
         <source>&apos;levels&apos; must list I, II, III, IV in order</source>
         <translation>'levels' は I、II、III、IV を順に並べる必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="412"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="126"/>
         <source>a rule must be an object {{...}}</source>
         <translation>規則はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="413"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="130"/>
         <source>level must be one of I, II, III, IV</source>
         <translation>level は I、II、III、IV のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="414"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="136"/>
         <source>&apos;all&apos; must be a non-empty list of conditions</source>
         <translation>'all' は空でない条件のリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="415"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="144"/>
         <source>a condition must be an object {{...}}</source>
         <translation>条件はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="416"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="150"/>
         <source>quantity must be displacement, velocity or inverse_velocity</source>
         <translation>quantity は displacement（変位）、velocity（速度）、inverse_velocity（逆速度）のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="419"/>
-        <source>threshold must be a positive number ({s})</source>
-        <translation>threshold は正の数値である必要があります（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="420"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="164"/>
         <source>window_days must be a positive number</source>
         <translation>window_days は正の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="421"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="185"/>
         <source>persist_epochs must be a whole number &gt;= 1</source>
         <translation>persist_epochs は1以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="422"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="196"/>
         <source>rule file missing</source>
         <translation>規則ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="424"/>
-        <source>strain needs at least 3 common targets, got {v}</source>
-        <translation>ひずみには共通のターゲットが3点以上必要です（{v} 点）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="428"/>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="34"/>
         <source>fewer than 2 targets common to the photogrammetric points and the total-station coordinates</source>
         <translation>写真測量の点とトータルステーションの座標に共通するターゲットが2点未満です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="432"/>
-        <source>target &apos;{target}&apos; of the pair {pair}-{pair2} is not in the photogrammetric points</source>
-        <translation>ペア {pair}-{pair2} のターゲット '{target}' が写真測量の点にありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="435"/>
-        <source>pair {pair}-{pair2} has no total-station distance and no TS coordinates for both targets</source>
-        <translation>ペア {pair}-{pair2} にはトータルステーションの距離も、両ターゲットの TS 座標もありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="438"/>
-        <source>targets {target} and {target2} have the same photogrammetric coordinates</source>
-        <translation>ターゲット {target} と {target2} の写真測量座標が同じです</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="441"/>
-        <source>a 3D similarity to the total-station frame needs at least 3 common targets, found {found}</source>
-        <translation>トータルステーション座標系への3次元相似変換には共通のターゲットが3点以上必要です（{found} 点）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="459"/>
-        <source>unknown ArUco dictionary &apos;{dictionary}&apos;</source>
-        <translation>不明な ArUco 辞書 '{dictionary}' です</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="460"/>
+        <location filename="../rockphoto_plugin/core/targets/aruco.py" line="27"/>
         <source>this OpenCV has no aruco module (install opencv contrib)</source>
         <translation>この OpenCV には aruco モジュールがありません（opencv contrib をインストールしてください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="464"/>
-        <source>coded target {target} is a misread of {s} in {n} photo(s) ({msg_why}): {s3} dropped, its observations given to {s4}</source>
-        <translation>コードターゲット {target} は {n} 枚の写真で {s} の読み違いです（{msg_why}）：{s3} を除き、その観測を {s4} に付け替えました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="468"/>
-        <source>photo &apos;{photo}&apos;: the target read as {s} is {x} px from that target&apos;s other rays (tolerance {x2} px): {msg_now}</source>
-        <translation>写真 '{photo}'：{s} と読んだターゲットはそのターゲットの他の光線から {x} 画素離れています（許容 {x2} 画素）：{msg_now}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="473"/>
+        <location filename="../rockphoto_plugin/core/targets/detection.py" line="104"/>
         <source>an image must be 2-D (grey) or 3-D (colour), got shape {shape}</source>
         <translation>画像は2次元（グレー）か3次元（カラー）である必要があります（形状 {shape}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="476"/>
-        <source>polarity must be bright, dark or auto, not &apos;{v}&apos;</source>
-        <translation>極性は bright、dark、auto のいずれかである必要があります（'{v}' は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="480"/>
+        <location filename="../rockphoto_plugin/core/targets/matching.py" line="85"/>
         <source>only {n} coded target(s) found in the photos: at least 6 (8 shared by two photos) are needed to orient them</source>
         <translation>写真で見つかったコードターゲットは {n} 点だけです：標定には6点以上（2枚の写真に共通するもの8点）が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="484"/>
-        <source>orientation from the coded targets did not converge (RMS {x} px)</source>
-        <translation>コードターゲットからの標定が収束しませんでした（RMS {x} 画素）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="487"/>
-        <source>the photos cannot be oriented from the coded targets: {msg}</source>
-        <translation>コードターゲットから写真を標定できません：{msg}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="490"/>
-        <source>photo &apos;{photo}&apos; could not be oriented from the coded targets; its uncoded targets are not matched</source>
-        <translation>写真 '{photo}' はコードターゲットから標定できませんでした。この写真のコードなしターゲットは対応付けていません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="494"/>
-        <source>more than {k} candidate matches: the orientation is too poor or the tolerance ({x} px) too wide</source>
-        <translation>対応候補が {k} を超えています：標定が悪すぎるか、許容値（{x} 画素）が広すぎます</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="499"/>
-        <source>no path for image &apos;{photo}&apos;</source>
-        <translation>写真 '{photo}' のパスがありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="500"/>
-        <source>unknown code family &apos;{family}&apos; ({s})</source>
-        <translation>不明なコードファミリー '{family}' です（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="501"/>
-        <source>{family} and {family2} have the same {n}-sector ring and cannot be read together: use one</source>
-        <translation>{family} と {family2} は同じ {n} 分割のリングを持つため同時に読み取れません：どちらか一方を使ってください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="505"/>
-        <source>must be larger than --min-diameter-px ({x})</source>
-        <translation>--min-diameter-px（{x}）より大きい必要があります</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="506"/>
-        <source>unknown code family &apos;{family}&apos; ({s}, aruco[:DICT_4X4_50])</source>
-        <translation>不明なコードファミリー '{family}' です（{s}、aruco[:DICT_4X4_50]）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="509"/>
-        <source>the surface around the targets is bright and uneven (its brightness changes by {d} % of the targets&apos; contrast across a target&apos;s radius, median of {n} photos): this biases each target&apos;s centre the same way in every photo, which the adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on rendered surveys of this kind); flash-lit retro-reflective targets or targets on a dark mask avoid it</source>
-        <translation>ターゲットの周囲の面が明るく不均一です（ターゲット半径の範囲で明るさがターゲットのコントラストの {d} % 変化します。{n} 枚の写真の中央値）：これはどの写真でも各ターゲットの中心を同じ向きにずらし、調整計算では検出できないため、予測される標準偏差が楽観的になるおそれがあります（この種の描画した計測では 1.2〜1.4 倍）。フラッシュで照らした再帰反射ターゲットか、暗いマスク上のターゲットを使えば避けられます</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="517"/>
-        <source>unknown ring code family &apos;{family}&apos; ({s})</source>
-        <translation>不明なリングコードファミリー '{family}' です（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="518"/>
-        <source>{s} ids run from 1 to {n}, not {v}</source>
-        <translation>{s} の ID は1から {n} までです（{v} は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="519"/>
-        <source>{n} targets of {x} mm do not fit on one {x2}x{x3} mm page (max {n2})</source>
-        <translation>{x} mm のターゲット {n} 点は {x2}x{x3} mm の1ページに収まりません（最大 {n2} 点）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="522"/>
-        <source>families with the same ring ({ring}) cannot be read together: their tables share codes</source>
-        <translation>同じリング（{ring}）のファミリーは同時に読み取れません：コード表が重なっています</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="526"/>
+        <location filename="../rockphoto_plugin/core/targets/scalebars.py" line="14"/>
         <source>a bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="528"/>
-        <source>controls {controls} not found</source>
-        <translation>識別マーク {controls} が見つかりません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="529"/>
+        <location filename="../rockphoto_plugin/core/targets/sheet_identification.py" line="223"/>
         <source>no combination of the control candidates fits the sheet</source>
         <translation>識別マーク候補のどの組み合わせもシートに合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="532"/>
-        <source>ambiguous: {n} and {b} dots labelled by two control choices</source>
-        <translation>あいまいです：2通りの識別マークの選び方でそれぞれ {n} 個と {b} 個のドットにラベルが付きます</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="548"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="70"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet: adjust it first</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません：先に調整計算してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="551"/>
-        <source>the run of epoch &apos;{epoch}&apos; holds no target</source>
-        <translation>計測回 '{epoch}' の計算結果にはターゲットがありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="552"/>
+        <location filename="../rockphoto_plugin/app/compare_job.py" line="80"/>
         <source>choose at least one epoch to compare with the reference</source>
         <translation>基準計測回と比較する計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="555"/>
-        <source>the reference epoch &apos;{epoch}&apos; is also among the compared ones</source>
-        <translation>基準計測回 '{epoch}' が比較する計測回にも含まれています</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="569"/>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="40"/>
         <source>unknown polarity &apos;{polarity}&apos; (bright, dark, auto)</source>
         <translation>不明な極性 '{polarity}' です（bright、dark、auto）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="52"/>
         <source>unknown centre &apos;{centre}&apos; (ellipse, centroid)</source>
         <translation>不明な中心の求め方 '{centre}' です（ellipse、centroid）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="573"/>
-        <source>must be positive, not {v}</source>
-        <translation>正の値が必要です（{v} は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="574"/>
-        <source>--min-contrast is a fraction of the full scale, 0 to 1, not {v}</source>
-        <translation>--min-contrast はフルスケールに対する割合（0〜1）です（{v} は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
-        <source>image &apos;{photo}&apos; listed twice</source>
-        <translation>写真 '{photo}' が2回あります</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="578"/>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="124"/>
         <source>none of the {n} photos could be read</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="595"/>
-        <source>must be a whole number of {n} or more, not {v}</source>
-        <translation>{n} 以上の整数が必要です（{v} は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="596"/>
-        <source>must lie between 0 and 1 (exclusive), not {v}</source>
-        <translation>0 より大きく 1 より小さい値が必要です（{v} は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="597"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="76"/>
         <source>mixed time formats (ISO and days)</source>
         <translation>時刻の形式が混在しています（ISO と日数）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="81"/>
         <source>times out of order or repeated</source>
         <translation>時刻の順序が正しくないか、重複しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="88"/>
         <source>no data rows</source>
         <translation>データ行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="600"/>
-        <source>{n} epoch(s): a forecast needs at least {n2} (--min-points {n4} velocities, each over --smooth {n3} intervals)</source>
-        <translation>計測回は {n} 回です：予測には {n2} 回以上が必要です（--min-points {n4} 個の速度、それぞれ --smooth {n3} 区間）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="663"/>
+        <location filename="../rockphoto_plugin/app/photo_edits.py" line="144"/>
         <source>photo &apos;{photo}&apos; has no observation of &apos;{target}&apos;</source>
         <translation>写真 '{photo}' には '{target}' の観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="666"/>
+        <location filename="../rockphoto_plugin/app/photo_edits.py" line="162"/>
         <source>photo &apos;{photo}&apos; has &apos;{target}&apos; already</source>
         <translation>写真 '{photo}' にはすでに '{target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
+        <location filename="../rockphoto_plugin/app/photo_edits.py" line="212"/>
         <source>a target id cannot be empty</source>
         <translation>ターゲットの ID は空にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="668"/>
+        <location filename="../rockphoto_plugin/app/photo_edits.py" line="216"/>
         <source>the new id is the old one</source>
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="670"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="190"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="671"/>
-        <source>epoch &apos;{epoch}&apos; has no run {run}</source>
-        <translation>計測回 '{epoch}' には計算結果 {run} がありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="673"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="331"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="676"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="337"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="677"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="359"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="678"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="369"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="679"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="377"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="680"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="383"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="681"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="387"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="684"/>
-        <source>made by a newer rockphoto (site schema {n}, this one reads up to {n2})</source>
-        <translation>新しい rockphoto で作られています（現場スキーマ {n}。このバージョンが読めるのは {n2} まで）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="687"/>
-        <source>camera &apos;{camera}&apos; is used by {d} photo(s); give them another camera first</source>
-        <translation>カメラ '{camera}' は {d} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="690"/>
-        <source>no epoch &apos;{epoch}&apos; in this site</source>
-        <translation>この現場には計測回 '{epoch}' がありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="105"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="692"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="576"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="693"/>
-        <source>unknown source &apos;{source}&apos; (use {known})</source>
-        <translation>不明な出所 '{source}' です（{known} のいずれかを指定してください）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="694"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="606"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="695"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="610"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="696"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="659"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="697"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="684"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="700"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="708"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="701"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="717"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="702"/>
-        <source>scale bar {bar}-{bar2}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
-        <translation>スケールバー {bar}-{bar2}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="705"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="742"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="716"/>
-        <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{photo}&apos; already; it was left out</source>
-        <translation>{path}：計測回 '{epoch}' にはすでに '{photo}' という名前の写真があるため除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="719"/>
-        <source>{path}: no camera for this photo ({msgs_missing}); add one in the camera table and choose it</source>
-        <translation>{path}：この写真のカメラがありません（{msgs_missing}）。カメラ表に追加して選んでください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="723"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="225"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="726"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="256"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="727"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="267"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="728"/>
-        <source>photo &apos;{photo}&apos;: {msg}</source>
-        <translation>写真 '{photo}'：{msg}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="771"/>
-        <source>target &apos;{target}&apos; listed twice (first on line {line})</source>
-        <translation>ターゲット '{target}' が2回あります（最初は {line} 行目）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="774"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="54"/>
         <source>no target listed</source>
         <translation>ターゲットが1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="775"/>
-        <source>target &apos;{target}&apos; is not in the photogrammetric points</source>
-        <translation>ターゲット '{target}' は写真測量の点にありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="778"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="73"/>
         <source>a pair needs two different targets</source>
         <translation>ペアには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="779"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="81"/>
         <source>no distance, and no total-station coordinates (--ts) of both targets</source>
         <translation>距離も、両ターゲットのトータルステーション座標（--ts）もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="782"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="87"/>
         <source>no pair listed</source>
         <translation>ペアが1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="783"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="95"/>
         <source>give --ts coordinates and/or --pairs with measured distances</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="786"/>
-        <source>must be 0 or more, not {v}</source>
-        <translation>0以上である必要があります（{v} は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="787"/>
-        <source>only {n} of its targets are in the photogrammetric points {names} (at least 2 are needed)</source>
-        <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="692"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="49"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="837"/>
+        <location filename="../rockphoto_plugin/core/control.py" line="202"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
+        <location filename="../rockphoto_plugin/core/control.py" line="202"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
-        <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
-        <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="844"/>
+        <location filename="../rockphoto_plugin/core/control.py" line="250"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
+        <location filename="../rockphoto_plugin/core/targets/coded_check.py" line="223"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
-        <source>its point lies {x} mm from it</source>
-        <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
-        <source>given to {target}</source>
-        <translation>{target} に付け替えました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="848"/>
+        <location filename="../rockphoto_plugin/core/targets/coded_check.py" line="238"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
-        <source>camera &apos;{camera}&apos; parameter {p}</source>
-        <translation>カメラ '{camera}' のパラメータ {p}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="850"/>
-        <source>photo &apos;{photo}&apos; {p}</source>
-        <translation>写真 '{photo}' の {p}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
-        <source>target &apos;{target}&apos; {p}</source>
-        <translation>ターゲット '{target}' の {p}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="374"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
-        <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
-        <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
-        <source>(no Make/Model)</source>
-        <translation>（Make/Model なし）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
-        <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
-        <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="792"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="260"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="793"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="388"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="286"/>
         <source>done</source>
         <translation>完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
-        <source>iteration {n}</source>
-        <translation>反復 {n}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="796"/>
+        <location filename="../rockphoto_plugin/app/compare_job.py" line="98"/>
         <source>comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="797"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="134"/>
         <source>forecast history</source>
         <translation>予測の履歴</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="226"/>
         <source>matching</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="799"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="309"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="805"/>
-        <source>{photo}: {n} targets ({k} coded)</source>
-        <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="806"/>
-        <source>{photo}: {n} targets ({k} coded), {m} below the {size} px size rule left out</source>
-        <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）、大きさの規則 {size} 画素未満の {m} 個を除外</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="809"/>
-        <source>oriented {n} of {m} photos from {k} coded targets (RMS {rms} px, calib {calib})</source>
-        <translation>コードターゲット {k} 個から写真 {m} 枚中 {n} 枚を標定（RMS {rms} 画素、内部標定要素 {calib}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="812"/>
-        <source>matched {n} uncoded targets ({k} detections); {p} ambiguous point(s) and {r} ambiguous ray(s) left out</source>
-        <translation>コードなしターゲット {n} 個を対応付け（検出 {k} 件）、曖昧な点 {p} 個と曖昧な光線 {r} 本を除外</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="816"/>
-        <source>perspective eccentricity: {n} observations of {k} targets corrected, RMS {rms} px, max {max} px</source>
-        <translation>透視偏心: ターゲット {k} 個の観測 {n} 件を補正、RMS {rms} 画素、最大 {max} 画素</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="820"/>
-        <source>compare: {epoch} against {reference}: {n} target(s) moved significantly; management level {level}</source>
-        <translation>比較: {epoch}（基準 {reference}）: 有意に変位したターゲット {n} 個、管理レベル {level}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="824"/>
-        <source>forecast: failure {when} ({p}% interval {lower} .. {upper})</source>
-        <translation>予測: 崩壊時期 {when}（{p}% 区間 {lower} 〜 {upper}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="826"/>
-        <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)</source>
-        <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="828"/>
-        <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm</source>
-        <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個、相似変換後 RMS {srms} mm</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="147"/>
-        <source>not a coordinate reference system: &apos;{s}&apos; ({s2})</source>
-        <translation>座標系ではありません：'{s}'（{s2}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="150"/>
-        <source>{s} ({s2}) is not a projected CRS: give a projected one in metres, e.g. EPSG:6669-6687 (JGD2011 / Japan Plane Rectangular CS I-XIX)</source>
-        <translation>{s}（{s2}）は投影座標系ではありません：メートル単位の投影座標系を指定してください（例：EPSG:6669〜6687、JGD2011 / 平面直角座標系 I〜XIX）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="154"/>
-        <source>{s} ({s2}) does not have its axes in metres</source>
-        <translation>{s}（{s2}）の軸はメートル単位ではありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="155"/>
-        <source>{s} has no authority code (EPSG:NNNN)</source>
-        <translation>{s} には機関コード（EPSG:NNNN）がありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="170"/>
-        <source>the face frame needs at least 3 targets, got {v}</source>
-        <translation>法面の座標系には3点以上のターゲットが必要です（{v} 点）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="173"/>
+        <location filename="../rockphoto_plugin/core/faceframe.py" line="68"/>
         <source>the targets lie on one line: no face plane</source>
         <translation>ターゲットが一直線上にあります：法面の平面が決まりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="175"/>
+        <location filename="../rockphoto_plugin/core/georef.py" line="185"/>
         <source>the georeferencing targets {targets} lie (nearly) on one line: the rotation about it is not determined; give a target off that line</source>
         <translation>座標変換のターゲット {targets} が（ほぼ）一直線上にあります：その直線まわりの回転が決まりません。直線から離れたターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="179"/>
-        <source>the georeferencing transformation is similarity or rigid, not &apos;{v}&apos;</source>
-        <translation>座標変換の種類は similarity（相似変換）か rigid（剛体変換）です（'{v}' は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="182"/>
-        <source>georeferencing needs at least 3 targets with total-station coordinates that the photogrammetry also has; found {found} ({names})</source>
-        <translation>座標変換には、トータルステーション座標があり写真測量にもあるターゲットが3点以上必要です（{found} 点：{names}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="186"/>
-        <source>georeferencing target {target} does not fit the others: its residual predicted from them is {x} mm (test {x2} &gt; {x3})</source>
-        <translation>座標変換のターゲット {target} は他と合いません：他の点から予測した残差は {x} mm です（検定量 {x2} &gt; {x3}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="190"/>
-        <source>the 3 georeferencing targets do not fit one {s} transformation (RMS {x} mm against an expected {x2} mm; residuals {residuals}), and with 3 targets the wrong one cannot be identified: check the coordinates, or give a fourth target</source>
-        <translation>座標変換の3点のターゲットが1つの {s} 変換に合いません（RMS {x} mm、予想 {x2} mm。残差 {residuals}）。3点では誤ったターゲットを特定できません：座標を確認するか、4点目のターゲットを追加してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="195"/>
-        <source>the georeferencing targets fit {x} times worse than their stated sigmas (RMS {x2} mm; residuals {residuals})</source>
-        <translation>座標変換のターゲットの合い方が、指定した標準偏差より {x} 倍悪くなっています（RMS {x2} mm。残差 {residuals}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="446"/>
-        <source>the X,Y order is auto, ne (X north) or en (X east), not &apos;{v}&apos;</source>
-        <translation>X,Y の順序は auto、ne（X が北）、en（X が東）のいずれかです（'{v}' は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="449"/>
-        <source>no target column (one of {s}) in the header (found: {found})</source>
-        <translation>見出し行にターゲットの列（{s} のいずれか）がありません（あった列：{found}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="452"/>
-        <source>no height column (H, Z or height) in the header (found: {found})</source>
-        <translation>見出し行に高さの列（H、Z、height）がありません（あった列：{found}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="455"/>
-        <source>no coordinate columns: give E,N,H, N,E,H or X,Y,H (found: {found})</source>
-        <translation>座標の列がありません：E,N,H、N,E,H、X,Y,H のいずれかを指定してください（あった列：{found}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="88"/>
         <source>not a folder (expected a compare output folder)</source>
         <translation>フォルダーではありません（計測回比較の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="583"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="97"/>
         <source>file missing (not a compare output folder?)</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="584"/>
-        <source>not the alignment of a compare output ({s})</source>
-        <translation>計測回比較の出力の位置合わせではありません（{s}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="164"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="586"/>
-        <source>similarity or rigid, not &apos;{v}&apos;</source>
-        <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（'{v}' は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="587"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="180"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="590"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="270"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="277"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="605"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="228"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
-        <source>cannot write the GeoPackage: {s}</source>
-        <translation>GeoPackage に書き込めません：{s}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="610"/>
-        <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {epoch}; found {found} ({names}){msg_unknown}</source>
-        <translation>座標変換には、このファイルと基準計測回 {epoch} の両方にあるターゲットが3点以上必要です（{found} 点：{names}）{msg_unknown}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="614"/>
-        <source>the georeferencing residuals are large (RMS {x} mm) but with east and north exchanged they would be {x2} mm: the columns were read as {columns}; the file seems to have {msg_other}</source>
-        <translation>座標変換の残差が大きく（RMS {x} mm）、東と北を入れ替えると {x2} mm になります：列は {columns} として読みましたが、ファイルは {msg_other} のようです</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="619"/>
-        <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {columns}, or give a fourth target</source>
-        <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {columns} であることを確認するか、4点目のターゲットを追加してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="624"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="314"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="627"/>
-        <source>the reference epoch of the comparison, {epoch}, is not among the epochs given ({s})</source>
-        <translation>比較の基準計測回 {epoch} が、指定した計測回（{s}）の中にありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="631"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="350"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="635"/>
-        <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x} mm at target {target} (targets nearly on one line or far from the others?)</source>
-        <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {target} で {x} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="640"/>
-        <source>georeferencing ({s}, {n} targets): residual RMS {x} mm (E {x2}, N {x3}, H {x4}){msg_left}</source>
-        <translation>座標変換（{s}、ターゲット {n} 点）：残差 RMS {x} mm（E {x2}、N {x3}、H {x4}）{msg_left}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="644"/>
-        <source>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  (predicted from the others: {x5} mm){msg_used}</source>
-        <translation>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  （他の点からの予測：{x5} mm）{msg_used}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="648"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="392"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="651"/>
-        <source>the exaggeration must be positive, not {v}</source>
-        <translation>拡大率は正の値が必要です（{v} は不可）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="652"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="557"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="656"/>
-        <source>{path}:{line}: check point &apos;{target}&apos; is not among the photogrammetric targets</source>
-        <translation>{path}:{line}：検査点 '{target}' は写真測量のターゲットにありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="659"/>
-        <source>total-station check: {n} points, RMS {x} mm, {n2} outlier(s)</source>
-        <translation>トータルステーションによる検査：{n} 点、RMS {x} mm、外れ値 {n2} 点</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="800"/>
-        <source>reading {s}</source>
-        <translation>{s} を読み込み中</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="801"/>
-        <source>writing {s}</source>
-        <translation>{s} を書き込み中</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="802"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="345"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="803"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="540"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="804"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="628"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="862"/>
-        <source>; not in the photogrammetry: {names}</source>
-        <translation>。写真測量にないもの：{names}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="863"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="866"/>
-        <source>; left out: {names}</source>
-        <translation>、除外：{names}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="382"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="545"/>
+        <location filename="../rockphoto_plugin/app/monitoring_job.py" line="65"/>
         <source>choose the map CRS of the total-station file</source>
         <translation>トータルステーションのファイルの地図座標系を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
-        <source>the uncoded targets of epoch &apos;{epoch}&apos; are not named after those of &apos;{reference}&apos;: {n} target(s) of the same name lie more than {x} m apart after the alignment on the coded targets ({targets}); name them after the reference first (Name targets after the reference)</source>
-        <translation>計測回 '{epoch}' のコードなしターゲットは '{reference}' のものに合わせて命名されていません：コードターゲットで位置合わせした後、同じ名前のターゲット {n} 点が {x} m 以上離れています（{targets}）。先に基準計測回に合わせて命名してください（基準計測回に合わせてターゲットを命名）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="564"/>
+        <location filename="../rockphoto_plugin/app/compare_job.py" line="139"/>
         <source>epochs &apos;{reference}&apos; and &apos;{epoch}&apos; have fewer than 3 coded targets in common: whether their uncoded targets carry the same names could not be checked</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="708"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="816"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="711"/>
-        <source>run {run} is not a run of epoch &apos;{epoch}&apos;</source>
-        <translation>計算結果 {run} は計測回 '{epoch}' のものではありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="712"/>
-        <source>epoch &apos;{epoch}&apos; already holds target(s) {targets}, which are not renamed</source>
-        <translation>計測回 '{epoch}' には名前を変更しないターゲット {targets} が既にあります</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="730"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="103"/>
         <source>epochs &apos;{reference}&apos; and &apos;{epoch}&apos; have {n} coded (or hand-named) target(s) in common; at least 3, not on one line, are needed to align them: give the epochs coded targets in common</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（または手動で命名したターゲット）は {n} 点です。位置合わせには一直線上にない 3 点以上が必要です：両計測回に共通のコードターゲットを設けてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="735"/>
-        <source>the coded targets common to epochs &apos;{reference}&apos; and &apos;{epoch}&apos; ({targets}) lie (nearly) on one line: they cannot align the epochs</source>
-        <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（{targets}）が（ほぼ）一直線上にあるため、計測回を位置合わせできません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="739"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="177"/>
         <source>no other epoch of the site has an adjustment run to name the targets of &apos;{epoch}&apos; after</source>
         <translation>'{epoch}' のターゲットの命名に使える、調整計算済みの計測回がこの現場に他にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="743"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="191"/>
         <source>the ratio of the second nearest target must be at least 1</source>
         <translation>2 番目に近いターゲットとの距離比は 1 以上にしてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="746"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="196"/>
         <source>the tolerance must be a positive distance (m)</source>
         <translation>許容値は正の距離（m）にしてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="747"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="204"/>
         <source>epoch &apos;{epoch}&apos; cannot be named after itself</source>
         <translation>計測回 '{epoch}' を自分自身に合わせて命名することはできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="748"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="212"/>
         <source>aligning</source>
         <translation>位置合わせ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="749"/>
-        <source>coded target &apos;{target}&apos; does not fit the others after the alignment ({x} mm): it was left out of the alignment</source>
-        <translation>コードターゲット '{target}' は位置合わせ後に他と合いません（{x} mm）：位置合わせから除外しました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="753"/>
-        <source>{n} target(s) of epoch &apos;{epoch}&apos; are near more than one target of &apos;{reference}&apos;, or not each other&apos;s nearest ({targets}): they got names no other target uses</source>
-        <translation>計測回 '{epoch}' のターゲット {n} 点は '{reference}' の複数のターゲットに近いか、互いに最近傍ではありません（{targets}）：他のターゲットが使っていない名前を付けました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="757"/>
-        <source>{n} target(s) of epoch &apos;{epoch}&apos; have no target of &apos;{reference}&apos; within {x} m ({targets}): they got names no other target uses</source>
-        <translation>計測回 '{epoch}' のターゲット {n} 点は {x} m 以内に '{reference}' のターゲットがありません（{targets}）：他のターゲットが使っていない名前を付けました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="761"/>
-        <source>target &apos;{target}&apos; was renamed in epoch &apos;{epoch}&apos;, but the site&apos;s scale bars or control points name it too: they were left as they are</source>
-        <translation>ターゲット '{target}' は計測回 '{epoch}' で名前を変更しましたが、現場のスケールバーまたは基準点もこの名前を使っています：それらはそのままにしました</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="765"/>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="282"/>
         <source>renaming</source>
         <translation>名前の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="766"/>
-        <source>named the targets of {epoch} after {reference}: {n} matched, {n2} new name(s), {n3} ambiguous; alignment RMS {x} mm on {n4} coded target(s)</source>
-        <translation>{epoch} のターゲットを {reference} に合わせて命名：対応 {n} 点、新しい名前 {n2} 点、あいまい {n3} 点；コードターゲット {n4} 点での位置合わせ RMS {x} mm</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="541"/>
+        <location filename="../rockphoto_plugin/core/parallel.py" line="43"/>
         <source>the number of workers cannot be negative</source>
         <translation>ワーカー数は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="542"/>
-        <source>mode must be one of {modes}, not {mode}</source>
-        <translation>モードは {modes} のいずれかです（{mode} ではありません）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="543"/>
+        <location filename="../rockphoto_plugin/core/targets/ringcodes.py" line="505"/>
         <source>at most 15 terms</source>
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
-        <source>data snooping stopped after {n} rounds with observations still above its level |w| &gt; {w} (the round limit)</source>
-        <translation>データスヌーピングは {n} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {w} を超える観測がまだ残っています</translation>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="133"/>
+        <source>photo &apos;{image_names}&apos; has only {per_img} target(s) (at least {MIN_POINTS_PER_PHOTO} needed) and was left out</source>
+        <translation>写真 '{image_names}' のターゲットは {per_img} 点だけです（{MIN_POINTS_PER_PHOTO} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="63"/>
-        <source>sigma0 is {x}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
-        <translation>σ0 が {x} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="145"/>
+        <source>target &apos;{target_names}&apos; is seen in one photo only and was left out</source>
+        <translation>ターゲット '{target_names}' は1枚の写真にしか写っていないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="173"/>
+        <source>unknown datum &apos;{datum}&apos; (use {value})</source>
+        <translation>不明なデータム '{datum}' です（{value} のいずれかを指定してください）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="210"/>
+        <source>control point &apos;{target_names}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
+        <translation>基準点 '{target_names}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="253"/>
+        <source>no usable observation is left (every photo has fewer than {MIN_POINTS_PER_PHOTO} targets or every target fewer than two rays)</source>
+        <translation>使える観測が残っていません（どの写真もターゲットが {MIN_POINTS_PER_PHOTO} 点未満か、どのターゲットも光線が2本未満です）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="354"/>
+        <source>data snooping stopped after {rounds} rounds with observations still above its level |w| &gt; {level:.2f} (the round limit)</source>
+        <translation>データスヌーピングは {rounds} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {level:.2f} を超える観測がまだ残っています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="363"/>
+        <source>target &apos;{target_names}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
+        <translation>ターゲット '{target_names}'：光線がほぼ平行で交わらないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="380"/>
+        <source>target &apos;{target_names}&apos; could not be intersected and was left out</source>
+        <translation>ターゲット '{target_names}' は前方交会できなかったため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="393"/>
+        <source>the adjustment did not converge in {iterations} iterations</source>
+        <translation>調整計算は {iterations} 回の反復で収束しませんでした</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="398"/>
+        <source>sigma0 is {sigma0:.1f}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
+        <translation>σ0 が {sigma0:.1f} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="407"/>
+        <source>camera &apos;{cam}&apos;: parameters {p} and {q} are correlated ({rho:.3f})</source>
+        <translation>カメラ '{cam}'：内部標定要素 {p} と {q} の相関が高い（{rho:.3f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="595"/>
+        <source>scale bar {bar} was left out: its target {target_names} has no usable ray</source>
+        <translation>スケールバー {bar} を除外しました：そのターゲット {target_names} に使える光線がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="613"/>
+        <source>the scale bars {value} contradict each other (scale bar {bar}: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot tell which is wrong: check their lengths and end targets</source>
+        <translation>スケールバー {value} が互いに矛盾しています（スケールバー {bar}：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m、w = {w:.1f}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="621"/>
+        <source>scale bar {bar} disagrees with the network: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was rejected</source>
+        <translation>スケールバー {bar} はネットワークと合いません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）。棄却しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="645"/>
+        <source>scale bar {bar} fails its test: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f})</source>
+        <translation>スケールバー {bar} は検定に合格しません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="668"/>
+        <source>{n} target(s) are far less precise than the others (3D sigma more than {ratio:g} x the median {value}) and are left out of the datum and of the summary&apos;s sigma: {names}{more}</source>
+        <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {value} の {ratio:g} 倍超）、データムと集計の標準偏差から除外しました：{names}{more}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="694"/>
+        <source>{n} target(s) are seen under an intersection angle below {min_angle_deg:.0f}° (weak geometry): {names}{more}</source>
+        <translation>{n} 点のターゲットは交会角が {min_angle_deg:.0f}° 未満です（弱い幾何条件）：{names}{more}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="166"/>
+        <source>photo &apos;{image_names}&apos; could not be resected</source>
+        <translation>写真 '{image_names}' は後方交会できませんでした</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="184"/>
+        <source>photo &apos;{image_names}&apos; sees too few oriented targets and was left out</source>
+        <translation>写真 '{image_names}' には標定済みのターゲットが少なすぎるため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="223"/>
+        <source>the best photo pair ('{image_names}', '{image_names2}') has a small parallax ({ang:.1f}°); the approximate values may be poor</source>
+        <translation>最良の写真の組（'{image_names}'、'{image_names2}'）でも視差が小さい（{ang:.1f}°）ため、概略値が不正確なおそれがあります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_model.py" line="181"/>
+        <source>unknown interior parameter &apos;{name}&apos; (known: {value})</source>
+        <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_model.py" line="188"/>
+        <source>sigma of &apos;{name}&apos; must be positive</source>
+        <translation>'{name}' の標準偏差は正の値が必要です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/control.py" line="63"/>
+        <source>{n} control point(s) ({value}) cannot fix the datum: three or more not on one line are needed (or use --datum inner-points with scale bars)</source>
+        <translation>基準点 {n} 点（{value}）ではデータムを固定できません：一直線上にない3点以上が必要です（またはスケールバーと --datum inner-points を使ってください）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/control.py" line="71"/>
+        <source>the control points {points} lie on one line ({lateral:.3g} m from a line over {x:.3g} m): they do not fix the rotation about it; add a control point away from that line, or use --datum inner-points with scale bars</source>
+        <translation>基準点 {points} はほぼ一直線上にあります（長さ {x:.3g} m の直線から {lateral:.3g} m）：その直線まわりの回転が決まりません。直線から離れた基準点を追加するか、スケールバーと --datum inner-points を使ってください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/control.py" line="192"/>
+        <source>control point &apos;{names}&apos; disagrees with the photogrammetric network and the other control points by {value} (test {t_del:.3g} &gt; {limit:.3g}); it was used as a tie point only</source>
+        <translation>基準点 '{names}' は写真測量ネットワークおよび他の基準点と {value} 食い違います（検定量 {t_del:.3g} &gt; {limit:.3g}）。タイポイントとしてのみ使いました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/control.py" line="211"/>
+        <source>the control points do not fit the photogrammetric network (residuals {x:.3g} × their sigma; worst: {worst}): {why} — check their coordinates and names</source>
+        <translation>基準点が写真測量ネットワークに合いません（残差が標準偏差の {x:.3g} 倍、最大：{worst}）：{why} — 座標と名前を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/control.py" line="218"/>
+        <source>the control points fit the photogrammetric network {x:.3g} × worse than their sigma and the free network's precision predict (worst: {worst}); check the control or give it realistic sigmas</source>
+        <translation>基準点と写真測量ネットワークの合い方が、基準点の標準偏差と自由網の精度から予想されるより {x:.3g} 倍悪くなっています（最大：{worst}）。基準点を確認するか、現実的な標準偏差を与えてください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/control.py" line="256"/>
+        <source>the control fixes the network weakly: its geometry alone gives the targets a sigma of up to {x:.3g} m against an internal precision of {internal:.3g} m; {shape} — add control points that surround the targets</source>
+        <translation>基準点によるネットワークの固定が弱い：基準点の配置だけでターゲットに最大 {x:.3g} m の標準偏差が生じます（内部精度は {internal:.3g} m）。{shape} — ターゲットを囲むように基準点を追加してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/crs.py" line="47"/>
+        <source>not a coordinate reference system: {text!r} ({msg})</source>
+        <translation>座標系ではありません：{text!r}（{msg}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/crs.py" line="54"/>
+        <source>{text} ({name}) is not a projected CRS: give a projected one in metres, e.g. EPSG:6669-6687 (JGD2011 / Japan Plane Rectangular CS I-XIX)</source>
+        <translation>{text}（{name}）は投影座標系ではありません：メートル単位の投影座標系を指定してください（例：EPSG:6669〜6687、JGD2011 / 平面直角座標系 I〜XIX）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/crs.py" line="62"/>
+        <source>{text} ({name}) does not have its axes in metres</source>
+        <translation>{text}（{name}）の軸はメートル単位ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/crs.py" line="69"/>
+        <source>{text} has no authority code (EPSG:NNNN)</source>
+        <translation>{text} には機関コード（EPSG:NNNN）がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/dlt.py" line="33"/>
+        <source>the 3D DLT needs at least 6 known points, got {n}</source>
+        <translation>3次元 DLT には既知点が6点以上必要です（{n} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/dlt.py" line="89"/>
+        <source>the planar DLT needs at least 4 known points, got {n}</source>
+        <translation>平面 DLT には既知点が4点以上必要です（{n} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/errors.py" line="26"/>
+        <source>{path}:{line}: field &apos;{field}&apos;: {problem}</source>
+        <translation>{path}:{line}: 項目 '{field}'：{problem}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/errors.py" line="30"/>
+        <source>{path}:{line}: {problem}</source>
+        <translation>{path}:{line}: {problem}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/errors.py" line="33"/>
+        <source>{path}: field &apos;{field}&apos;: {problem}</source>
+        <translation>{path}: 項目 '{field}'：{problem}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/errors.py" line="36"/>
+        <source>{path}: {problem}</source>
+        <translation>{path}: {problem}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/errors.py" line="39"/>
+        <source>field &apos;{field}&apos;: {problem}</source>
+        <translation>項目 '{field}'：{problem}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/faceframe.py" line="61"/>
+        <source>the face frame needs at least 3 targets, got {n}</source>
+        <translation>法面の座標系には3点以上のターゲットが必要です（{n} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="232"/>
+        <source>the georeferencing transformation is similarity or rigid, not {kind!r}</source>
+        <translation>座標変換の種類は similarity（相似変換）か rigid（剛体変換）です（{kind!r} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="265"/>
+        <source>georeferencing needs at least 3 targets with total-station coordinates that the photogrammetry also has; found {n} ({value})</source>
+        <translation>座標変換には、トータルステーション座標があり写真測量にもあるターゲットが3点以上必要です（{n} 点：{value}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="312"/>
+        <source>georeferencing target {names} does not fit the others: its residual predicted from them is {x:.1f} mm (test {test:.1f} &gt; {crit:.1f})</source>
+        <translation>座標変換のターゲット {names} は他と合いません：他の点から予測した残差は {x:.1f} mm です（検定量 {test:.1f} &gt; {crit:.1f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="340"/>
+        <source>the 3 georeferencing targets do not fit one {kind} transformation (RMS {x:.1f} mm against an expected {x2:.1f} mm; residuals {detail}), and with 3 targets the wrong one cannot be identified: check the coordinates, or give a fourth target</source>
+        <translation>座標変換の3点のターゲットが1つの {kind} 変換に合いません（RMS {x:.1f} mm、予想 {x2:.1f} mm。残差 {detail}）。3点では誤ったターゲットを特定できません：座標を確認するか、4点目のターゲットを追加してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="349"/>
+        <source>the georeferencing targets fit {sigma0:.1f} times worse than their stated sigmas (RMS {x:.1f} mm; residuals {detail})</source>
+        <translation>座標変換のターゲットの合い方が、指定した標準偏差より {sigma0:.1f} 倍悪くなっています（RMS {x:.1f} mm。残差 {detail}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="39"/>
+        <source>&apos;{folder}&apos; is a file, so no folder can be made under it</source>
+        <translation>'{folder}' はファイルなので、その下にフォルダーを作れません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="48"/>
+        <source>cannot write in the folder &apos;{folder}&apos; ({strerror})</source>
+        <translation>フォルダー '{folder}' に書き込めません（{strerror}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="92"/>
+        <source>cannot write: {value}</source>
+        <translation>書き込めません：{value}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/parallel.py" line="79"/>
+        <source>mode must be one of {value}, not {mode!r}</source>
+        <translation>mode は {value} のいずれかである必要があります（{mode!r} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="46"/>
+        <source>unknown colour channel &apos;{channel}&apos; ({channel2})</source>
+        <translation>不明な色チャンネル '{channel}' です（{channel2}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="123"/>
+        <source>cannot read the photo: {strerror}</source>
+        <translation>写真を読み込めません：{strerror}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="137"/>
+        <source>the photo is {shape}×{shape2} px: too small to hold a target (at least {min_side_px} px a side)</source>
+        <translation>写真が {shape}×{shape2} 画素しかなく、ターゲットを写すには小さすぎます（一辺 {min_side_px} 画素以上が必要）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="101"/>
+        <source>{msg} (photo &apos;{name}&apos; skipped)</source>
+        <translation>{msg}（写真 '{name}' を飛ばしました）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="70"/>
+        <source>photo '{name}' is {res}×{res2} px but camera '{name2}' is {width_px}×{height_px} px</source>
+        <translation>写真 '{name}' は {res}×{res2} 画素ですが、カメラ '{name2}' は {width_px}×{height_px} 画素です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="84"/>
+        <source>{name}: {n} targets ({coded} coded)</source>
+        <translation>{name}: ターゲット {n} 個（コードターゲット {coded} 個）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="91"/>
+        <source>none of the {n} photos could be read (first: {unread})</source>
+        <translation>{n} 枚の写真のどれも読み込めませんでした（最初の写真：{unread}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="129"/>
+        <source>oriented {n} of {n2} photos from {n3} coded targets (RMS {rms_px:.2f} px, calib {calib})</source>
+        <translation>コードターゲット {n3} 個から写真 {n2} 枚中 {n} 枚を標定（RMS {rms_px:.2f} 画素、内部標定要素 {calib}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="154"/>
+        <source>matched {tracks} uncoded targets ({matched_detections} detections); {ambiguous_points} ambiguous point(s) and {ambiguous_rays} ambiguous ray(s) left out</source>
+        <translation>コードなしターゲット {tracks} 個を対応付け（検出 {matched_detections} 件）、曖昧な点 {ambiguous_points} 個と曖昧な光線 {ambiguous_rays} 本を除外</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="224"/>
+        <source>scale bar(s) {value} of the library not seen in two photos</source>
+        <translation>ライブラリのスケールバー {value} は2枚以上の写真に写っていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/pipeline.py" line="239"/>
+        <source>perspective eccentricity: {observations} observations of {targets} targets corrected, RMS {rms_px:.4f} px, max {max_px:.4f} px</source>
+        <translation>透視偏心: ターゲット {targets} 個の観測 {observations} 件を補正、RMS {rms_px:.4f} 画素、最大 {max_px:.4f} 画素</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="26"/>
+        <source>not UTF-8 text ({reason})</source>
+        <translation>UTF-8 のテキストではありません（{reason}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="39"/>
+        <source>not valid JSON: {msg}</source>
+        <translation>正しい JSON ではありません：{msg}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="31"/>
+        <source>cannot read: {strerror}</source>
+        <translation>読み込めません：{strerror}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="63"/>
+        <source>missing in {where}</source>
+        <translation>{where} にありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="70"/>
+        <source>&apos;{obj}&apos; is not a number ({where})</source>
+        <translation>'{obj}' は数値ではありません（{where}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="76"/>
+        <source>&apos;{obj}&apos; is not a finite number ({where})</source>
+        <translation>'{obj}' は有限の数値ではありません（{where}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="82"/>
+        <source>must be positive ({where})</source>
+        <translation>正の値が必要です（{where}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="87"/>
+        <source>&apos;{obj}&apos; is not a whole number ({where})</source>
+        <translation>'{obj}' は整数ではありません（{where}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="111"/>
+        <source>{key}[{k}] must be an object {{...}}</source>
+        <translation>{key}[{k}] はオブジェクト {{...}} である必要があります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="123"/>
+        <source>must be [X, Y, Z] ({where})</source>
+        <translation>[X, Y, Z] である必要があります（{where}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="128"/>
+        <source>must be finite numbers ({where})</source>
+        <translation>有限の数値である必要があります（{where}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="157"/>
+        <source>target &apos;{name}&apos; listed twice (first at {first})</source>
+        <translation>ターゲット '{name}' が2回あります（最初は {first}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="164"/>
+        <source>at least 6 targets are needed, found {n}</source>
+        <translation>ターゲットが6点以上必要です（{n} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="189"/>
+        <source>{where} aims at its own position (no viewing direction)</source>
+        <translation>{where} は自分の位置を向いています（視線方向がありません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="196"/>
+        <source>must be a non-empty list of angles ({where})</source>
+        <translation>空でない角度のリストである必要があります（{where}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="205"/>
+        <source>{where} looks straight along the Y axis: the angles omega, phi, kappa are undefined there (phi = ±90°); aim it slightly off the vertical</source>
+        <translation>{where} は Y 軸の真上を向いています：そこでは角度 omega、phi、kappa が定まりません（phi = ±90°）。鉛直から少しずらして向けてください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="217"/>
+        <source>only {n_targets} target(s) fall inside two photos or more (at least 6 are needed): check the stations&apos; positions and aims against the targets</source>
+        <translation>2枚以上の写真に入るターゲットが {n_targets} 点しかありません（6点以上必要）：撮影点の位置と向きをターゲットと照らし合わせて確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="232"/>
+        <source>{where} must be an object {{...}}</source>
+        <translation>{where} はオブジェクト {{...}} である必要があります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="239"/>
+        <source>{where}: unknown target, or one not seen in two photos</source>
+        <translation>{where}：不明なターゲットか、2枚以上の写真に写っていないターゲットです</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="245"/>
+        <source>{where}: a scale bar needs two different targets</source>
+        <translation>{where}：スケールバーには異なる2点のターゲットが必要です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="286"/>
+        <source>unknown datum {datum!r} (inner-points or inner-all)</source>
+        <translation>不明なデータム {datum!r} です（inner-points または inner-all）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="51"/>
+        <source>missing column(s) {value} in the header (found: {found}){hint}</source>
+        <translation>見出し行に列 {value} がありません（あった列：{found}）{hint}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="81"/>
+        <source>&apos;{text}&apos; is not a number</source>
+        <translation>'{text}' は数値ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="87"/>
+        <source>&apos;{text}&apos; is not a finite number</source>
+        <translation>'{text}' は有限の数値ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="92"/>
+        <source>must be positive, got {text}</source>
+        <translation>正の値が必要です（{text}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="114"/>
+        <source>camera &apos;{name}&apos; listed twice (first on line {seen})</source>
+        <translation>カメラ '{name}' が2回あります（最初は {seen} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="142"/>
+        <source>image &apos;{name}&apos; listed twice (first on line {seen})</source>
+        <translation>写真 '{name}' が2回あります（最初は {seen} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="150"/>
+        <source>camera &apos;{cam}&apos; is not in the cameras file</source>
+        <translation>カメラ '{cam}' はカメラファイルにありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="161"/>
+        <source>&apos;{epoch}&apos; is not an ISO 8601 date/time</source>
+        <translation>'{epoch}' は ISO 8601 の日付・時刻ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="184"/>
+        <source>image &apos;{img}&apos; is not in the images file</source>
+        <translation>写真 '{img}' は写真ファイルにありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="196"/>
+        <source>column {col:.2f} is outside photo '{img}' (0 … {n})</source>
+        <translation>列座標 {col:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="203"/>
+        <source>row {row:.2f} is outside photo '{img}' (0 … {n})</source>
+        <translation>行座標 {row:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="214"/>
+        <source>target &apos;{tgt}&apos; measured twice in photo &apos;{img}&apos; (first on line {seen})</source>
+        <translation>ターゲット '{tgt}' が写真 '{img}' で2回測定されています（最初は {seen} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="240"/>
+        <source>target &apos;{t}&apos; has no image observation</source>
+        <translation>ターゲット '{t}' には画像観測がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="255"/>
+        <source>the scale bar {a}-{b} of {length:g} m is listed twice (first on line {seen})</source>
+        <translation>長さ {length:g} m のスケールバー {a}-{b} が2回あります（最初は {seen} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="280"/>
+        <source>control target &apos;{t}&apos; listed twice (first on line {seen})</source>
+        <translation>基準点 '{t}' が2回あります（最初は {seen} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="296"/>
+        <source>{path}, line {line}: control point &apos;{t}&apos; is in no photo; it was left out</source>
+        <translation>{path}、{line} 行目：基準点 '{t}' はどの写真にも写っていないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/simulate.py" line="201"/>
+        <source>target {name} is not in photo {j}</source>
+        <translation>ターゲット {name} は写真 {j} に写っていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/solver.py" line="356"/>
+        <source>camera &apos;{camera}&apos; parameter {parameter}</source>
+        <translation>カメラ '{camera}' のパラメータ {parameter}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/solver.py" line="361"/>
+        <source>photo &apos;{photo}&apos; {unknown}</source>
+        <translation>写真 '{photo}' の {unknown}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/solver.py" line="366"/>
+        <source>target &apos;{target}&apos; {coordinate}</source>
+        <translation>ターゲット '{target}' の {coordinate}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/solver.py" line="375"/>
+        <source>the normal equations are singular (the network does not determine every unknown); weakest: {weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
+        <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/solver.py" line="452"/>
+        <source>iteration {it}</source>
+        <translation>反復 {it}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/solver.py" line="463"/>
+        <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target_names}&apos; in photo &apos;{image_names}&apos;</source>
+        <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 '{image_names}' のターゲット '{target_names}'）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/alignment.py" line="207"/>
+        <source>reference points are collinear or coincident: the {u}-parameter alignment is not determined</source>
+        <translation>参照点が一直線上にあるか重なっています：{u} パラメータの位置合わせが決まりません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/alignment.py" line="228"/>
+        <source>reference point(s) {value} not in both epochs</source>
+        <translation>参照点 {value} が両方の計測回にありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/alignment.py" line="234"/>
+        <source>too few common points to align: {n} (need at least {min_points}; reference {label}, epoch {label2})</source>
+        <translation>位置合わせに使える共通点が少なすぎます：{n} 点（{min_points} 点以上必要。基準計測回 {label}、計測回 {label2}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/alignment.py" line="266"/>
+        <source>no congruent set of at least {min_points} reference points found; the alignment uses the last {n} points and is unreliable</source>
+        <translation>{min_points} 点以上の合同な参照点の組が見つかりません。位置合わせは最後に残った {n} 点を使っており、信頼できません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/displacement.py" line="220"/>
+        <source>familywise must be one of {value} (got {familywise!r})</source>
+        <translation>familywise は {value} のいずれかである必要があります（{familywise!r}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="148"/>
+        <source>line {ta}-{tb}: target not in both epochs</source>
+        <translation>測線 {ta}-{tb}：ターゲットが両方の計測回にありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="190"/>
+        <source>rule {r!r}: the survey cannot support this alarm for some targets (minimal detectable displacement at the family-wise level larger than the threshold)</source>
+        <translation>規則 {r!r}：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/displacement.py" line="72"/>
+        <source>familywise must be one of {value} (got {method!r})</source>
+        <translation>familywise は {value} のいずれかである必要があります（{method!r}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="78"/>
+        <source>expected an ISO 8601 date string, got {text!r}</source>
+        <translation>ISO 8601 の日付文字列が必要です（{text!r}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="89"/>
+        <source>not an ISO 8601 date/time: {text!r}</source>
+        <translation>ISO 8601 の日付・時刻ではありません：{text!r}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="112"/>
+        <source>duplicate target {name!r} (first on line {line})</source>
+        <translation>ターゲット {name!r} が重複しています（最初は {line} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="151"/>
+        <source>target {t!r} of points.csv has no covariance row</source>
+        <translation>points.csv のターゲット {t!r} に共分散の行がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="161"/>
+        <source>covariance of {t!r} is not positive definite</source>
+        <translation>{t!r} の共分散が正定値ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="184"/>
+        <source>sigma0 must be a positive number, got {sigma0!r}</source>
+        <translation>σ0 は正の数値である必要があります（{sigma0!r}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/epochs.py" line="228"/>
+        <source>epoch dates out of order: {value} is not after {value2} ({value3}); give the reference first and the epochs in time order</source>
+        <translation>計測回の日付の順序が正しくありません：{value} が {value2} より後ではありません（{value3}）。基準計測回を先に、計測回を時刻順に指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="158"/>
+        <source>threshold must be a positive number ({UNITS})</source>
+        <translation>threshold は正の数値である必要があります（{UNITS}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/strain.py" line="68"/>
+        <source>strain needs at least 3 common targets, got {n}</source>
+        <translation>ひずみには共通のターゲットが3点以上必要です（{n} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="43"/>
+        <source>target {t!r} of the pair {a}-{b} is not in the photogrammetric points</source>
+        <translation>ペア {a}-{b} のターゲット {t!r} が写真測量の点にありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="50"/>
+        <source>pair {a}-{b} has no total-station distance and no TS coordinates for both targets</source>
+        <translation>ペア {a}-{b} にはトータルステーションの距離も、両ターゲットの TS 座標もありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="61"/>
+        <source>targets {a} and {b} have the same photogrammetric coordinates</source>
+        <translation>ターゲット {a} と {b} の写真測量座標が同じです</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="87"/>
+        <source>a 3D similarity to the total-station frame needs at least 3 common targets, found {n}</source>
+        <translation>トータルステーション座標系への3次元相似変換には共通のターゲットが3点以上必要です（{n} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="53"/>
+        <source>the X,Y order is auto, ne (X north) or en (X east), not {xy_order!r}</source>
+        <translation>X,Y の順序は auto、ne（X が北）、en（X が東）のいずれかです（{xy_order!r} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="67"/>
+        <source>cannot read: {msg}</source>
+        <translation>読み込めません：{msg}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="79"/>
+        <source>no target column (one of {value}) in the header (found: {value2})</source>
+        <translation>見出し行にターゲットの列（{value} のいずれか）がありません（あった列：{value2}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="87"/>
+        <source>no height column (H, Z or height) in the header (found: {value})</source>
+        <translation>見出し行に高さの列（H、Z、height）がありません（あった列：{value}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="114"/>
+        <source>no coordinate columns: give E,N,H, N,E,H or X,Y,H (found: {value})</source>
+        <translation>座標の列がありません：E,N,H、N,E,H、X,Y,H のいずれかを指定してください（あった列：{value}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="123"/>
+        <source>target &apos;{t}&apos; listed twice (first on line {lines})</source>
+        <translation>ターゲット '{t}' が2回あります（最初は {lines} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/aruco.py" line="14"/>
+        <source>unknown ArUco dictionary {name!r}</source>
+        <translation>不明な ArUco 辞書 {name!r} です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/coded_check.py" line="229"/>
+        <source>coded target {dropped} is a misread of {kept} in {rays_dropped} photo(s) ({where}): {dropped} dropped, its observations given to {value}</source>
+        <translation>コードターゲット {dropped} は {rays_dropped} 枚の写真で {kept} の読み違いです（{where}）：{dropped} を除き、その観測を {value} に付け替えました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/coded_check.py" line="238"/>
+        <source>photo &apos;{image}&apos;: the target read as {read_as} is {residual_px:.1f} px from that target&apos;s other rays (tolerance {tol_px:.2f} px): {detail}</source>
+        <translation>写真 '{image}'：{read_as} と読んだターゲットはそのターゲットの他の光線から {residual_px:.1f} 画素離れています（許容 {tol_px:.2f} 画素）：{detail}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/coded_check.py" line="238"/>
+        <source>given to {now}</source>
+        <translation>{now} に付け替えました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/detection.py" line="846"/>
+        <source>polarity must be bright, dark or auto, not {polarity!r}</source>
+        <translation>極性は bright、dark、auto のいずれかである必要があります（{polarity!r} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/matching.py" line="105"/>
+        <source>orientation from the coded targets did not converge (RMS {rms:.2f} px)</source>
+        <translation>コードターゲットからの標定が収束しませんでした（RMS {rms:.2f} 画素）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/matching.py" line="111"/>
+        <source>the photos cannot be oriented from the coded targets: {last}</source>
+        <translation>コードターゲットから写真を標定できません：{last}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/matching.py" line="121"/>
+        <source>photo &apos;{image_names}&apos; could not be oriented from the coded targets; its uncoded targets are not matched</source>
+        <translation>写真 '{image_names}' はコードターゲットから標定できませんでした。この写真のコードなしターゲットは対応付けていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/matching.py" line="253"/>
+        <source>more than {max_hypotheses} candidate matches: the orientation is too poor or the tolerance ({tol_px:.1f} px) too wide</source>
+        <translation>対応候補が {max_hypotheses} を超えています：標定が悪すぎるか、許容値（{tol_px:.1f} 画素）が広すぎます</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="35"/>
+        <source>no path for image &apos;{image}&apos;</source>
+        <translation>写真 '{image}' のパスがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="54"/>
+        <source>unknown code family &apos;{c}&apos; ({known})</source>
+        <translation>不明なコードファミリー '{c}' です（{known}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="62"/>
+        <source>{a} and {same} have the same {KINDS}-sector ring and cannot be read together: use one</source>
+        <translation>{a} と {same} は同じ {KINDS} 分割のリングを持つため同時に読み取れません：どちらか一方を使ってください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="75"/>
+        <source>must be larger than --min-diameter-px ({min_diameter_px:g})</source>
+        <translation>--min-diameter-px（{min_diameter_px:g}）より大きい必要があります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="95"/>
+        <source>unknown code family &apos;{c}&apos; ({value}, aruco[:DICT_4X4_50])</source>
+        <translation>不明なコードファミリー '{c}' です（{value}、aruco[:DICT_4X4_50]）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="201"/>
+        <source>the surface around the targets is bright and uneven (its brightness changes by {x:.1f} % of the targets&apos; contrast across a target&apos;s radius, median of {n} photos): this biases each target&apos;s centre the same way in every photo, which the adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on rendered surveys of this kind); flash-lit retro-reflective targets or targets on a dark mask avoid it</source>
+        <translation>ターゲットの周囲の面が明るく不均一です（ターゲット半径の範囲で明るさがターゲットのコントラストの {x:.1f} % 変化します。{n} 枚の写真の中央値）：これはどの写真でも各ターゲットの中心を同じ向きにずらし、調整計算では検出できないため、予測される標準偏差が楽観的になるおそれがあります（この種の描画した計測では 1.2〜1.4 倍）。フラッシュで照らした再帰反射ターゲットか、暗いマスク上のターゲットを使えば避けられます</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/ringcodes.py" line="59"/>
+        <source>unknown ring code family &apos;{kind}&apos; ({value})</source>
+        <translation>不明なリングコードファミリー '{kind}' です（{value}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/ringcodes.py" line="113"/>
+        <source>{value} ids run from 1 to {n}, not {ident}</source>
+        <translation>{value} の ID は1から {n} までです（{ident} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/ringcodes.py" line="216"/>
+        <source>{n} targets of {dot_diameter_mm:.1f} mm do not fit on one {page_mm:g}x{page_mm2:g} mm page (max {n2})</source>
+        <translation>{dot_diameter_mm:.1f} mm のターゲット {n} 点は {page_mm:g}x{page_mm2:g} mm の1ページに収まりません（最大 {n2} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/ringcodes.py" line="301"/>
+        <source>families with the same ring ({value}) cannot be read together: their tables share codes</source>
+        <translation>同じリング（{value}）のファミリーは同時に読み取れません：コード表が重なっています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/sheet_identification.py" line="149"/>
+        <source>controls {value} not found</source>
+        <translation>識別マーク {value} が見つかりません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/sheet_identification.py" line="229"/>
+        <source>ambiguous: {n} and {n2} dots labelled by two control choices</source>
+        <translation>あいまいです：2通りの識別マークの選び方でそれぞれ {n} 個と {n2} 個のドットにラベルが付きます</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/compare_job.py" line="48"/>
+        <source>epoch &apos;{name}&apos; has no adjustment run yet: adjust it first</source>
+        <translation>計測回 '{name}' はまだ調整計算されていません：先に調整計算してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/compare_job.py" line="57"/>
+        <source>the run of epoch &apos;{name}&apos; holds no target</source>
+        <translation>計測回 '{name}' の計算結果にはターゲットがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/compare_job.py" line="85"/>
+        <source>the reference epoch &apos;{reference}&apos; is also among the compared ones</source>
+        <translation>基準計測回 '{reference}' が比較する計測回にも含まれています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/compare_job.py" line="111"/>
+        <source>compare: {latest} against {label}: {n} target(s) moved significantly; management level {level}</source>
+        <translation>比較: {latest}（基準 {label}）: 有意に変位したターゲット {n} 個、管理レベル {level}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/compare_job.py" line="128"/>
+        <source>the uncoded targets of epoch &apos;{epoch}&apos; are not named after those of &apos;{reference}&apos;: {n} target(s) of the same name lie more than {limit:.3f} m apart after the alignment on the coded targets ({targets}); name them after the reference first (Name targets after the reference)</source>
+        <translation>計測回 '{epoch}' のコードなしターゲットは '{reference}' のものに合わせて命名されていません：コードターゲットで位置合わせした後、同じ名前のターゲット {n} 点が {limit:.3f} m 以上離れています（{targets}）。先に基準計測回に合わせて命名してください（基準計測回に合わせてターゲットを命名）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="59"/>
+        <source>must be positive, not {value}</source>
+        <translation>正の値が必要です（{value} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="64"/>
+        <source>--min-contrast is a fraction of the full scale, 0 to 1, not {min_contrast:g}</source>
+        <translation>--min-contrast はフルスケールに対する割合（0〜1）です（{min_contrast:g} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="82"/>
+        <source>image &apos;{name}&apos; listed twice</source>
+        <translation>写真 '{name}' が2回あります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="113"/>
+        <source>{name}: {n} targets ({coded} coded){detail}</source>
+        <translation>{name}：ターゲット {n} 点（コードターゲット {coded} 点）{detail}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/detect_job.py" line="113"/>
+        <source>, {small} below the {min_diameter_px:.0f} px size rule left out</source>
+        <translation>、大きさの規則 {min_diameter_px:.0f} 画素未満の {small} 点を除外</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="115"/>
+        <source>not the alignment of a compare output ({msg})</source>
+        <translation>計測回比較の出力の位置合わせではありません（{msg}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="168"/>
+        <source>similarity or rigid, not {transform!r}</source>
+        <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（{transform!r} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="173"/>
+        <source>must be positive, not {ts_sigma_mm}</source>
+        <translation>正の値が必要です（{ts_sigma_mm} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="188"/>
+        <source>reading {folder}</source>
+        <translation>{folder} を読み込み中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="215"/>
+        <source>writing {out}</source>
+        <translation>{out} を書き込み中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="43"/>
+        <source>must be a whole number of {least} or more, not {value}</source>
+        <translation>{least} 以上の整数が必要です（{value} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="49"/>
+        <source>must lie between 0 and 1 (exclusive), not {level}</source>
+        <translation>0 より大きく 1 より小さい値が必要です（{level} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="115"/>
+        <source>{n} epoch(s): a forecast needs at least {n2} (--min-points {min_points} velocities, each over --smooth {smooth} intervals)</source>
+        <translation>計測回は {n} 回です：予測には {n2} 回以上が必要です（--min-points {min_points} 個の速度、それぞれ --smooth {smooth} 区間）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="144"/>
+        <source>forecast: failure {failure_time} ({x:g}% interval {lower} .. {value})</source>
+        <translation>予測: 崩壊時期 {failure_time}（{x:g}% 区間 {lower} 〜 {value}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="150"/>
+        <source>forecast: refused: {reason}</source>
+        <translation>破壊時刻予測：行いません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="253"/>
+        <source>cannot write the GeoPackage: {msg}</source>
+        <translation>GeoPackage に書き込めません：{msg}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="227"/>
+        <source>target &apos;{target}&apos; is not among the photogrammetric targets of the reference epoch {label}: left out</source>
+        <translation>ターゲット '{target}' は基準計測回 {label} の写真測量のターゲットにありません：除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {label}; found {n} ({value}){detail}</source>
+        <translation>座標変換には、このファイルと基準計測回 {label} の両方にあるターゲットが3点以上必要です（{n} 点：{value}）{detail}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <source>; not in the photogrammetry: {targets}</source>
+        <translation>。写真測量にないもの：{targets}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <source>&apos;{target}&apos; (line {line})</source>
+        <translation>'{target}'（{line} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="269"/>
+        <source>the georeferencing residuals are large (RMS {x:.1f} mm) but with east and north exchanged they would be {x2:.1f} mm: the columns were read as {columns}; the file seems to have {other}</source>
+        <translation>座標変換の残差が大きく（RMS {x:.1f} mm）、東と北を入れ替えると {x2:.1f} mm になります：列は {columns} として読みましたが、ファイルは {other} のようです</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="294"/>
+        <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {value}, or give a fourth target</source>
+        <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {value} であることを確認するか、4点目のターゲットを追加してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="322"/>
+        <source>the reference epoch of the comparison, {reference}, is not among the epochs given ({value})</source>
+        <translation>比較の基準計測回 {reference} が、指定した計測回（{value}）の中にありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="364"/>
+        <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x:.1f} mm at target {targets} (targets nearly on one line or far from the others?)</source>
+        <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {targets} で {x:.1f} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="372"/>
+        <source>georeferencing ({transform}, {n} targets): residual RMS {rms:.1f} mm (E {rms_e:.1f}, N {rms_n:.1f}, H {rms_h:.1f}){detail}</source>
+        <translation>座標変換（{transform}、ターゲット {n} 点）：残差 RMS {rms:.1f} mm（E {rms_e:.1f}、N {rms_n:.1f}、H {rms_h:.1f}）{detail}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="372"/>
+        <source>; left out: {targets}</source>
+        <translation>、除外：{targets}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="382"/>
+        <source>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  (predicted from the others: {loo_r_mm:5.1f} mm){detail}</source>
+        <translation>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  （他の点からの予測：{loo_r_mm:5.1f} mm）{detail}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="438"/>
+        <source>the exaggeration must be positive, not {exag}</source>
+        <translation>拡大率は正の値が必要です（{exag} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="582"/>
+        <source>{path}:{lines}: check point &apos;{t}&apos; is not among the photogrammetric targets</source>
+        <translation>{path}:{lines}：検査点 '{t}' は写真測量のターゲットにありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="592"/>
+        <source>total-station check: {n} points, RMS {rms_mm:.1f} mm, {n_out} outlier(s)</source>
+        <translation>トータルステーションによる検査：{n} 点、RMS {rms_mm:.1f} mm、外れ値 {n_out} 点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/photo_edits.py" line="220"/>
+        <source>photo &apos;{photo}&apos; has &apos;{new_target}&apos; already</source>
+        <translation>写真 '{photo}' にはすでに '{new_target}' があります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="199"/>
+        <source>epoch &apos;{epoch}&apos; has no run {run_id}</source>
+        <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="396"/>
+        <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
+        <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="482"/>
+        <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
+        <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="503"/>
+        <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
+        <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="523"/>
+        <source>no epoch &apos;{name}&apos; in this site</source>
+        <translation>この現場には計測回 '{name}' がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="599"/>
+        <source>unknown source &apos;{source}&apos; (use {value})</source>
+        <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="734"/>
+        <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
+        <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="828"/>
+        <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
+        <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="841"/>
+        <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
+        <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="118"/>
+        <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{name}&apos; already; it was left out</source>
+        <translation>{path}：計測回 '{epoch}' にはすでに '{name}' という名前の写真があるため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="133"/>
+        <source>{path}: no camera for this photo ({photo}); add one in the camera table and choose it</source>
+        <translation>{path}：この写真のカメラがありません（{photo}）。カメラ表に追加して選んでください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="297"/>
+        <source>photo &apos;{name}&apos;: {msg}</source>
+        <translation>写真 '{name}'：{msg}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="118"/>
+        <source>the coded targets common to epochs &apos;{reference}&apos; and &apos;{epoch}&apos; ({epoch2}) lie (nearly) on one line: they cannot align the epochs</source>
+        <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（{epoch2}）が（ほぼ）一直線上にあるため、計測回を位置合わせできません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="218"/>
+        <source>coded target &apos;{t}&apos; does not fit the others after the alignment ({x:.1f} mm): it was left out of the alignment</source>
+        <translation>コードターゲット '{t}' は位置合わせ後に他と合いません（{x:.1f} mm）：位置合わせから除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="251"/>
+        <source>{n} target(s) of epoch &apos;{epoch}&apos; are near more than one target of &apos;{reference}&apos;, or not each other&apos;s nearest ({value}): they got names no other target uses</source>
+        <translation>計測回 '{epoch}' のターゲット {n} 点は '{reference}' の複数のターゲットに近いか、互いに最近傍ではありません（{value}）：他のターゲットが使っていない名前を付けました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="260"/>
+        <source>{n} target(s) of epoch &apos;{epoch}&apos; have no target of &apos;{reference}&apos; within {tol:.3f} m ({value}): they got names no other target uses</source>
+        <translation>計測回 '{epoch}' のターゲット {n} 点は {tol:.3f} m 以内に '{reference}' のターゲットがありません（{value}）：他のターゲットが使っていない名前を付けました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="270"/>
+        <source>target &apos;{t}&apos; was renamed in epoch &apos;{epoch}&apos;, but the site&apos;s scale bars or control points name it too: they were left as they are</source>
+        <translation>ターゲット '{t}' は計測回 '{epoch}' で名前を変更しましたが、現場のスケールバーまたは基準点もこの名前を使っています：それらはそのままにしました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/target_names.py" line="287"/>
+        <source>named the targets of {epoch} after {reference}: {n} matched, {n2} new name(s), {n3} ambiguous; alignment RMS {x:.1f} mm on {n4} coded target(s)</source>
+        <translation>{epoch} のターゲットを {reference} に合わせて命名：対応 {n} 点、新しい名前 {n2} 点、あいまい {n3} 点；コードターゲット {n4} 点での位置合わせ RMS {x:.1f} mm</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="46"/>
+        <source>target &apos;{t}&apos; listed twice (first on line {first})</source>
+        <translation>ターゲット '{t}' が2回あります（最初は {first} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="67"/>
+        <source>target &apos;{t}&apos; is not in the photogrammetric points</source>
+        <translation>ターゲット '{t}' は写真測量の点にありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="100"/>
+        <source>must be 0 or more, not {value}</source>
+        <translation>0以上である必要があります（{value} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="105"/>
+        <source>must be positive, not {k}</source>
+        <translation>正の値が必要です（{k} は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="123"/>
+        <source>only {n} of its targets are in the photogrammetric points {points} (at least 2 are needed)</source>
+        <translation>そのターゲットのうち写真測量の点 {points} にあるのは {n} 点だけです（2点以上必要）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="141"/>
+        <source>tscheck: {pairs} pairs, RMS {rms_mm:.2f} mm, {n} outlier(s){detail}</source>
+        <translation>トータルステーション照合：{pairs} 組、RMS {rms_mm:.2f} mm、外れ値 {n} 個{detail}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="141"/>
+        <source>; similarity RMS {sim:.2f} mm</source>
+        <translation>、相似変換の RMS {sim:.2f} mm</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="63"/>
+        <source>joint set &apos;{name}&apos; listed twice (first on line {first})</source>
+        <translation>節理群 '{name}' が2回記載されています（最初は {first} 行目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="70"/>
+        <source>dip must be 0..90, got {dip:g}</source>
+        <translation>傾斜は 0～90 である必要があります（{dip:g}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="76"/>
+        <source>no joint set listed</source>
+        <translation>節理群が記載されていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="83"/>
+        <source>the smallest angle of a triangle is at most 60°, so {min_angle:g} leaves no triangle</source>
+        <translation>三角形の最小角は 60° 以下なので、{min_angle:g} では三角形が残りません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="89"/>
+        <source>a friction angle is below 90°</source>
+        <translation>摩擦角は 90° 未満です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="106"/>
+        <source>line pairs are given as A-B,C-D (got {item!r})</source>
+        <translation>測線の組は A-B,C-D の形で指定します（{item!r}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="112"/>
+        <source>line {line} needs two different targets</source>
+        <translation>測線 {line} には異なる2つのターゲットが必要です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="125"/>
+        <source>--slope is DIP,DIPDIR in degrees, dip 0..90 (got {slope!r})</source>
+        <translation>--slope は 傾斜,傾斜方向 を度で指定します。傾斜は 0～90（{slope!r}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="41"/>
+        <source>&apos;{part}&apos; is not an id or a range a-b</source>
+        <translation>'{part}' は番号でも範囲 a-b でもありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="46"/>
+        <source>range &apos;{part}&apos; runs backwards</source>
+        <translation>範囲 '{part}' が逆順です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="51"/>
+        <source>&apos;{part}&apos;: ids start at 1</source>
+        <translation>'{part}'：番号は 1 から始まります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="56"/>
+        <source>&apos;{part}&apos;: more than 10000 ids</source>
+        <translation>'{part}'：番号が 10000 個を超えています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="62"/>
+        <source>no id given</source>
+        <translation>番号が指定されていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="74"/>
+        <source>&apos;{text}&apos; is not A4, A3 or WIDTHxHEIGHT</source>
+        <translation>'{text}' は A4、A3、幅x高さ のいずれでもありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="79"/>
+        <source>&apos;{text}&apos;: the page sides must be positive millimetres</source>
+        <translation>'{text}'：用紙の辺は正のミリメートル値である必要があります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="91"/>
+        <source>unknown kind &apos;{kind}&apos; ({value})</source>
+        <translation>不明な種類 '{kind}' です（{value}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="99"/>
+        <source>{kind} has ids 1 … {available}; {bad} is out of range</source>
+        <translation>{kind} の番号は 1 … {available} です。{bad} は範囲外です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/sheet.py" line="107"/>
+        <source>a {dot_mm:.1f} mm target does not fit on the page</source>
+        <translation>{dot_mm:.1f} mm のターゲットは用紙に収まりません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/control.py" line="250"/>
+        <source>they lie nearly on one line ({lateral:.3g} m from it over {length:.3g} m)</source>
+        <translation>基準点がほぼ一直線上にあります（長さ {length:.3g} m にわたり直線から {lateral:.3g} m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="323"/>
+        <source>{msg}; it is left out of the transformation</source>
+        <translation>{msg}。座標変換から除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="83"/>
+        <source>too few epochs: {n} (need at least {n2} for {min_points} smoothed velocities)</source>
+        <translation>計測回が少なすぎます：{n} 回（平滑化した速度 {min_points} 個には {n2} 回以上必要）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="94"/>
+        <source>not accelerating: the velocity reached its minimum {n} epoch(s) before the end; need {min_points} velocities in the accelerating phase</source>
+        <translation>加速していません：速度は最後より {n} 計測回前に最小になりました。加速段階に速度が {min_points} 個必要です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="101"/>
+        <source>displacement not increasing in the latest phase (velocity &lt;= 0)</source>
+        <translation>最新の段階で変位が増えていません（速度 &lt;= 0）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="116"/>
+        <source>not accelerating: slope of inverse velocity is not significantly negative (slope {b:.3g}, p = {p:.3g})</source>
+        <translation>加速していません：逆速度の傾きが有意に負ではありません（傾き {b:.3g}、p = {p:.3g}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="152"/>
+        <source>accelerating: inverse velocity decreasing linearly</source>
+        <translation>加速中：逆速度が直線的に減少しています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/forecast.py" line="155"/>
+        <source>{reason}; the fitted failure time precedes the last observation</source>
+        <translation>{reason}。当てはめた破壊時刻は最後の観測より前です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="95"/>
+        <source>{e} = east, {n} = north, {h} = height (by their labels)</source>
+        <translation>{e} = 東、{n} = 北、{h} = 高さ（列名による）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="103"/>
+        <source>X = north, Y = east, {h} = height</source>
+        <translation>X = 北、Y = 東、{h} = 高さ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="107"/>
+        <source>X = east, Y = north, {h} = height</source>
+        <translation>X = 東、Y = 北、{h} = 高さ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="110"/>
+        <source>{columns} (the CRS&apos;s axis order; --ts-xy says otherwise)</source>
+        <translation>{columns}（座標系の軸の順序。--ts-xy で変更できます）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/targets/coded_check.py" line="223"/>
+        <source>its point lies {distance:.1f} mm from it</source>
+        <translation>その点がそのターゲットから {distance:.1f} mm の位置にあります</translation>
     </message>
 </context>
 <context>
@@ -3386,32 +3601,32 @@
 <context>
     <name>PlanAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="35"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="36"/>
         <source>Network pre-analysis (plan)</source>
         <translation>撮影計画の事前解析 (plan)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="38"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="39"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="44"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="45"/>
         <source>Predicts the precision of a planned camera network before going to the site: reads a design file (JSON) and writes the expected point precisions into the output folder.</source>
         <translation>現場に行く前に、計画した撮影配置の精度を予測します: 設計ファイル (JSON) を読み込み、予想される点の精度を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="51"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="52"/>
         <source>Design file (JSON)</source>
         <translation>設計ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="53"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="54"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="64"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="65"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
@@ -4432,37 +4647,37 @@ File: {file}</source>
 <context>
     <name>RockPhotoReport</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="14"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="15"/>
         <source>σ0 {0:.3f} ({1:.4f} px), RMS {2:.4f} px, {3} iterations</source>
         <translation>σ0 {0:.3f}（{1:.4f} 画素）、残差 RMS {2:.4f} 画素、反復 {3} 回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="19"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="20"/>
         <source>(not converged)</source>
         <translation>（収束せず）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="23"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="24"/>
         <source>Internal precision σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</source>
         <translation>内部精度 σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="27"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="28"/>
         <source>(scale arbitrary: no scale bar or control)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="29"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="30"/>
         <source>Datum {0}; redundancy {1}; {2} observations</source>
         <translation>データム {0}、冗長度 {1}、観測数 {2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="32"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="33"/>
         <source>{0} well-determined targets define the datum</source>
         <translation>精度の良いターゲット {0} 点でデータムを定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="36"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="37"/>
         <source>Rejected: photo {0}, target {1} (w = {2:.1f})</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
     </message>

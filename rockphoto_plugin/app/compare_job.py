@@ -14,6 +14,7 @@ from rockphoto_plugin.core.errors import InputError
 from .jobs import Cancelled, NoFeedback
 from .site_store import SiteError, open_site
 from .target_names import names_not_carried_over
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 @dataclass
@@ -44,13 +45,19 @@ def epoch_from_site(site, name):
     :class:`Epoch` (coordinates and 3×3 covariances of every target)."""
     runs = site.runs(name)
     if not runs:
-        raise SiteError("epoch '%s' has no adjustment run yet: adjust it first" % name,
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "epoch '{name}' has no adjustment run yet: adjust it first"),
+                                name=name),
                         field="epoch")
     run = runs[-1]
     s = run["summary"]
     pts = site.result_points(run["id"])
     if not pts:
-        raise SiteError("the run of epoch '%s' holds no target" % name, field="epoch")
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the run of epoch '{name}' holds no target"),
+                                name=name), field="epoch")
     names = sorted(pts)
     xyz = np.array([pts[t][0] for t in names])
     cov = np.array([pts[t][1] for t in names])
@@ -70,11 +77,16 @@ def compare_epochs(request, feedback=None):
     writes nothing to the site)."""
     feedback = feedback or NoFeedback()
     if not request.epochs:
-        raise InputError("choose at least one epoch to compare with the reference",
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "choose at least one epoch to compare with the reference")),
                          field="epochs")
     if request.reference in request.epochs:
-        raise InputError("the reference epoch '%s' is also among the compared ones"
-                         % request.reference, field="epochs")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the reference epoch '{reference}' is also among the compared "
+                                 "ones"),
+                                 reference=request.reference), field="epochs")
     warnings = []
     with open_site(request.site) as site:
         ref = epoch_from_site(site, request.reference)
@@ -83,7 +95,7 @@ def compare_epochs(request, feedback=None):
             warnings += _check_names(site, request.reference, e)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
-    feedback.progress(0.2, "comparing")
+    feedback.progress(0.2, Message(QT_TRANSLATE_NOOP("EngineMessages", "comparing")))
     res = analysis.compare(ref, eps, request.stable, rules_mod.load_rules(request.rules),
                            request.alpha, familywise=request.familywise)
     if feedback.is_canceled():
@@ -95,9 +107,12 @@ def compare_epochs(request, feedback=None):
     sig = [r["target"] for r in res["displacements"]
            if r["epoch"] == latest and r["significant"]]
     level = alerts["overall"].get("level", "I")
-    feedback.progress(1.0, "done")
-    msg = "compare: %s against %s: %d target(s) moved significantly; management level %s" % (
-        latest, ref.label, len(sig), level)
+    feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
+    msg = Message(QT_TRANSLATE_NOOP(
+                  "EngineMessages",
+                  "compare: {latest} against {label}: {n} target(s) moved significantly; "
+                  "management level {level}"),
+                  latest=latest, label=ref.label, n=len(sig), level=level)
     return CompareEpochsResult(level, sig, res["displacements"], alerts, res,
                                warnings + list(alerts.get("warnings", [])), [msg])
 
@@ -111,14 +126,20 @@ def _check_names(site, reference, epoch):
     if bad:
         bad.sort(key=lambda b: -b[1])
         raise SiteError(
-            "the uncoded targets of epoch '%s' are not named after those of '%s': %d "
-            "target(s) of the same name lie more than %.3f m apart after the alignment on the "
-            "coded targets (%s); name them after the reference first (Name targets after "
-            "the reference)" % (epoch, reference, len(bad), limit,
-                                ", ".join("%s %.2f m" % b for b in bad[:5])), field="epochs")
+            Message(QT_TRANSLATE_NOOP(
+                    "EngineMessages",
+                    "the uncoded targets of epoch '{epoch}' are not named after those of "
+                    "'{reference}': {n} target(s) of the same name lie more than {limit:.3f} m "
+                    "apart after the alignment on the coded targets ({targets}); name them after "
+                    "the reference first (Name targets after the reference)"),
+                    epoch=epoch, reference=reference, n=len(bad), limit=limit,
+                    targets=", ".join("%s %.2f m" % b for b in bad[:5])), field="epochs")
     warnings = []
     if not checked:
-        warnings.append("epochs '%s' and '%s' have fewer than 3 coded targets in common: "
-                        "whether their uncoded targets carry the same names could not be "
-                        "checked" % (reference, epoch))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "epochs '{reference}' and '{epoch}' have fewer than 3 coded "
+                                "targets in common: whether their uncoded targets carry the same "
+                                "names could not be checked"),
+                                reference=reference, epoch=epoch))
     return warnings

@@ -9,6 +9,7 @@ from rockphoto_plugin.core.photos import CHANNELS, min_photo_side, read_photo
 from rockphoto_plugin.core.targets.photo_targets import (background_warning, detect_photo,
                                                          image_list, parse_codes,
                                                          write_observations)
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 
 @dataclass
@@ -36,20 +37,35 @@ class DetectFilesResult:
 
 def _check(req):
     if req.polarity not in ("bright", "dark", "auto"):
-        raise InputError("unknown polarity '%s' (bright, dark, auto)" % req.polarity,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "unknown polarity '{polarity}' (bright, dark, auto)"),
+                                 polarity=req.polarity),
                          field="--polarity")
     if req.channel not in CHANNELS:
-        raise InputError("unknown colour channel '%s' (%s)" % (req.channel, ", ".join(CHANNELS)),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "unknown colour channel '{channel}' ({channel2})"),
+                                 channel=req.channel, channel2=", ".join(CHANNELS)),
                          field="--channel")
     if req.centre not in ("ellipse", "centroid"):
-        raise InputError("unknown centre '%s' (ellipse, centroid)" % req.centre, field="--centre")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "unknown centre '{centre}' (ellipse, centroid)"),
+                                 centre=req.centre), field="--centre")
     for name, value in (("min-diameter-px", req.min_diameter_px),
                         ("max-diameter-px", req.max_diameter_px), ("min-snr", req.min_snr)):
         if not value > 0:
-            raise InputError("must be positive, not %s" % value, field="--" + name)
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "must be positive, not {value}"),
+                                     value=value), field="--" + name)
     if not 0.0 <= req.min_contrast < 1.0:
-        raise InputError("--min-contrast is a fraction of the full scale, 0 to 1, not %g"
-                         % req.min_contrast, field="--min-contrast")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "--min-contrast is a fraction of the full scale, 0 to 1, not "
+                                 "{min_contrast:g}"),
+                                 min_contrast=req.min_contrast), field="--min-contrast")
 
 
 def detect_files(req, feedback=None):
@@ -63,21 +79,29 @@ def detect_files(req, feedback=None):
     seen = set()
     for name, _ in images:
         if name in seen:
-            raise InputError("image '%s' listed twice" % name, path=req.images, field="image")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "image '{name}' listed twice"),
+                                     name=name), path=req.images, field="image")
         seen.add(name)
     out_rows, tilts = [], []
     res = DetectFilesResult(0, 0)
     for k, (name, path) in enumerate(images):
         if feedback is not None:
             if feedback.is_canceled():
-                raise InputError("cancelled by the user")
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "cancelled by the user")))
             feedback.progress(k / len(images), name)
         try:
             photo = read_photo(path, req.channel, min_photo_side(req.max_diameter_px))
         except InputError as exc:
             if len(images) == 1:
                 raise
-            res.warnings.append("%s (photo '%s' skipped)" % (exc, name))
+            res.warnings.append(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "{msg} (photo '{name}' skipped)"),
+                                        msg=message_of(exc), name=name))
             res.skipped.append(name)
             continue
         rows, small, tilt = detect_photo(photo.gray, name, req.polarity, codes,
@@ -86,12 +110,21 @@ def detect_files(req, feedback=None):
         out_rows += rows
         tilts.append(tilt)
         coded = sum(r[6] != "uncoded" for r in rows)
-        res.messages.append("%s: %d targets (%d coded)%s" % (
-            name, len(rows), coded,
-            ", %d below the %.0f px size rule left out" % (small, req.min_diameter_px)
-            if small else ""))
+        res.messages.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "{name}: {n} targets ({coded} coded){detail}"),
+                                    name=name, n=len(rows), coded=int(coded),
+                                    detail=Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        ", {small} below the {min_diameter_px:.0f} px size rule "
+                                        "left out"),
+                                        small=int(small), min_diameter_px=req.min_diameter_px)
+                                    if small else ""))
     if len(res.skipped) == len(images):
-        raise InputError("none of the %d photos could be read" % len(images), path=req.images)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "none of the {n} photos could be read"),
+                                 n=len(images)), path=req.images)
     with atomic_path(req.out) as tmp:
         write_observations(tmp, out_rows)
     warning = background_warning(tilts)

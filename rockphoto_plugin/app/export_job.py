@@ -27,6 +27,7 @@ from rockphoto_plugin.core.project_files import read_table
 from .gpkg_layers import Srs, write_layers
 from .jobs import Cancelled, NoFeedback
 from .map_layers import CompareData, LayerInputs, LayerOptions, build_layers
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 TRANSFORMS = ("similarity", "rigid")
 
@@ -84,16 +85,24 @@ def read_compare_folder(folder) -> CompareData:
     """A ``compare`` output folder as :class:`CompareData`."""
     folder = str(folder)
     if not os.path.isdir(folder):
-        raise InputError("not a folder (expected a compare output folder)", path=folder,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not a folder (expected a compare output folder)")), path=folder,
                          field="--compare")
     p_al = os.path.join(folder, "alignment.json")
     try:
         with open(p_al, encoding="utf-8") as fh:
             al = json.load(fh)
     except FileNotFoundError:
-        raise InputError("file missing (not a compare output folder?)", path=p_al) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "file missing (not a compare output folder?)")),
+                         path=p_al) from None
     except ValueError as exc:
-        raise InputError("invalid JSON: %s" % exc, path=p_al) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "invalid JSON: {msg}"),
+                                 msg=message_of(exc)), path=p_al) from None
     tr, paths = {}, {}
     try:
         for e in al["epochs"]:
@@ -103,13 +112,16 @@ def read_compare_folder(folder) -> CompareData:
             paths[e["epoch"]] = e.get("path")
         reference = al["reference"]
     except (KeyError, TypeError, ValueError) as exc:
-        raise InputError("not the alignment of a compare output (%s)" % exc,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not the alignment of a compare output ({msg})"),
+                                 msg=message_of(exc)),
                          path=p_al) from None
 
     def rows(name, text_fields):
         p = os.path.join(folder, name)
         if not os.path.isfile(p):
-            raise InputError("file missing", path=p)
+            raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")), path=p)
         with open(p, newline="", encoding="utf-8") as fh:
             out = []
             for r in csv.DictReader(fh):
@@ -149,21 +161,34 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
     """Read, build and write every layer; see the module doc."""
     feedback = feedback or NoFeedback()
     if not request.epochs:
-        raise InputError("give at least one epoch folder", field="--epochs")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "give at least one epoch folder")), field="--epochs")
     if request.transform not in TRANSFORMS:
-        raise InputError("similarity or rigid, not %r" % request.transform, field="--transform")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "similarity or rigid, not {transform!r}"),
+                                 transform=request.transform), field="--transform")
     if not request.ts_sigma_mm > 0:
-        raise InputError("must be positive, not %s" % request.ts_sigma_mm, field="--ts-sigma-mm")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be positive, not {ts_sigma_mm}"),
+                                 ts_sigma_mm=request.ts_sigma_mm), field="--ts-sigma-mm")
     check_output(request.out, "file")
     info = crs_info(request.crs) if request.crs else None
     if info is None and (request.georef or request.ts or request.epochs_in_crs):
-        raise InputError("give the CRS of the total-station coordinates (e.g. EPSG:6677)",
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "give the CRS of the total-station coordinates (e.g. EPSG:6677)")),
                          field="--crs")
     epochs = []
     for i, folder in enumerate(request.epochs):
         if feedback.is_canceled():
             raise Cancelled("cancelled by the user")
-        feedback.progress(0.05 * i / len(request.epochs), "reading %s" % folder)
+        feedback.progress(0.05 * i / len(request.epochs), Message(QT_TRANSLATE_NOOP(
+                                                                  "EngineMessages",
+                                                                  "reading {folder}"),
+                                                                  folder=folder))
         epochs.append(read_epoch(folder))
     cmp = read_compare_folder(request.compare) if request.compare else None
     _label_epochs(epochs, cmp)
@@ -187,7 +212,10 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
     build = build_layers(inputs, srs_of(info) if info else None, _options(request), feedback)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
-    feedback.progress(0.85, "writing %s" % out)
+    feedback.progress(0.85, Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "writing {out}"),
+                                    out=out))
     if site is not None:
         site.write_map_layers(build.layers)
     else:
@@ -197,7 +225,7 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
         report_path = request.report or os.path.join(
             os.path.dirname(os.path.abspath(out)), "georef.json")
         write_file(report_path, json_text(dict(build.report, gpkg=out)))
-    feedback.progress(1.0, "done")
+    feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     counts = {lyr.name: len(lyr.features) for lyr in build.layers}
     msgs = list(build.messages) + ["export: %d layers written to %s (%s); arrows ×%s" % (
         len(counts), out, ", ".join("%s %d" % kv for kv in counts.items()),
@@ -239,12 +267,17 @@ def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult
 
     feedback = feedback or NoFeedback()
     if not request.epochs:
-        raise InputError("choose at least one epoch", field="epochs")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "choose at least one epoch")), field="epochs")
     with open_site(request.site) as site:
         crs = request.crs or site.info().get("crs") or None
         info = crs_info(crs, "crs") if crs else None
         if info is None and (request.georef or request.ts or request.epochs_in_crs):
-            raise InputError("the site has no CRS: choose one (e.g. EPSG:6677)", field="crs")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "the site has no CRS: choose one (e.g. EPSG:6677)")),
+                             field="crs")
         epochs, stations = [], {}
         for name in request.epochs:
             ep = epoch_from_site(site, name)

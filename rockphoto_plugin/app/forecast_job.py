@@ -11,6 +11,7 @@ from rockphoto_plugin.core.deformation.epochs import format_time, parse_time
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import check_output
 from rockphoto_plugin.core.project_files import _name, _number, read_table
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 @dataclass
@@ -39,10 +40,16 @@ def _check(req):
     for name, value, least in (("smooth", req.smooth, 1), ("min-points", req.min_points, 3),
                                ("bootstrap", req.bootstrap, 10)):
         if int(value) != value or value < least:
-            raise InputError("must be a whole number of %d or more, not %s" % (least, value),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "must be a whole number of {least} or more, not {value}"),
+                                     least=int(least), value=value),
                              field="--" + name)
     if not 0 < req.level < 1:
-        raise InputError("must lie between 0 and 1 (exclusive), not %s" % req.level,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must lie between 0 and 1 (exclusive), not {level}"),
+                                 level=req.level),
                          field="--level")
 
 
@@ -66,15 +73,19 @@ def read_series(path):
         if iso is None:
             iso = is_iso
         elif iso != is_iso:
-            raise InputError("mixed time formats (ISO and days)", path=path, line=line,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "mixed time formats (ISO and days)")), path=path, line=line,
                              field="time")
         if times and t <= times[-1]:
-            raise InputError("times out of order or repeated", path=path, line=line,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "times out of order or repeated")), path=path, line=line,
                              field="time")
         times.append(t)
         disp.append(_number(rec, "displacement_m", path, line))
     if not times:
-        raise InputError("no data rows", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no data rows")), path=path)
     if iso:
         t0 = times[0]
         days = [(t - t0).total_seconds() / 86400.0 for t in times]
@@ -101,10 +112,13 @@ def run_forecast(req, feedback=None):
     check_output(req.out, "file")
     days, disp, t0 = read_series(req.series)
     if len(days) < req.min_points + req.smooth:
-        raise InputError("%d epoch(s): a forecast needs at least %d (--min-points %d velocities, "
-                         "each over --smooth %d intervals)" % (
-                             len(days), req.min_points + req.smooth, req.min_points,
-                             req.smooth), path=req.series)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "{n} epoch(s): a forecast needs at least {n2} (--min-points "
+                                 "{min_points} velocities, each over --smooth {smooth} intervals)"),
+                                 n=len(days), n2=int(req.min_points + req.smooth),
+                                 min_points=int(req.min_points), smooth=int(req.smooth)),
+                         path=req.series)
     kw = dict(smooth=req.smooth, min_points=req.min_points, level=req.level,
               n_boot=req.bootstrap, seed=req.seed)
     res = fc.forecast(days, disp, **kw)
@@ -117,7 +131,7 @@ def run_forecast(req, feedback=None):
     if res["accelerating"] and res["upper"] == float("inf"):
         out["upper_note"] = "unbounded: some bootstrap series are not accelerating"
     if feedback is not None:
-        feedback.progress(0.5, "forecast history")
+        feedback.progress(0.5, Message(QT_TRANSLATE_NOOP("EngineMessages", "forecast history")))
     hist = []
     for tl, r in fc.forecast_history(days, disp, **dict(kw, n_boot=min(req.bootstrap, 200))):
         hist.append({"last_epoch": _conv(tl, t0), "accelerating": r["accelerating"],
@@ -127,9 +141,15 @@ def run_forecast(req, feedback=None):
     out["history"] = hist
     analysis.write_json(req.out, out)
     if res["accelerating"]:
-        msg = "forecast: failure %s (%g%% interval %s .. %s)" % (
-            out["failure_time"], 100 * req.level, out["lower"], out["upper"] or "unbounded")
+        msg = Message(QT_TRANSLATE_NOOP(
+                      "EngineMessages",
+                      "forecast: failure {failure_time} ({x:g}% interval {lower} .. {value})"),
+                      failure_time=out["failure_time"], x=100 * req.level, lower=out["lower"],
+                      value=out["upper"] or "unbounded")
     else:
-        msg = "forecast: refused: " + res["reason"]
+        msg = Message(QT_TRANSLATE_NOOP(
+                      "EngineMessages",
+                      "forecast: refused: {reason}"),
+                      reason=res["reason"])
     return ForecastResult(bool(res["accelerating"]), out["failure_time"], out["lower"],
                           out["upper"], res["reason"], out, [msg])

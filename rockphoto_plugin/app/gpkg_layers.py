@@ -22,6 +22,7 @@ import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import atomic_path
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 GPKG_APPLICATION_ID = 0x47504B47
 GPKG_USER_VERSION = 10300
@@ -224,8 +225,10 @@ def write_layers(path, layers):
             db = sqlite3.connect(path, isolation_level=None)
             try:
                 if not _is_gpkg(db):
-                    raise InputError("exists and is not a GeoPackage: give a new file or a "
-                                     "GeoPackage (a site)", path=path, field="--out")
+                    raise InputError(Message(QT_TRANSLATE_NOOP(
+                                             "EngineMessages",
+                                             "exists and is not a GeoPackage: give a new file or "
+                                             "a GeoPackage (a site)")), path=path, field="--out")
                 db.execute("BEGIN IMMEDIATE")
                 try:
                     write_layers_into(db, layers)
@@ -247,7 +250,10 @@ def write_layers(path, layers):
             finally:
                 db.close()
     except sqlite3.Error as exc:
-        raise InputError("cannot write the GeoPackage: %s" % exc, path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "cannot write the GeoPackage: {msg}"),
+                                 msg=message_of(exc)), path=path) from None
 
 
 def layer_names(path) -> List[str]:

@@ -17,6 +17,7 @@ from rockphoto_plugin.core.errors import AdjustmentError
 from rockphoto_plugin.core.jobs import check_options
 
 from .site_store import open_site
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 class Cancelled(Exception):
@@ -76,7 +77,7 @@ def adjust_epoch(request, feedback=None):
             raise
         _check_cancel(feedback)
         run = site.save_adjustment(request.epoch, result)
-    feedback.progress(1.0, "done")
+    feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     summary = result.summary()
     return AdjustEpochResult(run, summary, result, list(summary["warnings"]))
 

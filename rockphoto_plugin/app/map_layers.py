@@ -29,13 +29,14 @@ from rockphoto_plugin.core.deformation import alignment as align_mod
 from rockphoto_plugin.core.deformation import tscheck
 from rockphoto_plugin.core.deformation.displacement import adjust_pvalues
 from rockphoto_plugin.core.deformation.epochs import Epoch
-from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.errors import InputError, located
 from rockphoto_plugin.core.faceframe import FaceFrame, face_frame
 from rockphoto_plugin.core.georef import GeorefFit, GeorefTransform, fit_georef, fit_transform
 from rockphoto_plugin.paths import resource
 
 from .gpkg_layers import FACE_SRS, FeatureLayer, Srs
 from .jobs import Cancelled, NoFeedback
+from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP
 
 _STRAIN_NUMBERS = ["area_strain", "e1", "e2", "gamma_max", "sigma_area_strain", "sigma_e1",
                    "sigma_e2", "sigma_gamma_max"]
@@ -223,16 +224,30 @@ def _georeference(inputs, ref, options):
     iref = ref.index()
     common = [t for t in ts.targets if t in iref]
     unknown = [t for t in ts.targets if t not in iref]
-    warnings = ["%s:%d: target '%s' is not among the photogrammetric targets of the "
-                "reference epoch %s: left out" % (ts.path, ts.lines[t], t, ref.label)
+    warnings = [located(Message(QT_TRANSLATE_NOOP(
+                            "EngineMessages",
+                            "target '{target}' is not among the photogrammetric targets of "
+                            "the reference epoch {label}: left out"),
+                            target=t, label=ref.label), ts.path, ts.lines[t])
                 for t in unknown]
     if len(common) < 3:
-        raise InputError("georeferencing needs at least 3 targets that are both in this file "
-                         "and in the reference epoch %s; found %d (%s)%s"
-                         % (ref.label, len(common), ", ".join(common) or "none",
-                            "; not in the photogrammetry: %s" % ", ".join(
-                                "'%s' (line %d)" % (t, ts.lines[t]) for t in unknown[:8])
-                            if unknown else ""), path=ts.path, field="target")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "georeferencing needs at least 3 targets that are both in this "
+                                 "file and in the reference epoch {label}; found {n} "
+                                 "({value}){detail}"),
+                                 label=ref.label, n=len(common),
+                                 value=", ".join(common) or Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages", "none")),
+                                 detail=Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "; not in the photogrammetry: {targets}"),
+                                     targets=MessageList(
+                                         [Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                                    "'{target}' (line {line})"),
+                                                  target=t, line=ts.lines[t])
+                                          for t in unknown[:8]], ", "))
+                                 if unknown else ""), path=ts.path, field="target")
     its = ts.index()
     x = ts.enh[[its[t] for t in common]]
     y = ref.xyz[[iref[t] for t in common]]
@@ -245,13 +260,19 @@ def _georeference(inputs, ref, options):
         rms_s = float(np.sqrt((r_s ** 2).sum() / len(common)))
         if rms_s >= 0.2 * rms_all:
             return None
-        other = ("X = east, Y = north (--ts-xy en)" if "X = north" in ts.columns else
-                 "X = north, Y = east (--ts-xy ne)" if "X = east" in ts.columns else
-                 "with the east and north columns exchanged")
-        return InputError("the georeferencing residuals are large (RMS %.1f mm) but with east "
-                          "and north exchanged they would be %.1f mm: the columns were read "
-                          "as %s; the file seems to have %s"
-                          % (rms_all * 1e3, rms_s * 1e3, ts.columns, other),
+        other = (Message(QT_TRANSLATE_NOOP("EngineMessages", "X = east, Y = north (--ts-xy en)"))
+                 if "X = north" in ts.columns else
+                 Message(QT_TRANSLATE_NOOP("EngineMessages", "X = north, Y = east (--ts-xy ne)"))
+                 if "X = east" in ts.columns else
+                 Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                           "with the east and north columns exchanged")))
+        return InputError(Message(QT_TRANSLATE_NOOP(
+                                  "EngineMessages",
+                                  "the georeferencing residuals are large (RMS {x:.1f} mm) but "
+                                  "with east and north exchanged they would be {x2:.1f} mm: the "
+                                  "columns were read as {columns}; the file seems to have {other}"),
+                                  x=rms_all * 1e3, x2=rms_s * 1e3, columns=ts.columns,
+                                  other=other),
                           path=ts.path, field="target")
 
     try:
@@ -270,10 +291,13 @@ def _georeference(inputs, ref, options):
             raise hint
     if len(common) == 3 and ts.xy_swapped_possible:
         # a triangle and its mirror image are congruent: no residual shows swapped axes
-        warnings.append("%s: with 3 targets east and north read the wrong way round would "
-                        "fit as well (a triangle and its mirror image are congruent): check "
-                        "that the columns are %s, or give a fourth target"
-                        % (ts.path, ts.columns.split(" (")[0]))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "{path}: with 3 targets east and north read the wrong way round "
+                                "would fit as well (a triangle and its mirror image are "
+                                "congruent): check that the columns are {value}, or give a "
+                                "fourth target"),
+                                path=ts.path, value=ts.columns.split(" (")[0]))
     fit.warnings[:0] = warnings
     return fit
 
@@ -287,13 +311,19 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
     options = options or LayerOptions()
     feedback = feedback or NoFeedback()
     if not inputs.epochs:
-        raise InputError("give at least one epoch (an adjust output folder)", field="epochs")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "give at least one epoch (an adjust output folder)")),
+                         field="epochs")
     cmp = inputs.compare
     by_label = {e.label: e for e in inputs.epochs}
     if cmp is not None:
         if cmp.reference not in by_label:
-            raise InputError("the reference epoch of the comparison, %s, is not among the "
-                             "epochs given (%s)" % (cmp.reference, ", ".join(by_label)),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "the reference epoch of the comparison, {reference}, is not "
+                                     "among the epochs given ({value})"),
+                                     reference=cmp.reference, value=", ".join(by_label)),
                              field="epochs")
         ref = by_label[cmp.reference]
     else:
@@ -312,13 +342,15 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
             align[ep.label] = align_mod.align(ref, ep).transform
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
-    feedback.progress(0.1, "georeferencing")
+    feedback.progress(0.1, Message(QT_TRANSLATE_NOOP("EngineMessages", "georeferencing")))
     # 2. reference frame -> map
     fit, T = None, None
     map_ok = srs is not None and (inputs.georef is not None or options.epochs_in_crs)
     if srs is not None and not map_ok:
-        warnings.append("no georeferencing (total-station coordinates of >= 3 targets): only "
-                        "the face-view layers are written")
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "no georeferencing (total-station coordinates of >= 3 targets): "
+                                "only the face-view layers are written")))
     if map_ok:
         if options.epochs_in_crs:
             T = GeorefTransform.identity()
@@ -329,24 +361,38 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
             own = [math.sqrt(np.trace(T.apply_cov(np.zeros((3, 3)), p))) for p in ref.xyz]
             k = int(np.argmax(own))
             if own[k] > 5 * options.ts_sigma_mm / 1000.0:
-                warnings.append("the georeferencing targets fix the transformation weakly: its "
-                                "own uncertainty reaches %.1f mm at target %s (targets nearly "
-                                "on one line or far from the others?)"
-                                % (own[k] * 1e3, ref.targets[k]))
-            messages.append("georeferencing (%s, %d targets): residual RMS %.1f mm "
-                            "(E %.1f, N %.1f, H %.1f)%s" % (
-                                options.transform, len(fit.used), fit.rms_m * 1e3,
-                                *(fit.rms_axes_m * 1e3),
-                                "; left out: " + ", ".join(t for t, _ in fit.excluded)
-                                if fit.excluded else ""))
+                warnings.append(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "the georeferencing targets fix the transformation "
+                                        "weakly: its own uncertainty reaches {x:.1f} mm at "
+                                        "target {targets} (targets nearly on one line or far "
+                                        "from the others?)"),
+                                        x=own[k] * 1e3, targets=ref.targets[k]))
+            rms_e, rms_n, rms_h = fit.rms_axes_m * 1e3
+            messages.append(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages",
+                "georeferencing ({transform}, {n} targets): residual RMS {rms:.1f} mm "
+                "(E {rms_e:.1f}, N {rms_n:.1f}, H {rms_h:.1f}){detail}"),
+                transform=options.transform, n=len(fit.used), rms=fit.rms_m * 1e3,
+                rms_e=rms_e, rms_n=rms_n, rms_h=rms_h,
+                detail=Message(QT_TRANSLATE_NOOP("EngineMessages", "; left out: {targets}"),
+                               targets=", ".join(t for t, _ in fit.excluded))
+                if fit.excluded else ""))
             for row in fit.rows():
-                messages.append("  %-10s rE %+6.1f  rN %+6.1f  rH %+6.1f  r %5.1f mm  "
-                                "(predicted from the others: %5.1f mm)%s" % (
-                                    row["target"], row["rE_mm"], row["rN_mm"], row["rH_mm"],
-                                    row["r_mm"], row["loo_r_mm"],
-                                    "" if row["used"] else "  NOT USED"))
-            messages.append("heights are taken as given in %s (no geoid conversion)"
-                            % inputs.georef.path)
+                messages.append(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "  {target:<10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH "
+                                        "{rH_mm:+6.1f}  r {r_mm:5.1f} mm  (predicted from the "
+                                        "others: {loo_r_mm:5.1f} mm){detail}"),
+                                        target=row["target"], rE_mm=row["rE_mm"],
+                                        rN_mm=row["rN_mm"], rH_mm=row["rH_mm"],
+                                        r_mm=row["r_mm"], loo_r_mm=row["loo_r_mm"],
+                                        detail="" if row["used"] else Message(QT_TRANSLATE_NOOP(
+                                            "EngineMessages", "  NOT USED"))))
+            messages.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "heights are taken as given in {path} (no geoid conversion)"),
+                                    path=inputs.georef.path))
     iref = ref.index()
     # the viewer's side: the cameras, else the engine's +Z
     if T is not None:
@@ -389,7 +435,10 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
     if exag is None:
         exag = nice_exaggeration(span, max(sig_mags or mags or [0.0]))
     if not exag > 0:
-        raise InputError("the exaggeration must be positive, not %s" % exag,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the exaggeration must be positive, not {exag}"),
+                                 exag=exag),
                          field="exaggeration")
     kconf = float(np.sqrt(stats.chi2.ppf(options.ellipse_confidence, 2)))
 
@@ -488,7 +537,7 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
                                                   epoch_date=dates.get(r["epoch"]),
                                                   significant=sig)))
             layers.append(stl)
-    feedback.progress(0.7, "total-station points")
+    feedback.progress(0.7, Message(QT_TRANSLATE_NOOP("EngineMessages", "total-station points")))
     ts_report = {}
     if map_ok and (inputs.georef is not None or inputs.check is not None):
         pl = FeatureLayer("ts_points", "POINT", LAYER_FIELDS["ts_points"], srs,
@@ -505,8 +554,11 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
         if inputs.check is not None:
             chk = inputs.check
             if inputs.georef is not None and chk.path == inputs.georef.path:
-                warnings.append("the check points are the georeferencing targets (%s): the "
-                                "check is not independent" % chk.path)
+                warnings.append(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "the check points are the georeferencing targets "
+                                        "({path}): the check is not independent"),
+                                        path=chk.path))
             sig_ts = options.ts_sigma_mm / 1000.0
             rows_chk, n_out = [], 0
             for i, t in enumerate(chk.targets):
@@ -527,15 +579,22 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
                                   "outlier": bool(out)})
                     rows_chk.append(attrs)
                 else:
-                    warnings.append("%s:%d: check point '%s' is not among the "
-                                    "photogrammetric targets" % (chk.path, chk.lines[t], t))
+                    warnings.append(Message(QT_TRANSLATE_NOOP(
+                                            "EngineMessages",
+                                            "{path}:{lines}: check point '{t}' is not among the "
+                                            "photogrammetric targets"),
+                                            path=chk.path, lines=int(chk.lines[t]), t=t))
                 pl.features.append((chk.enh[i], attrs))
             if rows_chk:
                 dd = np.array([r["d_mm"] for r in rows_chk])
                 ts_report["points"] = {"n": len(rows_chk), "rms_mm": float(np.sqrt(np.mean(
                     dd ** 2))), "outliers": [r["target"] for r in rows_chk if r["outlier"]]}
-                messages.append("total-station check: %d points, RMS %.1f mm, %d outlier(s)"
-                                % (len(rows_chk), ts_report["points"]["rms_mm"], n_out))
+                messages.append(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "total-station check: {n} points, RMS {rms_mm:.1f} mm, "
+                                        "{n_out} outlier(s)"),
+                                        n=len(rows_chk), rms_mm=ts_report["points"]["rms_mm"],
+                                        n_out=int(n_out)))
             # distances (Table 5.2.2): photogrammetric (engine frame) against TS
             photo = {t: (ref.xyz[iref[t]], ref.cov[iref[t]]) for t in chk.targets if t in iref}
             tsx = {t: chk.enh[k] for k, t in enumerate(chk.targets)}
@@ -566,5 +625,5 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
               "exaggeration": exag, "ts_check": ts_report or None,
               "layers": {lyr.name: len(lyr.features) for lyr in layers},
               "warnings": warnings}
-    feedback.progress(0.8, "layers ready")
+    feedback.progress(0.8, Message(QT_TRANSLATE_NOOP("EngineMessages", "layers ready")))
     return LayerBuild(layers, fit, T, face, exag, report, warnings, messages)

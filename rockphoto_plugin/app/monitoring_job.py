@@ -21,6 +21,7 @@ from .compare_job import CompareEpochsRequest, CompareEpochsResult, compare_epoc
 from .export_job import ExportLayersResult, SiteLayersRequest, site_layers
 from .jobs import NoFeedback
 from .site_store import open_site
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 @dataclass
@@ -61,7 +62,9 @@ def monitor_epochs(request, feedback=None):
     """Compare, then write the site's monitoring layers (one transaction)."""
     feedback = feedback or NoFeedback()
     if request.georef and request.crs == "":
-        raise InputError("choose the map CRS of the total-station file", field="crs")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "choose the map CRS of the total-station file")), field="crs")
     cmp = compare_epochs(CompareEpochsRequest(
         request.site, request.reference, list(request.epochs), stable=request.stable,
         alpha=request.alpha, familywise=request.familywise, rules=request.rules),

@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 from typing import List, Optional
 
 from .site_store import Observation, SiteError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 # --- pixel space ---------------------------------------------------------------------------
 # rockphoto's pixel coordinates: (0, 0) at the centre of the top-left pixel, column to the
@@ -140,7 +141,10 @@ def _get(store, epoch, photo, target):
     for o in store.observations(epoch, photo):
         if o.target == target:
             return o
-    raise SiteError("photo '%s' has no observation of '%s'" % (photo, target),
+    raise SiteError(Message(QT_TRANSLATE_NOOP(
+                            "EngineMessages",
+                            "photo '{photo}' has no observation of '{target}'"),
+                            photo=photo, target=target),
                     field="target")
 
 
@@ -155,8 +159,10 @@ class AddObservation:
         with store.transaction():
             if any(o.target == self.obs.target
                    for o in store.observations(self.obs.epoch, self.obs.photo)):
-                raise SiteError("photo '%s' has '%s' already" % (self.obs.photo,
-                                                                 self.obs.target),
+                raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "photo '{photo}' has '{target}' already"),
+                                        photo=self.obs.photo, target=self.obs.target),
                                 field="target")
             store.set_observation(self.obs)
 
@@ -203,11 +209,18 @@ class RenameObservation:
     def __init__(self, store, epoch, photo, target, new_target):
         new_target = (new_target or "").strip()
         if not new_target:
-            raise SiteError("a target id cannot be empty", field="target")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "a target id cannot be empty")), field="target")
         if new_target == target:
-            raise SiteError("the new id is the old one", field="target")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "the new id is the old one")), field="target")
         if any(o.target == new_target for o in store.observations(epoch, photo)):
-            raise SiteError("photo '%s' has '%s' already" % (photo, new_target),
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "photo '{photo}' has '{new_target}' already"),
+                                    photo=photo, new_target=new_target),
                             field="target")
         self.old = _get(store, epoch, photo, target)
         self.new = replace(self.old, target=new_target, source="edited")
@@ -229,7 +242,9 @@ class AddScaleBar:
 
     def __init__(self, bar):
         if bar.start == bar.end:
-            raise SiteError("a scale bar needs two different targets", field="end")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "a scale bar needs two different targets")), field="end")
         self.bar = bar
         self.text = "scale bar %s-%s" % (bar.start, bar.end)
         self._before: List = []

@@ -17,6 +17,7 @@ import numpy as np
 from rockphoto_plugin.core.units import _finite, format_length, format_number  # noqa: F401
 
 from .site_store import SiteError
+from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP, stored_warnings
 
 #: units of the interior parameters (image coordinates in mm, see core.camera_model)
 PARAM_UNITS = {"c": "mm", "xp": "mm", "yp": "mm", "k1": "mm⁻²", "k2": "mm⁻⁴", "k3": "mm⁻⁶",
@@ -156,7 +157,8 @@ class RunReport:
 
     @property
     def warnings(self):
-        return [" ".join(str(w).split()) for w in self.get("warnings") or []]
+        return [w if isinstance(w, (Message, MessageList)) else " ".join(str(w).split())
+                for w in stored_warnings(self.summary)]
 
     @property
     def rejected(self):
@@ -185,13 +187,19 @@ def load_report(store, epoch, run_id=None):
     site store."""
     runs = store.runs(epoch)
     if not runs:
-        raise SiteError("epoch '%s' has no adjustment run yet" % epoch, field="run")
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "epoch '{epoch}' has no adjustment run yet"),
+                                epoch=epoch), field="run")
     if run_id is None:
         run = runs[-1]
     else:
         run = next((r for r in runs if r["id"] == run_id), None)
         if run is None:
-            raise SiteError("epoch '%s' has no run %s" % (epoch, run_id), field="run")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "epoch '{epoch}' has no run {run_id}"),
+                                    epoch=epoch, run_id=run_id), field="run")
     summary = dict(run["summary"] or {})
     report = RunReport(epoch, run["id"], run["created"], summary,
                        runs=[(r["id"], r["created"]) for r in runs])

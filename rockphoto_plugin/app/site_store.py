@@ -28,6 +28,7 @@ import numpy as np
 from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.network import Network, ScaleBar
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of, with_templates
 
 SCHEMA_VERSION = 1
 GPKG_APPLICATION_ID = 0x47504B47        # "GPKG"
@@ -327,11 +328,15 @@ class GeoPackageSiteStore(SiteStore):
         """A new, empty site file (refused if the file exists)."""
         path = os.fspath(path)
         if os.path.exists(path):
-            raise SiteError("the file exists already; open it or choose another name",
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "the file exists already; open it or choose another name")),
                             path=path)
         folder = os.path.dirname(os.path.abspath(path))
         if not os.path.isdir(folder):
-            raise SiteError("the folder does not exist", path=folder)
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "the folder does not exist")), path=folder)
         tmp = path + ".creating"
         try:
             db = sqlite3.connect(tmp)
@@ -351,34 +356,49 @@ class GeoPackageSiteStore(SiteStore):
         except (sqlite3.Error, OSError) as exc:
             if os.path.exists(tmp):
                 os.remove(tmp)
-            raise SiteError("cannot create the site file: %s" % exc, path=path) from None
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "cannot create the site file: {msg}"),
+                                    msg=message_of(exc)), path=path) from None
         return cls.open(path)
 
     @classmethod
     def open(cls, path):
         path = os.fspath(path)
         if not os.path.isfile(path):
-            raise SiteError("no such site file", path=path)
+            raise SiteError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no such site file")),
+                            path=path)
         try:
             db = sqlite3.connect(path, isolation_level=None)
             app_id = db.execute("PRAGMA application_id").fetchone()[0]
             tables = {r[0] for r in db.execute(
                 "SELECT name FROM sqlite_master WHERE type = 'table'")}
         except sqlite3.DatabaseError as exc:
-            raise SiteError("not a GeoPackage (%s)" % exc, path=path) from None
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "not a GeoPackage ({msg})"),
+                                    msg=message_of(exc)), path=path) from None
         if app_id != GPKG_APPLICATION_ID:
             db.close()
-            raise SiteError("not a GeoPackage", path=path)
+            raise SiteError(Message(QT_TRANSLATE_NOOP("EngineMessages", "not a GeoPackage")),
+                            path=path)
         if "rockphoto_site" not in tables:
             db.close()
-            raise SiteError("a GeoPackage, but not a rockphoto site (no rockphoto_site table)",
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "a GeoPackage, but not a rockphoto site (no rockphoto_site "
+                                    "table)")),
                             path=path)
         meta = dict(db.execute("SELECT key, value FROM rockphoto_site"))
         version = int(meta.get("schema_version", "0"))
         if version > SCHEMA_VERSION:
             db.close()
-            raise SiteError("made by a newer rockphoto (site schema %d, this one reads up to "
-                            "%d)" % (version, SCHEMA_VERSION), path=path)
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "made by a newer rockphoto (site schema {version}, this one "
+                                    "reads up to {SCHEMA_VERSION})"),
+                                    version=int(version), SCHEMA_VERSION=int(SCHEMA_VERSION)),
+                            path=path)
         db.execute("PRAGMA foreign_keys = ON")
         return cls(path, db)
 
@@ -459,8 +479,11 @@ class GeoPackageSiteStore(SiteStore):
         n = self._db.execute("SELECT COUNT(*) FROM rockphoto_photos WHERE camera = ?",
                              (name,)).fetchone()[0]
         if n:
-            raise SiteError("camera '%s' is used by %d photo(s); give them another camera "
-                            "first" % (name, n), field="camera")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "camera '{name}' is used by {n} photo(s); give them another "
+                                    "camera first"),
+                                    name=name, n=int(n)), field="camera")
         self._write("DELETE FROM rockphoto_cameras WHERE name = ?", (name,))
 
     # --- epochs -------------------------------------------------------------------------
@@ -477,7 +500,10 @@ class GeoPackageSiteStore(SiteStore):
             try:
                 datetime.fromisoformat(date.replace("Z", "+00:00"))
             except ValueError:
-                raise SiteError("'%s' is not an ISO 8601 date/time" % date,
+                raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "'{date}' is not an ISO 8601 date/time"),
+                                        date=date),
                                 field="date") from None
 
     def add_epoch(self, epoch):
@@ -494,7 +520,10 @@ class GeoPackageSiteStore(SiteStore):
     def _epoch_id(self, name):
         r = self._db.execute("SELECT id FROM rockphoto_epochs WHERE name = ?", (name,)).fetchone()
         if r is None:
-            raise SiteError("no epoch '%s' in this site" % name, path=self.path, field="epoch")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "no epoch '{name}' in this site"),
+                                    name=name), path=self.path, field="epoch")
         return r[0]
 
     def delete_epoch(self, name):
@@ -524,7 +553,10 @@ class GeoPackageSiteStore(SiteStore):
         eid = self._epoch_id(photo.epoch)
         if self._db.execute("SELECT 1 FROM rockphoto_cameras WHERE name = ?",
                             (photo.camera,)).fetchone() is None:
-            raise SiteError("camera '%s' is not in this site" % photo.camera, field="camera")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "camera '{camera}' is not in this site"),
+                                    camera=photo.camera), field="camera")
         cur = self._write("INSERT INTO rockphoto_photos (epoch_id, name, camera, path, exif) "
                           "VALUES (?, ?, ?, ?, ?)",
                           (eid, photo.name, photo.camera, self._stored_path(photo.path),
@@ -541,13 +573,19 @@ class GeoPackageSiteStore(SiteStore):
         r = self._db.execute("SELECT id FROM rockphoto_photos WHERE epoch_id = ? AND name = ?",
                              (self._epoch_id(epoch), photo)).fetchone()
         if r is None:
-            raise SiteError("no photo '%s' in epoch '%s'" % (photo, epoch), field="photo")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "no photo '{photo}' in epoch '{epoch}'"),
+                                    photo=photo, epoch=epoch), field="photo")
         return r[0]
 
     def set_photo_camera(self, epoch, photo, camera):
         if self._db.execute("SELECT 1 FROM rockphoto_cameras WHERE name = ?",
                             (camera,)).fetchone() is None:
-            raise SiteError("camera '%s' is not in this site" % camera, field="camera")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "camera '{camera}' is not in this site"),
+                                    camera=camera), field="camera")
         self._write("UPDATE rockphoto_photos SET camera = ? WHERE id = ?",
                     (camera, self._photo_id(epoch, photo)))
 
@@ -558,13 +596,20 @@ class GeoPackageSiteStore(SiteStore):
     def set_observation(self, obs):
         """Add an observation, or replace the one of that target in that photo."""
         if obs.source not in SOURCES:
-            raise SiteError("unknown source '%s' (use %s)" % (obs.source, ", ".join(SOURCES)),
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "unknown source '{source}' (use {value})"),
+                                    source=obs.source, value=", ".join(SOURCES)),
                             field="source")
         col, row = _finite(obs.col_px), _finite(obs.row_px)
         if col is None or row is None:
-            raise SiteError("pixel coordinates must be finite numbers", field="col_px")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "pixel coordinates must be finite numbers")), field="col_px")
         if obs.sigma_px is not None and not (_finite(obs.sigma_px) or 0) > 0:
-            raise SiteError("sigma_px must be positive", field="sigma_px")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "sigma_px must be positive")), field="sigma_px")
         pid = self._photo_id(obs.epoch, obs.photo)
         self._write("INSERT INTO rockphoto_observations (photo_id, target, col_px, row_px, "
                     "sigma_px, source, kind, extra) VALUES (?, ?, ?, ?, ?, ?, ?, ?) "
@@ -611,9 +656,14 @@ class GeoPackageSiteStore(SiteStore):
     # --- scale bars and control ---------------------------------------------------------
     def add_scalebar(self, bar):
         if not (_finite(bar.length_m) or 0) > 0 or not (_finite(bar.sigma_m) or 0) > 0:
-            raise SiteError("a scale bar needs a positive length and sigma", field="length_m")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "a scale bar needs a positive length and sigma")),
+                            field="length_m")
         if bar.start == bar.end:
-            raise SiteError("a scale bar needs two different targets", field="end")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "a scale bar needs two different targets")), field="end")
         return self._write("INSERT INTO rockphoto_scalebars (name, start_target, end_target, "
                            "length_m, sigma_m) VALUES (?, ?, ?, ?, ?)",
                            (bar.name, bar.start, bar.end, float(bar.length_m),
@@ -631,8 +681,11 @@ class GeoPackageSiteStore(SiteStore):
         xyz = [_finite(v) for v in point.xyz]
         sig = [_finite(v) for v in point.sigma]
         if None in xyz or None in sig or min(sig) < 0:
-            raise SiteError("control point '%s': coordinates must be finite and sigmas >= 0"
-                            % point.target, field="control")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "control point '{target}': coordinates must be finite and "
+                                    "sigmas >= 0"),
+                                    target=point.target), field="control")
         self._write("INSERT OR REPLACE INTO rockphoto_control VALUES (?, ?, ?, ?, ?, ?, ?)",
                     (point.target, *xyz, *sig))
 
@@ -652,13 +705,19 @@ class GeoPackageSiteStore(SiteStore):
         cam_index = {c.name: k for k, c in enumerate(cams)}
         photos = self.photos(epoch)
         if not photos:
-            raise SiteError("epoch '%s' has no photo" % epoch, path=self.path)
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "epoch '{epoch}' has no photo"),
+                                    epoch=epoch), path=self.path)
         date = next((e.date for e in self.epochs() if e.name == epoch), None)
         names = [p.name for p in photos]
         img_index = {n: k for k, n in enumerate(names)}
         obs = self.observations(epoch)
         if not obs:
-            raise SiteError("epoch '%s' has no observation" % epoch, path=self.path)
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "epoch '{epoch}' has no observation"),
+                                    epoch=epoch), path=self.path)
         targets = sorted({o.target for o in obs})
         t_index = {t: k for k, t in enumerate(targets)}
         net = Network(cams, names, np.array([cam_index[p.camera] for p in photos], int),
@@ -672,13 +731,19 @@ class GeoPackageSiteStore(SiteStore):
                 net.scalebars.append(ScaleBar(t_index[b.start], t_index[b.end], b.length_m,
                                               b.sigma_m))
             else:
-                net.read_warnings.append("scale bar %s-%s: a target is in no photo of epoch "
-                                         "'%s'; it was left out" % (b.start, b.end, epoch))
+                net.read_warnings.append(Message(QT_TRANSLATE_NOOP(
+                                                 "EngineMessages",
+                                                 "scale bar {start}-{end}: a target is in no "
+                                                 "photo of epoch '{epoch}'; it was left out"),
+                                                 start=b.start, end=b.end, epoch=epoch))
         ctrl = [c for c in self.control() if c.target in t_index]
         for c in self.control():
             if c.target not in t_index:
-                net.read_warnings.append("control point '%s' is in no photo of epoch '%s'; it "
-                                         "was left out" % (c.target, epoch))
+                net.read_warnings.append(Message(QT_TRANSLATE_NOOP(
+                                                 "EngineMessages",
+                                                 "control point '{target}' is in no photo of "
+                                                 "epoch '{epoch}'; it was left out"),
+                                                 target=c.target, epoch=epoch))
         if ctrl:
             net.control_target = np.array([t_index[c.target] for c in ctrl], int)
             net.control_xyz = np.array([c.xyz for c in ctrl], float)
@@ -692,7 +757,8 @@ class GeoPackageSiteStore(SiteStore):
         net, st, pr = result.network, result.state, result.precision
         summary = result.summary()
         summary["rms_px_per_photo"] = result.rms_per_photo()
-        text = json.dumps(summary, ensure_ascii=False, allow_nan=False, default=_json_default)
+        text = json.dumps(with_templates(summary), ensure_ascii=False, allow_nan=False,
+                          default=_json_default)
         eid = self._epoch_id(epoch)
         with self.transaction():
             run = self._db.execute("INSERT INTO rockphoto_runs (epoch_id, created, kind, summary) "
@@ -747,7 +813,10 @@ class GeoPackageSiteStore(SiteStore):
         Returns the number of observations renamed."""
         mapping = {str(o): str(n) for o, n in mapping.items() if o != n}
         if len(set(mapping.values())) != len(mapping):
-            raise SiteError("two targets of epoch '%s' would get the same name" % epoch,
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "two targets of epoch '{epoch}' would get the same name"),
+                                    epoch=epoch),
                             field="target")
         eid = self._epoch_id(epoch)
         if run_id is None:
@@ -756,7 +825,10 @@ class GeoPackageSiteStore(SiteStore):
             run_id = r[0]
         elif self._db.execute("SELECT 1 FROM rockphoto_runs WHERE id = ? AND epoch_id = ?",
                               (run_id, eid)).fetchone() is None:
-            raise SiteError("run %s is not a run of epoch '%s'" % (run_id, epoch), field="run")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "run {run_id} is not a run of epoch '{epoch}'"),
+                                    run_id=run_id, epoch=epoch), field="run")
         obs = self._rows("SELECT o.id, o.target, o.extra FROM rockphoto_observations o JOIN "
                          "rockphoto_photos p ON o.photo_id = p.id WHERE p.epoch_id = ?", (eid,))
         names = {r["target"] for r in obs}
@@ -766,8 +838,11 @@ class GeoPackageSiteStore(SiteStore):
         kept = names - set(mapping)
         clash = sorted(set(mapping.values()) & kept)
         if clash:
-            raise SiteError("epoch '%s' already holds target(s) %s, which are not renamed"
-                            % (epoch, ", ".join(clash)), field="target")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "epoch '{epoch}' already holds target(s) {value}, which are "
+                                    "not renamed"),
+                                    epoch=epoch, value=", ".join(clash)), field="target")
         tmp = {old: "__rockphoto_rename_%d__" % k for k, old in enumerate(sorted(mapping))}
         n = 0
         with self.transaction():

@@ -22,6 +22,7 @@ from rockphoto_plugin.core.photos import min_photo_side, propose_camera, read_ph
 from .jobs import Cancelled, NoFeedback, _check_cancel
 from .site_store import (Bar, ControlPoint, Observation, Photo, SiteError, add_new_scalebars,
                          open_site)
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 #: relative difference of focal lengths below which two photos share a camera
 FOCAL_TOLERANCE = 0.005
@@ -101,7 +102,10 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
     out = AddPhotosResult()
     cameras = list(store.cameras())
     if camera is not None and camera not in {c.name for c in cameras}:
-        raise SiteError("camera '%s' is not in this site" % camera, field="camera")
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "camera '{camera}' is not in this site"),
+                                camera=camera), field="camera")
     details = store.camera_details()
     taken = {p.name for p in store.photos(epoch)}
     pending_cams, pending_photos = [], []
@@ -111,20 +115,26 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
         feedback.progress(k / max(len(paths), 1), os.path.basename(path))
         name = os.path.splitext(os.path.basename(path))[0]
         if name in taken:
-            out.warnings.append("%s: epoch '%s' has a photo named '%s' already; it was left "
-                                "out" % (path, epoch, name))
+            out.warnings.append(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "{path}: epoch '{epoch}' has a photo named '{name}' "
+                                        "already; it was left out"),
+                                        path=path, epoch=epoch, name=name))
             continue
         try:
             photo = read_photo(path)
         except InputError as exc:
-            out.warnings.append(str(exc))
+            out.warnings.append(message_of(exc))
             continue
         proposal = propose_camera(photo)
         cam = camera or _match_camera(cameras, details, proposal, photo.exif)
         if cam is None:
             if proposal["missing"]:
-                out.warnings.append("%s: no camera for this photo (%s); add one in the camera "
-                                    "table and choose it" % (path, "; ".join(proposal["missing"])))
+                out.warnings.append(Message(QT_TRANSLATE_NOOP(
+                                            "EngineMessages",
+                                            "{path}: no camera for this photo ({photo}); add one "
+                                            "in the camera table and choose it"),
+                                            path=path, photo="; ".join(proposal["missing"])))
                 continue
             cam = camera_name(proposal)
             known = {c.name: c for c in cameras}
@@ -149,7 +159,7 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
             store.add_photo(p)
             out.added.append(p.name)
             out.camera_of[p.name] = p.camera
-    feedback.progress(1.0, "done")
+    feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     return out
 
 
@@ -212,8 +222,11 @@ def _match(site, epoch, found, out, feedback):
         named, stats, _flagged, warnings = identify(
             names, np.array([cam_index[photos[n].camera] for n in names], int), cams, rows)
     except (AdjustmentError, InputError, ValueError, np.linalg.LinAlgError) as exc:
-        out.warnings.append("uncoded targets not matched across the photos (%s); they keep "
-                            "their provisional ids" % exc)
+        out.warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "uncoded targets not matched across the photos ({msg}); they "
+                                    "keep their provisional ids"),
+                                    msg=message_of(exc)))
         return found
     out.warnings.extend(warnings)
     out.matching = {k: v for k, v in stats.items() if isinstance(v, (int, float, str))}
@@ -240,7 +253,9 @@ def detect_epoch(request, feedback=None):
     feedback = feedback or NoFeedback()
     codes = check_codes(request.codes)
     if request.polarity not in ("bright", "dark"):
-        raise InputError("polarity must be bright or dark", field="polarity")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "polarity must be bright or dark")), field="polarity")
     floor = SIGMA_FLOOR_PX if request.sigma_floor_px is None else request.sigma_floor_px
     out = DetectEpochResult()
     with open_site(request.site) as site:
@@ -249,8 +264,11 @@ def detect_epoch(request, feedback=None):
             wanted = set(request.photos)
             unknown = wanted - {p.name for p in photos}
             if unknown:
-                raise SiteError("no photo %s in epoch '%s'" % (", ".join(sorted(unknown)),
-                                                                 request.epoch), field="photos")
+                raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "no photo {photo} in epoch '{epoch}'"),
+                                        photo=", ".join(sorted(unknown)), epoch=request.epoch),
+                                field="photos")
             photos = [p for p in photos if p.name in wanted]
         found, tilts = {}, []
         paths = [site.photo_path(p) for p in photos]    # the store stays in this thread
@@ -276,16 +294,19 @@ def detect_epoch(request, feedback=None):
             feedback.progress((k + 1) / max(len(photos), 1) * 0.8, p.name)
             if exc is not None:
                 out.failed.append(p.name)
-                out.warnings.append("photo '%s': %s" % (p.name, exc))
+                out.warnings.append(Message(QT_TRANSLATE_NOOP(
+                                            "EngineMessages",
+                                            "photo '{name}': {msg}"),
+                                            name=p.name, msg=message_of(exc)))
                 continue
             found[p.name], tilt = ok
             tilts.append(tilt)
         _check_cancel(feedback)
         if request.match and len(found) >= 2:
-            feedback.progress(0.85, "matching")
+            feedback.progress(0.85, Message(QT_TRANSLATE_NOOP("EngineMessages", "matching")))
             found = _match(site, request.epoch, found, out, feedback)
             _check_cancel(feedback)
-        feedback.progress(0.95, "writing")
+        feedback.progress(0.95, Message(QT_TRANSLATE_NOOP("EngineMessages", "writing")))
         with site.transaction():
             for name, rows in found.items():
                 manual = [o for o in site.observations(request.epoch, name)
@@ -313,7 +334,7 @@ def detect_epoch(request, feedback=None):
     bg = background_warning(tilts)
     if bg:
         out.warnings.append(bg)
-    feedback.progress(1.0, "done")
+    feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     return out
 
 

@@ -25,6 +25,7 @@ from rockphoto_plugin.core.deformation.alignment import fit_similarity
 
 from .jobs import Cancelled, NoFeedback
 from .site_store import SiteError, open_site
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 #: the names the detection gives uncoded targets (``match_uncoded(name_format="U%04d")``)
 AUTO_NAME = re.compile(r"^U(\d+)$")
@@ -66,7 +67,10 @@ def latest_points(site, epoch):
     """(run, {target: xyz}) of an epoch's latest adjustment run."""
     runs = site.runs(epoch)
     if not runs:
-        raise SiteError("epoch '%s' has no adjustment run yet: adjust it first" % epoch,
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "epoch '{epoch}' has no adjustment run yet: adjust it first"),
+                                epoch=epoch),
                         field="epoch")
     run = runs[-1]
     return run, {t: np.asarray(p[0], float) for t, p in site.result_points(run["id"]).items()}
@@ -96,9 +100,13 @@ def align_epochs(ref_pts, ep_pts, reference, epoch, reject_m=None):
     than 3 remain).  Returns (transform, anchors used, left out, RMS m)."""
     anchors = sorted(t for t in set(ref_pts) & set(ep_pts) if not is_auto_name(t))
     if len(anchors) < 3:
-        raise SiteError("epochs '%s' and '%s' have %d coded (or hand-named) target(s) in "
-                        "common; at least 3, not on one line, are needed to align them: give "
-                        "the epochs coded targets in common" % (reference, epoch, len(anchors)),
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "epochs '{reference}' and '{epoch}' have {n} coded (or "
+                                "hand-named) target(s) in common; at least 3, not on one line, "
+                                "are needed to align them: give the epochs coded targets in "
+                                "common"),
+                                reference=reference, epoch=epoch, n=len(anchors)),
                         field="epoch")
     used, dropped = list(anchors), []
     while True:
@@ -107,9 +115,13 @@ def align_epochs(ref_pts, ep_pts, reference, epoch, reject_m=None):
         c = x - x.mean(axis=0)
         sv = np.linalg.svd(c, compute_uv=False)
         if sv[0] < 1e-6 or sv[1] < max(1e-3 * sv[0], 1e-4):
-            raise SiteError("the coded targets common to epochs '%s' and '%s' (%s) lie "
-                            "(nearly) on one line: they cannot align the epochs"
-                            % (reference, epoch, ", ".join(used)), field="epoch")
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "the coded targets common to epochs '{reference}' and "
+                                    "'{epoch}' ({epoch2}) lie (nearly) on one line: they cannot "
+                                    "align the epochs"),
+                                    reference=reference, epoch=epoch, epoch2=", ".join(used)),
+                            field="epoch")
         T = fit_similarity(x, y, scale=True)
         r = np.linalg.norm(T.apply(y) - x, axis=1)
         k = int(np.argmax(r))
@@ -162,8 +174,11 @@ def _default_reference(site, epoch):
     for e in site.epochs():
         if e.name != epoch and site.runs(e.name):
             return e.name
-    raise SiteError("no other epoch of the site has an adjustment run to name the targets "
-                    "of '%s' after" % epoch, field="reference")
+    raise SiteError(Message(QT_TRANSLATE_NOOP(
+                            "EngineMessages",
+                            "no other epoch of the site has an adjustment run to name the "
+                            "targets of '{epoch}' after"),
+                            epoch=epoch), field="reference")
 
 
 def name_targets_after(request, feedback=None):
@@ -173,31 +188,42 @@ def name_targets_after(request, feedback=None):
     writes nothing)."""
     feedback = feedback or NoFeedback()
     if not request.ratio >= 1.0:
-        raise SiteError("the ratio of the second nearest target must be at least 1",
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the ratio of the second nearest target must be at least 1")),
                         field="ratio")
     if request.tolerance_m is not None and not request.tolerance_m > 0:
-        raise SiteError("the tolerance must be a positive distance (m)", field="tolerance_m")
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the tolerance must be a positive distance (m)")),
+                        field="tolerance_m")
     with open_site(request.site) as site:
         epoch = request.epoch
         reference = request.reference or _default_reference(site, epoch)
         if reference == epoch:
-            raise SiteError("epoch '%s' cannot be named after itself" % epoch,
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "epoch '{epoch}' cannot be named after itself"),
+                                    epoch=epoch),
                             field="reference")
         ref_run, ref_pts = latest_points(site, reference)
         run, ep_pts = latest_points(site, epoch)
         _cancel(feedback)
-        feedback.progress(0.2, "aligning")
+        feedback.progress(0.2, Message(QT_TRANSLATE_NOOP("EngineMessages", "aligning")))
         tol = request.tolerance_m or default_tolerance(ref_pts)
         T, anchors, dropped, rms = align_epochs(ref_pts, ep_pts, reference, epoch,
                                                 reject_m=tol / 2.0)
         warnings = []
         for t, r in dropped:
-            warnings.append("coded target '%s' does not fit the others after the alignment "
-                            "(%.1f mm): it was left out of the alignment" % (t, 1000.0 * r))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "coded target '{t}' does not fit the others after the "
+                                    "alignment ({x:.1f} mm): it was left out of the alignment"),
+                                    t=t, x=1000.0 * r))
         names = sorted(ep_pts)
         aligned = dict(zip(names, T.apply(np.array([ep_pts[t] for t in names]))))
         _cancel(feedback)
-        feedback.progress(0.4, "matching")
+        feedback.progress(0.4, Message(QT_TRANSLATE_NOOP("EngineMessages", "matching")))
         observed = {o.target for o in site.observations(epoch)}
         fixed = {t for t in observed | set(ep_pts) if not is_auto_name(t)}
         auto = sorted(t for t in observed | set(ep_pts) if is_auto_name(t))
@@ -222,35 +248,48 @@ def name_targets_after(request, feedback=None):
             new_names.append(mapping[t])
         renamed = {o: n for o, n in mapping.items() if o != n}
         if ambiguous:
-            warnings.append("%d target(s) of epoch '%s' are near more than one target of '%s', "
-                            "or not each other's nearest (%s): they got names no other target "
-                            "uses" % (len(ambiguous), epoch, reference, ", ".join(ambiguous)))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "{n} target(s) of epoch '{epoch}' are near more than one "
+                                    "target of '{reference}', or not each other's nearest "
+                                    "({value}): they got names no other target uses"),
+                                    n=len(ambiguous), epoch=epoch, reference=reference,
+                                    value=", ".join(ambiguous)))
         lonely = [t for t in unpaired if t in ep_pts]
         if lonely:
-            warnings.append("%d target(s) of epoch '%s' have no target of '%s' within %.3f m "
-                            "(%s): they got names no other target uses"
-                            % (len(lonely), epoch, reference, tol, ", ".join(lonely)))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "{n} target(s) of epoch '{epoch}' have no target of "
+                                    "'{reference}' within {tol:.3f} m ({value}): they got names "
+                                    "no other target uses"),
+                                    n=len(lonely), epoch=epoch, reference=reference, tol=tol,
+                                    value=", ".join(lonely)))
         shared = sorted(set(renamed) & {n for b in site.scalebars() for n in (b.start, b.end)}
                         | set(renamed) & {c.target for c in site.control()})
         for t in shared:
-            warnings.append("target '%s' was renamed in epoch '%s', but the site's scale bars "
-                            "or control points name it too: they were left as they are"
-                            % (t, epoch))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "target '{t}' was renamed in epoch '{epoch}', but the site's "
+                                    "scale bars or control points name it too: they were left as "
+                                    "they are"),
+                                    t=t, epoch=epoch))
         record = {"reference": reference, "reference_run": ref_run["id"],
                   "renamed": renamed, "new": new_names, "ambiguous": ambiguous,
                   "alignment_rms_mm": 1000.0 * rms, "anchors": anchors,
                   "tolerance_m": tol,
                   "when": datetime.now(timezone.utc).replace(microsecond=0).isoformat()}
         _cancel(feedback)
-        feedback.progress(0.7, "renaming")
+        feedback.progress(0.7, Message(QT_TRANSLATE_NOOP("EngineMessages", "renaming")))
         with site.transaction():
             site.rename_targets(epoch, renamed, run["id"], record)
             _cancel(feedback)       # inside: a cancel now rolls the renaming back
-    feedback.progress(1.0, "done")
-    msg = ("named the targets of %s after %s: %d matched, %d new name(s), %d ambiguous; "
-           "alignment RMS %.1f mm on %d coded target(s)" % (
-               epoch, reference, len(pairs), len(new_names), len(ambiguous), 1000.0 * rms,
-               len(anchors)))
+    feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
+    msg = (Message(QT_TRANSLATE_NOOP(
+                   "EngineMessages",
+                   "named the targets of {epoch} after {reference}: {n} matched, {n2} new "
+                   "name(s), {n3} ambiguous; alignment RMS {x:.1f} mm on {n4} coded target(s)"),
+                   epoch=epoch, reference=reference, n=len(pairs), n2=len(new_names),
+                   n3=len(ambiguous), x=1000.0 * rms, n4=len(anchors)))
     return NameTargetsResult(epoch, reference, mapping, len(pairs), new_names, ambiguous,
                              1000.0 * rms, tol, anchors, renamed, warnings, [msg])
 

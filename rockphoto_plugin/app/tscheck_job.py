@@ -12,6 +12,7 @@ from rockphoto_plugin.core.deformation.epochs import read_points
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import check_output, json_text, write_folder
 from rockphoto_plugin.core.project_files import _name, _number, read_table
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 @dataclass
@@ -42,12 +43,16 @@ def _read_ts(path):
     for line, rec in read_table(path, ["target", "x", "y", "z"]):
         t = _name(rec, "target", path, line)
         if t in out:
-            raise InputError("target '%s' listed twice (first on line %d)" % (t, first[t]),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "target '{t}' listed twice (first on line {first})"),
+                                     t=t, first=int(first[t])),
                              path=path, line=line, field="target")
         first[t] = line
         out[t] = np.array([_number(rec, c, path, line) for c in "xyz"])
     if not out:
-        raise InputError("no target listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no target listed")),
+                         path=path)
     return out
 
 
@@ -59,20 +64,27 @@ def _read_pairs(path, known, ts_xyz):
         a, b = _name(rec, "a", path, line), _name(rec, "b", path, line)
         for f, t in (("a", a), ("b", b)):
             if t not in known:
-                raise InputError("target '%s' is not in the photogrammetric points" % t,
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "target '{t}' is not in the photogrammetric points"),
+                                         t=t),
                                  path=path, line=line, field=f)
         if a == b:
-            raise InputError("a pair needs two different targets", path=path, line=line,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "a pair needs two different targets")), path=path, line=line,
                              field="b")
         d = None
         if rec.get("distance_m"):
             d = _number(rec, "distance_m", path, line, positive=True)
         elif a not in ts_xyz or b not in ts_xyz:
-            raise InputError("no distance, and no total-station coordinates (--ts) of both "
-                             "targets", path=path, line=line, field="distance_m")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "no distance, and no total-station coordinates (--ts) of "
+                                     "both targets")), path=path, line=line, field="distance_m")
         out.append((a, b, d))
     if not out:
-        raise InputError("no pair listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no pair listed")), path=path)
     return out
 
 
@@ -80,12 +92,20 @@ def run_tscheck(req, feedback=None):
     """Compare, and write the output folder whole (distances.csv,
     residuals.csv with ≥ 3 common targets, tscheck.json)."""
     if not req.ts and not req.pairs:
-        raise InputError("give --ts coordinates and/or --pairs with measured distances")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "give --ts coordinates and/or --pairs with measured distances")))
     for name, value in (("ts-sigma-mm", req.ts_sigma_mm), ("ts-ppm", req.ts_ppm)):
         if not value >= 0:
-            raise InputError("must be 0 or more, not %s" % value, field="--" + name)
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "must be 0 or more, not {value}"),
+                                     value=value), field="--" + name)
     if not req.k > 0:
-        raise InputError("must be positive, not %s" % req.k, field="--k")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be positive, not {k}"),
+                                 k=req.k), field="--k")
     check_output(req.out, "folder")
     names, xyz, sig, _ = read_points(req.points)
     cov_path = os.path.join(os.path.dirname(os.path.abspath(req.points)), "points_cov.csv")
@@ -100,8 +120,11 @@ def run_tscheck(req, feedback=None):
     tsx = _read_ts(req.ts) if req.ts else {}
     common = [t for t in tsx if t in photo]
     if req.ts and len(common) < 2:
-        raise InputError("only %d of its targets are in the photogrammetric points %s (at least "
-                         "2 are needed)" % (len(common), req.points), path=req.ts,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "only {n} of its targets are in the photogrammetric points "
+                                 "{points} (at least 2 are needed)"),
+                                 n=len(common), points=req.points), path=req.ts,
                          field="target")
     pairs = _read_pairs(req.pairs, photo, tsx) if req.pairs else None
     rows, summary = ts.compare_distances(photo, tsx, pairs, req.ts_sigma_mm, req.ts_ppm, req.k)
@@ -115,8 +138,14 @@ def run_tscheck(req, feedback=None):
     files["tscheck.json"] = json_text(result)
     write_folder(req.out, files, stale=("residuals.csv",))
     sim = result.get("similarity", {}).get("rms_mm")
-    msg = "tscheck: %d pairs, RMS %.2f mm, %d outlier(s)%s" % (
-        summary["pairs"], summary["rms_mm"], len(summary["outliers"]),
-        "; similarity RMS %.2f mm" % sim if sim is not None else "")
+    msg = Message(QT_TRANSLATE_NOOP(
+                  "EngineMessages",
+                  "tscheck: {pairs} pairs, RMS {rms_mm:.2f} mm, {n} outlier(s){detail}"),
+                  pairs=int(summary["pairs"]), rms_mm=summary["rms_mm"],
+                  n=len(summary["outliers"]),
+                  detail=(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "; similarity RMS {sim:.2f} mm"),
+                                      sim=sim) if sim is not None else ""))
     return TsCheckResult(summary["pairs"], summary["rms_mm"], list(summary["outliers"]), sim,
                          result, [os.path.join(req.out, f) for f in files], [msg])

@@ -7,6 +7,7 @@ from rockphoto_plugin.core.deformation.epochs import read_epoch
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import check_output
 from rockphoto_plugin.core.project_files import _name, _number, read_table
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def add_parser(subparsers):
@@ -59,23 +60,35 @@ def _read_joints(path):
     for line, rec in read_table(path, ["name", "dip", "dip_direction"]):
         name = _name(rec, "name", path, line)
         if name in out:
-            raise InputError("joint set '%s' listed twice (first on line %d)" % (name, first[name]),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "joint set '{name}' listed twice (first on line {first})"),
+                                     name=name, first=int(first[name])),
                              path=path, line=line, field="name")
         dip = _number(rec, "dip", path, line)
         if not 0 <= dip <= 90:
-            raise InputError("dip must be 0..90, got %g" % dip, path=path, line=line, field="dip")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "dip must be 0..90, got {dip:g}"),
+                                     dip=dip), path=path, line=line, field="dip")
         out[name], first[name] = (dip, _number(rec, "dip_direction", path, line) % 360.0), line
     if not out:
-        raise InputError("no joint set listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no joint set listed")),
+                         path=path)
     return out
 
 
 def run(args):
     if args.min_angle > 60:
-        raise InputError("the smallest angle of a triangle is at most 60°, so %g leaves no "
-                         "triangle" % args.min_angle, field="--min-angle")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the smallest angle of a triangle is at most 60°, so "
+                                 "{min_angle:g} leaves no triangle"),
+                                 min_angle=args.min_angle), field="--min-angle")
     if args.friction >= 90:
-        raise InputError("a friction angle is below 90°", field="--friction")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "a friction angle is below 90°")), field="--friction")
     if args.write_default_rules:
         check_output(args.write_default_rules, "file", "--write-default-rules")
         analysis.write_json(args.write_default_rules, rules.default_rules())
@@ -90,10 +103,16 @@ def run(args):
         for item in args.lines.split(","):
             parts = item.strip().split("-")
             if len(parts) != 2 or not all(parts):
-                raise InputError("line pairs are given as A-B,C-D (got %r)" % item,
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "line pairs are given as A-B,C-D (got {item!r})"),
+                                         item=item),
                                  field="lines")
             if parts[0] == parts[1]:
-                raise InputError("line %s needs two different targets" % item.strip(),
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "line {line} needs two different targets"),
+                                         line=item.strip()),
                                  field="lines")
             lines.append(tuple(parts))
     slope = None
@@ -103,7 +122,10 @@ def run(args):
         except ValueError:
             slope = ()
         if len(slope) != 2 or not all(map(math.isfinite, slope)) or not 0 <= slope[0] <= 90:
-            raise InputError("--slope is DIP,DIPDIR in degrees, dip 0..90 (got %r)" % args.slope,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "--slope is DIP,DIPDIR in degrees, dip 0..90 (got {slope!r})"),
+                                     slope=args.slope),
                              field="slope")
     joints = _read_joints(args.joints) if args.joints else None
     res = analysis.compare(ref, eps, stable, ruleset, args.alpha, args.test, args.power,

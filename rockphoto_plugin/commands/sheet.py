@@ -6,6 +6,7 @@ import os
 from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import atomic_path
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def add_parser(sub):
@@ -37,16 +38,28 @@ def parse_ids(text):
         try:
             lo, hi = int(a), int(b) if sep else int(a)
         except ValueError:
-            raise InputError("'%s' is not an id or a range a-b" % part, field="--ids") from None
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "'{part}' is not an id or a range a-b"),
+                                     part=part), field="--ids") from None
         if hi < lo:
-            raise InputError("range '%s' runs backwards" % part, field="--ids")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "range '{part}' runs backwards"),
+                                     part=part), field="--ids")
         if lo < 1:
-            raise InputError("'%s': ids start at 1" % part, field="--ids")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "'{part}': ids start at 1"),
+                                     part=part), field="--ids")
         if hi - lo >= 10000:
-            raise InputError("'%s': more than 10000 ids" % part, field="--ids")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "'{part}': more than 10000 ids"),
+                                     part=part), field="--ids")
         out.extend(range(lo, hi + 1))
     if not out:
-        raise InputError("no id given", field="--ids")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no id given")), field="--ids")
     return out
 
 
@@ -58,9 +71,15 @@ def parse_page(text):
     try:
         size = float(w), float(h)
     except ValueError:
-        raise InputError("'%s' is not A4, A3 or WIDTHxHEIGHT" % text, field="--page") from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'{text}' is not A4, A3 or WIDTHxHEIGHT"),
+                                 text=text), field="--page") from None
     if not all(0 < v < 1e5 for v in size):
-        raise InputError("'%s': the page sides must be positive millimetres" % text,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'{text}': the page sides must be positive millimetres"),
+                                 text=text),
                          field="--page")
     return size
 
@@ -69,17 +88,26 @@ def run(args):
     from rockphoto_plugin.core.targets import ringcodes
     ids = parse_ids(args.ids)
     if args.kind not in ringcodes.KINDS:
-        raise InputError("unknown kind '%s' (%s)" % (args.kind, ", ".join(ringcodes.KINDS)),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "unknown kind '{kind}' ({value})"),
+                                 kind=args.kind, value=", ".join(ringcodes.KINDS)),
                          field="--kind")
     available = len(ringcodes.code_table(args.kind))
     bad = [i for i in ids if not 1 <= i <= available]
     if bad:
-        raise InputError("%s has ids 1 … %d; %s is out of range" % (args.kind, available, bad[0]),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "{kind} has ids 1 … {available}; {bad} is out of range"),
+                                 kind=args.kind, available=int(available), bad=bad[0]),
                          field="--ids")
     page = parse_page(args.page)
     per_page = ringcodes.sheet_capacity(args.dot_mm, page, kind=args.kind)
     if per_page == 0:
-        raise InputError("a %.1f mm target does not fit on the page" % args.dot_mm,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "a {dot_mm:.1f} mm target does not fit on the page"),
+                                 dot_mm=args.dot_mm),
                          field="--dot-mm")
     root, ext = os.path.splitext(args.out)
     chunks = [ids[k:k + per_page] for k in range(0, len(ids), per_page)]

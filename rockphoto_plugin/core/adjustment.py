@@ -16,6 +16,7 @@ from .feedback import ProgressPart
 from .units import format_length
 from .errors import AdjustmentError
 from .solver import Bundle, Options, State
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 MIN_POINTS_PER_PHOTO = 6
 WARM_LAMBDA = 1e-8          # first damping of a run that continues from a solution
@@ -129,16 +130,23 @@ def prune(net, active, warnings, keep_targets=()):
         changed = False
         per_img = np.bincount(net.obs_image[active], minlength=net.n_images)
         for j in np.flatnonzero((per_img > 0) & (per_img < MIN_POINTS_PER_PHOTO)):
-            warnings.append("photo '%s' has only %d target(s) (at least %d needed) and was "
-                            "left out" % (net.image_names[j], per_img[j], MIN_POINTS_PER_PHOTO))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "photo '{image_names}' has only {per_img} target(s) (at "
+                                    "least {MIN_POINTS_PER_PHOTO} needed) and was left out"),
+                                    image_names=net.image_names[j], per_img=int(per_img[j]),
+                                    MIN_POINTS_PER_PHOTO=int(MIN_POINTS_PER_PHOTO)))
             active &= net.obs_image != j
             changed = True
         per_t = np.bincount(net.obs_target[active], minlength=net.n_targets)
         for t in np.flatnonzero(per_t == 1):
             if t in keep_targets:
                 continue
-            warnings.append("target '%s' is seen in one photo only and was left out"
-                            % net.target_names[t])
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "target '{target_names}' is seen in one photo only and was "
+                                    "left out"),
+                                    target_names=net.target_names[t]))
             active &= net.obs_target != t
             changed = True
         if not changed:
@@ -162,12 +170,20 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     if datum is None:
         datum = datum_mod.DATUM_CONTROL if has_control else datum_mod.DATUM_INNER_POINTS
     if datum not in datum_mod.DATUMS:
-        raise AdjustmentError("unknown datum '%s' (use %s)" % (datum, ", ".join(datum_mod.DATUMS)))
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "unknown datum '{datum}' (use {value})"),
+                                      datum=datum, value=", ".join(datum_mod.DATUMS)))
     if datum == datum_mod.DATUM_CONTROL and not has_control:
-        raise AdjustmentError("the control datum needs control points (--control)")
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "the control datum needs control points (--control)")))
     if has_control and datum != datum_mod.DATUM_CONTROL:
-        warnings.append("control points only place the free network; they do not constrain it "
-                        "with datum '%s'" % datum)
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "control points only place the free network; they do not "
+                                "constrain it with datum '{datum}'"),
+                                datum=datum))
     args = dict(calib=calib, reject=reject, critical_value=critical_value,
                 max_rounds=max_rounds)
     if datum == datum_mod.DATUM_CONTROL and initial is None:
@@ -191,8 +207,11 @@ def _adjust_on_control(net, warnings, feedback, calib, reject, critical_value, m
                            reject=reject, critical_value=critical_value, max_rounds=max_rounds)
     seen = free.point_used[net.control_target]
     for t in net.control_target[~seen]:
-        warnings.append("control point '%s' is not intersected by the photos alone (fewer "
-                        "than two rays); it cannot be checked" % net.target_names[t])
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "control point '{target_names}' is not intersected by the photos "
+                                "alone (fewer than two rays); it cannot be checked"),
+                                target_names=net.target_names[t]))
     ct = net.control_target[seen]
     well = free.well_determined
     check = None
@@ -231,11 +250,16 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
     active = prune(net, np.ones(net.n_obs, bool), warnings,
                    keep_targets=net.control_target if datum == datum_mod.DATUM_CONTROL else ())
     if not active.any():
-        raise AdjustmentError("no usable observation is left (every photo has fewer than %d "
-                              "targets or every target fewer than two rays)"
-                              % MIN_POINTS_PER_PHOTO)
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "no usable observation is left (every photo has fewer than "
+                                      "{MIN_POINTS_PER_PHOTO} targets or every target fewer than "
+                                      "two rays)"),
+                                      MIN_POINTS_PER_PHOTO=int(MIN_POINTS_PER_PHOTO)))
     if feedback is not None:
-        feedback.progress(0.02, "approximate values")
+        feedback.progress(0.02, Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "approximate values")))
     if initial is None:
         sub = net.subset(active)
         interior, eo, points, w = initial_state(sub)
@@ -327,14 +351,20 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             iterations += sol.iterations
             state = sol.state
             pr = None
-            warnings.append("data snooping stopped after %d rounds with observations still "
-                            "above its level |w| > %.2f (the round limit)"
-                            % (snooper.rounds, snooper.level))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "data snooping stopped after {rounds} rounds with "
+                                    "observations still above its level |w| > {level:.2f} (the "
+                                    "round limit)"),
+                                    rounds=int(snooper.rounds), level=snooper.level))
             break
     if sol.undetermined is not None and len(sol.undetermined):
         for t in sol.undetermined:
-            warnings.append("target '%s': its rays do not intersect (nearly parallel); it was "
-                            "left out" % net.target_names[t])
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "target '{target_names}': its rays do not intersect (nearly "
+                                    "parallel); it was left out"),
+                                    target_names=net.target_names[t]))
         active &= ~np.isin(net.obs_target, sol.undetermined)
         active = prune(net, active, warnings)
         net = _usable_bars(net, active, warnings)
@@ -347,26 +377,38 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
     used_pt[net.obs_target[active]] = True
     for t in np.flatnonzero(bad_pt & ~used_pt & (np.bincount(net.obs_target,
                                                             minlength=net.n_targets) > 1)):
-        warnings.append("target '%s' could not be intersected and was left out"
-                        % net.target_names[t])
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "target '{target_names}' could not be intersected and was left "
+                                "out"),
+                                target_names=net.target_names[t]))
     used_img = np.zeros(net.n_images, bool)
     used_img[net.obs_image[active]] = True
     if feedback is not None:
-        feedback.progress(0.92, "precision")
+        feedback.progress(0.92, Message(QT_TRANSLATE_NOOP("EngineMessages", "precision")))
     if pr is None:
         pr = precision_mod.compute(bundle, sol)
     warnings.extend(sol.warnings)
     if not sol.converged:
-        warnings.append("the adjustment did not converge in %d iterations" % iterations)
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the adjustment did not converge in {iterations} iterations"),
+                                iterations=int(iterations)))
     if pr.sigma0 > SIGMA0_WARNING:
-        warnings.append("sigma0 is %.1f: the residuals are that many times the image sigma; "
-                        "either that sigma is too optimistic or the adjustment has not found "
-                        "the solution (start values far from it, a lens far from its nominal "
-                        "values, blunders): check the residuals before using the coordinates"
-                        % pr.sigma0)
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "sigma0 is {sigma0:.1f}: the residuals are that many times the "
+                                "image sigma; either that sigma is too optimistic or the "
+                                "adjustment has not found the solution (start values far from "
+                                "it, a lens far from its nominal values, blunders): check the "
+                                "residuals before using the coordinates"),
+                                sigma0=pr.sigma0))
     for cam, p, q, rho in pr.correlations:
-        warnings.append("camera '%s': parameters %s and %s are correlated (%.3f)"
-                        % (cam, p, q, rho))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "camera '{cam}': parameters {p} and {q} are correlated "
+                                "({rho:.3f})"),
+                                cam=cam, p=p, q=q, rho=rho))
     well = datum_info.get("mask")
     if well is None:
         well, _ = datum_mod.select_datum_points(*precision_mod.intersection_covariance(bundle,
@@ -550,8 +592,12 @@ def _usable_bars(net, active, warnings):
         if seen[b.start] and seen[b.end]:
             keep.append(b)
         else:
-            warnings.append("scale bar %s was left out: its target %s has no usable ray"
-                            % (_bar_name(net, b), net.target_names[b.start if not seen[b.start]
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "scale bar {bar} was left out: its target {target_names} has "
+                                    "no usable ray"),
+                                    bar=_bar_name(net, b),
+                                    target_names=net.target_names[b.start if not seen[b.start]
                                                                    else b.end]))
     return replace(net, scalebars=keep)
 
@@ -565,12 +611,19 @@ def _reject_scalebar(net, pr, worst, warnings):
     if tied:
         names = [_bar_name(net, net.scalebars[k]) for k in [i] + tied]
         raise AdjustmentError(
-            "the scale bars %s contradict each other (scale bar %s: adjusted %.6g m, residual "
-            "%.4g m, w = %.1f) and the data cannot tell which is wrong: check their lengths "
-            "and end targets" % (" and ".join(names), _bar_name(net, b), t.adjusted_m, t.v_m, w))
-    warnings.append("scale bar %s disagrees with the network: adjusted %.6g m, residual "
-                    "%.4g m (w = %.1f); it was rejected" % (_bar_name(net, b), t.adjusted_m,
-                                                            t.v_m, w))
+            Message(QT_TRANSLATE_NOOP(
+                    "EngineMessages",
+                    "the scale bars {value} contradict each other (scale bar {bar}: adjusted "
+                    "{adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot "
+                    "tell which is wrong: check their lengths and end targets"),
+                    value=" and ".join(names), bar=_bar_name(net, b), adjusted_m=t.adjusted_m,
+                    v_m=t.v_m, w=w))
+    warnings.append(Message(QT_TRANSLATE_NOOP(
+                            "EngineMessages",
+                            "scale bar {bar} disagrees with the network: adjusted "
+                            "{adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was "
+                            "rejected"),
+                            bar=_bar_name(net, b), adjusted_m=t.adjusted_m, v_m=t.v_m, w=w))
     return replace(net, scalebars=[x for k, x in enumerate(net.scalebars) if k != i],
                    rejected_scalebars=list(net.rejected_scalebars) + [
                        {"from": net.target_names[b.start], "to": net.target_names[b.end],
@@ -582,12 +635,19 @@ def _scalebar_warnings(net, pr, critical_value, datum, warnings):
     (when rejection is off)."""
     tests = pr.scalebar_tests or []
     if len(net.scalebars) == 1 and datum != datum_mod.DATUM_CONTROL:
-        warnings.append("the scale rests on one scale bar, %s: nothing checks its length (a "
-                        "second bar would)" % _bar_name(net, net.scalebars[0]))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the scale rests on one scale bar, {bar}: nothing checks its "
+                                "length (a second bar would)"),
+                                bar=_bar_name(net, net.scalebars[0])))
     for b, t in zip(net.scalebars, tests):
         if t.w is not None and t.w > critical_value:
-            warnings.append("scale bar %s fails its test: adjusted %.6g m, residual %.4g m "
-                            "(w = %.1f)" % (_bar_name(net, b), t.adjusted_m, t.v_m, t.w))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "scale bar {bar} fails its test: adjusted {adjusted_m:.6g} "
+                                    "m, residual {v_m:.4g} m (w = {w:.1f})"),
+                                    bar=_bar_name(net, b), adjusted_m=t.adjusted_m, v_m=t.v_m,
+                                    w=t.w))
 
 
 def _weak_point_warnings(net, pr, used, well, warnings, ratio=datum_mod.DATUM_MAX_SIGMA_RATIO):
@@ -603,11 +663,15 @@ def _weak_point_warnings(net, pr, used, well, warnings, ratio=datum_mod.DATUM_MA
         weak = weak[np.argsort(-s[weak])]
         names = ", ".join("%s (%s)" % (net.target_names[t], format_length(s[t]))
                           for t in weak[:10])
-        more = " and %d more" % (len(weak) - 10) if len(weak) > 10 else ""
-        warnings.append("%d target(s) are far less precise than the others (3D sigma more "
-                        "than %g x the median %s) and are left out of the datum and of the "
-                        "summary's sigma: %s%s" % (len(weak), ratio, format_length(limit / ratio),
-                                                   names, more))
+        more = Message(QT_TRANSLATE_NOOP("EngineMessages", " and {n} more"),
+                       n=len(weak) - 10) if len(weak) > 10 else ""
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "{n} target(s) are far less precise than the others (3D sigma "
+                                "more than {ratio:g} x the median {value}) and are left out of "
+                                "the datum and of the summary's sigma: {names}{more}"),
+                                n=len(weak), ratio=ratio, value=format_length(limit / ratio),
+                                names=names, more=more))
 
 
 def _geometry_warnings(net, state, active, warnings, min_angle_deg=3.0):
@@ -625,6 +689,11 @@ def _geometry_warnings(net, state, active, warnings, min_angle_deg=3.0):
                           (2 * amax < min_angle_deg))
     if len(weak):
         names = ", ".join(net.target_names[t] for t in weak[:10])
-        more = " and %d more" % (len(weak) - 10) if len(weak) > 10 else ""
-        warnings.append("%d target(s) are seen under an intersection angle below %.0f° "
-                        "(weak geometry): %s%s" % (len(weak), min_angle_deg, names, more))
+        more = Message(QT_TRANSLATE_NOOP("EngineMessages", " and {n} more"),
+                       n=len(weak) - 10) if len(weak) > 10 else ""
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "{n} target(s) are seen under an intersection angle below "
+                                "{min_angle_deg:.0f}° (weak geometry): {names}{more}"),
+                                n=len(weak), min_angle_deg=min_angle_deg, names=names,
+                                more=more))

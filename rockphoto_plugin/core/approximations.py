@@ -17,6 +17,7 @@ from .dlt import dlt_resection, intersect_rays, planar_resection, ray_terms
 from .datum import fit_similarity, transform_state
 from .errors import AdjustmentError
 from .rotation import angles_from_matrix, rotation_matrix
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 _D = np.diag([1.0, -1.0, -1.0])   # OpenCV camera (y down, z forward) ↔ seed camera
 
@@ -162,7 +163,10 @@ def initial_state(net, max_reprojection=1.5e-2):
             eo_k = None
         oriented.add(k)
         if eo_k is None or not np.all(np.isfinite(eo_k)):
-            warnings.append("photo '%s' could not be resected" % net.image_names[k])
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "photo '{image_names}' could not be resected"),
+                                    image_names=net.image_names[k]))
             continue
         eo[k] = eo_k
         rays.add(eo)
@@ -177,8 +181,11 @@ def initial_state(net, max_reprojection=1.5e-2):
     rays.intersect(np.flatnonzero(~known), points, max_reprojection, min_angle_deg=0.05)
     for k in range(net.n_images):
         if np.isnan(eo[k, 0]):
-            warnings.append("photo '%s' sees too few oriented targets and was left out"
-                            % net.image_names[k])
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "photo '{image_names}' sees too few oriented targets and was "
+                                    "left out"),
+                                    image_names=net.image_names[k]))
     # remove the arbitrary scale of the relative orientation
     _fit_datum(net, eo, points, warnings)
     if len(net.control_target):
@@ -191,8 +198,10 @@ def _start_from_pair(net, nxy, vis, lut, warnings):
     photo defines the frame (its camera axes), the baseline the unit."""
     pairs = _pair_scores(vis)
     if not pairs:
-        raise AdjustmentError("no two photos share 8 or more targets: the network cannot be "
-                              "oriented from scratch")
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "no two photos share 8 or more targets: the network cannot "
+                                      "be oriented from scratch")))
     best = None
     for i, j, n in pairs:
         if best is not None and best[0] >= 8.0 * n:
@@ -206,12 +215,17 @@ def _start_from_pair(net, nxy, vis, lut, warnings):
         if best is None or score > best[0]:
             best = (score, i, j, r, t, ang)
     if best is None:
-        raise AdjustmentError("relative orientation failed for every photo pair")
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "relative orientation failed for every photo pair")))
     _, i, j, r, t, ang = best
     if ang < 1.0:
-        warnings.append("the best photo pair ('%s', '%s') has a small parallax (%.1f°); "
-                        "the approximate values may be poor"
-                        % (net.image_names[i], net.image_names[j], ang))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the best photo pair ('{image_names}', '{image_names2}') has a "
+                                "small parallax ({ang:.1f}°); the approximate values may be poor"),
+                                image_names=net.image_names[i], image_names2=net.image_names[j],
+                                ang=ang))
     eo = np.full((net.n_images, 6), np.nan)
     eo[i] = 0.0
     eo[j] = _eo_from_cv(cv2.Rodrigues(r)[0], t)

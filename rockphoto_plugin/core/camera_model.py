@@ -14,6 +14,7 @@ and the corrected coordinates satisfy the collinearity equations (2.3.6).
 from dataclasses import dataclass, field
 
 import numpy as np
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 #: interior parameters, in the order used everywhere (cameras.csv, --calib)
 INTERIOR_PARAMS = ("c", "xp", "yp", "k1", "k2", "k3", "p1", "p2", "b1", "b2")
@@ -177,12 +178,17 @@ def parse_calib(text):
         if name.endswith("_mm"):
             name = name[:-3]
         if name not in INTERIOR_PARAMS:
-            raise ValueError("unknown interior parameter '%s' (known: %s)"
-                             % (name, ",".join(INTERIOR_PARAMS)))
+            raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "unknown interior parameter '{name}' (known: {value})"),
+                                     name=name, value=",".join(INTERIOR_PARAMS)))
         if sigma:
             s = float(sigma)
             if not s > 0:
-                raise ValueError("sigma of '%s' must be positive" % name)
+                raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "sigma of '{name}' must be positive"),
+                                         name=name))
             out[name] = s
         else:
             out[name] = None

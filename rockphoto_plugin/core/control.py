@@ -22,6 +22,7 @@ from scipy import stats
 from .datum import fit_similarity, null_space_blocks
 from .errors import AdjustmentError
 from .rotation import small_rotation
+from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP
 
 #: control points closer to one line than this fraction of their extent are
 #: refused: they leave the rotation about that line undetermined
@@ -60,15 +61,20 @@ def check_geometry(names, xyz):
     n = len(xyz)
     if n < 3:
         raise AdjustmentError(
-            "%d control point(s) (%s) cannot fix the datum: three or more not on one line are "
-            "needed (or use --datum inner-points with scale bars)"
-            % (n, ", ".join(names) or "none"))
+            Message(QT_TRANSLATE_NOOP(
+                    "EngineMessages",
+                    "{n} control point(s) ({value}) cannot fix the datum: three or more not on "
+                    "one line are needed (or use --datum inner-points with scale bars)"),
+                    n=int(n), value=", ".join(names) or "none"))
     lateral, extent = _line_spread(np.asarray(xyz, float))
     if lateral < COLLINEAR_LIMIT * max(extent, 1e-12):
         raise AdjustmentError(
-            "the control points %s lie on one line (%.3g m from a line over %.3g m): they do "
-            "not fix the rotation about it; add a control point away from that line, or use "
-            "--datum inner-points with scale bars" % (", ".join(names), lateral, 2 * extent))
+            Message(QT_TRANSLATE_NOOP(
+                    "EngineMessages",
+                    "the control points {points} lie on one line ({lateral:.3g} m from a line "
+                    "over {x:.3g} m): they do not fix the rotation about it; add a control point "
+                    "away from that line, or use --datum inner-points with scale bars"),
+                    points=", ".join(names), lateral=lateral, x=2 * extent))
 
 
 @dataclass
@@ -184,26 +190,37 @@ def check_against_network(names, free_xyz, free_cov, ctrl_xyz, ctrl_sigma, netwo
             keep[i] = False
             rejected.append(names[i])
             warnings.append(
-                "control point '%s' disagrees with the photogrammetric network and the other "
-                "control points by %s (test %.3g > %.3g); it was used as a tie point only"
-                % (names[i], _fmt_vec(d), t_del, limit))
+                Message(QT_TRANSLATE_NOOP(
+                        "EngineMessages",
+                        "control point '{names}' disagrees with the photogrammetric network and "
+                        "the other control points by {value} (test {t_del:.3g} > {limit:.3g}); "
+                        "it was used as a tie point only"),
+                        names=names[i], value=_fmt_vec(d), t_del=t_del, limit=limit))
             continue
         worst = ", ".join("%s %s" % (names[idx[k]], _fmt_vec(v[k]))
                           for k in np.argsort(-t)[:4])
-        why = ("the wrong point cannot be identified with %d control points" % len(idx)
-               if len(found) == 0 else "%s fit equally badly"
-               % " or ".join("'%s'" % names[i] for _, i, _ in found))
+        why = (Message(QT_TRANSLATE_NOOP(
+                   "EngineMessages",
+                   "the wrong point cannot be identified with {n} control points"), n=len(idx))
+               if len(found) == 0 else
+               Message(QT_TRANSLATE_NOOP("EngineMessages", "{names} fit equally badly"),
+                       names=MessageList(["'%s'" % names[i] for _, i, _ in found], " or ")))
         _, extent = _line_spread(dst[idx])
         if (variance_factor > GROSS_FACTOR ** 2 and
                 np.max(np.linalg.norm(v, axis=1)) > GROSS_FRACTION * 2 * extent):
             raise AdjustmentError(
-                "the control points do not fit the photogrammetric network (residuals %.3g × "
-                "their sigma; worst: %s): %s — check their coordinates and names"
-                % (np.sqrt(variance_factor), worst, why))
-        warnings.append("the control points fit the photogrammetric network %.3g × worse than "
-                        "their sigma and the free network's precision predict (worst: %s); "
-                        "check the control or give it realistic sigmas"
-                        % (np.sqrt(variance_factor), worst))
+                Message(QT_TRANSLATE_NOOP(
+                        "EngineMessages",
+                        "the control points do not fit the photogrammetric network (residuals "
+                        "{x:.3g} × their sigma; worst: {worst}): {why} — check their coordinates "
+                        "and names"),
+                        x=np.sqrt(variance_factor), worst=worst, why=why))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the control points fit the photogrammetric network {x:.3g} × "
+                                "worse than their sigma and the free network's precision predict "
+                                "(worst: {worst}); check the control or give it realistic sigmas"),
+                                x=np.sqrt(variance_factor), worst=worst))
         break
     # every control point, the rejected ones included, against the final fit
     s, r, cs, cd = tr
@@ -230,14 +247,19 @@ def _datum_strength(check, cov_x, network_xyz, network_sigma, src_kept, ctrl_kep
     internal = s * np.median(network_sigma) if len(network_sigma) else 0.0
     if len(sig) and internal > 0 and sig.max() > WEAK_FACTOR * internal:
         lateral, extent = _line_spread(ctrl_kept)
-        shape = ("they lie nearly on one line (%.3g m from it over %.3g m)"
-                 % (lateral, 2 * extent) if lateral < 0.05 * extent else
-                 "their spread is small against the network's")
+        shape = (Message(QT_TRANSLATE_NOOP(
+                     "EngineMessages",
+                     "they lie nearly on one line ({lateral:.3g} m from it over {length:.3g} m)"),
+                     lateral=lateral, length=2 * extent) if lateral < 0.05 * extent else
+                 Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                           "their spread is small against the network's")))
         check.warnings.append(
-            "the control fixes the network weakly: its geometry alone gives the targets a "
-            "sigma of up to %.3g m against an internal precision of %.3g m; %s — add control "
-            "points that surround the targets"
-            % (sig.max(), internal, shape))
+            Message(QT_TRANSLATE_NOOP(
+                    "EngineMessages",
+                    "the control fixes the network weakly: its geometry alone gives the targets "
+                    "a sigma of up to {x:.3g} m against an internal precision of {internal:.3g} "
+                    "m; {shape} — add control points that surround the targets"),
+                    x=sig.max(), internal=internal, shape=shape))
 
 
 def _fmt_vec(v):

@@ -11,6 +11,7 @@ PROJ does not bundle, so none is made.
 from dataclasses import dataclass
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 _ROMAN = ["I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X", "XI", "XII",
           "XIII", "XIV", "XV", "XVI", "XVII", "XVIII", "XIX"]
@@ -43,20 +44,32 @@ def crs_info(text, option="--crs"):
     try:
         crs = pyproj.CRS.from_user_input(str(text).strip())
     except (pyproj.exceptions.CRSError, TypeError, ValueError) as exc:
-        raise InputError("not a coordinate reference system: %r (%s)" % (text, exc),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not a coordinate reference system: {text!r} ({msg})"),
+                                 text=text, msg=message_of(exc)),
                          field=option) from None
     horiz = crs.sub_crs_list[0] if crs.is_compound else crs
     if not horiz.is_projected:
-        raise InputError("%s (%s) is not a projected CRS: give a projected one in metres, "
-                         "e.g. EPSG:6669-6687 (JGD2011 / Japan Plane Rectangular CS I-XIX)"
-                         % (text, crs.name), field=option)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "{text} ({name}) is not a projected CRS: give a projected one "
+                                 "in metres, e.g. EPSG:6669-6687 (JGD2011 / Japan Plane "
+                                 "Rectangular CS I-XIX)"),
+                                 text=text, name=crs.name), field=option)
     axes = horiz.axis_info
     if not axes or any(a.unit_name not in ("metre", "meter") for a in axes[:2]):
-        raise InputError("%s (%s) does not have its axes in metres" % (text, crs.name),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "{text} ({name}) does not have its axes in metres"),
+                                 text=text, name=crs.name),
                          field=option)
     auth = crs.to_authority() or horiz.to_authority()
     if auth is None:
-        raise InputError("%s has no authority code (EPSG:NNNN)" % text, field=option)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "{text} has no authority code (EPSG:NNNN)"),
+                                 text=text), field=option)
     wkt = crs.to_wkt("WKT1_GDAL") or horiz.to_wkt("WKT1_GDAL")
     return CrsInfo(auth[0], int(auth[1]), crs.name, wkt,
                    axes[0].direction.lower() == "north",

@@ -11,6 +11,7 @@ Image coordinates are in mm (origin at the image centre, y up).
 import numpy as np
 
 from .rotation import angles_from_matrix, rotation_matrix
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def _normaliser(pts):
@@ -29,7 +30,10 @@ def dlt_3d(xy, xyz):
     xy = np.asarray(xy, float)
     xyz = np.asarray(xyz, float)
     if len(xy) < 6:
-        raise ValueError("the 3D DLT needs at least 6 known points, got %d" % len(xy))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the 3D DLT needs at least 6 known points, got {n}"),
+                                 n=len(xy)))
     t2, t3 = _normaliser(xy), _normaliser(xyz)
     u = (t2 @ np.c_[xy, np.ones(len(xy))].T).T
     X = (t3 @ np.c_[xyz, np.ones(len(xyz))].T).T
@@ -40,7 +44,9 @@ def dlt_3d(xy, xyz):
     a = np.array(rows)
     _, sv, vt = np.linalg.svd(a)
     if sv[-2] < 1e-9 * sv[0]:
-        raise ValueError("the known points are coplanar or collinear: use the planar DLT")
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the known points are coplanar or collinear: use the planar DLT")))
     p = vt[-1].reshape(3, 4)
     p = np.linalg.inv(t2) @ p @ t3
     return p / p[2, 3]
@@ -80,7 +86,10 @@ def planar_dlt(xy, xy_plane):
     xy = np.asarray(xy, float)
     pl = np.asarray(xy_plane, float)
     if len(xy) < 4:
-        raise ValueError("the planar DLT needs at least 4 known points, got %d" % len(xy))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the planar DLT needs at least 4 known points, got {n}"),
+                                 n=len(xy)))
     t1, t2 = _normaliser(xy), _normaliser(pl)
     u = (t1 @ np.c_[xy, np.ones(len(xy))].T).T
     X = (t2 @ np.c_[pl, np.ones(len(pl))].T).T
@@ -120,7 +129,9 @@ def planar_resection(xy, xyz, c, xp=0.0, yp=0.0):
             best = (r, t)
             break
     if best is None:
-        raise ValueError("planar resection failed: the points are behind the camera")
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "planar resection failed: the points are behind the camera")))
     r, t = best
     m = r @ frame                                # object → camera
     x0 = centre - m.T @ t

@@ -1,4 +1,5 @@
 """Errors the engine raises for bad input or an unsolvable network."""
+from .messages import QT_TRANSLATE_NOOP, Message
 
 
 def location(path=None, line=None, field=None, field_text="field '{0}': "):
@@ -15,10 +16,37 @@ def location(path=None, line=None, field=None, field_text="field '{0}': "):
     return where
 
 
+def located(problem, path=None, line=None, field=None):
+    """``problem`` (a :class:`~.messages.Message` or text) with its place in
+    front, ``file:line: field 'name': problem``, as a Message whose place is
+    translated too (the file name and line as they are)."""
+    if path is not None:
+        path = str(path)
+        if line is not None and field is not None:
+            return Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                             "{path}:{line}: field '{field}': {problem}"),
+                           path=path, line=line, field=field, problem=problem)
+        if line is not None:
+            return Message(QT_TRANSLATE_NOOP("EngineMessages", "{path}:{line}: {problem}"),
+                           path=path, line=line, problem=problem)
+        if field is not None:
+            return Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                             "{path}: field '{field}': {problem}"),
+                           path=path, field=field, problem=problem)
+        return Message(QT_TRANSLATE_NOOP("EngineMessages", "{path}: {problem}"),
+                       path=path, problem=problem)
+    if field is not None:
+        return Message(QT_TRANSLATE_NOOP("EngineMessages", "field '{field}': {problem}"),
+                       field=field, problem=problem)
+    return problem
+
+
 class InputError(ValueError):
     """Bad input, located as precisely as possible.
 
-    ``str(err)`` gives one line: ``file:line: field 'name': problem``.
+    ``str(err)`` gives one line: ``file:line: field 'name': problem``;
+    ``err.problem`` is the problem and ``err.message`` the whole, both
+    :class:`~.messages.Message` (translated at the edge).
     """
 
     def __init__(self, message, path=None, line=None, field=None):
@@ -26,7 +54,11 @@ class InputError(ValueError):
         self.line = line
         self.field = field
         self.problem = message
-        super().__init__(location(path, line, field) + message)
+        self.message = located(message, path, line, field)
+        super().__init__(self.message)
+
+    def __reduce__(self):                  # pickles (process pools) keep the place
+        return (InputError, (self.problem, self.path, self.line, self.field))
 
 
 class AdjustmentError(RuntimeError):

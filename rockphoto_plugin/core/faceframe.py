@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 @dataclass
@@ -57,11 +58,16 @@ def face_frame(xyz, up=(0.0, 0.0, 1.0), toward=None):
     xyz = np.asarray(xyz, float)
     up = np.asarray(up, float) / np.linalg.norm(up)
     if len(xyz) < 3:
-        raise InputError("the face frame needs at least 3 targets, got %d" % len(xyz))
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the face frame needs at least 3 targets, got {n}"),
+                                 n=len(xyz)))
     c = xyz.mean(axis=0)
     _u, sv, Vt = np.linalg.svd(xyz - c)
     if sv[1] < 1e-6 * max(sv[0], 1e-12):
-        raise InputError("the targets lie on one line: no face plane")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the targets lie on one line: no face plane")))
     n = Vt[2]
     ref = np.array([0.0, 0.0, 1.0]) if toward is None else np.asarray(toward, float)
     if n @ ref < 0:

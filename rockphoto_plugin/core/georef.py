@@ -35,6 +35,7 @@ from scipy import stats
 
 from rockphoto_plugin.core.deformation.alignment import fit_similarity
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def _skew(v):
@@ -181,9 +182,12 @@ def check_geometry(x, names, path=None):
     c = x - x.mean(axis=0)
     sv = np.linalg.svd(c, compute_uv=False)
     if len(x) < 3 or sv[0] < 1e-6 or sv[1] < max(1e-3 * sv[0], 1e-3):
-        raise InputError("the georeferencing targets %s lie (nearly) on one line: the "
-                         "rotation about it is not determined; give a target off that line"
-                         % ", ".join(names), path=path, field="target")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the georeferencing targets {targets} lie (nearly) on one line: "
+                                 "the rotation about it is not determined; give a target off "
+                                 "that line"),
+                                 targets=", ".join(names)), path=path, field="target")
 
 
 def _gauss_newton(x, y, Sig, kind, s, R, iters=8):
@@ -225,8 +229,11 @@ def fit_transform(x, y, kind="similarity", sigma_ts_m=0.003, cov_y=None, scale_c
     x = np.asarray(x, float)
     y = np.asarray(y, float)
     if kind not in ("similarity", "rigid"):
-        raise InputError("the georeferencing transformation is similarity or rigid, not %r"
-                         % kind, field="transform")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the georeferencing transformation is similarity or rigid, not "
+                                 "{kind!r}"),
+                                 kind=kind), field="transform")
     n = len(x)
     T0 = fit_similarity(x - x.mean(axis=0), y - y.mean(axis=0), scale=(kind == "similarity"))
     cy = np.zeros((n, 3, 3)) if cov_y is None else np.asarray(cov_y, float)
@@ -255,9 +262,13 @@ def fit_georef(names, x, y, kind="similarity", sigma_ts_m=0.003, cov_y=None, alp
     y = np.asarray(y, float)
     n = len(names)
     if n < 3:
-        raise InputError("georeferencing needs at least 3 targets with total-station "
-                         "coordinates that the photogrammetry also has; found %d (%s)"
-                         % (n, ", ".join(names) or "none"), path=path, field="target")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "georeferencing needs at least 3 targets with total-station "
+                                 "coordinates that the photogrammetry also has; found {n} "
+                                 "({value})"),
+                                 n=int(n), value=", ".join(names) or "none"), path=path,
+                         field="target")
     check_geometry(x, names, path)
     check_geometry(y, names, path)
     cy = np.zeros((n, 3, 3)) if cov_y is None else np.asarray(cov_y, float)
@@ -298,14 +309,20 @@ def fit_georef(names, x, y, kind="similarity", sigma_ts_m=0.003, cov_y=None, alp
             dof_o = 3 * len(others) - u
             if dof_o <= 0 or chi2_o <= stats.chi2.ppf(1 - alpha, dof_o):
                 suspect = names[k]
-                msg = ("georeferencing target %s does not fit the others: its residual "
-                       "predicted from them is %.1f mm (test %.1f > %.1f)"
-                       % (names[k], np.linalg.norm(loo[k]) * 1e3, test[k], crit))
+                msg = (Message(QT_TRANSLATE_NOOP(
+                               "EngineMessages",
+                               "georeferencing target {names} does not fit the others: its "
+                               "residual predicted from them is {x:.1f} mm (test {test:.1f} > "
+                               "{crit:.1f})"),
+                               names=names[k], x=np.linalg.norm(loo[k]) * 1e3, test=test[k],
+                               crit=crit))
                 if reject and len(others) >= 3:
                     used = others
                     excluded.append((names[k], "does not fit the others (%.1f mm)"
                                      % (np.linalg.norm(loo[k]) * 1e3)))
-                    msg += "; it is left out of the transformation"
+                    msg = Message(QT_TRANSLATE_NOOP(
+                        "EngineMessages", "{msg}; it is left out of the transformation"),
+                        msg=msg)
                 warnings.append(msg)
     if used != list(range(n)):
         T, _r, chi2, _S = fit(used)
@@ -320,15 +337,20 @@ def fit_georef(names, x, y, kind="similarity", sigma_ts_m=0.003, cov_y=None, alp
         detail = ", ".join("%s %.1f mm" % (names[i], np.linalg.norm(res[i]) * 1e3)
                            for i in used)
         if rms > gross_factor * expected and n == 3:
-            raise InputError("the 3 georeferencing targets do not fit one %s transformation "
-                             "(RMS %.1f mm against an expected %.1f mm; residuals %s), and "
-                             "with 3 targets the wrong one cannot be identified: check the "
-                             "coordinates, or give a fourth target"
-                             % (kind, rms * 1e3, expected * 1e3, detail),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "the 3 georeferencing targets do not fit one {kind} "
+                                     "transformation (RMS {x:.1f} mm against an expected "
+                                     "{x2:.1f} mm; residuals {detail}), and with 3 targets the "
+                                     "wrong one cannot be identified: check the coordinates, or "
+                                     "give a fourth target"),
+                                     kind=kind, x=rms * 1e3, x2=expected * 1e3, detail=detail),
                              path=path, field="target")
-        warnings.append("the georeferencing targets fit %.1f times worse than their stated "
-                        "sigmas (RMS %.1f mm; residuals %s)"
-                        % (sigma0, rms * 1e3, detail))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the georeferencing targets fit {sigma0:.1f} times worse than "
+                                "their stated sigmas (RMS {x:.1f} mm; residuals {detail})"),
+                                sigma0=sigma0, x=rms * 1e3, detail=detail))
     return GeorefFit(T, names, [names[i] for i in used], res, loo, test, crit, rms,
                      np.sqrt((ru ** 2).mean(axis=0)), sigma0, dof, bool(passed), excluded,
                      suspect, warnings)

@@ -9,6 +9,7 @@ from .preanalysis import plan_from_design, read_design
 from .project_files import read_network
 from .outputs import json_text, write_folder
 from .results_files import adjustment_files
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 
 def check_options(calib=DEFAULT_CALIB, sigma_px=0.1):
@@ -16,9 +17,11 @@ def check_options(calib=DEFAULT_CALIB, sigma_px=0.1):
     try:
         parse_calib(calib)
     except ValueError as exc:
-        raise InputError(str(exc), field="--calib") from None
+        raise InputError(message_of(exc), field="--calib") from None
     if not (sigma_px > 0 and math.isfinite(sigma_px)):
-        raise InputError("must be a positive number", field="--sigma-px")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be a positive number")), field="--sigma-px")
 
 
 def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
@@ -31,7 +34,7 @@ def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=N
                     critical_value=critical_value, feedback=feedback)
     write_folder(out_dir, adjustment_files(result))
     if feedback is not None:
-        feedback.progress(1.0, "done")
+        feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     return result.summary()
 
 
@@ -42,5 +45,5 @@ def run_plan(design, out_dir, feedback=None):
     files["summary.json"] = json_text(summary)
     write_folder(out_dir, files)
     if feedback is not None:
-        feedback.progress(1.0, "done")
+        feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     return summary

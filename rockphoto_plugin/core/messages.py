@@ -11,11 +11,15 @@ Templates are marked with :func:`QT_TRANSLATE_NOOP` in the context
 ``"EngineMessages"``: ``pylupdate5`` reads that call in the engine's own
 sources (it knows the name), while the engine imports no Qt::
 
-    from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP as N_
+    from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
-    warnings.append(Message(N_("EngineMessages",
-                               "photo '{photo}' has only {n} target(s)"),
+    warnings.append(Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                              "photo '{photo}' has only {n} target(s)"),
                             photo=name, n=k))
+
+(the name must be ``QT_TRANSLATE_NOOP`` itself, not an alias, and the
+template a string literal — adjacent literals are joined — for pylupdate5
+to find it; ``tests/core/test_engine_message_sources.py`` checks both).
 
 Templates use :meth:`str.format` fields (``{n}``, ``{sigma0:.1f}``); a
 translation keeps every field.  A value may itself be a :class:`Message`
@@ -124,9 +128,68 @@ class MessageList(str):
         return cls([_value_from_json(i) for i in data.get("items", [])], data.get("sep", "; "))
 
 
+def message_of(exc):
+    """The message an exception carries: its :class:`Message` (an engine
+    error made from one; an :class:`~.errors.InputError` with its place),
+    else its text."""
+    carried = getattr(exc, "message", None)
+    if isinstance(carried, (Message, MessageList)):
+        return carried
+    args = getattr(exc, "args", ())
+    if len(args) == 1 and isinstance(args[0], (Message, MessageList)):
+        return args[0]
+    return str(exc)
+
+
 def render(message, translate=_english):
     """Any message (a :class:`Message`, an exception carrying one, or plain
     text) in the language of ``translate``; plain text is shown as it is."""
+    if isinstance(message, BaseException):
+        message = message_of(message)
     if isinstance(message, (Message, MessageList)):
         return message.render(translate)
     return str(message)
+
+
+def to_json(message):
+    """A message for a JSON file: :meth:`Message.to_dict` (plain text stays
+    text)."""
+    if isinstance(message, (Message, MessageList)):
+        return message.to_dict()
+    return str(message)
+
+
+def from_json(data):
+    """A message read back from :func:`to_json`."""
+    if isinstance(data, dict) and "items" in data:
+        return MessageList.from_dict(data)
+    return Message.from_dict(data)
+
+
+#: the key beside a stored ``warnings`` list that keeps their templates
+STORED = "warnings_i18n"
+
+
+def with_templates(data):
+    """``data`` (a dict) for a JSON file: its ``warnings`` (English text, as
+    before) and beside them ``warnings_i18n``, each warning's
+    :func:`to_json`, so that a stored result is still translated when read
+    back (:func:`stored_warnings`).  Nested dicts likewise."""
+    if not isinstance(data, dict):
+        return data
+    out = {k: with_templates(v) if isinstance(v, dict) else v for k, v in data.items()}
+    warnings = data.get("warnings")
+    if isinstance(warnings, (list, tuple)) and \
+            any(isinstance(w, (Message, MessageList)) for w in warnings):
+        out[STORED] = [to_json(w) for w in warnings]
+    return out
+
+
+def stored_warnings(data):
+    """The warnings of a dict read from JSON: the messages of
+    ``warnings_i18n`` when it matches ``warnings``, else the English text."""
+    warnings = list((data or {}).get("warnings") or [])
+    stored = (data or {}).get(STORED)
+    if isinstance(stored, list) and len(stored) == len(warnings):
+        return [from_json(w) for w in stored]
+    return warnings

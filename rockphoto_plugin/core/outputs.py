@@ -17,6 +17,7 @@ import tempfile
 import numpy as np
 
 from .errors import InputError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, with_templates
 
 
 def check_output(path, kind="folder", option="--out"):
@@ -26,20 +27,28 @@ def check_output(path, kind="folder", option="--out"):
     write in the nearest existing folder."""
     target = os.path.abspath(path)
     if kind == "folder" and os.path.exists(target) and not os.path.isdir(target):
-        raise InputError("is a file, not a folder", path=path, field=option)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "is a file, not a folder")),
+                         path=path, field=option)
     if kind == "file" and os.path.isdir(target):
-        raise InputError("is a folder, not a file", path=path, field=option)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "is a folder, not a file")),
+                         path=path, field=option)
     folder = target if kind == "folder" else os.path.dirname(target)
     while not os.path.exists(folder):
         folder = os.path.dirname(folder)
     if not os.path.isdir(folder):
-        raise InputError("'%s' is a file, so no folder can be made under it" % folder,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'{folder}' is a file, so no folder can be made under it"),
+                                 folder=folder),
                          path=path, field=option)
     try:                             # (a trial file: also right for root and read-only mounts)
         with tempfile.TemporaryFile(dir=folder):
             pass
     except OSError as exc:
-        raise InputError("cannot write in the folder '%s' (%s)" % (folder, exc.strerror),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "cannot write in the folder '{folder}' ({strerror})"),
+                                 folder=folder, strerror=exc.strerror),
                          path=path, field=option) from None
 
 
@@ -61,7 +70,10 @@ def protecting(paths):
 
 def _guard(path):
     if os.path.realpath(path) in _PROTECTED:
-        raise InputError("the result would overwrite this input file: give another output",
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the result would overwrite this input file: give another "
+                                 "output")),
                          path=path)
 
 
@@ -77,7 +89,10 @@ def _mkstemp(path):
 
 
 def _cannot_write(path, exc):
-    return InputError("cannot write: %s" % (exc.strerror or exc), path=path)
+    return InputError(Message(QT_TRANSLATE_NOOP(
+                              "EngineMessages",
+                              "cannot write: {value}"),
+                              value=exc.strerror or exc), path=path)
 
 
 def _make_folder(path):
@@ -183,4 +198,5 @@ def _plain(o):
 
 def json_text(data):
     """JSON text of ``data`` (numpy values converted; NaN/Infinity → null)."""
-    return json.dumps(_plain(data), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+    return json.dumps(_plain(with_templates(data)), indent=2, ensure_ascii=False,
+                      allow_nan=False) + "\n"

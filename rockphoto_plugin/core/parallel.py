@@ -18,6 +18,7 @@ from concurrent.futures.process import BrokenProcessPool
 import multiprocessing
 import os
 import sys
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 #: kinds of pool of :func:`ordered_map`
 MODES = ("thread", "process")
@@ -39,7 +40,9 @@ def check_workers(workers):
         return default_workers()
     workers = int(workers)
     if workers < 0:
-        raise ValueError("the number of workers cannot be negative")
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the number of workers cannot be negative")))
     return workers
 
 
@@ -73,7 +76,10 @@ def ordered_map(fn, items, workers=None, mode="thread"):
     function).  An exception raised by ``fn`` reaches the caller when its
     item's turn comes."""
     if mode not in MODES:
-        raise ValueError("mode must be one of %s, not %r" % (", ".join(MODES), mode))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "mode must be one of {value}, not {mode!r}"),
+                                 value=", ".join(MODES), mode=mode))
     items = list(items)
     workers = min(check_workers(workers), len(items))
     if workers <= 1:

@@ -16,6 +16,7 @@ import numpy as np
 from ..paths import resource
 from .errors import InputError
 from .project_files import _name, _number, read_table
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 IMAGE_EXTENSIONS = (".jpg", ".jpeg", ".tif", ".tiff", ".png")
 # Which band of a colour photo is measured.  Lateral chromatic aberration
@@ -92,9 +93,11 @@ def _jpeg_complete(data):
 def _truncated(data):
     """A problem of a truncated JPEG or PNG, or None."""
     if data[:2] == b"\xff\xd8" and not _jpeg_complete(data):
-        return "truncated or corrupt JPEG (the data end before the end-of-image marker)"
+        return Message(QT_TRANSLATE_NOOP(
+            "EngineMessages",
+            "truncated or corrupt JPEG (the data end before the end-of-image marker)"))
     if data[:8] == b"\x89PNG\r\n\x1a\n" and data.rfind(b"IEND") < 0:
-        return "truncated PNG (no IEND chunk)"
+        return Message(QT_TRANSLATE_NOOP("EngineMessages", "truncated PNG (no IEND chunk)"))
     return None
 
 
@@ -105,25 +108,38 @@ def read_photo(path, channel="green", min_side_px=0):
     is missing, not an image, truncated or corrupt, or smaller than
     ``min_side_px`` (see :func:`min_photo_side`)."""
     if channel not in CHANNELS:
-        raise InputError("unknown colour channel '%s' (%s)" % (channel, ", ".join(CHANNELS)),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "unknown colour channel '{channel}' ({channel2})"),
+                                 channel=channel, channel2=", ".join(CHANNELS)),
                          field="channel")
     try:
         with open(path, "rb") as fh:
             data = fh.read()
     except FileNotFoundError:
-        raise InputError("photo not found", path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "photo not found")),
+                         path=path) from None
     except OSError as exc:
-        raise InputError("cannot read the photo: %s" % exc.strerror, path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "cannot read the photo: {strerror}"),
+                                 strerror=exc.strerror), path=path) from None
     problem = _truncated(data)
     if problem:
         raise InputError(problem, path=path)
     img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED | cv2.IMREAD_ANYDEPTH)
     if img is None or img.size == 0:
-        raise InputError("cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)",
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)")),
                          path=path)
     if min(img.shape[:2]) < min_side_px:
-        raise InputError("the photo is %d×%d px: too small to hold a target (at least %d px "
-                         "a side)" % (img.shape[1], img.shape[0], min_side_px), path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the photo is {shape}×{shape2} px: too small to hold a target "
+                                 "(at least {min_side_px} px a side)"),
+                                 shape=int(img.shape[1]), shape2=int(img.shape[0]),
+                                 min_side_px=int(min_side_px)), path=path)
     if img.ndim == 3 and img.shape[2] == 1:
         img = img[:, :, 0]
     if img.ndim == 3:

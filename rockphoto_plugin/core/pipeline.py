@@ -20,6 +20,7 @@ from .targets.coded_check import check_coded
 from .targets.matching import match_uncoded, orient_from_coded
 from .targets.photo_targets import (SIGMA_FLOOR_PX, background_warning, check_codes,
                                     detect_file, write_observations)
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 
 def _say(feedback, text):
@@ -59,12 +60,20 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
         if res[0] == "error":
             exc = InputError(*res[1:])
             unread.append(exc)
-            warnings.append("%s (photo '%s' skipped)" % (exc, name))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "{msg} (photo '{name}' skipped)"),
+                                    msg=message_of(exc), name=name))
             report[name] = dict(read=False)
             continue
         if res[0] == "size":
-            raise InputError("photo '%s' is %d×%d px but camera '%s' is %d×%d px"
-                             % (name, res[1], res[2], cam.name, cam.width_px, cam.height_px),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "photo '{name}' is {res}×{res2} px but camera '{name2}' is "
+                                     "{width_px}×{height_px} px"),
+                                     name=name, res=int(res[1]), res2=int(res[2]),
+                                     name2=cam.name, width_px=int(cam.width_px),
+                                     height_px=int(cam.height_px)),
                              path=p)
         _, r, small, tilt = res
         rows += r
@@ -72,14 +81,21 @@ def detect_all(images_csv, cameras, polarity="bright", codes=("ring12",), min_di
         report[name] = dict(read=True, targets=len(r), coded=sum(x[6] != "uncoded" for x in r),
                             below_size_rule=small,
                             background_tilt=tilt if np.isfinite(tilt) else None)
-        _say(feedback, "%s: %d targets (%d coded)" % (name, len(r), report[name]["coded"]))
+        _say(feedback, Message(QT_TRANSLATE_NOOP(
+                               "EngineMessages",
+                               "{name}: {n} targets ({coded} coded)"),
+                               name=name, n=len(r), coded=int(report[name]["coded"])))
     if len(unread) == len(names):
         if len(names) == 1:
             raise unread[0]
-        raise InputError("none of the %d photos could be read (first: %s)"
-                         % (len(names), unread[0]), path=images_csv)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "none of the {n} photos could be read (first: {unread})"),
+                                 n=len(names), unread=unread[0]), path=images_csv)
     if not rows:
-        raise InputError("no target was detected in any photo", path=images_csv)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "no target was detected in any photo")), path=images_csv)
     w = background_warning(tilts)
     if w:
         warnings.append(w)
@@ -110,8 +126,12 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
         ori = orient(coded)                # again, without the misreads
     for r in back:
         unc[index[r[0]]].append(r)
-    _say(feedback, "oriented %d of %d photos from %d coded targets (RMS %.2f px, calib %s)"
-         % (ori.oriented().sum(), len(names), len(ori.points), ori.rms_px, ori.calib))
+    _say(feedback, Message(QT_TRANSLATE_NOOP(
+                           "EngineMessages",
+                           "oriented {n} of {n2} photos from {n3} coded targets (RMS "
+                           "{rms_px:.2f} px, calib {calib})"),
+                           n=int(ori.oriented().sum()), n2=len(names), n3=len(ori.points),
+                           rms_px=ori.rms_px, calib=ori.calib))
     for w in check_warnings:
         _say(feedback, w)
     det = [np.array([[r[2], r[3]] for r in u]).reshape(-1, 2) for u in unc]
@@ -131,9 +151,15 @@ def identify(names, cam_idx, cameras, rows, tol_px=None, orient_calib="c,xp,yp,k
         else:
             flagged.append(dict(kind="point", rays=f["rays"],
                                 detections=[[names[k], unc[k][d][1]] for k, d in f["members"]]))
-    _say(feedback, "matched %d uncoded targets (%d detections); %d ambiguous point(s) and %d "
-         "ambiguous ray(s) left out" % (stats["tracks"], stats["matched_detections"],
-                                        stats["ambiguous_points"], stats["ambiguous_rays"]))
+    _say(feedback, Message(QT_TRANSLATE_NOOP(
+                           "EngineMessages",
+                           "matched {tracks} uncoded targets ({matched_detections} detections); "
+                           "{ambiguous_points} ambiguous point(s) and {ambiguous_rays} ambiguous "
+                           "ray(s) left out"),
+                           tracks=int(stats["tracks"]),
+                           matched_detections=int(stats["matched_detections"]),
+                           ambiguous_points=int(stats["ambiguous_points"]),
+                           ambiguous_rays=int(stats["ambiguous_rays"])))
     return out, stats, flagged, check_warnings + ori.warnings
 
 
@@ -181,7 +207,8 @@ def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polari
     cams = read_cameras(cameras)
     lib = bars_mod.read_bar_library(bars_library) if bars_library else []
     if bars_library and not lib:
-        raise InputError("no bar listed", path=bars_library)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no bar listed")),
+                         path=bars_library)
     engine_bars = _engine_bars(scalebars) if scalebars else []
     names, cam_idx, rows, report, warnings = detect_all(
         images, cams, polarity, codes, min_diameter_px, max_diameter_px, centre, feedback,
@@ -194,8 +221,10 @@ def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polari
     bars = bars_mod.find_bars(lib, [(r[0], r[1]) for r in obs])
     missing = [b["bar"] for b in lib if b not in bars]
     if missing:
-        warnings.append("scale bar(s) %s of the library not seen in two photos"
-                        % ", ".join(missing))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "scale bar(s) {value} of the library not seen in two photos"),
+                                value=", ".join(missing)))
     bars += bars_mod.find_bars(engine_bars, [(r[0], r[1]) for r in obs])
     bar_path = None
     if bars:
@@ -207,15 +236,22 @@ def _pipeline(images, cameras, out_dir, scalebars, bars_library, control, polari
         if eccentricity:
             ecc_stats = _correct_eccentricity(obs, obs_path, cameras, images, bar_path, control,
                                               datum, calib, sigma_px, sigma_floor_px, reject)
-            _say(feedback, "perspective eccentricity: %(observations)d observations of "
-                           "%(targets)d targets corrected, RMS %(rms_px).4f px, max "
-                           "%(max_px).4f px" % ecc_stats)
+            _say(feedback, Message(QT_TRANSLATE_NOOP(
+                "EngineMessages",
+                "perspective eccentricity: {observations} observations of {targets} targets "
+                "corrected, RMS {rms_px:.4f} px, max {max_px:.4f} px"),
+                observations=int(ecc_stats["observations"]),
+                targets=int(ecc_stats["targets"]), rms_px=ecc_stats["rms_px"],
+                max_px=ecc_stats["max_px"]))
         summary = run_adjust(cameras, images, obs_path, out_dir, scalebars=bar_path,
                              control=control, datum=datum, calib=calib, sigma_px=sigma_px,
                              reject=reject)
     except AdjustmentError as exc:
-        raise AdjustmentError("bundle adjustment of the matched observations failed: %s"
-                              % exc) from None
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "bundle adjustment of the matched observations failed: "
+                                      "{msg}"),
+                                      msg=message_of(exc))) from None
     summary["warnings"] = warnings + summary["warnings"]
     summary["matching"] = stats
     summary["detection"] = report

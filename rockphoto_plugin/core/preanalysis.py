@@ -20,6 +20,7 @@ from .results_files import _csv_text, point_rows
 from .simulate import look_at, observe
 from .solver import Bundle, Options, State
 from .network import ScaleBar
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 
 def read_design(path):
@@ -27,18 +28,31 @@ def read_design(path):
         with open(path, encoding="utf-8-sig") as fh:
             d = json.load(fh)
     except FileNotFoundError:
-        raise InputError("file not found", path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file not found")),
+                         path=path) from None
     except UnicodeDecodeError as exc:
-        raise InputError("not UTF-8 text (%s)" % exc.reason, path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not UTF-8 text ({reason})"),
+                                 reason=exc.reason), path=path) from None
     except json.JSONDecodeError as exc:
-        raise InputError("not valid JSON: %s" % exc.msg, path=path, line=exc.lineno) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not valid JSON: {msg}"),
+                                 msg=exc.msg), path=path, line=exc.lineno) from None
     except OSError as exc:
-        raise InputError("cannot read: %s" % exc.strerror, path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "cannot read: {strerror}"),
+                                 strerror=exc.strerror), path=path) from None
     if not isinstance(d, dict):
-        raise InputError("the design must be a JSON object", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the design must be a JSON object")), path=path)
     for key in ("camera", "targets", "stations"):
         if key not in d and not (key == "targets" and "targets_csv" in d):
-            raise InputError("missing key", path=path, field=key)
+            raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "missing key")),
+                             path=path, field=key)
     return d
 
 
@@ -46,19 +60,34 @@ def _num(obj, key, path, where, positive=False, default=None, integer=False):
     if key not in obj:
         if default is not None:
             return default
-        raise InputError("missing in %s" % where, path=path, field=key)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "missing in {where}"),
+                                 where=where), path=path, field=key)
     try:
         v = float(obj[key])
     except (TypeError, ValueError):
-        raise InputError("'%s' is not a number (%s)" % (obj[key], where), path=path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'{obj}' is not a number ({where})"),
+                                 obj=obj[key], where=where), path=path,
                          field=key) from None
     if not math.isfinite(v):
-        raise InputError("'%s' is not a finite number (%s)" % (obj[key], where), path=path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'{obj}' is not a finite number ({where})"),
+                                 obj=obj[key], where=where), path=path,
                          field=key)
     if positive and not v > 0:
-        raise InputError("must be positive (%s)" % where, path=path, field=key)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be positive ({where})"),
+                                 where=where), path=path, field=key)
     if integer and v != int(v):
-        raise InputError("'%s' is not a whole number (%s)" % (obj[key], where), path=path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'{obj}' is not a whole number ({where})"),
+                                 obj=obj[key], where=where), path=path,
                          field=key)
     return v
 
@@ -69,13 +98,20 @@ def _items(d, key, kind, path, where=None):
     v = d.get(key)
     if kind is dict:
         if not isinstance(v, dict):
-            raise InputError("must be an object {...}", path=path, field=where or key)
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "must be an object {{...}}")), path=path, field=where or key)
         return v
     if not isinstance(v, list) or not v:
-        raise InputError("must be a non-empty list [...]", path=path, field=key)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be a non-empty list [...]")), path=path, field=key)
     for k, item in enumerate(v):
         if not isinstance(item, dict):
-            raise InputError("%s[%d] must be an object {...}" % (key, k), path=path, field=key)
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "{key}[{k}] must be an object {{...}}"),
+                                     key=key, k=int(k)), path=path, field=key)
     return v
 
 
@@ -84,9 +120,15 @@ def _point(value, path, where, field):
     try:
         p = np.array(value, float).reshape(3)
     except (TypeError, ValueError):
-        raise InputError("must be [X, Y, Z] (%s)" % where, path=path, field=field) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be [X, Y, Z] ({where})"),
+                                 where=where), path=path, field=field) from None
     if not np.all(np.isfinite(p)):
-        raise InputError("must be finite numbers (%s)" % where, path=path, field=field)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be finite numbers ({where})"),
+                                 where=where), path=path, field=field)
     return p
 
 
@@ -96,7 +138,8 @@ def _targets(d, path):
     if "targets_csv" in d:
         from .project_files import _name, _number, read_table
         if not isinstance(d["targets_csv"], str):
-            raise InputError("must be a file name", path=path, field="targets_csv")
+            raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "must be a file name")),
+                             path=path, field="targets_csv")
         csv_path = os.path.join(os.path.dirname(os.path.abspath(path)), d["targets_csv"])
         src = [(_name(r, "target", csv_path, line), line,
                 [_number(r, c, csv_path, line) for c in "xyz"])
@@ -111,11 +154,17 @@ def _targets(d, path):
     for name, where, _ in src:
         if name in first:
             line = where if isinstance(where, int) else None     # a line of targets_csv
-            raise InputError("target '%s' listed twice (first at %s)" % (name, first[name]),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "target '{name}' listed twice (first at {first})"),
+                                     name=name, first=first[name]),
                              path=csv_path, line=line, field="target")
         first[name] = where
     if len(src) < 6:
-        raise InputError("at least 6 targets are needed, found %d" % len(src), path=csv_path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "at least 6 targets are needed, found {n}"),
+                                 n=len(src)), path=csv_path,
                          field="targets")
     return [n for n, _, _ in src], np.array([p for _, _, p in src], float)
 
@@ -137,44 +186,66 @@ def design_network(d, path="design"):
         centre = np.array([_num(s, c, path, where) for c in ("X", "Y", "Z")])
         aim = _point(s.get("aim", pts.mean(axis=0)), path, where, "aim")
         if np.linalg.norm(aim - centre) < 1e-9 * max(1.0, np.abs(centre).max()):
-            raise InputError("%s aims at its own position (no viewing direction)" % where,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "{where} aims at its own position (no viewing direction)"),
+                                     where=where),
                              path=path, field="aim")
         rolls = s.get("rolls_deg", [0.0])
         if not isinstance(rolls, list) or not rolls:
-            raise InputError("must be a non-empty list of angles (%s)" % where, path=path,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "must be a non-empty list of angles ({where})"),
+                                     where=where), path=path,
                              field="rolls_deg")
         for j in range(len(rolls)):
             r = _num({"rolls_deg": rolls[j]}, "rolls_deg", path, "%s, roll %d" % (where, j + 1))
             eo.append(look_at(centre, aim, roll=np.radians(r)))
             if abs(np.cos(eo[-1][4])) < 1e-6:
-                raise InputError("%s looks straight along the Y axis: the angles omega, phi, "
-                                 "kappa are undefined there (phi = ±90°); aim it slightly "
-                                 "off the vertical" % where, path=path, field="aim")
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "{where} looks straight along the Y axis: the angles "
+                                         "omega, phi, kappa are undefined there (phi = ±90°); "
+                                         "aim it slightly off the vertical"),
+                                         where=where), path=path, field="aim")
             inames.append("S%d_%g" % (k + 1, r))
     eo = np.array(eo)
     sigma_px = _num(d, "sigma_px", path, "design", positive=True, default=0.1)
     net, used = observe([cam], np.zeros(len(eo), int), eo, pts, sigma_px,
                         np.random.default_rng(0), image_names=inames, target_names=names)
     if net.n_targets < 6:
-        raise InputError("only %d target(s) fall inside two photos or more (at least 6 are "
-                         "needed): check the stations' positions and aims against the targets"
-                         % net.n_targets, path=path, field="stations")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "only {n_targets} target(s) fall inside two photos or more (at "
+                                 "least 6 are needed): check the stations' positions and aims "
+                                 "against the targets"),
+                                 n_targets=int(net.n_targets)), path=path, field="stations")
     net.obs_px = _noise_free(cam, eo, pts, net, used)
     net.scalebars = []
     bars = d.get("scalebars", [])
     if not isinstance(bars, list):
-        raise InputError("must be a list [...]", path=path, field="scalebars")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "must be a list [...]")),
+                         path=path, field="scalebars")
     for k, b in enumerate(bars):
         where = "scalebars[%d]" % k
         if not isinstance(b, dict):
-            raise InputError("%s must be an object {...}" % where, path=path, field="scalebars")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "{where} must be an object {{...}}"),
+                                     where=where), path=path, field="scalebars")
         try:
             a, c = net.target_names.index(b["from"]), net.target_names.index(b["to"])
         except (KeyError, ValueError):
-            raise InputError("%s: unknown target, or one not seen in two photos" % where,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "{where}: unknown target, or one not seen in two photos"),
+                                     where=where),
                              path=path, field="scalebars") from None
         if a == c:
-            raise InputError("%s: a scale bar needs two different targets" % where,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "{where}: a scale bar needs two different targets"),
+                                     where=where),
                              path=path, field="scalebars")
         length = float(np.linalg.norm(pts[used[a]] - pts[used[c]]))
         net.scalebars.append(ScaleBar(a, c, length, _num(b, "sigma_m", path, where, True)))
@@ -204,15 +275,24 @@ def plan_from_design(d, path="design"):
     try:
         parse_calib(calib if isinstance(calib, str) else None)
     except ValueError as exc:
-        raise InputError(str(exc), path=path, field="calib") from None
+        raise InputError(message_of(exc), path=path, field="calib") from None
     if not isinstance(calib, str):
-        raise InputError("must be a text such as \"c,xp,yp,k1,k2\"", path=path, field="calib")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be a text such as \"c,xp,yp,k1,k2\"")), path=path,
+                         field="calib")
     datum = d.get("datum", "inner-points")
     if datum not in DATUMS:
-        raise InputError("unknown datum %r (inner-points or inner-all)" % (datum,), path=path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "unknown datum {datum!r} (inner-points or inner-all)"),
+                                 datum=datum), path=path,
                          field="datum")
     if datum == "control":
-        raise InputError("pre-analysis supports the inner datums only", path=path, field="datum")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "pre-analysis supports the inner datums only")), path=path,
+                         field="datum")
     net, eo, pts, used, names = design_network(d, path)
     b, sol, pr = predict(net, eo, pts, calib, datum)
     rows, covs = point_rows(net.target_names, pts, pr.point_cov, np.ones(len(pts), bool))

@@ -9,6 +9,7 @@ import numpy as np
 from .camera_model import PARAM_COLUMNS, Camera
 from .errors import InputError
 from .network import Network, ScaleBar
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def read_table(path, required, optional=()):
@@ -19,11 +20,18 @@ def read_table(path, required, optional=()):
         with open(path, newline="", encoding="utf-8-sig") as fh:
             text = fh.read()
     except FileNotFoundError:
-        raise InputError("file not found", path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file not found")),
+                         path=path) from None
     except UnicodeDecodeError as exc:
-        raise InputError("not UTF-8 text (%s)" % exc.reason, path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not UTF-8 text ({reason})"),
+                                 reason=exc.reason), path=path) from None
     except OSError as exc:
-        raise InputError("cannot read: %s" % exc.strerror, path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "cannot read: {strerror}"),
+                                 strerror=exc.strerror), path=path) from None
     reader = csv.reader(text.splitlines())
     header = None
     rows = []
@@ -38,9 +46,13 @@ def read_table(path, required, optional=()):
                 found = "".join(ch if ch.isprintable() else "?" for ch in found)[:200]
                 hint = ""
                 if len(header) == 1 and any(sep in row[0] for sep in ";\t|"):
-                    hint = "; the columns must be separated by commas"
-                raise InputError("missing column(s) %s in the header (found: %s)%s"
-                                 % (", ".join(missing), found, hint),
+                    hint = Message(QT_TRANSLATE_NOOP(
+                        "EngineMessages", "; the columns must be separated by commas"))
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "missing column(s) {value} in the header (found: "
+                                         "{found}){hint}"),
+                                         value=", ".join(missing), found=found, hint=hint),
                                  path=path, line=lineno, field=missing[0])
             continue
         rec = {}
@@ -50,7 +62,9 @@ def read_table(path, required, optional=()):
                 rec[name] = row[i].strip() if i < len(row) else ""
         rows.append((lineno, rec))
     if header is None:
-        raise InputError("the file is empty (no header row)", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the file is empty (no header row)")), path=path)
     return rows
 
 
@@ -59,23 +73,34 @@ def _number(rec, name, path, line, default=None, positive=False, integer=False):
     if text == "":
         if default is not None:
             return default
-        raise InputError("value missing", path=path, line=line, field=name)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "value missing")), path=path,
+                         line=line, field=name)
     try:
         value = int(text) if integer else float(text)
     except ValueError:
-        raise InputError("'%s' is not a number" % text, path=path, line=line,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'{text}' is not a number"),
+                                 text=text), path=path, line=line,
                          field=name) from None
     if not math.isfinite(value):
-        raise InputError("'%s' is not a finite number" % text, path=path, line=line, field=name)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'{text}' is not a finite number"),
+                                 text=text), path=path, line=line, field=name)
     if positive and value <= 0:
-        raise InputError("must be positive, got %s" % text, path=path, line=line, field=name)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be positive, got {text}"),
+                                 text=text), path=path, line=line, field=name)
     return value
 
 
 def _name(rec, name, path, line):
     text = rec.get(name, "")
     if not text:
-        raise InputError("value missing", path=path, line=line, field=name)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "value missing")), path=path,
+                         line=line, field=name)
     return text
 
 
@@ -86,7 +111,10 @@ def read_cameras(path):
     for line, rec in rows:
         name = _name(rec, "camera", path, line)
         if name in seen:
-            raise InputError("camera '%s' listed twice (first on line %d)" % (name, seen[name]),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "camera '{name}' listed twice (first on line {seen})"),
+                                     name=name, seen=int(seen[name])),
                              path=path, line=line, field="camera")
         seen[name] = line
         params = np.zeros(10)
@@ -99,7 +127,8 @@ def read_cameras(path):
                            _number(rec, "pixel_size_mm", path, line, positive=True),
                            params))
     if not cams:
-        raise InputError("no camera listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no camera listed")),
+                         path=path)
     return cams
 
 
@@ -110,12 +139,18 @@ def read_images(path, cameras):
     for line, rec in rows:
         name = _name(rec, "image", path, line)
         if name in seen:
-            raise InputError("image '%s' listed twice (first on line %d)" % (name, seen[name]),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "image '{name}' listed twice (first on line {seen})"),
+                                     name=name, seen=int(seen[name])),
                              path=path, line=line, field="image")
         seen[name] = line
         cam = _name(rec, "camera", path, line)
         if cam not in by_name:
-            raise InputError("camera '%s' is not in the cameras file" % cam,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "camera '{cam}' is not in the cameras file"),
+                                     cam=cam),
                              path=path, line=line, field="camera")
         epoch = rec.get("epoch") or None
         if epoch:
@@ -123,14 +158,17 @@ def read_images(path, cameras):
             try:
                 datetime.fromisoformat(epoch.replace("Z", "+00:00"))
             except ValueError:
-                raise InputError("'%s' is not an ISO 8601 date/time" % epoch,
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "'{epoch}' is not an ISO 8601 date/time"),
+                                         epoch=epoch),
                                  path=path, line=line, field="epoch") from None
         names.append(name)
         cam_idx.append(by_name[cam])
         epochs.append(epoch)
         paths.append(rec.get("path") or None)
     if not names:
-        raise InputError("no image listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no image listed")), path=path)
     return names, np.array(cam_idx, int), epochs, paths
 
 
@@ -143,7 +181,10 @@ def read_observations(path, image_names, cameras, image_camera, default_sigma_px
     for line, rec in rows:
         img = _name(rec, "image", path, line)
         if img not in img_index:
-            raise InputError("image '%s' is not in the images file" % img,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "image '{img}' is not in the images file"),
+                                     img=img),
                              path=path, line=line, field="image")
         tgt = _name(rec, "target", path, line)
         col = _number(rec, "col_px", path, line)
@@ -152,27 +193,38 @@ def read_observations(path, image_names, cameras, image_camera, default_sigma_px
         j = img_index[img]
         cam = cameras[image_camera[j]]
         if not (-0.5 <= col <= cam.width_px - 0.5):
-            raise InputError("column %.2f is outside photo '%s' (0 … %d)"
-                             % (col, img, cam.width_px - 1), path=path, line=line,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "column {col:.2f} is outside photo '{img}' (0 … {n})"),
+                                     col=col, img=img, n=int(cam.width_px - 1)), path=path,
+                             line=line,
                              field="col_px")
         if not (-0.5 <= row <= cam.height_px - 0.5):
-            raise InputError("row %.2f is outside photo '%s' (0 … %d)"
-                             % (row, img, cam.height_px - 1), path=path, line=line,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "row {row:.2f} is outside photo '{img}' (0 … {n})"),
+                                     row=row, img=img, n=int(cam.height_px - 1)), path=path,
+                             line=line,
                              field="row_px")
         if tgt not in t_index:
             t_index[tgt] = len(targets)
             targets.append(tgt)
         key = (j, t_index[tgt])
         if key in seen:
-            raise InputError("target '%s' measured twice in photo '%s' (first on line %d)"
-                             % (tgt, img, seen[key]), path=path, line=line, field="target")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "target '{tgt}' measured twice in photo '{img}' (first on "
+                                     "line {seen})"),
+                                     tgt=tgt, img=img, seen=int(seen[key])), path=path, line=line,
+                             field="target")
         seen[key] = line
         oi.append(j)
         ot.append(t_index[tgt])
         px.append((col, row))
         sg.append(sig)
     if not oi:
-        raise InputError("no observation listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no observation listed")),
+                         path=path)
     return (targets, np.array(oi, int), np.array(ot, int),
             np.array(px, float).reshape(-1, 2), np.array(sg, float))
 
@@ -185,23 +237,33 @@ def read_scalebars(path, targets):
         b = _name(rec, "to", path, line)
         for fld, t in (("from", a), ("to", b)):
             if t not in known:
-                raise InputError("target '%s' has no image observation" % t,
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "target '{t}' has no image observation"),
+                                         t=t),
                                  path=path, line=line, field=fld)
         if a == b:
-            raise InputError("a scale bar needs two different targets", path=path,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "a scale bar needs two different targets")), path=path,
                              line=line, field="to")
         length = _number(rec, "length_m", path, line, positive=True)
         key = (frozenset((a, b)), length)
         if key in seen:
             # the same bar twice would count twice (two different lengths between
             # the same targets are kept: the adjustment tests them against each other)
-            raise InputError("the scale bar %s-%s of %g m is listed twice (first on line %d)"
-                             % (a, b, length, seen[key]), path=path, line=line, field="to")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "the scale bar {a}-{b} of {length:g} m is listed twice "
+                                     "(first on line {seen})"),
+                                     a=a, b=b, length=length, seen=int(seen[key])), path=path,
+                             line=line, field="to")
         seen[key] = line
         bars.append(ScaleBar(targets.index(a), targets.index(b), length,
                              _number(rec, "sigma_m", path, line, positive=True)))
     if not bars:
-        raise InputError("no scale bar listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no scale bar listed")),
+                         path=path)
     return bars
 
 
@@ -215,27 +277,38 @@ def read_control(path, targets, warnings=None):
     for line, rec in read_table(path, ["target", "x", "y", "z"], ["sx", "sy", "sz"]):
         t = _name(rec, "target", path, line)
         if t in seen:
-            raise InputError("control target '%s' listed twice (first on line %d)"
-                             % (t, seen[t]), path=path, line=line, field="target")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "control target '{t}' listed twice (first on line {seen})"),
+                                     t=t, seen=int(seen[t])), path=path, line=line, field="target")
         seen[t] = line
         x = [_number(rec, c, path, line) for c in ("x", "y", "z")]
         s = []
         for c in ("sx", "sy", "sz"):
             v = _number(rec, c, path, line, default=0.0)
             if v < 0:
-                raise InputError("a sigma cannot be negative", path=path, line=line, field=c)
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "a sigma cannot be negative")), path=path, line=line,
+                                 field=c)
             s.append(v)
         if t not in known:
-            warnings.append("%s, line %d: control point '%s' is in no photo; it was left out"
-                            % (path, line, t))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "{path}, line {line}: control point '{t}' is in no photo; it "
+                                    "was left out"),
+                                    path=path, line=int(line), t=t))
             continue
         xyz.append(x)
         sig.append(s)
         idx.append(targets.index(t))
     if not seen:
-        raise InputError("no control point listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no control point listed")),
+                         path=path)
     if not idx:
-        raise InputError("none of the control points is in a photo", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "none of the control points is in a photo")), path=path)
     return np.array(idx, int), np.array(xyz, float), np.array(sig, float)
 
 

@@ -11,6 +11,7 @@ from .collinearity import pixels_of
 from .datum import fit_similarity
 from .network import Network, ScaleBar
 from .rotation import angles_from_matrix
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def look_at(centre, target, up=(0.0, 1.0, 0.0), roll=0.0):
@@ -197,7 +198,10 @@ def with_target(net, eo, xyz, photos, name, sigma_px=0.1, rng=None):
         cam = net.cameras[net.image_camera[j]]
         col, row, q3 = pixels_of(cam, cam.params, np.asarray([xyz], float), eo[j])
         if not (q3[0] < 0 and 0 <= col[0] < cam.width_px and 0 <= row[0] < cam.height_px):
-            raise ValueError("target %s is not in photo %d" % (name, j))
+            raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "target {name} is not in photo {j}"),
+                                     name=name, j=int(j)))
         px.append([col[0] + rng.normal(0, sigma_px), row[0] + rng.normal(0, sigma_px)])
     fields = {k: getattr(net, k) for k in net.__dataclass_fields__}
     fields.update(

@@ -21,6 +21,7 @@ from .collinearity import misclosures_and_reduced_jacobians
 from .dlt import intersect_many
 from .errors import AdjustmentError
 from .normal_equations import Layout, Structure, assemble, back_substitute, invert_blocks, schur
+from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP
 
 
 @dataclass
@@ -352,22 +353,30 @@ class Bundle:
         names = []
         for cam, c in enumerate(self.net.cameras):
             for kk, k in enumerate(lay.free_interior):
-                names.append("camera '%s' parameter %s" % (c.name, INTERIOR_PARAMS[k]))
+                names.append(Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                       "camera '{camera}' parameter {parameter}"),
+                                     camera=c.name, parameter=INTERIOR_PARAMS[k]))
         for j, n in enumerate(self.net.image_names):
             for p in ("X0", "Y0", "Z0", "omega", "phi", "kappa"):
-                names.append("photo '%s' %s" % (n, p))
+                names.append(Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                       "photo '{photo}' {unknown}"),
+                                     photo=n, unknown=p))
         for t in np.flatnonzero(lay.pt_red_cols[:, 0] >= 0):
             for p in "XYZ":
-                names.append("target '%s' %s" % (self.net.target_names[t], p))
+                names.append(Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                       "target '{target}' {coordinate}"),
+                                     target=self.net.target_names[t], coordinate=p))
         try:
             w, v = np.linalg.eigh(s / np.sqrt(np.outer(diag, diag) + 1e-300))
             k = np.argsort(-np.abs(v[:, 0]))[:3]
-            worst = ", ".join(names[i] for i in k)
+            worst = MessageList([names[i] for i in k], ", ")
         except np.linalg.LinAlgError:
-            worst = "unknown"
-        return ("the normal equations are singular (the network does not determine every "
-                "unknown); weakest: %s. Check the datum (control points or scale bars), "
-                "fix camera parameters the photos cannot determine, or add photos" % worst)
+            worst = Message(QT_TRANSLATE_NOOP("EngineMessages", "unknown"))
+        return Message(QT_TRANSLATE_NOOP(
+            "EngineMessages",
+            "the normal equations are singular (the network does not determine every unknown); "
+            "weakest: {weakest}. Check the datum (control points or scale bars), fix camera "
+            "parameters the photos cannot determine, or add photos"), weakest=worst)
 
     # ------------------------------------------------------------------
     def run(self, st, feedback=None, finalize=None, lambda0=None, factor=True, tolerance=None):
@@ -394,7 +403,9 @@ class Bundle:
         it = 0
         for it in range(1, self.opt.max_iterations + 1):
             if feedback is not None and feedback.is_canceled():
-                raise AdjustmentError("cancelled by the user")
+                raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                              "EngineMessages",
+                                              "cancelled by the user")))
             accepted = False
             failure = None
             final_step = False
@@ -438,7 +449,10 @@ class Bundle:
             st, cost, ev_st = trial, ev[-1], ev
             lam = max(lam / 10.0, 1e-12)
             if feedback is not None:
-                feedback.progress(min(0.9, it / 15.0), "iteration %d" % it)
+                feedback.progress(min(0.9, it / 15.0), Message(QT_TRANSLATE_NOOP(
+                                                               "EngineMessages",
+                                                               "iteration {it}"),
+                                                               it=int(it)))
             if converged:
                 break
         sol = Solution(st, self.layout, it, converged, cost, n_eq, self.defect, f)
@@ -447,9 +461,12 @@ class Bundle:
             a = np.flatnonzero(self.active)[q3 >= 0]
             k = a[0]
             sol.warnings.append(
-                "%d observation(s) lie behind their photo, e.g. target '%s' in photo '%s'"
-                % (len(a), self.net.target_names[self.net.obs_target[k]],
-                   self.net.image_names[self.net.obs_image[k]]))
+                Message(QT_TRANSLATE_NOOP(
+                        "EngineMessages",
+                        "{n} observation(s) lie behind their photo, e.g. target '{target_names}' "
+                        "in photo '{image_names}'"),
+                        n=len(a), target_names=self.net.target_names[self.net.obs_target[k]],
+                        image_names=self.net.image_names[self.net.obs_image[k]]))
         if factor:
             self._final_factor(sol, nrm, finalize)
         elif finalize is not None:

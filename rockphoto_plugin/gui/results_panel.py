@@ -509,7 +509,7 @@ class ResultsPanel(QWidget):
         self.warning_list.clear()
         for w in rep.warnings:
             item = QListWidgetItem(localize(w))
-            item.setToolTip(w)                  # the engine's own wording
+            item.setToolTip(str(w))             # the engine's own wording
             self.warning_list.addItem(item)
         if not rep.warnings:
             item = QListWidgetItem(self.tr("No warnings."))

@@ -56,7 +56,7 @@ class TaskFeedback:
         if value is not None:
             self._task.setProgress(value)     # thread-safe: QgsTask queues the signal
         if text:
-            self.text = str(text)
+            self.text = text                  # a Message keeps its template
             self._task.progressText.emit(self.text)   # queued to the UI thread
 
     def is_canceled(self):
@@ -69,7 +69,7 @@ class JobTask(QgsTask):
     succeeded = pyqtSignal(object)
     failed = pyqtSignal(str)
     cancelled = pyqtSignal()
-    progressText = pyqtSignal(str)
+    progressText = pyqtSignal(object)
 
     def __init__(self, job, request, description=""):
         super().__init__(description or getattr(job, "__name__", "job"),

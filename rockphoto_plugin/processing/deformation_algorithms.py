@@ -272,7 +272,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
                                   "overall level {} ({})").format(
             len(eps), latest, n_sig, overall["level"], overall.get("state_en", "")))
         for warning in alerts.get("warnings") or []:
-            feedback.pushWarning(localize(str(warning)))
+            feedback.pushWarning(localize(warning))
 
         results = {
             self.OUTPUT: out_dir,

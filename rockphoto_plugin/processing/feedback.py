@@ -28,7 +28,7 @@ class ProcessingFeedbackAdapter:
         value = min(1.0, max(0.0, value))
         self._feedback.setProgress(100.0 * value)
         if text and text != self._last_text:
-            self._feedback.setProgressText(localize(str(text)))
+            self._feedback.setProgressText(localize(text))
             self._last_text = text
 
     def is_canceled(self):
@@ -37,11 +37,11 @@ class ProcessingFeedbackAdapter:
     # Optional extras an engine may use if present (not part of the protocol).
     def info(self, text):
         if self._feedback is not None:
-            self._feedback.pushInfo(localize(str(text)))
+            self._feedback.pushInfo(localize(text))
 
     def warning(self, text):
         if self._feedback is not None:
-            self._feedback.pushWarning(localize(str(text)))
+            self._feedback.pushWarning(localize(text))
 
 
 class LocalizedFeedback:
@@ -53,13 +53,13 @@ class LocalizedFeedback:
         self._feedback = feedback
 
     def pushInfo(self, text):  # noqa: N802 - QGIS API
-        self._feedback.pushInfo(localize(str(text)))
+        self._feedback.pushInfo(localize(text))
 
     def pushWarning(self, text):  # noqa: N802 - QGIS API
-        self._feedback.pushWarning(localize(str(text)))
+        self._feedback.pushWarning(localize(text))
 
     def setProgressText(self, text):  # noqa: N802 - QGIS API
-        self._feedback.setProgressText(localize(str(text)))
+        self._feedback.setProgressText(localize(text))
 
     def __getattr__(self, name):
         return getattr(self._feedback, name)

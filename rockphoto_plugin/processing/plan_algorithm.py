@@ -14,6 +14,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
+from rockphoto_plugin.core.messages import stored_warnings
 from rockphoto_plugin.gui.engine_messages import localize
 
 
@@ -70,7 +71,7 @@ class PlanAlgorithm(QgsProcessingAlgorithm):
         for key, value in sorted((summary or {}).items()):
             if isinstance(value, (int, float, str, bool)):
                 feedback.pushInfo("{} = {}".format(key, value))
-        for warning in (summary or {}).get("warnings") or []:
-            feedback.pushWarning(localize(str(warning)))
+        for warning in stored_warnings(summary or {}):
+            feedback.pushWarning(localize(warning))
         path = os.path.join(out_dir, "summary.json")
         return {self.OUTPUT: out_dir, self.SUMMARY: path if os.path.exists(path) else None}

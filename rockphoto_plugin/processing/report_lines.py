@@ -3,6 +3,7 @@ translated lines (not raw dicts and lists)."""
 from qgis.PyQt.QtCore import QCoreApplication
 
 from rockphoto_plugin.app.run_report import sigma_columns
+from rockphoto_plugin.core.messages import stored_warnings
 from rockphoto_plugin.gui.engine_messages import localize
 
 
@@ -36,7 +37,7 @@ def summary_lines(s):
         info.append(translate("RockPhotoReport",
                               "Rejected: photo {0}, target {1} (w = {2:.1f})").format(
             r["image"], r["target"], r["w"]))
-    return info, [localize(w) for w in s.get("warnings") or []]
+    return info, [localize(w) for w in stored_warnings(s)]
 
 
 def push_summary(feedback, summary):

@@ -26,7 +26,9 @@ def _messages():
 @pytest.mark.parametrize("row", _glossary(), ids=lambda r: r["english"])
 def test_translations_follow_the_glossary(row):
     avoid = [a for a in row["avoid"].split(";") if a]
-    bad = [(c, s, t) for c, s, t in _messages() if any(a in t for a in avoid)]
+    # a template's {fields} are names in the code, not words of the translation
+    bad = [(c, s, t) for c, s, t in _messages()
+           if any(a in re.sub(r"\{[^{}]*\}", "", t) for a in avoid)]
     assert not bad, "%s: use %s, not %s: %s" % (row["english"], row["japanese"], avoid, bad[:3])
 
 
@@ -46,7 +48,7 @@ def test_engine_messages_use_the_glossary_terms(row):
     for context, source, translation in _messages():
         if context != "EngineMessages":
             continue
-        english = re.sub(r"\{\w*\}", "", source)
+        english = re.sub(r"\{[^{}]*\}", "", source)
         english = re.sub(_RENDERED_APART.get(row["english"], r"^\Z"), "", english, flags=re.I)
         if term.search(english) and row["japanese"] not in translation:
             bad.append((source, translation))

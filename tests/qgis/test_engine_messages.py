@@ -1,7 +1,7 @@
-"""The engine's messages shown translated (issue 9): every message the
-engine really produces in these runs is known to gui.engine_messages, and
-with the Japanese translation it comes out in Japanese with its names and
-numbers."""
+"""The engine's messages shown translated (issues 9, 16.9): every message
+the engine really produces in these runs carries its template, and with the
+Japanese translation it comes out in Japanese with its names and numbers;
+so does a run's warning stored in the site and read back."""
 import os
 
 import numpy as np
@@ -19,6 +19,7 @@ def _engine_messages():
     from rockphoto_plugin.core.adjustment import adjust
     from rockphoto_plugin.core.control import check_geometry
     from rockphoto_plugin.core.errors import AdjustmentError
+    from rockphoto_plugin.core.messages import message_of
     from rockphoto_plugin.core.network import ScaleBar
     from rockphoto_plugin.core.project_files import read_network
 
@@ -55,7 +56,7 @@ def _engine_messages():
     try:
         adjust(n2)
     except AdjustmentError as exc:
-        out.append(str(exc))
+        out.append(message_of(exc))
 
     def control(idx, offsets=None, datum=None):
         n3 = sim.network.subset(np.ones(sim.network.n_obs, bool))
@@ -76,7 +77,7 @@ def _engine_messages():
     try:
         check_geometry(["A", "B", "C"], np.array([[0, 0, 0], [20, 0.001, 0], [40, 0, 0.0]]))
     except AdjustmentError as exc:
-        out.append(str(exc))
+        out.append(message_of(exc))
     c = sim.true_eo[[3, 4, 6], :3].mean(0)
     far = simulate.with_target(sim.network, sim.true_eo, c + 60 * (p.mean(0) - c), [3, 4, 6],
                                "FAR")
@@ -105,38 +106,77 @@ def messages():
     return _engine_messages()
 
 
-def test_every_real_message_is_known(qgis_app, messages):
-    """Every message of the real runs has its template in the catalogue
-    (test_engine_message_coverage.py checks the catalogue against every
-    message of the sources)."""
-    from rockphoto_plugin.gui.engine_messages import _COMPILED
-    assert len(messages) > 15
-    unknown = [m for m in messages if not any(p.match(m) for p, _ in _COMPILED)]
-    assert not unknown, unknown
-
-
-def test_messages_come_out_in_japanese(qgis_app, messages):
+@pytest.fixture
+def japanese(qgis_app):
     from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 
-    from rockphoto_plugin.gui.engine_messages import _COMPILED, localize
     from rockphoto_plugin.translation import translation_file
 
     tr = QTranslator()
     assert tr.load(translation_file("ja_JP"))
     QCoreApplication.installTranslator(tr)
+    yield
+    QCoreApplication.removeTranslator(tr)
+
+
+def test_every_real_message_carries_its_template(messages):
+    from rockphoto_plugin.core.messages import Message, MessageList
+    assert len(messages) > 15
+    plain = [m for m in messages if not isinstance(m, (Message, MessageList))]
+    assert not plain, plain
+
+
+def _japanese(text):
+    return any(ord(ch) > 0x3000 for ch in text)
+
+
+def test_messages_come_out_in_japanese(japanese, messages):
+    from rockphoto_plugin.gui.engine_messages import localize
+    for m in messages:
+        text = localize(m)
+        assert text != m and _japanese(text), (m, text)
+        # names and numbers carried over
+        for quoted in [q for q in m.split("'")[1::2] if q and " " not in q]:
+            assert quoted in text, (quoted, text)
+
+
+def test_without_a_translator_the_engine_words_stay(qgis_app, messages):
+    from rockphoto_plugin.gui.engine_messages import localize
+    assert [localize(m) for m in messages] == [str(m) for m in messages]
+
+
+def test_a_stored_runs_warnings_come_back_in_japanese(japanese, tmp_path):
+    """A run's warnings stored in the site keep their templates: read back
+    (the results panel's report) they are translated too."""
+    from rockphoto_plugin.app.run_report import load_report
+    from rockphoto_plugin.app.site_store import create_site, import_project_files, open_site
+    from rockphoto_plugin.core.adjustment import adjust
+    from rockphoto_plugin.gui.engine_messages import localize
+
+    files = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations")]
+    site = create_site(tmp_path / "site.gpkg", "A")
     try:
-        for m in messages:
-            known = any(p.match(m) for p, _ in _COMPILED)
-            text = localize(m)
-            if known:
-                assert text != m and any(ord(ch) > 0x3000 for ch in text), (m, text)
-                # names and numbers carried over
-                for quoted in [q for q in m.split("'")[1::2] if q and " " not in q]:
-                    assert quoted in text, (quoted, text)
-            else:
-                assert text == m
+        import_project_files(site, "2026-10", *files)
+        net = site.network("2026-10")
+        net.target_names = list(net.target_names) + ["TLONE"]          # seen once
+        net.obs_image = np.r_[net.obs_image, 0]
+        net.obs_target = np.r_[net.obs_target, net.n_targets - 1]
+        net.obs_px = np.vstack([net.obs_px, [3000.0, 2000.0]])
+        net.obs_sigma_px = np.r_[net.obs_sigma_px, 0.1]
+        res = adjust(net)
+        assert any("TLONE" in w for w in res.warnings)
+        site.save_adjustment("2026-10", res)
     finally:
-        QCoreApplication.removeTranslator(tr)
+        site.close()
+    store = open_site(tmp_path / "site.gpkg")
+    try:
+        report = load_report(store, "2026-10")
+    finally:
+        store.close()
+    lone = [w for w in report.warnings if "TLONE" in w]
+    assert lone and hasattr(lone[0], "template"), report.warnings
+    text = localize(lone[0])
+    assert _japanese(text) and "TLONE" in text, text
 
 
 def test_bad_input_keeps_its_place_and_is_translated(qgis_app, tmp_path):

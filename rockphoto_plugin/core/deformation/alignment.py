@@ -27,6 +27,7 @@ from scipy import stats
 
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.deformation.epochs import Epoch, common_targets
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 @dataclass
@@ -167,7 +168,9 @@ def choose_dof(ref, ep, transform):
     if transform == "auto":
         transform = "similarity"
     if transform not in ("rigid", "similarity"):
-        raise InputError("transform must be auto, rigid or similarity", field="transform")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "transform must be auto, rigid or similarity")), field="transform")
     return transform, (6 if transform == "rigid" else 7)
 
 
@@ -201,8 +204,11 @@ def _check_geometry(p, u, path):
     c = p - p.mean(axis=0)
     sv = np.linalg.svd(c, compute_uv=False)
     if len(p) < 3 or sv[1] < 1e-6 * max(sv[0], 1e-12):
-        raise InputError("reference points are collinear or coincident: the %d-parameter "
-                         "alignment is not determined" % u, path=path, field="target")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "reference points are collinear or coincident: the "
+                                 "{u}-parameter alignment is not determined"),
+                                 u=int(u)), path=path, field="target")
 
 
 def align(ref, ep, stable="auto", transform="auto", alpha=0.05, test="F",
@@ -219,13 +225,18 @@ def align(ref, ep, stable="auto", transform="auto", alpha=0.05, test="F",
     else:
         missing = [t for t in stable if t not in common]
         if missing:
-            raise InputError("reference point(s) %s not in both epochs"
-                             % ",".join(missing), path=ep.path, field="stable")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "reference point(s) {value} not in both epochs"),
+                                     value=",".join(missing)), path=ep.path, field="stable")
         cand, auto = list(stable), False
     if len(cand) < min_points:
-        raise InputError("too few common points to align: %d (need at least %d; "
-                         "reference %s, epoch %s)" % (len(cand), min_points,
-                                                       ref.label, ep.label),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "too few common points to align: {n} (need at least "
+                                 "{min_points}; reference {label}, epoch {label2})"),
+                                 n=len(cand), min_points=int(min_points), label=ref.label,
+                                 label2=ep.label),
                          path=ep.path, field="target")
     s2, f = pooled_variance(ref, ep)
     if f <= 0:
@@ -252,9 +263,12 @@ def align(ref, ep, stable="auto", transform="auto", alpha=0.05, test="F",
         if val <= crit or not auto:
             break
         if len(current) - 1 < min_points:
-            warnings.append("no congruent set of at least %d reference points found; "
-                            "the alignment uses the last %d points and is unreliable"
-                            % (min_points, len(current)))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "no congruent set of at least {min_points} reference points "
+                                    "found; the alignment uses the last {n} points and is "
+                                    "unreliable"),
+                                    min_points=int(min_points), n=len(current)))
             break
         k = int(np.argmax(dec))
         pt_val, pt_crit, pt_p = test_statistic(max(dec[k], 0.0), 3, s2, f, alpha, test)
@@ -268,8 +282,10 @@ def align(ref, ep, stable="auto", transform="auto", alpha=0.05, test="F",
         del current[k]
     if not step["passed"]:
         if not auto:
-            warnings.append("congruency test failed on the named reference points: "
-                            "at least one of them moved (use --stable auto to identify it)")
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "congruency test failed on the named reference points: at "
+                                    "least one of them moved (use --stable auto to identify it)")))
     aligned = Epoch(list(ep.targets), T.apply(ep.xyz), T.apply_cov(ep.cov),
                     ep.sigma0, ep.redundancy, ep.datum, ep.scale_defined, ep.time,
                     ep.label, ep.path, dict(ep.summary))

@@ -24,6 +24,7 @@ from rockphoto_plugin.core.deformation import (alignment, displacement, kinemati
 from rockphoto_plugin.core.deformation.epochs import check_order, format_time
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import json_text, write_file, write_folder
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def _common_all(epochs):
@@ -46,11 +47,16 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
             transform="auto", north_azimuth=0.0, min_angle=15.0, max_edge=None,
             lines=None, joints=None, friction=30.0, slope=None, familywise="holm"):
     if familywise not in displacement.FAMILYWISE:
-        raise InputError("familywise must be one of %s (got %r)"
-                         % (", ".join(displacement.FAMILYWISE), familywise),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "familywise must be one of {value} (got {familywise!r})"),
+                                 value=", ".join(displacement.FAMILYWISE),
+                                 familywise=familywise),
                          field="familywise")
     if not epochs:
-        raise InputError("give at least one --epoch to compare with the reference")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "give at least one --epoch to compare with the reference")))
     labels = [ref.label] + [e.label for e in epochs]
     if len(set(labels)) != len(labels):
         for i, e in enumerate(epochs):
@@ -139,7 +145,10 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
         for k, D in enumerate(disps, start=1):
             di = D.index()
             if ta not in di or tb not in di:
-                raise InputError("line %s-%s: target not in both epochs" % (ta, tb),
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "line {ta}-{tb}: target not in both epochs"),
+                                         ta=ta, tb=tb),
                                  field="lines")
             ia, ib = di[ta], di[tb]
             ix = np.r_[3 * ia:3 * ia + 3, 3 * ib:3 * ib + 3]
@@ -173,11 +182,17 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
                               for r in v["cannot_support_rules"]})
     warnings = [w for a in als for w in a.warnings]
     if times is None:
-        warnings.append("epoch dates missing: time-window rules and velocities not evaluated")
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "epoch dates missing: time-window rules and velocities not "
+                                "evaluated")))
     for r in unsupported_all:
-        warnings.append("rule %r: the survey cannot support this alarm for some targets "
-                        "(minimal detectable displacement at the family-wise level larger "
-                        "than the threshold)" % r)
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "rule {r!r}: the survey cannot support this alarm for some "
+                                "targets (minimal detectable displacement at the family-wise "
+                                "level larger than the threshold)"),
+                                r=r))
     alerts = {"epoch": allep[K].label, "time": format_time(allep[K].time),
               "overall": dict(rules_mod.level_info(ruleset, overall),
                               targets_at_level=[t for t, v in targets_alert.items()

@@ -50,6 +50,7 @@ from scipy import optimize, stats
 from rockphoto_plugin.core.deformation.alignment import (
     pooled_variance, s_transform)
 from rockphoto_plugin.core.deformation.epochs import common_targets
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 @lru_cache(maxsize=64)
@@ -68,8 +69,10 @@ def adjust_pvalues(p, method="holm"):
     and do not count in the family."""
     p = np.asarray(p, float)
     if method not in FAMILYWISE:
-        raise ValueError("familywise must be one of %s (got %r)"
-                         % (", ".join(FAMILYWISE), method))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "familywise must be one of {value} (got {method!r})"),
+                                 value=", ".join(FAMILYWISE), method=method))
     out = p.copy()
     ok = np.isfinite(p)
     m = int(ok.sum())
@@ -214,8 +217,10 @@ def displacements(a, b, stable, u, alpha=0.05, test="F", power=0.80,
     ``familywise``: holm (default), bonferroni or none over the targets of
     this pair of epochs (module doc); ``significant`` is the adjusted decision."""
     if familywise not in FAMILYWISE:
-        raise ValueError("familywise must be one of %s (got %r)"
-                         % (", ".join(FAMILYWISE), familywise))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "familywise must be one of {value} (got {familywise!r})"),
+                                 value=", ".join(FAMILYWISE), familywise=familywise))
     names = targets if targets is not None else common_targets(a, b)
     ia, ib = a.index(), b.index()
     sa = [ia[t] for t in names]

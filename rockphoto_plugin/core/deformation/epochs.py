@@ -31,6 +31,7 @@ from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import json_text, write_folder
 from rockphoto_plugin.core.project_files import _name, _number, read_table
 from rockphoto_plugin.core.results_files import _csv_text
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 POINT_FIELDS = ["target", "X", "Y", "Z", "sX", "sY", "sZ"]
 COV_FIELDS = ["target", "cXX", "cXY", "cXZ", "cYY", "cYZ", "cZZ"]
@@ -74,7 +75,10 @@ def parse_time(text, path=None, field_name="epoch", line=None):
     if text is None or (isinstance(text, str) and not text.strip()):
         return None
     if not isinstance(text, str):
-        raise InputError("expected an ISO 8601 date string, got %r" % (text,),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "expected an ISO 8601 date string, got {text!r}"),
+                                 text=text),
                          path=path, line=line, field=field_name)
     s = text.strip()
     if s.endswith("Z") or s.endswith("z"):
@@ -82,7 +86,10 @@ def parse_time(text, path=None, field_name="epoch", line=None):
     try:
         t = _dt.datetime.fromisoformat(s)
     except ValueError:
-        raise InputError("not an ISO 8601 date/time: %r" % text,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not an ISO 8601 date/time: {text!r}"),
+                                 text=text),
                          path=path, line=line, field=field_name)
     if t.tzinfo is not None:
         t = t.astimezone(_dt.timezone.utc).replace(tzinfo=None)
@@ -97,18 +104,20 @@ def _read_table(path, fields):
     """{target: (line, [numbers of fields[1:]])} and the targets in order, of
     a points.csv / points_cov.csv (the columns matched without case)."""
     if not os.path.isfile(path):
-        raise InputError("file missing", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")), path=path)
     rows, order = {}, []
     for lineno, rec in read_table(path, [f.lower() for f in fields]):
         name = _name(rec, "target", path, lineno)
         if name in rows:
-            raise InputError("duplicate target %r (first on line %d)"
-                             % (name, rows[name][0]), path=path, line=lineno,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "duplicate target {name!r} (first on line {line})"),
+                                     name=name, line=int(rows[name][0])), path=path, line=lineno,
                              field="target")
         rows[name] = (lineno, [_number(rec, f.lower(), path, lineno) for f in fields[1:]])
         order.append(name)
     if not order:
-        raise InputError("no targets", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no targets")), path=path)
     return order, rows
 
 
@@ -123,44 +132,65 @@ def read_epoch(folder, label=None):
     """Read an ``adjust`` output folder into an :class:`Epoch`."""
     folder = str(folder)
     if not os.path.isdir(folder):
-        raise InputError("not a folder (expected an adjust output folder)", path=folder)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not a folder (expected an adjust output folder)")), path=folder)
     p_points = os.path.join(folder, "points.csv")
     p_cov = os.path.join(folder, "points_cov.csv")
     p_sum = os.path.join(folder, "summary.json")
     targets, xyz, _sig, _lines = read_points(p_points)
     if not os.path.isfile(p_cov):
-        raise InputError("covariance file points_cov.csv missing: the deformation "
-                         "tests need each target's 3x3 covariance", path=p_cov)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "covariance file points_cov.csv missing: the deformation tests "
+                                 "need each target's 3x3 covariance")), path=p_cov)
     corder, crows = _read_table(p_cov, COV_FIELDS)
     cov = np.zeros((len(targets), 3, 3))
     for i, t in enumerate(targets):
         if t not in crows:
-            raise InputError("target %r of points.csv has no covariance row" % t,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "target {t!r} of points.csv has no covariance row"),
+                                     t=t),
                              path=p_cov, field="target")
         line, (xx, xy, xz, yy, yz, zz) = crows[t]
         c = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
         try:
             np.linalg.cholesky(c)
         except np.linalg.LinAlgError:
-            raise InputError("covariance of %r is not positive definite" % t,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "covariance of {t!r} is not positive definite"),
+                                     t=t),
                              path=p_cov, line=line)
         cov[i] = c
     if not os.path.isfile(p_sum):
-        raise InputError("file missing", path=p_sum)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")), path=p_sum)
     try:
         with open(p_sum, encoding="utf-8") as fh:
             summary = json.load(fh)
     except ValueError as exc:
-        raise InputError("invalid JSON: %s" % exc, path=p_sum)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "invalid JSON: {msg}"),
+                                 msg=message_of(exc)), path=p_sum)
     if not isinstance(summary, dict):
-        raise InputError("not the summary of an adjust output (a JSON object)", path=p_sum)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "not the summary of an adjust output (a JSON object)")),
+                         path=p_sum)
     sigma0 = summary.get("sigma0")
     if not isinstance(sigma0, (int, float)) or not sigma0 > 0:
-        raise InputError("sigma0 must be a positive number, got %r" % (sigma0,),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "sigma0 must be a positive number, got {sigma0!r}"),
+                                 sigma0=sigma0),
                          path=p_sum, field="sigma0")
     red = summary.get("redundancy", 0)
     if not isinstance(red, int) or red < 0:
-        raise InputError("redundancy must be a non-negative integer", path=p_sum,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "redundancy must be a non-negative integer")), path=p_sum,
                          field="redundancy")
     time = parse_time(summary.get("epoch"), path=p_sum)
     if label is None:
@@ -195,10 +225,13 @@ def check_order(epochs):
         if ep.time is None:
             continue
         if last is not None and ep.time <= last.time:
-            raise InputError("epoch dates out of order: %s is not after %s (%s); give "
-                             "the reference first and the epochs in time order"
-                             % (format_time(ep.time), format_time(last.time),
-                                last.path or last.label),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "epoch dates out of order: {value} is not after {value2} "
+                                     "({value3}); give the reference first and the epochs in "
+                                     "time order"),
+                                     value=format_time(ep.time), value2=format_time(last.time),
+                                     value3=last.path or last.label),
                              path=os.path.join(ep.path, "summary.json") if ep.path else None,
                              field="epoch")
         last = ep

@@ -21,6 +21,7 @@ import numpy as np
 from scipy import stats
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def _velocities(t, d, k):
@@ -65,27 +66,42 @@ def forecast(t_days, disp_m, smooth=2, min_points=4, level=0.90, n_boot=400,
     t = np.asarray(t_days, float)
     d = np.asarray(disp_m, float)
     if t.ndim != 1 or t.shape != d.shape:
-        raise InputError("time and displacement must be equal-length lists")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "time and displacement must be equal-length lists")))
     if np.any(np.diff(t) <= 0):
         k = int(np.argmax(np.diff(t) <= 0)) + 1
-        raise InputError("times must increase strictly (row %d)" % (k + 1), field="time")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "times must increase strictly (row {row})"),
+                                 row=int(k + 1)), field="time")
     k = int(smooth)
     if k < 1:
-        raise InputError("smooth must be >= 1", field="smooth")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "smooth must be >= 1")),
+                         field="smooth")
     if len(t) < min_points + k:
-        return _refuse("too few epochs: %d (need at least %d for %d smoothed velocities)"
-                       % (len(t), min_points + k, min_points))
+        return _refuse(Message(QT_TRANSLATE_NOOP(
+                               "EngineMessages",
+                               "too few epochs: {n} (need at least {n2} for {min_points} "
+                               "smoothed velocities)"),
+                               n=len(t), n2=int(min_points + k), min_points=int(min_points)))
     tm, v, dt = _velocities(t, d, k)
     onset = int(len(v) - 1 - np.argmin(v[::-1]))       # last minimum
     sel = slice(onset, None)
     tms, vs, dts = tm[sel], v[sel], dt[sel]
     n = len(vs)
     if n < min_points:
-        return _refuse("not accelerating: the velocity reached its minimum %d epoch(s) "
-                       "before the end; need %d velocities in the accelerating phase"
-                       % (n, min_points), n)
+        return _refuse(Message(QT_TRANSLATE_NOOP(
+                               "EngineMessages",
+                               "not accelerating: the velocity reached its minimum {n} epoch(s) "
+                               "before the end; need {min_points} velocities in the accelerating "
+                               "phase"),
+                               n=int(n), min_points=int(min_points)), n)
     if (vs > 0).sum() < min_points or vs[-1] <= 0:
-        return _refuse("displacement not increasing in the latest phase (velocity <= 0)", n)
+        return _refuse(Message(QT_TRANSLATE_NOOP(
+                               "EngineMessages",
+                               "displacement not increasing in the latest phase (velocity <= 0)")),
+                       n)
     a, b, w, y = _fit_inv(tms, vs, dts)
     # significance of the slope (weighted regression, one-sided b < 0)
     yhat = a + b * tms
@@ -97,8 +113,11 @@ def forecast(t_days, disp_m, smooth=2, min_points=4, level=0.90, n_boot=400,
     fit = {"intercept": float(a), "slope": float(b), "slope_p_value": p,
            "onset_time": float(tms[0]), "smooth": k, "level": level}
     if not (b < 0 and p < 0.05):
-        return _refuse("not accelerating: slope of inverse velocity is not significantly "
-                       "negative (slope %.3g, p = %.3g)" % (b, p), n, fit=fit)
+        return _refuse(Message(QT_TRANSLATE_NOOP(
+                               "EngineMessages",
+                               "not accelerating: slope of inverse velocity is not significantly "
+                               "negative (slope {b:.3g}, p = {p:.3g})"),
+                               b=b, p=p), n, fit=fit)
     tf = -a / b
     # parametric bootstrap in displacement space over the phase
     i0 = onset
@@ -130,9 +149,12 @@ def forecast(t_days, disp_m, smooth=2, min_points=4, level=0.90, n_boot=400,
     lower = max(lower, t[-1]) if np.isfinite(lower) else t[-1]
     if not np.isfinite(hi_q):
         upper = np.inf
-    reason = "accelerating: inverse velocity decreasing linearly"
+    reason = Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                       "accelerating: inverse velocity decreasing linearly"))
     if tf < t[-1]:
-        reason += "; the fitted failure time precedes the last observation"
+        reason = Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "{reason}; the fitted failure time precedes the last observation"),
+            reason=reason)
     fit.update({"noise_m": s, "bootstrap": int(n_boot),
                 "bootstrap_unbounded_fraction": float(np.mean(~np.isfinite(tfs)))})
     return {"accelerating": True, "failure_time": float(tf), "lower": float(lower),

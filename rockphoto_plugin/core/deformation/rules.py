@@ -34,6 +34,7 @@ import math
 import os
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 LEVELS = ["I", "II", "III", "IV"]
 
@@ -102,45 +103,67 @@ def default_rules():
 def validate(rules, path=None):
     """Check a rule set; normalise thresholds; raise InputError on problems."""
     if not isinstance(rules, dict) or not isinstance(rules.get("rules"), list):
-        raise InputError("rule file must be an object with a 'rules' list", path=path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "rule file must be an object with a 'rules' list")), path=path,
                          field="rules")
     levels = rules.get("levels") or DEFAULT_RULES["levels"]
     if not isinstance(levels, list) or not all(isinstance(lv, dict) for lv in levels):
-        raise InputError("'levels' must be a list of objects", path=path, field="levels")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'levels' must be a list of objects")), path=path, field="levels")
     names = [lv.get("level") for lv in levels]
     if names != LEVELS:
-        raise InputError("'levels' must list I, II, III, IV in order", path=path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "'levels' must list I, II, III, IV in order")), path=path,
                          field="levels")
     persist = _persist(rules.get("persist_epochs", 1), path, "persist_epochs")
     out = {"levels": levels, "rules": [], "persist_epochs": persist}
     for k, r in enumerate(rules["rules"]):
         where = "rules[%d]" % k
         if not isinstance(r, dict):
-            raise InputError("a rule must be an object {...}", path=path, field=where)
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "a rule must be an object {{...}}")), path=path, field=where)
         if r.get("level") not in LEVELS:
-            raise InputError("level must be one of I, II, III, IV", path=path,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "level must be one of I, II, III, IV")), path=path,
                              field=where + ".level")
         conds = r.get("all")
         if not isinstance(conds, list) or not conds:
-            raise InputError("'all' must be a non-empty list of conditions", path=path,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "'all' must be a non-empty list of conditions")), path=path,
                              field=where + ".all")
         nc = []
         for m, c in enumerate(conds):
             fw = "%s.all[%d]" % (where, m)
             if not isinstance(c, dict):
-                raise InputError("a condition must be an object {...}", path=path, field=fw)
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "a condition must be an object {{...}}")), path=path,
+                                 field=fw)
             q = c.get("quantity")
             if q not in UNITS:
-                raise InputError("quantity must be displacement, velocity or "
-                                 "inverse_velocity", path=path, field=fw + ".quantity")
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "quantity must be displacement, velocity or "
+                                         "inverse_velocity")), path=path, field=fw + ".quantity")
             thr = c.get("threshold", c.get("threshold_mm", c.get("threshold_mm_per_day",
                                                                   c.get("threshold_day_per_mm"))))
             w = c.get("window_days")
             if not _positive(thr):
-                raise InputError("threshold must be a positive number (%s)" % UNITS[q],
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "threshold must be a positive number ({UNITS})"),
+                                         UNITS=UNITS[q]),
                                  path=path, field=fw + ".threshold")
             if not _positive(w):
-                raise InputError("window_days must be a positive number", path=path,
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "window_days must be a positive number")), path=path,
                                  field=fw + ".window_days")
             nc.append({"quantity": q, "window_days": float(w), "threshold": float(thr)})
         out["rules"].append({"name": r.get("name", where), "level": r["level"],
@@ -159,7 +182,9 @@ def _positive(value):
 def _persist(value, path, field):
     if isinstance(value, bool) or not isinstance(value, (int, float)) or value < 1 \
             or int(value) != value:
-        raise InputError("persist_epochs must be a whole number >= 1", path=path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "persist_epochs must be a whole number >= 1")), path=path,
                          field=field)
     return int(value)
 
@@ -168,12 +193,16 @@ def load_rules(path=None):
     if path is None:
         return validate(default_rules())
     if not os.path.isfile(path):
-        raise InputError("rule file missing", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "rule file missing")),
+                         path=path)
     try:
         with open(path, encoding="utf-8") as fh:
             data = json.load(fh)
     except ValueError as exc:
-        raise InputError("invalid JSON: %s" % exc, path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "invalid JSON: {msg}"),
+                                 msg=message_of(exc)), path=path)
     return validate(data, path)
 
 

@@ -24,6 +24,7 @@ import numpy as np
 from scipy.spatial import Delaunay
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 UP = np.array([0.0, 1.0, 0.0])
 
@@ -64,7 +65,10 @@ def triangulate(xyz, min_angle_deg=15.0, max_edge=None):
     ones with reasons."""
     xyz = np.asarray(xyz, float)
     if len(xyz) < 3:
-        raise InputError("strain needs at least 3 common targets, got %d" % len(xyz))
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "strain needs at least 3 common targets, got {n}"),
+                                 n=len(xyz)))
     c, h, v, _n = face_plane(xyz)
     p2 = np.column_stack([(xyz - c) @ h, (xyz - c) @ v])
     tri = Delaunay(p2).simplices

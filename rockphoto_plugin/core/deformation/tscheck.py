@@ -16,6 +16,7 @@ import numpy as np
 
 from rockphoto_plugin.core.deformation.alignment import fit_similarity
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def ts_sigma(dist_m, sigma_mm=3.0, ppm=3.0):
@@ -30,27 +31,38 @@ def compare_distances(photo, ts_xyz=None, pairs=None, sigma_mm=3.0, ppm=3.0, k=3
     if pairs is None:
         common = [t for t in photo if t in ts_xyz]
         if len(common) < 2:
-            raise InputError("fewer than 2 targets common to the photogrammetric points "
-                             "and the total-station coordinates", field="target")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "fewer than 2 targets common to the photogrammetric points "
+                                     "and the total-station coordinates")), field="target")
         pairs = [(a, b, None) for a, b in itertools.combinations(common, 2)]
     rows = []
     for a, b, dts in pairs:
         for t in (a, b):
             if t not in photo:
-                raise InputError("target %r of the pair %s-%s is not in the "
-                                 "photogrammetric points" % (t, a, b), field="target")
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "target {t!r} of the pair {a}-{b} is not in the "
+                                         "photogrammetric points"),
+                                         t=t, a=a, b=b), field="target")
         if dts is None:
             if a not in ts_xyz or b not in ts_xyz:
-                raise InputError("pair %s-%s has no total-station distance and no TS "
-                                 "coordinates for both targets" % (a, b), field="distance_m")
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "pair {a}-{b} has no total-station distance and no TS "
+                                         "coordinates for both targets"),
+                                         a=a, b=b), field="distance_m")
             dts = float(np.linalg.norm(np.asarray(ts_xyz[b]) - np.asarray(ts_xyz[a])))
         xa, ca = photo[a]
         xb, cb = photo[b]
         vec = np.asarray(xb) - np.asarray(xa)
         dph = float(np.linalg.norm(vec))
         if not dph > 0:
-            raise InputError("targets %s and %s have the same photogrammetric coordinates"
-                             % (a, b), field="target")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "targets {a} and {b} have the same photogrammetric "
+                                     "coordinates"),
+                                     a=a, b=b), field="target")
         u = vec / dph
         s_ph = float(np.sqrt(u @ (ca + cb) @ u))
         s_ts = ts_sigma(dts, sigma_mm, ppm)
@@ -72,8 +84,11 @@ def similarity_to_ts(photo, ts_xyz, scale=True):
     """Fit photo -> TS frame; returns (Transform, residual rows, rms_mm)."""
     common = [t for t in photo if t in ts_xyz]
     if len(common) < 3:
-        raise InputError("a 3D similarity to the total-station frame needs at least 3 "
-                         "common targets, found %d" % len(common), field="target")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "a 3D similarity to the total-station frame needs at least 3 "
+                                 "common targets, found {n}"),
+                                 n=len(common)), field="target")
     y = np.array([photo[t][0] for t in common])
     x = np.array([ts_xyz[t] for t in common])
     T = fit_similarity(x, y, scale=scale)

@@ -4,13 +4,17 @@ The marker's point is the intersection of its diagonals (the projective
 centre of the square), from sub-pixel refined corners."""
 import cv2
 import numpy as np
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def _dictionary(name):
     aru = cv2.aruco
     key = name if name.startswith("DICT_") else "DICT_" + name.upper()
     if not hasattr(aru, key):
-        raise ValueError("unknown ArUco dictionary %r" % name)
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "unknown ArUco dictionary {name!r}"),
+                                 name=name))
     did = getattr(aru, key)
     if hasattr(aru, "getPredefinedDictionary"):
         return aru.getPredefinedDictionary(did)
@@ -20,7 +24,9 @@ def _dictionary(name):
 def detect_markers(gray, dictionary="DICT_4X4_50"):
     """[(id, col, row, corners(4,2))] of the markers in an 8-bit grey image."""
     if not hasattr(cv2, "aruco"):
-        raise RuntimeError("this OpenCV has no aruco module (install opencv contrib)")
+        raise RuntimeError(Message(QT_TRANSLATE_NOOP(
+                                   "EngineMessages",
+                                   "this OpenCV has no aruco module (install opencv contrib)")))
     img = gray if gray.dtype == np.uint8 else cv2.normalize(
         gray.astype(np.float32), None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8)
     d = _dictionary(dictionary)

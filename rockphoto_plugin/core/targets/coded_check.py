@@ -28,6 +28,7 @@ import numpy as np
 
 from . import ringcodes
 from .matching import _intersect, _project, _rays
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 #: a ray disagrees beyond this many of its sigmas (or its dot's radius)
 TOL_SIGMAS = 5.0
@@ -219,18 +220,34 @@ def check_coded(cameras, image_camera, orientation, image_index, coded):
                                           if rows[j][1] == rec["dropped"]})
     warnings = []
     for rec in report_dup:
-        where = ("its rays meet that target's in one point" if rec["by"] == "rays"
-                 else "its point lies %.1f mm from it" % (1e3 * rec["distance_m"]))
-        warnings.append("coded target %s is a misread of %s in %d photo(s) (%s): %s dropped, "
-                        "its observations given to %s"
-                        % (rec["dropped"], rec["kept"], rec["rays_dropped"], where,
-                           rec["dropped"], ", ".join(rec["observations_now"])))
+        where = (Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                           "its rays meet that target's in one point"))
+                 if rec["by"] == "rays" else
+                 Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                           "its point lies {distance:.1f} mm from it"),
+                         distance=1e3 * rec["distance_m"]))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "coded target {dropped} is a misread of {kept} in {rays_dropped} "
+                                "photo(s) ({where}): {dropped} dropped, its observations given "
+                                "to {value}"),
+                                dropped=rec["dropped"], kept=rec["kept"],
+                                rays_dropped=int(rec["rays_dropped"]), where=where,
+                                value=", ".join(rec["observations_now"])))
     for rec in report_rays:
-        warnings.append("photo '%s': the target read as %s is %.1f px from that target's other "
-                        "rays (tolerance %.2f px): %s"
-                        % (rec["image"], rec["read_as"], rec["residual_px"], rec["tol_px"],
-                           "given to %s" % rec["now"] if rec["now"] != "uncoded"
-                           else "left to the uncoded targets"))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "photo '{image}': the target read as {read_as} is "
+                                "{residual_px:.1f} px from that target's other rays (tolerance "
+                                "{tol_px:.2f} px): {detail}"),
+                                image=rec["image"], read_as=rec["read_as"],
+                                residual_px=rec["residual_px"], tol_px=rec["tol_px"],
+                                detail=Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                                 "given to {now}"),
+                                               now=rec["now"])
+                                if rec["now"] != "uncoded" else
+                                Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                          "left to the uncoded targets"))))
     report = dict(inconsistent_rays=report_rays, duplicates=report_dup,
                   reassigned=len(moved), to_uncoded=len(unc))
     return kept, uncoded, report, warnings

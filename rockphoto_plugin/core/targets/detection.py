@@ -40,6 +40,7 @@ from dataclasses import dataclass
 
 import cv2
 import numpy as np
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 FIELDS = ("col", "row", "sigma", "diameter", "minor", "angle", "amplitude", "background",
           "noise", "snr", "fill", "size_ok", "col_ellipse", "row_ellipse", "background_tilt")
@@ -100,8 +101,10 @@ def to_gray(image):
             img = img.astype(np.float32)
         return cv2.cvtColor(img, code)
     if img.ndim != 2:
-        raise ValueError("an image must be 2-D (grey) or 3-D (colour), got shape %s"
-                         % (img.shape,))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "an image must be 2-D (grey) or 3-D (colour), got shape {shape}"),
+                                 shape=img.shape))
     return img
 
 
@@ -840,7 +843,10 @@ def detect_targets(image, polarity="bright", min_diameter_px=5.0, max_diameter_p
                 for p in ("bright", "dark")]
         return max(sets, key=lambda s: int(s.size_ok.sum()))
     if polarity not in ("bright", "dark"):
-        raise ValueError("polarity must be bright, dark or auto, not %r" % (polarity,))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "polarity must be bright, dark or auto, not {polarity!r}"),
+                                 polarity=polarity))
     fs = full_scale(img)
     boxes, shading, _ = find_candidates(img, polarity, min_diameter_px, max_diameter_px,
                                         min_snr, min_contrast)

@@ -41,6 +41,7 @@ from ..errors import AdjustmentError
 from ..network import Network
 from ..parallel import ordered_map
 from ..rotation import rotation_matrix
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 @dataclass
@@ -81,8 +82,11 @@ def orient_from_coded(cameras, image_names, image_camera, coded_obs, calib="c,xp
     names = sorted({o[1] for o in obs})
     tix = {n: k for k, n in enumerate(names)}
     if len(names) < 6:
-        raise AdjustmentError("only %d coded target(s) found in the photos: at least 6 (8 "
-                              "shared by two photos) are needed to orient them" % len(names))
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "only {n} coded target(s) found in the photos: at least 6 "
+                                      "(8 shared by two photos) are needed to orient them"),
+                                      n=len(names)))
     net = Network([Camera(c.name, c.width_px, c.height_px, c.pixel_size_mm, c.params)
                    for c in cameras], list(image_names), np.asarray(image_camera, int), names,
                   np.array([o[0] for o in obs], int), np.array([tix[o[1]] for o in obs], int),
@@ -98,18 +102,27 @@ def orient_from_coded(cameras, image_names, image_camera, coded_obs, calib="c,xp
         rms = float(np.sqrt(np.mean(r ** 2))) if len(r) else np.inf
         if res.converged and rms < 3.0 and res.image_used.sum() >= 2:
             break
-        last = AdjustmentError("orientation from the coded targets did not converge "
-                               "(RMS %.2f px)" % rms)
+        last = AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                       "EngineMessages",
+                                       "orientation from the coded targets did not converge (RMS "
+                                       "{rms:.2f} px)"),
+                                       rms=rms))
     else:
-        raise AdjustmentError("the photos cannot be oriented from the coded targets: %s"
-                              % last)
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "the photos cannot be oriented from the coded targets: "
+                                      "{last}"),
+                                      last=last))
     eo = res.state.eo.copy()
     eo[~res.image_used] = np.nan
     pts = {names[t]: res.state.points[t].copy() for t in np.flatnonzero(res.point_used)}
     warn = list(res.warnings)
     for j in np.flatnonzero(~res.image_used):
-        warn.append("photo '%s' could not be oriented from the coded targets; its uncoded "
-                    "targets are not matched" % image_names[j])
+        warn.append(Message(QT_TRANSLATE_NOOP(
+                            "EngineMessages",
+                            "photo '{image_names}' could not be oriented from the coded targets; "
+                            "its uncoded targets are not matched"),
+                            image_names=image_names[j]))
     return Orientation(eo, res.state.interior.copy(), pts, rms, cal, warn)
 
 
@@ -237,9 +250,12 @@ def match_uncoded(cameras, image_camera, orientation, detections, tol_px=None,
             for a, b, xx in zip(a_idx[good], b_idx[good], x[good]):
                 seeds.append((i, a, j, b, xx))
             if len(seeds) > max_hypotheses:
-                raise AdjustmentError("more than %d candidate matches: the orientation is too "
-                                      "poor or the tolerance (%.1f px) too wide"
-                                      % (max_hypotheses, tol_px))
+                raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                              "EngineMessages",
+                                              "more than {max_hypotheses} candidate matches: the "
+                                              "orientation is too poor or the tolerance "
+                                              "({tol_px:.1f} px) too wide"),
+                                              max_hypotheses=int(max_hypotheses), tol_px=tol_px))
     stats = dict(tol_px=tol_px, uncoded_detections=int(sum(len(d) for d in dets)),
                  oriented_photos=int(ok_img.sum()), candidate_pairs=len(seeds))
     if not seeds:

@@ -12,6 +12,7 @@ from ..photos import IMAGE_EXTENSIONS
 from ..project_files import read_table
 from . import aruco, ringcodes
 from .detection import detect_targets
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 #: observations.csv of ``detect`` and ``pipeline``: the engine's columns plus
 #: the detector's sigma, the imaged ellipse (full axes, major axis direction
@@ -31,11 +32,14 @@ def image_list(path):
     for line, rec in rows:
         p = rec.get("path") or rec["image"]
         if not p:
-            raise InputError("no path for image '%s'" % rec["image"], path=path, line=line,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "no path for image '{image}'"),
+                                     image=rec["image"]), path=path, line=line,
                              field="path")
         out.append((rec["image"], p if os.path.isabs(p) else os.path.join(base, p)))
     if not out:
-        raise InputError("no image listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no image listed")), path=path)
     return out
 
 
@@ -47,13 +51,19 @@ def check_codes(codes):
     known = ", ".join(list(ringcodes.KINDS) + ["aruco"])
     for c in out:
         if c not in ringcodes.KINDS and not c.startswith("aruco"):
-            raise InputError("unknown code family '%s' (%s)" % (c, known), field="--codes")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "unknown code family '{c}' ({known})"),
+                                     c=c, known=known), field="--codes")
     rings = [c for c in out if c in ringcodes.KINDS]
     for a in rings:
         same = [b for b in rings if b != a and ringcodes.KINDS[b] == ringcodes.KINDS[a]]
         if same:
-            raise InputError("%s and %s have the same %d-sector ring and cannot be read "
-                             "together: use one" % (a, same[0], ringcodes.KINDS[a]),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "{a} and {same} have the same {KINDS}-sector ring and "
+                                     "cannot be read together: use one"),
+                                     a=a, same=same[0], KINDS=int(ringcodes.KINDS[a])),
                              field="--codes")
     return out
 
@@ -62,7 +72,10 @@ def parse_codes(text, min_diameter_px=5.0, max_diameter_px=60.0):
     """The checked coded families of a ``--codes`` text (comma-separated;
     ``none`` or empty for none), and the diameter range."""
     if max_diameter_px <= min_diameter_px:
-        raise InputError("must be larger than --min-diameter-px (%g)" % min_diameter_px,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be larger than --min-diameter-px ({min_diameter_px:g})"),
+                                 min_diameter_px=min_diameter_px),
                          field="--max-diameter-px")
     codes = []
     for c in (c.strip() for c in (text or "").split(",")):
@@ -74,13 +87,15 @@ def parse_codes(text, min_diameter_px=5.0, max_diameter_px=60.0):
             try:
                 aruco._dictionary(dictionary.upper() or "DICT_4X4_50")
             except ValueError as exc:
-                raise InputError(str(exc), field="--codes") from None
+                raise InputError(message_of(exc), field="--codes") from None
             codes.append(family + sep + dictionary.upper())
         elif family in ringcodes.KINDS and not sep:
             codes.append(family)
         else:
-            raise InputError("unknown code family '%s' (%s, aruco[:DICT_4X4_50])"
-                             % (c, ", ".join(ringcodes.KINDS)), field="--codes")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "unknown code family '{c}' ({value}, aruco[:DICT_4X4_50])"),
+                                     c=c, value=", ".join(ringcodes.KINDS)), field="--codes")
     return check_codes(codes)
 
 
@@ -183,12 +198,15 @@ def background_warning(tilts):
     t = np.asarray([v for v in tilts if np.isfinite(v)])
     if not len(t) or np.median(t) <= BACKGROUND_TILT_WARN:
         return None
-    return ("the surface around the targets is bright and uneven (its brightness changes by "
-            "%.1f %% of the targets' contrast across a target's radius, median of %d photos): "
-            "this biases each target's centre the same way in every photo, which the "
-            "adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on "
-            "rendered surveys of this kind); flash-lit retro-reflective targets or targets on "
-            "a dark mask avoid it" % (100 * np.median(t), len(t)))
+    return (Message(QT_TRANSLATE_NOOP(
+                    "EngineMessages",
+                    "the surface around the targets is bright and uneven (its brightness changes "
+                    "by {x:.1f} % of the targets' contrast across a target's radius, median of "
+                    "{n} photos): this biases each target's centre the same way in every photo, "
+                    "which the adjustment cannot see, so the predicted sigmas may be optimistic "
+                    "(by 1.2-1.4x on rendered surveys of this kind); flash-lit retro-reflective "
+                    "targets or targets on a dark mask avoid it"),
+                    x=100 * np.median(t), n=len(t)))
 
 
 #: least sigma_px written for a detected target (``detect``, ``pipeline`` and

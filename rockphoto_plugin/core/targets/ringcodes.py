@@ -38,6 +38,7 @@ import math
 
 import cv2
 import numpy as np
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 #: ring geometry in units of the dot radius (used by the renderer too)
@@ -55,7 +56,10 @@ def family(kind):
     """Family name of ``kind`` ("ring12", …; an int n stands for "ring<n>")."""
     name = "ring%d" % kind if isinstance(kind, (int, np.integer)) else kind
     if name not in KINDS:
-        raise ValueError("unknown ring code family '%s' (%s)" % (kind, ", ".join(KINDS)))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "unknown ring code family '{kind}' ({value})"),
+                                 kind=kind, value=", ".join(KINDS)))
     return name
 
 
@@ -106,7 +110,10 @@ def code_table(kind):
 def code_of_id(kind, ident):
     table = code_table(kind)
     if not 1 <= ident <= len(table):
-        raise ValueError("%s ids run from 1 to %d, not %s" % (family(kind), len(table), ident))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "{value} ids run from 1 to {n}, not {ident}"),
+                                 value=family(kind), n=len(table), ident=ident))
     return table[ident - 1]
 
 
@@ -206,8 +213,12 @@ def sheet_svg(path, kind, ids, dot_diameter_mm=10.0, page_mm=(210.0, 297.0), mar
     cell_w, cell_h, ncol, nrow = _cells(dot_diameter_mm, page_mm, margin_mm, kind)
     ids = list(ids)
     if len(ids) > ncol * nrow:
-        raise ValueError("%d targets of %.1f mm do not fit on one %gx%g mm page (max %d)"
-                         % (len(ids), dot_diameter_mm, page_mm[0], page_mm[1], ncol * nrow))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "{n} targets of {dot_diameter_mm:.1f} mm do not fit on one "
+                                 "{page_mm:g}x{page_mm2:g} mm page (max {n2})"),
+                                 n=len(ids), dot_diameter_mm=dot_diameter_mm,
+                                 page_mm=page_mm[0], page_mm2=page_mm[1], n2=int(ncol * nrow)))
     body = []
     for k, ident in enumerate(ids):
         half = _half_width(kind) * dot_diameter_mm / 2
@@ -287,8 +298,11 @@ def decode(image, targets, kinds=("ring12", "ring14"), min_margin=0.2, batched=T
     """
     sectors = [KINDS[family(k)] for k in kinds]
     if len(set(sectors)) != len(sectors):
-        raise ValueError("families with the same ring (%s) cannot be read together: their "
-                         "tables share codes" % ", ".join(kinds))
+        raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "families with the same ring ({value}) cannot be read together: "
+                                 "their tables share codes"),
+                                 value=", ".join(kinds)))
     img = np.asarray(image, np.float32)
     if len(targets) == 0:
         return []
@@ -488,7 +502,7 @@ def _sum_f32(a, length=None):
     ``length`` (per row, at most 15; default all) may differ from row to row."""
     n = a.shape[-1]
     if n > 15:
-        raise ValueError("at most 15 terms")
+        raise ValueError(Message(QT_TRANSLATE_NOOP("EngineMessages", "at most 15 terms")))
     L = np.full(a.shape[:-1], n) if length is None else np.asarray(length)
     zero = np.float32(0.0)
     terms = [a[..., i] if length is None else np.where(i < L, a[..., i], zero)

@@ -2,6 +2,7 @@
 eq. 3.4.1).  Library file: ``bar,from_id,to_id,length_m,sigma_m``."""
 from ..errors import InputError
 from ..project_files import _name, _number, read_table
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 def read_bar_library(path):
@@ -10,7 +11,9 @@ def read_bar_library(path):
     for line, rec in rows:
         a, b = _name(rec, "from_id", path, line), _name(rec, "to_id", path, line)
         if a == b:
-            raise InputError("a bar needs two different targets", path=path, line=line,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "a bar needs two different targets")), path=path, line=line,
                              field="to_id")
         bars.append(dict(bar=_name(rec, "bar", path, line), from_id=a, to_id=b,
                          length_m=_number(rec, "length_m", path, line, positive=True),

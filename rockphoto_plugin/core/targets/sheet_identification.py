@@ -23,6 +23,7 @@ from scipy.spatial import cKDTree
 
 from ..collinearity import project
 from ..dlt import planar_resection
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 class SheetIdentificationError(ValueError):
@@ -145,7 +146,10 @@ def find_controls(gray, targets, sheet):
     found = {cid: [int(i) for i in np.flatnonzero(counts == n)] for n, cid in sheet.codes.items()}
     missing = [cid for cid in found if not found[cid]]
     if len(missing) > 1:
-        raise SheetIdentificationError("controls %s not found" % ", ".join(missing))
+        raise SheetIdentificationError(Message(QT_TRANSLATE_NOOP(
+                                               "EngineMessages",
+                                               "controls {value} not found"),
+                                               value=", ".join(missing)))
     for cid in missing:          # one misread code: any other dot may be it
         found[cid] = list(range(len(targets)))
     return found, extra
@@ -216,9 +220,15 @@ def label_photo(gray, targets, sheet, c_mm, pixel_mm, size, tol=0.25, passes=3):
         if r is not None:
             results.append(r)
     if not results:
-        raise SheetIdentificationError("no combination of the control candidates fits the sheet")
+        raise SheetIdentificationError(Message(QT_TRANSLATE_NOOP(
+                                               "EngineMessages",
+                                               "no combination of the control candidates fits "
+                                               "the sheet")))
     results.sort(key=lambda r: -len(r[1]))
     if len(results) > 1 and len(results[0][1]) - len(results[1][1]) < 0.1 * len(sheet.ids):
-        raise SheetIdentificationError("ambiguous: %d and %d dots labelled by two control "
-                                       "choices" % (len(results[0][1]), len(results[1][1])))
+        raise SheetIdentificationError(Message(QT_TRANSLATE_NOOP(
+                                               "EngineMessages",
+                                               "ambiguous: {n} and {n2} dots labelled by two "
+                                               "control choices"),
+                                               n=len(results[0][1]), n2=len(results[1][1])))
     return results[0]
