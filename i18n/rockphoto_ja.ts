@@ -1189,17 +1189,17 @@
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="225"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="226"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="256"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="257"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="267"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="268"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
@@ -1299,7 +1299,7 @@
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="309"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="310"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
@@ -1334,12 +1334,12 @@
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="270"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="271"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="277"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="278"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
@@ -2459,12 +2459,7 @@
         <translation>{path}：計測回 '{epoch}' にはすでに '{name}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="133"/>
-        <source>{path}: no camera for this photo ({photo}); add one in the camera table and choose it</source>
-        <translation>{path}：この写真のカメラがありません（{photo}）。カメラ表に追加して選んでください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="297"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="298"/>
         <source>photo &apos;{name}&apos;: {msg}</source>
         <translation>写真 '{name}'：{msg}</translation>
     </message>
@@ -2687,6 +2682,31 @@
         <location filename="../rockphoto_plugin/core/targets/coded_check.py" line="223"/>
         <source>its point lies {distance:.1f} mm from it</source>
         <translation>その点がそのターゲットから {distance:.1f} mm の位置にあります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="278"/>
+        <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {camera} is not in the camera table ({table})</source>
+        <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {camera} はカメラ表（{table}）にありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="278"/>
+        <source>(no Make/Model)</source>
+        <translation>（Make/Model なし）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="286"/>
+        <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
+        <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="230"/>
+        <source>export: {n} layers written to {path} ({layers}); arrows ×{factor:g}</source>
+        <translation>書き出し：{n} 個のレイヤーを {path} に書き込みました（{layers}）。矢印 ×{factor:g}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="133"/>
+        <source>{path}: no camera for this photo ({reasons}); add one in the camera table and choose it</source>
+        <translation>{path}：この写真のカメラがありません（{reasons}）。カメラ表に追加して選んでください</translation>
     </message>
 </context>
 <context>
@@ -3135,357 +3155,357 @@
 <context>
     <name>PhotoView</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="180"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="181"/>
         <source>Epoch {} has no photo.</source>
         <translation>計測回 {} に写真がありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="195"/>
         <source>Targets</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="196"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="216"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="217"/>
         <source>Pan and zoom</source>
         <translation>移動・ズーム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="216"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="217"/>
         <source>Pan with the mouse, zoom with the wheel or +/-</source>
         <translation>マウスで移動、ホイールまたは +/- でズーム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="218"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="219"/>
         <source>Add target</source>
         <translation>ターゲットを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="218"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="219"/>
         <source>Click near a target: its sub-pixel centre is measured</source>
         <translation>ターゲットの近くをクリック: サブピクセル精度で中心を計測します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="220"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="221"/>
         <source>Move target</source>
         <translation>ターゲットを移動</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="220"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="221"/>
         <source>Drag a target to where it belongs</source>
         <translation>ターゲットを正しい位置へドラッグします</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="222"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="223"/>
         <source>Delete target</source>
         <translation>ターゲットを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="222"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="223"/>
         <source>Click a target to delete its observation (or select it and press Delete)</source>
         <translation>クリックしたターゲットの観測を削除します (選択して Delete キーでも可)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="225"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="226"/>
         <source>Rename target</source>
         <translation>ターゲット名の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="225"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="226"/>
         <source>Click a target to give it another id</source>
         <translation>クリックしたターゲットの ID を変更します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="227"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="228"/>
         <source>Scale bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="227"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="228"/>
         <source>Click the two end targets of a scale bar</source>
         <translation>スケールバーの両端のターゲットをクリックします</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="238"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="239"/>
         <source>Undo</source>
         <translation>元に戻す</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="240"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="241"/>
         <source>Undo (Ctrl+Z)</source>
         <translation>元に戻す (Ctrl+Z)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="242"/>
         <source>Redo</source>
         <translation>やり直し</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="244"/>
         <source>Redo (Ctrl+Shift+Z)</source>
         <translation>やり直し (Ctrl+Shift+Z)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="248"/>
         <source>Zoom in (+)</source>
         <translation>ズームイン (+)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="248"/>
         <source>Zoom out (-)</source>
         <translation>ズームアウト (-)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="248"/>
         <source>Whole photo</source>
         <translation>写真全体</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="248"/>
         <source>One photo pixel per screen pixel</source>
         <translation>写真の 1 画素を画面の 1 画素に</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="261"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="262"/>
         <source>Photo of the epoch (PageUp / PageDown)</source>
         <translation>計測回の写真 (PageUp / PageDown)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="269"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="270"/>
         <source>Residual vectors are drawn this many times longer</source>
         <translation>残差ベクトルをこの倍率で拡大して表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="272"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="273"/>
         <source>Snap</source>
         <translation>スナップ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="274"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="275"/>
         <source>A dragged target snaps to the centre of the target under it</source>
         <translation>ドラッグしたターゲットを下にあるターゲットの中心に合わせます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="277"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="278"/>
         <source>Photo:</source>
         <translation>写真:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="279"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="280"/>
         <source>Residuals:</source>
         <translation>残差:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="324"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="325"/>
         <source>coded</source>
         <translation>コード付き</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="324"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="325"/>
         <source>uncoded</source>
         <translation>コードなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="326"/>
         <source>clicked/edited</source>
         <translation>クリック/編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="326"/>
         <source>rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="339"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="340"/>
         <source>No photo {} in epoch {}.</source>
         <translation>計測回 {1} に写真 {0} はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="377"/>
         <source>Photo {} — epoch {}</source>
         <translation>写真 {} — 計測回 {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="384"/>
         <source>This photo has no file in the site.</source>
         <translation>この写真にはサイト内のファイルがありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="385"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="386"/>
         <source>Photo file not found: {}</source>
         <translation>写真ファイルが見つかりません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="396"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="397"/>
         <source>Cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt): {}</source>
         <translation>写真を読み込めません (JPEG/TIFF/PNG 画像でないか、破損しています): {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="440"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="441"/>
         <source>This is the last photo of the epoch.</source>
         <translation>計測回の最後の写真です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="440"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="441"/>
         <source>This is the first photo of the epoch.</source>
         <translation>計測回の最初の写真です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="459"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="460"/>
         <source>{} targets</source>
         <translation>ターゲット {} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="461"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="462"/>
         <source>no adjustment run</source>
         <translation>調整計算なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="464"/>
         <source>run {}: {} rejected</source>
         <translation>計算 {}: 棄却 {} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="493"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="494"/>
         <source>No rejected observation in this epoch&apos;s latest run.</source>
         <translation>この計測回の最新の計算に棄却された観測はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="500"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="501"/>
         <source>Rejected: {} in photo {} (residual {:.2f} px)</source>
         <translation>棄却: 写真 {1} の {0} (残差 {2:.2f} px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="515"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="516"/>
         <source>Pan and zoom.</source>
         <translation>移動・ズーム。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="517"/>
         <source>Click near a target to measure it.</source>
         <translation>ターゲットの近くをクリックすると計測します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="517"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="518"/>
         <source>Drag a target to move it.</source>
         <translation>ターゲットをドラッグして移動します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="518"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="519"/>
         <source>Click a target to delete it.</source>
         <translation>削除するターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="519"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="520"/>
         <source>Click a target to rename it.</source>
         <translation>名前を変更するターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="520"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="521"/>
         <source>Click the first target of the scale bar.</source>
         <translation>スケールバーの 1 点目のターゲットをクリックします。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="538"/>
         <source>No target here.</source>
         <translation>ここにターゲットはありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="553"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="554"/>
         <source>Scale bar from {}: click its other end.</source>
         <translation>スケールバーの始点 {}: もう一方の端をクリックします。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="555"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="556"/>
         <source>Click another target for the other end.</source>
         <translation>もう一方の端には別のターゲットをクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="585"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="586"/>
         <source>Cannot measure in this photo: {}</source>
         <translation>この写真では計測できません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="590"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="591"/>
         <source>No target found near column {:.1f}, row {:.1f}: nothing added.</source>
         <translation>列 {:.1f}、行 {:.1f} の近くにターゲットが見つかりません: 追加しませんでした。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="596"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="597"/>
         <source>This target is measured already as {}.</source>
         <translation>このターゲットは {} として計測済みです。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="600"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="601"/>
         <source>Add target {}</source>
         <translation>ターゲット {} を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="602"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="603"/>
         <source>Added {} at column {:.2f}, row {:.2f} (σ {:.3f} px).</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に追加しました (σ {:.3f} px)。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="619"/>
         <source>Move target {}</source>
         <translation>ターゲット {} を移動</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="620"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="621"/>
         <source>Moved {} to column {:.2f}, row {:.2f}.</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に移動しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="627"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="628"/>
         <source>Select a target first.</source>
         <translation>先にターゲットを選択してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="634"/>
         <source>Delete target {}</source>
         <translation>ターゲット {} を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="635"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="636"/>
         <source>Deleted {}.</source>
         <translation>{} を削除しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="643"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="644"/>
         <source>Rename {} to {}</source>
         <translation>{} を {} に名前変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="653"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="654"/>
         <source>Scale bar {}–{}</source>
         <translation>スケールバー {}–{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="655"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="656"/>
         <source>Scale bar {}–{}: {:.5f} m ± {:.3f} mm.</source>
         <translation>スケールバー {}–{}: {:.5f} m ± {:.3f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="697"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="698"/>
         <source>Not done: {}</source>
         <translation>実行できません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="707"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="708"/>
         <source>Last edit: {}</source>
         <translation>最後の編集: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="734"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="735"/>
         <source>col {:.1f}  row {:.1f}</source>
         <translation>列 {:.1f}  行 {:.1f}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="405"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="406"/>
         <source>Overviews of {}</source>
         <translation>{} のオーバービュー</translation>
     </message>
@@ -3634,12 +3654,12 @@
 <context>
     <name>RenameDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="101"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="102"/>
         <source>Rename target</source>
         <translation>ターゲット名の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="105"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="106"/>
         <source>Target id of {}:</source>
         <translation>{} のターゲット ID:</translation>
     </message>
@@ -4685,22 +4705,22 @@ File: {file}</source>
 <context>
     <name>ScaleBarDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="121"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="122"/>
         <source>New scale bar</source>
         <translation>新しいスケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="133"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="134"/>
         <source>Scale bar from {} to {}</source>
         <translation>スケールバー {} – {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="134"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="135"/>
         <source>Length:</source>
         <translation>長さ:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="136"/>
         <source>Sigma of the length:</source>
         <translation>長さの標準偏差:</translation>
     </message>

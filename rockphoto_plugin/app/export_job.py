@@ -227,9 +227,10 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
         write_file(report_path, json_text(dict(build.report, gpkg=out)))
     feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     counts = {lyr.name: len(lyr.features) for lyr in build.layers}
-    msgs = list(build.messages) + ["export: %d layers written to %s (%s); arrows ×%s" % (
-        len(counts), out, ", ".join("%s %d" % kv for kv in counts.items()),
-        "%g" % build.exaggeration)]
+    msgs = list(build.messages) + [Message(QT_TRANSLATE_NOOP(
+        "EngineMessages", "export: {n} layers written to {path} ({layers}); arrows ×{factor:g}"),
+        n=len(counts), path=out, layers=", ".join("%s %d" % kv for kv in counts.items()),
+        factor=build.exaggeration)]
     fit = build.georef
     return ExportLayersResult(out, counts, build.exaggeration,
                               None if fit is None else fit.rms_m * 1e3,

@@ -22,7 +22,7 @@ from rockphoto_plugin.core.photos import min_photo_side, propose_camera, read_ph
 from .jobs import Cancelled, NoFeedback, _check_cancel
 from .site_store import (Bar, ControlPoint, Observation, Photo, SiteError, add_new_scalebars,
                          open_site)
-from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
+from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP, message_of
 
 #: relative difference of focal lengths below which two photos share a camera
 FOCAL_TOLERANCE = 0.005
@@ -132,9 +132,10 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
             if proposal["missing"]:
                 out.warnings.append(Message(QT_TRANSLATE_NOOP(
                                             "EngineMessages",
-                                            "{path}: no camera for this photo ({photo}); add one "
-                                            "in the camera table and choose it"),
-                                            path=path, photo="; ".join(proposal["missing"])))
+                                            "{path}: no camera for this photo ({reasons}); add "
+                                            "one in the camera table and choose it"),
+                                            path=path,
+                                            reasons=MessageList(proposal["missing"], "; ")))
                 continue
             cam = camera_name(proposal)
             known = {c.name: c for c in cameras}

@@ -275,10 +275,16 @@ def propose_camera(photo, table=None):
         out["pixel_size_mm"] = 43.2666 * f / f35 / np.hypot(w, h)
         out["source"] = "35 mm equivalent focal length"
     else:
-        out["missing"].append("pixel size unknown: no focal-plane resolution in the EXIF and "
-                              "camera %s is not in the camera table (%s)"
-                              % ("'%s'" % camera if camera else "(no Make/Model)", CAMERA_TABLE))
+        out["missing"].append(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages",
+            "pixel size unknown: no focal-plane resolution in the EXIF and camera {camera} is "
+            "not in the camera table ({table})"),
+            camera="'%s'" % camera if camera else Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                                            "(no Make/Model)")),
+            table=CAMERA_TABLE))
     if not out["c_mm"]:
-        out["missing"].append("focal length unknown: no FocalLength in the EXIF; enter c_mm "
-                              "(the lens's focal length) by hand")
+        out["missing"].append(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages",
+            "focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens's focal "
+            "length) by hand")))
     return out

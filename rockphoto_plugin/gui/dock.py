@@ -463,7 +463,7 @@ class RockPhotoDock(QgsDockWidget):
                 pass
 
     def _error(self, exc):
-        self.show_message(str(exc), Qgis.MessageLevel.Critical)
+        self.show_message(localize(exc), Qgis.MessageLevel.Critical)
 
     # -- site -----------------------------------------------------------------------------
     def _set_site_label(self):

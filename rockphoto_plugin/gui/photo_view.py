@@ -34,6 +34,7 @@ from rockphoto_plugin.app.site_store import Bar, SiteError, open_site
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import read_photo
 
+from .engine_messages import localize
 from .photo_layers import STATUS_COLOURS, fill_marks, fill_residuals, marks_layer, \
     residuals_layer
 from .photo_raster import LARGE_PHOTO_PIXELS, OverviewRequest, cached_source, overview_job
@@ -575,7 +576,7 @@ class PhotoView(QWidget):
             try:
                 self._gray = read_photo(self.path).gray
             except InputError as exc:
-                self._gray_error = str(exc)
+                self._gray_error = localize(exc)
         return self._gray
 
     def add_target_at(self, col, row):
@@ -694,7 +695,7 @@ class PhotoView(QWidget):
         self._edited()
 
     def _refused(self, exc):
-        self._say(self.tr("Not done: {}").format(getattr(exc, "problem", None) or str(exc)))
+        self._say(self.tr("Not done: {}").format(localize(getattr(exc, "problem", None) or exc)))
         return False
 
     def _edited(self):

@@ -25,7 +25,7 @@ ENGINE = ("rockphoto_plugin/core", "rockphoto_plugin/app", "rockphoto_plugin/com
 USER_ERRORS = {"InputError", "AdjustmentError", "SiteError", "SheetIdentificationError",
                "ValueError", "RuntimeError"}
 #: lists whose items the user reads (``result.warnings.append(...)``...)
-MESSAGE_LISTS = ("warnings", "warn", "messages", "problems")
+MESSAGE_LISTS = ("warnings", "warn", "messages", "msgs", "problems", "missing", "reasons")
 
 #: places that keep plain text, each with its reason ((path, code) -> reason)
 EXCEPTIONS = {
@@ -59,6 +59,9 @@ def _name(func):
         return func.id
     if isinstance(func, ast.Attribute):
         return func.attr
+    if isinstance(func, ast.Subscript) and isinstance(func.slice, ast.Constant) \
+            and isinstance(func.slice.value, str):          # out["warnings"]
+        return func.slice.value
     return None
 
 
