@@ -58,7 +58,7 @@ class InputError(ValueError):
         super().__init__(self.message)
 
     def __reduce__(self):                  # pickles (process pools) keep the place
-        return (InputError, (self.problem, self.path, self.line, self.field))
+        return (type(self), (self.problem, self.path, self.line, self.field))
 
 
 class AdjustmentError(RuntimeError):

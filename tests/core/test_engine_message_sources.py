@@ -114,6 +114,10 @@ def test_errors_carry_their_message():
     assert message_of(err).values["problem"] is problem
     back = pickle.loads(pickle.dumps(err))
     assert str(back) == str(err) and back.line == 3 and back.problem.template == problem.template
+    from rockphoto_plugin.app.site_store import SiteError
+    site_err = pickle.loads(pickle.dumps(SiteError(problem, path="/d/site.gpkg")))
+    assert isinstance(site_err, SiteError)
+    assert str(site_err) == "/d/site.gpkg: 'abc' is not a number"
     assert str(InputError(problem)) == "'abc' is not a number"
     assert message_of(AdjustmentError(problem)) is problem
     assert message_of(ValueError("plain")) == "plain"
