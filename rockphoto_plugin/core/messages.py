@@ -28,6 +28,8 @@ translation keeps every field.  A value may itself be a :class:`Message`
 site store) so that a stored run's warnings are still translated when read back.
 """
 
+import math
+
 CONTEXT = "EngineMessages"
 
 
@@ -49,12 +51,21 @@ def _render_value(value, translate):
 def _value_to_json(value):
     if isinstance(value, (Message, MessageList)):
         return value.to_dict()
+    if hasattr(value, "item") and not isinstance(value, str):     # a numpy scalar
+        try:
+            value = value.item()
+        except (TypeError, ValueError):
+            pass
+    if isinstance(value, float) and not math.isfinite(value):    # JSON has no NaN
+        return {"number": repr(value)}
     if isinstance(value, (str, int, float, bool)) or value is None:
         return value
     return str(value)
 
 
 def _value_from_json(value):
+    if isinstance(value, dict) and "number" in value:
+        return float(value["number"])
     if isinstance(value, dict) and "template" in value:
         return Message.from_dict(value)
     if isinstance(value, dict) and "items" in value:

@@ -137,3 +137,9 @@ def test_stored_warnings_keep_their_templates():
     back = stored_warnings(data)
     assert back[0].template == w.template and str(back[0]) == str(w) and back[1] == "plain"
     assert stored_warnings({"warnings": ["old run"]}) == ["old run"]
+    import numpy as np
+    odd = Message(QT_TRANSLATE_NOOP("EngineMessages", "sigma0 is {sigma0:.1f}, {n} photos"),
+                  sigma0=np.float32("nan"), n=np.int64(3))
+    text = json.dumps(with_templates({"warnings": [odd]}), allow_nan=False)
+    again = stored_warnings(json.loads(text))[0]
+    assert again.template == odd.template and str(again) == str(odd) == "sigma0 is nan, 3 photos"
