@@ -14,13 +14,16 @@ from typing import List, Optional
 
 import numpy as np
 
+from rockphoto_plugin.core.camera_model import POLY_PARAMS, poly_degree
+
 from rockphoto_plugin.core.units import _finite, format_length, format_number  # noqa: F401
 
 from .site_store import SiteError
 
 #: units of the interior parameters (image coordinates in mm, see core.camera_model)
 PARAM_UNITS = {"c": "mm", "xp": "mm", "yp": "mm", "k1": "mm⁻²", "k2": "mm⁻⁴", "k3": "mm⁻⁶",
-               "p1": "mm⁻¹", "p2": "mm⁻¹", "b1": "", "b2": ""}
+               "p1": "mm⁻¹", "p2": "mm⁻¹", "b1": "", "b2": "",
+               **{p: "mm⁻" + "⁰¹²³⁴⁵"[poly_degree(p) - 1] for p in POLY_PARAMS}}
 _CORRELATION = re.compile(r"camera '(.*)': parameters (\w+) and (\w+) are correlated "
                           r"\((-?[0-9.]+)\)")
 WORST_RESIDUALS = 15

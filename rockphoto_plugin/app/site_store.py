@@ -25,7 +25,7 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
+from rockphoto_plugin.core.camera_model import BASE_PARAMS, INTERIOR_PARAMS, Camera
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.network import Network, ScaleBar
 
@@ -434,7 +434,7 @@ class GeoPackageSiteStore(SiteStore):
 
     # --- cameras ------------------------------------------------------------------------
     def put_camera(self, camera, make="", model="", lens=""):
-        p = [float(v) for v in camera.params]
+        p = [float(v) for v in camera.params[:len(BASE_PARAMS)]]
         self._write("INSERT OR REPLACE INTO rockphoto_cameras VALUES "
                     "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
                     (camera.name, int(camera.width_px), int(camera.height_px),
@@ -444,7 +444,7 @@ class GeoPackageSiteStore(SiteStore):
         out = []
         for r in self._rows("SELECT * FROM rockphoto_cameras ORDER BY name"):
             params = np.array([r["c_mm"], r["xp_mm"], r["yp_mm"]] +
-                              [r[k] for k in INTERIOR_PARAMS[3:]], float)
+                              [r[k] for k in BASE_PARAMS[3:]], float)
             out.append(Camera(r["name"], r["width_px"], r["height_px"], r["pixel_size_mm"],
                               params))
         return out
@@ -716,6 +716,8 @@ class GeoPackageSiteStore(SiteStore):
             cam_rows = []
             for k, cam in enumerate(net.cameras):
                 for i, p in enumerate(INTERIOR_PARAMS):
+                    if p not in BASE_PARAMS and p not in free and st.interior[k, i] == 0:
+                        continue                  # an extended term not in this model
                     sigma = None
                     if p in free:
                         kk = free.index(p)

@@ -11,7 +11,8 @@ from . import precision as precision_mod
 from .approximations import initial_state
 from . import control as control_mod
 from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
-from .camera_model import DEFAULT_CALIB, parse_calib
+from . import lens_selection, residual_pattern
+from .camera_model import DEFAULT_CALIB, POLY_PARAMS, parse_calib
 from .feedback import ProgressPart
 from .units import format_length
 from .errors import AdjustmentError
@@ -50,6 +51,9 @@ class AdjustmentResult:
     well_determined: object = None   # (n_pt,) bool: the points of the summary's σ
     control_check: object = None     # control.ControlCheck (control datum)
     snooping: object = None          # dict: rounds, level, stop, sigma0 before/after
+    lens_model: object = None        # dict: the named model's group tests (lens_selection)
+    residual_pattern: object = None  # [residual_pattern.CameraPattern]
+    split_check: object = None       # split_check.SplitCheck
 
     def summary(self):
         pr = self.precision
@@ -78,6 +82,11 @@ class AdjustmentResult:
                          for i, t, w in self.rejected],
             **({"snooping": self.snooping} if self.snooping is not None else {}),
             **self._pseudo_observations_summary(),
+            **({"lens_model": self.lens_model} if self.lens_model is not None else {}),
+            **({"residual_pattern": [p.summary() for p in self.residual_pattern]}
+               if self.residual_pattern else {}),
+            **({"split_check": self.split_check.summary()}
+               if self.split_check is not None else {}),
             "warnings": list(self.warnings),
             "seconds": round(self.seconds, 3),
         }
@@ -149,7 +158,46 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
            feedback=None, initial=None, max_rounds=20):
     """Adjust one survey.  ``datum``: inner-points (G3, default without
     control), inner-all (G1G3) or control (default with control); ``calib``:
-    the free interior parameters (see :func:`camera_model.parse_calib`).
+    the free interior parameters (see :func:`camera_model.parse_calib`), or
+    a named model whose added parameter groups the data choose
+    (:mod:`.lens_selection`).  The residuals are then tested for a pattern
+    the lens model leaves (:mod:`.residual_pattern`).
+    """
+    t0 = time.perf_counter()
+    if lens_selection.is_model(calib):
+        on_control = datum == datum_mod.DATUM_CONTROL or (datum is None and
+                                                          len(net.control_target) > 0)
+
+        def run(calib_d, start):
+            # a control datum is checked afresh each time (no warm start past that check)
+            start = initial if start is None or on_control else start
+            return _adjust_fixed_model(net, datum, calib_d, reject, critical_value, feedback,
+                                       start, max_rounds)
+        result = lens_selection.adjust_with_model(net, calib, run)
+    else:
+        result = _adjust_fixed_model(net, datum, calib, reject, critical_value, feedback,
+                                     initial, max_rounds)
+    _pattern_test(result)
+    result.seconds = time.perf_counter() - t0
+    return result
+
+
+def _pattern_test(result):
+    """The residual-pattern test of the result (its warnings added)."""
+    result.residual_pattern = residual_pattern.analyse(result)
+    free = set(result.free_params)
+    if any(p in free for p in POLY_PARAMS):
+        hint = ""
+    elif "b1" in free:
+        hint = residual_pattern.HINT_EXTENDED
+    else:
+        hint = residual_pattern.HINT_DEFAULT
+    result.warnings.extend(residual_pattern.warnings(result.residual_pattern, hint))
+
+
+def _adjust_fixed_model(net, datum, calib, reject, critical_value, feedback, initial,
+                        max_rounds):
+    """One adjustment with the interior parameters ``calib`` (see :func:`adjust`).
 
     On a control datum the control is checked first (:mod:`control`): its
     geometry, then its agreement with the free network of the same photos;

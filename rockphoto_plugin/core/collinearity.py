@@ -10,7 +10,7 @@ All functions are vectorised over observations.
 """
 import numpy as np
 
-from .camera_model import corrected_and_derivatives, correct, correction_rows, distort
+from .camera_model import N_INTERIOR, corrected_and_derivatives, correct, correction_rows, distort
 from .rotation import rotation_and_derivatives, rotation_matrix
 
 
@@ -41,7 +41,7 @@ def pixels_of(camera, params, points, eo):
 def pixels_of_observations(cameras, interior, obs_cam, eo, points):
     """Pixel (col, row) (n, 2) of points (n, 3) seen with per-point EO (n, 6)
     by camera indices ``obs_cam`` (n,) with interior parameters ``interior``
-    (n_cam, 10)."""
+    (n_cam, N_INTERIOR)."""
     out = np.full((len(points), 2), np.nan)
     for k, cam in enumerate(cameras):
         sel = np.flatnonzero(obs_cam == k)
@@ -67,13 +67,13 @@ def _photo_table(eo):
 def misclosures_and_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, eo, interior):
     """Misclosures F (n, 2) and the Jacobians of F with respect to the point
     (n, 2, 3), the exterior orientation (n, 2, 6) and the interior parameters
-    (n, 2, 10) — the coefficients of eq. 2.5.5–2.5.8.
+    (n, 2, N_INTERIOR) — the coefficients of eq. 2.5.5–2.5.8.
 
     Also returns q3 (n,), the depth along the camera axis: a point in front of
     the camera has q3 < 0.
     """
     f, jp, jc, q3 = misclosures_and_reduced_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points,
-                                                      eo, interior, range(10))
+                                                      eo, interior, range(N_INTERIOR))
     return f, jp, np.ascontiguousarray(jc[:, :, :6]), np.ascontiguousarray(jc[:, :, 6:]), q3
 
 
@@ -120,7 +120,7 @@ def misclosures_and_reduced_jacobians(obs_xy, obs_img, obs_pt, obs_cam, points, 
     """Misclosures F (n, 2), the point Jacobian (n, 2, 3), and the Jacobian of
     the reduced block (n, 2, 6 + len(free)): the exterior orientation, then
     the interior parameters ``free`` (indices into INTERIOR_PARAMS), each
-    multiplied by ``scale`` (n_cam, 10) when given — what the bundle's normal
+    multiplied by ``scale`` (n_cam, N_INTERIOR) when given — what the bundle's normal
     equations use.  Returns (F, J_p, J_c, q3).
 
     Every quantity is computed as contiguous rows over the observations

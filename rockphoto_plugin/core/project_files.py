@@ -89,7 +89,7 @@ def read_cameras(path):
             raise InputError("camera '%s' listed twice (first on line %d)" % (name, seen[name]),
                              path=path, line=line, field="camera")
         seen[name] = line
-        params = np.zeros(10)
+        params = np.zeros(len(PARAM_COLUMNS))
         params[0] = _number(rec, "c_mm", path, line, positive=True)
         for k, col in enumerate(PARAM_COLUMNS[1:], start=1):
             params[k] = _number(rec, col, path, line, default=0.0)

@@ -5,7 +5,7 @@ import io
 
 import numpy as np
 
-from .camera_model import INTERIOR_PARAMS, PARAM_COLUMNS
+from .camera_model import INTERIOR_PARAMS, N_BASE, PARAM_COLUMNS
 from .outputs import json_text
 
 
@@ -46,6 +46,8 @@ def adjustment_files(result):
     cam_rows = []
     for k, cam in enumerate(net.cameras):
         for i, (p, col) in enumerate(zip(INTERIOR_PARAMS, PARAM_COLUMNS)):
+            if i >= N_BASE and p not in free and st.interior[k, i] == 0:
+                continue                          # an extended term not in this model
             sigma = ""
             if p in free:
                 kk = free.index(p)

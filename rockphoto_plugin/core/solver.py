@@ -16,11 +16,15 @@ import numpy as np
 import scipy.linalg as sla
 
 from . import datum as datum_mod
-from .camera_model import INTERIOR_PARAMS, correct
+from .camera_model import INTERIOR_PARAMS, N_BASE, N_INTERIOR, POLY_TERMS, correct
 from .collinearity import misclosures_and_reduced_jacobians
 from .dlt import intersect_many
 from .errors import AdjustmentError
 from .normal_equations import Layout, Structure, assemble, back_substitute, invert_blocks, schur
+
+
+#: the degree i + j of each extended term (its unit in the solver: see interior_scale)
+POLY_ORDER = np.array([i + j for _, i, j in POLY_TERMS], float)
 
 
 @dataclass
@@ -34,7 +38,7 @@ class Options:
 
 @dataclass
 class State:
-    interior: np.ndarray      # (n_cam, 10)
+    interior: np.ndarray      # (n_cam, N_INTERIOR)
     eo: np.ndarray            # (n_img, 6)
     points: np.ndarray        # (n_pt, 3)
 
@@ -130,12 +134,14 @@ class Bundle:
     def interior_scale(self):
         """Unit of each interior parameter in the solver: k1 in r0⁻², k2 in r0⁻⁴,
         k3 in r0⁻⁶, p1 p2 in r0⁻¹ with r0 the half diagonal of the sensor, so that
-        every column of the normal equations has a like magnitude and the Schur
+        every column of the normal equations has a like magnitude (the
+        extended model's a·uⁱvʲ in r0^(1−i−j)) and the Schur
         complement loses no digits."""
-        out = np.ones((len(self.net.cameras), 10))
+        out = np.ones((len(self.net.cameras), N_INTERIOR))
         for k, cam in enumerate(self.net.cameras):
             r0 = cam.half_diagonal_mm()
             out[k, 3:8] = (r0 ** -2, r0 ** -4, r0 ** -6, r0 ** -1, r0 ** -1)
+            out[k, N_BASE:] = r0 ** (1.0 - POLY_ORDER)   # a·uⁱvʲ in mm at the corner
         return out
 
     def _extra(self, st):

@@ -29,7 +29,7 @@ from rockphoto_plugin.app.site_workflow import (AddPhotosRequest, DetectEpochReq
                                                 import_bar_library, import_control,
                                                 import_scalebars, replace_control,
                                                 replace_scalebars)
-from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
+from rockphoto_plugin.core.camera_model import BASE_PARAMS, Camera
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
 
@@ -106,10 +106,10 @@ class CameraDialog(QDialog):
         self.setWindowTitle(self.tr("Cameras of the site"))
         self.resize(900, 300)
         layout = QVBoxLayout(self)
-        self.columns = ["name", "width_px", "height_px", "pixel_size_mm"] + list(INTERIOR_PARAMS)
+        self.columns = ["name", "width_px", "height_px", "pixel_size_mm"] + list(BASE_PARAMS)
         heads = [self.tr("Name"), self.tr("Width (px)"), self.tr("Height (px)"),
                  self.tr("Pixel size (mm)"), self.tr("c (mm)"), self.tr("xp (mm)"),
-                 self.tr("yp (mm)")] + list(INTERIOR_PARAMS[3:])
+                 self.tr("yp (mm)")] + list(BASE_PARAMS[3:])
         self.table = QTableWidget(0, len(self.columns))
         self.table.setHorizontalHeaderLabels(heads)
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeToContents)
@@ -166,7 +166,7 @@ class CameraDialog(QDialog):
                                  field=(bad or ["name"])[0])
             out.append(Camera(cells[0], int(values["width_px"]), int(values["height_px"]),
                               values["pixel_size_mm"],
-                              [values[p] for p in INTERIOR_PARAMS]))
+                              [values[p] for p in BASE_PARAMS]))
         return out
 
 

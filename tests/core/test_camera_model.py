@@ -105,6 +105,60 @@ def test_parse_calib():
 
 
 def test_param_names_agree():
-    assert cm.INTERIOR_PARAMS == ("c", "xp", "yp", "k1", "k2", "k3", "p1", "p2", "b1", "b2")
-    assert cm.PARAM_COLUMNS == ("c_mm", "xp_mm", "yp_mm", "k1", "k2", "k3", "p1", "p2",
-                                "b1", "b2")
+    assert cm.BASE_PARAMS == ("c", "xp", "yp", "k1", "k2", "k3", "p1", "p2", "b1", "b2")
+    assert cm.PARAM_COLUMNS[:10] == ("c_mm", "xp_mm", "yp_mm", "k1", "k2", "k3", "p1", "p2",
+                                     "b1", "b2")
+    assert cm.INTERIOR_PARAMS == cm.BASE_PARAMS + cm.POLY_PARAMS
+    assert cm.PARAM_COLUMNS[10:] == cm.POLY_PARAMS
+    # degree 3: 8 monomials less the one k1 spans; 4: 10; 5: 12 less k2's; 6: 14
+    assert [len(cm.PARAM_GROUPS["poly%d" % d]) for d in (3, 4, 5, 6)] == [7, 10, 11, 14]
+
+
+def test_calib_groups():
+    d = cm.parse_calib("c,b,poly3")
+    assert list(d) == ["c", "b1", "b2"] + list(cm.PARAM_GROUPS["poly3"])
+
+
+def _extended_params(rng):
+    p = np.zeros(cm.N_INTERIOR)
+    p[:10] = PARAMS
+    r0 = 13.0
+    for k, (axis, i, j) in enumerate(cm.POLY_TERMS):
+        p[10 + k] = rng.normal(0, 2e-4) * r0 ** (1 - i - j)   # ~0.2 µm at the corner
+    return p
+
+
+def test_extended_terms_are_independent_of_brown():
+    """Over the image, the columns of every free parameter but c (the
+    correction's derivatives) are linearly independent: Brown + b + poly3..6
+    can all be estimated (given the geometry)."""
+    rng = np.random.default_rng(7)
+    x, y = rng.uniform(-11, 11, 3000), rng.uniform(-7.5, 7.5, 3000)
+    _, _, d_int, _ = cm.correction_jacobians(x, y, _extended_params(rng))
+    a = d_int[:, :, 1:].reshape(-1, cm.N_INTERIOR - 1)
+    a = a / np.linalg.norm(a, axis=0)
+    assert np.linalg.matrix_rank(a, tol=1e-9) == cm.N_INTERIOR - 1
+
+
+def test_extended_model_jacobians_and_inverse():
+    rng = np.random.default_rng(8)
+    p = _extended_params(rng)
+    x, y = rng.uniform(-11, 11, 30), rng.uniform(-7.5, 7.5, 30)
+    xc, yc, d_int, d_meas = cm.correction_jacobians(x, y, p)
+    for k in range(10, cm.N_INTERIOR):
+        h = 1e-3 * 13.0 ** (1 - cm.poly_degree(cm.INTERIOR_PARAMS[k]))
+        pp, pm = p.copy(), p.copy()
+        pp[k] += h
+        pm[k] -= h
+        num = (np.stack(cm.correct(x, y, pp), 1) - np.stack(cm.correct(x, y, pm), 1)) / (2 * h)
+        np.testing.assert_allclose(d_int[:, :, k], num, rtol=1e-6, atol=1e-9 * np.abs(num).max())
+    h = 1e-5
+    for k, (dx, dy) in enumerate(((h, 0), (0, h))):
+        num = (np.stack(cm.correct(x + dx, y + dy, p), 1) -
+               np.stack(cm.correct(x - dx, y - dy, p), 1)) / (2 * h)
+        np.testing.assert_allclose(d_meas[:, :, k], num, rtol=1e-7, atol=1e-9)
+    bx, by = cm.correct(*cm.distort(xc * 0 + x, y, p), p)
+    np.testing.assert_allclose(bx, x, atol=1e-11)
+    np.testing.assert_allclose(by, y, atol=1e-11)
+    # the extended terms change the correction (so the test means something)
+    assert np.max(np.abs(xc - cm.correct(x, y, np.r_[p[:10], np.zeros(42)])[0])) > 1e-4
