@@ -6,6 +6,7 @@ from rockphoto_plugin.commands.options import positive
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.core.datum import DATUMS
 from rockphoto_plugin.core.errors import AdjustmentError
+from rockphoto_plugin.core.split_check import KEYS as SPLIT_KEYS
 
 
 def add_parser(sub):
@@ -21,8 +22,15 @@ def add_parser(sub):
                    help="inner-points (G3, default without control), inner-all (G1G3) or "
                         "control (default with --control)")
     p.add_argument("--calib", default=DEFAULT_CALIB,
-                   help="free interior parameters, e.g. c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for "
-                        "affinity; name=sigma weights one; 'none' for a calibrated camera)")
+                   help="the lens model: 'default' (Brown's c,xp,yp,k1,k2,k3,p1,p2, and the "
+                        "affinity b1,b2 when significant), 'extended' (also polynomial "
+                        "corrections of degree 3-6, each group kept when significant), "
+                        "'brown', or a list of free parameters, e.g. c,xp,yp,k1,k2 (groups b, "
+                        "poly3..poly6; name=sigma weights one; 'none' for a calibrated camera)")
+    p.add_argument("--split-check", choices=SPLIT_KEYS, metavar="BY",
+                   help="check the stated precision without a reference: adjust two "
+                        "independent photo sets (by camera, series or station) alone and "
+                        "compare")
     p.add_argument("--sigma-px", type=positive, default=0.1,
                    help="a-priori image sigma where observations give none (default 0.1)")
     p.add_argument("--no-reject", action="store_true",
@@ -39,7 +47,7 @@ def run(args):
         s = run_adjust(args.cameras, args.images, args.observations, args.out,
                        scalebars=args.scalebars, control=args.control, datum=args.datum,
                        calib=args.calib, sigma_px=args.sigma_px, reject=not args.no_reject,
-                       critical_value=args.critical_value)
+                       critical_value=args.critical_value, split_by=args.split_check)
     except AdjustmentError as exc:
         print("rockphoto: adjustment failed: %s" % exc, file=sys.stderr)
         return 3
@@ -64,6 +72,16 @@ def print_summary(s, stream=None):
         print("data snooping: %d rejected in %d round(s), level |w| > %.2f, sigma0 %.4f -> "
               "%.4f, stopped: %s" % (sn["rejected"], sn["rounds"], sn["level"],
                                      sn["sigma0_before"], sn["sigma0_after"], sn["stop"]),
+              file=out)
+    lm = s.get("lens_model")
+    if lm:
+        print("lens model %s: %s" % (lm["model"], ", ".join(lm["kept"]) or "Brown only"),
+              file=out)
+    sc = s.get("split_check")
+    if sc:
+        print("split check by %s: %d common targets, differences %.2f x their stated sigma "
+              "(X %.2f, Y %.2f, Z %.2f)" % (sc["key"], sc["common_targets"], sc["ratio"],
+                                            sc["ratio_X"], sc["ratio_Y"], sc["ratio_Z"]),
               file=out)
     for r in s["rejected"]:
         print("rejected: photo %s target %s (w = %.1f)" % (r["image"], r["target"], r["w"]),

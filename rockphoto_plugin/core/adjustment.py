@@ -12,6 +12,7 @@ from .approximations import initial_state
 from . import control as control_mod
 from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
 from . import lens_selection, residual_pattern
+from . import split_check as split_check_mod
 from .camera_model import DEFAULT_CALIB, POLY_PARAMS, parse_calib
 from .feedback import ProgressPart
 from .units import format_length
@@ -155,13 +156,15 @@ def prune(net, active, warnings, keep_targets=()):
 
 
 def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0,
-           feedback=None, initial=None, max_rounds=20):
+           feedback=None, initial=None, max_rounds=20, split_by=None):
     """Adjust one survey.  ``datum``: inner-points (G3, default without
     control), inner-all (G1G3) or control (default with control); ``calib``:
     the free interior parameters (see :func:`camera_model.parse_calib`), or
     a named model whose added parameter groups the data choose
     (:mod:`.lens_selection`).  The residuals are then tested for a pattern
-    the lens model leaves (:mod:`.residual_pattern`).
+    the lens model leaves (:mod:`.residual_pattern`).  ``split_by`` (camera,
+    series or station) adds the reference-free check of the stated precision
+    (:mod:`.split_check`): each part adjusted alone with the chosen model.
     """
     t0 = time.perf_counter()
     if lens_selection.is_model(calib):
@@ -178,6 +181,13 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
         result = _adjust_fixed_model(net, datum, calib, reject, critical_value, feedback,
                                      initial, max_rounds)
     _pattern_test(result)
+    if split_by:
+        calib_used = ",".join(result.free_params) or "none"
+        result.split_check = split_check_mod.split_check(
+            net, split_by, lambda part: _adjust_fixed_model(
+                part, datum_mod.DATUM_INNER_POINTS, calib_used, reject, critical_value, None,
+                None, max_rounds), result)
+        result.warnings.append(result.split_check.message())
     result.seconds = time.perf_counter() - t0
     return result
 

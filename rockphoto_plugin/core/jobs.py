@@ -23,12 +23,12 @@ def check_options(calib=DEFAULT_CALIB, sigma_px=0.1):
 
 def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
                datum=None, calib=DEFAULT_CALIB, sigma_px=0.1, feedback=None, reject=True,
-               critical_value=4.0):
+               critical_value=4.0, split_by=None):
     """``adjust``: returns the summary (the content of summary.json)."""
     check_options(calib, sigma_px)
     net = read_network(cameras, images, observations, scalebars, control, sigma_px)
     result = adjust(net, datum=datum, calib=calib, reject=reject,
-                    critical_value=critical_value, feedback=feedback)
+                    critical_value=critical_value, feedback=feedback, split_by=split_by)
     write_folder(out_dir, adjustment_files(result))
     if feedback is not None:
         feedback.progress(1.0, "done")

@@ -136,3 +136,31 @@ def test_split_by_station_alternates_stations(clean):
     parts, groups = split_check.split(net, "station", r)
     assert len(groups[0]) >= 2 and len(groups[1]) >= 2
     assert not set(parts[0]) & set(parts[1])
+
+
+def test_cli_split_check_and_lens_model(tmp_path):
+    import json
+    import os
+    import subprocess
+    import sys
+    root = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+    ex = os.path.join(root, "examples", "slope")
+
+    def cli(out, *extra):
+        return subprocess.run(
+            [sys.executable, "-m", "rockphoto_plugin.cli", "adjust",
+             "--cameras", os.path.join(ex, "cameras.csv"),
+             "--images", os.path.join(ex, "images.csv"),
+             "--observations", os.path.join(ex, "observations.csv"), *extra,
+             "--out", str(out)], cwd=root, env=dict(os.environ, PYTHONPATH=root),
+            capture_output=True, text=True, timeout=300)
+    p = cli(tmp_path / "st", "--split-check", "station")
+    assert p.returncode == 0, p.stderr
+    s = json.load(open(tmp_path / "st" / "summary.json"))
+    assert s["lens_model"]["model"] == "default"
+    assert s["split_check"]["key"] == "station" and s["split_check"]["common_targets"] > 20
+    assert "split check by station" in p.stdout and "lens model default" in p.stdout
+    p = cli(tmp_path / "cam", "--split-check", "camera")        # one camera: refused, nothing written
+    assert p.returncode != 0 and "at least two groups" in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "cam").exists()
