@@ -190,11 +190,6 @@ def _dropped(result, calib):
     return [p for p in result.free_params if p not in calib]
 
 
-_REASONS = {"significant": QT_TRANSLATE_NOOP("EngineMessages", "significant"),
-            "not significant": QT_TRANSLATE_NOOP("EngineMessages", "not significant"),
-            "too correlated": QT_TRANSLATE_NOOP("EngineMessages", "too correlated")}
-
-
 def _messages(tests, kept):
     out = []
     for g in kept:

@@ -96,9 +96,12 @@ def photo_groups(net, key, result=None):
         return [_series(net, j) for j in range(net.n_images)]
     if key == "station":
         if result is None:
-            raise AdjustmentError("the split check by station needs an adjusted network")
+            raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "the split check by station needs an adjusted network")))
         return _stations(result)
-    raise AdjustmentError("unknown split-check key '%s' (use %s)" % (key, ", ".join(KEYS)))
+    raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+        "EngineMessages", "unknown split-check key '{key}' (use {known})"),
+        key=key, known=", ".join(KEYS)))
 
 
 def split(net, key, result=None):
