@@ -240,7 +240,8 @@ def test_plan_bad_designs(capsys, inputs, tmp_path):
         (dict(stations=[dict(design["stations"][0], aim=[-30, -20, 50])]),
          "field 'aim': stations[0] aims at its own position (no viewing direction)"),
         (dict(calib="c,k9"), "field 'calib': unknown interior parameter 'k9' (known: "
-                             "c,xp,yp,k1,k2,k3,p1,p2,b1,b2)"),
+                             "c,xp,yp,k1,k2,k3,p1,p2,b1,b2, or the groups "
+                             "b,poly3,poly4,poly5,poly6)"),
         (dict(datum="free"), "field 'datum': unknown datum 'free' (inner-points or inner-all)"),
         (dict(sigma_px=float("nan")), "field 'sigma_px': 'nan' is not a finite number (design)"),
         (dict(stations=[dict(design["stations"][0], rolls_deg="0")]),
