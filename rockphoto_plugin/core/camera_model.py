@@ -23,6 +23,7 @@ are added only when the data show them significant (see
 from dataclasses import dataclass, field
 
 import numpy as np
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 #: Brown's parameters and Fraser's affinity (the cameras table's columns)
 BASE_PARAMS = ("c", "xp", "yp", "k1", "k2", "k3", "p1", "p2", "b1", "b2")
@@ -280,12 +281,17 @@ def parse_calib(text):
             out.update({p: None for p in PARAM_GROUPS[name]})
             continue
         if name not in INTERIOR_PARAMS:
-            raise ValueError("unknown interior parameter '%s' (known: %s, or the groups %s)"
-                             % (name, ",".join(BASE_PARAMS), ",".join(PARAM_GROUPS)))
+            raise ValueError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages",
+                "unknown interior parameter '{name}' (known: {value}, or the groups {groups})"),
+                name=name, value=",".join(BASE_PARAMS), groups=",".join(PARAM_GROUPS)))
         if sigma:
             s = float(sigma)
             if not s > 0:
-                raise ValueError("sigma of '%s' must be positive" % name)
+                raise ValueError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "sigma of '{name}' must be positive"),
+                                         name=name))
             out[name] = s
         else:
             out[name] = None
