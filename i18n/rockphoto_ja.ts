@@ -699,7 +699,7 @@
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="638"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="696"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
@@ -734,12 +734,12 @@
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="178"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="236"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="182"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="240"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
@@ -1104,7 +1104,7 @@
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/run_report.py" line="190"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="193"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
@@ -1229,7 +1229,7 @@
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="692"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="750"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
@@ -1264,17 +1264,17 @@
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="374"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="380"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="260"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="318"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="388"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="446"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
@@ -1414,7 +1414,7 @@
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="816"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="818"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -1464,87 +1464,87 @@
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="133"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="143"/>
         <source>photo &apos;{image_names}&apos; has only {per_img} target(s) (at least {MIN_POINTS_PER_PHOTO} needed) and was left out</source>
         <translation>写真 '{image_names}' のターゲットは {per_img} 点だけです（{MIN_POINTS_PER_PHOTO} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="145"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="155"/>
         <source>target &apos;{target_names}&apos; is seen in one photo only and was left out</source>
         <translation>ターゲット '{target_names}' は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="173"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="231"/>
         <source>unknown datum &apos;{datum}&apos; (use {value})</source>
         <translation>不明なデータム '{datum}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="210"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="268"/>
         <source>control point &apos;{target_names}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
         <translation>基準点 '{target_names}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="253"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="311"/>
         <source>no usable observation is left (every photo has fewer than {MIN_POINTS_PER_PHOTO} targets or every target fewer than two rays)</source>
         <translation>使える観測が残っていません（どの写真もターゲットが {MIN_POINTS_PER_PHOTO} 点未満か、どのターゲットも光線が2本未満です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="354"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="412"/>
         <source>data snooping stopped after {rounds} rounds with observations still above its level |w| &gt; {level:.2f} (the round limit)</source>
         <translation>データスヌーピングは {rounds} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {level:.2f} を超える観測がまだ残っています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="363"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="421"/>
         <source>target &apos;{target_names}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
         <translation>ターゲット '{target_names}'：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="380"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="438"/>
         <source>target &apos;{target_names}&apos; could not be intersected and was left out</source>
         <translation>ターゲット '{target_names}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="393"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="451"/>
         <source>the adjustment did not converge in {iterations} iterations</source>
         <translation>調整計算は {iterations} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="398"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="456"/>
         <source>sigma0 is {sigma0:.1f}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {sigma0:.1f} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="407"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="465"/>
         <source>camera &apos;{cam}&apos;: parameters {p} and {q} are correlated ({rho:.3f})</source>
         <translation>カメラ '{cam}'：内部標定要素 {p} と {q} の相関が高い（{rho:.3f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="595"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="653"/>
         <source>scale bar {bar} was left out: its target {target_names} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target_names} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="613"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="671"/>
         <source>the scale bars {value} contradict each other (scale bar {bar}: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {value} が互いに矛盾しています（スケールバー {bar}：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m、w = {w:.1f}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="621"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="679"/>
         <source>scale bar {bar} disagrees with the network: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="645"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="703"/>
         <source>scale bar {bar} fails its test: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="668"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="726"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {ratio:g} x the median {value}) and are left out of the datum and of the summary&apos;s sigma: {names}{more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {value} の {ratio:g} 倍超）、データムと集計の標準偏差から除外しました：{names}{more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="694"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="752"/>
         <source>{n} target(s) are seen under an intersection angle below {min_angle_deg:.0f}° (weak geometry): {names}{more}</source>
         <translation>{n} 点のターゲットは交会角が {min_angle_deg:.0f}° 未満です（弱い幾何条件）：{names}{more}</translation>
     </message>
@@ -1564,12 +1564,7 @@
         <translation>最良の写真の組（'{image_names}'、'{image_names2}'）でも視差が小さい（{ang:.1f}°）ため、概略値が不正確なおそれがあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/camera_model.py" line="181"/>
-        <source>unknown interior parameter &apos;{name}&apos; (known: {value})</source>
-        <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_model.py" line="188"/>
+        <location filename="../rockphoto_plugin/core/camera_model.py" line="291"/>
         <source>sigma of &apos;{name}&apos; must be positive</source>
         <translation>'{name}' の標準偏差は正の値が必要です</translation>
     </message>
@@ -1954,32 +1949,32 @@
         <translation>ターゲット {name} は写真 {j} に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="356"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="362"/>
         <source>camera &apos;{camera}&apos; parameter {parameter}</source>
         <translation>カメラ '{camera}' のパラメータ {parameter}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="361"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="367"/>
         <source>photo &apos;{photo}&apos; {unknown}</source>
         <translation>写真 '{photo}' の {unknown}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="366"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="372"/>
         <source>target &apos;{target}&apos; {coordinate}</source>
         <translation>ターゲット '{target}' の {coordinate}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="375"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="381"/>
         <source>the normal equations are singular (the network does not determine every unknown); weakest: {weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
         <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="452"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="458"/>
         <source>iteration {it}</source>
         <translation>反復 {it}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="463"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="469"/>
         <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target_names}&apos; in photo &apos;{image_names}&apos;</source>
         <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 '{image_names}' のターゲット '{target_names}'）</translation>
     </message>
@@ -2409,7 +2404,7 @@
         <translation>写真 '{photo}' にはすでに '{new_target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/run_report.py" line="199"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="202"/>
         <source>epoch &apos;{epoch}&apos; has no run {run_id}</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
@@ -2444,12 +2439,12 @@
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="828"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="830"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="841"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="843"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -2707,6 +2702,86 @@
         <location filename="../rockphoto_plugin/app/site_workflow.py" line="133"/>
         <source>{path}: no camera for this photo ({reasons}); add one in the camera table and choose it</source>
         <translation>{path}：この写真のカメラがありません（{reasons}）。カメラ表に追加して選んでください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_model.py" line="284"/>
+        <source>unknown interior parameter &apos;{name}&apos; (known: {value}, or the groups {groups})</source>
+        <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}、またはグループ {groups}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/lens_selection.py" line="197"/>
+        <source>lens model: {group} estimated (significant: F = {f:.1f}, p = {p:.2g}, camera &apos;{camera}&apos;)</source>
+        <translation>レンズモデル：{group} を推定しました（有意：F = {f:.1f}、p = {p:.2g}、カメラ '{camera}'）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/lens_selection.py" line="203"/>
+        <source>lens model: {group} left out: its parameters cannot be told apart from the others with these photos ({pair} correlated {rho:.4f})</source>
+        <translation>レンズモデル：{group} は除きました。これらの写真ではそのパラメータを他と区別できません（{pair} の相関 {rho:.4f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="133"/>
+        <source>in the corners</source>
+        <translation>四隅に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="134"/>
+        <source>along the edges</source>
+        <translation>周辺部に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="135"/>
+        <source>in the centre</source>
+        <translation>中央部に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="150"/>
+        <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals): {hint}</source>
+        <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）：{hint}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="156"/>
+        <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals) that even the extended model does not take; the stated precision is optimistic</source>
+        <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）。拡張モデルでも取り除けないため、示された精度は楽観的です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="165"/>
+        <source>camera '{camera}': residuals of neighbouring targets correlate (ρ = {rho:.2f}); the stated σ assumes independent image errors and is a lower bound (a split check, --split-check, measures by how much)</source>
+        <translation>カメラ '{camera}'：隣接するターゲットの残差が相関しています（ρ = {rho:.2f}）。示された σ は画像誤差の独立を仮定しており、下限値です（どの程度かは分割検査 --split-check で測れます）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="174"/>
+        <source>estimate b1,b2 or the extended model (--calib extended)</source>
+        <translation>b1,b2 または拡張モデル（--calib extended）を推定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="176"/>
+        <source>try the extended model (--calib extended)</source>
+        <translation>拡張モデル（--calib extended）を試してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="54"/>
+        <source>split check by {key}: the two independent parts ({na} and {nb} photos) agree on {n} targets to {ratio:.2f} times their stated σ (X {rx:.2f}, Y {ry:.2f}, Z {rz:.2f}); about 1 means the stated precision holds, above it the stated σ is optimistic by about that factor</source>
+        <translation>{key} による分割検査：独立な二つの部分（写真 {na} 枚と {nb} 枚）は {n} 個のターゲットで示された σ の {ratio:.2f} 倍で一致しました（X {rx:.2f}、Y {ry:.2f}、Z {rz:.2f}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="99"/>
+        <source>the split check by station needs an adjusted network</source>
+        <translation>撮影点による分割検査には調整済みのネットワークが必要です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="102"/>
+        <source>unknown split-check key &apos;{key}&apos; (use {known})</source>
+        <translation>不明な分割検査のキー '{key}'（{known} を使ってください）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="118"/>
+        <source>the split check by {key} needs at least two groups of photos; all photos are in one ({group})</source>
+        <translation>{key} による分割検査には写真のグループが二つ以上必要ですが、すべての写真が一つ（{group}）に属しています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="152"/>
+        <source>the split check needs at least {k} targets that both parts determine; they share {n}</source>
+        <translation>分割検査には両方の部分で決まるターゲットが {k} 個以上必要ですが、共通は {n} 個です</translation>
     </message>
 </context>
 <context>

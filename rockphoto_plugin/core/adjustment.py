@@ -13,7 +13,7 @@ from . import control as control_mod
 from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
 from . import lens_selection, residual_pattern
 from . import split_check as split_check_mod
-from .camera_model import DEFAULT_CALIB, POLY_PARAMS, parse_calib
+from .camera_model import DEFAULT_CALIB, parse_calib
 from .feedback import ProgressPart
 from .units import format_length
 from .errors import AdjustmentError
@@ -203,14 +203,8 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
 def _pattern_test(result):
     """The residual-pattern test of the result (its warnings added)."""
     result.residual_pattern = residual_pattern.analyse(result)
-    free = set(result.free_params)
-    if any(p in free for p in POLY_PARAMS):
-        hint = ""
-    elif "b1" in free:
-        hint = residual_pattern.HINT_EXTENDED
-    else:
-        hint = residual_pattern.HINT_DEFAULT
-    result.warnings.extend(residual_pattern.warnings(result.residual_pattern, hint))
+    result.warnings.extend(residual_pattern.warnings(
+        result.residual_pattern, residual_pattern.hint(result.free_params)))
 
 
 def _adjust_fixed_model(net, datum, calib, reject, critical_value, feedback, initial,

@@ -20,6 +20,7 @@ import numpy as np
 from scipy import stats
 from scipy.spatial import cKDTree
 
+from .camera_model import POLY_PARAMS
 from .messages import Message, MessageList, QT_TRANSLATE_NOOP
 
 GRID = 5
@@ -130,35 +131,50 @@ def analyse(result, grid=GRID, alpha=ALPHA):
     return out
 
 
-_REGION_TEXT = {"corners": QT_TRANSLATE_NOOP("EngineMessages", "in the corners"),
-                "edges": QT_TRANSLATE_NOOP("EngineMessages", "along the edges"),
-                "centre": QT_TRANSLATE_NOOP("EngineMessages", "in the centre")}
+def _region_text(region):
+    if region == "corners":
+        return Message(QT_TRANSLATE_NOOP("EngineMessages", "in the corners"))
+    if region == "edges":
+        return Message(QT_TRANSLATE_NOOP("EngineMessages", "along the edges"))
+    return Message(QT_TRANSLATE_NOOP("EngineMessages", "in the centre"))
+
+
+def hint(free_params):
+    """What to estimate next when a pattern remains with the parameters
+    ``free_params`` (None when the extended model was used already)."""
+    free = set(free_params)
+    if any(p in free for p in POLY_PARAMS):
+        return None
+    if "b1" in free:
+        return Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                         "try the extended model (--calib extended)"))
+    return Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                     "estimate b1,b2 or the extended model (--calib extended)"))
 
 
 def warnings(patterns, model_hint):
     """The warnings of :func:`analyse`: a pattern per camera (naming the image
-    regions and its size) with what to estimate, and correlated neighbours.
-    ``model_hint`` is what to try next (e.g. "estimate b1,b2 or the extended
-    model"), or "" when the most general model was used."""
+    regions and its size) with what to estimate (``model_hint``, see
+    :func:`hint`), and correlated neighbours."""
     out = []
     for p in patterns:
         if p.flagged.any():
-            where = [Message(_REGION_TEXT[r]) for r in p.regions]
-            args = dict(camera=p.camera, size=p.largest_px, cells=int(p.flagged.sum()),
-                        where=MessageList(where, ", "))
-            if model_hint:
+            where = MessageList([_region_text(r) for r in p.regions], ", ")
+            if model_hint is not None:
                 out.append(Message(QT_TRANSLATE_NOOP(
                     "EngineMessages",
                     "camera '{camera}': the lens model leaves a systematic pattern of "
                     "{size:.3f} px {where} ({cells} image cell(s) with significant mean "
-                    "residuals): {hint}"), hint=Message(model_hint), **args))
+                    "residuals): {hint}"), camera=p.camera, size=p.largest_px, where=where,
+                    cells=int(p.flagged.sum()), hint=model_hint))
             else:
                 out.append(Message(QT_TRANSLATE_NOOP(
                     "EngineMessages",
                     "camera '{camera}': the lens model leaves a systematic pattern of "
                     "{size:.3f} px {where} ({cells} image cell(s) with significant mean "
                     "residuals) that even the extended model does not take; the stated "
-                    "precision is optimistic"), **args))
+                    "precision is optimistic"), camera=p.camera, size=p.largest_px,
+                    where=where, cells=int(p.flagged.sum())))
         if (np.isfinite(p.neighbour_rho) and p.neighbour_rho > NEIGHBOUR_RHO
                 and p.neighbour_pairs > 30
                 and p.neighbour_rho * np.sqrt(p.neighbour_pairs) > 4):
@@ -169,8 +185,3 @@ def warnings(patterns, model_hint):
                 "lower bound (a split check, --split-check, measures by how much)"),
                 camera=p.camera, rho=p.neighbour_rho))
     return out
-
-
-HINT_DEFAULT = QT_TRANSLATE_NOOP("EngineMessages", "estimate b1,b2 or the extended model "
-                                 "(--calib extended)")
-HINT_EXTENDED = QT_TRANSLATE_NOOP("EngineMessages", "try the extended model (--calib extended)")
