@@ -160,7 +160,7 @@ def test_cli_split_check_and_lens_model(tmp_path):
     assert s["lens_model"]["model"] == "default"
     assert s["split_check"]["key"] == "station" and s["split_check"]["common_targets"] > 20
     assert "split check by station" in p.stdout and "lens model default" in p.stdout
-    p = cli(tmp_path / "cam", "--split-check", "camera")        # one camera: refused, nothing written
+    p = cli(tmp_path / "cam", "--split-check", "camera")    # one camera: refused, nothing written
     assert p.returncode != 0 and "at least two groups" in p.stderr
     assert len(p.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "cam").exists()
