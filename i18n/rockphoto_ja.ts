@@ -4,144 +4,174 @@
 <context>
     <name>AdjustAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="71"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="74"/>
         <source>Bundle adjustment</source>
         <translation>バンドル調整</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="74"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="77"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="96"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="104"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="98"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="106"/>
         <source>Images file (CSV)</source>
         <translation>画像ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="100"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="102"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="110"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="105"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="113"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>Datum</source>
         <translation>座標系の基準 (データム)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="115"/>
-        <source>Free interior parameters</source>
-        <translation>推定する内部標定要素</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="117"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="130"/>
         <source>A-priori image sigma (px)</source>
         <translation>画像座標の事前標準偏差 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="122"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="135"/>
         <source>Open the adjusted points as a layer</source>
         <translation>調整済みの点をレイヤとして開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="125"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="138"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="128"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="141"/>
         <source>Sigma naught</source>
         <translation>単位重みの標準偏差 σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="129"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="142"/>
         <source>Sigma naught (px)</source>
         <translation>単位重みの標準偏差 σ0 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="131"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="144"/>
         <source>RMS of residuals (px)</source>
         <translation>残差の RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="132"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="145"/>
         <source>Mean point sigma XYZ (m)</source>
         <translation>点の平均標準偏差 XYZ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="167"/>
         <source>Invalid datum index: {}</source>
         <translation>無効なデータム番号です: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="162"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="177"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="165"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="180"/>
         <source>Datum: {}; free interior parameters: {}</source>
         <translation>データム: {}、推定する内部標定要素: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="202"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="218"/>
         <source>RockPhoto points</source>
         <translation>RockPhoto 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="199"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="215"/>
         <source>Could not open {} as a layer</source>
         <translation>{} をレイヤとして開けませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="83"/>
         <source>Adjusts one epoch of target photographs by a self-calibrating bundle adjustment and writes points.csv, points_cov.csv, cameras.csv, images.csv, residuals.csv and summary.json into the output folder.</source>
         <translation>1 計測回分のターゲット写真をセルフキャリブレーション付きバンドル調整で解き、points.csv、points_cov.csv、cameras.csv、images.csv、residuals.csv、summary.json を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="83"/>
         <source>Input files are UTF-8 CSV with one header row: cameras (camera,width_px,height_px,pixel_size_mm,c_mm,...), images (image,camera,...), observations (image,target,col_px,row_px[,sigma_px]), optional scale bars (from,to,length_m,sigma_m) and control points (target,X,Y,Z,sX,sY,sZ).</source>
         <translation>入力ファイルはヘッダ行 1 行付きの UTF-8 CSV です: カメラ (camera,width_px,height_px,pixel_size_mm,c_mm,...)、画像 (image,camera,...)、観測 (image,target,col_px,row_px[,sigma_px])、任意でスケールバー (from,to,length_m,sigma_m) と基準点 (target,X,Y,Z,sX,sY,sZ)。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
-        <source>Free interior parameters: a comma-separated list such as c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for affinity), or none for a calibrated camera.</source>
-        <translation>推定する内部標定要素: c,xp,yp,k1,k2,k3,p1,p2 のようなカンマ区切りの一覧 (アフィン歪みには b1,b2 を追加)。検定済みカメラでは none。</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>auto (control if a control file is given)</source>
         <translation>自動（基準点ファイルがあれば基準点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>inner constraints on the targets (G3)</source>
         <translation>ターゲットへの内部拘束（G3）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>inner constraints on the photos and targets (G1G3)</source>
         <translation>写真とターゲットへの内部拘束（G1G3）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>control points</source>
         <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="83"/>
+        <source>Lens model: default (Brown's c,xp,yp,k1,k2,k3,p1,p2, and the affinity b1,b2 when the data show it significant), extended (also polynomial corrections of degree 3–6, each group kept when significant), brown, a comma-separated list of free parameters such as c,xp,yp,k1,k2, or none for a calibrated camera.</source>
+        <translation>レンズモデル：default（Brown の c,xp,yp,k1,k2,k3,p1,p2 と、データが有意と示すときのアフィン b1,b2）、extended（3～6 次の多項式補正も推定し、各グループは有意なときだけ残す）、brown、c,xp,yp,k1,k2 のような推定する要素のカンマ区切りの一覧、または校正済みカメラなら none。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="83"/>
+        <source>Split check: adjust two independent photo sets (by camera, series or station) alone and compare them, a check of the stated precision that needs no reference.</source>
+        <translation>分割検査：独立な二つの写真の組（カメラ、撮影シリーズ、撮影点ごと）を別々に調整して比較します。基準座標の要らない、示された精度の検査です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="123"/>
+        <source>Lens model or free interior parameters</source>
+        <translation>レンズモデルまたは推定する内部標定要素</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>Split check of the stated precision</source>
+        <translation>示された精度の分割検査</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>by camera</source>
+        <translation>カメラごと</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>by photo series (folder)</source>
+        <translation>撮影シリーズ（フォルダ）ごと</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>by station</source>
+        <translation>撮影点ごと</translation>
     </message>
 </context>
 <context>
@@ -699,7 +729,7 @@
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="696"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="690"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
@@ -734,12 +764,12 @@
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="236"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="230"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="240"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="234"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
@@ -1229,7 +1259,7 @@
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="750"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="744"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
@@ -1269,12 +1299,12 @@
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="318"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="312"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="446"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="440"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
@@ -1474,77 +1504,77 @@
         <translation>ターゲット '{target_names}' は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="231"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="225"/>
         <source>unknown datum &apos;{datum}&apos; (use {value})</source>
         <translation>不明なデータム '{datum}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="268"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="262"/>
         <source>control point &apos;{target_names}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
         <translation>基準点 '{target_names}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="311"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="305"/>
         <source>no usable observation is left (every photo has fewer than {MIN_POINTS_PER_PHOTO} targets or every target fewer than two rays)</source>
         <translation>使える観測が残っていません（どの写真もターゲットが {MIN_POINTS_PER_PHOTO} 点未満か、どのターゲットも光線が2本未満です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="412"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="406"/>
         <source>data snooping stopped after {rounds} rounds with observations still above its level |w| &gt; {level:.2f} (the round limit)</source>
         <translation>データスヌーピングは {rounds} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {level:.2f} を超える観測がまだ残っています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="421"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="415"/>
         <source>target &apos;{target_names}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
         <translation>ターゲット '{target_names}'：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="438"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="432"/>
         <source>target &apos;{target_names}&apos; could not be intersected and was left out</source>
         <translation>ターゲット '{target_names}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="451"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="445"/>
         <source>the adjustment did not converge in {iterations} iterations</source>
         <translation>調整計算は {iterations} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="456"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="450"/>
         <source>sigma0 is {sigma0:.1f}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {sigma0:.1f} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="465"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="459"/>
         <source>camera &apos;{cam}&apos;: parameters {p} and {q} are correlated ({rho:.3f})</source>
         <translation>カメラ '{cam}'：内部標定要素 {p} と {q} の相関が高い（{rho:.3f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="653"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="647"/>
         <source>scale bar {bar} was left out: its target {target_names} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target_names} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="671"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="665"/>
         <source>the scale bars {value} contradict each other (scale bar {bar}: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {value} が互いに矛盾しています（スケールバー {bar}：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m、w = {w:.1f}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="679"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="673"/>
         <source>scale bar {bar} disagrees with the network: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="703"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="697"/>
         <source>scale bar {bar} fails its test: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="726"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="720"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {ratio:g} x the median {value}) and are left out of the datum and of the summary&apos;s sigma: {names}{more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {value} の {ratio:g} 倍超）、データムと集計の標準偏差から除外しました：{names}{more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="752"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="746"/>
         <source>{n} target(s) are seen under an intersection angle below {min_angle_deg:.0f}° (weak geometry): {names}{more}</source>
         <translation>{n} 点のターゲットは交会角が {min_angle_deg:.0f}° 未満です（弱い幾何条件）：{names}{more}</translation>
     </message>
@@ -2719,42 +2749,42 @@
         <translation>レンズモデル：{group} は除きました。これらの写真ではそのパラメータを他と区別できません（{pair} の相関 {rho:.4f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="133"/>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="136"/>
         <source>in the corners</source>
         <translation>四隅に</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="134"/>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="138"/>
         <source>along the edges</source>
         <translation>周辺部に</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="135"/>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="139"/>
         <source>in the centre</source>
         <translation>中央部に</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="150"/>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="164"/>
         <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals): {hint}</source>
         <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）：{hint}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="156"/>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="171"/>
         <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals) that even the extended model does not take; the stated precision is optimistic</source>
         <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）。拡張モデルでも取り除けないため、示された精度は楽観的です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="165"/>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="181"/>
         <source>camera '{camera}': residuals of neighbouring targets correlate (ρ = {rho:.2f}); the stated σ assumes independent image errors and is a lower bound (a split check, --split-check, measures by how much)</source>
         <translation>カメラ '{camera}'：隣接するターゲットの残差が相関しています（ρ = {rho:.2f}）。示された σ は画像誤差の独立を仮定しており、下限値です（どの程度かは分割検査 --split-check で測れます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="174"/>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="151"/>
         <source>estimate b1,b2 or the extended model (--calib extended)</source>
         <translation>b1,b2 または拡張モデル（--calib extended）を推定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="176"/>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="149"/>
         <source>try the extended model (--calib extended)</source>
         <translation>拡張モデル（--calib extended）を試してください</translation>
     </message>
@@ -4848,54 +4878,59 @@ File: {file}</source>
         <translation>明るい背景に暗いターゲット（印刷）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="116"/>
         <source>A-priori image sigma:</source>
         <translation>画像観測の事前 σ：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="118"/>
         <source>Coded targets:</source>
         <translation>コードターゲット：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="116"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="119"/>
         <source>Least target diameter:</source>
         <translation>ターゲットの最小直径：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="117"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="120"/>
         <source>Targets:</source>
         <translation>ターゲット：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="101"/>
-        <source>Full self-calibration (c, xp, yp, k1–k3, p1, p2)</source>
-        <translation>セルフキャリブレーション（c, xp, yp, k1〜k3, p1, p2）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="102"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="105"/>
         <source>c, xp, yp, k1, k2</source>
         <translation>c, xp, yp, k1, k2</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="106"/>
         <source>c, xp, yp only</source>
         <translation>c, xp, yp のみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="107"/>
         <source>None: the camera table&apos;s values are held (calibrated camera)</source>
         <translation>なし: カメラ表の値に固定（キャリブレーション済みカメラ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="112"/>
         <source>For monitoring, a camera calibrated once and held fixed (or the same few parameters in every epoch) keeps a weak calibration from showing up as displacement</source>
         <translation>計測では、一度キャリブレーションしたカメラを固定する（または各計測回で同じ少数の要素だけ推定する）と、弱いキャリブレーションが変位として現れるのを防げます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="117"/>
         <source>Camera parameters estimated:</source>
         <translation>推定する内部標定要素:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="101"/>
+        <source>Self-calibration (c, xp, yp, k1–k3, p1, p2; b1, b2 when significant)</source>
+        <translation>セルフキャリブレーション（c、xp、yp、k1～k3、p1、p2。有意なら b1、b2）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="103"/>
+        <source>Extended lens model (also polynomial corrections the data show; high-precision work)</source>
+        <translation>拡張レンズモデル（データが示す多項式補正も推定。高精度の作業向け）</translation>
     </message>
 </context>
 <context>

@@ -48,6 +48,7 @@ class AdjustEpochRequest:
     sigma_px: float = 0.1                  # where an observation has no sigma of its own
     reject: bool = True
     critical_value: float = 4.0
+    split_by: Optional[str] = None         # camera, series, station: the split check
 
 
 @dataclass
@@ -70,7 +71,7 @@ def adjust_epoch(request, feedback=None):
         try:
             result = adjust(net, datum=request.datum, calib=request.calib,
                             reject=request.reject, critical_value=request.critical_value,
-                            feedback=feedback)
+                            feedback=feedback, split_by=request.split_by)
         except AdjustmentError as exc:
             if feedback.is_canceled():
                 raise Cancelled(str(exc)) from None

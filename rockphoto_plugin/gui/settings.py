@@ -15,7 +15,7 @@ PREFIX = "rockphoto/"
 CODE_FAMILIES = ("ring12", "ring14", "mmvii14", "aruco", "none")
 POLARITIES = ("bright", "dark")
 #: the camera parameters the adjustment estimates (self-calibration) offered
-CALIBS = (DEFAULT_CALIB, "c,xp,yp,k1,k2", "c,xp,yp", "none")
+CALIBS = (DEFAULT_CALIB, "extended", "c,xp,yp,k1,k2", "c,xp,yp", "none")
 
 
 @dataclass
@@ -98,10 +98,13 @@ class SettingsDialog(QDialog):
         self.polarity.addItem(self.tr("Dark targets on a bright ground (printed)"), "dark")
         self.polarity.setCurrentIndex(POLARITIES.index(values.polarity))
         self.calib = QComboBox()
-        names = {CALIBS[0]: self.tr("Full self-calibration (c, xp, yp, k1–k3, p1, p2)"),
-                 CALIBS[1]: self.tr("c, xp, yp, k1, k2"),
-                 CALIBS[2]: self.tr("c, xp, yp only"),
-                 CALIBS[3]: self.tr("None: the camera table's values are held (calibrated "
+        names = {CALIBS[0]: self.tr("Self-calibration (c, xp, yp, k1–k3, p1, p2; b1, b2 when "
+                                    "significant)"),
+                 CALIBS[1]: self.tr("Extended lens model (also polynomial corrections the "
+                                    "data show; high-precision work)"),
+                 CALIBS[2]: self.tr("c, xp, yp, k1, k2"),
+                 CALIBS[3]: self.tr("c, xp, yp only"),
+                 CALIBS[4]: self.tr("None: the camera table's values are held (calibrated "
                                     "camera)")}
         for key in CALIBS:
             self.calib.addItem(names[key], key)

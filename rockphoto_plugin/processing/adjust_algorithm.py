@@ -28,7 +28,9 @@ from rockphoto_plugin.gui.engine_messages import localize
 #: datum choices, in the order of the DATUM enum; "auto" (None for the engine)
 #: is the control datum when a control file is given, else inner-points
 DATUMS = ["inner-points", "inner-all", "control", "auto"]
-DEFAULT_CALIB = "c,xp,yp,k1,k2,k3,p1,p2"
+DEFAULT_CALIB = "default"
+#: split-check choices, in the order of the SPLIT_CHECK enum ("" = none)
+SPLIT_KEYS = ["", "camera", "series", "station"]
 DEFAULT_SIGMA_PX = 0.1
 
 #: files written by the engine into the output folder
@@ -50,6 +52,7 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
     CONTROL = "CONTROL"
     DATUM = "DATUM"
     CALIB = "CALIB"
+    SPLIT_CHECK = "SPLIT_CHECK"
     SIGMA_PX = "SIGMA_PX"
     LOAD_POINTS = "LOAD_POINTS"
     OUTPUT = "OUTPUT"
@@ -86,9 +89,14 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
                     "(image,camera,...), observations (image,target,col_px,row_px[,sigma_px]), "
                     "optional scale bars (from,to,length_m,sigma_m) and control points "
                     "(target,X,Y,Z,sX,sY,sZ)."),
-            self.tr("Free interior parameters: a comma-separated list such as "
-                    "c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for affinity), or none for a "
-                    "calibrated camera."),
+            self.tr("Lens model: default (Brown's c,xp,yp,k1,k2,k3,p1,p2, and the affinity "
+                    "b1,b2 when the data show it significant), extended (also polynomial "
+                    "corrections of degree 3–6, each group kept when significant), brown, a "
+                    "comma-separated list of free parameters such as c,xp,yp,k1,k2, or none "
+                    "for a calibrated camera."),
+            self.tr("Split check: adjust two independent photo sets (by camera, series or "
+                    "station) alone and compare them, a check of the stated precision that "
+                    "needs no reference."),
         ])
 
     def initAlgorithm(self, config=None):
@@ -113,7 +121,12 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
                      self.tr("auto (control if a control file is given)")],
             defaultValue=3))
         self.addParameter(QgsProcessingParameterString(
-            self.CALIB, self.tr("Free interior parameters"), defaultValue=DEFAULT_CALIB))
+            self.CALIB, self.tr("Lens model or free interior parameters"),
+            defaultValue=DEFAULT_CALIB))
+        self.addParameter(QgsProcessingParameterEnum(
+            self.SPLIT_CHECK, self.tr("Split check of the stated precision"),
+            options=[self.tr("none"), self.tr("by camera"), self.tr("by photo series (folder)"),
+                     self.tr("by station")], defaultValue=0))
         sigma = QgsProcessingParameterNumber(
             self.SIGMA_PX, self.tr("A-priori image sigma (px)"),
             type=QgsProcessingParameterNumber.Double, defaultValue=DEFAULT_SIGMA_PX,
@@ -156,6 +169,8 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
         calib = (self.parameterAsString(parameters, self.CALIB, context) or "").strip()
         if not calib:
             calib = "none"
+        split_index = self.parameterAsEnum(parameters, self.SPLIT_CHECK, context)
+        split_by = SPLIT_KEYS[split_index] if 0 <= split_index < len(SPLIT_KEYS) else ""
         sigma_px = self.parameterAsDouble(parameters, self.SIGMA_PX, context)
         out_dir = self.parameterAsString(parameters, self.OUTPUT, context)
         if not out_dir:
@@ -168,7 +183,8 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
             summary = run_adjust(
                 cameras, images, observations, out_dir,
                 scalebars=scalebars, control=control, datum=datum, calib=calib,
-                sigma_px=sigma_px, feedback=ProcessingFeedbackAdapter(feedback))
+                sigma_px=sigma_px, split_by=split_by or None,
+                feedback=ProcessingFeedbackAdapter(feedback))
         except (InputError, AdjustmentError) as exc:
             raise QgsProcessingException(localize(exc))
         summary = summary or {}
