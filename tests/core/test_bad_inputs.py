@@ -429,7 +429,8 @@ def test_hostile_options_and_files(capsys, inputs, tmp_path):
          "field '--page': '0x0': the page sides must be positive millimetres"),
         (["pipeline", "--images", d / "x.csv", "--cameras", d / "x.csv", "--calib", "c,k9",
           "--out", o],
-         "field '--calib': unknown interior parameter 'k9' (known: c,xp,yp,k1,k2,k3,p1,p2,b1,b2)"),
+         "field '--calib': unknown interior parameter 'k9' (known: c,xp,yp,k1,k2,k3,p1,p2,b1,b2, "
+         "or the groups b,poly3,poly4,poly5,poly6)"),
     ]
     for argv, message in cases:
         assert error(capsys, *argv) == message
