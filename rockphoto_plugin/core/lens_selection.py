@@ -21,7 +21,7 @@ show.  Every decision is reported (``lens_model`` in summary.json).
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from .camera_model import CALIB_MODELS, INTERIOR_PARAMS, PARAM_GROUPS, parse_calib
 from .messages import Message, QT_TRANSLATE_NOOP
@@ -90,7 +90,7 @@ def group_test(result, group, alpha=ALPHA, max_correlation=MAX_CORRELATION):
                 if rho[a, b] > corr_best:
                     corr_best, corr_with = float(rho[a, b]), "%s/%s" % (free[a], free[b])
     stat = total / (k * max(m, 1))
-    p_value = float(stats.f.sf(stat, k * max(m, 1), r)) if np.isfinite(stat) else 0.0
+    p_value = float(special.fdtrc(k * max(m, 1), r, stat)) if np.isfinite(stat) else 0.0
     if not p_value < alpha:
         reason = "not significant"
     elif corr_best > max_correlation:

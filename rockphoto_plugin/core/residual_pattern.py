@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import List
 
 import numpy as np
-from scipy import stats
+from scipy import special
 from scipy.spatial import cKDTree
 
 from .camera_model import POLY_PARAMS
@@ -117,7 +117,7 @@ def analyse(result, grid=GRID, alpha=ALPHA):
             mean[c] = m
             t[c] = np.where(se > 0, m / np.where(se > 0, se, 1), 0.0)
         tested = int(np.sum(count >= MIN_CELL)) * 2
-        crit = float(stats.norm.isf(alpha / 2 / max(tested, 1)))
+        crit = float(-special.ndtri(alpha / 2 / max(tested, 1)))
         flagged = np.any(np.abs(np.nan_to_num(t)) > crit, axis=1).reshape(grid, grid)
         regions = []
         for name in ("corners", "edges", "centre"):

@@ -23,7 +23,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .deformation.alignment import fit_similarity, helmert_design
 from .errors import AdjustmentError
 from .messages import Message, QT_TRANSLATE_NOOP
 
@@ -153,6 +152,7 @@ def compare(result_a, result_b, key="", parts=None, groups=None):
             "EngineMessages",
             "the split check needs at least {k} targets that both parts determine; they "
             "share {n}"), k=MIN_COMMON, n=len(ia)))
+    from .deformation.alignment import fit_similarity     # (the deformation package is heavy)
     xa, xb = result_a.state.points[ia], result_b.state.points[ib]
     ca, cb = result_a.precision.point_cov[ia], result_b.precision.point_cov[ib]
     tr = fit_similarity(xa, xb, scale=True)
@@ -168,6 +168,7 @@ def similarity_blocks(x, cov):
     block-diagonal) of points ``x`` moved to the datum of a 7-parameter
     similarity over all of them, S = I − H (HᵀH)⁻¹ Hᵀ (O(n): only the
     blocks are formed)."""
+    from .deformation.alignment import helmert_design
     h = helmert_design(x - x.mean(0), 7).reshape(len(x), 3, 7)
     a = h @ np.linalg.inv(np.einsum("nki,nkj->ij", h, h))        # A_i = H_i (HᵀH)⁻¹
     ch = cov @ h                                                  # C_i H_i
