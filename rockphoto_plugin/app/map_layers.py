@@ -49,7 +49,8 @@ LAYER_FIELDS = {
     "displacements": [("target", "TEXT"), ("epoch_from", "TEXT"), ("epoch_to", "TEXT"),
                       ("epoch_date", "DATETIME"), ("dx_m", "REAL"), ("dy_m", "REAL"),
                       ("dz_m", "REAL"), ("d_mm", "REAL"), ("sigma_mm", "REAL"),
-                      ("mdd_mm", "REAL"), ("significant", "BOOLEAN"), ("level", "TEXT"),
+                      ("mdd_mm", "REAL"), ("mdd_single_mm", "REAL"),
+                      ("significant", "BOOLEAN"), ("level", "TEXT"),
                       ("exaggeration", "REAL")],
     "strain": [("triangle", "TEXT"), ("a", "TEXT"), ("b", "TEXT"), ("c", "TEXT"),
                ("epoch_from", "TEXT"), ("epoch_to", "TEXT"), ("epoch_date", "DATETIME")]
@@ -85,6 +86,21 @@ class CompareData:
     strain: List[dict]                    # rows of strain.csv
     alpha: float = 0.05
     paths: Dict[str, str] = field(default_factory=dict)
+
+
+def decision_mdd_m(row):
+    """The MDD (m) of the test that decided ``significant`` in a row of
+    displacements.csv: the MDD at the family-wise level alpha/m when the
+    targets were tested as a family (holm, bonferroni), else the single
+    target's MDD at alpha (:mod:`deformation.displacement`)."""
+    if row.get("familywise", "none") not in ("none", None, ""):
+        try:
+            fw = float(row.get("mdd_familywise_m"))
+        except (TypeError, ValueError):
+            fw = float("nan")
+        if np.isfinite(fw):
+            return fw
+    return float(row["mdd_m"])
 
 
 def compare_data_from_result(res) -> CompareData:
@@ -468,7 +484,8 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
                     "epoch_date": dates.get(r["epoch"]), "dx_m": d[0], "dy_m": d[1],
                     "dz_m": d[2], "d_mm": float(np.linalg.norm(d)) * 1e3,
                     "sigma_mm": T_eng.s * float(r["sigma_d_m"]) * 1e3,
-                    "mdd_mm": T_eng.s * float(r["mdd_m"]) * 1e3,
+                    "mdd_mm": T_eng.s * decision_mdd_m(r) * 1e3,
+                    "mdd_single_mm": T_eng.s * float(r["mdd_m"]) * 1e3,
                     "significant": bool(r["significant"]), "level": r.get("level"),
                     "exaggeration": exag}))
             layers.append(dl)

@@ -15,12 +15,15 @@ from .camera_model import DEFAULT_CALIB, parse_calib
 from .feedback import ProgressPart
 from .units import format_length
 from .errors import AdjustmentError
+from .messages import Message, QT_TRANSLATE_NOOP
+from . import robust_start as robust_mod
 from .solver import Bundle, Options, State
 
 MIN_POINTS_PER_PHOTO = 6
 WARM_LAMBDA = 1e-8          # first damping of a run that continues from a solution
 RETRY_LAMBDA = 1e-6         # … with targets added, intersected from the adjusted photos
 RETRY_TOLERANCE = 1e-3      # relative change of the cost that ends the run before them
+ROBUST_TOLERANCE = 1e-5     # … that ends a run of the robust start (another follows)
 #: sigma0 above this is reported: the residuals are that many times the image sigma
 SIGMA0_WARNING = 3.0
 
@@ -274,7 +277,7 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
 
     final_fn = to_inner_datum if inner else None
     snooper = _Snooping(critical_value, max_rounds) if reject else None
-    warm = recovered = False
+    warm = recovered = robust_checked = False
     while True:
         net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
@@ -304,6 +307,22 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             continue
         if not reject:
             break
+        if not robust_checked:
+            robust_checked = True
+            cleaned = _robust_start(net, opt, bundle, sol, active, feedback)
+            if cleaned is not None:
+                state, active, info, its = cleaned
+                iterations += its
+                for o, w in info.rejected:
+                    rejected.append((net.image_names[net.obs_image[o]],
+                                     net.target_names[net.obs_target[o]], w))
+                before = active.copy()
+                active = prune(net, active, warnings)
+                snooper.robust = info
+                snooper.sigma0_first = info.sigma0_before
+                snooper.rejected(net, [o for o, _ in info.rejected], before & ~active)
+                warm = True
+                continue
         new, bar, pr = snooper.round(bundle, sol, final_fn)
         state = sol.state
         warm = True
@@ -311,7 +330,12 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             net = _reject_scalebar(net, pr, bar, warnings)
             continue
         if not new:
-            break
+            back = _readmit(net, snooper, state, pr, rejected)
+            if not len(back):
+                break
+            active[back] = True
+            active = prune(net, active, warnings)
+            continue
         for o, w in new:
             active[o] = False
             rejected.append((net.image_names[net.obs_image[o]],
@@ -387,6 +411,52 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
                             snooping=snooping)
 
 
+def _readmit(net, snooper, state, pr, rejected):
+    """Once, at the fixed point after a robust start: the observations it
+    left out that fit the solution within the snooping level come back
+    (removed from ``rejected``).  Returns their indices."""
+    info = snooper.robust
+    if info is None or snooper.readmitted is not None or pr is None:
+        return []
+    left = [o for o, _ in info.rejected]
+    back = robust_mod.readmissible(net, state, left, pr.sigma0, snooper.level)
+    snooper.readmitted = len(back)
+    if len(back):
+        snooper.stop = None             # the rounds go on, with exact numbers
+        snooper.r_full = None
+        names = {(net.image_names[net.obs_image[o]], net.target_names[net.obs_target[o]])
+                 for o in back}
+        rejected[:] = [r for r in rejected if (r[0], r[1]) not in names]
+    return back
+
+
+def _robust_start(net, opt, bundle, sol, active, feedback):
+    """The robust start of :mod:`robust_start` when the first least squares
+    show a contaminated bulk or a gross error: (state, active, RobustStart,
+    iterations), or None for a set that snooping can take as it is."""
+    u = robust_mod.normalised_norms(sol.f, bundle.obs_sigma[bundle.active])
+    ratio = robust_mod.contamination(u)
+    redundancy = sol.n_equations - bundle.n_unknowns + sol.defect
+    sigma0 = float(np.sqrt(sol.cost / redundancy)) if redundancy > 0 else float("nan")
+    if not robust_mod.needs_robust_start(u):
+        return None
+    if feedback is not None:
+        feedback.progress(0.5, "robust start")
+    iterations = [0]
+
+    def adjust_once(use, st, weights):
+        use = prune(net, use.copy(), [])
+        b = Bundle(_usable_bars(net, use, []), opt, active=use.copy())
+        b.obs_weight = weights
+        s = b.run(st, feedback, lambda0=WARM_LAMBDA, factor=False, tolerance=ROBUST_TOLERANCE)
+        iterations[0] += s.iterations
+        return s.state, use
+
+    state, used, info = robust_mod.clean_start(net, adjust_once, active, sol.state, ratio)
+    info.sigma0_before = sigma0
+    return state, used, info, iterations[0]
+
+
 class _Snooping:
     """The rounds of data snooping (see :mod:`blunders`), warm-started: each
     round continues from the previous solution.  The redundancy numbers are
@@ -411,6 +481,8 @@ class _Snooping:
         self.level = float(critical_value)
         self.k = self.s = float("nan")
         self.stop = None
+        self.robust = None              # robust_start.RobustStart, when it ran
+        self.readmitted = None          # observations it left out that came back
 
     def round(self, bundle, sol, final_fn):
         """(rejections, scale bar to reject, precision or None) of one round."""
@@ -491,12 +563,17 @@ class _Snooping:
                                                  net.obs_target[pruned]]))
 
     def summary(self, n_rejected, sigma0):
-        return {"rounds": self.rounds, "stop": self.stop,
+        stop = self.stop
+        if stop == "fixed point" and sigma0 > SIGMA0_WARNING:
+            stop = "sigma0 still high"
+        return {"rounds": self.rounds, "stop": stop,
                 "level": round(self.level, 3), "critical_value": self.critical_value,
                 "bonferroni": None if not np.isfinite(self.k) else round(self.k, 3),
                 "tail_stretch": round(self.s, 3), "rejected": n_rejected,
                 "exact_redundancy_rounds": self.exact_rounds,
-                "sigma0_before": self.sigma0_first, "sigma0_after": float(sigma0)}
+                "sigma0_before": self.sigma0_first, "sigma0_after": float(sigma0),
+                **({"robust_start": dict(self.robust.summary(), readmitted=self.readmitted)}
+                   if self.robust is not None else {})}
 
 
 def _sigma0(bundle, sol):

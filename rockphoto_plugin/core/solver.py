@@ -103,6 +103,9 @@ class Bundle:
         else:
             self.defect = 6 if net.scalebars else 7
         self.datum_points = None        # inner datum: the points of G (default: all seen)
+        #: weights (n_obs,) multiplying 1/σ² of each observation (robust
+        #: reweighting, robust_start); None: least squares
+        self.obs_weight = None
         self.prior_interior = np.array([c.params for c in net.cameras])
         self.int_scale = self.interior_scale()
         img, pt, cam = self._obs()
@@ -188,6 +191,8 @@ class Bundle:
         ``st`` — everything but the normal equations."""
         f, jp, jc, q3 = self.misclosures(st)
         w = 1.0 / self.obs_sigma[self.active] ** 2
+        if self.obs_weight is not None:
+            w = w * self.obs_weight[self.active]
         extra = self._extra(st)
         cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
                                                         for e in extra)

@@ -294,11 +294,13 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
         return results
 
     def _write_layer(self, parameters, context, ref, rows):
+        from rockphoto_plugin.app.map_layers import decision_mdd_m
         fields = QgsFields()
         for name in ("target", "epoch", "level", "test"):
             fields.append(QgsField(name, QVariant.String))
         for name in ("X", "Y", "Z", "dX_mm", "dY_mm", "dZ_mm", "d_mm", "sigma_d_mm",
-                     "test_value", "p_value", "p_adjusted", "mdd_mm", "mdd_familywise_mm",
+                     "test_value", "p_value", "p_adjusted", "mdd_mm", "mdd_single_mm",
+                     "mdd_familywise_mm",
                      "trend_deg", "plunge_deg"):
             fields.append(QgsField(name, QVariant.Double))
         for name in ("significant", "in_datum"):
@@ -309,7 +311,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
             return None
         index = ref.index()
         mm = {"dX_mm": "dX", "dY_mm": "dY", "dZ_mm": "dZ", "d_mm": "d_m",
-              "sigma_d_mm": "sigma_d_m", "mdd_mm": "mdd_m",
+              "sigma_d_mm": "sigma_d_m", "mdd_single_mm": "mdd_m",
               "mdd_familywise_mm": "mdd_familywise_m"}
         for row in rows:
             i = index.get(row["target"])
@@ -327,6 +329,8 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
                 values[key] = None if value is None else 1000.0 * value
             for key in ("test_value", "p_value", "p_adjusted", "trend_deg", "plunge_deg"):
                 values[key] = _number(row.get(key))
+            # the MDD of the test that decided "significant" (family-wise or not)
+            values["mdd_mm"] = 1000.0 * decision_mdd_m(row)
             for key, value in values.items():
                 feature[key] = value
             sink.addFeature(feature, QgsFeatureSink.FastInsert)

@@ -295,3 +295,39 @@ def test_site_layers_job(site, tmp_path):
     with open_site(path) as s:
         assert [e.name for e in s.epochs()] == names
         assert len(s.runs(names[1])) == 1
+
+
+def test_mdd_is_the_one_of_the_decision(site):
+    """mdd_mm is the MDD of the test that decided ``significant`` (Holm over
+    the targets: the MDD at alpha/m), mdd_single_mm the single target's at
+    alpha; a target that moved less than mdd_mm may well be not significant."""
+    import csv
+    sc, out, res = site
+    with open(os.path.join(sc["compare"], "displacements.csv"), newline="",
+              encoding="utf-8") as fh:
+        rows = {r["target"]: r for r in csv.DictReader(fh)}
+    for layer in ("displacements", "face_displacements"):
+        feats = _by_target(read_features(out, layer))
+        assert feats
+        for t, (_g, a) in feats.items():
+            r = rows[t]
+            assert r["familywise"] == "holm"
+            # in the map's scale (the georeferencing similarity's, 1 + 2e-4 here)
+            assert a["mdd_mm"] == pytest.approx(float(r["mdd_familywise_m"]) * 1e3, rel=1e-3)
+            assert a["mdd_single_mm"] == pytest.approx(float(r["mdd_m"]) * 1e3, rel=1e-3)
+            assert a["mdd_mm"] / a["mdd_single_mm"] == pytest.approx(
+                float(r["mdd_familywise_m"]) / float(r["mdd_m"]), rel=1e-5)
+            assert a["mdd_mm"] > a["mdd_single_mm"]
+            if a["d_mm"] > a["mdd_mm"] * 1.5:
+                assert a["significant"], t
+
+
+def test_decision_mdd_without_family():
+    from rockphoto_plugin.app.map_layers import decision_mdd_m
+    assert decision_mdd_m({"familywise": "none", "mdd_m": 0.004,
+                           "mdd_familywise_m": 0.004}) == 0.004
+    assert decision_mdd_m({"familywise": "holm", "mdd_m": 0.004,
+                           "mdd_familywise_m": 0.0062}) == 0.0062
+    # an older displacements.csv without the family-wise column
+    assert decision_mdd_m({"familywise": "holm", "mdd_m": 0.004,
+                           "mdd_familywise_m": ""}) == 0.004
