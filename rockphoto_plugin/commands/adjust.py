@@ -65,6 +65,13 @@ def print_summary(s, stream=None):
               "%.4f, stopped: %s" % (sn["rejected"], sn["rounds"], sn["level"],
                                      sn["sigma0_before"], sn["sigma0_after"], sn["stop"]),
               file=out)
+        rs = sn.get("robust_start")
+        if rs:
+            print("robust start (the first least squares were contaminated: RMS %.2f x the "
+                  "robust scale): %d left out by %d Huber and %d trimming step(s) at |v| > "
+                  "%.2f x scale, %s re-admitted at the end"
+                  % (rs["contamination"], rs["rejected"], rs["huber_steps"], rs["trim_steps"],
+                     rs["level"], rs.get("readmitted") or 0), file=out)
     for r in s["rejected"]:
         print("rejected: photo %s target %s (w = %.1f)" % (r["image"], r["target"], r["w"]),
               file=out)

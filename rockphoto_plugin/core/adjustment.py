@@ -441,7 +441,7 @@ def _robust_start(net, opt, bundle, sol, active, feedback):
     if not robust_mod.needs_robust_start(u):
         return None
     if feedback is not None:
-        feedback.progress(0.5, "robust start")
+        feedback.progress(0.5, Message(QT_TRANSLATE_NOOP("EngineMessages", "robust start")))
     iterations = [0]
 
     def adjust_once(use, st, weights):

@@ -14,8 +14,10 @@ remedy is an estimator whose scale the blunders do not set:
    √(2 ln 2) times its per-coordinate σ); a least-squares RMS more than
    :data:`CONTAMINATION_RATIO` times that scale says the bulk itself is
    contaminated (a blunder-free set, even heavy-tailed, stays near 1–1.35:
-   ROMA 1.35), and one residual :data:`GROSS_U` times that scale is a
-   gross error that may have bent the whole solution (a 2000 px blunder);
+   ROMA 1.35), and a scale above :data:`BENT_SCALE` a-priori sigmas says
+   a gross error has bent the whole solution (a 2000 px blunder on a
+   target of 14 rays moved the lens so that the median residual was 7 px
+   at σ 0.1 px, the worst only 18 times that, the ratio 1.33);
 2. *Huber reweighting* (IRLS, weight min(1, c·s/u)): a few weighted
    adjustments pull the solution towards the bulk without leaving any
    observation unweighted;
@@ -53,12 +55,15 @@ MEDIAN_NORM_2D = float(np.sqrt(2.0 * np.log(2.0)))
 Q99_NORM_2D = float(np.sqrt(stats.chi2.isf(0.01, 2)))
 #: least-squares RMS / robust scale above which the bulk is taken as contaminated
 CONTAMINATION_RATIO = 1.8
-#: u / robust scale of the worst observation above which it is a gross error
-#: (a single one can bend the whole solution, so that the ratio stays low)
-GROSS_U = 30.0
+#: robust scale (in a-priori sigmas) above which the solution is taken as bent
+#: by gross errors: the median residual 10 x the image sigma (ROMA: 0.58)
+BENT_SCALE = 10.0
 HUBER_C = 2.0
 HUBER_STEPS = 3
 MAX_TRIM_STEPS = 12
+#: the trimming has converged when fewer than this fraction of the
+#: observations change sides (a heavy-tailed bulk keeps a few flipping)
+SETTLED = 1e-3
 MAX_PAIRS = 40          # ray pairs tried per target in the consensus intersection
 
 
@@ -90,12 +95,13 @@ def contamination(u):
 
 def needs_robust_start(u):
     """Whether the least-squares residuals' norms ``u`` call for the robust
-    start: a contaminated bulk (:func:`contamination`) or a gross error."""
+    start: a contaminated bulk (:func:`contamination`) or a solution bent
+    by gross errors (a robust scale above :data:`BENT_SCALE`)."""
     u = u[np.isfinite(u)]
     if not len(u):
         return False
     s = robust_scale(u)
-    return bool(contamination(u) > CONTAMINATION_RATIO or (s > 0 and u.max() > GROSS_U * s))
+    return bool(contamination(u) > CONTAMINATION_RATIO or s > BENT_SCALE)
 
 
 def trim_level(n, alpha=GLOBAL_ALPHA, floor=4.0):
@@ -257,7 +263,8 @@ def clean_start(net, adjust_once, usable, state, ratio, huber_steps=HUBER_STEPS,
             u = normalised_norms(residuals_px(net, st), sigma)
             state = st
         keep = usable & (u <= out.level * s)
-        if out.trim_steps and np.array_equal(keep, inliers):
+        settled = max(0, int(SETTLED * usable.sum()))
+        if out.trim_steps and np.sum(keep != inliers) <= settled:
             if out.tail_stretch == 1.0:
                 # the inliers' own tail: a heavy-tailed bulk is not peeled
                 # (as blunders.rejection_level does for the w-test rounds)
@@ -266,8 +273,12 @@ def clean_start(net, adjust_once, usable, state, ratio, huber_steps=HUBER_STEPS,
                     out.tail_stretch = tail
                     out.level *= tail
                     keep = usable & (u <= out.level * s)
-            if np.array_equal(keep, inliers):
+            if np.sum(keep != inliers) <= settled:
                 out.converged = True
+                if not np.array_equal(keep, inliers):
+                    inliers = keep
+                    state, active = adjust_once(keep, state, None)
+                    out.trim_steps += 1
                 break
         inliers = keep
         state, active = adjust_once(keep, state, None)

@@ -791,6 +791,7 @@ MESSAGES = [
     # progress texts, the pipeline's log lines and the jobs' one-line messages
     lambda translate: translate("EngineMessages", "approximate values"),
     lambda translate: translate("EngineMessages", "precision"),
+    lambda translate: translate("EngineMessages", "robust start"),
     lambda translate: translate("EngineMessages", "done"),
     lambda translate: translate("EngineMessages", "iteration {n}"),
     lambda translate: translate("EngineMessages", "comparing"),

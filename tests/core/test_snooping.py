@@ -71,7 +71,9 @@ def test_blunders_in_a_heavy_tailed_set_are_found(heavy_tailed):
 
 @pytest.fixture(scope="module")
 def blundered():
-    sim = simulate.slope(seed=5)
+    """Four blunders of 2-5 px among 2800 observations: few enough for the
+    w-test rounds alone (no robust start, see test_robust_start)."""
+    sim = simulate.slope(seed=5, n_targets=200)
     return inject(sim.network, np.random.default_rng(5), 4)
 
 
@@ -83,6 +85,7 @@ def test_fixed_point_is_reported(blundered):
     assert {(d["image"], d["target"]) for d in s["rejected"]} == names
     assert sn["stop"] == "fixed point" and sn["rejected"] == len(names)
     assert sn["sigma0_after"] < sn["sigma0_before"]
+    assert "robust_start" not in sn
     # the last check uses exact redundancy numbers
     assert sn["exact_redundancy_rounds"] >= 2
     out = io.StringIO()
