@@ -1929,87 +1929,87 @@
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="837"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="837"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="838"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="842"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="848"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="848"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="850"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
         <translation>カメラ '{camera}' のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="850"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
         <source>photo &apos;{photo}&apos; {p}</source>
         <translation>写真 '{photo}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
         <source>target &apos;{target}&apos; {p}</source>
         <translation>ターゲット '{target}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="854"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="859"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
@@ -2024,77 +2024,77 @@
         <translation>精度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
         <source>done</source>
         <translation>完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="796"/>
         <source>iteration {n}</source>
         <translation>反復 {n}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="796"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="797"/>
         <source>comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="797"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
         <source>forecast history</source>
         <translation>予測の履歴</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="799"/>
         <source>matching</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="799"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="800"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="805"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="806"/>
         <source>{photo}: {n} targets ({k} coded)</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="806"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="807"/>
         <source>{photo}: {n} targets ({k} coded), {m} below the {size} px size rule left out</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）、大きさの規則 {size} 画素未満の {m} 個を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="809"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="810"/>
         <source>oriented {n} of {m} photos from {k} coded targets (RMS {rms} px, calib {calib})</source>
         <translation>コードターゲット {k} 個から写真 {m} 枚中 {n} 枚を標定（RMS {rms} 画素、内部標定要素 {calib}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="812"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="813"/>
         <source>matched {n} uncoded targets ({k} detections); {p} ambiguous point(s) and {r} ambiguous ray(s) left out</source>
         <translation>コードなしターゲット {n} 個を対応付け（検出 {k} 件）、曖昧な点 {p} 個と曖昧な光線 {r} 本を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="816"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="817"/>
         <source>perspective eccentricity: {n} observations of {k} targets corrected, RMS {rms} px, max {max} px</source>
         <translation>透視偏心: ターゲット {k} 個の観測 {n} 件を補正、RMS {rms} 画素、最大 {max} 画素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="820"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="821"/>
         <source>compare: {epoch} against {reference}: {n} target(s) moved significantly; management level {level}</source>
         <translation>比較: {epoch}（基準 {reference}）: 有意に変位したターゲット {n} 個、管理レベル {level}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="824"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="825"/>
         <source>forecast: failure {when} ({p}% interval {lower} .. {upper})</source>
         <translation>予測: 崩壊時期 {when}（{p}% 区間 {lower} 〜 {upper}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="826"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="827"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="828"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="829"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個、相似変換後 RMS {srms} mm</translation>
     </message>
@@ -2299,57 +2299,57 @@
         <translation>トータルステーションによる検査：{n} 点、RMS {x} mm、外れ値 {n2} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="800"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="801"/>
         <source>reading {s}</source>
         <translation>{s} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="801"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="802"/>
         <source>writing {s}</source>
         <translation>{s} を書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="802"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="803"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="803"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="804"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="804"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="805"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="862"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="863"/>
         <source>; not in the photogrammetry: {names}</source>
         <translation>。写真測量にないもの：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="863"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="866"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="866"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
         <source>; left out: {names}</source>
         <translation>、除外：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="868"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
@@ -2472,6 +2472,11 @@
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="63"/>
         <source>sigma0 is {x}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {x} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
+        <source>robust start</source>
+        <translation>ロバスト推定による過誤の事前除去</translation>
     </message>
 </context>
 <context>
@@ -2678,102 +2683,102 @@
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="360"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="364"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="363"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="367"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="373"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="373"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="378"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="382"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="380"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="384"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="383"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="387"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="386"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="394"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="393"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="397"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="405"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="406"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="407"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="408"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="412"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="416"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="419"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="427"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -4682,97 +4687,97 @@ File: {file}</source>
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="457"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="461"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="460"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="464"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
         <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="478"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="482"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="480"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="484"/>
         <source>Total-station coordinates (CSV)</source>
         <translation>トータルステーション座標 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="483"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="487"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="485"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="489"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="488"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="492"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="491"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="495"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="494"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="501"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="502"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="499"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="503"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="500"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="504"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="512"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="516"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="517"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="521"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="523"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="527"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
     </message>

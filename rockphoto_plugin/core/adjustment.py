@@ -15,7 +15,6 @@ from .camera_model import DEFAULT_CALIB, parse_calib
 from .feedback import ProgressPart
 from .units import format_length
 from .errors import AdjustmentError
-from .messages import Message, QT_TRANSLATE_NOOP
 from . import robust_start as robust_mod
 from .solver import Bundle, Options, State
 
@@ -441,7 +440,7 @@ def _robust_start(net, opt, bundle, sol, active, feedback):
     if not robust_mod.needs_robust_start(u):
         return None
     if feedback is not None:
-        feedback.progress(0.5, Message(QT_TRANSLATE_NOOP("EngineMessages", "robust start")))
+        feedback.progress(0.5, "robust start")
     iterations = [0]
 
     def adjust_once(use, st, weights):
