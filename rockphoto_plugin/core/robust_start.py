@@ -82,12 +82,12 @@ def robust_scale(u):
     return float(np.median(u)) / MEDIAN_NORM_2D
 
 
-def contamination(u):
-    """Least-squares RMS per coordinate over the robust scale: about 1 for a
-    Gaussian set, 1.1–1.3 for heavy-tailed but blunder-free sets, far above
-    for a contaminated bulk."""
+def contamination(u, scale=None):
+    """Least-squares RMS per coordinate over the robust scale (``scale`` when
+    known): about 1 for a Gaussian set, 1.1–1.3 for heavy-tailed but
+    blunder-free sets, far above for a contaminated bulk."""
     u = u[np.isfinite(u)]
-    s = robust_scale(u)
+    s = robust_scale(u) if scale is None else scale
     if not len(u) or not s > 0:
         return 1.0
     return float(np.sqrt(np.mean(u * u) / 2.0)) / s
@@ -101,7 +101,7 @@ def needs_robust_start(u):
     if not len(u):
         return False
     s = robust_scale(u)
-    return bool(contamination(u) > CONTAMINATION_RATIO or s > BENT_SCALE)
+    return bool(s > BENT_SCALE or contamination(u, s) > CONTAMINATION_RATIO)
 
 
 def trim_level(n, alpha=GLOBAL_ALPHA, floor=4.0):
