@@ -431,14 +431,17 @@ def _readmit(net, snooper, state, pr, rejected):
 
 def _robust_start(net, opt, bundle, sol, active, feedback):
     """The robust start of :mod:`robust_start` when the first least squares
-    show a contaminated bulk or a gross error: (state, active, RobustStart,
-    iterations), or None for a set that snooping can take as it is."""
+    show a contaminated bulk or a solution bent by gross errors (see
+    :func:`robust_start.needs_robust_start`): (state, active, RobustStart,
+    iterations), or None for a set that snooping can take as it is (or
+    whose trimmed network cannot be solved).  The rejections' w is u/s, the
+    residual over the robust scale."""
     u = robust_mod.normalised_norms(sol.f, bundle.obs_sigma[bundle.active])
+    if not robust_mod.needs_robust_start(u):
+        return None
     ratio = robust_mod.contamination(u)
     redundancy = sol.n_equations - bundle.n_unknowns + sol.defect
     sigma0 = float(np.sqrt(sol.cost / redundancy)) if redundancy > 0 else float("nan")
-    if not robust_mod.needs_robust_start(u):
-        return None
     if feedback is not None:
         feedback.progress(0.5, "robust start")
     iterations = [0]
@@ -451,7 +454,12 @@ def _robust_start(net, opt, bundle, sol, active, feedback):
         iterations[0] += s.iterations
         return s.state, use
 
-    state, used, info = robust_mod.clean_start(net, adjust_once, active, sol.state, ratio)
+    try:
+        state, used, info = robust_mod.clean_start(net, adjust_once, active, sol.state, ratio)
+    except AdjustmentError:
+        if feedback is not None and feedback.is_canceled():
+            raise
+        return None             # a trimmed network that cannot be solved: snoop as it is
     info.sigma0_before = sigma0
     return state, used, info, iterations[0]
 
