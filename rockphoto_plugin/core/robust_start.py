@@ -42,7 +42,7 @@ level (:func:`readmissible`): those that fit come back.
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import stats
+from scipy import special
 
 from .blunders import GLOBAL_ALPHA
 from .camera_model import correct
@@ -52,7 +52,7 @@ from .dlt import intersect_many
 #: median of the norm of a 2-D standard Gaussian: √(2 ln 2)
 MEDIAN_NORM_2D = float(np.sqrt(2.0 * np.log(2.0)))
 #: 99 % point of the norm of a 2-D standard Gaussian
-Q99_NORM_2D = float(np.sqrt(stats.chi2.isf(0.01, 2)))
+Q99_NORM_2D = float(np.sqrt(special.chdtri(2, 0.01)))      # chi2.isf without scipy.stats
 #: least-squares RMS / robust scale above which the bulk is taken as contaminated
 CONTAMINATION_RATIO = 1.8
 #: robust scale (in a-priori sigmas) above which the solution is taken as bent
@@ -107,7 +107,7 @@ def needs_robust_start(u):
 def trim_level(n, alpha=GLOBAL_ALPHA, floor=4.0):
     """u/s above which an observation is left out: the Bonferroni value of
     the χ₂ norm for n observations and a global α, at least ``floor``."""
-    return max(float(floor), float(np.sqrt(stats.chi2.isf(alpha / max(n, 1), 2))))
+    return max(float(floor), float(np.sqrt(special.chdtri(2, alpha / max(n, 1)))))
 
 
 def huber_weights(u, scale, c=HUBER_C):
