@@ -10,6 +10,7 @@ surveyor reads them (3 significant digits, mm or µm).
 import math
 import re
 from dataclasses import dataclass, field
+from datetime import datetime
 from typing import List, Optional
 
 import numpy as np
@@ -58,15 +59,50 @@ def format_value_sigma(value, sigma):
     return "%.*e" % (d, v), "%.1e" % s
 
 
-def format_created(iso):
-    """An ISO 8601 time stamp as 'YYYY-MM-DD HH:MM' (UTC when it says so)."""
+def format_created(iso, tz=None):
+    """An ISO 8601 time stamp as 'YYYY-MM-DD HH:MM' in local time (``tz``, a
+    ``datetime.tzinfo``; default: the computer's zone), for a time stamp that
+    names its zone; one without a zone is shown as it is."""
     text = str(iso or "")
-    m = re.match(r"(\d{4}-\d{2}-\d{2})[T ](\d{2}:\d{2})(?::\d{2}(?:\.\d+)?)?(.*)$", text)
-    if not m:
+    try:
+        when = datetime.fromisoformat(text.replace("Z", "+00:00"))
+    except ValueError:
         return text
-    zone = m.group(3)
-    zone = " UTC" if zone in ("+00:00", "Z") else (" " + zone if zone else "")
-    return "%s %s%s" % (m.group(1), m.group(2), zone)
+    if when.tzinfo is not None:
+        when = when.astimezone(tz)
+    return when.strftime("%Y-%m-%d %H:%M")
+
+
+def format_model_length(metres, scale_defined=True, digits=3):
+    """A length of a run: :func:`format_length` when the run has a scale, else
+    a bare number in the network's arbitrary unit (no mm or µm: a free
+    network without scale bar or control has no metric scale)."""
+    if scale_defined:
+        return format_length(metres, digits)
+    return format_number(metres, digits)
+
+
+@dataclass
+class RunRow:
+    """One run of an epoch as the dock lists it."""
+    run_id: int
+    created: str
+    sigma0: Optional[float]
+    datum: str
+    scale_defined: bool
+    rejected: int
+    converged: bool
+
+
+def run_rows(runs):
+    """:class:`RunRow` of the epoch's runs (``store.runs(epoch)``), newest first."""
+    out = []
+    for r in runs:
+        s = r.get("summary") or {}
+        out.append(RunRow(int(r["id"]), str(r.get("created") or ""), _finite(s.get("sigma0")),
+                          str(s.get("datum") or ""), bool(s.get("scale_defined", True)),
+                          len(s.get("rejected") or []), bool(s.get("converged", True))))
+    return out[::-1]
 
 
 @dataclass
@@ -136,9 +172,20 @@ class RunReport:
     def sigma0_px(self):
         return _finite(self.get("sigma0_px"))
 
+    @property
+    def scale_defined(self):
+        """False for a free network without scale bar or control: its lengths
+        are in an arbitrary unit."""
+        return bool(self.get("scale_defined", True))
+
+    def length_text(self, metres):
+        """A length of this run (:func:`format_model_length`)."""
+        return format_model_length(metres, self.scale_defined)
+
     def sigma_text(self, axis):
-        """"X", "Y", "Z" or "XYZ": the run's mean point sigma, in mm or µm."""
-        return format_length(self.get("sigma_" + axis))
+        """"X", "Y", "Z" or "XYZ": the run's mean point sigma, in mm or µm
+        (a bare number when the run has no scale)."""
+        return self.length_text(self.get("sigma_" + axis))
 
     @property
     def datum(self):

@@ -18,7 +18,7 @@ from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QD
                                  QHeaderView, QLabel, QLineEdit, QListWidget,
                                  QListWidgetItem,
                                  QPlainTextEdit, QProgressBar, QPushButton,
-                                 QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
+                                 QScrollArea, QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
                                  QTabWidget, QToolButton, QVBoxLayout, QWidget)
 
 from rockphoto_plugin.app.jobs import AdjustEpochRequest, Cancelled, adjust_epoch
@@ -33,10 +33,12 @@ from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
 
-from rockphoto_plugin.app.run_report import format_length
+from rockphoto_plugin.app.run_report import format_model_length
 
 from . import tasks
 from .engine_messages import localize
+from .message_line import MessageLine
+from .run_list import RunList
 from rockphoto_plugin.paths import resource
 
 from .settings import SettingsDialog, load_settings, save_settings
@@ -250,15 +252,19 @@ class RockPhotoDock(QgsDockWidget):
         self.info_tool = None                # the map tool that opens time series
         self.plot_windows = []
         self.compare_dialog = None
+        self.results_panel = None            # the results panel opened from here
+        self._open_results_after = None      # (epoch, run) to show once a run is kept
         self._build()
         self._set_site_label()
         self._update_buttons()
 
     # -- building -------------------------------------------------------------------------
     def _build(self):
-        body = QWidget()
-        outer = QVBoxLayout(body)
-        outer.setContentsMargins(6, 6, 6, 6)
+        # the lists and tables scroll; the job buttons, the runs and the messages below
+        # them keep a fixed height, so the dock fits a 1366×768 screen whatever it shows
+        content = QWidget()
+        outer = QVBoxLayout(content)
+        outer.setContentsMargins(6, 6, 6, 0)
 
         top = QHBoxLayout()
         self.new_button = QPushButton(_icon("mActionNewGeoPackageLayer.svg"),
@@ -315,6 +321,20 @@ class RockPhotoDock(QgsDockWidget):
         split.setStretchFactor(1, 4)
         split.setSizes([110, 500])
         outer.addWidget(split, 1)
+        self.scroll = QScrollArea()
+        self.scroll.setWidgetResizable(True)
+        self.scroll.setFrameShape(QScrollArea.NoFrame)
+        self.scroll.setWidget(content)
+        content.setMinimumHeight(360)
+
+        body = QWidget()
+        outer = QVBoxLayout(body)
+        outer.setContentsMargins(0, 0, 0, 6)
+        outer.addWidget(self.scroll, 1)
+        bottom = QVBoxLayout()
+        bottom.setContentsMargins(6, 0, 6, 0)
+        outer.addLayout(bottom)
+        outer = bottom
 
         run = QHBoxLayout()
         self.detect_button = QPushButton(_icon("detect.svg"), self.tr("Detect targets"))
@@ -355,13 +375,21 @@ class RockPhotoDock(QgsDockWidget):
         prog.addWidget(self.progress, 1)
         prog.addWidget(self.cancel_button)
         outer.addLayout(prog)
-        self.result_label = QLabel()
-        self.result_label.setWordWrap(True)
-        self.result_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        runs = QHBoxLayout()
+        runs.addWidget(QLabel(self.tr("Runs of the epoch")))
+        runs.addStretch(1)
+        self.results_button = QPushButton(_icon("mActionOpenTable.svg"), self.tr("Results…"))
+        self.results_button.setToolTip(self.tr("Open the selected run in the results panel"))
+        self.results_button.clicked.connect(lambda: self.open_results())
+        runs.addWidget(self.results_button)
+        outer.addLayout(runs)
+        self.run_list = RunList()
+        self.run_list.runOpened.connect(self.open_results)
+        self.run_list.itemSelectionChanged.connect(self._update_buttons)
+        outer.addWidget(self.run_list)
+        self.result_label = MessageLine()
         outer.addWidget(self.result_label)
-        self.message = QLabel()
-        self.message.setWordWrap(True)
-        self.message.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        self.message = MessageLine()
         outer.addWidget(self.message)
         self.setWidget(body)
 
@@ -516,9 +544,17 @@ class RockPhotoDock(QgsDockWidget):
         self.refresh()
 
     def close_site(self):
+        """Close the site, and the results panel and photo views showing it
+        (nothing of it stays on screen beside another site)."""
         if self.store is not None:
             self.store.close()
             self.store = None
+        panels = [self.results_panel] if self.results_panel is not None else []
+        for widget in panels + self._live_photo_views():
+            if not sip.isdeleted(widget) and widget.parent() is not None:
+                widget.parent().close()
+        self.results_panel = None
+        self.photo_views = []
         self._thumbs.clear()
         self._cancel_thumbnails()
 
@@ -548,6 +584,7 @@ class RockPhotoDock(QgsDockWidget):
         self.fill_photos()
         self.fill_control()
         self.fill_scalebars()
+        self.fill_runs()
         self._update_buttons()
 
     def _update_buttons(self):
@@ -561,6 +598,7 @@ class RockPhotoDock(QgsDockWidget):
         self.compare_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
         self.names_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
         self.cameras_button.setEnabled(site)
+        self.results_button.setEnabled(self.run_list.selected_run() is not None)
         for b in (self.import_control_button, self.import_bars_button,
                   self.import_library_button):
             b.setEnabled(site)
@@ -584,7 +622,57 @@ class RockPhotoDock(QgsDockWidget):
 
     def _epoch_changed(self):
         self.fill_photos()
+        self.fill_runs()
         self._update_buttons()
+
+    # -- runs -----------------------------------------------------------------------------
+    def fill_runs(self):
+        """The current epoch's runs and the latest one's summary line (empty
+        for an epoch, or a site, without runs: nothing of another site stays)."""
+        epoch = self.current_epoch()
+        runs = self.store.runs(epoch) if self.store is not None and epoch else []
+        self.run_list.fill(runs)
+        self.result_label.setText(self.run_summary(runs[-1]) if runs else "")
+
+    def run_summary(self, run):
+        """One line on a run: σ0, iterations, the mean point sigmas (a bare
+        number and "scale arbitrary" without scale)."""
+        s = run["summary"] or {}
+        scaled = bool(s.get("scale_defined", True))
+        sig = [format_model_length(s.get(k), scaled) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
+        text = self.tr("Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); "
+                       "σX = {sx}, σY = {sy}, σZ = {sz}").format(
+            run=run["id"], s0=float(s.get("sigma0", float("nan"))), it=s.get("iterations", 0),
+            conv="" if s.get("converged", True) else self.tr(", not converged"),
+            sx=sig[0], sy=sig[1], sz=sig[2])
+        if not scaled:
+            text += " " + self.tr("(scale arbitrary: no scale bar or control point)")
+        return text
+
+    def open_results(self, run_id=None):
+        """Open (or bring up) the results panel on a run of the current epoch
+        (``run_id`` None: the run selected in the list, else the latest)."""
+        epoch = self.current_epoch()
+        if self.store is None or epoch is None:
+            return None
+        run_id = run_id if run_id is not None else self.run_list.selected_run()
+        panel = self.results_panel
+        if panel is not None and (sip.isdeleted(panel) or panel.store_path != self.store.path):
+            panel = None
+        if panel is None:
+            from .results_panel import open_results_panel
+            if self.iface is None:
+                return None
+            panel = open_results_panel(self.iface, self.store.path, epoch, run_id)
+        else:
+            panel.epoch = epoch
+            panel.show_run(run_id)
+            dock = panel.parent()
+            if dock is not None:
+                dock.show()
+                dock.raise_()
+        self.results_panel = panel
+        return panel
 
     def epoch_dialog(self, epoch=None):
         """The epoch dialog (a hook for tests)."""
@@ -931,6 +1019,14 @@ class RockPhotoDock(QgsDockWidget):
             else:
                 on_result(result)
             self.refresh()
+            after, self._open_results_after = self._open_results_after, None
+            if after is not None:
+                self.select_epoch(after[0])
+                self.open_results(after[1])
+            elif self.results_panel is not None and not sip.isdeleted(self.results_panel):
+                self.results_panel.refresh()
+            for view in self._live_photo_views():     # their run and residuals
+                view.refresh()
 
         self.task = tasks.run_job(
             job, request, on_done=lambda result: done(result, None),
@@ -987,14 +1083,9 @@ class RockPhotoDock(QgsDockWidget):
                            self.tr("Adjusting"))
 
     def _adjusted(self, result, epoch=None):
-        s = result.summary
-        sig = [format_length(s.get(k)) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
-        self.result_label.setText(self.tr(
-            "Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})\n"
-            "σX = {sx}, σY = {sy}, σZ = {sz}").format(
-            run=result.run_id, s0=s["sigma0"], it=s["iterations"],
-            conv="" if s["converged"] else self.tr(", not converged"),
-            sx=sig[0], sy=sig[1], sz=sig[2]))
+        self.result_label.setText(self.run_summary({"id": result.run_id,
+                                                    "summary": result.summary}))
+        self._open_results_after = (epoch, result.run_id)
         if result.warnings:
             self.show_message("\n".join(localize(w) for w in result.warnings),
                               Qgis.MessageLevel.Warning)
@@ -1153,10 +1244,26 @@ class RockPhotoDock(QgsDockWidget):
         epoch = self.current_epoch()
         if self.store is None or epoch is None:
             return None
+        self.photo_views = self._live_photo_views()
+        photo = self.selected_photo()
+        for view in self.photo_views:     # one view per epoch: bring it up
+            if view.epoch == epoch and view.store is not None and \
+                    os.path.samefile(view.store.path, self.store.path):
+                if photo and photo != view.photo:
+                    view.show_photo(photo)
+                dock = view.parent()
+                if dock is not None:
+                    dock.show()
+                    dock.raise_()
+                return view
         from .photo_view import open_photo_view
-        view = open_photo_view(self.iface, self.store.path, epoch, self.selected_photo())
+        view = open_photo_view(self.iface, self.store.path, epoch, photo)
         self.photo_views.append(view)
         return view
+
+    def _live_photo_views(self):
+        return [v for v in self.photo_views if isinstance(v, QWidget) and not sip.isdeleted(v)
+                and getattr(v, "store", None) is not None]
 
     def edit_settings(self):
         dlg = SettingsDialog(load_settings(), self)

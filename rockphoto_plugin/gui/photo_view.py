@@ -590,17 +590,36 @@ class PhotoView(QWidget):
             self._say(self.tr("No target found near column {:.1f}, row {:.1f}: nothing "
                               "added.").format(col, row))
             return False
-        twin = E.nearest_mark(self.marks, found.col_px, found.row_px, 1.0)
+        # a click on an existing target's image re-measures that target (issue 17.7): the
+        # same target is any mark within the found image's radius of its centre
+        twin = E.nearest_mark(self.marks, found.col_px, found.row_px,
+                              max(1.0, 0.5 * found.diameter_px))
         if twin is not None:
-            self.select_target(twin.target)
-            self._say(self.tr("This target is measured already as {}.").format(twin.target))
-            return False
+            return self.remeasure_target(twin, found)
         target = E.next_free_id(self.store, self.epoch)
         obs = E.clicked_observation(self.epoch, self.photo, target, found)
         if self._apply(E.AddObservation(obs), self.tr("Add target {}").format(target)):
             self.select_target(target)
             self._say(self.tr("Added {} at column {:.2f}, row {:.2f} (σ {:.3f} px).").format(
                 target, found.col_px, found.row_px, found.sigma_px))
+            return True
+        return False
+
+    def remeasure_target(self, mark, found):
+        """Put target ``mark`` at the sub-pixel centre ``found`` (a
+        :class:`ClickedTarget`) measured again; its name stays."""
+        self.select_target(mark.target)
+        if math.hypot(found.col_px - mark.col, found.row_px - mark.row) < 0.01:
+            self._say(self.tr("{} is measured already here (column {:.2f}, row {:.2f}).")
+                      .format(mark.target, mark.col, mark.row))
+            return False
+        edit = E.MoveObservation(self.store, self.epoch, self.photo, mark.target,
+                                 found.col_px, found.row_px, found.sigma_px)
+        if self._apply(edit, self.tr("Re-measure {}").format(mark.target)):
+            self.select_target(mark.target)
+            self._say(self.tr("{} measured again at column {:.2f}, row {:.2f} (σ {:.3f} px)."
+                              ).format(mark.target, found.col_px, found.row_px,
+                                       found.sigma_px))
             return True
         return False
 
@@ -787,24 +806,56 @@ class PhotoView(QWidget):
         super().closeEvent(event)
 
 
+#: where the photo view was last (QgsSettings keys)
+GEOMETRY_KEY = "rockphoto/photo_view/geometry"
+FLOATING_KEY = "rockphoto/photo_view/floating"
+#: the smallest size a photo view opens at, and its share of the main window
+MIN_OPEN_SIZE = (800, 560)
+OPEN_SHARE = 0.8
+
+
 def open_photo_view(iface, store_path, epoch, photo=None):
-    """Open the photo view docked in QGIS's main window; returns the view
-    (its dock is ``view.parent()``).  Closing the dock closes the view."""
+    """Open the photo view in a window of its own over QGIS's main window
+    (large enough to work in: 80 % of the main window, at least 800×560), or
+    where the user last put it (floating or docked, remembered in the
+    settings); returns the view (its dock is ``view.parent()``).  Closing the
+    dock closes the view."""
+    from qgis.core import QgsSettings
+
     view = PhotoView(store_path, epoch)
     if photo is not None:
         view.show_photo(photo)
-    dock = QgsDockWidget(view.windowTitle(), iface.mainWindow())
+    main = iface.mainWindow()
+    dock = QgsDockWidget(view.windowTitle(), main)
     dock.setObjectName("RockPhotoPhotoView")
     dock.setWidget(view)
     view.windowTitleChanged.connect(dock.setWindowTitle)
+    settings = QgsSettings()
+
+    def remember():
+        settings.setValue(FLOATING_KEY, bool(dock.isFloating()))
+        settings.setValue(GEOMETRY_KEY, dock.saveGeometry())
 
     def closed():
+        remember()
         view.close_store()
         iface.removeDockWidget(dock)
         dock.deleteLater()
 
     dock.closed.connect(closed)
     iface.addDockWidget(Qt.RightDockWidgetArea, dock)
+    floating = str(settings.value(FLOATING_KEY, True)).lower() not in ("false", "0")
+    geometry = settings.value(GEOMETRY_KEY)
+    dock.setFloating(floating)
+    if not (geometry and dock.restoreGeometry(geometry)) and floating:
+        frame = main.geometry() if main is not None else None
+        w = max(MIN_OPEN_SIZE[0], int(OPEN_SHARE * frame.width())) if frame else 1000
+        h = max(MIN_OPEN_SIZE[1], int(OPEN_SHARE * frame.height())) if frame else 700
+        dock.resize(w, h)
+        if frame is not None:
+            dock.move(frame.center().x() - w // 2, frame.center().y() - h // 2)
+    dock.topLevelChanged.connect(lambda *_: remember())
     dock.show()
+    dock.raise_()
     view.canvas.setFocus()
     return view

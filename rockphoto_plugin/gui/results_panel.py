@@ -34,6 +34,7 @@ from rockphoto_plugin.app.site_store import open_site
 from rockphoto_plugin.core.errors import InputError
 
 from .engine_messages import localize
+from .run_list import datum_label
 
 BAD = QColor(192, 32, 32)
 #: the plot's fonts: Latin first, then a CJK font for translated labels (matplotlib
@@ -368,9 +369,15 @@ class ResultsPanel(QWidget):
                   bad=s0 is not None and not 0.5 <= s0 <= 2.0,
                   tip=self.tr("A posteriori standard deviation of unit weight; about 1 "
                               "when the a-priori image sigma was right"))
-        self._set("sigma", "   ".join(rep.sigma_text(a) for a in ("X", "Y", "Z")),
-                  tip=self.tr("Mean standard deviations of the target coordinates"))
-        self._set("sigma_xyz", rep.sigma_text("XYZ"))
+        arbitrary = "" if rep.scale_defined else "  " + self.tr("(scale arbitrary)")
+        no_scale = "" if rep.scale_defined else "\n" + self.tr(
+            "No scale bar or control point: the network has no metric scale, its lengths "
+            "are in an arbitrary unit.")
+        self._set("sigma", "   ".join(rep.sigma_text(a) for a in ("X", "Y", "Z")) + arbitrary,
+                  bad=not rep.scale_defined,
+                  tip=self.tr("Mean standard deviations of the target coordinates") + no_scale)
+        self._set("sigma_xyz", rep.sigma_text("XYZ") + arbitrary, bad=not rep.scale_defined,
+                  tip=no_scale.strip())
         self._set("rms", self.tr("{} px").format(_px(rep.get("rms_px"))))
         self._set("redundancy", str(rep.get("redundancy", "—")))
         conv = rep.get("converged")
@@ -378,7 +385,7 @@ class ResultsPanel(QWidget):
                                  self.tr("{}, NOT converged")).format(
                                      rep.get("iterations", "—")), bad=not conv)
         n = rep.datum_count
-        datum = rep.datum or "—"
+        datum = datum_label(rep.datum)
         if n is not None:
             datum = self.tr("{0}, defined by {1} targets").format(datum, n)
         self._set("datum", datum, tip=rep.get("datum_rule") or "")

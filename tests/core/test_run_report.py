@@ -2,6 +2,7 @@
 surveyor reads them, per-photo RMS, worst and rejected residuals with w,
 interior parameters with sigmas, correlations, residual plot data."""
 import os
+from datetime import timedelta, timezone
 
 import numpy as np
 import pytest
@@ -50,9 +51,36 @@ def test_value_sigma_px_created():
     assert RR.format_value_sigma(-4.74e-11, 5.74e-11) == ("-4.7e-11", "5.7e-11")
     assert RR.format_value_sigma(0.0, None) == ("0", "—")
     assert RR.format_px(-0.0761) == "-0.076" and RR.format_px(None) == "—"
-    assert RR.format_created("2026-12-16T15:03:04+00:00") == "2026-12-16 15:03 UTC"
-    assert RR.format_created("2026-10-01T10:00:00+09:00") == "2026-10-01 10:00 +09:00"
+    jst = timezone(timedelta(hours=9))
+    # run times are kept in UTC and shown in the user's time zone (issue 17.10)
+    assert RR.format_created("2026-12-16T15:03:04+00:00", jst) == "2026-12-17 00:03"
+    assert RR.format_created("2026-10-01T10:00:00+09:00", jst) == "2026-10-01 10:00"
+    assert RR.format_created("2026-10-01T10:00:00+09:00", timezone.utc) == "2026-10-01 01:00"
+    assert RR.format_created("2026-10-01T10:00:00") == "2026-10-01 10:00"
     assert RR.format_created("whenever") == "whenever"
+
+
+def test_lengths_of_a_run_without_scale_carry_no_unit():
+    """A free network without scale bar: no mm or µm (issue 17.3)."""
+    assert RR.format_model_length(5.77e-5, True) == "57.7 µm"
+    assert RR.format_model_length(5.77e-5, False) == "5.77e-05"
+    assert RR.format_model_length(0.0123, False) == "0.0123"
+    rep = RR.RunReport("e", 1, "", {"sigma_X": 5.77e-5, "scale_defined": False})
+    assert not rep.scale_defined and rep.sigma_text("X") == "5.77e-05"
+    assert RR.RunReport("e", 1, "", {"sigma_X": 5.77e-5}).sigma_text("X") == "57.7 µm"
+
+
+def test_run_rows_newest_first():
+    runs = [{"id": 1, "created": "2026-10-01T01:00:00+00:00",
+             "summary": {"sigma0": 0.9, "datum": "inner-points", "scale_defined": False,
+                         "rejected": [{"image": "a", "target": "T1"}], "converged": True}},
+            {"id": 2, "created": "2026-10-02T01:00:00+00:00",
+             "summary": {"sigma0": 1.1, "datum": "control", "rejected": []}}]
+    rows = RR.run_rows(runs)
+    assert [r.run_id for r in rows] == [2, 1]
+    assert (rows[1].sigma0, rows[1].datum, rows[1].scale_defined, rows[1].rejected) == \
+        (0.9, "inner-points", False, 1)
+    assert rows[0].scale_defined and rows[0].rejected == 0
 
 
 def test_nice_step():

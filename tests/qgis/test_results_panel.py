@@ -71,7 +71,7 @@ def test_summary_numbers(panel, adjusted):
     assert v["sigma_xyz"] == format_length(s["sigma_XYZ"]) and v["sigma_xyz"].endswith(" mm")
     assert v["redundancy"] == str(s["redundancy"])
     assert "converged" in v["iterations"] and "NOT" not in v["iterations"]
-    assert "inner-points" in v["datum"] and "60" in v["datum"]
+    assert "inner (datum targets)" in v["datum"] and "60" in v["datum"]
     assert v["rejected"].startswith("3")
     assert panel.run_box.count() == 1 and panel.run_box.currentData() == out.run_id
     assert panel.warning_list.count() == len(s["warnings"])
