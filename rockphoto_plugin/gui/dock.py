@@ -17,8 +17,8 @@ from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QD
                                  QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
                                  QHeaderView, QLabel, QLineEdit, QListWidget,
                                  QListWidgetItem,
-                                 QPlainTextEdit, QProgressBar, QPushButton,
-                                 QScrollArea, QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
+                                 QPlainTextEdit, QProgressBar, QPushButton, QScrollArea,
+                                 QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
                                  QTabWidget, QToolButton, QVBoxLayout, QWidget)
 
 from rockphoto_plugin.app.jobs import AdjustEpochRequest, Cancelled, adjust_epoch
