@@ -64,9 +64,14 @@ class RockPhotoPlugin:
                                 "targets, adjustment)"))
         dock.toggled.connect(self.show_dock)
         self.dock_action = dock
-        adjust = QAction(_icon("adjust.svg"), self.tr("Bundle adjustment…"), main_window)
+        # the dock's Adjust works on the open site; this one is the Processing form that
+        # adjusts a project given as CSV files: its own icon and name (issue 17.10)
+        adjust = QAction(_icon("adjust_files.svg"), self.tr("Adjust from CSV files…"),
+                         main_window)
         adjust.setObjectName("mActionRockPhotoAdjust")
-        adjust.setToolTip(self.tr("Adjust one epoch of target photographs"))
+        adjust.setToolTip(self.tr("Bundle adjustment of a project given as CSV files "
+                                  "(cameras, images, observations), in a Processing form; "
+                                  "the site dock's Adjust works on the open site"))
         adjust.triggered.connect(lambda: self.open_algorithm("rockphoto:adjust"))
         plan = QAction(_icon("plan.svg"), self.tr("Network pre-analysis…"), main_window)
         plan.setObjectName("mActionRockPhotoPlan")

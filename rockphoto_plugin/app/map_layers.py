@@ -533,7 +533,9 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
             if rows_chk:
                 dd = np.array([r["d_mm"] for r in rows_chk])
                 ts_report["points"] = {"n": len(rows_chk), "rms_mm": float(np.sqrt(np.mean(
-                    dd ** 2))), "outliers": [r["target"] for r in rows_chk if r["outlier"]]}
+                    dd ** 2))), "outliers": [r["target"] for r in rows_chk if r["outlier"]],
+                    "rows": [{k: r[k] for k in ("target", "dE_mm", "dN_mm", "dH_mm", "d_mm",
+                                                "sigma_mm", "outlier")} for r in rows_chk]}
                 messages.append("total-station check: %d points, RMS %.1f mm, %d outlier(s)"
                                 % (len(rows_chk), ts_report["points"]["rms_mm"], n_out))
             # distances (Table 5.2.2): photogrammetric (engine frame) against TS

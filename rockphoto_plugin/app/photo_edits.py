@@ -87,6 +87,39 @@ def photo_marks(store, epoch, photo, run=None):
     return out
 
 
+def predicted_targets(store, epoch, photo, run=None):
+    """{target: (col, row)}: where the run's adjusted targets that are not
+    measured in ``photo`` fall in it (eq. 2.3.6 with the run's orientation of
+    the photo and its camera's adjusted interior); empty without a run that
+    oriented the photo.  A click there measures that target, not a new one."""
+    import numpy as np
+
+    from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS
+    from rockphoto_plugin.core.collinearity import pixels_of
+
+    if run is None:
+        run = latest_run(store, epoch)
+    if run is None:
+        return {}
+    eo = store.result_orientation(run, photo)
+    ph = next((p for p in store.photos(epoch) if p.name == photo), None)
+    cam = next((c for c in store.cameras() if ph is not None and c.name == ph.camera), None)
+    if eo is None or cam is None:
+        return {}
+    params = np.array(cam.params, float)
+    for r in store.result_cameras(run):
+        if r["camera"] == cam.name and r["param"] in INTERIOR_PARAMS:
+            params[INTERIOR_PARAMS.index(r["param"])] = r["value"]
+    seen = {o.target for o in store.observations(epoch, photo)}
+    points = {t: xyz for t, (xyz, _) in store.result_points(run).items() if t not in seen}
+    if not points:
+        return {}
+    names = sorted(points)
+    col, row, depth = pixels_of(cam, params, np.array([points[t] for t in names]), eo)
+    return {t: (float(c), float(r)) for t, c, r, q in zip(names, col, row, depth)
+            if q < 0 and 0 <= c < cam.width_px and 0 <= r < cam.height_px}
+
+
 def residual_segment(mark, factor):
     """The residual vector drawn from the observation, ``factor`` times
     longer: ((col0, row0), (col1, row1)), or None without a residual."""

@@ -831,6 +831,16 @@ class GeoPackageSiteStore(SiteStore):
             args.append(photo)
         return self._rows(sql + " ORDER BY photo, target", args)
 
+    def result_orientation(self, run, photo):
+        """The adjusted exterior orientation (X0, Y0, Z0, ω, φ, κ) (6,) of
+        one photo in one run, or None when the run did not orient it."""
+        keys = ("x0", "y0", "z0", "omega", "phi", "kappa")
+        rows = self._rows("SELECT * FROM rockphoto_result_photos WHERE run_id = ? AND "
+                          "photo = ?", (run, photo))
+        if not rows or any(rows[0][k] is None for k in keys):
+            return None
+        return np.array([rows[0][k] for k in keys], float)
+
     def result_stations(self, run):
         """[(photo, camera position (3,))] of one run (the adjusted X0, Y0, Z0)."""
         return [(r["photo"], np.array([r["x0"], r["y0"], r["z0"]], float)) for r in self._rows(

@@ -252,6 +252,8 @@ class RockPhotoDock(QgsDockWidget):
         self.info_tool = None                # the map tool that opens time series
         self.plot_windows = []
         self.compare_dialog = None
+        self.face_view = None                # the face view window of the last comparison
+        self.ts_check = None                 # the last comparison's total-station check
         self.results_panel = None            # the results panel opened from here
         self._open_results_after = None      # (epoch, run) to show once a run is kept
         self._build()
@@ -362,10 +364,24 @@ class RockPhotoDock(QgsDockWidget):
                                              "have in the reference epoch (done after each "
                                              "adjustment of a later epoch)"))
         self.names_button.clicked.connect(lambda: self.name_targets())
+        self.face_button = QPushButton(self.tr("Face view"))
+        self.face_button.setEnabled(False)
+        self.face_button.setToolTip(self.tr("The compared epochs on the face (X along the "
+                                            "face, Y up the dip) in a window of their own"))
+        self.face_button.clicked.connect(lambda: self.open_face_view())
+        self.ts_check_button = QPushButton(self.tr("TS check…"))
+        self.ts_check_button.setEnabled(False)
+        self.ts_check_button.setToolTip(self.tr("The total-station check points of the last "
+                                                "comparison (ΔE ΔN ΔH, RMS, outliers)"))
+        self.ts_check_button.clicked.connect(lambda: self.show_ts_check())
         more = QHBoxLayout()
         more.addWidget(self.names_button)
         more.addWidget(self.inspect_button, 1)
         outer.addLayout(more)
+        views = QHBoxLayout()
+        views.addWidget(self.face_button, 1)
+        views.addWidget(self.ts_check_button, 1)
+        outer.addLayout(views)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
@@ -555,6 +571,11 @@ class RockPhotoDock(QgsDockWidget):
                 widget.parent().close()
         self.results_panel = None
         self.photo_views = []
+        self._close_face_view()
+        self.map_layers = {}
+        self.ts_check = None
+        self.face_button.setEnabled(False)
+        self.ts_check_button.setEnabled(False)
         self._thumbs.clear()
         self._cancel_thumbnails()
 
@@ -1123,11 +1144,20 @@ class RockPhotoDock(QgsDockWidget):
         text = self.tr("Targets of {e} named after {r}: {m} carried over, {n} new ({new}); "
                        "alignment RMS {rms:.1f} mm.").format(
             e=result.epoch, r=result.reference, m=result.matched, n=len(result.new_names),
-            new=", ".join(result.new_names[:6]) or "–", rms=result.alignment_rms_mm)
+            new=self.name_list(result.new_names, 6) or "–", rms=result.alignment_rms_mm)
         for w in result.warnings:
             text += "\n" + localize(w)
         self.show_message(text, Qgis.MessageLevel.Warning if result.warnings or
                           result.ambiguous else Qgis.MessageLevel.Success)
+
+    def name_list(self, names, limit=8):
+        """Names joined by commas, the first ``limit`` of them, then "… and N
+        more"."""
+        names = list(names)
+        text = ", ".join(names[:limit])
+        if len(names) > limit:
+            text += " " + self.tr("… and {n} more").format(n=len(names) - limit)
+        return text
 
     def adjusted_epochs(self):
         """(name, date) of the site's epochs that have an adjustment run, in
@@ -1175,20 +1205,73 @@ class RockPhotoDock(QgsDockWidget):
         cmp = result.compare
         text = self.tr("Management level {0}: {1} target(s) moved significantly{2}").format(
             cmp.overall_level, len(cmp.significant),
-            (" (" + ", ".join(cmp.significant[:8]) + ")") if cmp.significant else "")
+            (" (" + self.name_list(cmp.significant) + ")") if cmp.significant else "")
+        if len(cmp.significant) > 8:
+            text += "\n" + self.tr("Moved significantly: {}").format(", ".join(cmp.significant))
         if result.layers.georef_rms_mm is not None:
             text += "\n" + self.tr("Georeferenced: residual RMS {:.1f} mm.").format(
                 result.layers.georef_rms_mm)
+        from rockphoto_plugin.app.ts_check_table import ts_check_table
+        self.ts_check = ts_check_table(result.layers.report)
+        self.ts_check_button.setEnabled(self.ts_check is not None)
+        if self.ts_check is not None:
+            t = self.ts_check
+            text += "\n" + self.tr("Total-station check: {n} point(s), RMS {rms} mm (3D), "
+                                   "{k} outlier(s) — see TS check….").format(
+                n=len(t.rows), rms=t.rms_cells()[3], k=len(t.outliers))
         for w in result.warnings:
             text += "\n" + localize(w)
         self.show_message(text, Qgis.MessageLevel.Warning if cmp.overall_level != "I"
                           or result.warnings else Qgis.MessageLevel.Success)
         from .monitoring_map import add_monitoring_layers
+        self._close_face_view()                 # its layers are replaced
         canvas = self.iface.mapCanvas() if self.iface is not None else None
         self.map_layers = add_monitoring_layers(
             result.site, self.store.info().get("name") or os.path.basename(result.site),
-            result.layers.exaggeration, canvas=canvas)
+            result.layers.exaggeration, canvas=canvas, open_face_view=self.open_face_view)
         self.inspect_button.setEnabled(bool(self.map_layers) and canvas is not None)
+        self.face_button.setEnabled(self._has_face_layers())
+
+    def _has_face_layers(self):
+        from .monitoring_map import FACE_LAYERS
+        return self.iface is not None and any(n in self.map_layers for n in FACE_LAYERS)
+
+    def show_ts_check(self):
+        """The total-station check of the last comparison in a dialog (non-modal)."""
+        if self.ts_check is None:
+            return None
+        from .ts_check_view import TsCheckDialog
+        dlg = TsCheckDialog(self.ts_check, self.store.info().get("name", "") if self.store
+                            else "", self)
+        dlg.setAttribute(Qt.WA_DeleteOnClose)
+        dlg.show()
+        self.plot_windows.append(dlg)
+        return dlg
+
+    def _close_face_view(self):
+        view, self.face_view = self.face_view, None
+        if view is not None and not sip.isdeleted(view) and view.parent() is not None:
+            view.parent().close()
+
+    def open_face_view(self):
+        """The face layers of the last comparison in a map window of their own
+        (their face frame beside the map's CRS; issue 17.5)."""
+        if not self._has_face_layers():
+            return None
+        view = self.face_view
+        if view is not None and not sip.isdeleted(view) and \
+                all(not sip.isdeleted(lay) and lay in self.map_layers.values()
+                    for lay in view.layers):
+            view.parent().show()
+            view.parent().raise_()
+            return view
+        from .face_view import open_face_view
+        view = open_face_view(self.iface, self.map_layers,
+                              self.store.info().get("name", "") if self.store else "")
+        view.targetClicked.connect(self.show_target_series)
+        view.triangleClicked.connect(self.show_triangle_strain)
+        self.face_view = view
+        return view
 
     # -- the monitoring map: click a target or a triangle ---------------------------------
     def inspect_map(self, on=True):

@@ -108,10 +108,15 @@ def _group(parent, name):
 
 
 def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
-                          canvas=None):
+                          canvas=None, open_face_view=None):
     """Open the site file's monitoring layers on the map; returns the layers
     added ({name in the site file: QgsVectorLayer}).  Layers of an earlier
-    run of the same site are replaced, the rest of the project is kept."""
+    run of the same site are replaced, the rest of the project is kept.
+
+    When the map layers are georeferenced the face layers (in the face
+    frame, which no map CRS transforms to) stay unchecked on the map: checking
+    their group calls ``open_face_view()`` (the face view in its own window)
+    instead of drawing them where they would only give transform errors."""
     project = project or QgsProject.instance()
     present = set(layer_names(site_path))
     root = project.layerTreeRoot()
@@ -147,6 +152,8 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
         # two views of one slope in two frames: the map shows one at a time
         group.setItemVisibilityChecked(title == map_title or not georeferenced)
         group.setExpanded(title == map_title or not georeferenced)
+        if title != map_title and georeferenced:
+            _guard_face_group(group, open_face_view)
     shown = [added[n] for n in (MAP_LAYERS if georeferenced else FACE_LAYERS) if n in added]
     if shown:
         crs = shown[0].crs()
@@ -170,7 +177,61 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
                 # the layer tree's canvas bridge may still set the canvas up for the new
                 # layers once events are processed: zoom again after it
                 QTimer.singleShot(0, zoom)
+    step_by_epoch(added.values(), project, canvas)
     return added
+
+
+def _guard_face_group(group, open_face_view):
+    """Keep the face group unchecked on a georeferenced map: checking it
+    opens the face view instead."""
+    def changed(node):
+        if not group.itemVisibilityChecked():
+            return
+        group.setItemVisibilityChecked(False)
+        if open_face_view is not None:
+            QTimer.singleShot(0, open_face_view)
+    group.visibilityChanged.connect(changed)
+
+
+def epoch_steps(dates):
+    """(first, last, step in days) for the temporal controller from the
+    epochs' dates (QDateTime): one frame per epoch where the epochs are
+    evenly spaced, the shortest gap between two epochs otherwise (never the
+    default hour); None for fewer than two dates."""
+    dates = sorted({d for d in dates if d is not None and d.isValid()})
+    if len(dates) < 2:
+        return None
+    gaps = [a.secsTo(b) / 86400.0 for a, b in zip(dates, dates[1:])]
+    return dates[0], dates[-1], max(min(gaps), 1.0 / 24)
+
+
+def step_by_epoch(layers, project=None, canvas=None):
+    """Make the temporal controller (the project's time settings and the
+    canvas's navigation) step from epoch to epoch of the layers' ``epoch_date``
+    instead of hour by hour (issue 17.10); returns (first, last, days) or None."""
+    from qgis.core import QgsDateTimeRange, QgsInterval, QgsUnitTypes
+
+    project = project or QgsProject.instance()
+    dates = []
+    for layer in layers:
+        k = layer.fields().indexOf("epoch_date")
+        if k >= 0 and layer.temporalProperties().isActive():
+            dates.extend(v for v in layer.uniqueValues(k) if hasattr(v, "isValid"))
+    steps = epoch_steps(dates)
+    if steps is None:
+        return None
+    first, last, days = steps
+    # the last frame begins at the last epoch: the range ends one step after it
+    whole = QgsDateTimeRange(first, last.addSecs(int(round(days * 86400))))
+    ts = project.timeSettings()
+    ts.setTemporalRange(whole)
+    ts.setTimeStepUnit(QgsUnitTypes.TemporalDays)
+    ts.setTimeStep(days)
+    nav = canvas.temporalController() if canvas is not None else None
+    if nav is not None and hasattr(nav, "setFrameDuration"):
+        nav.setTemporalExtents(whole)
+        nav.setFrameDuration(QgsInterval(days, QgsUnitTypes.TemporalDays))
+    return steps
 
 
 def rockphoto_layer(layer):

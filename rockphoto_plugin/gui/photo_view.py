@@ -596,7 +596,17 @@ class PhotoView(QWidget):
                               max(1.0, 0.5 * found.diameter_px))
         if twin is not None:
             return self.remeasure_target(twin, found)
-        target = E.next_free_id(self.store, self.epoch)
+        # a target of the epoch not measured in this photo yet keeps its name: the one
+        # the latest run puts within the found image's size of the click
+        known = E.predicted_targets(self.store, self.epoch, self.photo)
+        near = min(known.items(), key=lambda kv: math.hypot(kv[1][0] - found.col_px,
+                                                            kv[1][1] - found.row_px),
+                   default=None)
+        if near is not None and math.hypot(near[1][0] - found.col_px, near[1][1] - found.row_px
+                                           ) <= max(3.0, found.diameter_px):
+            target = near[0]
+        else:
+            target = E.next_free_id(self.store, self.epoch)
         obs = E.clicked_observation(self.epoch, self.photo, target, found)
         if self._apply(E.AddObservation(obs), self.tr("Add target {}").format(target)):
             self.select_target(target)

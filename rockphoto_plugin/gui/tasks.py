@@ -123,10 +123,11 @@ def error_message(exc, trace="", what=""):
         return QCoreApplication.translate("JobTask", "The task ended without a result.")
     text = " ".join(str(exc).split()) or type(exc).__name__
     if isinstance(exc, (InputError, AdjustmentError)):
+        from .engine_messages import localize
+        text = " ".join(localize(exc).split())       # in the user's language, log too
         QgsMessageLog.logMessage("%s: %s" % (what, text) if what else text, LOG_TAG,
                                  Qgis.MessageLevel.Warning)
-        from .engine_messages import localize
-        return " ".join(localize(exc).split())       # in the user's language
+        return text
     line = QCoreApplication.translate(
         "JobTask", "Unexpected error ({0}): {1} — details in the RockPhoto log").format(
         type(exc).__name__, text)

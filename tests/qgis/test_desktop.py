@@ -1,0 +1,295 @@
+"""The desktop as a surveyor meets it (issue 17), driven through the real
+dock in a QGIS main window of 1366×768: the results panel opened after
+*Adjust* and from the epoch's run list; a long warning that leaves every
+action button on the screen; a run without scale that shows no mm; nothing
+of the last site left beside a new one; the face view in a window of its
+own with no transform between the face frame and the map; the total-station
+check as a table; the temporal controller stepping by epoch; a click on a
+measured or known target that keeps its name."""
+import os
+
+import numpy as np
+import pytest
+
+from rockphoto_plugin.app.site_store import create_site, import_project_files, open_site
+
+from rockphoto_qgis_helpers import REPO_ROOT, process_deferred_deletes
+from test_monitoring_map import _compare_with_ts, slope_site  # noqa: F401 - a fixture
+
+SCREEN = (1366, 768)
+EXAMPLE = os.path.join(REPO_ROOT, "examples", "slope")
+FILES = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations",
+                                                     "scalebars")]
+
+
+@pytest.fixture
+def window(qgis_app, qgis_iface, qtbot, monkeypatch):
+    """pytest-qgis' main window at 1366×768, its canvas the central widget,
+    dock widgets really docked into it."""
+    from qgis.core import QgsProject
+
+    win = qgis_iface.mainWindow()
+    canvas = qgis_iface.mapCanvas()
+    if win.centralWidget() is not canvas:
+        win.setCentralWidget(canvas)
+    monkeypatch.setattr(qgis_iface, "addDockWidget",
+                        lambda area, dock: win.addDockWidget(area, dock), raising=False)
+    monkeypatch.setattr(qgis_iface, "removeDockWidget", win.removeDockWidget, raising=False)
+    win.resize(*SCREEN)
+    win.show()
+    qtbot.waitExposed(win)
+    QgsProject.instance().clear()
+    yield win
+    from qgis.PyQt.QtWidgets import QDockWidget
+    for d in win.findChildren(QDockWidget):
+        win.removeDockWidget(d)
+        d.close()
+        d.deleteLater()
+    QgsProject.instance().clear()
+    process_deferred_deletes()
+
+
+@pytest.fixture
+def dock(window, qgis_iface, qtbot):
+    from qgis.PyQt.QtCore import Qt
+
+    from rockphoto_plugin.gui.dock import RockPhotoDock
+
+    d = RockPhotoDock(qgis_iface, window)
+    qgis_iface.addDockWidget(Qt.RightDockWidgetArea, d)
+    window.resizeDocks([d], [430], Qt.Horizontal)
+    d.show()
+    qtbot.waitExposed(d)
+    yield d
+    d.cancel_job()
+    qtbot.waitUntil(lambda: d.task is None, timeout=20000)
+    for w in d.plot_windows:
+        w.close()
+    d.close_site()
+
+
+def _site(tmp_path, name="slope", scalebars=True):
+    with create_site(tmp_path / (name + ".gpkg"), name) as site:
+        import_project_files(site, "2026-10", *FILES[:3],
+                             scalebars=FILES[3] if scalebars else None)
+        return site.path
+
+
+def _wait(qtbot, dock, timeout=60000):
+    assert dock.task is not None
+    qtbot.waitUntil(lambda: dock.task is None, timeout=timeout)
+
+
+def _inside(widget, window):
+    """The widget is shown and wholly inside the window (window coordinates)."""
+    from qgis.PyQt.QtCore import QPoint, QRect
+    if not widget.isVisible():
+        return False
+    top_left = widget.mapTo(window, QPoint(0, 0))
+    return window.rect().contains(QRect(top_left, widget.size()))
+
+
+def test_results_panel_after_adjust_and_from_the_run_list(dock, window, qtbot, tmp_path):
+    from qgis.PyQt.QtCore import Qt
+
+    path = _site(tmp_path)
+    dock.open_site(path)
+    assert dock.run_list.rowCount() == 0 and not dock.results_button.isEnabled()
+    dock.adjust_button.click()
+    _wait(qtbot, dock)
+    panel = dock.results_panel
+    assert panel is not None and panel.report.run_id == 1
+    assert panel.parent().isVisible() and _inside(panel, window)
+    assert window.dockWidgetArea(panel.parent()) == Qt.RightDockWidgetArea
+
+    dock.adjust_button.click()                        # a second run: the panel follows
+    _wait(qtbot, dock)
+    assert dock.results_panel is panel and panel.report.run_id == 2
+    assert dock.run_list.rowCount() == 2
+    cells = [dock.run_list.item(1, k).text() for k in range(6)]   # newest first
+    with open_site(path) as site:
+        s = site.runs("2026-10")[0]["summary"]
+    assert cells[0] == "1" and cells[2] == "%.3g" % s["sigma0"]
+    assert cells[3].startswith("inner") and cells[4] == "defined"
+    assert cells[5] == str(len(s["rejected"]))
+
+    # the run list: a double click opens that run, the Results… button the selected one
+    rect = dock.run_list.visualItemRect(dock.run_list.item(1, 0))
+    qtbot.mouseClick(dock.run_list.viewport(), Qt.LeftButton, pos=rect.center())
+    qtbot.mouseDClick(dock.run_list.viewport(), Qt.LeftButton, pos=rect.center())
+    assert panel.report.run_id == 1
+    dock.run_list.selectRow(0)
+    panel.parent().close()
+    dock.results_button.click()
+    assert dock.results_panel.report.run_id == 2 and dock.results_panel.parent().isVisible()
+
+
+def test_a_long_warning_keeps_every_button_on_the_screen(dock, window, qtbot, tmp_path):
+    path = _site(tmp_path)
+    dock.open_site(path)
+    folder = tmp_path / ("写真フォルダー_" + "とても長い名前の現場写真" * 6)
+    folder.mkdir()
+    bad = [folder / ("途中まで切れた写真_%02d_" % k + "x" * 60 + ".jpg") for k in range(12)]
+    for p in bad:
+        p.write_bytes(b"\xff\xd8\xff\xe0" + b"0" * 100)          # a truncated JPEG
+    dock.add_photos([str(p) for p in bad])
+    _wait(qtbot, dock)
+    text = dock.message.text()
+    assert all(p.name in text for p in bad) and len(text) > 2000
+    qtbot.wait(50)
+    assert (window.width(), window.height()) == SCREEN, window.size()
+    buttons = [dock.detect_button, dock.adjust_button, dock.compare_button,
+               dock.results_button, dock.names_button, dock.inspect_button, dock.face_button,
+               dock.ts_check_button, dock.message.details_button]
+    outside = [b.text() for b in buttons if not _inside(b, window)]
+    assert not outside
+    assert dock.message.height() < 3 * dock.fontMetrics().height()
+    # the whole text is one click away
+    dlg = dock.message.details_button.click() or dock.message.dialog
+    assert dlg.text_view.toPlainText() == text
+    dlg.close()
+    # the dock itself fits too
+    assert dock.geometry().bottom() <= window.height()
+
+
+def test_run_without_scale_shows_no_millimetres_and_a_new_site_nothing_old(
+        dock, qtbot, tmp_path):
+    path = _site(tmp_path, "free", scalebars=False)
+    dock.open_site(path)
+    dock.adjust_button.click()
+    _wait(qtbot, dock)
+    line = dock.result_label.text()
+    assert "σX = " in line and "scale arbitrary" in line, line
+    assert " mm" not in line and "µm" not in line
+    panel = dock.results_panel
+    assert "scale arbitrary" in panel.values["sigma"].text()
+    assert "mm" not in panel.values["sigma"].text() and "µm" not in panel.values["sigma"].text()
+    assert dock.run_list.item(0, 4).text() == "arbitrary"
+
+    # a new empty site: no run, no summary, no panel of the other site
+    with create_site(tmp_path / "empty.gpkg", "empty"):
+        pass
+    dock.open_site(str(tmp_path / "empty.gpkg"))
+    assert dock.result_label.text() == "" and dock.run_list.rowCount() == 0
+    assert dock.results_panel is None
+
+
+def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_site,  # noqa: F811
+                                                           monkeypatch, qtbot, qgis_iface):
+    from qgis.core import QgsProject
+
+    sc, path, names = slope_site
+    dock.open_site(path)
+    _compare_with_ts(dock, monkeypatch, qtbot, sc["ts_georef"], check=sc["ts_check"])
+    project = QgsProject.instance()
+    assert project.crs().authid() == "EPSG:6677"
+    face_layers = {dock.map_layers[n] for n in dock.map_layers if n.startswith("face_")}
+    # the map never draws the face frame: no transform between it and EPSG:6677 (pytest-qgis'
+    # canvas shows every layer; QGIS shows the checked ones of the layer tree)
+    tree = project.layerTreeRoot()
+    assert face_layers and not any(tree.findLayer(lay).isVisible() for lay in face_layers)
+    assert not [m for m in qgis_iface.messageBar().messages.get(2, []) if "transform" in m]
+
+    # one click: the face view, in the face frame, with the targets drawn
+    assert dock.face_button.isEnabled()
+    dock.face_button.click()
+    view = dock.face_view
+    assert view is not None and view.parent().isVisible()
+    assert view.canvas.mapSettings().destinationCrs() == dock.map_layers["face_targets"].crs()
+    assert set(view.canvas.layers()) == face_layers
+    assert not view.extent().isEmpty()
+    view.canvas.waitWhileRendering()
+    img = view.canvas.grab().toImage()
+    assert img.width() > 500
+    # checking the face group on the map opens the face view instead of drawing it there
+    view.parent().close()
+    group = project.layerTreeRoot().findGroup("RockPhoto — north slope").findGroup("Face view")
+    group.setItemVisibilityChecked(True)
+    assert not group.itemVisibilityChecked()
+    qtbot.waitUntil(lambda: dock.face_view is not None and dock.face_view.isVisible(),
+                    timeout=5000)
+
+    # the total-station check as a table (seed Table 5.2.2)
+    t = dock.ts_check
+    assert t is not None and len(t.rows) >= 3
+    assert "Total-station check" in dock.message.text()
+    dlg = dock.show_ts_check()
+    n = len(t.rows)
+    assert dlg.table.rowCount() == n + 1 and dlg.table.item(n, 0).text() == "RMS"
+    for r, row in enumerate(t.rows):
+        de = dlg.table.item(r, 1).text()
+        assert de == "%.1f" % row.d_e or de == "0.0"
+        assert abs(np.linalg.norm([row.d_e, row.d_n, row.d_h]) - row.d_3d) < 1e-6
+    rms3d = float(dlg.table.item(n, 4).text())
+    assert abs(rms3d - np.sqrt(np.mean([r.d_3d ** 2 for r in t.rows]))) < 0.051
+    texts = [dlg.table.item(r, k).text() for r in range(n + 1) for k in range(7)
+             if dlg.table.item(r, k) is not None]
+    assert not [t for t in texts if "NULL" in t or len(t.split(".")[-1]) > 1 and
+                t[-1].isdigit() and "." in t]          # one decimal of a mm, no NULL
+
+    # the temporal controller steps from epoch to epoch, not by the hour
+    ts = project.timeSettings()
+    span = ts.temporalRange()
+    frames = span.begin().secsTo(span.end()) / 86400.0 / ts.timeStep()
+    assert ts.timeStep() > 1 and round(frames) == len(names), (ts.timeStep(), frames)
+
+
+def test_a_click_on_a_measured_or_known_target_keeps_its_name(qgis_app, qtbot, tmp_path):
+    """Photo a of the panel: T008 measured 4 px off is measured again by a
+    click on it; T007, known from photo b and the run, gets its own name."""
+    import test_photo_view as PV
+    from qgis.core import QgsSettings
+
+    from rockphoto_plugin.app import photo_edits as E
+    from rockphoto_plugin.gui.photo_view import GEOMETRY_KEY, PhotoView
+
+    QgsSettings().remove(GEOMETRY_KEY)
+    path, truths, _ = PV.make_site(tmp_path)
+    # the run orients photo a exactly (what an adjustment leaves): T007 is predicted
+    _write_orientation(path, truths)
+    v = PhotoView(path, PV.EPOCH, cache_dir=str(tmp_path / "cache"))
+    qtbot.addWidget(v)
+    v.resize(1000, 760)
+    v.show()
+    qtbot.waitExposed(v)
+    v.zoom_full()
+    v.canvas.waitWhileRendering()
+    try:
+        with open_site(path) as site:
+            known = E.predicted_targets(site, PV.EPOCH, "a")
+        t7 = truths["a"]["T007"]
+        assert np.hypot(known["T007"][0] - t7["col_px"],
+                        known["T007"][1] - t7["row_px"]) < 0.01
+        v.set_tool("add")
+        t8 = truths["a"]["T008"]
+        PV._click(qtbot, v, t8["col_area_px"] + 1.5, t8["row_area_px"] + 1.0)
+        obs = PV._obs(path, "a")
+        assert "P001" not in obs and len(obs) == 19
+        assert np.hypot(obs["T008"].col_px - t8["col_area_px"],
+                        obs["T008"].row_px - t8["row_area_px"]) < 0.05
+        assert "T008" in v.status.text()
+        PV._click(qtbot, v, t7["col_area_px"] - 1.0, t7["row_area_px"] + 2.0)
+        obs = PV._obs(path, "a")
+        assert "T007" in obs and obs["T007"].source == "clicked" and "P001" not in obs
+    finally:
+        v.close_store()
+        process_deferred_deletes()
+
+
+def _write_orientation(path, truths):
+    """Give the fake run of test_photo_view's site photo a's true orientation
+    and the true target coordinates (as an adjustment would)."""
+    import test_photo_view as PV
+
+    from rockphoto_plugin.core import render as R
+
+    eo = R.look_at((0.1, 0.05, 1.2), (0, 0, 0))        # make_site's photo a
+    with open_site(path) as site:
+        run = site.runs(PV.EPOCH)[-1]["id"]
+        with site.transaction():
+            site._db.execute("INSERT INTO rockphoto_result_photos VALUES "
+                             "(?, ?, ?, ?, ?, ?, ?, ?, ?)", (run, "a", *map(float, eo), 0.0))
+            for t in truths["a"].values():
+                site._db.execute("INSERT INTO rockphoto_result_points (run_id, target, x, y, z) "
+                                 "VALUES (?, ?, ?, ?, ?)", (run, t["name"], t["X"], t["Y"],
+                                                            t["Z"]))
