@@ -17,6 +17,8 @@ import numpy as np
 
 from rockphoto_plugin.core.camera_model import Camera
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_
+from rockphoto_plugin.core.messages import Message
 from rockphoto_plugin.core.photos import min_photo_side, propose_camera, read_photo
 
 from .jobs import Cancelled, NoFeedback, _check_cancel
@@ -63,6 +65,22 @@ class AddPhotosResult:
     camera_of: Dict[str, str] = field(default_factory=dict)  # photo name: camera
     new_cameras: List[str] = field(default_factory=list)
     warnings: List[str] = field(default_factory=list)
+    #: photo files left out because no camera could be found or proposed from their
+    #: EXIF: the desktop lets the user choose or create one and adds them with it
+    no_camera: List[str] = field(default_factory=list)
+    #: the earliest EXIF DateTimeOriginal of the photos added (ISO 8601), or None
+    taken: Optional[str] = None
+
+
+def exif_time(exif):
+    """EXIF DateTimeOriginal ('YYYY:MM:DD HH:MM:SS') as ISO 8601
+    ('YYYY-MM-DDTHH:MM:SS', the camera's clock, no zone), or None."""
+    import re
+    m = re.match(r"\s*(\d{4}):(\d{2}):(\d{2})[ T](\d{2}):(\d{2}):(\d{2})",
+                 str(exif.get("DateTimeOriginal") or ""))
+    if not m or m.group(1) == "0000":
+        return None
+    return "%s-%s-%sT%s:%s:%s" % m.groups()
 
 
 def _match_camera(cameras, details, proposal, exif):
@@ -123,8 +141,12 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
         cam = camera or _match_camera(cameras, details, proposal, photo.exif)
         if cam is None:
             if proposal["missing"]:
-                out.warnings.append("%s: no camera for this photo (%s); add one in the camera "
-                                    "table and choose it" % (path, "; ".join(proposal["missing"])))
+                # one line, naming no internal file: the desktop offers a camera for these
+                out.warnings.append(Message(N_(
+                    "EngineMessages", "{photo}: the photo's EXIF gives no camera (no focal "
+                    "length or pixel size): choose or create its camera"),
+                    photo=os.path.basename(path)))
+                out.no_camera.append(path)
                 continue
             cam = camera_name(proposal)
             known = {c.name: c for c in cameras}
@@ -140,6 +162,9 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
                 pending_cams.append((new, details[cam]))
                 out.new_cameras.append(cam)
         taken.add(name)
+        when = exif_time(photo.exif)
+        if when and (out.taken is None or when < out.taken):
+            out.taken = when
         pending_photos.append(Photo(epoch, name, cam, path, _exif_record(photo)))
     _check_cancel(feedback)
     with store.transaction():

@@ -30,7 +30,8 @@ _TAGS = {0x010F: "Make", 0x0110: "Model", 0x0100: "ImageWidth", 0x0101: "ImageLe
          0x8769: "ExifIFD", 0x920A: "FocalLength", 0xA002: "PixelXDimension",
          0xA003: "PixelYDimension", 0xA20E: "FocalPlaneXResolution",
          0xA20F: "FocalPlaneYResolution", 0xA210: "FocalPlaneResolutionUnit",
-         0xA405: "FocalLengthIn35mmFilm", 0xC614: "UniqueCameraModel"}
+         0xA405: "FocalLengthIn35mmFilm", 0xC614: "UniqueCameraModel",
+         0x9003: "DateTimeOriginal"}
 _SIZES = {1: 1, 2: 1, 3: 2, 4: 4, 5: 8, 7: 1, 9: 4, 10: 8}
 
 

@@ -256,6 +256,7 @@ class RockPhotoDock(QgsDockWidget):
         self.ts_check = None                 # the last comparison's total-station check
         self.results_panel = None            # the results panel opened from here
         self._open_results_after = None      # (epoch, run) to show once a run is kept
+        self._no_camera = []                 # photo files to add once a camera is chosen
         self._build()
         self._set_site_label()
         self._update_buttons()
@@ -855,15 +856,56 @@ class RockPhotoDock(QgsDockWidget):
                                                 filt)
         return self.add_photos(paths) if paths else None
 
-    def add_photos(self, paths):
-        """Add photo files to the current epoch (in a task)."""
+    def add_photos(self, paths, camera=None):
+        """Add photo files to the current epoch (in a task); ``camera`` for
+        all of them (None: each photo's camera from its EXIF)."""
         epoch = self.current_epoch()
         if self.store is None or epoch is None or not paths:
             return None
-        req = AddPhotosRequest(self.store.path, epoch, list(paths))
-        return self._start(add_photos_job, req, self._photos_added, self.tr("Adding photos"))
+        req = AddPhotosRequest(self.store.path, epoch, list(paths), camera)
+        return self._start(add_photos_job, req, lambda r: self._photos_added(r, epoch),
+                           self.tr("Adding photos"))
 
-    def _photos_added(self, result):
+    def camera_choice_dialog(self, paths):
+        """The dialog that asks for the camera of photos without one (a hook
+        for tests)."""
+        from .camera_choice import CameraChoiceDialog
+        return CameraChoiceDialog(paths, self.camera_names(), self.edit_cameras, self)
+
+    def epoch_date_question(self, epoch, taken):
+        """Whether to take the photos' time ``taken`` as the epoch's date (a
+        hook for tests)."""
+        from qgis.PyQt.QtWidgets import QMessageBox
+        answer = QMessageBox.question(
+            self, self.tr("Date of the epoch"),
+            self.tr("The photos were taken on {taken} (EXIF). Use this as the date of epoch "
+                    "'{epoch}'?").format(taken=taken.replace("T", " ")[:16], epoch=epoch))
+        return answer == QMessageBox.Yes
+
+    def _propose_epoch_date(self, epoch, taken):
+        """The epoch's date from the photos' DateTimeOriginal, when the user
+        agrees and it is not that day already."""
+        if not taken or self.store is None:
+            return False
+        old = next((e for e in self.store.epochs() if e.name == epoch), None)
+        if old is None or (old.date or "")[:10] == taken[:10]:
+            return False
+        if not self.epoch_date_question(epoch, taken):
+            return False
+        from dataclasses import replace
+        try:
+            self.store.update_epoch(epoch, replace(old, date=taken))
+        except SiteError as exc:
+            self._error(exc)
+            return False
+        return True
+
+    def _photos_added(self, result, epoch=None):
+        if result.added and epoch:
+            self._propose_epoch_date(epoch, result.taken)
+        if result.no_camera:
+            # after this job's end: pick or create the camera, then add those photos
+            self._no_camera = list(result.no_camera)
         text = self.tr("{n} photo(s) added.").format(n=len(result.added))
         if result.new_cameras:
             text += " " + self.tr("New camera(s) from EXIF: {}. Check them in Cameras….").format(
@@ -873,6 +915,14 @@ class RockPhotoDock(QgsDockWidget):
                 localize(w) for w in result.warnings)
         self.show_message(text, Qgis.MessageLevel.Warning if result.warnings
                           else Qgis.MessageLevel.Success)
+
+    def ask_camera_for(self, paths):
+        """Ask for the camera of photos whose EXIF gives none, then add them
+        with it (in a task); None when the user cancels."""
+        dlg = self.camera_choice_dialog(paths)
+        if dlg.exec_() != QDialog.Accepted or not dlg.camera():
+            return None
+        return self.add_photos(paths, dlg.camera())
 
     def edit_cameras(self):
         if self.store is None:
@@ -1044,6 +1094,9 @@ class RockPhotoDock(QgsDockWidget):
             if after is not None:
                 self.select_epoch(after[0])
                 self.open_results(after[1])
+            elif self._no_camera:
+                paths, self._no_camera = self._no_camera, []
+                self.ask_camera_for(paths)
             elif self.results_panel is not None and not sip.isdeleted(self.results_panel):
                 self.results_panel.refresh()
             for view in self._live_photo_views():     # their run and residuals

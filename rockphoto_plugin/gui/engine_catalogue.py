@@ -722,6 +722,10 @@ MESSAGES = [
         "choose it"),
     lambda translate: translate(
         "EngineMessages",
+        "{photo}: the photo's EXIF gives no camera (no focal length or pixel size): choose or "
+        "create its camera"),
+    lambda translate: translate(
+        "EngineMessages",
         "uncoded targets not matched across the photos ({msg}); they keep their provisional ids"),
     lambda translate: translate("EngineMessages", "polarity must be bright or dark"),
     lambda translate: translate("EngineMessages", "no photo {photo} in epoch '{epoch}'"),

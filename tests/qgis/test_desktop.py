@@ -293,3 +293,90 @@ def _write_orientation(path, truths):
                 site._db.execute("INSERT INTO rockphoto_result_points (run_id, target, x, y, z) "
                                  "VALUES (?, ?, ?, ?, ?)", (run, t["name"], t["X"], t["Y"],
                                                             t["Z"]))
+
+
+def _jpeg_with_time(path, img, when):
+    """A JPEG whose EXIF holds only DateTimeOriginal (no camera: no Make,
+    FocalLength or focal-plane resolution)."""
+    import struct
+
+    import cv2
+    ok, data = cv2.imencode(".jpg", img)
+    assert ok
+    tiff = (b"II*\x00" + struct.pack("<I", 8)
+            + struct.pack("<H", 1) + struct.pack("<HHII", 0x8769, 4, 1, 26) + struct.pack("<I", 0)
+            + struct.pack("<H", 1) + struct.pack("<HHII", 0x9003, 2, 20, 44)
+            + struct.pack("<I", 0) + when.encode() + b"\x00")
+    app1 = b"Exif\x00\x00" + tiff
+    data = bytes(data)
+    path.write_bytes(data[:2] + b"\xff\xe1" + struct.pack(">H", len(app1) + 2) + app1
+                     + data[2:])
+    return str(path)
+
+
+def test_photos_without_exif_camera_get_one_chosen_and_the_epoch_its_date(
+        dock, qtbot, tmp_path, monkeypatch):
+    from qgis.PyQt.QtWidgets import QDialog
+
+    from rockphoto_plugin.app.site_store import Epoch
+    from rockphoto_plugin.core import render as R
+    from rockphoto_plugin.core.camera_model import Camera
+    from rockphoto_plugin.core.photos import read_photo
+
+    cam = Camera("sim", 400, 300, 0.02, [8.0, 0, 0, 0, 0, 0, 0, 0, 0, 0])
+    scene = R.flat_panel_scene(4, 3, 0.1, 0.012)
+    paths = []
+    for k, eye in enumerate([(0.1, 0.05, 1.0), (-0.12, 0.0, 1.05)]):
+        img, _ = R.render_photo(scene, cam, R.look_at(eye, (0, 0, 0)), seed=k)
+        paths.append(_jpeg_with_time(tmp_path / ("p%d.jpg" % k), img,
+                                     "2026:10:0%d 09:30:00" % (k + 1)))
+    assert read_photo(paths[0]).exif["DateTimeOriginal"].startswith("2026:10:01 09:30")
+    with create_site(tmp_path / "noexif.gpkg", "noexif") as site:
+        site.add_epoch(Epoch("第1回", "2026-12-01T08:00:00"))
+        path = site.path
+    dock.open_site(path)
+    asked = {}
+
+    class Choice:
+        def __init__(self, paths):
+            asked["paths"] = list(paths)
+
+        def exec_(self):
+            # "New camera…": the camera table gets the body the photos were taken with
+            dock.store.put_camera(cam)
+            return QDialog.Accepted
+
+        def camera(self):
+            return "sim"
+    monkeypatch.setattr(dock, "camera_choice_dialog", Choice)
+    monkeypatch.setattr(dock, "epoch_date_question",
+                        lambda epoch, taken: asked.setdefault("date", (epoch, taken)) and True)
+    dock.add_photos(paths)
+    qtbot.waitUntil(lambda: dock.task is None and "paths" in asked, timeout=30000)
+    qtbot.waitUntil(lambda: dock.task is None and dock.photo_names() == ["p0", "p1"],
+                    timeout=30000)
+    assert asked["paths"] == paths
+    with open_site(path) as site:
+        assert {p.camera for p in site.photos("第1回")} == {"sim"}
+        assert site.epochs()[0].date == "2026-10-01T09:30:00"      # the earliest photo
+    assert asked["date"] == ("第1回", "2026-10-01T09:30:00")
+    assert "camera_table" not in dock.message.text()
+
+
+def test_one_line_per_photo_without_a_camera(tmp_path):
+    from rockphoto_plugin.app.site_store import Epoch
+    from rockphoto_plugin.app.site_workflow import add_photos
+    from rockphoto_plugin.core import render as R
+    from rockphoto_plugin.core.camera_model import Camera
+
+    cam = Camera("sim", 400, 300, 0.02, [8.0, 0, 0, 0, 0, 0, 0, 0, 0, 0])
+    img, _ = R.render_photo(R.flat_panel_scene(4, 3, 0.1, 0.012), cam,
+                            R.look_at((0.1, 0.05, 1.0), (0, 0, 0)))
+    p = _jpeg_with_time(tmp_path / "IMG_1.jpg", img, "2026:10:01 09:30:00")
+    with create_site(tmp_path / "s.gpkg", "s") as site:
+        site.add_epoch(Epoch("e"))
+        out = add_photos(site, "e", [p])
+    assert out.no_camera == [p] and not out.added and len(out.warnings) == 1
+    w = out.warnings[0]
+    assert "\n" not in w and "IMG_1.jpg" in w and "camera_table" not in w and \
+        "choose or create" in w
