@@ -90,9 +90,12 @@ bench: setup
 	$(PY) bench/run_bench.py --scipy-cap 120
 
 ## screenshots: PNGs of the results panel, photo view and map on a demo site
-## (build/screenshots/), in a real QGIS GUI under Xvfb
+## (build/screenshots/), in a real QGIS GUI under Xvfb; then the whole QGIS main window
+## at 1366x768 after each step of the workflow, in English and Japanese (window_*.png)
 screenshots: setup
 	QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1600x1200x24" $(PY) tools/screenshots.py
+	$(PY) tools/screenshots.py --window en
+	$(PY) tools/screenshots.py --window ja
 
 ## plugin-folder: the installable plugin assembled in build/package/rockphoto_plugin from
 ## the code (rockphoto_plugin/), metadata.txt, resources/, the compiled i18n/*.qm, LICENSE

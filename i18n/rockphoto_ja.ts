@@ -145,59 +145,94 @@
     </message>
 </context>
 <context>
+    <name>CameraChoiceDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/camera_choice.py" line="17"/>
+        <source>Camera of the photos</source>
+        <translation>写真のカメラ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/camera_choice.py" line="22"/>
+        <source>… and {n} more</source>
+        <translation>… ほか {n} 点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/camera_choice.py" line="24"/>
+        <source>{n} photo(s) have no camera in their EXIF (no focal length or pixel size): {names}.
+Choose the camera they were taken with, or create it.</source>
+        <translation>{n} 枚の写真の EXIF にカメラの情報（焦点距離・画素サイズ）がありません：{names}。
+撮影したカメラを選ぶか、新しく作成してください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/camera_choice.py" line="33"/>
+        <source>New camera…</source>
+        <translation>新しいカメラ…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/camera_choice.py" line="36"/>
+        <source>Camera:</source>
+        <translation>カメラ：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/camera_choice.py" line="41"/>
+        <source>Add the photos</source>
+        <translation>写真を追加</translation>
+    </message>
+</context>
+<context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="108"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="121"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="123"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="123"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="125"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="164"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="166"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
     </message>
@@ -1859,11 +1894,6 @@
         <translation>{path}：計測回 '{epoch}' にはすでに '{photo}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="719"/>
-        <source>{path}: no camera for this photo ({msgs_missing}); add one in the camera table and choose it</source>
-        <translation>{path}：この写真のカメラがありません（{msgs_missing}）。カメラ表に追加して選んでください</translation>
-    </message>
-    <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="723"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
@@ -2473,51 +2503,56 @@
         <source>sigma0 is {x}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {x} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="719"/>
+        <source>{photo}: the photo&apos;s EXIF gives no camera (no focal length or pixel size): choose or create its camera</source>
+        <translation>{photo}：写真の EXIF からカメラが分かりません（焦点距離・画素サイズがありません）：カメラを選ぶか作成してください</translation>
+    </message>
 </context>
 <context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="62"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="64"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="66"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="68"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="75"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="77"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="79"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="62"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="64"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -2676,6 +2711,34 @@
     </message>
 </context>
 <context>
+    <name>FaceView</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="33"/>
+        <source>RockPhoto face view</source>
+        <translation>RockPhoto 正面図</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="38"/>
+        <source>Zoom to the face</source>
+        <translation>法面全体を表示</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="40"/>
+        <source>Time series</source>
+        <translation>経時変化</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="42"/>
+        <source>Click a target or a strain triangle to see it over the epochs</source>
+        <translation>ターゲットまたはひずみ三角形をクリックすると計測回ごとの経時変化を表示します</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="61"/>
+        <source>CRS: {}</source>
+        <translation>座標系：{}</translation>
+    </message>
+</context>
+<context>
     <name>ForecastAlgorithm</name>
     <message>
         <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="360"/>
@@ -2786,9 +2849,27 @@
         <translation>タスクは結果なしで終了しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/tasks.py" line="130"/>
+        <location filename="../rockphoto_plugin/gui/tasks.py" line="131"/>
         <source>Unexpected error ({0}): {1} — details in the RockPhoto log</source>
         <translation>予期しないエラー ({0}): {1} — 詳細は RockPhoto のログを参照</translation>
+    </message>
+</context>
+<context>
+    <name>MessageLine</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/message_line.py" line="55"/>
+        <source>Details…</source>
+        <translation>詳細…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/message_line.py" line="56"/>
+        <source>The whole message</source>
+        <translation>メッセージ全文</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/message_line.py" line="92"/>
+        <source>RockPhoto message</source>
+        <translation>RockPhoto メッセージ</translation>
     </message>
 </context>
 <context>
@@ -2902,17 +2983,17 @@
         <translation>誤差楕円</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="122"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="128"/>
         <source>RockPhoto — {}</source>
         <translation>RockPhoto — {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="127"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="133"/>
         <source>Map</source>
         <translation>地図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="134"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>
@@ -3200,72 +3281,67 @@
         <translation>列 {:.1f}、行 {:.1f} の近くにターゲットが見つかりません: 追加しませんでした。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="596"/>
-        <source>This target is measured already as {}.</source>
-        <translation>このターゲットは {} として計測済みです。</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="600"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="611"/>
         <source>Add target {}</source>
         <translation>ターゲット {} を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="602"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="613"/>
         <source>Added {} at column {:.2f}, row {:.2f} (σ {:.3f} px).</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に追加しました (σ {:.3f} px)。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="647"/>
         <source>Move target {}</source>
         <translation>ターゲット {} を移動</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="620"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="649"/>
         <source>Moved {} to column {:.2f}, row {:.2f}.</source>
         <translation>{} を列 {:.2f}、行 {:.2f} に移動しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="627"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="656"/>
         <source>Select a target first.</source>
         <translation>先にターゲットを選択してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="662"/>
         <source>Delete target {}</source>
         <translation>ターゲット {} を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="635"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="664"/>
         <source>Deleted {}.</source>
         <translation>{} を削除しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="643"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="672"/>
         <source>Rename {} to {}</source>
         <translation>{} を {} に名前変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="653"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="682"/>
         <source>Scale bar {}–{}</source>
         <translation>スケールバー {}–{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="655"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="684"/>
         <source>Scale bar {}–{}: {:.5f} m ± {:.3f} mm.</source>
         <translation>スケールバー {}–{}: {:.5f} m ± {:.3f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="697"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="726"/>
         <source>Not done: {}</source>
         <translation>実行できません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="707"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="736"/>
         <source>Last edit: {}</source>
         <translation>最後の編集: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/photo_view.py" line="734"/>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="763"/>
         <source>col {:.1f}  row {:.1f}</source>
         <translation>列 {:.1f}  行 {:.1f}</translation>
     </message>
@@ -3273,6 +3349,21 @@
         <location filename="../rockphoto_plugin/gui/photo_view.py" line="405"/>
         <source>Overviews of {}</source>
         <translation>{} のオーバービュー</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="623"/>
+        <source>{} is measured already here (column {:.2f}, row {:.2f}).</source>
+        <translation>{} はここで計測済みです（列 {:.2f}、行 {:.2f}）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="628"/>
+        <source>Re-measure {}</source>
+        <translation>{} を再計測</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/photo_view.py" line="630"/>
+        <source>{} measured again at column {:.2f}, row {:.2f} (σ {:.3f} px).</source>
+        <translation>{} を列 {:.2f}、行 {:.2f} で再計測しました（σ {:.3f} px）。</translation>
     </message>
 </context>
 <context>
@@ -3432,27 +3523,27 @@
 <context>
     <name>ResidualPlotCanvas</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="116"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="117"/>
         <source>No residuals</source>
         <translation>残差なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="129"/>
         <source>rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="132"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="133"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="140"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="141"/>
         <source>column (px)</source>
         <translation>列 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="141"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="142"/>
         <source>row (px)</source>
         <translation>行 (px)</translation>
     </message>
@@ -3462,7 +3553,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/result_layers.py" line="22"/>
         <source>Targets of run {}</source>
-        <translation>実行 {} のターゲット</translation>
+        <translation>計算 {} のターゲット</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/result_layers.py" line="48"/>
@@ -3473,851 +3564,929 @@
 <context>
     <name>ResultsPanel</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="169"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="170"/>
         <source>RockPhoto results</source>
         <translation>RockPhoto 調整結果</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="178"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="179"/>
         <source>Adjustment run of this epoch</source>
-        <translation>この計測回の調整実行</translation>
+        <translation>この計測回の調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="181"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="182"/>
         <source>Refresh</source>
         <translation>更新</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
         <source>σ0</source>
         <translation>σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
         <source>σX σY σZ</source>
         <translation>σX σY σZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
         <source>σXYZ</source>
         <translation>σXYZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
         <source>RMS of residuals</source>
         <translation>残差の RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
         <source>Redundancy</source>
         <translation>冗長度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
         <source>Iterations</source>
         <translation>反復回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
         <source>Datum</source>
         <translation>データム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="218"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="219"/>
         <source>Rejected observations</source>
         <translation>棄却された観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="220"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="221"/>
         <source>w: normalised residual (data snooping); a rejected observation is left out of the adjustment.</source>
         <translation>w: 正規化残差 (データスヌーピング)。棄却された観測は調整から除外されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="226"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="227"/>
         <source>Largest residuals (kept observations)</source>
         <translation>大きい残差 (採用された観測)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="230"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="231"/>
         <source>Double-click: show the target in its photo</source>
         <translation>ダブルクリック: 写真上でターゲットを表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="231"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="232"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="280"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="235"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="236"/>
         <source>Obs.</source>
         <translation>観測数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="235"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="236"/>
         <source>RMS (px)</source>
         <translation>RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="235"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="236"/>
         <source>max |v| (px)</source>
         <translation>最大 |v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="240"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="241"/>
         <source>Double-click: open the photo</source>
         <translation>ダブルクリック: 写真を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
         <source>Residual vectors in the photo</source>
         <translation>写真上の残差ベクトル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="245"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="246"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="258"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="259"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
         <source>|value|/σ</source>
         <translation>|値|/σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="252"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="253"/>
         <source>Parameters</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="252"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="253"/>
         <source>Correlation</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="465"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="256"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
         <source>Interior orientation</source>
         <translation>内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
         <source>Adjusted (m)</source>
         <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="262"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
         <source>v</source>
         <translation>v</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="282"/>
         <source>w</source>
         <translation>w</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
         <source>dX</source>
         <translation>dX</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
         <source>dY</source>
         <translation>dY</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
         <source>dZ</source>
         <translation>dZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
         <source>Test</source>
         <translation>検定量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
         <source>Limit</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="272"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="273"/>
         <source>Checks</source>
         <translation>検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="277"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="278"/>
         <source>Warnings</source>
         <translation>警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="280"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="280"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
         <source>v col (px)</source>
         <translation>v 列 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="282"/>
         <source>v row (px)</source>
         <translation>v 行 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="282"/>
         <source>|v| (px)</source>
         <translation>|v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="342"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="343"/>
         <source>Epoch {}</source>
         <translation>計測回 {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="343"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="344"/>
         <source>No result to show: {}</source>
         <translation>表示する結果がありません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="347"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="348"/>
         <source>Epoch {0} — run {1}</source>
-        <translation>計測回 {0} — 実行 {1}</translation>
+        <translation>計測回 {0} — 計算 {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="349"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="350"/>
         <source>Run {0} · {1}</source>
-        <translation>実行 {0} · {1}</translation>
+        <translation>計算 {0} · {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="367"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
         <source>{0}  ({1} px)</source>
         <translation>{0}  ({1} px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="367"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
         <source>A posteriori standard deviation of unit weight; about 1 when the a-priori image sigma was right</source>
         <translation>単位重みの事後標準偏差。事前の画像σが適切なら約 1</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="371"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="376"/>
         <source>Mean standard deviations of the target coordinates</source>
         <translation>ターゲット座標の標準偏差の平均</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="374"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="381"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="377"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="384"/>
         <source>{}, converged</source>
         <translation>{}、収束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="377"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="384"/>
         <source>{}, NOT converged</source>
         <translation>{}、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="390"/>
         <source>{0}, defined by {1} targets</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="386"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="393"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="387"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="394"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="429"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="429"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="451"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="458"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="455"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="462"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="465"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="493"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="500"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="493"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="500"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
         <source>Scale bars: none in this run</source>
-        <translation>スケールバー: この実行にはなし</translation>
+        <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
         <source>Control points: none in this run</source>
-        <translation>基準点: この実行にはなし</translation>
+        <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="515"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="522"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="535"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="542"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="372"/>
+        <source>(scale arbitrary)</source>
+        <translation>（縮尺は任意）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="373"/>
+        <source>No scale bar or control point: the network has no metric scale, its lengths are in an arbitrary unit.</source>
+        <translation>スケールバーも基準点もありません：このネットワークには実寸の縮尺がなく、長さの単位は任意です。</translation>
     </message>
 </context>
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="239"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="241"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="264"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="273"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="267"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="276"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="271"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="280"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="303"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="296"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="305"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="307"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="310"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="319"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="311"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="320"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="320"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="344"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="345"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="348"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="349"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="353"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="395"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="373"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="411"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="413"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="401"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="439"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="414"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="473"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="416"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="442"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="501"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="492"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="436"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="495"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="444"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="503"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="471"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="530"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="534"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="481"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="540"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="498"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="494"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="553"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="498"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="509"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="568"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="698"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="829"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="831"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="702"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="833"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="704"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="835"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="713"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="744"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="875"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="745"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="876"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="755"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="887"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="758"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="930"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="760"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="932"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="763"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="935"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1018"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1061"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1077"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1077"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="901"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1081"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="901"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1081"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="913"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1093"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="926"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1106"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="929"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="966"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1157"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="970"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1161"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="974"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1165"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="986"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1177"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="686"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1188"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="949"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1140"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="284"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="293"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="476"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="535"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="283"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="292"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
-        <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
-σX = {sx}, σY = {sy}, σZ = {sz}</source>
-        <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
-σX = {sx}、σY = {sy}、σZ = {sz}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="327"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1081"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1276"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1280"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="764"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="352"/>
         <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="334"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
         <source>Time series on the map</source>
         <translation>地図上で経時変化を見る</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="337"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="361"/>
         <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1056"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1251"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1089"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1286"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1118"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1366"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1378"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="340"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
         <source>Name targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="341"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
         <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1028"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1214"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1032"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1218"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="675"/>
+        <source>Runs</source>
+        <translation>計算</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="369"/>
+        <source>Face view</source>
+        <translation>正面図</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
+        <source>The compared epochs on the face (X along the face, Y up the dip) in a window of their own</source>
+        <translation>比較した計測回を正面図（X は法面に沿って水平、Y は傾斜の上向き）として別ウィンドウに表示</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="374"/>
+        <source>TS check…</source>
+        <translation>TS 検証…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <source>The total-station check points of the last comparison (ΔE ΔN ΔH, RMS, outliers)</source>
+        <translation>直前の比較のトータルステーション検証点（ΔE ΔN ΔH、RMS、外れ値）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="451"/>
+        <source>Results…</source>
+        <translation>結果…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
+        <source>Open the selected run in the results panel</source>
+        <translation>選んだ計算を結果パネルで開く</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="675"/>
+        <source>Runs ({})</source>
+        <translation>計算（{}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="685"/>
+        <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
+        <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
+        <source>(scale arbitrary: no scale bar or control point)</source>
+        <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="900"/>
+        <source>Date of the epoch</source>
+        <translation>計測日</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="900"/>
+        <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
+        <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1233"/>
+        <source>… and {n} more</source>
+        <translation>… ほか {n} 点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1284"/>
+        <source>Moved significantly: {}</source>
+        <translation>有意に変位したターゲット：{}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1293"/>
+        <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
+        <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
     </message>
 </context>
 <context>
@@ -4376,22 +4545,12 @@ File: {file}</source>
         <translation>RockPhoto</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="67"/>
-        <source>Bundle adjustment…</source>
-        <translation>バンドル調整…</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="69"/>
-        <source>Adjust one epoch of target photographs</source>
-        <translation>1 計測回分のターゲット写真を調整します</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="71"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="76"/>
         <source>Network pre-analysis…</source>
         <translation>撮影計画の事前解析…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="73"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="78"/>
         <source>Predict the precision of a planned camera network</source>
         <translation>計画した撮影配置の精度を予測します</translation>
     </message>
@@ -4411,9 +4570,19 @@ File: {file}</source>
         <translation>RockPhoto 現場ドック（計測回・写真・ターゲット・調整計算）の表示／非表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="75"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="80"/>
         <source>Settings…</source>
         <translation>設定…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/plugin.py" line="69"/>
+        <source>Adjust from CSV files…</source>
+        <translation>CSV ファイルから調整計算…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/plugin.py" line="72"/>
+        <source>Bundle adjustment of a project given as CSV files (cameras, images, observations), in a Processing form; the site dock&apos;s Adjust works on the open site</source>
+        <translation>CSV ファイル（カメラ・画像・観測）で与えたプロジェクトのバンドル調整（プロセシングのフォーム）。現場ドックの「調整計算」は開いている現場を計算します</translation>
     </message>
 </context>
 <context>
@@ -4465,6 +4634,74 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/processing/report_lines.py" line="36"/>
         <source>Rejected: photo {0}, target {1} (w = {2:.1f})</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
+    </message>
+</context>
+<context>
+    <name>RunList</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="16"/>
+        <source>inner (datum targets)</source>
+        <translation>内部（基準ターゲット）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="17"/>
+        <source>inner (all targets)</source>
+        <translation>内部（全ターゲット）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="18"/>
+        <source>control points</source>
+        <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="30"/>
+        <source>Run</source>
+        <translation>計算</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="30"/>
+        <source>Time</source>
+        <translation>日時</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="30"/>
+        <source>σ0</source>
+        <translation>σ0</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="30"/>
+        <source>Datum</source>
+        <translation>基準</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="30"/>
+        <source>Scale</source>
+        <translation>縮尺</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="30"/>
+        <source>Rejected</source>
+        <translation>棄却</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="42"/>
+        <source>Double-click a run to open it in the results panel</source>
+        <translation>計算をダブルクリックすると結果パネルで開きます</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="55"/>
+        <source>defined</source>
+        <translation>あり</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="55"/>
+        <source>arbitrary</source>
+        <translation>任意（未定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/run_list.py" line="65"/>
+        <source>No scale bar or control point: lengths are in an arbitrary unit</source>
+        <translation>スケールバーも基準点もありません：長さの単位は任意です</translation>
     </message>
 </context>
 <context>
@@ -4775,6 +5012,77 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="523"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
+    </message>
+</context>
+<context>
+    <name>TsCheckDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="17"/>
+        <source>Total-station check</source>
+        <translation>トータルステーション検証</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="21"/>
+        <source>{n} check point(s); RMS of the 3D difference {rms} mm; {k} outlier(s){names}</source>
+        <translation>検証点 {n} 点、3次元較差の RMS {rms} mm、外れ値 {k} 点{names}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="27"/>
+        <source>Point</source>
+        <translation>点名</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="27"/>
+        <source>ΔE (mm)</source>
+        <translation>ΔE (mm)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="27"/>
+        <source>ΔN (mm)</source>
+        <translation>ΔN (mm)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="27"/>
+        <source>ΔH (mm)</source>
+        <translation>ΔH (mm)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="28"/>
+        <source>3D (mm)</source>
+        <translation>3次元 (mm)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="28"/>
+        <source>σ (mm)</source>
+        <translation>σ (mm)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="28"/>
+        <source>Outlier</source>
+        <translation>外れ値</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="37"/>
+        <source>yes</source>
+        <translation>はい</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="48"/>
+        <source>RMS</source>
+        <translation>RMS</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="55"/>
+        <source>Differences total station − photogrammetry after the georeferencing (east, north, height); an outlier differs by more than 3 σ.</source>
+        <translation>座標変換後のトータルステーション − 写真測量の較差（東・北・高さ）。外れ値は 3σ を超える較差です。</translation>
+    </message>
+</context>
+<context>
+    <name>view</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="117"/>
+        <source>Face view — {}</source>
+        <translation>正面図 — {}</translation>
     </message>
 </context>
 </TS>

@@ -11,6 +11,10 @@ person to look at (run under Xvfb: ``xvfb-run -a python tools/screenshots.py``).
   render's target centres with 0.05 px noise and one blunder as the
   observations): the photo view on the rejected target.
 
+* ``--window en|ja``: the whole QGIS main window at 1366×768 after each step
+  of the workflow, driven by clicks on the plugin's buttons in the real QGIS
+  application (``tools/screenshots_window.py``): ``window_<lang>_*.png``.
+
 Output: ``build/screenshots/*.png`` (and the demo sites next to them).
 """
 import argparse
@@ -286,19 +290,16 @@ def shoot_monitoring(out, suffix=""):
     tree.expandAll()
     _wait_canvas(canvas)
     _save(frame, os.path.join(out, "map_monitoring_plan%s.png" % suffix))
-    # the face view: the other group shown, the canvas in the face frame
-    site_group = project.layerTreeRoot().children()[0]
-    plan, face = site_group.children()[0], site_group.children()[1]
-    plan.setItemVisibilityChecked(False)
-    face.setItemVisibilityChecked(True)
-    face.setExpanded(True)
-    plan.setExpanded(False)
-    canvas.setDestinationCrs(layers["face_targets"].crs())
-    ext = layers["face_targets"].extent()
-    ext.scale(1.15)
-    canvas.setExtent(ext)
-    _wait_canvas(canvas)
-    _save(frame, os.path.join(out, "map_monitoring_face%s.png" % suffix))
+    # the face view: its own canvas in the face frame (the layers stay out of the
+    # georeferenced project)
+    from rockphoto_plugin.gui.face_view import FaceView
+    face = FaceView(layers)
+    face.resize(1000, 760)
+    face.show()
+    face.zoom_full()
+    _wait_canvas(face.canvas)
+    _save(face, os.path.join(out, "map_monitoring_face%s.png" % suffix))
+    face.close()
     series = TimeSeriesDialog("T01", target_series(path, "T01"), names[0])
     series.show()
     _settle(series, 300)
@@ -309,12 +310,47 @@ def shoot_monitoring(out, suffix=""):
     project.clear()
 
 
+WINDOW_SIZE = (1366, 768)
+
+
+def shoot_window(out, lang):
+    """The whole QGIS main window at 1366×768 after each step of the
+    workflow (tools/screenshots_window.py run by QGIS itself under its own
+    Xvfb screen of that size), in ``lang`` (en or ja); returns QGIS's exit code."""
+    import subprocess
+    profiles = os.path.join(ROOT, "build", "qgis-profiles-" + lang)
+    if os.path.isdir(profiles):
+        shutil.rmtree(profiles)
+    os.makedirs(os.path.join(profiles, "default", "QGIS"))
+    locale = {"en": "en_US", "ja": "ja_JP"}[lang]
+    with open(os.path.join(profiles, "default", "QGIS", "QGIS3.ini"), "w") as fh:
+        fh.write("[locale]\noverrideFlag=true\nuserLocale=%s\nglobalLocale=%s\n\n"
+                 "[qgis]\ncheckVersion=false\n" % (locale, locale))
+    env = dict(os.environ, RP_ROOT=ROOT, RP_OUT=os.path.abspath(out), RP_LANG=lang,
+               QT_QPA_PLATFORM="xcb")
+    cmd = ["xvfb-run", "-a", "-s", "-screen 0 %dx%dx24" % WINDOW_SIZE, "qgis", "--nologo",
+           "--noplugins", "--lang", locale, "--profiles-path", profiles, "--code",
+           os.path.join(ROOT, "tools", "screenshots_window.py")]
+    done = subprocess.run(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True, timeout=900)
+    for line in done.stdout.splitlines():
+        if line.startswith("screenshots:") or "Error" in line or "Traceback" in line:
+            print(line)
+    return done.returncode
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "screenshots"))
     ap.add_argument("--no-render", action="store_true",
                     help="skip the rendered photos (no photo view screenshot)")
+    ap.add_argument("--window", choices=("en", "ja"),
+                    help="only the whole-window shots of the workflow, in this language "
+                         "(runs QGIS itself under Xvfb)")
     args = ap.parse_args(argv)
+    if args.window:
+        os.makedirs(args.out, exist_ok=True)
+        return shoot_window(args.out, args.window)
     from qgis.core import QgsApplication
     app = QgsApplication([], True)
     app.initQgis()

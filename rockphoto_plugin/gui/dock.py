@@ -319,6 +319,7 @@ class RockPhotoDock(QgsDockWidget):
         self.tabs.addTab(self._photos_tab(), self.tr("Photos"))
         self.tabs.addTab(self._control_tab(), self.tr("Control points"))
         self.tabs.addTab(self._bars_tab(), self.tr("Scale bars"))
+        self.tabs.addTab(self._runs_tab(), self.tr("Runs"))
         split.addWidget(self.tabs)
         split.setStretchFactor(0, 1)
         split.setStretchFactor(1, 4)
@@ -379,10 +380,14 @@ class RockPhotoDock(QgsDockWidget):
         more.addWidget(self.names_button)
         more.addWidget(self.inspect_button, 1)
         outer.addLayout(more)
-        views = QHBoxLayout()
+        # shown once a comparison has given face layers or a total-station check
+        self.views_row = QWidget()
+        views = QHBoxLayout(self.views_row)
+        views.setContentsMargins(0, 0, 0, 0)
         views.addWidget(self.face_button, 1)
         views.addWidget(self.ts_check_button, 1)
-        outer.addLayout(views)
+        self.views_row.setVisible(False)
+        outer.addWidget(self.views_row)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
@@ -392,18 +397,6 @@ class RockPhotoDock(QgsDockWidget):
         prog.addWidget(self.progress, 1)
         prog.addWidget(self.cancel_button)
         outer.addLayout(prog)
-        runs = QHBoxLayout()
-        runs.addWidget(QLabel(self.tr("Runs of the epoch")))
-        runs.addStretch(1)
-        self.results_button = QPushButton(_icon("mActionOpenTable.svg"), self.tr("Results…"))
-        self.results_button.setToolTip(self.tr("Open the selected run in the results panel"))
-        self.results_button.clicked.connect(lambda: self.open_results())
-        runs.addWidget(self.results_button)
-        outer.addLayout(runs)
-        self.run_list = RunList()
-        self.run_list.runOpened.connect(self.open_results)
-        self.run_list.itemSelectionChanged.connect(self._update_buttons)
-        outer.addWidget(self.run_list)
         self.result_label = MessageLine()
         outer.addWidget(self.result_label)
         self.message = MessageLine()
@@ -445,6 +438,27 @@ class RockPhotoDock(QgsDockWidget):
         self.photo_table.files_dropped.connect(self.add_photos)
         self.photo_table.setToolTip(self.tr("Drop photo files here to add them to the epoch"))
         lay.addWidget(self.photo_table)
+        return w
+
+    def _runs_tab(self):
+        """The epoch's adjustment runs; a double click or Results… opens one
+        in the results panel."""
+        w = QWidget()
+        lay = QVBoxLayout(w)
+        lay.setContentsMargins(2, 4, 2, 2)
+        row = QHBoxLayout()
+        row.addStretch(1)
+        self.results_button = QPushButton(_icon("mActionOpenTable.svg"), self.tr("Results…"))
+        self.results_button.setToolTip(self.tr("Open the selected run in the results panel"))
+        self.results_button.clicked.connect(lambda: self.open_results())
+        row.addWidget(self.results_button)
+        lay.addLayout(row)
+        self.run_list = RunList()
+        self.run_list.setMinimumHeight(self.run_list.height())
+        self.run_list.setMaximumHeight(16777215)
+        self.run_list.runOpened.connect(self.open_results)
+        self.run_list.itemSelectionChanged.connect(self._update_buttons)
+        lay.addWidget(self.run_list, 1)
         return w
 
     def _table_tab(self, heads, import_buttons):
@@ -621,6 +635,10 @@ class RockPhotoDock(QgsDockWidget):
         self.names_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
         self.cameras_button.setEnabled(site)
         self.results_button.setEnabled(self.run_list.selected_run() is not None)
+        self.face_button.setEnabled(self._has_face_layers())
+        self.ts_check_button.setEnabled(self.ts_check is not None)
+        self.views_row.setVisible(self.face_button.isEnabled() or
+                                  self.ts_check_button.isEnabled())
         for b in (self.import_control_button, self.import_bars_button,
                   self.import_library_button):
             b.setEnabled(site)
@@ -654,6 +672,8 @@ class RockPhotoDock(QgsDockWidget):
         epoch = self.current_epoch()
         runs = self.store.runs(epoch) if self.store is not None and epoch else []
         self.run_list.fill(runs)
+        self.tabs.setTabText(self.tabs.indexOf(self.run_list.parentWidget()),
+                             self.tr("Runs ({})").format(len(runs)) if runs else self.tr("Runs"))
         self.result_label.setText(self.run_summary(runs[-1]) if runs else "")
 
     def run_summary(self, run):
@@ -685,7 +705,8 @@ class RockPhotoDock(QgsDockWidget):
             from .results_panel import open_results_panel
             if self.iface is None:
                 return None
-            panel = open_results_panel(self.iface, self.store.path, epoch, run_id)
+            panel = open_results_panel(self.iface, self.store.path, epoch, run_id,
+                                       beside=self)
         else:
             panel.epoch = epoch
             panel.show_run(run_id)
@@ -1281,7 +1302,7 @@ class RockPhotoDock(QgsDockWidget):
         canvas = self.iface.mapCanvas() if self.iface is not None else None
         self.map_layers = add_monitoring_layers(
             result.site, self.store.info().get("name") or os.path.basename(result.site),
-            result.layers.exaggeration, canvas=canvas, open_face_view=self.open_face_view)
+            result.layers.exaggeration, canvas=canvas)
         self.inspect_button.setEnabled(bool(self.map_layers) and canvas is not None)
         self.face_button.setEnabled(self._has_face_layers())
 

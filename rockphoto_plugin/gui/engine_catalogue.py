@@ -718,10 +718,6 @@ MESSAGES = [
         "{path}: epoch '{epoch}' has a photo named '{photo}' already; it was left out"),
     lambda translate: translate(
         "EngineMessages",
-        "{path}: no camera for this photo ({msgs_missing}); add one in the camera table and "
-        "choose it"),
-    lambda translate: translate(
-        "EngineMessages",
         "{photo}: the photo's EXIF gives no camera (no focal length or pixel size): choose or "
         "create its camera"),
     lambda translate: translate(

@@ -85,6 +85,10 @@ class FaceView(QWidget):
             self.canvas.setExtent(ext)
         self.canvas.refresh()
 
+    def _series_tool_left(self):
+        if _alive(self) and _alive(self.series_action):
+            self.series_action.setChecked(False)
+
     def _series_tool(self, on):
         if not on:
             self.canvas.setMapTool(self.pan)
@@ -94,8 +98,13 @@ class FaceView(QWidget):
             self.info_tool = MonitoringInfoTool(self.canvas)
             self.info_tool.targetClicked.connect(self.targetClicked)
             self.info_tool.triangleClicked.connect(self.triangleClicked)
-            self.info_tool.deactivated.connect(lambda: self.series_action.setChecked(False))
+            self.info_tool.deactivated.connect(self._series_tool_left)
         self.canvas.setMapTool(self.info_tool)
+
+
+def _alive(obj):
+    from qgis.PyQt import sip
+    return obj is not None and not sip.isdeleted(obj)
 
 
 def open_face_view(iface, layers, site_name=""):

@@ -108,15 +108,16 @@ def _group(parent, name):
 
 
 def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
-                          canvas=None, open_face_view=None):
+                          canvas=None):
     """Open the site file's monitoring layers on the map; returns the layers
     added ({name in the site file: QgsVectorLayer}).  Layers of an earlier
     run of the same site are replaced, the rest of the project is kept.
 
     When the map layers are georeferenced the face layers (in the face
-    frame, which no map CRS transforms to) stay unchecked on the map: checking
-    their group calls ``open_face_view()`` (the face view in its own window)
-    instead of drawing them where they would only give transform errors."""
+    frame, which no map CRS transforms to) are not put in the project at all:
+    QGIS would try to transform them to the map's CRS (and say "No transform
+    available" for each) even with their group unchecked.  They are returned
+    with the others, for the face view's own canvas (:mod:`.face_view`)."""
     project = project or QgsProject.instance()
     present = set(layer_names(site_path))
     root = project.layerTreeRoot()
@@ -136,7 +137,8 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
         names = [n for n in names if n in present]
         if not names:
             continue
-        group = _group(site_group, title)
+        on_map = title == map_title or not georeferenced
+        group = _group(site_group, title) if on_map else None
         for name in names:
             layer = QgsVectorLayer("%s|layername=%s" % (site_path, name),
                                    layer_title(name, exaggeration), "ogr")
@@ -146,14 +148,13 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
             translate_legend(layer)
             layer.setCustomProperty(PROP_SITE, os.path.abspath(site_path))
             layer.setCustomProperty(PROP_NAME, name)
-            project.addMapLayer(layer, False)
-            group.addLayer(layer)
+            if group is not None:
+                project.addMapLayer(layer, False)
+                group.addLayer(layer)
             added[name] = layer
-        # two views of one slope in two frames: the map shows one at a time
-        group.setItemVisibilityChecked(title == map_title or not georeferenced)
-        group.setExpanded(title == map_title or not georeferenced)
-        if title != map_title and georeferenced:
-            _guard_face_group(group, open_face_view)
+        if group is not None:
+            group.setItemVisibilityChecked(True)
+            group.setExpanded(True)
     shown = [added[n] for n in (MAP_LAYERS if georeferenced else FACE_LAYERS) if n in added]
     if shown:
         crs = shown[0].crs()
@@ -177,20 +178,9 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
                 # the layer tree's canvas bridge may still set the canvas up for the new
                 # layers once events are processed: zoom again after it
                 QTimer.singleShot(0, zoom)
-    step_by_epoch(added.values(), project, canvas)
+    step_by_epoch([lay for lay in added.values() if project.mapLayer(lay.id()) is not None],
+                  project, canvas)
     return added
-
-
-def _guard_face_group(group, open_face_view):
-    """Keep the face group unchecked on a georeferenced map: checking it
-    opens the face view instead."""
-    def changed(node):
-        if not group.itemVisibilityChecked():
-            return
-        group.setItemVisibilityChecked(False)
-        if open_face_view is not None:
-            QTimer.singleShot(0, open_face_view)
-    group.visibilityChanged.connect(changed)
 
 
 def epoch_steps(dates):

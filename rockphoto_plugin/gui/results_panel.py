@@ -576,9 +576,10 @@ class ResultsPanel(QWidget):
         return lambda path, epoch, photo: open_photo_view(iface, path, epoch, photo)
 
 
-def open_results_panel(iface, store_path, epoch, run_id=None, opener=None):
-    """The results panel docked in QGIS's main window; returns the panel
-    (its dock is ``panel.parent()``)."""
+def open_results_panel(iface, store_path, epoch, run_id=None, opener=None, beside=None):
+    """The results panel docked in QGIS's main window (as a tab beside the
+    dock ``beside`` when given, so both keep the window's height; raised);
+    returns the panel (its dock is ``panel.parent()``)."""
     from qgis.gui import QgsDockWidget
     panel = ResultsPanel(store_path, epoch, run_id, opener)
     dock = QgsDockWidget(panel.windowTitle(), iface.mainWindow())
@@ -591,5 +592,10 @@ def open_results_panel(iface, store_path, epoch, run_id=None, opener=None):
 
     dock.closed.connect(closed)
     iface.addDockWidget(Qt.RightDockWidgetArea, dock)
+    main = iface.mainWindow()
+    if beside is not None and hasattr(main, "tabifyDockWidget") and \
+            main.dockWidgetArea(beside) != Qt.NoDockWidgetArea and not beside.isFloating():
+        main.tabifyDockWidget(beside, dock)
     dock.show()
+    dock.raise_()
     return panel

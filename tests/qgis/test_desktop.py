@@ -101,6 +101,8 @@ def test_results_panel_after_adjust_and_from_the_run_list(dock, window, qtbot, t
     assert panel is not None and panel.report.run_id == 1
     assert panel.parent().isVisible() and _inside(panel, window)
     assert window.dockWidgetArea(panel.parent()) == Qt.RightDockWidgetArea
+    # a tab beside the site dock: both keep the window's height
+    assert panel.parent() in window.tabifiedDockWidgets(dock)
 
     dock.adjust_button.click()                        # a second run: the panel follows
     _wait(qtbot, dock)
@@ -114,6 +116,8 @@ def test_results_panel_after_adjust_and_from_the_run_list(dock, window, qtbot, t
     assert cells[5] == str(len(s["rejected"]))
 
     # the run list: a double click opens that run, the Results… button the selected one
+    dock.tabs.setCurrentWidget(dock.run_list.parentWidget())
+    assert dock.tabs.tabText(dock.tabs.currentIndex()) == "Runs (2)"
     rect = dock.run_list.visualItemRect(dock.run_list.item(1, 0))
     qtbot.mouseClick(dock.run_list.viewport(), Qt.LeftButton, pos=rect.center())
     qtbot.mouseDClick(dock.run_list.viewport(), Qt.LeftButton, pos=rect.center())
@@ -139,10 +143,12 @@ def test_a_long_warning_keeps_every_button_on_the_screen(dock, window, qtbot, tm
     qtbot.wait(50)
     assert (window.width(), window.height()) == SCREEN, window.size()
     buttons = [dock.detect_button, dock.adjust_button, dock.compare_button,
-               dock.results_button, dock.names_button, dock.inspect_button, dock.face_button,
-               dock.ts_check_button, dock.message.details_button]
+               dock.names_button, dock.inspect_button, dock.message.details_button,
+               dock.add_photos_button, dock.view_button]
     outside = [b.text() for b in buttons if not _inside(b, window)]
     assert not outside
+    dock.tabs.setCurrentWidget(dock.run_list.parentWidget())
+    assert _inside(dock.results_button, window) and _inside(dock.run_list, window)
     assert dock.message.height() < 3 * dock.fontMetrics().height()
     # the whole text is one click away
     dlg = dock.message.details_button.click() or dock.message.dialog
@@ -184,30 +190,33 @@ def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_
     project = QgsProject.instance()
     assert project.crs().authid() == "EPSG:6677"
     face_layers = {dock.map_layers[n] for n in dock.map_layers if n.startswith("face_")}
-    # the map never draws the face frame: no transform between it and EPSG:6677 (pytest-qgis'
-    # canvas shows every layer; QGIS shows the checked ones of the layer tree)
-    tree = project.layerTreeRoot()
-    assert face_layers and not any(tree.findLayer(lay).isVisible() for lay in face_layers)
+    # the face frame never meets the map: its layers are not in the project, so QGIS never
+    # looks for a transform between it and EPSG:6677 (which it reports as an error even for
+    # unchecked layers)
+    assert face_layers and not any(project.mapLayer(lay.id()) for lay in face_layers)
+    assert not set(qgis_iface.mapCanvas().layers()) & face_layers
     assert not [m for m in qgis_iface.messageBar().messages.get(2, []) if "transform" in m]
 
     # one click: the face view, in the face frame, with the targets drawn
     assert dock.face_button.isEnabled()
     dock.face_button.click()
     view = dock.face_view
-    assert view is not None and view.parent().isVisible()
+    assert view is not None and view.parent().isVisible() and dock.views_row.isVisible()
     assert view.canvas.mapSettings().destinationCrs() == dock.map_layers["face_targets"].crs()
     assert set(view.canvas.layers()) == face_layers
     assert not view.extent().isEmpty()
     view.canvas.waitWhileRendering()
     img = view.canvas.grab().toImage()
     assert img.width() > 500
-    # checking the face group on the map opens the face view instead of drawing it there
-    view.parent().close()
-    group = project.layerTreeRoot().findGroup("RockPhoto — north slope").findGroup("Face view")
-    group.setItemVisibilityChecked(True)
-    assert not group.itemVisibilityChecked()
-    qtbot.waitUntil(lambda: dock.face_view is not None and dock.face_view.isVisible(),
-                    timeout=5000)
+    assert project.layerTreeRoot().findGroup("RockPhoto — north slope").findGroup(
+        "Face view") is None
+    # a click on a target in the face view opens its time series, as on the map
+    view.series_action.trigger()
+    t01 = next(f for f in dock.map_layers["face_targets"].getFeatures()
+               if f["target"] == "T01").geometry().constGet()
+    p = view.canvas.getCoordinateTransform().transform(t01.x(), t01.y())
+    assert view.info_tool.identify_at(int(round(p.x())), int(round(p.y()))) == ("target", "T01")
+    assert dock.plot_windows and dock.plot_windows[-1].target == "T01"
 
     # the total-station check as a table (seed Table 5.2.2)
     t = dock.ts_check

@@ -149,12 +149,9 @@ def test_parts_that_are_messages_are_translated(japanese):
     text = localize("photo 'IMG_1': cannot read the photo (not a JPEG/TIFF/PNG image, or "
                     "corrupt)")
     assert text == "写真 'IMG_1'：写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）"
-    text = localize("/site/IMG_2.jpg: no camera for this photo (pixel size unknown: no "
-                    "focal-plane resolution in the EXIF and camera 'X Y' is not in the camera "
-                    "table (cameras.csv); focal length unknown: no FocalLength in the EXIF; "
-                    "enter c_mm (the lens's focal length) by hand); add one in the camera "
-                    "table and choose it")
-    assert "EXIF" in text and "unknown" not in text and "/site/IMG_2.jpg" in text, text
+    text = localize("IMG_2.jpg: the photo's EXIF gives no camera (no focal length or pixel "
+                    "size): choose or create its camera")
+    assert "EXIF" in text and "IMG_2.jpg" in text and "camera" not in text, text
     text = localize("12 target(s) are seen under an intersection angle below 3° (weak "
                     "geometry): T1, T2 and 2 more")
     assert text.endswith("T1, T2 ほか 2 点"), text

@@ -105,7 +105,10 @@ def test_monitoring_layers_on_the_map_and_time_series(dock, slope_site, monkeypa
     root = project.layerTreeRoot()
     site_group = root.findGroup("RockPhoto — north slope")
     assert site_group.findGroup("Map").isVisible()
-    assert not site_group.findGroup("Face view").itemVisibilityChecked()
+    # the face layers (face frame) stay out of a georeferenced project: QGIS would try to
+    # transform them to EPSG:6677 (issue 17.5); the face view draws them on its own canvas
+    assert site_group.findGroup("Face view") is None
+    assert all(project.mapLayer(layers[n].id()) is None for n in layers if n.startswith("face"))
 
     # the targets where the truth says (map: x east, y north)
     truth = dict(zip(sc["targets"], sc["xyz_map"]))
