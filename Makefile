@@ -92,7 +92,7 @@ bench: setup
 ## screenshots: PNGs of the results panel, photo view and map on a demo site
 ## (build/screenshots/), in a real QGIS GUI under Xvfb; then the whole QGIS main window
 ## at 1366x768 after each step of the workflow, in English and Japanese (window_*.png)
-screenshots: setup
+screenshots: setup translations
 	QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1600x1200x24" $(PY) tools/screenshots.py
 	$(PY) tools/screenshots.py --window en
 	$(PY) tools/screenshots.py --window ja

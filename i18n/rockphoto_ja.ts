@@ -4177,147 +4177,147 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="829"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="831"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="831"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="833"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="833"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="835"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="835"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="837"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="875"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="877"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="876"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="878"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="887"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="889"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="930"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="932"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="932"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="937"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="935"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="940"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1018"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1023"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1061"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1066"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1077"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1082"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1077"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1082"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1081"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1086"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1081"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1086"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1090"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1090"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1093"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1098"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1106"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1114"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1157"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1162"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1161"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1166"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1165"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1170"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1177"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1182"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="686"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="688"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1188"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1193"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1140"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1145"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -4344,17 +4344,17 @@ File: {file}</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1276"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1281"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1280"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1285"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="764"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="766"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
@@ -4374,22 +4374,22 @@ File: {file}</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1251"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1256"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1286"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1291"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1366"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1371"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1378"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1383"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
@@ -4404,17 +4404,17 @@ File: {file}</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1214"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1219"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1218"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1223"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="675"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="677"/>
         <source>Runs</source>
         <translation>計算</translation>
     </message>
@@ -4449,44 +4449,49 @@ File: {file}</source>
         <translation>選んだ計算を結果パネルで開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="675"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="677"/>
         <source>Runs ({})</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="685"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="687"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="900"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="902"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="900"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="902"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1233"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1238"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1284"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1289"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1293"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1298"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="934"/>
+        <source>{n} photo(s) added, {k} left out.</source>
+        <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
 </context>
 <context>
@@ -4671,7 +4676,7 @@ File: {file}</source>
     <message>
         <location filename="../rockphoto_plugin/gui/run_list.py" line="30"/>
         <source>Datum</source>
-        <translation>基準</translation>
+        <translation>データム</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/run_list.py" line="30"/>

@@ -63,8 +63,6 @@ def run():
     from qgis.core import QgsProject, QgsSettings
     from qgis.utils import iface
 
-    import screenshots as S
-
     os.makedirs(OUT, exist_ok=True)
     shoot = Shooter()
     win = iface.mainWindow()
@@ -81,7 +79,14 @@ def run():
     plugin.initGui()
     work = os.path.join(OUT, "window_" + LANG)
     os.makedirs(work, exist_ok=True)
-    rpath, _run, repoch = S.rendered_site(work)
+    from rockphoto_plugin.core.project_files import read_cameras
+    from rockphoto_plugin.demo import render_slope_set
+    render = render_slope_set(os.path.join(work, "rendered"))
+    photos = sorted(os.path.join(render["folder"], "photos", n)
+                    for n in os.listdir(os.path.join(render["folder"], "photos")))
+    site_path = os.path.join(work, "slope_%s.gpkg" % LANG)
+    if os.path.exists(site_path):
+        os.remove(site_path)
 
     # 1. the site dock from the toolbar
     plugin.dock_action.trigger()
@@ -89,12 +94,31 @@ def run():
     _pump(0.5)
     shoot("dock_opened")
 
-    # 2. Open site… (the rendered survey: photos, observations, a scale bar, one run)
-    _answer_file_dialogs(open_path=rpath)
-    dock.open_button.click()
-    dock.select_epoch(repoch)
+    # 2. New site…, Add epoch…, the camera (Cameras…), Add photos…, the scale bar
+    from qgis.PyQt.QtWidgets import QDialog, QFileDialog
+    from rockphoto_plugin.gui import dock as dock_module
+    _answer_file_dialogs(save_path=site_path)
+    dock.new_button.click()
+
+    def epoch_dialog(self):
+        self.name.setText("2026-11")
+        return QDialog.Accepted
+    dock_module.EpochDialog.exec_ = epoch_dialog
+    dock.add_epoch_button.click()
+    camera = read_cameras(render["cameras"])[0]
+
+    def camera_dialog(self):
+        self._add_row(camera)
+        return QDialog.Accepted
+    dock_module.CameraDialog.exec_ = camera_dialog
+    dock.cameras_button.click()
+    QFileDialog.getOpenFileNames = staticmethod(lambda *a, **k: (photos, ""))
+    dock.add_photos_button.click()
+    _wait(lambda: dock.task is None, 120)
+    _answer_file_dialogs(open_path=render["bars"])
+    dock.import_bars_button.click()
     dock.photo_table.selectRow(0)
-    shoot("site_opened")
+    shoot("photos_added")
 
     # 3. Detect targets
     dock.detect_button.click()
@@ -119,8 +143,8 @@ def run():
     for view in list(dock.photo_views):
         if view.parent() is not None:
             view.parent().close()
-    if dock.results_panel is not None and dock.results_panel.parent() is not None:
-        dock.results_panel.parent().close()
+    if dock.results_panel is not None and dock.results_panel.dock is not None:
+        dock.results_panel.dock.close()
 
     # 6. a long warning: photos that cannot be read
     bad = []

@@ -580,8 +580,10 @@ class RockPhotoDock(QgsDockWidget):
         if self.store is not None:
             self.store.close()
             self.store = None
-        panels = [self.results_panel] if self.results_panel is not None else []
-        for widget in panels + self._live_photo_views():
+        panel = self.results_panel
+        if panel is not None and not sip.isdeleted(panel) and getattr(panel, "dock", None):
+            panel.dock.close()
+        for widget in self._live_photo_views():
             if not sip.isdeleted(widget) and widget.parent() is not None:
                 widget.parent().close()
         self.results_panel = None
@@ -684,7 +686,7 @@ class RockPhotoDock(QgsDockWidget):
         sig = [format_model_length(s.get(k), scaled) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
         text = self.tr("Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); "
                        "σX = {sx}, σY = {sy}, σZ = {sz}").format(
-            run=run["id"], s0=float(s.get("sigma0", float("nan"))), it=s.get("iterations", 0),
+            run=run["id"], s0=float(s.get("sigma0", float("nan"))), it=s.get("iterations", "—"),
             conv="" if s.get("converged", True) else self.tr(", not converged"),
             sx=sig[0], sy=sig[1], sz=sig[2])
         if not scaled:
@@ -710,7 +712,7 @@ class RockPhotoDock(QgsDockWidget):
         else:
             panel.epoch = epoch
             panel.show_run(run_id)
-            dock = panel.parent()
+            dock = getattr(panel, "dock", None)
             if dock is not None:
                 dock.show()
                 dock.raise_()
@@ -928,6 +930,9 @@ class RockPhotoDock(QgsDockWidget):
             # after this job's end: pick or create the camera, then add those photos
             self._no_camera = list(result.no_camera)
         text = self.tr("{n} photo(s) added.").format(n=len(result.added))
+        if result.warnings:
+            text = self.tr("{n} photo(s) added, {k} left out.").format(
+                n=len(result.added), k=len(result.warnings))
         if result.new_cameras:
             text += " " + self.tr("New camera(s) from EXIF: {}. Check them in Cameras….").format(
                 ", ".join(result.new_cameras))

@@ -579,12 +579,19 @@ class ResultsPanel(QWidget):
 def open_results_panel(iface, store_path, epoch, run_id=None, opener=None, beside=None):
     """The results panel docked in QGIS's main window (as a tab beside the
     dock ``beside`` when given, so both keep the window's height; raised);
-    returns the panel (its dock is ``panel.parent()``)."""
+    returns the panel (its dock is ``panel.dock``).  The panel scrolls in its
+    dock, so that it never makes the main window taller than the screen."""
     from qgis.gui import QgsDockWidget
     panel = ResultsPanel(store_path, epoch, run_id, opener)
     dock = QgsDockWidget(panel.windowTitle(), iface.mainWindow())
     dock.setObjectName("RockPhotoResults")
-    dock.setWidget(panel)
+    from qgis.PyQt.QtWidgets import QScrollArea
+    scroll = QScrollArea()
+    scroll.setWidgetResizable(True)
+    scroll.setFrameShape(QScrollArea.NoFrame)
+    scroll.setWidget(panel)
+    dock.setWidget(scroll)
+    panel.dock = dock
 
     def closed():
         iface.removeDockWidget(dock)

@@ -35,11 +35,21 @@ def window(qgis_app, qgis_iface, qtbot, monkeypatch):
     monkeypatch.setattr(qgis_iface, "addDockWidget",
                         lambda area, dock: win.addDockWidget(area, dock), raising=False)
     monkeypatch.setattr(qgis_iface, "removeDockWidget", win.removeDockWidget, raising=False)
+    # QGIS's three rows of toolbars and its status bar take ~140 px of the 768
+    from qgis.PyQt.QtWidgets import QLabel, QToolBar
+    bars = QToolBar("QGIS toolbars")
+    room = QLabel("toolbars")
+    room.setFixedHeight(110)
+    bars.addWidget(room)
+    win.addToolBar(bars)
+    win.statusBar().showMessage("status bar")
     win.resize(*SCREEN)
     win.show()
     qtbot.waitExposed(win)
     QgsProject.instance().clear()
     yield win
+    win.removeToolBar(bars)
+    bars.deleteLater()
     from qgis.PyQt.QtWidgets import QDockWidget
     for d in win.findChildren(QDockWidget):
         win.removeDockWidget(d)
@@ -99,10 +109,12 @@ def test_results_panel_after_adjust_and_from_the_run_list(dock, window, qtbot, t
     _wait(qtbot, dock)
     panel = dock.results_panel
     assert panel is not None and panel.report.run_id == 1
-    assert panel.parent().isVisible() and _inside(panel, window)
-    assert window.dockWidgetArea(panel.parent()) == Qt.RightDockWidgetArea
+    assert panel.dock.isVisible() and _inside(panel.dock, window)
+    qtbot.wait(50)
+    assert (window.width(), window.height()) == SCREEN, window.size()     # it scrolls
+    assert window.dockWidgetArea(panel.dock) == Qt.RightDockWidgetArea
     # a tab beside the site dock: both keep the window's height
-    assert panel.parent() in window.tabifiedDockWidgets(dock)
+    assert panel.dock in window.tabifiedDockWidgets(dock)
 
     dock.adjust_button.click()                        # a second run: the panel follows
     _wait(qtbot, dock)
@@ -123,9 +135,9 @@ def test_results_panel_after_adjust_and_from_the_run_list(dock, window, qtbot, t
     qtbot.mouseDClick(dock.run_list.viewport(), Qt.LeftButton, pos=rect.center())
     assert panel.report.run_id == 1
     dock.run_list.selectRow(0)
-    panel.parent().close()
+    panel.dock.close()
     dock.results_button.click()
-    assert dock.results_panel.report.run_id == 2 and dock.results_panel.parent().isVisible()
+    assert dock.results_panel.report.run_id == 2 and dock.results_panel.dock.isVisible()
 
 
 def test_a_long_warning_keeps_every_button_on_the_screen(dock, window, qtbot, tmp_path):
