@@ -22,7 +22,7 @@ from rockphoto_plugin.core.photos import min_photo_side, propose_camera, read_ph
 from .jobs import Cancelled, NoFeedback, _check_cancel
 from .site_store import (Bar, ControlPoint, Observation, Photo, SiteError, add_new_scalebars,
                          open_site)
-from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP, message_of
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message, message_of
 
 #: relative difference of focal lengths below which two photos share a camera
 FOCAL_TOLERANCE = 0.005
@@ -64,6 +64,22 @@ class AddPhotosResult:
     camera_of: Dict[str, str] = field(default_factory=dict)  # photo name: camera
     new_cameras: List[str] = field(default_factory=list)
     warnings: List[str] = field(default_factory=list)
+    #: photo files left out because no camera could be found or proposed from their
+    #: EXIF: the desktop lets the user choose or create one and adds them with it
+    no_camera: List[str] = field(default_factory=list)
+    #: the earliest EXIF DateTimeOriginal of the photos added (ISO 8601), or None
+    taken: Optional[str] = None
+
+
+def exif_time(exif):
+    """EXIF DateTimeOriginal ('YYYY:MM:DD HH:MM:SS') as ISO 8601
+    ('YYYY-MM-DDTHH:MM:SS', the camera's clock, no zone), or None."""
+    import re
+    m = re.match(r"\s*(\d{4}):(\d{2}):(\d{2})[ T](\d{2}):(\d{2}):(\d{2})",
+                 str(exif.get("DateTimeOriginal") or ""))
+    if not m or m.group(1) == "0000":
+        return None
+    return "%s-%s-%sT%s:%s:%s" % m.groups()
 
 
 def _match_camera(cameras, details, proposal, exif):
@@ -130,12 +146,14 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
         cam = camera or _match_camera(cameras, details, proposal, photo.exif)
         if cam is None:
             if proposal["missing"]:
+                # one line naming no internal file; the desktop offers a camera for these
                 out.warnings.append(Message(QT_TRANSLATE_NOOP(
                                             "EngineMessages",
-                                            "{path}: no camera for this photo ({reasons}); add "
-                                            "one in the camera table and choose it"),
-                                            path=path,
-                                            reasons=MessageList(proposal["missing"], "; ")))
+                                            "{photo}: the photo's EXIF gives no camera (no "
+                                            "focal length or pixel size): choose or create its "
+                                            "camera"),
+                                            photo=os.path.basename(path)))
+                out.no_camera.append(path)
                 continue
             cam = camera_name(proposal)
             known = {c.name: c for c in cameras}
@@ -151,6 +169,9 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
                 pending_cams.append((new, details[cam]))
                 out.new_cameras.append(cam)
         taken.add(name)
+        when = exif_time(photo.exif)
+        if when and (out.taken is None or when < out.taken):
+            out.taken = when
         pending_photos.append(Photo(epoch, name, cam, path, _exif_record(photo)))
     _check_cancel(feedback)
     with store.transaction():

@@ -111,7 +111,13 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
                           canvas=None):
     """Open the site file's monitoring layers on the map; returns the layers
     added ({name in the site file: QgsVectorLayer}).  Layers of an earlier
-    run of the same site are replaced, the rest of the project is kept."""
+    run of the same site are replaced, the rest of the project is kept.
+
+    When the map layers are georeferenced the face layers (in the face
+    frame, which no map CRS transforms to) are not put in the project at all:
+    QGIS would try to transform them to the map's CRS (and say "No transform
+    available" for each) even with their group unchecked.  They are returned
+    with the others, for the face view's own canvas (:mod:`.face_view`)."""
     project = project or QgsProject.instance()
     present = set(layer_names(site_path))
     root = project.layerTreeRoot()
@@ -131,7 +137,8 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
         names = [n for n in names if n in present]
         if not names:
             continue
-        group = _group(site_group, title)
+        on_map = title == map_title or not georeferenced
+        group = _group(site_group, title) if on_map else None
         for name in names:
             layer = QgsVectorLayer("%s|layername=%s" % (site_path, name),
                                    layer_title(name, exaggeration), "ogr")
@@ -141,12 +148,13 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
             translate_legend(layer)
             layer.setCustomProperty(PROP_SITE, os.path.abspath(site_path))
             layer.setCustomProperty(PROP_NAME, name)
-            project.addMapLayer(layer, False)
-            group.addLayer(layer)
+            if group is not None:
+                project.addMapLayer(layer, False)
+                group.addLayer(layer)
             added[name] = layer
-        # two views of one slope in two frames: the map shows one at a time
-        group.setItemVisibilityChecked(title == map_title or not georeferenced)
-        group.setExpanded(title == map_title or not georeferenced)
+        if group is not None:
+            group.setItemVisibilityChecked(True)
+            group.setExpanded(True)
     shown = [added[n] for n in (MAP_LAYERS if georeferenced else FACE_LAYERS) if n in added]
     if shown:
         crs = shown[0].crs()
@@ -170,7 +178,50 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
                 # the layer tree's canvas bridge may still set the canvas up for the new
                 # layers once events are processed: zoom again after it
                 QTimer.singleShot(0, zoom)
+    step_by_epoch([lay for lay in added.values() if project.mapLayer(lay.id()) is not None],
+                  project, canvas)
     return added
+
+
+def epoch_steps(dates):
+    """(first, last, step in days) for the temporal controller from the
+    epochs' dates (QDateTime): one frame per epoch where the epochs are
+    evenly spaced, the shortest gap between two epochs otherwise (never the
+    default hour); None for fewer than two dates."""
+    dates = sorted({d for d in dates if d is not None and d.isValid()})
+    if len(dates) < 2:
+        return None
+    gaps = [a.secsTo(b) / 86400.0 for a, b in zip(dates, dates[1:])]
+    return dates[0], dates[-1], max(min(gaps), 1.0 / 24)
+
+
+def step_by_epoch(layers, project=None, canvas=None):
+    """Make the temporal controller (the project's time settings and the
+    canvas's navigation) step from epoch to epoch of the layers' ``epoch_date``
+    instead of hour by hour (issue 17.10); returns (first, last, days) or None."""
+    from qgis.core import QgsDateTimeRange, QgsInterval, QgsUnitTypes
+
+    project = project or QgsProject.instance()
+    dates = []
+    for layer in layers:
+        k = layer.fields().indexOf("epoch_date")
+        if k >= 0 and layer.temporalProperties().isActive():
+            dates.extend(v for v in layer.uniqueValues(k) if hasattr(v, "isValid"))
+    steps = epoch_steps(dates)
+    if steps is None:
+        return None
+    first, last, days = steps
+    # the last frame begins at the last epoch: the range ends one step after it
+    whole = QgsDateTimeRange(first, last.addSecs(int(round(days * 86400))))
+    ts = project.timeSettings()
+    ts.setTemporalRange(whole)
+    ts.setTimeStepUnit(QgsUnitTypes.TemporalDays)
+    ts.setTimeStep(days)
+    nav = canvas.temporalController() if canvas is not None else None
+    if nav is not None and hasattr(nav, "setFrameDuration"):
+        nav.setTemporalExtents(whole)
+        nav.setFrameDuration(QgsInterval(days, QgsUnitTypes.TemporalDays))
+    return steps
 
 
 def rockphoto_layer(layer):
