@@ -152,9 +152,11 @@ def detect_file(job):
 
 def _ring_fragments(img, ts, decoded):
     """Dots that are pieces of a coded target (code-ring sectors, MMVII's
-    corner digits): anything within a decoded target's printed extent, and
-    the small dots in the code annulus of a dot that carries a ring it
-    could not read (a shadowed ring, another family)."""
+    corner digits): anything within a decoded target's printed extent, and,
+    around a dot that carries a ring it could not read (a shadowed ring,
+    another family), the dots with the place and shape of a ring sector
+    (:func:`ringcodes.ring_sectors`) -- not the round plain dots that happen
+    to lie near a larger one in a dense field."""
     out = np.zeros(len(ts), bool)
     done = set()
     for i, kind, _, _ in decoded:
@@ -163,9 +165,10 @@ def _ring_fragments(img, ts, decoded):
     margin = 0.3
     for i in np.flatnonzero(ringcodes.ring_bearing(img, ts)):
         if i not in done:
-            out |= (ringcodes.within_target(ts, i, ringcodes.RING_OUTER + margin,
-                                            ringcodes.RING_INNER - margin)
-                    & (ts.minor < 0.75 * ts.diameter[i]))
+            near = ringcodes.within_target(ts, i, ringcodes.RING_OUTER + margin,
+                                           ringcodes.RING_INNER - margin)
+            if near.any():
+                out |= ringcodes.ring_sectors(ts, i, near)
     return out
 
 

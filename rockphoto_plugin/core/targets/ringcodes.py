@@ -379,6 +379,60 @@ def within_target(targets, host, radius, inner=0.0):
     return out
 
 
+#: a code-ring sector's place and shape (:func:`ring_sectors`), measured on
+#: rendered unread rings (ring14/mmvii14 read as ring12, shadowed ring12: 265
+#: pieces, centres at 2.31-2.65 R, radial widths 0.96-1.37 R, none round) and
+#: dense fields of plain dots (round: axis ratio within 3 %, fill >= 0.957)
+SECTOR_RHO = (2.2, 2.8)
+SECTOR_WIDTH = (0.85, 1.5)
+SECTOR_MIN_ELONGATION = 1.08
+SECTOR_MAX_FILL = 0.95
+
+
+def ring_sectors(targets, host, candidates=None):
+    """Mask of the dots that have the place and shape of a sector (or a run
+    of sectors) of ``host``'s code ring, measured in the frame where the
+    host's imaged ellipse is a circle of radius 1 (the affine image of the
+    target's plane): the centre on the ring's radius (:data:`SECTOR_RHO`),
+    the width across the ring that of the ring itself (a bar of width w has
+    a moment-ellipse width of 1.155 w: :data:`SECTOR_WIDTH`), and not round
+    -- elongated along the ring or cut across it (axis ratio beyond
+    :data:`SECTOR_MIN_ELONGATION`) or with a sector's corners (fill below
+    :data:`SECTOR_MAX_FILL`); a plain round dot lying there is a target.
+    ``candidates``: a mask to test (default all but the host)."""
+    n = len(targets)
+    cand = np.ones(n, bool) if candidates is None else np.asarray(candidates, bool).copy()
+    cand[host] = False
+    out = np.zeros(n, bool)
+    j = np.flatnonzero(cand)
+    if not len(j):
+        return out
+    fit = np.isfinite(targets.col_ellipse) & np.isfinite(targets.row_ellipse)
+    col = np.where(fit, targets.col_ellipse, targets.col)
+    row = np.where(fit, targets.row_ellipse, targets.row)
+    ct, st = math.cos(targets.angle[host]), math.sin(targets.angle[host])
+    # the host's ellipse to the unit circle
+    M = np.array([[ct, st], [-st, ct]]) / np.array([[targets.diameter[host] / 2],
+                                                    [targets.minor[host] / 2]])
+    d = np.stack([col[j] - col[host], row[j] - row[host]], 1) @ M.T
+    rho = np.hypot(d[:, 0], d[:, 1])
+    g = d / np.maximum(rho, 1e-12)[:, None]               # across the ring
+    t = np.stack([-g[:, 1], g[:, 0]], 1)                    # along the ring
+    # each dot's moment ellipse (semi-axes a, b at angle th) in that frame
+    a, b, th = targets.diameter[j] / 2, targets.minor[j] / 2, targets.angle[j]
+    e1 = np.stack([np.cos(th), np.sin(th)], 1) @ M.T * a[:, None]
+    e2 = np.stack([-np.sin(th), np.cos(th)], 1) @ M.T * b[:, None]
+    across = np.sqrt(np.einsum("ki,ki->k", e1, g) ** 2 + np.einsum("ki,ki->k", e2, g) ** 2)
+    along = np.sqrt(np.einsum("ki,ki->k", e1, t) ** 2 + np.einsum("ki,ki->k", e2, t) ** 2)
+    ratio = along / np.maximum(across, 1e-12)
+    width = 2 * across / (RING_OUTER - RING_INNER)
+    out[j] = ((rho >= SECTOR_RHO[0]) & (rho <= SECTOR_RHO[1])
+              & (width >= SECTOR_WIDTH[0]) & (width <= SECTOR_WIDTH[1])
+              & ((ratio > SECTOR_MIN_ELONGATION) | (ratio < 1 / SECTOR_MIN_ELONGATION)
+                 | (targets.fill[j] < SECTOR_MAX_FILL)))
+    return out
+
+
 def _otsu(values):
     """Threshold of the best two-class split of a few values (None if the
     values do not split into two non-empty classes)."""
