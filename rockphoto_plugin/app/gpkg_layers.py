@@ -6,7 +6,12 @@ LineStringZ 1002, PolygonZ 1003).  Coordinates are (x, y, z) = (east,
 north, height) in a map CRS whatever the CRS's own axis order (the GIS
 order GDAL and QGIS read GeoPackages in).  Each layer's default style (QML)
 goes into the ``layer_styles`` table with ``useAsDefault`` so QGIS loads it.
-No R-tree index is made (QGIS reads the layers without one).
+Each layer gets the GeoPackage R-tree spatial index (extension
+``gpkg_rtree_index``, registered in ``gpkg_extensions``, with the triggers
+that keep it up to date, as GDAL makes them); the connections of this
+module define the SQL functions those triggers call (``ST_MinX``, ...,
+``ST_IsEmpty``), which GDAL and QGIS have of their own.  The files pass
+GDAL's validator (``validate_gpkg --extra``: tests/gpkg_validation.py).
 
 All layers are written in one transaction: into an existing GeoPackage
 (a site: its other tables stay as they are, layers of the same name are
@@ -44,9 +49,45 @@ CREATE TABLE IF NOT EXISTS gpkg_geometry_columns (
     CONSTRAINT pk_geom_cols PRIMARY KEY (table_name, column_name),
     CONSTRAINT fk_gc_tn FOREIGN KEY (table_name) REFERENCES gpkg_contents(table_name),
     CONSTRAINT fk_gc_srs FOREIGN KEY (srs_id) REFERENCES gpkg_spatial_ref_sys (srs_id));
+CREATE TABLE IF NOT EXISTS gpkg_extensions (
+    table_name TEXT, column_name TEXT, extension_name TEXT NOT NULL,
+    definition TEXT NOT NULL, scope TEXT NOT NULL,
+    CONSTRAINT ge_tce UNIQUE (table_name, column_name, extension_name));
 INSERT OR IGNORE INTO gpkg_spatial_ref_sys VALUES
     ('Undefined cartesian SRS', -1, 'NONE', -1, 'undefined', 'undefined cartesian'),
-    ('Undefined geographic SRS', 0, 'NONE', 0, 'undefined', 'undefined geographic');
+    ('Undefined geographic SRS', 0, 'NONE', 0, 'undefined', 'undefined geographic'),
+    ('WGS 84 geodetic', 4326, 'EPSG', 4326, 'GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID['
+     || '"WGS 84",6378137,298.257223563,AUTHORITY["EPSG","7030"]],AUTHORITY["EPSG","6326"]],'
+     || 'PRIMEM["Greenwich",0,AUTHORITY["EPSG","8901"]],UNIT["degree",0.0174532925199433,'
+     || 'AUTHORITY["EPSG","9122"]],AUTHORITY["EPSG","4326"]]', 'longitude/latitude WGS 84');
+"""
+
+#: the GeoPackage core tables and the three rows of gpkg_spatial_ref_sys the
+#: standard requires (Req 11), for a new file (the site store's too)
+GPKG_CORE = _CORE
+
+RTREE_EXTENSION = ("gpkg_rtree_index", "http://www.geopackage.org/spec120/#extension_rtree",
+                   "write-only")
+
+#: the R-tree's triggers of the GeoPackage standard (annex F.3), as GDAL writes them
+_RTREE_TRIGGERS = """
+CREATE TRIGGER "{r}_insert" AFTER INSERT ON "{t}" WHEN (new."{g}" NOT NULL AND NOT
+ ST_IsEmpty(NEW."{g}")) BEGIN INSERT OR REPLACE INTO "{r}" VALUES (NEW."{i}",ST_MinX(NEW."{g}"),
+ ST_MaxX(NEW."{g}"),ST_MinY(NEW."{g}"), ST_MaxY(NEW."{g}")); END;
+CREATE TRIGGER "{r}_update1" AFTER UPDATE OF "{g}" ON "{t}" WHEN OLD."{i}" = NEW."{i}" AND
+ (NEW."{g}" NOTNULL AND NOT ST_IsEmpty(NEW."{g}")) BEGIN INSERT OR REPLACE INTO "{r}" VALUES
+ (NEW."{i}",ST_MinX(NEW."{g}"), ST_MaxX(NEW."{g}"),ST_MinY(NEW."{g}"), ST_MaxY(NEW."{g}")); END;
+CREATE TRIGGER "{r}_update2" AFTER UPDATE OF "{g}" ON "{t}" WHEN OLD."{i}" = NEW."{i}" AND
+ (NEW."{g}" ISNULL OR ST_IsEmpty(NEW."{g}")) BEGIN DELETE FROM "{r}" WHERE id = OLD."{i}"; END;
+CREATE TRIGGER "{r}_update3" AFTER UPDATE ON "{t}" WHEN OLD."{i}" != NEW."{i}" AND
+ (NEW."{g}" NOTNULL AND NOT ST_IsEmpty(NEW."{g}")) BEGIN DELETE FROM "{r}" WHERE id = OLD."{i}";
+ INSERT OR REPLACE INTO "{r}" VALUES (NEW."{i}",ST_MinX(NEW."{g}"), ST_MaxX(NEW."{g}"),
+ ST_MinY(NEW."{g}"), ST_MaxY(NEW."{g}")); END;
+CREATE TRIGGER "{r}_update4" AFTER UPDATE ON "{t}" WHEN OLD."{i}" != NEW."{i}" AND
+ (NEW."{g}" ISNULL OR ST_IsEmpty(NEW."{g}")) BEGIN DELETE FROM "{r}" WHERE id IN
+ (OLD."{i}", NEW."{i}"); END;
+CREATE TRIGGER "{r}_delete" AFTER DELETE ON "{t}" WHEN old."{g}" NOT NULL BEGIN DELETE FROM
+ "{r}" WHERE id = OLD."{i}"; END;
 """
 
 _STYLES = """
@@ -126,6 +167,52 @@ def gpkg_blob(geometry_type, g, srs_id):
     return head + wkb
 
 
+def _envelope(blob):
+    """(min x, max x, min y, max y) of a GeoPackage blob, from its header's
+    envelope or its points; None for an empty geometry or no blob."""
+    if blob is None or len(blob) < 8 or blob[:2] != b"GP":
+        return None
+    flags = blob[3]
+    if flags & 0x10:                                        # the empty flag
+        return None
+    if (flags >> 1) & 7:
+        return struct.unpack("<4d", blob[8:40])
+    pts = parse_blob(blob)[1]
+    if not len(pts):
+        return None
+    return (pts[:, 0].min(), pts[:, 0].max(), pts[:, 1].min(), pts[:, 1].max())
+
+
+def _st(k):
+    def f(blob):
+        e = _envelope(bytes(blob)) if blob is not None else None
+        return None if e is None else float(e[k])
+    return f
+
+
+def define_geometry_functions(db):
+    """The SQL functions the R-tree triggers call, on a sqlite3 connection."""
+    for k, name in enumerate(("ST_MinX", "ST_MaxX", "ST_MinY", "ST_MaxY")):
+        db.create_function(name, 1, _st(k), deterministic=True)
+    db.create_function("ST_IsEmpty", 1, lambda b: None if b is None else
+                       int(_envelope(bytes(b)) is None), deterministic=True)
+
+
+def _spatial_index(db, name):
+    """The R-tree of layer ``name`` filled from its features, its triggers
+    and its registration in gpkg_extensions."""
+    r = "rtree_%s_geom" % name
+    db.execute('CREATE VIRTUAL TABLE "%s" USING rtree(id, minx, maxx, miny, maxy)' % r)
+    db.execute('INSERT INTO "%s" SELECT fid, ST_MinX(geom), ST_MaxX(geom), ST_MinY(geom), '
+               'ST_MaxY(geom) FROM "%s" WHERE geom NOT NULL AND NOT ST_IsEmpty(geom)'
+               % (r, name))
+    for statement in _RTREE_TRIGGERS.format(r=r, t=name, g="geom", i="fid").split("END;"):
+        if statement.strip():
+            db.execute(statement + "END")
+    db.execute("INSERT INTO gpkg_extensions VALUES (?, 'geom', ?, ?, ?)",
+               (name,) + RTREE_EXTENSION)
+
+
 def _value(v, sqltype):
     if v is None:
         return None
@@ -156,6 +243,7 @@ def write_layers_into(db, layers):
     """Write ``layers`` through an open sqlite3 connection to a GeoPackage,
     inside the caller's transaction (the site store's, or
     :func:`write_layers`'s).  Layers of the same name are replaced."""
+    define_geometry_functions(db)
     for statement in _CORE.split(";"):       # (executescript would commit)
         if statement.strip():
             db.execute(statement)
@@ -189,6 +277,7 @@ def write_layers_into(db, layers):
             rows.append([gpkg_blob(layer.geometry_type, g, s.srs_id)]
                         + [_value(attrs.get(f), t) for f, t in layer.fields])
         db.executemany(sql, rows)
+        _spatial_index(db, layer.name)
         ext = (None,) * 4 if not rows else (lo[0], lo[1], hi[0], hi[1])
         db.execute("INSERT INTO gpkg_contents (table_name, data_type, identifier, description,"
                    " min_x, min_y, max_x, max_y, srs_id) VALUES (?, 'features', ?, ?, ?, ?, "

@@ -25,11 +25,17 @@ from typing import Dict, Optional
 
 import numpy as np
 
-from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
+from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, PARAM_COLUMNS, Camera
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
 from rockphoto_plugin.core.network import Network, ScaleBar
 
-SCHEMA_VERSION = 1
+from .gpkg_layers import GPKG_CORE
+
+#: 2: rockphoto_site, rockphoto_cameras and rockphoto_control got an INTEGER
+#: PRIMARY KEY (their keys UNIQUE): GeoPackage Req 119 (sites of schema 1 are
+#: migrated on opening, :func:`_migrate`)
+SCHEMA_VERSION = 2
 GPKG_APPLICATION_ID = 0x47504B47        # "GPKG"
 GPKG_USER_VERSION = 10300               # GeoPackage 1.3
 SOURCES = ("detected", "clicked", "edited", "imported")
@@ -202,10 +208,16 @@ class SiteStore(abc.ABC):
         every epoch but ``exclude_epoch``, scale bars, control)."""
 
 
+#: the tables whose TEXT primary key schema 2 replaced (GeoPackage attribute
+#: tables need an INTEGER PRIMARY KEY, Req 119)
+_KEYED_V2 = ("rockphoto_site", "rockphoto_cameras", "rockphoto_control")
+
 _SCHEMA = """
-CREATE TABLE rockphoto_site (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE rockphoto_site (
+    id INTEGER PRIMARY KEY AUTOINCREMENT, key TEXT NOT NULL UNIQUE, value TEXT NOT NULL);
 CREATE TABLE rockphoto_cameras (
-    name TEXT PRIMARY KEY, width_px INTEGER NOT NULL CHECK (width_px > 0),
+    id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL UNIQUE,
+    width_px INTEGER NOT NULL CHECK (width_px > 0),
     height_px INTEGER NOT NULL CHECK (height_px > 0),
     pixel_size_mm REAL NOT NULL CHECK (pixel_size_mm > 0),
     c_mm REAL NOT NULL CHECK (c_mm > 0), xp_mm REAL NOT NULL DEFAULT 0,
@@ -237,7 +249,8 @@ CREATE TABLE rockphoto_scalebars (
     length_m REAL NOT NULL CHECK (length_m > 0), sigma_m REAL NOT NULL CHECK (sigma_m > 0),
     CHECK (start_target <> end_target));
 CREATE TABLE rockphoto_control (
-    target TEXT PRIMARY KEY, x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
+    id INTEGER PRIMARY KEY AUTOINCREMENT, target TEXT NOT NULL UNIQUE,
+    x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
     sx REAL NOT NULL DEFAULT 0 CHECK (sx >= 0), sy REAL NOT NULL DEFAULT 0 CHECK (sy >= 0),
     sz REAL NOT NULL DEFAULT 0 CHECK (sz >= 0));
 CREATE TABLE rockphoto_runs (
@@ -263,31 +276,6 @@ CREATE TABLE rockphoto_result_residuals (
     rejected INTEGER NOT NULL, PRIMARY KEY (run_id, photo, target));
 """
 
-_GPKG_CORE = """
-CREATE TABLE gpkg_spatial_ref_sys (
-    srs_name TEXT NOT NULL, srs_id INTEGER NOT NULL PRIMARY KEY,
-    organization TEXT NOT NULL, organization_coordsys_id INTEGER NOT NULL,
-    definition TEXT NOT NULL, description TEXT);
-CREATE TABLE gpkg_contents (
-    table_name TEXT NOT NULL PRIMARY KEY, data_type TEXT NOT NULL, identifier TEXT UNIQUE,
-    description TEXT DEFAULT '',
-    last_change DATETIME NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')),
-    min_x DOUBLE, min_y DOUBLE, max_x DOUBLE, max_y DOUBLE,
-    srs_id INTEGER REFERENCES gpkg_spatial_ref_sys(srs_id));
-CREATE TABLE gpkg_geometry_columns (
-    table_name TEXT NOT NULL, column_name TEXT NOT NULL, geometry_type_name TEXT NOT NULL,
-    srs_id INTEGER NOT NULL, z TINYINT NOT NULL, m TINYINT NOT NULL,
-    CONSTRAINT pk_geom_cols PRIMARY KEY (table_name, column_name),
-    CONSTRAINT fk_gc_tn FOREIGN KEY (table_name) REFERENCES gpkg_contents(table_name),
-    CONSTRAINT fk_gc_srs FOREIGN KEY (srs_id) REFERENCES gpkg_spatial_ref_sys (srs_id));
-INSERT INTO gpkg_spatial_ref_sys VALUES
-    ('Undefined cartesian SRS', -1, 'NONE', -1, 'undefined', 'undefined cartesian'),
-    ('Undefined geographic SRS', 0, 'NONE', 0, 'undefined', 'undefined geographic'),
-    ('WGS 84 geodetic', 4326, 'EPSG', 4326, 'GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID['
-     || '"WGS 84",6378137,298.257223563,AUTHORITY["EPSG","7030"]],AUTHORITY["EPSG","6326"]],'
-     || 'PRIMEM["Greenwich",0,AUTHORITY["EPSG","8901"]],UNIT["degree",0.0174532925199433,'
-     || 'AUTHORITY["EPSG","9122"]],AUTHORITY["EPSG","4326"]]', 'longitude/latitude WGS 84');
-"""
 
 _DESCRIPTIONS = {
     "rockphoto_site": "site metadata",
@@ -303,6 +291,68 @@ _DESCRIPTIONS = {
     "rockphoto_result_cameras": "adjusted interior orientations",
     "rockphoto_result_residuals": "image residuals (pixels)",
 }
+
+
+_CAMERA_COLUMNS = ("name", "width_px", "height_px", "pixel_size_mm") + PARAM_COLUMNS + (
+    "make", "model", "lens")
+
+
+def _upsert(table, columns):
+    """INSERT of ``columns`` that updates the row of the same key (the first
+    column) in place (its id kept)."""
+    return ("INSERT INTO %s (%s) VALUES (%s) ON CONFLICT (%s) DO UPDATE SET %s"
+            % (table, ", ".join(columns), ", ".join("?" * len(columns)), columns[0],
+               ", ".join("%s = excluded.%s" % (c, c) for c in columns[1:])))
+
+
+def _create_statements(schema):
+    """{table: CREATE TABLE statement} of a schema script."""
+    out = {}
+    for st in schema.split(";"):
+        st = st.strip()
+        if st.startswith("CREATE TABLE"):
+            out[st.split()[2]] = st
+    return out
+
+
+def _migrate(db, version, path):
+    """Bring a site of an older schema to :data:`SCHEMA_VERSION`, its data
+    kept, in one transaction.  1 -> 2: the tables of :data:`_KEYED_V2` are
+    rebuilt with an INTEGER PRIMARY KEY (their rows, in order, and the photos'
+    references to the cameras by name stay).  A site that cannot be written
+    (read-only) is left as it is: it reads the same."""
+    if version >= 2:
+        return
+    new = _create_statements(_SCHEMA)
+    try:
+        db.execute("PRAGMA foreign_keys = OFF")      # (the tables are rebuilt)
+        db.execute("BEGIN IMMEDIATE")
+    except sqlite3.OperationalError:
+        return                                      # read-only, or busy: read as it is
+    try:
+        for table in _KEYED_V2:
+            cols = [r[1] for r in db.execute("PRAGMA table_info(%s)" % table)]
+            tmp = table + "_migrating"
+            db.execute(new[table].replace(table, tmp, 1))
+            names = ", ".join('"%s"' % c for c in cols)
+            db.execute("INSERT INTO %s (%s) SELECT %s FROM %s ORDER BY rowid"
+                       % (tmp, names, names, table))
+            db.execute("DROP TABLE %s" % table)
+            db.execute("ALTER TABLE %s RENAME TO %s" % (tmp, table))
+        db.execute("INSERT INTO rockphoto_site (key, value) VALUES ('schema_version', ?) "
+                   "ON CONFLICT (key) DO UPDATE SET value = excluded.value",
+                   (str(SCHEMA_VERSION),))
+        bad = db.execute("PRAGMA foreign_key_check").fetchall()
+        if bad:
+            raise sqlite3.IntegrityError("foreign keys broken by the migration: %s" % bad[:3])
+        db.execute("COMMIT")
+    except sqlite3.Error as exc:
+        db.execute("ROLLBACK")
+        db.close()
+        text = QT_TRANSLATE_NOOP("EngineMessages",
+                                 "cannot bring the site from schema {old} to {new}: {reason}")
+        raise SiteError(Message(text, old=version, new=SCHEMA_VERSION, reason=str(exc)),
+                        path=path) from None
 
 
 def _now():
@@ -338,12 +388,12 @@ class GeoPackageSiteStore(SiteStore):
             with db:
                 db.execute("PRAGMA application_id = %d" % GPKG_APPLICATION_ID)
                 db.execute("PRAGMA user_version = %d" % GPKG_USER_VERSION)
-                db.executescript(_GPKG_CORE + _SCHEMA)
+                db.executescript(GPKG_CORE + _SCHEMA)
                 for table, text in _DESCRIPTIONS.items():
                     db.execute("INSERT INTO gpkg_contents (table_name, data_type, identifier, "
                                "description) VALUES (?, 'attributes', ?, ?)",
                                (table, table, text))
-                db.executemany("INSERT INTO rockphoto_site VALUES (?, ?)",
+                db.executemany("INSERT INTO rockphoto_site (key, value) VALUES (?, ?)",
                                [("schema_version", str(SCHEMA_VERSION)), ("name", name),
                                 ("crs", crs or ""), ("created", _now())])
             db.close()
@@ -379,6 +429,8 @@ class GeoPackageSiteStore(SiteStore):
             db.close()
             raise SiteError("made by a newer rockphoto (site schema %d, this one reads up to "
                             "%d)" % (version, SCHEMA_VERSION), path=path)
+        if version < SCHEMA_VERSION:
+            _migrate(db, version, path)
         db.execute("PRAGMA foreign_keys = ON")
         return cls(path, db)
 
@@ -430,13 +482,13 @@ class GeoPackageSiteStore(SiteStore):
         return dict(self._db.execute("SELECT key, value FROM rockphoto_site"))
 
     def set_info(self, key, value):
-        self._write("INSERT OR REPLACE INTO rockphoto_site VALUES (?, ?)", (key, str(value)))
+        self._write("INSERT INTO rockphoto_site (key, value) VALUES (?, ?) ON CONFLICT (key) "
+                    "DO UPDATE SET value = excluded.value", (key, str(value)))
 
     # --- cameras ------------------------------------------------------------------------
     def put_camera(self, camera, make="", model="", lens=""):
         p = [float(v) for v in camera.params]
-        self._write("INSERT OR REPLACE INTO rockphoto_cameras VALUES "
-                    "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
+        self._write(_upsert("rockphoto_cameras", _CAMERA_COLUMNS),
                     (camera.name, int(camera.width_px), int(camera.height_px),
                      float(camera.pixel_size_mm), *p, make, model, lens))
 
@@ -633,7 +685,7 @@ class GeoPackageSiteStore(SiteStore):
         if None in xyz or None in sig or min(sig) < 0:
             raise SiteError("control point '%s': coordinates must be finite and sigmas >= 0"
                             % point.target, field="control")
-        self._write("INSERT OR REPLACE INTO rockphoto_control VALUES (?, ?, ?, ?, ?, ?, ?)",
+        self._write(_upsert("rockphoto_control", ("target", "x", "y", "z", "sx", "sy", "sz")),
                     (point.target, *xyz, *sig))
 
     def control(self):

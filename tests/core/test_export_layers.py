@@ -11,6 +11,7 @@ import pytest
 from rockphoto_plugin.app.export_job import ExportLayersRequest, export_layers
 from rockphoto_plugin.app.gpkg_layers import layer_names, read_features
 from rockphoto_plugin.core.errors import InputError
+from tests.gpkg_validation import assert_valid_gpkg
 from tests.site_fixtures import exported_scenario, site_with_runs
 
 
@@ -47,6 +48,7 @@ def test_layers_written_with_styles_and_crs(site):
     assert g["rms_mm"] == pytest.approx(res.georef_rms_mm)
     assert g["rms_mm"] < 6 and len(g["points"]) == 7
     assert "X = north" in g["columns"] and "geoid" in g["heights"]
+    assert_valid_gpkg(out)
 
 
 def test_targets_where_the_truth_says(site):
@@ -148,6 +150,7 @@ def test_writes_into_a_site_keeping_its_tables(site, tmp_path):
     from rockphoto_plugin.app.site_store import open_site
     with open_site(path) as s:
         assert s.info()["name"] == "north slope"
+    assert_valid_gpkg(path)
 
 
 def _ts(tmp_path, sc, rows, name="bad.csv", header="target,X,Y,H"):
@@ -276,6 +279,7 @@ def test_site_store_writes_built_layers(site, tmp_path):
         s.write_map_layers(build.layers)
         assert s.info()["name"] == "s"
     assert "displacements" in layer_names(path)
+    assert_valid_gpkg(path)
 
 
 def test_site_layers_job(site, tmp_path):
@@ -295,3 +299,4 @@ def test_site_layers_job(site, tmp_path):
     with open_site(path) as s:
         assert [e.name for e in s.epochs()] == names
         assert len(s.runs(names[1])) == 1
+    assert_valid_gpkg(path)                 # runs, comparison and map layers in the site
