@@ -709,37 +709,37 @@
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="290"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="298"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="293"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="301"/>
         <source>must be positive, got {v}</source>
         <translation>正の値が必要です（{v}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="243"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="251"/>
         <source>file not found</source>
         <translation>ファイルが見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="214"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="222"/>
         <source>photo not found</source>
         <translation>写真が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="289"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="297"/>
         <source>the file is empty (no header row)</source>
         <translation>ファイルが空です（見出し行がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="216"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="224"/>
         <source>truncated or corrupt JPEG (the data end before the end-of-image marker)</source>
         <translation>JPEG が途中で切れているか壊れています（画像終了マーカーの前でデータが終わっています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="220"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="228"/>
         <source>cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)</source>
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
@@ -949,1152 +949,1152 @@
         <translation>書き込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="213"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="221"/>
         <source>unknown colour channel &apos;{channel}&apos; ({s})</source>
         <translation>不明な色チャンネル '{channel}' です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="215"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="223"/>
         <source>cannot read the photo: {s}</source>
         <translation>写真を読み込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="219"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="227"/>
         <source>truncated PNG (no IEND chunk)</source>
         <translation>PNG が途中で切れています（IEND チャンクがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="223"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="231"/>
         <source>the photo is {n}×{n2} px: too small to hold a target (at least {n3} px a side)</source>
         <translation>写真が {n}×{n2} 画素しかなく、ターゲットを写すには小さすぎます（一辺 {n3} 画素以上が必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="227"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="235"/>
         <source>{msg} (photo &apos;{photo}&apos; skipped)</source>
         <translation>{msg}（写真 '{photo}' を飛ばしました）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="228"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="236"/>
         <source>photo '{photo}' is {n}×{n2} px but camera '{camera}' is {n3}×{n4} px</source>
         <translation>写真 '{photo}' は {n}×{n2} 画素ですが、カメラ '{camera}' は {n3}×{n4} 画素です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="231"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="239"/>
         <source>none of the {n} photos could be read (first: {s})</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした（最初の写真：{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="234"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="242"/>
         <source>no target was detected in any photo</source>
         <translation>どの写真でもターゲットが検出されませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="235"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="243"/>
         <source>no bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="236"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="244"/>
         <source>scale bar(s) {s} of the library not seen in two photos</source>
         <translation>ライブラリのスケールバー {s} は2枚以上の写真に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="239"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="247"/>
         <source>bundle adjustment of the matched observations failed: {msg}</source>
         <translation>対応付けた観測のバンドル調整に失敗しました：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="244"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="252"/>
         <source>not UTF-8 text ({s})</source>
         <translation>UTF-8 のテキストではありません（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="245"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="253"/>
         <source>not valid JSON: {s}</source>
         <translation>正しい JSON ではありません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="246"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="254"/>
         <source>cannot read: {s}</source>
         <translation>読み込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="247"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="255"/>
         <source>the design must be a JSON object</source>
         <translation>計画は JSON オブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="248"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="256"/>
         <source>missing key</source>
         <translation>キーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="249"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="257"/>
         <source>missing in {s}</source>
         <translation>{s} にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="258"/>
         <source>&apos;{s}&apos; is not a number ({s2})</source>
         <translation>'{s}' は数値ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="251"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="259"/>
         <source>&apos;{s}&apos; is not a finite number ({s2})</source>
         <translation>'{s}' は有限の数値ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="252"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="260"/>
         <source>must be positive ({s})</source>
         <translation>正の値が必要です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="253"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="261"/>
         <source>&apos;{s}&apos; is not a whole number ({s2})</source>
         <translation>'{s}' は整数ではありません（{s2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="254"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="262"/>
         <source>must be an object {{...}}</source>
         <translation>オブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="255"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="263"/>
         <source>must be a non-empty list [...]</source>
         <translation>空でないリスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="256"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="264"/>
         <source>{s}[{n}] must be an object {{...}}</source>
         <translation>{s}[{n}] はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="265"/>
         <source>must be [X, Y, Z] ({s})</source>
         <translation>[X, Y, Z] である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="258"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="266"/>
         <source>must be finite numbers ({s})</source>
         <translation>有限の数値である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="259"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="267"/>
         <source>must be a file name</source>
         <translation>ファイル名である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="260"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="268"/>
         <source>target &apos;{target}&apos; listed twice (first at {s})</source>
         <translation>ターゲット '{target}' が2回あります（最初は {s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="261"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="269"/>
         <source>at least 6 targets are needed, found {found}</source>
         <translation>ターゲットが6点以上必要です（{found} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="262"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="270"/>
         <source>{s} aims at its own position (no viewing direction)</source>
         <translation>{s} は自分の位置を向いています（視線方向がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="265"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="273"/>
         <source>must be a non-empty list of angles ({s})</source>
         <translation>空でない角度のリストである必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="274"/>
         <source>{s} looks straight along the Y axis: the angles omega, phi, kappa are undefined there (phi = ±90°); aim it slightly off the vertical</source>
         <translation>{s} は Y 軸の真上を向いています：そこでは角度 omega、phi、kappa が定まりません（phi = ±90°）。鉛直から少しずらして向けてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="270"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="278"/>
         <source>only {n} target(s) fall inside two photos or more (at least 6 are needed): check the stations&apos; positions and aims against the targets</source>
         <translation>2枚以上の写真に入るターゲットが {n} 点しかありません（6点以上必要）：撮影点の位置と向きをターゲットと照らし合わせて確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="274"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="282"/>
         <source>must be a list [...]</source>
         <translation>リスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="283"/>
         <source>{s} must be an object {{...}}</source>
         <translation>{s} はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="276"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="284"/>
         <source>{s}: unknown target, or one not seen in two photos</source>
         <translation>{s}：不明なターゲットか、2枚以上の写真に写っていないターゲットです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="279"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="287"/>
         <source>{s}: a scale bar needs two different targets</source>
         <translation>{s}：スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="280"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="288"/>
         <source>must be a text such as &quot;c,xp,yp,k1,k2&quot;</source>
         <translation>&quot;c,xp,yp,k1,k2&quot; のようなテキストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="289"/>
         <source>unknown datum &apos;{datum}&apos; (inner-points or inner-all)</source>
         <translation>不明なデータム '{datum}' です（inner-points または inner-all）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="284"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="292"/>
         <source>pre-analysis supports the inner datums only</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="286"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="294"/>
         <source>missing column(s) {cols} in the header (found: {found}){msg_hint}</source>
         <translation>見出し行に列 {cols} がありません（あった列：{found}）{msg_hint}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="291"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="299"/>
         <source>&apos;{s}&apos; is not a number</source>
         <translation>'{s}' は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="292"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="300"/>
         <source>&apos;{s}&apos; is not a finite number</source>
         <translation>'{s}' は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="302"/>
         <source>camera &apos;{camera}&apos; listed twice (first on line {line})</source>
         <translation>カメラ '{camera}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="297"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="305"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="306"/>
         <source>image &apos;{photo}&apos; listed twice (first on line {line})</source>
         <translation>写真 '{photo}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="301"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="309"/>
         <source>camera &apos;{camera}&apos; is not in the cameras file</source>
         <translation>カメラ '{camera}' はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="302"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="310"/>
         <source>&apos;{s}&apos; is not an ISO 8601 date/time</source>
         <translation>'{s}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="303"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="311"/>
         <source>no image listed</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="304"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="312"/>
         <source>image &apos;{photo}&apos; is not in the images file</source>
         <translation>写真 '{photo}' は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="305"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="313"/>
         <source>column {column} is outside photo '{photo}' (0 … {n})</source>
         <translation>列座標 {column} が写真 '{photo}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="316"/>
         <source>row {row} is outside photo '{photo}' (0 … {n})</source>
         <translation>行座標 {row} が写真 '{photo}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="309"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="317"/>
         <source>target &apos;{target}&apos; measured twice in photo &apos;{photo}&apos; (first on line {line})</source>
         <translation>ターゲット '{target}' が写真 '{photo}' で2回測定されています（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="320"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="313"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="321"/>
         <source>target &apos;{target}&apos; has no image observation</source>
         <translation>ターゲット '{target}' には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="314"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="322"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="323"/>
         <source>the scale bar {bar}-{bar2} of {x} m is listed twice (first on line {line})</source>
         <translation>長さ {x} m のスケールバー {bar}-{bar2} が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="318"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="326"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="319"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="327"/>
         <source>control target &apos;{target}&apos; listed twice (first on line {line})</source>
         <translation>基準点 '{target}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="322"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="330"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="323"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="331"/>
         <source>{path}, line {line}: control point &apos;{target}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 '{target}' はどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="326"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="334"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="327"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="335"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="329"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="337"/>
         <source>target {target} is not in photo {photo}</source>
         <translation>ターゲット {target} は写真 {photo} に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="331"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="339"/>
         <source>the normal equations are singular (the network does not determine every unknown); weakest: {msgl_weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
         <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{msgl_weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="336"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="344"/>
         <source>cancelled by the user</source>
         <translation>ユーザーが中止しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="337"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="345"/>
         <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target}&apos; in photo &apos;{photo}&apos;</source>
         <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 '{photo}' のターゲット '{target}'）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="341"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="349"/>
         <source>transform must be auto, rigid or similarity</source>
         <translation>transform は auto、rigid、similarity のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="342"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="350"/>
         <source>reference points are collinear or coincident: the {n}-parameter alignment is not determined</source>
         <translation>参照点が一直線上にあるか重なっています：{n} パラメータの位置合わせが決まりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="346"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="354"/>
         <source>reference point(s) {s} not in both epochs</source>
         <translation>参照点 {s} が両方の計測回にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="347"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="355"/>
         <source>too few common points to align: {n} (need at least {n2}; reference {s}, epoch {epoch})</source>
         <translation>位置合わせに使える共通点が少なすぎます：{n} 点（{n2} 点以上必要。基準計測回 {s}、計測回 {epoch}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="350"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="358"/>
         <source>no congruent set of at least {n} reference points found; the alignment uses the last {n2} points and is unreliable</source>
         <translation>{n} 点以上の合同な参照点の組が見つかりません。位置合わせは最後に残った {n2} 点を使っており、信頼できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="362"/>
         <source>congruency test failed on the named reference points: at least one of them moved (use --stable auto to identify it)</source>
         <translation>指定した参照点の合同性検定が不合格です：少なくとも1点が動いています（特定するには --stable auto を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="359"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="367"/>
         <source>familywise must be one of {s} (got &apos;{v}&apos;)</source>
         <translation>familywise は {s} のいずれかである必要があります（'{v}'）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="360"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="368"/>
         <source>give at least one --epoch to compare with the reference</source>
         <translation>基準計測回と比較する --epoch を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="371"/>
         <source>line {line}-{line2}: target not in both epochs</source>
         <translation>測線 {line}-{line2}：ターゲットが両方の計測回にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="364"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="372"/>
         <source>epoch dates missing: time-window rules and velocities not evaluated</source>
         <translation>計測回の日付がありません：期間の規則と速度は評価していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="367"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="375"/>
         <source>rule &apos;{rule}&apos;: the survey cannot support this alarm for some targets (minimal detectable displacement at the family-wise level larger than the threshold)</source>
         <translation>規則 '{rule}'：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="380"/>
         <source>expected an ISO 8601 date string, got &apos;{v}&apos;</source>
         <translation>ISO 8601 の日付文字列が必要です（'{v}'）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="373"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="381"/>
         <source>not an ISO 8601 date/time: &apos;{s}&apos;</source>
         <translation>ISO 8601 の日付・時刻ではありません：'{s}'</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="374"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="382"/>
         <source>file missing</source>
         <translation>ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="383"/>
         <source>duplicate target &apos;{target}&apos; (first on line {line})</source>
         <translation>ターゲット '{target}' が重複しています（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="378"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="386"/>
         <source>no targets</source>
         <translation>ターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="379"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="387"/>
         <source>not a folder (expected an adjust output folder)</source>
         <translation>フォルダーではありません（調整計算の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="382"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="390"/>
         <source>covariance file points_cov.csv missing: the deformation tests need each target&apos;s 3x3 covariance</source>
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="386"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="394"/>
         <source>target &apos;{target}&apos; of points.csv has no covariance row</source>
         <translation>points.csv のターゲット '{target}' に共分散の行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="389"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="397"/>
         <source>covariance of &apos;{s}&apos; is not positive definite</source>
         <translation>'{s}' の共分散が正定値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="390"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="398"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="391"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="399"/>
         <source>not the summary of an adjust output (a JSON object)</source>
         <translation>調整計算の出力の概要（JSON オブジェクト）ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="394"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="402"/>
         <source>sigma0 must be a positive number, got &apos;{v}&apos;</source>
         <translation>σ0 は正の数値である必要があります（'{v}'）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="395"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="403"/>
         <source>redundancy must be a non-negative integer</source>
         <translation>冗長度は0以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="396"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="404"/>
         <source>epoch dates out of order: {s} is not after {s2} ({s3}); give the reference first and the epochs in time order</source>
         <translation>計測回の日付の順序が正しくありません：{s} が {s2} より後ではありません（{s3}）。基準計測回を先に、計測回を時刻順に指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="401"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="409"/>
         <source>time and displacement must be equal-length lists</source>
         <translation>時刻と変位は同じ長さのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="404"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="412"/>
         <source>times must increase strictly (row {row})</source>
         <translation>時刻は狭義単調増加である必要があります（{row} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="405"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="413"/>
         <source>smooth must be &gt;= 1</source>
         <translation>smooth は1以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="407"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="415"/>
         <source>rule file must be an object with a &apos;rules&apos; list</source>
         <translation>規則ファイルは 'rules' リストを持つオブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="410"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="418"/>
         <source>&apos;levels&apos; must be a list of objects</source>
         <translation>'levels' はオブジェクトのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="411"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="419"/>
         <source>&apos;levels&apos; must list I, II, III, IV in order</source>
         <translation>'levels' は I、II、III、IV を順に並べる必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="412"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="420"/>
         <source>a rule must be an object {{...}}</source>
         <translation>規則はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="413"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="421"/>
         <source>level must be one of I, II, III, IV</source>
         <translation>level は I、II、III、IV のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="414"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="422"/>
         <source>&apos;all&apos; must be a non-empty list of conditions</source>
         <translation>'all' は空でない条件のリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="415"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="423"/>
         <source>a condition must be an object {{...}}</source>
         <translation>条件はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="416"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="424"/>
         <source>quantity must be displacement, velocity or inverse_velocity</source>
         <translation>quantity は displacement（変位）、velocity（速度）、inverse_velocity（逆速度）のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="419"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="427"/>
         <source>threshold must be a positive number ({s})</source>
         <translation>threshold は正の数値である必要があります（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="420"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="428"/>
         <source>window_days must be a positive number</source>
         <translation>window_days は正の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="421"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="429"/>
         <source>persist_epochs must be a whole number &gt;= 1</source>
         <translation>persist_epochs は1以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="430"/>
         <source>rule file missing</source>
         <translation>規則ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="432"/>
         <source>strain needs at least 3 common targets, got {v}</source>
         <translation>ひずみには共通のターゲットが3点以上必要です（{v} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="428"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="436"/>
         <source>fewer than 2 targets common to the photogrammetric points and the total-station coordinates</source>
         <translation>写真測量の点とトータルステーションの座標に共通するターゲットが2点未満です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="440"/>
         <source>target &apos;{target}&apos; of the pair {pair}-{pair2} is not in the photogrammetric points</source>
         <translation>ペア {pair}-{pair2} のターゲット '{target}' が写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="435"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="443"/>
         <source>pair {pair}-{pair2} has no total-station distance and no TS coordinates for both targets</source>
         <translation>ペア {pair}-{pair2} にはトータルステーションの距離も、両ターゲットの TS 座標もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="438"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="446"/>
         <source>targets {target} and {target2} have the same photogrammetric coordinates</source>
         <translation>ターゲット {target} と {target2} の写真測量座標が同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="441"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="449"/>
         <source>a 3D similarity to the total-station frame needs at least 3 common targets, found {found}</source>
         <translation>トータルステーション座標系への3次元相似変換には共通のターゲットが3点以上必要です（{found} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="459"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="467"/>
         <source>unknown ArUco dictionary &apos;{dictionary}&apos;</source>
         <translation>不明な ArUco 辞書 '{dictionary}' です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="460"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="468"/>
         <source>this OpenCV has no aruco module (install opencv contrib)</source>
         <translation>この OpenCV には aruco モジュールがありません（opencv contrib をインストールしてください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="464"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="472"/>
         <source>coded target {target} is a misread of {s} in {n} photo(s) ({msg_why}): {s3} dropped, its observations given to {s4}</source>
         <translation>コードターゲット {target} は {n} 枚の写真で {s} の読み違いです（{msg_why}）：{s3} を除き、その観測を {s4} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="468"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="476"/>
         <source>photo &apos;{photo}&apos;: the target read as {s} is {x} px from that target&apos;s other rays (tolerance {x2} px): {msg_now}</source>
         <translation>写真 '{photo}'：{s} と読んだターゲットはそのターゲットの他の光線から {x} 画素離れています（許容 {x2} 画素）：{msg_now}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="473"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="481"/>
         <source>an image must be 2-D (grey) or 3-D (colour), got shape {shape}</source>
         <translation>画像は2次元（グレー）か3次元（カラー）である必要があります（形状 {shape}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="476"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="484"/>
         <source>polarity must be bright, dark or auto, not &apos;{v}&apos;</source>
         <translation>極性は bright、dark、auto のいずれかである必要があります（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="480"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="488"/>
         <source>only {n} coded target(s) found in the photos: at least 6 (8 shared by two photos) are needed to orient them</source>
         <translation>写真で見つかったコードターゲットは {n} 点だけです：標定には6点以上（2枚の写真に共通するもの8点）が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="484"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="492"/>
         <source>orientation from the coded targets did not converge (RMS {x} px)</source>
         <translation>コードターゲットからの標定が収束しませんでした（RMS {x} 画素）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="487"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="495"/>
         <source>the photos cannot be oriented from the coded targets: {msg}</source>
         <translation>コードターゲットから写真を標定できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="490"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="498"/>
         <source>photo &apos;{photo}&apos; could not be oriented from the coded targets; its uncoded targets are not matched</source>
         <translation>写真 '{photo}' はコードターゲットから標定できませんでした。この写真のコードなしターゲットは対応付けていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="494"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="502"/>
         <source>more than {k} candidate matches: the orientation is too poor or the tolerance ({x} px) too wide</source>
         <translation>対応候補が {k} を超えています：標定が悪すぎるか、許容値（{x} 画素）が広すぎます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="499"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="507"/>
         <source>no path for image &apos;{photo}&apos;</source>
         <translation>写真 '{photo}' のパスがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="500"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="508"/>
         <source>unknown code family &apos;{family}&apos; ({s})</source>
         <translation>不明なコードファミリー '{family}' です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="501"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="509"/>
         <source>{family} and {family2} have the same {n}-sector ring and cannot be read together: use one</source>
         <translation>{family} と {family2} は同じ {n} 分割のリングを持つため同時に読み取れません：どちらか一方を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="513"/>
         <source>must be larger than --min-diameter-px ({x})</source>
         <translation>--min-diameter-px（{x}）より大きい必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="514"/>
         <source>unknown code family &apos;{family}&apos; ({s}, aruco[:DICT_4X4_50])</source>
         <translation>不明なコードファミリー '{family}' です（{s}、aruco[:DICT_4X4_50]）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="509"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="517"/>
         <source>the surface around the targets is bright and uneven (its brightness changes by {d} % of the targets&apos; contrast across a target&apos;s radius, median of {n} photos): this biases each target&apos;s centre the same way in every photo, which the adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on rendered surveys of this kind); flash-lit retro-reflective targets or targets on a dark mask avoid it</source>
         <translation>ターゲットの周囲の面が明るく不均一です（ターゲット半径の範囲で明るさがターゲットのコントラストの {d} % 変化します。{n} 枚の写真の中央値）：これはどの写真でも各ターゲットの中心を同じ向きにずらし、調整計算では検出できないため、予測される標準偏差が楽観的になるおそれがあります（この種の描画した計測では 1.2〜1.4 倍）。フラッシュで照らした再帰反射ターゲットか、暗いマスク上のターゲットを使えば避けられます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="517"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="525"/>
         <source>unknown ring code family &apos;{family}&apos; ({s})</source>
         <translation>不明なリングコードファミリー '{family}' です（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="518"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="526"/>
         <source>{s} ids run from 1 to {n}, not {v}</source>
         <translation>{s} の ID は1から {n} までです（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="519"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="527"/>
         <source>{n} targets of {x} mm do not fit on one {x2}x{x3} mm page (max {n2})</source>
         <translation>{x} mm のターゲット {n} 点は {x2}x{x3} mm の1ページに収まりません（最大 {n2} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="522"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="530"/>
         <source>families with the same ring ({ring}) cannot be read together: their tables share codes</source>
         <translation>同じリング（{ring}）のファミリーは同時に読み取れません：コード表が重なっています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="526"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="534"/>
         <source>a bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="528"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
         <source>controls {controls} not found</source>
         <translation>識別マーク {controls} が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="529"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="537"/>
         <source>no combination of the control candidates fits the sheet</source>
         <translation>識別マーク候補のどの組み合わせもシートに合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="532"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="540"/>
         <source>ambiguous: {n} and {b} dots labelled by two control choices</source>
         <translation>あいまいです：2通りの識別マークの選び方でそれぞれ {n} 個と {b} 個のドットにラベルが付きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="548"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="556"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet: adjust it first</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません：先に調整計算してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="551"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="559"/>
         <source>the run of epoch &apos;{epoch}&apos; holds no target</source>
         <translation>計測回 '{epoch}' の計算結果にはターゲットがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="552"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="560"/>
         <source>choose at least one epoch to compare with the reference</source>
         <translation>基準計測回と比較する計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="555"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="563"/>
         <source>the reference epoch &apos;{epoch}&apos; is also among the compared ones</source>
         <translation>基準計測回 '{epoch}' が比較する計測回にも含まれています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
         <source>unknown polarity &apos;{polarity}&apos; (bright, dark, auto)</source>
         <translation>不明な極性 '{polarity}' です（bright、dark、auto）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
         <source>unknown centre &apos;{centre}&apos; (ellipse, centroid)</source>
         <translation>不明な中心の求め方 '{centre}' です（ellipse、centroid）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="573"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="581"/>
         <source>must be positive, not {v}</source>
         <translation>正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="574"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="582"/>
         <source>--min-contrast is a fraction of the full scale, 0 to 1, not {v}</source>
         <translation>--min-contrast はフルスケールに対する割合（0〜1）です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="577"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
         <source>image &apos;{photo}&apos; listed twice</source>
         <translation>写真 '{photo}' が2回あります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="578"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="586"/>
         <source>none of the {n} photos could be read</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="595"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="603"/>
         <source>must be a whole number of {n} or more, not {v}</source>
         <translation>{n} 以上の整数が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="596"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="604"/>
         <source>must lie between 0 and 1 (exclusive), not {v}</source>
         <translation>0 より大きく 1 より小さい値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="597"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="605"/>
         <source>mixed time formats (ISO and days)</source>
         <translation>時刻の形式が混在しています（ISO と日数）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="606"/>
         <source>times out of order or repeated</source>
         <translation>時刻の順序が正しくないか、重複しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="607"/>
         <source>no data rows</source>
         <translation>データ行がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="600"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
         <source>{n} epoch(s): a forecast needs at least {n2} (--min-points {n4} velocities, each over --smooth {n3} intervals)</source>
         <translation>計測回は {n} 回です：予測には {n2} 回以上が必要です（--min-points {n4} 個の速度、それぞれ --smooth {n3} 区間）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="663"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="671"/>
         <source>photo &apos;{photo}&apos; has no observation of &apos;{target}&apos;</source>
         <translation>写真 '{photo}' には '{target}' の観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="666"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="674"/>
         <source>photo &apos;{photo}&apos; has &apos;{target}&apos; already</source>
         <translation>写真 '{photo}' にはすでに '{target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="675"/>
         <source>a target id cannot be empty</source>
         <translation>ターゲットの ID は空にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="668"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="676"/>
         <source>the new id is the old one</source>
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="670"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="678"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="671"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="679"/>
         <source>epoch &apos;{epoch}&apos; has no run {run}</source>
         <translation>計測回 '{epoch}' には計算結果 {run} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="673"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="683"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="676"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="686"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="677"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="687"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="678"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="688"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="679"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="689"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="680"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="690"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="681"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="684"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="694"/>
         <source>made by a newer rockphoto (site schema {n}, this one reads up to {n2})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {n}。このバージョンが読めるのは {n2} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="687"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="697"/>
         <source>camera &apos;{camera}&apos; is used by {d} photo(s); give them another camera first</source>
         <translation>カメラ '{camera}' は {d} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="700"/>
         <source>no epoch &apos;{epoch}&apos; in this site</source>
         <translation>この現場には計測回 '{epoch}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="691"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="701"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="692"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="702"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="693"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="703"/>
         <source>unknown source &apos;{source}&apos; (use {known})</source>
         <translation>不明な出所 '{source}' です（{known} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="694"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="704"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="695"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="705"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="696"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="706"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="697"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="707"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="700"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="710"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="701"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="711"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="702"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="712"/>
         <source>scale bar {bar}-{bar2}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {bar}-{bar2}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="705"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="715"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="716"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="728"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{photo}&apos; already; it was left out</source>
         <translation>{path}：計測回 '{epoch}' にはすでに '{photo}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="719"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="731"/>
         <source>{path}: no camera for this photo ({msgs_missing}); add one in the camera table and choose it</source>
         <translation>{path}：この写真のカメラがありません（{msgs_missing}）。カメラ表に追加して選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="723"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="735"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="726"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="738"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="727"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="739"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="728"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="740"/>
         <source>photo &apos;{photo}&apos;: {msg}</source>
         <translation>写真 '{photo}'：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="771"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="783"/>
         <source>target &apos;{target}&apos; listed twice (first on line {line})</source>
         <translation>ターゲット '{target}' が2回あります（最初は {line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="774"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="786"/>
         <source>no target listed</source>
         <translation>ターゲットが1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="775"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="787"/>
         <source>target &apos;{target}&apos; is not in the photogrammetric points</source>
         <translation>ターゲット '{target}' は写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="778"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="790"/>
         <source>a pair needs two different targets</source>
         <translation>ペアには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="779"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="791"/>
         <source>no distance, and no total-station coordinates (--ts) of both targets</source>
         <translation>距離も、両ターゲットのトータルステーション座標（--ts）もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="782"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
         <source>no pair listed</source>
         <translation>ペアが1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="783"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
         <source>give --ts coordinates and/or --pairs with measured distances</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="786"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
         <source>must be 0 or more, not {v}</source>
         <translation>0以上である必要があります（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="787"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="799"/>
         <source>only {n} of its targets are in the photogrammetric points {names} (at least 2 are needed)</source>
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="848"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="837"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="856"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="859"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="848"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="860"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="861"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
         <translation>カメラ '{camera}' のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="850"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="862"/>
         <source>photo &apos;{photo}&apos; {p}</source>
         <translation>写真 '{photo}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="863"/>
         <source>target &apos;{target}&apos; {p}</source>
         <translation>ターゲット '{target}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="869"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="870"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="792"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="804"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="793"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="805"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="794"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="806"/>
         <source>done</source>
         <translation>完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="795"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="807"/>
         <source>iteration {n}</source>
         <translation>反復 {n}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="796"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="808"/>
         <source>comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="797"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="809"/>
         <source>forecast history</source>
         <translation>予測の履歴</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="798"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="810"/>
         <source>matching</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="799"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="811"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="805"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="817"/>
         <source>{photo}: {n} targets ({k} coded)</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="806"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="818"/>
         <source>{photo}: {n} targets ({k} coded), {m} below the {size} px size rule left out</source>
         <translation>{photo}: ターゲット {n} 個（コードターゲット {k} 個）、大きさの規則 {size} 画素未満の {m} 個を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="809"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="821"/>
         <source>oriented {n} of {m} photos from {k} coded targets (RMS {rms} px, calib {calib})</source>
         <translation>コードターゲット {k} 個から写真 {m} 枚中 {n} 枚を標定（RMS {rms} 画素、内部標定要素 {calib}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="812"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="824"/>
         <source>matched {n} uncoded targets ({k} detections); {p} ambiguous point(s) and {r} ambiguous ray(s) left out</source>
         <translation>コードなしターゲット {n} 個を対応付け（検出 {k} 件）、曖昧な点 {p} 個と曖昧な光線 {r} 本を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="816"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="828"/>
         <source>perspective eccentricity: {n} observations of {k} targets corrected, RMS {rms} px, max {max} px</source>
         <translation>透視偏心: ターゲット {k} 個の観測 {n} 件を補正、RMS {rms} 画素、最大 {max} 画素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="820"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="832"/>
         <source>compare: {epoch} against {reference}: {n} target(s) moved significantly; management level {level}</source>
         <translation>比較: {epoch}（基準 {reference}）: 有意に変位したターゲット {n} 個、管理レベル {level}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="824"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
         <source>forecast: failure {when} ({p}% interval {lower} .. {upper})</source>
         <translation>予測: 崩壊時期 {when}（{p}% 区間 {lower} 〜 {upper}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="826"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="838"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="828"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個、相似変換後 RMS {srms} mm</translation>
     </message>
@@ -2159,312 +2159,312 @@
         <translation>座標変換のターゲットの合い方が、指定した標準偏差より {x} 倍悪くなっています（RMS {x2} mm。残差 {residuals}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="454"/>
         <source>the X,Y order is auto, ne (X north) or en (X east), not &apos;{v}&apos;</source>
         <translation>X,Y の順序は auto、ne（X が北）、en（X が東）のいずれかです（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="449"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="457"/>
         <source>no target column (one of {s}) in the header (found: {found})</source>
         <translation>見出し行にターゲットの列（{s} のいずれか）がありません（あった列：{found}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="452"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="460"/>
         <source>no height column (H, Z or height) in the header (found: {found})</source>
         <translation>見出し行に高さの列（H、Z、height）がありません（あった列：{found}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="455"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="463"/>
         <source>no coordinate columns: give E,N,H, N,E,H or X,Y,H (found: {found})</source>
         <translation>座標の列がありません：E,N,H、N,E,H、X,Y,H のいずれかを指定してください（あった列：{found}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="580"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="588"/>
         <source>not a folder (expected a compare output folder)</source>
         <translation>フォルダーではありません（計測回比較の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="583"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
         <source>file missing (not a compare output folder?)</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="584"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="592"/>
         <source>not the alignment of a compare output ({s})</source>
         <translation>計測回比較の出力の位置合わせではありません（{s}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="585"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="593"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="586"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="594"/>
         <source>similarity or rigid, not &apos;{v}&apos;</source>
         <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（'{v}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="587"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="595"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="590"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="598"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="591"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="599"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="605"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="613"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="616"/>
         <source>cannot write the GeoPackage: {s}</source>
         <translation>GeoPackage に書き込めません：{s}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="610"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="618"/>
         <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {epoch}; found {found} ({names}){msg_unknown}</source>
         <translation>座標変換には、このファイルと基準計測回 {epoch} の両方にあるターゲットが3点以上必要です（{found} 点：{names}）{msg_unknown}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="614"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="622"/>
         <source>the georeferencing residuals are large (RMS {x} mm) but with east and north exchanged they would be {x2} mm: the columns were read as {columns}; the file seems to have {msg_other}</source>
         <translation>座標変換の残差が大きく（RMS {x} mm）、東と北を入れ替えると {x2} mm になります：列は {columns} として読みましたが、ファイルは {msg_other} のようです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="619"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="627"/>
         <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {columns}, or give a fourth target</source>
         <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {columns} であることを確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="624"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="632"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="627"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="635"/>
         <source>the reference epoch of the comparison, {epoch}, is not among the epochs given ({s})</source>
         <translation>比較の基準計測回 {epoch} が、指定した計測回（{s}）の中にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="631"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="639"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="635"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="643"/>
         <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x} mm at target {target} (targets nearly on one line or far from the others?)</source>
         <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {target} で {x} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="640"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="648"/>
         <source>georeferencing ({s}, {n} targets): residual RMS {x} mm (E {x2}, N {x3}, H {x4}){msg_left}</source>
         <translation>座標変換（{s}、ターゲット {n} 点）：残差 RMS {x} mm（E {x2}、N {x3}、H {x4}）{msg_left}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="644"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="652"/>
         <source>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  (predicted from the others: {x5} mm){msg_used}</source>
         <translation>  {target} rE {x}  rN {x2}  rH {x3}  r {x4} mm  （他の点からの予測：{x5} mm）{msg_used}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="648"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="656"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="651"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="659"/>
         <source>the exaggeration must be positive, not {v}</source>
         <translation>拡大率は正の値が必要です（{v} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="652"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="660"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="656"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="664"/>
         <source>{path}:{line}: check point &apos;{target}&apos; is not among the photogrammetric targets</source>
         <translation>{path}:{line}：検査点 '{target}' は写真測量のターゲットにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="659"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="667"/>
         <source>total-station check: {n} points, RMS {x} mm, {n2} outlier(s)</source>
         <translation>トータルステーションによる検査：{n} 点、RMS {x} mm、外れ値 {n2} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="800"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="812"/>
         <source>reading {s}</source>
         <translation>{s} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="801"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="813"/>
         <source>writing {s}</source>
         <translation>{s} を書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="802"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="814"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="803"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="815"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="804"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="816"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="862"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="874"/>
         <source>; not in the photogrammetry: {names}</source>
         <translation>。写真測量にないもの：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="863"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="875"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="876"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="877"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="866"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="878"/>
         <source>; left out: {names}</source>
         <translation>、除外：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="879"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="545"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="553"/>
         <source>choose the map CRS of the total-station file</source>
         <translation>トータルステーションのファイルの地図座標系を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="558"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="566"/>
         <source>the uncoded targets of epoch &apos;{epoch}&apos; are not named after those of &apos;{reference}&apos;: {n} target(s) of the same name lie more than {x} m apart after the alignment on the coded targets ({targets}); name them after the reference first (Name targets after the reference)</source>
         <translation>計測回 '{epoch}' のコードなしターゲットは '{reference}' のものに合わせて命名されていません：コードターゲットで位置合わせした後、同じ名前のターゲット {n} 点が {x} m 以上離れています（{targets}）。先に基準計測回に合わせて命名してください（基準計測回に合わせてターゲットを命名）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="564"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="572"/>
         <source>epochs &apos;{reference}&apos; and &apos;{epoch}&apos; have fewer than 3 coded targets in common: whether their uncoded targets carry the same names could not be checked</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="708"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="718"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="711"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="721"/>
         <source>run {run} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="712"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="722"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {targets}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {targets} が既にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="730"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="742"/>
         <source>epochs &apos;{reference}&apos; and &apos;{epoch}&apos; have {n} coded (or hand-named) target(s) in common; at least 3, not on one line, are needed to align them: give the epochs coded targets in common</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（または手動で命名したターゲット）は {n} 点です。位置合わせには一直線上にない 3 点以上が必要です：両計測回に共通のコードターゲットを設けてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="735"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="747"/>
         <source>the coded targets common to epochs &apos;{reference}&apos; and &apos;{epoch}&apos; ({targets}) lie (nearly) on one line: they cannot align the epochs</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲット（{targets}）が（ほぼ）一直線上にあるため、計測回を位置合わせできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="739"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="751"/>
         <source>no other epoch of the site has an adjustment run to name the targets of &apos;{epoch}&apos; after</source>
         <translation>'{epoch}' のターゲットの命名に使える、調整計算済みの計測回がこの現場に他にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="743"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="755"/>
         <source>the ratio of the second nearest target must be at least 1</source>
         <translation>2 番目に近いターゲットとの距離比は 1 以上にしてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="746"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="758"/>
         <source>the tolerance must be a positive distance (m)</source>
         <translation>許容値は正の距離（m）にしてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="747"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="759"/>
         <source>epoch &apos;{epoch}&apos; cannot be named after itself</source>
         <translation>計測回 '{epoch}' を自分自身に合わせて命名することはできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="748"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="760"/>
         <source>aligning</source>
         <translation>位置合わせ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="749"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="761"/>
         <source>coded target &apos;{target}&apos; does not fit the others after the alignment ({x} mm): it was left out of the alignment</source>
         <translation>コードターゲット '{target}' は位置合わせ後に他と合いません（{x} mm）：位置合わせから除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="753"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="765"/>
         <source>{n} target(s) of epoch &apos;{epoch}&apos; are near more than one target of &apos;{reference}&apos;, or not each other&apos;s nearest ({targets}): they got names no other target uses</source>
         <translation>計測回 '{epoch}' のターゲット {n} 点は '{reference}' の複数のターゲットに近いか、互いに最近傍ではありません（{targets}）：他のターゲットが使っていない名前を付けました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="757"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="769"/>
         <source>{n} target(s) of epoch &apos;{epoch}&apos; have no target of &apos;{reference}&apos; within {x} m ({targets}): they got names no other target uses</source>
         <translation>計測回 '{epoch}' のターゲット {n} 点は {x} m 以内に '{reference}' のターゲットがありません（{targets}）：他のターゲットが使っていない名前を付けました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="761"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="773"/>
         <source>target &apos;{target}&apos; was renamed in epoch &apos;{epoch}&apos;, but the site&apos;s scale bars or control points name it too: they were left as they are</source>
         <translation>ターゲット '{target}' は計測回 '{epoch}' で名前を変更しましたが、現場のスケールバーまたは基準点もこの名前を使っています：それらはそのままにしました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="765"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="777"/>
         <source>renaming</source>
         <translation>名前の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="766"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="778"/>
         <source>named the targets of {epoch} after {reference}: {n} matched, {n2} new name(s), {n3} ambiguous; alignment RMS {x} mm on {n4} coded target(s)</source>
         <translation>{epoch} のターゲットを {reference} に合わせて命名：対応 {n} 点、新しい名前 {n2} 点、あいまい {n3} 点；コードターゲット {n4} 点での位置合わせ RMS {x} mm</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="541"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="549"/>
         <source>the number of workers cannot be negative</source>
         <translation>ワーカー数は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="542"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="550"/>
         <source>mode must be one of {modes}, not {mode}</source>
         <translation>モードは {modes} のいずれかです（{mode} ではありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="543"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="551"/>
         <source>at most 15 terms</source>
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="536"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="544"/>
         <source>data snooping stopped after {n} rounds with observations still above its level |w| &gt; {w} (the round limit)</source>
         <translation>データスヌーピングは {n} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {w} を超える観測がまだ残っています</translation>
     </message>
@@ -2472,6 +2472,26 @@
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="63"/>
         <source>sigma0 is {x}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {x} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="213"/>
+        <source>the photos of camera &apos;{camera}&apos; carry no body serial number: one camera is proposed per photo series ({series}); give the photos of one body the same camera</source>
+        <translation>カメラ「{camera}」の写真には本体のシリアル番号がありません。写真のシリーズごとに 1 台のカメラを提案します（{series}）。同じ本体で撮った写真には同じカメラを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="217"/>
+        <source>{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: enter the focal length of the lens (mm)</source>
+        <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="681"/>
+        <source>cannot bring the site from schema {old} to {new}: {reason}</source>
+        <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="726"/>
+        <source>the focal length must be a positive number of millimetres</source>
+        <translation>焦点距離は正の数（mm）で指定してください</translation>
     </message>
 </context>
 <context>
@@ -3966,7 +3986,7 @@
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="778"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
@@ -4111,112 +4131,112 @@
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="755"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="756"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="758"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="759"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="760"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="761"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="763"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="766"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="854"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="913"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="913"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="901"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="917"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="901"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="917"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="921"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="921"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="913"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="929"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="926"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="942"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="929"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="945"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="966"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="982"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="970"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="986"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="974"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="990"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="986"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1008"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1018"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="949"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="965"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -4238,7 +4258,7 @@ File: {file}</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1008"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
 σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
@@ -4250,12 +4270,12 @@ File: {file}</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1081"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1097"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1101"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
@@ -4280,22 +4300,22 @@ File: {file}</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1056"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1072"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1089"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1118"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1134"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1146"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
@@ -4310,14 +4330,19 @@ File: {file}</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1028"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1044"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1032"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1048"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="778"/>
+        <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
+        <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
 </context>
 <context>

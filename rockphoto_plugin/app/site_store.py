@@ -33,8 +33,9 @@ from rockphoto_plugin.core.network import Network, ScaleBar
 from .gpkg_layers import GPKG_CORE
 
 #: 2: rockphoto_site, rockphoto_cameras and rockphoto_control got an INTEGER
-#: PRIMARY KEY (their keys UNIQUE): GeoPackage Req 119 (sites of schema 1 are
-#: migrated on opening, :func:`_migrate`)
+#: PRIMARY KEY (their keys UNIQUE): GeoPackage Req 119; a camera keeps its
+#: body's serial number (sites of schema 1 are migrated on opening,
+#: :func:`_migrate`)
 SCHEMA_VERSION = 2
 GPKG_APPLICATION_ID = 0x47504B47        # "GPKG"
 GPKG_USER_VERSION = 10300               # GeoPackage 1.3
@@ -111,8 +112,8 @@ class SiteStore(abc.ABC):
         """Site metadata {key: text}: name, crs, created, schema_version."""
 
     @abc.abstractmethod
-    def put_camera(self, camera, make="", model="", lens=""):
-        """Add or replace a camera."""
+    def put_camera(self, camera, make="", model="", lens="", serial=None):
+        """Add or replace a camera (``serial``: its body's; None keeps it)."""
 
     @abc.abstractmethod
     def cameras(self):
@@ -225,7 +226,7 @@ CREATE TABLE rockphoto_cameras (
     k3 REAL NOT NULL DEFAULT 0, p1 REAL NOT NULL DEFAULT 0, p2 REAL NOT NULL DEFAULT 0,
     b1 REAL NOT NULL DEFAULT 0, b2 REAL NOT NULL DEFAULT 0,
     make TEXT NOT NULL DEFAULT '', model TEXT NOT NULL DEFAULT '',
-    lens TEXT NOT NULL DEFAULT '');
+    lens TEXT NOT NULL DEFAULT '', serial TEXT NOT NULL DEFAULT '');
 CREATE TABLE rockphoto_epochs (
     id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL UNIQUE, date TEXT,
     operator TEXT NOT NULL DEFAULT '', weather TEXT NOT NULL DEFAULT '',
@@ -486,11 +487,16 @@ class GeoPackageSiteStore(SiteStore):
                     "DO UPDATE SET value = excluded.value", (key, str(value)))
 
     # --- cameras ------------------------------------------------------------------------
-    def put_camera(self, camera, make="", model="", lens=""):
+    def put_camera(self, camera, make="", model="", lens="", serial=None):
+        """Store a camera (replacing the one of the same name, its id kept);
+        ``serial``: the body's serial number (None keeps the stored one)."""
         p = [float(v) for v in camera.params]
-        self._write(_upsert("rockphoto_cameras", _CAMERA_COLUMNS),
-                    (camera.name, int(camera.width_px), int(camera.height_px),
-                     float(camera.pixel_size_mm), *p, make, model, lens))
+        values = [camera.name, int(camera.width_px), int(camera.height_px),
+                  float(camera.pixel_size_mm), *p, make, model, lens]
+        cols = _CAMERA_COLUMNS
+        if serial is not None:
+            cols, values = cols + ("serial",), values + [str(serial)]
+        self._write(_upsert("rockphoto_cameras", cols), values)
 
     def cameras(self):
         out = []
@@ -502,9 +508,11 @@ class GeoPackageSiteStore(SiteStore):
         return out
 
     def camera_details(self):
-        """{camera name: {make, model, lens}} (the body a camera was proposed from)."""
-        return {r["name"]: {"make": r["make"], "model": r["model"], "lens": r["lens"]}
-                for r in self._rows("SELECT name, make, model, lens FROM rockphoto_cameras")}
+        """{camera name: {make, model, lens, serial}} (the body a camera was
+        proposed from)."""
+        return {r["name"]: {"make": r["make"], "model": r["model"], "lens": r["lens"],
+                            "serial": r.get("serial") or ""}
+                for r in self._rows("SELECT * FROM rockphoto_cameras")}
 
     def delete_camera(self, name):
         """Remove a camera no photo uses (SiteError when one does)."""

@@ -17,7 +17,9 @@ import numpy as np
 
 from rockphoto_plugin.core.camera_model import Camera
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.photos import min_photo_side, propose_camera, read_photo
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
+from rockphoto_plugin.core.photos import (min_photo_side, propose_camera, propose_cameras,
+                                          read_photo)
 
 from .jobs import Cancelled, NoFeedback, _check_cancel
 from .site_store import (Bar, ControlPoint, Observation, Photo, SiteError, add_new_scalebars,
@@ -48,11 +50,12 @@ def _norm(text):
     return " ".join(str(text or "").lower().split())
 
 
-def camera_name(proposal):
-    """The name a proposed camera gets: body and focal length, as the
-    ``camera`` command names it ('NIKON D800 24mm')."""
-    return " ".join([proposal["camera"] or "camera"]
-                    + (["%gmm" % proposal["c_mm"]] if proposal["c_mm"] else []))
+def camera_name(proposal, series=""):
+    """The name a proposed camera gets: body, serial number (or photo
+    series) and focal length, as the ``camera`` command names it
+    ('NIKON D800 24mm', 'NIKON D5600 #6012345 18mm')."""
+    from rockphoto_plugin.core.photos import proposed_camera_name
+    return proposed_camera_name(proposal, series)
 
 
 # --- photos --------------------------------------------------------------------------------
@@ -63,24 +66,43 @@ class AddPhotosResult:
     camera_of: Dict[str, str] = field(default_factory=dict)  # photo name: camera
     new_cameras: List[str] = field(default_factory=list)
     warnings: List[str] = field(default_factory=list)
+    #: photos left out for want of a focal length (their EXIF has none): add
+    #: them again with ``focal_mm`` (the dock asks for it in one line)
+    need_focal: List[str] = field(default_factory=list)      # photo paths
+    #: how the cameras were proposed (one per serial number, per series, ...)
+    notes: List[str] = field(default_factory=list)
 
 
-def _match_camera(cameras, details, proposal, exif):
-    """The site camera a photo belongs to: same body (EXIF Make/Model) and
-    focal length and size; for a photo without EXIF body and focal length,
-    the one site camera of its size.  None when there is none."""
+def _match_camera(cameras, details, proposal, exif, series=""):
+    """The site camera a photo belongs to: the camera of the same name; the
+    one of the same body serial number and focal length; for a body without
+    serial numbers and not split into series, the one of the same body (EXIF
+    Make/Model) and focal length; for a photo without EXIF body and focal
+    length, the one site camera of its size.  Always of the photo's size.
+    None when there is none."""
     w, h = proposal["width_px"], proposal["height_px"]
     same_size = [c for c in cameras if (c.width_px, c.height_px) == (w, h)]
     if proposal["camera"] and proposal["c_mm"]:
-        name = camera_name(proposal)
+        name = camera_name(proposal, series)
         for c in same_size:
             if c.name == name:
                 return c.name
-        make, model = _norm(exif.get("Make")), _norm(exif.get("Model"))
+        lens = _norm("%gmm" % proposal["c_mm"])
+        serial = proposal.get("serial") or ""
+        if serial:
+            for c in same_size:
+                d = details.get(c.name, {})
+                if d.get("serial") == serial and _norm(d.get("lens")) == lens:
+                    return c.name
+            return None
+        if series:
+            return None
+        make = _norm(exif.get("Make"))
+        model = _norm(exif.get("Model") or exif.get("UniqueCameraModel"))
         for c in same_size:
             d = details.get(c.name, {})
             if (_norm(d.get("make")), _norm(d.get("model"))) == (make, model) and \
-                    _norm(d.get("lens")) == _norm("%gmm" % proposal["c_mm"]):
+                    _norm(d.get("lens")) == lens and not d.get("serial"):
                 return c.name
         return None
     if not proposal["camera"] and not proposal["c_mm"] and len(same_size) == 1:
@@ -88,23 +110,32 @@ def _match_camera(cameras, details, proposal, exif):
     return None
 
 
-def add_photos(store, epoch, paths, camera=None, feedback=None):
+def add_photos(store, epoch, paths, camera=None, feedback=None, focal_mm=None):
     """Add photo files to an epoch of an open site: each is read (a corrupt,
     truncated or unreadable one is named in ``warnings`` and left out), its
     camera is ``camera`` when given, else the site camera of the same body,
     focal length and size, else a new camera proposed from its EXIF
-    (:func:`propose_camera`; stored with the body and focal length).  A photo
-    whose camera cannot be found or proposed is named and left out.  The
-    photo's name is its file name without extension.  One transaction, at
-    the end (a cancel writes nothing)."""
+    (:func:`core.photos.propose_cameras`: bodies told apart by serial
+    number, else one camera per photo series when one body's photos come in
+    several, said in ``notes``; stored with the body, serial and focal
+    length).  Photos whose EXIF gives no focal length (only a
+    ``UniqueCameraModel``) take ``focal_mm``; without it they are left out,
+    named in ``need_focal`` and in one line of ``warnings`` per body.  A photo
+    whose camera cannot be found or proposed otherwise is named and left out.
+    The photo's name is its file name without extension.  One transaction,
+    at the end (a cancel writes nothing)."""
     feedback = feedback or NoFeedback()
     out = AddPhotosResult()
     cameras = list(store.cameras())
     if camera is not None and camera not in {c.name for c in cameras}:
         raise SiteError("camera '%s' is not in this site" % camera, field="camera")
+    if focal_mm is not None and not (math.isfinite(focal_mm) and 0 < focal_mm < 10000):
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the focal length must be a positive number of millimetres")),
+            field="focal_mm")
     details = store.camera_details()
     taken = {p.name for p in store.photos(epoch)}
-    pending_cams, pending_photos = [], []
+    read = []                                   # (name, path, photo, proposal)
     paths = [os.fspath(p) for p in paths]
     for k, path in enumerate(paths):
         _check_cancel(feedback)
@@ -119,14 +150,33 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
         except InputError as exc:
             out.warnings.append(str(exc))
             continue
-        proposal = propose_camera(photo)
-        cam = camera or _match_camera(cameras, details, proposal, photo.exif)
+        taken.add(name)
+        read.append((name, path, photo, propose_camera(photo)))
+    _check_cancel(feedback)
+    plan = {"camera_of": {}, "series": {}, "no_focal": []}
+    if camera is None:
+        # the cameras of the whole import (photos with an EXIF body): serial
+        # numbers, series, the focal length asked for
+        plan = propose_cameras([(n, path, prop) for n, path, _ph, prop in read
+                                if prop["camera"]], focal_mm)
+        out.notes.extend(m for m in plan["notes"] if m.values.get("series"))
+        out.warnings.extend(m for m in plan["notes"] if not m.values.get("series"))
+        no_focal = set(plan["no_focal"])
+        out.need_focal = [path for n, path, _ph, _pr in read if n in no_focal]
+    pending_cams, pending_photos = [], []
+    for name, path, photo, proposal in read:
+        cam = camera
         if cam is None:
+            series = plan["series"].get(plan["camera_of"].get(name), "")
+            cam = _match_camera(cameras, details, proposal, photo.exif, series)
+        if cam is None:
+            if name in plan["no_focal"]:
+                continue                        # (one line per body: plan's notes)
             if proposal["missing"]:
                 out.warnings.append("%s: no camera for this photo (%s); add one in the camera "
                                     "table and choose it" % (path, "; ".join(proposal["missing"])))
                 continue
-            cam = camera_name(proposal)
+            cam = plan["camera_of"].get(name) or camera_name(proposal)
             known = {c.name: c for c in cameras}
             if cam in known:          # same name, another size: a crop or a rotated photo
                 cam = "%s %dx%d" % (cam, proposal["width_px"], proposal["height_px"])
@@ -135,16 +185,17 @@ def add_photos(store, epoch, paths, camera=None, feedback=None):
                              proposal["pixel_size_mm"], [proposal["c_mm"]] + [0.0] * 9)
                 cameras.append(new)
                 details[cam] = {"make": str(photo.exif.get("Make", "")),
-                                "model": str(photo.exif.get("Model", "")),
-                                "lens": "%gmm" % proposal["c_mm"]}
+                                "model": str(photo.exif.get("Model", "")
+                                             or photo.exif.get("UniqueCameraModel", "")),
+                                "lens": "%gmm" % proposal["c_mm"],
+                                "serial": proposal.get("serial") or ""}
                 pending_cams.append((new, details[cam]))
                 out.new_cameras.append(cam)
-        taken.add(name)
         pending_photos.append(Photo(epoch, name, cam, path, _exif_record(photo)))
     _check_cancel(feedback)
     with store.transaction():
         for cam, d in pending_cams:
-            store.put_camera(cam, d["make"], d["model"], d["lens"])
+            store.put_camera(cam, d["make"], d["model"], d["lens"], d["serial"])
         for p in pending_photos:
             store.add_photo(p)
             out.added.append(p.name)
@@ -159,13 +210,15 @@ class AddPhotosRequest:
     epoch: str
     paths: Sequence[str]
     camera: Optional[str] = None
+    focal_mm: Optional[float] = None        # for photos whose EXIF has no focal length
 
 
 def add_photos_job(request, feedback=None):
     """:func:`add_photos` as a job (opens the site itself: a task's thread
     cannot share the dock's connection)."""
     with open_site(request.site) as site:
-        return add_photos(site, request.epoch, request.paths, request.camera, feedback)
+        return add_photos(site, request.epoch, request.paths, request.camera, feedback,
+                          request.focal_mm)
 
 
 # --- detection -----------------------------------------------------------------------------

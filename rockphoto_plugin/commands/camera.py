@@ -27,8 +27,11 @@ def add_parser(sub):
                         "(default: the plugin's resources/camera_table.csv)")
     p.add_argument("--images-out", metavar="FILE",
                    help="also write image,camera,path: the camera of each photo (without a "
-                        "camera column in --images, photos are grouped by body and focal "
-                        "length)")
+                        "camera column in --images, photos are grouped by body -- its serial "
+                        "number, else its photo series or folder -- and focal length)")
+    p.add_argument("--focal-mm", type=float, metavar="MM",
+                   help="the lens's focal length for photos whose EXIF has none (e.g. only "
+                        "UniqueCameraModel)")
     p.add_argument("--out", required=True, help="cameras CSV to write")
     p.set_defaults(func=run, out_kind="file")
 
@@ -47,24 +50,36 @@ def _value(v, fmt, unknown=""):
 
 
 def run(args):
-    from rockphoto_plugin.core.photos import load_camera_table, propose_camera, read_photo
+    from rockphoto_plugin.core.errors import InputError
+    from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
+    from rockphoto_plugin.core.photos import (load_camera_table, propose_camera,
+                                              propose_cameras, proposed_camera_name,
+                                              read_photo)
     from rockphoto_plugin.core.targets.photo_targets import image_list
+    if args.focal_mm is not None and not 0 < args.focal_mm < 10000:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the focal length must be a positive number of millimetres")),
+            field="--focal-mm")
     table = load_camera_table(args.table)
     photos = image_list(args.images)
     named = _camera_names(args.images)
     if args.images_out:
         check_output(args.images_out, "file", "--images-out")
-    cameras, first, incomplete, of_photo = {}, {}, 0, []
-    for name, path in photos:
-        prop = propose_camera(read_photo(path), table)
-        cam = named.get(name)
-        if not cam:                 # one camera per body and focal length
-            cam = " ".join([prop["camera"] or "camera"]
-                           + (["%gmm" % prop["c_mm"]] if prop["c_mm"] else []))
+    props = [(name, path, propose_camera(read_photo(path), table)) for name, path in photos]
+    # one camera per body (serial number, else series) and focal length
+    plan = propose_cameras([e for e in props if not named.get(e[0])], args.focal_mm)
+    for note in plan["notes"]:
+        print("rockphoto: %s: %s" % ("note" if note.values.get("series") else "warning", note),
+              file=sys.stderr)
+    cameras, first, incomplete, of_photo = {}, {}, 1 if plan["no_focal"] else 0, []
+    for name, path, prop in props:
+        cam = named.get(name) or plan["camera_of"].get(name) or proposed_camera_name(prop)
         of_photo.append([name, cam, path])
         if cam not in cameras:
             cameras[cam], first[cam] = prop, name
             for why in prop["missing"]:
+                if why.startswith("focal length") and name in plan["no_focal"]:
+                    continue                        # (said once for the body)
                 print("rockphoto: warning: photo '%s' (camera '%s'): %s" % (name, cam, why),
                       file=sys.stderr)
                 incomplete += 1

@@ -1,11 +1,15 @@
 """Photo import: JPEG, TIFF, PNG (8/16 bit, grey or colour) and a small
 EXIF reader (JPEG APP1 / TIFF IFDs) to propose a camera's starting values
 (camera constant c ≈ focal length, pixel size from the focal-plane
-resolution or the camera table in ``resources/camera_table.csv``).
+resolution or the camera table in ``resources/camera_table.csv``), and the
+cameras of a set of photos (:func:`propose_cameras`: one per body -- by its
+serial number where the EXIF or a Nikon maker note has one, else one per
+photo series or folder -- and focal length).
 
 A truncated JPEG or PNG (an interrupted copy) is refused: OpenCV would
 decode a JPEG's missing part as flat grey without a word."""
 import math
+import os
 import re
 import struct
 from dataclasses import dataclass, field
@@ -15,6 +19,7 @@ import numpy as np
 
 from ..paths import resource
 from .errors import InputError
+from .messages import QT_TRANSLATE_NOOP, Message
 from .project_files import _name, _number, read_table
 
 IMAGE_EXTENSIONS = (".jpg", ".jpeg", ".tif", ".tiff", ".png")
@@ -30,7 +35,11 @@ _TAGS = {0x010F: "Make", 0x0110: "Model", 0x0100: "ImageWidth", 0x0101: "ImageLe
          0x8769: "ExifIFD", 0x920A: "FocalLength", 0xA002: "PixelXDimension",
          0xA003: "PixelYDimension", 0xA20E: "FocalPlaneXResolution",
          0xA20F: "FocalPlaneYResolution", 0xA210: "FocalPlaneResolutionUnit",
-         0xA405: "FocalLengthIn35mmFilm", 0xC614: "UniqueCameraModel"}
+         0xA405: "FocalLengthIn35mmFilm", 0xC614: "UniqueCameraModel",
+         0xA431: "BodySerialNumber", 0xC62F: "CameraSerialNumber", 0x927C: "MakerNote"}
+#: the serial number's tag in a Nikon maker note (type 3: "Nikon\0", version,
+#: then a TIFF header of its own)
+_NIKON_SERIAL = 0x001D
 _SIZES = {1: 1, 2: 1, 3: 2, 4: 4, 5: 8, 7: 1, 9: 4, 10: 8}
 
 
@@ -190,10 +199,44 @@ def _parse_tiff(t):
             if name == "ExifIFD":
                 if depth == 0:
                     ifd(val, 1)
+            elif name == "MakerNote":
+                serial = _maker_note_serial(bytes(val))
+                if serial:
+                    out["MakerNoteSerial"] = serial
             else:
                 out[name] = val
     ifd(struct.unpack(bo + "I", t[4:8])[0])
     return out
+
+
+def _maker_note_serial(note):
+    """The body serial number of a Nikon (type 3) maker note, or None (other
+    makers' notes are not read)."""
+    if note[:6] != b"Nikon\0" or len(note) < 18:
+        return None
+    t = note[10:]
+    if t[:2] not in (b"II", b"MM"):
+        return None
+    bo = "<" if t[:2] == b"II" else ">"
+    off = struct.unpack(bo + "I", t[4:8])[0]
+    n = struct.unpack(bo + "H", t[off:off + 2])[0]
+    for k in range(n):
+        e = off + 2 + 12 * k
+        tag, typ, cnt = struct.unpack(bo + "HHI", t[e:e + 8])
+        if tag == _NIKON_SERIAL and typ == 2:
+            vo = e + 8 if cnt <= 4 else struct.unpack(bo + "I", t[e + 8:e + 12])[0]
+            return t[vo:vo + cnt].split(b"\0")[0].decode("latin-1").strip() or None
+    return None
+
+
+def body_serial(exif):
+    """The camera body's serial number from the EXIF (BodySerialNumber, a
+    DNG's CameraSerialNumber, a Nikon maker note's serial), or None."""
+    for key in ("BodySerialNumber", "CameraSerialNumber", "MakerNoteSerial"):
+        v = str(exif.get(key, "") or "").strip()
+        if v and v.strip("0"):
+            return v
+    return None
 
 
 def _norm(text):
@@ -230,11 +273,12 @@ def lookup_camera(table, make="", model="", unique=""):
 
 def propose_camera(photo, table=None):
     """Starting values {c_mm, pixel_size_mm, width_px, height_px, source,
-    camera, missing} from EXIF: c = focal length; pixel size from the
-    focal-plane resolution, else from the camera table's sensor width (found
-    by Make/Model or UniqueCameraModel), else from the 35 mm equivalent focal
-    length.  Values that cannot be found are None and named in ``missing``
-    (a list of one-line reasons)."""
+    camera, serial, missing} from EXIF (``serial``: :func:`body_serial`):
+    c = focal length; pixel size from the focal-plane resolution, else from
+    the camera table's sensor width (found by Make/Model or
+    UniqueCameraModel), else from the 35 mm equivalent focal length.  Values
+    that cannot be found are None and named in ``missing`` (a list of
+    one-line reasons)."""
     ex = photo.exif
     h, w = photo.gray.shape
     make, model = str(ex.get("Make", "")).strip(), str(ex.get("Model", "")).strip()
@@ -242,7 +286,8 @@ def propose_camera(photo, table=None):
         make = ""                                  # 'NIKON CORPORATION', 'NIKON D800'
     camera = " ".join(v for v in (make, model) if v) or ex.get("UniqueCameraModel") or None
     out = dict(width_px=w, height_px=h, c_mm=ex.get("FocalLength") or None,
-               pixel_size_mm=None, source=None, camera=camera, missing=[])
+               pixel_size_mm=None, source=None, camera=camera, missing=[],
+               serial=body_serial(ex))
     unit = {2: 25.4, 3: 10.0, 4: 1.0}.get(ex.get("FocalPlaneResolutionUnit", 2), 25.4)
     fpx = ex.get("FocalPlaneXResolution")
     table = load_camera_table() if table is None else table
@@ -265,4 +310,98 @@ def propose_camera(photo, table=None):
     if not out["c_mm"]:
         out["missing"].append("focal length unknown: no FocalLength in the EXIF; enter c_mm "
                               "(the lens's focal length) by hand")
+    return out
+
+
+def _series(path):
+    """A photo's series: its folder and, for a camera's own file name (a
+    prefix and a counter of 3 or more digits: 'DSC_0042', 'IMG_1234'), its
+    prefix ('' for other names)."""
+    base = os.path.splitext(os.path.basename(path))[0]
+    m = re.match(r"(\D+)\d{3,}$", base)
+    return (os.path.dirname(os.path.abspath(path)), m.group(1) if m else "")
+
+
+def _series_labels(keys):
+    """{series key: short label}: the folder's name where the folders
+    differ, the prefix where they do not, both where both differ."""
+    folders = {k[0] for k in keys}
+    prefixes = {k[1] for k in keys}
+    out = {}
+    for folder, prefix in keys:
+        name = os.path.basename(folder) or folder
+        if len(folders) > 1 and len(prefixes) > 1:
+            out[(folder, prefix)] = "%s/%s*" % (name, prefix)
+        elif len(folders) > 1:
+            out[(folder, prefix)] = name
+        else:
+            out[(folder, prefix)] = (prefix or "") + "*"
+    return out
+
+
+def proposed_camera_name(proposal, series=""):
+    """The name of a proposed camera: body, serial number or series, focal
+    length ('NIKON D5600 #6012345 18mm', 'NIKON D5600 (card_B) 18mm')."""
+    parts = [proposal["camera"] or "camera"]
+    if proposal.get("serial"):
+        parts.append("#%s" % proposal["serial"])
+    elif series:
+        parts.append("(%s)" % series)
+    if proposal["c_mm"]:
+        parts.append("%gmm" % proposal["c_mm"])
+    return " ".join(parts)
+
+
+def propose_cameras(entries, focal_mm=None):
+    """The cameras of a set of photos: ``entries`` [(photo name, path,
+    :func:`propose_camera` proposal)].  A camera per body and focal length
+    and size; bodies told apart by their serial numbers where the EXIF has
+    them, else, when one body's photos come in several series (folders or
+    file-name prefixes), one camera per series -- said in ``notes``, for the
+    user to merge what one body took.  ``focal_mm`` fills in the focal
+    length of photos whose EXIF has none (e.g. only ``UniqueCameraModel``);
+    without it those photos are named in one line per body and left in
+    ``no_focal``.  Returns {"camera_of": {photo: camera name}, "cameras":
+    {camera name: proposal of its first photo}, "series": {camera name:
+    series label or ""}, "notes": [Message], "no_focal": [photo]}."""
+    warnings = []                               # (the notes)
+    out = {"camera_of": {}, "cameras": {}, "series": {}, "notes": warnings, "no_focal": []}
+    unserialled, no_focal = {}, {}
+    for name, path, prop in entries:
+        if not prop["c_mm"] and focal_mm:
+            prop["c_mm"] = float(focal_mm)
+            prop["missing"] = [m for m in prop["missing"] if not m.startswith("focal length")]
+        if not prop["c_mm"]:
+            no_focal.setdefault(prop["camera"] or "", []).append(name)
+            continue
+        if not prop.get("serial"):
+            unserialled.setdefault(prop["camera"], {}).setdefault(_series(path), []).append(name)
+    labels = {}
+    for body, series in unserialled.items():
+        if len(series) > 1:
+            lab = _series_labels(list(series))
+            for key, names in series.items():
+                for n in names:
+                    labels[n] = lab[key]
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages",
+                "the photos of camera '{camera}' carry no body serial number: one camera is "
+                "proposed per photo series ({series}); give the photos of one body the same "
+                "camera"), camera=body or "unknown",
+                series=", ".join("%s: %d photo(s)" % (lab[k], len(v))
+                                 for k, v in sorted(series.items()))))
+    for name, path, prop in entries:
+        if not prop["c_mm"]:
+            continue
+        cam = proposed_camera_name(prop, labels.get(name, ""))
+        out["camera_of"][name] = cam
+        out["cameras"].setdefault(cam, prop)
+        out["series"].setdefault(cam, labels.get(name, ""))
+    for body, names in no_focal.items():
+        out["no_focal"].extend(names)
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages",
+            "{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: "
+            "enter the focal length of the lens (mm)"),
+            n=len(names), camera=body or "unknown", first=names[0]))
     return out

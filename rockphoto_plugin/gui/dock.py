@@ -15,7 +15,7 @@ from qgis.PyQt.QtCore import QDateTime, QSize, Qt, pyqtSignal
 from qgis.PyQt.QtGui import QIcon, QPixmap
 from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QDialog,
                                  QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
-                                 QHeaderView, QLabel, QLineEdit, QListWidget,
+                                 QHeaderView, QInputDialog, QLabel, QLineEdit, QListWidget,
                                  QListWidgetItem,
                                  QPlainTextEdit, QProgressBar, QPushButton,
                                  QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
@@ -746,12 +746,13 @@ class RockPhotoDock(QgsDockWidget):
                                                 filt)
         return self.add_photos(paths) if paths else None
 
-    def add_photos(self, paths):
-        """Add photo files to the current epoch (in a task)."""
+    def add_photos(self, paths, focal_mm=None):
+        """Add photo files to the current epoch (in a task); ``focal_mm``
+        for photos whose EXIF has no focal length."""
         epoch = self.current_epoch()
         if self.store is None or epoch is None or not paths:
             return None
-        req = AddPhotosRequest(self.store.path, epoch, list(paths))
+        req = AddPhotosRequest(self.store.path, epoch, list(paths), focal_mm=focal_mm)
         return self._start(add_photos_job, req, self._photos_added, self.tr("Adding photos"))
 
     def _photos_added(self, result):
@@ -759,11 +760,26 @@ class RockPhotoDock(QgsDockWidget):
         if result.new_cameras:
             text += " " + self.tr("New camera(s) from EXIF: {}. Check them in Cameras….").format(
                 ", ".join(result.new_cameras))
+        for note in result.notes:
+            text += "\n" + localize(note)
         if result.warnings:
             text += "\n" + self.tr("Left out:") + "\n" + "\n".join(
                 localize(w) for w in result.warnings)
         self.show_message(text, Qgis.MessageLevel.Warning if result.warnings
                           else Qgis.MessageLevel.Success)
+        if result.need_focal:
+            focal = self.ask_focal_length(len(result.need_focal))
+            if focal:
+                self.add_photos(result.need_focal, focal)
+
+    def ask_focal_length(self, n):
+        """The lens's focal length (mm) for ``n`` photos whose EXIF has none,
+        or None when the user cancels."""
+        value, ok = QInputDialog.getDouble(
+            self, self.tr("Focal length"),
+            self.tr("Focal length of the lens for the {n} photo(s) without one in their EXIF "
+                    "(mm):").format(n=n), 18.0, 1.0, 2000.0, 2)
+        return value if ok else None
 
     def edit_cameras(self):
         if self.store is None:

@@ -210,6 +210,14 @@ MESSAGES = [
         "the result would overwrite this input file: give another output"),
     lambda translate: translate("EngineMessages", "cannot write: {s}"),
     # core/photos.py
+    lambda translate: translate(
+        "EngineMessages",
+        "the photos of camera '{camera}' carry no body serial number: one camera is proposed "
+        "per photo series ({series}); give the photos of one body the same camera"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: "
+        "enter the focal length of the lens (mm)"),
     lambda translate: translate("EngineMessages", "unknown colour channel '{channel}' ({s})"),
     lambda translate: translate("EngineMessages", "photo not found"),
     lambda translate: translate("EngineMessages", "cannot read the photo: {s}"),
@@ -671,6 +679,8 @@ MESSAGES = [
     lambda translate: translate("EngineMessages", "epoch '{epoch}' has no run {run}"),
     # app/site_store.py
     lambda translate: translate(
+        "EngineMessages", "cannot bring the site from schema {old} to {new}: {reason}"),
+    lambda translate: translate(
         "EngineMessages",
         "the file exists already; open it or choose another name"),
     lambda translate: translate("EngineMessages", "the folder does not exist"),
@@ -713,6 +723,8 @@ MESSAGES = [
         "EngineMessages",
         "epoch '{epoch}' already holds target(s) {targets}, which are not renamed"),
     # app/site_workflow.py
+    lambda translate: translate(
+        "EngineMessages", "the focal length must be a positive number of millimetres"),
     lambda translate: translate(
         "EngineMessages",
         "{path}: epoch '{epoch}' has a photo named '{photo}' already; it was left out"),

@@ -175,6 +175,13 @@ class _Builder:
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) \
                 and node.func.attr == "format":
             return [self._format(t, node.args) for t in self._raw(node.func.value, depth)]
+        if isinstance(node, ast.Call) and _call_name(node.func) == "QT_TRANSLATE_NOOP" \
+                and len(node.args) == 2:                # core.messages' marker
+            return self.evaluate(node.args[1], depth + 1)
+        if isinstance(node, ast.Call) and _call_name(node.func) == "Message" and node.args:
+            # a core.messages.Message: its template filled with its values
+            return [self._format(t, [k.value for k in node.keywords])
+                    for t in self._raw(node.args[0], depth)]
         if isinstance(node, ast.Call):                  # a function of the module's
             name = _call_name(node.func)
             fn = self.functions.get(name)

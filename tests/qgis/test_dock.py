@@ -349,3 +349,41 @@ def test_compare_epochs_in_a_task(dock, qtbot, monkeypatch, tmp_path):
     assert group is not None and group.findGroup("Face view").isVisible()
     assert QgsProject.instance().crs() == dock.map_layers["face_targets"].crs()
     QgsProject.instance().clear()
+
+
+def test_photos_without_focal_length_ask_for_it_once(dock, qtbot, monkeypatch, tmp_path):
+    """Photos whose EXIF has only UniqueCameraModel (issue 16.10): the dock
+    asks for the lens's focal length once, then adds them with one camera
+    per folder (no serial numbers) and says so."""
+    import sys
+
+    from qgis.PyQt.QtWidgets import QInputDialog
+
+    sys.path.insert(0, os.path.join(REPO_ROOT, "tests", "core"))
+    from exif_jpeg import exif_jpeg
+
+    from rockphoto_plugin.app.site_store import Epoch
+    paths = []
+    for folder, names in (("body1", ["DSC_0001", "DSC_0002"]), ("body2", ["DSC_0101"])):
+        (tmp_path / folder).mkdir()
+        paths += [exif_jpeg(tmp_path / folder / (n + ".jpg"), 60, 40,
+                            UniqueCameraModel="Nikon D5600") for n in names]
+    with create_site(tmp_path / "d5600.gpkg", "d5600") as site:
+        site.add_epoch(Epoch("e1", "2026-10-01"))
+        path = site.path
+    dock.open_site(path)
+    asked = []
+
+    def get_double(parent, title, label, *args):
+        asked.append(label)
+        return 18.0, True
+    monkeypatch.setattr(QInputDialog, "getDouble", staticmethod(get_double))
+    dock.add_photos(paths)
+    qtbot.waitUntil(lambda: dock.task is None and len(dock.photo_names()) == 3, timeout=60000)
+    assert len(asked) == 1 and "3 photo(s)" in asked[0]
+    assert "one camera is proposed per photo series" in dock.message.text()
+    with open_site(path) as site:
+        cams = {c.name: c for c in site.cameras()}
+        assert set(cams) == {"Nikon D5600 (body1) 18mm", "Nikon D5600 (body2) 18mm"}
+        assert {p.camera for p in site.photos("e1") if p.name == "DSC_0101"} == \
+            {"Nikon D5600 (body2) 18mm"}
