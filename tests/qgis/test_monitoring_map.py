@@ -170,6 +170,9 @@ def test_monitoring_layers_on_the_map_and_time_series(dock, slope_site, monkeypa
     n_before = len(project.mapLayers())
     _compare_with_ts(dock, monkeypatch, qtbot, sc["ts_georef"])
     assert len(project.mapLayers()) == n_before
+    # the site after the dock's monitoring passes GDAL's validator (issue 16.4)
+    from tests.gpkg_validation import assert_valid_gpkg
+    assert_valid_gpkg(path)
 
 
 def test_bad_total_station_file_is_named_and_nothing_written(dock, slope_site, monkeypatch,

@@ -162,14 +162,8 @@ def _ring_fragments(img, ts, decoded):
     for i, kind, _, _ in decoded:
         out |= ringcodes.within_target(ts, i, 1.1 * ringcodes.outer_radius(kind))
         done.add(i)
-    margin = 0.3
-    for i in np.flatnonzero(ringcodes.ring_bearing(img, ts)):
-        if i not in done:
-            near = ringcodes.within_target(ts, i, ringcodes.RING_OUTER + margin,
-                                           ringcodes.RING_INNER - margin)
-            if near.any():
-                out |= ringcodes.ring_sectors(ts, i, near)
-    return out
+    hosts = [i for i in np.flatnonzero(ringcodes.ring_bearing(img, ts)) if i not in done]
+    return out | ringcodes.ring_sectors(ts, hosts)
 
 
 #: median background tilt (change of the background across a target's radius

@@ -389,47 +389,59 @@ SECTOR_MIN_ELONGATION = 1.08
 SECTOR_MAX_FILL = 0.95
 
 
-def ring_sectors(targets, host, candidates=None):
+def ring_sectors(targets, hosts):
     """Mask of the dots that have the place and shape of a sector (or a run
-    of sectors) of ``host``'s code ring, measured in the frame where the
-    host's imaged ellipse is a circle of radius 1 (the affine image of the
-    target's plane): the centre on the ring's radius (:data:`SECTOR_RHO`),
-    the width across the ring that of the ring itself (a bar of width w has
-    a moment-ellipse width of 1.155 w: :data:`SECTOR_WIDTH`), and not round
-    -- elongated along the ring or cut across it (axis ratio beyond
-    :data:`SECTOR_MIN_ELONGATION`) or with a sector's corners (fill below
-    :data:`SECTOR_MAX_FILL`); a plain round dot lying there is a target.
-    ``candidates``: a mask to test (default all but the host)."""
+    of sectors) of the code ring of one of ``hosts`` (indices), measured in
+    the frame where that host's imaged ellipse is a circle of radius 1 (the
+    affine image of the target's plane): the centre on the ring's radius
+    (:data:`SECTOR_RHO`), the width across the ring that of the ring itself
+    (a bar of width w has a moment-ellipse width of 1.155 w:
+    :data:`SECTOR_WIDTH`), and not round -- elongated along the ring or cut
+    across it (axis ratio beyond :data:`SECTOR_MIN_ELONGATION`) or with a
+    sector's corners (fill below :data:`SECTOR_MAX_FILL`); a plain round dot
+    lying there is a target.  All hosts at once (arrays hosts × dots)."""
     n = len(targets)
-    cand = np.ones(n, bool) if candidates is None else np.asarray(candidates, bool).copy()
-    cand[host] = False
-    out = np.zeros(n, bool)
-    j = np.flatnonzero(cand)
-    if not len(j):
+    hosts = np.asarray(hosts, int).reshape(-1)
+    step = max(1, 2_000_000 // max(n, 1))          # (hosts × dots arrays of bounded size)
+    if len(hosts) > step:
+        out = np.zeros(n, bool)
+        for k in range(0, len(hosts), step):
+            out |= ring_sectors(targets, hosts[k:k + step])
         return out
+    if not len(hosts) or n < 2:
+        return np.zeros(n, bool)
     fit = np.isfinite(targets.col_ellipse) & np.isfinite(targets.row_ellipse)
     col = np.where(fit, targets.col_ellipse, targets.col)
     row = np.where(fit, targets.row_ellipse, targets.row)
-    ct, st = math.cos(targets.angle[host]), math.sin(targets.angle[host])
-    # the host's ellipse to the unit circle
-    M = np.array([[ct, st], [-st, ct]]) / np.array([[targets.diameter[host] / 2],
-                                                    [targets.minor[host] / 2]])
-    d = np.stack([col[j] - col[host], row[j] - row[host]], 1) @ M.T
-    rho = np.hypot(d[:, 0], d[:, 1])
-    g = d / np.maximum(rho, 1e-12)[:, None]               # across the ring
-    t = np.stack([-g[:, 1], g[:, 0]], 1)                    # along the ring
-    # each dot's moment ellipse (semi-axes a, b at angle th) in that frame
-    a, b, th = targets.diameter[j] / 2, targets.minor[j] / 2, targets.angle[j]
-    e1 = np.stack([np.cos(th), np.sin(th)], 1) @ M.T * a[:, None]
-    e2 = np.stack([-np.sin(th), np.cos(th)], 1) @ M.T * b[:, None]
-    across = np.sqrt(np.einsum("ki,ki->k", e1, g) ** 2 + np.einsum("ki,ki->k", e2, g) ** 2)
-    along = np.sqrt(np.einsum("ki,ki->k", e1, t) ** 2 + np.einsum("ki,ki->k", e2, t) ** 2)
+    # each host's ellipse to the unit circle: rows (ct, st)/A and (-st, ct)/B
+    th = targets.angle[hosts]
+    ct, st = np.cos(th)[:, None], np.sin(th)[:, None]
+    ia = 2.0 / targets.diameter[hosts][:, None]
+    ib = 2.0 / targets.minor[hosts][:, None]
+    dc, dr = col[None, :] - col[hosts, None], row[None, :] - row[hosts, None]
+    u, v = (dc * ct + dr * st) * ia, (-dc * st + dr * ct) * ib          # (hosts, dots)
+    rho = np.hypot(u, v)
+    near = (rho >= SECTOR_RHO[0]) & (rho <= SECTOR_RHO[1])
+    near[np.arange(len(hosts)), hosts] = False
+    h, j = np.nonzero(near)
+    out = np.zeros(n, bool)
+    if not len(j):
+        return out
+    gu, gv = u[h, j] / rho[h, j], v[h, j] / rho[h, j]                   # across the ring
+    # the dot's moment-ellipse axes (semi-axes a, b at angle t) in the host's frame
+    a, b, t = targets.diameter[j] / 2, targets.minor[j] / 2, targets.angle[j]
+    c1, s1 = np.cos(t), np.sin(t)
+    cth, sth, ia, ib = ct[h, 0], st[h, 0], ia[h, 0], ib[h, 0]
+    e1u, e1v = a * (c1 * cth + s1 * sth) * ia, a * (-c1 * sth + s1 * cth) * ib
+    e2u, e2v = b * (-s1 * cth + c1 * sth) * ia, b * (s1 * sth + c1 * cth) * ib
+    across = np.hypot(e1u * gu + e1v * gv, e2u * gu + e2v * gv)
+    along = np.hypot(-e1u * gv + e1v * gu, -e2u * gv + e2v * gu)
     ratio = along / np.maximum(across, 1e-12)
     width = 2 * across / (RING_OUTER - RING_INNER)
-    out[j] = ((rho >= SECTOR_RHO[0]) & (rho <= SECTOR_RHO[1])
-              & (width >= SECTOR_WIDTH[0]) & (width <= SECTOR_WIDTH[1])
+    sector = ((width >= SECTOR_WIDTH[0]) & (width <= SECTOR_WIDTH[1])
               & ((ratio > SECTOR_MIN_ELONGATION) | (ratio < 1 / SECTOR_MIN_ELONGATION)
                  | (targets.fill[j] < SECTOR_MAX_FILL)))
+    out[j[sector]] = True
     return out
 
 
