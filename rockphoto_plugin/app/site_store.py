@@ -349,6 +349,8 @@ def _migrate(db, version, path):
         db.execute("COMMIT")
     except sqlite3.Error as exc:
         db.execute("ROLLBACK")
+        if "readonly" in str(exc):
+            return                                  # a read-only file: read as it is
         db.close()
         text = QT_TRANSLATE_NOOP("EngineMessages",
                                  "cannot bring the site from schema {old} to {new}: {reason}")

@@ -55,8 +55,8 @@ def _as_schema_1(path):
     db.execute("PRAGMA foreign_keys = OFF")
     db.execute("BEGIN")
     for table, ddl in SCHEMA_1.items():
-        cols = [r[1] for r in db.execute("PRAGMA table_info(%s)" % table) if r[1] != "id"]
         db.execute(ddl.replace(table, table + "_v1", 1))
+        cols = [r[1] for r in db.execute("PRAGMA table_info(%s_v1)" % table)]
         db.execute("INSERT INTO %s_v1 SELECT %s FROM %s" % (table, ", ".join(cols), table))
         db.execute("DROP TABLE %s" % table)
         db.execute("ALTER TABLE %s_v1 RENAME TO %s" % (table, table))
@@ -67,7 +67,8 @@ def _as_schema_1(path):
 
 def _contents(s):
     return (s.info(), [(c.name, c.width_px, list(c.params)) for c in s.cameras()],
-            s.camera_details(), [(p.target, p.xyz, p.sigma) for p in s.control()],
+            {k: {f: v for f, v in d.items() if f != "serial"}    # (not in schema 1)
+             for k, d in s.camera_details().items()}, [(p.target, p.xyz, p.sigma) for p in s.control()],
             [(p.name, p.camera) for p in s.photos("2026-10")],
             [r["id"] for r in s.runs("2026-10")])
 
@@ -175,3 +176,16 @@ def test_gdal_uses_the_spatial_index(exported):
         lyr.SetSpatialFilterRect(x0 - 1, y0 - 1, x1 + 1, y1 + 1)
         assert lyr.GetFeatureCount() == ds.GetLayerByName(name).GetFeatureCount()
     ds = None
+
+
+def test_a_read_only_site_of_schema_1_opens_as_it_is(tmp_path, monkeypatch):
+    path = _site_with_data(str(tmp_path / "ro.gpkg"))
+    with open_site(path) as s:
+        before = _contents(s)
+    _as_schema_1(path)
+    connect = sqlite3.connect
+    monkeypatch.setattr(sqlite3, "connect", lambda p, **kw: connect(
+        "file:%s?mode=ro" % p, uri=True, **kw))
+    with open_site(path) as s:                    # not migrated, read the same
+        assert s.info()["schema_version"] == "1"
+        assert _contents(s)[1:] == before[1:]
