@@ -68,7 +68,8 @@ def _as_schema_1(path):
 def _contents(s):
     return (s.info(), [(c.name, c.width_px, list(c.params)) for c in s.cameras()],
             {k: {f: v for f, v in d.items() if f != "serial"}    # (not in schema 1)
-             for k, d in s.camera_details().items()}, [(p.target, p.xyz, p.sigma) for p in s.control()],
+             for k, d in s.camera_details().items()},
+            [(p.target, p.xyz, p.sigma) for p in s.control()],
             [(p.name, p.camera) for p in s.photos("2026-10")],
             [r["id"] for r in s.runs("2026-10")])
 
