@@ -5,7 +5,6 @@ import math
 from .adjustment import adjust
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .errors import InputError
-from .preanalysis import plan_from_design, read_design
 from .project_files import read_network
 from .outputs import json_text, write_folder
 from .results_files import adjustment_files
@@ -26,12 +25,12 @@ def check_options(calib=DEFAULT_CALIB, sigma_px=0.1):
 
 def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
                datum=None, calib=DEFAULT_CALIB, sigma_px=0.1, feedback=None, reject=True,
-               critical_value=4.0):
+               critical_value=4.0, split_by=None):
     """``adjust``: returns the summary (the content of summary.json)."""
     check_options(calib, sigma_px)
     net = read_network(cameras, images, observations, scalebars, control, sigma_px)
     result = adjust(net, datum=datum, calib=calib, reject=reject,
-                    critical_value=critical_value, feedback=feedback)
+                    critical_value=critical_value, feedback=feedback, split_by=split_by)
     write_folder(out_dir, adjustment_files(result))
     if feedback is not None:
         feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
@@ -40,6 +39,7 @@ def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=N
 
 def run_plan(design, out_dir, feedback=None):
     """``plan``: network pre-analysis of a design file (JSON)."""
+    from .preanalysis import plan_from_design, read_design
     d = read_design(design)
     files, summary = plan_from_design(d, design)
     files["summary.json"] = json_text(summary)
