@@ -729,7 +729,7 @@
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="690"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="774"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
@@ -764,12 +764,12 @@
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="230"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="232"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="234"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="236"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
@@ -1259,7 +1259,7 @@
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="744"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="828"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
@@ -1294,17 +1294,17 @@
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="380"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="385"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="312"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="314"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="440"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="463"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
@@ -1379,57 +1379,57 @@
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="314"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="330"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="350"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="366"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="392"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="408"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="557"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="574"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="345"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="361"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="540"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="557"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="628"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="645"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="382"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="398"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
@@ -1494,87 +1494,87 @@
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="143"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="145"/>
         <source>photo &apos;{image_names}&apos; has only {per_img} target(s) (at least {MIN_POINTS_PER_PHOTO} needed) and was left out</source>
         <translation>写真 '{image_names}' のターゲットは {per_img} 点だけです（{MIN_POINTS_PER_PHOTO} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="155"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="157"/>
         <source>target &apos;{target_names}&apos; is seen in one photo only and was left out</source>
         <translation>ターゲット '{target_names}' は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="225"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="227"/>
         <source>unknown datum &apos;{datum}&apos; (use {value})</source>
         <translation>不明なデータム '{datum}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="262"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="264"/>
         <source>control point &apos;{target_names}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
         <translation>基準点 '{target_names}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="305"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="307"/>
         <source>no usable observation is left (every photo has fewer than {MIN_POINTS_PER_PHOTO} targets or every target fewer than two rays)</source>
         <translation>使える観測が残っていません（どの写真もターゲットが {MIN_POINTS_PER_PHOTO} 点未満か、どのターゲットも光線が2本未満です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="406"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="429"/>
         <source>data snooping stopped after {rounds} rounds with observations still above its level |w| &gt; {level:.2f} (the round limit)</source>
         <translation>データスヌーピングは {rounds} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {level:.2f} を超える観測がまだ残っています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="415"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="438"/>
         <source>target &apos;{target_names}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
         <translation>ターゲット '{target_names}'：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="432"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="455"/>
         <source>target &apos;{target_names}&apos; could not be intersected and was left out</source>
         <translation>ターゲット '{target_names}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="445"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="468"/>
         <source>the adjustment did not converge in {iterations} iterations</source>
         <translation>調整計算は {iterations} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="450"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="473"/>
         <source>sigma0 is {sigma0:.1f}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {sigma0:.1f} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="459"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="482"/>
         <source>camera &apos;{cam}&apos;: parameters {p} and {q} are correlated ({rho:.3f})</source>
         <translation>カメラ '{cam}'：内部標定要素 {p} と {q} の相関が高い（{rho:.3f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="647"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="731"/>
         <source>scale bar {bar} was left out: its target {target_names} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target_names} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="665"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="749"/>
         <source>the scale bars {value} contradict each other (scale bar {bar}: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {value} が互いに矛盾しています（スケールバー {bar}：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m、w = {w:.1f}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="673"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="757"/>
         <source>scale bar {bar} disagrees with the network: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="697"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="781"/>
         <source>scale bar {bar} fails its test: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="720"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="804"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {ratio:g} x the median {value}) and are left out of the datum and of the summary&apos;s sigma: {names}{more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {value} の {ratio:g} 倍超）、データムと集計の標準偏差から除外しました：{names}{more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="746"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="830"/>
         <source>{n} target(s) are seen under an intersection angle below {min_angle_deg:.0f}° (weak geometry): {names}{more}</source>
         <translation>{n} 点のターゲットは交会角が {min_angle_deg:.0f}° 未満です（弱い幾何条件）：{names}{more}</translation>
     </message>
@@ -1979,32 +1979,32 @@
         <translation>ターゲット {name} は写真 {j} に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="362"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="367"/>
         <source>camera &apos;{camera}&apos; parameter {parameter}</source>
         <translation>カメラ '{camera}' のパラメータ {parameter}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="367"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="372"/>
         <source>photo &apos;{photo}&apos; {unknown}</source>
         <translation>写真 '{photo}' の {unknown}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="372"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="377"/>
         <source>target &apos;{target}&apos; {coordinate}</source>
         <translation>ターゲット '{target}' の {coordinate}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="381"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="386"/>
         <source>the normal equations are singular (the network does not determine every unknown); weakest: {weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
         <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="458"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="463"/>
         <source>iteration {it}</source>
         <translation>反復 {it}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="469"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="474"/>
         <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target_names}&apos; in photo &apos;{image_names}&apos;</source>
         <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 '{image_names}' のターゲット '{target_names}'）</translation>
     </message>
@@ -2354,77 +2354,77 @@
         <translation>GeoPackage に書き込めません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="227"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="243"/>
         <source>target &apos;{target}&apos; is not among the photogrammetric targets of the reference epoch {label}: left out</source>
         <translation>ターゲット '{target}' は基準計測回 {label} の写真測量のターゲットにありません：除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {label}; found {n} ({value}){detail}</source>
         <translation>座標変換には、このファイルと基準計測回 {label} の両方にあるターゲットが3点以上必要です（{n} 点：{value}）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>; not in the photogrammetry: {targets}</source>
         <translation>。写真測量にないもの：{targets}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>&apos;{target}&apos; (line {line})</source>
         <translation>'{target}'（{line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="269"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
         <source>the georeferencing residuals are large (RMS {x:.1f} mm) but with east and north exchanged they would be {x2:.1f} mm: the columns were read as {columns}; the file seems to have {other}</source>
         <translation>座標変換の残差が大きく（RMS {x:.1f} mm）、東と北を入れ替えると {x2:.1f} mm になります：列は {columns} として読みましたが、ファイルは {other} のようです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="294"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="310"/>
         <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {value}, or give a fourth target</source>
         <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {value} であることを確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="322"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="338"/>
         <source>the reference epoch of the comparison, {reference}, is not among the epochs given ({value})</source>
         <translation>比較の基準計測回 {reference} が、指定した計測回（{value}）の中にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="364"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="380"/>
         <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x:.1f} mm at target {targets} (targets nearly on one line or far from the others?)</source>
         <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {targets} で {x:.1f} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="372"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="388"/>
         <source>georeferencing ({transform}, {n} targets): residual RMS {rms:.1f} mm (E {rms_e:.1f}, N {rms_n:.1f}, H {rms_h:.1f}){detail}</source>
         <translation>座標変換（{transform}、ターゲット {n} 点）：残差 RMS {rms:.1f} mm（E {rms_e:.1f}、N {rms_n:.1f}、H {rms_h:.1f}）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="372"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="388"/>
         <source>; left out: {targets}</source>
         <translation>、除外：{targets}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="382"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="398"/>
         <source>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  (predicted from the others: {loo_r_mm:5.1f} mm){detail}</source>
         <translation>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  （他の点からの予測：{loo_r_mm:5.1f} mm）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="438"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="454"/>
         <source>the exaggeration must be positive, not {exag}</source>
         <translation>拡大率は正の値が必要です（{exag} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="582"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="599"/>
         <source>{path}:{lines}: check point &apos;{t}&apos; is not among the photogrammetric targets</source>
         <translation>{path}:{lines}：検査点 '{t}' は写真測量のターゲットにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="592"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="609"/>
         <source>total-station check: {n} points, RMS {rms_mm:.1f} mm, {n_out} outlier(s)</source>
         <translation>トータルステーションによる検査：{n} 点、RMS {rms_mm:.1f} mm、外れ値 {n_out} 点</translation>
     </message>
@@ -2734,6 +2734,11 @@
         <translation>{path}：この写真のカメラがありません（{reasons}）。カメラ表に追加して選んでください</translation>
     </message>
     <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="540"/>
+        <source>robust start</source>
+        <translation>ロバスト推定による過誤の事前除去</translation>
+    </message>
+    <message>
         <location filename="../rockphoto_plugin/core/camera_model.py" line="284"/>
         <source>unknown interior parameter &apos;{name}&apos; (known: {value}, or the groups {groups})</source>
         <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}、またはグループ {groups}）</translation>
@@ -2764,6 +2769,16 @@
         <translation>中央部に</translation>
     </message>
     <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="149"/>
+        <source>try the extended model (--calib extended)</source>
+        <translation>拡張モデル（--calib extended）を試してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="151"/>
+        <source>estimate b1,b2 or the extended model (--calib extended)</source>
+        <translation>b1,b2 または拡張モデル（--calib extended）を推定してください</translation>
+    </message>
+    <message>
         <location filename="../rockphoto_plugin/core/residual_pattern.py" line="164"/>
         <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals): {hint}</source>
         <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）：{hint}</translation>
@@ -2779,37 +2794,27 @@
         <translation>カメラ '{camera}'：隣接するターゲットの残差が相関しています（ρ = {rho:.2f}）。示された σ は画像誤差の独立を仮定しており、下限値です（どの程度かは分割検査 --split-check で測れます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="151"/>
-        <source>estimate b1,b2 or the extended model (--calib extended)</source>
-        <translation>b1,b2 または拡張モデル（--calib extended）を推定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="149"/>
-        <source>try the extended model (--calib extended)</source>
-        <translation>拡張モデル（--calib extended）を試してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="54"/>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="53"/>
         <source>split check by {key}: the two independent parts ({na} and {nb} photos) agree on {n} targets to {ratio:.2f} times their stated σ (X {rx:.2f}, Y {ry:.2f}, Z {rz:.2f}); about 1 means the stated precision holds, above it the stated σ is optimistic by about that factor</source>
         <translation>{key} による分割検査：独立な二つの部分（写真 {na} 枚と {nb} 枚）は {n} 個のターゲットで示された σ の {ratio:.2f} 倍で一致しました（X {rx:.2f}、Y {ry:.2f}、Z {rz:.2f}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="99"/>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="98"/>
         <source>the split check by station needs an adjusted network</source>
         <translation>撮影点による分割検査には調整済みのネットワークが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="102"/>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="101"/>
         <source>unknown split-check key &apos;{key}&apos; (use {known})</source>
         <translation>不明な分割検査のキー '{key}'（{known} を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="118"/>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="117"/>
         <source>the split check by {key} needs at least two groups of photos; all photos are in one ({group})</source>
         <translation>{key} による分割検査には写真のグループが二つ以上必要ですが、すべての写真が一つ（{group}）に属しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="152"/>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="151"/>
         <source>the split check needs at least {k} targets that both parts determine; they share {n}</source>
         <translation>分割検査には両方の部分で決まるターゲットが {k} 個以上必要ですが、共通は {n} 個です</translation>
     </message>
@@ -3038,102 +3043,102 @@
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="360"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="364"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="363"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="367"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="373"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="373"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="378"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="382"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="380"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="384"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="383"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="387"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="386"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="394"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="393"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="397"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="405"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="406"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="407"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="408"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="412"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="416"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="419"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="427"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -5052,97 +5057,97 @@ File: {file}</source>
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="457"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="461"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="460"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="464"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
         <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="478"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="482"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="480"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="484"/>
         <source>Total-station coordinates (CSV)</source>
         <translation>トータルステーション座標 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="483"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="487"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="485"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="489"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="488"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="492"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="491"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="495"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="494"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="501"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="502"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="499"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="503"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="500"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="504"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="512"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="516"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="517"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="521"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="523"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="527"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
     </message>
