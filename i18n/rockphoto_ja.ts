@@ -779,7 +779,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ファイルが見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="121"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="129"/>
         <source>photo not found</source>
         <translation>写真が見つかりません</translation>
     </message>
@@ -789,12 +789,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ファイルが空です（見出し行がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="97"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="105"/>
         <source>truncated or corrupt JPEG (the data end before the end-of-image marker)</source>
         <translation>JPEG が途中で切れているか壊れています（画像終了マーカーの前でデータが終わっています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="133"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="141"/>
         <source>cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)</source>
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
@@ -849,7 +849,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>結果がこの入力ファイルを上書きしてしまいます：別の出力先を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="101"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="109"/>
         <source>truncated PNG (no IEND chunk)</source>
         <translation>PNG が途中で切れています（IEND チャンクがありません）</translation>
     </message>
@@ -924,7 +924,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="697"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="758"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
@@ -1174,97 +1174,97 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="346"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="398"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="352"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="404"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="374"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="426"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="384"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="436"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="392"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="444"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="398"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="450"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="402"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="454"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="121"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="147"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="591"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="652"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="629"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="690"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="634"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="695"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="692"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="753"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="717"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="778"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="741"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="802"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="753"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="814"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="780"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="841"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="247"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="299"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="278"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="330"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="289"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="341"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
@@ -1364,7 +1364,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="331"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="383"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
@@ -1409,7 +1409,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="228"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="317"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
@@ -1479,7 +1479,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="859"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="920"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -1524,7 +1524,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ワーカー数は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/ringcodes.py" line="505"/>
+        <location filename="../rockphoto_plugin/core/targets/ringcodes.py" line="571"/>
         <source>at most 15 terms</source>
         <translation>項は最大 15 個です</translation>
     </message>
@@ -1774,12 +1774,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>不明な色チャンネル '{channel}' です（{channel2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="124"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="132"/>
         <source>cannot read the photo: {strerror}</source>
         <translation>写真を読み込めません：{strerror}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="138"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="146"/>
         <source>the photo is {shape}×{shape2} px: too small to hold a target (at least {min_side_px} px a side)</source>
         <translation>写真が {shape}×{shape2} 画素しかなく、ターゲットを写すには小さすぎます（一辺 {min_side_px} 画素以上が必要）</translation>
     </message>
@@ -2249,7 +2249,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>不明なコードファミリー '{c}' です（{value}、aruco[:DICT_4X4_50]）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="201"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="198"/>
         <source>the surface around the targets is bright and uneven (its brightness changes by {x:.1f} % of the targets&apos; contrast across a target&apos;s radius, median of {n} photos): this biases each target&apos;s centre the same way in every photo, which the adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on rendered surveys of this kind); flash-lit retro-reflective targets or targets on a dark mask avoid it</source>
         <translation>ターゲットの周囲の面が明るく不均一です（ターゲット半径の範囲で明るさがターゲットのコントラストの {x:.1f} % 変化します。{n} 枚の写真の中央値）：これはどの写真でも各ターゲットの中心を同じ向きにずらし、調整計算では検出できないため、予測される標準偏差が楽観的になるおそれがあります（この種の描画した計測では 1.2〜1.4 倍）。フラッシュで照らした再帰反射ターゲットか、暗いマスク上のターゲットを使えば避けられます</translation>
     </message>
@@ -2384,7 +2384,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>破壊時刻予測：行いません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="253"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="342"/>
         <source>cannot write the GeoPackage: {msg}</source>
         <translation>GeoPackage に書き込めません：{msg}</translation>
     </message>
@@ -2474,52 +2474,52 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="411"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="463"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="497"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="558"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="518"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="579"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="538"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="599"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="622"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="683"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="772"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="833"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="871"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="932"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="884"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="945"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="134"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="164"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{name}&apos; already; it was left out</source>
         <translation>{path}：計測回 '{epoch}' にはすでに '{name}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="319"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="371"/>
         <source>photo &apos;{name}&apos;: {msg}</source>
         <translation>写真 '{name}'：{msg}</translation>
     </message>
@@ -2744,17 +2744,17 @@ Choose the camera they were taken with, or create it.</source>
         <translation>その点がそのターゲットから {distance:.1f} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="279"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="323"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="279"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="323"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="287"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="331"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
@@ -2762,11 +2762,6 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/app/export_job.py" line="230"/>
         <source>export: {n} layers written to {path} ({layers}); arrows ×{factor:g}</source>
         <translation>書き出し：{n} 個のレイヤーを {path} に書き込みました（{layers}）。矢印 ×{factor:g}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="150"/>
-        <source>{photo}: the photo&apos;s EXIF gives no camera (no focal length or pixel size): choose or create its camera</source>
-        <translation>{photo}：写真の EXIF からカメラが分かりません（焦点距離・画素サイズがありません）：カメラを選ぶか作成してください</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/core/adjustment.py" line="540"/>
@@ -2852,6 +2847,31 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/core/split_check.py" line="151"/>
         <source>the split check needs at least {k} targets that both parts determine; they share {n}</source>
         <translation>分割検査には両方の部分で決まるターゲットが {k} 個以上必要ですが、共通は {n} 個です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="408"/>
+        <source>the photos of camera &apos;{camera}&apos; carry no body serial number: one camera is proposed per photo series ({series}); give the photos of one body the same camera</source>
+        <translation>カメラ「{camera}」の写真には本体のシリアル番号がありません。写真のシリーズごとに 1 台のカメラを提案します（{series}）。同じ本体で撮った写真には同じカメラを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="424"/>
+        <source>{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: enter the focal length of the lens (mm)</source>
+        <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="362"/>
+        <source>cannot bring the site from schema {old} to {new}: {reason}</source>
+        <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/camera.py" line="60"/>
+        <source>the focal length must be a positive number of millimetres</source>
+        <translation>焦点距離は正の数（mm）で指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="199"/>
+        <source>{photo}: the photo&apos;s EXIF gives no camera (no focal length or pixel size): choose or create its camera</source>
+        <translation>{photo}：写真の EXIF からカメラが分かりません（焦点距離・画素サイズがありません）：カメラを選ぶか作成してください</translation>
     </message>
 </context>
 <context>
@@ -3898,7 +3918,7 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/result_layers.py" line="22"/>
         <source>Targets of run {}</source>
-        <translation>計算 {} のターゲット</translation>
+        <translation>実行 {} のターゲット</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/result_layers.py" line="48"/>
@@ -3916,7 +3936,7 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="179"/>
         <source>Adjustment run of this epoch</source>
-        <translation>この計測回の調整計算</translation>
+        <translation>この計測回の調整実行</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="182"/>
@@ -4186,12 +4206,12 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="348"/>
         <source>Epoch {0} — run {1}</source>
-        <translation>計測回 {0} — 計算 {1}</translation>
+        <translation>計測回 {0} — 実行 {1}</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="350"/>
         <source>Run {0} · {1}</source>
-        <translation>計算 {0} · {1}</translation>
+        <translation>実行 {0} · {1}</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
@@ -4276,12 +4296,12 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
         <source>Scale bars: none in this run</source>
-        <translation>スケールバー: この計算にはなし</translation>
+        <translation>スケールバー: この実行にはなし</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
         <source>Control points: none in this run</source>
-        <translation>基準点: この計算にはなし</translation>
+        <translation>基準点: この実行にはなし</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="522"/>
@@ -4412,7 +4432,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="955"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
@@ -4557,97 +4577,97 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="889"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="890"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="932"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="933"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="937"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="938"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="940"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="943"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1023"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1039"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1066"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1082"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1082"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1098"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1082"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1098"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1086"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1102"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1086"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1102"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1090"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1106"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1090"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1106"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1098"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1114"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1162"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1178"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1166"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1182"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1170"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1186"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1182"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1198"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
@@ -4657,12 +4677,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1193"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1209"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1145"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1161"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -4689,12 +4709,12 @@ File: {file}</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1281"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1297"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1285"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1301"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
@@ -4719,22 +4739,22 @@ File: {file}</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1256"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1272"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1291"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1307"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1371"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1387"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1399"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
@@ -4749,14 +4769,19 @@ File: {file}</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1219"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1235"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1223"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1239"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="955"/>
+        <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
+        <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/dock.py" line="677"/>
@@ -4809,32 +4834,32 @@ File: {file}</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="902"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="903"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="902"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="903"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="934"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="935"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1238"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1254"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1289"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1305"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1298"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1314"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
     </message>
