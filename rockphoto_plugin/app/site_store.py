@@ -19,6 +19,7 @@ import json
 import math
 import os
 import sqlite3
+import urllib.parse
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from typing import Dict, Optional
@@ -27,6 +28,7 @@ import numpy as np
 
 from rockphoto_plugin.core.camera_model import INTERIOR_PARAMS, Camera
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
 from rockphoto_plugin.core.network import Network, ScaleBar
 
 SCHEMA_VERSION = 1
@@ -37,6 +39,63 @@ SOURCES = ("detected", "clicked", "edited", "imported")
 
 class SiteError(InputError):
     """A site file that cannot be used, or a request that does not fit it."""
+
+
+#: seconds a site waits for another program's write to end before giving up
+BUSY_TIMEOUT_S = 10.0
+
+
+def _busy_or_read_only(exc, path):
+    """The :class:`SiteError` of SQLite's "locked" or "read-only" refusal
+    (None for any other error)."""
+    text = str(exc).lower()
+    if "locked" in text or "busy" in text:
+        return SiteError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the site is being written by another program; try again")),
+            path=path)
+    if "readonly" in text or "read-only" in text:
+        return SiteError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the site file is read-only: it can be looked at, not changed")),
+            path=path)
+    return None
+
+
+class _SiteConnection(sqlite3.Connection):
+    """A connection whose "database is locked" (after the busy timeout) and
+    "readonly database" refusals are :class:`SiteError` s naming the site."""
+
+    site_path = ""
+
+    def _guarded(self, call, *args):
+        try:
+            return call(*args)
+        except sqlite3.OperationalError as exc:
+            error = _busy_or_read_only(exc, self.site_path)
+            if error is None:
+                raise
+            raise error from None
+
+    def execute(self, *args):
+        return self._guarded(super().execute, *args)
+
+    def executemany(self, *args):
+        return self._guarded(super().executemany, *args)
+
+    def executescript(self, *args):
+        return self._guarded(super().executescript, *args)
+
+    def commit(self):
+        return self._guarded(super().commit)
+
+
+def _read_only(path):
+    """Whether the site must be opened read-only: the file has no write
+    permission (for anyone: root too respects it) or its folder cannot be
+    written (SQLite's journal goes there)."""
+    mode = os.stat(path).st_mode
+    folder = os.path.dirname(os.path.abspath(path))
+    return (not mode & 0o222 or not os.access(path, os.W_OK)
+            or not os.access(folder, os.W_OK | os.X_OK))
 
 
 @dataclass
@@ -316,10 +375,12 @@ def _finite(x):
 class GeoPackageSiteStore(SiteStore):
     """A site kept in one GeoPackage file."""
 
-    def __init__(self, path, connection):
+    def __init__(self, path, connection, read_only=False):
         self.path = os.path.abspath(path)
         self._db = connection
         self._depth = 0
+        #: opened read-only (the file or its folder cannot be written): changes are refused
+        self.read_only = read_only
 
     # --- opening ------------------------------------------------------------------------
     @classmethod
@@ -356,11 +417,22 @@ class GeoPackageSiteStore(SiteStore):
 
     @classmethod
     def open(cls, path):
+        """Open a site; a file that cannot be written is opened read-only
+        (``read_only``), a site another program is writing is waited for
+        :data:`BUSY_TIMEOUT_S` seconds."""
         path = os.fspath(path)
         if not os.path.isfile(path):
             raise SiteError("no such site file", path=path)
+        read_only = _read_only(path)
         try:
-            db = sqlite3.connect(path, isolation_level=None)
+            if read_only:
+                db = sqlite3.connect("file:%s?mode=ro" % urllib.parse.quote(
+                    os.path.abspath(path)), uri=True, isolation_level=None,
+                    timeout=BUSY_TIMEOUT_S, factory=_SiteConnection)
+            else:
+                db = sqlite3.connect(path, isolation_level=None, timeout=BUSY_TIMEOUT_S,
+                                     factory=_SiteConnection)
+            db.site_path = path
             app_id = db.execute("PRAGMA application_id").fetchone()[0]
             tables = {r[0] for r in db.execute(
                 "SELECT name FROM sqlite_master WHERE type = 'table'")}
@@ -374,13 +446,20 @@ class GeoPackageSiteStore(SiteStore):
             raise SiteError("a GeoPackage, but not a rockphoto site (no rockphoto_site table)",
                             path=path)
         meta = dict(db.execute("SELECT key, value FROM rockphoto_site"))
-        version = int(meta.get("schema_version", "0"))
+        try:
+            version = int(meta.get("schema_version", "0"))
+        except (TypeError, ValueError):
+            db.close()
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "field 'schema_version': '{value}' is not a whole number "
+                "(the site's table rockphoto_site is damaged)"),
+                value=meta.get("schema_version")), path=path) from None
         if version > SCHEMA_VERSION:
             db.close()
             raise SiteError("made by a newer rockphoto (site schema %d, this one reads up to "
                             "%d)" % (version, SCHEMA_VERSION), path=path)
         db.execute("PRAGMA foreign_keys = ON")
-        return cls(path, db)
+        return cls(path, db, read_only)
 
     def close(self):
         if self._db is not None:
@@ -411,7 +490,11 @@ class GeoPackageSiteStore(SiteStore):
             raise
         self._depth -= 1
         if self._depth == 0:
-            self._db.execute("COMMIT")
+            try:
+                self._db.execute("COMMIT")
+            except SiteError:              # still locked by a reader: nothing is kept
+                self._db.execute("ROLLBACK")
+                raise
 
     def _write(self, sql, args=()):
         try:

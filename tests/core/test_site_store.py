@@ -168,3 +168,87 @@ def test_relative_photo_paths_are_relative_to_images_csv(tmp_path, monkeypatch):
                              str(data / "observations.csv"))
         paths = {p.name: site.photo_path(p) for p in site.photos("e")}
     assert paths == {"A": str(data / "photos" / "A.png"), "B": ""}
+
+
+# --- issue 16.8: a site locked by another program, read-only, or damaged -----------------
+
+HOLD_LOCK = """
+import sqlite3, sys, time
+db = sqlite3.connect(sys.argv[1], isolation_level=None)
+db.execute("BEGIN EXCLUSIVE")
+print("locked", flush=True)
+sys.stdin.readline()
+db.execute("ROLLBACK")
+"""
+
+
+def test_site_locked_by_another_process_is_waited_for_then_named(tmp_path, monkeypatch):
+    """Another process's write lock: opening and writing wait for the busy
+    timeout, then say so in one line; once the lock is gone all works and
+    nothing half-written is left."""
+    import subprocess
+    import sys
+    import time
+
+    from rockphoto_plugin.app import site_store
+
+    path = tmp_path / "site.gpkg"
+    create_site(path, "A").close()
+    monkeypatch.setattr(site_store, "BUSY_TIMEOUT_S", 0.3)
+    site = open_site(path)
+    site.add_epoch(Epoch("e1"))
+    holder = subprocess.Popen([sys.executable, "-c", HOLD_LOCK, str(path)],
+                              stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "locked"
+        t = time.perf_counter()
+        with pytest.raises(SiteError) as opened:
+            open_site(path)
+        assert time.perf_counter() - t >= 0.25          # it waited
+        assert str(opened.value) == "%s: the site is being written by another program; " \
+            "try again" % path
+        with pytest.raises(SiteError) as written:
+            site.add_epoch(Epoch("e2"))
+        assert "being written by another program; try again" in str(written.value)
+    finally:
+        holder.communicate("\n", timeout=30)
+    assert [e.name for e in site.epochs()] == ["e1"]
+    site.add_epoch(Epoch("e2"))
+    assert [e.name for e in site.epochs()] == ["e1", "e2"]
+    site.close()
+
+
+def test_read_only_site_is_opened_read_only(tmp_path):
+    """A site file without write permission opens (root too respects it) and
+    shows its contents; a change is refused in one line and the file stays
+    as it was."""
+    path = tmp_path / "site.gpkg"
+    with create_site(path, "A") as site:
+        site.add_epoch(Epoch("e1"))
+        assert not site.read_only
+    before = path.read_bytes()
+    path.chmod(0o444)
+    try:
+        with open_site(path) as site:
+            assert site.read_only
+            assert [e.name for e in site.epochs()] == ["e1"]
+            with pytest.raises(SiteError) as err:
+                site.add_epoch(Epoch("e2"))
+            assert str(err.value) == "%s: the site file is read-only: it can be looked at, " \
+                "not changed" % path
+    finally:
+        path.chmod(0o644)
+    assert path.read_bytes() == before
+
+
+def test_site_schema_version_not_a_number(tmp_path):
+    path = tmp_path / "site.gpkg"
+    create_site(path, "A").close()
+    db = sqlite3.connect(path)
+    db.execute("UPDATE rockphoto_site SET value = 'one' WHERE key = 'schema_version'")
+    db.commit()
+    db.close()
+    with pytest.raises(SiteError) as err:
+        open_site(path)
+    assert str(err.value) == ("%s: field 'schema_version': 'one' is not a whole number (the "
+                              "site's table rockphoto_site is damaged)" % path)
