@@ -15,6 +15,8 @@ import numpy as np
 
 from ..paths import resource
 from .errors import InputError
+from .input_paths import check_regular_file
+from .messages import QT_TRANSLATE_NOOP, Message
 from .project_files import _name, _number, read_table
 
 IMAGE_EXTENSIONS = (".jpg", ".jpeg", ".tif", ".tiff", ".png")
@@ -107,6 +109,7 @@ def read_photo(path, channel="green", min_side_px=0):
     if channel not in CHANNELS:
         raise InputError("unknown colour channel '%s' (%s)" % (channel, ", ".join(CHANNELS)),
                          field="channel")
+    check_regular_file(path)
     try:
         with open(path, "rb") as fh:
             data = fh.read()
@@ -117,13 +120,26 @@ def read_photo(path, channel="green", min_side_px=0):
     problem = _truncated(data)
     if problem:
         raise InputError(problem, path=path)
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED | cv2.IMREAD_ANYDEPTH)
+    if not data:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the photo file is empty (0 bytes)")), path=path)
+    try:
+        img = cv2.imdecode(np.frombuffer(data, np.uint8),
+                           cv2.IMREAD_UNCHANGED | cv2.IMREAD_ANYDEPTH)
+    except cv2.error:
+        img = None
     if img is None or img.size == 0:
         raise InputError("cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)",
                          path=path)
     if min(img.shape[:2]) < min_side_px:
         raise InputError("the photo is %d×%d px: too small to hold a target (at least %d px "
                          "a side)" % (img.shape[1], img.shape[0], min_side_px), path=path)
+    if img.dtype.kind == "f" and not np.isfinite(img).all():
+        bad = int(np.count_nonzero(~np.isfinite(img)))
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "{bad} of the photo's {total} pixel values are not numbers "
+            "(NaN or infinite): fill them or export the photo again"),
+            bad=bad, total=int(img.size)), path=path)
     if img.ndim == 3 and img.shape[2] == 1:
         img = img[:, :, 0]
     if img.ndim == 3:

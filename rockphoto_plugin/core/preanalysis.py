@@ -16,6 +16,7 @@ from . import precision as precision_mod
 from .camera_model import DEFAULT_CALIB, Camera, parse_calib
 from .datum import DATUMS, select_datum_points
 from .errors import InputError
+from .input_paths import check_regular_file
 from .results_files import _csv_text, point_rows
 from .simulate import look_at, observe
 from .solver import Bundle, Options, State
@@ -23,6 +24,7 @@ from .network import ScaleBar
 
 
 def read_design(path):
+    check_regular_file(path)
     try:
         with open(path, encoding="utf-8-sig") as fh:
             d = json.load(fh)

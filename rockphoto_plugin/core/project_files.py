@@ -8,6 +8,8 @@ import numpy as np
 
 from .camera_model import PARAM_COLUMNS, Camera
 from .errors import InputError
+from .input_paths import check_regular_file
+from .messages import QT_TRANSLATE_NOOP, Message
 from .network import Network, ScaleBar
 
 
@@ -15,6 +17,7 @@ def read_table(path, required, optional=()):
     """Rows of a CSV file as dicts, with the line number of each row.
 
     Column names are matched without case and surrounding blanks."""
+    check_regular_file(path)
     try:
         with open(path, newline="", encoding="utf-8-sig") as fh:
             text = fh.read()
@@ -24,7 +27,7 @@ def read_table(path, required, optional=()):
         raise InputError("not UTF-8 text (%s)" % exc.reason, path=path) from None
     except OSError as exc:
         raise InputError("cannot read: %s" % exc.strerror, path=path) from None
-    reader = csv.reader(text.splitlines())
+    reader = _csv_rows(csv.reader(text.splitlines()), path)
     header = None
     rows = []
     for lineno, row in enumerate(reader, start=1):
@@ -52,6 +55,21 @@ def read_table(path, required, optional=()):
     if header is None:
         raise InputError("the file is empty (no header row)", path=path)
     return rows
+
+
+def _csv_rows(reader, path):
+    """The rows of ``reader``; a line the csv module refuses (a field longer
+    than its limit, a stray NUL) is an InputError naming the line."""
+    while True:
+        try:
+            row = next(reader)
+        except StopIteration:
+            return
+        except csv.Error as exc:
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "cannot be read as CSV ({reason}): not a rockphoto table?"),
+                reason=str(exc)), path=path, line=reader.line_num) from None
+        yield row
 
 
 def _number(rec, name, path, line, default=None, positive=False, integer=False):

@@ -155,7 +155,7 @@ def read_epoch(folder, label=None):
     if not isinstance(summary, dict):
         raise InputError("not the summary of an adjust output (a JSON object)", path=p_sum)
     sigma0 = summary.get("sigma0")
-    if not isinstance(sigma0, (int, float)) or not sigma0 > 0:
+    if not isinstance(sigma0, (int, float)) or not 0 < sigma0 < math.inf:
         raise InputError("sigma0 must be a positive number, got %r" % (sigma0,),
                          path=p_sum, field="sigma0")
     red = summary.get("redundancy", 0)

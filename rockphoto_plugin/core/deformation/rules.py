@@ -34,6 +34,7 @@ import math
 import os
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.input_paths import check_regular_file
 
 LEVELS = ["I", "II", "III", "IV"]
 
@@ -169,6 +170,7 @@ def load_rules(path=None):
         return validate(default_rules())
     if not os.path.isfile(path):
         raise InputError("rule file missing", path=path)
+    check_regular_file(path)
     try:
         with open(path, encoding="utf-8") as fh:
             data = json.load(fh)

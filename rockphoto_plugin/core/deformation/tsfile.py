@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.input_paths import check_regular_file
 from rockphoto_plugin.core.project_files import _name, _number, read_table
 
 TARGET_COLUMNS = ("target", "id", "name", "point", "点名", "点番号")
@@ -51,6 +52,7 @@ def read_ts_points(path, first_axis_north=True, xy_order="auto"):
     if xy_order not in XY_ORDERS:
         raise InputError("the X,Y order is auto, ne (X north) or en (X east), not %r"
                          % xy_order, field="ts-xy")
+    check_regular_file(path)
     try:
         with open(path, newline="", encoding="utf-8-sig") as fh:
             header = next((r for r in csv.reader(fh)

@@ -1,0 +1,106 @@
+"""Issue 16 item 8: bad input that still ended in a traceback (or a wrong
+result without a word).  Each case runs the command line as a user does
+(``cli.main``, some in a real process): non-zero exit, one stderr line
+naming the file, line, field or photo, and nothing saved before lost."""
+import json
+import os
+import subprocess
+import sys
+
+import cv2
+import numpy as np
+
+from rockphoto_plugin.core.deformation import simulate as dsim
+from rockphoto_plugin.core.deformation.epochs import write_epoch
+
+from test_bad_inputs import EX, ROOT, digest, disc_photo, error, run  # noqa: F401
+
+ENV = dict(os.environ, PYTHONPATH=ROOT)
+
+
+# --- photos that are not photos -------------------------------------------------------------
+
+def test_photo_that_is_empty_a_fifo_or_a_device(capsys, tmp_path):
+    """A 0-byte PNG (OpenCV's assertion), a FIFO (reading it blocks for
+    ever), /dev/zero (reading it fills the memory) and a FIFO as the images
+    list: each refused in one line naming it; in a list of photos the bad one
+    is skipped by name."""
+    empty = tmp_path / "empty.png"
+    empty.write_bytes(b"")
+    assert error(capsys, "detect", "--images", empty, "--out", tmp_path / "o.csv") == \
+        "%s: the photo file is empty (0 bytes)" % empty
+    fifo = tmp_path / "photo.jpg"
+    os.mkfifo(fifo)
+    assert error(capsys, "detect", "--images", fifo, "--out", tmp_path / "o.csv") == \
+        "%s: is a named pipe (FIFO), not a file: give a file" % fifo
+    listed = tmp_path / "images_fifo"
+    os.mkfifo(listed)
+    assert error(capsys, "detect", "--images", listed, "--out", tmp_path / "o.csv") == \
+        "%s: is a named pipe (FIFO), not a file: give a file" % listed
+    if os.path.exists("/dev/zero"):
+        assert error(capsys, "detect", "--images", "/dev/zero", "--out",
+                     tmp_path / "o.csv") == "/dev/zero: is a device, not a file: give a file"
+    disc_photo(tmp_path / "good.png")
+    (tmp_path / "images.csv").write_text("image,path\ngood,good.png\nfifo,photo.jpg\n"
+                                         "zero,/dev/zero\n")
+    rc, _, err = run(capsys, "detect", "--images", tmp_path / "images.csv", "--out",
+                     tmp_path / "o.csv")
+    assert rc == 1 and err == [
+        "rockphoto: warning: %s: is a named pipe (FIFO), not a file: give a file (photo "
+        "'fifo' skipped)" % fifo,
+        "rockphoto: warning: /dev/zero: is a device, not a file: give a file (photo 'zero' "
+        "skipped)"]
+    assert len((tmp_path / "o.csv").read_text().splitlines()) == 5
+
+
+def test_fifo_photo_does_not_block_a_real_process(tmp_path):
+    fifo = tmp_path / "photo.png"
+    os.mkfifo(fifo)
+    p = subprocess.run([sys.executable, "-m", "rockphoto_plugin.cli", "detect", "--images",
+                        str(fifo), "--out", str(tmp_path / "o.csv")],
+                       capture_output=True, text=True, env=ENV, timeout=60)
+    assert p.returncode == 2 and p.stderr.splitlines() == [
+        "rockphoto: error: %s: is a named pipe (FIFO), not a file: give a file" % fifo]
+
+
+def test_float_tiff_with_nan_pixels_is_named(capsys, tmp_path):
+    """A float TIFF with NaN pixels gave 0 targets without a word."""
+    img = np.full((200, 240), 0.1, np.float32)
+    cv2.circle(img, (120, 100), 8, 0.9, -1)
+    img[:50] = np.nan
+    path = tmp_path / "nan.tif"
+    assert cv2.imwrite(str(path), img)
+    assert error(capsys, "detect", "--images", path, "--out", tmp_path / "o.csv") == (
+        "%s: 12000 of the photo's 48000 pixel values are not numbers (NaN or infinite): fill "
+        "them or export the photo again" % path)
+    img[:50] = 0.1
+    assert cv2.imwrite(str(path), img)
+    assert run(capsys, "detect", "--images", path, "--out", tmp_path / "o.csv")[0] == 0
+
+
+# --- CSV and JSON files ---------------------------------------------------------------------
+
+def test_a_20_mb_csv_line_is_named(capsys, tmp_path):
+    cams = tmp_path / "cameras.csv"
+    cams.write_text("camera,width_px,height_px,pixel_size_mm,c_mm\nc,6000,4000,0.0039,18\n"
+                    + "x" * 20_000_000 + ",1,1,1,1\n")
+    assert error(capsys, "adjust", "--cameras", cams, "--images", os.path.join(EX, "images.csv"),
+                 "--observations", os.path.join(EX, "observations.csv"),
+                 "--out", tmp_path / "o") == (
+        "%s:3: cannot be read as CSV (field larger than field limit (131072)): not a rockphoto "
+        "table?" % cams)
+    assert not (tmp_path / "o").exists()
+
+
+def test_epoch_summary_with_infinite_sigma0(capsys, tmp_path):
+    eps, _ = dsim.scenario(seed=1, days=(0, 15))
+    for k, ep in enumerate(eps):
+        write_epoch(str(tmp_path / ("e%d" % k)), ep)
+    summary = tmp_path / "e1" / "summary.json"
+    data = json.loads(summary.read_text())
+    summary.write_text(summary.read_text().replace('"sigma0": %s' % json.dumps(data["sigma0"]),
+                                                   '"sigma0": Infinity'))
+    assert error(capsys, "compare", "--reference", tmp_path / "e0", "--epoch", tmp_path / "e1",
+                 "--out", tmp_path / "c") == \
+        "%s: field 'sigma0': sigma0 must be a positive number, got inf" % summary
+    assert not (tmp_path / "c").exists()
