@@ -11,6 +11,7 @@ from . import precision as precision_mod
 from .approximations import initial_state
 from . import control as control_mod
 from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
+from .camera_check import check_camera
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .feedback import ProgressPart
 from .units import format_length
@@ -157,6 +158,8 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     and the controlled adjustment starts from the free network moved onto
     the control."""
     t0 = time.perf_counter()
+    for camera in net.cameras:
+        check_camera(camera)
     warnings = list(net.read_warnings)
     has_control = len(net.control_target) > 0
     if datum is None:

@@ -13,6 +13,7 @@ import os
 import numpy as np
 
 from . import precision as precision_mod
+from .camera_check import check_camera
 from .camera_model import DEFAULT_CALIB, Camera, parse_calib
 from .datum import DATUMS, select_datum_points
 from .errors import InputError
@@ -132,6 +133,7 @@ def design_network(d, path="design"):
                  int(_num(cd, "width_px", path, "camera", True, integer=True)),
                  int(_num(cd, "height_px", path, "camera", True, integer=True)),
                  _num(cd, "pixel_size_mm", path, "camera", True), params)
+    check_camera(cam, path)
     names, pts = _targets(d, path)
     eo, inames = [], []
     for k, s in enumerate(_items(d, "stations", list, path)):

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from .camera_check import check_camera
 from .camera_model import PARAM_COLUMNS, Camera
 from .errors import InputError
 from .input_paths import check_regular_file
@@ -116,6 +117,7 @@ def read_cameras(path):
                            _number(rec, "height_px", path, line, positive=True, integer=True),
                            _number(rec, "pixel_size_mm", path, line, positive=True),
                            params))
+        check_camera(cams[-1], path, line)
     if not cams:
         raise InputError("no camera listed", path=path)
     return cams

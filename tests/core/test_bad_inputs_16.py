@@ -9,6 +9,7 @@ import sys
 
 import cv2
 import numpy as np
+import pytest
 
 from rockphoto_plugin.core.deformation import simulate as dsim
 from rockphoto_plugin.core.deformation.epochs import write_epoch
@@ -104,3 +105,57 @@ def test_epoch_summary_with_infinite_sigma0(capsys, tmp_path):
                  "--out", tmp_path / "c") == \
         "%s: field 'sigma0': sigma0 must be a positive number, got inf" % summary
     assert not (tmp_path / "c").exists()
+
+
+# --- cameras ------------------------------------------------------------------------------
+
+CAMERA_HEADER = "camera,width_px,height_px,pixel_size_mm,c_mm\n"
+
+
+@pytest.mark.parametrize("row, message", [
+    ("D7500_18mm,6000,4000,0.0039,1e300",
+     "field 'c_mm': camera 'D7500_18mm': 1e+300 mm is not plausible (0.5 to 10000 mm)"),
+    ("D7500_18mm,6000,4000,1e-300,18",
+     "field 'pixel_size_mm': camera 'D7500_18mm': 1e-300 mm is not plausible (0.0003 to 1 mm)"),
+    ("D7500_18mm,1000000000000000,4000,0.0039,18",
+     "field 'width_px': camera 'D7500_18mm': 1e+15 px is not a plausible photo side (1 to "
+     "100000 px)"),
+    ("D7500_18mm,6000,4000,3.9,18",
+     "field 'pixel_size_mm': camera 'D7500_18mm': 3.9 mm looks 1000× too large (typed in "
+     "micrometres? that is 0.0039 mm)"),
+    ("D7500_18mm,6000,4000,0.0039,0.018",
+     "field 'c_mm': camera 'D7500_18mm': 0.018 mm looks 1000× too small (typed in metres? that "
+     "is 18 mm)"),
+    ("D7500_18mm,6000,4000,0.0039,0.6",
+     "field 'c_mm': camera 'D7500_18mm': 0.6 mm looks 1000× too small (typed in metres? that "
+     "is 600 mm)"),
+    ("D7500_18mm,600,400,0.0039,9000",
+     "camera 'D7500_18mm': a sensor 2.34 mm wide behind c = 9000 mm sees 0.0149°, which no "
+     "frame camera does: check pixel_size_mm and c_mm"),
+])
+def test_implausible_camera_is_named_in_one_line(capsys, tmp_path, row, message):
+    """c = 1e300, a pixel of 1e-300 mm or a width of 10¹⁵ px (LinAlgError or a
+    broadcast error), a pixel size typed in µm or c in metres (60 warning
+    lines about photos and targets): one line naming the value and, where
+    one exists, the factor that makes it plausible."""
+    cams = tmp_path / "cameras.csv"
+    cams.write_text(CAMERA_HEADER + row + "\n")
+    assert error(capsys, "adjust", "--cameras", cams, "--images", os.path.join(EX, "images.csv"),
+                 "--observations", os.path.join(EX, "observations.csv"),
+                 "--out", tmp_path / "o") == "%s:2: %s" % (cams, message)
+    assert not (tmp_path / "o").exists()
+
+
+def test_implausible_camera_refused_by_the_engine_itself():
+    """A network from the site (no cameras file) is checked by ``adjust``."""
+    from rockphoto_plugin.core.adjustment import adjust
+    from rockphoto_plugin.core.errors import InputError
+    from rockphoto_plugin.core.project_files import read_network
+
+    net = read_network(*[os.path.join(EX, n + ".csv")
+                         for n in ("cameras", "images", "observations")])
+    net.cameras[0].pixel_size_mm = 3.9
+    with pytest.raises(InputError) as err:
+        adjust(net)
+    assert str(err.value) == ("field 'pixel_size_mm': camera 'D7500_18mm': 3.9 mm looks 1000× "
+                              "too large (typed in micrometres? that is 0.0039 mm)")
