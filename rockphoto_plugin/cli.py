@@ -8,12 +8,16 @@ files and call the engine in ``rockphoto_plugin.core``.
 
 Every bad input is answered by one line on stderr and a non-zero exit: 2 for
 bad input (a file, line and field named), 3 when the network cannot be
-solved.  ``--out`` is checked before any computation.
+solved.  ``--out`` is checked before any computation.  Ctrl-C (or a
+SIGTERM) ends the run with one line and status 130: every output is written
+whole at the end or not at all, so nothing is written.
 """
 import argparse
 import importlib
 import os
+import signal
 import sys
+import threading
 import warnings
 
 from rockphoto_plugin.core.errors import InputError
@@ -53,14 +57,35 @@ def build_parser():
     return parser
 
 
+class _Terminated(BaseException):
+    """A SIGTERM, raised like Ctrl-C's KeyboardInterrupt so that the
+    temporary files are removed on the way out."""
+
+
+def _terminate(signum, frame):
+    raise _Terminated()
+
+
 def main(argv=None):
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    # NumPy's overflow/invalid-value notices are not for the user: the engine
-    # checks its results and reports in its own words
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return _run(args)
+    try:
+        parser = build_parser()
+        args = parser.parse_args(argv)
+        if threading.current_thread() is threading.main_thread():
+            previous = signal.signal(signal.SIGTERM, _terminate)
+        else:                                   # (signals go to the main thread only)
+            previous = None
+        try:
+            # NumPy's overflow/invalid-value notices are not for the user: the engine
+            # checks its results and reports in its own words
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                return _run(args)
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGTERM, previous)
+    except (KeyboardInterrupt, _Terminated):
+        print("rockphoto: cancelled, nothing written", file=sys.stderr)
+        return 130
 
 
 def _inputs(args):

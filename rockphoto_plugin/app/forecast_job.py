@@ -9,6 +9,7 @@ from typing import List
 from rockphoto_plugin.core.deformation import analysis, forecast as fc
 from rockphoto_plugin.core.deformation.epochs import format_time, parse_time
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
 from rockphoto_plugin.core.outputs import check_output
 from rockphoto_plugin.core.project_files import _name, _number, read_table
 
@@ -35,7 +36,16 @@ class ForecastResult:
     messages: List[str] = field(default_factory=list)
 
 
+#: most bootstrap replicates (each holds the whole accelerating phase: 10**12 would need
+#: tens of TiB; 10**5 give the interval's quantiles to far better than the data do)
+MAX_BOOTSTRAP = 100_000
+
+
 def _check(req):
+    if req.bootstrap > MAX_BOOTSTRAP:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "at most {most} replicates, not {value} (they would not fit in "
+            "the memory)"), most=MAX_BOOTSTRAP, value=req.bootstrap), field="--bootstrap")
     for name, value, least in (("smooth", req.smooth, 1), ("min-points", req.min_points, 3),
                                ("bootstrap", req.bootstrap, 10)):
         if int(value) != value or value < least:

@@ -17,6 +17,8 @@ import tempfile
 import numpy as np
 
 from .errors import InputError
+from .input_paths import special_kind
+from .messages import QT_TRANSLATE_NOOP, Message
 
 
 def check_output(path, kind="folder", option="--out"):
@@ -25,6 +27,7 @@ def check_output(path, kind="folder", option="--out"):
     or the reverse, a file in place of a parent folder, or no permission to
     write in the nearest existing folder."""
     target = os.path.abspath(path)
+    _refuse_special(path)
     if kind == "folder" and os.path.exists(target) and not os.path.isdir(target):
         raise InputError("is a file, not a folder", path=path, field=option)
     if kind == "file" and os.path.isdir(target):
@@ -59,7 +62,18 @@ def protecting(paths):
         _PROTECTED.difference_update(added)
 
 
+def _refuse_special(path, option="--out"):
+    """A FIFO, device or socket where an output goes would be replaced by a
+    plain file (``/dev/null`` too, for root): refused."""
+    kind = special_kind(path)
+    if kind is not None and not os.path.isdir(path):
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "is {kind}: a result would replace it; give the path of a file "
+            "or folder"), kind=kind), path=path, field=option)
+
+
 def _guard(path):
+    _refuse_special(path, None)
     if os.path.realpath(path) in _PROTECTED:
         raise InputError("the result would overwrite this input file: give another output",
                          path=path)
@@ -143,15 +157,47 @@ def write_file(path, text):
         fh.write(text)
 
 
+def _stage_prefix(out_dir):
+    return "." + os.path.basename(os.path.abspath(out_dir)) + ".stage-"
+
+
+def _running(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:                      # (another user's process: it exists)
+        return True
+    return True
+
+
+def remove_abandoned_stages(out_dir):
+    """Remove the staging folders of ``out_dir`` that a killed run (its
+    process gone) left behind; those of a run still going are kept."""
+    parent = os.path.dirname(os.path.abspath(out_dir))
+    prefix = _stage_prefix(out_dir)
+    try:
+        names = os.listdir(parent)
+    except OSError:
+        return
+    for name in names:
+        pid = name[len(prefix):].split(".", 1)[0]
+        if name.startswith(prefix) and pid.isdigit() and not _running(int(pid)):
+            shutil.rmtree(os.path.join(parent, name), ignore_errors=True)
+
+
 @contextlib.contextmanager
 def staged_folder(out_dir, stale=()):
     """A temporary folder for a job that writes its files one by one; its
     files replace those of ``out_dir`` only when the block ends without an
-    error (see :func:`write_folder` for ``stale``)."""
+    error (see :func:`write_folder` for ``stale``).  The folder's name
+    carries the process id, so that one left by a killed run is removed by
+    the next run into ``out_dir``."""
     parent = os.path.dirname(os.path.abspath(out_dir))
     _make_folder(parent)
+    remove_abandoned_stages(out_dir)
     try:
-        stage = tempfile.mkdtemp(prefix="." + os.path.basename(os.path.abspath(out_dir)) + ".",
+        stage = tempfile.mkdtemp(prefix=_stage_prefix(out_dir) + "%d." % os.getpid(),
                                  dir=parent)
     except OSError as exc:
         raise _cannot_write(out_dir, exc) from None

@@ -17,6 +17,7 @@ import concurrent.futures as cf
 from concurrent.futures.process import BrokenProcessPool
 import multiprocessing
 import os
+import signal
 import sys
 
 #: kinds of pool of :func:`ordered_map`
@@ -98,11 +99,18 @@ def ordered_map(fn, items, workers=None, mode="thread"):
         pool.shutdown(wait=True, cancel_futures=True)
 
 
+def _leave_ctrl_c_to_the_caller():
+    """Workers ignore Ctrl-C (the terminal sends it to them too): the caller
+    stops the run and reports it once, not once per worker."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _pool(mode, workers):
     if mode == "process" and processes_allowed():
         try:
             return cf.ProcessPoolExecutor(workers,
-                                          mp_context=multiprocessing.get_context("spawn"))
+                                          mp_context=multiprocessing.get_context("spawn"),
+                                          initializer=_leave_ctrl_c_to_the_caller)
         except (OSError, ValueError, NotImplementedError):
             pass
     return cf.ThreadPoolExecutor(workers, thread_name_prefix="rockphoto")

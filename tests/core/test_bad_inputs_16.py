@@ -159,3 +159,120 @@ def test_implausible_camera_refused_by_the_engine_itself():
         adjust(net)
     assert str(err.value) == ("field 'pixel_size_mm': camera 'D7500_18mm': 3.9 mm looks 1000× "
                               "too large (typed in micrometres? that is 0.0039 mm)")
+
+
+# --- cancelled and killed runs ----------------------------------------------------------------
+
+STOPPED_IN_ADJUST = """
+import sys, time
+import rockphoto_plugin.core.jobs as jobs
+
+def adjust(*args, **kwargs):
+    print("adjusting", flush=True)
+    time.sleep(120)
+
+jobs.adjust = adjust
+from rockphoto_plugin import cli
+sys.exit(cli.main(sys.argv[1:]))
+"""
+
+
+@pytest.mark.parametrize("signum", ["SIGINT", "SIGTERM"])
+def test_ctrl_c_is_one_line_and_nothing_is_written(tmp_path, signum):
+    """Ctrl-C gave a 37-line KeyboardInterrupt traceback: now one line, status
+    130, the earlier result in --out as it was and no temporary file left."""
+    import signal
+    out = tmp_path / "result"
+    out.mkdir()
+    (out / "points.csv").write_text("earlier\n")
+    p = subprocess.Popen([sys.executable, "-c", STOPPED_IN_ADJUST, "adjust", "--cameras",
+                          os.path.join(EX, "cameras.csv"), "--images",
+                          os.path.join(EX, "images.csv"), "--observations",
+                          os.path.join(EX, "observations.csv"), "--out", str(out)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=ENV)
+    try:
+        assert p.stdout.readline().strip() == "adjusting"
+        p.send_signal(getattr(signal, signum))
+        _, err = p.communicate(timeout=60)
+    finally:
+        p.kill()
+    assert p.returncode == 130
+    assert err.splitlines() == ["rockphoto: cancelled, nothing written"]
+    assert sorted(os.listdir(tmp_path)) == ["result"]
+    assert os.listdir(out) == ["points.csv"] and (out / "points.csv").read_text() == "earlier\n"
+
+
+KILLED_IN_STAGE = """
+import sys, time
+from rockphoto_plugin.core.outputs import staged_folder
+with staged_folder(sys.argv[1]) as stage:
+    open(stage + "/points.csv", "w").write("half")
+    print("staged", flush=True)
+    time.sleep(120)
+"""
+
+
+def test_killed_pipeline_stage_is_removed_by_the_next_run(capsys, tmp_path):
+    """A pipeline killed (SIGKILL: no clean-up possible) left its hidden
+    staging folder beside --out for ever; the next run into the same --out
+    removes it (a stage of a run still going is kept)."""
+    from rockphoto_plugin.core.outputs import staged_folder
+    out = tmp_path / "result"
+    runs = []
+    for _ in range(2):
+        runs.append(subprocess.Popen([sys.executable, "-c", KILLED_IN_STAGE, str(out)],
+                                     stdout=subprocess.PIPE, text=True, env=ENV))
+        assert runs[-1].stdout.readline().strip() == "staged"
+    try:
+        runs[0].kill()
+        runs[0].wait(timeout=60)
+        assert len([n for n in os.listdir(tmp_path) if n.startswith(".result.")]) == 2
+        with staged_folder(str(out)) as stage:
+            open(os.path.join(stage, "points.csv"), "w").write("whole")
+        left = [n for n in os.listdir(tmp_path) if n.startswith(".result.")]
+        assert left == [n for n in left if ("stage-%d." % runs[1].pid) in n] and len(left) == 1
+        assert (out / "points.csv").read_text() == "whole"
+    finally:
+        for p in runs:
+            p.kill()
+            p.wait(timeout=60)
+
+
+# --- outputs onto what is not a file -----------------------------------------------------------
+
+def test_out_onto_a_fifo_or_a_device_is_refused(capsys, tmp_path):
+    """--out onto a FIFO (or /dev/null, for root) replaced it by a file."""
+    fifo = tmp_path / "out.fifo"
+    os.mkfifo(fifo)
+    series = tmp_path / "series.csv"
+    series.write_text("time,displacement_m\n" + "".join("%d,%.4f\n" % (k, 0.001 * k)
+                                                        for k in range(10)))
+    for out, kind in ((fifo, "a named pipe (FIFO)"), ("/dev/null", "a device")):
+        if not os.path.exists(out):
+            continue
+        assert error(capsys, "forecast", "--series", series, "--out", out) == \
+            "%s: field '--out': is %s: a result would replace it; give the path of a file or " \
+            "folder" % (out, kind)
+        assert error(capsys, "plan", "--design", tmp_path / "none.json", "--out", out) == \
+            "%s: field '--out': is %s: a result would replace it; give the path of a file or " \
+            "folder" % (out, kind)
+    import stat
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+    if os.path.exists("/dev/null"):
+        assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
+    from rockphoto_plugin.core.errors import InputError
+    from rockphoto_plugin.core.outputs import write_file
+    with pytest.raises(InputError):                 # the writers refuse it too (GUI, Processing)
+        write_file(str(fifo), "x")
+    assert stat.S_ISFIFO(os.stat(fifo).st_mode)
+
+
+def test_forecast_bootstrap_too_large(capsys, tmp_path):
+    """--bootstrap 10**12 tried an 87 TiB allocation."""
+    series = tmp_path / "series.csv"
+    series.write_text("time,displacement_m\n" + "".join("%d,%.4f\n" % (k, 0.001 * k)
+                                                        for k in range(10)))
+    assert error(capsys, "forecast", "--series", series, "--bootstrap", 10 ** 12, "--out",
+                 tmp_path / "f.json") == ("field '--bootstrap': at most 100000 replicates, not "
+                                          "1000000000000 (they would not fit in the memory)")
+    assert not (tmp_path / "f.json").exists()
