@@ -1,10 +1,12 @@
 """File-level jobs shared by the command line and the Processing
 algorithms: read the input files, run the engine, write the output folder."""
 import math
+import os
 
 from .adjustment import adjust
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .errors import InputError
+from .messages import QT_TRANSLATE_NOOP, Message
 from .preanalysis import plan_from_design, read_design
 from .project_files import read_network
 from .outputs import json_text, write_folder
@@ -21,11 +23,41 @@ def check_options(calib=DEFAULT_CALIB, sigma_px=0.1):
         raise InputError("must be a positive number", field="--sigma-px")
 
 
+#: files of a ``pipeline`` result that ``adjust`` does not write (matching.json marks one)
+PIPELINE_ONLY_FILES = ("observations.csv", "scalebars.csv", "matching.json")
+
+
+def _same_file(a, b):
+    return b is not None and os.path.exists(b) and os.path.samefile(a, b)
+
+
+def check_not_a_pipeline_result(out_dir, observations, scalebars=None):
+    """InputError when ``out_dir`` holds an earlier pipeline's result whose
+    observations, scale bars or matching report this adjustment would leave
+    beside its own results (the folder would then mix two runs).  Adjusting
+    that folder's own ``observations.csv`` (and ``scalebars.csv``) into it
+    again is allowed: the files then belong together."""
+    present = [n for n in PIPELINE_ONLY_FILES if os.path.isfile(os.path.join(out_dir, n))]
+    if "matching.json" not in present:
+        return
+    own = {"observations.csv": observations, "scalebars.csv": scalebars}
+    if _same_file(os.path.join(out_dir, "observations.csv"), observations):
+        own["matching.json"] = os.path.join(out_dir, "matching.json")
+    foreign = [n for n in present if not _same_file(os.path.join(out_dir, n), own.get(n))]
+    if foreign:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "holds an earlier pipeline's result ({files}) that this "
+            "adjustment would not replace, so the folder would mix two runs: give another "
+            "--out, or that folder's observations.csv as --observations"),
+            files=", ".join(foreign)), path=out_dir, field="--out")
+
+
 def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
                datum=None, calib=DEFAULT_CALIB, sigma_px=0.1, feedback=None, reject=True,
                critical_value=4.0):
     """``adjust``: returns the summary (the content of summary.json)."""
     check_options(calib, sigma_px)
+    check_not_a_pipeline_result(out_dir, observations, scalebars)
     net = read_network(cameras, images, observations, scalebars, control, sigma_px)
     result = adjust(net, datum=datum, calib=calib, reject=reject,
                     critical_value=critical_value, feedback=feedback)

@@ -276,3 +276,32 @@ def test_forecast_bootstrap_too_large(capsys, tmp_path):
                  tmp_path / "f.json") == ("field '--bootstrap': at most 100000 replicates, not "
                                           "1000000000000 (they would not fit in the memory)")
     assert not (tmp_path / "f.json").exists()
+
+
+def test_adjust_into_an_earlier_pipeline_result(capsys, tmp_path):
+    """adjust into a pipeline's folder left that pipeline's observations,
+    scale bars and matching report beside the new results (a folder mixing
+    two runs); refused, unless the folder's own observations are adjusted."""
+    import shutil
+    out = tmp_path / "pipeline_result"
+    out.mkdir()
+    shutil.copy(os.path.join(EX, "observations.csv"), out)
+    shutil.copy(os.path.join(EX, "scalebars.csv"), out)
+    (out / "matching.json").write_text("{}\n")
+    (out / "points.csv").write_text("earlier\n")
+    before = digest(out)
+    args = ["adjust", "--cameras", os.path.join(EX, "cameras.csv"), "--images",
+            os.path.join(EX, "images.csv")]
+    assert error(capsys, *args, "--observations", os.path.join(EX, "observations.csv"),
+                 "--out", out) == (
+        "%s: field '--out': holds an earlier pipeline's result (observations.csv, "
+        "scalebars.csv, matching.json) that this adjustment would not replace, so the folder "
+        "would mix two runs: give another --out, or that folder's observations.csv as "
+        "--observations" % out)
+    assert digest(out) == before
+    assert "(scalebars.csv)" in error(capsys, *args, "--observations", out / "observations.csv",
+                                      "--out", out)
+    assert digest(out) == before
+    rc, _, _ = run(capsys, *args, "--observations", out / "observations.csv", "--scalebars",
+                   out / "scalebars.csv", "--out", out)
+    assert rc == 0 and (out / "points.csv").read_text() != "earlier\n"
