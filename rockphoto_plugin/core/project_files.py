@@ -8,6 +8,7 @@ import numpy as np
 
 from .camera_check import check_camera
 from .camera_model import PARAM_COLUMNS, Camera
+from .csv_cells import unescape
 from .errors import InputError
 from .input_paths import check_regular_file
 from .messages import QT_TRANSLATE_NOOP, Message
@@ -51,7 +52,7 @@ def read_table(path, required, optional=()):
         for name in list(required) + list(optional):
             if name in header:
                 i = header.index(name)
-                rec[name] = row[i].strip() if i < len(row) else ""
+                rec[name] = unescape(row[i].strip()) if i < len(row) else ""
         rows.append((lineno, rec))
     if header is None:
         raise InputError("the file is empty (no header row)", path=path)

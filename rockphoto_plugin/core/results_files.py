@@ -5,6 +5,7 @@ import io
 
 import numpy as np
 
+from .csv_cells import spreadsheet_safe
 from .camera_model import INTERIOR_PARAMS, PARAM_COLUMNS
 from .outputs import json_text
 
@@ -13,7 +14,7 @@ def _csv_text(header, rows):
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)
-    w.writerows(rows)
+    w.writerows([spreadsheet_safe(c) for c in row] for row in rows)
     return buf.getvalue()
 
 

@@ -305,3 +305,28 @@ def test_adjust_into_an_earlier_pipeline_result(capsys, tmp_path):
     rc, _, _ = run(capsys, *args, "--observations", out / "observations.csv", "--scalebars",
                    out / "scalebars.csv", "--out", out)
     assert rc == 0 and (out / "points.csv").read_text() != "earlier\n"
+
+
+# --- names that are formulas ----------------------------------------------------------------
+
+def test_target_name_starting_with_equals_is_not_a_formula(capsys, tmp_path):
+    """A target named ``=HYPERLINK(...)`` was written as it is into the CSV
+    results (a spreadsheet runs it); it is written with a leading apostrophe,
+    read back by rockphoto as the same name, and numbers keep their sign."""
+    import csv
+    formula = '=HYPERLINK("http://x.invalid","T0001")'
+    obs = (tmp_path / "observations.csv")
+    text = open(os.path.join(EX, "observations.csv"), encoding="utf-8").read()
+    obs.write_text(text.replace(",T0001,", ",\"%s\"," % formula.replace('"', '""')).replace(
+        ",T0002,", ",@T0002,"), encoding="utf-8")
+    out = tmp_path / "o"
+    rc, _, _ = run(capsys, "adjust", "--cameras", os.path.join(EX, "cameras.csv"), "--images",
+                   os.path.join(EX, "images.csv"), "--observations", obs, "--out", out)
+    assert rc == 0
+    rows = list(csv.reader(open(out / "points.csv", encoding="utf-8")))
+    names = [r[0] for r in rows[1:]]
+    assert "'" + formula in names and "'@T0002" in names
+    assert not any(c.startswith(("=", "+", "@")) for r in rows for c in r)
+    assert any(c.startswith("-") for r in rows[1:] for c in r[1:4])     # negative numbers stay
+    from rockphoto_plugin.core.deformation.epochs import read_epoch
+    assert {formula, "@T0002"} <= set(read_epoch(str(out)).targets)

@@ -22,6 +22,7 @@ import numpy as np
 from rockphoto_plugin.core.deformation import (alignment, displacement, kinematics,
                                                rules as rules_mod, strain, timeseries)
 from rockphoto_plugin.core.deformation.epochs import check_order, format_time
+from rockphoto_plugin.core.csv_cells import spreadsheet_safe
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import json_text, write_file, write_folder
 
@@ -239,7 +240,7 @@ def csv_text(fields, rows):
     w = csv.writer(buf)
     w.writerow(fields)
     for r in rows:
-        w.writerow([_fmt(r.get(f, "")) for f in fields])
+        w.writerow([spreadsheet_safe(_fmt(r.get(f, ""))) for f in fields])
     return buf.getvalue()
 
 

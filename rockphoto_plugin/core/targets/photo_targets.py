@@ -7,6 +7,7 @@ import os
 
 import numpy as np
 
+from ..csv_cells import spreadsheet_safe
 from ..errors import InputError
 from ..photos import IMAGE_EXTENSIONS
 from ..project_files import read_table
@@ -211,7 +212,8 @@ def write_observations(path, rows, sigma_floor_px=SIGMA_FLOOR_PX, extra=None):
         w = csv.writer(fh)
         w.writerow(OBS_COLUMNS + list(extra))
         for k, r in enumerate(rows):
-            w.writerow([r[0], r[1], "%.4f" % r[2], "%.4f" % r[3],
+            w.writerow([spreadsheet_safe(r[0]), spreadsheet_safe(r[1]), "%.4f" % r[2],
+                        "%.4f" % r[3],
                         "%.4f" % max(r[4], sigma_floor_px), _num("%.2f", r[5]),
                         _num("%.2f", r[7]), _num("%.1f", math.degrees(r[8])), r[6]]
                        + [_num("%.4f", v[k]) for v in extra.values()])
