@@ -6,6 +6,7 @@ The widgets hold no logic: they collect a request for ``rockphoto_plugin.app``
 and show its result.  Jobs run through :func:`run_job` in a ``QgsTask``; only
 the finished callback (in the UI thread) and queued signals touch widgets.
 """
+import html
 import os
 
 from qgis.core import Qgis, QgsApplication
@@ -276,6 +277,7 @@ class RockPhotoDock(QgsDockWidget):
         top.addWidget(self.settings_button)
         outer.addLayout(top)
         self.site_label = QLabel()
+        self.site_label.setTextFormat(Qt.PlainText)
         self.site_label.setWordWrap(True)
         self.site_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
         outer.addWidget(self.site_label)
@@ -356,10 +358,12 @@ class RockPhotoDock(QgsDockWidget):
         prog.addWidget(self.cancel_button)
         outer.addLayout(prog)
         self.result_label = QLabel()
+        self.result_label.setTextFormat(Qt.PlainText)
         self.result_label.setWordWrap(True)
         self.result_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
         outer.addWidget(self.result_label)
         self.message = QLabel()
+        self.message.setTextFormat(Qt.PlainText)       # names from files are not HTML
         self.message.setWordWrap(True)
         self.message.setTextInteractionFlags(Qt.TextSelectableByMouse)
         outer.addWidget(self.message)
@@ -458,7 +462,8 @@ class RockPhotoDock(QgsDockWidget):
         self.message.setText(text)
         if self.iface is not None and level != Qgis.MessageLevel.Info:
             try:
-                self.iface.messageBar().pushMessage("RockPhoto", text.split("\n")[0], level, 8)
+                self.iface.messageBar().pushMessage("RockPhoto", html.escape(text.split("\n")[0]),
+                                                    level, 8)
             except Exception:  # noqa: BLE001 - a stub interface
                 pass
 

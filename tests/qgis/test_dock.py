@@ -349,3 +349,17 @@ def test_compare_epochs_in_a_task(dock, qtbot, monkeypatch, tmp_path):
     assert group is not None and group.findGroup("Face view").isVisible()
     assert QgsProject.instance().crs() == dock.map_layers["face_targets"].crs()
     QgsProject.instance().clear()
+
+
+def test_html_in_a_message_is_shown_as_text(dock):
+    """A target name holding HTML (``<img src=...>``, ``<a href=...>``) was
+    rendered by the dock's message label; it is shown as the text it is."""
+    from qgis.core import Qgis
+    from qgis.PyQt.QtCore import Qt
+
+    name = "<b>T1</b><img src='http://x.invalid/a.png'>"
+    dock.show_message("target '%s' has one ray" % name, Qgis.MessageLevel.Warning)
+    assert dock.message.textFormat() == Qt.PlainText
+    assert dock.message.text() == "target '%s' has one ray" % name
+    for label in (dock.result_label, dock.site_label):
+        assert label.textFormat() == Qt.PlainText
