@@ -7,7 +7,6 @@ Thin wrapper: it reads the parameters, calls
 import os
 
 from qgis.core import (
-    QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputFile,
     QgsProcessingOutputNumber,
@@ -21,6 +20,7 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QCoreApplication
 
+from rockphoto_plugin.processing.checked_algorithm import CheckedAlgorithm
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
 from rockphoto_plugin.processing.report_lines import push_summary
 from rockphoto_plugin.gui.engine_messages import localize
@@ -42,7 +42,7 @@ OUTPUT_FILES = {
 }
 
 
-class AdjustAlgorithm(QgsProcessingAlgorithm):
+class AdjustAlgorithm(CheckedAlgorithm):
     CAMERAS = "CAMERAS"
     IMAGES = "IMAGES"
     OBSERVATIONS = "OBSERVATIONS"
@@ -138,6 +138,7 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
         # Imported here so that the provider lists its algorithms even when the
         # engine cannot be imported (the error then surfaces on run, clearly).
         from rockphoto_plugin.core.errors import AdjustmentError, InputError
+        from rockphoto_plugin.core.outputs import check_output
         from rockphoto_plugin.core.jobs import run_adjust
 
         def path_or_none(name):
@@ -160,7 +161,10 @@ class AdjustAlgorithm(QgsProcessingAlgorithm):
         out_dir = self.parameterAsString(parameters, self.OUTPUT, context)
         if not out_dir:
             raise QgsProcessingException(self.tr("No output folder given"))
-        os.makedirs(out_dir, exist_ok=True)
+        try:                        # (under /sys, or a file in the way: one line, not a traceback)
+            check_output(out_dir, "folder", option=self.OUTPUT)
+        except InputError as exc:
+            raise QgsProcessingException(localize(exc))
 
         feedback.pushInfo(self.tr("Datum: {}; free interior parameters: {}").format(
             datum or DATUMS[3], calib))

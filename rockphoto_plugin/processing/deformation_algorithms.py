@@ -21,7 +21,6 @@ from qgis.core import (
     QgsGeometry,
     QgsPointXY,
     QgsProcessing,
-    QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputBoolean,
     QgsProcessingOutputFile,
@@ -39,6 +38,7 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QCoreApplication, QVariant
 
+from rockphoto_plugin.processing.checked_algorithm import CheckedAlgorithm
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
 from rockphoto_plugin.gui.engine_messages import localize
 
@@ -114,7 +114,7 @@ def _advanced(parameter):
     return parameter
 
 
-class CompareAlgorithm(QgsProcessingAlgorithm):
+class CompareAlgorithm(CheckedAlgorithm):
     REFERENCE = "REFERENCE"
     EPOCHS = "EPOCHS"
     STABLE = "STABLE"
@@ -333,7 +333,7 @@ class CompareAlgorithm(QgsProcessingAlgorithm):
         return dest
 
 
-class ForecastAlgorithm(QgsProcessingAlgorithm):
+class ForecastAlgorithm(CheckedAlgorithm):
     SERIES = "SERIES"
     SMOOTH = "SMOOTH"
     MIN_POINTS = "MIN_POINTS"
@@ -431,7 +431,7 @@ class ForecastAlgorithm(QgsProcessingAlgorithm):
         }
 
 
-class TsCheckAlgorithm(QgsProcessingAlgorithm):
+class TsCheckAlgorithm(CheckedAlgorithm):
     POINTS = "POINTS"
     TS = "TS"
     PAIRS = "PAIRS"

@@ -6,7 +6,6 @@ same message, photos that cannot be read are reported as warnings.
 """
 
 from qgis.core import (
-    QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterEnum,
@@ -17,6 +16,7 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QCoreApplication
 
+from rockphoto_plugin.processing.checked_algorithm import CheckedAlgorithm
 from rockphoto_plugin.processing.deformation_algorithms import run_job
 
 POLARITIES = ["bright", "dark", "auto"]
@@ -49,7 +49,7 @@ def centre_labels():
             translate("RockPhotoOptions", "centroid (eq. 4.1.1)")]
 
 
-class DetectAlgorithm(QgsProcessingAlgorithm):
+class DetectAlgorithm(CheckedAlgorithm):
     IMAGES = "IMAGES"
     POLARITY = "POLARITY"
     CODES = "CODES"

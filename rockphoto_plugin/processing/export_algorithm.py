@@ -9,7 +9,6 @@ import os
 
 from qgis.core import (
     QgsCoordinateReferenceSystem,
-    QgsProcessingAlgorithm,
     QgsProcessingContext,
     QgsProcessingException,
     QgsProcessingOutputFile,
@@ -26,6 +25,7 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QCoreApplication
 
+from rockphoto_plugin.processing.checked_algorithm import CheckedAlgorithm
 from rockphoto_plugin.processing.deformation_algorithms import (
     GROUP_ID,
     _advanced,
@@ -37,7 +37,7 @@ TRANSFORMS = ["similarity", "rigid"]
 TS_XY = ["auto", "ne", "en"]
 
 
-class ExportLayersAlgorithm(QgsProcessingAlgorithm):
+class ExportLayersAlgorithm(CheckedAlgorithm):
     EPOCHS = "EPOCHS"
     COMPARE = "COMPARE"
     GEOREF = "GEOREF"

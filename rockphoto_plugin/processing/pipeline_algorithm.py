@@ -6,10 +6,8 @@ coded targets, match the uncoded targets, adjust, correct the targets'
 perspective eccentricity, adjust again.  Engine errors become
 ``QgsProcessingException`` with the same message.
 """
-import os
 
 from qgis.core import (
-    QgsProcessingAlgorithm,
     QgsProcessingParameterBoolean,
     QgsProcessingException,
     QgsProcessingOutputNumber,
@@ -20,6 +18,7 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QCoreApplication
 
+from rockphoto_plugin.processing.checked_algorithm import CheckedAlgorithm
 from rockphoto_plugin.core.camera_model import DEFAULT_CALIB
 from rockphoto_plugin.processing.detect_algorithm import (CHANNELS, POLARITIES, channel_labels,
                                                           polarity_labels)
@@ -28,7 +27,7 @@ from rockphoto_plugin.processing.report_lines import push_summary
 from rockphoto_plugin.gui.engine_messages import localize
 
 
-class PipelineAlgorithm(QgsProcessingAlgorithm):
+class PipelineAlgorithm(CheckedAlgorithm):
     IMAGES = "IMAGES"
     CAMERAS = "CAMERAS"
     BARS_LIBRARY = "BARS_LIBRARY"
@@ -114,6 +113,7 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):
         from rockphoto_plugin.core.errors import AdjustmentError, InputError
+        from rockphoto_plugin.core.outputs import check_output
         from rockphoto_plugin.core.pipeline import run_pipeline
 
         def path(name):
@@ -123,7 +123,10 @@ class PipelineAlgorithm(QgsProcessingAlgorithm):
         out = self.parameterAsString(parameters, self.OUTPUT, context)
         if not out:
             raise QgsProcessingException(self.tr("No output folder given"))
-        os.makedirs(out, exist_ok=True)
+        try:                        # (under /sys, or a file in the way: one line, not a traceback)
+            check_output(out, "folder", option=self.OUTPUT)
+        except InputError as exc:
+            raise QgsProcessingException(localize(exc))
         codes = tuple(c.strip().lower() for c in
                       (self.parameterAsString(parameters, self.CODES, context) or "").split(",")
                       if c.strip())

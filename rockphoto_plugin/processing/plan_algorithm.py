@@ -5,7 +5,6 @@ Thin wrapper around ``rockphoto_plugin.core.jobs.run_plan``.
 import os
 
 from qgis.core import (
-    QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputFile,
     QgsProcessingParameterFile,
@@ -13,11 +12,12 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QCoreApplication
 
+from rockphoto_plugin.processing.checked_algorithm import CheckedAlgorithm
 from rockphoto_plugin.processing.feedback import ProcessingFeedbackAdapter
 from rockphoto_plugin.gui.engine_messages import localize
 
 
-class PlanAlgorithm(QgsProcessingAlgorithm):
+class PlanAlgorithm(CheckedAlgorithm):
     DESIGN = "DESIGN"
     OUTPUT = "OUTPUT"
     SUMMARY = "SUMMARY"
@@ -56,13 +56,17 @@ class PlanAlgorithm(QgsProcessingAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):
         from rockphoto_plugin.core.errors import AdjustmentError, InputError
+        from rockphoto_plugin.core.outputs import check_output
         from rockphoto_plugin.core.jobs import run_plan
 
         design = self.parameterAsFile(parameters, self.DESIGN, context)
         out_dir = self.parameterAsString(parameters, self.OUTPUT, context)
         if not out_dir:
             raise QgsProcessingException(self.tr("No output folder given"))
-        os.makedirs(out_dir, exist_ok=True)
+        try:                        # (under /sys, or a file in the way: one line, not a traceback)
+            check_output(out_dir, "folder", option=self.OUTPUT)
+        except InputError as exc:
+            raise QgsProcessingException(localize(exc))
         try:
             summary = run_plan(design, out_dir, feedback=ProcessingFeedbackAdapter(feedback))
         except (InputError, AdjustmentError) as exc:

@@ -213,3 +213,55 @@ def test_run_log_is_readable(rockphoto_provider, tmp_path):
     assert "σ0 " in text and "px" in text
     assert "Internal precision σX" in text and (" mm" in text or " µm" in text)
     assert "{" not in text and "[" not in text, text
+
+
+# --- issue 16.8: bad parameters in one line, not a traceback or a silent default -----------
+
+def _refusal(algorithm_id, parameters):
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException) as exc:
+        run_algorithm(algorithm_id, parameters)
+    lines = str(exc.value).strip().splitlines()
+    if lines[0] == "Unable to execute algorithm":         # (processing.run's own first line)
+        lines = lines[1:]
+    assert len(lines) == 1 and "Traceback" not in lines[0], lines
+    return lines[0]
+
+
+def test_processing_output_under_sys_or_onto_a_file(rockphoto_provider, tmp_path):
+    """OUTPUT under /sys or onto an existing file gave a PermissionError /
+    FileExistsError traceback in the log; the file is kept as it was."""
+    import os
+
+    paths, _ = write_synthetic_network(tmp_path / "in")
+    design = tmp_path / "design.json"
+    design.write_text("{}")
+    a_file = tmp_path / "a_file"
+    a_file.write_text("keep")
+    for algorithm, params in (("rockphoto:adjust", adjust_parameters(paths, a_file)),
+                              ("rockphoto:plan", {"DESIGN": str(design), "OUTPUT": str(a_file)})):
+        assert _refusal(algorithm, params) == "%s: field 'OUTPUT': is a file, not a folder" \
+            % a_file
+        if os.path.isdir("/sys"):
+            params["OUTPUT"] = "/sys/rockphoto_test/out"
+            assert _refusal(algorithm, params).startswith(
+                "/sys/rockphoto_test/out: field 'OUTPUT': cannot write in the folder '/sys' (")
+    assert a_file.read_text() == "keep"
+
+
+def test_processing_unknown_parameter_nan_and_unknown_crs(rockphoto_provider, tmp_path):
+    """A mistyped parameter was ignored (the default used without a word),
+    SIGMA_PX=nan was named '--sigma-px' (the command line's option), and
+    CRS=EPSG:99999 was reported as no CRS given."""
+    paths, _ = write_synthetic_network(tmp_path / "in")
+    out = tmp_path / "out"
+    text = _refusal("rockphoto:adjust", adjust_parameters(paths, out, SIGMA=0.2))
+    assert text.startswith("unknown parameter(s) SIGMA (this algorithm has: CALIB, CAMERAS, "), \
+        text
+    assert _refusal("rockphoto:adjust", adjust_parameters(paths, out, SIGMA_PX="nan")) == \
+        "SIGMA_PX: 'nan' is not a finite number"
+    assert _refusal("rockphoto:export", {"EPOCHS": str(tmp_path), "CRS": "EPSG:99999",
+                                         "OUTPUT": str(tmp_path / "m.gpkg")}) == \
+        "CRS: 'EPSG:99999' is not a coordinate reference system QGIS knows"
+    assert not out.exists()
