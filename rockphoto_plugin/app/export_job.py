@@ -21,6 +21,7 @@ from rockphoto_plugin.core.deformation.alignment import Transform
 from rockphoto_plugin.core.deformation.epochs import read_epoch
 from rockphoto_plugin.core.deformation.tsfile import read_ts_points
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
 from rockphoto_plugin.core.outputs import check_output, json_text, write_file
 from rockphoto_plugin.core.project_files import read_table
 
@@ -102,6 +103,7 @@ def read_compare_folder(folder) -> CompareData:
                                        np.array(t["translation_m"], float))
             paths[e["epoch"]] = e.get("path")
         reference = al["reference"]
+        paths.setdefault(reference, al.get("reference_path"))
     except (KeyError, TypeError, ValueError) as exc:
         raise InputError("not the alignment of a compare output (%s)" % exc,
                          path=p_al) from None
@@ -132,6 +134,30 @@ def read_stations(folder, label):
         except ValueError:
             continue
     return out
+
+
+def check_same_epochs(epochs, cmp, compare_path):
+    """InputError (field ``--compare``) when the comparison was made from
+    other epoch folders than those exported: its displacements and strains
+    would be drawn beside epochs they do not belong to."""
+    if cmp is None:
+        return
+    known = [p for p in cmp.paths.values() if p]
+    if len(known) == len(cmp.paths) and known:
+        compared = {os.path.realpath(p): p for p in known}
+        exported = {os.path.realpath(e.path): e.path for e in epochs}
+    else:                                  # (a comparison that kept no folders: by label)
+        compared = {lab: lab for lab in cmp.paths}
+        exported = {e.label: e.label for e in epochs}
+    missing = [compared[k] for k in compared if k not in exported]
+    extra = [exported[k] for k in exported if k not in compared]
+    if missing or extra:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the comparison was made from other epochs than --epochs "
+            "(compared, not exported: {missing}; exported, not compared: {extra}): give the "
+            "comparison's epochs or compare these"),
+            missing=", ".join(missing) or "-", extra=", ".join(extra) or "-"),
+            path=compare_path, field="--compare")
 
 
 def _label_epochs(epochs, cmp):
@@ -166,6 +192,7 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
         feedback.progress(0.05 * i / len(request.epochs), "reading %s" % folder)
         epochs.append(read_epoch(folder))
     cmp = read_compare_folder(request.compare) if request.compare else None
+    check_same_epochs(epochs, cmp, request.compare)
     _label_epochs(epochs, cmp)
     north = info.first_axis_north if info else True
     inputs = LayerInputs(

@@ -330,3 +330,25 @@ def test_target_name_starting_with_equals_is_not_a_formula(capsys, tmp_path):
     assert any(c.startswith("-") for r in rows[1:] for c in r[1:4])     # negative numbers stay
     from rockphoto_plugin.core.deformation.epochs import read_epoch
     assert {formula, "@T0002"} <= set(read_epoch(str(out)).targets)
+
+
+# --- export with a comparison of other epochs -----------------------------------------------
+
+def test_export_with_a_comparison_of_other_epochs(capsys, tmp_path):
+    """A comparison made from other epochs than --epochs was written into the
+    map without a word (its arrows beside epochs they do not belong to)."""
+    eps, _ = dsim.scenario(seed=1, days=(0, 15, 30))
+    for k, ep in enumerate(eps):
+        write_epoch(str(tmp_path / ("e%d" % k)), ep)
+    e0, e1, e2 = (tmp_path / ("e%d" % k) for k in range(3))
+    assert run(capsys, "compare", "--reference", e0, "--epoch", e1, "--out",
+               tmp_path / "cmp")[0] == 0
+    out = tmp_path / "map.gpkg"
+    assert error(capsys, "export", "--epochs", e0, e2, "--compare", tmp_path / "cmp",
+                 "--out", out) == (
+        "%s: field '--compare': the comparison was made from other epochs than --epochs "
+        "(compared, not exported: %s; exported, not compared: %s): give the comparison's "
+        "epochs or compare these" % (tmp_path / "cmp", e1, e2))
+    assert not out.exists()
+    assert run(capsys, "export", "--epochs", e0, e1, "--compare", tmp_path / "cmp",
+               "--out", out)[0] == 0
