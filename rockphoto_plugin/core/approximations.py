@@ -16,6 +16,7 @@ from .camera_model import correct
 from .dlt import dlt_resection, intersect_rays, planar_resection, ray_terms
 from .datum import fit_similarity, transform_state
 from .errors import AdjustmentError
+from .messages import QT_TRANSLATE_NOOP, Message
 from .rotation import angles_from_matrix, rotation_matrix
 
 _D = np.diag([1.0, -1.0, -1.0])   # OpenCV camera (y down, z forward) ↔ seed camera
@@ -173,6 +174,7 @@ def initial_state(net, max_reprojection=1.5e-2):
         new = tk[~known[tk] & ~np.isnan(points[tk, 0])]
         known[new] = True
         counts += vis_t[new].sum(axis=0)
+    _refuse_separate_blocks(net, vis, eo)
     # last pass: points seen under small angles are weak but still usable
     rays.intersect(np.flatnonzero(~known), points, max_reprojection, min_angle_deg=0.05)
     for k in range(net.n_images):
@@ -184,6 +186,80 @@ def initial_state(net, max_reprojection=1.5e-2):
     if len(net.control_target):
         points[net.control_target] = net.control_xyz
     return interior, eo, points, warnings
+
+
+#: targets two photos must share for a relative orientation of their own (see _pair_scores)
+MIN_PAIR_TARGETS = 8
+
+
+def _photo_list(names, most=6):
+    shown = ", ".join(names[:most])
+    return shown if len(names) <= most else "%s … (%d photos)" % (shown, len(names))
+
+
+def _refuse_separate_blocks(net, vis, eo):
+    """AdjustmentError when photos left unoriented form a block of their own
+    (pairs sharing :data:`MIN_PAIR_TARGETS` targets) that shares too few
+    targets with the oriented photos to be joined: the network falls apart,
+    and dropping one part photo by photo ("sees too few oriented targets")
+    would hide it.  Single photos that cannot be joined stay warnings."""
+    from scipy.sparse.csgraph import connected_components
+
+    left = np.flatnonzero(np.isnan(eo[:, 0]))
+    if len(left) < 2:
+        return
+    v = vis[left].astype(np.float64)
+    linked = (v @ v.T) >= MIN_PAIR_TARGETS
+    n_parts, part = connected_components(linked, directed=False)
+    blocks = [left[part == k] for k in range(n_parts) if (part == k).sum() >= 2]
+    if not blocks:
+        return
+    oriented = np.flatnonzero(~np.isnan(eo[:, 0]))
+    parts = [oriented] + blocks
+    names = [_photo_list([net.image_names[k] for k in p]) for p in parts]
+    shared = int((vis[oriented].any(axis=0) & vis[blocks[0]].any(axis=0)).sum())
+    raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+        "EngineMessages", "the network falls apart into {n} parts that cannot be joined "
+        "(the first two share {shared} target(s)): {parts}; adjust each part on its own, or "
+        "add photos that see targets of both"),
+        n=len(parts), shared=shared, parts="; ".join("[%s]" % n for n in names)))
+
+
+#: rays of two photos that a rotation alone maps onto each other within this (radians,
+#: the tolerance of the relative orientation) come from one camera position
+ONE_POSITION_RAD = 4e-3
+
+
+def _rotation_only_misfit(p1, p2):
+    """Median angle (radians) between the rays of photo 2 and those of photo 1
+    turned by the best rotation (Kabsch): about 0 when both photos were taken
+    from the same point, the parallax otherwise."""
+    d1 = np.c_[p1, np.ones(len(p1))]
+    d2 = np.c_[p2, np.ones(len(p2))]
+    d1 /= np.linalg.norm(d1, axis=1)[:, None]
+    d2 /= np.linalg.norm(d2, axis=1)[:, None]
+    u, _, vt = np.linalg.svd(d1.T @ d2)
+    r = vt.T @ np.diag([1.0, 1.0, np.sign(np.linalg.det(vt.T @ u.T))]) @ u.T
+    cos = np.clip(np.sum(d2 * (d1 @ r.T), axis=1), -1.0, 1.0)
+    return float(np.median(np.arccos(cos)))
+
+
+def _refuse_one_position(net, nxy, vis, lut, pairs):
+    """AdjustmentError naming the geometry when every well-linked photo pair
+    differs by a rotation only: all photos from one camera position give no
+    intersection (seed 4.1.4) and the bundle ends "NOT converged"."""
+    misfits = []
+    for i, j, _n in pairs:
+        common = np.flatnonzero(vis[i] & vis[j])
+        misfits.append(_rotation_only_misfit(nxy[lut[i, common]], nxy[lut[j, common]]))
+    if misfits and max(misfits) < ONE_POSITION_RAD:
+        i, j, _n = pairs[int(np.argmax(misfits))]
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "all photos seem taken from one camera position (photos "
+            "'{a}' and '{b}' differ by a turn of the camera only, their rays by "
+            "{mrad:.1f} mrad at most): the targets cannot be intersected; take the photos "
+            "from two or more positions some distance apart"),
+            a=net.image_names[i], b=net.image_names[j], mrad=1e3 * max(misfits)))
 
 
 def _start_from_pair(net, nxy, vis, lut, warnings):
@@ -205,6 +281,7 @@ def _start_from_pair(net, nxy, vis, lut, warnings):
         score = inl.sum() * min(ang, 8.0)
         if best is None or score > best[0]:
             best = (score, i, j, r, t, ang)
+    _refuse_one_position(net, nxy, vis, lut, pairs)
     if best is None:
         raise AdjustmentError("relative orientation failed for every photo pair")
     _, i, j, r, t, ang = best

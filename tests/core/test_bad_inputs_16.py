@@ -352,3 +352,81 @@ def test_export_with_a_comparison_of_other_epochs(capsys, tmp_path):
     assert not out.exists()
     assert run(capsys, "export", "--epochs", e0, e1, "--compare", tmp_path / "cmp",
                "--out", out)[0] == 0
+
+
+# --- geometry that cannot make a network -----------------------------------------------------
+
+def _write_network(folder, net):
+    """cameras.csv, images.csv and observations.csv of a simulated network."""
+    folder.mkdir()
+    cam = net.cameras[0]
+    (folder / "cameras.csv").write_text(
+        "camera,width_px,height_px,pixel_size_mm,c_mm\n%s,%d,%d,%r,%r\n"
+        % (cam.name, cam.width_px, cam.height_px, cam.pixel_size_mm, cam.c))
+    (folder / "images.csv").write_text("image,camera\n" + "".join(
+        "%s,%s\n" % (n, cam.name) for n in net.image_names))
+    (folder / "observations.csv").write_text("image,target,col_px,row_px\n" + "".join(
+        "%s,%s,%.4f,%.4f\n" % (net.image_names[i], net.target_names[t], c, r)
+        for i, t, (c, r) in zip(net.obs_image, net.obs_target, net.obs_px)))
+    return [folder / (n + ".csv") for n in ("cameras", "images", "observations")]
+
+
+def _adjust_error(capsys, files, tmp_path):
+    """The one line of an adjustment that cannot be made (exit status 3)."""
+    cams, images, obs = files
+    rc, _, err = run(capsys, "adjust", "--cameras", cams, "--images", images, "--observations",
+                     obs, "--out", tmp_path / "o")
+    assert rc == 3 and len(err) == 1 and err[0].startswith("rockphoto: adjustment failed: "), \
+        (rc, err)
+    return err[0][len("rockphoto: adjustment failed: "):]
+
+
+def test_two_disconnected_photo_blocks_are_named(capsys, tmp_path):
+    """Two blocks of 15 photos sharing no target: one block was dropped photo
+    by photo ("sees too few oriented targets") although each photo sees ~55
+    targets; now the network is said to fall apart, with each part's photos."""
+    from rockphoto_plugin.core import simulate as sim
+    from rockphoto_plugin.core.network import Network
+    a = sim.slope(seed=1, n_scalebars=0).network
+    b = sim.slope(seed=2, n_scalebars=0).network
+    n = a.n_images
+    net = Network(a.cameras, a.image_names + ["B_" + k for k in b.image_names],
+                  np.r_[a.image_camera, b.image_camera],
+                  a.target_names + ["B" + k for k in b.target_names],
+                  np.r_[a.obs_image, b.obs_image + n], np.r_[a.obs_target, b.obs_target
+                                                             + a.n_targets],
+                  np.r_[a.obs_px, b.obs_px], np.r_[a.obs_sigma_px, b.obs_sigma_px])
+    assert np.bincount(net.obs_image).min() >= 40
+    line = _adjust_error(capsys, _write_network(tmp_path / "in", net), tmp_path)
+    assert line.startswith("the network falls apart into 2 parts that cannot be joined (the "
+                           "first two share 0 target(s)): ["), line
+    assert "B_IMG_001, B_IMG_002, B_IMG_003, B_IMG_004, B_IMG_005, B_IMG_006 … (15 photos)" \
+        in line and "[IMG_001, IMG_002, IMG_003, IMG_004, IMG_005, IMG_006 … (15 photos)]" \
+        in line, line
+    assert line.endswith("; adjust each part on its own, or add photos that see targets of "
+                         "both")
+    assert not (tmp_path / "o").exists()
+
+
+def test_all_photos_from_one_camera_position_are_refused(capsys, tmp_path):
+    """Twelve photos turned about one tripod position (the lens not yet
+    calibrated): the bundle ran 60 iterations to "NOT converged"; now the
+    geometry is named."""
+    from rockphoto_plugin.core import simulate as sim
+    rng = np.random.default_rng(1)
+    pts = np.c_[rng.uniform(-30, 30, 60), rng.uniform(-20, 20, 60), rng.normal(0, 1, 60)]
+    cam = sim._camera()
+    eo = np.array([sim.look_at((0, -22, 50), (ax, ay, 0), roll=roll) for ax in (-10, 0, 10)
+                   for ay in (-5, 5) for roll in (0, np.pi / 2)])
+    net, _ = sim.observe([cam], np.zeros(len(eo), int), eo, pts, 0.1, rng)
+    line = _adjust_error(capsys, _write_network(tmp_path / "in", net), tmp_path)
+    assert line.startswith("all photos seem taken from one camera position (photos 'IMG_0"), line
+    assert line.endswith("the targets cannot be intersected; take the photos from two or more "
+                         "positions some distance apart"), line
+    # a few metres between the positions: adjusted as before
+    eo[::2, 0] += 3.0
+    net, _ = sim.observe([cam], np.zeros(len(eo), int), eo, pts, 0.1, rng)
+    cams, images, obs = _write_network(tmp_path / "moved", net)
+    rc, _, _ = run(capsys, "adjust", "--cameras", cams, "--images", images, "--observations",
+                   obs, "--out", tmp_path / "o2")
+    assert rc == 0
