@@ -13,10 +13,6 @@ from qgis.core import (QgsCoordinateReferenceSystem, QgsProcessingAlgorithm,
 from qgis.PyQt.QtCore import QCoreApplication
 
 
-def _tr(text):
-    return QCoreApplication.translate("CheckedAlgorithm", text)
-
-
 def _given(value):
     return value is not None and not (isinstance(value, str) and not value.strip())
 
@@ -28,7 +24,9 @@ def parameter_problems(algorithm, parameters):
     problems = []
     unknown = sorted(str(k) for k in parameters if k not in definitions)
     if unknown:
-        problems.append(_tr("unknown parameter(s) {names} (this algorithm has: {known})").format(
+        problems.append(QCoreApplication.translate(
+            "CheckedAlgorithm",
+            "unknown parameter(s) {names} (this algorithm has: {known})").format(
             names=", ".join(unknown), known=", ".join(sorted(definitions))))
     for name, definition in definitions.items():
         value = parameters.get(name)
@@ -40,12 +38,14 @@ def parameter_problems(algorithm, parameters):
             except (TypeError, ValueError):
                 continue                           # (a layer property, an expression...)
             if not math.isfinite(number):
-                problems.append(_tr("{name}: '{value}' is not a finite number").format(
+                problems.append(QCoreApplication.translate(
+                    "CheckedAlgorithm", "{name}: '{value}' is not a finite number").format(
                     name=name, value=value))
         elif isinstance(definition, QgsProcessingParameterCrs) and isinstance(value, str):
             if not QgsCoordinateReferenceSystem(value).isValid():
-                problems.append(_tr("{name}: '{value}' is not a coordinate reference system "
-                                    "QGIS knows").format(name=name, value=value))
+                problems.append(QCoreApplication.translate(
+                    "CheckedAlgorithm", "{name}: '{value}' is not a coordinate reference "
+                    "system QGIS knows").format(name=name, value=value))
     return problems
 
 

@@ -321,6 +321,8 @@ class _Visitor(ast.NodeVisitor):
     def _forwarded(self, expr):
         """Where a message that is no literal comes from, when it is
         an engine message made elsewhere; else None."""
+        if isinstance(expr, ast.Call) and _call_name(expr.func) == "Message":
+            return "a core.messages.Message: it carries its template, translated by template"
         if isinstance(expr, ast.Call) and _call_name(expr.func) == "str" and expr.args \
                 and isinstance(expr.args[0], ast.Name):
             for name, types in reversed(self.handlers):
