@@ -21,12 +21,12 @@ C_MM = (0.5, 10_000.0)
 TAN_HALF_FOV = (5e-4, math.tan(math.radians(85.0)))
 
 #: (field, factor, the message saying so) of a value typed in the wrong unit
-_FIXES = (("pixel_size_mm", 1e-3, QT_TRANSLATE_NOOP(
+_FIXES = (("pixel_size_mm", 1e-3, lambda camera, value, fixed: Message(QT_TRANSLATE_NOOP(
     "EngineMessages", "camera '{camera}': {value:g} mm looks 1000× too large (typed in "
-    "micrometres? that is {fixed:g} mm)")),
-          ("c_mm", 1e3, QT_TRANSLATE_NOOP(
+    "micrometres? that is {fixed:g} mm)"), camera=camera, value=value, fixed=fixed)),
+          ("c_mm", 1e3, lambda camera, value, fixed: Message(QT_TRANSLATE_NOOP(
               "EngineMessages", "camera '{camera}': {value:g} mm looks 1000× too small (typed "
-              "in metres? that is {fixed:g} mm)")))
+              "in metres? that is {fixed:g} mm)"), camera=camera, value=value, fixed=fixed)))
 
 
 def _problem(width_px, height_px, pixel_mm, c_mm):
@@ -62,11 +62,11 @@ def check_camera(camera, path=None, line=None):
     problem = _problem(**_arguments(values))
     if problem is None:
         return
-    for name, factor, template in _FIXES:
+    for name, factor, message in _FIXES:
         fixed = dict(values, **{name: values[name] * factor})
         if _problem(**_arguments(fixed)) is None:
-            raise InputError(Message(template, camera=camera.name, value=values[name],
-                                     fixed=fixed[name]), path=path, line=line, field=name)
+            raise InputError(message(camera=camera.name, value=values[name], fixed=fixed[name]),
+                             path=path, line=line, field=name)
     field, text = problem
     raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "camera '{camera}': {problem}"),
                              camera=camera.name, problem=text), path=path, line=line, field=field)

@@ -7,11 +7,11 @@ import stat
 from .errors import InputError
 from .messages import QT_TRANSLATE_NOOP, Message
 
-_KINDS = ((stat.S_ISFIFO, QT_TRANSLATE_NOOP("EngineMessages", "a named pipe (FIFO)")),
-          (stat.S_ISCHR, QT_TRANSLATE_NOOP("EngineMessages", "a device")),
-          (stat.S_ISBLK, QT_TRANSLATE_NOOP("EngineMessages", "a device")),
-          (stat.S_ISSOCK, QT_TRANSLATE_NOOP("EngineMessages", "a socket")),
-          (stat.S_ISDIR, QT_TRANSLATE_NOOP("EngineMessages", "a folder")))
+_KINDS = ((stat.S_ISFIFO, Message(QT_TRANSLATE_NOOP("EngineMessages", "a named pipe (FIFO)"))),
+          (stat.S_ISCHR, Message(QT_TRANSLATE_NOOP("EngineMessages", "a device"))),
+          (stat.S_ISBLK, Message(QT_TRANSLATE_NOOP("EngineMessages", "a device"))),
+          (stat.S_ISSOCK, Message(QT_TRANSLATE_NOOP("EngineMessages", "a socket"))),
+          (stat.S_ISDIR, Message(QT_TRANSLATE_NOOP("EngineMessages", "a folder"))))
 
 
 def special_kind(path):
@@ -23,7 +23,7 @@ def special_kind(path):
         return None                       # missing or unreadable: the reader says so
     for test, kind in _KINDS:
         if test(mode):
-            return Message(kind)
+            return kind
     return None
 
 
