@@ -41,7 +41,7 @@
     <message>
         <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>Datum</source>
-        <translation>座標系の基準 (データム)</translation>
+        <translation>データム</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="130"/>
@@ -79,27 +79,27 @@
         <translation>点の平均標準偏差 XYZ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="167"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="168"/>
         <source>Invalid datum index: {}</source>
         <translation>無効なデータム番号です: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="177"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="178"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="180"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="184"/>
         <source>Datum: {}; free interior parameters: {}</source>
         <translation>データム: {}、推定する内部標定要素: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="218"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="222"/>
         <source>RockPhoto points</source>
         <translation>RockPhoto 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="215"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="219"/>
         <source>Could not open {} as a layer</source>
         <translation>{} をレイヤとして開けませんでした</translation>
     </message>
@@ -212,59 +212,77 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="108"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="123"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="124"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="125"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="126"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="166"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="167"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
+    </message>
+</context>
+<context>
+    <name>CheckedAlgorithm</name>
+    <message>
+        <location filename="../rockphoto_plugin/processing/checked_algorithm.py" line="27"/>
+        <source>unknown parameter(s) {names} (this algorithm has: {known})</source>
+        <translation>不明なパラメーター {names}（このアルゴリズムのパラメーター: {known}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/checked_algorithm.py" line="41"/>
+        <source>{name}: &apos;{value}&apos; is not a finite number</source>
+        <translation>{name}: '{value}' は有限の数値ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/checked_algorithm.py" line="46"/>
+        <source>{name}: &apos;{value}&apos; is not a coordinate reference system QGIS knows</source>
+        <translation>{name}: '{value}' は QGIS が知っている座標参照系ではありません</translation>
     </message>
 </context>
 <context>
@@ -764,57 +782,57 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="774"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="777"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="184"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="212"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="64"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="66"/>
         <source>file not found</source>
         <translation>ファイルが見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="129"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="131"/>
         <source>photo not found</source>
         <translation>写真が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="72"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="74"/>
         <source>the file is empty (no header row)</source>
         <translation>ファイルが空です（見出し行がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="105"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="106"/>
         <source>truncated or corrupt JPEG (the data end before the end-of-image marker)</source>
         <translation>JPEG が途中で切れているか壊れています（画像終了マーカーの前でデータが終わっています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="141"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="150"/>
         <source>cannot read the photo (not a JPEG/TIFF/PNG image, or corrupt)</source>
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="232"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="235"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="236"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="239"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/approximations.py" line="201"/>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="276"/>
         <source>no two photos share 8 or more targets: the network cannot be oriented from scratch</source>
         <translation>共通のターゲットを8点以上持つ写真の組がありません：ネットワークを初めから標定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/approximations.py" line="218"/>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="294"/>
         <source>relative orientation failed for every photo pair</source>
         <translation>どの写真の組でも相互標定に失敗しました</translation>
     </message>
@@ -829,27 +847,27 @@ Choose the camera they were taken with, or create it.</source>
         <translation>平面の後方交会に失敗しました：点がカメラの後ろにあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/jobs.py" line="21"/>
+        <location filename="../rockphoto_plugin/core/jobs.py" line="22"/>
         <source>must be a positive number</source>
         <translation>正の数値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/outputs.py" line="30"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="32"/>
         <source>is a file, not a folder</source>
         <translation>フォルダーではなくファイルです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/outputs.py" line="33"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="35"/>
         <source>is a folder, not a file</source>
         <translation>ファイルではなくフォルダーです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/outputs.py" line="73"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="86"/>
         <source>the result would overwrite this input file: give another output</source>
         <translation>結果がこの入力ファイルを上書きしてしまいます：別の出力先を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="109"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="110"/>
         <source>truncated PNG (no IEND chunk)</source>
         <translation>PNG が途中で切れています（IEND チャンクがありません）</translation>
     </message>
@@ -869,82 +887,82 @@ Choose the camera they were taken with, or create it.</source>
         <translation>対応付けた観測のバンドル調整に失敗しました：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="49"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="52"/>
         <source>the design must be a JSON object</source>
         <translation>計画は JSON オブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="54"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="57"/>
         <source>missing key</source>
         <translation>キーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="101"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="104"/>
         <source>must be an object {{...}}</source>
         <translation>オブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="106"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="109"/>
         <source>must be a non-empty list [...]</source>
         <translation>空でないリスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="141"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="144"/>
         <source>must be a file name</source>
         <translation>ファイル名である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="227"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="231"/>
         <source>must be a list [...]</source>
         <translation>リスト [...] である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="280"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="284"/>
         <source>must be a text such as &quot;c,xp,yp,k1,k2&quot;</source>
         <translation>&quot;c,xp,yp,k1,k2&quot; のようなテキストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="292"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="296"/>
         <source>pre-analysis supports the inner datums only</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="212"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="241"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="42"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="43"/>
         <source>no image listed</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="382"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="411"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="758"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="840"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="421"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="450"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="446"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="475"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="462"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="491"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="465"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="494"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
@@ -964,17 +982,17 @@ Choose the camera they were taken with, or create it.</source>
         <translation>指定した参照点の合同性検定が不合格です：少なくとも1点が動いています（特定するには --stable auto を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="57"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="58"/>
         <source>give at least one --epoch to compare with the reference</source>
         <translation>基準計測回と比較する --epoch を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="185"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="186"/>
         <source>epoch dates missing: time-window rules and velocities not evaluated</source>
         <translation>計測回の日付がありません：期間の規則と速度は評価していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="124"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="125"/>
         <source>file missing</source>
         <translation>ファイルがありません</translation>
     </message>
@@ -1024,57 +1042,57 @@ Choose the camera they were taken with, or create it.</source>
         <translation>smooth は1以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="106"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="107"/>
         <source>rule file must be an object with a &apos;rules&apos; list</source>
         <translation>規則ファイルは 'rules' リストを持つオブジェクトである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="112"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="113"/>
         <source>&apos;levels&apos; must be a list of objects</source>
         <translation>'levels' はオブジェクトのリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="117"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="118"/>
         <source>&apos;levels&apos; must list I, II, III, IV in order</source>
         <translation>'levels' は I、II、III、IV を順に並べる必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="126"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="127"/>
         <source>a rule must be an object {{...}}</source>
         <translation>規則はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="130"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="131"/>
         <source>level must be one of I, II, III, IV</source>
         <translation>level は I、II、III、IV のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="136"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="137"/>
         <source>&apos;all&apos; must be a non-empty list of conditions</source>
         <translation>'all' は空でない条件のリストである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="144"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="145"/>
         <source>a condition must be an object {{...}}</source>
         <translation>条件はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="150"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="151"/>
         <source>quantity must be displacement, velocity or inverse_velocity</source>
         <translation>quantity は displacement（変位）、velocity（速度）、inverse_velocity（逆速度）のいずれかである必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="164"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="165"/>
         <source>window_days must be a positive number</source>
         <translation>window_days は正の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="185"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="186"/>
         <source>persist_epochs must be a whole number &gt;= 1</source>
         <translation>persist_epochs は1以上の整数である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="196"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="197"/>
         <source>rule file missing</source>
         <translation>規則ファイルがありません</translation>
     </message>
@@ -1134,17 +1152,17 @@ Choose the camera they were taken with, or create it.</source>
         <translation>{n} 枚の写真のどれも読み込めませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="76"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="85"/>
         <source>mixed time formats (ISO and days)</source>
         <translation>時刻の形式が混在しています（ISO と日数）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="81"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="90"/>
         <source>times out of order or repeated</source>
         <translation>時刻の順序が正しくないか、重複しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="88"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="97"/>
         <source>no data rows</source>
         <translation>データ行がありません</translation>
     </message>
@@ -1174,37 +1192,37 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="398"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="458"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="404"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="464"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="426"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="486"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="436"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="499"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="444"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="515"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="450"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="521"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="454"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="525"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
@@ -1214,42 +1232,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="652"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="734"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="690"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="772"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="695"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="777"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="753"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="835"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="778"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="860"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="802"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="884"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="814"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="896"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="841"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="923"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1294,12 +1312,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="828"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="831"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="49"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="53"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
@@ -1334,12 +1352,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="314"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="317"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="463"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="466"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
@@ -1354,7 +1372,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="134"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="143"/>
         <source>forecast history</source>
         <translation>予測の履歴</translation>
     </message>
@@ -1389,22 +1407,22 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="164"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="189"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="180"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="205"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="271"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="297"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="278"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="304"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
@@ -1479,7 +1497,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="920"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1002"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -1519,7 +1537,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>名前の変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/parallel.py" line="43"/>
+        <location filename="../rockphoto_plugin/core/parallel.py" line="44"/>
         <source>the number of workers cannot be negative</source>
         <translation>ワーカー数は負にできません</translation>
     </message>
@@ -1529,87 +1547,87 @@ Choose the camera they were taken with, or create it.</source>
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="145"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="146"/>
         <source>photo &apos;{image_names}&apos; has only {per_img} target(s) (at least {MIN_POINTS_PER_PHOTO} needed) and was left out</source>
         <translation>写真 '{image_names}' のターゲットは {per_img} 点だけです（{MIN_POINTS_PER_PHOTO} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="157"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="158"/>
         <source>target &apos;{target_names}&apos; is seen in one photo only and was left out</source>
         <translation>ターゲット '{target_names}' は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="227"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="230"/>
         <source>unknown datum &apos;{datum}&apos; (use {value})</source>
         <translation>不明なデータム '{datum}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="264"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="267"/>
         <source>control point &apos;{target_names}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
         <translation>基準点 '{target_names}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="307"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="310"/>
         <source>no usable observation is left (every photo has fewer than {MIN_POINTS_PER_PHOTO} targets or every target fewer than two rays)</source>
         <translation>使える観測が残っていません（どの写真もターゲットが {MIN_POINTS_PER_PHOTO} 点未満か、どのターゲットも光線が2本未満です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="429"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="432"/>
         <source>data snooping stopped after {rounds} rounds with observations still above its level |w| &gt; {level:.2f} (the round limit)</source>
         <translation>データスヌーピングは {rounds} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {level:.2f} を超える観測がまだ残っています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="438"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="441"/>
         <source>target &apos;{target_names}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
         <translation>ターゲット '{target_names}'：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="455"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="458"/>
         <source>target &apos;{target_names}&apos; could not be intersected and was left out</source>
         <translation>ターゲット '{target_names}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="468"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="471"/>
         <source>the adjustment did not converge in {iterations} iterations</source>
         <translation>調整計算は {iterations} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="473"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="476"/>
         <source>sigma0 is {sigma0:.1f}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {sigma0:.1f} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="482"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="485"/>
         <source>camera &apos;{cam}&apos;: parameters {p} and {q} are correlated ({rho:.3f})</source>
         <translation>カメラ '{cam}'：内部標定要素 {p} と {q} の相関が高い（{rho:.3f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="731"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="734"/>
         <source>scale bar {bar} was left out: its target {target_names} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target_names} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="749"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="752"/>
         <source>the scale bars {value} contradict each other (scale bar {bar}: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {value} が互いに矛盾しています（スケールバー {bar}：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m、w = {w:.1f}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="757"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="760"/>
         <source>scale bar {bar} disagrees with the network: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="781"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="784"/>
         <source>scale bar {bar} fails its test: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="804"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="807"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {ratio:g} x the median {value}) and are left out of the datum and of the summary&apos;s sigma: {names}{more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {value} の {ratio:g} 倍超）、データムと集計の標準偏差から除外しました：{names}{more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="830"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="833"/>
         <source>{n} target(s) are seen under an intersection angle below {min_angle_deg:.0f}° (weak geometry): {names}{more}</source>
         <translation>{n} 点のターゲットは交会角が {min_angle_deg:.0f}° 未満です（弱い幾何条件）：{names}{more}</translation>
     </message>
@@ -1619,12 +1637,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真 '{image_names}' は後方交会できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/approximations.py" line="184"/>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="185"/>
         <source>photo &apos;{image_names}&apos; sees too few oriented targets and was left out</source>
         <translation>写真 '{image_names}' には標定済みのターゲットが少なすぎるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/approximations.py" line="223"/>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="299"/>
         <source>the best photo pair ('{image_names}', '{image_names2}') has a small parallax ({ang:.1f}°); the approximate values may be poor</source>
         <translation>最良の写真の組（'{image_names}'、'{image_names2}'）でも視差が小さい（{ang:.1f}°）ため、概略値が不正確なおそれがあります</translation>
     </message>
@@ -1749,22 +1767,22 @@ Choose the camera they were taken with, or create it.</source>
         <translation>座標変換のターゲットの合い方が、指定した標準偏差より {sigma0:.1f} 倍悪くなっています（RMS {x:.1f} mm。残差 {detail}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/outputs.py" line="39"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="41"/>
         <source>&apos;{folder}&apos; is a file, so no folder can be made under it</source>
         <translation>'{folder}' はファイルなので、その下にフォルダーを作れません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/outputs.py" line="48"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="50"/>
         <source>cannot write in the folder &apos;{folder}&apos; ({strerror})</source>
         <translation>フォルダー '{folder}' に書き込めません（{strerror}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/outputs.py" line="92"/>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="105"/>
         <source>cannot write: {value}</source>
         <translation>書き込めません：{value}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/parallel.py" line="79"/>
+        <location filename="../rockphoto_plugin/core/parallel.py" line="80"/>
         <source>mode must be one of {value}, not {mode!r}</source>
         <translation>mode は {value} のいずれかである必要があります（{mode!r} は不可）</translation>
     </message>
@@ -1774,12 +1792,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>不明な色チャンネル '{channel}' です（{channel2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="132"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="134"/>
         <source>cannot read the photo: {strerror}</source>
         <translation>写真を読み込めません：{strerror}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="146"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="155"/>
         <source>the photo is {shape}×{shape2} px: too small to hold a target (at least {min_side_px} px a side)</source>
         <translation>写真が {shape}×{shape2} 画素しかなく、ターゲットを写すには小さすぎます（一辺 {min_side_px} 画素以上が必要）</translation>
     </message>
@@ -1824,187 +1842,187 @@ Choose the camera they were taken with, or create it.</source>
         <translation>透視偏心: ターゲット {targets} 個の観測 {observations} 件を補正、RMS {rms_px:.4f} 画素、最大 {max_px:.4f} 画素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="28"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="32"/>
         <source>not UTF-8 text ({reason})</source>
         <translation>UTF-8 のテキストではありません（{reason}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="39"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="42"/>
         <source>not valid JSON: {msg}</source>
         <translation>正しい JSON ではありません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="33"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="37"/>
         <source>cannot read: {strerror}</source>
         <translation>読み込めません：{strerror}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="63"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="66"/>
         <source>missing in {where}</source>
         <translation>{where} にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="70"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="73"/>
         <source>&apos;{obj}&apos; is not a number ({where})</source>
         <translation>'{obj}' は数値ではありません（{where}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="76"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="79"/>
         <source>&apos;{obj}&apos; is not a finite number ({where})</source>
         <translation>'{obj}' は有限の数値ではありません（{where}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="82"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="85"/>
         <source>must be positive ({where})</source>
         <translation>正の値が必要です（{where}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="87"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="90"/>
         <source>&apos;{obj}&apos; is not a whole number ({where})</source>
         <translation>'{obj}' は整数ではありません（{where}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="111"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="114"/>
         <source>{key}[{k}] must be an object {{...}}</source>
         <translation>{key}[{k}] はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="123"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="126"/>
         <source>must be [X, Y, Z] ({where})</source>
         <translation>[X, Y, Z] である必要があります（{where}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="128"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="131"/>
         <source>must be finite numbers ({where})</source>
         <translation>有限の数値である必要があります（{where}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="157"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="160"/>
         <source>target &apos;{name}&apos; listed twice (first at {first})</source>
         <translation>ターゲット '{name}' が2回あります（最初は {first}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="164"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="167"/>
         <source>at least 6 targets are needed, found {n}</source>
         <translation>ターゲットが6点以上必要です（{n} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="189"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="193"/>
         <source>{where} aims at its own position (no viewing direction)</source>
         <translation>{where} は自分の位置を向いています（視線方向がありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="196"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="200"/>
         <source>must be a non-empty list of angles ({where})</source>
         <translation>空でない角度のリストである必要があります（{where}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="205"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="209"/>
         <source>{where} looks straight along the Y axis: the angles omega, phi, kappa are undefined there (phi = ±90°); aim it slightly off the vertical</source>
         <translation>{where} は Y 軸の真上を向いています：そこでは角度 omega、phi、kappa が定まりません（phi = ±90°）。鉛直から少しずらして向けてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="217"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="221"/>
         <source>only {n_targets} target(s) fall inside two photos or more (at least 6 are needed): check the stations&apos; positions and aims against the targets</source>
         <translation>2枚以上の写真に入るターゲットが {n_targets} 点しかありません（6点以上必要）：撮影点の位置と向きをターゲットと照らし合わせて確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="232"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="236"/>
         <source>{where} must be an object {{...}}</source>
         <translation>{where} はオブジェクト {{...}} である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="239"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="243"/>
         <source>{where}: unknown target, or one not seen in two photos</source>
         <translation>{where}：不明なターゲットか、2枚以上の写真に写っていないターゲットです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="245"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="249"/>
         <source>{where}: a scale bar needs two different targets</source>
         <translation>{where}：スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/preanalysis.py" line="286"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="290"/>
         <source>unknown datum {datum!r} (inner-points or inner-all)</source>
         <translation>不明なデータム {datum!r} です（inner-points または inner-all）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="51"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="55"/>
         <source>missing column(s) {value} in the header (found: {found}){hint}</source>
         <translation>見出し行に列 {value} がありません（あった列：{found}）{hint}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="163"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="191"/>
         <source>&apos;{text}&apos; is not a number</source>
         <translation>'{text}' は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="169"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="197"/>
         <source>&apos;{text}&apos; is not a finite number</source>
         <translation>'{text}' は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="174"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="202"/>
         <source>must be positive, got {text}</source>
         <translation>正の値が必要です（{text}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="196"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="224"/>
         <source>camera &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>カメラ '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="224"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="253"/>
         <source>image &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>写真 '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="232"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="261"/>
         <source>camera &apos;{cam}&apos; is not in the cameras file</source>
         <translation>カメラ '{cam}' はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="243"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="272"/>
         <source>&apos;{epoch}&apos; is not an ISO 8601 date/time</source>
         <translation>'{epoch}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="340"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="369"/>
         <source>image &apos;{img}&apos; is not in the images file</source>
         <translation>写真 '{img}' は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="352"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="381"/>
         <source>column {col:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>列座標 {col:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="359"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="388"/>
         <source>row {row:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>行座標 {row:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="370"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="399"/>
         <source>target &apos;{tgt}&apos; measured twice in photo &apos;{img}&apos; (first on line {seen})</source>
         <translation>ターゲット '{tgt}' が写真 '{img}' で2回測定されています（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="396"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="425"/>
         <source>target &apos;{t}&apos; has no image observation</source>
         <translation>ターゲット '{t}' には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="411"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="440"/>
         <source>the scale bar {a}-{b} of {length:g} m is listed twice (first on line {seen})</source>
         <translation>長さ {length:g} m のスケールバー {a}-{b} が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="436"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="465"/>
         <source>control target &apos;{t}&apos; listed twice (first on line {seen})</source>
         <translation>基準点 '{t}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="452"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="481"/>
         <source>{path}, line {line}: control point &apos;{t}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 '{t}' はどの写真にも写っていないため除外しました</translation>
     </message>
@@ -2069,12 +2087,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>familywise は {value} のいずれかである必要があります（{familywise!r}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="148"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="149"/>
         <source>line {ta}-{tb}: target not in both epochs</source>
         <translation>測線 {ta}-{tb}：ターゲットが両方の計測回にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="190"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="191"/>
         <source>rule {r!r}: the survey cannot support this alarm for some targets (minimal detectable displacement at the family-wise level larger than the threshold)</source>
         <translation>規則 {r!r}：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
     </message>
@@ -2119,7 +2137,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回の日付の順序が正しくありません：{value} が {value2} より後ではありません（{value3}）。基準計測回を先に、計測回を時刻順に指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="158"/>
+        <location filename="../rockphoto_plugin/core/deformation/rules.py" line="159"/>
         <source>threshold must be a positive number ({UNITS})</source>
         <translation>threshold は正の数値である必要があります（{UNITS}）</translation>
     </message>
@@ -2149,32 +2167,32 @@ Choose the camera they were taken with, or create it.</source>
         <translation>トータルステーション座標系への3次元相似変換には共通のターゲットが3点以上必要です（{n} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="53"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="54"/>
         <source>the X,Y order is auto, ne (X north) or en (X east), not {xy_order!r}</source>
         <translation>X,Y の順序は auto、ne（X が北）、en（X が東）のいずれかです（{xy_order!r} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="67"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="69"/>
         <source>cannot read: {msg}</source>
         <translation>読み込めません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="79"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="81"/>
         <source>no target column (one of {value}) in the header (found: {value2})</source>
         <translation>見出し行にターゲットの列（{value} のいずれか）がありません（あった列：{value2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="87"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="89"/>
         <source>no height column (H, Z or height) in the header (found: {value})</source>
         <translation>見出し行に高さの列（H、Z、height）がありません（あった列：{value}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="114"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="116"/>
         <source>no coordinate columns: give E,N,H, N,E,H or X,Y,H (found: {value})</source>
         <translation>座標の列がありません：E,N,H、N,E,H、X,Y,H のいずれかを指定してください（あった列：{value}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="123"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="125"/>
         <source>target &apos;{t}&apos; listed twice (first on line {lines})</source>
         <translation>ターゲット '{t}' が2回あります（最初は {lines} 行目）</translation>
     </message>
@@ -2224,32 +2242,32 @@ Choose the camera they were taken with, or create it.</source>
         <translation>対応候補が {max_hypotheses} を超えています：標定が悪すぎるか、許容値（{tol_px:.1f} 画素）が広すぎます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="35"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="36"/>
         <source>no path for image &apos;{image}&apos;</source>
         <translation>写真 '{image}' のパスがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="54"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="55"/>
         <source>unknown code family &apos;{c}&apos; ({known})</source>
         <translation>不明なコードファミリー '{c}' です（{known}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="62"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="63"/>
         <source>{a} and {same} have the same {KINDS}-sector ring and cannot be read together: use one</source>
         <translation>{a} と {same} は同じ {KINDS} 分割のリングを持つため同時に読み取れません：どちらか一方を使ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="75"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="76"/>
         <source>must be larger than --min-diameter-px ({min_diameter_px:g})</source>
         <translation>--min-diameter-px（{min_diameter_px:g}）より大きい必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="95"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="96"/>
         <source>unknown code family &apos;{c}&apos; ({value}, aruco[:DICT_4X4_50])</source>
         <translation>不明なコードファミリー '{c}' です（{value}、aruco[:DICT_4X4_50]）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="198"/>
+        <location filename="../rockphoto_plugin/core/targets/photo_targets.py" line="199"/>
         <source>the surface around the targets is bright and uneven (its brightness changes by {x:.1f} % of the targets&apos; contrast across a target&apos;s radius, median of {n} photos): this biases each target&apos;s centre the same way in every photo, which the adjustment cannot see, so the predicted sigmas may be optimistic (by 1.2-1.4x on rendered surveys of this kind); flash-lit retro-reflective targets or targets on a dark mask avoid it</source>
         <translation>ターゲットの周囲の面が明るく不均一です（ターゲット半径の範囲で明るさがターゲットのコントラストの {x:.1f} % 変化します。{n} 枚の写真の中央値）：これはどの写真でも各ターゲットの中心を同じ向きにずらし、調整計算では検出できないため、予測される標準偏差が楽観的になるおそれがあります（この種の描画した計測では 1.2〜1.4 倍）。フラッシュで照らした再帰反射ターゲットか、暗いマスク上のターゲットを使えば避けられます</translation>
     </message>
@@ -2334,52 +2352,52 @@ Choose the camera they were taken with, or create it.</source>
         <translation>、大きさの規則 {min_diameter_px:.0f} 画素未満の {small} 点を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="115"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="116"/>
         <source>not the alignment of a compare output ({msg})</source>
         <translation>計測回比較の出力の位置合わせではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="168"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="193"/>
         <source>similarity or rigid, not {transform!r}</source>
         <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（{transform!r} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="173"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="198"/>
         <source>must be positive, not {ts_sigma_mm}</source>
         <translation>正の値が必要です（{ts_sigma_mm} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="188"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="213"/>
         <source>reading {folder}</source>
         <translation>{folder} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="215"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="241"/>
         <source>writing {out}</source>
         <translation>{out} を書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="43"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="52"/>
         <source>must be a whole number of {least} or more, not {value}</source>
         <translation>{least} 以上の整数が必要です（{value} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="49"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="58"/>
         <source>must lie between 0 and 1 (exclusive), not {level}</source>
         <translation>0 より大きく 1 より小さい値が必要です（{level} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="115"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="124"/>
         <source>{n} epoch(s): a forecast needs at least {n2} (--min-points {min_points} velocities, each over --smooth {smooth} intervals)</source>
         <translation>計測回は {n} 回です：予測には {n2} 回以上が必要です（--min-points {min_points} 個の速度、それぞれ --smooth {smooth} 区間）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="144"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="153"/>
         <source>forecast: failure {failure_time} ({x:g}% interval {lower} .. {value})</source>
         <translation>予測: 崩壊時期 {failure_time}（{x:g}% 区間 {lower} 〜 {value}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="150"/>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="159"/>
         <source>forecast: refused: {reason}</source>
         <translation>破壊時刻予測：行いません：{reason}</translation>
     </message>
@@ -2474,42 +2492,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="463"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="541"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="558"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="640"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="579"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="661"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="599"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="681"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="683"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="765"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="833"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="915"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="932"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1014"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="945"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1027"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -2719,22 +2737,22 @@ Choose the camera they were taken with, or create it.</source>
         <translation>{reason}。当てはめた破壊時刻は最後の観測より前です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="95"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="97"/>
         <source>{e} = east, {n} = north, {h} = height (by their labels)</source>
         <translation>{e} = 東、{n} = 北、{h} = 高さ（列名による）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="103"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="105"/>
         <source>X = north, Y = east, {h} = height</source>
         <translation>X = 北、Y = 東、{h} = 高さ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="107"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="109"/>
         <source>X = east, Y = north, {h} = height</source>
         <translation>X = 東、Y = 北、{h} = 高さ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="110"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="112"/>
         <source>{columns} (the CRS&apos;s axis order; --ts-xy says otherwise)</source>
         <translation>{columns}（座標系の軸の順序。--ts-xy で変更できます）</translation>
     </message>
@@ -2744,27 +2762,142 @@ Choose the camera they were taken with, or create it.</source>
         <translation>その点がそのターゲットから {distance:.1f} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="323"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="338"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="323"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="338"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="331"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="346"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="230"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="256"/>
         <source>export: {n} layers written to {path} ({layers}); arrows ×{factor:g}</source>
         <translation>書き出し：{n} 個のレイヤーを {path} に書き込みました（{layers}）。矢印 ×{factor:g}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="540"/>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="227"/>
+        <source>the network falls apart into {n} parts that cannot be joined (the first two share {shared} target(s)): {parts}; adjust each part on its own, or add photos that see targets of both</source>
+        <translation>ネットワークが結合できない {n} つの部分に分かれています（最初の二つに共通のターゲットは {shared} 個）: {parts}。部分ごとに調整計算するか、両方のターゲットが写る写真を追加してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="263"/>
+        <source>all photos seem taken from one camera position (photos &apos;{a}&apos; and &apos;{b}&apos; differ by a turn of the camera only, their rays by {mrad:.1f} mrad at most): the targets cannot be intersected; take the photos from two or more positions some distance apart</source>
+        <translation>すべての写真が同じカメラ位置から撮影されているようです（写真 '{a}' と '{b}' はカメラの向きが違うだけで、光線の差は最大 {mrad:.1f} mrad）。ターゲットを前方交会できません。離れた二か所以上の位置から撮影してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="24"/>
+        <source>camera '{camera}': {value:g} mm looks 1000× too large (typed in micrometres? that is {fixed:g} mm)</source>
+        <translation>カメラ '{camera}': {value:g} mm は 1000 倍大きすぎるようです（マイクロメートルで入力しましたか？ それなら {fixed:g} mm です）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="24"/>
+        <source>camera '{camera}': {value:g} mm looks 1000× too small (typed in metres? that is {fixed:g} mm)</source>
+        <translation>カメラ '{camera}': {value:g} mm は 1000 倍小さすぎるようです（メートルで入力しましたか？ それなら {fixed:g} mm です）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="37"/>
+        <source>{value:g} px is not a plausible photo side (1 to {most} px)</source>
+        <translation>{value:g} px は写真の辺の長さとしてありえません（1〜{most} px）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="43"/>
+        <source>{value:g} {unit} is not plausible ({low:g} to {high:g} {unit})</source>
+        <translation>{value:g} {unit} はありえない値です（{low:g}〜{high:g} {unit}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="48"/>
+        <source>a sensor {sensor:.4g} mm wide behind c = {c:g} mm sees {fov:.3g}°, which no frame camera does: check pixel_size_mm and c_mm</source>
+        <translation>幅 {sensor:.4g} mm の撮像素子と c = {c:g} mm では画角が {fov:.3g}° となり、フレームカメラではありえません。pixel_size_mm と c_mm を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="71"/>
+        <source>camera &apos;{camera}&apos;: {problem}</source>
+        <translation>カメラ '{camera}': {problem}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
+        <source>a named pipe (FIFO)</source>
+        <translation>名前付きパイプ（FIFO）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
+        <source>a device</source>
+        <translation>デバイス</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
+        <source>a socket</source>
+        <translation>ソケット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
+        <source>a folder</source>
+        <translation>フォルダー</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="35"/>
+        <source>is {kind}, not a file: give a file</source>
+        <translation>{kind}であり、ファイルではありません。ファイルを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/jobs.py" line="49"/>
+        <source>holds an earlier pipeline&apos;s result ({files}) that this adjustment would not replace, so the folder would mix two runs: give another --out, or that folder&apos;s observations.csv as --observations</source>
+        <translation>以前のパイプラインの結果（{files}）があり、この調整計算では置き換えられないため、フォルダー内に二つの実行結果が混在します。別の --out を指定するか、そのフォルダーの observations.csv を --observations に指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="78"/>
+        <source>is {kind}: a result would replace it; give the path of a file or folder</source>
+        <translation>{kind}です。結果で置き換えられてしまうため、ファイルかフォルダーのパスを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="142"/>
+        <source>the photo file is empty (0 bytes)</source>
+        <translation>写真ファイルが空です（0 バイト）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="163"/>
+        <source>{bad} of the photo&apos;s {total} pixel values are not numbers (NaN or infinite): fill them or export the photo again</source>
+        <translation>写真の {total} 個の画素値のうち {bad} 個が数値ではありません（NaN または無限大）。値を埋めるか写真を書き出し直してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="175"/>
+        <source>cannot be read as CSV ({reason}): not a rockphoto table?</source>
+        <translation>CSV として読めません（{reason}）。rockphoto の表ではないのでは？</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="166"/>
+        <source>the comparison was made from other epochs than --epochs (compared, not exported: {missing}; exported, not compared: {extra}): give the comparison&apos;s epochs or compare these</source>
+        <translation>比較は --epochs とは別の計測回から作られています（比較済みで出力対象外: {missing}、出力対象で未比較: {extra}）。比較に使った計測回を指定するか、これらの計測回で比較し直してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="46"/>
+        <source>at most {most} replicates, not {value} (they would not fit in the memory)</source>
+        <translation>反復回数は最大 {most} です。{value} は指定できません（メモリーに収まりません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="60"/>
+        <source>the site is being written by another program; try again</source>
+        <translation>現場ファイルは別のプログラムが書き込み中です。しばらくしてからもう一度実行してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="64"/>
+        <source>the site file is read-only: it can be looked at, not changed</source>
+        <translation>現場ファイルは読み取り専用です。表示はできますが変更はできません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="535"/>
+        <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
+        <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="543"/>
         <source>robust start</source>
         <translation>ロバスト推定による過誤の事前除去</translation>
     </message>
@@ -2782,6 +2915,16 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/core/lens_selection.py" line="203"/>
         <source>lens model: {group} left out: its parameters cannot be told apart from the others with these photos ({pair} correlated {rho:.4f})</source>
         <translation>レンズモデル：{group} は除きました。これらの写真ではそのパラメータを他と区別できません（{pair} の相関 {rho:.4f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="423"/>
+        <source>the photos of camera &apos;{camera}&apos; carry no body serial number: one camera is proposed per photo series ({series}); give the photos of one body the same camera</source>
+        <translation>カメラ「{camera}」の写真には本体のシリアル番号がありません。写真のシリーズごとに 1 台のカメラを提案します（{series}）。同じ本体で撮った写真には同じカメラを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="439"/>
+        <source>{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: enter the focal length of the lens (mm)</source>
+        <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/core/residual_pattern.py" line="136"/>
@@ -2849,17 +2992,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>分割検査には両方の部分で決まるターゲットが {k} 個以上必要ですが、共通は {n} 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="408"/>
-        <source>the photos of camera &apos;{camera}&apos; carry no body serial number: one camera is proposed per photo series ({series}); give the photos of one body the same camera</source>
-        <translation>カメラ「{camera}」の写真には本体のシリアル番号がありません。写真のシリーズごとに 1 台のカメラを提案します（{series}）。同じ本体で撮った写真には同じカメラを指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="424"/>
-        <source>{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: enter the focal length of the lens (mm)</source>
-        <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="362"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="420"/>
         <source>cannot bring the site from schema {old} to {new}: {reason}</source>
         <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
     </message>
@@ -2877,47 +3010,47 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="64"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="68"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="69"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="77"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="64"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -3222,17 +3355,17 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>MessageLine</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/message_line.py" line="55"/>
+        <location filename="../rockphoto_plugin/gui/message_line.py" line="57"/>
         <source>Details…</source>
         <translation>詳細…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/message_line.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/message_line.py" line="58"/>
         <source>The whole message</source>
         <translation>メッセージ全文</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/message_line.py" line="92"/>
+        <location filename="../rockphoto_plugin/gui/message_line.py" line="99"/>
         <source>RockPhoto message</source>
         <translation>RockPhoto メッセージ</translation>
     </message>
@@ -3734,77 +3867,77 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>PipelineAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="57"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="56"/>
         <source>Photos to coordinates (detect, match, adjust)</source>
         <translation>写真から座標へ（検出・対応付け・調整）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="60"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="59"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="66"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Detects and decodes the targets in the photos, finds the scale bars of the bar library by their coded targets, orients the photos from the coded targets, matches the uncoded targets across photos and runs the bundle adjustment.</source>
         <translation>写真中のターゲットを検出・解読し、コードターゲットからスケールバーライブラリのスケールバーを見つけ、コードターゲットで写真を標定し、コードなしターゲットを写真間で対応付けて、バンドル調整を実行します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="84"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="83"/>
         <source>Images file (CSV: image,camera,path)</source>
         <translation>画像ファイル（CSV: image,camera,path）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="86"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="85"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="88"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="87"/>
         <source>Scale bar library (CSV) [bar,from_id,to_id,length_m,sigma_m]</source>
         <translation>スケールバーライブラリ（CSV）[bar,from_id,to_id,length_m,sigma_m]</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="91"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="90"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="93"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="92"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="95"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="94"/>
         <source>Target polarity</source>
         <translation>ターゲットの明暗</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="101"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="100"/>
         <source>Coded target families</source>
         <translation>コードターゲットの種類</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="103"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="102"/>
         <source>Free interior parameters</source>
         <translation>推定する内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="107"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="109"/>
         <source>sigma0 (px)</source>
         <translation>σ0（画素）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="110"/>
         <source>sigma XYZ (m)</source>
         <translation>sigma XYZ（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="112"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="111"/>
         <source>Uncoded targets matched</source>
         <translation>対応付けたコードなしターゲット</translation>
     </message>
@@ -3814,27 +3947,27 @@ Choose the camera they were taken with, or create it.</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="98"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="97"/>
         <source>Colour band measured (green avoids lateral chromatic aberration)</source>
         <translation>計測に使う色チャンネル（緑は倍率色収差の影響を避ける）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="66"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>The perspective eccentricity of the circular targets (the centre of a target&apos;s imaged ellipse is not the image of its centre) is estimated from a first adjustment and removed before the final one.</source>
         <translation>円形ターゲットの透視偏心（写った楕円の中心はターゲット中心の像と一致しない）を最初の調整結果から推定し、最終の調整の前に補正します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="66"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Writes the adjust output folder plus observations.csv (with the applied correction), scalebars.csv and matching.json (matching and eccentricity statistics, warnings, the ambiguous cases left out).</source>
         <translation>調整結果フォルダに加えて observations.csv（適用した補正量を含む）、scalebars.csv、matching.json（対応付けと偏心補正の統計、警告、除外した曖昧な対応）を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="105"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="104"/>
         <source>Correct the perspective eccentricity of the targets</source>
         <translation>ターゲットの透視偏心を補正する</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="66"/>
+        <location filename="../rockphoto_plugin/processing/pipeline_algorithm.py" line="65"/>
         <source>Coded families: ring12, ring14, mmvii14 (MicMac MMVII&apos;s 14-bit targets, their numbering), aruco[:DICT_4X4_50] (comma-separated). Once the photos are oriented, a coded target read as a wrong code (a ring partly in shadow) is found by its ray and given back to the target it images.</source>
         <translation>コードの種類：ring12、ring14、mmvii14（MicMac MMVII の14ビットターゲット、その番号）、aruco[:DICT_4X4_50]（カンマ区切り）。写真の標定後、誤ったコードとして読まれたコードターゲット（リングの一部が影になった場合など）をその光線から見つけ、実際に写っているターゲットに戻します。</translation>
     </message>
@@ -3867,7 +4000,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="65"/>
+        <location filename="../rockphoto_plugin/processing/plan_algorithm.py" line="66"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
@@ -3918,7 +4051,7 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/result_layers.py" line="22"/>
         <source>Targets of run {}</source>
-        <translation>実行 {} のターゲット</translation>
+        <translation>計算 {} のターゲット</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/result_layers.py" line="48"/>
@@ -3936,7 +4069,7 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="179"/>
         <source>Adjustment run of this epoch</source>
-        <translation>この計測回の調整実行</translation>
+        <translation>この計測回の調整計算</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="182"/>
@@ -4206,12 +4339,12 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="348"/>
         <source>Epoch {0} — run {1}</source>
-        <translation>計測回 {0} — 実行 {1}</translation>
+        <translation>計測回 {0} — 計算 {1}</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="350"/>
         <source>Run {0} · {1}</source>
-        <translation>実行 {0} · {1}</translation>
+        <translation>計算 {0} · {1}</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
@@ -4296,12 +4429,12 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
         <source>Scale bars: none in this run</source>
-        <translation>スケールバー: この実行にはなし</translation>
+        <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
         <source>Control points: none in this run</source>
-        <translation>基準点: この実行にはなし</translation>
+        <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="522"/>
@@ -4327,539 +4460,539 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="242"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="273"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="274"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="276"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="277"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="280"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="281"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="303"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="305"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="305"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="307"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="307"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="309"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="319"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="320"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="344"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="346"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="345"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="348"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="350"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="349"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="395"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="397"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="411"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="413"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="413"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="415"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="955"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="958"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="421"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="439"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="441"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="473"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="501"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="503"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="492"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="494"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="495"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="497"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="503"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="530"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="533"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="534"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="540"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="543"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="560"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="553"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="556"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="560"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="568"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="571"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="831"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="834"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="833"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="835"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="837"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="849"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="877"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="880"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="878"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="890"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="893"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="933"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="936"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="938"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="941"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="943"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1039"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1042"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1082"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1098"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1101"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1098"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1101"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1102"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1102"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1106"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1106"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1117"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1133"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1178"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1181"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1182"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1185"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1186"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1189"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1198"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1201"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="688"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1209"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1212"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1161"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1164"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="293"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="295"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="535"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="538"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="292"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="353"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1297"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1300"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1301"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1304"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="766"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="769"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
         <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="360"/>
         <source>Time series on the map</source>
         <translation>地図上で経時変化を見る</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="361"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="363"/>
         <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1272"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1275"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1307"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1310"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1387"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1390"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1399"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1402"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="364"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="366"/>
         <source>Name targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="367"/>
         <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1235"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1238"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1239"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1242"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="955"/>
-        <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
-        <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="677"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="680"/>
         <source>Runs</source>
         <translation>計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="369"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="373"/>
         <source>The compared epochs on the face (X along the face, Y up the dip) in a window of their own</source>
         <translation>比較した計測回を正面図（X は法面に沿って水平、Y は傾斜の上向き）として別ウィンドウに表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="374"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
         <source>TS check…</source>
         <translation>TS 検証…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="378"/>
         <source>The total-station check points of the last comparison (ΔE ΔN ΔH, RMS, outliers)</source>
         <translation>直前の比較のトータルステーション検証点（ΔE ΔN ΔH、RMS、外れ値）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="451"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
         <source>Results…</source>
         <translation>結果…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="454"/>
         <source>Open the selected run in the results panel</source>
         <translation>選んだ計算を結果パネルで開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="677"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="680"/>
         <source>Runs ({})</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="687"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="696"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="903"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="906"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="903"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="906"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="935"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="938"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1254"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="958"/>
+        <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
+        <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1257"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1305"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1308"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1314"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1317"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
     </message>

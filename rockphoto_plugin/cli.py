@@ -11,12 +11,16 @@ the list of commands (``--help``).
 
 Every bad input is answered by one line on stderr and a non-zero exit: 2 for
 bad input (a file, line and field named), 3 when the network cannot be
-solved.  ``--out`` is checked before any computation.
+solved.  ``--out`` is checked before any computation.  Ctrl-C (or a
+SIGTERM) ends the run with one line and status 130: every output is written
+whole at the end or not at all, so nothing is written.
 """
 import argparse
 import importlib
 import os
+import signal
 import sys
+import threading
 import warnings
 
 from rockphoto_plugin.core.errors import InputError
@@ -63,16 +67,37 @@ def _command(argv):
     return argv[0] if argv and argv[0] in COMMAND_MODULES else None
 
 
+class _Terminated(BaseException):
+    """A SIGTERM, raised like Ctrl-C's KeyboardInterrupt so that the
+    temporary files are removed on the way out."""
+
+
+def _terminate(signum, frame):
+    raise _Terminated()
+
+
 def main(argv=None):
-    argv = sys.argv[1:] if argv is None else list(argv)
-    command = _command(argv)
-    parser = build_parser([command] if command else COMMAND_MODULES)
-    args = parser.parse_args(argv)
-    # NumPy's overflow/invalid-value notices are not for the user: the engine
-    # checks its results and reports in its own words
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return _run(args)
+    try:
+        argv = sys.argv[1:] if argv is None else list(argv)
+        command = _command(argv)
+        parser = build_parser([command] if command else COMMAND_MODULES)
+        args = parser.parse_args(argv)
+        if threading.current_thread() is threading.main_thread():
+            previous = signal.signal(signal.SIGTERM, _terminate)
+        else:                                   # (signals go to the main thread only)
+            previous = None
+        try:
+            # NumPy's overflow/invalid-value notices are not for the user: the engine
+            # checks its results and reports in its own words
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                return _run(args)
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGTERM, previous)
+    except (KeyboardInterrupt, _Terminated):
+        print("rockphoto: cancelled, nothing written", file=sys.stderr)
+        return 130
 
 
 def _inputs(args):

@@ -111,6 +111,7 @@ def read_compare_folder(folder) -> CompareData:
                                        np.array(t["translation_m"], float))
             paths[e["epoch"]] = e.get("path")
         reference = al["reference"]
+        paths.setdefault(reference, al.get("reference_path"))
     except (KeyError, TypeError, ValueError) as exc:
         raise InputError(Message(QT_TRANSLATE_NOOP(
                                  "EngineMessages",
@@ -144,6 +145,30 @@ def read_stations(folder, label):
         except ValueError:
             continue
     return out
+
+
+def check_same_epochs(epochs, cmp, compare_path):
+    """InputError (field ``--compare``) when the comparison was made from
+    other epoch folders than those exported: its displacements and strains
+    would be drawn beside epochs they do not belong to."""
+    if cmp is None:
+        return
+    known = [p for p in cmp.paths.values() if p]
+    if len(known) == len(cmp.paths) and known:
+        compared = {os.path.realpath(p): p for p in known}
+        exported = {os.path.realpath(e.path): e.path for e in epochs}
+    else:                                  # (a comparison that kept no folders: by label)
+        compared = {lab: lab for lab in cmp.paths}
+        exported = {e.label: e.label for e in epochs}
+    missing = [compared[k] for k in compared if k not in exported]
+    extra = [exported[k] for k in exported if k not in compared]
+    if missing or extra:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the comparison was made from other epochs than --epochs "
+            "(compared, not exported: {missing}; exported, not compared: {extra}): give the "
+            "comparison's epochs or compare these"),
+            missing=", ".join(missing) or "-", extra=", ".join(extra) or "-"),
+            path=compare_path, field="--compare")
 
 
 def _label_epochs(epochs, cmp):
@@ -191,6 +216,7 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
                                                                   folder=folder))
         epochs.append(read_epoch(folder))
     cmp = read_compare_folder(request.compare) if request.compare else None
+    check_same_epochs(epochs, cmp, request.compare)
     _label_epochs(epochs, cmp)
     north = info.first_axis_north if info else True
     inputs = LayerInputs(

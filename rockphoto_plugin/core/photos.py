@@ -19,6 +19,7 @@ import numpy as np
 
 from ..paths import resource
 from .errors import InputError
+from .input_paths import check_regular_file
 from .project_files import _name, _number, read_table
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
@@ -122,6 +123,7 @@ def read_photo(path, channel="green", min_side_px=0):
                                  "unknown colour channel '{channel}' ({channel2})"),
                                  channel=channel, channel2=", ".join(CHANNELS)),
                          field="channel")
+    check_regular_file(path)
     try:
         with open(path, "rb") as fh:
             data = fh.read()
@@ -136,7 +138,14 @@ def read_photo(path, channel="green", min_side_px=0):
     problem = _truncated(data)
     if problem:
         raise InputError(problem, path=path)
-    img = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_UNCHANGED | cv2.IMREAD_ANYDEPTH)
+    if not data:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the photo file is empty (0 bytes)")), path=path)
+    try:
+        img = cv2.imdecode(np.frombuffer(data, np.uint8),
+                           cv2.IMREAD_UNCHANGED | cv2.IMREAD_ANYDEPTH)
+    except cv2.error:
+        img = None
     if img is None or img.size == 0:
         raise InputError(Message(QT_TRANSLATE_NOOP(
                                  "EngineMessages",
@@ -149,6 +158,12 @@ def read_photo(path, channel="green", min_side_px=0):
                                  "(at least {min_side_px} px a side)"),
                                  shape=int(img.shape[1]), shape2=int(img.shape[0]),
                                  min_side_px=int(min_side_px)), path=path)
+    if img.dtype.kind == "f" and not np.isfinite(img).all():
+        bad = int(np.count_nonzero(~np.isfinite(img)))
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "{bad} of the photo's {total} pixel values are not numbers "
+            "(NaN or infinite): fill them or export the photo again"),
+            bad=bad, total=int(img.size)), path=path)
     if img.ndim == 3 and img.shape[2] == 1:
         img = img[:, :, 0]
     if img.ndim == 3:

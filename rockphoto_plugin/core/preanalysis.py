@@ -13,9 +13,11 @@ import os
 import numpy as np
 
 from . import precision as precision_mod
+from .camera_check import check_camera
 from .camera_model import DEFAULT_CALIB, Camera, parse_calib
 from .datum import DATUMS, select_datum_points
 from .errors import InputError
+from .input_paths import check_regular_file
 from .results_files import _csv_text, point_rows
 from .simulate import look_at, observe
 from .solver import Bundle, Options, State
@@ -24,6 +26,7 @@ from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_o
 
 
 def read_design(path):
+    check_regular_file(path)
     try:
         with open(path, encoding="utf-8-sig") as fh:
             d = json.load(fh)
@@ -179,6 +182,7 @@ def design_network(d, path="design"):
                  int(_num(cd, "width_px", path, "camera", True, integer=True)),
                  int(_num(cd, "height_px", path, "camera", True, integer=True)),
                  _num(cd, "pixel_size_mm", path, "camera", True), params)
+    check_camera(cam, path)
     names, pts = _targets(d, path)
     eo, inames = [], []
     for k, s in enumerate(_items(d, "stations", list, path)):

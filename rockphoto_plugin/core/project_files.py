@@ -8,16 +8,20 @@ import operator
 
 import numpy as np
 
+from .camera_check import check_camera
 from .camera_model import PARAM_COLUMNS, Camera
+from .csv_cells import unescape
 from .errors import InputError
 from .gc_pause import gc_paused
+from .input_paths import check_regular_file
 from .network import Network, ScaleBar
-from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 
 def read_text(path):
     """The text of an input file (the one place where files are decoded:
-    UTF-8, with or without a BOM)."""
+    UTF-8, with or without a BOM); a FIFO, a device or a folder is refused."""
+    check_regular_file(path)
     try:
         with open(path, newline="", encoding="utf-8-sig") as fh:
             return fh.read()
@@ -62,7 +66,7 @@ def _records(text, path, required):
     for the ``required`` columns, then the data rows as lists of fields
     (blank and ``#`` comment lines skipped)."""
     if '"' in text:
-        reader = csv.reader(text.splitlines())
+        reader = _csv_rows(csv.reader(text.splitlines()), path)
     else:                                 # what csv reads in a text without quotes, faster
         reader = [line.split(",") if line else [] for line in text.splitlines()]
     header = None
@@ -121,8 +125,17 @@ def read_table(path, required, optional=()):
     with gc_paused():
         header, lines, rows = _records(read_text(path), path, required)
         where = _positions(header, required, optional).items()
-        return [(lineno, {name: row[i].strip() if i < len(row) else "" for name, i in where})
+        return [(lineno, {name: unescape(row[i].strip()) if i < len(row) else ""
+                          for name, i in where})
                 for lineno, row in zip(lines, rows)]
+
+
+def _unescaped(column):
+    """A column's texts with the spreadsheet escape of names removed (see
+    :mod:`.csv_cells`); the column itself when no cell carries one."""
+    if any(t[:1] == "'" for t in column):
+        return list(map(unescape, column))
+    return column
 
 
 def read_columns(path, required, optional=()):
@@ -136,7 +149,7 @@ def read_columns(path, required, optional=()):
         fields = ",".join(lines[1:]).split(",")
         n = len(lines) - 1
         return list(range(2, n + 2)), {
-            name: list(map(str.strip, fields[i::width])) if i < width else [""] * n
+            name: _unescaped(list(map(str.strip, fields[i::width]))) if i < width else [""] * n
             for name, i in _positions(header, required, optional).items()}
     with gc_paused():
         header, lines, rows = _records(text, path, required)
@@ -144,10 +157,25 @@ def read_columns(path, required, optional=()):
     columns = {}
     for name, i in _positions(header, required, optional).items():
         if i < shortest:
-            columns[name] = list(map(str.strip, map(operator.itemgetter(i), rows)))
+            columns[name] = _unescaped(list(map(str.strip, map(operator.itemgetter(i), rows))))
         else:
-            columns[name] = [row[i].strip() if i < len(row) else "" for row in rows]
+            columns[name] = _unescaped([row[i].strip() if i < len(row) else "" for row in rows])
     return lines, columns
+
+
+def _csv_rows(reader, path):
+    """The rows of ``reader``; a line the csv module refuses (a field longer
+    than its limit, a stray NUL) is an InputError naming the line."""
+    while True:
+        try:
+            row = next(reader)
+        except StopIteration:
+            return
+        except csv.Error as exc:
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "cannot be read as CSV ({reason}): not a rockphoto table?"),
+                reason=message_of(exc)), path=path, line=reader.line_num) from None
+        yield row
 
 
 def _number(rec, name, path, line, default=None, positive=False, integer=False):
@@ -208,6 +236,7 @@ def read_cameras(path):
                            _number(rec, "height_px", path, line, positive=True, integer=True),
                            _number(rec, "pixel_size_mm", path, line, positive=True),
                            params))
+        check_camera(cams[-1], path, line)
     if not cams:
         raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no camera listed")),
                          path=path)

@@ -1,6 +1,8 @@
 """A message that never grows its window (issue 17.2): the first line of a
 message, elided to the width it has, the whole text in its tooltip and in a
 *Details…* dialog when there is more than that line."""
+import html
+
 from qgis.PyQt.QtCore import Qt
 from qgis.PyQt.QtWidgets import (QDialog, QDialogButtonBox, QHBoxLayout, QLabel,
                                  QPlainTextEdit, QSizePolicy, QToolButton, QVBoxLayout,
@@ -64,13 +66,18 @@ class MessageLine(QWidget):
     def setText(self, text):  # noqa: N802 - Qt API
         text = str(text or "")
         self.label.setText(text)
-        self.label.setToolTip(text)
+        # a tooltip takes text that looks like HTML for HTML: names from files are not
+        self.label.setToolTip("<qt>%s</qt>" % html.escape(text).replace("\n", "<br>")
+                              if text else "")
         lines = text.strip().split("\n")
         fits = self.label.fontMetrics().horizontalAdvance(lines[0]) <= self.label.width()
         self.details_button.setVisible(len(lines) > 1 or not fits and bool(text))
 
     def text(self):
         return self.label.text()
+
+    def textFormat(self):  # noqa: N802 - Qt API
+        return self.label.textFormat()
 
     def clear(self):
         self.setText("")

@@ -387,3 +387,17 @@ def test_photos_without_focal_length_ask_for_it_once(dock, qtbot, monkeypatch, t
         assert set(cams) == {"Nikon D5600 (body1) 18mm", "Nikon D5600 (body2) 18mm"}
         assert {p.camera for p in site.photos("e1") if p.name == "DSC_0101"} == \
             {"Nikon D5600 (body2) 18mm"}
+
+
+def test_html_in_a_message_is_shown_as_text(dock):
+    """A target name holding HTML (``<img src=...>``, ``<a href=...>``) was
+    rendered by the dock's message label; it is shown as the text it is."""
+    from qgis.core import Qgis
+    from qgis.PyQt.QtCore import Qt
+
+    name = "<b>T1</b><img src='http://x.invalid/a.png'>"
+    dock.show_message("target '%s' has one ray" % name, Qgis.MessageLevel.Warning)
+    assert dock.message.textFormat() == Qt.PlainText
+    assert dock.message.text() == "target '%s' has one ray" % name
+    for label in (dock.result_label, dock.site_label):
+        assert label.textFormat() == Qt.PlainText

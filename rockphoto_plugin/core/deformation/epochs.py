@@ -180,7 +180,7 @@ def read_epoch(folder, label=None):
                                  "not the summary of an adjust output (a JSON object)")),
                          path=p_sum)
     sigma0 = summary.get("sigma0")
-    if not isinstance(sigma0, (int, float)) or not sigma0 > 0:
+    if not isinstance(sigma0, (int, float)) or not 0 < sigma0 < math.inf:
         raise InputError(Message(QT_TRANSLATE_NOOP(
                                  "EngineMessages",
                                  "sigma0 must be a positive number, got {sigma0!r}"),

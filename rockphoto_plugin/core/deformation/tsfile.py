@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.input_paths import check_regular_file
 from rockphoto_plugin.core.project_files import _name, _number, read_table
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
@@ -55,6 +56,7 @@ def read_ts_points(path, first_axis_north=True, xy_order="auto"):
                                  "the X,Y order is auto, ne (X north) or en (X east), not "
                                  "{xy_order!r}"),
                                  xy_order=xy_order), field="ts-xy")
+    check_regular_file(path)
     try:
         with open(path, newline="", encoding="utf-8-sig") as fh:
             header = next((r for r in csv.reader(fh)
