@@ -256,7 +256,7 @@ def _georeference(inputs, ref, options):
 
     try:
         fit = fit_georef(common, x, y, options.transform, sig, cy, reject=options.reject,
-                         path=ts.path)
+                         path=ts.path, columns=ts.columns)
     except InputError as exc:
         if "cannot be identified" not in exc.problem:
             raise

@@ -7,9 +7,12 @@ from typing import List, Optional
 
 import numpy as np
 
+from rockphoto_plugin.core.crs import crs_info
 from rockphoto_plugin.core.deformation import analysis, tscheck as ts
 from rockphoto_plugin.core.deformation.epochs import read_points
+from rockphoto_plugin.core.deformation.tsfile import TsPoints, read_ts_points
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_, Message
 from rockphoto_plugin.core.outputs import check_output, json_text, write_folder
 from rockphoto_plugin.core.project_files import _name, _number, read_table
 
@@ -18,11 +21,13 @@ from rockphoto_plugin.core.project_files import _name, _number, read_table
 class TsCheckRequest:
     points: str                      # points.csv of an adjust output
     out: str                         # output folder
-    ts: Optional[str] = None         # total-station coordinates target,X,Y,Z
+    ts: Optional[object] = None      # total-station file (CSV or SIMA) or TsPoints
     pairs: Optional[str] = None      # pairs a,b[,distance_m]
     ts_sigma_mm: float = 3.0
     ts_ppm: float = 3.0
     k: float = 3.0                   # outlier factor
+    crs: Optional[str] = None        # CRS of the TS file: its axis order reads X,Y columns
+    ts_xy: str = "auto"              # X,Y columns: auto (by the CRS; none: X east), ne, en
 
 
 @dataclass
@@ -34,21 +39,18 @@ class TsCheckResult:
     report: dict = field(default_factory=dict)      # the content of tscheck.json
     files: List[str] = field(default_factory=list)
     messages: List[str] = field(default_factory=list)
+    warnings: List[str] = field(default_factory=list)
+    suspects: List[str] = field(default_factory=list)   # points named by the check
 
 
-def _read_ts(path):
-    """Total-station coordinates {target: xyz}."""
-    out, first = {}, {}
-    for line, rec in read_table(path, ["target", "x", "y", "z"]):
-        t = _name(rec, "target", path, line)
-        if t in out:
-            raise InputError("target '%s' listed twice (first on line %d)" % (t, first[t]),
-                             path=path, line=line, field="target")
-        first[t] = line
-        out[t] = np.array([_number(rec, c, path, line) for c in "xyz"])
-    if not out:
-        raise InputError("no target listed", path=path)
-    return out
+def read_ts(source, crs=None, ts_xy="auto"):
+    """Total-station points of a file (CSV or SIMA, :func:`tsfile.read_ts_points`;
+    X,Y columns by the axis order of ``crs``, or X = east without one) or
+    TsPoints already read (e.g. from a QGIS layer)."""
+    if isinstance(source, TsPoints):
+        return source
+    north = crs_info(crs).first_axis_north if crs else False
+    return read_ts_points(source, north, ts_xy)
 
 
 def _read_pairs(path, known, ts_xyz):
@@ -97,26 +99,61 @@ def run_tscheck(req, feedback=None):
             if t in covs:
                 covs[t] = np.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
     photo = {t: (x, covs[t]) for t, x in zip(names, xyz)}
-    tsx = _read_ts(req.ts) if req.ts else {}
+    points = read_ts(req.ts, req.crs, req.ts_xy) if req.ts else None
+    tsx = {t: points.enh[i] for i, t in enumerate(points.targets)} if points else {}
+    warnings = list(points.warnings) if points else []
     common = [t for t in tsx if t in photo]
     if req.ts and len(common) < 2:
         raise InputError("only %d of its targets are in the photogrammetric points %s (at least "
-                         "2 are needed)" % (len(common), req.points), path=req.ts,
+                         "2 are needed)" % (len(common), req.points), path=points.path,
                          field="target")
     pairs = _read_pairs(req.pairs, photo, tsx) if req.pairs else None
     rows, summary = ts.compare_distances(photo, tsx, pairs, req.ts_sigma_mm, req.ts_ppm, req.k)
     files = {"distances.csv": analysis.csv_text(list(rows[0]), rows)}
     result = {"distances": summary}
-    if len(common) >= 3:
-        T, res, rms = ts.similarity_to_ts(photo, tsx)
+    if points is not None:
+        result["ts_file"] = {"path": points.path, "columns": points.columns,
+                             "encoding": points.encoding}
+    sim, fit = None, None
+    if points is not None:
+        try:
+            fit = ts.similarity_to_ts(photo, tsx, req.ts_sigma_mm / 1000.0, points.path,
+                                      points.columns)
+        except InputError as exc:
+            result["similarity"] = {"fitted": False, "reason": str(exc)}
+            warnings.append(Message(N_("EngineMessages", "no similarity to the total-station "
+                                       "frame: {reason}"), reason=exc.problem)
+                            if len(common) >= 3 else
+                            Message(N_("EngineMessages", "no similarity to the total-station "
+                                       "frame: it needs at least 3 targets not on one line, "
+                                       "and only {n} ({names}) are in both; the distances "
+                                       "alone are checked"), n=len(common),
+                                    names=", ".join(common)))
+    if fit is not None:
+        res = fit.rows()
         files["residuals.csv"] = analysis.csv_text(list(res[0]), res)
-        result["similarity"] = {"transformation": T.to_dict(), "rms_mm": rms,
-                                "points": len(res)}
-    files["tscheck.json"] = json_text(result)
+        sim = fit.rms_m * 1e3
+        result["similarity"] = dict(fit.to_dict(), fitted=True, points=len(fit.used))
+        warnings += list(fit.warnings)
+    files["tscheck.json"] = json_text(dict(result, warnings=[str(w) for w in warnings]))
     write_folder(req.out, files, stale=("residuals.csv",))
-    sim = result.get("similarity", {}).get("rms_mm")
-    msg = "tscheck: %d pairs, RMS %.2f mm, %d outlier(s)%s" % (
-        summary["pairs"], summary["rms_mm"], len(summary["outliers"]),
-        "; similarity RMS %.2f mm" % sim if sim is not None else "")
+    suspects = list(summary["suspect_points"])
+    if fit is not None and fit.suspect and fit.suspect not in suspects:
+        suspects.append(fit.suspect)
+    msg = Message(N_("EngineMessages", "tscheck: {n} pairs, RMS {rms:.2f} mm, {k} outlier(s)"),
+                  n=summary["pairs"], rms=summary["rms_mm"], k=len(summary["outliers"]))
+    msgs = [msg]
+    for t in summary["suspect_points"]:
+        k = sum(1 for o in summary["outliers"] if t in o.split("-"))
+        msgs.append(Message(N_("EngineMessages", "tscheck: {k} of the outlying pairs involve "
+                               "{target}: that point is off (distances without it: RMS "
+                               "{rms:.2f} mm)"), k=k, target=t,
+                            rms=summary["rms_mm_without_suspects"] or float("nan")))
+    if fit is not None:
+        msgs.append(Message(N_("EngineMessages", "tscheck: similarity RMS {rms:.2f} mm on "
+                               "{n} points{left}"), rms=sim, n=len(fit.used),
+                            left=Message(N_("EngineMessages", ", {target} left out"),
+                                         target=fit.excluded[0][0]) if fit.excluded else ""))
     return TsCheckResult(summary["pairs"], summary["rms_mm"], list(summary["outliers"]), sim,
-                         result, [os.path.join(req.out, f) for f in files], [msg])
+                         result, [os.path.join(req.out, f) for f in files], msgs, warnings,
+                         suspects)

@@ -27,6 +27,11 @@ Model (x the map coordinates east, north, height; y the engine's):
   C = Sigma_i + J C_theta(-i) J^T, ~ chi^2(3).  A target whose T_i fails at
   alpha/n (Bonferroni) and without which the others pass the global test
   (sigma0^2 ~ chi^2(f)/f) is the bad point, named.
+* Mirror image: a rotation cannot turn a left-handed set of coordinates
+  (e.g. X = north, Y = east, H = up read as east, north, up) into a
+  right-handed one.  When the best fit that allows a reflection is far
+  better than the best rotation (:func:`mirror_fit`), the fit is refused and
+  the likely cause (X and Y swapped) is named.
 """
 from dataclasses import dataclass, field
 
@@ -35,6 +40,7 @@ from scipy import stats
 
 from rockphoto_plugin.core.deformation.alignment import fit_similarity
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_, Message
 
 
 def _skew(v):
@@ -186,6 +192,68 @@ def check_geometry(x, names, path=None):
                          % ", ".join(names), path=path, field="target")
 
 
+def _procrustes_rms(x, y):
+    """RMS (m) of the best similarity of y onto x: (with a rotation only,
+    allowing a reflection) and whether the best orthogonal map is a reflection."""
+    X = x - x.mean(axis=0)
+    Y = y - y.mean(axis=0)
+    ssx, ssy = float((X * X).sum()), float((Y * Y).sum())
+    sv = np.linalg.svd(X.T @ Y, compute_uv=False)
+    U, _l, Vt = np.linalg.svd(X.T @ Y)
+    reflected = np.linalg.det(U @ Vt) < 0
+    proper = sv[0] + sv[1] + (-sv[2] if reflected else sv[2])
+    free = sv.sum()
+    n = len(x)
+    rms = [float(np.sqrt(max(ssx - t * t / ssy, 0.0) / n)) if ssy > 0 else np.inf
+           for t in (proper, free)]
+    return rms[0], rms[1], bool(reflected)
+
+
+@dataclass
+class MirrorFit:
+    rms_m: float                 # best rotation
+    rms_mirror_m: float          # best fit allowing a reflection
+    rms_swapped_m: float         # best rotation with the map's first two axes swapped
+
+
+def mirror_fit(x, y, tolerance_m=0.01):
+    """A :class:`MirrorFit` when the map coordinates ``x`` fit the engine's
+    ``y`` only as a mirror image (the rotation's RMS above ``tolerance_m``
+    and more than 5 times the mirrored one); None otherwise.  Coplanar
+    points fit a mirror as well as a rotation: never detected there."""
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    if len(x) < 4:
+        return None
+    rms, rms_m, reflected = _procrustes_rms(x, y)
+    if not reflected or rms <= tolerance_m or rms <= 5 * rms_m:
+        return None
+    swapped, _m, _r = _procrustes_rms(x[:, [1, 0, 2]], y)
+    return MirrorFit(rms, rms_m, swapped)
+
+
+def mirror_message(mf, columns=""):
+    """One line explaining a :class:`MirrorFit` (``columns``: how the file's
+    columns were read, as :class:`tsfile.TsPoints` says it)."""
+    if mf.rms_swapped_m < 0.5 * mf.rms_m:
+        other = ("X = east, Y = north (--ts-xy en)" if "X = north" in columns else
+                 "X = north, Y = east (--ts-xy ne)" if "X = east" in columns else
+                 "its east and north columns exchanged")
+        return Message(N_("EngineMessages",
+                          "the total-station points fit the photogrammetric ones only as a "
+                          "mirror image (RMS {rms:.0f} mm; mirrored {mirror:.1f} mm): with "
+                          "east and north exchanged the RMS is {swapped:.1f} mm; the columns "
+                          "were read as {columns}: the file seems to have {other}"),
+                       rms=mf.rms_m * 1e3, mirror=mf.rms_mirror_m * 1e3,
+                       swapped=mf.rms_swapped_m * 1e3, columns=columns or "?", other=other)
+    return Message(N_("EngineMessages",
+                      "the total-station points fit the photogrammetric ones only as a mirror "
+                      "image (RMS {rms:.0f} mm; mirrored {mirror:.1f} mm): one of their axes "
+                      "is reversed (the columns were read as {columns}); check the columns "
+                      "and their signs"),
+                   rms=mf.rms_m * 1e3, mirror=mf.rms_mirror_m * 1e3, columns=columns or "?")
+
+
 def _gauss_newton(x, y, Sig, kind, s, R, iters=8):
     yc = y.mean(axis=0)
     x0 = x.mean(axis=0).copy()
@@ -241,7 +309,7 @@ def fit_transform(x, y, kind="similarity", sigma_ts_m=0.003, cov_y=None, scale_c
 
 
 def fit_georef(names, x, y, kind="similarity", sigma_ts_m=0.003, cov_y=None, alpha=0.01,
-               reject=True, path=None, gross_factor=10.0):
+               reject=True, path=None, gross_factor=10.0, columns=""):
     """Georeference from targets ``names`` with map coordinates x (east,
     north, height) and engine coordinates y (covariances cov_y).
 
@@ -260,6 +328,9 @@ def fit_georef(names, x, y, kind="similarity", sigma_ts_m=0.003, cov_y=None, alp
                          % (n, ", ".join(names) or "none"), path=path, field="target")
     check_geometry(x, names, path)
     check_geometry(y, names, path)
+    mirrored = mirror_fit(x, y, max(10 * float(np.max(sigma_ts_m)), 0.01))
+    if mirrored is not None:
+        raise InputError(mirror_message(mirrored, columns), path=path, field="target")
     cy = np.zeros((n, 3, 3)) if cov_y is None else np.asarray(cov_y, float)
     u = 7 if kind == "similarity" else 6
     warnings, excluded = [], []

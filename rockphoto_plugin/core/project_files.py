@@ -1,4 +1,5 @@
-"""Readers of the engine's CSV input files (UTF-8, one header row, extra
+"""Readers of the engine's CSV input files (UTF-8 or Shift_JIS, decoded by
+:func:`textfile.read_text`; one header row, extra
 columns ignored).  Every problem raises :class:`InputError` naming the file,
 the line and the field."""
 import csv
@@ -9,21 +10,14 @@ import numpy as np
 from .camera_model import PARAM_COLUMNS, Camera
 from .errors import InputError
 from .network import Network, ScaleBar
+from .textfile import read_text
 
 
 def read_table(path, required, optional=()):
     """Rows of a CSV file as dicts, with the line number of each row.
 
     Column names are matched without case and surrounding blanks."""
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as fh:
-            text = fh.read()
-    except FileNotFoundError:
-        raise InputError("file not found", path=path) from None
-    except UnicodeDecodeError as exc:
-        raise InputError("not UTF-8 text (%s)" % exc.reason, path=path) from None
-    except OSError as exc:
-        raise InputError("cannot read: %s" % exc.strerror, path=path) from None
+    text = read_text(path).text
     reader = csv.reader(text.splitlines())
     header = None
     rows = []

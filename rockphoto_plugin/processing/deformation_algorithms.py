@@ -27,6 +27,7 @@ from qgis.core import (
     QgsProcessingOutputFile,
     QgsProcessingOutputNumber,
     QgsProcessingOutputString,
+    QgsProcessingParameterCrs,
     QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
@@ -438,6 +439,8 @@ class TsCheckAlgorithm(QgsProcessingAlgorithm):
     TS_SIGMA_MM = "TS_SIGMA_MM"
     TS_PPM = "TS_PPM"
     K = "K"
+    CRS = "CRS"
+    TS_XY = "TS_XY"
     OUTPUT = "OUTPUT"
     PAIR_COUNT = "PAIR_COUNT"
     RMS_MM = "RMS_MM"
@@ -468,8 +471,11 @@ class TsCheckAlgorithm(QgsProcessingAlgorithm):
                     "total station's (seed Table 5.2.2) and, with three or more common "
                     "targets, fits a 3D similarity to the total-station frame."),
             self.tr("Points: points.csv of an adjust output (points_cov.csv beside it is "
-                    "used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give "
-                    "the total-station file, the pairs, or both."),
+                    "used). Total-station file: CSV (target,E,N,H, target,N,E,H or "
+                    "target,X,Y,H; H or Z; UTF-8 or Shift_JIS) or SIMA (.sim); X,Y columns "
+                    "follow the CRS's axis order (JGD2011: X north, Y east; without a CRS "
+                    "X east). Pairs: a,b[,distance_m]. Give the total-station file, the "
+                    "pairs, or both."),
             self.tr("Writes distances.csv, tscheck.json and, with a similarity, "
                     "residuals.csv into the output folder."),
         ])
@@ -478,10 +484,16 @@ class TsCheckAlgorithm(QgsProcessingAlgorithm):
         self.addParameter(QgsProcessingParameterFile(
             self.POINTS, self.tr("Adjusted points (points.csv)"), extension="csv"))
         self.addParameter(QgsProcessingParameterFile(
-            self.TS, self.tr("Total-station coordinates (CSV)"), extension="csv",
-            optional=True))
+            self.TS, self.tr("Total-station coordinates (CSV or SIMA)"), optional=True,
+            fileFilter=self.tr("Total-station points (*.csv *.txt *.sim *.SIM)")))
         self.addParameter(QgsProcessingParameterFile(
             self.PAIRS, self.tr("Target pairs (CSV)"), extension="csv", optional=True))
+        self.addParameter(QgsProcessingParameterCrs(
+            self.CRS, self.tr("CRS of the total-station coordinates"), optional=True))
+        self.addParameter(_advanced(QgsProcessingParameterEnum(
+            self.TS_XY, self.tr("X,Y columns of the total-station file"),
+            options=[self.tr("by the CRS's axis order"), self.tr("X north, Y east"),
+                     self.tr("X east, Y north")], defaultValue=0)))
         self.addParameter(QgsProcessingParameterNumber(
             self.TS_SIGMA_MM, self.tr("Total-station sigma, constant part (mm)"),
             type=QgsProcessingParameterNumber.Double, defaultValue=3.0, minValue=0.0))
@@ -515,11 +527,14 @@ class TsCheckAlgorithm(QgsProcessingAlgorithm):
         out_dir = self.parameterAsString(parameters, self.OUTPUT, context)
         if not out_dir:
             raise QgsProcessingException(self.tr("No output folder given"))
+        crs = self.parameterAsCrs(parameters, self.CRS, context)
         request = TsCheckRequest(
             points, out_dir, ts or None, pairs or None,
             ts_sigma_mm=self.parameterAsDouble(parameters, self.TS_SIGMA_MM, context),
             ts_ppm=self.parameterAsDouble(parameters, self.TS_PPM, context),
-            k=self.parameterAsDouble(parameters, self.K, context))
+            k=self.parameterAsDouble(parameters, self.K, context),
+            crs=crs.authid() if crs.isValid() else None,
+            ts_xy=["auto", "ne", "en"][self.parameterAsEnum(parameters, self.TS_XY, context)])
         feedback.setProgressText(self.tr("Comparing with the total station"))
         res = run_job(run_tscheck, request, feedback)
         feedback.setProgress(100)

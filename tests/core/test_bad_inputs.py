@@ -407,7 +407,8 @@ def test_hostile_options_and_files(capsys, inputs, tmp_path):
          % (tmp_path / "rules2.json")),
         (["sheet", "--ids", "0-3", "--out", o], "field '--ids': '0-3': ids start at 1"),
         (["forecast", "--series", tmp_path / "latin1.csv", "--out", o],
-         "%s: not UTF-8 text (invalid continuation byte)" % (tmp_path / "latin1.csv")),
+         "%s: neither UTF-8 nor Shift_JIS (CP932) text (byte 23: invalid continuation byte)"
+         % (tmp_path / "latin1.csv")),
         (["forecast", "--series", tmp_path / "semi.csv", "--out", o],
          "%s:1: field 'time': missing column(s) time, displacement_m in the header (found: "
          "time;displacement_m); the columns must be separated by commas" % (tmp_path / "semi.csv")),

@@ -212,7 +212,7 @@ def test_non_utf8_file(tmp_path, texts):
     paths = write(tmp_path, texts, images=imgs)
     with pytest.raises(InputError) as e:
         read(paths)
-    check(e, paths["images"], None, None, ["not UTF-8"])
+    check(e, paths["images"], None, None, ["neither UTF-8 nor Shift_JIS"])
 
 
 def test_utf8_bom_and_extra_columns_accepted(tmp_path, texts):

@@ -206,7 +206,7 @@ def test_tscheck_writes_report(rockphoto_provider, tmp_path):
     with pytest.raises(QgsProcessingException, match="total-station"):
         run_algorithm("rockphoto:tscheck", {"POINTS": points, "OUTPUT": str(out_dir)})
     ts.write_text("target,X,Y\nT01,1,2\n", encoding="utf-8")
-    with pytest.raises(QgsProcessingException, match="ts.csv:1: field 'z'"):
+    with pytest.raises(QgsProcessingException, match="ts.csv:1: field 'H'"):
         run_algorithm("rockphoto:tscheck", {"POINTS": points, "TS": str(ts),
                                             "OUTPUT": str(out_dir)})
 

@@ -7,15 +7,21 @@ Table 5.2.2: distances between target pairs, photogrammetry beside TS).
   +-(a + b ppm * D) (seed: 3 mm + 3 ppm); difference photo - TS in mm;
   outlier when |diff| > k * sqrt(s_photo^2 + s_TS^2) (k = 3);
   RMS and mean of the differences.
-* 3D similarity (seed 5.3.1-5.3.11, :func:`alignment.fit_similarity`) of
-  the photogrammetric points onto the TS frame with per-point residuals.
+  The point behind the outlying pairs is named (:func:`suspect_points`):
+  a point 0.5 m off makes every pair it is in an outlier.
+* 3D similarity of the photogrammetric points onto the TS frame
+  (:func:`core.georef.fit_georef`: seed 5.3.1-5.3.11 then weighted
+  Gauss-Newton) with per-point residuals and the leave-one-out test, which
+  names the point that does not fit the others and leaves it out; targets on
+  one line (the rotation about it undetermined) and a mirror image (X and Y
+  swapped) are refused with the reason.
 """
 import itertools
 
 import numpy as np
 
-from rockphoto_plugin.core.deformation.alignment import fit_similarity
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.georef import fit_georef
 
 
 def ts_sigma(dist_m, sigma_mm=3.0, ppm=3.0):
@@ -60,25 +66,54 @@ def compare_distances(photo, ts_xyz=None, pairs=None, sigma_mm=3.0, ppm=3.0, k=3
                      "sigma_photo_mm": s_ph * 1e3, "sigma_ts_mm": s_ts * 1e3,
                      "normalized": diff / s_diff, "outlier": bool(abs(diff) > k * s_diff)})
     diffs = np.array([r["diff_mm"] for r in rows])
+    suspects = suspect_points(rows)
+    clean = np.array([r["diff_mm"] for r in rows
+                      if r["a"] not in suspects and r["b"] not in suspects])
     summary = {"pairs": len(rows), "rms_mm": float(np.sqrt(np.mean(diffs ** 2))),
                "mean_mm": float(diffs.mean()), "max_abs_mm": float(np.abs(diffs).max()),
                "outliers": [r["a"] + "-" + r["b"] for r in rows if r["outlier"]],
+               "suspect_points": suspects,
+               "rms_mm_without_suspects": float(np.sqrt(np.mean(clean ** 2)))
+               if suspects and len(clean) else None,
                "outlier_rule": "|diff| > %g * sqrt(sigma_photo^2 + sigma_ts^2)" % k,
                "ts_sigma": "%g mm + %g ppm" % (sigma_mm, ppm)}
     return rows, summary
 
 
-def similarity_to_ts(photo, ts_xyz, scale=True):
-    """Fit photo -> TS frame; returns (Transform, residual rows, rms_mm)."""
+def suspect_points(rows):
+    """Points behind the outlying pairs: repeatedly the point in most outlier
+    pairs, when at least two and at least half of its pairs are outliers
+    (one bad point spoils all its pairs; a good one only those with a bad one)."""
+    out = [(r["a"], r["b"]) for r in rows if r["outlier"]]
+    total = {}
+    for r in rows:
+        for t in (r["a"], r["b"]):
+            total[t] = total.get(t, 0) + 1
+    named = []
+    while out:
+        count = {}
+        for pair in out:
+            for t in pair:
+                count[t] = count.get(t, 0) + 1
+        t, k = max(count.items(), key=lambda kv: (kv[1], kv[0]))
+        if k < 2 or k < 0.5 * total[t]:
+            break
+        named.append(t)
+        out = [p for p in out if t not in p]
+    return named
+
+
+def similarity_to_ts(photo, ts_xyz, sigma_ts_m=0.003, path=None, columns="", alpha=0.01):
+    """Fit photo -> TS frame (:func:`core.georef.fit_georef`, similarity, the
+    point that does not fit the others left out); returns the GeorefFit.
+    InputError (the reason named) when fewer than 3 targets are common, they
+    lie on one line, or the TS coordinates are a mirror image."""
     common = [t for t in photo if t in ts_xyz]
     if len(common) < 3:
         raise InputError("a 3D similarity to the total-station frame needs at least 3 "
                          "common targets, found %d" % len(common), field="target")
     y = np.array([photo[t][0] for t in common])
+    cy = np.array([photo[t][1] for t in common])
     x = np.array([ts_xyz[t] for t in common])
-    T = fit_similarity(x, y, scale=scale)
-    r = x - T.apply(y)
-    rows = [{"target": t, "rX_mm": v[0] * 1e3, "rY_mm": v[1] * 1e3, "rZ_mm": v[2] * 1e3,
-             "r_mm": float(np.linalg.norm(v)) * 1e3} for t, v in zip(common, r)]
-    rms = float(np.sqrt((r ** 2).sum() / len(common))) * 1e3
-    return T, rows, rms
+    return fit_georef(common, x, y, "similarity", sigma_ts_m, cy, alpha=alpha, reject=True,
+                      path=path, columns=columns)

@@ -1,4 +1,10 @@
-"""Total-station coordinate files for georeferencing and checking.
+"""Total-station coordinate files for georeferencing and checking: the one
+reader of every command (``export --georef/--ts``, ``tscheck --ts``, the
+desktop's comparison).  UTF-8 or Shift_JIS (CP932), see :mod:`core.textfile`.
+
+SIMA common format (``.sim``, or any file whose first record is ``G00``,
+``Z00`` or ``A00``; :mod:`core.sima`): ``A01`` records, X = north, Y = east,
+H; a point without H is left out with a warning.
 
 CSV, one header row, a target column (``target``, ``id``, ``name``,
 ``point``, ``点名`` or ``点番号``) and three coordinates:
@@ -14,12 +20,17 @@ Heights are kept as given (no geoid conversion).  Coordinates are returned
 as (east, north, height).
 """
 import csv
+import logging
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_, Message
 from rockphoto_plugin.core.project_files import _name, _number, read_table
+from rockphoto_plugin.core.sima import looks_like_sima, parse_sima
+from rockphoto_plugin.core.textfile import LOG, UTF8, read_text
 
 TARGET_COLUMNS = ("target", "id", "name", "point", "点名", "点番号")
 EAST = ("e", "east", "easting")
@@ -37,6 +48,7 @@ class TsPoints:
     columns: str                    # how the columns were read, for the messages
     xy_swapped_possible: bool = False   # read from X,Y (so the order is a convention)
     warnings: list = field(default_factory=list)
+    encoding: str = ""                  # how the file was decoded (textfile.UTF8, ...)
 
     def index(self):
         return {t: i for i, t in enumerate(self.targets)}
@@ -51,15 +63,12 @@ def read_ts_points(path, first_axis_north=True, xy_order="auto"):
     if xy_order not in XY_ORDERS:
         raise InputError("the X,Y order is auto, ne (X north) or en (X east), not %r"
                          % xy_order, field="ts-xy")
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as fh:
-            header = next((r for r in csv.reader(fh)
-                           if r and any(c.strip() for c in r)
-                           and not r[0].lstrip().startswith("#")), None)
-    except FileNotFoundError:
-        raise InputError("file not found", path=path) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError("cannot read: %s" % exc, path=path) from None
+    decoded = read_text(path, log=False)
+    if str(path).lower().endswith(".sim") or looks_like_sima(decoded.text):
+        return _from_sima(path, decoded, xy_order)
+    header = next((r for r in csv.reader(decoded.text.splitlines())
+                   if r and any(c.strip() for c in r)
+                   and not r[0].lstrip().startswith("#")), None)
     if header is None:
         raise InputError("the file is empty (no header row)", path=path)
     keys = [h.strip().lower() for h in header]
@@ -101,4 +110,34 @@ def read_ts_points(path, first_axis_north=True, xy_order="auto"):
         rows.append([_number(rec, c, path, line) for c in cols])
     if not names:
         raise InputError("no target listed", path=path)
-    return TsPoints(str(path), names, np.array(rows, float), lines, how, from_xy)
+    return TsPoints(str(path), names, np.array(rows, float), lines, how, from_xy,
+                    encoding=decoded.encoding)
+
+
+def _from_sima(path, decoded, xy_order):
+    """The A01 points of a SIMA file (X = north unless ``xy_order`` = en)."""
+    sim = parse_sima(decoded.text, path, decoded.encoding)
+    LOG.log(logging.DEBUG if decoded.encoding == UTF8 else logging.INFO,
+            "%s: read as %s", path, decoded.encoding)
+    names, rows, lines, warnings = [], [], {}, []
+    for p in sim.points:
+        if p.name in lines:
+            raise InputError("target '%s' listed twice (first on line %d)"
+                             % (p.name, lines[p.name]), path=path, line=p.line,
+                             field="point name")
+        if not math.isfinite(p.height):
+            warnings.append(Message(N_("EngineMessages", "{path}:{line}: point '{name}' has "
+                                       "no height (H); it is left out"),
+                                    path=str(path), line=p.line, name=p.name))
+            continue
+        lines[p.name] = p.line
+        names.append(p.name)
+        east, north = (p.north, p.east) if xy_order == "en" else (p.east, p.north)
+        rows.append([east, north, p.height])
+    if not names:
+        raise InputError(Message(N_("EngineMessages", "no point of this SIMA file has a "
+                                    "height (H)")), path=path, field="H")
+    how = ("X = east, Y = north, H = height (SIMA, as --ts-xy en says)" if xy_order == "en"
+           else "X = north, Y = east, H = height (SIMA)")
+    return TsPoints(str(path), names, np.array(rows, float), lines, how, True, warnings,
+                    sim.encoding)

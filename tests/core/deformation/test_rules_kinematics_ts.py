@@ -66,5 +66,7 @@ def test_tscheck_distances_outlier_and_similarity():
     rows, s = tscheck.compare_distances(photo, ts_xyz)
     assert s["pairs"] == 15 and any("P3" in o for o in s["outliers"])
     assert not any("P3" not in o for o in s["outliers"])
-    T, res, rms = tscheck.similarity_to_ts(photo, ts_xyz)
-    assert max(res, key=lambda r: r["r_mm"])["target"] == "P3"
+    assert s["suspect_points"] == ["P3"] and s["rms_mm_without_suspects"] < 5
+    fit = tscheck.similarity_to_ts(photo, ts_xyz)
+    assert fit.suspect == "P3" and "P3" not in fit.used
+    assert max(fit.rows(), key=lambda r: r["r_mm"])["target"] == "P3"
