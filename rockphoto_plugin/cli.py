@@ -70,7 +70,7 @@ def _inputs(args):
 
 
 #: options naming what a command writes
-OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report")
+OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report", "sima")
 
 
 def _run(args):

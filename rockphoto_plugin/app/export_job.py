@@ -19,10 +19,12 @@ import numpy as np
 from rockphoto_plugin.core.crs import crs_info
 from rockphoto_plugin.core.deformation.alignment import Transform
 from rockphoto_plugin.core.deformation.epochs import read_epoch
-from rockphoto_plugin.core.deformation.tsfile import read_ts_points
+from rockphoto_plugin.core.deformation.tsfile import TsPoints, read_ts_points
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.outputs import check_output, json_text, write_file
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_, Message
+from rockphoto_plugin.core.outputs import atomic_path, check_output, json_text, write_file
 from rockphoto_plugin.core.project_files import read_table
+from rockphoto_plugin.core.sima import sima_bytes
 
 from .gpkg_layers import Srs, write_layers
 from .jobs import Cancelled, NoFeedback
@@ -48,6 +50,7 @@ class ExportLayersRequest:
     epochs_in_crs: bool = False           # the adjustment's control was in the CRS already
     reject: bool = True
     report: Optional[str] = None          # georef.json (default: beside ``out``)
+    sima: Optional[str] = None            # SIMA file of the last epoch's targets in the CRS
 
 
 @dataclass
@@ -61,6 +64,37 @@ class ExportLayersResult:
     report: dict = field(default_factory=dict)
     warnings: List[str] = field(default_factory=list)
     messages: List[str] = field(default_factory=list)
+    sima_path: Optional[str] = None
+
+
+def sima_of_targets(build, path, epoch=None):
+    """SIMA bytes (:func:`core.sima.sima_bytes`) of the map ``targets`` of
+    ``epoch`` (default: the last one), and that epoch's label; InputError
+    without map layers (no CRS/georeferencing)."""
+    layer = build.layer("targets")
+    if layer is None:
+        raise InputError(Message(N_("EngineMessages", "a SIMA file holds map coordinates: "
+                                    "georeference the targets first (--georef with --crs, "
+                                    "or --epochs-in-crs)")), path=path, field="--sima")
+    labels = [a["epoch"] for _p, a in layer.features]
+    label = epoch or (labels[-1] if labels else None)
+    feats = [(p, a) for p, a in layer.features if a["epoch"] == label]
+    if not feats:
+        raise InputError(Message(N_("EngineMessages", "no target of epoch '{epoch}' to write"),
+                                 epoch=label), path=path, field="--sima")
+    return sima_bytes([a["target"] for _p, a in feats], np.array([p for p, _a in feats]),
+                      "rockphoto %s" % label, path), label, len(feats)
+
+
+def ts_points(source, first_axis_north=True, xy_order="auto"):
+    """Total-station points: None, a file (CSV or SIMA, read by
+    :func:`tsfile.read_ts_points`) or TsPoints already read (a QGIS layer:
+    :func:`ts_layer.ts_points_from_records`)."""
+    if source is None or source == "":
+        return None
+    if isinstance(source, TsPoints):
+        return source
+    return read_ts_points(source, first_axis_north, xy_order)
 
 
 def srs_of(info) -> Srs:
@@ -155,6 +189,8 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
     if not request.ts_sigma_mm > 0:
         raise InputError("must be positive, not %s" % request.ts_sigma_mm, field="--ts-sigma-mm")
     check_output(request.out, "file")
+    if request.sima:
+        check_output(request.sima, "file", "--sima")
     info = crs_info(request.crs) if request.crs else None
     if info is None and (request.georef or request.ts or request.epochs_in_crs):
         raise InputError("give the CRS of the total-station coordinates (e.g. EPSG:6677)",
@@ -170,8 +206,8 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
     north = info.first_axis_north if info else True
     inputs = LayerInputs(
         epochs, cmp, {e.label: read_stations(e.path, e.label) for e in epochs},
-        read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
-        read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
+        ts_points(request.georef, north, request.ts_xy),
+        ts_points(request.ts, north, request.ts_xy))
     inputs.stations = {k: v for k, v in inputs.stations.items() if v}
     return _build_and_write(inputs, info, request, request.out, feedback)
 
@@ -187,6 +223,9 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
     build = build_layers(inputs, srs_of(info) if info else None, _options(request), feedback)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
+    sima = None
+    if getattr(request, "sima", None):
+        sima = sima_of_targets(build, request.sima)        # checked before anything is written
     feedback.progress(0.85, "writing %s" % out)
     if site is not None:
         site.write_map_layers(build.layers)
@@ -202,11 +241,19 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
     msgs = list(build.messages) + ["export: %d layers written to %s (%s); arrows ×%s" % (
         len(counts), out, ", ".join("%s %d" % kv for kv in counts.items()),
         "%g" % build.exaggeration)]
+    if sima is not None:
+        data, label, n = sima
+        with atomic_path(request.sima) as tmp, open(tmp, "wb") as fh:
+            fh.write(data)
+        msgs.append(Message(N_("EngineMessages", "export: {n} targets of epoch {epoch} written "
+                               "as SIMA (X = north, Y = east, Shift_JIS) to {path}"),
+                            n=n, epoch=label, path=request.sima))
     fit = build.georef
     return ExportLayersResult(out, counts, build.exaggeration,
                               None if fit is None else fit.rms_m * 1e3,
                               [] if fit is None else [t for t, _ in fit.excluded],
-                              report_path, build.report, list(build.warnings), msgs)
+                              report_path, build.report, list(build.warnings), msgs,
+                              request.sima if sima is not None else None)
 
 
 @dataclass
@@ -227,6 +274,7 @@ class SiteLayersRequest:
     epochs_in_crs: bool = False
     reject: bool = True
     report: Optional[str] = None          # georef.json (default: beside the site file)
+    sima: Optional[str] = None            # SIMA file of the last epoch's targets in the CRS
 
 
 def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult:
@@ -240,6 +288,8 @@ def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult
     feedback = feedback or NoFeedback()
     if not request.epochs:
         raise InputError("choose at least one epoch", field="epochs")
+    if request.sima:
+        check_output(request.sima, "file", "sima")
     with open_site(request.site) as site:
         crs = request.crs or site.info().get("crs") or None
         info = crs_info(crs, "crs") if crs else None
@@ -256,6 +306,6 @@ def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult
         inputs = LayerInputs(
             epochs, compare_data_from_result(request.compare) if request.compare else None,
             stations,
-            read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
-            read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
+            ts_points(request.georef, north, request.ts_xy),
+            ts_points(request.ts, north, request.ts_xy))
         return _build_and_write(inputs, info, request, request.site, feedback, site)

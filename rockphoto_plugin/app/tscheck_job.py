@@ -133,7 +133,7 @@ def run_tscheck(req, feedback=None):
         res = fit.rows()
         files["residuals.csv"] = analysis.csv_text(list(res[0]), res)
         sim = fit.rms_m * 1e3
-        result["similarity"] = dict(fit.to_dict(), fitted=True, points=len(fit.used))
+        result["similarity"] = dict(fit.to_dict(), fitted=True, n_used=len(fit.used))
         warnings += list(fit.warnings)
     files["tscheck.json"] = json_text(dict(result, warnings=[str(w) for w in warnings]))
     write_folder(req.out, files, stale=("residuals.csv",))

@@ -17,9 +17,10 @@ def add_parser(subparsers):
                    help="adjust output folders, the reference first")
     p.add_argument("--compare", metavar="DIR", help="compare output folder")
     p.add_argument("--georef", metavar="TS.csv",
-                   help="total-station coordinates of >= 3 targets (target,E,N,H, "
-                        "target,N,E,H or target,X,Y,H)")
-    p.add_argument("--ts", metavar="TS.csv", help="total-station points to check against")
+                   help="total-station coordinates of >= 3 targets: CSV (target,E,N,H, "
+                        "target,N,E,H or target,X,Y,H; UTF-8 or Shift_JIS) or SIMA (.sim)")
+    p.add_argument("--ts", metavar="TS.csv",
+                   help="total-station points to check against (CSV or SIMA)")
     p.add_argument("--crs", metavar="EPSG:NNNN",
                    help="projected CRS of the total-station coordinates, e.g. EPSG:6669-6687 "
                         "(JGD2011 / Japan Plane Rectangular CS I-XIX)")
@@ -39,6 +40,9 @@ def add_parser(subparsers):
                    help="keep a georeferencing target that does not fit (default: left out "
                         "and named)")
     p.add_argument("--report", metavar="FILE", help="georef.json (default: beside --out)")
+    p.add_argument("--sima", metavar="FILE.sim",
+                   help="also write the last epoch's targets in the CRS as a SIMA file "
+                        "(X = north, Y = east, H; Shift_JIS) for CAD and stake-out")
     p.add_argument("--out", required=True, metavar="site.gpkg")
     p.set_defaults(func=run, out_kind="file")
     return p
@@ -48,7 +52,7 @@ def run(args):
     res = export_layers(ExportLayersRequest(
         args.epochs, args.out, args.crs, args.compare, args.georef, args.ts, args.transform,
         args.ts_xy, args.ts_sigma_mm, args.exaggeration, args.ellipses, not args.no_face,
-        args.epochs_in_crs, not args.keep_all, args.report))
+        args.epochs_in_crs, not args.keep_all, args.report, args.sima))
     for m in res.messages:
         print(m)
     for w in res.warnings:

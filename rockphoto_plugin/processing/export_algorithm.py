@@ -45,6 +45,7 @@ class ExportLayersAlgorithm(QgsProcessingAlgorithm):
     CRS = "CRS"
     TRANSFORM = "TRANSFORM"
     TS_XY = "TS_XY"
+    SIMA = "SIMA"
     TS_SIGMA_MM = "TS_SIGMA_MM"
     EXAGGERATION = "EXAGGERATION"
     ELLIPSES = "ELLIPSES"
@@ -100,11 +101,12 @@ class ExportLayersAlgorithm(QgsProcessingAlgorithm):
             self.COMPARE, self.tr("Compare output folder"),
             behavior=QgsProcessingParameterFile.Folder, optional=True))
         self.addParameter(QgsProcessingParameterFile(
-            self.GEOREF, self.tr("Total-station coordinates for georeferencing (CSV)"),
-            extension="csv", optional=True))
+            self.GEOREF, self.tr("Total-station coordinates for georeferencing (CSV or SIMA)"),
+            optional=True,
+            fileFilter=self.tr("Total-station points (*.csv *.txt *.sim *.SIM)")))
         self.addParameter(QgsProcessingParameterFile(
-            self.TS, self.tr("Total-station check points (CSV)"), extension="csv",
-            optional=True))
+            self.TS, self.tr("Total-station check points (CSV or SIMA)"), optional=True,
+            fileFilter=self.tr("Total-station points (*.csv *.txt *.sim *.SIM)")))
         self.addParameter(QgsProcessingParameterCrs(
             self.CRS, self.tr("Coordinate reference system"),
             defaultValue="EPSG:6677", optional=True))
@@ -130,6 +132,9 @@ class ExportLayersAlgorithm(QgsProcessingAlgorithm):
             self.LOAD, self.tr("Open the layers when done"), defaultValue=True))
         self.addParameter(QgsProcessingParameterFileDestination(
             self.OUTPUT, self.tr("GeoPackage"), fileFilter="GeoPackage (*.gpkg)"))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            self.SIMA, self.tr("Targets of the last epoch as SIMA (optional)"),
+            fileFilter="SIMA (*.sim)", optional=True, createByDefault=False))
         self.addOutput(QgsProcessingOutputFile(self.REPORT, self.tr("Georeferencing report")))
         self.addOutput(QgsProcessingOutputNumber(
             self.GEOREF_RMS_MM, self.tr("Georeferencing residual RMS (mm)")))
@@ -159,6 +164,7 @@ class ExportLayersAlgorithm(QgsProcessingAlgorithm):
             exag if exag > 0 else None,
             self.parameterAsBool(parameters, self.ELLIPSES, context),
             self.parameterAsBool(parameters, self.FACE, context))
+        request.sima = self.parameterAsFileOutput(parameters, self.SIMA, context) or None
         result = run_job(export_layers, request, feedback)
         if result.georef_rms_mm is not None:
             feedback.pushInfo(self.tr("Georeferencing residual RMS {:.1f} mm").format(
@@ -175,4 +181,5 @@ class ExportLayersAlgorithm(QgsProcessingAlgorithm):
                 self.REPORT: result.report_path if result.report_path and
                 os.path.exists(result.report_path) else None,
                 self.GEOREF_RMS_MM: result.georef_rms_mm,
-                self.LAYERS: ",".join(result.layers)}
+                self.LAYERS: ",".join(result.layers),
+                self.SIMA: result.sima_path}
