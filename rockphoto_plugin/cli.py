@@ -12,6 +12,7 @@ solved.  ``--out`` is checked before any computation.
 """
 import argparse
 import importlib
+import logging
 import os
 import sys
 import warnings
@@ -53,7 +54,23 @@ def build_parser():
     return parser
 
 
+class _LogToStderr(logging.Handler):
+    """The engine's log notes (e.g. a file read as Shift_JIS) as ``note:``
+    lines on the stderr of the moment."""
+
+    def emit(self, record):
+        print("note: %s" % record.getMessage(), file=sys.stderr)
+
+
+def _log_notes():
+    log = logging.getLogger("rockphoto")
+    if not any(isinstance(h, _LogToStderr) for h in log.handlers):
+        log.addHandler(_LogToStderr(logging.INFO))
+        log.setLevel(logging.INFO)
+
+
 def main(argv=None):
+    _log_notes()
     parser = build_parser()
     args = parser.parse_args(argv)
     # NumPy's overflow/invalid-value notices are not for the user: the engine

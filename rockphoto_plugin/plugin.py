@@ -36,7 +36,10 @@ class RockPhotoPlugin:
 
     # -- Processing -------------------------------------------------------------
     def initProcessing(self):  # noqa: N802 - QGIS API name
+        from rockphoto_plugin.gui.tasks import install_log_handler
         from rockphoto_plugin.processing.provider import register_provider
+
+        install_log_handler()
 
         registry = QgsApplication.processingRegistry()
         if (self.provider is None or not _alive(self.provider)

@@ -144,7 +144,7 @@ def read_compare_folder(folder) -> CompareData:
         p = os.path.join(folder, name)
         if not os.path.isfile(p):
             raise InputError("file missing", path=p)
-        with open(p, newline="", encoding="utf-8") as fh:
+        with open(p, newline="", encoding="utf-8-sig") as fh:     # written with a BOM
             out = []
             for r in csv.DictReader(fh):
                 out.append({k: (v if k in text_fields else _num(v)) for k, v in r.items()})

@@ -109,7 +109,7 @@ def run_tscheck(req, feedback=None):
                          field="target")
     pairs = _read_pairs(req.pairs, photo, tsx) if req.pairs else None
     rows, summary = ts.compare_distances(photo, tsx, pairs, req.ts_sigma_mm, req.ts_ppm, req.k)
-    files = {"distances.csv": analysis.csv_text(list(rows[0]), rows)}
+    files = {"distances.csv": analysis.csv_text(list(rows[0]), rows, excel=True)}
     result = {"distances": summary}
     if points is not None:
         result["ts_file"] = {"path": points.path, "columns": points.columns,
@@ -131,7 +131,7 @@ def run_tscheck(req, feedback=None):
                                     names=", ".join(common)))
     if fit is not None:
         res = fit.rows()
-        files["residuals.csv"] = analysis.csv_text(list(res[0]), res)
+        files["residuals.csv"] = analysis.csv_text(list(res[0]), res, excel=True)
         sim = fit.rms_m * 1e3
         result["similarity"] = dict(fit.to_dict(), fitted=True, n_used=len(fit.used))
         warnings += list(fit.warnings)

@@ -7,7 +7,8 @@ same files.
 A file that is valid UTF-8 is read as UTF-8 (a CP932 text with kana or kanji
 is practically never valid UTF-8, while the reverse is common); anything
 else is tried as CP932.  The encoding used is said on the ``rockphoto`` log
-(INFO when it is not plain UTF-8) and returned, for messages and reports.
+(INFO for Shift_JIS: the command line prints it, the desktop writes it to
+the RockPhoto log) and returned, for messages and reports.
 
 Files meant to be opened in Excel are written UTF-8 *with* a BOM
 (:data:`EXCEL_CSV`): Excel reads UTF-8 only with it, and every reader here
@@ -72,6 +73,13 @@ def read_text(path, log=True):
         raise InputError("cannot read: %s" % (exc.strerror or exc), path=path) from None
     decoded = decode_bytes(data, path)
     if log:
-        LOG.log(logging.DEBUG if decoded.encoding == UTF8 else logging.INFO,
-                "%s: read as %s", path, decoded.encoding)
+        log_encoding(path, decoded.encoding)
     return decoded
+
+
+def log_encoding(path, encoding):
+    """Say on the ``rockphoto`` log how ``path`` was decoded (INFO for
+    Shift_JIS, DEBUG for UTF-8)."""
+    LOG.log(logging.INFO if encoding == CP932 else logging.DEBUG,
+            Message(N_("EngineMessages", "{path}: read as {encoding}"), path=str(path),
+                    encoding=encoding))

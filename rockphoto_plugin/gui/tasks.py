@@ -22,6 +22,7 @@ from the task's thread.  Once it has ended the task manager deletes the C++
 task: read only its Python attributes then (``outcome``, ``result``,
 ``message``, ``error``), not QgsTask methods.
 """
+import logging
 import traceback
 
 from qgis.core import Qgis, QgsApplication, QgsMessageLog, QgsTask
@@ -112,6 +113,29 @@ class JobTask(QgsTask):
                 self.failed.emit(self.message)
         finally:
             _RUNNING.discard(self)
+
+
+class EngineLogHandler(logging.Handler):
+    """The engine's ``rockphoto`` log (e.g. "read as Shift_JIS") into the
+    RockPhoto tab of the QGIS log, translated (QgsMessageLog is thread-safe)."""
+
+    def emit(self, record):
+        from .engine_messages import localize
+        QgsMessageLog.logMessage(localize(record.msg) if not record.args
+                                 else record.getMessage(), LOG_TAG, Qgis.MessageLevel.Info)
+
+
+def install_log_handler():
+    """Route the engine's log to the QGIS log once (returns the handler)."""
+    log = logging.getLogger("rockphoto")
+    for h in log.handlers:
+        if isinstance(h, EngineLogHandler):
+            return h
+    handler = EngineLogHandler(logging.INFO)
+    log.addHandler(handler)
+    if log.level == logging.NOTSET or log.level > logging.INFO:
+        log.setLevel(logging.INFO)
+    return handler
 
 
 def error_message(exc, trace="", what=""):

@@ -233,9 +233,13 @@ def _fmt(v):
     return v
 
 
-def csv_text(fields, rows):
-    """CSV text of dict rows (booleans true/false, non-finite numbers empty)."""
+def csv_text(fields, rows, excel=False):
+    """CSV text of dict rows (booleans true/false, non-finite numbers empty);
+    ``excel``: a table a surveyor opens in a spreadsheet, so it starts with a
+    byte-order mark (Excel reads UTF-8 only with it; the engine's readers skip it)."""
     buf = io.StringIO()
+    if excel:
+        buf.write("\ufeff")
     w = csv.writer(buf)
     w.writerow(fields)
     for r in rows:
@@ -255,14 +259,15 @@ OPTIONAL_FILES = ("velocity.csv", "lines.csv", "kinematics.json")
 
 def output_files(res):
     """The output folder of ``compare`` as {file name: text}."""
-    files = {"displacements.csv": csv_text(DISP_FIELDS, res["displacements"]),
+    files = {"displacements.csv": csv_text(DISP_FIELDS, res["displacements"], excel=True),
              "alignment.json": json_text(res["alignment"]),
-             "strain.csv": csv_text(STRAIN_FIELDS, res["strain"]),
+             "strain.csv": csv_text(STRAIN_FIELDS, res["strain"], excel=True),
              "alerts.json": json_text(res["alerts"])}
     if res["velocity"]:
-        files["velocity.csv"] = csv_text(list(res["velocity"][0]), res["velocity"])
+        files["velocity.csv"] = csv_text(list(res["velocity"][0]), res["velocity"],
+                                         excel=True)
     if res["lines"]:
-        files["lines.csv"] = csv_text(list(res["lines"][0]), res["lines"])
+        files["lines.csv"] = csv_text(list(res["lines"][0]), res["lines"], excel=True)
     if res["kinematics"] is not None:
         files["kinematics.json"] = json_text(res["kinematics"])
     return files

@@ -20,7 +20,6 @@ Heights are kept as given (no geoid conversion).  Coordinates are returned
 as (east, north, height).
 """
 import csv
-import logging
 import math
 from dataclasses import dataclass, field
 
@@ -30,7 +29,7 @@ from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_, Message
 from rockphoto_plugin.core.project_files import _name, _number, read_table
 from rockphoto_plugin.core.sima import looks_like_sima, parse_sima
-from rockphoto_plugin.core.textfile import LOG, UTF8, read_text
+from rockphoto_plugin.core.textfile import log_encoding, read_text
 
 TARGET_COLUMNS = ("target", "id", "name", "point", "点名", "点番号")
 EAST = ("e", "east", "easting")
@@ -117,8 +116,7 @@ def read_ts_points(path, first_axis_north=True, xy_order="auto"):
 def _from_sima(path, decoded, xy_order):
     """The A01 points of a SIMA file (X = north unless ``xy_order`` = en)."""
     sim = parse_sima(decoded.text, path, decoded.encoding)
-    LOG.log(logging.DEBUG if decoded.encoding == UTF8 else logging.INFO,
-            "%s: read as %s", path, decoded.encoding)
+    log_encoding(path, decoded.encoding)
     names, rows, lines, warnings = [], [], {}, []
     for p in sim.points:
         if p.name in lines:

@@ -36,10 +36,13 @@ def test_compare_cli_outputs(folders, tmp_path):
     out = str(tmp_path / "out")
     assert run(["compare", "--reference", folders[0], "--epoch", folders[1], "--epoch",
                 folders[2], "--out", out, "--lines", "T01-T05"]) == 0
-    header = open(os.path.join(out, "displacements.csv")).readline().strip().split(",")
+    raw = open(os.path.join(out, "displacements.csv"), "rb").read()
+    assert raw.startswith(b"\xef\xbb\xbf")             # a BOM: Excel reads it as UTF-8
+    header = open(os.path.join(out, "displacements.csv"),
+                  encoding="utf-8-sig").readline().strip().split(",")
     assert header[:12] == ["target", "epoch", "dX", "dY", "dZ", "d_m", "sigma_d_m",
                            "test_value", "significant", "trend_deg", "plunge_deg", "level"]
-    sh = open(os.path.join(out, "strain.csv")).readline().strip().split(",")
+    sh = open(os.path.join(out, "strain.csv"), encoding="utf-8-sig").readline().strip().split(",")
     assert sh[:11] == ["triangle", "a", "b", "c", "epoch", "area_strain", "e1", "e2",
                        "gamma_max", "dilatation", "sigma_area_strain"]
     al = json.load(open(os.path.join(out, "alignment.json")))

@@ -163,7 +163,7 @@ def test_cli_familywise_columns(tmp_path, no_strain):
         out = str(tmp_path / meth)
         argv = ["compare", "--reference", f[0], "--epoch", f[1], "--out", out]
         assert _run_cli(argv + (["--familywise", meth] if meth != "holm" else [])) == 0
-        with open(os.path.join(out, "displacements.csv")) as fh:
+        with open(os.path.join(out, "displacements.csv"), encoding="utf-8-sig") as fh:
             rd = csv.DictReader(fh)
             header = rd.fieldnames
             rows[meth] = list(rd)

@@ -127,3 +127,18 @@ def test_east_north_labels_need_no_crs(epoch, tmp_path):
                     north_first=False)
     res = run_tscheck(TsCheckRequest(points, str(tmp_path / "o"), ts))
     assert res.similarity_rms_mm < 5 and not res.warnings
+
+
+def test_cp932_sima_through_the_command_line_says_its_encoding(epoch, tmp_path, capsys):
+    ep, points = epoch
+    enh = _enh(ep, NAMES)
+    lines = ["G00,01,北斜面,", "Z00,座標データ,", "A00,"] + [
+        "A01,%d,%s,%.4f,%.4f,%.4f," % (k, t, n, e, h)
+        for k, (t, (e, n, h)) in enumerate(zip(NAMES, enh), start=1)] + ["A99,"]
+    sim = tmp_path / "ts.sim"
+    sim.write_bytes(("\r\n".join(lines) + "\r\n").encode("cp932"))
+    assert run(["tscheck", "--points", points, "--ts", str(sim), "--out",
+                str(tmp_path / "o")]) == 0
+    cap = capsys.readouterr()
+    assert "note: %s: read as Shift_JIS (CP932)" % sim in cap.err
+    assert "similarity RMS" in cap.out and "warning" not in cap.out     # SIMA: X = north
