@@ -2,20 +2,24 @@
 with it, the stable points (found automatically or chosen), the tests'
 significance and family-wise rule, the management-level rules, and the
 georeferencing of the map layers (total-station file, CRS, similarity or
-rigid, arrow exaggeration).  It holds no logic: ``choices()`` gives what was
-entered as a :class:`CompareChoices`, which the dock turns into the app job's
-request."""
+rigid, arrow exaggeration).  The total-station points come from a file (CSV
+or SIMA) or from any point layer of the project (its name field, its Z or a
+height field, its CRS): the layer's features are handed as records to
+:func:`app.ts_layer.ts_points_from_records`.  It holds no logic: ``choices()``
+gives what was entered as a :class:`CompareChoices`, which the dock turns
+into the app job's request."""
 from dataclasses import dataclass
 from typing import List, Optional
 
-from qgis.core import QgsCoordinateReferenceSystem
-from qgis.gui import QgsFileWidget
+from qgis.core import QgsCoordinateReferenceSystem, QgsFieldProxyModel, QgsMapLayerProxyModel
+from qgis.gui import QgsFieldComboBox, QgsFileWidget, QgsMapLayerComboBox
 from qgis.PyQt.QtCore import Qt
 from qgis.PyQt.QtWidgets import (QButtonGroup, QCheckBox, QComboBox, QDialog, QDialogButtonBox,
                                  QDoubleSpinBox, QFormLayout, QGroupBox, QLabel,
                                  QListWidget, QListWidgetItem, QRadioButton, QVBoxLayout)
 
 from rockphoto_plugin.core.deformation.displacement import FAMILYWISE
+from rockphoto_plugin.core.errors import InputError
 
 #: JGD2011 Japan Plane Rectangular CS I–XIX, offered first
 JGD2011_PLANE = ["EPSG:%d" % code for code in range(6669, 6688)]
@@ -31,11 +35,11 @@ class CompareChoices:
     familywise: str = "holm"
     rules: Optional[str] = None             # a rules JSON file (None: the seed's tables)
     crs: str = ""                           # "" : face frame only, no georeferencing
-    georef: Optional[str] = None            # total-station CSV of common targets
+    georef: object = None                   # total-station file (CSV/SIMA) or TsPoints of a layer
     axis_order: str = "auto"                # how X,Y columns of the TS file are read
     transform: str = "similarity"           # or "rigid"
     exaggeration: float = 100.0
-    check: Optional[str] = None             # total-station check points (Table 5.2.2)
+    check: object = None                    # check points (Table 5.2.2): file or TsPoints
     ellipses: bool = False                  # 95 % error ellipses as a layer
 
 
@@ -120,11 +124,15 @@ class CompareDialog(QDialog):
         k = self.crs.findData(crs)
         self.crs.setCurrentIndex(max(k, 0))
         gf.addRow(self.tr("Map CRS:"), self.crs)
+        self.georef_layer, self.georef_name, self.georef_height = self._layer_source()
+        gf.addRow(self.tr("Total-station points:"), self.georef_layer)
         self.georef = QgsFileWidget()
-        self.georef.setFilter(self.tr("Total-station points (*.csv *.txt)"))
+        self.georef.setFilter(self.tr("Total-station points (*.csv *.txt *.sim *.SIM)"))
         self.georef.setToolTip(self.tr("Targets measured by total station in the map CRS "
-                                       "(at least three)"))
+                                       "(at least three): CSV or SIMA"))
         gf.addRow(self.tr("Total-station file:"), self.georef)
+        gf.addRow(self.tr("Name field:"), self.georef_name)
+        gf.addRow(self.tr("Height:"), self.georef_height)
         self.axis_order = QComboBox()
         self.axis_order.addItem(self.tr("From the column names (X,Y = north,east in the "
                                         "Japan Plane CSs)"), "auto")
@@ -137,12 +145,17 @@ class CompareDialog(QDialog):
         self.transform.addItem(self.tr("Rigid (6 parameters, scale from the scale bars)"),
                                "rigid")
         gf.addRow(self.tr("Transformation:"), self.transform)
+        self.check_layer, self.check_name, self.check_height = self._layer_source()
+        gf.addRow(self.tr("Check points (optional):"), self.check_layer)
         self.check = QgsFileWidget()
-        self.check.setFilter(self.tr("Total-station points (*.csv *.txt)"))
+        self.check.setFilter(self.tr("Total-station points (*.csv *.txt *.sim *.SIM)"))
         self.check.setToolTip(self.tr("Targets measured by total station to check the "
                                       "photogrammetry against (not used for the "
-                                      "transformation)"))
-        gf.addRow(self.tr("Check points (optional):"), self.check)
+                                      "transformation): CSV or SIMA"))
+        gf.addRow(self.tr("Check point file:"), self.check)
+        gf.addRow(self.tr("Name field:"), self.check_name)
+        gf.addRow(self.tr("Height:"), self.check_height)
+        self._form = gf
         self.exaggeration = QDoubleSpinBox()
         self.exaggeration.setRange(1, 100000)
         self.exaggeration.setDecimals(0)
@@ -176,7 +189,54 @@ class CompareDialog(QDialog):
         self.stable_chosen.toggled.connect(self._check)
         self.crs.currentIndexChanged.connect(self._check)
         self.georef.fileChanged.connect(self._check)
+        for combo in (self.georef_layer, self.check_layer):
+            combo.layerChanged.connect(self._check)
         self._fill_epochs()
+
+    def _layer_source(self):
+        """A point-layer chooser (its empty entry: a file) with its name and
+        height fields (no height field: the geometry's Z)."""
+        layer = QgsMapLayerComboBox()
+        layer.setFilters(QgsMapLayerProxyModel.PointLayer)
+        layer.setAllowEmptyLayer(True)
+        layer.setLayer(None)
+        layer.setToolTip(self.tr("A point layer of the project with the total-station "
+                                 "points, or none to read a file"))
+        name = QgsFieldComboBox()
+        name.setToolTip(self.tr("The field that holds the target names"))
+        height = QgsFieldComboBox()
+        height.setFilters(QgsFieldProxyModel.Numeric)
+        height.setAllowEmptyFieldName(True)
+        height.setToolTip(self.tr("The field that holds the heights; empty: the Z of the "
+                                  "geometry"))
+
+        def changed(lyr):
+            name.setLayer(lyr)
+            height.setLayer(lyr)
+            if lyr is not None:
+                fields = [f.name() for f in lyr.fields()]
+                pick = next((f for f in fields if f.lower() in
+                             ("target", "name", "point", "点名", "id")), None)
+                if pick:
+                    name.setField(pick)
+                hpick = next((f for f in fields if f.lower() in ("h", "height", "z", "標高")),
+                             "")
+                height.setField(hpick)
+        layer.layerChanged.connect(changed)
+        changed(layer.currentLayer())
+        return layer, name, height
+
+    def _show_sources(self):
+        for lyr, files, fields in ((self.georef_layer, self.georef,
+                                    (self.georef_name, self.georef_height)),
+                                   (self.check_layer, self.check,
+                                    (self.check_name, self.check_height))):
+            from_layer = lyr.currentLayer() is not None
+            files.setVisible(not from_layer)
+            self._form.labelForField(files).setVisible(not from_layer)
+            for w in fields:
+                w.setVisible(from_layer)
+                self._form.labelForField(w).setVisible(from_layer)
 
     def _fill_epochs(self):
         ref = self.reference.currentData()
@@ -210,27 +270,73 @@ class CompareDialog(QDialog):
         elif self.stable_chosen.isChecked() and len(self._checked(self.target_list)) < 3:
             problem = self.tr("Choose at least three stable targets (or let them be found "
                               "automatically).")
-        elif self.georef.filePath() and not self.crs.currentData():
+        elif (self.georef.filePath() or self.georef_layer.currentLayer() is not None) \
+                and not self.crs.currentData():
             problem = self.tr("Choose the map CRS of the total-station file.")
         self.problem.setText(problem)
         self.problem.setVisible(bool(problem))
         self.buttons.button(QDialogButtonBox.Ok).setEnabled(not problem)
         geo = bool(self.crs.currentData())
-        for w in (self.georef, self.axis_order, self.transform, self.check):
+        for w in (self.georef, self.axis_order, self.transform, self.check, self.georef_layer,
+                  self.georef_name, self.georef_height, self.check_layer, self.check_name,
+                  self.check_height):
             w.setEnabled(geo)
+        self._show_sources()
+
+    def layer_points(self, layer, name_field, height_field):
+        """The total-station points of a point layer (TsPoints in the map
+        CRS); InputError naming the layer and the feature when one is bad."""
+        from rockphoto_plugin.app.ts_layer import ts_points_from_records
+
+        records = []
+        for f in layer.getFeatures():
+            g = f.geometry()
+            if g is None or g.isEmpty():
+                records.append((f.id(), f[name_field], None, None, None))
+                continue
+            p = g.vertexAt(0)
+            h = f[height_field] if height_field else (p.z() if g.constGet().is3D() else None)
+            records.append((f.id(), f[name_field], p.x(), p.y(), h))
+        return ts_points_from_records(records, layer.name(), name_field,
+                                      height_field or "Z", layer.crs().authid(),
+                                      self.crs.currentData() or None)
+
+    def _source(self, layer_combo, name_combo, height_combo, files):
+        layer = layer_combo.currentLayer()
+        if layer is None:
+            return files.filePath() or None
+        return self.layer_points(layer, name_combo.currentField(), height_combo.currentField())
+
+    def _read_sources(self):
+        return (self._source(self.georef_layer, self.georef_name, self.georef_height,
+                             self.georef),
+                self._source(self.check_layer, self.check_name, self.check_height,
+                             self.check))
+
+    def accept(self):
+        """Read a layer's points before closing: a bad one is said here."""
+        try:
+            self._sources = self._read_sources()
+        except InputError as exc:
+            from .engine_messages import localize
+            self.problem.setText(localize(exc))
+            self.problem.setVisible(True)
+            return
+        super().accept()
 
     def choices(self):
         order = [n for n, _ in self._epochs]
         epochs = sorted(self._checked(self.epoch_list, Qt.UserRole), key=order.index)
         crs = self.crs.currentData() or ""
+        sources = getattr(self, "_sources", None) or self._read_sources()
         return CompareChoices(
             reference=self.reference.currentData(), epochs=epochs,
             stable=self._checked(self.target_list) if self.stable_chosen.isChecked()
             else "auto",
             alpha=self.alpha.value(), familywise=self.familywise.currentData(),
             rules=self.rules.filePath() or None, crs=crs,
-            georef=(self.georef.filePath() or None) if crs else None,
+            georef=sources[0] if crs else None,
             axis_order=self.axis_order.currentData(),
             transform=self.transform.currentData(), exaggeration=self.exaggeration.value(),
-            check=(self.check.filePath() or None) if crs else None,
+            check=sources[1] if crs else None,
             ellipses=self.ellipses.isChecked())
