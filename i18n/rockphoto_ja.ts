@@ -205,182 +205,182 @@
 <context>
     <name>CompareAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="145"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="146"/>
         <source>Compare epochs (displacements and alert levels)</source>
         <translation>計測回比較（変位と管理レベル）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="148"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="149"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Aligns later epochs on the stable points of the reference epoch, tests each target&apos;s displacement, computes strain and the management level (I-IV) of the latest epoch.</source>
         <translation>後続計測回を基準計測回の不動点に合わせ、各ターゲットの変位を検定し、ひずみと最新計測回の管理レベル（I〜IV）を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Each epoch is an adjust output folder (points.csv, points_cov.csv, summary.json). Give the later epochs in time order, one folder per line or separated by &apos;;&apos;.</source>
         <translation>各計測回はバンドル調整の出力フォルダ（points.csv、points_cov.csv、summary.json）です。後続計測回を時刻順に、1行に1フォルダまたは「;」区切りで指定してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Stable points: auto (all common points, unstable ones removed) or a comma-separated list such as T01,T02,T05. Without a rule file the default rules (seed Table 5.1.2) are used.</source>
         <translation>不動点：auto（共通点すべてから不安定な点を除外）または T01,T02,T05 のようなカンマ区切りの一覧。ルールファイルを指定しない場合は既定のルール（表5.1.2）を使います。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Multiple testing: with Holm (default) or Bonferroni the chance that any stable target of an epoch is flagged stays at the significance level; with None each target is tested at that level, so with many targets some stable target is flagged in most epochs. The minimal detectable displacement is reported at the family-wise level too.</source>
         <translation>多重検定：Holm（既定）または Bonferroni では、ある計測回で不動のターゲットのどれかが誤って有意と判定される確率が有意水準以下に保たれます。「なし」では各ターゲットをその水準で個別に検定するため、ターゲットが多いとほとんどの計測回でいずれかの不動ターゲットが有意と判定されます。最小検出変位はファミリー全体の水準でも出力されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Writes displacements.csv, alignment.json, strain.csv, alerts.json and, for dated epochs, velocity.csv. The optional point layer holds the displacements at the reference position (X, Y of the face view).</source>
         <translation>displacements.csv、alignment.json、strain.csv、alerts.json と、日時付きの計測回では velocity.csv を書き出します。任意のポイントレイヤには基準位置（正面図の X, Y）での変位が入ります。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="175"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="176"/>
         <source>Reference epoch folder</source>
         <translation>基準計測回フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="178"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="179"/>
         <source>Later epoch folders (one per line or separated by &apos;;&apos;)</source>
         <translation>後続計測回フォルダ（1行に1つ、または「;」区切り）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="181"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="182"/>
         <source>Stable points (auto or T01,T02,...)</source>
         <translation>不動点（auto または T01,T02,...）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="184"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="185"/>
         <source>Rule file (JSON)</source>
         <translation>ルールファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="186"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="187"/>
         <source>Significance level</source>
         <translation>有意水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="191"/>
         <source>Multiple-testing control over the targets</source>
         <translation>ターゲット間の多重検定の制御</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="191"/>
         <source>Holm (family-wise)</source>
         <translation>Holm（ファミリーワイズ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="191"/>
         <source>Bonferroni (family-wise)</source>
         <translation>Bonferroni（ファミリーワイズ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="191"/>
         <source>None (each target at the significance level)</source>
         <translation>なし（各ターゲットを有意水準で個別に検定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="195"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="196"/>
         <source>Power for the minimal detectable displacement</source>
         <translation>最小検出変位の検出力</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="199"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
         <source>Test</source>
         <translation>検定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
         <source>Transformation between epochs</source>
         <translation>計測回間の座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="205"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="206"/>
         <source>True azimuth of -Z (into the face), degrees</source>
         <translation>-Z（斜面の奥向き）の真方位（度）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="209"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="210"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="211"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="212"/>
         <source>Displacements (face view X, Y)</source>
         <translation>変位（正面図 X, Y）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="215"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="216"/>
         <source>Overall level</source>
         <translation>全体の管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="216"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="217"/>
         <source>Overall state</source>
         <translation>全体の状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="217"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="218"/>
         <source>Latest epoch</source>
         <translation>最新計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="218"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="219"/>
         <source>Targets with a significant displacement (latest epoch)</source>
         <translation>有意な変位のあるターゲット数（最新計測回）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="232"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="233"/>
         <source>Give at least one later epoch folder</source>
         <translation>後続計測回フォルダを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="243"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="244"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="252"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="253"/>
         <source>Reading epoch {}</source>
         <translation>計測回 {} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="256"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="257"/>
         <source>Aligning epochs and testing displacements</source>
         <translation>計測回の位置合わせと変位の検定中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="261"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="262"/>
         <source>Writing results</source>
         <translation>結果を書き出し中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="271"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="272"/>
         <source>{} epoch(s); latest {}: {} significant target(s); overall level {} ({})</source>
         <translation>計測回 {} 回；最新 {}：有意なターゲット {} 点；全体の管理レベル {}（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="289"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="290"/>
         <source>Writing the displacement layer</source>
         <translation>変位レイヤを書き出し中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
         <source>automatic</source>
         <translation>自動</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
         <source>rigid</source>
         <translation>剛体変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
         <source>similarity</source>
         <translation>相似変換</translation>
     </message>
@@ -388,214 +388,249 @@
 <context>
     <name>CompareDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="49"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="53"/>
         <source>Compare epochs</source>
         <translation>計測回の比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="54"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="58"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="59"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="63"/>
         <source>The epoch every other one is compared with (usually the first survey)</source>
         <translation>他のすべての計測回を比較する基準の計測回（通常は初回計測）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="61"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="65"/>
         <source>Reference epoch:</source>
         <translation>基準計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="64"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="68"/>
         <source>Compared epochs:</source>
         <translation>比較する計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="67"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="71"/>
         <source>Stable points (datum of the comparison)</source>
         <translation>不動点（比較の座標基準）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="69"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="73"/>
         <source>Found automatically (targets that did not move significantly)</source>
         <translation>自動で選ぶ（有意に動いていないターゲット）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="71"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="75"/>
         <source>Chosen:</source>
         <translation>指定:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="90"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="94"/>
         <source>Tests and management levels</source>
         <translation>検定と管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="97"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="101"/>
         <source>Significance level α:</source>
         <translation>有意水準 α:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="99"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
         <source>Holm (recommended)</source>
         <translation>Holm（推奨）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="99"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
         <source>Bonferroni</source>
         <translation>Bonferroni</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="100"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="104"/>
         <source>None (each target alone)</source>
         <translation>なし（ターゲットごとに検定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="107"/>
         <source>Family-wise control:</source>
         <translation>多重検定の補正:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="105"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="109"/>
         <source>Rules (*.json)</source>
         <translation>規則 (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="110"/>
         <source>Empty: the seed&apos;s Tables 5.1.1 and 5.1.2</source>
         <translation>空欄: 表5.1.1・表5.1.2の規則</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="107"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="111"/>
         <source>Level rules (JSON):</source>
         <translation>管理レベルの規則 (JSON):</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="114"/>
         <source>Map (georeferencing)</source>
         <translation>地図（座標変換）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="117"/>
         <source>Face view only (no georeferencing)</source>
         <translation>法面座標のみ（座標変換なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="119"/>
         <source>JGD2011 / Japan Plane Rectangular CS {}</source>
         <translation>JGD2011 / 平面直角座標系 第{}系</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="122"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="126"/>
         <source>Map CRS:</source>
         <translation>地図の座標系:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="141"/>
-        <source>Total-station points (*.csv *.txt)</source>
-        <translation>トータルステーション点 (*.csv *.txt)</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="125"/>
-        <source>Targets measured by total station in the map CRS (at least three)</source>
-        <translation>地図の座標系でトータルステーションにより測ったターゲット（3点以上）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="127"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="133"/>
         <source>Total-station file:</source>
         <translation>トータルステーションのファイル:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="129"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="137"/>
         <source>From the column names (X,Y = north,east in the Japan Plane CSs)</source>
         <translation>列名から判断（平面直角座標系では X,Y = 北,東）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="139"/>
         <source>X = east, Y = north</source>
         <translation>X = 東、Y = 北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="132"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="140"/>
         <source>X = north, Y = east</source>
         <translation>X = 北、Y = 東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="133"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="141"/>
         <source>Columns X, Y:</source>
         <translation>X・Y 列:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="143"/>
         <source>Similarity (7 parameters, scale from the total station)</source>
         <translation>相似変換（7パラメータ、縮尺はトータルステーションから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="137"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="145"/>
         <source>Rigid (6 parameters, scale from the scale bars)</source>
         <translation>剛体変換（6パラメータ、縮尺はスケールバーから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="139"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="147"/>
         <source>Transformation:</source>
         <translation>変換:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="151"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="164"/>
         <source>Displacement arrows are drawn this many times their length</source>
         <translation>変位の矢印をこの倍率で描きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="153"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="166"/>
         <source>Arrow exaggeration:</source>
         <translation>矢印の拡大率:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="156"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="169"/>
         <source>Heights stay as the total station gives them (no geoid model is applied).</source>
         <translation>高さはトータルステーションの値のままです（ジオイドモデルは適用しません）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="180"/>
         <source>Compare</source>
         <translation>比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="209"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="269"/>
         <source>Choose at least one epoch to compare with the reference.</source>
         <translation>基準と比較する計測回を1つ以上選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="211"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="271"/>
         <source>Choose at least three stable targets (or let them be found automatically).</source>
         <translation>不動点のターゲットを3つ以上選んでください（または自動で選びます）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="214"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="275"/>
         <source>Choose the map CRS of the total-station file.</source>
         <translation>トータルステーションのファイルの座標系を選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="168"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="181"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="142"/>
-        <source>Targets measured by total station to check the photogrammetry against (not used for the transformation)</source>
-        <translation>写真測量の結果を照合するためにトータルステーションで測ったターゲット（座標変換には使いません）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="145"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="149"/>
         <source>Check points (optional):</source>
         <translation>検査点（任意）:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="154"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="167"/>
         <source>Error ellipses (95 %) as a layer</source>
         <translation>誤差楕円（95 %）をレイヤにする</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="128"/>
+        <source>Total-station points:</source>
+        <translation>トータルステーション点:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="151"/>
+        <source>Total-station points (*.csv *.txt *.sim *.SIM)</source>
+        <translation>トータルステーション点 (*.csv *.txt *.sim *.SIM)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
+        <source>Targets measured by total station in the map CRS (at least three): CSV or SIMA</source>
+        <translation>地図の座標系でトータルステーションにより測ったターゲット（3点以上）：CSV または SIMA</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="156"/>
+        <source>Name field:</source>
+        <translation>点名のフィールド:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="157"/>
+        <source>Height:</source>
+        <translation>高さ:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="152"/>
+        <source>Targets measured by total station to check the photogrammetry against (not used for the transformation): CSV or SIMA</source>
+        <translation>写真測量の結果を照合するためにトータルステーションで測ったターゲット（座標変換には使いません）：CSV または SIMA</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="155"/>
+        <source>Check point file:</source>
+        <translation>検査点のファイル:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="203"/>
+        <source>A point layer of the project with the total-station points, or none to read a file</source>
+        <translation>トータルステーション点を持つプロジェクトのポイントレイヤ（なしにするとファイルから読みます）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="206"/>
+        <source>The field that holds the target names</source>
+        <translation>ターゲット名を持つフィールド</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="210"/>
+        <source>The field that holds the heights; empty: the Z of the geometry</source>
+        <translation>高さを持つフィールド（空欄：ジオメトリの Z）</translation>
     </message>
 </context>
 <context>
@@ -1929,87 +1964,87 @@
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="918"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="919"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="837"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="920"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="923"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="924"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="927"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="928"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="929"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="930"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="848"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="931"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="932"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
         <translation>カメラ '{camera}' のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="850"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="933"/>
         <source>photo &apos;{photo}&apos; {p}</source>
         <translation>写真 '{photo}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="934"/>
         <source>target &apos;{target}&apos; {p}</source>
         <translation>ターゲット '{target}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="935"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="936"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="940"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="941"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
@@ -2092,11 +2127,6 @@
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="826"/>
         <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)</source>
         <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="828"/>
-        <source>tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm</source>
-        <translation>トータルステーション照合: {n} 組、RMS {rms} mm、外れ値 {k} 個、相似変換後 RMS {srms} mm</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="147"/>
@@ -2324,32 +2354,32 @@
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="862"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="945"/>
         <source>; not in the photogrammetry: {names}</source>
         <translation>。写真測量にないもの：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="863"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="946"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="947"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="948"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="866"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="949"/>
         <source>; left out: {names}</source>
         <translation>、除外：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="950"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
@@ -2473,6 +2503,136 @@
         <source>sigma0 is {x}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {x} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="830"/>
+        <source>the total-station points fit the photogrammetric ones only as a mirror image (RMS {rms} mm; mirrored {mirror} mm): one of their axes is reversed (the columns were read as {columns}); check the columns and their signs</source>
+        <translation>トータルステーション点は写真測量の点と鏡像としてしか合いません（RMS {rms} mm、鏡像では {mirror} mm）：軸の一つが逆向きです（列は {columns} として読みました）。列とその符号を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
+        <source>the total-station points fit the photogrammetric ones only as a mirror image (RMS {rms} mm; mirrored {mirror} mm): with east and north exchanged the RMS is {swapped} mm; the columns were read as {columns}: the file seems to have {other}</source>
+        <translation>トータルステーション点は写真測量の点と鏡像としてしか合いません（RMS {rms} mm、鏡像では {mirror} mm）：東と北を入れ替えると RMS は {swapped} mm です。列は {columns} として読みましたが、ファイルは {other} のようです</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
+        <source>A01 record without {axis}</source>
+        <translation>A01 レコードに {axis} がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="843"/>
+        <source>A01 record without point number or name</source>
+        <translation>A01 レコードに点番号も点名もありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
+        <source>no coordinate record (A01) in this SIMA file</source>
+        <translation>この SIMA ファイルに座標レコード（A01）がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
+        <source>the name &apos;{name}&apos; cannot be written in Shift_JIS (SIMA)</source>
+        <translation>名前 '{name}' は Shift_JIS で書けません（SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
+        <source>starts with a UTF-8 byte-order mark but is not UTF-8 text (byte {byte})</source>
+        <translation>UTF-8 の BOM で始まりますが UTF-8 のテキストではありません（{byte} バイト目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="855"/>
+        <source>neither UTF-8 nor Shift_JIS (CP932) text (byte {byte}: {reason})</source>
+        <translation>UTF-8 のテキストでも Shift_JIS（CP932）のテキストでもありません（{byte} バイト目：{reason}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
+        <source>{path}:{line}: point &apos;{name}&apos; has no height (H); it is left out</source>
+        <translation>{path}:{line}：点 '{name}' に高さ（H）がないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="861"/>
+        <source>no point of this SIMA file has a height (H)</source>
+        <translation>この SIMA ファイルには高さ（H）のある点がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
+        <source>{path}: read as {encoding}</source>
+        <translation>{path}：{encoding} として読みました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
+        <source>a SIMA file holds map coordinates: georeference the targets first (--georef with --crs, or --epochs-in-crs)</source>
+        <translation>SIMA ファイルには地図座標を書きます：先にターゲットを座標変換してください（--georef と --crs、または --epochs-in-crs）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="871"/>
+        <source>no target of epoch &apos;{epoch}&apos; to write</source>
+        <translation>計測回 '{epoch}' には書き出すターゲットがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="874"/>
+        <source>export: {n} targets of epoch {epoch} written as SIMA (X = north, Y = east, Shift_JIS) to {path}</source>
+        <translation>export：計測回 {epoch} のターゲット {n} 点を SIMA（X が北、Y が東、Shift_JIS）で {path} に書き出しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="878"/>
+        <source>feature {fid} has no name</source>
+        <translation>地物 {fid} に名前がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="881"/>
+        <source>target &apos;{name}&apos; is in features {first} and {fid}</source>
+        <translation>ターゲット '{name}' が地物 {first} と {fid} の両方にあります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="884"/>
+        <source>feature {fid} (&apos;{name}&apos;) has no point geometry</source>
+        <translation>地物 {fid}（'{name}'）にポイントのジオメトリがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="887"/>
+        <source>{source}: feature {fid} (&apos;{name}&apos;) has no height ({field}); it is left out</source>
+        <translation>{source}：地物 {fid}（'{name}'）に高さ（{field}）がないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="890"/>
+        <source>no point with a name and a height in this layer</source>
+        <translation>このレイヤには名前と高さのある点がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="893"/>
+        <source>no transformation from the layer&apos;s CRS {src} to {dst} ({reason})</source>
+        <translation>レイヤの座標系 {src} から {dst} への変換がありません（{reason}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="896"/>
+        <source>the points cannot be transformed from {src} to {dst}</source>
+        <translation>点を {src} から {dst} へ変換できません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="899"/>
+        <source>no similarity to the total-station frame: {msg_reason}</source>
+        <translation>トータルステーション座標系への相似変換は求めていません：{msg_reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="902"/>
+        <source>no similarity to the total-station frame: it needs at least 3 targets not on one line, and only {n} ({names}) are in both; the distances alone are checked</source>
+        <translation>トータルステーション座標系への相似変換は求めていません：一直線上にないターゲットが3点以上必要ですが、両方にあるのは {n} 点（{names}）だけです。距離だけを照合しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="906"/>
+        <source>tscheck: {k} of the outlying pairs involve {target}: that point is off (distances without it: RMS {rms} mm)</source>
+        <translation>tscheck：外れ値のペアのうち {k} 組が {target} を含みます。この点がずれています（この点を除いた距離の RMS {rms} mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="910"/>
+        <source>tscheck: similarity RMS {rms} mm on {n} points{msg_left}</source>
+        <translation>tscheck：相似変換の RMS {rms} mm（{n} 点）{msg_left}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="917"/>
+        <source>, {target} left out</source>
+        <translation>、{target} は除外</translation>
+    </message>
 </context>
 <context>
     <name>EpochDialog</name>
@@ -2525,255 +2685,265 @@
 <context>
     <name>ExportLayersAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="68"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="69"/>
         <source>Export deformation layers (GeoPackage)</source>
         <translation>変状解析レイヤの出力（GeoPackage）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="71"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="72"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="78"/>
         <source>Writes the targets, camera stations, displacement arrows, strain triangles and total-station points of adjust (and compare) output folders as GeoPackage layers with default styles, in a projected CRS and in the face view (X along the face, Y up the dip, Z out of the face).</source>
         <translation>バンドル調整（と計測回比較）の出力フォルダから、ターゲット、撮影位置、変位ベクトル、ひずみの三角形、トータルステーションの点を、既定のスタイル付きの GeoPackage レイヤとして、投影座標系と正面図（X は法面に沿って水平、Y は傾斜方向の上向き、Z は法面の外向き）に書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="78"/>
         <source>Georeferencing: a 3D similarity (or rigid transformation) from at least 3 targets with total-station coordinates; the residual of every target and their RMS are reported and written to georef.json beside the GeoPackage, and a target that does not fit the others is named and left out.</source>
         <translation>座標変換：トータルステーション座標のある3点以上のターゲットから3次元相似変換（または剛体変換）を求めます。各ターゲットの残差とその RMS を表示し、GeoPackage と同じフォルダの georef.json に書き出します。他と合わないターゲットは名前を示して除外します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="78"/>
         <source>Total-station files: target,E,N,H or target,N,E,H are read by their labels; target,X,Y,H follows the CRS: under JGD2011 / Japan Plane Rectangular CS (EPSG:6669-6687) X is north and Y east. Heights are taken as given (no geoid conversion).</source>
         <translation>トータルステーションのファイル：target,E,N,H と target,N,E,H は列名どおりに読みます。target,X,Y,H は座標系に従い、JGD2011 / 平面直角座標系（EPSG:6669〜6687）では X が北、Y が東です。高さはファイルの値のまま使います（ジオイド変換はしません）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="78"/>
         <source>Without georeferencing only the face-view layers are written.</source>
         <translation>座標変換がない場合は正面図のレイヤだけを書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="96"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="97"/>
         <source>Epoch folders, the reference first (one per line or separated by &apos;;&apos;)</source>
         <translation>計測回フォルダ（基準計測回を先頭に、1行に1つ、または「;」区切り）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="99"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="100"/>
         <source>Compare output folder</source>
         <translation>計測回比較の出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="102"/>
-        <source>Total-station coordinates for georeferencing (CSV)</source>
-        <translation>座標変換用のトータルステーション座標（CSV）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="105"/>
-        <source>Total-station check points (CSV)</source>
-        <translation>トータルステーションの検査点（CSV）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="110"/>
         <source>Coordinate reference system</source>
         <translation>座標参照系</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="113"/>
         <source>Georeferencing transformation</source>
         <translation>座標変換の種類</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="113"/>
         <source>similarity (7 parameters)</source>
         <translation>相似変換（7パラメータ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="113"/>
         <source>rigid (6 parameters)</source>
         <translation>剛体変換（6パラメータ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="117"/>
         <source>X,Y columns of the total-station files</source>
         <translation>トータルステーションのファイルの X,Y 列</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="117"/>
         <source>by the CRS&apos;s axis order</source>
         <translation>座標系の軸の順序に従う</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="117"/>
         <source>X north, Y east</source>
         <translation>X が北、Y が東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="117"/>
         <source>X east, Y north</source>
         <translation>X が東、Y が北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="119"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="121"/>
         <source>Sigma of a total-station coordinate (mm)</source>
         <translation>トータルステーション座標の標準偏差（mm）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="122"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="124"/>
         <source>Arrow exaggeration (0: automatic)</source>
         <translation>矢印の拡大倍率（0：自動）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="125"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="127"/>
         <source>Error ellipses</source>
         <translation>誤差楕円</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="127"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="129"/>
         <source>Face-view layers</source>
         <translation>正面図のレイヤ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="129"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="131"/>
         <source>Open the layers when done</source>
         <translation>終了後にレイヤを開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="131"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="133"/>
         <source>GeoPackage</source>
         <translation>GeoPackage</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="133"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="138"/>
         <source>Georeferencing report</source>
         <translation>座標変換の報告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="134"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="139"/>
         <source>Georeferencing residual RMS (mm)</source>
         <translation>座標変換の残差 RMS（mm）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="136"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="141"/>
         <source>Layers written</source>
         <translation>書き出したレイヤ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="143"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="148"/>
         <source>Give at least one epoch folder</source>
         <translation>計測回フォルダを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="150"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="155"/>
         <source>No output GeoPackage given</source>
         <translation>出力 GeoPackage が指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="164"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="170"/>
         <source>Georeferencing residual RMS {:.1f} mm</source>
         <translation>座標変換の残差 RMS {:.1f} mm</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="103"/>
+        <source>Total-station coordinates for georeferencing (CSV or SIMA)</source>
+        <translation>座標変換用のトータルステーション座標（CSV または SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="107"/>
+        <source>Total-station points (*.csv *.txt *.sim *.SIM)</source>
+        <translation>トータルステーション点 (*.csv *.txt *.sim *.SIM)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="107"/>
+        <source>Total-station check points (CSV or SIMA)</source>
+        <translation>トータルステーションの検査点（CSV または SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="135"/>
+        <source>Targets of the last epoch as SIMA (optional)</source>
+        <translation>最後の計測回のターゲットを SIMA で出力（任意）</translation>
     </message>
 </context>
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="360"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="361"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="363"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="364"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="370"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="370"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="378"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="379"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="380"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="381"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="383"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="384"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="386"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="387"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="391"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="393"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="394"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="397"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="397"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="405"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="412"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="413"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="419"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="420"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="424"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -2781,12 +2951,12 @@
 <context>
     <name>JobTask</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/tasks.py" line="123"/>
+        <location filename="../rockphoto_plugin/gui/tasks.py" line="147"/>
         <source>The task ended without a result.</source>
         <translation>タスクは結果なしで終了しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/tasks.py" line="130"/>
+        <location filename="../rockphoto_plugin/gui/tasks.py" line="154"/>
         <source>Unexpected error ({0}): {1} — details in the RockPhoto log</source>
         <translation>予期しないエラー ({0}): {1} — 詳細は RockPhoto のログを参照</translation>
     </message>
@@ -4371,47 +4541,47 @@ File: {file}</source>
 <context>
     <name>RockPhotoPlugin</name>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="57"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="60"/>
         <source>RockPhoto</source>
         <translation>RockPhoto</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="67"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="70"/>
         <source>Bundle adjustment…</source>
         <translation>バンドル調整…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="69"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="72"/>
         <source>Adjust one epoch of target photographs</source>
         <translation>1 計測回分のターゲット写真を調整します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="71"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="74"/>
         <source>Network pre-analysis…</source>
         <translation>撮影計画の事前解析…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="73"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="76"/>
         <source>Predict the precision of a planned camera network</source>
         <translation>計画した撮影配置の精度を予測します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="55"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="58"/>
         <source>Roc&amp;kPhoto</source>
         <translation>RockPhoto(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="60"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="63"/>
         <source>Site dock</source>
         <translation>現場ドック</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="63"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="66"/>
         <source>Show or hide the RockPhoto site dock (epochs, photos, targets, adjustment)</source>
         <translation>RockPhoto 現場ドック（計測回・写真・ターゲット・調整計算）の表示／非表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="75"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="78"/>
         <source>Settings…</source>
         <translation>設定…</translation>
     </message>
@@ -4682,99 +4852,129 @@ File: {file}</source>
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="457"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="460"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="460"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="463"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="469"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
-        <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
-        <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="469"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="478"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="484"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="480"/>
-        <source>Total-station coordinates (CSV)</source>
-        <translation>トータルステーション座標 (CSV)</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="483"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="489"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="485"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="488"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="500"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="491"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="503"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="494"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="506"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="509"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="510"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="499"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="511"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="500"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="512"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="512"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="524"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="517"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="529"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="523"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="538"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="469"/>
+        <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: CSV (target,E,N,H, target,N,E,H or target,X,Y,H; H or Z; UTF-8 or Shift_JIS) or SIMA (.sim); X,Y columns follow the CRS&apos;s axis order (JGD2011: X north, Y east; without a CRS X east). Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
+        <translation>点：調整計算出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：CSV（target,E,N,H、target,N,E,H または target,X,Y,H。H または Z。UTF-8 または Shift_JIS）または SIMA（.sim）。X,Y の列は座標系の軸の順序に従います（JGD2011：X が北、Y が東。座標系の指定がなければ X が東）。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="486"/>
+        <source>Total-station coordinates (CSV or SIMA)</source>
+        <translation>トータルステーション座標（CSV または SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="486"/>
+        <source>Total-station points (*.csv *.txt *.sim *.SIM)</source>
+        <translation>トータルステーション点 (*.csv *.txt *.sim *.SIM)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="491"/>
+        <source>CRS of the total-station coordinates</source>
+        <translation>トータルステーション座標の座標系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="493"/>
+        <source>X,Y columns of the total-station file</source>
+        <translation>トータルステーションファイルの X,Y の列</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="493"/>
+        <source>by the CRS&apos;s axis order</source>
+        <translation>座標系の軸の順序に従う</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="493"/>
+        <source>X north, Y east</source>
+        <translation>X が北、Y が東</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="493"/>
+        <source>X east, Y north</source>
+        <translation>X が東、Y が北</translation>
     </message>
 </context>
 </TS>

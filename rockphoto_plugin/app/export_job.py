@@ -238,21 +238,21 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
         write_file(report_path, json_text(dict(build.report, gpkg=out)))
     feedback.progress(1.0, "done")
     counts = {lyr.name: len(lyr.features) for lyr in build.layers}
-    msgs = list(build.messages) + ["export: %d layers written to %s (%s); arrows ×%s" % (
+    messages = list(build.messages) + ["export: %d layers written to %s (%s); arrows ×%s" % (
         len(counts), out, ", ".join("%s %d" % kv for kv in counts.items()),
         "%g" % build.exaggeration)]
     if sima is not None:
         data, label, n = sima
         with atomic_path(request.sima) as tmp, open(tmp, "wb") as fh:
             fh.write(data)
-        msgs.append(Message(N_("EngineMessages", "export: {n} targets of epoch {epoch} written "
+        messages.append(Message(N_("EngineMessages", "export: {n} targets of epoch {epoch} written "
                                "as SIMA (X = north, Y = east, Shift_JIS) to {path}"),
                             n=n, epoch=label, path=request.sima))
     fit = build.georef
     return ExportLayersResult(out, counts, build.exaggeration,
                               None if fit is None else fit.rms_m * 1e3,
                               [] if fit is None else [t for t, _ in fit.excluded],
-                              report_path, build.report, list(build.warnings), msgs,
+                              report_path, build.report, list(build.warnings), messages,
                               request.sima if sima is not None else None)
 
 

@@ -142,18 +142,18 @@ def run_tscheck(req, feedback=None):
         suspects.append(fit.suspect)
     msg = Message(N_("EngineMessages", "tscheck: {n} pairs, RMS {rms:.2f} mm, {k} outlier(s)"),
                   n=summary["pairs"], rms=summary["rms_mm"], k=len(summary["outliers"]))
-    msgs = [msg]
+    messages = [msg]
     for t in summary["suspect_points"]:
         k = sum(1 for o in summary["outliers"] if t in o.split("-"))
-        msgs.append(Message(N_("EngineMessages", "tscheck: {k} of the outlying pairs involve "
+        messages.append(Message(N_("EngineMessages", "tscheck: {k} of the outlying pairs involve "
                                "{target}: that point is off (distances without it: RMS "
                                "{rms:.2f} mm)"), k=k, target=t,
                             rms=summary["rms_mm_without_suspects"] or float("nan")))
     if fit is not None:
-        msgs.append(Message(N_("EngineMessages", "tscheck: similarity RMS {rms:.2f} mm on "
+        messages.append(Message(N_("EngineMessages", "tscheck: similarity RMS {rms:.2f} mm on "
                                "{n} points{left}"), rms=sim, n=len(fit.used),
                             left=Message(N_("EngineMessages", ", {target} left out"),
                                          target=fit.excluded[0][0]) if fit.excluded else ""))
     return TsCheckResult(summary["pairs"], summary["rms_mm"], list(summary["outliers"]), sim,
-                         result, [os.path.join(req.out, f) for f in files], msgs, warnings,
+                         result, [os.path.join(req.out, f) for f in files], messages, warnings,
                          suspects)

@@ -80,6 +80,6 @@ def read_text(path, log=True):
 def log_encoding(path, encoding):
     """Say on the ``rockphoto`` log how ``path`` was decoded (INFO for
     Shift_JIS, DEBUG for UTF-8)."""
-    LOG.log(logging.INFO if encoding == CP932 else logging.DEBUG,
-            Message(N_("EngineMessages", "{path}: read as {encoding}"), path=str(path),
-                    encoding=encoding))
+    msg = Message(N_("EngineMessages", "{path}: read as {encoding}"), path=str(path),
+                  encoding=encoding)
+    LOG.log(logging.INFO if encoding == CP932 else logging.DEBUG, msg)

@@ -825,13 +825,96 @@ MESSAGES = [
         "EngineMessages", "forecast: failure {when} ({p}% interval {lower} .. {upper})"),
     lambda translate: translate(
         "EngineMessages", "tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s)"),
+    # total-station data (issue 16.2, 17): core/georef.py, core/sima.py, core/textfile.py,
+    # core/deformation/tsfile.py, app/export_job.py, app/ts_layer.py, app/tscheck_job.py
     lambda translate: translate(
         "EngineMessages",
-        "tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm"),
+        "the total-station points fit the photogrammetric ones only as a mirror image (RMS "
+        "{rms} mm; mirrored {mirror} mm): one of their axes is reversed (the columns were "
+        "read as {columns}); check the columns and their signs"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the total-station points fit the photogrammetric ones only as a mirror image (RMS "
+        "{rms} mm; mirrored {mirror} mm): with east and north exchanged the RMS is {swapped} "
+        "mm; the columns were read as {columns}: the file seems to have {other}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "A01 record without {axis}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "A01 record without point number or name"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no coordinate record (A01) in this SIMA file"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the name '{name}' cannot be written in Shift_JIS (SIMA)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "starts with a UTF-8 byte-order mark but is not UTF-8 text (byte {byte})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "neither UTF-8 nor Shift_JIS (CP932) text (byte {byte}: {reason})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{path}:{line}: point '{name}' has no height (H); it is left out"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no point of this SIMA file has a height (H)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{path}: read as {encoding}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "a SIMA file holds map coordinates: georeference the targets first (--georef with "
+        "--crs, or --epochs-in-crs)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no target of epoch '{epoch}' to write"),
+    lambda translate: translate(
+        "EngineMessages",
+        "export: {n} targets of epoch {epoch} written as SIMA (X = north, Y = east, "
+        "Shift_JIS) to {path}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "feature {fid} has no name"),
+    lambda translate: translate(
+        "EngineMessages",
+        "target '{name}' is in features {first} and {fid}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "feature {fid} ('{name}') has no point geometry"),
+    lambda translate: translate(
+        "EngineMessages",
+        "{source}: feature {fid} ('{name}') has no height ({field}); it is left out"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no point with a name and a height in this layer"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no transformation from the layer's CRS {src} to {dst} ({reason})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the points cannot be transformed from {src} to {dst}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no similarity to the total-station frame: {msg_reason}"),
+    lambda translate: translate(
+        "EngineMessages",
+        "no similarity to the total-station frame: it needs at least 3 targets not on one "
+        "line, and only {n} ({names}) are in both; the distances alone are checked"),
+    lambda translate: translate(
+        "EngineMessages",
+        "tscheck: {k} of the outlying pairs involve {target}: that point is off (distances "
+        "without it: RMS {rms} mm)"),
+    lambda translate: translate(
+        "EngineMessages",
+        "tscheck: similarity RMS {rms} mm on {n} points{msg_left}"),
 ]
 
 #: clauses and list parts that the messages above embed in a ``{msg...}`` part
 CLAUSES = [
+    lambda translate: translate("EngineMessages", ", {target} left out"),
     lambda translate: translate("EngineMessages", " and {n} more"),
     lambda translate: translate("EngineMessages", "; the columns must be separated by commas"),
     lambda translate: translate(

@@ -175,6 +175,14 @@ class _Builder:
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) \
                 and node.func.attr == "format":
             return [self._format(t, node.args) for t in self._raw(node.func.value, depth)]
+        if isinstance(node, ast.Call) and _call_name(node.func) == "Message" and node.args:
+            # core.messages.Message(QT_TRANSLATE_NOOP("EngineMessages", template), field=...)
+            tmpl = node.args[0]
+            if isinstance(tmpl, ast.Call) and _call_name(tmpl.func) in (
+                    "N_", "QT_TRANSLATE_NOOP") and len(tmpl.args) == 2:
+                tmpl = tmpl.args[1]
+            named = {k.arg: k.value for k in node.keywords if k.arg}
+            return [self._format(t, named=named) for t in self._raw(tmpl, depth)]
         if isinstance(node, ast.Call):                  # a function of the module's
             name = _call_name(node.func)
             fn = self.functions.get(name)
@@ -248,17 +256,21 @@ class _Builder:
         except _Unresolved:
             return None
 
-    def _format(self, template, args=()):
+    def _format(self, template, args=(), named=None):
+        """``template.format(*args)``, or with ``named`` {field: value node}."""
         pieces, last, k = [], 0, 0
-        for m in re.finditer(r"\{\{|\}\}|\{[^{}:!]*(?:![rsa])?(?::([^{}]*))?\}", template):
+        for m in re.finditer(r"\{\{|\}\}|\{([^{}:!]*)(?:![rsa])?(?::([^{}]*))?\}", template):
             pieces.append(self._literal(template[last:m.start()]))
             last = m.end()
             if m.group(0) in ("{{", "}}"):
                 pieces.append(self._literal(m.group(0)[0]))
                 continue
-            fmt = m.group(1) or ""
+            fmt = m.group(2) or ""
             conv = fmt[-1:] if fmt[-1:].isalpha() else "s"
-            arg = args[k] if k < len(args) else None
+            if named is not None:
+                arg = named.get(m.group(1))
+            else:
+                arg = args[k] if k < len(args) else None
             k += 1
             pieces.append(self._fill(conv, (lambda v, f=fmt: format(v, f)) if fmt else None,
                                      template[:m.start()], arg))
