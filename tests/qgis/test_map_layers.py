@@ -133,3 +133,27 @@ def test_processing_export(rockphoto_provider, exported, tmp_path):
     bad.write_text("target,X,Y,H\nT01,0,0,0\nT08,1,1,1\n", encoding="utf-8")
     with pytest.raises(QgsProcessingException, match="few.csv"):
         run_algorithm("rockphoto:export", dict(params, GEOREF=str(bad)))
+
+
+def test_processing_export_takes_sima_and_writes_sima(rockphoto_provider, exported, tmp_path):
+    """A SIMA georeferencing file in, the last epoch's targets out as SIMA."""
+    from rockphoto_plugin.core import sima
+    from rockphoto_plugin.core.deformation.tsfile import read_ts_points
+
+    sc, _out, _res = exported
+    ts = read_ts_points(sc["ts_georef"])
+    georef = tmp_path / "georef.sim"
+    georef.write_bytes(sima.sima_bytes(ts.targets, ts.enh, "北斜面"))
+    out, sim_out = str(tmp_path / "alg.gpkg"), str(tmp_path / "targets.sim")
+    res = run_algorithm("rockphoto:export", {
+        "EPOCHS": ";".join(sc["epochs"]), "COMPARE": sc["compare"], "GEOREF": str(georef),
+        "CRS": "EPSG:6677", "LOAD": False, "OUTPUT": out, "SIMA": sim_out})
+    assert res["GEOREF_RMS_MM"] < 6 and res["SIMA"] == sim_out
+    back = sima.read_sima(sim_out)
+    from rockphoto_plugin.app.gpkg_layers import read_features
+    rows = read_features(out, "targets")
+    last = rows[-1][1]["epoch"]                                   # the last epoch given
+    feats = {a["target"]: g[0] for g, a in rows if a["epoch"] == last}
+    assert sorted(p.name for p in back.points) == sorted(feats)
+    for p in back.points:
+        assert np.allclose([p.east, p.north, p.height], feats[p.name], atol=6e-4)
