@@ -49,7 +49,7 @@ def read_ts(source, crs=None, ts_xy="auto"):
     TsPoints already read (e.g. from a QGIS layer)."""
     if isinstance(source, TsPoints):
         return source
-    north = crs_info(crs).first_axis_north if crs else False
+    north = crs_info(crs).first_axis_north if crs else None
     return read_ts_points(source, north, ts_xy)
 
 

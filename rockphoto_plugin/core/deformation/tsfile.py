@@ -58,7 +58,8 @@ def _first(keys, names):
 
 
 def read_ts_points(path, first_axis_north=True, xy_order="auto"):
-    """Read a total-station file; see the module doc for the columns."""
+    """Read a total-station file; see the module doc for the columns
+    (``first_axis_north``: of the CRS; None when no CRS is given, X = east)."""
     if xy_order not in XY_ORDERS:
         raise InputError("the X,Y order is auto, ne (X north) or en (X east), not %r"
                          % xy_order, field="ts-xy")
@@ -93,7 +94,9 @@ def read_ts_points(path, first_axis_north=True, xy_order="auto"):
         else:
             cols = ("x", "y", h)
             how = "X = east, Y = north, %s = height" % h.upper()
-        if xy_order == "auto":
+        if xy_order == "auto" and first_axis_north is None:
+            how += " (no CRS given; --crs or --ts-xy says otherwise)"
+        elif xy_order == "auto":
             how += " (the CRS's axis order; --ts-xy says otherwise)"
     else:
         raise InputError("no coordinate columns: give E,N,H, N,E,H or X,Y,H (found: %s)"
