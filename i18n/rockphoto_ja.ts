@@ -2561,7 +2561,7 @@
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
         <source>a SIMA file holds map coordinates: georeference the targets first (--georef with --crs, or --epochs-in-crs)</source>
-        <translation>SIMA ファイルには地図座標を書きます：先にターゲットを座標変換してください（--georef と --crs、または --epochs-in-crs）</translation>
+        <translation>SIMA ファイルには地図座標を書きます：先にターゲットを座標変換してください（--georef と --crs、または計測回がすでに地図座標系なら --epochs-in-crs）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="871"/>
