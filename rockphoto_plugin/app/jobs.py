@@ -17,6 +17,7 @@ from rockphoto_plugin.core.errors import AdjustmentError
 from rockphoto_plugin.core.jobs import check_options
 
 from .site_store import open_site
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 
 class Cancelled(Exception):
@@ -47,6 +48,7 @@ class AdjustEpochRequest:
     sigma_px: float = 0.1                  # where an observation has no sigma of its own
     reject: bool = True
     critical_value: float = 4.0
+    split_by: Optional[str] = None         # camera, series, station: the split check
 
 
 @dataclass
@@ -69,14 +71,14 @@ def adjust_epoch(request, feedback=None):
         try:
             result = adjust(net, datum=request.datum, calib=request.calib,
                             reject=request.reject, critical_value=request.critical_value,
-                            feedback=feedback)
+                            feedback=feedback, split_by=request.split_by)
         except AdjustmentError as exc:
             if feedback.is_canceled():
                 raise Cancelled(str(exc)) from None
             raise
         _check_cancel(feedback)
         run = site.save_adjustment(request.epoch, result)
-    feedback.progress(1.0, "done")
+    feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     summary = result.summary()
     return AdjustEpochResult(run, summary, result, list(summary["warnings"]))
 

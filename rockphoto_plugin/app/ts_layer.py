@@ -17,7 +17,7 @@ import numpy as np
 
 from rockphoto_plugin.core.deformation.tsfile import TsPoints
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_, Message
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 Record = Tuple[int, object, float, float, Optional[float]]
 
@@ -40,19 +40,23 @@ def ts_points_from_records(records: Iterable[Record], source: str, name_field: s
     for fid, name, x, y, h in records:
         name = "" if name is None else str(name).strip()
         if not name or name.upper() == "NULL":
-            raise InputError(Message(N_("EngineMessages", "feature {fid} has no name"),
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "feature {fid} has no name"),
                                      fid=fid), path=source, field=name_field)
         if name in lines:
-            raise InputError(Message(N_("EngineMessages", "target '{name}' is in features "
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "target '{name}' is in features "
                                         "{first} and {fid}"), name=name, first=lines[name],
                                      fid=fid), path=source, field=name_field)
         x, y, h = _number(x), _number(y), _number(h)
         if not (math.isfinite(x) and math.isfinite(y)):
-            raise InputError(Message(N_("EngineMessages", "feature {fid} ('{name}') has no "
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "feature {fid} ('{name}') has no "
                                         "point geometry"), fid=fid, name=name),
                              path=source, field="geometry")
         if not math.isfinite(h):
-            warnings.append(Message(N_("EngineMessages", "{source}: feature {fid} ('{name}') "
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "{source}: feature {fid} ('{name}') "
                                        "has no height ({field}); it is left out"),
                                     source=source, fid=fid, name=name, field=height_from))
             continue
@@ -60,7 +64,8 @@ def ts_points_from_records(records: Iterable[Record], source: str, name_field: s
         names.append(name)
         rows.append([x, y, h])
     if not names:
-        raise InputError(Message(N_("EngineMessages", "no point with a name and a height in "
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "no point with a name and a height in "
                                     "this layer")), path=source, field=height_from)
     enh = np.array(rows, float)
     how = "layer: name from '%s', height from %s" % (
@@ -70,13 +75,15 @@ def ts_points_from_records(records: Iterable[Record], source: str, name_field: s
         try:
             tr = pyproj.Transformer.from_crs(layer_crs, map_crs, always_xy=True)
         except pyproj.exceptions.CRSError as exc:
-            raise InputError(Message(N_("EngineMessages", "no transformation from the layer's "
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "no transformation from the layer's "
                                         "CRS {src} to {dst} ({reason})"), src=layer_crs,
                                      dst=map_crs, reason=exc), path=source) from None
         e, n = tr.transform(enh[:, 0], enh[:, 1])
         enh[:, 0], enh[:, 1] = e, n
         if not np.all(np.isfinite(enh)):
-            raise InputError(Message(N_("EngineMessages", "the points cannot be transformed "
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "the points cannot be transformed "
                                         "from {src} to {dst}"), src=layer_crs, dst=map_crs),
                              path=source)
         how += ", transformed from %s" % layer_crs

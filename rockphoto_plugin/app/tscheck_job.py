@@ -12,7 +12,7 @@ from rockphoto_plugin.core.deformation import analysis, tscheck as ts
 from rockphoto_plugin.core.deformation.epochs import read_points
 from rockphoto_plugin.core.deformation.tsfile import TsPoints, read_ts_points
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_, Message
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 from rockphoto_plugin.core.outputs import check_output, json_text, write_folder
 from rockphoto_plugin.core.project_files import _name, _number, read_table
 
@@ -61,20 +61,27 @@ def _read_pairs(path, known, ts_xyz):
         a, b = _name(rec, "a", path, line), _name(rec, "b", path, line)
         for f, t in (("a", a), ("b", b)):
             if t not in known:
-                raise InputError("target '%s' is not in the photogrammetric points" % t,
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "target '{t}' is not in the photogrammetric points"),
+                                         t=t),
                                  path=path, line=line, field=f)
         if a == b:
-            raise InputError("a pair needs two different targets", path=path, line=line,
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "a pair needs two different targets")), path=path, line=line,
                              field="b")
         d = None
         if rec.get("distance_m"):
             d = _number(rec, "distance_m", path, line, positive=True)
         elif a not in ts_xyz or b not in ts_xyz:
-            raise InputError("no distance, and no total-station coordinates (--ts) of both "
-                             "targets", path=path, line=line, field="distance_m")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "no distance, and no total-station coordinates (--ts) of "
+                                     "both targets")), path=path, line=line, field="distance_m")
         out.append((a, b, d))
     if not out:
-        raise InputError("no pair listed", path=path)
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no pair listed")), path=path)
     return out
 
 
@@ -82,12 +89,20 @@ def run_tscheck(req, feedback=None):
     """Compare, and write the output folder whole (distances.csv,
     residuals.csv with ≥ 3 common targets, tscheck.json)."""
     if not req.ts and not req.pairs:
-        raise InputError("give --ts coordinates and/or --pairs with measured distances")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "give --ts coordinates and/or --pairs with measured distances")))
     for name, value in (("ts-sigma-mm", req.ts_sigma_mm), ("ts-ppm", req.ts_ppm)):
         if not value >= 0:
-            raise InputError("must be 0 or more, not %s" % value, field="--" + name)
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "must be 0 or more, not {value}"),
+                                     value=value), field="--" + name)
     if not req.k > 0:
-        raise InputError("must be positive, not %s" % req.k, field="--k")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "must be positive, not {k}"),
+                                 k=req.k), field="--k")
     check_output(req.out, "folder")
     names, xyz, sig, _ = read_points(req.points)
     cov_path = os.path.join(os.path.dirname(os.path.abspath(req.points)), "points_cov.csv")
@@ -104,8 +119,11 @@ def run_tscheck(req, feedback=None):
     warnings = list(points.warnings) if points else []
     common = [t for t in tsx if t in photo]
     if req.ts and len(common) < 2:
-        raise InputError("only %d of its targets are in the photogrammetric points %s (at least "
-                         "2 are needed)" % (len(common), req.points), path=points.path,
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "only {n} of its targets are in the photogrammetric points "
+                                 "{points} (at least 2 are needed)"),
+                                 n=len(common), points=req.points), path=points.path,
                          field="target")
     pairs = _read_pairs(req.pairs, photo, tsx) if req.pairs else None
     rows, summary = ts.compare_distances(photo, tsx, pairs, req.ts_sigma_mm, req.ts_ppm, req.k)
@@ -121,10 +139,12 @@ def run_tscheck(req, feedback=None):
                                       points.columns)
         except InputError as exc:
             result["similarity"] = {"fitted": False, "reason": str(exc)}
-            warnings.append(Message(N_("EngineMessages", "no similarity to the total-station "
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "no similarity to the total-station "
                                        "frame: {reason}"), reason=exc.problem)
                             if len(common) >= 3 else
-                            Message(N_("EngineMessages", "no similarity to the total-station "
+                            Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages", "no similarity to the total-station "
                                        "frame: it needs at least 3 targets not on one line, "
                                        "and only {n} ({names}) are in both; the distances "
                                        "alone are checked"), n=len(common),
@@ -140,20 +160,27 @@ def run_tscheck(req, feedback=None):
     suspects = list(summary["suspect_points"])
     if fit is not None and fit.suspect and fit.suspect not in suspects:
         suspects.append(fit.suspect)
-    msg = Message(N_("EngineMessages", "tscheck: {n} pairs, RMS {rms:.2f} mm, {k} outlier(s)"),
-                  n=summary["pairs"], rms=summary["rms_mm"], k=len(summary["outliers"]))
+    msg = Message(QT_TRANSLATE_NOOP(
+                  "EngineMessages",
+                  "tscheck: {pairs} pairs, RMS {rms_mm:.2f} mm, {n} outlier(s){detail}"),
+                  pairs=int(summary["pairs"]), rms_mm=summary["rms_mm"],
+                  n=len(summary["outliers"]), detail="")
     messages = [msg]
     for t in summary["suspect_points"]:
         k = sum(1 for o in summary["outliers"] if t in o.split("-"))
-        messages.append(Message(N_("EngineMessages", "tscheck: {k} of the outlying pairs involve "
-                               "{target}: that point is off (distances without it: RMS "
-                               "{rms:.2f} mm)"), k=k, target=t,
-                            rms=summary["rms_mm_without_suspects"] or float("nan")))
+        messages.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "tscheck: {k} of the outlying pairs involve {target}: that "
+                                "point is off (distances without it: RMS {rms:.2f} mm)"),
+                                k=k, target=t,
+                                rms=summary["rms_mm_without_suspects"] or float("nan")))
     if fit is not None:
-        messages.append(Message(N_("EngineMessages", "tscheck: similarity RMS {rms:.2f} mm on "
-                               "{n} points{left}"), rms=sim, n=len(fit.used),
-                            left=Message(N_("EngineMessages", ", {target} left out"),
-                                         target=fit.excluded[0][0]) if fit.excluded else ""))
+        left = (Message(QT_TRANSLATE_NOOP("EngineMessages", ", {target} left out"),
+                        target=fit.excluded[0][0]) if fit.excluded else "")
+        messages.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "tscheck: similarity RMS {rms:.2f} mm on {n} points{left}"),
+                                rms=sim, n=len(fit.used), left=left))
     return TsCheckResult(summary["pairs"], summary["rms_mm"], list(summary["outliers"]), sim,
                          result, [os.path.join(req.out, f) for f in files], messages, warnings,
                          suspects)

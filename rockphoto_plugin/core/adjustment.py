@@ -11,16 +11,21 @@ from . import precision as precision_mod
 from .approximations import initial_state
 from . import control as control_mod
 from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
+from . import lens_selection, residual_pattern
+from . import split_check as split_check_mod
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .feedback import ProgressPart
 from .units import format_length
 from .errors import AdjustmentError
+from . import robust_start as robust_mod
 from .solver import Bundle, Options, State
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
 MIN_POINTS_PER_PHOTO = 6
 WARM_LAMBDA = 1e-8          # first damping of a run that continues from a solution
 RETRY_LAMBDA = 1e-6         # … with targets added, intersected from the adjusted photos
 RETRY_TOLERANCE = 1e-3      # relative change of the cost that ends the run before them
+ROBUST_TOLERANCE = 1e-5     # … that ends a run of the robust start (another follows)
 #: sigma0 above this is reported: the residuals are that many times the image sigma
 SIGMA0_WARNING = 3.0
 
@@ -50,6 +55,9 @@ class AdjustmentResult:
     well_determined: object = None   # (n_pt,) bool: the points of the summary's σ
     control_check: object = None     # control.ControlCheck (control datum)
     snooping: object = None          # dict: rounds, level, stop, sigma0 before/after
+    lens_model: object = None        # dict: the named model's group tests (lens_selection)
+    residual_pattern: object = None  # [residual_pattern.CameraPattern]
+    split_check: object = None       # split_check.SplitCheck
 
     def summary(self):
         pr = self.precision
@@ -78,6 +86,11 @@ class AdjustmentResult:
                          for i, t, w in self.rejected],
             **({"snooping": self.snooping} if self.snooping is not None else {}),
             **self._pseudo_observations_summary(),
+            **({"lens_model": self.lens_model} if self.lens_model is not None else {}),
+            **({"residual_pattern": [p.summary() for p in self.residual_pattern]}
+               if self.residual_pattern else {}),
+            **({"split_check": self.split_check.summary()}
+               if self.split_check is not None else {}),
             "warnings": list(self.warnings),
             "seconds": round(self.seconds, 3),
         }
@@ -129,16 +142,23 @@ def prune(net, active, warnings, keep_targets=()):
         changed = False
         per_img = np.bincount(net.obs_image[active], minlength=net.n_images)
         for j in np.flatnonzero((per_img > 0) & (per_img < MIN_POINTS_PER_PHOTO)):
-            warnings.append("photo '%s' has only %d target(s) (at least %d needed) and was "
-                            "left out" % (net.image_names[j], per_img[j], MIN_POINTS_PER_PHOTO))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "photo '{image_names}' has only {per_img} target(s) (at "
+                                    "least {MIN_POINTS_PER_PHOTO} needed) and was left out"),
+                                    image_names=net.image_names[j], per_img=int(per_img[j]),
+                                    MIN_POINTS_PER_PHOTO=int(MIN_POINTS_PER_PHOTO)))
             active &= net.obs_image != j
             changed = True
         per_t = np.bincount(net.obs_target[active], minlength=net.n_targets)
         for t in np.flatnonzero(per_t == 1):
             if t in keep_targets:
                 continue
-            warnings.append("target '%s' is seen in one photo only and was left out"
-                            % net.target_names[t])
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "target '{target_names}' is seen in one photo only and was "
+                                    "left out"),
+                                    target_names=net.target_names[t]))
             active &= net.obs_target != t
             changed = True
         if not changed:
@@ -146,10 +166,52 @@ def prune(net, active, warnings, keep_targets=()):
 
 
 def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0,
-           feedback=None, initial=None, max_rounds=20):
+           feedback=None, initial=None, max_rounds=20, split_by=None):
     """Adjust one survey.  ``datum``: inner-points (G3, default without
     control), inner-all (G1G3) or control (default with control); ``calib``:
-    the free interior parameters (see :func:`camera_model.parse_calib`).
+    the free interior parameters (see :func:`camera_model.parse_calib`), or
+    a named model whose added parameter groups the data choose
+    (:mod:`.lens_selection`).  The residuals are then tested for a pattern
+    the lens model leaves (:mod:`.residual_pattern`).  ``split_by`` (camera,
+    series or station) adds the reference-free check of the stated precision
+    (:mod:`.split_check`): each part adjusted alone with the chosen model.
+    """
+    t0 = time.perf_counter()
+    if lens_selection.is_model(calib):
+        on_control = datum == datum_mod.DATUM_CONTROL or (datum is None and
+                                                          len(net.control_target) > 0)
+
+        def run(calib_d, start):
+            # a control datum is checked afresh each time (no warm start past that check)
+            start = initial if start is None or on_control else start
+            return _adjust_fixed_model(net, datum, calib_d, reject, critical_value, feedback,
+                                       start, max_rounds)
+        result = lens_selection.adjust_with_model(net, calib, run)
+    else:
+        result = _adjust_fixed_model(net, datum, calib, reject, critical_value, feedback,
+                                     initial, max_rounds)
+    _pattern_test(result)
+    if split_by:
+        calib_used = ",".join(result.free_params) or "none"
+        result.split_check = split_check_mod.split_check(
+            net, split_by, lambda part: _adjust_fixed_model(
+                part, datum_mod.DATUM_INNER_POINTS, calib_used, reject, critical_value, None,
+                None, max_rounds), result)
+        result.warnings.append(result.split_check.message())
+    result.seconds = time.perf_counter() - t0
+    return result
+
+
+def _pattern_test(result):
+    """The residual-pattern test of the result (its warnings added)."""
+    result.residual_pattern = residual_pattern.analyse(result)
+    result.warnings.extend(residual_pattern.warnings(
+        result.residual_pattern, residual_pattern.hint(result.free_params)))
+
+
+def _adjust_fixed_model(net, datum, calib, reject, critical_value, feedback, initial,
+                        max_rounds):
+    """One adjustment with the interior parameters ``calib`` (see :func:`adjust`).
 
     On a control datum the control is checked first (:mod:`control`): its
     geometry, then its agreement with the free network of the same photos;
@@ -162,12 +224,20 @@ def adjust(net, datum=None, calib=DEFAULT_CALIB, reject=True, critical_value=4.0
     if datum is None:
         datum = datum_mod.DATUM_CONTROL if has_control else datum_mod.DATUM_INNER_POINTS
     if datum not in datum_mod.DATUMS:
-        raise AdjustmentError("unknown datum '%s' (use %s)" % (datum, ", ".join(datum_mod.DATUMS)))
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "unknown datum '{datum}' (use {value})"),
+                                      datum=datum, value=", ".join(datum_mod.DATUMS)))
     if datum == datum_mod.DATUM_CONTROL and not has_control:
-        raise AdjustmentError("the control datum needs control points (--control)")
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "the control datum needs control points (--control)")))
     if has_control and datum != datum_mod.DATUM_CONTROL:
-        warnings.append("control points only place the free network; they do not constrain it "
-                        "with datum '%s'" % datum)
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "control points only place the free network; they do not "
+                                "constrain it with datum '{datum}'"),
+                                datum=datum))
     args = dict(calib=calib, reject=reject, critical_value=critical_value,
                 max_rounds=max_rounds)
     if datum == datum_mod.DATUM_CONTROL and initial is None:
@@ -191,8 +261,11 @@ def _adjust_on_control(net, warnings, feedback, calib, reject, critical_value, m
                            reject=reject, critical_value=critical_value, max_rounds=max_rounds)
     seen = free.point_used[net.control_target]
     for t in net.control_target[~seen]:
-        warnings.append("control point '%s' is not intersected by the photos alone (fewer "
-                        "than two rays); it cannot be checked" % net.target_names[t])
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "control point '{target_names}' is not intersected by the photos "
+                                "alone (fewer than two rays); it cannot be checked"),
+                                target_names=net.target_names[t]))
     ct = net.control_target[seen]
     well = free.well_determined
     check = None
@@ -231,11 +304,16 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
     active = prune(net, np.ones(net.n_obs, bool), warnings,
                    keep_targets=net.control_target if datum == datum_mod.DATUM_CONTROL else ())
     if not active.any():
-        raise AdjustmentError("no usable observation is left (every photo has fewer than %d "
-                              "targets or every target fewer than two rays)"
-                              % MIN_POINTS_PER_PHOTO)
+        raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                      "EngineMessages",
+                                      "no usable observation is left (every photo has fewer than "
+                                      "{MIN_POINTS_PER_PHOTO} targets or every target fewer than "
+                                      "two rays)"),
+                                      MIN_POINTS_PER_PHOTO=int(MIN_POINTS_PER_PHOTO)))
     if feedback is not None:
-        feedback.progress(0.02, "approximate values")
+        feedback.progress(0.02, Message(QT_TRANSLATE_NOOP(
+                                        "EngineMessages",
+                                        "approximate values")))
     if initial is None:
         sub = net.subset(active)
         interior, eo, points, w = initial_state(sub)
@@ -274,7 +352,7 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
 
     final_fn = to_inner_datum if inner else None
     snooper = _Snooping(critical_value, max_rounds) if reject else None
-    warm = recovered = False
+    warm = recovered = robust_checked = False
     while True:
         net = _usable_bars(net, active, warnings)
         bundle = Bundle(net, opt, active=active.copy())
@@ -304,6 +382,22 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             continue
         if not reject:
             break
+        if not robust_checked:
+            robust_checked = True
+            cleaned = _robust_start(net, opt, bundle, sol, active, feedback)
+            if cleaned is not None:
+                state, active, info, its = cleaned
+                iterations += its
+                for o, w in info.rejected:
+                    rejected.append((net.image_names[net.obs_image[o]],
+                                     net.target_names[net.obs_target[o]], w))
+                before = active.copy()
+                active = prune(net, active, warnings)
+                snooper.robust = info
+                snooper.sigma0_first = info.sigma0_before
+                snooper.rejected(net, [o for o, _ in info.rejected], before & ~active)
+                warm = True
+                continue
         new, bar, pr = snooper.round(bundle, sol, final_fn)
         state = sol.state
         warm = True
@@ -311,7 +405,12 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             net = _reject_scalebar(net, pr, bar, warnings)
             continue
         if not new:
-            break
+            back = _readmit(net, snooper, state, pr, rejected)
+            if not len(back):
+                break
+            active[back] = True
+            active = prune(net, active, warnings)
+            continue
         for o, w in new:
             active[o] = False
             rejected.append((net.image_names[net.obs_image[o]],
@@ -327,14 +426,20 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
             iterations += sol.iterations
             state = sol.state
             pr = None
-            warnings.append("data snooping stopped after %d rounds with observations still "
-                            "above its level |w| > %.2f (the round limit)"
-                            % (snooper.rounds, snooper.level))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "data snooping stopped after {rounds} rounds with "
+                                    "observations still above its level |w| > {level:.2f} (the "
+                                    "round limit)"),
+                                    rounds=int(snooper.rounds), level=snooper.level))
             break
     if sol.undetermined is not None and len(sol.undetermined):
         for t in sol.undetermined:
-            warnings.append("target '%s': its rays do not intersect (nearly parallel); it was "
-                            "left out" % net.target_names[t])
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "target '{target_names}': its rays do not intersect (nearly "
+                                    "parallel); it was left out"),
+                                    target_names=net.target_names[t]))
         active &= ~np.isin(net.obs_target, sol.undetermined)
         active = prune(net, active, warnings)
         net = _usable_bars(net, active, warnings)
@@ -347,26 +452,38 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
     used_pt[net.obs_target[active]] = True
     for t in np.flatnonzero(bad_pt & ~used_pt & (np.bincount(net.obs_target,
                                                             minlength=net.n_targets) > 1)):
-        warnings.append("target '%s' could not be intersected and was left out"
-                        % net.target_names[t])
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "target '{target_names}' could not be intersected and was left "
+                                "out"),
+                                target_names=net.target_names[t]))
     used_img = np.zeros(net.n_images, bool)
     used_img[net.obs_image[active]] = True
     if feedback is not None:
-        feedback.progress(0.92, "precision")
+        feedback.progress(0.92, Message(QT_TRANSLATE_NOOP("EngineMessages", "precision")))
     if pr is None:
         pr = precision_mod.compute(bundle, sol)
     warnings.extend(sol.warnings)
     if not sol.converged:
-        warnings.append("the adjustment did not converge in %d iterations" % iterations)
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the adjustment did not converge in {iterations} iterations"),
+                                iterations=int(iterations)))
     if pr.sigma0 > SIGMA0_WARNING:
-        warnings.append("sigma0 is %.1f: the residuals are that many times the image sigma; "
-                        "either that sigma is too optimistic or the adjustment has not found "
-                        "the solution (start values far from it, a lens far from its nominal "
-                        "values, blunders): check the residuals before using the coordinates"
-                        % pr.sigma0)
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "sigma0 is {sigma0:.1f}: the residuals are that many times the "
+                                "image sigma; either that sigma is too optimistic or the "
+                                "adjustment has not found the solution (start values far from "
+                                "it, a lens far from its nominal values, blunders): check the "
+                                "residuals before using the coordinates"),
+                                sigma0=pr.sigma0))
     for cam, p, q, rho in pr.correlations:
-        warnings.append("camera '%s': parameters %s and %s are correlated (%.3f)"
-                        % (cam, p, q, rho))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "camera '{cam}': parameters {p} and {q} are correlated "
+                                "({rho:.3f})"),
+                                cam=cam, p=p, q=q, rho=rho))
     well = datum_info.get("mask")
     if well is None:
         well, _ = datum_mod.select_datum_points(*precision_mod.intersection_covariance(bundle,
@@ -385,6 +502,60 @@ def _adjust_network(net, datum, warnings, feedback=None, calib=DEFAULT_CALIB, re
                             used_pt, used_img, bundle.layout.free_names(), warnings,
                             datum_info.get("mask"), datum_info.get("rule", ""), well,
                             snooping=snooping)
+
+
+def _readmit(net, snooper, state, pr, rejected):
+    """Once, at the fixed point after a robust start: the observations it
+    left out that fit the solution within the snooping level come back
+    (removed from ``rejected``).  Returns their indices."""
+    info = snooper.robust
+    if info is None or snooper.readmitted is not None or pr is None:
+        return []
+    left = [o for o, _ in info.rejected]
+    back = robust_mod.readmissible(net, state, left, pr.sigma0, snooper.level)
+    snooper.readmitted = len(back)
+    if len(back):
+        snooper.stop = None             # the rounds go on, with exact numbers
+        snooper.r_full = None
+        names = {(net.image_names[net.obs_image[o]], net.target_names[net.obs_target[o]])
+                 for o in back}
+        rejected[:] = [r for r in rejected if (r[0], r[1]) not in names]
+    return back
+
+
+def _robust_start(net, opt, bundle, sol, active, feedback):
+    """The robust start of :mod:`robust_start` when the first least squares
+    show a contaminated bulk or a solution bent by gross errors (see
+    :func:`robust_start.needs_robust_start`): (state, active, RobustStart,
+    iterations), or None for a set that snooping can take as it is (or
+    whose trimmed network cannot be solved).  The rejections' w is u/s, the
+    residual over the robust scale."""
+    u = robust_mod.normalised_norms(sol.f, bundle.obs_sigma[bundle.active])
+    if not robust_mod.needs_robust_start(u):
+        return None
+    ratio = robust_mod.contamination(u)
+    redundancy = sol.n_equations - bundle.n_unknowns + sol.defect
+    sigma0 = float(np.sqrt(sol.cost / redundancy)) if redundancy > 0 else float("nan")
+    if feedback is not None:
+        feedback.progress(0.5, Message(QT_TRANSLATE_NOOP("EngineMessages", "robust start")))
+    iterations = [0]
+
+    def adjust_once(use, st, weights):
+        use = prune(net, use.copy(), [])
+        b = Bundle(_usable_bars(net, use, []), opt, active=use.copy())
+        b.obs_weight = weights
+        s = b.run(st, feedback, lambda0=WARM_LAMBDA, factor=False, tolerance=ROBUST_TOLERANCE)
+        iterations[0] += s.iterations
+        return s.state, use
+
+    try:
+        state, used, info = robust_mod.clean_start(net, adjust_once, active, sol.state, ratio)
+    except AdjustmentError:
+        if feedback is not None and feedback.is_canceled():
+            raise
+        return None             # a trimmed network that cannot be solved: snoop as it is
+    info.sigma0_before = sigma0
+    return state, used, info, iterations[0]
 
 
 class _Snooping:
@@ -411,6 +582,8 @@ class _Snooping:
         self.level = float(critical_value)
         self.k = self.s = float("nan")
         self.stop = None
+        self.robust = None              # robust_start.RobustStart, when it ran
+        self.readmitted = None          # observations it left out that came back
 
     def round(self, bundle, sol, final_fn):
         """(rejections, scale bar to reject, precision or None) of one round."""
@@ -491,12 +664,17 @@ class _Snooping:
                                                  net.obs_target[pruned]]))
 
     def summary(self, n_rejected, sigma0):
-        return {"rounds": self.rounds, "stop": self.stop,
+        stop = self.stop
+        if stop == "fixed point" and sigma0 > SIGMA0_WARNING:
+            stop = "sigma0 still high"
+        return {"rounds": self.rounds, "stop": stop,
                 "level": round(self.level, 3), "critical_value": self.critical_value,
                 "bonferroni": None if not np.isfinite(self.k) else round(self.k, 3),
                 "tail_stretch": round(self.s, 3), "rejected": n_rejected,
                 "exact_redundancy_rounds": self.exact_rounds,
-                "sigma0_before": self.sigma0_first, "sigma0_after": float(sigma0)}
+                "sigma0_before": self.sigma0_first, "sigma0_after": float(sigma0),
+                **({"robust_start": dict(self.robust.summary(), readmitted=self.readmitted)}
+                   if self.robust is not None else {})}
 
 
 def _sigma0(bundle, sol):
@@ -550,8 +728,12 @@ def _usable_bars(net, active, warnings):
         if seen[b.start] and seen[b.end]:
             keep.append(b)
         else:
-            warnings.append("scale bar %s was left out: its target %s has no usable ray"
-                            % (_bar_name(net, b), net.target_names[b.start if not seen[b.start]
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "scale bar {bar} was left out: its target {target_names} has "
+                                    "no usable ray"),
+                                    bar=_bar_name(net, b),
+                                    target_names=net.target_names[b.start if not seen[b.start]
                                                                    else b.end]))
     return replace(net, scalebars=keep)
 
@@ -565,12 +747,19 @@ def _reject_scalebar(net, pr, worst, warnings):
     if tied:
         names = [_bar_name(net, net.scalebars[k]) for k in [i] + tied]
         raise AdjustmentError(
-            "the scale bars %s contradict each other (scale bar %s: adjusted %.6g m, residual "
-            "%.4g m, w = %.1f) and the data cannot tell which is wrong: check their lengths "
-            "and end targets" % (" and ".join(names), _bar_name(net, b), t.adjusted_m, t.v_m, w))
-    warnings.append("scale bar %s disagrees with the network: adjusted %.6g m, residual "
-                    "%.4g m (w = %.1f); it was rejected" % (_bar_name(net, b), t.adjusted_m,
-                                                            t.v_m, w))
+            Message(QT_TRANSLATE_NOOP(
+                    "EngineMessages",
+                    "the scale bars {value} contradict each other (scale bar {bar}: adjusted "
+                    "{adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot "
+                    "tell which is wrong: check their lengths and end targets"),
+                    value=" and ".join(names), bar=_bar_name(net, b), adjusted_m=t.adjusted_m,
+                    v_m=t.v_m, w=w))
+    warnings.append(Message(QT_TRANSLATE_NOOP(
+                            "EngineMessages",
+                            "scale bar {bar} disagrees with the network: adjusted "
+                            "{adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was "
+                            "rejected"),
+                            bar=_bar_name(net, b), adjusted_m=t.adjusted_m, v_m=t.v_m, w=w))
     return replace(net, scalebars=[x for k, x in enumerate(net.scalebars) if k != i],
                    rejected_scalebars=list(net.rejected_scalebars) + [
                        {"from": net.target_names[b.start], "to": net.target_names[b.end],
@@ -582,12 +771,19 @@ def _scalebar_warnings(net, pr, critical_value, datum, warnings):
     (when rejection is off)."""
     tests = pr.scalebar_tests or []
     if len(net.scalebars) == 1 and datum != datum_mod.DATUM_CONTROL:
-        warnings.append("the scale rests on one scale bar, %s: nothing checks its length (a "
-                        "second bar would)" % _bar_name(net, net.scalebars[0]))
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the scale rests on one scale bar, {bar}: nothing checks its "
+                                "length (a second bar would)"),
+                                bar=_bar_name(net, net.scalebars[0])))
     for b, t in zip(net.scalebars, tests):
         if t.w is not None and t.w > critical_value:
-            warnings.append("scale bar %s fails its test: adjusted %.6g m, residual %.4g m "
-                            "(w = %.1f)" % (_bar_name(net, b), t.adjusted_m, t.v_m, t.w))
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "scale bar {bar} fails its test: adjusted {adjusted_m:.6g} "
+                                    "m, residual {v_m:.4g} m (w = {w:.1f})"),
+                                    bar=_bar_name(net, b), adjusted_m=t.adjusted_m, v_m=t.v_m,
+                                    w=t.w))
 
 
 def _weak_point_warnings(net, pr, used, well, warnings, ratio=datum_mod.DATUM_MAX_SIGMA_RATIO):
@@ -603,11 +799,15 @@ def _weak_point_warnings(net, pr, used, well, warnings, ratio=datum_mod.DATUM_MA
         weak = weak[np.argsort(-s[weak])]
         names = ", ".join("%s (%s)" % (net.target_names[t], format_length(s[t]))
                           for t in weak[:10])
-        more = " and %d more" % (len(weak) - 10) if len(weak) > 10 else ""
-        warnings.append("%d target(s) are far less precise than the others (3D sigma more "
-                        "than %g x the median %s) and are left out of the datum and of the "
-                        "summary's sigma: %s%s" % (len(weak), ratio, format_length(limit / ratio),
-                                                   names, more))
+        more = Message(QT_TRANSLATE_NOOP("EngineMessages", " and {n} more"),
+                       n=len(weak) - 10) if len(weak) > 10 else ""
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "{n} target(s) are far less precise than the others (3D sigma "
+                                "more than {ratio:g} x the median {value}) and are left out of "
+                                "the datum and of the summary's sigma: {names}{more}"),
+                                n=len(weak), ratio=ratio, value=format_length(limit / ratio),
+                                names=names, more=more))
 
 
 def _geometry_warnings(net, state, active, warnings, min_angle_deg=3.0):
@@ -625,6 +825,11 @@ def _geometry_warnings(net, state, active, warnings, min_angle_deg=3.0):
                           (2 * amax < min_angle_deg))
     if len(weak):
         names = ", ".join(net.target_names[t] for t in weak[:10])
-        more = " and %d more" % (len(weak) - 10) if len(weak) > 10 else ""
-        warnings.append("%d target(s) are seen under an intersection angle below %.0f° "
-                        "(weak geometry): %s%s" % (len(weak), min_angle_deg, names, more))
+        more = Message(QT_TRANSLATE_NOOP("EngineMessages", " and {n} more"),
+                       n=len(weak) - 10) if len(weak) > 10 else ""
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "{n} target(s) are seen under an intersection angle below "
+                                "{min_angle_deg:.0f}° (weak geometry): {names}{more}"),
+                                n=len(weak), min_angle_deg=min_angle_deg, names=names,
+                                more=more))

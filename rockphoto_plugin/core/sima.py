@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from typing import List
 
 from .errors import InputError
-from .messages import QT_TRANSLATE_NOOP as N_, Message
+from .messages import Message, QT_TRANSLATE_NOOP
 from .textfile import read_text
 
 #: kinds of record that start a SIMA file (to recognise one without its extension)
@@ -58,15 +58,18 @@ def _coordinate(fields, k, name, path, line, optional=False):
     if text == "":
         if optional:
             return math.nan
-        raise InputError(Message(N_("EngineMessages", "A01 record without {axis}"), axis=name),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "A01 record without {axis}"), axis=name),
                          path=path, line=line, field=name)
     try:
         value = float(text)
     except ValueError:
-        raise InputError(Message(N_("EngineMessages", "'{text}' is not a number"), text=text),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "'{text}' is not a number"), text=text),
                          path=path, line=line, field=name) from None
     if not math.isfinite(value):
-        raise InputError(Message(N_("EngineMessages", "'{text}' is not a finite number"),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "'{text}' is not a finite number"),
                                  text=text), path=path, line=line, field=name)
     return value
 
@@ -81,7 +84,7 @@ def parse_sima(text, path=None, encoding=""):
         number = fields[1].strip() if len(fields) > 1 else ""
         name = fields[2].strip() if len(fields) > 2 else ""
         if not name and not number:
-            raise InputError(Message(N_("EngineMessages",
+            raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages",
                                         "A01 record without point number or name")),
                              path=path, line=line, field="point name")
         points.append(SimaPoint(line, number, name or number,
@@ -89,7 +92,7 @@ def parse_sima(text, path=None, encoding=""):
                                 _coordinate(fields, 4, "Y", path, line),
                                 _coordinate(fields, 5, "H", path, line, optional=True)))
     if not points:
-        raise InputError(Message(N_("EngineMessages",
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages",
                                     "no coordinate record (A01) in this SIMA file")), path=path)
     return SimaFile(str(path), points, encoding)
 
@@ -124,7 +127,8 @@ def sima_bytes(names, enh, title="rockphoto", path=None):
         try:
             str(name).encode("cp932")
         except UnicodeEncodeError:
-            raise InputError(Message(N_("EngineMessages", "the name '{name}' cannot be written "
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "the name '{name}' cannot be written "
                                         "in Shift_JIS (SIMA)"), name=name),
                              path=path, field="target") from None
     return sima_text(names, enh, title).encode("cp932")

@@ -16,11 +16,16 @@ import numpy as np
 import scipy.linalg as sla
 
 from . import datum as datum_mod
-from .camera_model import INTERIOR_PARAMS, correct
+from .camera_model import INTERIOR_PARAMS, N_BASE, N_INTERIOR, POLY_TERMS, correct
 from .collinearity import misclosures_and_reduced_jacobians
 from .dlt import intersect_many
 from .errors import AdjustmentError
 from .normal_equations import Layout, Structure, assemble, back_substitute, invert_blocks, schur
+from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP
+
+
+#: the degree i + j of each extended term (its unit in the solver: see interior_scale)
+POLY_ORDER = np.array([i + j for _, i, j in POLY_TERMS], float)
 
 
 @dataclass
@@ -34,7 +39,7 @@ class Options:
 
 @dataclass
 class State:
-    interior: np.ndarray      # (n_cam, 10)
+    interior: np.ndarray      # (n_cam, N_INTERIOR)
     eo: np.ndarray            # (n_img, 6)
     points: np.ndarray        # (n_pt, 3)
 
@@ -103,6 +108,9 @@ class Bundle:
         else:
             self.defect = 6 if net.scalebars else 7
         self.datum_points = None        # inner datum: the points of G (default: all seen)
+        #: weights (n_obs,) multiplying 1/σ² of each observation (robust
+        #: reweighting, robust_start); None: least squares
+        self.obs_weight = None
         self.prior_interior = np.array([c.params for c in net.cameras])
         self.int_scale = self.interior_scale()
         img, pt, cam = self._obs()
@@ -130,12 +138,14 @@ class Bundle:
     def interior_scale(self):
         """Unit of each interior parameter in the solver: k1 in r0⁻², k2 in r0⁻⁴,
         k3 in r0⁻⁶, p1 p2 in r0⁻¹ with r0 the half diagonal of the sensor, so that
-        every column of the normal equations has a like magnitude and the Schur
+        every column of the normal equations has a like magnitude (the
+        extended model's a·uⁱvʲ in r0^(1−i−j)) and the Schur
         complement loses no digits."""
-        out = np.ones((len(self.net.cameras), 10))
+        out = np.ones((len(self.net.cameras), N_INTERIOR))
         for k, cam in enumerate(self.net.cameras):
             r0 = cam.half_diagonal_mm()
             out[k, 3:8] = (r0 ** -2, r0 ** -4, r0 ** -6, r0 ** -1, r0 ** -1)
+            out[k, N_BASE:] = r0 ** (1.0 - POLY_ORDER)   # a·uⁱvʲ in mm at the corner
         return out
 
     def _extra(self, st):
@@ -188,6 +198,8 @@ class Bundle:
         ``st`` — everything but the normal equations."""
         f, jp, jc, q3 = self.misclosures(st)
         w = 1.0 / self.obs_sigma[self.active] ** 2
+        if self.obs_weight is not None:
+            w = w * self.obs_weight[self.active]
         extra = self._extra(st)
         cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
                                                         for e in extra)
@@ -352,22 +364,30 @@ class Bundle:
         names = []
         for cam, c in enumerate(self.net.cameras):
             for kk, k in enumerate(lay.free_interior):
-                names.append("camera '%s' parameter %s" % (c.name, INTERIOR_PARAMS[k]))
+                names.append(Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                       "camera '{camera}' parameter {parameter}"),
+                                     camera=c.name, parameter=INTERIOR_PARAMS[k]))
         for j, n in enumerate(self.net.image_names):
             for p in ("X0", "Y0", "Z0", "omega", "phi", "kappa"):
-                names.append("photo '%s' %s" % (n, p))
+                names.append(Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                       "photo '{photo}' {unknown}"),
+                                     photo=n, unknown=p))
         for t in np.flatnonzero(lay.pt_red_cols[:, 0] >= 0):
             for p in "XYZ":
-                names.append("target '%s' %s" % (self.net.target_names[t], p))
+                names.append(Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                       "target '{target}' {coordinate}"),
+                                     target=self.net.target_names[t], coordinate=p))
         try:
             w, v = np.linalg.eigh(s / np.sqrt(np.outer(diag, diag) + 1e-300))
             k = np.argsort(-np.abs(v[:, 0]))[:3]
-            worst = ", ".join(names[i] for i in k)
+            worst = MessageList([names[i] for i in k], ", ")
         except np.linalg.LinAlgError:
-            worst = "unknown"
-        return ("the normal equations are singular (the network does not determine every "
-                "unknown); weakest: %s. Check the datum (control points or scale bars), "
-                "fix camera parameters the photos cannot determine, or add photos" % worst)
+            worst = Message(QT_TRANSLATE_NOOP("EngineMessages", "unknown"))
+        return Message(QT_TRANSLATE_NOOP(
+            "EngineMessages",
+            "the normal equations are singular (the network does not determine every unknown); "
+            "weakest: {weakest}. Check the datum (control points or scale bars), fix camera "
+            "parameters the photos cannot determine, or add photos"), weakest=worst)
 
     # ------------------------------------------------------------------
     def run(self, st, feedback=None, finalize=None, lambda0=None, factor=True, tolerance=None):
@@ -394,7 +414,9 @@ class Bundle:
         it = 0
         for it in range(1, self.opt.max_iterations + 1):
             if feedback is not None and feedback.is_canceled():
-                raise AdjustmentError("cancelled by the user")
+                raise AdjustmentError(Message(QT_TRANSLATE_NOOP(
+                                              "EngineMessages",
+                                              "cancelled by the user")))
             accepted = False
             failure = None
             final_step = False
@@ -438,7 +460,10 @@ class Bundle:
             st, cost, ev_st = trial, ev[-1], ev
             lam = max(lam / 10.0, 1e-12)
             if feedback is not None:
-                feedback.progress(min(0.9, it / 15.0), "iteration %d" % it)
+                feedback.progress(min(0.9, it / 15.0), Message(QT_TRANSLATE_NOOP(
+                                                               "EngineMessages",
+                                                               "iteration {it}"),
+                                                               it=int(it)))
             if converged:
                 break
         sol = Solution(st, self.layout, it, converged, cost, n_eq, self.defect, f)
@@ -447,9 +472,12 @@ class Bundle:
             a = np.flatnonzero(self.active)[q3 >= 0]
             k = a[0]
             sol.warnings.append(
-                "%d observation(s) lie behind their photo, e.g. target '%s' in photo '%s'"
-                % (len(a), self.net.target_names[self.net.obs_target[k]],
-                   self.net.image_names[self.net.obs_image[k]]))
+                Message(QT_TRANSLATE_NOOP(
+                        "EngineMessages",
+                        "{n} observation(s) lie behind their photo, e.g. target '{target_names}' "
+                        "in photo '{image_names}'"),
+                        n=len(a), target_names=self.net.target_names[self.net.obs_target[k]],
+                        image_names=self.net.image_names[self.net.obs_image[k]]))
         if factor:
             self._final_factor(sol, nrm, finalize)
         elif finalize is not None:

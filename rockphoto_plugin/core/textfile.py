@@ -18,7 +18,7 @@ import logging
 from dataclasses import dataclass
 
 from .errors import InputError
-from .messages import QT_TRANSLATE_NOOP as N_, Message
+from .messages import Message, QT_TRANSLATE_NOOP
 
 LOG = logging.getLogger("rockphoto")
 
@@ -42,7 +42,8 @@ def decode_bytes(data, path=None):
         try:
             return DecodedText(data[3:].decode("utf-8"), UTF8_BOM)
         except UnicodeDecodeError as exc:
-            raise InputError(Message(N_("EngineMessages", "starts with a UTF-8 byte-order "
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "starts with a UTF-8 byte-order "
                                         "mark but is not UTF-8 text (byte {byte})"),
                                      byte=exc.start + 3), path=path) from None
     try:
@@ -52,7 +53,8 @@ def decode_bytes(data, path=None):
     try:
         return DecodedText(data.decode("cp932"), CP932)
     except UnicodeDecodeError:
-        raise InputError(Message(N_("EngineMessages", "neither UTF-8 nor Shift_JIS (CP932) "
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "neither UTF-8 nor Shift_JIS (CP932) "
                                     "text (byte {byte}: {reason})"),
                                  byte=utf8_error.start, reason=utf8_error.reason),
                          path=path) from None
@@ -65,12 +67,14 @@ def read_text(path, log=True):
         with open(path, "rb") as fh:
             data = fh.read()
     except FileNotFoundError:
-        raise InputError("file not found", path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file not found")),
+                         path=path) from None
     except IsADirectoryError:
-        raise InputError(Message(N_("EngineMessages", "is a folder, not a file")),
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "is a folder, not a file")),
                          path=path) from None
     except OSError as exc:
-        raise InputError("cannot read: %s" % (exc.strerror or exc), path=path) from None
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "cannot read: {strerror}"),
+                                 strerror=exc.strerror or str(exc)), path=path) from None
     decoded = decode_bytes(data, path)
     if log:
         log_encoding(path, decoded.encoding)
@@ -80,6 +84,6 @@ def read_text(path, log=True):
 def log_encoding(path, encoding):
     """Say on the ``rockphoto`` log how ``path`` was decoded (INFO for
     Shift_JIS, DEBUG for UTF-8)."""
-    msg = Message(N_("EngineMessages", "{path}: read as {encoding}"), path=str(path),
+    msg = Message(QT_TRANSLATE_NOOP("EngineMessages", "{path}: read as {encoding}"), path=str(path),
                   encoding=encoding)
     LOG.log(logging.INFO if encoding == CP932 else logging.DEBUG, msg)
