@@ -288,182 +288,182 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CompareAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="145"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="146"/>
         <source>Compare epochs (displacements and alert levels)</source>
         <translation>計測回比較（変位と管理レベル）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="148"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="149"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Aligns later epochs on the stable points of the reference epoch, tests each target&apos;s displacement, computes strain and the management level (I-IV) of the latest epoch.</source>
         <translation>後続計測回を基準計測回の不動点に合わせ、各ターゲットの変位を検定し、ひずみと最新計測回の管理レベル（I〜IV）を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Each epoch is an adjust output folder (points.csv, points_cov.csv, summary.json). Give the later epochs in time order, one folder per line or separated by &apos;;&apos;.</source>
         <translation>各計測回はバンドル調整の出力フォルダ（points.csv、points_cov.csv、summary.json）です。後続計測回を時刻順に、1行に1フォルダまたは「;」区切りで指定してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Stable points: auto (all common points, unstable ones removed) or a comma-separated list such as T01,T02,T05. Without a rule file the default rules (seed Table 5.1.2) are used.</source>
         <translation>不動点：auto（共通点すべてから不安定な点を除外）または T01,T02,T05 のようなカンマ区切りの一覧。ルールファイルを指定しない場合は既定のルール（表5.1.2）を使います。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Multiple testing: with Holm (default) or Bonferroni the chance that any stable target of an epoch is flagged stays at the significance level; with None each target is tested at that level, so with many targets some stable target is flagged in most epochs. The minimal detectable displacement is reported at the family-wise level too.</source>
         <translation>多重検定：Holm（既定）または Bonferroni では、ある計測回で不動のターゲットのどれかが誤って有意と判定される確率が有意水準以下に保たれます。「なし」では各ターゲットをその水準で個別に検定するため、ターゲットが多いとほとんどの計測回でいずれかの不動ターゲットが有意と判定されます。最小検出変位はファミリー全体の水準でも出力されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="155"/>
         <source>Writes displacements.csv, alignment.json, strain.csv, alerts.json and, for dated epochs, velocity.csv. The optional point layer holds the displacements at the reference position (X, Y of the face view).</source>
         <translation>displacements.csv、alignment.json、strain.csv、alerts.json と、日時付きの計測回では velocity.csv を書き出します。任意のポイントレイヤには基準位置（正面図の X, Y）での変位が入ります。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="175"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="176"/>
         <source>Reference epoch folder</source>
         <translation>基準計測回フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="178"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="179"/>
         <source>Later epoch folders (one per line or separated by &apos;;&apos;)</source>
         <translation>後続計測回フォルダ（1行に1つ、または「;」区切り）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="181"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="182"/>
         <source>Stable points (auto or T01,T02,...)</source>
         <translation>不動点（auto または T01,T02,...）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="184"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="185"/>
         <source>Rule file (JSON)</source>
         <translation>ルールファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="186"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="187"/>
         <source>Significance level</source>
         <translation>有意水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="191"/>
         <source>Multiple-testing control over the targets</source>
         <translation>ターゲット間の多重検定の制御</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="191"/>
         <source>Holm (family-wise)</source>
         <translation>Holm（ファミリーワイズ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="191"/>
         <source>Bonferroni (family-wise)</source>
         <translation>Bonferroni（ファミリーワイズ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="190"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="191"/>
         <source>None (each target at the significance level)</source>
         <translation>なし（各ターゲットを有意水準で個別に検定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="195"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="196"/>
         <source>Power for the minimal detectable displacement</source>
         <translation>最小検出変位の検出力</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="199"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="200"/>
         <source>Test</source>
         <translation>検定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
         <source>Transformation between epochs</source>
         <translation>計測回間の座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="205"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="206"/>
         <source>True azimuth of -Z (into the face), degrees</source>
         <translation>-Z（斜面の奥向き）の真方位（度）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="209"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="210"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="211"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="212"/>
         <source>Displacements (face view X, Y)</source>
         <translation>変位（正面図 X, Y）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="215"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="216"/>
         <source>Overall level</source>
         <translation>全体の管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="216"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="217"/>
         <source>Overall state</source>
         <translation>全体の状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="217"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="218"/>
         <source>Latest epoch</source>
         <translation>最新計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="218"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="219"/>
         <source>Targets with a significant displacement (latest epoch)</source>
         <translation>有意な変位のあるターゲット数（最新計測回）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="232"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="233"/>
         <source>Give at least one later epoch folder</source>
         <translation>後続計測回フォルダを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="243"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="244"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="252"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="253"/>
         <source>Reading epoch {}</source>
         <translation>計測回 {} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="256"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="257"/>
         <source>Aligning epochs and testing displacements</source>
         <translation>計測回の位置合わせと変位の検定中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="261"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="262"/>
         <source>Writing results</source>
         <translation>結果を書き出し中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="271"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="272"/>
         <source>{} epoch(s); latest {}: {} significant target(s); overall level {} ({})</source>
         <translation>計測回 {} 回；最新 {}：有意なターゲット {} 点；全体の管理レベル {}（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="289"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="290"/>
         <source>Writing the displacement layer</source>
         <translation>変位レイヤを書き出し中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
         <source>automatic</source>
         <translation>自動</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
         <source>rigid</source>
         <translation>剛体変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="201"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="202"/>
         <source>similarity</source>
         <translation>相似変換</translation>
     </message>
@@ -471,214 +471,249 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CompareDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="49"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="53"/>
         <source>Compare epochs</source>
         <translation>計測回の比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="54"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="58"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="59"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="63"/>
         <source>The epoch every other one is compared with (usually the first survey)</source>
         <translation>他のすべての計測回を比較する基準の計測回（通常は初回計測）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="61"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="65"/>
         <source>Reference epoch:</source>
         <translation>基準計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="64"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="68"/>
         <source>Compared epochs:</source>
         <translation>比較する計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="67"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="71"/>
         <source>Stable points (datum of the comparison)</source>
         <translation>不動点（比較の座標基準）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="69"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="73"/>
         <source>Found automatically (targets that did not move significantly)</source>
         <translation>自動で選ぶ（有意に動いていないターゲット）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="71"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="75"/>
         <source>Chosen:</source>
         <translation>指定:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="90"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="94"/>
         <source>Tests and management levels</source>
         <translation>検定と管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="97"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="101"/>
         <source>Significance level α:</source>
         <translation>有意水準 α:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="99"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
         <source>Holm (recommended)</source>
         <translation>Holm（推奨）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="99"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
         <source>Bonferroni</source>
         <translation>Bonferroni</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="100"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="104"/>
         <source>None (each target alone)</source>
         <translation>なし（ターゲットごとに検定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="107"/>
         <source>Family-wise control:</source>
         <translation>多重検定の補正:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="105"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="109"/>
         <source>Rules (*.json)</source>
         <translation>規則 (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="110"/>
         <source>Empty: the seed&apos;s Tables 5.1.1 and 5.1.2</source>
         <translation>空欄: 表5.1.1・表5.1.2の規則</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="107"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="111"/>
         <source>Level rules (JSON):</source>
         <translation>管理レベルの規則 (JSON):</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="114"/>
         <source>Map (georeferencing)</source>
         <translation>地図（座標変換）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="117"/>
         <source>Face view only (no georeferencing)</source>
         <translation>法面座標のみ（座標変換なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="119"/>
         <source>JGD2011 / Japan Plane Rectangular CS {}</source>
         <translation>JGD2011 / 平面直角座標系 第{}系</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="122"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="126"/>
         <source>Map CRS:</source>
         <translation>地図の座標系:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="141"/>
-        <source>Total-station points (*.csv *.txt)</source>
-        <translation>トータルステーション点 (*.csv *.txt)</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="125"/>
-        <source>Targets measured by total station in the map CRS (at least three)</source>
-        <translation>地図の座標系でトータルステーションにより測ったターゲット（3点以上）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="127"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="133"/>
         <source>Total-station file:</source>
         <translation>トータルステーションのファイル:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="129"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="137"/>
         <source>From the column names (X,Y = north,east in the Japan Plane CSs)</source>
         <translation>列名から判断（平面直角座標系では X,Y = 北,東）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="139"/>
         <source>X = east, Y = north</source>
         <translation>X = 東、Y = 北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="132"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="140"/>
         <source>X = north, Y = east</source>
         <translation>X = 北、Y = 東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="133"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="141"/>
         <source>Columns X, Y:</source>
         <translation>X・Y 列:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="143"/>
         <source>Similarity (7 parameters, scale from the total station)</source>
         <translation>相似変換（7パラメータ、縮尺はトータルステーションから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="137"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="145"/>
         <source>Rigid (6 parameters, scale from the scale bars)</source>
         <translation>剛体変換（6パラメータ、縮尺はスケールバーから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="139"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="147"/>
         <source>Transformation:</source>
         <translation>変換:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="151"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="164"/>
         <source>Displacement arrows are drawn this many times their length</source>
         <translation>変位の矢印をこの倍率で描きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="153"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="166"/>
         <source>Arrow exaggeration:</source>
         <translation>矢印の拡大率:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="156"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="169"/>
         <source>Heights stay as the total station gives them (no geoid model is applied).</source>
         <translation>高さはトータルステーションの値のままです（ジオイドモデルは適用しません）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="180"/>
         <source>Compare</source>
         <translation>比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="209"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="269"/>
         <source>Choose at least one epoch to compare with the reference.</source>
         <translation>基準と比較する計測回を1つ以上選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="211"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="271"/>
         <source>Choose at least three stable targets (or let them be found automatically).</source>
         <translation>不動点のターゲットを3つ以上選んでください（または自動で選びます）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="214"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="275"/>
         <source>Choose the map CRS of the total-station file.</source>
         <translation>トータルステーションのファイルの座標系を選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="168"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="181"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="142"/>
-        <source>Targets measured by total station to check the photogrammetry against (not used for the transformation)</source>
-        <translation>写真測量の結果を照合するためにトータルステーションで測ったターゲット（座標変換には使いません）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="145"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="149"/>
         <source>Check points (optional):</source>
         <translation>検査点（任意）:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="154"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="167"/>
         <source>Error ellipses (95 %) as a layer</source>
         <translation>誤差楕円（95 %）をレイヤにする</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="128"/>
+        <source>Total-station points:</source>
+        <translation>トータルステーション点:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="151"/>
+        <source>Total-station points (*.csv *.txt *.sim *.SIM)</source>
+        <translation>トータルステーション点 (*.csv *.txt *.sim *.SIM)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
+        <source>Targets measured by total station in the map CRS (at least three): CSV or SIMA</source>
+        <translation>地図の座標系でトータルステーションにより測ったターゲット（3点以上）：CSV または SIMA</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="156"/>
+        <source>Name field:</source>
+        <translation>点名のフィールド:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="157"/>
+        <source>Height:</source>
+        <translation>高さ:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="152"/>
+        <source>Targets measured by total station to check the photogrammetry against (not used for the transformation): CSV or SIMA</source>
+        <translation>写真測量の結果を照合するためにトータルステーションで測ったターゲット（座標変換には使いません）：CSV または SIMA</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="155"/>
+        <source>Check point file:</source>
+        <translation>検査点のファイル:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="203"/>
+        <source>A point layer of the project with the total-station points, or none to read a file</source>
+        <translation>トータルステーション点を持つプロジェクトのポイントレイヤ（なしにするとファイルから読みます）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="206"/>
+        <source>The field that holds the target names</source>
+        <translation>ターゲット名を持つフィールド</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="210"/>
+        <source>The field that holds the heights; empty: the Z of the geometry</source>
+        <translation>高さを持つフィールド（空欄：ジオメトリの Z）</translation>
     </message>
 </context>
 <context>
@@ -787,12 +822,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="212"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="198"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="66"/>
+        <location filename="../rockphoto_plugin/core/textfile.py" line="73"/>
         <source>file not found</source>
         <translation>ファイルが見つかりません</translation>
     </message>
@@ -802,7 +837,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真が見つかりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="74"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="76"/>
         <source>the file is empty (no header row)</source>
         <translation>ファイルが空です（見出し行がありません）</translation>
     </message>
@@ -857,7 +892,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>フォルダーではなくファイルです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/outputs.py" line="35"/>
+        <location filename="../rockphoto_plugin/core/textfile.py" line="76"/>
         <source>is a folder, not a file</source>
         <translation>ファイルではなくフォルダーです</translation>
     </message>
@@ -927,7 +962,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="241"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="227"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
@@ -937,7 +972,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="411"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="397"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
@@ -947,22 +982,22 @@ Choose the camera they were taken with, or create it.</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="450"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="436"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="475"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="461"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="491"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="477"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="494"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="480"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
@@ -992,7 +1027,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回の日付がありません：期間の規則と速度は評価していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="125"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="161"/>
         <source>file missing</source>
         <translation>ファイルがありません</translation>
     </message>
@@ -1012,7 +1047,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="102"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="138"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
@@ -1097,7 +1132,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>規則ファイルがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="34"/>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="40"/>
         <source>fewer than 2 targets common to the photogrammetric points and the total-station coordinates</source>
         <translation>写真測量の点とトータルステーションの座標に共通するターゲットが2点未満です</translation>
     </message>
@@ -1287,27 +1322,27 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="54"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="140"/>
         <source>no target listed</source>
         <translation>ターゲットが1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="73"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="70"/>
         <source>a pair needs two different targets</source>
         <translation>ペアには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="81"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="78"/>
         <source>no distance, and no total-station coordinates (--ts) of both targets</source>
         <translation>距離も、両ターゲットのトータルステーション座標（--ts）もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="87"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="84"/>
         <source>no pair listed</source>
         <translation>ペアが1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="95"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="92"/>
         <source>give --ts coordinates and/or --pairs with measured distances</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
@@ -1317,7 +1352,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="53"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="39"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
@@ -1392,37 +1427,37 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ターゲットが一直線上にあります：法面の平面が決まりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="185"/>
+        <location filename="../rockphoto_plugin/core/georef.py" line="190"/>
         <source>the georeferencing targets {targets} lie (nearly) on one line: the rotation about it is not determined; give a target off that line</source>
         <translation>座標変換のターゲット {targets} が（ほぼ）一直線上にあります：その直線まわりの回転が決まりません。直線から離れたターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="88"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="124"/>
         <source>not a folder (expected a compare output folder)</source>
         <translation>フォルダーではありません（計測回比較の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="97"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="133"/>
         <source>file missing (not a compare output folder?)</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="189"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="225"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="205"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="243"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="297"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="349"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="304"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="358"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
@@ -1742,27 +1777,27 @@ Choose the camera they were taken with, or create it.</source>
         <translation>法面の座標系には3点以上のターゲットが必要です（{n} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="232"/>
+        <location filename="../rockphoto_plugin/core/georef.py" line="305"/>
         <source>the georeferencing transformation is similarity or rigid, not {kind!r}</source>
         <translation>座標変換の種類は similarity（相似変換）か rigid（剛体変換）です（{kind!r} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="265"/>
+        <location filename="../rockphoto_plugin/core/georef.py" line="338"/>
         <source>georeferencing needs at least 3 targets with total-station coordinates that the photogrammetry also has; found {n} ({value})</source>
         <translation>座標変換には、トータルステーション座標があり写真測量にもあるターゲットが3点以上必要です（{n} 点：{value}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="312"/>
+        <location filename="../rockphoto_plugin/core/georef.py" line="388"/>
         <source>georeferencing target {names} does not fit the others: its residual predicted from them is {x:.1f} mm (test {test:.1f} &gt; {crit:.1f})</source>
         <translation>座標変換のターゲット {names} は他と合いません：他の点から予測した残差は {x:.1f} mm です（検定量 {test:.1f} &gt; {crit:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="340"/>
+        <location filename="../rockphoto_plugin/core/georef.py" line="416"/>
         <source>the 3 georeferencing targets do not fit one {kind} transformation (RMS {x:.1f} mm against an expected {x2:.1f} mm; residuals {detail}), and with 3 targets the wrong one cannot be identified: check the coordinates, or give a fourth target</source>
         <translation>座標変換の3点のターゲットが1つの {kind} 変換に合いません（RMS {x:.1f} mm、予想 {x2:.1f} mm。残差 {detail}）。3点では誤ったターゲットを特定できません：座標を確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="349"/>
+        <location filename="../rockphoto_plugin/core/georef.py" line="425"/>
         <source>the georeferencing targets fit {sigma0:.1f} times worse than their stated sigmas (RMS {x:.1f} mm; residuals {detail})</source>
         <translation>座標変換のターゲットの合い方が、指定した標準偏差より {sigma0:.1f} 倍悪くなっています（RMS {x:.1f} mm。残差 {detail}）</translation>
     </message>
@@ -1842,7 +1877,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>透視偏心: ターゲット {targets} 個の観測 {observations} 件を補正、RMS {rms_px:.4f} 画素、最大 {max_px:.4f} 画素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="32"/>
+        <location filename="../rockphoto_plugin/core/preanalysis.py" line="37"/>
         <source>not UTF-8 text ({reason})</source>
         <translation>UTF-8 のテキストではありません（{reason}）</translation>
     </message>
@@ -1852,7 +1887,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>正しい JSON ではありません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="37"/>
+        <location filename="../rockphoto_plugin/core/textfile.py" line="79"/>
         <source>cannot read: {strerror}</source>
         <translation>読み込めません：{strerror}</translation>
     </message>
@@ -1947,82 +1982,82 @@ Choose the camera they were taken with, or create it.</source>
         <translation>不明なデータム {datum!r} です（inner-points または inner-all）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="55"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="41"/>
         <source>missing column(s) {value} in the header (found: {found}){hint}</source>
         <translation>見出し行に列 {value} がありません（あった列：{found}）{hint}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="191"/>
+        <location filename="../rockphoto_plugin/core/sima.py" line="67"/>
         <source>&apos;{text}&apos; is not a number</source>
         <translation>'{text}' は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="197"/>
+        <location filename="../rockphoto_plugin/core/sima.py" line="71"/>
         <source>&apos;{text}&apos; is not a finite number</source>
         <translation>'{text}' は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="202"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="188"/>
         <source>must be positive, got {text}</source>
         <translation>正の値が必要です（{text}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="224"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="210"/>
         <source>camera &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>カメラ '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="253"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="239"/>
         <source>image &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>写真 '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="261"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="247"/>
         <source>camera &apos;{cam}&apos; is not in the cameras file</source>
         <translation>カメラ '{cam}' はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="272"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="258"/>
         <source>&apos;{epoch}&apos; is not an ISO 8601 date/time</source>
         <translation>'{epoch}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="369"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="355"/>
         <source>image &apos;{img}&apos; is not in the images file</source>
         <translation>写真 '{img}' は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="381"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="367"/>
         <source>column {col:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>列座標 {col:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="388"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="374"/>
         <source>row {row:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>行座標 {row:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="399"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="385"/>
         <source>target &apos;{tgt}&apos; measured twice in photo &apos;{img}&apos; (first on line {seen})</source>
         <translation>ターゲット '{tgt}' が写真 '{img}' で2回測定されています（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="425"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="411"/>
         <source>target &apos;{t}&apos; has no image observation</source>
         <translation>ターゲット '{t}' には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="440"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="426"/>
         <source>the scale bar {a}-{b} of {length:g} m is listed twice (first on line {seen})</source>
         <translation>長さ {length:g} m のスケールバー {a}-{b} が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="465"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="451"/>
         <source>control target &apos;{t}&apos; listed twice (first on line {seen})</source>
         <translation>基準点 '{t}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="481"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="467"/>
         <source>{path}, line {line}: control point &apos;{t}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 '{t}' はどの写真にも写っていないため除外しました</translation>
     </message>
@@ -2147,52 +2182,47 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ひずみには共通のターゲットが3点以上必要です（{n} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="43"/>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="49"/>
         <source>target {t!r} of the pair {a}-{b} is not in the photogrammetric points</source>
         <translation>ペア {a}-{b} のターゲット {t!r} が写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="50"/>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="56"/>
         <source>pair {a}-{b} has no total-station distance and no TS coordinates for both targets</source>
         <translation>ペア {a}-{b} にはトータルステーションの距離も、両ターゲットの TS 座標もありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="61"/>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="67"/>
         <source>targets {a} and {b} have the same photogrammetric coordinates</source>
         <translation>ターゲット {a} と {b} の写真測量座標が同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="87"/>
+        <location filename="../rockphoto_plugin/core/deformation/tscheck.py" line="125"/>
         <source>a 3D similarity to the total-station frame needs at least 3 common targets, found {n}</source>
         <translation>トータルステーション座標系への3次元相似変換には共通のターゲットが3点以上必要です（{n} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="54"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="64"/>
         <source>the X,Y order is auto, ne (X north) or en (X east), not {xy_order!r}</source>
         <translation>X,Y の順序は auto、ne（X が北）、en（X が東）のいずれかです（{xy_order!r} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="69"/>
-        <source>cannot read: {msg}</source>
-        <translation>読み込めません：{msg}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="81"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="83"/>
         <source>no target column (one of {value}) in the header (found: {value2})</source>
         <translation>見出し行にターゲットの列（{value} のいずれか）がありません（あった列：{value2}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="89"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="91"/>
         <source>no height column (H, Z or height) in the header (found: {value})</source>
         <translation>見出し行に高さの列（H、Z、height）がありません（あった列：{value}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="116"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="122"/>
         <source>no coordinate columns: give E,N,H, N,E,H or X,Y,H (found: {value})</source>
         <translation>座標の列がありません：E,N,H、N,E,H、X,Y,H のいずれかを指定してください（あった列：{value}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="125"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="153"/>
         <source>target &apos;{t}&apos; listed twice (first on line {lines})</source>
         <translation>ターゲット '{t}' が2回あります（最初は {lines} 行目）</translation>
     </message>
@@ -2352,27 +2382,27 @@ Choose the camera they were taken with, or create it.</source>
         <translation>、大きさの規則 {min_diameter_px:.0f} 画素未満の {small} 点を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="116"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="152"/>
         <source>not the alignment of a compare output ({msg})</source>
         <translation>計測回比較の出力の位置合わせではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="193"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="229"/>
         <source>similarity or rigid, not {transform!r}</source>
         <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（{transform!r} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="198"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="234"/>
         <source>must be positive, not {ts_sigma_mm}</source>
         <translation>正の値が必要です（{ts_sigma_mm} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="213"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="251"/>
         <source>reading {folder}</source>
         <translation>{folder} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="241"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="282"/>
         <source>writing {out}</source>
         <translation>{out} を書き込み中</translation>
     </message>
@@ -2572,39 +2602,29 @@ Choose the camera they were taken with, or create it.</source>
         <translation>{epoch} のターゲットを {reference} に合わせて命名：対応 {n} 点、新しい名前 {n2} 点、あいまい {n3} 点；コードターゲット {n4} 点での位置合わせ RMS {x:.1f} mm</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="46"/>
-        <source>target &apos;{t}&apos; listed twice (first on line {first})</source>
-        <translation>ターゲット '{t}' が2回あります（最初は {first} 行目）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="67"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="64"/>
         <source>target &apos;{t}&apos; is not in the photogrammetric points</source>
         <translation>ターゲット '{t}' は写真測量の点にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="100"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="97"/>
         <source>must be 0 or more, not {value}</source>
         <translation>0以上である必要があります（{value} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="105"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="102"/>
         <source>must be positive, not {k}</source>
         <translation>正の値が必要です（{k} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="123"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="122"/>
         <source>only {n} of its targets are in the photogrammetric points {points} (at least 2 are needed)</source>
         <translation>そのターゲットのうち写真測量の点 {points} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="141"/>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="163"/>
         <source>tscheck: {pairs} pairs, RMS {rms_mm:.2f} mm, {n} outlier(s){detail}</source>
         <translation>トータルステーション照合：{pairs} 組、RMS {rms_mm:.2f} mm、外れ値 {n} 個{detail}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="141"/>
-        <source>; similarity RMS {sim:.2f} mm</source>
-        <translation>、相似変換の RMS {sim:.2f} mm</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/commands/compare.py" line="60"/>
@@ -2702,7 +2722,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>基準点がほぼ一直線上にあります（長さ {length:.3g} m にわたり直線から {lateral:.3g} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="323"/>
+        <location filename="../rockphoto_plugin/core/georef.py" line="399"/>
         <source>{msg}; it is left out of the transformation</source>
         <translation>{msg}。座標変換から除外しました</translation>
     </message>
@@ -2737,22 +2757,22 @@ Choose the camera they were taken with, or create it.</source>
         <translation>{reason}。当てはめた破壊時刻は最後の観測より前です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="97"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="99"/>
         <source>{e} = east, {n} = north, {h} = height (by their labels)</source>
         <translation>{e} = 東、{n} = 北、{h} = 高さ（列名による）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="105"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="107"/>
         <source>X = north, Y = east, {h} = height</source>
         <translation>X = 北、Y = 東、{h} = 高さ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="109"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="111"/>
         <source>X = east, Y = north, {h} = height</source>
         <translation>X = 東、Y = 北、{h} = 高さ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="112"/>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="118"/>
         <source>{columns} (the CRS&apos;s axis order; --ts-xy says otherwise)</source>
         <translation>{columns}（座標系の軸の順序。--ts-xy で変更できます）</translation>
     </message>
@@ -2777,9 +2797,244 @@ Choose the camera they were taken with, or create it.</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="256"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="297"/>
         <source>export: {n} layers written to {path} ({layers}); arrows ×{factor:g}</source>
         <translation>書き出し：{n} 個のレイヤーを {path} に書き込みました（{layers}）。矢印 ×{factor:g}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="543"/>
+        <source>robust start</source>
+        <translation>ロバスト推定による過誤の事前除去</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_model.py" line="284"/>
+        <source>unknown interior parameter &apos;{name}&apos; (known: {value}, or the groups {groups})</source>
+        <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}、またはグループ {groups}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/lens_selection.py" line="197"/>
+        <source>lens model: {group} estimated (significant: F = {f:.1f}, p = {p:.2g}, camera &apos;{camera}&apos;)</source>
+        <translation>レンズモデル：{group} を推定しました（有意：F = {f:.1f}、p = {p:.2g}、カメラ '{camera}'）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/lens_selection.py" line="203"/>
+        <source>lens model: {group} left out: its parameters cannot be told apart from the others with these photos ({pair} correlated {rho:.4f})</source>
+        <translation>レンズモデル：{group} は除きました。これらの写真ではそのパラメータを他と区別できません（{pair} の相関 {rho:.4f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="136"/>
+        <source>in the corners</source>
+        <translation>四隅に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="138"/>
+        <source>along the edges</source>
+        <translation>周辺部に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="139"/>
+        <source>in the centre</source>
+        <translation>中央部に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="149"/>
+        <source>try the extended model (--calib extended)</source>
+        <translation>拡張モデル（--calib extended）を試してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="151"/>
+        <source>estimate b1,b2 or the extended model (--calib extended)</source>
+        <translation>b1,b2 または拡張モデル（--calib extended）を推定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="164"/>
+        <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals): {hint}</source>
+        <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）：{hint}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="171"/>
+        <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals) that even the extended model does not take; the stated precision is optimistic</source>
+        <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）。拡張モデルでも取り除けないため、示された精度は楽観的です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="181"/>
+        <source>camera '{camera}': residuals of neighbouring targets correlate (ρ = {rho:.2f}); the stated σ assumes independent image errors and is a lower bound (a split check, --split-check, measures by how much)</source>
+        <translation>カメラ '{camera}'：隣接するターゲットの残差が相関しています（ρ = {rho:.2f}）。示された σ は画像誤差の独立を仮定しており、下限値です（どの程度かは分割検査 --split-check で測れます）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="53"/>
+        <source>split check by {key}: the two independent parts ({na} and {nb} photos) agree on {n} targets to {ratio:.2f} times their stated σ (X {rx:.2f}, Y {ry:.2f}, Z {rz:.2f}); about 1 means the stated precision holds, above it the stated σ is optimistic by about that factor</source>
+        <translation>{key} による分割検査：独立な二つの部分（写真 {na} 枚と {nb} 枚）は {n} 個のターゲットで示された σ の {ratio:.2f} 倍で一致しました（X {rx:.2f}、Y {ry:.2f}、Z {rz:.2f}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="98"/>
+        <source>the split check by station needs an adjusted network</source>
+        <translation>撮影点による分割検査には調整済みのネットワークが必要です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="101"/>
+        <source>unknown split-check key &apos;{key}&apos; (use {known})</source>
+        <translation>不明な分割検査のキー '{key}'（{known} を使ってください）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="117"/>
+        <source>the split check by {key} needs at least two groups of photos; all photos are in one ({group})</source>
+        <translation>{key} による分割検査には写真のグループが二つ以上必要ですが、すべての写真が一つ（{group}）に属しています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="151"/>
+        <source>the split check needs at least {k} targets that both parts determine; they share {n}</source>
+        <translation>分割検査には両方の部分で決まるターゲットが {k} 個以上必要ですが、共通は {n} 個です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="251"/>
+        <source>the total-station points fit the photogrammetric ones only as a mirror image (RMS {rms:.0f} mm; mirrored {mirror:.1f} mm): with east and north exchanged the RMS is {swapped:.1f} mm; the columns were read as {columns}: the file seems to have {other}</source>
+        <translation>トータルステーション点は写真測量の点と鏡像としてしか合いません（RMS {rms:.0f} mm、鏡像では {mirror:.1f} mm）：東と北を入れ替えると RMS は {swapped:.1f} mm です。列は {columns} として読みましたが、ファイルは {other} のようです</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="258"/>
+        <source>the total-station points fit the photogrammetric ones only as a mirror image (RMS {rms:.0f} mm; mirrored {mirror:.1f} mm): one of their axes is reversed (the columns were read as {columns}); check the columns and their signs</source>
+        <translation>トータルステーション点は写真測量の点と鏡像としてしか合いません（RMS {rms:.0f} mm、鏡像では {mirror:.1f} mm）：軸の一つが逆向きです（列は {columns} として読みました）。列とその符号を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/sima.py" line="61"/>
+        <source>A01 record without {axis}</source>
+        <translation>A01 レコードに {axis} がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/sima.py" line="87"/>
+        <source>A01 record without point number or name</source>
+        <translation>A01 レコードに点番号も点名もありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/sima.py" line="95"/>
+        <source>no coordinate record (A01) in this SIMA file</source>
+        <translation>この SIMA ファイルに座標レコード（A01）がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/sima.py" line="130"/>
+        <source>the name &apos;{name}&apos; cannot be written in Shift_JIS (SIMA)</source>
+        <translation>名前 '{name}' は Shift_JIS で書けません（SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/textfile.py" line="46"/>
+        <source>starts with a UTF-8 byte-order mark but is not UTF-8 text (byte {byte})</source>
+        <translation>UTF-8 の BOM で始まりますが UTF-8 のテキストではありません（{byte} バイト目）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/textfile.py" line="57"/>
+        <source>neither UTF-8 nor Shift_JIS (CP932) text (byte {byte}: {reason})</source>
+        <translation>UTF-8 のテキストでも Shift_JIS（CP932）のテキストでもありません（{byte} バイト目：{reason}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/textfile.py" line="90"/>
+        <source>{path}: read as {encoding}</source>
+        <translation>{path}：{encoding} として読みました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="114"/>
+        <source>{columns} (no CRS given; --crs or --ts-xy says otherwise)</source>
+        <translation>{columns}（座標系の指定なし。--crs または --ts-xy で変更できます）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="159"/>
+        <source>{path}:{line}: point &apos;{name}&apos; has no height (H); it is left out</source>
+        <translation>{path}:{line}：点 '{name}' に高さ（H）がないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="170"/>
+        <source>no point of this SIMA file has a height (H)</source>
+        <translation>この SIMA ファイルには高さ（H）のある点がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="175"/>
+        <source>X = east, Y = north, H = height (SIMA, as --ts-xy en says)</source>
+        <translation>X = 東、Y = 北、H = 高さ（SIMA、--ts-xy en の指定による）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/tsfile.py" line="178"/>
+        <source>X = north, Y = east, H = height (SIMA)</source>
+        <translation>X = 北、Y = 東、H = 高さ（SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="77"/>
+        <source>a SIMA file holds map coordinates: georeference the targets first (--georef with --crs, or --epochs-in-crs)</source>
+        <translation>SIMA ファイルには地図座標を書きます：先にターゲットを座標変換してください（--georef と --crs、または計測回がすでに地図座標系なら --epochs-in-crs）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="85"/>
+        <source>no target of epoch &apos;{epoch}&apos; to write</source>
+        <translation>計測回 '{epoch}' には書き出すターゲットがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="305"/>
+        <source>export: {n} targets of epoch {epoch} written as SIMA (X = north, Y = east, Shift_JIS) to {path}</source>
+        <translation>export：計測回 {epoch} のターゲット {n} 点を SIMA（X が北、Y が東、Shift_JIS）で {path} に書き出しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/ts_layer.py" line="43"/>
+        <source>feature {fid} has no name</source>
+        <translation>地物 {fid} に名前がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/ts_layer.py" line="47"/>
+        <source>target &apos;{name}&apos; is in features {first} and {fid}</source>
+        <translation>ターゲット '{name}' が地物 {first} と {fid} の両方にあります</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/ts_layer.py" line="53"/>
+        <source>feature {fid} (&apos;{name}&apos;) has no point geometry</source>
+        <translation>地物 {fid}（'{name}'）にポイントのジオメトリがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/ts_layer.py" line="58"/>
+        <source>{source}: feature {fid} (&apos;{name}&apos;) has no height ({field}); it is left out</source>
+        <translation>{source}：地物 {fid}（'{name}'）に高さ（{field}）がないため除外しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/ts_layer.py" line="67"/>
+        <source>no point with a name and a height in this layer</source>
+        <translation>このレイヤには名前と高さのある点がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/ts_layer.py" line="78"/>
+        <source>no transformation from the layer&apos;s CRS {src} to {dst} ({reason})</source>
+        <translation>レイヤの座標系 {src} から {dst} への変換がありません（{reason}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/ts_layer.py" line="85"/>
+        <source>the points cannot be transformed from {src} to {dst}</source>
+        <translation>点を {src} から {dst} へ変換できません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="142"/>
+        <source>no similarity to the total-station frame: {reason}</source>
+        <translation>トータルステーション座標系への相似変換は求めていません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="142"/>
+        <source>no similarity to the total-station frame: it needs at least 3 targets not on one line, and only {n} ({names}) are in both; the distances alone are checked</source>
+        <translation>トータルステーション座標系への相似変換は求めていません：一直線上にないターゲットが3点以上必要ですが、両方にあるのは {n} 点（{names}）だけです。距離だけを照合しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="171"/>
+        <source>tscheck: {k} of the outlying pairs involve {target}: that point is off (distances without it: RMS {rms:.2f} mm)</source>
+        <translation>tscheck：外れ値のペアのうち {k} 組が {target} を含みます。この点がずれています（この点を除いた距離の RMS {rms:.2f} mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="178"/>
+        <source>, {target} left out</source>
+        <translation>、{target} は除外</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/tscheck_job.py" line="180"/>
+        <source>tscheck: similarity RMS {rms:.2f} mm on {n} points{left}</source>
+        <translation>tscheck：相似変換の RMS {rms:.2f} mm（{n} 点）{left}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="249"/>
+        <source>its east and north columns exchanged</source>
+        <translation>東と北が入れ替わった列</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/core/approximations.py" line="227"/>
@@ -2867,12 +3122,22 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真の {total} 個の画素値のうち {bad} 個が数値ではありません（NaN または無限大）。値を埋めるか写真を書き出し直してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="175"/>
+        <location filename="../rockphoto_plugin/core/photos.py" line="423"/>
+        <source>the photos of camera &apos;{camera}&apos; carry no body serial number: one camera is proposed per photo series ({series}); give the photos of one body the same camera</source>
+        <translation>カメラ「{camera}」の写真には本体のシリアル番号がありません。写真のシリーズごとに 1 台のカメラを提案します（{series}）。同じ本体で撮った写真には同じカメラを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="439"/>
+        <source>{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: enter the focal length of the lens (mm)</source>
+        <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="161"/>
         <source>cannot be read as CSV ({reason}): not a rockphoto table?</source>
         <translation>CSV として読めません（{reason}）。rockphoto の表ではないのでは？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="166"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="202"/>
         <source>the comparison was made from other epochs than --epochs (compared, not exported: {missing}; exported, not compared: {extra}): give the comparison&apos;s epochs or compare these</source>
         <translation>比較は --epochs とは別の計測回から作られています（比較済みで出力対象外: {missing}、出力対象で未比較: {extra}）。比較に使った計測回を指定するか、これらの計測回で比較し直してください</translation>
     </message>
@@ -2892,109 +3157,14 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場ファイルは読み取り専用です。表示はできますが変更はできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="535"/>
-        <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
-        <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="543"/>
-        <source>robust start</source>
-        <translation>ロバスト推定による過誤の事前除去</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_model.py" line="284"/>
-        <source>unknown interior parameter &apos;{name}&apos; (known: {value}, or the groups {groups})</source>
-        <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}、またはグループ {groups}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/lens_selection.py" line="197"/>
-        <source>lens model: {group} estimated (significant: F = {f:.1f}, p = {p:.2g}, camera &apos;{camera}&apos;)</source>
-        <translation>レンズモデル：{group} を推定しました（有意：F = {f:.1f}、p = {p:.2g}、カメラ '{camera}'）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/lens_selection.py" line="203"/>
-        <source>lens model: {group} left out: its parameters cannot be told apart from the others with these photos ({pair} correlated {rho:.4f})</source>
-        <translation>レンズモデル：{group} は除きました。これらの写真ではそのパラメータを他と区別できません（{pair} の相関 {rho:.4f}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="423"/>
-        <source>the photos of camera &apos;{camera}&apos; carry no body serial number: one camera is proposed per photo series ({series}); give the photos of one body the same camera</source>
-        <translation>カメラ「{camera}」の写真には本体のシリアル番号がありません。写真のシリーズごとに 1 台のカメラを提案します（{series}）。同じ本体で撮った写真には同じカメラを指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="439"/>
-        <source>{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: enter the focal length of the lens (mm)</source>
-        <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="136"/>
-        <source>in the corners</source>
-        <translation>四隅に</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="138"/>
-        <source>along the edges</source>
-        <translation>周辺部に</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="139"/>
-        <source>in the centre</source>
-        <translation>中央部に</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="149"/>
-        <source>try the extended model (--calib extended)</source>
-        <translation>拡張モデル（--calib extended）を試してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="151"/>
-        <source>estimate b1,b2 or the extended model (--calib extended)</source>
-        <translation>b1,b2 または拡張モデル（--calib extended）を推定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="164"/>
-        <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals): {hint}</source>
-        <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）：{hint}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="171"/>
-        <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals) that even the extended model does not take; the stated precision is optimistic</source>
-        <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）。拡張モデルでも取り除けないため、示された精度は楽観的です</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="181"/>
-        <source>camera '{camera}': residuals of neighbouring targets correlate (ρ = {rho:.2f}); the stated σ assumes independent image errors and is a lower bound (a split check, --split-check, measures by how much)</source>
-        <translation>カメラ '{camera}'：隣接するターゲットの残差が相関しています（ρ = {rho:.2f}）。示された σ は画像誤差の独立を仮定しており、下限値です（どの程度かは分割検査 --split-check で測れます）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="53"/>
-        <source>split check by {key}: the two independent parts ({na} and {nb} photos) agree on {n} targets to {ratio:.2f} times their stated σ (X {rx:.2f}, Y {ry:.2f}, Z {rz:.2f}); about 1 means the stated precision holds, above it the stated σ is optimistic by about that factor</source>
-        <translation>{key} による分割検査：独立な二つの部分（写真 {na} 枚と {nb} 枚）は {n} 個のターゲットで示された σ の {ratio:.2f} 倍で一致しました（X {rx:.2f}、Y {ry:.2f}、Z {rz:.2f}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="98"/>
-        <source>the split check by station needs an adjusted network</source>
-        <translation>撮影点による分割検査には調整済みのネットワークが必要です</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="101"/>
-        <source>unknown split-check key &apos;{key}&apos; (use {known})</source>
-        <translation>不明な分割検査のキー '{key}'（{known} を使ってください）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="117"/>
-        <source>the split check by {key} needs at least two groups of photos; all photos are in one ({group})</source>
-        <translation>{key} による分割検査には写真のグループが二つ以上必要ですが、すべての写真が一つ（{group}）に属しています</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/split_check.py" line="151"/>
-        <source>the split check needs at least {k} targets that both parts determine; they share {n}</source>
-        <translation>分割検査には両方の部分で決まるターゲットが {k} 個以上必要ですが、共通は {n} 個です</translation>
-    </message>
-    <message>
         <location filename="../rockphoto_plugin/app/site_store.py" line="420"/>
         <source>cannot bring the site from schema {old} to {new}: {reason}</source>
         <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="535"/>
+        <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
+        <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/commands/camera.py" line="60"/>
@@ -3058,154 +3228,164 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>ExportLayersAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="68"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="69"/>
         <source>Export deformation layers (GeoPackage)</source>
         <translation>変状解析レイヤの出力（GeoPackage）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="71"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="72"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="78"/>
         <source>Writes the targets, camera stations, displacement arrows, strain triangles and total-station points of adjust (and compare) output folders as GeoPackage layers with default styles, in a projected CRS and in the face view (X along the face, Y up the dip, Z out of the face).</source>
         <translation>バンドル調整（と計測回比較）の出力フォルダから、ターゲット、撮影位置、変位ベクトル、ひずみの三角形、トータルステーションの点を、既定のスタイル付きの GeoPackage レイヤとして、投影座標系と正面図（X は法面に沿って水平、Y は傾斜方向の上向き、Z は法面の外向き）に書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="78"/>
         <source>Georeferencing: a 3D similarity (or rigid transformation) from at least 3 targets with total-station coordinates; the residual of every target and their RMS are reported and written to georef.json beside the GeoPackage, and a target that does not fit the others is named and left out.</source>
         <translation>座標変換：トータルステーション座標のある3点以上のターゲットから3次元相似変換（または剛体変換）を求めます。各ターゲットの残差とその RMS を表示し、GeoPackage と同じフォルダの georef.json に書き出します。他と合わないターゲットは名前を示して除外します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="78"/>
         <source>Total-station files: target,E,N,H or target,N,E,H are read by their labels; target,X,Y,H follows the CRS: under JGD2011 / Japan Plane Rectangular CS (EPSG:6669-6687) X is north and Y east. Heights are taken as given (no geoid conversion).</source>
         <translation>トータルステーションのファイル：target,E,N,H と target,N,E,H は列名どおりに読みます。target,X,Y,H は座標系に従い、JGD2011 / 平面直角座標系（EPSG:6669〜6687）では X が北、Y が東です。高さはファイルの値のまま使います（ジオイド変換はしません）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="77"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="78"/>
         <source>Without georeferencing only the face-view layers are written.</source>
         <translation>座標変換がない場合は正面図のレイヤだけを書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="96"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="97"/>
         <source>Epoch folders, the reference first (one per line or separated by &apos;;&apos;)</source>
         <translation>計測回フォルダ（基準計測回を先頭に、1行に1つ、または「;」区切り）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="99"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="100"/>
         <source>Compare output folder</source>
         <translation>計測回比較の出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="102"/>
-        <source>Total-station coordinates for georeferencing (CSV)</source>
-        <translation>座標変換用のトータルステーション座標（CSV）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="105"/>
-        <source>Total-station check points (CSV)</source>
-        <translation>トータルステーションの検査点（CSV）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="110"/>
         <source>Coordinate reference system</source>
         <translation>座標参照系</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="113"/>
         <source>Georeferencing transformation</source>
         <translation>座標変換の種類</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="113"/>
         <source>similarity (7 parameters)</source>
         <translation>相似変換（7パラメータ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="111"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="113"/>
         <source>rigid (6 parameters)</source>
         <translation>剛体変換（6パラメータ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="117"/>
         <source>X,Y columns of the total-station files</source>
         <translation>トータルステーションのファイルの X,Y 列</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="117"/>
         <source>by the CRS&apos;s axis order</source>
         <translation>座標系の軸の順序に従う</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="117"/>
         <source>X north, Y east</source>
         <translation>X が北、Y が東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="115"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="117"/>
         <source>X east, Y north</source>
         <translation>X が東、Y が北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="119"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="121"/>
         <source>Sigma of a total-station coordinate (mm)</source>
         <translation>トータルステーション座標の標準偏差（mm）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="122"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="124"/>
         <source>Arrow exaggeration (0: automatic)</source>
         <translation>矢印の拡大倍率（0：自動）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="125"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="127"/>
         <source>Error ellipses</source>
         <translation>誤差楕円</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="127"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="129"/>
         <source>Face-view layers</source>
         <translation>正面図のレイヤ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="129"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="131"/>
         <source>Open the layers when done</source>
         <translation>終了後にレイヤを開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="131"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="133"/>
         <source>GeoPackage</source>
         <translation>GeoPackage</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="133"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="138"/>
         <source>Georeferencing report</source>
         <translation>座標変換の報告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="134"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="139"/>
         <source>Georeferencing residual RMS (mm)</source>
         <translation>座標変換の残差 RMS（mm）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="136"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="141"/>
         <source>Layers written</source>
         <translation>書き出したレイヤ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="143"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="148"/>
         <source>Give at least one epoch folder</source>
         <translation>計測回フォルダを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="150"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="155"/>
         <source>No output GeoPackage given</source>
         <translation>出力 GeoPackage が指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="164"/>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="170"/>
         <source>Georeferencing residual RMS {:.1f} mm</source>
         <translation>座標変換の残差 RMS {:.1f} mm</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="103"/>
+        <source>Total-station coordinates for georeferencing (CSV or SIMA)</source>
+        <translation>座標変換用のトータルステーション座標（CSV または SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="107"/>
+        <source>Total-station points (*.csv *.txt *.sim *.SIM)</source>
+        <translation>トータルステーション点 (*.csv *.txt *.sim *.SIM)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="107"/>
+        <source>Total-station check points (CSV or SIMA)</source>
+        <translation>トータルステーションの検査点（CSV または SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/export_algorithm.py" line="135"/>
+        <source>Targets of the last epoch as SIMA (optional)</source>
+        <translation>最後の計測回のターゲットを SIMA で出力（任意）</translation>
     </message>
 </context>
 <context>
@@ -3239,102 +3419,102 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="364"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="365"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="367"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="368"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="373"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="374"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="373"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="374"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="382"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="383"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="384"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="385"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="387"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="388"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="391"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="394"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="395"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="397"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="398"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="405"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="405"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="406"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="406"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="407"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="407"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="408"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="408"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="409"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="416"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="417"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="424"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="427"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="428"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -3342,12 +3522,12 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>JobTask</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/tasks.py" line="123"/>
+        <location filename="../rockphoto_plugin/gui/tasks.py" line="147"/>
         <source>The task ended without a result.</source>
         <translation>タスクは結果なしで終了しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/tasks.py" line="131"/>
+        <location filename="../rockphoto_plugin/gui/tasks.py" line="155"/>
         <source>Unexpected error ({0}): {1} — details in the RockPhoto log</source>
         <translation>予期しないエラー ({0}): {1} — 詳細は RockPhoto のログを参照</translation>
     </message>
@@ -5048,47 +5228,47 @@ File: {file}</source>
 <context>
     <name>RockPhotoPlugin</name>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="57"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="60"/>
         <source>RockPhoto</source>
         <translation>RockPhoto</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="76"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="79"/>
         <source>Network pre-analysis…</source>
         <translation>撮影計画の事前解析…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="78"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="81"/>
         <source>Predict the precision of a planned camera network</source>
         <translation>計画した撮影配置の精度を予測します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="55"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="58"/>
         <source>Roc&amp;kPhoto</source>
         <translation>RockPhoto(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="60"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="63"/>
         <source>Site dock</source>
         <translation>現場ドック</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="63"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="66"/>
         <source>Show or hide the RockPhoto site dock (epochs, photos, targets, adjustment)</source>
         <translation>RockPhoto 現場ドック（計測回・写真・ターゲット・調整計算）の表示／非表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="80"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="83"/>
         <source>Settings…</source>
         <translation>設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="69"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="72"/>
         <source>Adjust from CSV files…</source>
         <translation>CSV ファイルから調整計算…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/plugin.py" line="72"/>
+        <location filename="../rockphoto_plugin/plugin.py" line="75"/>
         <source>Bundle adjustment of a project given as CSV files (cameras, images, observations), in a Processing form; the site dock&apos;s Adjust works on the open site</source>
         <translation>CSV ファイル（カメラ・画像・観測）で与えたプロジェクトのバンドル調整（プロセシングのフォーム）。現場ドックの「調整計算」は開いている現場を計算します</translation>
     </message>
@@ -5432,99 +5612,129 @@ File: {file}</source>
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="461"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="464"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="464"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="467"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="473"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
-        <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
-        <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="473"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="482"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="488"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="484"/>
-        <source>Total-station coordinates (CSV)</source>
-        <translation>トータルステーション座標 (CSV)</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="487"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="493"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="489"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="501"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="492"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="504"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="495"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="507"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="510"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="501"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="513"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="502"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="514"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="503"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="515"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="504"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="516"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="516"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="528"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="521"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="533"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="527"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="542"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="473"/>
+        <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: CSV (target,E,N,H, target,N,E,H or target,X,Y,H; H or Z; UTF-8 or Shift_JIS) or SIMA (.sim); X,Y columns follow the CRS&apos;s axis order (JGD2011: X north, Y east; without a CRS X east). Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
+        <translation>点：調整計算出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：CSV（target,E,N,H、target,N,E,H または target,X,Y,H。H または Z。UTF-8 または Shift_JIS）または SIMA（.sim）。X,Y の列は座標系の軸の順序に従います（JGD2011：X が北、Y が東。座標系の指定がなければ X が東）。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="490"/>
+        <source>Total-station coordinates (CSV or SIMA)</source>
+        <translation>トータルステーション座標（CSV または SIMA）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="490"/>
+        <source>Total-station points (*.csv *.txt *.sim *.SIM)</source>
+        <translation>トータルステーション点 (*.csv *.txt *.sim *.SIM)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="495"/>
+        <source>CRS of the total-station coordinates</source>
+        <translation>トータルステーション座標の座標系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <source>X,Y columns of the total-station file</source>
+        <translation>トータルステーションファイルの X,Y の列</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <source>by the CRS&apos;s axis order</source>
+        <translation>座標系の軸の順序に従う</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <source>X north, Y east</source>
+        <translation>X が北、Y が東</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <source>X east, Y north</source>
+        <translation>X が東、Y が北</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,7 @@ whole at the end or not at all, so nothing is written.
 """
 import argparse
 import importlib
+import logging
 import os
 import signal
 import sys
@@ -61,6 +62,21 @@ def build_parser(commands=COMMAND_MODULES):
     return parser
 
 
+class _LogToStderr(logging.Handler):
+    """The engine's log notes (e.g. a file read as Shift_JIS) as ``note:``
+    lines on the stderr of the moment."""
+
+    def emit(self, record):
+        print("note: %s" % record.getMessage(), file=sys.stderr)
+
+
+def _log_notes():
+    log = logging.getLogger("rockphoto")
+    if not any(isinstance(h, _LogToStderr) for h in log.handlers):
+        log.addHandler(_LogToStderr(logging.INFO))
+        log.setLevel(logging.INFO)
+
+
 def _command(argv):
     """The sub-command that ``argv`` runs, or None (``--help``, a missing or
     unknown command: every command is then listed)."""
@@ -77,6 +93,7 @@ def _terminate(signum, frame):
 
 
 def main(argv=None):
+    _log_notes()
     try:
         argv = sys.argv[1:] if argv is None else list(argv)
         command = _command(argv)
@@ -107,7 +124,7 @@ def _inputs(args):
 
 
 #: options naming what a command writes
-OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report")
+OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report", "sima")
 
 
 def _run(args):

@@ -19,15 +19,17 @@ import numpy as np
 from rockphoto_plugin.core.crs import crs_info
 from rockphoto_plugin.core.deformation.alignment import Transform
 from rockphoto_plugin.core.deformation.epochs import read_epoch
-from rockphoto_plugin.core.deformation.tsfile import read_ts_points
+from rockphoto_plugin.core.deformation.tsfile import TsPoints, read_ts_points
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.outputs import check_output, json_text, write_file
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
+from rockphoto_plugin.core.outputs import atomic_path, check_output, json_text, write_file
 from rockphoto_plugin.core.project_files import read_table
+from rockphoto_plugin.core.sima import sima_bytes
 
 from .gpkg_layers import Srs, write_layers
 from .jobs import Cancelled, NoFeedback
 from .map_layers import CompareData, LayerInputs, LayerOptions, build_layers
-from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
+from rockphoto_plugin.core.messages import message_of
 
 TRANSFORMS = ("similarity", "rigid")
 
@@ -49,6 +51,7 @@ class ExportLayersRequest:
     epochs_in_crs: bool = False           # the adjustment's control was in the CRS already
     reject: bool = True
     report: Optional[str] = None          # georef.json (default: beside ``out``)
+    sima: Optional[str] = None            # SIMA file of the last epoch's targets in the CRS
 
 
 @dataclass
@@ -62,6 +65,39 @@ class ExportLayersResult:
     report: dict = field(default_factory=dict)
     warnings: List[str] = field(default_factory=list)
     messages: List[str] = field(default_factory=list)
+    sima_path: Optional[str] = None
+
+
+def sima_of_targets(build, path, epoch=None):
+    """SIMA bytes (:func:`core.sima.sima_bytes`) of the map ``targets`` of
+    ``epoch`` (default: the last one), and that epoch's label; InputError
+    without map layers (no CRS/georeferencing)."""
+    layer = build.layer("targets")
+    if layer is None:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "a SIMA file holds map coordinates: "
+                                    "georeference the targets first (--georef with --crs, "
+                                    "or --epochs-in-crs)")), path=path, field="--sima")
+    labels = [a["epoch"] for _p, a in layer.features]
+    label = epoch or (labels[-1] if labels else None)
+    feats = [(p, a) for p, a in layer.features if a["epoch"] == label]
+    if not feats:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "no target of epoch '{epoch}' to write"),
+                                 epoch=label), path=path, field="--sima")
+    return sima_bytes([a["target"] for _p, a in feats], np.array([p for p, _a in feats]),
+                      "rockphoto %s" % label, path), label, len(feats)
+
+
+def ts_points(source, first_axis_north=True, xy_order="auto"):
+    """Total-station points: None, a file (CSV or SIMA, read by
+    :func:`tsfile.read_ts_points`) or TsPoints already read (a QGIS layer:
+    :func:`ts_layer.ts_points_from_records`)."""
+    if source is None or source == "":
+        return None
+    if isinstance(source, TsPoints):
+        return source
+    return read_ts_points(source, first_axis_north, xy_order)
 
 
 def srs_of(info) -> Srs:
@@ -123,7 +159,7 @@ def read_compare_folder(folder) -> CompareData:
         p = os.path.join(folder, name)
         if not os.path.isfile(p):
             raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")), path=p)
-        with open(p, newline="", encoding="utf-8") as fh:
+        with open(p, newline="", encoding="utf-8-sig") as fh:     # written with a BOM
             out = []
             for r in csv.DictReader(fh):
                 out.append({k: (v if k in text_fields else _num(v)) for k, v in r.items()})
@@ -200,6 +236,8 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
                                  "must be positive, not {ts_sigma_mm}"),
                                  ts_sigma_mm=request.ts_sigma_mm), field="--ts-sigma-mm")
     check_output(request.out, "file")
+    if request.sima:
+        check_output(request.sima, "file", "--sima")
     info = crs_info(request.crs) if request.crs else None
     if info is None and (request.georef or request.ts or request.epochs_in_crs):
         raise InputError(Message(QT_TRANSLATE_NOOP(
@@ -221,8 +259,8 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
     north = info.first_axis_north if info else True
     inputs = LayerInputs(
         epochs, cmp, {e.label: read_stations(e.path, e.label) for e in epochs},
-        read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
-        read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
+        ts_points(request.georef, north, request.ts_xy),
+        ts_points(request.ts, north, request.ts_xy))
     inputs.stations = {k: v for k, v in inputs.stations.items() if v}
     return _build_and_write(inputs, info, request, request.out, feedback)
 
@@ -238,6 +276,9 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
     build = build_layers(inputs, srs_of(info) if info else None, _options(request), feedback)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
+    sima = None
+    if getattr(request, "sima", None):
+        sima = sima_of_targets(build, request.sima)        # checked before anything is written
     feedback.progress(0.85, Message(QT_TRANSLATE_NOOP(
                                     "EngineMessages",
                                     "writing {out}"),
@@ -253,15 +294,25 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
         write_file(report_path, json_text(dict(build.report, gpkg=out)))
     feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     counts = {lyr.name: len(lyr.features) for lyr in build.layers}
-    msgs = list(build.messages) + [Message(QT_TRANSLATE_NOOP(
+    messages = list(build.messages) + [Message(QT_TRANSLATE_NOOP(
         "EngineMessages", "export: {n} layers written to {path} ({layers}); arrows ×{factor:g}"),
         n=len(counts), path=out, layers=", ".join("%s %d" % kv for kv in counts.items()),
         factor=build.exaggeration)]
+    if sima is not None:
+        data, label, n = sima
+        with atomic_path(request.sima) as tmp, open(tmp, "wb") as fh:
+            fh.write(data)
+        messages.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "export: {n} targets of epoch {epoch} written as SIMA "
+                                "(X = north, Y = east, Shift_JIS) to {path}"),
+                                n=n, epoch=label, path=request.sima))
     fit = build.georef
     return ExportLayersResult(out, counts, build.exaggeration,
                               None if fit is None else fit.rms_m * 1e3,
                               [] if fit is None else [t for t, _ in fit.excluded],
-                              report_path, build.report, list(build.warnings), msgs)
+                              report_path, build.report, list(build.warnings), messages,
+                              request.sima if sima is not None else None)
 
 
 @dataclass
@@ -282,6 +333,7 @@ class SiteLayersRequest:
     epochs_in_crs: bool = False
     reject: bool = True
     report: Optional[str] = None          # georef.json (default: beside the site file)
+    sima: Optional[str] = None            # SIMA file of the last epoch's targets in the CRS
 
 
 def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult:
@@ -297,6 +349,8 @@ def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult
         raise InputError(Message(QT_TRANSLATE_NOOP(
                                  "EngineMessages",
                                  "choose at least one epoch")), field="epochs")
+    if request.sima:
+        check_output(request.sima, "file", "sima")
     with open_site(request.site) as site:
         crs = request.crs or site.info().get("crs") or None
         info = crs_info(crs, "crs") if crs else None
@@ -316,6 +370,6 @@ def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult
         inputs = LayerInputs(
             epochs, compare_data_from_result(request.compare) if request.compare else None,
             stations,
-            read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
-            read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
+            ts_points(request.georef, north, request.ts_xy),
+            ts_points(request.ts, north, request.ts_xy))
         return _build_and_write(inputs, info, request, request.site, feedback, site)

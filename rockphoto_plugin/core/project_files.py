@@ -1,4 +1,5 @@
-"""Readers of the engine's CSV input files (UTF-8, one header row, extra
+"""Readers of the engine's CSV input files (UTF-8 or Shift_JIS, decoded by
+:func:`textfile.read_text`; one header row, extra
 columns ignored).  Every problem raises :class:`InputError` naming the file,
 the line and the field."""
 import csv
@@ -13,31 +14,16 @@ from .camera_model import PARAM_COLUMNS, Camera
 from .csv_cells import unescape
 from .errors import InputError
 from .gc_pause import gc_paused
-from .input_paths import check_regular_file
 from .network import Network, ScaleBar
+from . import textfile
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 
 def read_text(path):
-    """The text of an input file (the one place where files are decoded:
-    UTF-8, with or without a BOM); a FIFO, a device or a folder is refused."""
-    check_regular_file(path)
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as fh:
-            return fh.read()
-    except FileNotFoundError:
-        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file not found")),
-                         path=path) from None
-    except UnicodeDecodeError as exc:
-        raise InputError(Message(QT_TRANSLATE_NOOP(
-                                 "EngineMessages",
-                                 "not UTF-8 text ({reason})"),
-                                 reason=exc.reason), path=path) from None
-    except OSError as exc:
-        raise InputError(Message(QT_TRANSLATE_NOOP(
-                                 "EngineMessages",
-                                 "cannot read: {strerror}"),
-                                 strerror=exc.strerror), path=path) from None
+    """The text of an input file, decoded by :func:`textfile.read_text`
+    (the one place where files are decoded: UTF-8 with or without a BOM,
+    or Shift_JIS)."""
+    return textfile.read_text(path).text
 
 
 def _header(row, lineno, path, required):

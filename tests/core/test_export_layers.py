@@ -309,7 +309,7 @@ def test_mdd_is_the_one_of_the_decision(site):
     import csv
     sc, out, res = site
     with open(os.path.join(sc["compare"], "displacements.csv"), newline="",
-              encoding="utf-8") as fh:
+              encoding="utf-8-sig") as fh:
         rows = {r["target"]: r for r in csv.DictReader(fh)}
     for layer in ("displacements", "face_displacements"):
         feats = _by_target(read_features(out, layer))

@@ -1,4 +1,10 @@
-"""Total-station coordinate files for georeferencing and checking.
+"""Total-station coordinate files for georeferencing and checking: the one
+reader of every command (``export --georef/--ts``, ``tscheck --ts``, the
+desktop's comparison).  UTF-8 or Shift_JIS (CP932), see :mod:`core.textfile`.
+
+SIMA common format (``.sim``, or any file whose first record is ``G00``,
+``Z00`` or ``A00``; :mod:`core.sima`): ``A01`` records, X = north, Y = east,
+H; a point without H is left out with a warning.
 
 CSV, one header row, a target column (``target``, ``id``, ``name``,
 ``point``, ``点名`` or ``点番号``) and three coordinates:
@@ -14,14 +20,16 @@ Heights are kept as given (no geoid conversion).  Coordinates are returned
 as (east, north, height).
 """
 import csv
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.input_paths import check_regular_file
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 from rockphoto_plugin.core.project_files import _name, _number, read_table
-from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
+from rockphoto_plugin.core.sima import looks_like_sima, parse_sima
+from rockphoto_plugin.core.textfile import log_encoding, read_text
 
 TARGET_COLUMNS = ("target", "id", "name", "point", "点名", "点番号")
 EAST = ("e", "east", "easting")
@@ -39,6 +47,7 @@ class TsPoints:
     columns: str                    # how the columns were read, for the messages
     xy_swapped_possible: bool = False   # read from X,Y (so the order is a convention)
     warnings: list = field(default_factory=list)
+    encoding: str = ""                  # how the file was decoded (textfile.UTF8, ...)
 
     def index(self):
         return {t: i for i, t in enumerate(self.targets)}
@@ -49,27 +58,20 @@ def _first(keys, names):
 
 
 def read_ts_points(path, first_axis_north=True, xy_order="auto"):
-    """Read a total-station file; see the module doc for the columns."""
+    """Read a total-station file; see the module doc for the columns
+    (``first_axis_north``: of the CRS; None when no CRS is given, X = east)."""
     if xy_order not in XY_ORDERS:
         raise InputError(Message(QT_TRANSLATE_NOOP(
                                  "EngineMessages",
                                  "the X,Y order is auto, ne (X north) or en (X east), not "
                                  "{xy_order!r}"),
                                  xy_order=xy_order), field="ts-xy")
-    check_regular_file(path)
-    try:
-        with open(path, newline="", encoding="utf-8-sig") as fh:
-            header = next((r for r in csv.reader(fh)
-                           if r and any(c.strip() for c in r)
-                           and not r[0].lstrip().startswith("#")), None)
-    except FileNotFoundError:
-        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file not found")),
-                         path=path) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(Message(QT_TRANSLATE_NOOP(
-                                 "EngineMessages",
-                                 "cannot read: {msg}"),
-                                 msg=message_of(exc)), path=path) from None
+    decoded = read_text(path, log=False)
+    if str(path).lower().endswith(".sim") or looks_like_sima(decoded.text):
+        return _from_sima(path, decoded, xy_order)
+    header = next((r for r in csv.reader(decoded.text.splitlines())
+                   if r and any(c.strip() for c in r)
+                   and not r[0].lstrip().startswith("#")), None)
     if header is None:
         raise InputError(Message(QT_TRANSLATE_NOOP(
                                  "EngineMessages",
@@ -108,7 +110,11 @@ def read_ts_points(path, first_axis_north=True, xy_order="auto"):
             cols = ("x", "y", h)
             how = Message(QT_TRANSLATE_NOOP("EngineMessages",
                                             "X = east, Y = north, {h} = height"), h=h.upper())
-        if xy_order == "auto":
+        if xy_order == "auto" and first_axis_north is None:
+            how = Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "{columns} (no CRS given; --crs or --ts-xy says otherwise)"),
+                columns=how)
+        elif xy_order == "auto":
             how = Message(QT_TRANSLATE_NOOP(
                 "EngineMessages", "{columns} (the CRS's axis order; --ts-xy says otherwise)"),
                 columns=how)
@@ -133,4 +139,43 @@ def read_ts_points(path, first_axis_north=True, xy_order="auto"):
     if not names:
         raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no target listed")),
                          path=path)
-    return TsPoints(str(path), names, np.array(rows, float), lines, how, from_xy)
+    return TsPoints(str(path), names, np.array(rows, float), lines, how, from_xy,
+                    encoding=decoded.encoding)
+
+
+def _from_sima(path, decoded, xy_order):
+    """The A01 points of a SIMA file (X = north unless ``xy_order`` = en)."""
+    sim = parse_sima(decoded.text, path, decoded.encoding)
+    log_encoding(path, decoded.encoding)
+    names, rows, lines, warnings = [], [], {}, []
+    for p in sim.points:
+        if p.name in lines:
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                                     "EngineMessages",
+                                     "target '{t}' listed twice (first on line {lines})"),
+                                     t=p.name, lines=int(lines[p.name])),
+                             path=path, line=p.line, field="point name")
+        if not math.isfinite(p.height):
+            warnings.append(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "{path}:{line}: point '{name}' has no height (H); "
+                                    "it is left out"),
+                                    path=str(path), line=p.line, name=p.name))
+            continue
+        lines[p.name] = p.line
+        names.append(p.name)
+        east, north = (p.north, p.east) if xy_order == "en" else (p.east, p.north)
+        rows.append([east, north, p.height])
+    if not names:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "no point of this SIMA file has a height (H)")),
+                         path=path, field="H")
+    if xy_order == "en":
+        how = Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "X = east, Y = north, H = height (SIMA, as --ts-xy en says)"))
+    else:
+        how = Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                        "X = north, Y = east, H = height (SIMA)"))
+    return TsPoints(str(path), names, np.array(rows, float), lines, how, True, warnings,
+                    sim.encoding)
