@@ -26,7 +26,8 @@ TS_FILES  := $(wildcard i18n/*.ts)
 QM_FILES  := $(TS_FILES:.ts=.qm)
 # sources scanned for translatable strings (self.tr / translate)
 I18N_SOURCES := $(PLUGIN)/plugin.py $(wildcard $(PLUGIN)/processing/*.py) \
-                $(wildcard $(PLUGIN)/gui/*.py)
+                $(wildcard $(PLUGIN)/gui/*.py) $(wildcard $(PLUGIN)/report/*.py) \
+                $(PLUGIN)/app/report_content.py
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

@@ -31,6 +31,7 @@ COMMAND_MODULES = [
     "sheet",
     "pipeline",
     "export",
+    "report",
 ]
 
 
