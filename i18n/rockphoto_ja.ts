@@ -2473,6 +2473,51 @@
         <source>sigma0 is {x}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {x} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="461"/>
+        <source>the site has no adjusted epoch: adjust one first</source>
+        <translation>現場に調整計算済みの計測回がありません：先に調整計算を行ってください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="467"/>
+        <source>the site has no epoch &apos;{epoch}&apos; (it has: {names})</source>
+        <translation>現場に計測回 '{epoch}' がありません（あるのは {names}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="546"/>
+        <source>this epoch folder is not one of the comparison&apos;s epochs ({epochs})</source>
+        <translation>この計測回フォルダは比較の計測回（{epochs}）に含まれていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="562"/>
+        <source>the first epoch folder must be the comparison&apos;s reference epoch &apos;{reference}&apos;</source>
+        <translation>最初の計測回フォルダは比較の基準計測回 '{reference}' でなければなりません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="567"/>
+        <source>give the compare output folder of these epochs</source>
+        <translation>これらの計測回の比較出力フォルダを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="96"/>
+        <source>cannot read the report template: {reason}</source>
+        <translation>報告書のテンプレートを読めません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="104"/>
+        <source>not a QGIS print layout template (.qpt)</source>
+        <translation>QGIS の印刷レイアウトのテンプレート（.qpt）ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="108"/>
+        <source>the report template has no item with the id {ids}</source>
+        <translation>報告書のテンプレートに ID {ids} のアイテムがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="540"/>
+        <source>the PDF could not be written (QGIS export error {code})</source>
+        <translation>PDF を書き出せませんでした（QGIS の書き出しエラー {code}）</translation>
+    </message>
 </context>
 <context>
     <name>EpochDialog</name>
@@ -4465,6 +4510,556 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/processing/report_lines.py" line="36"/>
         <source>Rejected: photo {0}, target {1} (w = {2:.1f})</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="64"/>
+        <source>Rock slope monitoring report</source>
+        <translation>岩盤斜面計測報告書</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="401"/>
+        <source>epoch</source>
+        <translation>計測回</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="74"/>
+        <source>threshold {value} mm</source>
+        <translation>しきい値 {value} mm</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="77"/>
+        <source>displacement (mm)</source>
+        <translation>変位（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="78"/>
+        <source>date</source>
+        <translation>日付</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="79"/>
+        <source>Displacement of the moved targets (bars: ±2σ)</source>
+        <translation>有意に変位したターゲットの変位（棒：±2σ）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="103"/>
+        <source>forecast</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="106"/>
+        <source>forecast interval</source>
+        <translation>予測区間</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="109"/>
+        <source>inverse velocity (day/mm)</source>
+        <translation>逆速度（日/mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="110"/>
+        <source>Inverse velocity</source>
+        <translation>逆速度</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="158"/>
+        <source>along the face (m)</source>
+        <translation>法面に沿って水平（m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="159"/>
+        <source>up the face (m)</source>
+        <translation>傾斜方向の上向き（m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="160"/>
+        <source>Displacement vectors, face view (red: significant)</source>
+        <translation>変位ベクトル（正面図、赤：有意）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="17"/>
+        <source>free network, inner constraints on the datum targets</source>
+        <translation>自由網、データムのターゲットに内部拘束</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="19"/>
+        <source>free network, inner constraints on all targets</source>
+        <translation>自由網、全ターゲットに内部拘束</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="38"/>
+        <source>control points</source>
+        <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="28"/>
+        <source> ({n} targets)</source>
+        <translation>（ターゲット {n} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="35"/>
+        <source>{n} scale bar(s)</source>
+        <translation>スケールバー {n} 本</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="40"/>
+        <source>defined</source>
+        <translation>あり</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="41"/>
+        <source>not defined (free scale)</source>
+        <translation>なし（縮尺は未定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="73"/>
+        <source>Site</source>
+        <translation>現場</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="74"/>
+        <source>Client</source>
+        <translation>発注者</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="75"/>
+        <source>Surveyor / operator</source>
+        <translation>計測者</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="76"/>
+        <source>Epochs</source>
+        <translation>計測回</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="77"/>
+        <source>Weather</source>
+        <translation>天候</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="78"/>
+        <source>Camera(s) and lens</source>
+        <translation>カメラとレンズ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="80"/>
+        <source>Software</source>
+        <translation>ソフトウェア</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="81"/>
+        <source>Coordinate reference system</source>
+        <translation>座標参照系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="81"/>
+        <source>face view only (not georeferenced)</source>
+        <translation>正面図のみ（座標変換なし）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="84"/>
+        <source>Date of issue</source>
+        <translation>発行日</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="87"/>
+        <source>Prepared</source>
+        <translation>作成</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="87"/>
+        <source>Checked</source>
+        <translation>照査</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="93"/>
+        <source>Summary</source>
+        <translation>要約</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="116"/>
+        <source>One epoch only: this report gives its precision; displacements need a second epoch.</source>
+        <translation>計測回は1回のみです：この報告書はその精度を示します。変位には2回目の計測回が必要です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="120"/>
+        <source>Epoch {epoch}: {targets} targets, σ0 = {sigma0}.</source>
+        <translation>計測回 {epoch}：ターゲット {targets} 点、σ0 = {sigma0}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="124"/>
+        <source>Management level of the latest epoch ({epoch}): {level}.</source>
+        <translation>最新の計測回（{epoch}）の管理レベル：{level}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="129"/>
+        <source>What it asks for: {action}</source>
+        <translation>対応：{action}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="133"/>
+        <source>{n} of {m} targets moved significantly: {targets}.</source>
+        <translation>ターゲット {m} 点のうち {n} 点が有意に変位しました：{targets}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="137"/>
+        <source>No target moved significantly ({m} targets tested).</source>
+        <translation>有意に変位したターゲットはありません（{m} 点を検定）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="142"/>
+        <source>Largest displacement: {target}, {d} (σ {sigma}).</source>
+        <translation>最大の変位：{target}、{d}（σ {sigma}）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="149"/>
+        <source>Failure-time forecast (inverse velocity, target {target}): {date} (interval {lower} – {upper}).</source>
+        <translation>崩壊時刻予測（逆速度法、ターゲット {target}）：{date}（区間 {lower} ～ {upper}）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="155"/>
+        <source>No failure-time forecast: the inverse velocity needs at least six epochs and a decreasing trend.</source>
+        <translation>崩壊時刻予測はありません：逆速度法には6回以上の計測回と減少傾向が必要です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="160"/>
+        <source>What the survey can detect: with the {test} test at α = {alpha} ({familywise} over the targets), displacements smaller than the minimal detectable displacement (MDD, {low} – {high}, median {median}) cannot be told from measurement noise: a target that did not move significantly may still have moved by up to its MDD.</source>
+        <translation>この計測で検出できる範囲：{test} 検定（α = {alpha}、ターゲット全体に {familywise} の多重検定補正）では、最小検出変位（MDD、{low} ～ {high}、中央値 {median}）より小さい変位は計測誤差と区別できません。有意に変位していないターゲットも、その MDD までは動いている可能性があります。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="170"/>
+        <source>The survey cannot support these alarm rules for some targets (their thresholds are below its MDD): {rules}.</source>
+        <translation>この計測では一部のターゲットについて次の警報規則を裏付けられません（しきい値が MDD より小さい）：{rules}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="181"/>
+        <source>Map: face view</source>
+        <translation>図：正面図</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="181"/>
+        <source>Map: plan view</source>
+        <translation>図：平面図</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="187"/>
+        <source>Displacement (arrows ×{factor})</source>
+        <translation>変位（矢印 ×{factor}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="189"/>
+        <source>Area strain of the triangles</source>
+        <translation>三角形の面積ひずみ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Targets</source>
+        <translation>ターゲット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="199"/>
+        <source>Face view (m; arrows ×{factor})</source>
+        <translation>正面図（m、矢印 ×{factor}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="206"/>
+        <source>Total-station points</source>
+        <translation>トータルステーションの点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="208"/>
+        <source>Camera stations</source>
+        <translation>撮影位置</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="215"/>
+        <source>Plan view, {crs} (arrows ×{factor})</source>
+        <translation>平面図、{crs}（矢印 ×{factor}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="229"/>
+        <source>Tables</source>
+        <translation>表</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="230"/>
+        <source>Precision of each epoch (cf. seed Table 5.2.1)</source>
+        <translation>各計測回の精度（報告書 表5.2.1 参照）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Epoch</source>
+        <translation>計測回</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Date</source>
+        <translation>計測日</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Photos</source>
+        <translation>写真</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Image error</source>
+        <translation>画像誤差</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Datum</source>
+        <translation>データム</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Scale</source>
+        <translation>縮尺</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="248"/>
+        <source>Check against the total station (cf. seed Table 5.2.2)</source>
+        <translation>トータルステーションとの比較（報告書 表5.2.2 参照）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="252"/>
+        <source>RMS</source>
+        <translation>RMS</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="402"/>
+        <source>Target</source>
+        <translation>ターゲット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="254"/>
+        <source>Distance (mm)</source>
+        <translation>距離（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="254"/>
+        <source>Outlier</source>
+        <translation>外れ値</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="259"/>
+        <source>Displacements {reference} → {epoch} (moved targets first)</source>
+        <translation>変位 {reference} → {epoch}（有意に変位したターゲットを先頭に）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="262"/>
+        <source>significant</source>
+        <translation>有意</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="263"/>
+        <source>not significant</source>
+        <translation>有意でない</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="267"/>
+        <source>Test value / critical</source>
+        <translation>検定量 / 棄却限界</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="267"/>
+        <source>Test</source>
+        <translation>検定</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <source>Level</source>
+        <translation>レベル</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="272"/>
+        <source>Alerts (seed Tables 5.1.1 and 5.1.2)</source>
+        <translation>警報（報告書 表5.1.1・表5.1.2）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <source>Rule</source>
+        <translation>規則</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <source>Action</source>
+        <translation>対応</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="283"/>
+        <source>No alarm rule fired: level I for every target.</source>
+        <translation>警報規則は発動していません：全ターゲットがレベル I です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="292"/>
+        <source>Plots</source>
+        <translation>グラフ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="315"/>
+        <source>Method and quality</source>
+        <translation>方法と品質</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="316"/>
+        <source>Each epoch was adjusted as a self-calibrating bundle adjustment of its photos (collinearity equations, seed ch. 3); blunders were rejected by data snooping. Epochs are compared after a transformation onto the reference epoch&apos;s stable targets (seed 5.3), each displacement tested against its own covariance.</source>
+        <translation>各計測回の写真はセルフキャリブレーション付きバンドル調整（共線条件式、報告書 第3章）で調整計算し、過誤はデータスヌーピングで棄却しました。計測回どうしは基準計測回の不動ターゲットへの座標変換（報告書 5.3）の後に比較し、各変位をその共分散で検定しています。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="323"/>
+        <source>Epoch {epoch} ({date})</source>
+        <translation>計測回 {epoch}（{date}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="325"/>
+        <source>{photos} photos, {targets} targets, {observations} image observations, redundancy {redundancy}.</source>
+        <translation>写真 {photos} 枚、ターゲット {targets} 点、画像観測 {observations}、冗長度 {redundancy}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="330"/>
+        <source>Datum: {datum}; scale: {scale}.</source>
+        <translation>データム：{datum}、縮尺：{scale}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="332"/>
+        <source>Self-calibration parameters: {params}.</source>
+        <translation>セルフキャリブレーションのパラメータ：{params}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="332"/>
+        <source>none (interior orientation held fixed)</source>
+        <translation>なし（内部標定要素は固定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="336"/>
+        <source>σ0 = {sigma0} (image error {px}); rejected observations: {rejected}.</source>
+        <translation>σ0 = {sigma0}（画像誤差 {px}）、棄却された観測：{rejected}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="342"/>
+        <source>{iterations} iterations, converged: {converged}.</source>
+        <translation>反復 {iterations} 回、収束：{converged}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="350"/>
+        <source>Scale bar from</source>
+        <translation>スケールバー 始点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="350"/>
+        <source>to</source>
+        <translation>終点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="350"/>
+        <source>Length (m)</source>
+        <translation>長さ（m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="350"/>
+        <source>Adjusted (m)</source>
+        <translation>調整値（m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="359"/>
+        <source>Control point</source>
+        <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="359"/>
+        <source>Difference (mm)</source>
+        <translation>差（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="363"/>
+        <source>Warnings of the run:</source>
+        <translation>調整計算の警告：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="368"/>
+        <source>Georeferencing</source>
+        <translation>座標変換</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="369"/>
+        <source>3D similarity onto {n} total-station targets ({targets}), residual RMS {rms}; heights as given (no geoid model).</source>
+        <translation>トータルステーションのターゲット {n} 点（{targets}）への3次元相似変換、残差 RMS {rms}。高さは与えられたまま（ジオイドモデルなし）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="375"/>
+        <source>Warnings of the comparison</source>
+        <translation>比較の警告</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="385"/>
+        <source>Appendix</source>
+        <translation>付録</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
+        <source>RMS of the residuals per photo, {epoch}</source>
+        <translation>写真ごとの残差の RMS、{epoch}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="402"/>
+        <source>Photo</source>
+        <translation>写真</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="392"/>
+        <source>Observations</source>
+        <translation>観測</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="392"/>
+        <source>Rejected</source>
+        <translation>棄却</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="399"/>
+        <source>Rejected observations, {epoch}</source>
+        <translation>棄却された観測、{epoch}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="407"/>
+        <source>Camera parameters with σ, {epoch}</source>
+        <translation>カメラのパラメータと σ、{epoch}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="410"/>
+        <source>fixed</source>
+        <translation>固定</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <source>Camera</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <source>Parameter</source>
+        <translation>パラメータ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <source>Value</source>
+        <translation>値</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <source>Unit</source>
+        <translation>単位</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/texts.py" line="110"/>
+        <source>yes</source>
+        <translation>はい</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/texts.py" line="111"/>
+        <source>no</source>
+        <translation>いいえ</translation>
     </message>
 </context>
 <context>

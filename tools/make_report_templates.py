@@ -45,7 +45,7 @@ A3 = [
 
 
 def _font(size, bold=False):
-    f = QFont("Noto Sans CJK JP")
+    f = QFont("DejaVu Sans")       # Japanese by fallback: see report/layout.py FONT
     f.setPointSizeF(size)
     f.setBold(bold)
     return f

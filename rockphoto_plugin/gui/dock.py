@@ -250,6 +250,7 @@ class RockPhotoDock(QgsDockWidget):
         self.info_tool = None                # the map tool that opens time series
         self.plot_windows = []
         self.compare_dialog = None
+        self.report_dialog = None
         self._build()
         self._set_site_label()
         self._update_buttons()
@@ -328,7 +329,12 @@ class RockPhotoDock(QgsDockWidget):
         self.compare_button.setToolTip(self.tr("Displacements, strain and management levels "
                                                "between epochs (latest runs), as map layers"))
         self.compare_button.clicked.connect(lambda: self.compare())
-        for b in (self.detect_button, self.adjust_button, self.compare_button):
+        self.report_button = QPushButton(self.tr("Report…"))
+        self.report_button.setToolTip(self.tr("The client report of the site (PDF, or a print "
+                                              "layout to edit)"))
+        self.report_button.clicked.connect(lambda: self.report())
+        for b in (self.detect_button, self.adjust_button, self.compare_button,
+                  self.report_button):
             run.addWidget(b)
         outer.addLayout(run)
         self.inspect_button = QPushButton(self.tr("Time series on the map"))
@@ -560,6 +566,7 @@ class RockPhotoDock(QgsDockWidget):
             b.setEnabled(epoch and not busy)
         self.compare_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
         self.names_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
+        self.report_button.setEnabled(epoch and not busy)
         self.cameras_button.setEnabled(site)
         for b in (self.import_control_button, self.import_bars_button,
                   self.import_library_button):
@@ -1044,6 +1051,11 @@ class RockPhotoDock(QgsDockWidget):
         if self.store is None:
             return []
         return [(e.name, e.date or "") for e in self.store.epochs() if self.store.runs(e.name)]
+
+    def report(self, request=None, mode="pdf"):
+        """The client report (``gui/report_dialog.py``)."""
+        from .report_dialog import start_report
+        return start_report(self, request, mode)
 
     def compare(self, choices=None):
         """Compare epochs and put the monitoring layers on the map, in a task:

@@ -47,6 +47,7 @@ class RockPhotoProvider(QgsProcessingProvider):
         from rockphoto_plugin.processing.export_algorithm import ExportLayersAlgorithm
         from rockphoto_plugin.processing.pipeline_algorithm import PipelineAlgorithm
         from rockphoto_plugin.processing.plan_algorithm import PlanAlgorithm
+        from rockphoto_plugin.processing.report_algorithm import ReportAlgorithm
 
         self.addAlgorithm(AdjustAlgorithm())
         self.addAlgorithm(PlanAlgorithm())
@@ -56,6 +57,7 @@ class RockPhotoProvider(QgsProcessingProvider):
         self.addAlgorithm(DetectAlgorithm())
         self.addAlgorithm(PipelineAlgorithm())
         self.addAlgorithm(ExportLayersAlgorithm())
+        self.addAlgorithm(ReportAlgorithm())
 
 
 def register_provider():

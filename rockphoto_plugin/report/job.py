@@ -87,16 +87,28 @@ def build_layout(req, project, asset_dir, feedback=None, content=None):
 def write_report(req, feedback=None):
     """The PDF of ``req``, written whole or not at all (a cancelled or failed
     job leaves no file and no temporary one)."""
-    from qgis.core import QgsProject
-
-    from .layout import export_pdf
     t0 = time.perf_counter()
     feedback = feedback or NoFeedback()
     check_request(req)
+    content = gather(req, ProgressPart(feedback, 0.0, 0.7))
+    if feedback.is_canceled():
+        raise Cancelled("cancelled by the user")
+    pages = write_pdf(req, content, ProgressPart(feedback, 0.7, 1.0))
+    return ReportResult(req.out, pages, time.perf_counter() - t0, content.level,
+                        [r.target for r in content.moved])
+
+
+def write_pdf(req, content, feedback=None):
+    """Assemble the layout of gathered ``content`` and export it (the UI
+    thread's part of the dock's report task); returns the page count."""
+    from qgis.core import QgsProject
+
+    from .layout import export_pdf
+    feedback = feedback or NoFeedback()
     asset_dir = tempfile.mkdtemp(prefix="rockphoto_report_")
     project = QgsProject()
     try:
-        layout, content = build_layout(req, project, asset_dir, feedback)
+        layout, _ = build_layout(req, project, asset_dir, feedback, content)
         if feedback.is_canceled():
             raise Cancelled("cancelled by the user")
         feedback.progress(0.9, "writing %s" % req.out)
@@ -107,5 +119,23 @@ def write_report(req, feedback=None):
     finally:
         project.clear()
         shutil.rmtree(asset_dir, ignore_errors=True)
-    return ReportResult(req.out, pages, time.perf_counter() - t0, content.level,
-                        [r.target for r in content.moved])
+    return pages
+
+
+def open_as_layout(req, content, project):
+    """The report as a print layout of ``project`` (added to its layout
+    manager, to edit in the layout designer and save as a template); its
+    layers and plots are kept in ``<out>_files/`` beside the PDF's path.
+    Returns the layout."""
+    asset_dir = os.path.splitext(os.path.abspath(req.out))[0] + "_files"
+    if os.path.isdir(asset_dir):
+        shutil.rmtree(asset_dir)
+    os.makedirs(asset_dir)
+    layout, _ = build_layout(req, project, asset_dir, None, content)
+    manager = project.layoutManager()
+    base, k = layout.name(), 1
+    while manager.layoutByName(layout.name()) is not None:
+        k += 1
+        layout.setName("%s (%d)" % (base, k))
+    manager.addLayout(layout)
+    return layout

@@ -29,10 +29,13 @@ from qgis.PyQt.QtGui import QColor, QFont
 from qgis.PyQt.QtXml import QDomDocument
 
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP as N_, Message
+from rockphoto_plugin.core.messages import Message
 from rockphoto_plugin.paths import resource
 
-FONT = "Noto Sans CJK JP"
+#: Latin text and digits in DejaVu Sans, Japanese by Qt's font fallback (Noto Sans CJK JP,
+#: fonts-noto-cjk): labels set in Noto Sans CJK JP itself lose their digits in the PDF's
+#: text layer (pdftotext reads "epoch_ /" for "epoch_01 1 / 7"), though they look right
+FONT = "DejaVu Sans"
 MARGIN_MM = 15.0
 REQUIRED_ITEMS = ("title", "footer")
 COVER_ITEMS = ("title", "title_block", "signatures", "summary")
@@ -69,7 +72,7 @@ def text_format(size, bold=False, colour="#000000"):
 _TOKEN = re.compile(r"[A-Za-z0-9.,:;()\[\]%/+\-±×°µσ'=<>…_–—~]+ ?|\s|.", re.S)
 
 
-def wrap(text, fnt, width_mm):
+def wrap_text(text, fnt, width_mm):
     """``text`` broken into lines no wider than ``width_mm`` (words kept
     whole; Japanese broken between any two characters)."""
     lines = []
@@ -93,7 +96,7 @@ def load_template(layout, path):
         with open(path, encoding="utf-8") as fh:
             xml = fh.read()
     except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(Message(N_("EngineMessages", "cannot read the report template: "
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "cannot read the report template: "
                                                       "{reason}"), reason=str(exc)),
                          path=path, field="template") from None
     doc = QDomDocument()
@@ -101,11 +104,11 @@ def load_template(layout, path):
     ok = ok[0] if isinstance(ok, tuple) else ok
     loaded = layout.loadFromTemplate(doc, QgsReadWriteContext()) if ok else ([], False)
     if not ok or not loaded[1] or layout.pageCollection().pageCount() == 0:
-        raise InputError(Message(N_("EngineMessages", "not a QGIS print layout template "
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "not a QGIS print layout template "
                                                       "(.qpt)")), path=path, field="template")
     missing = [i for i in REQUIRED_ITEMS if layout.itemById(i) is None]
     if missing:
-        raise InputError(Message(N_("EngineMessages", "the report template has no item "
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "the report template has no item "
                                                       "with the id {ids}"),
                                  ids=", ".join(missing)), path=path, field="template")
 
@@ -142,7 +145,7 @@ class _Flow:
 
     def label(self, text, size=9.0, bold=False, gap=1.5, item_id="", keep=0.0):
         fnt = font(size, bold)
-        lines = wrap(text, fnt, self.width - 1.0)
+        lines = wrap_text(text, fnt, self.width - 1.0)
         line_h = QgsLayoutUtils.fontHeightMM(fnt) * 1.25
         height = line_h * len(lines) + 1.0
         if height + keep > self.room() and self.y > self.top + 0.1:
@@ -200,32 +203,48 @@ class _Flow:
                 hi = mid
             else:
                 lo = mid
-        return hi + 0.2
+        return hi + 1.0                   # the header's height is computed from its text
+
+
+CELL_MARGIN_MM = 0.7
+LINE_FACTOR = 1.05         # a cell's line height, times the font's height
 
 
 def make_table(layout, headers, rows, align=None, widths=None, size=7.5, wrap=False):
+    """A manual table whose every row has a preset height (text lines × line
+    height + margins): the rows each frame shows are then the same when the
+    layout is split into frames here and when QGIS draws it at the export's
+    resolution (computed from the text, they were not: rows were lost at
+    page breaks).  ``wrap``: texts of the columns with a width are broken
+    into lines here (Japanese too, which has no spaces to break at)."""
     table = QgsLayoutItemManualTable.create(layout)
     layout.addMultiFrame(table)
-    if wrap:
-        table.setWrapBehavior(QgsLayoutTable.WrapText)
     table.setContentTextFormat(text_format(size))
     table.setHeaderTextFormat(text_format(size, True))
-    table.setCellMargin(0.9)
+    table.setCellMargin(CELL_MARGIN_MM)
     table.setGridStrokeWidth(0.15)
     table.setHeaderMode(QgsLayoutTable.AllFrames)
     table.setResizeMode(QgsLayoutMultiFrame.UseExistingFrames)
     table.setEmptyTableBehavior(QgsLayoutTable.HideTable)
     align = align or ["l"] * len(headers)
-    cells = []
+    fnt = font(size)
+    line_h = QgsLayoutUtils.fontHeightMM(fnt) * LINE_FACTOR
+    cells, heights = [], []
     for r in rows:
-        line = []
+        line, n_lines = [], 1
         for k, v in enumerate(r):
-            c = QgsTableCell(str(v))
+            text = str(v)
+            if wrap and widths and widths[k]:
+                parts = wrap_text(text, fnt, widths[k] - 2 * CELL_MARGIN_MM - 0.5)
+                text, n_lines = "\n".join(parts), max(n_lines, len(parts))
+            c = QgsTableCell(text)
             if align[k] == "r":
                 c.setHorizontalAlignment(Qt.AlignRight)
             line.append(c)
         cells.append(line)
+        heights.append(n_lines * line_h + 2 * CELL_MARGIN_MM)
     table.setTableContents(cells)
+    table.setRowHeights(heights)
     cols = []
     for k, h in enumerate(headers):
         col = QgsLayoutTableColumn(h)
@@ -402,8 +421,8 @@ class ReportLayout:
             c.site, self.t(QT_TRANSLATE_NOOP("RockPhotoReport", "epoch")),
             c.latest.name or c.latest.label)
         footer.setText(text)
-        if not footer.font().family().startswith("Noto"):
-            footer.setFont(font(7.0))
+        if footer.font().family() in ("Noto Sans CJK JP", "Noto Sans CJK"):
+            footer.setFont(font(footer.font().pointSizeF() or 7.0))
         pos = footer.pagePositionWithUnits()
         size = footer.sizeWithUnits()
         for k in range(1, self.layout.pageCollection().pageCount()):
@@ -537,7 +556,7 @@ def export_pdf(layout, path):
         if result != QgsLayoutExporter.Success:
             if os.path.exists(tmp + ".pdf"):
                 os.remove(tmp + ".pdf")
-            raise InputError(Message(N_("EngineMessages", "the PDF could not be written "
+            raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "the PDF could not be written "
                                                           "(QGIS export error {code})"),
                                      code=int(result)), path=path, field="--out")
         os.replace(tmp + ".pdf", tmp)

@@ -142,23 +142,20 @@ def vector_plot(content, tr, size_mm, path):
     key = float("%.1g" % max(largest, 1e-3))
     extent = np.ptp(pos, axis=0).max() if len(pos) else 1.0
     scale = key / (0.12 * extent)                      # mm per metre of the plot
-    for flag, colour in ((False, "0.45"), (True, "C3")):
-        m = sig == flag
-        if m.any():
-            ax.quiver(pos[m, 0], pos[m, 1], vec[m, 0], vec[m, 1], angles="xy",
-                      scale_units="xy", scale=scale, color=colour, width=0.004)
+    if len(pos):
+        q = ax.quiver(pos[:, 0], pos[:, 1], vec[:, 0], vec[:, 1], angles="xy",
+                      scale_units="xy", scale=scale, width=0.004,
+                      color=["C3" if s else "0.45" for s in sig])
+        ax.quiverkey(q, 0.80, 1.02, key, "%g mm" % key, labelpos="E", coordinates="axes",
+                     color="C3", fontproperties={"size": 7})
     for p, n, s in zip(pos, names, sig):
         if s:
             ax.annotate(n, p, fontsize=6, xytext=(2, 2), textcoords="offset points")
-    x0, y0 = (pos.min(axis=0) if len(pos) else (0, 0))
-    ax.annotate("", (x0 + key / scale, y0 - 0.06 * extent), (x0, y0 - 0.06 * extent),
-                arrowprops=dict(arrowstyle="->", color="C3"))
-    ax.text(x0, y0 - 0.10 * extent, "%g mm" % key, fontsize=6, va="top")
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel(tr(QT_TRANSLATE_NOOP("RockPhotoReport", "along the face (m)")))
     ax.set_ylabel(tr(QT_TRANSLATE_NOOP("RockPhotoReport", "up the face (m)")))
     ax.set_title(tr(QT_TRANSLATE_NOOP("RockPhotoReport",
                                       "Displacement vectors, face view (red: significant)")),
-                 fontsize=8)
+                 fontsize=8, loc="left")
     ax.grid(True, lw=0.3)
     return _save(plt, fig, path)

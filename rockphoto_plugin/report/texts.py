@@ -45,7 +45,8 @@ class ReportTexts:
     def __call__(self, text):
         if self._translator is None:
             return text
-        return self._translator.translate(CONTEXT, text) or text
+        # (PyQt passes a str as ASCII to the const char* of QTranslator.translate)
+        return self._translator.translate(CONTEXT, text.encode("utf-8")) or text
 
     @contextlib.contextmanager
     def engine_language(self):

@@ -7,7 +7,7 @@ import pytest
 from rockphoto_qgis_helpers import PLUGIN_DIR, process_deferred_deletes
 
 ALGORITHM_IDS = ["rockphoto:adjust", "rockphoto:compare", "rockphoto:detect", "rockphoto:export",
-                 "rockphoto:forecast", "rockphoto:pipeline", "rockphoto:plan",
+                 "rockphoto:forecast", "rockphoto:pipeline", "rockphoto:plan", "rockphoto:report",
                  "rockphoto:tscheck"]
 REQUIRED_METADATA = ["name", "description", "version", "qgisMinimumVersion", "author",
                      "email", "about", "tracker", "repository"]
