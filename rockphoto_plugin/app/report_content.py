@@ -568,8 +568,8 @@ def content_from_folders(epochs: Sequence[str], compare=None, georef=None, ts=No
             "EngineMessages", "give the compare output folder of these epochs")),
             field="--compare")
     runs = [_folder_run(ep) for ep in eps]
-    content = ReportContent(site or _folder_site_name([e.path for e in eps]), runs, client, surveyor, software=software_version(),
-        issued=_now())
+    content = ReportContent(site or _folder_site_name([e.path for e in eps]), runs, client,
+                            surveyor, software=software_version(), issued=_now())
     if info is not None:
         content.crs, content.crs_name = "%s:%s" % (info.auth, info.code), info.name
     north = info.first_axis_north if info else True

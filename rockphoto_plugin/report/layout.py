@@ -16,14 +16,12 @@ left out with its page.
 import os
 import re
 
-from qgis.core import (QgsLayoutExporter, QgsLayoutFrame,
-                       QgsLayoutItem, QgsLayoutItemLabel, QgsLayoutItemLegend,
-                       QgsLayoutItemManualTable, QgsLayoutItemPage,
-                       QgsLayoutItemPicture, QgsLayoutMultiFrame,
-                       QgsLayoutPoint, QgsLayoutSize, QgsLayoutTable, QgsLayoutTableColumn,
-                       QgsLayoutUtils, QgsLegendStyle, QgsPrintLayout, QgsReadWriteContext, QgsRectangle,
-                       QgsRenderContext, QgsTableCell, QgsTextFormat, QgsUnitTypes,
-                       QgsVectorLayer)
+from qgis.core import (QgsLayoutExporter, QgsLayoutFrame, QgsLayoutItem, QgsLayoutItemLabel,
+                       QgsLayoutItemManualTable, QgsLayoutItemPage, QgsLayoutItemPicture,
+                       QgsLayoutMultiFrame, QgsLayoutPoint, QgsLayoutSize, QgsLayoutTable,
+                       QgsLayoutTableColumn, QgsLayoutUtils, QgsLegendStyle, QgsPrintLayout,
+                       QgsReadWriteContext, QgsRectangle, QgsRenderContext, QgsTableCell,
+                       QgsTextFormat, QgsUnitTypes, QgsVectorLayer)
 from qgis.PyQt.QtCore import QT_TRANSLATE_NOOP, Qt
 from qgis.PyQt.QtGui import QColor, QFont
 from qgis.PyQt.QtXml import QDomDocument
@@ -96,21 +94,22 @@ def load_template(layout, path):
         with open(path, encoding="utf-8") as fh:
             xml = fh.read()
     except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "cannot read the report template: "
-                                                      "{reason}"), reason=str(exc)),
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "cannot read the report template: {reason}"), reason=str(exc)),
                          path=path, field="template") from None
     doc = QDomDocument()
     ok = doc.setContent(xml)
     ok = ok[0] if isinstance(ok, tuple) else ok
     loaded = layout.loadFromTemplate(doc, QgsReadWriteContext()) if ok else ([], False)
     if not ok or not loaded[1] or layout.pageCollection().pageCount() == 0:
-        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "not a QGIS print layout template "
-                                                      "(.qpt)")), path=path, field="template")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "not a QGIS print layout template (.qpt)")), path=path,
+            field="template")
     missing = [i for i in REQUIRED_ITEMS if layout.itemById(i) is None]
     if missing:
-        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "the report template has no item "
-                                                      "with the id {ids}"),
-                                 ids=", ".join(missing)), path=path, field="template")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the report template has no item with the id {ids}"),
+            ids=", ".join(missing)), path=path, field="template")
 
 
 class _Flow:
@@ -556,9 +555,9 @@ def export_pdf(layout, path):
         if result != QgsLayoutExporter.Success:
             if os.path.exists(tmp + ".pdf"):
                 os.remove(tmp + ".pdf")
-            raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "the PDF could not be written "
-                                                          "(QGIS export error {code})"),
-                                     code=int(result)), path=path, field="--out")
+            raise InputError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "the PDF could not be written (QGIS export error {code})"),
+                code=int(result)), path=path, field="--out")
         os.replace(tmp + ".pdf", tmp)
 
 

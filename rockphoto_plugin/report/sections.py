@@ -79,7 +79,7 @@ def cover(rep):
          tr.join(cams) if cams else "—"),
         (t(QT_TRANSLATE_NOOP("RockPhotoReport", "Software")), c.software),
         (t(QT_TRANSLATE_NOOP("RockPhotoReport", "Coordinate reference system")),
-         "%s (%s)" % (c.crs_name, c.crs) if c.crs else
+         "%s (%s)" % (c.crs_name, c.crs) if c.crs and c.georef_rms_mm is not None else
          t(QT_TRANSLATE_NOOP("RockPhotoReport", "face view only (not georeferenced)"))),
         (t(QT_TRANSLATE_NOOP("RockPhotoReport", "Date of issue")), tr.date_time(c.issued)),
     ]
@@ -329,3 +329,111 @@ def _close_gaps(rep, gone):
         for o in below:
             p = o.pagePositionWithUnits()
             o.attemptMove(QgsLayoutPoint(p.x(), p.y() - shift), page=page)
+
+
+# --- method and quality ------------------------------------------------------------------
+def method(rep, flow):
+    c, t, tr = rep.content, rep.t, rep.tr
+    flow.heading(t(QT_TRANSLATE_NOOP("RockPhotoReport", "Method and quality")), "heading_method")
+    flow.label(t(QT_TRANSLATE_NOOP(
+        "RockPhotoReport", "Each epoch was adjusted as a self-calibrating bundle adjustment of "
+                           "its photos (collinearity equations, seed ch. 3); blunders were "
+                           "rejected by data snooping. Epochs are compared after a "
+                           "transformation onto the reference epoch's stable targets "
+                           "(seed 5.3), each displacement tested against its own covariance.")))
+    for run in c.epochs:
+        flow.subheading(t(QT_TRANSLATE_NOOP("RockPhotoReport", "Epoch {epoch} ({date})")).format(
+            epoch=_epoch_name(run), date=tr.date(run.date)))
+        parts = [t(QT_TRANSLATE_NOOP(
+            "RockPhotoReport", "{photos} photos, {targets} targets, {observations} image "
+                               "observations, redundancy {redundancy}.")).format(
+            photos=run.photos or "—", targets=run.targets, observations=run.observations or "—",
+            redundancy=run.redundancy if run.redundancy is not None else "—")]
+        parts.append(t(QT_TRANSLATE_NOOP("RockPhotoReport", "Datum: {datum}; scale: {scale}."))
+                     .format(datum=_datum(rep, run), scale=_scale(rep, run)))
+        parts.append(t(QT_TRANSLATE_NOOP("RockPhotoReport",
+                                         "Self-calibration parameters: {params}.")).format(
+            params=", ".join(run.free_params) if run.free_params else
+            t(QT_TRANSLATE_NOOP("RockPhotoReport", "none (interior orientation held fixed)"))))
+        parts.append(t(QT_TRANSLATE_NOOP(
+            "RockPhotoReport", "σ0 = {sigma0} (image error {px}); rejected observations: "
+                               "{rejected}.")).format(
+            sigma0=tr.number(run.sigma0, 3), px=tr.px(run.image_error_px),
+            rejected=len(run.rejected)))
+        if run.iterations is not None:
+            parts.append(t(QT_TRANSLATE_NOOP(
+                "RockPhotoReport", "{iterations} iterations, converged: {converged}.")).format(
+                iterations=run.iterations, converged=tr.yes_no(run.converged)))
+        flow.label(" ".join(parts))
+        if run.scalebars:
+            rows = [[b.get("from", ""), b.get("to", ""), "%.4f" % float(b.get("length_m", 0)),
+                     "%.4f" % float(b.get("adjusted_m", 0) or 0),
+                     tr.number(1e3 * float(b.get("v_m", 0) or 0), 2)] for b in run.scalebars]
+            flow.table([t(QT_TRANSLATE_NOOP("RockPhotoReport", "Scale bar from")),
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "to")),
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "Length (m)")),
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "Adjusted (m)")), "v (mm)"],
+                       rows, ["l", "l", "r", "r", "r"])
+        if run.control_check:
+            rows = [[str(k.get("target", "")), tr.number(1e3 * float(k.get("d_m", 0) or 0), 1)]
+                    for k in run.control_check if isinstance(k, dict)]
+            if rows:
+                flow.table([t(QT_TRANSLATE_NOOP("RockPhotoReport", "Control point")),
+                            t(QT_TRANSLATE_NOOP("RockPhotoReport", "Difference (mm)"))],
+                           rows, ["l", "r"])
+        if run.warnings:
+            flow.label(t(QT_TRANSLATE_NOOP("RockPhotoReport", "Warnings of the run:")), 8.5,
+                       True, 0.5)
+            for w in run.warnings:
+                flow.label("– " + tr.engine(w), 8.0, gap=0.5)
+    if c.georef_rms_mm is not None:
+        flow.subheading(t(QT_TRANSLATE_NOOP("RockPhotoReport", "Georeferencing")))
+        flow.label(t(QT_TRANSLATE_NOOP(
+            "RockPhotoReport", "3D similarity onto {n} total-station targets ({targets}), "
+                               "residual RMS {rms}; heights as given (no geoid model).")).format(
+            n=len(c.georef_targets), targets=", ".join(c.georef_targets),
+            rms=tr.mm(c.georef_rms_mm)))
+    if c.warnings:
+        flow.subheading(t(QT_TRANSLATE_NOOP("RockPhotoReport", "Warnings of the comparison")))
+        for w in c.warnings:
+            flow.label("– " + tr.engine(w), 8.0, gap=0.5)
+
+
+# --- appendix ----------------------------------------------------------------------------
+def appendix(rep, flow):
+    c, t, tr = rep.content, rep.t, rep.tr
+    if not any(r.photo_rms or r.rejected or r.interior for r in c.epochs):
+        return
+    flow.heading(t(QT_TRANSLATE_NOOP("RockPhotoReport", "Appendix")), "heading_appendix")
+    for run in c.epochs:
+        name = _epoch_name(run)
+        if run.photo_rms:
+            flow.subheading(t(QT_TRANSLATE_NOOP("RockPhotoReport",
+                                                "RMS of the residuals per photo, {epoch}"))
+                            .format(epoch=name))
+            flow.table([t(QT_TRANSLATE_NOOP("RockPhotoReport", "Photo")),
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "Observations")),
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "Rejected")), "RMS (px)"],
+                       [[p.photo, p.observations, p.rejected,
+                         tr.number(p.rms_px, 4)] for p in run.photo_rms],
+                       ["l", "r", "r", "r"])
+        if run.rejected:
+            flow.subheading(t(QT_TRANSLATE_NOOP("RockPhotoReport",
+                                                "Rejected observations, {epoch}"))
+                            .format(epoch=name))
+            flow.table([t(QT_TRANSLATE_NOOP("RockPhotoReport", "Photo")),
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "Target")), "|v| (px)", "w"],
+                       [[r.photo, r.target, tr.number(r.residual_px, 3),
+                         tr.number(r.w, 2)] for r in run.rejected], ["l", "l", "r", "r"])
+        if run.interior:
+            flow.subheading(t(QT_TRANSLATE_NOOP("RockPhotoReport",
+                                                "Camera parameters with σ, {epoch}"))
+                            .format(epoch=name))
+            fixed = t(QT_TRANSLATE_NOOP("RockPhotoReport", "fixed"))
+            flow.table([t(QT_TRANSLATE_NOOP("RockPhotoReport", "Camera")),
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "Parameter")),
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "Value")), "σ",
+                        t(QT_TRANSLATE_NOOP("RockPhotoReport", "Unit"))],
+                       [[p.camera, p.param, "%.6g" % p.value,
+                         "%.2g" % p.sigma if p.sigma is not None else fixed, p.unit]
+                        for p in run.interior], ["l", "l", "r", "r", "l"])

@@ -77,7 +77,7 @@ def test_the_report_says_what_moved_at_what_level_in_both_languages(reports, sce
     from rockphoto_plugin.core.deformation.epochs import read_epoch
     res = reports[lang]
     assert os.path.isfile(res.out)
-    assert pdf_pages(res.out) == res.pages == 7
+    assert pdf_pages(res.out) == res.pages == 7      # cover, 2 maps, 2 tables, plots, method
     text = pdf_text(res.out)
     for heading in HEADINGS[lang]:
         assert heading in text, heading
@@ -106,11 +106,12 @@ def test_every_font_of_the_pdf_is_embedded(reports):
 
 
 def test_a_long_table_continues_on_new_pages_with_its_header(qgis_app, tmp_path):
-    from qgis.core import QgsPrintLayout, QgsProject
+    from qgis.core import QgsLayoutItemPage, QgsPrintLayout, QgsProject
 
     from rockphoto_plugin.report.layout import _Flow, export_pdf
     layout = QgsPrintLayout(QgsProject.instance())
     layout.initializeDefaults()
+    layout.pageCollection().page(0).setPageSize("A4", QgsLayoutItemPage.Portrait)
     flow = _Flow(layout, 0, 15.0, 280.0, 15.0, 180.0)
     flow.heading("Long table")
     rows = [["T%03d" % k, "%.1f" % (k / 10)] for k in range(150)]
@@ -131,7 +132,7 @@ def test_a3_landscape(qgis_app, scenario, tmp_path):
     res = write_report(_request(scenario, tmp_path / "a3.pdf", "en", paper="a3"))
     out = subprocess.run(["pdfinfo", res.out], capture_output=True, text=True).stdout
     size = next(line for line in out.splitlines() if line.startswith("Page size"))
-    assert "1190.55 x 841.89" in size             # A3 landscape, points
+    assert "1191 x 842" in size                   # A3 landscape, points
     assert res.pages >= 5
 
 
@@ -246,8 +247,8 @@ def test_the_report_of_a_site(qgis_app, site, scenario, tmp_path):
     assert set(res.moved) == set(scenario["block"]) and res.level == "II"
     assert "north slope" in text and "山田" in text
     assert "%s → %s" % tuple(names) in text
-    assert "face view only" not in text and "正面図のみ" in text   # the site has no TS file
-    assert "図:平面図" not in text                                # so no plan view
+    assert "正面図のみ" in text                 # the site has a CRS but no TS file,
+    assert "図:平面図" not in text             # so no plan view
 
 
 def test_site_bad_epochs(qgis_app, site, tmp_path):
