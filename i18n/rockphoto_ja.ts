@@ -2474,6 +2474,26 @@
         <translation>σ0 が {x} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
     <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="97"/>
+        <source>cannot read the report template: {reason}</source>
+        <translation>報告書のテンプレートを読めません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="105"/>
+        <source>not a QGIS print layout template (.qpt)</source>
+        <translation>QGIS の印刷レイアウトのテンプレート（.qpt）ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="110"/>
+        <source>the report template has no item with the id {ids}</source>
+        <translation>報告書のテンプレートに ID {ids} のアイテムがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="558"/>
+        <source>the PDF could not be written (QGIS export error {code})</source>
+        <translation>PDF を書き出せませんでした（QGIS の書き出しエラー {code}）</translation>
+    </message>
+    <message>
         <location filename="../rockphoto_plugin/app/report_content.py" line="461"/>
         <source>the site has no adjusted epoch: adjust one first</source>
         <translation>現場に調整計算済みの計測回がありません：先に調整計算を行ってください</translation>
@@ -2497,26 +2517,6 @@
         <location filename="../rockphoto_plugin/app/report_content.py" line="567"/>
         <source>give the compare output folder of these epochs</source>
         <translation>これらの計測回の比較出力フォルダを指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/report/layout.py" line="96"/>
-        <source>cannot read the report template: {reason}</source>
-        <translation>報告書のテンプレートを読めません：{reason}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/report/layout.py" line="104"/>
-        <source>not a QGIS print layout template (.qpt)</source>
-        <translation>QGIS の印刷レイアウトのテンプレート（.qpt）ではありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/report/layout.py" line="108"/>
-        <source>the report template has no item with the id {ids}</source>
-        <translation>報告書のテンプレートに ID {ids} のアイテムがありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/report/layout.py" line="540"/>
-        <source>the PDF could not be written (QGIS export error {code})</source>
-        <translation>PDF を書き出せませんでした（QGIS の書き出しエラー {code}）</translation>
     </message>
 </context>
 <context>
@@ -3475,6 +3475,227 @@
     </message>
 </context>
 <context>
+    <name>ReportAlgorithm</name>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="54"/>
+        <source>Client report (PDF)</source>
+        <translation>報告書（PDF）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="57"/>
+        <source>Deformation</source>
+        <translation>変状解析</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="66"/>
+        <source>Writes the client report as one PDF built on a QGIS print layout: title block, summary in plain words, face and plan maps, precision and displacement tables, alerts with their actions, plots, method and quality, appendix.</source>
+        <translation>QGIS の印刷レイアウトで作った報告書を1つの PDF に書き出します：表題欄、平易な要約、正面図と平面図、精度と変位の表、警報と対応、グラフ、方法と品質、付録。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="66"/>
+        <source>Give a site GeoPackage (epochs: its epoch names, the reference first; empty: the first and the latest adjusted epoch), or adjust output folders with their compare output folder.</source>
+        <translation>現場の GeoPackage（計測回：その計測回の名前、基準を先頭に。空欄なら最初と最新の調整計算済みの計測回）か、調整計算の出力フォルダとその比較出力フォルダを指定します。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="66"/>
+        <source>The PDF is written whole or not at all.</source>
+        <translation>PDF は完全に書き出されるか、まったく書き出されないかのどちらかです。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="79"/>
+        <source>Site (GeoPackage)</source>
+        <translation>現場（GeoPackage）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="81"/>
+        <source>Epochs: site epoch names or result folders, the reference first (one per line or separated by &apos;;&apos;)</source>
+        <translation>計測回：現場の計測回の名前か結果フォルダ、基準を先頭に（1行に1つ、または ';' 区切り）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="85"/>
+        <source>Compare output folder (with result folders)</source>
+        <translation>比較出力フォルダ（結果フォルダと一緒に）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="88"/>
+        <source>Total-station coordinates for the plan view (CSV)</source>
+        <translation>平面図用のトータルステーション座標（CSV）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="91"/>
+        <source>Total-station check points (CSV)</source>
+        <translation>トータルステーションの検査点（CSV）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="94"/>
+        <source>Coordinate reference system</source>
+        <translation>座標参照系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="96"/>
+        <source>Language</source>
+        <translation>言語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="96"/>
+        <source>Japanese</source>
+        <translation>日本語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="96"/>
+        <source>English</source>
+        <translation>英語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="100"/>
+        <source>Paper</source>
+        <translation>用紙</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="100"/>
+        <source>A4 portrait</source>
+        <translation>A4 縦</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="100"/>
+        <source>A3 landscape</source>
+        <translation>A3 横</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="103"/>
+        <source>Print-layout template of your own (.qpt)</source>
+        <translation>独自の印刷レイアウトのテンプレート（.qpt）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="106"/>
+        <source>Client</source>
+        <translation>発注者</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="108"/>
+        <source>Surveyor</source>
+        <translation>計測者</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="110"/>
+        <source>Report</source>
+        <translation>報告書</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="112"/>
+        <source>Pages</source>
+        <translation>ページ数</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="113"/>
+        <source>Management level</source>
+        <translation>管理レベル</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="121"/>
+        <source>Give a site or result folders</source>
+        <translation>現場か結果フォルダを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="136"/>
+        <source>Report written: {path} ({pages} pages)</source>
+        <translation>報告書を書き出しました：{path}（{pages} ページ）</translation>
+    </message>
+</context>
+<context>
+    <name>ReportDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="25"/>
+        <source>Client report</source>
+        <translation>報告書</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="39"/>
+        <source>Epochs (the first checked is the reference):</source>
+        <translation>計測回（最初にチェックしたものが基準）：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="41"/>
+        <source>Japanese</source>
+        <translation>日本語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="42"/>
+        <source>English</source>
+        <translation>英語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="44"/>
+        <source>Language:</source>
+        <translation>言語：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="46"/>
+        <source>A4 portrait</source>
+        <translation>A4 縦</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="47"/>
+        <source>A3 landscape</source>
+        <translation>A3 横</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="48"/>
+        <source>Paper:</source>
+        <translation>用紙：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="50"/>
+        <source>Print layout templates (*.qpt)</source>
+        <translation>印刷レイアウトのテンプレート (*.qpt)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="53"/>
+        <source>Template of your own (optional):</source>
+        <translation>独自のテンプレート（任意）：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="55"/>
+        <source>Client:</source>
+        <translation>発注者：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="57"/>
+        <source>Surveyor:</source>
+        <translation>計測者：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="63"/>
+        <source>PDF:</source>
+        <translation>PDF：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="69"/>
+        <source>Write PDF</source>
+        <translation>PDF を書き出す</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="70"/>
+        <source>Open as layout</source>
+        <translation>レイアウトとして開く</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="89"/>
+        <source>Check at least one epoch.</source>
+        <translation>計測回を1つ以上チェックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="91"/>
+        <source>Choose the PDF to write.</source>
+        <translation>書き出す PDF を選んでください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="93"/>
+        <source>The template file does not exist.</source>
+        <translation>テンプレートのファイルがありません。</translation>
+    </message>
+</context>
+<context>
     <name>ResidualPlotCanvas</name>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="116"/>
@@ -3911,458 +4132,468 @@
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="264"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="265"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="267"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="268"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="271"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="272"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="295"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="296"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="297"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="299"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="310"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="311"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="311"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="312"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="313"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="320"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="325"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="326"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="353"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="359"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="373"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="379"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="381"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="389"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="389"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="390"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="390"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="390"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="389"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="389"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="401"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="407"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="414"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="420"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="416"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="442"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="448"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="439"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="436"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="442"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="444"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="446"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="452"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="471"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="481"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="481"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="487"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="498"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="494"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="500"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="498"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="509"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="515"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="698"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="705"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="707"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="702"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="709"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="704"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="711"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="713"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="720"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="744"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="751"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="745"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="752"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="755"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="762"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="758"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="765"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="760"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="767"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="763"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="770"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="845"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="888"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="904"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="904"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="901"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="908"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="901"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="908"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="912"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="905"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="912"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="913"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="920"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="926"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="933"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="929"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="936"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="966"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="973"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="970"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="977"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="974"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="981"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="986"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="993"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="999"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1009"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="949"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="284"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="285"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="476"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="482"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="283"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="284"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="999"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})
 σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）
 σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="327"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="328"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1081"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1093"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1097"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="640"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="329"/>
         <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="334"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="340"/>
         <source>Time series on the map</source>
         <translation>地図上で経時変化を見る</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="337"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="343"/>
         <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1056"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1068"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1089"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1101"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1118"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1142"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="340"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="346"/>
         <source>Name targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="341"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
         <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1028"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1035"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1032"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1039"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="332"/>
+        <source>Report…</source>
+        <translation>報告書…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="333"/>
+        <source>The client report of the site (PDF, or a print layout to edit)</source>
+        <translation>現場の報告書（PDF、または編集できる印刷レイアウト）</translation>
     </message>
 </context>
 <context>
@@ -4517,7 +4748,7 @@ File: {file}</source>
         <translation>岩盤斜面計測報告書</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/layout.py" line="401"/>
+        <location filename="../rockphoto_plugin/report/layout.py" line="419"/>
         <source>epoch</source>
         <translation>計測回</translation>
     </message>
@@ -4529,7 +4760,7 @@ File: {file}</source>
     <message>
         <location filename="../rockphoto_plugin/report/plots.py" line="77"/>
         <source>displacement (mm)</source>
-        <translation>変位（mm）</translation>
+        <translation>変位 (mm)</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/report/plots.py" line="78"/>
@@ -4562,17 +4793,17 @@ File: {file}</source>
         <translation>逆速度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/plots.py" line="158"/>
+        <location filename="../rockphoto_plugin/report/plots.py" line="155"/>
         <source>along the face (m)</source>
         <translation>法面に沿って水平（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/plots.py" line="159"/>
+        <location filename="../rockphoto_plugin/report/plots.py" line="156"/>
         <source>up the face (m)</source>
         <translation>傾斜方向の上向き（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/plots.py" line="160"/>
+        <location filename="../rockphoto_plugin/report/plots.py" line="157"/>
         <source>Displacement vectors, face view (red: significant)</source>
         <translation>変位ベクトル（正面図、赤：有意）</translation>
     </message>
@@ -4764,12 +4995,12 @@ File: {file}</source>
     <message>
         <location filename="../rockphoto_plugin/report/sections.py" line="206"/>
         <source>Total-station points</source>
-        <translation>トータルステーションの点</translation>
+        <translation>トータルステーション点</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/report/sections.py" line="208"/>
         <source>Camera stations</source>
-        <translation>撮影位置</translation>
+        <translation>カメラ位置</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/report/sections.py" line="215"/>
@@ -4827,7 +5058,7 @@ File: {file}</source>
         <translation>RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="402"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="424"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
@@ -4897,167 +5128,167 @@ File: {file}</source>
         <translation>グラフ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="315"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="337"/>
         <source>Method and quality</source>
         <translation>方法と品質</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="316"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="338"/>
         <source>Each epoch was adjusted as a self-calibrating bundle adjustment of its photos (collinearity equations, seed ch. 3); blunders were rejected by data snooping. Epochs are compared after a transformation onto the reference epoch&apos;s stable targets (seed 5.3), each displacement tested against its own covariance.</source>
         <translation>各計測回の写真はセルフキャリブレーション付きバンドル調整（共線条件式、報告書 第3章）で調整計算し、過誤はデータスヌーピングで棄却しました。計測回どうしは基準計測回の不動ターゲットへの座標変換（報告書 5.3）の後に比較し、各変位をその共分散で検定しています。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="323"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="345"/>
         <source>Epoch {epoch} ({date})</source>
         <translation>計測回 {epoch}（{date}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="325"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="347"/>
         <source>{photos} photos, {targets} targets, {observations} image observations, redundancy {redundancy}.</source>
         <translation>写真 {photos} 枚、ターゲット {targets} 点、画像観測 {observations}、冗長度 {redundancy}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="330"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="352"/>
         <source>Datum: {datum}; scale: {scale}.</source>
         <translation>データム：{datum}、縮尺：{scale}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="332"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="354"/>
         <source>Self-calibration parameters: {params}.</source>
         <translation>セルフキャリブレーションのパラメータ：{params}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="332"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="354"/>
         <source>none (interior orientation held fixed)</source>
         <translation>なし（内部標定要素は固定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="336"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="358"/>
         <source>σ0 = {sigma0} (image error {px}); rejected observations: {rejected}.</source>
         <translation>σ0 = {sigma0}（画像誤差 {px}）、棄却された観測：{rejected}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="342"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="364"/>
         <source>{iterations} iterations, converged: {converged}.</source>
         <translation>反復 {iterations} 回、収束：{converged}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="350"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
         <source>Scale bar from</source>
         <translation>スケールバー 始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="350"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
         <source>to</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="350"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
         <source>Length (m)</source>
-        <translation>長さ（m）</translation>
+        <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="350"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
         <source>Adjusted (m)</source>
-        <translation>調整値（m）</translation>
+        <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="359"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="381"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="359"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="381"/>
         <source>Difference (mm)</source>
         <translation>差（mm）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="363"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="385"/>
         <source>Warnings of the run:</source>
         <translation>調整計算の警告：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="368"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="390"/>
         <source>Georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="369"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="391"/>
         <source>3D similarity onto {n} total-station targets ({targets}), residual RMS {rms}; heights as given (no geoid model).</source>
         <translation>トータルステーションのターゲット {n} 点（{targets}）への3次元相似変換、残差 RMS {rms}。高さは与えられたまま（ジオイドモデルなし）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="375"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="397"/>
         <source>Warnings of the comparison</source>
         <translation>比較の警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="385"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="407"/>
         <source>Appendix</source>
         <translation>付録</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
         <source>RMS of the residuals per photo, {epoch}</source>
         <translation>写真ごとの残差の RMS、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="402"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="424"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="392"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="414"/>
         <source>Observations</source>
         <translation>観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="392"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="414"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="399"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="421"/>
         <source>Rejected observations, {epoch}</source>
         <translation>棄却された観測、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="407"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="429"/>
         <source>Camera parameters with σ, {epoch}</source>
         <translation>カメラのパラメータと σ、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="410"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="432"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/texts.py" line="110"/>
+        <location filename="../rockphoto_plugin/report/texts.py" line="111"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/texts.py" line="111"/>
+        <location filename="../rockphoto_plugin/report/texts.py" line="112"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
@@ -5370,6 +5601,29 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="523"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
+    </message>
+</context>
+<context>
+    <name>dock</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="128"/>
+        <source>The report needs an adjusted epoch: adjust one first.</source>
+        <translation>報告書には調整計算済みの計測回が必要です：先に調整計算を行ってください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="146"/>
+        <source>Writing the report</source>
+        <translation>報告書を作成中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="159"/>
+        <source>Report opened as the layout &apos;{0}&apos;.</source>
+        <translation>報告書をレイアウト '{0}' として開きました。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="166"/>
+        <source>Report written: {0} ({1} pages).</source>
+        <translation>報告書を書き出しました：{0}（{1} ページ）。</translation>
     </message>
 </context>
 </TS>

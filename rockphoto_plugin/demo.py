@@ -233,6 +233,7 @@ def monitoring_demo(root):
               os.path.normpath(out), sc["crs"], len(res.report["georeferencing"]["targets_used"]),
               res.georef_rms_mm, ", ".join(sig) or "none", ", ".join(moved),
               ", ".join("%s (%d)" % kv for kv in sorted(res.layers.items()))))
+    return sc
 
 
 def _significant(gpkg):
@@ -241,12 +242,39 @@ def _significant(gpkg):
             if a["significant"]]
 
 
+def report_demo(root, sc, langs=("ja", "en")):
+    """Section 5: the client report of the monitoring survey (section 4), in
+    Japanese and English (needs QGIS: a headless QgsApplication).  Returns
+    the PDF paths."""
+    from rockphoto_plugin.commands.report import _qgis_app
+    from rockphoto_plugin.core.errors import InputError
+    try:
+        _qgis_app()
+    except InputError as exc:
+        print("\nrockphoto demo 5: no report: %s" % exc)
+        return []
+    from rockphoto_plugin.report.job import ReportRequest, write_report
+    paths = []
+    for lang in langs:
+        out = os.path.join(root, "monitoring_report_%s.pdf" % lang)
+        res = write_report(ReportRequest(out, epochs=sc["epochs"], compare=sc["compare"],
+                                         georef=sc["ts_georef"], ts=sc["ts_check"],
+                                         crs=sc["crs"], lang=lang, client="demo client",
+                                         surveyor="rockphoto demo"))
+        paths.append(os.path.normpath(res.out))
+        print("\nrockphoto demo 5: client report (%s, %d pages, %.1f s; management level %s, "
+              "moved: %s): %s" % (lang, res.pages, res.seconds, res.level,
+                                  ", ".join(res.moved), os.path.normpath(res.out)))
+    return paths
+
+
 def main(out_dir=None):
     root = out_dir or os.path.join(HERE, "..", "demo_out")
     photo_demo(root)
     example_demo(os.path.join(root, "slope"))
     site_demo(root)
-    monitoring_demo(root)
+    sc = monitoring_demo(root)
+    report_demo(root, sc)
     return 0
 
 

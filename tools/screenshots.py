@@ -309,6 +309,35 @@ def shoot_monitoring(out, suffix=""):
     project.clear()
 
 
+def shoot_report(out, suffix="", lang="en"):
+    """The report dialog, and every page of the client report (A4) as a PNG
+    (``pdftoppm -r 60``), on the simulated two-epoch slope with a sliding block."""
+    import subprocess
+
+    from rockphoto_plugin.core.deformation import simulate
+    from rockphoto_plugin.gui.report_dialog import ReportDialog
+    from rockphoto_plugin.report.job import ReportRequest, write_report
+
+    folder = os.path.join(out, "report")
+    sc = simulate.site_scenario(os.path.join(folder, "monitoring%s" % suffix))
+    dlg = ReportDialog(os.path.join(folder, "north_slope.gpkg"),
+                       [("2024-04", "2024-04   2024-04-01"), ("2024-05", "2024-05   2024-05-01")])
+    dlg.language.setCurrentIndex(dlg.language.findData(lang))
+    dlg.show()
+    _settle(dlg, 300)
+    _save(dlg, os.path.join(out, "report_dialog%s.png" % suffix))
+    dlg.close()
+    pdf = os.path.join(folder, "report%s.pdf" % suffix)
+    write_report(ReportRequest(pdf, epochs=sc["epochs"], compare=sc["compare"],
+                               georef=sc["ts_georef"], ts=sc["ts_check"], crs=sc["crs"],
+                               lang=lang))
+    if shutil.which("pdftoppm"):
+        subprocess.run(["pdftoppm", "-png", "-r", "60", pdf,
+                        os.path.join(out, "report_page%s" % suffix)], check=True)
+        print("screenshots: %s" % os.path.relpath(os.path.join(
+            out, "report_page%s-*.png" % suffix), ROOT))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "screenshots"))
@@ -333,6 +362,11 @@ def main(argv=None):
     tr = japanese()
     if tr is not None:
         shoot_monitoring(out, "_ja")
+        app.removeTranslator(tr)
+    shoot_report(out)
+    tr = japanese()
+    if tr is not None:
+        shoot_report(out, "_ja", "ja")
         app.removeTranslator(tr)
     if not args.no_render:
         rpath, rrun, repoch = rendered_site(out)
