@@ -1929,87 +1929,87 @@
         <translation>そのターゲットのうち写真測量の点 {names} にあるのは {n} 点だけです（2点以上必要）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="835"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="855"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="836"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="856"/>
         <source>; the columns must be separated by commas</source>
         <translation>。列はカンマで区切ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="837"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
         <source>the wrong point cannot be identified with {n} control points</source>
         <translation>基準点が {n} 点では誤った点を特定できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="860"/>
         <source>{names} fit equally badly</source>
         <translation>{names} はどれも同じくらい合いません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="841"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="861"/>
         <source>they lie nearly on one line ({x} m from it over {x2} m)</source>
         <translation>基準点がほぼ一直線上にあります（長さ {x2} m にわたり直線から {x} m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
         <source>their spread is small against the network&apos;s</source>
         <translation>基準点の広がりがネットワークに比べて小さい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="845"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
         <source>its rays meet that target&apos;s in one point</source>
         <translation>その光線がそのターゲットの光線と1点で交わります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="866"/>
         <source>its point lies {x} mm from it</source>
         <translation>その点がそのターゲットから {x} mm の位置にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="847"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
         <source>given to {target}</source>
         <translation>{target} に付け替えました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="848"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="868"/>
         <source>left to the uncoded targets</source>
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="849"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="869"/>
         <source>camera &apos;{camera}&apos; parameter {p}</source>
         <translation>カメラ '{camera}' のパラメータ {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="850"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="870"/>
         <source>photo &apos;{photo}&apos; {p}</source>
         <translation>写真 '{photo}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="851"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="871"/>
         <source>target &apos;{target}&apos; {p}</source>
         <translation>ターゲット '{target}' の {p}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="852"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="872"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="853"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="873"/>
         <source>pixel size unknown: no focal-plane resolution in the EXIF and camera {msg_camera} is not in the camera table ({table})</source>
         <translation>画素サイズ不明：EXIF に焦点面解像度がなく、カメラ {msg_camera} はカメラ表（{table}）にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="857"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="877"/>
         <source>(no Make/Model)</source>
         <translation>（Make/Model なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="858"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="878"/>
         <source>focal length unknown: no FocalLength in the EXIF; enter c_mm (the lens&apos;s focal length) by hand</source>
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
@@ -2324,32 +2324,32 @@
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="862"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="882"/>
         <source>; not in the photogrammetry: {names}</source>
         <translation>。写真測量にないもの：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="863"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="883"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="864"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="884"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="865"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="885"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="866"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="886"/>
         <source>; left out: {names}</source>
         <translation>、除外：{names}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="867"/>
+        <location filename="../rockphoto_plugin/gui/engine_catalogue.py" line="887"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>

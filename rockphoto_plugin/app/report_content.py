@@ -417,7 +417,7 @@ def _finish(content, res, ruleset, inputs, info, feedback):
         _forecast(content)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
-    feedback.progress(0.6, "map layers")
+    feedback.progress(0.6)
     build = build_layers(inputs, srs_of(info) if info else None, LayerOptions(), feedback)
     content.layers = build
     content.ts_check = _ts_rows(build)
@@ -428,7 +428,7 @@ def _finish(content, res, ruleset, inputs, info, feedback):
         content.georef_targets = list((build.report.get("georeferencing") or {}).get(
             "targets_used") or [])
     content.warnings += [" ".join(str(w).split()) for w in build.warnings]
-    feedback.progress(0.7, "content gathered")
+    feedback.progress(0.7)
     return content
 
 

@@ -828,6 +828,26 @@ MESSAGES = [
     lambda translate: translate(
         "EngineMessages",
         "tscheck: {n} pairs, RMS {rms} mm, {k} outlier(s); similarity RMS {srms} mm"),
+    # the client report (issue 18; made as core.messages.Message, listed here until the
+    # desktop translates messages by their template)
+    lambda translate: translate("EngineMessages",
+                                "the site has no adjusted epoch: adjust one first"),
+    lambda translate: translate("EngineMessages",
+                                "the site has no epoch '{epoch}' (it has: {names})"),
+    lambda translate: translate(
+        "EngineMessages", "this epoch folder is not one of the comparison's epochs ({epochs})"),
+    lambda translate: translate(
+        "EngineMessages",
+        "the first epoch folder must be the comparison's reference epoch '{reference}'"),
+    lambda translate: translate("EngineMessages",
+                                "give the compare output folder of these epochs"),
+    lambda translate: translate("EngineMessages",
+                                "cannot read the report template: {reason}"),
+    lambda translate: translate("EngineMessages", "not a QGIS print layout template (.qpt)"),
+    lambda translate: translate("EngineMessages",
+                                "the report template has no item with the id {ids}"),
+    lambda translate: translate("EngineMessages",
+                                "the PDF could not be written (QGIS export error {code})"),
 ]
 
 #: clauses and list parts that the messages above embed in a ``{msg...}`` part

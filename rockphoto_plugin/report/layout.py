@@ -328,9 +328,9 @@ class ReportLayout:
                 else:
                     self.layout.removeLayoutItem(it)
 
-    def _progress(self, fraction, text):
+    def _progress(self, fraction):
         if self.feedback is not None:
-            self.feedback.progress(fraction, text)
+            self.feedback.progress(fraction)
 
     # --- build --------------------------------------------------------------------------
     def build(self):
@@ -350,7 +350,7 @@ class ReportLayout:
         left, width = MARGIN_MM, page_w - 2 * MARGIN_MM
         roles = self._page_roles(_page_items(lay))
         sections.cover(self)
-        self._progress(0.75, "cover")
+        self._progress(0.75)
         # the template's pages that stay: the maps with a comparison's layers (the
         # plan with georeferencing), the plots with a series; the others go
         maps_ready = self._maps_ready()
@@ -363,7 +363,7 @@ class ReportLayout:
                 roles = {(p - 1 if p > idx else p): r for p, r in roles.items() if p != idx}
         if maps_ready:
             sections.maps(self)
-        self._progress(0.8, "maps")
+        self._progress(0.8)
         # the tables after the maps (or the cover), the method and the appendix after
         # the plots (or the tables)
         after = max([p for p, r in roles.items() if r in ("maps", "plan")] or [0])
@@ -381,7 +381,7 @@ class ReportLayout:
         sections.appendix(self, flow)
         self._drop_empty_pages()
         self._footers(footer)
-        self._progress(0.85, "layout built")
+        self._progress(0.85)
         return lay
 
     @staticmethod

@@ -29,6 +29,22 @@ EXCEPTIONS = {
         "an InputError raised in a detection worker, rebuilt from its arguments in the "
         "caller: the same message as the worker's own (covered where it is raised)",
 }
+#: the client report's messages are core.messages.Message (their template carried, the
+#: catalogue lists it): this reader does not read Message(...) yet
+EXCEPTIONS.update({
+    ("rockphoto_plugin/app/report_content.py", code): "a Message carrying its template"
+    for code in (
+        'Message(QT_TRANSLATE_NOOP( "EngineMessages", "the site has no adjusted epoch: adjust '
+        'one first"))',
+        'Message(QT_TRANSLATE_NOOP( "EngineMessages", "the site has no epoch \'{epoch}\' (it '
+        'has: {names})"), epoch=name, names=", ".join(known) or "none")',
+        'Message(QT_TRANSLATE_NOOP( "EngineMessages", "this epoch folder is not one of the '
+        'comparison\'s " "epochs ({epochs})"), epochs=", ".join([cmp.reference] + '
+        'sorted(cmp.paths)))',
+        'Message(QT_TRANSLATE_NOOP( "EngineMessages", "the first epoch folder must be the '
+        'comparison\'s reference " "epoch \'{reference}\'"), reference=cmp.reference)',
+        'Message(QT_TRANSLATE_NOOP( "EngineMessages", "give the compare output folder of these '
+        'epochs"))')})
 
 TS = os.path.join(REPO, "i18n", "rockphoto_ja.ts")
 
@@ -91,13 +107,34 @@ def test_every_message_that_is_no_literal_is_forwarded_or_excepted(sites):
     assert not stale, ("exceptions that no longer exist", stale)
 
 
+def _marked_templates():
+    """The EngineMessages templates the sources mark with QT_TRANSLATE_NOOP (the
+    core.messages.Message of the client report: used where they are marked)."""
+    out = set()
+    for d in ("core", "app", "report"):
+        for root, _, files in os.walk(os.path.join(REPO, "rockphoto_plugin", d)):
+            for f in files:
+                if f.endswith(".py"):
+                    with open(os.path.join(root, f), encoding="utf-8") as fh:
+                        tree = ast.parse(fh.read())
+                    out |= {n.args[1].value for n in ast.walk(tree)
+                            if isinstance(n, ast.Call) and getattr(n.func, "id", "")
+                            == "QT_TRANSLATE_NOOP" and len(n.args) == 2
+                            and isinstance(n.args[0], ast.Constant)
+                            and n.args[0].value == "EngineMessages"
+                            and isinstance(n.args[1], ast.Constant)}
+    return out
+
+
 def test_every_template_is_still_used(qgis_app, sites):
     """No stale template: each message template matches a message of the
     sources, each clause's text is in the sources."""
     messages, clauses = _templates()
     from rockphoto_plugin.gui.engine_messages import _pattern
     samples = [s.sample for s in sites if s.sample is not None]
-    unused = [t for t in messages if not any(_pattern(t).match(m) for m in samples)]
+    marked = _marked_templates()
+    unused = [t for t in messages if t not in marked
+              and not any(_pattern(t).match(m) for m in samples)]
     assert not unused, ("templates no engine message matches", unused)
     literals = []
     for d in ("core", "app"):
