@@ -450,6 +450,9 @@ class ReportLayout:
         lyr = QgsVectorLayer("%s|layername=%s" % (path, name), title or name, "ogr")
         if not lyr.isValid():
             return None
+        if self.tr.lang != "en":                 # the styles' legend labels are English
+            from rockphoto_plugin.gui.monitoring_map import translate_legend
+            translate_legend(lyr)
         self.project.addMapLayer(lyr, False)
         self.layers[name] = lyr
         return lyr

@@ -148,6 +148,8 @@ def vector_plot(content, tr, size_mm, path):
                       color=["C3" if s else "0.45" for s in sig])
         ax.quiverkey(q, 0.80, 1.02, key, "%g mm" % key, labelpos="E", coordinates="axes",
                      color="C3", fontproperties={"size": 7})
+        ax.update_datalim(np.vstack([pos, pos + vec / scale]))   # the arrows' tips too
+        ax.autoscale_view()
     for p, n, s in zip(pos, names, sig):
         if s:
             ax.annotate(n, p, fontsize=6, xytext=(2, 2), textcoords="offset points")
