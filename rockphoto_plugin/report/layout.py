@@ -256,7 +256,7 @@ def make_table(layout, headers, rows, align=None, widths=None, size=7.5, wrap=Fa
     return table
 
 
-def _fill_table(layout, item_id, headers, rows, heights=None, size=8.0, widths=None):
+def fill_table(layout, item_id, headers, rows, heights=None, size=8.0, widths=None):
     """Fill a template's manual table (found by the id of its first frame)."""
     frame = layout.itemById(item_id)
     if frame is None or not isinstance(frame, QgsLayoutFrame):

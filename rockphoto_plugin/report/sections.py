@@ -83,8 +83,8 @@ def cover(rep):
          t(QT_TRANSLATE_NOOP("RockPhotoReport", "face view only (not georeferenced)"))),
         (t(QT_TRANSLATE_NOOP("RockPhotoReport", "Date of issue")), tr.date_time(c.issued)),
     ]
-    L._fill_table(rep.layout, "title_block", None, rows, size=9.0, widths=[45.0, 0])
-    L._fill_table(rep.layout, "signatures",
+    L.fill_table(rep.layout, "title_block", None, rows, size=9.0, widths=[45.0, 0])
+    L.fill_table(rep.layout, "signatures",
                   [t(QT_TRANSLATE_NOOP("RockPhotoReport", "Prepared")),
                    t(QT_TRANSLATE_NOOP("RockPhotoReport", "Checked"))], [["\u00a0", "\u00a0"]],
                   heights=[18.0], size=9.0, widths=[32.0, 32.0])
