@@ -2489,7 +2489,7 @@
         <translation>報告書のテンプレートに ID {ids} のアイテムがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/layout.py" line="558"/>
+        <location filename="../rockphoto_plugin/report/layout.py" line="561"/>
         <source>the PDF could not be written (QGIS export error {code})</source>
         <translation>PDF を書き出せませんでした（QGIS の書き出しエラー {code}）</translation>
     </message>
@@ -4793,17 +4793,17 @@ File: {file}</source>
         <translation>逆速度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/plots.py" line="155"/>
+        <location filename="../rockphoto_plugin/report/plots.py" line="157"/>
         <source>along the face (m)</source>
         <translation>法面に沿って水平（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/plots.py" line="156"/>
+        <location filename="../rockphoto_plugin/report/plots.py" line="158"/>
         <source>up the face (m)</source>
         <translation>傾斜方向の上向き（m）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/plots.py" line="157"/>
+        <location filename="../rockphoto_plugin/report/plots.py" line="159"/>
         <source>Displacement vectors, face view (red: significant)</source>
         <translation>変位ベクトル（正面図、赤：有意）</translation>
     </message>
@@ -4911,11 +4911,6 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/report/sections.py" line="116"/>
         <source>One epoch only: this report gives its precision; displacements need a second epoch.</source>
         <translation>計測回は1回のみです：この報告書はその精度を示します。変位には2回目の計測回が必要です。</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="120"/>
-        <source>Epoch {epoch}: {targets} targets, σ0 = {sigma0}.</source>
-        <translation>計測回 {epoch}：ターゲット {targets} 点、σ0 = {sigma0}。</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/report/sections.py" line="124"/>
@@ -5163,11 +5158,6 @@ File: {file}</source>
         <translation>なし（内部標定要素は固定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="358"/>
-        <source>σ0 = {sigma0} (image error {px}); rejected observations: {rejected}.</source>
-        <translation>σ0 = {sigma0}（画像誤差 {px}）、棄却された観測：{rejected}。</translation>
-    </message>
-    <message>
         <location filename="../rockphoto_plugin/report/sections.py" line="364"/>
         <source>{iterations} iterations, converged: {converged}.</source>
         <translation>反復 {iterations} 回、収束：{converged}。</translation>
@@ -5291,6 +5281,16 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/report/texts.py" line="112"/>
         <source>no</source>
         <translation>いいえ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="120"/>
+        <source>Epoch {epoch}: {targets} targets, σ0 = {s0}.</source>
+        <translation>計測回 {epoch}：ターゲット {targets} 点、σ0 = {s0}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="358"/>
+        <source>σ0 = {s0} (image error {px}); rejected observations: {rejected}.</source>
+        <translation>σ0 = {s0}（画像誤差 {px}）、棄却された観測：{rejected}。</translation>
     </message>
 </context>
 <context>

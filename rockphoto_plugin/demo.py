@@ -246,12 +246,11 @@ def report_demo(root, sc, langs=("ja", "en")):
     """Section 5: the client report of the monitoring survey (section 4), in
     Japanese and English (needs QGIS: a headless QgsApplication).  Returns
     the PDF paths."""
-    from rockphoto_plugin.commands.report import _qgis_app
-    from rockphoto_plugin.core.errors import InputError
     try:
-        _qgis_app()
-    except InputError as exc:
-        print("\nrockphoto demo 5: no report: %s" % exc)
+        from rockphoto_plugin.report.qgis_app import qgis_application
+        qgis_application()
+    except ImportError as exc:
+        print("\nrockphoto demo 5: no report without QGIS (%s)" % exc)
         return []
     from rockphoto_plugin.report.job import ReportRequest, write_report
     paths = []

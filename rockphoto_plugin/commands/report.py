@@ -1,7 +1,5 @@
 """``report``: the client report as one PDF (issue 18), from a site or from
 result folders.  Needs QGIS: a headless QgsApplication is started here."""
-import os
-
 from rockphoto_plugin.core.errors import InputError
 
 
@@ -40,16 +38,15 @@ def add_parser(subparsers):
 
 
 def run(args):
-    from rockphoto_plugin.report.job import ReportRequest, check_request
     if args.site and args.compare:
         raise InputError("give --compare with result folders, not with --site",
                          field="--compare")
+    app = _qgis_app()
+    from rockphoto_plugin.report.job import ReportRequest, check_request, write_report
     req = ReportRequest(args.out, args.site, args.epochs, args.compare, args.georef, args.ts,
                         args.crs, args.lang, args.paper, args.template, args.client,
                         args.surveyor)
     check_request(req)
-    app = _qgis_app()
-    from rockphoto_plugin.report.job import write_report
     res = write_report(req)
     print("report: %s (%d pages, %.1f s); management level %s; moved: %s" % (
         res.out, res.pages, res.seconds, res.level or "—", ", ".join(res.moved) or "none"))
@@ -57,19 +54,11 @@ def run(args):
     return 0
 
 
-_APP = None
-
-
 def _qgis_app():
-    """The running QgsApplication, or a headless one started for this process."""
-    global _APP
+    """The running QgsApplication, or a headless one (``report.qgis_app``)."""
     try:
-        from qgis.core import QgsApplication
+        from rockphoto_plugin.report.qgis_app import qgis_application
+        return qgis_application()
     except ImportError:
         raise InputError("needs QGIS: run it with the Python that has PyQGIS "
                          "(/usr/bin/python3 on Debian)", field="report") from None
-    if QgsApplication.instance() is None:
-        os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
-        _APP = QgsApplication([], False)
-        _APP.initQgis()
-    return QgsApplication.instance()

@@ -118,8 +118,8 @@ def summary_sentences(rep):
                                "displacements need a second epoch.")))
         run = c.latest
         out.append(t(QT_TRANSLATE_NOOP(
-            "RockPhotoReport", "Epoch {epoch}: {targets} targets, σ0 = {sigma0}.")).format(
-            epoch=_epoch_name(run), targets=run.targets, sigma0=tr.number(run.sigma0, 3)))
+            "RockPhotoReport", "Epoch {epoch}: {targets} targets, σ0 = {s0}.")).format(
+            epoch=_epoch_name(run), targets=run.targets, s0=tr.number(run.sigma0, 3)))
         return out
     out.append(t(QT_TRANSLATE_NOOP(
         "RockPhotoReport", "Management level of the latest epoch ({epoch}): {level}.")).format(
@@ -356,9 +356,9 @@ def method(rep, flow):
             params=", ".join(run.free_params) if run.free_params else
             t(QT_TRANSLATE_NOOP("RockPhotoReport", "none (interior orientation held fixed)"))))
         parts.append(t(QT_TRANSLATE_NOOP(
-            "RockPhotoReport", "σ0 = {sigma0} (image error {px}); rejected observations: "
+            "RockPhotoReport", "σ0 = {s0} (image error {px}); rejected observations: "
                                "{rejected}.")).format(
-            sigma0=tr.number(run.sigma0, 3), px=tr.px(run.image_error_px),
+            s0=tr.number(run.sigma0, 3), px=tr.px(run.image_error_px),
             rejected=len(run.rejected)))
         if run.iterations is not None:
             parts.append(t(QT_TRANSLATE_NOOP(
