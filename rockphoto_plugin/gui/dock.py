@@ -333,8 +333,7 @@ class RockPhotoDock(QgsDockWidget):
         self.report_button.setToolTip(self.tr("The client report of the site (PDF, or a print "
                                               "layout to edit)"))
         self.report_button.clicked.connect(lambda: self.report())
-        for b in (self.detect_button, self.adjust_button, self.compare_button,
-                  self.report_button):
+        for b in (self.detect_button, self.adjust_button, self.compare_button):
             run.addWidget(b)
         outer.addLayout(run)
         self.inspect_button = QPushButton(self.tr("Time series on the map"))
@@ -352,6 +351,10 @@ class RockPhotoDock(QgsDockWidget):
         more.addWidget(self.names_button)
         more.addWidget(self.inspect_button, 1)
         outer.addLayout(more)
+        report_row = QHBoxLayout()               # its own row: the dock stays narrow
+        report_row.addStretch(1)
+        report_row.addWidget(self.report_button)
+        outer.addLayout(report_row)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
