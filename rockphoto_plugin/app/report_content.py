@@ -27,7 +27,8 @@ from rockphoto_plugin.core.deformation.epochs import read_epoch
 from rockphoto_plugin.core.deformation.tsfile import read_ts_points
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.feedback import ProgressPart
-from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
+from rockphoto_plugin.core.messages import (QT_TRANSLATE_NOOP, Message, MessageList,
+                                            message_of, stored_warnings)
 from rockphoto_plugin.core.units import _finite
 
 from .export_job import read_compare_folder, read_stations, srs_of
@@ -210,6 +211,13 @@ def _utc(value):
     return d if d.tzinfo else d.replace(tzinfo=_dt.timezone.utc)
 
 
+def _messages(items):
+    """Warnings as messages (which keep their template, to be translated at
+    the edge); plain text with its white space tidied."""
+    return [w if isinstance(w, (Message, MessageList)) else " ".join(str(w).split())
+            for w in items or []]
+
+
 def _sigmas(summary):
     s = summary.get("sigma_XYZ")
     if isinstance(s, (list, tuple)) and len(s) == 3:
@@ -233,7 +241,7 @@ def _run_from_summary(label, summary, targets, date=None):
                                                                        or []),
         free_params=list(s.get("free_params") or s.get("calibrated") or []),
         iterations=s.get("iterations"), converged=s.get("converged"),
-        warnings=[" ".join(str(w).split()) for w in s.get("warnings") or []])
+        warnings=_messages(stored_warnings(s)))
 
 
 def _site_run(store, epoch):
@@ -413,7 +421,7 @@ def _finish(content, res, ruleset, inputs, info, feedback):
         content.series = _series(res["displacements"], content.epochs,
                                  [r.target for r in content.moved])
         content.thresholds_mm = _thresholds(ruleset)
-        content.warnings += [" ".join(str(w).split()) for w in alerts.get("warnings") or []]
+        content.warnings += _messages(stored_warnings(alerts))
         _forecast(content)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
@@ -427,7 +435,7 @@ def _finish(content, res, ruleset, inputs, info, feedback):
         content.georef_rms_mm = build.georef.rms_m * 1e3
         content.georef_targets = list((build.report.get("georeferencing") or {}).get(
             "targets_used") or [])
-    content.warnings += [" ".join(str(w).split()) for w in build.warnings]
+    content.warnings += _messages(build.warnings)
     feedback.progress(0.7)
     return content
 
@@ -435,8 +443,9 @@ def _finish(content, res, ruleset, inputs, info, feedback):
 def _crs(crs, georef, ts):
     info = crs_info(crs, "crs") if crs else None
     if info is None and (georef or ts):
-        raise InputError("give the CRS of the total-station coordinates (e.g. EPSG:6677)",
-                         field="--crs")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "give the CRS of the total-station coordinates (e.g. EPSG:6677)")),
+            field="--crs")
     return info
 
 
@@ -471,7 +480,8 @@ def content_from_site(site, epochs: Optional[Sequence[str]] = None, georef=None,
         for k, name in enumerate(epochs):
             if feedback.is_canceled():
                 raise Cancelled("cancelled by the user")
-            feedback.progress(0.3 * k / len(epochs), "reading %s" % name)
+            feedback.progress(0.3 * k / len(epochs), Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "reading {folder}"), folder=name))
             ep = epoch_from_site(store, name)          # refuses an epoch without a run
             eps.append(ep)
             runs.append(_site_run(store, known[name]))
@@ -525,13 +535,15 @@ def content_from_folders(epochs: Sequence[str], compare=None, georef=None, ts=No
 
     feedback = feedback or NoFeedback()
     if not epochs:
-        raise InputError("give at least one epoch folder", field="--epochs")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "give at least one epoch folder")), field="--epochs")
     info = _crs(crs, georef, ts)
     eps = []
     for k, folder in enumerate(epochs):
         if feedback.is_canceled():
             raise Cancelled("cancelled by the user")
-        feedback.progress(0.3 * k / len(epochs), "reading %s" % folder)
+        feedback.progress(0.3 * k / len(epochs), Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "reading {folder}"), folder=folder))
         eps.append(read_epoch(folder))
     cmp, res = None, None
     if compare:
@@ -556,7 +568,8 @@ def content_from_folders(epochs: Sequence[str], compare=None, georef=None, ts=No
         except FileNotFoundError:
             alerts = {}
         except ValueError as exc:
-            raise InputError("invalid JSON: %s" % exc, path=p_alerts) from None
+            raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "invalid JSON: {msg}"),
+                                     msg=message_of(exc)), path=p_alerts) from None
         res = {"displacements": cmp.displacements, "alerts": alerts}
         if eps[0].label != cmp.reference:
             raise InputError(Message(QT_TRANSLATE_NOOP(

@@ -1,6 +1,7 @@
 """``report``: the client report as one PDF (issue 18), from a site or from
 result folders.  Needs QGIS: a headless QgsApplication is started here."""
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
 
 
 def add_parser(subparsers):
@@ -39,8 +40,9 @@ def add_parser(subparsers):
 
 def run(args):
     if args.site and args.compare:
-        raise InputError("give --compare with result folders, not with --site",
-                         field="--compare")
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "give --compare with result folders, not with --site")),
+            field="--compare")
     app = _qgis_app()
     from rockphoto_plugin.report.job import ReportRequest, check_request, write_report
     req = ReportRequest(args.out, args.site, args.epochs, args.compare, args.georef, args.ts,
@@ -60,5 +62,6 @@ def _qgis_app():
         from rockphoto_plugin.report.qgis_app import qgis_application
         return qgis_application()
     except ImportError:
-        raise InputError("needs QGIS: run it with the Python that has PyQGIS "
-                         "(/usr/bin/python3 on Debian)", field="report") from None
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "needs QGIS: run it with the Python that has PyQGIS "
+                              "(/usr/bin/python3 on Debian)")), field="report") from None

@@ -12,6 +12,7 @@ from typing import Optional, Sequence
 from rockphoto_plugin.app.jobs import Cancelled, NoFeedback
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.feedback import ProgressPart
+from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
 from rockphoto_plugin.core.outputs import check_output
 
 from .texts import LANGUAGES, ReportTexts
@@ -47,15 +48,20 @@ class ReportResult:
 def check_request(req):
     """Everything that can be checked before any work, one clear line each."""
     if req.lang not in LANGUAGES:
-        raise InputError("ja or en, not %r" % req.lang, field="--lang")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "ja or en, not '{value}'"),
+                                 value=req.lang), field="--lang")
     if req.paper not in PAPERS:
-        raise InputError("a4 or a3, not %r" % req.paper, field="--paper")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "a4 or a3, not '{value}'"),
+                                 value=req.paper), field="--paper")
     if not req.site and not req.epochs:
-        raise InputError("give --site or --epochs", field="--epochs")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages",
+                                                   "give --site or --epochs")), field="--epochs")
     if req.template and not os.path.isfile(req.template):
-        raise InputError("file missing", path=req.template, field="--template")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")),
+                         path=req.template, field="--template")
     if req.site and not os.path.isfile(req.site):
-        raise InputError("file missing", path=req.site, field="--site")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")),
+                         path=req.site, field="--site")
     check_output(req.out, "file")
 
 

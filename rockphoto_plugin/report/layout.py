@@ -47,7 +47,8 @@ def template_path(paper="a4", user_template=None):
     if user_template:
         return user_template
     if paper not in TEMPLATES:
-        raise InputError("a4 or a3, not %r" % paper, field="--paper")
+        raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "a4 or a3, not '{value}'"),
+                                 value=paper), field="--paper")
     return resource(TEMPLATES[paper])
 
 

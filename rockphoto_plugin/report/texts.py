@@ -64,8 +64,9 @@ class ReportTexts:
 
     def engine(self, message):
         """An engine message (warning) in the report's language."""
+        from rockphoto_plugin.core.messages import render
         if self.lang == "en":
-            return str(message)
+            return render(message)
         from rockphoto_plugin.gui.engine_messages import localize
         with self.engine_language():
             return localize(message)
