@@ -95,6 +95,9 @@ def test_the_report_says_what_moved_at_what_level_in_both_languages(reports, sce
         assert re.search(r"\b%d\s*/\s*%d\b" % (k, res.pages), text), k
     assert text.count("monitoring — ") >= res.pages
     assert "国土交通省" in text                     # the client, in the title block
+    # the comparison's warnings (kept with their templates) in the report's language
+    assert ("規則 'screening-10mm-30d':" if lang == "ja" else
+            "rule 'screening-10mm-30d': the survey cannot support") in text
     assert "JGD2011 / Japan Plane Rectangular CS IX" in text
 
 
