@@ -29,7 +29,7 @@ QM_FILES  := $(TS_FILES:.ts=.qm)
 # sources scanned for translatable strings (self.tr / translate, and the engine's
 # QT_TRANSLATE_NOOP("EngineMessages", ...) message templates)
 I18N_SOURCES := $(PLUGIN)/plugin.py $(wildcard $(PLUGIN)/processing/*.py) \
-                $(wildcard $(PLUGIN)/gui/*.py) \
+                $(wildcard $(PLUGIN)/gui/*.py) $(wildcard $(PLUGIN)/report/*.py) \
                 $(wildcard $(PLUGIN)/core/*.py) $(wildcard $(PLUGIN)/core/*/*.py) \
                 $(wildcard $(PLUGIN)/app/*.py) $(wildcard $(PLUGIN)/commands/*.py) \
                 $(PLUGIN)/cli.py

@@ -1047,7 +1047,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="138"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="571"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
@@ -1442,12 +1442,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="225"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="538"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="243"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="446"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
@@ -2397,7 +2397,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>正の値が必要です（{ts_sigma_mm} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="251"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="545"/>
         <source>reading {folder}</source>
         <translation>{folder} を読み込み中</translation>
     </message>
@@ -2802,14 +2802,169 @@ Choose the camera they were taken with, or create it.</source>
         <translation>書き出し：{n} 個のレイヤーを {path} に書き込みました（{layers}）。矢印 ×{factor:g}</translation>
     </message>
     <message>
+        <location filename="../rockphoto_plugin/report/job.py" line="51"/>
+        <source>ja or en, not &apos;{value}&apos;</source>
+        <translation>ja か en を指定してください（'{value}' は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="50"/>
+        <source>a4 or a3, not &apos;{value}&apos;</source>
+        <translation>a4 か a3 を指定してください（'{value}' は不可）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/job.py" line="57"/>
+        <source>give --site or --epochs</source>
+        <translation>現場（--site）か計測回（--epochs）を指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="98"/>
+        <source>cannot read the report template: {reason}</source>
+        <translation>報告書のテンプレートを読めません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="106"/>
+        <source>not a QGIS print layout template (.qpt)</source>
+        <translation>QGIS の印刷レイアウトのテンプレート（.qpt）ではありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="111"/>
+        <source>the report template has no item with the id {ids}</source>
+        <translation>報告書のテンプレートに ID {ids} のアイテムがありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="562"/>
+        <source>the PDF could not be written (QGIS export error {code})</source>
+        <translation>PDF を書き出せませんでした（QGIS の書き出しエラー {code}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="470"/>
+        <source>the site has no adjusted epoch: adjust one first</source>
+        <translation>現場に調整計算済みの計測回がありません：先に調整計算を行ってください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="476"/>
+        <source>the site has no epoch &apos;{epoch}&apos; (it has: {names})</source>
+        <translation>現場に計測回 '{epoch}' がありません（あるのは {names}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="558"/>
+        <source>this epoch folder is not one of the comparison&apos;s epochs ({epochs})</source>
+        <translation>この計測回フォルダは比較の計測回（{epochs}）に含まれていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="575"/>
+        <source>the first epoch folder must be the comparison&apos;s reference epoch &apos;{reference}&apos;</source>
+        <translation>最初の計測回フォルダは比較の基準計測回 '{reference}' でなければなりません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="580"/>
+        <source>give the compare output folder of these epochs</source>
+        <translation>これらの計測回の比較出力フォルダを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/report.py" line="43"/>
+        <source>give --compare with result folders, not with --site</source>
+        <translation>--compare は結果フォルダと一緒に指定してください（現場の --site とは併用できません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/report.py" line="65"/>
+        <source>needs QGIS: run it with the Python that has PyQGIS (/usr/bin/python3 on Debian)</source>
+        <translation>QGIS が必要です：PyQGIS のある Python（Debian では /usr/bin/python3）で実行してください</translation>
+    </message>
+    <message>
         <location filename="../rockphoto_plugin/core/adjustment.py" line="543"/>
         <source>robust start</source>
         <translation>ロバスト推定による過誤の事前除去</translation>
     </message>
     <message>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="227"/>
+        <source>the network falls apart into {n} parts that cannot be joined (the first two share {shared} target(s)): {parts}; adjust each part on its own, or add photos that see targets of both</source>
+        <translation>ネットワークが結合できない {n} つの部分に分かれています（最初の二つに共通のターゲットは {shared} 個）: {parts}。部分ごとに調整計算するか、両方のターゲットが写る写真を追加してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/approximations.py" line="263"/>
+        <source>all photos seem taken from one camera position (photos &apos;{a}&apos; and &apos;{b}&apos; differ by a turn of the camera only, their rays by {mrad:.1f} mrad at most): the targets cannot be intersected; take the photos from two or more positions some distance apart</source>
+        <translation>すべての写真が同じカメラ位置から撮影されているようです（写真 '{a}' と '{b}' はカメラの向きが違うだけで、光線の差は最大 {mrad:.1f} mrad）。ターゲットを前方交会できません。離れた二か所以上の位置から撮影してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="24"/>
+        <source>camera '{camera}': {value:g} mm looks 1000× too large (typed in micrometres? that is {fixed:g} mm)</source>
+        <translation>カメラ '{camera}': {value:g} mm は 1000 倍大きすぎるようです（マイクロメートルで入力しましたか？ それなら {fixed:g} mm です）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="24"/>
+        <source>camera '{camera}': {value:g} mm looks 1000× too small (typed in metres? that is {fixed:g} mm)</source>
+        <translation>カメラ '{camera}': {value:g} mm は 1000 倍小さすぎるようです（メートルで入力しましたか？ それなら {fixed:g} mm です）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="37"/>
+        <source>{value:g} px is not a plausible photo side (1 to {most} px)</source>
+        <translation>{value:g} px は写真の辺の長さとしてありえません（1〜{most} px）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="43"/>
+        <source>{value:g} {unit} is not plausible ({low:g} to {high:g} {unit})</source>
+        <translation>{value:g} {unit} はありえない値です（{low:g}〜{high:g} {unit}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="48"/>
+        <source>a sensor {sensor:.4g} mm wide behind c = {c:g} mm sees {fov:.3g}°, which no frame camera does: check pixel_size_mm and c_mm</source>
+        <translation>幅 {sensor:.4g} mm の撮像素子と c = {c:g} mm では画角が {fov:.3g}° となり、フレームカメラではありえません。pixel_size_mm と c_mm を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_check.py" line="71"/>
+        <source>camera &apos;{camera}&apos;: {problem}</source>
+        <translation>カメラ '{camera}': {problem}</translation>
+    </message>
+    <message>
         <location filename="../rockphoto_plugin/core/camera_model.py" line="284"/>
         <source>unknown interior parameter &apos;{name}&apos; (known: {value}, or the groups {groups})</source>
         <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}、またはグループ {groups}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="249"/>
+        <source>its east and north columns exchanged</source>
+        <translation>東と北が入れ替わった列</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="251"/>
+        <source>the total-station points fit the photogrammetric ones only as a mirror image (RMS {rms:.0f} mm; mirrored {mirror:.1f} mm): with east and north exchanged the RMS is {swapped:.1f} mm; the columns were read as {columns}: the file seems to have {other}</source>
+        <translation>トータルステーション点は写真測量の点と鏡像としてしか合いません（RMS {rms:.0f} mm、鏡像では {mirror:.1f} mm）：東と北を入れ替えると RMS は {swapped:.1f} mm です。列は {columns} として読みましたが、ファイルは {other} のようです</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/georef.py" line="258"/>
+        <source>the total-station points fit the photogrammetric ones only as a mirror image (RMS {rms:.0f} mm; mirrored {mirror:.1f} mm): one of their axes is reversed (the columns were read as {columns}); check the columns and their signs</source>
+        <translation>トータルステーション点は写真測量の点と鏡像としてしか合いません（RMS {rms:.0f} mm、鏡像では {mirror:.1f} mm）：軸の一つが逆向きです（列は {columns} として読みました）。列とその符号を確認してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
+        <source>a named pipe (FIFO)</source>
+        <translation>名前付きパイプ（FIFO）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
+        <source>a device</source>
+        <translation>デバイス</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
+        <source>a socket</source>
+        <translation>ソケット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
+        <source>a folder</source>
+        <translation>フォルダー</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/input_paths.py" line="35"/>
+        <source>is {kind}, not a file: give a file</source>
+        <translation>{kind}であり、ファイルではありません。ファイルを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/jobs.py" line="49"/>
+        <source>holds an earlier pipeline&apos;s result ({files}) that this adjustment would not replace, so the folder would mix two runs: give another --out, or that folder&apos;s observations.csv as --observations</source>
+        <translation>以前のパイプラインの結果（{files}）があり、この調整計算では置き換えられないため、フォルダー内に二つの実行結果が混在します。別の --out を指定するか、そのフォルダーの observations.csv を --observations に指定してください</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/core/lens_selection.py" line="197"/>
@@ -2820,6 +2975,36 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/core/lens_selection.py" line="203"/>
         <source>lens model: {group} left out: its parameters cannot be told apart from the others with these photos ({pair} correlated {rho:.4f})</source>
         <translation>レンズモデル：{group} は除きました。これらの写真ではそのパラメータを他と区別できません（{pair} の相関 {rho:.4f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/outputs.py" line="78"/>
+        <source>is {kind}: a result would replace it; give the path of a file or folder</source>
+        <translation>{kind}です。結果で置き換えられてしまうため、ファイルかフォルダーのパスを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="142"/>
+        <source>the photo file is empty (0 bytes)</source>
+        <translation>写真ファイルが空です（0 バイト）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="163"/>
+        <source>{bad} of the photo&apos;s {total} pixel values are not numbers (NaN or infinite): fill them or export the photo again</source>
+        <translation>写真の {total} 個の画素値のうち {bad} 個が数値ではありません（NaN または無限大）。値を埋めるか写真を書き出し直してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="423"/>
+        <source>the photos of camera &apos;{camera}&apos; carry no body serial number: one camera is proposed per photo series ({series}); give the photos of one body the same camera</source>
+        <translation>カメラ「{camera}」の写真には本体のシリアル番号がありません。写真のシリーズごとに 1 台のカメラを提案します（{series}）。同じ本体で撮った写真には同じカメラを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/photos.py" line="439"/>
+        <source>{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: enter the focal length of the lens (mm)</source>
+        <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="161"/>
+        <source>cannot be read as CSV ({reason}): not a rockphoto table?</source>
+        <translation>CSV として読めません（{reason}）。rockphoto の表ではないのでは？</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/core/residual_pattern.py" line="136"/>
@@ -2862,6 +3047,26 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ '{camera}'：隣接するターゲットの残差が相関しています（ρ = {rho:.2f}）。示された σ は画像誤差の独立を仮定しており、下限値です（どの程度かは分割検査 --split-check で測れます）</translation>
     </message>
     <message>
+        <location filename="../rockphoto_plugin/core/sima.py" line="61"/>
+        <source>A01 record without {axis}</source>
+        <translation>A01 レコードに {axis} がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/sima.py" line="87"/>
+        <source>A01 record without point number or name</source>
+        <translation>A01 レコードに点番号も点名もありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/sima.py" line="95"/>
+        <source>no coordinate record (A01) in this SIMA file</source>
+        <translation>この SIMA ファイルに座標レコード（A01）がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/sima.py" line="130"/>
+        <source>the name &apos;{name}&apos; cannot be written in Shift_JIS (SIMA)</source>
+        <translation>名前 '{name}' は Shift_JIS で書けません（SIMA）</translation>
+    </message>
+    <message>
         <location filename="../rockphoto_plugin/core/split_check.py" line="53"/>
         <source>split check by {key}: the two independent parts ({na} and {nb} photos) agree on {n} targets to {ratio:.2f} times their stated σ (X {rx:.2f}, Y {ry:.2f}, Z {rz:.2f}); about 1 means the stated precision holds, above it the stated σ is optimistic by about that factor</source>
         <translation>{key} による分割検査：独立な二つの部分（写真 {na} 枚と {nb} 枚）は {n} 個のターゲットで示された σ の {ratio:.2f} 倍で一致しました（X {rx:.2f}、Y {ry:.2f}、Z {rz:.2f}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です</translation>
@@ -2885,36 +3090,6 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/core/split_check.py" line="151"/>
         <source>the split check needs at least {k} targets that both parts determine; they share {n}</source>
         <translation>分割検査には両方の部分で決まるターゲットが {k} 個以上必要ですが、共通は {n} 個です</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="251"/>
-        <source>the total-station points fit the photogrammetric ones only as a mirror image (RMS {rms:.0f} mm; mirrored {mirror:.1f} mm): with east and north exchanged the RMS is {swapped:.1f} mm; the columns were read as {columns}: the file seems to have {other}</source>
-        <translation>トータルステーション点は写真測量の点と鏡像としてしか合いません（RMS {rms:.0f} mm、鏡像では {mirror:.1f} mm）：東と北を入れ替えると RMS は {swapped:.1f} mm です。列は {columns} として読みましたが、ファイルは {other} のようです</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="258"/>
-        <source>the total-station points fit the photogrammetric ones only as a mirror image (RMS {rms:.0f} mm; mirrored {mirror:.1f} mm): one of their axes is reversed (the columns were read as {columns}); check the columns and their signs</source>
-        <translation>トータルステーション点は写真測量の点と鏡像としてしか合いません（RMS {rms:.0f} mm、鏡像では {mirror:.1f} mm）：軸の一つが逆向きです（列は {columns} として読みました）。列とその符号を確認してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/sima.py" line="61"/>
-        <source>A01 record without {axis}</source>
-        <translation>A01 レコードに {axis} がありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/sima.py" line="87"/>
-        <source>A01 record without point number or name</source>
-        <translation>A01 レコードに点番号も点名もありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/sima.py" line="95"/>
-        <source>no coordinate record (A01) in this SIMA file</source>
-        <translation>この SIMA ファイルに座標レコード（A01）がありません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/sima.py" line="130"/>
-        <source>the name &apos;{name}&apos; cannot be written in Shift_JIS (SIMA)</source>
-        <translation>名前 '{name}' は Shift_JIS で書けません（SIMA）</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/core/textfile.py" line="46"/>
@@ -2967,9 +3142,49 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には書き出すターゲットがありません</translation>
     </message>
     <message>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="202"/>
+        <source>the comparison was made from other epochs than --epochs (compared, not exported: {missing}; exported, not compared: {extra}): give the comparison&apos;s epochs or compare these</source>
+        <translation>比較は --epochs とは別の計測回から作られています（比較済みで出力対象外: {missing}、出力対象で未比較: {extra}）。比較に使った計測回を指定するか、これらの計測回で比較し直してください</translation>
+    </message>
+    <message>
         <location filename="../rockphoto_plugin/app/export_job.py" line="305"/>
         <source>export: {n} targets of epoch {epoch} written as SIMA (X = north, Y = east, Shift_JIS) to {path}</source>
         <translation>export：計測回 {epoch} のターゲット {n} 点を SIMA（X が北、Y が東、Shift_JIS）で {path} に書き出しました</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/forecast_job.py" line="46"/>
+        <source>at most {most} replicates, not {value} (they would not fit in the memory)</source>
+        <translation>反復回数は最大 {most} です。{value} は指定できません（メモリーに収まりません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="60"/>
+        <source>the site is being written by another program; try again</source>
+        <translation>現場ファイルは別のプログラムが書き込み中です。しばらくしてからもう一度実行してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="64"/>
+        <source>the site file is read-only: it can be looked at, not changed</source>
+        <translation>現場ファイルは読み取り専用です。表示はできますが変更はできません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="420"/>
+        <source>cannot bring the site from schema {old} to {new}: {reason}</source>
+        <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="535"/>
+        <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
+        <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/camera.py" line="60"/>
+        <source>the focal length must be a positive number of millimetres</source>
+        <translation>焦点距離は正の数（mm）で指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="199"/>
+        <source>{photo}: the photo&apos;s EXIF gives no camera (no focal length or pixel size): choose or create its camera</source>
+        <translation>{photo}：写真の EXIF からカメラが分かりません（焦点距離・画素サイズがありません）：カメラを選ぶか作成してください</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/app/ts_layer.py" line="43"/>
@@ -3030,151 +3245,6 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/app/tscheck_job.py" line="180"/>
         <source>tscheck: similarity RMS {rms:.2f} mm on {n} points{left}</source>
         <translation>tscheck：相似変換の RMS {rms:.2f} mm（{n} 点）{left}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/georef.py" line="249"/>
-        <source>its east and north columns exchanged</source>
-        <translation>東と北が入れ替わった列</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/approximations.py" line="227"/>
-        <source>the network falls apart into {n} parts that cannot be joined (the first two share {shared} target(s)): {parts}; adjust each part on its own, or add photos that see targets of both</source>
-        <translation>ネットワークが結合できない {n} つの部分に分かれています（最初の二つに共通のターゲットは {shared} 個）: {parts}。部分ごとに調整計算するか、両方のターゲットが写る写真を追加してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/approximations.py" line="263"/>
-        <source>all photos seem taken from one camera position (photos &apos;{a}&apos; and &apos;{b}&apos; differ by a turn of the camera only, their rays by {mrad:.1f} mrad at most): the targets cannot be intersected; take the photos from two or more positions some distance apart</source>
-        <translation>すべての写真が同じカメラ位置から撮影されているようです（写真 '{a}' と '{b}' はカメラの向きが違うだけで、光線の差は最大 {mrad:.1f} mrad）。ターゲットを前方交会できません。離れた二か所以上の位置から撮影してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_check.py" line="24"/>
-        <source>camera '{camera}': {value:g} mm looks 1000× too large (typed in micrometres? that is {fixed:g} mm)</source>
-        <translation>カメラ '{camera}': {value:g} mm は 1000 倍大きすぎるようです（マイクロメートルで入力しましたか？ それなら {fixed:g} mm です）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_check.py" line="24"/>
-        <source>camera '{camera}': {value:g} mm looks 1000× too small (typed in metres? that is {fixed:g} mm)</source>
-        <translation>カメラ '{camera}': {value:g} mm は 1000 倍小さすぎるようです（メートルで入力しましたか？ それなら {fixed:g} mm です）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_check.py" line="37"/>
-        <source>{value:g} px is not a plausible photo side (1 to {most} px)</source>
-        <translation>{value:g} px は写真の辺の長さとしてありえません（1〜{most} px）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_check.py" line="43"/>
-        <source>{value:g} {unit} is not plausible ({low:g} to {high:g} {unit})</source>
-        <translation>{value:g} {unit} はありえない値です（{low:g}〜{high:g} {unit}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_check.py" line="48"/>
-        <source>a sensor {sensor:.4g} mm wide behind c = {c:g} mm sees {fov:.3g}°, which no frame camera does: check pixel_size_mm and c_mm</source>
-        <translation>幅 {sensor:.4g} mm の撮像素子と c = {c:g} mm では画角が {fov:.3g}° となり、フレームカメラではありえません。pixel_size_mm と c_mm を確認してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_check.py" line="71"/>
-        <source>camera &apos;{camera}&apos;: {problem}</source>
-        <translation>カメラ '{camera}': {problem}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
-        <source>a named pipe (FIFO)</source>
-        <translation>名前付きパイプ（FIFO）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
-        <source>a device</source>
-        <translation>デバイス</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
-        <source>a socket</source>
-        <translation>ソケット</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/input_paths.py" line="10"/>
-        <source>a folder</source>
-        <translation>フォルダー</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/input_paths.py" line="35"/>
-        <source>is {kind}, not a file: give a file</source>
-        <translation>{kind}であり、ファイルではありません。ファイルを指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/jobs.py" line="49"/>
-        <source>holds an earlier pipeline&apos;s result ({files}) that this adjustment would not replace, so the folder would mix two runs: give another --out, or that folder&apos;s observations.csv as --observations</source>
-        <translation>以前のパイプラインの結果（{files}）があり、この調整計算では置き換えられないため、フォルダー内に二つの実行結果が混在します。別の --out を指定するか、そのフォルダーの observations.csv を --observations に指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/outputs.py" line="78"/>
-        <source>is {kind}: a result would replace it; give the path of a file or folder</source>
-        <translation>{kind}です。結果で置き換えられてしまうため、ファイルかフォルダーのパスを指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="142"/>
-        <source>the photo file is empty (0 bytes)</source>
-        <translation>写真ファイルが空です（0 バイト）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="163"/>
-        <source>{bad} of the photo&apos;s {total} pixel values are not numbers (NaN or infinite): fill them or export the photo again</source>
-        <translation>写真の {total} 個の画素値のうち {bad} 個が数値ではありません（NaN または無限大）。値を埋めるか写真を書き出し直してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="423"/>
-        <source>the photos of camera &apos;{camera}&apos; carry no body serial number: one camera is proposed per photo series ({series}); give the photos of one body the same camera</source>
-        <translation>カメラ「{camera}」の写真には本体のシリアル番号がありません。写真のシリーズごとに 1 台のカメラを提案します（{series}）。同じ本体で撮った写真には同じカメラを指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/photos.py" line="439"/>
-        <source>{n} photo(s) of camera '{camera}' ({first}…) have no focal length in their EXIF: enter the focal length of the lens (mm)</source>
-        <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="161"/>
-        <source>cannot be read as CSV ({reason}): not a rockphoto table?</source>
-        <translation>CSV として読めません（{reason}）。rockphoto の表ではないのでは？</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="202"/>
-        <source>the comparison was made from other epochs than --epochs (compared, not exported: {missing}; exported, not compared: {extra}): give the comparison&apos;s epochs or compare these</source>
-        <translation>比較は --epochs とは別の計測回から作られています（比較済みで出力対象外: {missing}、出力対象で未比較: {extra}）。比較に使った計測回を指定するか、これらの計測回で比較し直してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/forecast_job.py" line="46"/>
-        <source>at most {most} replicates, not {value} (they would not fit in the memory)</source>
-        <translation>反復回数は最大 {most} です。{value} は指定できません（メモリーに収まりません）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="60"/>
-        <source>the site is being written by another program; try again</source>
-        <translation>現場ファイルは別のプログラムが書き込み中です。しばらくしてからもう一度実行してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="64"/>
-        <source>the site file is read-only: it can be looked at, not changed</source>
-        <translation>現場ファイルは読み取り専用です。表示はできますが変更はできません</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="420"/>
-        <source>cannot bring the site from schema {old} to {new}: {reason}</source>
-        <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="535"/>
-        <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
-        <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/commands/camera.py" line="60"/>
-        <source>the focal length must be a positive number of millimetres</source>
-        <translation>焦点距離は正の数（mm）で指定してください</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="199"/>
-        <source>{photo}: the photo&apos;s EXIF gives no camera (no focal length or pixel size): choose or create its camera</source>
-        <translation>{photo}：写真の EXIF からカメラが分かりません（焦点距離・画素サイズがありません）：カメラを選ぶか作成してください</translation>
     </message>
 </context>
 <context>
@@ -4199,6 +4269,227 @@ Choose the camera they were taken with, or create it.</source>
     </message>
 </context>
 <context>
+    <name>ReportAlgorithm</name>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="54"/>
+        <source>Client report (PDF)</source>
+        <translation>報告書（PDF）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="57"/>
+        <source>Deformation</source>
+        <translation>変状解析</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="66"/>
+        <source>Writes the client report as one PDF built on a QGIS print layout: title block, summary in plain words, face and plan maps, precision and displacement tables, alerts with their actions, plots, method and quality, appendix.</source>
+        <translation>QGIS の印刷レイアウトで作った報告書を1つの PDF に書き出します：表題欄、平易な要約、正面図と平面図、精度と変位の表、警報と対応、グラフ、方法と品質、付録。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="66"/>
+        <source>Give a site GeoPackage (epochs: its epoch names, the reference first; empty: the first and the latest adjusted epoch), or adjust output folders with their compare output folder.</source>
+        <translation>現場の GeoPackage（計測回：その計測回の名前、基準を先頭に。空欄なら最初と最新の調整計算済みの計測回）か、調整計算の出力フォルダとその比較出力フォルダを指定します。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="66"/>
+        <source>The PDF is written whole or not at all.</source>
+        <translation>PDF は完全に書き出されるか、まったく書き出されないかのどちらかです。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="79"/>
+        <source>Site (GeoPackage)</source>
+        <translation>現場（GeoPackage）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="81"/>
+        <source>Epochs: site epoch names or result folders, the reference first (one per line or separated by &apos;;&apos;)</source>
+        <translation>計測回：現場の計測回の名前か結果フォルダ、基準を先頭に（1行に1つ、または ';' 区切り）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="85"/>
+        <source>Compare output folder (with result folders)</source>
+        <translation>比較出力フォルダ（結果フォルダと一緒に）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="88"/>
+        <source>Total-station coordinates for the plan view (CSV)</source>
+        <translation>平面図用のトータルステーション座標（CSV）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="91"/>
+        <source>Total-station check points (CSV)</source>
+        <translation>トータルステーションの検査点（CSV）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="94"/>
+        <source>Coordinate reference system</source>
+        <translation>座標参照系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="96"/>
+        <source>Language</source>
+        <translation>言語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="96"/>
+        <source>Japanese</source>
+        <translation>日本語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="96"/>
+        <source>English</source>
+        <translation>英語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="100"/>
+        <source>Paper</source>
+        <translation>用紙</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="100"/>
+        <source>A4 portrait</source>
+        <translation>A4 縦</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="100"/>
+        <source>A3 landscape</source>
+        <translation>A3 横</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="103"/>
+        <source>Print-layout template of your own (.qpt)</source>
+        <translation>独自の印刷レイアウトのテンプレート（.qpt）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="106"/>
+        <source>Client</source>
+        <translation>発注者</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="108"/>
+        <source>Surveyor</source>
+        <translation>計測者</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="110"/>
+        <source>Report</source>
+        <translation>報告書</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="112"/>
+        <source>Pages</source>
+        <translation>ページ数</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="113"/>
+        <source>Management level</source>
+        <translation>管理レベル</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="121"/>
+        <source>Give a site or result folders</source>
+        <translation>現場か結果フォルダを指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/report_algorithm.py" line="136"/>
+        <source>Report written: {path} ({pages} pages)</source>
+        <translation>報告書を書き出しました：{path}（{pages} ページ）</translation>
+    </message>
+</context>
+<context>
+    <name>ReportDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="25"/>
+        <source>Client report</source>
+        <translation>報告書</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="39"/>
+        <source>Epochs (the first checked is the reference):</source>
+        <translation>計測回（最初にチェックしたものが基準）：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="41"/>
+        <source>Japanese</source>
+        <translation>日本語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="42"/>
+        <source>English</source>
+        <translation>英語</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="44"/>
+        <source>Language:</source>
+        <translation>言語：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="46"/>
+        <source>A4 portrait</source>
+        <translation>A4 縦</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="47"/>
+        <source>A3 landscape</source>
+        <translation>A3 横</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="48"/>
+        <source>Paper:</source>
+        <translation>用紙：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="50"/>
+        <source>Print layout templates (*.qpt)</source>
+        <translation>印刷レイアウトのテンプレート (*.qpt)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="53"/>
+        <source>Template of your own (optional):</source>
+        <translation>独自のテンプレート（任意）：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="55"/>
+        <source>Client:</source>
+        <translation>発注者：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="57"/>
+        <source>Surveyor:</source>
+        <translation>計測者：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="63"/>
+        <source>PDF:</source>
+        <translation>PDF：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="69"/>
+        <source>Write PDF</source>
+        <translation>PDF を書き出す</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="70"/>
+        <source>Open as layout</source>
+        <translation>レイアウトとして開く</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="89"/>
+        <source>Check at least one epoch.</source>
+        <translation>計測回を1つ以上チェックしてください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="91"/>
+        <source>Choose the PDF to write.</source>
+        <translation>書き出す PDF を選んでください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="93"/>
+        <source>The template file does not exist.</source>
+        <translation>テンプレートのファイルがありません。</translation>
+    </message>
+</context>
+<context>
     <name>ResidualPlotCanvas</name>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="117"/>
@@ -4645,534 +4936,544 @@ Choose the camera they were taken with, or create it.</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="274"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="275"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="277"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="278"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="282"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="305"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="306"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="307"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="308"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="309"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="310"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="346"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="348"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="350"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="352"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="397"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="406"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="413"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="415"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="958"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="968"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="441"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="484"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="486"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="503"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="512"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="494"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="503"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="497"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="506"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="514"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="533"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="542"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="546"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="543"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="552"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="560"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="556"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="565"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="560"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="571"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="580"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="834"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="848"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="850"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="849"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="859"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="880"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="890"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="881"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="891"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="893"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="903"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="936"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="941"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="951"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1042"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1052"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1085"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1095"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1101"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1101"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1117"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1130"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1140"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1133"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1143"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1181"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1191"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1185"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1195"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1189"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1199"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1201"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1211"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="701"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1212"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1222"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1164"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1174"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="295"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="296"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="538"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="547"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="295"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="353"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1300"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1315"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1304"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1319"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="769"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="779"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
         <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="360"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
         <source>Time series on the map</source>
         <translation>地図上で経時変化を見る</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="368"/>
         <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1275"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1290"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1310"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1325"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1390"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1405"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1402"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1417"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="366"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
         <source>Name targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="367"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="372"/>
         <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1238"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1248"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1242"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1252"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="680"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
+        <source>Report…</source>
+        <translation>報告書…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="359"/>
+        <source>The client report of the site (PDF, or a print layout to edit)</source>
+        <translation>現場の報告書（PDF、または編集できる印刷レイアウト）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
         <source>Runs</source>
         <translation>計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="373"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="378"/>
         <source>The compared epochs on the face (X along the face, Y up the dip) in a window of their own</source>
         <translation>比較した計測回を正面図（X は法面に沿って水平、Y は傾斜の上向き）として別ウィンドウに表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="381"/>
         <source>TS check…</source>
         <translation>TS 検証…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="378"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
         <source>The total-station check points of the last comparison (ΔE ΔN ΔH, RMS, outliers)</source>
         <translation>直前の比較のトータルステーション検証点（ΔE ΔN ΔH、RMS、外れ値）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="462"/>
         <source>Results…</source>
         <translation>結果…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="454"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="463"/>
         <source>Open the selected run in the results panel</source>
         <translation>選んだ計算を結果パネルで開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="680"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
         <source>Runs ({})</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="696"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="706"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="906"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="916"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="906"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="916"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="938"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="948"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="958"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="968"/>
         <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
         <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1257"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1267"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1308"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1323"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1317"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1332"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
     </message>
@@ -5322,6 +5623,556 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/processing/report_lines.py" line="37"/>
         <source>Rejected: photo {0}, target {1} (w = {2:.1f})</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="64"/>
+        <source>Rock slope monitoring report</source>
+        <translation>岩盤斜面計測報告書</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/layout.py" line="420"/>
+        <source>epoch</source>
+        <translation>計測回</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="74"/>
+        <source>threshold {value} mm</source>
+        <translation>しきい値 {value} mm</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="77"/>
+        <source>displacement (mm)</source>
+        <translation>変位 (mm)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="78"/>
+        <source>date</source>
+        <translation>日付</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="79"/>
+        <source>Displacement of the moved targets (bars: ±2σ)</source>
+        <translation>有意に変位したターゲットの変位（棒：±2σ）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="103"/>
+        <source>forecast</source>
+        <translation>予測</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="106"/>
+        <source>forecast interval</source>
+        <translation>予測区間</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="109"/>
+        <source>inverse velocity (day/mm)</source>
+        <translation>逆速度（日/mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="110"/>
+        <source>Inverse velocity</source>
+        <translation>逆速度</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="157"/>
+        <source>along the face (m)</source>
+        <translation>法面に沿って水平（m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="158"/>
+        <source>up the face (m)</source>
+        <translation>傾斜方向の上向き（m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/plots.py" line="159"/>
+        <source>Displacement vectors, face view (red: significant)</source>
+        <translation>変位ベクトル（正面図、赤：有意）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="17"/>
+        <source>free network, inner constraints on the datum targets</source>
+        <translation>自由網、データムのターゲットに内部拘束</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="19"/>
+        <source>free network, inner constraints on all targets</source>
+        <translation>自由網、全ターゲットに内部拘束</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="38"/>
+        <source>control points</source>
+        <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="28"/>
+        <source> ({n} targets)</source>
+        <translation>（ターゲット {n} 点）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="35"/>
+        <source>{n} scale bar(s)</source>
+        <translation>スケールバー {n} 本</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="40"/>
+        <source>defined</source>
+        <translation>あり</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="41"/>
+        <source>not defined (free scale)</source>
+        <translation>なし（縮尺は未定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="73"/>
+        <source>Site</source>
+        <translation>現場</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="74"/>
+        <source>Client</source>
+        <translation>発注者</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="75"/>
+        <source>Surveyor / operator</source>
+        <translation>計測者</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="76"/>
+        <source>Epochs</source>
+        <translation>計測回</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="77"/>
+        <source>Weather</source>
+        <translation>天候</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="78"/>
+        <source>Camera(s) and lens</source>
+        <translation>カメラとレンズ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="80"/>
+        <source>Software</source>
+        <translation>ソフトウェア</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="81"/>
+        <source>Coordinate reference system</source>
+        <translation>座標参照系</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="81"/>
+        <source>face view only (not georeferenced)</source>
+        <translation>正面図のみ（座標変換なし）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="84"/>
+        <source>Date of issue</source>
+        <translation>発行日</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="87"/>
+        <source>Prepared</source>
+        <translation>作成</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="87"/>
+        <source>Checked</source>
+        <translation>照査</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="93"/>
+        <source>Summary</source>
+        <translation>要約</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="116"/>
+        <source>One epoch only: this report gives its precision; displacements need a second epoch.</source>
+        <translation>計測回は1回のみです：この報告書はその精度を示します。変位には2回目の計測回が必要です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="120"/>
+        <source>Epoch {epoch}: {targets} targets, σ0 = {s0}.</source>
+        <translation>計測回 {epoch}：ターゲット {targets} 点、σ0 = {s0}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="124"/>
+        <source>Management level of the latest epoch ({epoch}): {level}.</source>
+        <translation>最新の計測回（{epoch}）の管理レベル：{level}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="129"/>
+        <source>What it asks for: {action}</source>
+        <translation>対応：{action}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="133"/>
+        <source>{n} of {m} targets moved significantly: {targets}.</source>
+        <translation>ターゲット {m} 点のうち {n} 点が有意に変位しました：{targets}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="137"/>
+        <source>No target moved significantly ({m} targets tested).</source>
+        <translation>有意に変位したターゲットはありません（{m} 点を検定）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="142"/>
+        <source>Largest displacement: {target}, {d} (σ {sigma}).</source>
+        <translation>最大の変位：{target}、{d}（σ {sigma}）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="149"/>
+        <source>Failure-time forecast (inverse velocity, target {target}): {date} (interval {lower} – {upper}).</source>
+        <translation>崩壊時刻予測（逆速度法、ターゲット {target}）：{date}（区間 {lower} ～ {upper}）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="155"/>
+        <source>No failure-time forecast: the inverse velocity needs at least six epochs and a decreasing trend.</source>
+        <translation>崩壊時刻予測はありません：逆速度法には6回以上の計測回と減少傾向が必要です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="160"/>
+        <source>What the survey can detect: with the {test} test at α = {alpha} ({familywise} over the targets), displacements smaller than the minimal detectable displacement (MDD, {low} – {high}, median {median}) cannot be told from measurement noise: a target that did not move significantly may still have moved by up to its MDD.</source>
+        <translation>この計測で検出できる範囲：{test} 検定（α = {alpha}、ターゲット全体に {familywise} の多重検定補正）では、最小検出変位（MDD、{low} ～ {high}、中央値 {median}）より小さい変位は計測誤差と区別できません。有意に変位していないターゲットも、その MDD までは動いている可能性があります。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="170"/>
+        <source>The survey cannot support these alarm rules for some targets (their thresholds are below its MDD): {rules}.</source>
+        <translation>この計測では一部のターゲットについて次の警報規則を裏付けられません（しきい値が MDD より小さい）：{rules}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="181"/>
+        <source>Map: face view</source>
+        <translation>図：正面図</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="181"/>
+        <source>Map: plan view</source>
+        <translation>図：平面図</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="187"/>
+        <source>Displacement (arrows ×{factor})</source>
+        <translation>変位（矢印 ×{factor}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="189"/>
+        <source>Area strain of the triangles</source>
+        <translation>三角形の面積ひずみ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Targets</source>
+        <translation>ターゲット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="199"/>
+        <source>Face view (m; arrows ×{factor})</source>
+        <translation>正面図（m、矢印 ×{factor}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="206"/>
+        <source>Total-station points</source>
+        <translation>トータルステーション点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="208"/>
+        <source>Camera stations</source>
+        <translation>カメラ位置</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="215"/>
+        <source>Plan view, {crs} (arrows ×{factor})</source>
+        <translation>平面図、{crs}（矢印 ×{factor}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="229"/>
+        <source>Tables</source>
+        <translation>表</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="230"/>
+        <source>Precision of each epoch (cf. seed Table 5.2.1)</source>
+        <translation>各計測回の精度（報告書 表5.2.1 参照）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Epoch</source>
+        <translation>計測回</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Date</source>
+        <translation>計測日</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Photos</source>
+        <translation>写真</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Image error</source>
+        <translation>画像誤差</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Datum</source>
+        <translation>データム</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <source>Scale</source>
+        <translation>縮尺</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="248"/>
+        <source>Check against the total station (cf. seed Table 5.2.2)</source>
+        <translation>トータルステーションとの比較（報告書 表5.2.2 参照）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="252"/>
+        <source>RMS</source>
+        <translation>RMS</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="424"/>
+        <source>Target</source>
+        <translation>ターゲット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="254"/>
+        <source>Distance (mm)</source>
+        <translation>距離（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="254"/>
+        <source>Outlier</source>
+        <translation>外れ値</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="259"/>
+        <source>Displacements {reference} → {epoch} (moved targets first)</source>
+        <translation>変位 {reference} → {epoch}（有意に変位したターゲットを先頭に）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="262"/>
+        <source>significant</source>
+        <translation>有意</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="263"/>
+        <source>not significant</source>
+        <translation>有意でない</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="267"/>
+        <source>Test value / critical</source>
+        <translation>検定量 / 棄却限界</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="267"/>
+        <source>Test</source>
+        <translation>検定</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <source>Level</source>
+        <translation>レベル</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="272"/>
+        <source>Alerts (seed Tables 5.1.1 and 5.1.2)</source>
+        <translation>警報（報告書 表5.1.1・表5.1.2）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <source>Rule</source>
+        <translation>規則</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <source>Action</source>
+        <translation>対応</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="283"/>
+        <source>No alarm rule fired: level I for every target.</source>
+        <translation>警報規則は発動していません：全ターゲットがレベル I です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="292"/>
+        <source>Plots</source>
+        <translation>グラフ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="337"/>
+        <source>Method and quality</source>
+        <translation>方法と品質</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="338"/>
+        <source>Each epoch was adjusted as a self-calibrating bundle adjustment of its photos (collinearity equations, seed ch. 3); blunders were rejected by data snooping. Epochs are compared after a transformation onto the reference epoch&apos;s stable targets (seed 5.3), each displacement tested against its own covariance.</source>
+        <translation>各計測回の写真はセルフキャリブレーション付きバンドル調整（共線条件式、報告書 第3章）で調整計算し、過誤はデータスヌーピングで棄却しました。計測回どうしは基準計測回の不動ターゲットへの座標変換（報告書 5.3）の後に比較し、各変位をその共分散で検定しています。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="345"/>
+        <source>Epoch {epoch} ({date})</source>
+        <translation>計測回 {epoch}（{date}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="347"/>
+        <source>{photos} photos, {targets} targets, {observations} image observations, redundancy {redundancy}.</source>
+        <translation>写真 {photos} 枚、ターゲット {targets} 点、画像観測 {observations}、冗長度 {redundancy}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="352"/>
+        <source>Datum: {datum}; scale: {scale}.</source>
+        <translation>データム：{datum}、縮尺：{scale}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="354"/>
+        <source>Self-calibration parameters: {params}.</source>
+        <translation>セルフキャリブレーションのパラメータ：{params}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="354"/>
+        <source>none (interior orientation held fixed)</source>
+        <translation>なし（内部標定要素は固定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="358"/>
+        <source>σ0 = {s0} (image error {px}); rejected observations: {rejected}.</source>
+        <translation>σ0 = {s0}（画像誤差 {px}）、棄却された観測：{rejected}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="364"/>
+        <source>{iterations} iterations, converged: {converged}.</source>
+        <translation>反復 {iterations} 回、収束：{converged}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
+        <source>Scale bar from</source>
+        <translation>スケールバー 始点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
+        <source>to</source>
+        <translation>終点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
+        <source>Length (m)</source>
+        <translation>長さ (m)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
+        <source>Adjusted (m)</source>
+        <translation>調整値 (m)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="381"/>
+        <source>Control point</source>
+        <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="381"/>
+        <source>Difference (mm)</source>
+        <translation>差（mm）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="385"/>
+        <source>Warnings of the run:</source>
+        <translation>調整計算の警告：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="390"/>
+        <source>Georeferencing</source>
+        <translation>座標変換</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="391"/>
+        <source>3D similarity onto {n} total-station targets ({targets}), residual RMS {rms}; heights as given (no geoid model).</source>
+        <translation>トータルステーションのターゲット {n} 点（{targets}）への3次元相似変換、残差 RMS {rms}。高さは与えられたまま（ジオイドモデルなし）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="397"/>
+        <source>Warnings of the comparison</source>
+        <translation>比較の警告</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="407"/>
+        <source>Appendix</source>
+        <translation>付録</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <source>RMS of the residuals per photo, {epoch}</source>
+        <translation>写真ごとの残差の RMS、{epoch}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="424"/>
+        <source>Photo</source>
+        <translation>写真</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="414"/>
+        <source>Observations</source>
+        <translation>観測</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="414"/>
+        <source>Rejected</source>
+        <translation>棄却</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="421"/>
+        <source>Rejected observations, {epoch}</source>
+        <translation>棄却された観測、{epoch}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="429"/>
+        <source>Camera parameters with σ, {epoch}</source>
+        <translation>カメラのパラメータと σ、{epoch}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="432"/>
+        <source>fixed</source>
+        <translation>固定</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
+        <source>Camera</source>
+        <translation>カメラ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
+        <source>Parameter</source>
+        <translation>パラメータ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
+        <source>Value</source>
+        <translation>値</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
+        <source>Unit</source>
+        <translation>単位</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/texts.py" line="112"/>
+        <source>yes</source>
+        <translation>はい</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/texts.py" line="113"/>
+        <source>no</source>
+        <translation>いいえ</translation>
     </message>
 </context>
 <context>
@@ -5798,6 +6649,29 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/gui/ts_check_view.py" line="55"/>
         <source>Differences total station − photogrammetry after the georeferencing (east, north, height); an outlier differs by more than 3 σ.</source>
         <translation>座標変換後のトータルステーション − 写真測量の較差（東・北・高さ）。外れ値は 3σ を超える較差です。</translation>
+    </message>
+</context>
+<context>
+    <name>dock</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="128"/>
+        <source>The report needs an adjusted epoch: adjust one first.</source>
+        <translation>報告書には調整計算済みの計測回が必要です：先に調整計算を行ってください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="146"/>
+        <source>Writing the report</source>
+        <translation>報告書を作成中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="159"/>
+        <source>Report opened as the layout &apos;{0}&apos;.</source>
+        <translation>報告書をレイアウト '{0}' として開きました。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="166"/>
+        <source>Report written: {0} ({1} pages).</source>
+        <translation>報告書を書き出しました：{0}（{1} ページ）。</translation>
     </message>
 </context>
 <context>

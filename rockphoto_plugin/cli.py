@@ -39,6 +39,7 @@ COMMAND_MODULES = [
     "sheet",
     "pipeline",
     "export",
+    "report",
 ]
 
 

@@ -258,6 +258,7 @@ class RockPhotoDock(QgsDockWidget):
         self.results_panel = None            # the results panel opened from here
         self._open_results_after = None      # (epoch, run) to show once a run is kept
         self._no_camera = []                 # photo files to add once a camera is chosen
+        self.report_dialog = None
         self._build()
         self._set_site_label()
         self._update_buttons()
@@ -354,6 +355,10 @@ class RockPhotoDock(QgsDockWidget):
         self.compare_button.setToolTip(self.tr("Displacements, strain and management levels "
                                                "between epochs (latest runs), as map layers"))
         self.compare_button.clicked.connect(lambda: self.compare())
+        self.report_button = QPushButton(self.tr("Report…"))
+        self.report_button.setToolTip(self.tr("The client report of the site (PDF, or a print "
+                                              "layout to edit)"))
+        self.report_button.clicked.connect(lambda: self.report())
         for b in (self.detect_button, self.adjust_button, self.compare_button):
             run.addWidget(b)
         outer.addLayout(run)
@@ -390,6 +395,10 @@ class RockPhotoDock(QgsDockWidget):
         views.addWidget(self.ts_check_button, 1)
         self.views_row.setVisible(False)
         outer.addWidget(self.views_row)
+        report_row = QHBoxLayout()               # its own row: the dock stays narrow
+        report_row.addStretch(1)
+        report_row.addWidget(self.report_button)
+        outer.addLayout(report_row)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
@@ -638,6 +647,7 @@ class RockPhotoDock(QgsDockWidget):
             b.setEnabled(epoch and not busy)
         self.compare_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
         self.names_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
+        self.report_button.setEnabled(epoch and not busy)
         self.cameras_button.setEnabled(site)
         self.results_button.setEnabled(self.run_list.selected_run() is not None)
         self.face_button.setEnabled(self._has_face_layers())
@@ -1263,6 +1273,11 @@ class RockPhotoDock(QgsDockWidget):
         if self.store is None:
             return []
         return [(e.name, e.date or "") for e in self.store.epochs() if self.store.runs(e.name)]
+
+    def report(self, request=None, mode="pdf"):
+        """The client report (``gui/report_dialog.py``)."""
+        from .report_dialog import start_report
+        return start_report(self, request, mode)
 
     def compare(self, choices=None):
         """Compare epochs and put the monitoring layers on the map, in a task:
