@@ -3747,6 +3747,24 @@ Choose the camera they were taken with, or create it.</source>
     </message>
 </context>
 <context>
+    <name>PatternPlotCanvas</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="177"/>
+        <source>No residual pattern computed for this run</source>
+        <translation>この計算では残差パターンを求めていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
+        <source>{} px</source>
+        <translation type="unfinished">{} px</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="205"/>
+        <source>camera {0}: mean residual per image cell (shaded: significant)</source>
+        <translation>カメラ {0}：画像セルごとの平均残差（網掛け：有意）</translation>
+    </message>
+</context>
+<context>
     <name>PhotoView</name>
     <message>
         <location filename="../rockphoto_plugin/gui/photo_view.py" line="181"/>
@@ -4533,399 +4551,474 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>ResultsPanel</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="170"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="232"/>
         <source>RockPhoto results</source>
         <translation>RockPhoto 調整結果</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="179"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="241"/>
         <source>Adjustment run of this epoch</source>
         <translation>この計測回の調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="182"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
         <source>Refresh</source>
         <translation>更新</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
         <source>σ0</source>
         <translation>σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
         <source>σX σY σZ</source>
         <translation>σX σY σZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
         <source>σXYZ</source>
         <translation>σXYZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
         <source>RMS of residuals</source>
         <translation>残差の RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
         <source>Redundancy</source>
         <translation>冗長度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
         <source>Iterations</source>
         <translation>反復回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="195"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
         <source>Datum</source>
         <translation>データム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="219"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
         <source>Rejected observations</source>
         <translation>棄却された観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="221"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="283"/>
         <source>w: normalised residual (data snooping); a rejected observation is left out of the adjustment.</source>
         <translation>w: 正規化残差 (データスヌーピング)。棄却された観測は調整から除外されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="227"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="289"/>
         <source>Largest residuals (kept observations)</source>
         <translation>大きい残差 (採用された観測)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="231"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="293"/>
         <source>Double-click: show the target in its photo</source>
         <translation>ダブルクリック: 写真上でターゲットを表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="232"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="294"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="236"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
         <source>Obs.</source>
         <translation>観測数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="236"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
         <source>RMS (px)</source>
         <translation>RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="236"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
         <source>max |v| (px)</source>
         <translation>最大 |v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="303"/>
         <source>Double-click: open the photo</source>
         <translation>ダブルクリック: 写真を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="306"/>
         <source>Residual vectors in the photo</source>
         <translation>写真上の残差ベクトル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="246"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="259"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="321"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
         <source>|value|/σ</source>
         <translation>|値|/σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="250"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="253"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="315"/>
         <source>Parameters</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="253"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="315"/>
         <source>Correlation</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="554"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="319"/>
         <source>Interior orientation</source>
         <translation>内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>Adjusted (m)</source>
         <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="263"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>v</source>
         <translation>v</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="282"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
         <source>w</source>
         <translation>w</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
         <source>dX</source>
         <translation>dX</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
         <source>dY</source>
         <translation>dY</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
         <source>dZ</source>
         <translation>dZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
         <source>Test</source>
         <translation>検定量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="266"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
         <source>Limit</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="273"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>Checks</source>
         <translation>検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="359"/>
         <source>Warnings</source>
         <translation>警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
         <source>v col (px)</source>
         <translation>v 列 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="282"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
         <source>v row (px)</source>
         <translation>v 行 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="282"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
         <source>|v| (px)</source>
         <translation>|v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="343"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="424"/>
         <source>Epoch {}</source>
         <translation>計測回 {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="344"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="425"/>
         <source>No result to show: {}</source>
         <translation>表示する結果がありません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="348"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="429"/>
         <source>Epoch {0} — run {1}</source>
         <translation>計測回 {0} — 計算 {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="350"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="431"/>
         <source>Run {0} · {1}</source>
         <translation>計算 {0} · {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="450"/>
         <source>{0}  ({1} px)</source>
         <translation>{0}  ({1} px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="450"/>
         <source>A posteriori standard deviation of unit weight; about 1 when the a-priori image sigma was right</source>
         <translation>単位重みの事後標準偏差。事前の画像σが適切なら約 1</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="458"/>
         <source>Mean standard deviations of the target coordinates</source>
         <translation>ターゲット座標の標準偏差の平均</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="381"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="463"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="466"/>
         <source>{}, converged</source>
         <translation>{}、収束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="466"/>
         <source>{}, NOT converged</source>
         <translation>{}、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="390"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
         <source>{0}, defined by {1} targets</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="393"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="475"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="394"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="429"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="511"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="429"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="511"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="458"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="540"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="462"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="544"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="554"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="500"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="582"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="500"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="582"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
         <source>Scale bars: none in this run</source>
         <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
         <source>Control points: none in this run</source>
         <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="522"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="666"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="542"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="686"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="454"/>
         <source>(scale arbitrary)</source>
         <translation>（縮尺は任意）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="373"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="455"/>
         <source>No scale bar or control point: the network has no metric scale, its lengths are in an arbitrary unit.</source>
         <translation>スケールバーも基準点もありません：このネットワークには実寸の縮尺がなく、長さの単位は任意です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="343"/>
+        <source>Lens model and precision checks</source>
+        <translation>レンズモデルと精度の検査</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="352"/>
+        <source>Residual pattern per camera</source>
+        <translation>カメラごとの残差パターン</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="354"/>
+        <source>Lens</source>
+        <translation>レンズ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="618"/>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="604"/>
+        <source>Lens model &apos;{0}&apos;: added parameter groups kept: {1}.</source>
+        <translation>レンズモデル '{0}'：採用した追加パラメータのグループ：{1}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="607"/>
+        <source>significant</source>
+        <translation>有意</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
+        <source>not significant</source>
+        <translation>有意でない</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="609"/>
+        <source>too correlated</source>
+        <translation>相関が高すぎる</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
+        <source>  {0}: {1} (F = {2}, p = {3}, largest correlation {4})</source>
+        <translation>  {0}：{1}（F = {2}、p = {3}、最大の相関 {4}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="618"/>
+        <source>Estimated: {0}</source>
+        <translation>推定した要素：{0}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="621"/>
+        <source>Camera {0}: a systematic pattern of {1} px remains in {2} image cell(s).</source>
+        <translation>カメラ {0}：{2} 個の画像セルに {1} px の系統的なパターンが残っています。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="625"/>
+        <source>Camera {0}: no systematic residual pattern.</source>
+        <translation>カメラ {0}：系統的な残差パターンはありません。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="629"/>
+        <source>  residuals of neighbouring targets: correlation {0}</source>
+        <translation>  隣接ターゲットの残差の相関：{0}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="633"/>
+        <source>External precision check (split by {0}): the two independent parts agree on {1} targets to {2} times their stated σ (X {3}, Y {4}, Z {5}). About 1: the stated precision holds; above it, the stated σ is optimistic by about that factor.</source>
+        <translation>外部精度の検査（{0} で分割）：独立な二つの部分は {1} 個のターゲットで示された σ の {2} 倍で一致しました（X {3}、Y {4}、Z {5}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="641"/>
+        <source>No split check in this run (adjust with --split-check camera, series or station to measure the external precision).</source>
+        <translation>この計算には分割検査がありません（外部精度を測るには --split-check camera、series または station で調整してください）。</translation>
     </message>
 </context>
 <context>

@@ -145,6 +145,68 @@ class ResidualPlotCanvas(QWidget):
         self.canvas.draw_idle()
 
 
+class PatternPlotCanvas(QWidget):
+    """The residual-pattern test of one camera (issue 20): the mean residual
+    vector of each image cell (matplotlib), cells with a significant mean
+    shaded, with a scale arrow."""
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        from matplotlib.backends.backend_qt5agg import FigureCanvasQTAgg
+        from matplotlib.figure import Figure
+        self.figure = Figure(figsize=(4.5, 3.2), dpi=100, tight_layout=True)
+        self.canvas = FigureCanvasQTAgg(self.figure)
+        self.canvas.setSizePolicy(QSizePolicy.Expanding, QSizePolicy.Expanding)
+        self.canvas.setMinimumHeight(200)
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.addWidget(self.canvas)
+        self.pattern = None
+
+    def show_pattern(self, pattern):
+        """``pattern``: one entry of summary.json's ``residual_pattern``."""
+        import numpy as np
+        from matplotlib.patches import Rectangle
+        self.pattern = pattern
+        fig = self.figure
+        fig.clear()
+        ax = fig.add_subplot(111)
+        ax.tick_params(labelsize=7)
+        if not pattern:
+            ax.set_axis_off()
+            ax.text(0.5, 0.5, self.tr("No residual pattern computed for this run"),
+                    ha="center", va="center", transform=ax.transAxes, fontfamily=PLOT_FONTS)
+            self.canvas.draw_idle()
+            return
+        g = int(pattern["grid"])
+        mean = np.asarray(pattern["mean_px"], float).reshape(g, g, 2)
+        t = np.asarray(pattern["t"], float).reshape(g, g, 2)
+        crit = float(pattern["critical_t"])
+        size = float(np.nanmax(np.hypot(mean[..., 0], mean[..., 1]))) or 1.0
+        scale = 0.4 / size                       # the largest arrow: 0.4 of a cell
+        for i in range(g):
+            for j in range(g):
+                if np.any(np.abs(t[i, j]) > crit):
+                    ax.add_patch(Rectangle((j, i), 1, 1, color="#f4c7c3", zorder=0))
+        cols, rows = np.meshgrid(np.arange(g) + 0.5, np.arange(g) + 0.5)
+        q = ax.quiver(cols, rows, mean[..., 0] * scale, mean[..., 1] * scale, angles="xy",
+                      scale_units="xy", scale=1, color="#1f4e9a", width=0.006)
+        ax.quiverkey(q, 0.1, 1.04, 0.4, self.tr("{} px").format(format_number(size)),
+                     labelpos="E", coordinates="axes",
+                     fontproperties={"size": 8, "family": PLOT_FONTS})
+        ax.set_xlim(0, g)
+        ax.set_ylim(g, 0)                        # rows grow downwards, as in the photo
+        ax.set_aspect("equal")
+        ax.set_xticks(range(g + 1))
+        ax.set_yticks(range(g + 1))
+        ax.grid(True, lw=0.5, color="#bbbbbb")
+        ax.set_xticklabels([])
+        ax.set_yticklabels([])
+        ax.set_title(self.tr("camera {0}: mean residual per image cell (shaded: significant)")
+                     .format(pattern["camera"]), fontsize=8, fontfamily=PLOT_FONTS)
+        self.canvas.draw_idle()
+
+
 def _rectangle(w, h):
     from matplotlib.patches import Rectangle
     return Rectangle((0, 0), w, h, fill=False, lw=0.8, ec="0.5")
@@ -272,6 +334,25 @@ class ResultsPanel(QWidget):
         chk.addWidget(self.control_box)
         self.tabs.addTab(chk, self.tr("Checks"))
 
+        # lens: the model chosen, the residual-pattern test, the split check (issue 20)
+        lens = QSplitter(Qt.Vertical)
+        self.lens_label = QLabel()
+        self.lens_label.setWordWrap(True)
+        self.lens_label.setTextFormat(Qt.PlainText)
+        self.lens_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        lens.addWidget(self._titled(self.tr("Lens model and precision checks"), self.lens_label))
+        pat = QWidget()
+        pat_lay = QVBoxLayout(pat)
+        pat_lay.setContentsMargins(0, 0, 0, 0)
+        self.pattern_camera = QComboBox()
+        self.pattern_camera.activated.connect(self._pattern_chosen)
+        pat_lay.addWidget(self.pattern_camera)
+        self.pattern_plot = PatternPlotCanvas()
+        pat_lay.addWidget(self.pattern_plot, 1)
+        lens.addWidget(self._titled(self.tr("Residual pattern per camera"), pat))
+        lens.setStretchFactor(1, 2)
+        self.tabs.addTab(lens, self.tr("Lens"))
+
         self.warning_list = QListWidget()
         self.warning_list.setWordWrap(True)
         self.warning_list.setAlternatingRowColors(True)
@@ -355,6 +436,7 @@ class ResultsPanel(QWidget):
         self._fill_photos(rep)
         self._fill_camera(rep)
         self._fill_checks(rep)
+        self._fill_lens(rep)
         self._fill_warnings(rep)
 
     def _set(self, key, text, bad=False, tip=""):
@@ -511,6 +593,68 @@ class ResultsPanel(QWidget):
             box.title_label.setText(title if table.rowCount() else none)
             table.setVisible(table.rowCount() > 0)
             _fit_rows(table, 10)
+
+    def _lens_lines(self, rep):
+        """The lens tab's text: which parameters were estimated and why, the
+        pattern test per camera, the split check and what it means."""
+        lines = []
+        lm = rep.get("lens_model")
+        if lm:
+            kept = ", ".join(lm.get("kept") or []) or self.tr("none")
+            lines.append(self.tr("Lens model '{0}': added parameter groups kept: {1}.")
+                         .format(lm.get("model", ""), kept))
+            for g in lm.get("groups") or []:
+                reason = {"significant": self.tr("significant"),
+                          "not significant": self.tr("not significant"),
+                          "too correlated": self.tr("too correlated")}.get(g.get("reason"),
+                                                                          g.get("reason"))
+                lines.append(self.tr("  {0}: {1} (F = {2}, p = {3}, largest correlation {4})")
+                             .format(g.get("group"), reason, _px(g.get("F"), 1),
+                                     "%.2g" % g["p"] if g.get("p") is not None else "—",
+                                     _px(g.get("max_correlation"), 3)))
+        free = rep.get("lens_model", {}).get("estimated") if lm else None
+        if free is None:
+            free = sorted({r.param for r in rep.interior if r.free})
+        lines.append(self.tr("Estimated: {0}").format(", ".join(free) or self.tr("none")))
+        for p in rep.get("residual_pattern") or []:
+            if p.get("flagged_cells"):
+                lines.append(self.tr("Camera {0}: a systematic pattern of {1} px remains in "
+                                     "{2} image cell(s).").format(
+                    p["camera"], _px(p.get("largest_px"), 3), p["flagged_cells"]))
+            else:
+                lines.append(self.tr("Camera {0}: no systematic residual pattern.")
+                             .format(p["camera"]))
+            rho = p.get("neighbour_rho")
+            if rho is not None:
+                lines.append(self.tr("  residuals of neighbouring targets: correlation {0}")
+                             .format("%.2f" % rho))
+        sc = rep.get("split_check")
+        if sc:
+            lines.append(self.tr(
+                "External precision check (split by {0}): the two independent parts agree on "
+                "{1} targets to {2} times their stated σ (X {3}, Y {4}, Z {5}). About 1: the "
+                "stated precision holds; above it, the stated σ is optimistic by about that "
+                "factor.").format(sc["key"], sc["common_targets"], "%.2f" % sc["ratio"],
+                                   "%.2f" % sc["ratio_X"], "%.2f" % sc["ratio_Y"],
+                                   "%.2f" % sc["ratio_Z"]))
+        else:
+            lines.append(self.tr("No split check in this run (adjust with --split-check "
+                                 "camera, series or station to measure the external "
+                                 "precision)."))
+        return lines
+
+    def _fill_lens(self, rep):
+        self.lens_label.setText("\n".join(self._lens_lines(rep)))
+        self.patterns = list(rep.get("residual_pattern") or [])
+        self.pattern_camera.clear()
+        for p in self.patterns:
+            self.pattern_camera.addItem(str(p["camera"]))
+        self.pattern_camera.setVisible(len(self.patterns) > 1)
+        self.pattern_plot.show_pattern(self.patterns[0] if self.patterns else None)
+
+    def _pattern_chosen(self, index):
+        if 0 <= index < len(self.patterns):
+            self.pattern_plot.show_pattern(self.patterns[index])
 
     def _fill_warnings(self, rep):
         self.warning_list.clear()

@@ -178,3 +178,19 @@ def test_japanese(adjusted):
     finally:
         QCoreApplication.removeTranslator(tr)
     process_deferred_deletes()
+
+
+def test_lens_tab_model_pattern_and_split_check(panel, adjusted):
+    """Issue 20: the panel says which lens parameters were estimated and why,
+    draws the residual pattern per camera and shows the split check."""
+    tabs = [panel.tabs.tabText(i) for i in range(panel.tabs.count())]
+    assert "Lens" in tabs
+    text = panel.lens_label.text()
+    assert "Lens model 'default'" in text and "b: not significant" in text
+    assert "No split check" in text
+    assert panel.pattern_plot.pattern["camera"] == "D7500_18mm"
+    out = adjust_epoch(AdjustEpochRequest(adjusted[0], EPOCH, split_by="station"))
+    panel.show_run(out.run_id)
+    text = panel.lens_label.text()
+    assert "External precision check (split by station)" in text
+    assert "%.2f" % out.summary["split_check"]["ratio"] in text
