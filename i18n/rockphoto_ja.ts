@@ -3756,7 +3756,7 @@ Choose the camera they were taken with, or create it.</source>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="194"/>
         <source>{} px</source>
-        <translation type="unfinished">{} px</translation>
+        <translation>{} px</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/gui/results_panel.py" line="205"/>
