@@ -8,7 +8,7 @@ def add_parser(sub):
     p = sub.add_parser("plan", help="predict the precision of a planned survey",
                        description="Network pre-analysis: predicted sX sY sZ of a design "
                                    "(targets, stations, lens, pixel size, image sigma).")
-    p.add_argument("--design", required=True, help="design JSON file (see README)")
+    p.add_argument("--design", required=True, help="design JSON file (see docs/formats.md)")
     p.add_argument("--out", required=True, help="output folder")
     p.set_defaults(func=run, out_kind="folder")
 
