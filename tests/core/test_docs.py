@@ -192,3 +192,12 @@ def test_the_checks_find_wrong_names(options, tmp_path):
     assert unknown_italics("*RockPhoto › 現場ドック*", ja_translations()) == []
     assert unknown_italics("*現場ドツク*", ja_translations()) == ["現場ドツク"]
     assert italic_names("*Import bar\n  library…* and *Adjust*") == ["Import bar library…", "Adjust"]
+
+
+@pytest.mark.parametrize("name", ["formats.md", "engine.md"])
+def test_reference_pages_name_real_commands(name, options):
+    """formats.md and engine.md also quote other tools' options (pip, validate_gpkg, the
+    benches): there only what follows a `rockphoto <command>` is checked."""
+    text = (ROOT / "docs" / name).read_text(encoding="utf-8")
+    assert [n for n in unknown_cli_names(text, options) if n.startswith("rockphoto")] == []
+    assert unknown_make_targets(text, make_targets()) == []
