@@ -75,6 +75,10 @@ def code_segments(text):
     return segments
 
 
+_CLI_NAME = re.compile(r"\brockphoto(?:_plugin\.cli)?\s+([a-z][a-z-]*)"
+                       r"|(?<![\w-])(--[a-z][a-z0-9-]*)")
+
+
 def unknown_cli_names(text, options):
     """'rockphoto X' with X no command, '--opt' no option of the command it follows
     (or, alone in its code, of any command)."""
@@ -82,7 +86,7 @@ def unknown_cli_names(text, options):
     every = set().union(*options.values())
     for seg in code_segments(text):
         command = None
-        for m in re.finditer(r"\brockphoto(?:_plugin\.cli)?\s+([a-z][a-z-]*)|(?<![\w-])(--[a-z][a-z0-9-]*)", seg):
+        for m in _CLI_NAME.finditer(seg):
             if m.group(1):
                 command = m.group(1)
                 if command not in options:
@@ -191,7 +195,8 @@ def test_the_checks_find_wrong_names(options, tmp_path):
     assert unknown_italics("*RockPhoto › Site dok* then *Adjust*", tr_texts()) == ["Site dok"]
     assert unknown_italics("*RockPhoto › 現場ドック*", ja_translations()) == []
     assert unknown_italics("*現場ドツク*", ja_translations()) == ["現場ドツク"]
-    assert italic_names("*Import bar\n  library…* and *Adjust*") == ["Import bar library…", "Adjust"]
+    assert italic_names("*Import bar\n  library…* and *Adjust*") == \
+        ["Import bar library…", "Adjust"]
 
 
 @pytest.mark.parametrize("name", ["formats.md", "engine.md"])
