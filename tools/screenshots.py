@@ -413,7 +413,9 @@ def main(argv=None):
             shoot_dock(rpath, out, "_ja")
             app.removeTranslator(tr)
     del layers
+    print("screenshots: all written, exiting QGIS", flush=True)
     app.exitQgis()
+    print("screenshots: QGIS exited", flush=True)
     return 0
 
 
