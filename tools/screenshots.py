@@ -413,11 +413,15 @@ def main(argv=None):
             shoot_dock(rpath, out, "_ja")
             app.removeTranslator(tr)
     del layers
-    print("screenshots: all written, exiting QGIS", flush=True)
     app.exitQgis()
-    print("screenshots: QGIS exited", flush=True)
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    code = main()
+    # every file is written and QGIS has exited; the interpreter's own teardown of the
+    # PyQt/PyQGIS wrappers then crashes (SIGSEGV, status 139, which stopped
+    # `make screenshots` before its whole-window shots): leave without it
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
