@@ -51,7 +51,7 @@ def _records(text, path, required):
     """(header, line numbers, rows) of a CSV text: the header row checked
     for the ``required`` columns, then the data rows as lists of fields
     (blank and ``#`` comment lines skipped)."""
-    if '"' in text:
+    if '"' in text or _has_overlong_line(text):
         reader = _csv_rows(csv.reader(text.splitlines()), path)
     else:                                 # what csv reads in a text without quotes, faster
         reader = [line.split(",") if line else [] for line in text.splitlines()]
@@ -80,12 +80,19 @@ def _records(text, path, required):
     return header, lines, rows
 
 
+def _has_overlong_line(text):
+    """Whether a line is longer than the csv module's field limit (such a
+    file goes through csv, which names the line)."""
+    limit = csv.field_size_limit()
+    return len(text) > limit and max(map(len, text.splitlines()), default=0) > limit
+
+
 def _uniform_lines(text):
     """The lines of ``text`` when it is a plain table — no quote, no blank or
     comment line, no line starting with a blank or an empty field, at least
     one row after the header and every row of the same number of fields —
     else None (such a text is read field by field by :func:`_records`)."""
-    if '"' in text:
+    if '"' in text or _has_overlong_line(text):
         return None
     lines = text.splitlines()
     if len(lines) < 2:

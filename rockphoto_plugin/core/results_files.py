@@ -8,7 +8,7 @@ import re
 import numpy as np
 
 from .camera_model import INTERIOR_PARAMS, N_BASE, PARAM_COLUMNS
-from .csv_cells import spreadsheet_safe
+from .csv_cells import FORMULA_STARTS, spreadsheet_safe
 from .gc_pause import gc_paused
 from .outputs import json_text
 
@@ -71,12 +71,21 @@ def _quoted(texts):
     return [line[:-1] for line in buf.getvalue().split("\n")[:-1]]
 
 
+def _safe_column(texts):
+    """A text column as :func:`_csv_text` writes it: names a spreadsheet
+    would run as formulas escaped (:func:`csv_cells.spreadsheet_safe`)."""
+    if any(t[:1] in FORMULA_STARTS for t in texts):
+        return [spreadsheet_safe(t) for t in texts]
+    return texts
+
+
 def _table_text(header, columns):
     """The text :func:`_csv_text` writes, made a column at a time (for
     tables of many rows): each of ``columns`` is a list of texts (one field
     each) or a block of numbers (2-D array, formats; :func:`_number_texts`)."""
     with gc_paused():
-        parts = [_number_texts(*c) if isinstance(c, tuple) else c for c in columns]
+        parts = [_number_texts(*c) if isinstance(c, tuple) else _safe_column(c)
+                 for c in columns]
         quoted = [p if isinstance(c, tuple) else _quoted(p) for c, p in zip(columns, parts)]
         if any(q is None for q in quoted):       # a line break in a name: field by field
             return _csv_text(header, [

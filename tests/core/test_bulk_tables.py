@@ -188,7 +188,11 @@ def test_tables_are_written_as_csv_writer_writes_them(names):
         for n, row, fl in zip(names, values.tolist(), flags)])
     assert got == want
     back = list(csv.reader(io.StringIO(got, newline="")))
-    assert [r[0] for r in back[1:]] == names
+    # a name a spreadsheet would run as a formula carries an apostrophe, which
+    # rockphoto's readers take off again (issue 16.8)
+    from rockphoto_plugin.core.csv_cells import unescape
+    assert [unescape(r[0]) for r in back[1:]] == names
+    assert not any(r[0].startswith("=") for r in back[1:])
 
 
 def test_point_tables_equal_point_rows():
