@@ -17,7 +17,8 @@ BUILD_DIR := build/package
 DEB_PACKAGES := qgis python3-qgis python3-numpy python3-scipy python3-opencv \
                 python3-pyproj python3-venv poppler-utils fonts-noto-cjk \
                 pyqt5-dev-tools qttools5-dev-tools python3-matplotlib xvfb xauth \
-                libopenblas0-pthread
+                libopenblas0-pthread \
+                postgresql-15 postgresql-15-postgis-3 python3-psycopg2
 
 # Qt 5 tools (the /usr/bin wrappers go through qtchooser)
 LRELEASE  := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease) lrelease)

@@ -38,3 +38,6 @@ class _Cache:
 @pytest.fixture(scope="session")
 def simulated():
     return _Cache()
+
+
+from tests.pg_cluster import pg_cluster, pg_database  # noqa: E402,F401  (PostgreSQL fixtures)
