@@ -314,8 +314,17 @@ def _finite(x):
     return None if x is None or not math.isfinite(float(x)) else float(x)
 
 
-class GeoPackageSiteStore(SiteStore):
-    """A site kept in one GeoPackage file."""
+class SqlSiteStore(SiteStore):
+    """The SQL of a site, shared by the GeoPackage store and the PostGIS one
+    (``app.postgis_store``): SQLite-flavoured statements with ``?``
+    parameters on a DB-API connection.  The GeoPackage opening, creation and
+    transactions below are this class's defaults (used by
+    :class:`GeoPackageSiteStore`); a store on another database overrides
+    them and the hooks ``_integrity_errors``, ``_begin_sql`` and
+    ``_photo_folder``."""
+
+    _integrity_errors = (sqlite3.IntegrityError,)
+    _begin_sql = "BEGIN IMMEDIATE"
 
     def __init__(self, path, connection):
         self.path = os.path.abspath(path)
@@ -420,7 +429,7 @@ class GeoPackageSiteStore(SiteStore):
         or none of them when anything raises (nested calls join the outer
         transaction)."""
         if self._depth == 0:
-            self._db.execute("BEGIN IMMEDIATE")
+            self._db.execute(self._begin_sql)
         self._depth += 1
         try:
             yield self
@@ -437,7 +446,7 @@ class GeoPackageSiteStore(SiteStore):
         try:
             with self.transaction():
                 return self._db.execute(sql, args)
-        except sqlite3.IntegrityError as exc:
+        except self._integrity_errors as exc:
             raise SiteError(str(exc), path=self.path) from None
 
     def _rows(self, sql, args=()):
@@ -535,7 +544,9 @@ class GeoPackageSiteStore(SiteStore):
         can then be moved with its photos)."""
         if not path:
             return ""
-        folder = os.path.dirname(self.path)
+        folder = self._photo_folder()
+        if not folder:
+            return os.path.abspath(path)
         full = os.path.abspath(path)
         try:
             rel = os.path.relpath(full, folder)
@@ -545,9 +556,13 @@ class GeoPackageSiteStore(SiteStore):
 
     def photo_path(self, photo):
         """The absolute path of a stored photo."""
-        if not photo.path or os.path.isabs(photo.path):
+        if not photo.path or os.path.isabs(photo.path) or not self._photo_folder():
             return photo.path
-        return os.path.normpath(os.path.join(os.path.dirname(self.path), photo.path))
+        return os.path.normpath(os.path.join(self._photo_folder(), photo.path))
+
+    def _photo_folder(self):
+        """The folder relative photo paths start from (the site file's)."""
+        return os.path.dirname(self.path)
 
     def add_photo(self, photo):
         eid = self._epoch_id(photo.epoch)
@@ -928,6 +943,10 @@ class GeoPackageSiteStore(SiteStore):
                           "WHERE run_id = ? ORDER BY camera", (run,))
 
 
+class GeoPackageSiteStore(SqlSiteStore):
+    """A site kept in one GeoPackage file."""
+
+
 def _json_default(x):
     if isinstance(x, (np.integer,)):
         return int(x)
@@ -939,12 +958,20 @@ def _json_default(x):
 
 
 def open_site(path):
-    """Open a site file (the one entry point; a PostgreSQL store would be
-    chosen here by its connection string)."""
+    """Open a site by its name (the one entry point): a GeoPackage path, or
+    a PostgreSQL URL ``postgresql://user@host:port/db?site=KEY`` (or
+    ``...?service=NAME&site=KEY``) for a site in a shared database."""
+    from .postgis_store import PostgisSiteStore, is_postgres_name
+    if is_postgres_name(path):
+        return PostgisSiteStore.open(path)
     return GeoPackageSiteStore.open(path)
 
 
 def create_site(path, name, crs=""):
+    """A new site named as :func:`open_site` names them."""
+    from .postgis_store import PostgisSiteStore, is_postgres_name
+    if is_postgres_name(path):
+        return PostgisSiteStore.create(path, name, crs)
     return GeoPackageSiteStore.create(path, name, crs)
 
 

@@ -1,8 +1,10 @@
-"""The site project in a GeoPackage (issue 9): what goes in comes out, the
-engine sees the same network as from the CSV files, results keep their
-covariances, and a failed change leaves the previous state."""
+"""The site project (issue 9), in a GeoPackage and in PostGIS (issue 19: the
+same tests on both stores): what goes in comes out, the engine sees the same
+network as from the CSV files, results keep their covariances, and a failed
+change leaves the previous state."""
 import os
 import sqlite3
+from urllib.parse import quote
 
 import numpy as np
 import pytest
@@ -18,14 +20,28 @@ FILES = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "obser
 BARS = os.path.join(EXAMPLE, "scalebars.csv")
 
 
+@pytest.fixture(params=["gpkg", "postgis"])
+def site(request, tmp_path):
+    """The same site in a GeoPackage and in PostGIS (photo root: tmp_path)."""
+    if request.param == "gpkg":
+        store = create_site(tmp_path / "計測_結果.gpkg", "法面 A")
+    else:
+        cluster = request.getfixturevalue("pg_cluster")
+        url = cluster.url(request.getfixturevalue("pg_database"), "slope_a")
+        store = create_site(url + "&photo_root=" + quote(str(tmp_path), safe=""), "法面 A")
+    yield store
+    store.close()
+
+
 @pytest.fixture
-def site(tmp_path):
+def gpkg_site(tmp_path):
     store = create_site(tmp_path / "計測_結果.gpkg", "法面 A")
     yield store
     store.close()
 
 
-def test_new_site_is_a_geopackage(site):
+def test_new_site_is_a_geopackage(gpkg_site):
+    site = gpkg_site
     db = sqlite3.connect(site.path)
     assert db.execute("PRAGMA application_id").fetchone()[0] == 0x47504B47
     tables = {r[0] for r in db.execute("SELECT table_name FROM gpkg_contents")}
@@ -107,7 +123,7 @@ def test_bad_requests_are_named(site):
     site.add_epoch(Epoch("e1"))
     with pytest.raises(SiteError, match="camera 'X' is not in this site"):
         site.add_photo(Photo("e1", "P1", "X"))
-    with pytest.raises(SiteError, match="UNIQUE"):
+    with pytest.raises(SiteError, match="(?i)unique"):
         site.add_epoch(Epoch("e1"))
     with pytest.raises(SiteError, match="ISO 8601"):
         site.add_epoch(Epoch("e2", "last Tuesday"))
