@@ -31,7 +31,7 @@ import os
 import re
 import socket
 from datetime import datetime, timezone
-from urllib.parse import parse_qsl, quote, urlsplit, urlunsplit
+from urllib.parse import parse_qsl, quote, urlsplit
 
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
@@ -69,7 +69,8 @@ def parse_site_name(name):
         ours = {k: v for k, v in query if k in ("site", "photo_root")}
         rest = "&".join("%s=%s" % (k, quote(v, safe="")) for k, v in query
                         if k not in ("site", "photo_root"))
-        dsn = urlunsplit((parts.scheme, parts.netloc, parts.path, rest, ""))
+        dsn = "%s://%s%s%s" % (parts.scheme, parts.netloc, parts.path,
+                               "?" + rest if rest else "")
     else:
         words = re.findall(r"(\w+)=('(?:[^'\\]|\\.)*'|\S*)", name)
         ours = {k: v.strip("'") for k, v in words if k in ("site", "photo_root")}
@@ -142,6 +143,7 @@ class _PgConnection:
         self.conn, self.label = conn, label
         self.read_only = False
         self.wrote = False
+        self.before_write = None        # called before each write statement
         self._columns = {}
 
     def _translate(self, sql):
@@ -204,6 +206,8 @@ class _PgConnection:
             if self.read_only:
                 raise self.read_only_error()
             self.wrote = True
+            if self.before_write is not None:
+                self.before_write()
 
     def execute(self, sql, args=()):
         self._check_write(sql)
@@ -287,6 +291,22 @@ def list_sites(name):
         conn.close()
 
 
+def drop_site(name):
+    """Remove a site (its schema and its line in the registry) from the database."""
+    dsn, site, _ = parse_site_name(name)
+    label = masked(name)
+    conn = _PgConnection(_connect(dsn, label), label)
+    try:
+        with conn._errors():
+            cur = conn.conn.cursor()
+            cur.execute("BEGIN")
+            cur.execute('DROP SCHEMA IF EXISTS "%s" CASCADE' % _schema(site))
+            cur.execute("DELETE FROM %s WHERE site = %%s" % REGISTRY, (site,))
+            cur.execute("COMMIT")
+    finally:
+        conn.close()
+
+
 def _migrate(cur, schema, current, upto=PG_SCHEMA_VERSION):
     """Run the migrations after ``current`` up to ``upto`` (inside the
     caller's transaction)."""
@@ -298,6 +318,44 @@ def _migrate(cur, schema, current, upto=PG_SCHEMA_VERSION):
     if current:
         cur.execute("UPDATE rockphoto_site SET value = %s WHERE key = 'schema_version'",
                     (str(PG_SCHEMA_VERSION),))
+
+
+def create_schema(name, title, crs="", upto=PG_SCHEMA_VERSION):
+    """Make a new, empty site's schema in the database (one transaction;
+    refused if the key is taken); ``upto`` stops the migrations early (for
+    tests of upgrading an older site)."""
+    dsn, site, _ = parse_site_name(name)
+    label = masked(name)
+    conn = _PgConnection(_connect(dsn, label), label)
+    try:
+        with conn._errors():
+            cur = conn.conn.cursor()
+            cur.execute("BEGIN")
+            try:
+                cur.execute("CREATE TABLE IF NOT EXISTS %s (site TEXT PRIMARY KEY, "
+                            "schema_name TEXT NOT NULL UNIQUE, name TEXT NOT NULL, "
+                            "created TEXT NOT NULL)" % REGISTRY)
+                cur.execute("SELECT 1 FROM %s WHERE site = %%s" % REGISTRY, (site,))
+                if cur.fetchone() is not None:
+                    raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                            "EngineMessages",
+                                            "the database holds a site '{site}' already; "
+                                            "open it or choose another key"),
+                                            site=site), path=label, field="site")
+                schema = _schema(site)
+                cur.execute('CREATE SCHEMA "%s"' % schema)
+                cur.execute("INSERT INTO %s VALUES (%%s, %%s, %%s, %%s)" % REGISTRY,
+                            (site, schema, title, _now()))
+                _migrate(cur, schema, 0, upto)
+                cur.executemany("INSERT INTO rockphoto_site VALUES (%s, %s)",
+                                [("schema_version", str(upto)), ("name", title),
+                                 ("crs", crs or ""), ("created", _now())])
+                cur.execute("COMMIT")
+            except BaseException:
+                cur.execute("ROLLBACK")
+                raise
+    finally:
+        conn.close()
 
 
 class PostgisSiteStore(SqlSiteStore):
@@ -313,45 +371,15 @@ class PostgisSiteStore(SqlSiteStore):
         self.schema = _schema(site)
         self.photo_root = photo_root
         self._seen = {}                 # epoch id -> version this store read
-        self._tx_epochs = set()
+        self._tx_epochs = set()         # epochs looked up in this transaction
+        self._tx_claimed = {}           # of those, locked for this change: new version
+        connection.before_write = self._claim_epochs
 
     # --- opening ------------------------------------------------------------------------
     @classmethod
-    def create(cls, name, title, crs="", upto=PG_SCHEMA_VERSION):
-        """A new, empty site in the database (refused if the key is taken);
-        ``upto`` stops the migrations early (tests of upgrading)."""
-        dsn, site, _ = parse_site_name(name)
-        label = masked(name)
-        conn = _PgConnection(_connect(dsn, label), label)
-        try:
-            with conn._errors():
-                cur = conn.conn.cursor()
-                cur.execute("BEGIN")
-                try:
-                    cur.execute("CREATE TABLE IF NOT EXISTS %s (site TEXT PRIMARY KEY, "
-                                "schema_name TEXT NOT NULL UNIQUE, name TEXT NOT NULL, "
-                                "created TEXT NOT NULL)" % REGISTRY)
-                    cur.execute("SELECT 1 FROM %s WHERE site = %%s" % REGISTRY, (site,))
-                    if cur.fetchone() is not None:
-                        raise SiteError(Message(QT_TRANSLATE_NOOP(
-                                                "EngineMessages",
-                                                "the database holds a site '{site}' already; "
-                                                "open it or choose another key"),
-                                                site=site), path=label, field="site")
-                    schema = _schema(site)
-                    cur.execute('CREATE SCHEMA "%s"' % schema)
-                    cur.execute("INSERT INTO %s VALUES (%%s, %%s, %%s, %%s)" % REGISTRY,
-                                (site, schema, title, _now()))
-                    _migrate(cur, schema, 0, upto)
-                    cur.executemany("INSERT INTO rockphoto_site VALUES (%s, %s)",
-                                    [("schema_version", str(upto)), ("name", title),
-                                     ("crs", crs or ""), ("created", _now())])
-                    cur.execute("COMMIT")
-                except BaseException:
-                    cur.execute("ROLLBACK")
-                    raise
-        finally:
-            conn.close()
+    def create(cls, name, title, crs=""):
+        """A new, empty site in the database (refused if the key is taken)."""
+        create_schema(name, title, crs)
         return cls.open(name)
 
     @classmethod
@@ -459,31 +487,34 @@ class PostgisSiteStore(SqlSiteStore):
         the versions this store read and get a new version."""
         if self._depth == 0:
             self._db.wrote = False
-            self._tx_epochs = set()
+            self._tx_epochs, self._tx_claimed = set(), {}
             self._db.execute(self._begin_sql)
         self._depth += 1
         try:
             yield self
-            if self._depth == 1 and self._db.wrote and self._tx_epochs:
-                self._claim_epochs()
         except BaseException:
             self._depth -= 1
             if self._depth == 0:
                 with contextlib.suppress(Exception):
                     self._db.conn.cursor().execute("ROLLBACK")
-                self._tx_epochs = set()
+                self._tx_epochs, self._tx_claimed = set(), {}
             raise
         self._depth -= 1
         if self._depth == 0:
             self._db.execute("COMMIT")
-            self._tx_epochs = set()
+            self._seen.update((k, v) for k, v in self._tx_claimed.items() if v is not None)
+            self._tx_epochs, self._tx_claimed = set(), {}
 
     def _claim_epochs(self):
-        """Lock the changed epochs' rows (FOR NO KEY UPDATE: other epochs and
-        the foreign keys of this one's rows are not blocked), refuse when
-        another writer changed one since this store read it, else count a
-        new version."""
-        ids = sorted(self._tx_epochs)
+        """Before a write: lock the rows of the epochs this transaction looked
+        up (FOR NO KEY UPDATE, held to the end of the transaction: a writer of
+        the same epoch waits, other epochs and the foreign keys of this
+        epoch's rows do not), refuse when another writer changed one since
+        this store read it, else count a new version."""
+        ids = sorted(self._tx_epochs - set(self._tx_claimed))
+        if not ids or not self._depth:
+            return
+        self._tx_claimed.update((i, None) for i in ids)     # (no recursion below)
         rows = self._db.execute(
             "SELECT id, name, version, changed_by, changed_at FROM rockphoto_epochs WHERE "
             "id = ANY(?) ORDER BY id FOR NO KEY UPDATE", (ids,)).fetchall()
@@ -502,12 +533,22 @@ class PostgisSiteStore(SqlSiteStore):
         for eid, _name, version, _by, _at in rows:
             self._db.execute("UPDATE rockphoto_epochs SET version = version + 1, "
                              "changed_by = ?, changed_at = ? WHERE id = ?", (who, at, eid))
-            self._seen[eid] = version + 1
+            self._tx_claimed[eid] = version + 1
 
     def epoch_version(self, name):
         """(version, changed_by, changed_at) of an epoch, as stored now."""
         return tuple(self._db.execute("SELECT version, changed_by, changed_at FROM "
                                       "rockphoto_epochs WHERE name = ?", (name,)).fetchone())
+
+    def _after_copy(self, tables):
+        """After rows were copied with their ids: the identity columns go on
+        after the largest id."""
+        for table in tables:
+            if table in _ID_TABLES:
+                self._db.execute("SELECT setval(pg_get_serial_sequence(?, 'id'), "
+                                 "GREATEST((SELECT MAX(id) FROM %s), 1), "
+                                 "(SELECT MAX(id) FROM %s) IS NOT NULL)" % (table, table),
+                                 (table,))
 
     # --- map layers ---------------------------------------------------------------------
     def write_map_layers(self, layers):

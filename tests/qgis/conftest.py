@@ -58,3 +58,6 @@ def loaded_plugin(qgis_iface, qgis_processing, no_rockphoto_provider):
     if plugin.provider is not None or plugin.menu is not None:
         plugin.unload()
     process_deferred_deletes()
+
+
+from tests.pg_cluster import pg_cluster, pg_database  # noqa: E402,F401  (PostgreSQL fixtures)

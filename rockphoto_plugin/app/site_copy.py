@@ -1,0 +1,84 @@
+"""Copy a whole site from one store to another (issue 19): a GeoPackage site
+into PostGIS and back, without loss.
+
+Every table of the site is copied row by row with its ids (so runs keep
+their numbers), in one transaction of the destination; photos' paths are
+made absolute from the source's photo folder and stored as the destination
+stores them (relative to its own folder or photo root when inside it).  The
+destination must be a new, empty site.  Map layers are not copied: they are
+built from the site's content (``monitoring``) wherever it lives.
+"""
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
+
+from .site_store import Photo, SiteError, create_site, open_site
+
+#: the site's tables, parents first
+TABLES = ("rockphoto_site", "rockphoto_cameras", "rockphoto_epochs", "rockphoto_photos",
+          "rockphoto_observations", "rockphoto_scalebars", "rockphoto_control",
+          "rockphoto_runs", "rockphoto_result_points", "rockphoto_result_photos",
+          "rockphoto_result_cameras", "rockphoto_result_residuals")
+#: kept by each store itself
+_OWN_KEYS = {"schema_version"}
+
+
+def _columns(store, table):
+    return [d[0] for d in store._db.execute("SELECT * FROM %s WHERE 1 = 0" % table).description]
+
+
+def copy_site(src, dst):
+    """Copy everything of the open site ``src`` into the open, empty site
+    ``dst`` (one transaction); returns {table: rows copied}."""
+    if dst.epochs() or dst.cameras() or dst.control() or dst.scalebars():
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the destination site is not empty; copy into a new site")),
+                        path=dst.path)
+    counts = {}
+    with dst.transaction():
+        for table in TABLES:
+            src_cols = _columns(src, table)
+            cols = [c for c in _columns(dst, table) if c in src_cols]
+            rows = src._rows("SELECT %s FROM %s" % (", ".join(cols), table))
+            if table == "rockphoto_site":
+                dst._db.executemany("DELETE FROM rockphoto_site WHERE key = ?",
+                                    [(r["key"],) for r in rows if r["key"] not in _OWN_KEYS])
+                rows = [r for r in rows if r["key"] not in _OWN_KEYS]
+            elif table == "rockphoto_photos":
+                for r in rows:
+                    full = src.photo_path(Photo("", r["name"], r["camera"], r["path"]))
+                    r["path"] = dst._stored_path(full)
+            dst._db.executemany("INSERT INTO %s (%s) VALUES (%s)" % (
+                table, ", ".join(cols), ", ".join("?" * len(cols))),
+                [tuple(r[c] for c in cols) for r in rows])
+            counts[table] = len(rows)
+        reset = getattr(dst, "_after_copy", None)
+        if reset is not None:
+            reset(TABLES)
+    return counts
+
+
+def copy_site_to(source, destination, name=None):
+    """Copy the site named ``source`` into a new site named ``destination``
+    (a GeoPackage path or a PostgreSQL URL); returns {table: rows copied}.
+    A failed copy leaves no destination behind."""
+    with open_site(source) as src:
+        info = src.info()
+        dst = create_site(destination, name or info.get("name", ""), info.get("crs", ""))
+        try:
+            return copy_site(src, dst)
+        except BaseException:
+            dst.close()
+            _remove_site(destination)
+            raise
+        finally:
+            dst.close()
+
+
+def _remove_site(name):
+    import os
+
+    from .postgis_store import drop_site, is_postgres_name
+    if is_postgres_name(name):
+        drop_site(name)
+    elif os.path.exists(name):
+        os.remove(name)

@@ -1,0 +1,283 @@
+"""The PostGIS site store (issue 19) against a private PostgreSQL 15 +
+PostGIS 3 cluster: many sites in one database, a GeoPackage → PostGIS →
+GeoPackage round trip without loss, forward-only migrations, two writers of
+one epoch from two processes, different epochs in parallel, a connection
+killed in the middle of a change, a read-only role, passwords masked."""
+import os
+import subprocess
+import sys
+import textwrap
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from rockphoto_plugin.app import postgis_store
+from rockphoto_plugin.app.postgis_store import list_sites, masked
+from rockphoto_plugin.app.site_copy import copy_site_to
+from rockphoto_plugin.app.site_store import (Bar, ControlPoint, Epoch, Observation, Photo,
+                                             SiteError, create_site, import_project_files,
+                                             open_site)
+from rockphoto_plugin.core.adjustment import adjust
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+EXAMPLE = os.path.join(ROOT, "examples", "slope")
+FILES = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations")]
+BARS = os.path.join(EXAMPLE, "scalebars.csv")
+
+
+@pytest.fixture
+def db(pg_cluster, pg_database):
+    return pg_cluster, pg_database
+
+
+def _dump(store):
+    """Everything a site holds, photos' paths absolute."""
+    info = {k: v for k, v in store.info().items() if k != "schema_version"}
+    out = {"info": info, "cameras": [(c.name, c.width_px, c.height_px, c.pixel_size_mm,
+                                      tuple(c.params)) for c in store.cameras()],
+           "details": store.camera_details(), "bars": store.scalebars(),
+           "control": store.control(),
+           "epochs": [(e.name, e.date, e.operator, e.weather, e.notes, e.id)
+                      for e in store.epochs()]}
+    for e in store.epochs():
+        out["photos", e.name] = [(p.name, p.camera, store.photo_path(p), p.exif, p.id)
+                                 for p in store.photos(e.name)]
+        out["obs", e.name] = store.observations(e.name)
+        out["runs", e.name] = store.runs(e.name)
+        for r in store.runs(e.name):
+            out["points", r["id"]] = {t: (tuple(x), tuple(c.ravel()))
+                                      for t, (x, c) in store.result_points(r["id"]).items()}
+            out["res", r["id"]] = store.residuals(r["id"])
+            out["stations", r["id"]] = [(p, tuple(x)) for p, x in store.result_stations(r["id"])]
+            out["interior", r["id"]] = sorted(store.result_cameras(r["id"]),
+                                              key=lambda x: (x["camera"], x["param"]))
+    return out
+
+
+def _adjusted_site(path):
+    site = create_site(path, "法面 A", crs="EPSG:6677")
+    import_project_files(site, "2026-10", *FILES, scalebars=BARS)
+    site.update_epoch("2026-10", Epoch("2026-10", "2026-10-01T10:00:00+09:00", "山田",
+                                       "晴れ", "notes"))
+    site.add_epoch(Epoch("2026-11", None, "", "", ""))
+    site.save_adjustment("2026-10", adjust(site.network("2026-10")))
+    site.put_control(ControlPoint("T0001", (1.5, 2.25, 3.125), (0.001, 0.002, 0.003)))
+    return site
+
+
+def test_round_trip_geopackage_postgis_geopackage(db, tmp_path):
+    cluster, name = db
+    src_path = tmp_path / "a.gpkg"
+    with _adjusted_site(src_path) as src:
+        before = _dump(src)
+    url = cluster.url(name, "slope_a")
+    counts = copy_site_to(str(src_path), url)
+    assert counts["rockphoto_observations"] > 100 and counts["rockphoto_runs"] == 1
+    with open_site(url) as pg:
+        middle = _dump(pg)
+        assert pg.info()["schema_version"] == str(postgis_store.PG_SCHEMA_VERSION)
+        # identity columns go on after the copied ids
+        assert pg.add_epoch(Epoch("2026-12")) > max(e[5] for e in middle["epochs"])
+        pg.delete_epoch("2026-12")
+    back = tmp_path / "b.gpkg"
+    copy_site_to(url, str(back))
+    with open_site(back) as again:
+        after = _dump(again)
+    assert middle == before
+    assert after == before
+    run = before["runs", "2026-10"][0]["id"]
+    assert len(before["points", run]) > 50 and before["info"]["crs"] == "EPSG:6677"
+
+
+def test_many_sites_in_one_database(db, tmp_path):
+    cluster, name = db
+    for key, title in (("north", "北法面"), ("south", "南法面")):
+        with create_site(cluster.url(name, key), title) as s:
+            s.add_epoch(Epoch("e-" + key))
+    assert list_sites(cluster.url(name)) == [("north", "北法面"), ("south", "南法面")]
+    with open_site(cluster.url(name, "north")) as s:
+        assert [e.name for e in s.epochs()] == ["e-north"]
+    with pytest.raises(SiteError, match=r"no site 'west' in this database \(it holds: north, "
+                                        r"south\)"):
+        open_site(cluster.url(name, "west"))
+    with pytest.raises(SiteError, match="holds a site 'north' already"):
+        create_site(cluster.url(name, "north"), "again")
+    with pytest.raises(SiteError, match="needs site=KEY"):
+        open_site(cluster.url(name))
+
+
+def test_previous_schema_is_upgraded_and_a_newer_one_refused(db):
+    cluster, name = db
+    url = cluster.url(name, "old")
+    postgis_store.create_schema(url, "old site", upto=1)
+    conn = cluster.connect(name)
+    cur = conn.cursor()
+    cur.execute("SELECT count(*) FROM information_schema.columns WHERE table_schema = "
+                "'site_old' AND table_name = 'rockphoto_epochs' AND column_name = 'version'")
+    assert cur.fetchone()[0] == 0
+    with open_site(url) as s:                   # upgraded when opened
+        assert s.info()["schema_version"] == str(postgis_store.PG_SCHEMA_VERSION)
+        s.add_epoch(Epoch("e1"))
+        assert s.epoch_version("e1")[0] == 0
+    cur.execute("UPDATE site_old.rockphoto_site SET value = '99' WHERE key = 'schema_version'")
+    with pytest.raises(SiteError) as err:
+        open_site(url)
+    assert "newer rockphoto (site schema 99" in str(err.value)
+    assert "\n" not in str(err.value)
+    conn.close()
+
+
+def _epoch_site(url):
+    with create_site(url, "s") as s:
+        s.put_camera(__import__("rockphoto_plugin.core.project_files", fromlist=["x"])
+                     .read_cameras(FILES[0])[0])
+        for e in ("e1", "e2"):
+            s.add_epoch(Epoch(e))
+            s.add_photo(Photo(e, "P1", "D7500_18mm"))
+            s.set_observation(Observation(e, "P1", "T1", 1.0, 2.0))
+
+
+_WRITER = textwrap.dedent("""
+    import sys, time
+    sys.path.insert(0, %(root)r)
+    from rockphoto_plugin.app.site_store import Observation, SiteError, open_site
+    s = open_site(%(url)r)
+    s.observations(%(epoch)r)                  # read (the version it works on)
+    print("read", flush=True)
+    sys.stdin.readline()                       # wait for the go
+    t0 = time.time()
+    try:
+        s.set_observation(Observation(%(epoch)r, "P1", "T9", 5.0, 6.0, source="clicked"))
+        print("ok %%.2f" %% (time.time() - t0), flush=True)
+    except SiteError as exc:
+        print("error", exc, flush=True)
+""")
+
+
+def _writer(url, epoch):
+    p = subprocess.Popen([sys.executable, "-c", _WRITER % dict(root=ROOT, url=url,
+                                                               epoch=epoch)],
+                         stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+                         env=dict(os.environ, PGOPTIONS="-c lock_timeout=20000"))
+    assert p.stdout.readline().strip() == "read"
+    return p
+
+
+def _go(p):
+    p.stdin.write("go\n")
+    p.stdin.flush()
+    out = p.stdout.readline().strip()
+    p.wait(timeout=60)
+    return out
+
+
+def test_two_writers_of_one_epoch_from_two_processes(db):
+    cluster, name = db
+    url = cluster.url(name, "s")
+    _epoch_site(url)
+    first, second = _writer(url, "e1"), _writer(url, "e1")
+    assert _go(first).startswith("ok")
+    out = _go(second)
+    assert out.startswith("error") and "epoch 'e1' was changed by" in out and "reload" in out
+    assert "(%s@" % __import__("getpass").getuser() in out
+    with open_site(url) as s:                   # the first writer's change is all there
+        assert [(o.target, o.source) for o in s.observations("e1")] == [
+            ("T1", "imported"), ("T9", "clicked")]
+        assert s.epoch_version("e1")[0] == 3    # the setup's two changes, then the first
+
+
+def test_same_epoch_waits_then_conflicts_and_other_epochs_never_wait(db):
+    cluster, name = db
+    url = cluster.url(name, "s")
+    _epoch_site(url)
+    same, other = _writer(url, "e1"), _writer(url, "e2")
+    with open_site(url) as s:
+        s.observations("e1")
+        with s.transaction():                   # an open change of e1
+            s.set_observation(Observation("e1", "P1", "T5", 1.0, 1.0, source="clicked"))
+            out_other = _go(other)              # e2: does not wait for e1's change
+            assert out_other.startswith("ok") and float(out_other.split()[1]) < 5
+            result = {}
+            t = threading.Thread(target=lambda: result.setdefault("out", _go(same)))
+            t.start()
+            time.sleep(1.5)
+            assert t.is_alive()                 # e1: waits for the open change
+        t.join(60)
+    assert result["out"].startswith("error") and "epoch 'e1' was changed" in result["out"]
+    with open_site(url) as s:
+        assert {o.target for o in s.observations("e1")} == {"T1", "T5"}
+        assert {o.target for o in s.observations("e2")} == {"T1", "T9"}
+
+
+def test_connection_killed_mid_write_leaves_nothing(db):
+    cluster, name = db
+    url = cluster.url(name, "s")
+    _epoch_site(url)
+    admin = cluster.connect(name)
+    with open_site(url) as s:
+        pid = s._db.conn.get_backend_pid()
+        with pytest.raises(SiteError) as err:
+            with s.transaction():
+                s.add_epoch(Epoch("e3"))
+                s.add_photo(Photo("e3", "P1", "D7500_18mm"))
+                admin.cursor().execute("SELECT pg_terminate_backend(%s)", (pid,))
+                time.sleep(0.2)
+                s.set_observation(Observation("e3", "P1", "T1", 1.0, 2.0))
+    assert "connection to the database was lost" in str(err.value)
+    assert "nothing of the unfinished change was saved" in str(err.value)
+    with open_site(url) as s:
+        assert [e.name for e in s.epochs()] == ["e1", "e2"]
+    admin.close()
+
+
+def test_read_only_role_reads_and_refuses_writes_in_one_line(db):
+    cluster, name = db
+    url = cluster.url(name, "s")
+    _epoch_site(url)
+    admin = cluster.connect(name)
+    cur = admin.cursor()
+    cur.execute("CREATE ROLE client LOGIN")
+    cur.execute("GRANT USAGE ON SCHEMA site_s TO client")
+    cur.execute("GRANT SELECT ON ALL TABLES IN SCHEMA site_s TO client")
+    cur.execute("GRANT SELECT ON public.rockphoto_sites TO client")
+    admin.close()
+    with open_site(cluster.url(name, "s", user="client")) as s:
+        assert s.read_only
+        assert [o.target for o in s.observations("e1")] == ["T1"]
+        assert s.network("e1").n_obs == 1
+        for write in (lambda: s.add_epoch(Epoch("e9")),
+                      lambda: s.set_observation(Observation("e1", "P1", "T2", 1.0, 2.0)),
+                      lambda: s.put_control(ControlPoint("C", (0.0, 0.0, 0.0)))):
+            with pytest.raises(SiteError) as err:
+                write()
+            assert str(err.value).count("read-only") == 1 and "\n" not in str(err.value)
+        s._db.read_only = False                 # the database refuses it too
+        with pytest.raises(SiteError, match="read-only"):
+            s.add_scalebar(Bar("A", "B", 1.0, 0.001))
+
+
+def test_passwords_are_masked_in_messages(db):
+    cluster, name = db
+    secret = "postgresql://surveyor:s3cret@/%s?host=%s&port=%d&site=s&password=s3cret" % (
+        name, cluster.socket, cluster.port)
+    assert "s3cret" not in masked(secret)
+    with pytest.raises(SiteError) as err:
+        open_site(secret)                       # no such role: cannot connect
+    assert "s3cret" not in str(err.value) and "cannot connect" in str(err.value)
+    assert "surveyor:***@" in str(err.value)
+
+
+def test_service_names_a_site(db, tmp_path, monkeypatch):
+    cluster, name = db
+    service = tmp_path / "pg_service.conf"
+    service.write_text("[rockfall]\nhost=%s\nport=%d\ndbname=%s\nuser=%s\n" % (
+        cluster.socket, cluster.port, name, cluster.superuser))
+    monkeypatch.setenv("PGSERVICEFILE", str(service))
+    with create_site("postgresql:///?service=rockfall&site=east", "東") as s:
+        s.add_epoch(Epoch("e1"))
+    with open_site("service=rockfall site=east") as s:
+        assert [e.name for e in s.epochs()] == ["e1"]
+        assert s.info()["name"] == "東"
+    assert np.isfinite(1.0)
