@@ -859,7 +859,7 @@
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="664"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="679"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
@@ -1109,37 +1109,37 @@
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="331"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="340"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="337"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="346"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="359"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="368"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="369"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="378"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="377"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="386"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="383"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="392"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="387"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="396"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
@@ -1149,42 +1149,42 @@
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="576"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="591"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="606"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="621"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="610"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="625"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="659"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="674"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="684"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="699"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="708"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="723"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="717"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="732"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="742"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="757"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1414,7 +1414,7 @@
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="816"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="831"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -2414,42 +2414,42 @@
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="396"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="405"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="482"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="491"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="503"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="512"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="523"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="532"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="599"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="614"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="734"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="749"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="828"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="843"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="841"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="856"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -2707,6 +2707,66 @@
         <location filename="../rockphoto_plugin/app/site_workflow.py" line="133"/>
         <source>{path}: no camera for this photo ({reasons}); add one in the camera table and choose it</source>
         <translation>{path}：この写真のカメラがありません（{reasons}）。カメラ表に追加して選んでください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="80"/>
+        <source>a PostgreSQL site name needs site=KEY (letters, digits, _ or -, at most 40)</source>
+        <translation>PostgreSQL の現場名には site=キー が必要です（英字・数字・_・- で 40 文字まで）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="187"/>
+        <source>the connection to the database was lost ({msg}); nothing of the unfinished change was saved</source>
+        <translation>データベースとの接続が切れました（{msg}）。途中の変更は何も保存されていません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="193"/>
+        <source>the database refused the request: {msg}</source>
+        <translation>データベースが要求を拒否しました: {msg}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="199"/>
+        <source>read-only: this database role may read the site but not change it; nothing was changed</source>
+        <translation>読み取り専用: このデータベースロールは現場を読めますが変更できません。何も変更していません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="251"/>
+        <source>PostgreSQL sites need psycopg2 (Debian: python3-psycopg2)</source>
+        <translation>PostgreSQL の現場には psycopg2 が必要です（Debian: python3-psycopg2）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="260"/>
+        <source>cannot connect to the database: {msg}</source>
+        <translation>データベースに接続できません: {msg}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="340"/>
+        <source>the database holds a site &apos;{site}&apos; already; open it or choose another key</source>
+        <translation>このデータベースには現場 '{site}' がすでにあります。それを開くか、別のキーを選んでください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="394"/>
+        <source>this database holds no rockphoto site</source>
+        <translation>このデータベースには rockphoto の現場がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="402"/>
+        <source>no site &apos;{site}&apos; in this database (it holds: {value})</source>
+        <translation>このデータベースに現場 '{site}' はありません（あるのは: {value}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="424"/>
+        <source>read-only: the site&apos;s schema {version} needs an upgrade to {SCHEMA_VERSION}, which this role may not do</source>
+        <translation>読み取り専用: 現場スキーマ {version} は {SCHEMA_VERSION} への更新が必要ですが、このロールには更新の権限がありません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="523"/>
+        <source>epoch &apos;{epoch}&apos; was changed by {user} at {time}; reload the site and do it again (nothing of this change was saved)</source>
+        <translation>計測回 '{epoch}' は {user} が {time} に変更しました。現場を読み込み直してからやり直してください（この変更は何も保存されていません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_copy.py" line="32"/>
+        <source>the destination site is not empty; copy into a new site</source>
+        <translation>コピー先の現場が空ではありません。新しい現場にコピーしてください</translation>
     </message>
 </context>
 <context>
