@@ -909,7 +909,7 @@
         <translation>計測回の日付がありません：期間の規則と速度は評価していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="124"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="126"/>
         <source>file missing</source>
         <translation>ファイルがありません</translation>
     </message>
@@ -929,7 +929,7 @@
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="102"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="104"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
@@ -1314,32 +1314,32 @@
         <translation>座標変換のターゲット {targets} が（ほぼ）一直線上にあります：その直線まわりの回転が決まりません。直線から離れたターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="88"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="90"/>
         <source>not a folder (expected a compare output folder)</source>
         <translation>フォルダーではありません（計測回比較の出力フォルダーが必要です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="97"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="99"/>
         <source>file missing (not a compare output folder?)</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="164"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="166"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="180"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="184"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="271"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="291"/>
         <source>choose at least one epoch</source>
         <translation>計測回を1つ以上選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="278"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="298"/>
         <source>the site has no CRS: choose one (e.g. EPSG:6677)</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
@@ -2274,27 +2274,27 @@
         <translation>、大きさの規則 {min_diameter_px:.0f} 画素未満の {small} 点を除外</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="115"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="117"/>
         <source>not the alignment of a compare output ({msg})</source>
         <translation>計測回比較の出力の位置合わせではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="168"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="170"/>
         <source>similarity or rigid, not {transform!r}</source>
         <translation>similarity（相似変換）か rigid（剛体変換）を指定してください（{transform!r} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="173"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="175"/>
         <source>must be positive, not {ts_sigma_mm}</source>
         <translation>正の値が必要です（{ts_sigma_mm} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="188"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="192"/>
         <source>reading {folder}</source>
         <translation>{folder} を読み込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="215"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="234"/>
         <source>writing {out}</source>
         <translation>{out} を書き込み中</translation>
     </message>
@@ -2699,7 +2699,7 @@
         <translation>焦点距離不明：EXIF に FocalLength がありません。c_mm（レンズの焦点距離）を手で入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/export_job.py" line="230"/>
+        <location filename="../rockphoto_plugin/app/export_job.py" line="250"/>
         <source>export: {n} layers written to {path} ({layers}); arrows ×{factor:g}</source>
         <translation>書き出し：{n} 個のレイヤーを {path} に書き込みました（{layers}）。矢印 ×{factor:g}</translation>
     </message>
@@ -2767,6 +2767,11 @@
         <location filename="../rockphoto_plugin/app/site_copy.py" line="32"/>
         <source>the destination site is not empty; copy into a new site</source>
         <translation>コピー先の現場が空ではありません。新しい現場にコピーしてください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/commands/copy_site.py" line="25"/>
+        <source>copied {n} rows into {site} ({tables})</source>
+        <translation>{site} に {n} 行をコピーしました（{tables}）</translation>
     </message>
 </context>
 <context>

@@ -31,6 +31,7 @@ COMMAND_MODULES = [
     "sheet",
     "pipeline",
     "export",
+    "copy_site",
 ]
 
 
@@ -73,9 +74,15 @@ def _inputs(args):
 OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report")
 
 
+def _names_a_database(out):
+    """True when ``--out`` names a site in PostgreSQL (not a file to check)."""
+    from rockphoto_plugin.app.postgis_store import is_postgres_name
+    return isinstance(out, str) and is_postgres_name(out)
+
+
 def _run(args):
     try:
-        if getattr(args, "out_kind", None):
+        if getattr(args, "out_kind", None) and not _names_a_database(args.out):
             check_output(args.out, args.out_kind)
         with protecting(_inputs(args)):
             return int(args.func(args) or 0)

@@ -25,6 +25,7 @@ from rockphoto_plugin.core.outputs import check_output, json_text, write_file
 from rockphoto_plugin.core.project_files import read_table
 
 from .gpkg_layers import Srs, write_layers
+from .postgis_store import is_postgres_name, masked
 from .jobs import Cancelled, NoFeedback
 from .map_layers import CompareData, LayerInputs, LayerOptions, build_layers
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
@@ -35,7 +36,8 @@ TRANSFORMS = ("similarity", "rigid")
 @dataclass
 class ExportLayersRequest:
     epochs: Sequence[str]                 # adjust output folders (the reference first)
-    out: str                              # GeoPackage: new, or existing (layers replaced)
+    out: str                              # GeoPackage: new, or existing (layers replaced);
+    #                                       or a PostgreSQL site (postgresql://…?site=KEY)
     crs: Optional[str] = None             # EPSG:NNNN of the map layers
     compare: Optional[str] = None         # compare output folder
     georef: Optional[str] = None          # total-station coordinates of >= 3 targets
@@ -174,7 +176,9 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
                                  "EngineMessages",
                                  "must be positive, not {ts_sigma_mm}"),
                                  ts_sigma_mm=request.ts_sigma_mm), field="--ts-sigma-mm")
-    check_output(request.out, "file")
+    into_database = is_postgres_name(request.out)
+    if not into_database:
+        check_output(request.out, "file")
     info = crs_info(request.crs) if request.crs else None
     if info is None and (request.georef or request.ts or request.epochs_in_crs):
         raise InputError(Message(QT_TRANSLATE_NOOP(
@@ -198,7 +202,20 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
         read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
         read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
     inputs.stations = {k: v for k, v in inputs.stations.items() if v}
+    if into_database:
+        with _database_site(request.out, request.crs) as site:
+            return _build_and_write(inputs, info, request, request.out, feedback, site)
     return _build_and_write(inputs, info, request, request.out, feedback)
+
+
+def _database_site(name, crs):
+    """The PostgreSQL site ``--out`` names: opened, or made (key as its name)."""
+    from .postgis_store import list_sites, parse_site_name
+    from .site_store import create_site, open_site
+    key = parse_site_name(name)[1]
+    if key in {k for k, _title in list_sites(name)}:
+        return open_site(name)
+    return create_site(name, key, crs or "")
 
 
 def _options(request):
@@ -209,6 +226,8 @@ def _options(request):
 
 
 def _build_and_write(inputs, info, request, out, feedback, site=None):
+    in_database = is_postgres_name(out)
+    out = masked(out)                   # (what is shown: no password)
     build = build_layers(inputs, srs_of(info) if info else None, _options(request), feedback)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
@@ -223,7 +242,8 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
     report_path = None
     if build.georef is not None or request.epochs_in_crs:
         report_path = request.report or os.path.join(
-            os.path.dirname(os.path.abspath(out)), "georef.json")
+            os.getcwd() if in_database else os.path.dirname(os.path.abspath(out)),
+            "georef.json")
         write_file(report_path, json_text(dict(build.report, gpkg=out)))
     feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     counts = {lyr.name: len(lyr.features) for lyr in build.layers}

@@ -7,13 +7,18 @@ from tests.site_fixtures import exported_scenario
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
+def scenario(tmp_path_factory):
+    return exported_scenario(tmp_path_factory.mktemp("georef"), ellipses=True)
+
+
+@pytest.fixture(scope="module")
+def built(scenario):
     from rockphoto_plugin.app.export_job import read_compare_folder, srs_of
     from rockphoto_plugin.app.map_layers import LayerInputs, build_layers
     from rockphoto_plugin.core.crs import crs_info
     from rockphoto_plugin.core.deformation.epochs import read_epoch
     from rockphoto_plugin.core.deformation.tsfile import read_ts_points
-    sc, _out, _res = exported_scenario(tmp_path_factory.mktemp("georef"), ellipses=True)
+    sc, _out, _res = scenario
     eps = [read_epoch(p) for p in sc["epochs"]]
     return build_layers(LayerInputs(eps, read_compare_folder(sc["compare"]),
                                     georef=read_ts_points(sc["ts_georef"])),
@@ -54,3 +59,25 @@ def test_layers_in_postgis_with_crs_z_index_and_styles(pg_cluster, pg_database, 
         cur.execute("SELECT srid FROM geometry_columns WHERE f_table_schema = 'site_north' AND "
                     "f_table_name = %s", (lyr.name,))
         assert cur.fetchone()[0] == lyr.srs.srs_id
+
+
+def test_cli_export_into_a_database_site(pg_cluster, pg_database, scenario, tmp_path, capsys,
+                                         monkeypatch):
+    """``export --out postgresql://…?site=KEY``: the site is made (or opened) and
+    its layers written; the report goes to the current folder."""
+    from rockphoto_plugin.cli import main
+    sc, _out, _res = scenario
+    monkeypatch.chdir(tmp_path)
+    url = pg_cluster.url(pg_database, "east")
+    args = ["export", "--epochs"] + sc["epochs"] + ["--compare", sc["compare"], "--georef",
+                                                   sc["ts_georef"], "--crs", "EPSG:6677",
+                                                   "--out", url]
+    assert main(args) == 0
+    assert main(args) == 0                      # opened the second time, layers replaced
+    assert "layers written to postgresql://" in capsys.readouterr().out
+    assert (tmp_path / "georef.json").is_file()
+    cur = pg_cluster.connect(pg_database).cursor()
+    cur.execute("SELECT count(*) FROM site_east.targets")
+    assert cur.fetchone()[0] > 0
+    cur.execute("SELECT value FROM site_east.rockphoto_site WHERE key = 'crs'")
+    assert cur.fetchone()[0] == "EPSG:6677"

@@ -281,3 +281,21 @@ def test_service_names_a_site(db, tmp_path, monkeypatch):
         assert [e.name for e in s.epochs()] == ["e1"]
         assert s.info()["name"] == "東"
     assert np.isfinite(1.0)
+
+
+def test_cli_copy_site_and_its_bad_input(db, tmp_path, capsys):
+    from rockphoto_plugin.cli import main
+    cluster, name = db
+    src = tmp_path / "a.gpkg"
+    with create_site(src, "a") as s:
+        import_project_files(s, "e1", *FILES, scalebars=BARS)
+    url = cluster.url(name, "copy").replace("@/", ":hunter2@/")
+    assert main(["copy-site", str(src), url]) == 0
+    out = capsys.readouterr().out
+    assert "rows into postgresql://" in out and "observations" in out and "hunter2" not in out
+    assert main(["copy-site", str(src), url]) == 2          # the key is taken
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "holds a site 'copy' already" in err
+    assert "hunter2" not in err
+    with open_site(url) as s, open_site(src) as g:
+        assert s.observations("e1") == g.observations("e1")
