@@ -4,144 +4,174 @@
 <context>
     <name>AdjustAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="71"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="74"/>
         <source>Bundle adjustment</source>
         <translation>バンドル調整</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="74"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="77"/>
         <source>Photogrammetry</source>
         <translation>写真測量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="96"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="104"/>
         <source>Cameras file (CSV)</source>
         <translation>カメラファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="98"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="106"/>
         <source>Images file (CSV)</source>
         <translation>画像ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="100"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
         <source>Image observations file (CSV)</source>
         <translation>画像観測ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="102"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="110"/>
         <source>Scale bars file (CSV)</source>
         <translation>スケールバーファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="105"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="113"/>
         <source>Control points file (CSV)</source>
         <translation>基準点ファイル (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>Datum</source>
         <translation>座標系の基準 (データム)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="115"/>
-        <source>Free interior parameters</source>
-        <translation>推定する内部標定要素</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="117"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="130"/>
         <source>A-priori image sigma (px)</source>
         <translation>画像座標の事前標準偏差 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="122"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="135"/>
         <source>Open the adjusted points as a layer</source>
         <translation>調整済みの点をレイヤとして開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="125"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="138"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="128"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="141"/>
         <source>Sigma naught</source>
         <translation>単位重みの標準偏差 σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="129"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="142"/>
         <source>Sigma naught (px)</source>
         <translation>単位重みの標準偏差 σ0 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="131"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="144"/>
         <source>RMS of residuals (px)</source>
         <translation>残差の RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="132"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="145"/>
         <source>Mean point sigma XYZ (m)</source>
         <translation>点の平均標準偏差 XYZ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="154"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="167"/>
         <source>Invalid datum index: {}</source>
         <translation>無効なデータム番号です: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="162"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="177"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="165"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="180"/>
         <source>Datum: {}; free interior parameters: {}</source>
         <translation>データム: {}、推定する内部標定要素: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="202"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="218"/>
         <source>RockPhoto points</source>
         <translation>RockPhoto 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="199"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="215"/>
         <source>Could not open {} as a layer</source>
         <translation>{} をレイヤとして開けませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="83"/>
         <source>Adjusts one epoch of target photographs by a self-calibrating bundle adjustment and writes points.csv, points_cov.csv, cameras.csv, images.csv, residuals.csv and summary.json into the output folder.</source>
         <translation>1 計測回分のターゲット写真をセルフキャリブレーション付きバンドル調整で解き、points.csv、points_cov.csv、cameras.csv、images.csv、residuals.csv、summary.json を出力フォルダに書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="83"/>
         <source>Input files are UTF-8 CSV with one header row: cameras (camera,width_px,height_px,pixel_size_mm,c_mm,...), images (image,camera,...), observations (image,target,col_px,row_px[,sigma_px]), optional scale bars (from,to,length_m,sigma_m) and control points (target,X,Y,Z,sX,sY,sZ).</source>
         <translation>入力ファイルはヘッダ行 1 行付きの UTF-8 CSV です: カメラ (camera,width_px,height_px,pixel_size_mm,c_mm,...)、画像 (image,camera,...)、観測 (image,target,col_px,row_px[,sigma_px])、任意でスケールバー (from,to,length_m,sigma_m) と基準点 (target,X,Y,Z,sX,sY,sZ)。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="80"/>
-        <source>Free interior parameters: a comma-separated list such as c,xp,yp,k1,k2,k3,p1,p2 (add b1,b2 for affinity), or none for a calibrated camera.</source>
-        <translation>推定する内部標定要素: c,xp,yp,k1,k2,k3,p1,p2 のようなカンマ区切りの一覧 (アフィン歪みには b1,b2 を追加)。検定済みカメラでは none。</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>auto (control if a control file is given)</source>
         <translation>自動（基準点ファイルがあれば基準点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>inner constraints on the targets (G3)</source>
         <translation>ターゲットへの内部拘束（G3）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>inner constraints on the photos and targets (G1G3)</source>
         <translation>写真とターゲットへの内部拘束（G1G3）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="108"/>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="116"/>
         <source>control points</source>
         <translation>基準点</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="83"/>
+        <source>Lens model: default (Brown's c,xp,yp,k1,k2,k3,p1,p2, and the affinity b1,b2 when the data show it significant), extended (also polynomial corrections of degree 3–6, each group kept when significant), brown, a comma-separated list of free parameters such as c,xp,yp,k1,k2, or none for a calibrated camera.</source>
+        <translation>レンズモデル：default（Brown の c,xp,yp,k1,k2,k3,p1,p2 と、データが有意と示すときのアフィン b1,b2）、extended（3～6 次の多項式補正も推定し、各グループは有意なときだけ残す）、brown、c,xp,yp,k1,k2 のような推定する要素のカンマ区切りの一覧、または校正済みカメラなら none。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="83"/>
+        <source>Split check: adjust two independent photo sets (by camera, series or station) alone and compare them, a check of the stated precision that needs no reference.</source>
+        <translation>分割検査：独立な二つの写真の組（カメラ、撮影シリーズ、撮影点ごと）を別々に調整して比較します。基準座標の要らない、示された精度の検査です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="123"/>
+        <source>Lens model or free interior parameters</source>
+        <translation>レンズモデルまたは推定する内部標定要素</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>Split check of the stated precision</source>
+        <translation>示された精度の分割検査</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>by camera</source>
+        <translation>カメラごと</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>by photo series (folder)</source>
+        <translation>撮影シリーズ（フォルダ）ごと</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/processing/adjust_algorithm.py" line="126"/>
+        <source>by station</source>
+        <translation>撮影点ごと</translation>
     </message>
 </context>
 <context>
@@ -699,12 +729,12 @@
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="638"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="774"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="102"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="184"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
@@ -734,12 +764,12 @@
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="178"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="232"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="182"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="236"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
@@ -764,7 +794,7 @@
         <translation>平面の後方交会に失敗しました：点がカメラの後ろにあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/jobs.py" line="22"/>
+        <location filename="../rockphoto_plugin/core/jobs.py" line="21"/>
         <source>must be a positive number</source>
         <translation>正の数値が必要です</translation>
     </message>
@@ -844,7 +874,7 @@
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="130"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="212"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
@@ -854,32 +884,32 @@
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="226"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="382"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="679"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="712"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="265"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="421"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="290"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="446"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="306"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="462"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="309"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="465"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
@@ -1104,42 +1134,42 @@
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/run_report.py" line="190"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="193"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="340"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="355"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="346"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="361"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="368"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="383"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="378"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="393"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="386"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="401"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="392"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="407"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="396"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="411"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
@@ -1149,42 +1179,42 @@
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="591"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="606"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="621"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="644"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="625"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="649"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="674"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="707"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="699"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="732"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="723"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="756"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="732"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="768"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="757"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="795"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1229,7 +1259,7 @@
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="692"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="828"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
@@ -1264,17 +1294,17 @@
         <translation>コードなしターゲットとして残しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="374"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="385"/>
         <source>unknown</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="260"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="314"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="388"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="463"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
@@ -1349,57 +1379,57 @@
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="314"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="330"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="350"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="366"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="392"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="408"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="557"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="574"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="345"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="361"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="540"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="557"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="628"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="645"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="263"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="382"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="398"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
@@ -1414,7 +1444,7 @@
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="831"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="874"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -1464,87 +1494,87 @@
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="133"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="145"/>
         <source>photo &apos;{image_names}&apos; has only {per_img} target(s) (at least {MIN_POINTS_PER_PHOTO} needed) and was left out</source>
         <translation>写真 '{image_names}' のターゲットは {per_img} 点だけです（{MIN_POINTS_PER_PHOTO} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="145"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="157"/>
         <source>target &apos;{target_names}&apos; is seen in one photo only and was left out</source>
         <translation>ターゲット '{target_names}' は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="173"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="227"/>
         <source>unknown datum &apos;{datum}&apos; (use {value})</source>
         <translation>不明なデータム '{datum}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="210"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="264"/>
         <source>control point &apos;{target_names}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
         <translation>基準点 '{target_names}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="253"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="307"/>
         <source>no usable observation is left (every photo has fewer than {MIN_POINTS_PER_PHOTO} targets or every target fewer than two rays)</source>
         <translation>使える観測が残っていません（どの写真もターゲットが {MIN_POINTS_PER_PHOTO} 点未満か、どのターゲットも光線が2本未満です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="354"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="429"/>
         <source>data snooping stopped after {rounds} rounds with observations still above its level |w| &gt; {level:.2f} (the round limit)</source>
         <translation>データスヌーピングは {rounds} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {level:.2f} を超える観測がまだ残っています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="363"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="438"/>
         <source>target &apos;{target_names}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
         <translation>ターゲット '{target_names}'：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="380"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="455"/>
         <source>target &apos;{target_names}&apos; could not be intersected and was left out</source>
         <translation>ターゲット '{target_names}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="393"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="468"/>
         <source>the adjustment did not converge in {iterations} iterations</source>
         <translation>調整計算は {iterations} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="398"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="473"/>
         <source>sigma0 is {sigma0:.1f}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {sigma0:.1f} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="407"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="482"/>
         <source>camera &apos;{cam}&apos;: parameters {p} and {q} are correlated ({rho:.3f})</source>
         <translation>カメラ '{cam}'：内部標定要素 {p} と {q} の相関が高い（{rho:.3f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="595"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="731"/>
         <source>scale bar {bar} was left out: its target {target_names} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target_names} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="613"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="749"/>
         <source>the scale bars {value} contradict each other (scale bar {bar}: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {value} が互いに矛盾しています（スケールバー {bar}：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m、w = {w:.1f}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="621"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="757"/>
         <source>scale bar {bar} disagrees with the network: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="645"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="781"/>
         <source>scale bar {bar} fails its test: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="668"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="804"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {ratio:g} x the median {value}) and are left out of the datum and of the summary&apos;s sigma: {names}{more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {value} の {ratio:g} 倍超）、データムと集計の標準偏差から除外しました：{names}{more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="694"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="830"/>
         <source>{n} target(s) are seen under an intersection angle below {min_angle_deg:.0f}° (weak geometry): {names}{more}</source>
         <translation>{n} 点のターゲットは交会角が {min_angle_deg:.0f}° 未満です（弱い幾何条件）：{names}{more}</translation>
     </message>
@@ -1564,12 +1594,7 @@
         <translation>最良の写真の組（'{image_names}'、'{image_names2}'）でも視差が小さい（{ang:.1f}°）ため、概略値が不正確なおそれがあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/camera_model.py" line="181"/>
-        <source>unknown interior parameter &apos;{name}&apos; (known: {value})</source>
-        <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/core/camera_model.py" line="188"/>
+        <location filename="../rockphoto_plugin/core/camera_model.py" line="291"/>
         <source>sigma of &apos;{name}&apos; must be positive</source>
         <translation>'{name}' の標準偏差は正の値が必要です</translation>
     </message>
@@ -1764,7 +1789,7 @@
         <translation>透視偏心: ターゲット {targets} 個の観測 {observations} 件を補正、RMS {rms_px:.4f} 画素、最大 {max_px:.4f} 画素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="26"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="28"/>
         <source>not UTF-8 text ({reason})</source>
         <translation>UTF-8 のテキストではありません（{reason}）</translation>
     </message>
@@ -1774,7 +1799,7 @@
         <translation>正しい JSON ではありません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="31"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="33"/>
         <source>cannot read: {strerror}</source>
         <translation>読み込めません：{strerror}</translation>
     </message>
@@ -1874,77 +1899,77 @@
         <translation>見出し行に列 {value} がありません（あった列：{found}）{hint}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="81"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="163"/>
         <source>&apos;{text}&apos; is not a number</source>
         <translation>'{text}' は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="87"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="169"/>
         <source>&apos;{text}&apos; is not a finite number</source>
         <translation>'{text}' は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="92"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="174"/>
         <source>must be positive, got {text}</source>
         <translation>正の値が必要です（{text}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="114"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="196"/>
         <source>camera &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>カメラ '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="142"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="224"/>
         <source>image &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>写真 '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="150"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="232"/>
         <source>camera &apos;{cam}&apos; is not in the cameras file</source>
         <translation>カメラ '{cam}' はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="161"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="243"/>
         <source>&apos;{epoch}&apos; is not an ISO 8601 date/time</source>
         <translation>'{epoch}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="184"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="340"/>
         <source>image &apos;{img}&apos; is not in the images file</source>
         <translation>写真 '{img}' は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="196"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="352"/>
         <source>column {col:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>列座標 {col:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="203"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="359"/>
         <source>row {row:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>行座標 {row:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="214"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="370"/>
         <source>target &apos;{tgt}&apos; measured twice in photo &apos;{img}&apos; (first on line {seen})</source>
         <translation>ターゲット '{tgt}' が写真 '{img}' で2回測定されています（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="240"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="396"/>
         <source>target &apos;{t}&apos; has no image observation</source>
         <translation>ターゲット '{t}' には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="255"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="411"/>
         <source>the scale bar {a}-{b} of {length:g} m is listed twice (first on line {seen})</source>
         <translation>長さ {length:g} m のスケールバー {a}-{b} が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="280"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="436"/>
         <source>control target &apos;{t}&apos; listed twice (first on line {seen})</source>
         <translation>基準点 '{t}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="296"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="452"/>
         <source>{path}, line {line}: control point &apos;{t}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 '{t}' はどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1954,32 +1979,32 @@
         <translation>ターゲット {name} は写真 {j} に写っていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="356"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="367"/>
         <source>camera &apos;{camera}&apos; parameter {parameter}</source>
         <translation>カメラ '{camera}' のパラメータ {parameter}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="361"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="372"/>
         <source>photo &apos;{photo}&apos; {unknown}</source>
         <translation>写真 '{photo}' の {unknown}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="366"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="377"/>
         <source>target &apos;{target}&apos; {coordinate}</source>
         <translation>ターゲット '{target}' の {coordinate}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="375"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="386"/>
         <source>the normal equations are singular (the network does not determine every unknown); weakest: {weakest}. Check the datum (control points or scale bars), fix camera parameters the photos cannot determine, or add photos</source>
         <translation>正規方程式が特異です（ネットワークがすべての未知数を決められません）。最も弱いもの：{weakest}。データム（基準点またはスケールバー）を確認するか、写真で決まらないカメラパラメータを固定するか、写真を追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="452"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="463"/>
         <source>iteration {it}</source>
         <translation>反復 {it}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/solver.py" line="463"/>
+        <location filename="../rockphoto_plugin/core/solver.py" line="474"/>
         <source>{n} observation(s) lie behind their photo, e.g. target &apos;{target_names}&apos; in photo &apos;{image_names}&apos;</source>
         <translation>{n} 件の観測が写真の後ろ側にあります（例：写真 '{image_names}' のターゲット '{target_names}'）</translation>
     </message>
@@ -2329,77 +2354,77 @@
         <translation>GeoPackage に書き込めません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="227"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="243"/>
         <source>target &apos;{target}&apos; is not among the photogrammetric targets of the reference epoch {label}: left out</source>
         <translation>ターゲット '{target}' は基準計測回 {label} の写真測量のターゲットにありません：除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {label}; found {n} ({value}){detail}</source>
         <translation>座標変換には、このファイルと基準計測回 {label} の両方にあるターゲットが3点以上必要です（{n} 点：{value}）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>; not in the photogrammetry: {targets}</source>
         <translation>。写真測量にないもの：{targets}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="234"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>&apos;{target}&apos; (line {line})</source>
         <translation>'{target}'（{line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="269"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
         <source>the georeferencing residuals are large (RMS {x:.1f} mm) but with east and north exchanged they would be {x2:.1f} mm: the columns were read as {columns}; the file seems to have {other}</source>
         <translation>座標変換の残差が大きく（RMS {x:.1f} mm）、東と北を入れ替えると {x2:.1f} mm になります：列は {columns} として読みましたが、ファイルは {other} のようです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="294"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="310"/>
         <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {value}, or give a fourth target</source>
         <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {value} であることを確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="322"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="338"/>
         <source>the reference epoch of the comparison, {reference}, is not among the epochs given ({value})</source>
         <translation>比較の基準計測回 {reference} が、指定した計測回（{value}）の中にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="364"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="380"/>
         <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x:.1f} mm at target {targets} (targets nearly on one line or far from the others?)</source>
         <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {targets} で {x:.1f} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="372"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="388"/>
         <source>georeferencing ({transform}, {n} targets): residual RMS {rms:.1f} mm (E {rms_e:.1f}, N {rms_n:.1f}, H {rms_h:.1f}){detail}</source>
         <translation>座標変換（{transform}、ターゲット {n} 点）：残差 RMS {rms:.1f} mm（E {rms_e:.1f}、N {rms_n:.1f}、H {rms_h:.1f}）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="372"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="388"/>
         <source>; left out: {targets}</source>
         <translation>、除外：{targets}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="382"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="398"/>
         <source>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  (predicted from the others: {loo_r_mm:5.1f} mm){detail}</source>
         <translation>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  （他の点からの予測：{loo_r_mm:5.1f} mm）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="438"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="454"/>
         <source>the exaggeration must be positive, not {exag}</source>
         <translation>拡大率は正の値が必要です（{exag} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="582"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="599"/>
         <source>{path}:{lines}: check point &apos;{t}&apos; is not among the photogrammetric targets</source>
         <translation>{path}:{lines}：検査点 '{t}' は写真測量のターゲットにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="592"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="609"/>
         <source>total-station check: {n} points, RMS {rms_mm:.1f} mm, {n_out} outlier(s)</source>
         <translation>トータルステーションによる検査：{n} 点、RMS {rms_mm:.1f} mm、外れ値 {n_out} 点</translation>
     </message>
@@ -2409,47 +2434,47 @@
         <translation>写真 '{photo}' にはすでに '{new_target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/run_report.py" line="199"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="202"/>
         <source>epoch &apos;{epoch}&apos; has no run {run_id}</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="405"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="420"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="491"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="506"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="512"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="527"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="532"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="547"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="614"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="637"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="749"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="787"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="843"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="886"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="856"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="899"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -2529,17 +2554,17 @@
         <translation>、相似変換の RMS {sim:.2f} mm</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/commands/compare.py" line="63"/>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="60"/>
         <source>joint set &apos;{name}&apos; listed twice (first on line {first})</source>
         <translation>節理群 '{name}' が2回記載されています（最初は {first} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/commands/compare.py" line="70"/>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="67"/>
         <source>dip must be 0..90, got {dip:g}</source>
         <translation>傾斜は 0～90 である必要があります（{dip:g}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/commands/compare.py" line="76"/>
+        <location filename="../rockphoto_plugin/commands/compare.py" line="73"/>
         <source>no joint set listed</source>
         <translation>節理群が記載されていません</translation>
     </message>
@@ -2707,6 +2732,91 @@
         <location filename="../rockphoto_plugin/app/site_workflow.py" line="133"/>
         <source>{path}: no camera for this photo ({reasons}); add one in the camera table and choose it</source>
         <translation>{path}：この写真のカメラがありません（{reasons}）。カメラ表に追加して選んでください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="540"/>
+        <source>robust start</source>
+        <translation>ロバスト推定による過誤の事前除去</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/camera_model.py" line="284"/>
+        <source>unknown interior parameter &apos;{name}&apos; (known: {value}, or the groups {groups})</source>
+        <translation>不明な内部標定要素 '{name}' です（使えるもの：{value}、またはグループ {groups}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/lens_selection.py" line="197"/>
+        <source>lens model: {group} estimated (significant: F = {f:.1f}, p = {p:.2g}, camera &apos;{camera}&apos;)</source>
+        <translation>レンズモデル：{group} を推定しました（有意：F = {f:.1f}、p = {p:.2g}、カメラ '{camera}'）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/lens_selection.py" line="203"/>
+        <source>lens model: {group} left out: its parameters cannot be told apart from the others with these photos ({pair} correlated {rho:.4f})</source>
+        <translation>レンズモデル：{group} は除きました。これらの写真ではそのパラメータを他と区別できません（{pair} の相関 {rho:.4f}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="136"/>
+        <source>in the corners</source>
+        <translation>四隅に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="138"/>
+        <source>along the edges</source>
+        <translation>周辺部に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="139"/>
+        <source>in the centre</source>
+        <translation>中央部に</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="149"/>
+        <source>try the extended model (--calib extended)</source>
+        <translation>拡張モデル（--calib extended）を試してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="151"/>
+        <source>estimate b1,b2 or the extended model (--calib extended)</source>
+        <translation>b1,b2 または拡張モデル（--calib extended）を推定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="164"/>
+        <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals): {hint}</source>
+        <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）：{hint}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="171"/>
+        <source>camera &apos;{camera}&apos;: the lens model leaves a systematic pattern of {size:.3f} px {where} ({cells} image cell(s) with significant mean residuals) that even the extended model does not take; the stated precision is optimistic</source>
+        <translation>カメラ '{camera}'：レンズモデルが{where}{size:.3f} px の系統的なパターンを残しています（平均残差が有意な画像セル {cells} 個）。拡張モデルでも取り除けないため、示された精度は楽観的です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/residual_pattern.py" line="181"/>
+        <source>camera '{camera}': residuals of neighbouring targets correlate (ρ = {rho:.2f}); the stated σ assumes independent image errors and is a lower bound (a split check, --split-check, measures by how much)</source>
+        <translation>カメラ '{camera}'：隣接するターゲットの残差が相関しています（ρ = {rho:.2f}）。示された σ は画像誤差の独立を仮定しており、下限値です（どの程度かは分割検査 --split-check で測れます）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="53"/>
+        <source>split check by {key}: the two independent parts ({na} and {nb} photos) agree on {n} targets to {ratio:.2f} times their stated σ (X {rx:.2f}, Y {ry:.2f}, Z {rz:.2f}); about 1 means the stated precision holds, above it the stated σ is optimistic by about that factor</source>
+        <translation>{key} による分割検査：独立な二つの部分（写真 {na} 枚と {nb} 枚）は {n} 個のターゲットで示された σ の {ratio:.2f} 倍で一致しました（X {rx:.2f}、Y {ry:.2f}、Z {rz:.2f}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="98"/>
+        <source>the split check by station needs an adjusted network</source>
+        <translation>撮影点による分割検査には調整済みのネットワークが必要です</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="101"/>
+        <source>unknown split-check key &apos;{key}&apos; (use {known})</source>
+        <translation>不明な分割検査のキー '{key}'（{known} を使ってください）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="117"/>
+        <source>the split check by {key} needs at least two groups of photos; all photos are in one ({group})</source>
+        <translation>{key} による分割検査には写真のグループが二つ以上必要ですが、すべての写真が一つ（{group}）に属しています</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/split_check.py" line="151"/>
+        <source>the split check needs at least {k} targets that both parts determine; they share {n}</source>
+        <translation>分割検査には両方の部分で決まるターゲットが {k} 個以上必要ですが、共通は {n} 個です</translation>
     </message>
     <message>
         <location filename="../rockphoto_plugin/app/postgis_store.py" line="80"/>
@@ -2978,102 +3088,102 @@
 <context>
     <name>ForecastAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="360"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="364"/>
         <source>Failure-time forecast (inverse velocity)</source>
         <translation>崩壊時刻予測（逆速度法）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="363"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="367"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="373"/>
         <source>Forecasts the failure time of one target by the inverse-velocity method (Fukuzono 1985) with a bootstrap prediction interval; when the series is not accelerating it refuses and gives the reason.</source>
         <translation>1つのターゲットの崩壊時刻を逆速度法（福囿 1985）で予測し、ブートストラップによる予測区間を付けます。系列が加速していない場合は予測せず、その理由を示します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="369"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="373"/>
         <source>Series: CSV with the columns time,displacement_m; time is ISO 8601 or days. The forecast times are given in the same form.</source>
         <translation>系列：列 time,displacement_m の CSV。time は ISO 8601 または日数です。予測時刻も同じ形式で出力します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="378"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="382"/>
         <source>Displacement series (CSV)</source>
         <translation>変位の時系列 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="380"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="384"/>
         <source>Velocity over this many intervals</source>
         <translation>速度を求める区間数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="383"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="387"/>
         <source>Minimum number of points</source>
         <translation>最小点数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="386"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
         <source>Prediction interval level</source>
         <translation>予測区間の信頼水準</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="390"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="394"/>
         <source>Bootstrap samples</source>
         <translation>ブートストラップ回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="393"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="397"/>
         <source>Random seed</source>
         <translation>乱数シード</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
         <source>Forecast file (JSON)</source>
         <translation>予測ファイル (JSON)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="396"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
         <source>JSON files (*.json)</source>
         <translation>JSON ファイル (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="400"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
         <source>Accelerating</source>
         <translation>加速中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="401"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="405"/>
         <source>Failure time</source>
         <translation>崩壊予測時刻</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="402"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="406"/>
         <source>Interval lower bound</source>
         <translation>予測区間の下限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="403"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="407"/>
         <source>Interval upper bound</source>
         <translation>予測区間の上限</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="404"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="408"/>
         <source>Reason</source>
         <translation>理由</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="412"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="416"/>
         <source>No output file given</source>
         <translation>出力ファイルが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="419"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
         <source>Fitting the inverse velocity</source>
         <translation>逆速度を当てはめ中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="423"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="427"/>
         <source>No forecast: {}</source>
         <translation>予測なし：{}</translation>
     </message>
@@ -4838,54 +4948,59 @@ File: {file}</source>
         <translation>明るい背景に暗いターゲット（印刷）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="116"/>
         <source>A-priori image sigma:</source>
         <translation>画像観測の事前 σ：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="118"/>
         <source>Coded targets:</source>
         <translation>コードターゲット：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="116"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="119"/>
         <source>Least target diameter:</source>
         <translation>ターゲットの最小直径：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="117"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="120"/>
         <source>Targets:</source>
         <translation>ターゲット：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="101"/>
-        <source>Full self-calibration (c, xp, yp, k1–k3, p1, p2)</source>
-        <translation>セルフキャリブレーション（c, xp, yp, k1〜k3, p1, p2）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="102"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="105"/>
         <source>c, xp, yp, k1, k2</source>
         <translation>c, xp, yp, k1, k2</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="106"/>
         <source>c, xp, yp only</source>
         <translation>c, xp, yp のみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="107"/>
         <source>None: the camera table&apos;s values are held (calibrated camera)</source>
         <translation>なし: カメラ表の値に固定（キャリブレーション済みカメラ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="112"/>
         <source>For monitoring, a camera calibrated once and held fixed (or the same few parameters in every epoch) keeps a weak calibration from showing up as displacement</source>
         <translation>計測では、一度キャリブレーションしたカメラを固定する（または各計測回で同じ少数の要素だけ推定する）と、弱いキャリブレーションが変位として現れるのを防げます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/settings.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="117"/>
         <source>Camera parameters estimated:</source>
         <translation>推定する内部標定要素:</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="101"/>
+        <source>Self-calibration (c, xp, yp, k1–k3, p1, p2; b1, b2 when significant)</source>
+        <translation>セルフキャリブレーション（c、xp、yp、k1～k3、p1、p2。有意なら b1、b2）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/settings.py" line="103"/>
+        <source>Extended lens model (also polynomial corrections the data show; high-precision work)</source>
+        <translation>拡張レンズモデル（データが示す多項式補正も推定。高精度の作業向け）</translation>
     </message>
 </context>
 <context>
@@ -4982,97 +5097,97 @@ File: {file}</source>
 <context>
     <name>TsCheckAlgorithm</name>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="457"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="461"/>
         <source>Check against total station</source>
         <translation>トータルステーションとの照合</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="460"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="464"/>
         <source>Deformation</source>
         <translation>変状解析</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Compares distances between target pairs from photogrammetry with the total station&apos;s (seed Table 5.2.2) and, with three or more common targets, fits a 3D similarity to the total-station frame.</source>
         <translation>写真測量によるターゲット間距離をトータルステーションの距離と比較し（表5.2.2）、共通ターゲットが3点以上あればトータルステーション座標系への3次元相似変換を求めます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Points: points.csv of an adjust output (points_cov.csv beside it is used). Total-station file: target,X,Y,Z. Pairs: a,b[,distance_m]. Give the total-station file, the pairs, or both.</source>
         <translation>点：バンドル調整出力の points.csv（同じフォルダの points_cov.csv も使います）。トータルステーションファイル：target,X,Y,Z。ペア：a,b[,distance_m]。トータルステーションファイル、ペア、またはその両方を指定してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="466"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="470"/>
         <source>Writes distances.csv, tscheck.json and, with a similarity, residuals.csv into the output folder.</source>
         <translation>出力フォルダに distances.csv、tscheck.json と、相似変換を求めた場合は residuals.csv を書き出します。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="478"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="482"/>
         <source>Adjusted points (points.csv)</source>
         <translation>調整済みの点 (points.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="480"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="484"/>
         <source>Total-station coordinates (CSV)</source>
         <translation>トータルステーション座標 (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="483"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="487"/>
         <source>Target pairs (CSV)</source>
         <translation>ターゲットのペア (CSV)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="485"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="489"/>
         <source>Total-station sigma, constant part (mm)</source>
         <translation>トータルステーションの標準偏差・固定分 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="488"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="492"/>
         <source>Total-station sigma, distance part (ppm)</source>
         <translation>トータルステーションの標準偏差・距離比例分 (ppm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="491"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="495"/>
         <source>Outlier factor</source>
         <translation>異常値の判定係数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="494"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
         <source>Output folder</source>
         <translation>出力フォルダ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="497"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="501"/>
         <source>Pairs compared</source>
         <translation>比較したペア数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="498"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="502"/>
         <source>Distance RMS (mm)</source>
         <translation>距離の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="499"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="503"/>
         <source>Outliers</source>
         <translation>異常値の数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="500"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="504"/>
         <source>Similarity RMS (mm)</source>
         <translation>相似変換の RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="512"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="516"/>
         <source>Give the total-station coordinates, the target pairs with measured distances, or both</source>
         <translation>トータルステーション座標、実測距離付きのターゲットペア、またはその両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="517"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="521"/>
         <source>No output folder given</source>
         <translation>出力フォルダが指定されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="523"/>
+        <location filename="../rockphoto_plugin/processing/deformation_algorithms.py" line="527"/>
         <source>Comparing with the total station</source>
         <translation>トータルステーションと比較中</translation>
     </message>

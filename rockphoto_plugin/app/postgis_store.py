@@ -563,7 +563,7 @@ class PostgisSiteStore(SqlSiteStore):
 #: the store's changes that concern one epoch: each runs in one transaction so
 #: that the epochs it looks up are the ones whose versions it claims
 EPOCH_WRITES = ("update_epoch", "delete_epoch", "add_photo", "set_photo_camera",
-                "delete_photo", "set_observation", "delete_observations",
+                "delete_photo", "set_observation", "set_observations", "delete_observations",
                 "delete_observation", "rename_target", "save_adjustment", "rename_targets")
 
 

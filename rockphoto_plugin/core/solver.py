@@ -16,12 +16,16 @@ import numpy as np
 import scipy.linalg as sla
 
 from . import datum as datum_mod
-from .camera_model import INTERIOR_PARAMS, correct
+from .camera_model import INTERIOR_PARAMS, N_BASE, N_INTERIOR, POLY_TERMS, correct
 from .collinearity import misclosures_and_reduced_jacobians
 from .dlt import intersect_many
 from .errors import AdjustmentError
 from .normal_equations import Layout, Structure, assemble, back_substitute, invert_blocks, schur
 from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP
+
+
+#: the degree i + j of each extended term (its unit in the solver: see interior_scale)
+POLY_ORDER = np.array([i + j for _, i, j in POLY_TERMS], float)
 
 
 @dataclass
@@ -35,7 +39,7 @@ class Options:
 
 @dataclass
 class State:
-    interior: np.ndarray      # (n_cam, 10)
+    interior: np.ndarray      # (n_cam, N_INTERIOR)
     eo: np.ndarray            # (n_img, 6)
     points: np.ndarray        # (n_pt, 3)
 
@@ -104,6 +108,9 @@ class Bundle:
         else:
             self.defect = 6 if net.scalebars else 7
         self.datum_points = None        # inner datum: the points of G (default: all seen)
+        #: weights (n_obs,) multiplying 1/σ² of each observation (robust
+        #: reweighting, robust_start); None: least squares
+        self.obs_weight = None
         self.prior_interior = np.array([c.params for c in net.cameras])
         self.int_scale = self.interior_scale()
         img, pt, cam = self._obs()
@@ -131,12 +138,14 @@ class Bundle:
     def interior_scale(self):
         """Unit of each interior parameter in the solver: k1 in r0⁻², k2 in r0⁻⁴,
         k3 in r0⁻⁶, p1 p2 in r0⁻¹ with r0 the half diagonal of the sensor, so that
-        every column of the normal equations has a like magnitude and the Schur
+        every column of the normal equations has a like magnitude (the
+        extended model's a·uⁱvʲ in r0^(1−i−j)) and the Schur
         complement loses no digits."""
-        out = np.ones((len(self.net.cameras), 10))
+        out = np.ones((len(self.net.cameras), N_INTERIOR))
         for k, cam in enumerate(self.net.cameras):
             r0 = cam.half_diagonal_mm()
             out[k, 3:8] = (r0 ** -2, r0 ** -4, r0 ** -6, r0 ** -1, r0 ** -1)
+            out[k, N_BASE:] = r0 ** (1.0 - POLY_ORDER)   # a·uⁱvʲ in mm at the corner
         return out
 
     def _extra(self, st):
@@ -189,6 +198,8 @@ class Bundle:
         ``st`` — everything but the normal equations."""
         f, jp, jc, q3 = self.misclosures(st)
         w = 1.0 / self.obs_sigma[self.active] ** 2
+        if self.obs_weight is not None:
+            w = w * self.obs_weight[self.active]
         extra = self._extra(st)
         cost = float(np.sum(w[:, None] * f * f)) + sum(float(np.sum(e[3] * e[4] ** 2))
                                                         for e in extra)
