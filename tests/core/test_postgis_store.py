@@ -299,3 +299,16 @@ def test_cli_copy_site_and_its_bad_input(db, tmp_path, capsys):
     assert "hunter2" not in err
     with open_site(url) as s, open_site(src) as g:
         assert s.observations("e1") == g.observations("e1")
+
+
+def test_geopackage_schema_change_needs_a_postgis_migration():
+    """The PostGIS site's migration 1 is the GeoPackage site's DDL translated
+    (app.postgis_store._pg_ddl): when that DDL changes, freeze the old text
+    for migration 1 and add the change as a new migration (then update this
+    digest), or sites already in a database would miss it."""
+    import hashlib
+
+    from rockphoto_plugin.app.site_store import _SCHEMA
+    assert hashlib.sha256(_SCHEMA.encode()).hexdigest() == \
+        "04e5556245ad2d6fa2a1fef09eee48905f3f011e67cd6b110ebe448147e50f95"
+    assert postgis_store.PG_SCHEMA_VERSION == 2
