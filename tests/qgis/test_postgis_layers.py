@@ -3,7 +3,7 @@ CRS, Z and default styles from public.layer_styles (the same expectations as
 the GeoPackage's layers in test_map_layers)."""
 import pytest
 
-from tests.core.test_postgis_layers import built, write_site_layers  # noqa: F401
+from tests.core.test_postgis_layers import built, scenario, write_site_layers  # noqa: F401
 
 
 @pytest.mark.qgis
