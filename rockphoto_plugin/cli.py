@@ -88,7 +88,7 @@ OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report")
 
 def _names_a_database(out):
     """True when ``--out`` names a site in PostgreSQL (not a file to check)."""
-    from rockphoto_plugin.app.postgis_store import is_postgres_name
+    from rockphoto_plugin.app.site_names import is_postgres_name
     return isinstance(out, str) and is_postgres_name(out)
 
 

@@ -27,7 +27,6 @@ without a running QGIS (the provider connection API does not).
 import contextlib
 import functools
 import getpass
-import os
 import re
 import socket
 from datetime import datetime, timezone
@@ -35,6 +34,7 @@ from urllib.parse import parse_qsl, quote, urlsplit
 
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
+from .site_names import is_postgres_name, masked  # noqa: F401  (named here too)
 from .site_store import _SCHEMA, SiteError, SqlSiteStore
 
 SITE_KEY = re.compile(r"^[A-Za-z0-9_-]{1,40}$")
@@ -45,19 +45,6 @@ _UPSERT_KEYS = {"rockphoto_site": ("key",), "rockphoto_cameras": ("name",),
 #: tables whose ``id`` an INSERT returns (``cursor.lastrowid``)
 _ID_TABLES = {"rockphoto_epochs", "rockphoto_photos", "rockphoto_observations",
               "rockphoto_scalebars", "rockphoto_runs"}
-
-
-def is_postgres_name(name):
-    """True for a PostgreSQL site name (URL or libpq keywords with site=)."""
-    name = os.fspath(name) if not isinstance(name, str) else name
-    return name.startswith(("postgresql://", "postgres://")) or bool(
-        re.match(r"^\s*(service|dbname|host)=", name))
-
-
-def masked(name):
-    """The site name with any password replaced by ``***``."""
-    name = re.sub(r"(password=)[^&\s]*", r"\1***", str(name), flags=re.I)
-    return re.sub(r"(://[^:/@?]*):[^@/?]*@", r"\1:***@", name)
 
 
 def parse_site_name(name):
