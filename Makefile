@@ -19,7 +19,7 @@ BUILD_DIR := build/package
 DEB_PACKAGES := qgis python3-qgis python3-numpy python3-scipy python3-opencv \
                 python3-pyproj python3-venv poppler-utils fonts-noto-cjk \
                 pyqt5-dev-tools qttools5-dev-tools python3-matplotlib xvfb xauth \
-                libopenblas0-pthread python3-setuptools python3-wheel \
+                libopenblas0-pthread python3-setuptools python3-wheel python3-gdal \
                 postgresql-15 postgresql-15-postgis-3 python3-psycopg2
 
 # Qt 5 tools (the /usr/bin wrappers go through qtchooser)
@@ -30,7 +30,7 @@ QM_FILES  := $(TS_FILES:.ts=.qm)
 # sources scanned for translatable strings (self.tr / translate, and the engine's
 # QT_TRANSLATE_NOOP("EngineMessages", ...) message templates)
 I18N_SOURCES := $(PLUGIN)/plugin.py $(wildcard $(PLUGIN)/processing/*.py) \
-                $(wildcard $(PLUGIN)/gui/*.py) \
+                $(wildcard $(PLUGIN)/gui/*.py) $(wildcard $(PLUGIN)/report/*.py) \
                 $(wildcard $(PLUGIN)/core/*.py) $(wildcard $(PLUGIN)/core/*/*.py) \
                 $(wildcard $(PLUGIN)/app/*.py) $(wildcard $(PLUGIN)/commands/*.py) \
                 $(PLUGIN)/cli.py
@@ -111,9 +111,12 @@ bench: setup
 	$(PY) bench/run_bench.py --scipy-cap 120
 
 ## screenshots: PNGs of the results panel, photo view and map on a demo site
-## (build/screenshots/), in a real QGIS GUI under Xvfb
-screenshots: setup
+## (build/screenshots/), in a real QGIS GUI under Xvfb; then the whole QGIS main window
+## at 1366x768 after each step of the workflow, in English and Japanese (window_*.png)
+screenshots: setup translations
 	QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1600x1200x24" $(PY) tools/screenshots.py
+	$(PY) tools/screenshots.py --window en
+	$(PY) tools/screenshots.py --window ja
 
 ## plugin-folder: the installable plugin assembled in build/package/rockphoto_plugin from
 ## the code (rockphoto_plugin/), metadata.txt, resources/, the compiled i18n/*.qm, LICENSE

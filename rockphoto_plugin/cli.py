@@ -11,12 +11,17 @@ the list of commands (``--help``).
 
 Every bad input is answered by one line on stderr and a non-zero exit: 2 for
 bad input (a file, line and field named), 3 when the network cannot be
-solved.  ``--out`` is checked before any computation.
+solved.  ``--out`` is checked before any computation.  Ctrl-C (or a
+SIGTERM) ends the run with one line and status 130: every output is written
+whole at the end or not at all, so nothing is written.
 """
 import argparse
 import importlib
+import logging
 import os
+import signal
 import sys
+import threading
 import warnings
 
 from rockphoto_plugin.core.errors import InputError
@@ -34,6 +39,7 @@ COMMAND_MODULES = [
     "sheet",
     "pipeline",
     "export",
+    "report",
     "copy_site",
 ]
 
@@ -58,22 +64,59 @@ def build_parser(commands=COMMAND_MODULES):
     return parser
 
 
+class _LogToStderr(logging.Handler):
+    """The engine's log notes (e.g. a file read as Shift_JIS) as ``note:``
+    lines on the stderr of the moment."""
+
+    def emit(self, record):
+        print("note: %s" % record.getMessage(), file=sys.stderr)
+
+
+def _log_notes():
+    log = logging.getLogger("rockphoto")
+    if not any(isinstance(h, _LogToStderr) for h in log.handlers):
+        log.addHandler(_LogToStderr(logging.INFO))
+        log.setLevel(logging.INFO)
+
+
 def _command(argv):
     """The sub-command that ``argv`` runs, or None (``--help``, a missing or
     unknown command: every command is then listed)."""
     return argv[0] if argv and argv[0] in COMMAND_MODULES else None
 
 
+class _Terminated(BaseException):
+    """A SIGTERM, raised like Ctrl-C's KeyboardInterrupt so that the
+    temporary files are removed on the way out."""
+
+
+def _terminate(signum, frame):
+    raise _Terminated()
+
+
 def main(argv=None):
-    argv = sys.argv[1:] if argv is None else list(argv)
-    command = _command(argv)
-    parser = build_parser([command] if command else COMMAND_MODULES)
-    args = parser.parse_args(argv)
-    # NumPy's overflow/invalid-value notices are not for the user: the engine
-    # checks its results and reports in its own words
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        return _run(args)
+    _log_notes()
+    try:
+        argv = sys.argv[1:] if argv is None else list(argv)
+        command = _command(argv)
+        parser = build_parser([command] if command else COMMAND_MODULES)
+        args = parser.parse_args(argv)
+        if threading.current_thread() is threading.main_thread():
+            previous = signal.signal(signal.SIGTERM, _terminate)
+        else:                                   # (signals go to the main thread only)
+            previous = None
+        try:
+            # NumPy's overflow/invalid-value notices are not for the user: the engine
+            # checks its results and reports in its own words
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)
+                return _run(args)
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGTERM, previous)
+    except (KeyboardInterrupt, _Terminated):
+        print("rockphoto: cancelled, nothing written", file=sys.stderr)
+        return 130
 
 
 def _inputs(args):
@@ -83,7 +126,7 @@ def _inputs(args):
 
 
 #: options naming what a command writes
-OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report")
+OUTPUT_OPTIONS = ("out", "images_out", "write_default_rules", "report", "sima")
 
 
 def _names_a_database(out):

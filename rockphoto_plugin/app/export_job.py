@@ -19,16 +19,18 @@ import numpy as np
 from rockphoto_plugin.core.crs import crs_info
 from rockphoto_plugin.core.deformation.alignment import Transform
 from rockphoto_plugin.core.deformation.epochs import read_epoch
-from rockphoto_plugin.core.deformation.tsfile import read_ts_points
+from rockphoto_plugin.core.deformation.tsfile import TsPoints, read_ts_points
 from rockphoto_plugin.core.errors import InputError
-from rockphoto_plugin.core.outputs import check_output, json_text, write_file
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
+from rockphoto_plugin.core.outputs import atomic_path, check_output, json_text, write_file
 from rockphoto_plugin.core.project_files import read_table
+from rockphoto_plugin.core.sima import sima_bytes
 
 from .gpkg_layers import Srs, write_layers
-from .postgis_store import is_postgres_name, masked
+from .site_names import is_postgres_name, masked
 from .jobs import Cancelled, NoFeedback
 from .map_layers import CompareData, LayerInputs, LayerOptions, build_layers
-from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
+from rockphoto_plugin.core.messages import message_of
 
 TRANSFORMS = ("similarity", "rigid")
 
@@ -51,6 +53,7 @@ class ExportLayersRequest:
     epochs_in_crs: bool = False           # the adjustment's control was in the CRS already
     reject: bool = True
     report: Optional[str] = None          # georef.json (default: beside ``out``)
+    sima: Optional[str] = None            # SIMA file of the last epoch's targets in the CRS
 
 
 @dataclass
@@ -64,6 +67,39 @@ class ExportLayersResult:
     report: dict = field(default_factory=dict)
     warnings: List[str] = field(default_factory=list)
     messages: List[str] = field(default_factory=list)
+    sima_path: Optional[str] = None
+
+
+def sima_of_targets(build, path, epoch=None):
+    """SIMA bytes (:func:`core.sima.sima_bytes`) of the map ``targets`` of
+    ``epoch`` (default: the last one), and that epoch's label; InputError
+    without map layers (no CRS/georeferencing)."""
+    layer = build.layer("targets")
+    if layer is None:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "a SIMA file holds map coordinates: "
+                                    "georeference the targets first (--georef with --crs, "
+                                    "or --epochs-in-crs)")), path=path, field="--sima")
+    labels = [a["epoch"] for _p, a in layer.features]
+    label = epoch or (labels[-1] if labels else None)
+    feats = [(p, a) for p, a in layer.features if a["epoch"] == label]
+    if not feats:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "no target of epoch '{epoch}' to write"),
+                                 epoch=label), path=path, field="--sima")
+    return sima_bytes([a["target"] for _p, a in feats], np.array([p for p, _a in feats]),
+                      "rockphoto %s" % label, path), label, len(feats)
+
+
+def ts_points(source, first_axis_north=True, xy_order="auto"):
+    """Total-station points: None, a file (CSV or SIMA, read by
+    :func:`tsfile.read_ts_points`) or TsPoints already read (a QGIS layer:
+    :func:`ts_layer.ts_points_from_records`)."""
+    if source is None or source == "":
+        return None
+    if isinstance(source, TsPoints):
+        return source
+    return read_ts_points(source, first_axis_north, xy_order)
 
 
 def srs_of(info) -> Srs:
@@ -113,6 +149,7 @@ def read_compare_folder(folder) -> CompareData:
                                        np.array(t["translation_m"], float))
             paths[e["epoch"]] = e.get("path")
         reference = al["reference"]
+        paths.setdefault(reference, al.get("reference_path"))
     except (KeyError, TypeError, ValueError) as exc:
         raise InputError(Message(QT_TRANSLATE_NOOP(
                                  "EngineMessages",
@@ -124,7 +161,7 @@ def read_compare_folder(folder) -> CompareData:
         p = os.path.join(folder, name)
         if not os.path.isfile(p):
             raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")), path=p)
-        with open(p, newline="", encoding="utf-8") as fh:
+        with open(p, newline="", encoding="utf-8-sig") as fh:     # written with a BOM
             out = []
             for r in csv.DictReader(fh):
                 out.append({k: (v if k in text_fields else _num(v)) for k, v in r.items()})
@@ -146,6 +183,30 @@ def read_stations(folder, label):
         except ValueError:
             continue
     return out
+
+
+def check_same_epochs(epochs, cmp, compare_path):
+    """InputError (field ``--compare``) when the comparison was made from
+    other epoch folders than those exported: its displacements and strains
+    would be drawn beside epochs they do not belong to."""
+    if cmp is None:
+        return
+    known = [p for p in cmp.paths.values() if p]
+    if len(known) == len(cmp.paths) and known:
+        compared = {os.path.realpath(p): p for p in known}
+        exported = {os.path.realpath(e.path): e.path for e in epochs}
+    else:                                  # (a comparison that kept no folders: by label)
+        compared = {lab: lab for lab in cmp.paths}
+        exported = {e.label: e.label for e in epochs}
+    missing = [compared[k] for k in compared if k not in exported]
+    extra = [exported[k] for k in exported if k not in compared]
+    if missing or extra:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the comparison was made from other epochs than --epochs "
+            "(compared, not exported: {missing}; exported, not compared: {extra}): give the "
+            "comparison's epochs or compare these"),
+            missing=", ".join(missing) or "-", extra=", ".join(extra) or "-"),
+            path=compare_path, field="--compare")
 
 
 def _label_epochs(epochs, cmp):
@@ -179,6 +240,8 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
     into_database = is_postgres_name(request.out)
     if not into_database:
         check_output(request.out, "file")
+    if request.sima:
+        check_output(request.sima, "file", "--sima")
     info = crs_info(request.crs) if request.crs else None
     if info is None and (request.georef or request.ts or request.epochs_in_crs):
         raise InputError(Message(QT_TRANSLATE_NOOP(
@@ -195,12 +258,13 @@ def export_layers(request: ExportLayersRequest, feedback=None) -> ExportLayersRe
                                                                   folder=folder))
         epochs.append(read_epoch(folder))
     cmp = read_compare_folder(request.compare) if request.compare else None
+    check_same_epochs(epochs, cmp, request.compare)
     _label_epochs(epochs, cmp)
     north = info.first_axis_north if info else True
     inputs = LayerInputs(
         epochs, cmp, {e.label: read_stations(e.path, e.label) for e in epochs},
-        read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
-        read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
+        ts_points(request.georef, north, request.ts_xy),
+        ts_points(request.ts, north, request.ts_xy))
     inputs.stations = {k: v for k, v in inputs.stations.items() if v}
     if into_database:
         with _database_site(request.out, request.crs) as site:
@@ -231,6 +295,9 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
     build = build_layers(inputs, srs_of(info) if info else None, _options(request), feedback)
     if feedback.is_canceled():
         raise Cancelled("cancelled by the user")
+    sima = None
+    if getattr(request, "sima", None):
+        sima = sima_of_targets(build, request.sima)        # checked before anything is written
     feedback.progress(0.85, Message(QT_TRANSLATE_NOOP(
                                     "EngineMessages",
                                     "writing {out}"),
@@ -247,15 +314,25 @@ def _build_and_write(inputs, info, request, out, feedback, site=None):
         write_file(report_path, json_text(dict(build.report, gpkg=out)))
     feedback.progress(1.0, Message(QT_TRANSLATE_NOOP("EngineMessages", "done")))
     counts = {lyr.name: len(lyr.features) for lyr in build.layers}
-    msgs = list(build.messages) + [Message(QT_TRANSLATE_NOOP(
+    messages = list(build.messages) + [Message(QT_TRANSLATE_NOOP(
         "EngineMessages", "export: {n} layers written to {path} ({layers}); arrows ×{factor:g}"),
         n=len(counts), path=out, layers=", ".join("%s %d" % kv for kv in counts.items()),
         factor=build.exaggeration)]
+    if sima is not None:
+        data, label, n = sima
+        with atomic_path(request.sima) as tmp, open(tmp, "wb") as fh:
+            fh.write(data)
+        messages.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "export: {n} targets of epoch {epoch} written as SIMA "
+                                "(X = north, Y = east, Shift_JIS) to {path}"),
+                                n=n, epoch=label, path=request.sima))
     fit = build.georef
     return ExportLayersResult(out, counts, build.exaggeration,
                               None if fit is None else fit.rms_m * 1e3,
                               [] if fit is None else [t for t, _ in fit.excluded],
-                              report_path, build.report, list(build.warnings), msgs)
+                              report_path, build.report, list(build.warnings), messages,
+                              request.sima if sima is not None else None)
 
 
 @dataclass
@@ -276,6 +353,7 @@ class SiteLayersRequest:
     epochs_in_crs: bool = False
     reject: bool = True
     report: Optional[str] = None          # georef.json (default: beside the site file)
+    sima: Optional[str] = None            # SIMA file of the last epoch's targets in the CRS
 
 
 def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult:
@@ -291,6 +369,8 @@ def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult
         raise InputError(Message(QT_TRANSLATE_NOOP(
                                  "EngineMessages",
                                  "choose at least one epoch")), field="epochs")
+    if request.sima:
+        check_output(request.sima, "file", "sima")
     with open_site(request.site) as site:
         crs = request.crs or site.info().get("crs") or None
         info = crs_info(crs, "crs") if crs else None
@@ -310,6 +390,6 @@ def site_layers(request: SiteLayersRequest, feedback=None) -> ExportLayersResult
         inputs = LayerInputs(
             epochs, compare_data_from_result(request.compare) if request.compare else None,
             stations,
-            read_ts_points(request.georef, north, request.ts_xy) if request.georef else None,
-            read_ts_points(request.ts, north, request.ts_xy) if request.ts else None)
+            ts_points(request.georef, north, request.ts_xy),
+            ts_points(request.ts, north, request.ts_xy))
         return _build_and_write(inputs, info, request, request.site, feedback, site)

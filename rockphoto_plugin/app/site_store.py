@@ -20,18 +20,25 @@ import json
 import math
 import os
 import sqlite3
+import urllib.parse
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
 from typing import Dict, Optional
 
 import numpy as np
 
-from rockphoto_plugin.core.camera_model import BASE_PARAMS, INTERIOR_PARAMS, Camera
+from rockphoto_plugin.core.camera_model import BASE_PARAMS, INTERIOR_PARAMS, PARAM_COLUMNS, Camera
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.network import Network, ScaleBar
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of, with_templates
 
-SCHEMA_VERSION = 1
+from .gpkg_layers import GPKG_CORE
+
+#: 2: rockphoto_site, rockphoto_cameras and rockphoto_control got an INTEGER
+#: PRIMARY KEY (their keys UNIQUE): GeoPackage Req 119; a camera keeps its
+#: body's serial number (sites of schema 1 are migrated on opening,
+#: :func:`_migrate`)
+SCHEMA_VERSION = 2
 GPKG_APPLICATION_ID = 0x47504B47        # "GPKG"
 GPKG_USER_VERSION = 10300               # GeoPackage 1.3
 SOURCES = ("detected", "clicked", "edited", "imported")
@@ -39,6 +46,63 @@ SOURCES = ("detected", "clicked", "edited", "imported")
 
 class SiteError(InputError):
     """A site file that cannot be used, or a request that does not fit it."""
+
+
+#: seconds a site waits for another program's write to end before giving up
+BUSY_TIMEOUT_S = 10.0
+
+
+def _busy_or_read_only(exc, path):
+    """The :class:`SiteError` of SQLite's "locked" or "read-only" refusal
+    (None for any other error)."""
+    text = str(exc).lower()
+    if "locked" in text or "busy" in text:
+        return SiteError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the site is being written by another program; try again")),
+            path=path)
+    if "readonly" in text or "read-only" in text:
+        return SiteError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "the site file is read-only: it can be looked at, not changed")),
+            path=path)
+    return None
+
+
+class _SiteConnection(sqlite3.Connection):
+    """A connection whose "database is locked" (after the busy timeout) and
+    "readonly database" refusals are :class:`SiteError` s naming the site."""
+
+    site_path = ""
+
+    def _guarded(self, call, *args):
+        try:
+            return call(*args)
+        except sqlite3.OperationalError as exc:
+            error = _busy_or_read_only(exc, self.site_path)
+            if error is None:
+                raise
+            raise error from None
+
+    def execute(self, *args):
+        return self._guarded(super().execute, *args)
+
+    def executemany(self, *args):
+        return self._guarded(super().executemany, *args)
+
+    def executescript(self, *args):
+        return self._guarded(super().executescript, *args)
+
+    def commit(self):
+        return self._guarded(super().commit)
+
+
+def _read_only(path):
+    """Whether the site must be opened read-only: the file has no write
+    permission (for anyone: root too respects it) or its folder cannot be
+    written (SQLite's journal goes there)."""
+    mode = os.stat(path).st_mode
+    folder = os.path.dirname(os.path.abspath(path))
+    return (not mode & 0o222 or not os.access(path, os.W_OK)
+            or not os.access(folder, os.W_OK | os.X_OK))
 
 
 @dataclass
@@ -107,8 +171,8 @@ class SiteStore(abc.ABC):
         """Site metadata {key: text}: name, crs, created, schema_version."""
 
     @abc.abstractmethod
-    def put_camera(self, camera, make="", model="", lens=""):
-        """Add or replace a camera."""
+    def put_camera(self, camera, make="", model="", lens="", serial=None):
+        """Add or replace a camera (``serial``: its body's; None keeps it)."""
 
     @abc.abstractmethod
     def cameras(self):
@@ -210,10 +274,16 @@ class SiteStore(abc.ABC):
         every epoch but ``exclude_epoch``, scale bars, control)."""
 
 
+#: the tables whose TEXT primary key schema 2 replaced (GeoPackage attribute
+#: tables need an INTEGER PRIMARY KEY, Req 119)
+_KEYED_V2 = ("rockphoto_site", "rockphoto_cameras", "rockphoto_control")
+
 _SCHEMA = """
-CREATE TABLE rockphoto_site (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE rockphoto_site (
+    id INTEGER PRIMARY KEY AUTOINCREMENT, key TEXT NOT NULL UNIQUE, value TEXT NOT NULL);
 CREATE TABLE rockphoto_cameras (
-    name TEXT PRIMARY KEY, width_px INTEGER NOT NULL CHECK (width_px > 0),
+    id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL UNIQUE,
+    width_px INTEGER NOT NULL CHECK (width_px > 0),
     height_px INTEGER NOT NULL CHECK (height_px > 0),
     pixel_size_mm REAL NOT NULL CHECK (pixel_size_mm > 0),
     c_mm REAL NOT NULL CHECK (c_mm > 0), xp_mm REAL NOT NULL DEFAULT 0,
@@ -221,7 +291,7 @@ CREATE TABLE rockphoto_cameras (
     k3 REAL NOT NULL DEFAULT 0, p1 REAL NOT NULL DEFAULT 0, p2 REAL NOT NULL DEFAULT 0,
     b1 REAL NOT NULL DEFAULT 0, b2 REAL NOT NULL DEFAULT 0,
     make TEXT NOT NULL DEFAULT '', model TEXT NOT NULL DEFAULT '',
-    lens TEXT NOT NULL DEFAULT '');
+    lens TEXT NOT NULL DEFAULT '', serial TEXT NOT NULL DEFAULT '');
 CREATE TABLE rockphoto_epochs (
     id INTEGER PRIMARY KEY AUTOINCREMENT, name TEXT NOT NULL UNIQUE, date TEXT,
     operator TEXT NOT NULL DEFAULT '', weather TEXT NOT NULL DEFAULT '',
@@ -245,7 +315,8 @@ CREATE TABLE rockphoto_scalebars (
     length_m REAL NOT NULL CHECK (length_m > 0), sigma_m REAL NOT NULL CHECK (sigma_m > 0),
     CHECK (start_target <> end_target));
 CREATE TABLE rockphoto_control (
-    target TEXT PRIMARY KEY, x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
+    id INTEGER PRIMARY KEY AUTOINCREMENT, target TEXT NOT NULL UNIQUE,
+    x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL,
     sx REAL NOT NULL DEFAULT 0 CHECK (sx >= 0), sy REAL NOT NULL DEFAULT 0 CHECK (sy >= 0),
     sz REAL NOT NULL DEFAULT 0 CHECK (sz >= 0));
 CREATE TABLE rockphoto_runs (
@@ -271,31 +342,6 @@ CREATE TABLE rockphoto_result_residuals (
     rejected INTEGER NOT NULL, PRIMARY KEY (run_id, photo, target));
 """
 
-_GPKG_CORE = """
-CREATE TABLE gpkg_spatial_ref_sys (
-    srs_name TEXT NOT NULL, srs_id INTEGER NOT NULL PRIMARY KEY,
-    organization TEXT NOT NULL, organization_coordsys_id INTEGER NOT NULL,
-    definition TEXT NOT NULL, description TEXT);
-CREATE TABLE gpkg_contents (
-    table_name TEXT NOT NULL PRIMARY KEY, data_type TEXT NOT NULL, identifier TEXT UNIQUE,
-    description TEXT DEFAULT '',
-    last_change DATETIME NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ','now')),
-    min_x DOUBLE, min_y DOUBLE, max_x DOUBLE, max_y DOUBLE,
-    srs_id INTEGER REFERENCES gpkg_spatial_ref_sys(srs_id));
-CREATE TABLE gpkg_geometry_columns (
-    table_name TEXT NOT NULL, column_name TEXT NOT NULL, geometry_type_name TEXT NOT NULL,
-    srs_id INTEGER NOT NULL, z TINYINT NOT NULL, m TINYINT NOT NULL,
-    CONSTRAINT pk_geom_cols PRIMARY KEY (table_name, column_name),
-    CONSTRAINT fk_gc_tn FOREIGN KEY (table_name) REFERENCES gpkg_contents(table_name),
-    CONSTRAINT fk_gc_srs FOREIGN KEY (srs_id) REFERENCES gpkg_spatial_ref_sys (srs_id));
-INSERT INTO gpkg_spatial_ref_sys VALUES
-    ('Undefined cartesian SRS', -1, 'NONE', -1, 'undefined', 'undefined cartesian'),
-    ('Undefined geographic SRS', 0, 'NONE', 0, 'undefined', 'undefined geographic'),
-    ('WGS 84 geodetic', 4326, 'EPSG', 4326, 'GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID['
-     || '"WGS 84",6378137,298.257223563,AUTHORITY["EPSG","7030"]],AUTHORITY["EPSG","6326"]],'
-     || 'PRIMEM["Greenwich",0,AUTHORITY["EPSG","8901"]],UNIT["degree",0.0174532925199433,'
-     || 'AUTHORITY["EPSG","9122"]],AUTHORITY["EPSG","4326"]]', 'longitude/latitude WGS 84');
-"""
 
 _DESCRIPTIONS = {
     "rockphoto_site": "site metadata",
@@ -311,6 +357,70 @@ _DESCRIPTIONS = {
     "rockphoto_result_cameras": "adjusted interior orientations",
     "rockphoto_result_residuals": "image residuals (pixels)",
 }
+
+
+_CAMERA_COLUMNS = (("name", "width_px", "height_px", "pixel_size_mm")
+                   + PARAM_COLUMNS[:len(BASE_PARAMS)] + ("make", "model", "lens"))
+
+
+def _upsert(table, columns):
+    """INSERT of ``columns`` that updates the row of the same key (the first
+    column) in place (its id kept)."""
+    return ("INSERT INTO %s (%s) VALUES (%s) ON CONFLICT (%s) DO UPDATE SET %s"
+            % (table, ", ".join(columns), ", ".join("?" * len(columns)), columns[0],
+               ", ".join("%s = excluded.%s" % (c, c) for c in columns[1:])))
+
+
+def _create_statements(schema):
+    """{table: CREATE TABLE statement} of a schema script."""
+    out = {}
+    for st in schema.split(";"):
+        st = st.strip()
+        if st.startswith("CREATE TABLE"):
+            out[st.split()[2]] = st
+    return out
+
+
+def _migrate(db, version, path):
+    """Bring a site of an older schema to :data:`SCHEMA_VERSION`, its data
+    kept, in one transaction.  1 -> 2: the tables of :data:`_KEYED_V2` are
+    rebuilt with an INTEGER PRIMARY KEY (their rows, in order, and the photos'
+    references to the cameras by name stay).  A site that cannot be written
+    (read-only) is left as it is: it reads the same."""
+    if version >= 2:
+        return
+    new = _create_statements(_SCHEMA)
+    try:
+        db.execute("PRAGMA foreign_keys = OFF")      # (the tables are rebuilt)
+        db.execute("BEGIN IMMEDIATE")
+    except sqlite3.OperationalError:
+        return                                      # read-only, or busy: read as it is
+    try:
+        for table in _KEYED_V2:
+            cols = [r[1] for r in db.execute("PRAGMA table_info(%s)" % table)]
+            tmp = table + "_migrating"
+            db.execute(new[table].replace(table, tmp, 1))
+            names = ", ".join('"%s"' % c for c in cols)
+            db.execute("INSERT INTO %s (%s) SELECT %s FROM %s ORDER BY rowid"
+                       % (tmp, names, names, table))
+            db.execute("DROP TABLE %s" % table)
+            db.execute("ALTER TABLE %s RENAME TO %s" % (tmp, table))
+        db.execute("INSERT INTO rockphoto_site (key, value) VALUES ('schema_version', ?) "
+                   "ON CONFLICT (key) DO UPDATE SET value = excluded.value",
+                   (str(SCHEMA_VERSION),))
+        bad = db.execute("PRAGMA foreign_key_check").fetchall()
+        if bad:
+            raise sqlite3.IntegrityError("foreign keys broken by the migration: %s" % bad[:3])
+        db.execute("COMMIT")
+    except sqlite3.Error as exc:
+        db.execute("ROLLBACK")
+        if "readonly" in str(exc):
+            return                                  # a read-only file: read as it is
+        db.close()
+        text = QT_TRANSLATE_NOOP("EngineMessages",
+                                 "cannot bring the site from schema {old} to {new}: {reason}")
+        raise SiteError(Message(text, old=version, new=SCHEMA_VERSION, reason=str(exc)),
+                        path=path) from None
 
 
 def _now():
@@ -341,10 +451,12 @@ class SqlSiteStore(SiteStore):
     _integrity_errors = (sqlite3.IntegrityError,)
     _begin_sql = "BEGIN IMMEDIATE"
 
-    def __init__(self, path, connection):
+    def __init__(self, path, connection, read_only=False):
         self.path = os.path.abspath(path)
         self._db = connection
         self._depth = 0
+        #: opened read-only (the file or its folder cannot be written): changes are refused
+        self.read_only = read_only
 
     # --- opening ------------------------------------------------------------------------
     @classmethod
@@ -367,12 +479,12 @@ class SqlSiteStore(SiteStore):
             with db:
                 db.execute("PRAGMA application_id = %d" % GPKG_APPLICATION_ID)
                 db.execute("PRAGMA user_version = %d" % GPKG_USER_VERSION)
-                db.executescript(_GPKG_CORE + _SCHEMA)
+                db.executescript(GPKG_CORE + _SCHEMA)
                 for table, text in _DESCRIPTIONS.items():
                     db.execute("INSERT INTO gpkg_contents (table_name, data_type, identifier, "
                                "description) VALUES (?, 'attributes', ?, ?)",
                                (table, table, text))
-                db.executemany("INSERT INTO rockphoto_site VALUES (?, ?)",
+                db.executemany("INSERT INTO rockphoto_site (key, value) VALUES (?, ?)",
                                [("schema_version", str(SCHEMA_VERSION)), ("name", name),
                                 ("crs", crs or ""), ("created", _now())])
             db.close()
@@ -388,12 +500,23 @@ class SqlSiteStore(SiteStore):
 
     @classmethod
     def open(cls, path):
+        """Open a site; a file that cannot be written is opened read-only
+        (``read_only``), a site another program is writing is waited for
+        :data:`BUSY_TIMEOUT_S` seconds."""
         path = os.fspath(path)
         if not os.path.isfile(path):
             raise SiteError(Message(QT_TRANSLATE_NOOP("EngineMessages", "no such site file")),
                             path=path)
+        read_only = _read_only(path)
         try:
-            db = sqlite3.connect(path, isolation_level=None)
+            if read_only:
+                db = sqlite3.connect("file:%s?mode=ro" % urllib.parse.quote(
+                    os.path.abspath(path)), uri=True, isolation_level=None,
+                    timeout=BUSY_TIMEOUT_S, factory=_SiteConnection)
+            else:
+                db = sqlite3.connect(path, isolation_level=None, timeout=BUSY_TIMEOUT_S,
+                                     factory=_SiteConnection)
+            db.site_path = path
             app_id = db.execute("PRAGMA application_id").fetchone()[0]
             tables = {r[0] for r in db.execute(
                 "SELECT name FROM sqlite_master WHERE type = 'table'")}
@@ -414,7 +537,14 @@ class SqlSiteStore(SiteStore):
                                     "table)")),
                             path=path)
         meta = dict(db.execute("SELECT key, value FROM rockphoto_site"))
-        version = int(meta.get("schema_version", "0"))
+        try:
+            version = int(meta.get("schema_version", "0"))
+        except (TypeError, ValueError):
+            db.close()
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "field 'schema_version': '{value}' is not a whole number "
+                "(the site's table rockphoto_site is damaged)"),
+                value=meta.get("schema_version")), path=path) from None
         if version > SCHEMA_VERSION:
             db.close()
             raise SiteError(Message(QT_TRANSLATE_NOOP(
@@ -423,8 +553,10 @@ class SqlSiteStore(SiteStore):
                                     "reads up to {SCHEMA_VERSION})"),
                                     version=int(version), SCHEMA_VERSION=int(SCHEMA_VERSION)),
                             path=path)
+        if version < SCHEMA_VERSION:
+            _migrate(db, version, path)
         db.execute("PRAGMA foreign_keys = ON")
-        return cls(path, db)
+        return cls(path, db, read_only)
 
     def close(self):
         if self._db is not None:
@@ -455,7 +587,11 @@ class SqlSiteStore(SiteStore):
             raise
         self._depth -= 1
         if self._depth == 0:
-            self._db.execute("COMMIT")
+            try:
+                self._db.execute("COMMIT")
+            except SiteError:              # still locked by a reader: nothing is kept
+                self._db.execute("ROLLBACK")
+                raise
 
     def _write(self, sql, args=()):
         try:
@@ -474,15 +610,20 @@ class SqlSiteStore(SiteStore):
         return dict(self._db.execute("SELECT key, value FROM rockphoto_site"))
 
     def set_info(self, key, value):
-        self._write("INSERT OR REPLACE INTO rockphoto_site VALUES (?, ?)", (key, str(value)))
+        self._write("INSERT INTO rockphoto_site (key, value) VALUES (?, ?) ON CONFLICT (key) "
+                    "DO UPDATE SET value = excluded.value", (key, str(value)))
 
     # --- cameras ------------------------------------------------------------------------
-    def put_camera(self, camera, make="", model="", lens=""):
+    def put_camera(self, camera, make="", model="", lens="", serial=None):
+        """Store a camera (replacing the one of the same name, its id kept);
+        ``serial``: the body's serial number (None keeps the stored one)."""
         p = [float(v) for v in camera.params[:len(BASE_PARAMS)]]
-        self._write("INSERT OR REPLACE INTO rockphoto_cameras VALUES "
-                    "(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                    (camera.name, int(camera.width_px), int(camera.height_px),
-                     float(camera.pixel_size_mm), *p, make, model, lens))
+        values = [camera.name, int(camera.width_px), int(camera.height_px),
+                  float(camera.pixel_size_mm), *p, make, model, lens]
+        cols = _CAMERA_COLUMNS
+        if serial is not None:
+            cols, values = cols + ("serial",), values + [str(serial)]
+        self._write(_upsert("rockphoto_cameras", cols), values)
 
     def cameras(self):
         out = []
@@ -494,9 +635,11 @@ class SqlSiteStore(SiteStore):
         return out
 
     def camera_details(self):
-        """{camera name: {make, model, lens}} (the body a camera was proposed from)."""
-        return {r["name"]: {"make": r["make"], "model": r["model"], "lens": r["lens"]}
-                for r in self._rows("SELECT name, make, model, lens FROM rockphoto_cameras")}
+        """{camera name: {make, model, lens, serial}} (the body a camera was
+        proposed from)."""
+        return {r["name"]: {"make": r["make"], "model": r["model"], "lens": r["lens"],
+                            "serial": r.get("serial") or ""}
+                for r in self._rows("SELECT * FROM rockphoto_cameras")}
 
     def delete_camera(self, name):
         """Remove a camera no photo uses (SiteError when one does)."""
@@ -734,7 +877,7 @@ class SqlSiteStore(SiteStore):
                                     "control point '{target}': coordinates must be finite and "
                                     "sigmas >= 0"),
                                     target=point.target), field="control")
-        self._write("INSERT OR REPLACE INTO rockphoto_control VALUES (?, ?, ?, ?, ?, ?, ?)",
+        self._write(_upsert("rockphoto_control", ("target", "x", "y", "z", "sx", "sy", "sz")),
                     (point.target, *xyz, *sig))
 
     def control(self):
@@ -963,6 +1106,16 @@ class SqlSiteStore(SiteStore):
             sql += " AND photo = ?"
             args.append(photo)
         return self._rows(sql + " ORDER BY photo, target", args)
+
+    def result_orientation(self, run, photo):
+        """The adjusted exterior orientation (X0, Y0, Z0, ω, φ, κ) (6,) of
+        one photo in one run, or None when the run did not orient it."""
+        keys = ("x0", "y0", "z0", "omega", "phi", "kappa")
+        rows = self._rows("SELECT * FROM rockphoto_result_photos WHERE run_id = ? AND "
+                          "photo = ?", (run, photo))
+        if not rows or any(rows[0][k] is None for k in keys):
+            return None
+        return np.array([rows[0][k] for k in keys], float)
 
     def result_stations(self, run):
         """[(photo, camera position (3,))] of one run (the adjusted X0, Y0, Z0)."""

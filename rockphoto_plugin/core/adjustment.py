@@ -13,6 +13,7 @@ from . import control as control_mod
 from .blunders import normalised_coordinates, rejection_level, snoop, worst_scalebar
 from . import lens_selection, residual_pattern
 from . import split_check as split_check_mod
+from .camera_check import check_camera
 from .camera_model import DEFAULT_CALIB, parse_calib
 from .feedback import ProgressPart
 from .units import format_length
@@ -219,6 +220,8 @@ def _adjust_fixed_model(net, datum, calib, reject, critical_value, feedback, ini
     and the controlled adjustment starts from the free network moved onto
     the control."""
     t0 = time.perf_counter()
+    for camera in net.cameras:
+        check_camera(camera)
     warnings = list(net.read_warnings)
     has_control = len(net.control_target) > 0
     if datum is None:

@@ -8,6 +8,7 @@ import re
 import numpy as np
 
 from .camera_model import INTERIOR_PARAMS, N_BASE, PARAM_COLUMNS
+from .csv_cells import spreadsheet_safe
 from .gc_pause import gc_paused
 from .outputs import json_text
 
@@ -16,7 +17,7 @@ def _csv_text(header, rows):
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)
-    w.writerows(rows)
+    w.writerows([spreadsheet_safe(c) for c in row] for row in rows)
     return buf.getvalue()
 
 

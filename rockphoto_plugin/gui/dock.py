@@ -6,6 +6,7 @@ The widgets hold no logic: they collect a request for ``rockphoto_plugin.app``
 and show its result.  Jobs run through :func:`run_job` in a ``QgsTask``; only
 the finished callback (in the UI thread) and queued signals touch widgets.
 """
+import html
 import os
 
 from qgis.core import Qgis, QgsApplication
@@ -15,9 +16,9 @@ from qgis.PyQt.QtCore import QDateTime, QSize, Qt, pyqtSignal
 from qgis.PyQt.QtGui import QIcon, QPixmap
 from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QDialog,
                                  QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
-                                 QHeaderView, QLabel, QLineEdit, QListWidget,
+                                 QHeaderView, QInputDialog, QLabel, QLineEdit, QListWidget,
                                  QListWidgetItem,
-                                 QPlainTextEdit, QProgressBar, QPushButton,
+                                 QPlainTextEdit, QProgressBar, QPushButton, QScrollArea,
                                  QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
                                  QTabWidget, QToolButton, QVBoxLayout, QWidget)
 
@@ -33,10 +34,12 @@ from rockphoto_plugin.core.camera_model import BASE_PARAMS, Camera
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
 
-from rockphoto_plugin.app.run_report import format_length
+from rockphoto_plugin.app.run_report import format_model_length
 
 from . import tasks
 from .engine_messages import localize
+from .message_line import MessageLine
+from .run_list import RunList
 from rockphoto_plugin.paths import resource
 
 from .settings import SettingsDialog, load_settings, save_settings
@@ -250,15 +253,23 @@ class RockPhotoDock(QgsDockWidget):
         self.info_tool = None                # the map tool that opens time series
         self.plot_windows = []
         self.compare_dialog = None
+        self.face_view = None                # the face view window of the last comparison
+        self.ts_check = None                 # the last comparison's total-station check
+        self.results_panel = None            # the results panel opened from here
+        self._open_results_after = None      # (epoch, run) to show once a run is kept
+        self._no_camera = []                 # photo files to add once a camera is chosen
+        self.report_dialog = None
         self._build()
         self._set_site_label()
         self._update_buttons()
 
     # -- building -------------------------------------------------------------------------
     def _build(self):
-        body = QWidget()
-        outer = QVBoxLayout(body)
-        outer.setContentsMargins(6, 6, 6, 6)
+        # the lists and tables scroll; the job buttons, the runs and the messages below
+        # them keep a fixed height, so the dock fits a 1366×768 screen whatever it shows
+        content = QWidget()
+        outer = QVBoxLayout(content)
+        outer.setContentsMargins(6, 6, 6, 0)
 
         top = QHBoxLayout()
         self.new_button = QPushButton(_icon("mActionNewGeoPackageLayer.svg"),
@@ -276,6 +287,7 @@ class RockPhotoDock(QgsDockWidget):
         top.addWidget(self.settings_button)
         outer.addLayout(top)
         self.site_label = QLabel()
+        self.site_label.setTextFormat(Qt.PlainText)
         self.site_label.setWordWrap(True)
         self.site_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
         outer.addWidget(self.site_label)
@@ -310,11 +322,26 @@ class RockPhotoDock(QgsDockWidget):
         self.tabs.addTab(self._photos_tab(), self.tr("Photos"))
         self.tabs.addTab(self._control_tab(), self.tr("Control points"))
         self.tabs.addTab(self._bars_tab(), self.tr("Scale bars"))
+        self.tabs.addTab(self._runs_tab(), self.tr("Runs"))
         split.addWidget(self.tabs)
         split.setStretchFactor(0, 1)
         split.setStretchFactor(1, 4)
         split.setSizes([110, 500])
         outer.addWidget(split, 1)
+        self.scroll = QScrollArea()
+        self.scroll.setWidgetResizable(True)
+        self.scroll.setFrameShape(QScrollArea.NoFrame)
+        self.scroll.setWidget(content)
+        content.setMinimumHeight(360)
+
+        body = QWidget()
+        outer = QVBoxLayout(body)
+        outer.setContentsMargins(0, 0, 0, 6)
+        outer.addWidget(self.scroll, 1)
+        bottom = QVBoxLayout()
+        bottom.setContentsMargins(6, 0, 6, 0)
+        outer.addLayout(bottom)
+        outer = bottom
 
         run = QHBoxLayout()
         self.detect_button = QPushButton(_icon("detect.svg"), self.tr("Detect targets"))
@@ -328,6 +355,10 @@ class RockPhotoDock(QgsDockWidget):
         self.compare_button.setToolTip(self.tr("Displacements, strain and management levels "
                                                "between epochs (latest runs), as map layers"))
         self.compare_button.clicked.connect(lambda: self.compare())
+        self.report_button = QPushButton(self.tr("Report…"))
+        self.report_button.setToolTip(self.tr("The client report of the site (PDF, or a print "
+                                              "layout to edit)"))
+        self.report_button.clicked.connect(lambda: self.report())
         for b in (self.detect_button, self.adjust_button, self.compare_button):
             run.addWidget(b)
         outer.addLayout(run)
@@ -342,10 +373,32 @@ class RockPhotoDock(QgsDockWidget):
                                              "have in the reference epoch (done after each "
                                              "adjustment of a later epoch)"))
         self.names_button.clicked.connect(lambda: self.name_targets())
+        self.face_button = QPushButton(self.tr("Face view"))
+        self.face_button.setEnabled(False)
+        self.face_button.setToolTip(self.tr("The compared epochs on the face (X along the "
+                                            "face, Y up the dip) in a window of their own"))
+        self.face_button.clicked.connect(lambda: self.open_face_view())
+        self.ts_check_button = QPushButton(self.tr("TS check…"))
+        self.ts_check_button.setEnabled(False)
+        self.ts_check_button.setToolTip(self.tr("The total-station check points of the last "
+                                                "comparison (ΔE ΔN ΔH, RMS, outliers)"))
+        self.ts_check_button.clicked.connect(lambda: self.show_ts_check())
         more = QHBoxLayout()
         more.addWidget(self.names_button)
         more.addWidget(self.inspect_button, 1)
         outer.addLayout(more)
+        # shown once a comparison has given face layers or a total-station check
+        self.views_row = QWidget()
+        views = QHBoxLayout(self.views_row)
+        views.setContentsMargins(0, 0, 0, 0)
+        views.addWidget(self.face_button, 1)
+        views.addWidget(self.ts_check_button, 1)
+        self.views_row.setVisible(False)
+        outer.addWidget(self.views_row)
+        report_row = QHBoxLayout()               # its own row: the dock stays narrow
+        report_row.addStretch(1)
+        report_row.addWidget(self.report_button)
+        outer.addLayout(report_row)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
@@ -355,13 +408,9 @@ class RockPhotoDock(QgsDockWidget):
         prog.addWidget(self.progress, 1)
         prog.addWidget(self.cancel_button)
         outer.addLayout(prog)
-        self.result_label = QLabel()
-        self.result_label.setWordWrap(True)
-        self.result_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        self.result_label = MessageLine()
         outer.addWidget(self.result_label)
-        self.message = QLabel()
-        self.message.setWordWrap(True)
-        self.message.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        self.message = MessageLine()
         outer.addWidget(self.message)
         self.setWidget(body)
 
@@ -400,6 +449,27 @@ class RockPhotoDock(QgsDockWidget):
         self.photo_table.files_dropped.connect(self.add_photos)
         self.photo_table.setToolTip(self.tr("Drop photo files here to add them to the epoch"))
         lay.addWidget(self.photo_table)
+        return w
+
+    def _runs_tab(self):
+        """The epoch's adjustment runs; a double click or Results… opens one
+        in the results panel."""
+        w = QWidget()
+        lay = QVBoxLayout(w)
+        lay.setContentsMargins(2, 4, 2, 2)
+        row = QHBoxLayout()
+        row.addStretch(1)
+        self.results_button = QPushButton(_icon("mActionOpenTable.svg"), self.tr("Results…"))
+        self.results_button.setToolTip(self.tr("Open the selected run in the results panel"))
+        self.results_button.clicked.connect(lambda: self.open_results())
+        row.addWidget(self.results_button)
+        lay.addLayout(row)
+        self.run_list = RunList()
+        self.run_list.setMinimumHeight(self.run_list.height())
+        self.run_list.setMaximumHeight(16777215)
+        self.run_list.runOpened.connect(self.open_results)
+        self.run_list.itemSelectionChanged.connect(self._update_buttons)
+        lay.addWidget(self.run_list, 1)
         return w
 
     def _table_tab(self, heads, import_buttons):
@@ -458,7 +528,8 @@ class RockPhotoDock(QgsDockWidget):
         self.message.setText(text)
         if self.iface is not None and level != Qgis.MessageLevel.Info:
             try:
-                self.iface.messageBar().pushMessage("RockPhoto", text.split("\n")[0], level, 8)
+                self.iface.messageBar().pushMessage("RockPhoto", html.escape(text.split("\n")[0]),
+                                                    level, 8)
             except Exception:  # noqa: BLE001 - a stub interface
                 pass
 
@@ -516,9 +587,24 @@ class RockPhotoDock(QgsDockWidget):
         self.refresh()
 
     def close_site(self):
+        """Close the site, and the results panel and photo views showing it
+        (nothing of it stays on screen beside another site)."""
         if self.store is not None:
             self.store.close()
             self.store = None
+        panel = self.results_panel
+        if panel is not None and not sip.isdeleted(panel) and getattr(panel, "dock", None):
+            panel.dock.close()
+        for widget in self._live_photo_views():
+            if not sip.isdeleted(widget) and widget.parent() is not None:
+                widget.parent().close()
+        self.results_panel = None
+        self.photo_views = []
+        self._close_face_view()
+        self.map_layers = {}
+        self.ts_check = None
+        self.face_button.setEnabled(False)
+        self.ts_check_button.setEnabled(False)
         self._thumbs.clear()
         self._cancel_thumbnails()
 
@@ -548,6 +634,7 @@ class RockPhotoDock(QgsDockWidget):
         self.fill_photos()
         self.fill_control()
         self.fill_scalebars()
+        self.fill_runs()
         self._update_buttons()
 
     def _update_buttons(self):
@@ -560,7 +647,13 @@ class RockPhotoDock(QgsDockWidget):
             b.setEnabled(epoch and not busy)
         self.compare_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
         self.names_button.setEnabled(epoch and not busy and self.epoch_list.count() > 1)
+        self.report_button.setEnabled(epoch and not busy)
         self.cameras_button.setEnabled(site)
+        self.results_button.setEnabled(self.run_list.selected_run() is not None)
+        self.face_button.setEnabled(self._has_face_layers())
+        self.ts_check_button.setEnabled(self.ts_check is not None)
+        self.views_row.setVisible(self.face_button.isEnabled() or
+                                  self.ts_check_button.isEnabled())
         for b in (self.import_control_button, self.import_bars_button,
                   self.import_library_button):
             b.setEnabled(site)
@@ -584,7 +677,60 @@ class RockPhotoDock(QgsDockWidget):
 
     def _epoch_changed(self):
         self.fill_photos()
+        self.fill_runs()
         self._update_buttons()
+
+    # -- runs -----------------------------------------------------------------------------
+    def fill_runs(self):
+        """The current epoch's runs and the latest one's summary line (empty
+        for an epoch, or a site, without runs: nothing of another site stays)."""
+        epoch = self.current_epoch()
+        runs = self.store.runs(epoch) if self.store is not None and epoch else []
+        self.run_list.fill(runs)
+        self.tabs.setTabText(self.tabs.indexOf(self.run_list.parentWidget()),
+                             self.tr("Runs ({})").format(len(runs)) if runs else self.tr("Runs"))
+        self.result_label.setText(self.run_summary(runs[-1]) if runs else "")
+
+    def run_summary(self, run):
+        """One line on a run: σ0, iterations, the mean point sigmas (a bare
+        number and "scale arbitrary" without scale)."""
+        s = run["summary"] or {}
+        scaled = bool(s.get("scale_defined", True))
+        sig = [format_model_length(s.get(k), scaled) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
+        text = self.tr("Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); "
+                       "σX = {sx}, σY = {sy}, σZ = {sz}").format(
+            run=run["id"], s0=float(s.get("sigma0", float("nan"))), it=s.get("iterations", "—"),
+            conv="" if s.get("converged", True) else self.tr(", not converged"),
+            sx=sig[0], sy=sig[1], sz=sig[2])
+        if not scaled:
+            text += " " + self.tr("(scale arbitrary: no scale bar or control point)")
+        return text
+
+    def open_results(self, run_id=None):
+        """Open (or bring up) the results panel on a run of the current epoch
+        (``run_id`` None: the run selected in the list, else the latest)."""
+        epoch = self.current_epoch()
+        if self.store is None or epoch is None:
+            return None
+        run_id = run_id if run_id is not None else self.run_list.selected_run()
+        panel = self.results_panel
+        if panel is not None and (sip.isdeleted(panel) or panel.store_path != self.store.path):
+            panel = None
+        if panel is None:
+            from .results_panel import open_results_panel
+            if self.iface is None:
+                return None
+            panel = open_results_panel(self.iface, self.store.path, epoch, run_id,
+                                       beside=self)
+        else:
+            panel.epoch = epoch
+            panel.show_run(run_id)
+            dock = getattr(panel, "dock", None)
+            if dock is not None:
+                dock.show()
+                dock.raise_()
+        self.results_panel = panel
+        return panel
 
     def epoch_dialog(self, epoch=None):
         """The epoch dialog (a hook for tests)."""
@@ -746,24 +892,92 @@ class RockPhotoDock(QgsDockWidget):
                                                 filt)
         return self.add_photos(paths) if paths else None
 
-    def add_photos(self, paths):
-        """Add photo files to the current epoch (in a task)."""
+    def add_photos(self, paths, camera=None, focal_mm=None):
+        """Add photo files to the current epoch (in a task); ``camera`` for
+        all of them (None: each photo's camera from its EXIF); ``focal_mm``
+        for photos whose EXIF has no focal length."""
         epoch = self.current_epoch()
         if self.store is None or epoch is None or not paths:
             return None
-        req = AddPhotosRequest(self.store.path, epoch, list(paths))
-        return self._start(add_photos_job, req, self._photos_added, self.tr("Adding photos"))
+        req = AddPhotosRequest(self.store.path, epoch, list(paths), camera, focal_mm=focal_mm)
+        return self._start(add_photos_job, req, lambda r: self._photos_added(r, epoch),
+                           self.tr("Adding photos"))
 
-    def _photos_added(self, result):
+    def camera_choice_dialog(self, paths):
+        """The dialog that asks for the camera of photos without one (a hook
+        for tests)."""
+        from .camera_choice import CameraChoiceDialog
+        return CameraChoiceDialog(paths, self.camera_names(), self.edit_cameras, self)
+
+    def epoch_date_question(self, epoch, taken):
+        """Whether to take the photos' time ``taken`` as the epoch's date (a
+        hook for tests)."""
+        from qgis.PyQt.QtWidgets import QMessageBox
+        answer = QMessageBox.question(
+            self, self.tr("Date of the epoch"),
+            self.tr("The photos were taken on {taken} (EXIF). Use this as the date of epoch "
+                    "'{epoch}'?").format(taken=taken.replace("T", " ")[:16], epoch=epoch))
+        return answer == QMessageBox.Yes
+
+    def _propose_epoch_date(self, epoch, taken):
+        """The epoch's date from the photos' DateTimeOriginal, when the user
+        agrees and it is not that day already."""
+        if not taken or self.store is None:
+            return False
+        old = next((e for e in self.store.epochs() if e.name == epoch), None)
+        if old is None or (old.date or "")[:10] == taken[:10]:
+            return False
+        if not self.epoch_date_question(epoch, taken):
+            return False
+        from dataclasses import replace
+        try:
+            self.store.update_epoch(epoch, replace(old, date=taken))
+        except SiteError as exc:
+            self._error(exc)
+            return False
+        return True
+
+    def _photos_added(self, result, epoch=None):
+        if result.added and epoch:
+            self._propose_epoch_date(epoch, result.taken)
+        if result.no_camera:
+            # after this job's end: pick or create the camera, then add those photos
+            self._no_camera = list(result.no_camera)
         text = self.tr("{n} photo(s) added.").format(n=len(result.added))
+        if result.warnings:
+            text = self.tr("{n} photo(s) added, {k} left out.").format(
+                n=len(result.added), k=len(result.warnings))
         if result.new_cameras:
             text += " " + self.tr("New camera(s) from EXIF: {}. Check them in Cameras….").format(
                 ", ".join(result.new_cameras))
+        for note in result.notes:
+            text += "\n" + localize(note)
         if result.warnings:
             text += "\n" + self.tr("Left out:") + "\n" + "\n".join(
                 localize(w) for w in result.warnings)
         self.show_message(text, Qgis.MessageLevel.Warning if result.warnings
                           else Qgis.MessageLevel.Success)
+        if result.need_focal:
+            focal = self.ask_focal_length(len(result.need_focal))
+            if focal:
+                self.add_photos(result.need_focal, focal_mm=focal)
+
+    def ask_focal_length(self, n):
+        """The lens's focal length (mm) for ``n`` photos whose EXIF has none,
+        or None when the user cancels."""
+        value, ok = QInputDialog.getDouble(
+            self, self.tr("Focal length"),
+            self.tr("Focal length of the lens for the {n} photo(s) without one in their EXIF "
+                    "(mm):").format(n=n), 18.0, 1.0, 2000.0, 2)
+        return value if ok else None
+
+    def ask_camera_for(self, paths):
+        """Ask for the camera of photos whose EXIF gives none, then add them
+        with it (in a task); None when the user cancels."""
+        dlg = self.camera_choice_dialog(paths)
+        if dlg.exec_() != QDialog.Accepted or not dlg.camera():
+            return None
+        return self.add_photos(paths, dlg.camera())
 
     def edit_cameras(self):
         if self.store is None:
@@ -931,6 +1145,17 @@ class RockPhotoDock(QgsDockWidget):
             else:
                 on_result(result)
             self.refresh()
+            after, self._open_results_after = self._open_results_after, None
+            if after is not None:
+                self.select_epoch(after[0])
+                self.open_results(after[1])
+            elif self._no_camera:
+                paths, self._no_camera = self._no_camera, []
+                self.ask_camera_for(paths)
+            elif self.results_panel is not None and not sip.isdeleted(self.results_panel):
+                self.results_panel.refresh()
+            for view in self._live_photo_views():     # their run and residuals
+                view.refresh()
 
         self.task = tasks.run_job(
             job, request, on_done=lambda result: done(result, None),
@@ -987,14 +1212,9 @@ class RockPhotoDock(QgsDockWidget):
                            self.tr("Adjusting"))
 
     def _adjusted(self, result, epoch=None):
-        s = result.summary
-        sig = [format_length(s.get(k)) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
-        self.result_label.setText(self.tr(
-            "Run {run}: σ0 = {s0:.2f} ({it} iterations{conv})\n"
-            "σX = {sx}, σY = {sy}, σZ = {sz}").format(
-            run=result.run_id, s0=s["sigma0"], it=s["iterations"],
-            conv="" if s["converged"] else self.tr(", not converged"),
-            sx=sig[0], sy=sig[1], sz=sig[2]))
+        self.result_label.setText(self.run_summary({"id": result.run_id,
+                                                    "summary": result.summary}))
+        self._open_results_after = (epoch, result.run_id)
         if result.warnings:
             self.show_message("\n".join(localize(w) for w in result.warnings),
                               Qgis.MessageLevel.Warning)
@@ -1032,11 +1252,20 @@ class RockPhotoDock(QgsDockWidget):
         text = self.tr("Targets of {e} named after {r}: {m} carried over, {n} new ({new}); "
                        "alignment RMS {rms:.1f} mm.").format(
             e=result.epoch, r=result.reference, m=result.matched, n=len(result.new_names),
-            new=", ".join(result.new_names[:6]) or "–", rms=result.alignment_rms_mm)
+            new=self.name_list(result.new_names, 6) or "–", rms=result.alignment_rms_mm)
         for w in result.warnings:
             text += "\n" + localize(w)
         self.show_message(text, Qgis.MessageLevel.Warning if result.warnings or
                           result.ambiguous else Qgis.MessageLevel.Success)
+
+    def name_list(self, names, limit=8):
+        """Names joined by commas, the first ``limit`` of them, then "… and N
+        more"."""
+        names = list(names)
+        text = ", ".join(names[:limit])
+        if len(names) > limit:
+            text += " " + self.tr("… and {n} more").format(n=len(names) - limit)
+        return text
 
     def adjusted_epochs(self):
         """(name, date) of the site's epochs that have an adjustment run, in
@@ -1044,6 +1273,11 @@ class RockPhotoDock(QgsDockWidget):
         if self.store is None:
             return []
         return [(e.name, e.date or "") for e in self.store.epochs() if self.store.runs(e.name)]
+
+    def report(self, request=None, mode="pdf"):
+        """The client report (``gui/report_dialog.py``)."""
+        from .report_dialog import start_report
+        return start_report(self, request, mode)
 
     def compare(self, choices=None):
         """Compare epochs and put the monitoring layers on the map, in a task:
@@ -1084,20 +1318,73 @@ class RockPhotoDock(QgsDockWidget):
         cmp = result.compare
         text = self.tr("Management level {0}: {1} target(s) moved significantly{2}").format(
             cmp.overall_level, len(cmp.significant),
-            (" (" + ", ".join(cmp.significant[:8]) + ")") if cmp.significant else "")
+            (" (" + self.name_list(cmp.significant) + ")") if cmp.significant else "")
+        if len(cmp.significant) > 8:
+            text += "\n" + self.tr("Moved significantly: {}").format(", ".join(cmp.significant))
         if result.layers.georef_rms_mm is not None:
             text += "\n" + self.tr("Georeferenced: residual RMS {:.1f} mm.").format(
                 result.layers.georef_rms_mm)
+        from rockphoto_plugin.app.ts_check_table import ts_check_table
+        self.ts_check = ts_check_table(result.layers.report)
+        self.ts_check_button.setEnabled(self.ts_check is not None)
+        if self.ts_check is not None:
+            t = self.ts_check
+            text += "\n" + self.tr("Total-station check: {n} point(s), RMS {rms} mm (3D), "
+                                   "{k} outlier(s) — see TS check….").format(
+                n=len(t.rows), rms=t.rms_cells()[3], k=len(t.outliers))
         for w in result.warnings:
             text += "\n" + localize(w)
         self.show_message(text, Qgis.MessageLevel.Warning if cmp.overall_level != "I"
                           or result.warnings else Qgis.MessageLevel.Success)
         from .monitoring_map import add_monitoring_layers
+        self._close_face_view()                 # its layers are replaced
         canvas = self.iface.mapCanvas() if self.iface is not None else None
         self.map_layers = add_monitoring_layers(
             result.site, self.store.info().get("name") or os.path.basename(result.site),
             result.layers.exaggeration, canvas=canvas)
         self.inspect_button.setEnabled(bool(self.map_layers) and canvas is not None)
+        self.face_button.setEnabled(self._has_face_layers())
+
+    def _has_face_layers(self):
+        from .monitoring_map import FACE_LAYERS
+        return self.iface is not None and any(n in self.map_layers for n in FACE_LAYERS)
+
+    def show_ts_check(self):
+        """The total-station check of the last comparison in a dialog (non-modal)."""
+        if self.ts_check is None:
+            return None
+        from .ts_check_view import TsCheckDialog
+        dlg = TsCheckDialog(self.ts_check, self.store.info().get("name", "") if self.store
+                            else "", self)
+        dlg.setAttribute(Qt.WA_DeleteOnClose)
+        dlg.show()
+        self.plot_windows.append(dlg)
+        return dlg
+
+    def _close_face_view(self):
+        view, self.face_view = self.face_view, None
+        if view is not None and not sip.isdeleted(view) and view.parent() is not None:
+            view.parent().close()
+
+    def open_face_view(self):
+        """The face layers of the last comparison in a map window of their own
+        (their face frame beside the map's CRS; issue 17.5)."""
+        if not self._has_face_layers():
+            return None
+        view = self.face_view
+        if view is not None and not sip.isdeleted(view) and \
+                all(not sip.isdeleted(lay) and lay in self.map_layers.values()
+                    for lay in view.layers):
+            view.parent().show()
+            view.parent().raise_()
+            return view
+        from .face_view import open_face_view
+        view = open_face_view(self.iface, self.map_layers,
+                              self.store.info().get("name", "") if self.store else "")
+        view.targetClicked.connect(self.show_target_series)
+        view.triangleClicked.connect(self.show_triangle_strain)
+        self.face_view = view
+        return view
 
     # -- the monitoring map: click a target or a triangle ---------------------------------
     def inspect_map(self, on=True):
@@ -1153,10 +1440,26 @@ class RockPhotoDock(QgsDockWidget):
         epoch = self.current_epoch()
         if self.store is None or epoch is None:
             return None
+        self.photo_views = self._live_photo_views()
+        photo = self.selected_photo()
+        for view in self.photo_views:     # one view per epoch: bring it up
+            if view.epoch == epoch and view.store is not None and \
+                    os.path.samefile(view.store.path, self.store.path):
+                if photo and photo != view.photo:
+                    view.show_photo(photo)
+                dock = view.parent()
+                if dock is not None:
+                    dock.show()
+                    dock.raise_()
+                return view
         from .photo_view import open_photo_view
-        view = open_photo_view(self.iface, self.store.path, epoch, self.selected_photo())
+        view = open_photo_view(self.iface, self.store.path, epoch, photo)
         self.photo_views.append(view)
         return view
+
+    def _live_photo_views(self):
+        return [v for v in self.photo_views if isinstance(v, QWidget) and not sip.isdeleted(v)
+                and getattr(v, "store", None) is not None]
 
     def edit_settings(self):
         dlg = SettingsDialog(load_settings(), self)

@@ -22,6 +22,7 @@ from the task's thread.  Once it has ended the task manager deletes the C++
 task: read only its Python attributes then (``outcome``, ``result``,
 ``message``, ``error``), not QgsTask methods.
 """
+import logging
 import traceback
 
 from qgis.core import Qgis, QgsApplication, QgsMessageLog, QgsTask
@@ -114,6 +115,29 @@ class JobTask(QgsTask):
             _RUNNING.discard(self)
 
 
+class EngineLogHandler(logging.Handler):
+    """The engine's ``rockphoto`` log (e.g. "read as Shift_JIS") into the
+    RockPhoto tab of the QGIS log, translated (QgsMessageLog is thread-safe)."""
+
+    def emit(self, record):
+        from .engine_messages import localize
+        QgsMessageLog.logMessage(localize(record.msg) if not record.args
+                                 else record.getMessage(), LOG_TAG, Qgis.MessageLevel.Info)
+
+
+def install_log_handler():
+    """Route the engine's log to the QGIS log once (returns the handler)."""
+    log = logging.getLogger("rockphoto")
+    for h in log.handlers:
+        if isinstance(h, EngineLogHandler):
+            return h
+    handler = EngineLogHandler(logging.INFO)
+    log.addHandler(handler)
+    if log.level == logging.NOTSET or log.level > logging.INFO:
+        log.setLevel(logging.INFO)
+    return handler
+
+
 def error_message(exc, trace="", what=""):
     """One line for the user.  The engine's own errors (bad input, a site
     that does not fit, a network that cannot be solved) say what is wrong
@@ -123,10 +147,11 @@ def error_message(exc, trace="", what=""):
         return QCoreApplication.translate("JobTask", "The task ended without a result.")
     text = " ".join(str(exc).split()) or type(exc).__name__
     if isinstance(exc, (InputError, AdjustmentError)):
+        from .engine_messages import localize
+        text = " ".join(localize(exc).split())       # in the user's language, log too
         QgsMessageLog.logMessage("%s: %s" % (what, text) if what else text, LOG_TAG,
                                  Qgis.MessageLevel.Warning)
-        from .engine_messages import localize
-        return " ".join(localize(exc).split())       # in the user's language
+        return text
     line = QCoreApplication.translate(
         "JobTask", "Unexpected error ({0}): {1} — details in the RockPhoto log").format(
         type(exc).__name__, text)

@@ -71,7 +71,7 @@ def test_summary_numbers(panel, adjusted):
     assert v["sigma_xyz"] == format_length(s["sigma_XYZ"]) and v["sigma_xyz"].endswith(" mm")
     assert v["redundancy"] == str(s["redundancy"])
     assert "converged" in v["iterations"] and "NOT" not in v["iterations"]
-    assert "inner-points" in v["datum"] and "60" in v["datum"]
+    assert "inner (datum targets)" in v["datum"] and "60" in v["datum"]
     assert v["rejected"].startswith("3")
     assert panel.run_box.count() == 1 and panel.run_box.currentData() == out.run_id
     assert panel.warning_list.count() == len(s["warnings"])
@@ -178,3 +178,19 @@ def test_japanese(adjusted):
     finally:
         QCoreApplication.removeTranslator(tr)
     process_deferred_deletes()
+
+
+def test_lens_tab_model_pattern_and_split_check(panel, adjusted):
+    """Issue 20: the panel says which lens parameters were estimated and why,
+    draws the residual pattern per camera and shows the split check."""
+    tabs = [panel.tabs.tabText(i) for i in range(panel.tabs.count())]
+    assert "Lens" in tabs
+    text = panel.lens_label.text()
+    assert "Lens model 'default'" in text and "b: not significant" in text
+    assert "No split check" in text
+    assert panel.pattern_plot.pattern["camera"] == "D7500_18mm"
+    out = adjust_epoch(AdjustEpochRequest(adjusted[0], EPOCH, split_by="station"))
+    panel.show_run(out.run_id)
+    text = panel.lens_label.text()
+    assert "External precision check (split by station)" in text
+    assert "%.2f" % out.summary["split_check"]["ratio"] in text

@@ -22,6 +22,7 @@ import numpy as np
 from rockphoto_plugin.core.deformation import (alignment, displacement, kinematics,
                                                rules as rules_mod, strain, timeseries)
 from rockphoto_plugin.core.deformation.epochs import check_order, format_time
+from rockphoto_plugin.core.csv_cells import spreadsheet_safe
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.outputs import json_text, write_file, write_folder
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
@@ -248,13 +249,17 @@ def _fmt(v):
     return v
 
 
-def csv_text(fields, rows):
-    """CSV text of dict rows (booleans true/false, non-finite numbers empty)."""
+def csv_text(fields, rows, excel=False):
+    """CSV text of dict rows (booleans true/false, non-finite numbers empty);
+    ``excel``: a table a surveyor opens in a spreadsheet, so it starts with a
+    byte-order mark (Excel reads UTF-8 only with it; the engine's readers skip it)."""
     buf = io.StringIO()
+    if excel:
+        buf.write("\ufeff")
     w = csv.writer(buf)
     w.writerow(fields)
     for r in rows:
-        w.writerow([_fmt(r.get(f, "")) for f in fields])
+        w.writerow([spreadsheet_safe(_fmt(r.get(f, ""))) for f in fields])
     return buf.getvalue()
 
 
@@ -270,14 +275,15 @@ OPTIONAL_FILES = ("velocity.csv", "lines.csv", "kinematics.json")
 
 def output_files(res):
     """The output folder of ``compare`` as {file name: text}."""
-    files = {"displacements.csv": csv_text(DISP_FIELDS, res["displacements"]),
+    files = {"displacements.csv": csv_text(DISP_FIELDS, res["displacements"], excel=True),
              "alignment.json": json_text(res["alignment"]),
-             "strain.csv": csv_text(STRAIN_FIELDS, res["strain"]),
+             "strain.csv": csv_text(STRAIN_FIELDS, res["strain"], excel=True),
              "alerts.json": json_text(res["alerts"])}
     if res["velocity"]:
-        files["velocity.csv"] = csv_text(list(res["velocity"][0]), res["velocity"])
+        files["velocity.csv"] = csv_text(list(res["velocity"][0]), res["velocity"],
+                                         excel=True)
     if res["lines"]:
-        files["lines.csv"] = csv_text(list(res["lines"][0]), res["lines"])
+        files["lines.csv"] = csv_text(list(res["lines"][0]), res["lines"], excel=True)
     if res["kinematics"] is not None:
         files["kinematics.json"] = json_text(res["kinematics"])
     return files

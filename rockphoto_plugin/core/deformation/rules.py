@@ -34,6 +34,7 @@ import math
 import os
 
 from rockphoto_plugin.core.errors import InputError
+from rockphoto_plugin.core.input_paths import check_regular_file
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP, message_of
 
 LEVELS = ["I", "II", "III", "IV"]
@@ -195,6 +196,7 @@ def load_rules(path=None):
     if not os.path.isfile(path):
         raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "rule file missing")),
                          path=path)
+    check_regular_file(path)
     try:
         with open(path, encoding="utf-8") as fh:
             data = json.load(fh)
