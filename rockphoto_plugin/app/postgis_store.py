@@ -43,8 +43,9 @@ REGISTRY = "public.rockphoto_sites"
 _UPSERT_KEYS = {"rockphoto_site": ("key",), "rockphoto_cameras": ("name",),
                 "rockphoto_control": ("target",)}
 #: tables whose ``id`` an INSERT returns (``cursor.lastrowid``)
-_ID_TABLES = {"rockphoto_epochs", "rockphoto_photos", "rockphoto_observations",
-              "rockphoto_scalebars", "rockphoto_runs"}
+_ID_TABLES = {"rockphoto_site", "rockphoto_cameras", "rockphoto_control", "rockphoto_epochs",
+              "rockphoto_photos", "rockphoto_observations", "rockphoto_scalebars",
+              "rockphoto_runs"}
 
 
 def parse_site_name(name):
@@ -334,7 +335,7 @@ def create_schema(name, title, crs="", upto=PG_SCHEMA_VERSION):
                 cur.execute("INSERT INTO %s VALUES (%%s, %%s, %%s, %%s)" % REGISTRY,
                             (site, schema, title, _now()))
                 _migrate(cur, schema, 0, upto)
-                cur.executemany("INSERT INTO rockphoto_site VALUES (%s, %s)",
+                cur.executemany("INSERT INTO rockphoto_site (key, value) VALUES (%s, %s)",
                                 [("schema_version", str(upto)), ("name", title),
                                  ("crs", crs or ""), ("created", _now())])
                 cur.execute("COMMIT")
@@ -352,7 +353,7 @@ class PostgisSiteStore(SqlSiteStore):
     _begin_sql = "BEGIN"
 
     def __init__(self, label, connection, site, photo_root=""):
-        super().__init__(label, connection)
+        super().__init__(label, connection, read_only=connection.read_only)
         self.path = label               # the masked site name, for messages
         self.site = site
         self.schema = _schema(site)
@@ -436,10 +437,6 @@ class PostgisSiteStore(SqlSiteStore):
         if not store.photo_root:
             store.photo_root = store.info().get("photo_root", "")
         return store
-
-    @property
-    def read_only(self):
-        return self._db.read_only
 
     def close(self):
         if self._db is not None:

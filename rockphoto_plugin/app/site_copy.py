@@ -37,7 +37,8 @@ def copy_site(src, dst):
     with dst.transaction():
         for table in TABLES:
             src_cols = _columns(src, table)
-            cols = [c for c in _columns(dst, table) if c in src_cols]
+            cols = [c for c in _columns(dst, table) if c in src_cols
+                    and not (table == "rockphoto_site" and c == "id")]
             rows = src._rows("SELECT %s FROM %s" % (", ".join(cols), table))
             if table == "rockphoto_site":
                 dst._db.executemany("DELETE FROM rockphoto_site WHERE key = ?",
