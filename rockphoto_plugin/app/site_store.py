@@ -412,6 +412,9 @@ def _migrate(db, version, path):
         if bad:
             raise sqlite3.IntegrityError("foreign keys broken by the migration: %s" % bad[:3])
         db.execute("COMMIT")
+    except SiteError:                               # the connection's read-only or busy error
+        db.execute("ROLLBACK")
+        return                                      # read as it is
     except sqlite3.Error as exc:
         db.execute("ROLLBACK")
         if "readonly" in str(exc):

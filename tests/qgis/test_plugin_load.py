@@ -228,7 +228,8 @@ def test_algorithm_parameters(rockphoto_provider):
     assert "G3" in labels[0] and "G1G3" in labels[1] and len(labels) == 4
     assert adjust.parameterDefinition("DATUM").options()[3].startswith("auto")
     assert adjust.parameterDefinition("DATUM").defaultValue() == 3
-    assert adjust.parameterDefinition("CALIB").defaultValue() == "c,xp,yp,k1,k2,k3,p1,p2"
+    assert adjust.parameterDefinition("CALIB").defaultValue() == "default"   # the lens model
+    assert adjust.parameterDefinition("SPLIT_CHECK").defaultValue() == 0    # none
     assert adjust.parameterDefinition("SIGMA_PX").defaultValue() == pytest.approx(0.1)
     assert adjust.parameterDefinition("SCALEBARS").flags() & \
         adjust.parameterDefinition("SCALEBARS").FlagOptional
