@@ -822,7 +822,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="198"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="205"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
@@ -962,7 +962,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="227"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="234"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
@@ -972,32 +972,32 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="397"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="404"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="840"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="843"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="436"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="443"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="461"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="468"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="477"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="484"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="480"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="487"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
@@ -1047,7 +1047,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="571"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="574"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
@@ -1227,37 +1227,37 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="458"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="461"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="464"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="467"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="486"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="489"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="499"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="502"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="515"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="518"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="521"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="524"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="525"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="528"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
@@ -1267,42 +1267,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="734"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="737"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="772"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="775"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="777"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="780"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="835"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="838"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="860"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="863"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="884"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="887"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="896"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="899"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="923"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="926"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1442,12 +1442,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="538"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="541"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="446"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="449"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
@@ -1532,7 +1532,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1002"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1005"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -1997,67 +1997,67 @@ Choose the camera they were taken with, or create it.</source>
         <translation>'{text}' は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="188"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="195"/>
         <source>must be positive, got {text}</source>
         <translation>正の値が必要です（{text}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="210"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="217"/>
         <source>camera &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>カメラ '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="239"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="246"/>
         <source>image &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>写真 '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="247"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="254"/>
         <source>camera &apos;{cam}&apos; is not in the cameras file</source>
         <translation>カメラ '{cam}' はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="258"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="265"/>
         <source>&apos;{epoch}&apos; is not an ISO 8601 date/time</source>
         <translation>'{epoch}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="355"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="362"/>
         <source>image &apos;{img}&apos; is not in the images file</source>
         <translation>写真 '{img}' は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="367"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="374"/>
         <source>column {col:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>列座標 {col:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="374"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="381"/>
         <source>row {row:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>行座標 {row:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="385"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="392"/>
         <source>target &apos;{tgt}&apos; measured twice in photo &apos;{img}&apos; (first on line {seen})</source>
         <translation>ターゲット '{tgt}' が写真 '{img}' で2回測定されています（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="411"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="418"/>
         <source>target &apos;{t}&apos; has no image observation</source>
         <translation>ターゲット '{t}' には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="426"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="433"/>
         <source>the scale bar {a}-{b} of {length:g} m is listed twice (first on line {seen})</source>
         <translation>長さ {length:g} m のスケールバー {a}-{b} が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="451"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="458"/>
         <source>control target &apos;{t}&apos; listed twice (first on line {seen})</source>
         <translation>基準点 '{t}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="467"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="474"/>
         <source>{path}, line {line}: control point &apos;{t}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 '{t}' はどの写真にも写っていないため除外しました</translation>
     </message>
@@ -2397,7 +2397,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>正の値が必要です（{ts_sigma_mm} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="545"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="548"/>
         <source>reading {folder}</source>
         <translation>{folder} を読み込み中</translation>
     </message>
@@ -2522,42 +2522,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="541"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="544"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="640"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="643"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="661"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="664"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="681"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="684"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="765"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="768"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="915"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="918"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1014"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1017"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1027"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1030"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -2837,27 +2837,27 @@ Choose the camera they were taken with, or create it.</source>
         <translation>PDF を書き出せませんでした（QGIS の書き出しエラー {code}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="470"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="473"/>
         <source>the site has no adjusted epoch: adjust one first</source>
         <translation>現場に調整計算済みの計測回がありません：先に調整計算を行ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="476"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="479"/>
         <source>the site has no epoch &apos;{epoch}&apos; (it has: {names})</source>
         <translation>現場に計測回 '{epoch}' がありません（あるのは {names}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="558"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="561"/>
         <source>this epoch folder is not one of the comparison&apos;s epochs ({epochs})</source>
         <translation>この計測回フォルダは比較の計測回（{epochs}）に含まれていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="575"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="578"/>
         <source>the first epoch folder must be the comparison&apos;s reference epoch &apos;{reference}&apos;</source>
         <translation>最初の計測回フォルダは比較の基準計測回 '{reference}' でなければなりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="580"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="583"/>
         <source>give the compare output folder of these epochs</source>
         <translation>これらの計測回の比較出力フォルダを指定してください</translation>
     </message>
@@ -3002,7 +3002,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="161"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="168"/>
         <source>cannot be read as CSV ({reason}): not a rockphoto table?</source>
         <translation>CSV として読めません（{reason}）。rockphoto の表ではないのでは？</translation>
     </message>
@@ -3167,12 +3167,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場ファイルは読み取り専用です。表示はできますが変更はできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="420"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="423"/>
         <source>cannot bring the site from schema {old} to {new}: {reason}</source>
         <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="535"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="538"/>
         <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
         <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
     </message>
@@ -6033,7 +6033,7 @@ File: {file}</source>
         <translation>RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="424"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="441"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
@@ -6148,112 +6148,112 @@ File: {file}</source>
         <translation>反復 {iterations} 回、収束：{converged}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
         <source>Scale bar from</source>
         <translation>スケールバー 始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
         <source>to</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="372"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
         <source>Adjusted (m)</source>
         <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="381"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="398"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="381"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="398"/>
         <source>Difference (mm)</source>
         <translation>差（mm）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="385"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="402"/>
         <source>Warnings of the run:</source>
         <translation>調整計算の警告：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="390"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="407"/>
         <source>Georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="391"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="408"/>
         <source>3D similarity onto {n} total-station targets ({targets}), residual RMS {rms}; heights as given (no geoid model).</source>
         <translation>トータルステーションのターゲット {n} 点（{targets}）への3次元相似変換、残差 RMS {rms}。高さは与えられたまま（ジオイドモデルなし）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="397"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="414"/>
         <source>Warnings of the comparison</source>
         <translation>比較の警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="407"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="424"/>
         <source>Appendix</source>
         <translation>付録</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="411"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="428"/>
         <source>RMS of the residuals per photo, {epoch}</source>
         <translation>写真ごとの残差の RMS、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="424"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="441"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="414"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="431"/>
         <source>Observations</source>
         <translation>観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="414"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="431"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="421"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="438"/>
         <source>Rejected observations, {epoch}</source>
         <translation>棄却された観測、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="429"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="446"/>
         <source>Camera parameters with σ, {epoch}</source>
         <translation>カメラのパラメータと σ、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="432"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="449"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
@@ -6266,6 +6266,21 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/report/texts.py" line="113"/>
         <source>no</source>
         <translation>いいえ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="368"/>
+        <source>Lens model &apos;{model}&apos;: added parameter groups kept (significant in the data): {kept}.</source>
+        <translation>レンズモデル '{model}'：採用した追加パラメータのグループ（データで有意）：{kept}。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="368"/>
+        <source>none</source>
+        <translation>なし</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="376"/>
+        <source>External precision check: two independent photo sets (split by {key}) adjusted alone agree on {n} targets to {ratio} times their stated σ; about 1 means the stated precision holds, above it the stated σ is optimistic by about that factor.</source>
+        <translation>外部精度の検査：独立な二つの写真の組（{key} で分割）を別々に調整すると、{n} 個のターゲットで示された σ の {ratio} 倍で一致しました。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
     </message>
 </context>
 <context>

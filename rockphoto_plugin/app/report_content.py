@@ -107,6 +107,8 @@ class EpochRun:
     photo_rms: List[PhotoRms] = field(default_factory=list)
     rejected: List[RejectedObservation] = field(default_factory=list)
     interior: List[CameraParameter] = field(default_factory=list)
+    lens_model: Optional[dict] = None       # summary.json's lens_model (issue 20)
+    split_check: Optional[dict] = None      # the external precision check, when run
 
 
 @dataclass
@@ -241,7 +243,8 @@ def _run_from_summary(label, summary, targets, date=None):
                                                                        or []),
         free_params=list(s.get("free_params") or s.get("calibrated") or []),
         iterations=s.get("iterations"), converged=s.get("converged"),
-        warnings=_messages(stored_warnings(s)))
+        warnings=_messages(stored_warnings(s)), lens_model=s.get("lens_model"),
+        split_check=s.get("split_check"))
 
 
 def _site_run(store, epoch):

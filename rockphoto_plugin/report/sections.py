@@ -364,6 +364,23 @@ def method(rep, flow):
             parts.append(t(QT_TRANSLATE_NOOP(
                 "RockPhotoReport", "{iterations} iterations, converged: {converged}.")).format(
                 iterations=run.iterations, converged=tr.yes_no(run.converged)))
+        if run.lens_model:
+            parts.append(t(QT_TRANSLATE_NOOP(
+                "RockPhotoReport", "Lens model '{model}': added parameter groups kept "
+                                   "(significant in the data): {kept}.")).format(
+                model=run.lens_model.get("model", ""),
+                kept=", ".join(run.lens_model.get("kept") or []) or t(QT_TRANSLATE_NOOP(
+                    "RockPhotoReport", "none"))))
+        sc = run.split_check
+        if sc:
+            parts.append(t(QT_TRANSLATE_NOOP(
+                "RockPhotoReport", "External precision check: two independent photo sets "
+                                   "(split by {key}) adjusted alone agree on {n} targets to "
+                                   "{ratio} times their stated σ; about 1 means the stated "
+                                   "precision holds, above it the stated σ is optimistic by "
+                                   "about that factor.")).format(
+                key=sc.get("key", ""), n=sc.get("common_targets", "—"),
+                ratio="%.2f" % float(sc.get("ratio"))))
         flow.label(" ".join(parts))
         if run.scalebars:
             rows = [[b.get("from", ""), b.get("to", ""), "%.4f" % float(b.get("length_m", 0)),

@@ -70,3 +70,15 @@ def test_site_content(scenario, tmp_path):
     with pytest.raises(InputError, match="no epoch 'x'"):
         content_from_site(path, ["x"])
     assert os.path.isfile(path)
+
+
+def test_a_run_keeps_its_lens_model_and_split_check():
+    """Issue 20: the report's method section states the lens model chosen and
+    the external precision check of a run (from its summary)."""
+    from rockphoto_plugin.app.report_content import _run_from_summary
+    summary = {"sigma0": 1.01, "lens_model": {"model": "default", "kept": ["b"]},
+               "split_check": {"key": "camera", "ratio": 1.07, "common_targets": 120}}
+    run = _run_from_summary("e1", summary, 120)
+    assert run.lens_model["kept"] == ["b"]
+    assert run.split_check["ratio"] == 1.07
+    assert _run_from_summary("e1", {"sigma0": 1.0}, 3).split_check is None
