@@ -420,10 +420,9 @@ def _migrate(db, version, path):
         if "readonly" in str(exc):
             return                                  # a read-only file: read as it is
         db.close()
-        text = QT_TRANSLATE_NOOP("EngineMessages",
-                                 "cannot bring the site from schema {old} to {new}: {reason}")
-        raise SiteError(Message(text, old=version, new=SCHEMA_VERSION, reason=str(exc)),
-                        path=path) from None
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "cannot bring the site from schema {old} to {new}: {reason}"),
+            old=version, new=SCHEMA_VERSION, reason=str(exc)), path=path) from None
 
 
 def _now():
