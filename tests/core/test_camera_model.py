@@ -75,18 +75,23 @@ def test_correction_jacobians_numeric():
     np.testing.assert_allclose(xc, ex, atol=1e-13)
     np.testing.assert_allclose(yc, ey, atol=1e-13)
     assert np.all(d_int[:, :, 0] == 0)          # c enters through collinearity
-    scale = np.array([1, 1e-4, 1e-4, 1e-6, 1e-9, 1e-12, 1e-7, 1e-7, 1e-5, 1e-5])
-    for k in range(1, 10):
-        h = scale[k]
-        pp, pm = PARAMS.copy(), PARAMS.copy()
+    scale = [1, 1e-4, 1e-4, 1e-6, 1e-9, 1e-12, 1e-7, 1e-7, 1e-5, 1e-5]
+    _check_jacobians(x, y, PARAMS, d_int, d_meas, {k: scale[k] for k in range(1, 10)})
+
+
+def _check_jacobians(x, y, params, d_int, d_meas, steps):
+    """d_int[:, :, k] (for each k of ``steps``, with its step) and d_meas
+    against central differences of :func:`camera_model.correct`."""
+    for k, h in steps.items():
+        pp, pm = params.copy(), params.copy()
         pp[k] += h
         pm[k] -= h
         num = (np.stack(cm.correct(x, y, pp), 1) - np.stack(cm.correct(x, y, pm), 1)) / (2 * h)
         np.testing.assert_allclose(d_int[:, :, k], num, rtol=1e-6, atol=1e-9 * np.abs(num).max())
     h = 1e-5
     for k, (dx, dy) in enumerate(((h, 0), (0, h))):
-        num = (np.stack(cm.correct(x + dx, y + dy, PARAMS), 1) -
-               np.stack(cm.correct(x - dx, y - dy, PARAMS), 1)) / (2 * h)
+        num = (np.stack(cm.correct(x + dx, y + dy, params), 1) -
+               np.stack(cm.correct(x - dx, y - dy, params), 1)) / (2 * h)
         np.testing.assert_allclose(d_meas[:, :, k], num, rtol=1e-7, atol=1e-9)
 
 
@@ -145,19 +150,10 @@ def test_extended_model_jacobians_and_inverse():
     p = _extended_params(rng)
     x, y = rng.uniform(-11, 11, 30), rng.uniform(-7.5, 7.5, 30)
     xc, yc, d_int, d_meas = cm.correction_jacobians(x, y, p)
-    for k in range(10, cm.N_INTERIOR):
-        h = 1e-3 * 13.0 ** (1 - cm.poly_degree(cm.INTERIOR_PARAMS[k]))
-        pp, pm = p.copy(), p.copy()
-        pp[k] += h
-        pm[k] -= h
-        num = (np.stack(cm.correct(x, y, pp), 1) - np.stack(cm.correct(x, y, pm), 1)) / (2 * h)
-        np.testing.assert_allclose(d_int[:, :, k], num, rtol=1e-6, atol=1e-9 * np.abs(num).max())
-    h = 1e-5
-    for k, (dx, dy) in enumerate(((h, 0), (0, h))):
-        num = (np.stack(cm.correct(x + dx, y + dy, p), 1) -
-               np.stack(cm.correct(x - dx, y - dy, p), 1)) / (2 * h)
-        np.testing.assert_allclose(d_meas[:, :, k], num, rtol=1e-7, atol=1e-9)
-    bx, by = cm.correct(*cm.distort(xc * 0 + x, y, p), p)
+    _check_jacobians(x, y, p, d_int, d_meas,
+                     {k: 1e-3 * 13.0 ** (1 - cm.poly_degree(cm.INTERIOR_PARAMS[k]))
+                      for k in range(10, cm.N_INTERIOR)})
+    bx, by = cm.correct(*cm.distort(x, y, p), p)
     np.testing.assert_allclose(bx, x, atol=1e-11)
     np.testing.assert_allclose(by, y, atol=1e-11)
     # the extended terms change the correction (so the test means something)
