@@ -19,7 +19,8 @@ BUILD_DIR := build/package
 DEB_PACKAGES := qgis python3-qgis python3-numpy python3-scipy python3-opencv \
                 python3-pyproj python3-venv poppler-utils fonts-noto-cjk \
                 pyqt5-dev-tools qttools5-dev-tools python3-matplotlib xvfb xauth \
-                libopenblas0-pthread python3-setuptools python3-wheel python3-gdal
+                libopenblas0-pthread python3-setuptools python3-wheel python3-gdal \
+                postgresql-15 postgresql-15-postgis-3 python3-psycopg2
 
 # Qt 5 tools (the /usr/bin wrappers go through qtchooser)
 LRELEASE  := $(firstword $(wildcard /usr/lib/qt5/bin/lrelease) lrelease)

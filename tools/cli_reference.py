@@ -54,8 +54,9 @@ def option_row(action):
 def reference():
     sub = subparsers(build_parser(COMMAND_MODULES))
     helps = {a.dest: a.help for a in sub._choices_actions}
-    out = [INTRO.format(index=", ".join("[%s](#rockphoto-%s)" % (c, c) for c in COMMAND_MODULES))]
-    for name in COMMAND_MODULES:
+    names = list(sub.choices)                   # the commands (a module may differ: copy_site)
+    out = [INTRO.format(index=", ".join("[%s](#rockphoto-%s)" % (c, c) for c in names))]
+    for name in names:
         p = sub.choices[name]
         out.append("## rockphoto %s\n" % name)
         if helps.get(name):

@@ -412,15 +412,17 @@ def _migrate(db, version, path):
         if bad:
             raise sqlite3.IntegrityError("foreign keys broken by the migration: %s" % bad[:3])
         db.execute("COMMIT")
+    except SiteError:                               # the connection's read-only or busy error
+        db.execute("ROLLBACK")
+        return                                      # read as it is
     except sqlite3.Error as exc:
         db.execute("ROLLBACK")
         if "readonly" in str(exc):
             return                                  # a read-only file: read as it is
         db.close()
-        text = QT_TRANSLATE_NOOP("EngineMessages",
-                                 "cannot bring the site from schema {old} to {new}: {reason}")
-        raise SiteError(Message(text, old=version, new=SCHEMA_VERSION, reason=str(exc)),
-                        path=path) from None
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+            "EngineMessages", "cannot bring the site from schema {old} to {new}: {reason}"),
+            old=version, new=SCHEMA_VERSION, reason=str(exc)), path=path) from None
 
 
 def _now():
@@ -439,8 +441,17 @@ def _finite_or_none(values):
     return out.tolist()
 
 
-class GeoPackageSiteStore(SiteStore):
-    """A site kept in one GeoPackage file."""
+class SqlSiteStore(SiteStore):
+    """The SQL of a site, shared by the GeoPackage store and the PostGIS one
+    (``app.postgis_store``): SQLite-flavoured statements with ``?``
+    parameters on a DB-API connection.  The GeoPackage opening, creation and
+    transactions below are this class's defaults (used by
+    :class:`GeoPackageSiteStore`); a store on another database overrides
+    them and the hooks ``_integrity_errors``, ``_begin_sql`` and
+    ``_photo_folder``."""
+
+    _integrity_errors = (sqlite3.IntegrityError,)
+    _begin_sql = "BEGIN IMMEDIATE"
 
     def __init__(self, path, connection, read_only=False):
         self.path = os.path.abspath(path)
@@ -567,7 +578,7 @@ class GeoPackageSiteStore(SiteStore):
         or none of them when anything raises (nested calls join the outer
         transaction)."""
         if self._depth == 0:
-            self._db.execute("BEGIN IMMEDIATE")
+            self._db.execute(self._begin_sql)
         self._depth += 1
         try:
             yield self
@@ -588,7 +599,7 @@ class GeoPackageSiteStore(SiteStore):
         try:
             with self.transaction():
                 return self._db.execute(sql, args)
-        except sqlite3.IntegrityError as exc:
+        except self._integrity_errors as exc:
             raise SiteError(str(exc), path=self.path) from None
 
     def _rows(self, sql, args=()):
@@ -693,7 +704,9 @@ class GeoPackageSiteStore(SiteStore):
         can then be moved with its photos)."""
         if not path:
             return ""
-        folder = os.path.dirname(self.path)
+        folder = self._photo_folder()
+        if not folder:
+            return os.path.abspath(path)
         full = os.path.abspath(path)
         try:
             rel = os.path.relpath(full, folder)
@@ -703,9 +716,13 @@ class GeoPackageSiteStore(SiteStore):
 
     def photo_path(self, photo):
         """The absolute path of a stored photo."""
-        if not photo.path or os.path.isabs(photo.path):
+        if not photo.path or os.path.isabs(photo.path) or not self._photo_folder():
             return photo.path
-        return os.path.normpath(os.path.join(os.path.dirname(self.path), photo.path))
+        return os.path.normpath(os.path.join(self._photo_folder(), photo.path))
+
+    def _photo_folder(self):
+        """The folder relative photo paths start from (the site file's)."""
+        return os.path.dirname(self.path)
 
     def add_photo(self, photo):
         eid = self._epoch_id(photo.epoch)
@@ -792,7 +809,7 @@ class GeoPackageSiteStore(SiteStore):
                     "row_px = excluded.row_px, sigma_px = excluded.sigma_px, "
                     "source = excluded.source, kind = excluded.kind, extra = excluded.extra",
                     rows)
-        except sqlite3.IntegrityError as exc:
+        except self._integrity_errors as exc:
             raise SiteError(str(exc), path=self.path) from None
 
     def delete_observations(self, epoch, photo, source):
@@ -1124,6 +1141,10 @@ class GeoPackageSiteStore(SiteStore):
                           "WHERE run_id = ? ORDER BY camera", (run,))
 
 
+class GeoPackageSiteStore(SqlSiteStore):
+    """A site kept in one GeoPackage file."""
+
+
 def _json_default(x):
     if isinstance(x, (np.integer,)):
         return int(x)
@@ -1135,12 +1156,20 @@ def _json_default(x):
 
 
 def open_site(path):
-    """Open a site file (the one entry point; a PostgreSQL store would be
-    chosen here by its connection string)."""
+    """Open a site by its name (the one entry point): a GeoPackage path, or
+    a PostgreSQL URL ``postgresql://user@host:port/db?site=KEY`` (or
+    ``...?service=NAME&site=KEY``) for a site in a shared database."""
+    from .postgis_store import PostgisSiteStore, is_postgres_name
+    if is_postgres_name(path):
+        return PostgisSiteStore.open(path)
     return GeoPackageSiteStore.open(path)
 
 
 def create_site(path, name, crs=""):
+    """A new site named as :func:`open_site` names them."""
+    from .postgis_store import PostgisSiteStore, is_postgres_name
+    if is_postgres_name(path):
+        return PostgisSiteStore.create(path, name, crs)
     return GeoPackageSiteStore.create(path, name, crs)
 
 
