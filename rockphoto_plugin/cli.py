@@ -82,7 +82,8 @@ def _log_notes():
 def _command(argv):
     """The sub-command that ``argv`` runs, or None (``--help``, a missing or
     unknown command: every command is then listed)."""
-    return argv[0] if argv and argv[0] in COMMAND_MODULES else None
+    module = argv[0].replace("-", "_") if argv else None     # copy-site: commands/copy_site
+    return module if module in COMMAND_MODULES else None
 
 
 class _Terminated(BaseException):

@@ -31,8 +31,10 @@ def test_rockphoto_help_runs_outside_the_repository(tmp_path):
     run = outside(tmp_path, rockphoto_command(), "--help")
     assert run.returncode == 0, run.stderr
     assert run.stdout.startswith("usage: rockphoto ")
-    for name in COMMAND_MODULES:
-        assert "    %s " % name in run.stdout, name
+    listed = {line.split()[0] for line in run.stdout.splitlines()
+              if line.startswith("    ") and line.strip()}
+    for name in COMMAND_MODULES:                 # commands/copy_site.py is `copy-site`
+        assert name.replace("_", "-") in listed, name
 
 
 def test_rockphoto_adjusts_the_example_outside_the_repository(tmp_path):
