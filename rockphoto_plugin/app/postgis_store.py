@@ -279,8 +279,11 @@ def list_sites(name):
         conn.close()
 
 
-def drop_site(name):
-    """Remove a site (its schema and its line in the registry) from the database."""
+@contextlib.contextmanager
+def _admin_transaction(name):
+    """(cursor, site key, masked name) on the database of the site ``name``,
+    in one transaction: committed when the block ends, rolled back when it
+    raises; the connection closed after either."""
     dsn, site, _ = parse_site_name(name)
     label = masked(name)
     conn = _PgConnection(_connect(dsn, label), label)
@@ -288,11 +291,21 @@ def drop_site(name):
         with conn._errors():
             cur = conn.conn.cursor()
             cur.execute("BEGIN")
-            cur.execute('DROP SCHEMA IF EXISTS "%s" CASCADE' % _schema(site))
-            cur.execute("DELETE FROM %s WHERE site = %%s" % REGISTRY, (site,))
-            cur.execute("COMMIT")
+            try:
+                yield cur, site, label
+                cur.execute("COMMIT")
+            except BaseException:
+                cur.execute("ROLLBACK")
+                raise
     finally:
         conn.close()
+
+
+def drop_site(name):
+    """Remove a site (its schema and its line in the registry) from the database."""
+    with _admin_transaction(name) as (cur, site, _label):
+        cur.execute('DROP SCHEMA IF EXISTS "%s" CASCADE' % _schema(site))
+        cur.execute("DELETE FROM %s WHERE site = %%s" % REGISTRY, (site,))
 
 
 def _migrate(cur, schema, current, upto=PG_SCHEMA_VERSION):
@@ -312,38 +325,25 @@ def create_schema(name, title, crs="", upto=PG_SCHEMA_VERSION):
     """Make a new, empty site's schema in the database (one transaction;
     refused if the key is taken); ``upto`` stops the migrations early (for
     tests of upgrading an older site)."""
-    dsn, site, _ = parse_site_name(name)
-    label = masked(name)
-    conn = _PgConnection(_connect(dsn, label), label)
-    try:
-        with conn._errors():
-            cur = conn.conn.cursor()
-            cur.execute("BEGIN")
-            try:
-                cur.execute("CREATE TABLE IF NOT EXISTS %s (site TEXT PRIMARY KEY, "
-                            "schema_name TEXT NOT NULL UNIQUE, name TEXT NOT NULL, "
-                            "created TEXT NOT NULL)" % REGISTRY)
-                cur.execute("SELECT 1 FROM %s WHERE site = %%s" % REGISTRY, (site,))
-                if cur.fetchone() is not None:
-                    raise SiteError(Message(QT_TRANSLATE_NOOP(
-                                            "EngineMessages",
-                                            "the database holds a site '{site}' already; "
-                                            "open it or choose another key"),
-                                            site=site), path=label, field="site")
-                schema = _schema(site)
-                cur.execute('CREATE SCHEMA "%s"' % schema)
-                cur.execute("INSERT INTO %s VALUES (%%s, %%s, %%s, %%s)" % REGISTRY,
-                            (site, schema, title, _now()))
-                _migrate(cur, schema, 0, upto)
-                cur.executemany("INSERT INTO rockphoto_site (key, value) VALUES (%s, %s)",
-                                [("schema_version", str(upto)), ("name", title),
-                                 ("crs", crs or ""), ("created", _now())])
-                cur.execute("COMMIT")
-            except BaseException:
-                cur.execute("ROLLBACK")
-                raise
-    finally:
-        conn.close()
+    with _admin_transaction(name) as (cur, site, label):
+        cur.execute("CREATE TABLE IF NOT EXISTS %s (site TEXT PRIMARY KEY, "
+                    "schema_name TEXT NOT NULL UNIQUE, name TEXT NOT NULL, "
+                    "created TEXT NOT NULL)" % REGISTRY)
+        cur.execute("SELECT 1 FROM %s WHERE site = %%s" % REGISTRY, (site,))
+        if cur.fetchone() is not None:
+            raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                    "EngineMessages",
+                                    "the database holds a site '{site}' already; "
+                                    "open it or choose another key"),
+                                    site=site), path=label, field="site")
+        schema = _schema(site)
+        cur.execute('CREATE SCHEMA "%s"' % schema)
+        cur.execute("INSERT INTO %s VALUES (%%s, %%s, %%s, %%s)" % REGISTRY,
+                    (site, schema, title, _now()))
+        _migrate(cur, schema, 0, upto)
+        cur.executemany("INSERT INTO rockphoto_site (key, value) VALUES (%s, %s)",
+                        [("schema_version", str(upto)), ("name", title),
+                         ("crs", crs or ""), ("created", _now())])
 
 
 class PostgisSiteStore(SqlSiteStore):
