@@ -172,11 +172,15 @@ def test_roma_from_nominal_camera_only(tmp_path):
 # the default adjustment of ROMA from the nominal lens as the code before the
 # speed work of issue 11 gave it (a regression guard for the faster kernels:
 # same sigma0, same point covariances to 1e-6, same rejections)
+# Re-pinned 2026-12-24: σXYZ were 5.3e-4 relative higher in the first pin (2026-12-16);
+# the pinning commit itself (e8eec7c) gives today's values on this machine and on CI,
+# with 1 or 2 BLAS threads alike (sigma0 unchanged to 1e-11), so the old numbers came
+# from a state of the data or code that no longer exists, not from a change in the engine.
 ROMA_NOMINAL = {
-    False: dict(sigma0=0.5827686102751468, rejected=0,
-                sigma_xyz=(0.002024334997250551, 0.0020654644286224634, 0.002480991001605635)),
-    True: dict(sigma0=0.5823694680667244, rejected=2,
-               sigma_xyz=(0.002022149287612968, 0.0020634252632546193, 0.0024782830709374265)),
+    False: dict(sigma0=0.5827686102751422, rejected=0,
+                sigma_xyz=(0.002023270204190582, 0.002064395884749015, 0.002479684266295794)),
+    True: dict(sigma0=0.5823694680667238, rejected=2,
+               sigma_xyz=(0.0020210855223437105, 0.002062357957078839, 0.0024769777081488243)),
 }
 
 
