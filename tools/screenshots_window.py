@@ -115,8 +115,10 @@ def run():
     QFileDialog.getOpenFileNames = staticmethod(lambda *a, **k: (photos, ""))
     dock.add_photos_button.click()
     _wait(lambda: dock.task is None, 120)
-    _answer_file_dialogs(open_path=render["bars"])
-    dock.import_bars_button.click()
+    _answer_file_dialogs(open_path=render["bars"])      # the demo's bar library
+    dock.import_library_button.click()
+    if not dock.store.scalebars():
+        raise RuntimeError("the bar library was not imported: " + dock.message.text())
     dock.photo_table.selectRow(0)
     shoot("photos_added")
 
@@ -128,6 +130,9 @@ def run():
     # 4. Adjust: the results panel opens on the new run
     dock.adjust_button.click()
     _wait(lambda: dock.task is None, 300)
+    runs = dock.store.runs(dock.current_epoch())
+    if not runs or not runs[-1]["summary"].get("scale_defined"):
+        raise RuntimeError("the demo run has no scale: " + dock.message.text())
     shoot("adjusted_results_panel")
     if dock.results_panel is not None:
         panel = dock.results_panel

@@ -434,10 +434,24 @@ def import_control(store, path):
     return len(idx)
 
 
+def is_bar_library(path):
+    """Whether a CSV has the bar library's columns (bar, from_id, to_id) and
+    not the scale-bar file's (from, to)."""
+    from rockphoto_plugin.core.project_files import read_columns
+    _lines, columns = read_columns(path, [], ["from", "to", "bar", "from_id", "to_id"])
+    return ("from" not in columns and "to" not in columns
+            and {"bar", "from_id", "to_id"} <= set(columns))
+
+
 def import_scalebars(store, path):
     """Scale bars of a CSV (from,to,length_m,sigma_m) into the site (a bar
-    already there is not added twice); returns the number added."""
+    already there is not added twice); returns the number added.  A bar
+    library (bar,from_id,to_id,length_m,sigma_m) given here is imported as
+    one (:func:`import_bar_library`): refused before, the site was left
+    without the scale the surveyor meant to give it."""
     from rockphoto_plugin.core.project_files import read_scalebars
+    if is_bar_library(path):
+        return import_bar_library(store, path)
     targets = _names_in(path, ["from", "to"])
     return add_new_scalebars(store, [Bar(targets[b.start], targets[b.end], b.length_m,
                                          b.sigma_m) for b in read_scalebars(path, targets)])

@@ -401,3 +401,53 @@ def test_html_in_a_message_is_shown_as_text(dock):
     assert dock.message.text() == "target '%s' has one ray" % name
     for label in (dock.result_label, dock.site_label):
         assert label.textFormat() == Qt.PlainText
+
+
+def test_a_scale_bar_imported_through_the_dock_gives_the_run_a_scale(
+        dock, qtbot, monkeypatch, tmp_path_factory):
+    """``make screenshots`` imported the demo's bar library with *Import CSV…*
+    (the scale-bar file's button), which refused it, and adjusted without
+    scale: either button now takes a library, and the run is scaled."""
+    import csv
+
+    from qgis.PyQt.QtWidgets import QFileDialog
+
+    from rockphoto_plugin import demo
+    from rockphoto_plugin.app.site_store import Epoch, Photo
+    from rockphoto_plugin.core.project_files import read_cameras
+    from rockphoto_plugin.gui.settings import Settings, save_settings
+
+    save_settings(Settings())                       # ring12 codes, as QGIS starts (the
+    folder = tmp_path_factory.mktemp("slope")       # fixture restores the user's)
+    s = demo.render_slope_set(str(folder))
+    path = str(folder / "site.gpkg")
+    with create_site(path, "slope") as site:
+        cam = read_cameras(s["cameras"])[0]
+        site.put_camera(cam)
+        site.add_epoch(Epoch("2026-11"))
+        with open(s["images"], newline="") as fh:
+            for r in csv.DictReader(fh):
+                site.add_photo(Photo("2026-11", r["image"], cam.name,
+                                     os.path.join(s["folder"], r["path"])))
+    dock.open_site(path)
+    monkeypatch.setattr(QFileDialog, "getOpenFileName",
+                        staticmethod(lambda *a, **k: (s["bars"], "")))
+    dock.import_bars_button.click()                 # the library through "Import CSV…"
+    a, b, length = s["bar"]
+    assert [(x.name, x.start, x.end) for x in dock.store.scalebars()] == [("BAR1", a, b)]
+    assert dock.bar_table.rowCount() == 1
+    dock.import_library_button.click()              # the same bar again: not added twice
+    assert len(dock.store.scalebars()) == 1
+    dock.detect_button.click()
+    _wait_job(qtbot, dock, 120000)
+    dock.adjust_button.click()
+    _wait_job(qtbot, dock, 120000)
+    with open_site(path) as site:
+        runs = site.runs("2026-11")
+    assert runs, dock.message.text()
+    summary = runs[-1]["summary"]
+    assert summary["scale_defined"] is True
+    bar = summary["scalebars"][0]
+    assert abs(bar["adjusted_m"] - length) < 1e-3
+    line = dock.result_label.text()
+    assert "scale arbitrary" not in line and ("mm" in line or "µm" in line), line
