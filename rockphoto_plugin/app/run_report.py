@@ -31,11 +31,19 @@ _CORRELATION = re.compile(r"camera '(.*)': parameters (\w+) and (\w+) are correl
 WORST_RESIDUALS = 15
 
 
-def sigma_columns(values):
+#: what a length of a run without scale is written with instead of a unit
+SCALE_ARBITRARY = "(scale arbitrary: no scale bar or control)"
+
+
+def sigma_columns(values, scale_defined=True):
     """σ values (m) printed side by side in one unit: three significant digits
     (trailing zeros kept), in mm, or in µm when the largest is below 0.1 mm
     (a panel's 0.004 mm is not '0.00'); "–" for a missing one.  Returns
-    (texts, unit)."""
+    (texts, unit).  Without scale (``scale_defined`` False: a free network
+    with no scale bar or control) the values are the network's own arbitrary
+    units and the unit is None: the caller says "scale arbitrary" instead."""
+    if not scale_defined:
+        return ["%#.3g" % v if _finite(v) is not None else "–" for v in values], None
     finite = [v for v in values if _finite(v) is not None]
     unit, f = ("mm", 1e3) if not finite or max(finite) >= 1e-4 else ("µm", 1e6)
     return ["%#.3g" % (v * f) if _finite(v) is not None else "–" for v in values], unit

@@ -55,18 +55,18 @@ def run(args):
 
 
 def print_summary(s, stream=None):
-    from rockphoto_plugin.app.run_report import sigma_columns
+    from rockphoto_plugin.app.run_report import SCALE_ARBITRARY, sigma_columns
     out = stream or sys.stdout
-    scale = "" if s["scale_defined"] else "  (scale arbitrary: no scale bar or control)"
     print("datum %s, %d observations, %d unknowns, %d constraints, redundancy %d"
           % (s["datum"], s["observations"], s["unknowns"], s["constraints"], s["redundancy"]),
           file=out)
     print("sigma0 %.4f (%.4f px), RMS %.4f px, %d iterations%s"
           % (s["sigma0"], s["sigma0_px"], s["rms_px"], s["iterations"],
              "" if s["converged"] else " (NOT converged)"), file=out)
-    texts, unit = sigma_columns([s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")])
-    print("internal precision  sX %s  sY %s  sZ %s  sXYZ %s %s%s" % (*texts, unit, scale),
-          file=out)
+    texts, unit = sigma_columns([s[k] for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")],
+                                s["scale_defined"])
+    print("internal precision  sX %s  sY %s  sZ %s  sXYZ %s %s" % (*texts, unit or
+                                                                  SCALE_ARBITRARY), file=out)
     sn = s.get("snooping")
     if sn:
         print("data snooping: %d rejected in %d round(s), level |w| > %.2f, sigma0 %.4f -> "

@@ -20,12 +20,13 @@ def summary_lines(s):
         line += " " + translate("RockPhotoReport", "(not converged)")
     info.append(line)
     values, unit = sigma_columns([s.get(k, nan)
-                                for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")])
+                                  for k in ("sigma_X", "sigma_Y", "sigma_Z", "sigma_XYZ")],
+                                 s.get("scale_defined", True))
+    if unit is None:            # no scale: the network's own units, no mm or µm
+        unit = translate("RockPhotoReport", "(scale arbitrary: no scale bar or control)")
     line = translate("RockPhotoReport",
                      "Internal precision σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}").format(
         *values, unit)
-    if not s.get("scale_defined", True):
-        line += " " + translate("RockPhotoReport", "(scale arbitrary: no scale bar or control)")
     info.append(line)
     info.append(translate("RockPhotoReport", "Datum {0}; redundancy {1}; {2} observations").format(
         s.get("datum", ""), s.get("redundancy", ""), s.get("observations", "")))

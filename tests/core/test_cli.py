@@ -132,6 +132,10 @@ def test_no_scalebars_scale_arbitrary_and_no_reject(tmp_path):
                           "--calib", "c,xp,yp,k1,k2,p1,p2"))
     assert p.returncode == 0, p.stderr
     assert "scale arbitrary" in p.stdout
+    # no length of the printed summary claims a unit the run does not have (issue 17.3)
+    precision = [ln for ln in p.stdout.splitlines() if "precision" in ln]
+    assert len(precision) == 1 and "scale arbitrary" in precision[0], p.stdout
+    assert " mm" not in p.stdout and "µm" not in p.stdout, p.stdout
     s = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert s["scale_defined"] is False and s["constraints"] == 7
     assert s["datum"] == "inner-all" and s["rejected"] == []

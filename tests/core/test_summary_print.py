@@ -13,9 +13,9 @@ def _summary(sigma):
             "rejected": [], "warnings": [], "seconds": 0.1}
 
 
-def _printed(sigma):
+def _printed(sigma, scale_defined=True):
     out = io.StringIO()
-    print_summary(_summary(sigma), out)
+    print_summary(dict(_summary(sigma), scale_defined=scale_defined), out)
     return [line for line in out.getvalue().splitlines() if "precision" in line][0]
 
 
@@ -25,3 +25,11 @@ def test_micrometres_below_a_tenth_of_a_millimetre():
 
 def test_millimetres_otherwise():
     assert _printed(5.7e-4) == "internal precision  sX 0.570  sY 0.285  sZ 1.14  sXYZ 0.570 mm"
+
+
+def test_no_unit_without_scale():
+    """A free network without scale bar or control: the network's own units,
+    no mm or µm (issue 17.3)."""
+    assert _printed(5.7e-4, False) == ("internal precision  sX 0.000570  sY 0.000285  "
+                                       "sZ 0.00114  sXYZ 0.000570 (scale arbitrary: no scale "
+                                       "bar or control)")

@@ -214,6 +214,16 @@ def test_run_log_is_readable(rockphoto_provider, tmp_path):
     assert "Internal precision σX" in text and (" mm" in text or " µm" in text)
     assert "{" not in text and "[" not in text, text
 
+    # without scale bars: the network's own units, "scale arbitrary", no mm or µm (17.3)
+    feedback = _Recorder()
+    processing.run("rockphoto:adjust", adjust_parameters(paths, tmp_path / "free",
+                                                         SCALEBARS=None),
+                   context=context, feedback=feedback)
+    text = "\n".join(t for t in feedback.infos if not t.startswith("Results:"))
+    line = next(t for t in text.splitlines() if "Internal precision" in t)
+    assert "scale arbitrary" in line and " mm" not in line and "µm" not in line, line
+    assert " mm" not in text and "µm" not in text, text
+
 
 # --- issue 16.8: bad parameters in one line, not a traceback or a silent default -----------
 
