@@ -94,6 +94,29 @@ def format_model_length(metres, scale_defined=True, digits=3):
     return format_number(metres, digits)
 
 
+def run_sigmas(summary, points=None):
+    """(σX, σY, σZ) of a run in metres (None where not known): the summary's
+    own ``sigma_X``…, else a run imported from an ``adjust`` folder written by
+    the deformation tools (``sigma_XYZ`` as a list of the three), else the
+    RMS of the targets' σ from their covariances (``points``: the store's
+    ``result_points``, {target: (xyz, 3×3 covariance)})."""
+    own = [_finite(summary.get("sigma_" + a)) for a in "XYZ"]
+    if all(v is not None for v in own):
+        return tuple(own)
+    listed = summary.get("sigma_XYZ")
+    if isinstance(listed, (list, tuple)) and len(listed) == 3:
+        values = [_finite(v) for v in listed]
+        if all(v is not None for v in values):
+            return tuple(values)
+    if points:
+        cov = np.array([np.asarray(c, float) for _xyz, c in points.values()])
+        if cov.ndim == 3 and cov.shape[1:] == (3, 3):
+            var = np.mean(cov[:, [0, 1, 2], [0, 1, 2]], axis=0)
+            if np.all(np.isfinite(var)) and np.all(var >= 0):
+                return tuple(float(v) for v in np.sqrt(var))
+    return tuple(own)
+
+
 @dataclass
 class RunRow:
     """One run of an epoch as the dock lists it."""

@@ -34,7 +34,7 @@ from rockphoto_plugin.core.camera_model import BASE_PARAMS, Camera
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
 
-from rockphoto_plugin.app.run_report import format_model_length
+from rockphoto_plugin.app.run_report import format_model_length, format_px, run_sigmas
 
 from . import tasks
 from .engine_messages import localize
@@ -696,12 +696,20 @@ class RockPhotoDock(QgsDockWidget):
         number and "scale arbitrary" without scale)."""
         s = run["summary"] or {}
         scaled = bool(s.get("scale_defined", True))
-        sig = [format_model_length(s.get(k), scaled) for k in ("sigma_X", "sigma_Y", "sigma_Z")]
-        text = self.tr("Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); "
-                       "σX = {sx}, σY = {sy}, σZ = {sz}").format(
-            run=run["id"], s0=float(s.get("sigma0", float("nan"))), it=s.get("iterations", "—"),
-            conv="" if s.get("converged", True) else self.tr(", not converged"),
+        sigmas = run_sigmas(s)
+        if any(v is None for v in sigmas) and self.store is not None:
+            sigmas = run_sigmas(s, self.store.result_points(run["id"]))
+        sig = [format_model_length(v, scaled) for v in sigmas]
+        conv = "" if s.get("converged", True) else self.tr(", not converged")
+        if s.get("iterations") is not None:
+            steps = self.tr("{it} iterations{conv}").format(it=s["iterations"], conv=conv)
+        else:               # a run imported from an adjust folder that does not say
+            steps = self.tr("imported run: iterations not recorded")
+        text = self.tr("Run {run}: σ0 = {s0} ({steps}); σX = {sx}, σY = {sy}, σZ = {sz}").format(
+            run=run["id"], s0=format_px(s.get("sigma0"), 2), steps=steps,
             sx=sig[0], sy=sig[1], sz=sig[2])
+        if "—" in sig:
+            text += " " + self.tr("(the run does not give its targets' σ)")
         if not scaled:
             text += " " + self.tr("(scale arbitrary: no scale bar or control point)")
         return text

@@ -149,3 +149,16 @@ def test_runs_and_missing_runs(adjusted):
             RR.load_report(site, EPOCH, 99)
         with pytest.raises(SiteError, match="no epoch"):
             RR.load_report(site, "nope")
+
+
+def test_run_sigmas_from_the_summary_a_list_or_the_targets():
+    """The dock's last-run line takes σX σY σZ from the summary, from an
+    imported folder's sigma_XYZ list, or from the targets' covariances."""
+    from rockphoto_plugin.app.run_report import run_sigmas
+    assert run_sigmas({"sigma_X": 1e-3, "sigma_Y": 2e-3, "sigma_Z": 3e-3}) == (1e-3, 2e-3, 3e-3)
+    assert run_sigmas({"sigma_XYZ": [1e-3, 2e-3, 4e-3]}) == (1e-3, 2e-3, 4e-3)
+    pts = {"A": ((0, 0, 0), np.diag([1e-6, 4e-6, 9e-6])),
+           "B": ((1, 0, 0), np.diag([3e-6, 4e-6, 7e-6]))}
+    assert np.allclose(run_sigmas({"sigma_XYZ": 2e-3}, pts),
+                       np.sqrt([2e-6, 4e-6, 8e-6]), rtol=1e-12)
+    assert run_sigmas({}) == (None, None, None)

@@ -401,3 +401,27 @@ def test_one_line_per_photo_without_a_camera(tmp_path):
     w = out.warnings[0]
     assert "\n" not in w and "IMG_1.jpg" in w and "camera_table" not in w and \
         "choose or create" in w
+
+
+def test_the_last_run_line_of_a_site_made_from_adjust_folders(dock, slope_site):  # noqa: F811
+    """The monitoring site of ``make screenshots`` holds runs imported from
+    ``adjust`` folders: no iteration count, σ as one list.  The dock's line
+    gives the σ it has and says plainly that the iterations are not
+    recorded, with no dash: in mm for the reference (held by control), a
+    bare number and "scale arbitrary" for the later free epoch (17.3, 17.5)."""
+    from rockphoto_plugin.core.units import format_length, format_number
+
+    sc, path, names = slope_site
+    dock.open_site(path)
+    for name, scaled in zip(names, (True, False)):
+        dock.select_epoch(name)
+        line = dock.result_label.text()
+        assert "—" not in line and "iterations not recorded" in line, line
+        with open_site(path) as site:
+            pts = site.result_points(site.runs(name)[-1]["id"])
+        sx = float(np.sqrt(np.mean([c[0][0] for _x, c in pts.values()])))
+        if scaled:
+            assert "σX = %s," % format_length(sx) in line and "scale arbitrary" not in line
+        else:
+            assert "σX = %s," % format_number(sx) in line, line
+            assert "scale arbitrary" in line and " mm" not in line and "µm" not in line
