@@ -44,6 +44,36 @@ def face_orientation(xyz, north_azimuth=0.0):
     return dip, float(tr[0])
 
 
+def check_scale(ref, epochs, transform="auto"):
+    """Refuse a comparison whose numbers would be in an arbitrary unit.
+    Every epoch is put into the reference's frame and scale (5.3.1-5.3.11),
+    so a reference without scale (a free network with no scale bar or
+    control point) leaves every displacement, σ and MDD in its arbitrary
+    unit, and the management levels, whose thresholds are in mm (Tables
+    5.1.1, 5.1.2), would be decided on numbers that are not mm: a false
+    alarm or a false all-clear.  A later epoch without scale takes the
+    reference's through the similarity; a rigid alignment would keep its own
+    arbitrary scale in the displacements."""
+    if not ref.scale_defined:
+        raise InputError(Message(QT_TRANSLATE_NOOP(
+                                 "EngineMessages",
+                                 "the reference epoch {label} has no scale (no scale bar or "
+                                 "control point in its adjustment): its displacements and "
+                                 "management levels (thresholds in mm) cannot be given in mm; "
+                                 "adjust it again with a scale bar or control points"),
+                                 label=ref.label), path=ref.path, field="reference")
+    if transform == "rigid":
+        for ep in epochs:
+            if not ep.scale_defined:
+                raise InputError(Message(QT_TRANSLATE_NOOP(
+                                         "EngineMessages",
+                                         "epoch {label} has no scale (no scale bar or control "
+                                         "point): a rigid alignment would keep its arbitrary "
+                                         "scale in the displacements; align it by the "
+                                         "similarity (transform auto)"),
+                                         label=ep.label), path=ep.path, field="transform")
+
+
 def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", power=0.80,
             transform="auto", north_azimuth=0.0, min_angle=15.0, max_edge=None,
             lines=None, joints=None, friction=30.0, slope=None, familywise="holm"):
@@ -63,6 +93,7 @@ def compare(ref, epochs, stable="auto", ruleset=None, alpha=0.05, test="F", powe
         for i, e in enumerate(epochs):
             e.label = "%s#%d" % (e.label, i + 1)
     check_order([ref] + list(epochs))
+    check_scale(ref, epochs, transform)
     ruleset = ruleset or rules_mod.load_rules(None)
     als = [alignment.align(ref, ep, stable, transform, alpha, test) for ep in epochs]
     allep = [ref] + [a.epoch for a in als]
