@@ -35,6 +35,7 @@ from rockphoto_plugin.core.georef import GeorefFit, GeorefTransform, fit_georef,
 from rockphoto_plugin.paths import resource
 
 from .gpkg_layers import FACE_SRS, FeatureLayer, Srs
+from .layer_scale import mark_scale_arbitrary
 from .jobs import Cancelled, NoFeedback
 from rockphoto_plugin.core.messages import Message, MessageList, QT_TRANSLATE_NOOP
 
@@ -148,6 +149,11 @@ class LayerBuild:
     face: FaceFrame
     exaggeration: float
     report: dict = field(default_factory=dict)   # the content of georef.json
+
+    @property
+    def scale_defined(self):
+        """False when the layers' lengths are in a free network's arbitrary unit."""
+        return bool(self.report.get("scale_defined", True))
     warnings: List[str] = field(default_factory=list)
     messages: List[str] = field(default_factory=list)
 
@@ -630,8 +636,14 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
                 layers.append(dl)
                 ts_report["distances"] = dsum
         layers.append(pl)
+    # a free network without scale keeps its arbitrary unit unless a similarity
+    # on total-station points gives it the map's (a rigid one keeps it)
+    scaled = bool(ref.scale_defined or options.epochs_in_crs
+                  or (fit is not None and options.transform == "similarity"))
     for lyr in layers:
         lyr.style_qml = load_style(lyr.name, exag)
+        if not scaled and not lyr.name.startswith("ts_"):
+            mark_scale_arbitrary(lyr, STYLE_OF[lyr.name])
     report = {"crs": None if srs is None else {"srs_id": srs.srs_id, "name": srs.name},
               "reference_epoch": ref.label, "epochs": [e.label for e in inputs.epochs],
               "georeferencing": None if fit is None else dict(
@@ -643,6 +655,14 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
                                  dip_deg=face.dip_deg(up)),
               "exaggeration": exag, "ts_check": ts_report or None,
               "layers": {lyr.name: len(lyr.features) for lyr in layers},
-              "warnings": warnings}
+              "scale_defined": scaled, "warnings": warnings}
+    if not scaled:
+        warnings.append(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the reference epoch {label} has no scale (no scale bar or "
+                                "control point) and no similarity georeferencing gives it one: "
+                                "the layers' lengths are in its arbitrary unit, not in mm "
+                                "(their descriptions and field aliases say so)"),
+                                label=ref.label))
     feedback.progress(0.8, Message(QT_TRANSLATE_NOOP("EngineMessages", "layers ready")))
     return LayerBuild(layers, fit, T, face, exag, report, warnings, messages)

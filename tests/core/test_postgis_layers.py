@@ -81,3 +81,23 @@ def test_cli_export_into_a_database_site(pg_cluster, pg_database, scenario, tmp_
     assert cur.fetchone()[0] > 0
     cur.execute("SELECT value FROM site_east.rockphoto_site WHERE key = 'crs'")
     assert cur.fetchone()[0] == "EPSG:6677"
+
+
+def test_layers_without_scale_say_so_in_postgis(pg_cluster, pg_database, scenario):
+    """A free epoch's face layers (issue 17.3): the table comment and the
+    default style's notes and aliases say "scale arbitrary", as in a GeoPackage."""
+    from rockphoto_plugin.app.layer_scale import SCALE_ARBITRARY
+    from rockphoto_plugin.app.map_layers import LayerInputs, build_layers
+    from rockphoto_plugin.core.deformation.epochs import read_epoch
+    sc, _out, _res = scenario
+    free = read_epoch(sc["epochs"][1])
+    assert not free.scale_defined
+    build = build_layers(LayerInputs([free]), None)
+    write_site_layers(pg_cluster.url(pg_database, "free"), build)
+    cur = pg_cluster.connect(pg_database).cursor()
+    cur.execute("SELECT obj_description('site_free.face_targets'::regclass)")
+    assert cur.fetchone()[0].startswith(SCALE_ARBITRARY)
+    cur.execute("SELECT styleqml FROM public.layer_styles WHERE f_table_schema = 'site_free' "
+                "AND f_table_name = 'face_targets' AND useasdefault")
+    qml = cur.fetchone()[0]
+    assert "<userNotes value=" in qml and 'name="sX (scale arbitrary)"' in qml

@@ -157,3 +157,48 @@ def test_processing_export_takes_sima_and_writes_sima(rockphoto_provider, export
     assert sorted(p.name for p in back.points) == sorted(feats)
     for p in back.points:
         assert np.allclose([p.east, p.north, p.height], feats[p.name], atol=6e-4)
+
+
+def test_layers_without_scale_say_so_in_plain_qgis(tmp_path):
+    """A free network's layers (issue 17.3), opened as a user opens the
+    GeoPackage: the layer notes, the aliases without a unit, the
+    displacement labels without "mm", the provider's description."""
+    import dataclasses
+
+    from qgis.core import QgsLayerNotesUtils
+
+    from rockphoto_plugin.app.gpkg_layers import write_layers
+    from rockphoto_plugin.app.map_layers import LayerInputs, build_layers, \
+        compare_data_from_result
+    from rockphoto_plugin.core.deformation import analysis, simulate
+
+    eps, _ = simulate.scenario(seed=2, days=(0, 30), block=["T01", "T02"],
+                               block_velocity=(0, -4e-4, 4e-4), frame0_random=True)
+    assert not eps[0].scale_defined
+    # (compare refuses such a reference; its rows as an older compare folder holds them)
+    res = analysis.compare(dataclasses.replace(eps[0], scale_defined=True), eps[1:])
+    build = build_layers(LayerInputs(eps, compare_data_from_result(res)), None)
+    assert not build.scale_defined
+    out = str(tmp_path / "free.gpkg")
+    write_layers(out, build.layers)
+    for name, field, alias in (("face_targets", "sX", "sX (scale arbitrary)"),
+                               ("face_displacements", "d_mm", "d (scale arbitrary, ×1000)")):
+        layer = _layer(out, name)
+        assert "Scale arbitrary (network units)" in QgsLayerNotesUtils.layerNotes(layer)
+        idx = layer.fields().indexOf(field)
+        assert layer.attributeAlias(idx) == alias
+        assert "mm" not in layer.attributeDisplayName(idx)
+    arrows = _layer(out, "face_displacements")
+    label = arrows.labeling().settings().fieldName
+    assert "d_mm" in label and "mm'" not in label, label
+    assert _description(out, "face_displacements").startswith("scale arbitrary (network units)")
+
+
+def _description(path, name):
+    import sqlite3
+    db = sqlite3.connect(path)
+    try:
+        return db.execute("SELECT description FROM gpkg_contents WHERE table_name = ?",
+                          (name,)).fetchone()[0]
+    finally:
+        db.close()
