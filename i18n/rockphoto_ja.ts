@@ -977,7 +977,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="858"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="857"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
@@ -1017,12 +1017,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>指定した参照点の合同性検定が不合格です：少なくとも1点が動いています（特定するには --stable auto を使ってください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="58"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="88"/>
         <source>give at least one --epoch to compare with the reference</source>
         <translation>基準計測回と比較する --epoch を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="186"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="217"/>
         <source>epoch dates missing: time-window rules and velocities not evaluated</source>
         <translation>計測回の日付がありません：期間の規則と速度は評価していません</translation>
     </message>
@@ -1222,42 +1222,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/run_report.py" line="240"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="271"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="470"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="469"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="476"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="475"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="498"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="497"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="511"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="510"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="527"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="526"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="533"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="532"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="537"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="536"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
@@ -1267,42 +1267,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="752"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="751"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="790"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="789"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="795"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="794"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="853"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="852"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="878"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="877"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="902"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="901"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="914"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="913"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="941"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="940"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1467,57 +1467,57 @@ Choose the camera they were taken with, or create it.</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="330"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="336"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="366"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="372"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="408"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="414"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="574"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="580"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="361"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="367"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="557"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="563"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="647"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="667"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="279"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="398"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="404"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
@@ -1532,7 +1532,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1020"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1019"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -2122,12 +2122,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>familywise は {value} のいずれかである必要があります（{familywise!r}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="149"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="180"/>
         <source>line {ta}-{tb}: target not in both epochs</source>
         <translation>測線 {ta}-{tb}：ターゲットが両方の計測回にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="191"/>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="222"/>
         <source>rule {r!r}: the survey cannot support this alarm for some targets (minimal detectable displacement at the family-wise level larger than the threshold)</source>
         <translation>規則 {r!r}：一部のターゲットではこの計測でこの警報を裏付けられません（ファミリーワイズ水準での最小検出変位がしきい値より大きい）</translation>
     </message>
@@ -2437,77 +2437,77 @@ Choose the camera they were taken with, or create it.</source>
         <translation>GeoPackage に書き込めません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="243"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="249"/>
         <source>target &apos;{target}&apos; is not among the photogrammetric targets of the reference epoch {label}: left out</source>
         <translation>ターゲット '{target}' は基準計測回 {label} の写真測量のターゲットにありません：除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="256"/>
         <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {label}; found {n} ({value}){detail}</source>
         <translation>座標変換には、このファイルと基準計測回 {label} の両方にあるターゲットが3点以上必要です（{n} 点：{value}）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="256"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="256"/>
         <source>; not in the photogrammetry: {targets}</source>
         <translation>。写真測量にないもの：{targets}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="256"/>
         <source>&apos;{target}&apos; (line {line})</source>
         <translation>'{target}'（{line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="291"/>
         <source>the georeferencing residuals are large (RMS {x:.1f} mm) but with east and north exchanged they would be {x2:.1f} mm: the columns were read as {columns}; the file seems to have {other}</source>
         <translation>座標変換の残差が大きく（RMS {x:.1f} mm）、東と北を入れ替えると {x2:.1f} mm になります：列は {columns} として読みましたが、ファイルは {other} のようです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="310"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="316"/>
         <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {value}, or give a fourth target</source>
         <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {value} であることを確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="338"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="344"/>
         <source>the reference epoch of the comparison, {reference}, is not among the epochs given ({value})</source>
         <translation>比較の基準計測回 {reference} が、指定した計測回（{value}）の中にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="380"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="386"/>
         <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x:.1f} mm at target {targets} (targets nearly on one line or far from the others?)</source>
         <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {targets} で {x:.1f} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="388"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="394"/>
         <source>georeferencing ({transform}, {n} targets): residual RMS {rms:.1f} mm (E {rms_e:.1f}, N {rms_n:.1f}, H {rms_h:.1f}){detail}</source>
         <translation>座標変換（{transform}、ターゲット {n} 点）：残差 RMS {rms:.1f} mm（E {rms_e:.1f}、N {rms_n:.1f}、H {rms_h:.1f}）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="388"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="394"/>
         <source>; left out: {targets}</source>
         <translation>、除外：{targets}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="398"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="404"/>
         <source>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  (predicted from the others: {loo_r_mm:5.1f} mm){detail}</source>
         <translation>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  （他の点からの予測：{loo_r_mm:5.1f} mm）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="454"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="460"/>
         <source>the exaggeration must be positive, not {exag}</source>
         <translation>拡大率は正の値が必要です（{exag} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="599"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="605"/>
         <source>{path}:{lines}: check point &apos;{t}&apos; is not among the photogrammetric targets</source>
         <translation>{path}:{lines}：検査点 '{t}' は写真測量のターゲットにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="611"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="617"/>
         <source>total-station check: {n} points, RMS {rms_mm:.1f} mm, {n_out} outlier(s)</source>
         <translation>トータルステーションによる検査：{n} 点、RMS {rms_mm:.1f} mm、外れ値 {n_out} 点</translation>
     </message>
@@ -2517,47 +2517,47 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真 '{photo}' にはすでに '{new_target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/run_report.py" line="249"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="280"/>
         <source>epoch &apos;{epoch}&apos; has no run {run_id}</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="553"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="552"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="652"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="651"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="673"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="672"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="693"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="692"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="783"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="782"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="933"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="932"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1032"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1031"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1045"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1044"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -3172,7 +3172,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="547"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="546"/>
         <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
         <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
     </message>
@@ -3277,7 +3277,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>データベースに接続できません: {msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="328"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="334"/>
         <source>the database holds a site &apos;{site}&apos; already; open it or choose another key</source>
         <translation>このデータベースには現場 '{site}' がすでにあります。それを開くか、別のキーを選んでください</translation>
     </message>
@@ -3310,6 +3310,21 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/commands/copy_site.py" line="25"/>
         <source>copied {n} rows into {site} ({tables})</source>
         <translation>{site} に {n} 行をコピーしました（{tables}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="58"/>
+        <source>the reference epoch {label} has no scale (no scale bar or control point in its adjustment): its displacements and management levels (thresholds in mm) cannot be given in mm; adjust it again with a scale bar or control points</source>
+        <translation>基準計測回 {label} には縮尺がありません（調整計算にスケールバーも基準点もありません）：変位と管理レベル（しきい値は mm）を mm で示せません。スケールバーか基準点を入れて調整計算をやり直してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/deformation/analysis.py" line="68"/>
+        <source>epoch {label} has no scale (no scale bar or control point): a rigid alignment would keep its arbitrary scale in the displacements; align it by the similarity (transform auto)</source>
+        <translation>計測回 {label} には縮尺がありません（スケールバーも基準点もありません）：剛体変換で合わせると任意の縮尺が変位に残ります。相似変換（transform auto）で合わせてください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="660"/>
+        <source>the reference epoch {label} has no scale (no scale bar or control point) and no similarity georeferencing gives it one: the layers&apos; lengths are in its arbitrary unit, not in mm (their descriptions and field aliases say so)</source>
+        <translation>基準計測回 {label} には縮尺がなく（スケールバーも基準点もありません）、相似変換によるジオリファレンスでも縮尺が与えられていません：レイヤーの長さは任意の単位で、mm ではありません（レイヤーの説明とフィールドの別名に記しています）</translation>
     </message>
 </context>
 <context>
@@ -5194,7 +5209,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="968"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="976"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
@@ -5304,147 +5319,147 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="852"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="854"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="848"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="856"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="850"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="858"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="859"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="867"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="890"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="898"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="891"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="899"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="903"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="911"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="954"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="951"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="959"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="964"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1052"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1060"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1095"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1103"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1123"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1123"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1135"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1140"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1148"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1143"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1151"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1191"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1199"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1195"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1203"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1199"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1207"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1211"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1219"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="701"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="703"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1222"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1230"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1174"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1182"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -5471,17 +5486,17 @@ File: {file}</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1315"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1323"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1319"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1327"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="779"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="787"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
@@ -5501,22 +5516,22 @@ File: {file}</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1290"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1298"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1325"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1333"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1405"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1413"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1425"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
@@ -5531,12 +5546,12 @@ File: {file}</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1248"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1256"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1252"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1260"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
@@ -5591,49 +5606,64 @@ File: {file}</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
-        <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
-        <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="706"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="714"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="916"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="924"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="916"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="924"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="948"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="968"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="976"/>
         <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
         <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1267"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1275"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1331"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1332"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1340"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="705"/>
+        <source>{it} iterations{conv}</source>
+        <translation>反復 {it} 回{conv}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="707"/>
+        <source>imported run: iterations not recorded</source>
+        <translation>取り込んだ計算：反復回数の記録なし</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="708"/>
+        <source>Run {run}: σ0 = {s0} ({steps}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
+        <translation>計算 {run}：σ0 = {s0}（{steps}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="712"/>
+        <source>(the run does not give its targets' σ)</source>
+        <translation>（この計算にはターゲットの σ がありません）</translation>
     </message>
 </context>
 <context>
@@ -5758,27 +5788,27 @@ File: {file}</source>
         <translation>（収束せず）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="24"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="27"/>
         <source>Internal precision σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</source>
         <translation>内部精度 σX {0}  σY {1}  σZ {2}  σXYZ {3} {4}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="28"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="26"/>
         <source>(scale arbitrary: no scale bar or control)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="30"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="31"/>
         <source>Datum {0}; redundancy {1}; {2} observations</source>
         <translation>データム {0}、冗長度 {1}、観測数 {2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="33"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="34"/>
         <source>{0} well-determined targets define the datum</source>
         <translation>精度の良いターゲット {0} 点でデータムを定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/processing/report_lines.py" line="37"/>
+        <location filename="../rockphoto_plugin/processing/report_lines.py" line="38"/>
         <source>Rejected: photo {0}, target {1} (w = {2:.1f})</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
     </message>
