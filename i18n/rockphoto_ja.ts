@@ -1047,7 +1047,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>共分散ファイル points_cov.csv がありません：変状の検定には各ターゲットの 3x3 共分散が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="574"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="576"/>
         <source>invalid JSON: {msg}</source>
         <translation>JSON が正しくありません：{msg}</translation>
     </message>
@@ -1442,12 +1442,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>ファイルがありません（計測回比較の出力フォルダーではない？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="541"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="543"/>
         <source>give at least one epoch folder</source>
         <translation>計測回のフォルダーを1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="449"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="451"/>
         <source>give the CRS of the total-station coordinates (e.g. EPSG:6677)</source>
         <translation>トータルステーション座標の座標系を指定してください（例：EPSG:6677）</translation>
     </message>
@@ -1467,57 +1467,57 @@ Choose the camera they were taken with, or create it.</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="336"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="337"/>
         <source>give at least one epoch (an adjust output folder)</source>
         <translation>計測回（調整計算の出力フォルダー）を1つ以上指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="372"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="373"/>
         <source>no georeferencing (total-station coordinates of &gt;= 3 targets): only the face-view layers are written</source>
         <translation>座標変換がありません（3点以上のターゲットのトータルステーション座標）：正面図のレイヤだけを書き出します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="414"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="415"/>
         <source>heights are taken as given in {path} (no geoid conversion)</source>
         <translation>高さは {path} の値のまま使います（ジオイド変換はしません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="580"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="581"/>
         <source>the check points are the georeferencing targets ({path}): the check is not independent</source>
         <translation>検査点が座標変換のターゲット（{path}）と同じです：独立した検査になりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="367"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="368"/>
         <source>georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="563"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="564"/>
         <source>total-station points</source>
         <translation>トータルステーションの点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="667"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="670"/>
         <source>layers ready</source>
         <translation>レイヤの準備完了</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="286"/>
         <source>X = east, Y = north (--ts-xy en)</source>
         <translation>X = 東、Y = 北（--ts-xy en）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="286"/>
         <source>X = north, Y = east (--ts-xy ne)</source>
         <translation>X = 北、Y = 東（--ts-xy ne）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="285"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="286"/>
         <source>with the east and north columns exchanged</source>
         <translation>東と北の列を入れ替えたもの</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="404"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="405"/>
         <source>  NOT USED</source>
         <translation>  不使用</translation>
     </message>
@@ -2397,7 +2397,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>正の値が必要です（{ts_sigma_mm} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="548"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="550"/>
         <source>reading {folder}</source>
         <translation>{folder} を読み込み中</translation>
     </message>
@@ -2437,77 +2437,77 @@ Choose the camera they were taken with, or create it.</source>
         <translation>GeoPackage に書き込めません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="249"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="250"/>
         <source>target &apos;{target}&apos; is not among the photogrammetric targets of the reference epoch {label}: left out</source>
         <translation>ターゲット '{target}' は基準計測回 {label} の写真測量のターゲットにありません：除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="256"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="257"/>
         <source>georeferencing needs at least 3 targets that are both in this file and in the reference epoch {label}; found {n} ({value}){detail}</source>
         <translation>座標変換には、このファイルと基準計測回 {label} の両方にあるターゲットが3点以上必要です（{n} 点：{value}）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="256"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="257"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="256"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="257"/>
         <source>; not in the photogrammetry: {targets}</source>
         <translation>。写真測量にないもの：{targets}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="256"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="257"/>
         <source>&apos;{target}&apos; (line {line})</source>
         <translation>'{target}'（{line} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="291"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="292"/>
         <source>the georeferencing residuals are large (RMS {x:.1f} mm) but with east and north exchanged they would be {x2:.1f} mm: the columns were read as {columns}; the file seems to have {other}</source>
         <translation>座標変換の残差が大きく（RMS {x:.1f} mm）、東と北を入れ替えると {x2:.1f} mm になります：列は {columns} として読みましたが、ファイルは {other} のようです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="316"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="317"/>
         <source>{path}: with 3 targets east and north read the wrong way round would fit as well (a triangle and its mirror image are congruent): check that the columns are {value}, or give a fourth target</source>
         <translation>{path}：ターゲットが3点では、東と北を逆に読んでも同じように合います（三角形とその鏡像は合同です）：列が {value} であることを確認するか、4点目のターゲットを追加してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="344"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="345"/>
         <source>the reference epoch of the comparison, {reference}, is not among the epochs given ({value})</source>
         <translation>比較の基準計測回 {reference} が、指定した計測回（{value}）の中にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="386"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="387"/>
         <source>the georeferencing targets fix the transformation weakly: its own uncertainty reaches {x:.1f} mm at target {targets} (targets nearly on one line or far from the others?)</source>
         <translation>座標変換のターゲットによる変換の決まり方が弱く、変換そのものの不確かさがターゲット {targets} で {x:.1f} mm に達します（ターゲットがほぼ一直線上にあるか、他から遠く離れている？）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="394"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="395"/>
         <source>georeferencing ({transform}, {n} targets): residual RMS {rms:.1f} mm (E {rms_e:.1f}, N {rms_n:.1f}, H {rms_h:.1f}){detail}</source>
         <translation>座標変換（{transform}、ターゲット {n} 点）：残差 RMS {rms:.1f} mm（E {rms_e:.1f}、N {rms_n:.1f}、H {rms_h:.1f}）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="394"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="395"/>
         <source>; left out: {targets}</source>
         <translation>、除外：{targets}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="404"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="405"/>
         <source>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  (predicted from the others: {loo_r_mm:5.1f} mm){detail}</source>
         <translation>  {target:&lt;10} rE {rE_mm:+6.1f}  rN {rN_mm:+6.1f}  rH {rH_mm:+6.1f}  r {r_mm:5.1f} mm  （他の点からの予測：{loo_r_mm:5.1f} mm）{detail}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="460"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="461"/>
         <source>the exaggeration must be positive, not {exag}</source>
         <translation>拡大率は正の値が必要です（{exag} は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="605"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="606"/>
         <source>{path}:{lines}: check point &apos;{t}&apos; is not among the photogrammetric targets</source>
         <translation>{path}:{lines}：検査点 '{t}' は写真測量のターゲットにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="617"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="618"/>
         <source>total-station check: {n} points, RMS {rms_mm:.1f} mm, {n_out} outlier(s)</source>
         <translation>トータルステーションによる検査：{n} 点、RMS {rms_mm:.1f} mm、外れ値 {n_out} 点</translation>
     </message>
@@ -2837,27 +2837,27 @@ Choose the camera they were taken with, or create it.</source>
         <translation>PDF を書き出せませんでした（QGIS の書き出しエラー {code}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="473"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="475"/>
         <source>the site has no adjusted epoch: adjust one first</source>
         <translation>現場に調整計算済みの計測回がありません：先に調整計算を行ってください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="479"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="481"/>
         <source>the site has no epoch &apos;{epoch}&apos; (it has: {names})</source>
         <translation>現場に計測回 '{epoch}' がありません（あるのは {names}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="561"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="563"/>
         <source>this epoch folder is not one of the comparison&apos;s epochs ({epochs})</source>
         <translation>この計測回フォルダは比較の計測回（{epochs}）に含まれていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="578"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="580"/>
         <source>the first epoch folder must be the comparison&apos;s reference epoch &apos;{reference}&apos;</source>
         <translation>最初の計測回フォルダは比較の基準計測回 '{reference}' でなければなりません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/report_content.py" line="583"/>
+        <location filename="../rockphoto_plugin/app/report_content.py" line="588"/>
         <source>give the compare output folder of these epochs</source>
         <translation>これらの計測回の比較出力フォルダを指定してください</translation>
     </message>
@@ -3322,7 +3322,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 {label} には縮尺がありません（スケールバーも基準点もありません）：剛体変換で合わせると任意の縮尺が変位に残ります。相似変換（transform auto）で合わせてください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/map_layers.py" line="660"/>
+        <location filename="../rockphoto_plugin/app/map_layers.py" line="662"/>
         <source>the reference epoch {label} has no scale (no scale bar or control point) and no similarity georeferencing gives it one: the layers&apos; lengths are in its arbitrary unit, not in mm (their descriptions and field aliases say so)</source>
         <translation>基準計測回 {label} には縮尺がなく（スケールバーも基準点もありません）、相似変換によるジオリファレンスでも縮尺が与えられていません：レイヤーの長さは任意の単位で、mm ではありません（レイヤーの説明とフィールドの別名に記しています）</translation>
     </message>
@@ -5813,7 +5813,7 @@ File: {file}</source>
         <translation>棄却：写真 {0}、ターゲット {1}（w = {2:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="64"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="67"/>
         <source>Rock slope monitoring report</source>
         <translation>岩盤斜面計測報告書</translation>
     </message>
@@ -5878,477 +5878,472 @@ File: {file}</source>
         <translation>変位ベクトル（正面図、赤：有意）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="17"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="19"/>
         <source>free network, inner constraints on the datum targets</source>
         <translation>自由網、データムのターゲットに内部拘束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="19"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="21"/>
         <source>free network, inner constraints on all targets</source>
         <translation>自由網、全ターゲットに内部拘束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="38"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="40"/>
         <source>control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="28"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="30"/>
         <source> ({n} targets)</source>
         <translation>（ターゲット {n} 点）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="35"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="37"/>
         <source>{n} scale bar(s)</source>
         <translation>スケールバー {n} 本</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="40"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="42"/>
         <source>defined</source>
         <translation>あり</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="41"/>
-        <source>not defined (free scale)</source>
-        <translation>なし（縮尺は未定）</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="73"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="76"/>
         <source>Site</source>
         <translation>現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="74"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="77"/>
         <source>Client</source>
         <translation>発注者</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="75"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="78"/>
         <source>Surveyor / operator</source>
         <translation>計測者</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="76"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="79"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="77"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="80"/>
         <source>Weather</source>
         <translation>天候</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="78"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="81"/>
         <source>Camera(s) and lens</source>
         <translation>カメラとレンズ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="80"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="83"/>
         <source>Software</source>
         <translation>ソフトウェア</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="81"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="84"/>
         <source>Coordinate reference system</source>
         <translation>座標参照系</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="81"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="84"/>
         <source>face view only (not georeferenced)</source>
         <translation>正面図のみ（座標変換なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="84"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="87"/>
         <source>Date of issue</source>
         <translation>発行日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="87"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="90"/>
         <source>Prepared</source>
         <translation>作成</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="87"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="90"/>
         <source>Checked</source>
         <translation>照査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="93"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="96"/>
         <source>Summary</source>
         <translation>要約</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="116"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="129"/>
         <source>One epoch only: this report gives its precision; displacements need a second epoch.</source>
         <translation>計測回は1回のみです：この報告書はその精度を示します。変位には2回目の計測回が必要です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="120"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="133"/>
         <source>Epoch {epoch}: {targets} targets, σ0 = {s0}.</source>
         <translation>計測回 {epoch}：ターゲット {targets} 点、σ0 = {s0}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="124"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="139"/>
         <source>Management level of the latest epoch ({epoch}): {level}.</source>
         <translation>最新の計測回（{epoch}）の管理レベル：{level}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="129"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="144"/>
         <source>What it asks for: {action}</source>
         <translation>対応：{action}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="133"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="148"/>
         <source>{n} of {m} targets moved significantly: {targets}.</source>
         <translation>ターゲット {m} 点のうち {n} 点が有意に変位しました：{targets}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="137"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="152"/>
         <source>No target moved significantly ({m} targets tested).</source>
         <translation>有意に変位したターゲットはありません（{m} 点を検定）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="142"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="157"/>
         <source>Largest displacement: {target}, {d} (σ {sigma}).</source>
         <translation>最大の変位：{target}、{d}（σ {sigma}）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="149"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="164"/>
         <source>Failure-time forecast (inverse velocity, target {target}): {date} (interval {lower} – {upper}).</source>
         <translation>崩壊時刻予測（逆速度法、ターゲット {target}）：{date}（区間 {lower} ～ {upper}）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="155"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="170"/>
         <source>No failure-time forecast: the inverse velocity needs at least six epochs and a decreasing trend.</source>
         <translation>崩壊時刻予測はありません：逆速度法には6回以上の計測回と減少傾向が必要です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="160"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="175"/>
         <source>What the survey can detect: with the {test} test at α = {alpha} ({familywise} over the targets), displacements smaller than the minimal detectable displacement (MDD, {low} – {high}, median {median}) cannot be told from measurement noise: a target that did not move significantly may still have moved by up to its MDD.</source>
         <translation>この計測で検出できる範囲：{test} 検定（α = {alpha}、ターゲット全体に {familywise} の多重検定補正）では、最小検出変位（MDD、{low} ～ {high}、中央値 {median}）より小さい変位は計測誤差と区別できません。有意に変位していないターゲットも、その MDD までは動いている可能性があります。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="170"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="185"/>
         <source>The survey cannot support these alarm rules for some targets (their thresholds are below its MDD): {rules}.</source>
         <translation>この計測では一部のターゲットについて次の警報規則を裏付けられません（しきい値が MDD より小さい）：{rules}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="181"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="196"/>
         <source>Map: face view</source>
         <translation>図：正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="181"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="196"/>
         <source>Map: plan view</source>
         <translation>図：平面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="187"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="202"/>
         <source>Displacement (arrows ×{factor})</source>
         <translation>変位（矢印 ×{factor}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="189"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="204"/>
         <source>Area strain of the triangles</source>
         <translation>三角形の面積ひずみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="253"/>
         <source>Targets</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="199"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="214"/>
         <source>Face view (m; arrows ×{factor})</source>
         <translation>正面図（m、矢印 ×{factor}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="206"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="221"/>
         <source>Total-station points</source>
         <translation>トータルステーション点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="208"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="223"/>
         <source>Camera stations</source>
         <translation>カメラ位置</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="215"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="230"/>
         <source>Plan view, {crs} (arrows ×{factor})</source>
         <translation>平面図、{crs}（矢印 ×{factor}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="229"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="244"/>
         <source>Tables</source>
         <translation>表</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="230"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="245"/>
         <source>Precision of each epoch (cf. seed Table 5.2.1)</source>
         <translation>各計測回の精度（報告書 表5.2.1 参照）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="253"/>
         <source>Epoch</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="253"/>
         <source>Date</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="253"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="253"/>
         <source>Image error</source>
         <translation>画像誤差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="253"/>
         <source>Datum</source>
         <translation>データム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="238"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="253"/>
         <source>Scale</source>
         <translation>縮尺</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="248"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="267"/>
         <source>Check against the total station (cf. seed Table 5.2.2)</source>
         <translation>トータルステーションとの比較（報告書 表5.2.2 参照）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="252"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="271"/>
         <source>RMS</source>
         <translation>RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="441"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="460"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="254"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="273"/>
         <source>Distance (mm)</source>
         <translation>距離（mm）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="254"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="273"/>
         <source>Outlier</source>
         <translation>外れ値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="259"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="278"/>
         <source>Displacements {reference} → {epoch} (moved targets first)</source>
         <translation>変位 {reference} → {epoch}（有意に変位したターゲットを先頭に）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="262"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="281"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="263"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="282"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="267"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="286"/>
         <source>Test value / critical</source>
         <translation>検定量 / 棄却限界</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="267"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="286"/>
         <source>Test</source>
         <translation>検定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="295"/>
         <source>Level</source>
         <translation>レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="272"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="291"/>
         <source>Alerts (seed Tables 5.1.1 and 5.1.2)</source>
         <translation>警報（報告書 表5.1.1・表5.1.2）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="295"/>
         <source>Rule</source>
         <translation>規則</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="276"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="295"/>
         <source>Action</source>
         <translation>対応</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="283"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="302"/>
         <source>No alarm rule fired: level I for every target.</source>
         <translation>警報規則は発動していません：全ターゲットがレベル I です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="292"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="311"/>
         <source>Plots</source>
         <translation>グラフ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="337"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="356"/>
         <source>Method and quality</source>
         <translation>方法と品質</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="338"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="357"/>
         <source>Each epoch was adjusted as a self-calibrating bundle adjustment of its photos (collinearity equations, seed ch. 3); blunders were rejected by data snooping. Epochs are compared after a transformation onto the reference epoch&apos;s stable targets (seed 5.3), each displacement tested against its own covariance.</source>
         <translation>各計測回の写真はセルフキャリブレーション付きバンドル調整（共線条件式、報告書 第3章）で調整計算し、過誤はデータスヌーピングで棄却しました。計測回どうしは基準計測回の不動ターゲットへの座標変換（報告書 5.3）の後に比較し、各変位をその共分散で検定しています。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="345"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="364"/>
         <source>Epoch {epoch} ({date})</source>
         <translation>計測回 {epoch}（{date}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="347"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="366"/>
         <source>{photos} photos, {targets} targets, {observations} image observations, redundancy {redundancy}.</source>
         <translation>写真 {photos} 枚、ターゲット {targets} 点、画像観測 {observations}、冗長度 {redundancy}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="352"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="371"/>
         <source>Datum: {datum}; scale: {scale}.</source>
         <translation>データム：{datum}、縮尺：{scale}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="354"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="373"/>
         <source>Self-calibration parameters: {params}.</source>
         <translation>セルフキャリブレーションのパラメータ：{params}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="354"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="373"/>
         <source>none (interior orientation held fixed)</source>
         <translation>なし（内部標定要素は固定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="358"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="377"/>
         <source>σ0 = {s0} (image error {px}); rejected observations: {rejected}.</source>
         <translation>σ0 = {s0}（画像誤差 {px}）、棄却された観測：{rejected}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="364"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="383"/>
         <source>{iterations} iterations, converged: {converged}.</source>
         <translation>反復 {iterations} 回、収束：{converged}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="408"/>
         <source>Scale bar from</source>
         <translation>スケールバー 始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="408"/>
         <source>to</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="408"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="389"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="408"/>
         <source>Adjusted (m)</source>
         <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="398"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="417"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="398"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="417"/>
         <source>Difference (mm)</source>
         <translation>差（mm）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="402"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="421"/>
         <source>Warnings of the run:</source>
         <translation>調整計算の警告：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="407"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="426"/>
         <source>Georeferencing</source>
         <translation>座標変換</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="408"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="427"/>
         <source>3D similarity onto {n} total-station targets ({targets}), residual RMS {rms}; heights as given (no geoid model).</source>
         <translation>トータルステーションのターゲット {n} 点（{targets}）への3次元相似変換、残差 RMS {rms}。高さは与えられたまま（ジオイドモデルなし）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="414"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="433"/>
         <source>Warnings of the comparison</source>
         <translation>比較の警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="424"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="443"/>
         <source>Appendix</source>
         <translation>付録</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="428"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="447"/>
         <source>RMS of the residuals per photo, {epoch}</source>
         <translation>写真ごとの残差の RMS、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="441"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="460"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="431"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
         <source>Observations</source>
         <translation>観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="431"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="438"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="457"/>
         <source>Rejected observations, {epoch}</source>
         <translation>棄却された観測、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="446"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="465"/>
         <source>Camera parameters with σ, {epoch}</source>
         <translation>カメラのパラメータと σ、{epoch}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="449"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="468"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="469"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="469"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="469"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="450"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="469"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
@@ -6363,19 +6358,34 @@ File: {file}</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="368"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="387"/>
         <source>Lens model &apos;{model}&apos;: added parameter groups kept (significant in the data): {kept}.</source>
         <translation>レンズモデル '{model}'：採用した追加パラメータのグループ（データで有意）：{kept}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="368"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="387"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/sections.py" line="376"/>
+        <location filename="../rockphoto_plugin/report/sections.py" line="395"/>
         <source>External precision check: two independent photo sets (split by {key}) adjusted alone agree on {n} targets to {ratio} times their stated σ; about 1 means the stated precision holds, above it the stated σ is optimistic by about that factor.</source>
         <translation>外部精度の検査：独立な二つの写真の組（{key} で分割）を別々に調整すると、{n} 個のターゲットで示された σ の {ratio} 倍で一致しました。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="43"/>
+        <source>scale arbitrary (no scale bar or control point)</source>
+        <translation>縮尺は任意（スケールバーも基準点もありません）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="115"/>
+        <source>Scale arbitrary: epoch {epoch} had no scale bar and no control point, so its lengths and σ are in the network's own arbitrary unit, not in mm, and no displacement in mm can be derived from it. Measure a scale bar or control points and adjust again.</source>
+        <translation>縮尺は任意：計測回 {epoch} にはスケールバーも基準点もなかったため、長さと σ は網の任意の単位で mm ではなく、この計測回から mm の変位は求められません。スケールバーか基準点を計測して調整計算をやり直してください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/report/sections.py" line="263"/>
+        <source>σX σY σZ of an epoch without scale (scale arbitrary) are in its network's own unit, not in mm.</source>
+        <translation>縮尺のない計測回（縮尺は任意）の σX σY σZ は網の任意の単位で、mm ではありません。</translation>
     </message>
 </context>
 <context>

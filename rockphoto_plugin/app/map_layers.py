@@ -156,6 +156,7 @@ class LayerBuild:
         return bool(self.report.get("scale_defined", True))
     warnings: List[str] = field(default_factory=list)
     messages: List[str] = field(default_factory=list)
+    scale_note: object = None                    # the warning of layers without scale
 
     def layer(self, name):
         return next((lyr for lyr in self.layers if lyr.name == name), None)
@@ -656,13 +657,15 @@ def build_layers(inputs: LayerInputs, srs: Optional[Srs], options: LayerOptions 
               "exaggeration": exag, "ts_check": ts_report or None,
               "layers": {lyr.name: len(lyr.features) for lyr in layers},
               "scale_defined": scaled, "warnings": warnings}
+    scale_note = None
     if not scaled:
-        warnings.append(Message(QT_TRANSLATE_NOOP(
+        scale_note = Message(QT_TRANSLATE_NOOP(
                                 "EngineMessages",
                                 "the reference epoch {label} has no scale (no scale bar or "
                                 "control point) and no similarity georeferencing gives it one: "
                                 "the layers' lengths are in its arbitrary unit, not in mm "
                                 "(their descriptions and field aliases say so)"),
-                                label=ref.label))
+                             label=ref.label)
+        warnings.append(scale_note)
     feedback.progress(0.8, Message(QT_TRANSLATE_NOOP("EngineMessages", "layers ready")))
-    return LayerBuild(layers, fit, T, face, exag, report, warnings, messages)
+    return LayerBuild(layers, fit, T, face, exag, report, warnings, messages, scale_note)

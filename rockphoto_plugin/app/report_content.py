@@ -23,6 +23,7 @@ import numpy as np
 from rockphoto_plugin.core.crs import crs_info
 from rockphoto_plugin.core.deformation import forecast as forecast_mod
 from rockphoto_plugin.core.deformation import rules as rules_mod
+from rockphoto_plugin.core.deformation.analysis import check_scale
 from rockphoto_plugin.core.deformation.epochs import read_epoch
 from rockphoto_plugin.core.deformation.tsfile import read_ts_points
 from rockphoto_plugin.core.errors import InputError
@@ -438,7 +439,8 @@ def _finish(content, res, ruleset, inputs, info, feedback):
         content.georef_rms_mm = build.georef.rms_m * 1e3
         content.georef_targets = list((build.report.get("georeferencing") or {}).get(
             "targets_used") or [])
-    content.warnings += _messages(build.warnings)
+    # (the layers' own note on a run without scale: the summary says it to the reader)
+    content.warnings += _messages(w for w in build.warnings if w is not build.scale_note)
     feedback.progress(0.7)
     return content
 
@@ -579,6 +581,9 @@ def content_from_folders(epochs: Sequence[str], compare=None, georef=None, ts=No
                 "EngineMessages", "the first epoch folder must be the comparison's reference "
                                   "epoch '{reference}'"), reference=cmp.reference),
                 path=eps[0].path, field="--epochs")
+        # a comparison folder written before compare refused a reference without
+        # scale: its displacements and levels are not in mm
+        check_scale(eps[0], eps[1:])
     elif len(eps) > 1:
         raise InputError(Message(QT_TRANSLATE_NOOP(
             "EngineMessages", "give the compare output folder of these epochs")),

@@ -10,6 +10,8 @@ import statistics
 from qgis.core import QgsLayoutSize
 from qgis.PyQt.QtCore import QT_TRANSLATE_NOOP
 
+from rockphoto_plugin.app.run_report import format_model_length
+
 from . import layout as L
 from . import plots as plot_files
 
@@ -38,7 +40,8 @@ def _scale(rep, run):
         return rep.t(QT_TRANSLATE_NOOP("RockPhotoReport", "control points"))
     if run.scale_defined:
         return rep.t(QT_TRANSLATE_NOOP("RockPhotoReport", "defined"))
-    return rep.t(QT_TRANSLATE_NOOP("RockPhotoReport", "not defined (free scale)"))
+    return rep.t(QT_TRANSLATE_NOOP("RockPhotoReport",
+                                   "scale arbitrary (no scale bar or control point)"))
 
 
 def _level_text(rep, level):
@@ -107,6 +110,16 @@ def cover(rep):
         summary.attemptResize(QgsLayoutSize(width, min(max(needed, 10.0), room)))
 
 
+def _no_scale_sentence(rep, run):
+    """What a run without scale means for the reader, in plain words."""
+    return rep.t(QT_TRANSLATE_NOOP(
+        "RockPhotoReport", "Scale arbitrary: epoch {epoch} had no scale bar and no control "
+                           "point, so its lengths and σ are in the network's own arbitrary "
+                           "unit, not in mm, and no displacement in mm can be derived from "
+                           "it. Measure a scale bar or control points and adjust again.")).format(
+        epoch=_epoch_name(run))
+
+
 def summary_sentences(rep):
     """The summary in plain words (level, actions, moved targets, the largest
     displacement, the forecast, what the survey can detect)."""
@@ -120,6 +133,8 @@ def summary_sentences(rep):
         out.append(t(QT_TRANSLATE_NOOP(
             "RockPhotoReport", "Epoch {epoch}: {targets} targets, σ0 = {s0}.")).format(
             epoch=_epoch_name(run), targets=run.targets, s0=tr.number(run.sigma0, 3)))
+        if not run.scale_defined:
+            out.append(_no_scale_sentence(rep, run))
         return out
     out.append(t(QT_TRANSLATE_NOOP(
         "RockPhotoReport", "Management level of the latest epoch ({epoch}): {level}.")).format(
@@ -231,7 +246,7 @@ def tables(rep, flow):
                                         "Precision of each epoch (cf. seed Table 5.2.1)")))
     rows = []
     for r in c.epochs:
-        sx, sy, sz = (tr.length(v) for v in r.sigma_xyz_m)
+        sx, sy, sz = (format_model_length(v, r.scale_defined) for v in r.sigma_xyz_m)
         rows.append([_epoch_name(r), tr.date(r.date), r.photos if r.photos else "—", r.targets,
                      tr.number(r.sigma0, 3), tr.px(r.image_error_px), sx, sy, sz,
                      _datum(rep, r), _scale(rep, r)])
@@ -244,6 +259,10 @@ def tables(rep, flow):
                 t(QT_TRANSLATE_NOOP("RockPhotoReport", "Scale"))], rows,
                ["l", "l", "r", "r", "r", "r", "r", "r", "r", "l", "l"], "table_precision",
                widths=[0, 0, 0, 0, 0, 0, 0, 0, 0, 38, 20], wrap=True)
+    if any(not r.scale_defined for r in c.epochs):
+        flow.label(t(QT_TRANSLATE_NOOP(
+            "RockPhotoReport", "σX σY σZ of an epoch without scale (scale arbitrary) are in its "
+                               "network's own unit, not in mm.")), 8.0, gap=0.5)
     if c.ts_check:
         flow.subheading(t(QT_TRANSLATE_NOOP(
             "RockPhotoReport", "Check against the total station (cf. seed Table 5.2.2)")))

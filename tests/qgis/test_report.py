@@ -331,3 +331,44 @@ def test_report_button_of_the_dock(qgis_app, qgis_iface, qtbot, site, tmp_path, 
     assert os.path.isfile(os.path.join(str(tmp_path), "dock_files", "report_layers.gpkg"))
     dock.close_site()
     QgsProject.instance().clear()
+
+
+@pytest.fixture(scope="module")
+def free_site(tmp_path_factory):
+    """One epoch of the bundled example adjusted without its scale bars."""
+    from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+    from rockphoto_plugin.app.site_store import create_site, import_project_files
+    from rockphoto_qgis_helpers import REPO_ROOT
+    ex = os.path.join(REPO_ROOT, "examples", "slope")
+    path = str(tmp_path_factory.mktemp("free") / "free.gpkg")
+    with create_site(path, "free slope") as s:
+        import_project_files(s, "2026-10", *(os.path.join(ex, n + ".csv")
+                                             for n in ("cameras", "images", "observations")))
+    out = adjust_epoch(AdjustEpochRequest(path, "2026-10"))
+    assert out.summary["scale_defined"] is False
+    return path, out.summary
+
+
+SCALE_WORDS = {"en": ("scale arbitrary", "Scale arbitrary"), "ja": ("縮尺は任意", "縮尺は任意")}
+
+
+@pytest.mark.parametrize("lang", ["en", "ja"])
+def test_the_report_of_a_run_without_scale_says_scale_arbitrary(qgis_app, free_site, tmp_path,
+                                                                lang):
+    """Issue 17.3: the σ of the precision table in the network's own unit (no mm
+    or µm), the scale column and the summary saying "scale arbitrary"."""
+    from rockphoto_plugin.core.units import format_number
+    from rockphoto_plugin.report.job import ReportRequest, write_report
+    path, summary = free_site
+    res = write_report(ReportRequest(str(tmp_path / ("free_%s.pdf" % lang)), site=path,
+                                     lang=lang))
+    text = pdf_text(res.out)
+    words, sentence = SCALE_WORDS[lang]
+    assert sentence in text and text.count(words) >= 2, text
+    assert "field aliases" not in text          # the layers' note is not the reader's
+    sx = format_number(summary["sigma_X"])
+    rows = [ln for ln in text.splitlines() if sx in ln]
+    assert rows, (sx, text)
+    for row in rows:
+        assert " mm" not in row and "µm" not in row, row
+    assert "mm" not in text.split("\n\n")[0]

@@ -58,3 +58,20 @@ def test_the_compare_command_refuses_it_with_one_line_and_writes_nothing(tmp_pat
     lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and "has no scale" in lines[0] and folders[0] in lines[0], p.stderr
     assert not out.exists()
+
+
+def test_a_report_of_an_older_comparison_without_scale_is_refused(tmp_path):
+    """A compare folder written before the refusal, its reference without
+    scale: the report does not print its displacements as mm."""
+    import dataclasses
+
+    from rockphoto_plugin.app.report_content import content_from_folders
+    eps, _ = _epochs(frame0_random=True)
+    folders = simulate.write_scenario(tmp_path / "epochs", eps)
+    from rockphoto_plugin.core.deformation.epochs import read_epoch
+    read = [read_epoch(f) for f in folders]
+    res = analysis.compare(dataclasses.replace(read[0], scale_defined=True), read[1:])
+    analysis.write_outputs(str(tmp_path / "cmp"), res)
+    with pytest.raises(InputError) as exc:
+        content_from_folders(folders, str(tmp_path / "cmp"))
+    assert "has no scale" in str(exc.value)
