@@ -451,3 +451,36 @@ def test_a_scale_bar_imported_through_the_dock_gives_the_run_a_scale(
     assert abs(bar["adjusted_m"] - length) < 1e-3
     line = dock.result_label.text()
     assert "scale arbitrary" not in line and ("mm" in line or "µm" in line), line
+
+
+def test_compare_with_a_reference_without_scale_is_refused_in_one_line(
+        dock, qtbot, monkeypatch, tmp_path):
+    """Issue 17.3: a reference epoch adjusted without scale bar or control
+    cannot give displacements or management levels in mm; Compare… says so
+    in one line and puts no layer on the map."""
+    from qgis.core import QgsProject
+
+    from rockphoto_plugin.app.jobs import AdjustEpochRequest, adjust_epoch
+    from rockphoto_plugin.app.site_store import Epoch
+    from rockphoto_plugin.gui.compare_dialog import CompareDialog
+
+    files = [os.path.join(EXAMPLE, n + ".csv") for n in ("cameras", "images", "observations",
+                                                         "scalebars")]
+    with create_site(tmp_path / "free.gpkg", "free") as site:
+        site.add_epoch(Epoch("2026-09", "2026-09-01T10:00:00+09:00"))
+        import_project_files(site, "2026-09", *files[:3])
+        path = site.path
+    adjust_epoch(AdjustEpochRequest(path, "2026-09"))                  # the site had no bar yet
+    with open_site(path) as site:
+        import_project_files(site, "2026-10", *files[:3], scalebars=files[3])
+    adjust_epoch(AdjustEpochRequest(path, "2026-10"))
+    dock.open_site(path)
+    dock.epoch_list.setCurrentRow(1)
+    _accept_with(monkeypatch, CompareDialog, lambda d: None)
+    QgsProject.instance().clear()
+    dock.compare_button.click()
+    _wait_job(qtbot, dock)
+    text = dock.message.text()
+    assert "2026-09 has no scale" in text and "\n" not in text, text
+    assert not dock.map_layers
+    QgsProject.instance().clear()
