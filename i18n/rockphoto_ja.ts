@@ -977,7 +977,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="858"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="857"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
@@ -1227,37 +1227,37 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="470"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="469"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="476"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="475"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="498"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="497"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="511"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="510"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="527"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="526"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="533"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="532"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="537"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="536"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
@@ -1267,42 +1267,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="752"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="751"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="790"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="789"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="795"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="794"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="853"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="852"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="878"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="877"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="902"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="901"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="914"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="913"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="941"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="940"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1532,7 +1532,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1020"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1019"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -2522,42 +2522,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="553"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="552"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="652"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="651"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="673"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="672"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="693"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="692"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="783"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="782"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="933"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="932"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1032"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1031"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1045"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1044"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -3172,7 +3172,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="547"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="546"/>
         <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
         <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
     </message>
@@ -3277,7 +3277,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>データベースに接続できません: {msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="328"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="334"/>
         <source>the database holds a site &apos;{site}&apos; already; open it or choose another key</source>
         <translation>このデータベースには現場 '{site}' がすでにあります。それを開くか、別のキーを選んでください</translation>
     </message>
@@ -3310,6 +3310,11 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/commands/copy_site.py" line="25"/>
         <source>copied {n} rows into {site} ({tables})</source>
         <translation>{site} に {n} 行をコピーしました（{tables}）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/jobs.py" line="68"/>
+        <source>holds an adjustment&apos;s result ({files}) that this pre-analysis would not replace, so the folder would mix two runs: give another --out</source>
+        <translation>調整計算の結果（{files}）があり、この事前解析では置き換えられないため、フォルダー内に二つの計算結果が混在します。別の --out を指定してください</translation>
     </message>
 </context>
 <context>

@@ -53,6 +53,24 @@ def check_not_a_pipeline_result(out_dir, observations, scalebars=None):
             files=", ".join(foreign)), path=out_dir, field="--out")
 
 
+#: files of an ``adjust`` result that ``plan`` does not write
+ADJUSTMENT_ONLY_FILES = ("cameras.csv", "images.csv", "residuals.csv")
+
+
+def check_not_an_adjustment_result(out_dir):
+    """InputError when ``out_dir`` holds an adjustment's result (its
+    residuals.csv marks one): a pre-analysis written there would replace its
+    points and summary and leave its cameras, photos and residuals beside
+    them, a folder that reads as one run but holds two."""
+    if not os.path.isfile(os.path.join(out_dir, "residuals.csv")):
+        return
+    present = [n for n in ADJUSTMENT_ONLY_FILES if os.path.isfile(os.path.join(out_dir, n))]
+    raise InputError(Message(QT_TRANSLATE_NOOP(
+        "EngineMessages", "holds an adjustment's result ({files}) that this pre-analysis "
+        "would not replace, so the folder would mix two runs: give another --out"),
+        files=", ".join(present)), path=out_dir, field="--out")
+
+
 def run_adjust(cameras, images, observations, out_dir, scalebars=None, control=None,
                datum=None, calib=DEFAULT_CALIB, sigma_px=0.1, feedback=None, reject=True,
                critical_value=4.0, split_by=None):
@@ -72,6 +90,7 @@ def run_plan(design, out_dir, feedback=None):
     """``plan``: network pre-analysis of a design file (JSON)."""
     from .preanalysis import plan_from_design, read_design
     d = read_design(design)
+    check_not_an_adjustment_result(out_dir)
     files, summary = plan_from_design(d, design)
     files["summary.json"] = json_text(summary)
     write_folder(out_dir, files)

@@ -104,6 +104,32 @@ def test_plan_job_writes_folder(tmp_path):
     assert (tmp_path / "out" / "points.csv").exists()
 
 
+def test_plan_into_an_adjustment_result_is_refused(tmp_path):
+    """plan into an adjust folder replaced its points and summary and left
+    its cameras, photos and residuals beside them (issue 16.8); refused,
+    the folder unchanged; into a plan's own folder it writes again."""
+    from rockphoto_plugin.core.jobs import run_plan
+    design = tmp_path / "design.json"
+    design.write_text(json.dumps(slope_design()), encoding="utf-8")
+    out = tmp_path / "adjusted"
+    out.mkdir()
+    for name in ("cameras.csv", "images.csv", "residuals.csv", "points.csv", "summary.json"):
+        (out / name).write_text("earlier " + name + "\n", encoding="utf-8")
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    with pytest.raises(InputError) as e:
+        run_plan(str(design), str(out))
+    assert str(e.value) == (
+        "%s: field '--out': holds an adjustment's result (cameras.csv, images.csv, "
+        "residuals.csv) that this pre-analysis would not replace, so the folder would mix two "
+        "runs: give another --out" % out)
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    again = tmp_path / "planned"
+    run_plan(str(design), str(again))
+    run_plan(str(design), str(again))
+    assert sorted(p.name for p in again.iterdir()) == ["points.csv", "points_cov.csv",
+                                                        "summary.json"]
+
+
 def test_design_errors(tmp_path):
     p = tmp_path / "d.json"
     p.write_text("{not json", encoding="utf-8")
