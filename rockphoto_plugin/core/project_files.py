@@ -135,6 +135,7 @@ def read_columns(path, required, optional=()):
     """The table of :func:`read_table` by column: (line numbers, {column
     name: its stripped texts, one per row}) — for files of many rows."""
     text = read_text(path)
+    unescaped = _unescaped if "'" in text else (lambda column: column)  # no escape anywhere
     lines = _uniform_lines(text)
     if lines is not None:                  # the rows are cut out of one list of fields
         header = _header(lines[0].split(","), 1, path, required)
@@ -142,7 +143,7 @@ def read_columns(path, required, optional=()):
         fields = ",".join(lines[1:]).split(",")
         n = len(lines) - 1
         return list(range(2, n + 2)), {
-            name: _unescaped(list(map(str.strip, fields[i::width]))) if i < width else [""] * n
+            name: unescaped(list(map(str.strip, fields[i::width]))) if i < width else [""] * n
             for name, i in _positions(header, required, optional).items()}
     with gc_paused():
         header, lines, rows = _records(text, path, required)
@@ -150,9 +151,9 @@ def read_columns(path, required, optional=()):
     columns = {}
     for name, i in _positions(header, required, optional).items():
         if i < shortest:
-            columns[name] = _unescaped(list(map(str.strip, map(operator.itemgetter(i), rows))))
+            columns[name] = unescaped(list(map(str.strip, map(operator.itemgetter(i), rows))))
         else:
-            columns[name] = _unescaped([row[i].strip() if i < len(row) else "" for row in rows])
+            columns[name] = unescaped([row[i].strip() if i < len(row) else "" for row in rows])
     return lines, columns
 
 

@@ -74,7 +74,9 @@ def _quoted(texts):
 def _safe_column(texts):
     """A text column as :func:`_csv_text` writes it: names a spreadsheet
     would run as formulas escaped (:func:`csv_cells.spreadsheet_safe`)."""
-    if any(t[:1] in FORMULA_STARTS for t in texts):
+    joined = "\n" + "\n".join(texts)        # a quick look first (a name rarely starts so)
+    if any("\n" + c in joined for c in FORMULA_STARTS) and \
+            any(t[:1] in FORMULA_STARTS for t in texts):
         return [spreadsheet_safe(t) for t in texts]
     return texts
 
