@@ -817,12 +817,12 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="777"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="780"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="205"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="206"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
@@ -852,12 +852,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="235"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="238"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="239"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="242"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
@@ -962,7 +962,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="234"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="235"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
@@ -972,7 +972,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="404"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="405"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
@@ -982,22 +982,22 @@ Choose the camera they were taken with, or create it.</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="443"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="444"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="468"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="469"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="484"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="485"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="487"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="488"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
@@ -1347,7 +1347,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="831"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="834"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
@@ -1387,12 +1387,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="317"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="320"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="466"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="469"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
@@ -1582,87 +1582,87 @@ Choose the camera they were taken with, or create it.</source>
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="146"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="149"/>
         <source>photo &apos;{image_names}&apos; has only {per_img} target(s) (at least {MIN_POINTS_PER_PHOTO} needed) and was left out</source>
         <translation>写真 '{image_names}' のターゲットは {per_img} 点だけです（{MIN_POINTS_PER_PHOTO} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="158"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="161"/>
         <source>target &apos;{target_names}&apos; is seen in one photo only and was left out</source>
         <translation>ターゲット '{target_names}' は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="230"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="233"/>
         <source>unknown datum &apos;{datum}&apos; (use {value})</source>
         <translation>不明なデータム '{datum}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="267"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="270"/>
         <source>control point &apos;{target_names}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
         <translation>基準点 '{target_names}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="310"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="313"/>
         <source>no usable observation is left (every photo has fewer than {MIN_POINTS_PER_PHOTO} targets or every target fewer than two rays)</source>
         <translation>使える観測が残っていません（どの写真もターゲットが {MIN_POINTS_PER_PHOTO} 点未満か、どのターゲットも光線が2本未満です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="432"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="435"/>
         <source>data snooping stopped after {rounds} rounds with observations still above its level |w| &gt; {level:.2f} (the round limit)</source>
         <translation>データスヌーピングは {rounds} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {level:.2f} を超える観測がまだ残っています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="441"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="444"/>
         <source>target &apos;{target_names}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
         <translation>ターゲット '{target_names}'：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="458"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="461"/>
         <source>target &apos;{target_names}&apos; could not be intersected and was left out</source>
         <translation>ターゲット '{target_names}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="471"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="474"/>
         <source>the adjustment did not converge in {iterations} iterations</source>
         <translation>調整計算は {iterations} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="476"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="479"/>
         <source>sigma0 is {sigma0:.1f}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {sigma0:.1f} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="485"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="488"/>
         <source>camera &apos;{cam}&apos;: parameters {p} and {q} are correlated ({rho:.3f})</source>
         <translation>カメラ '{cam}'：内部標定要素 {p} と {q} の相関が高い（{rho:.3f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="734"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="737"/>
         <source>scale bar {bar} was left out: its target {target_names} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target_names} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="752"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="755"/>
         <source>the scale bars {value} contradict each other (scale bar {bar}: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {value} が互いに矛盾しています（スケールバー {bar}：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m、w = {w:.1f}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="760"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="763"/>
         <source>scale bar {bar} disagrees with the network: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="784"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="787"/>
         <source>scale bar {bar} fails its test: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="807"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="810"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {ratio:g} x the median {value}) and are left out of the datum and of the summary&apos;s sigma: {names}{more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {value} の {ratio:g} 倍超）、データムと集計の標準偏差から除外しました：{names}{more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="833"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="836"/>
         <source>{n} target(s) are seen under an intersection angle below {min_angle_deg:.0f}° (weak geometry): {names}{more}</source>
         <translation>{n} 点のターゲットは交会角が {min_angle_deg:.0f}° 未満です（弱い幾何条件）：{names}{more}</translation>
     </message>
@@ -1997,67 +1997,67 @@ Choose the camera they were taken with, or create it.</source>
         <translation>'{text}' は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="195"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="196"/>
         <source>must be positive, got {text}</source>
         <translation>正の値が必要です（{text}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="217"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="218"/>
         <source>camera &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>カメラ '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="246"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="247"/>
         <source>image &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>写真 '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="254"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="255"/>
         <source>camera &apos;{cam}&apos; is not in the cameras file</source>
         <translation>カメラ '{cam}' はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="265"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="266"/>
         <source>&apos;{epoch}&apos; is not an ISO 8601 date/time</source>
         <translation>'{epoch}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="362"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="363"/>
         <source>image &apos;{img}&apos; is not in the images file</source>
         <translation>写真 '{img}' は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="374"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="375"/>
         <source>column {col:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>列座標 {col:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="381"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="382"/>
         <source>row {row:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>行座標 {row:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="392"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="393"/>
         <source>target &apos;{tgt}&apos; measured twice in photo &apos;{img}&apos; (first on line {seen})</source>
         <translation>ターゲット '{tgt}' が写真 '{img}' で2回測定されています（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="418"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="419"/>
         <source>target &apos;{t}&apos; has no image observation</source>
         <translation>ターゲット '{t}' には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="433"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="434"/>
         <source>the scale bar {a}-{b} of {length:g} m is listed twice (first on line {seen})</source>
         <translation>長さ {length:g} m のスケールバー {a}-{b} が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="458"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="459"/>
         <source>control target &apos;{t}&apos; listed twice (first on line {seen})</source>
         <translation>基準点 '{t}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="474"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="475"/>
         <source>{path}, line {line}: control point &apos;{t}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 '{t}' はどの写真にも写っていないため除外しました</translation>
     </message>
@@ -2872,7 +2872,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>QGIS が必要です：PyQGIS のある Python（Debian では /usr/bin/python3）で実行してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="543"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="546"/>
         <source>robust start</source>
         <translation>ロバスト推定による過誤の事前除去</translation>
     </message>
@@ -3002,7 +3002,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="168"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="169"/>
         <source>cannot be read as CSV ({reason}): not a rockphoto table?</source>
         <translation>CSV として読めません（{reason}）。rockphoto の表ではないのでは？</translation>
     </message>
@@ -3315,6 +3315,16 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/core/jobs.py" line="68"/>
         <source>holds an adjustment&apos;s result ({files}) that this pre-analysis would not replace, so the folder would mix two runs: give another --out</source>
         <translation>調整計算の結果（{files}）があり、この事前解析では置き換えられないため、フォルダー内に二つの計算結果が混在します。別の --out を指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/datum.py" line="164"/>
+        <source>targets with &gt;= {min_rays} rays and an intersection sigma within {max_ratio:g} x the median</source>
+        <translation>{min_rays} 枚以上の写真に写り、前方交会の標準偏差が中央値の {max_ratio:g} 倍以内のターゲット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/datum.py" line="167"/>
+        <source>every intersected target (too few with &gt;= {min_rays} rays)</source>
+        <translation>前方交会できたすべてのターゲット（{min_rays} 枚以上の写真に写るものが少なすぎるため）</translation>
     </message>
 </context>
 <context>
@@ -4776,7 +4786,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="554"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="555"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
@@ -4846,12 +4856,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="589"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="589"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
@@ -4941,67 +4951,67 @@ Choose the camera they were taken with, or create it.</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="477"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="511"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="512"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="511"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="512"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="540"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="541"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="544"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="545"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="554"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="555"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="582"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="583"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="582"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="583"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="589"/>
         <source>Scale bars: none in this run</source>
         <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="589"/>
         <source>Control points: none in this run</source>
         <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="666"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="667"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="686"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="687"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
     </message>
@@ -5031,62 +5041,62 @@ Choose the camera they were taken with, or create it.</source>
         <translation>レンズ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="619"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="604"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
         <source>Lens model &apos;{0}&apos;: added parameter groups kept: {1}.</source>
         <translation>レンズモデル '{0}'：採用した追加パラメータのグループ：{1}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="607"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="609"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="609"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="610"/>
         <source>too correlated</source>
         <translation>相関が高すぎる</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="612"/>
         <source>  {0}: {1} (F = {2}, p = {3}, largest correlation {4})</source>
         <translation>  {0}：{1}（F = {2}、p = {3}、最大の相関 {4}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="619"/>
         <source>Estimated: {0}</source>
         <translation>推定した要素：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="621"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="622"/>
         <source>Camera {0}: a systematic pattern of {1} px remains in {2} image cell(s).</source>
         <translation>カメラ {0}：{2} 個の画像セルに {1} px の系統的なパターンが残っています。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="625"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="626"/>
         <source>Camera {0}: no systematic residual pattern.</source>
         <translation>カメラ {0}：系統的な残差パターンはありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="629"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="630"/>
         <source>  residuals of neighbouring targets: correlation {0}</source>
         <translation>  隣接ターゲットの残差の相関：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="634"/>
         <source>External precision check (split by {0}): the two independent parts agree on {1} targets to {2} times their stated σ (X {3}, Y {4}, Z {5}). About 1: the stated precision holds; above it, the stated σ is optimistic by about that factor.</source>
         <translation>外部精度の検査（{0} で分割）：独立な二つの部分は {1} 個のターゲットで示された σ の {2} 倍で一致しました（X {3}、Y {4}、Z {5}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="641"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="642"/>
         <source>No split check in this run (adjust with --split-check camera, series or station to measure the external precision).</source>
         <translation>この計算には分割検査がありません（外部精度を測るには --split-check camera、series または station で調整してください）。</translation>
     </message>

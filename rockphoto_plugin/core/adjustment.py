@@ -121,8 +121,11 @@ class AdjustmentResult:
         names = self.network.target_names
         inside = [names[t] for t in np.flatnonzero(self.datum_points & self.point_used)]
         outside = [names[t] for t in np.flatnonzero(~self.datum_points & self.point_used)]
-        return {"datum_rule": self.datum_rule, "datum_points": inside,
-                "datum_points_excluded": outside}
+        out = {"datum_rule": self.datum_rule, "datum_points": inside,
+               "datum_points_excluded": outside}
+        if isinstance(self.datum_rule, Message):       # its template, to be translated
+            out["datum_rule_i18n"] = self.datum_rule.to_dict()
+        return out
 
     def rms_per_photo(self):
         out = {}

@@ -12,6 +12,7 @@ constrained solution, eq. 3.6.15.
 """
 import numpy as np
 
+from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 from .rotation import (angle_rates_for_object_rotation, angles_from_matrix,
                        rotation_matrix, small_rotation)
 
@@ -160,6 +161,9 @@ def select_datum_points(intersection_cov, rays, min_rays=DATUM_MIN_RAYS,
         limit = max_ratio * np.median(s)
         mask = cand & (np.sqrt(np.where(ok, tr, np.inf)) <= limit)
         if mask.sum() >= 3:
-            return mask, ("targets with >= %d rays and an intersection sigma within %g x "
-                          "the median" % (min_rays, max_ratio))
-    return ok, "every intersected target (too few with >= %d rays)" % min_rays
+            return mask, Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "targets with >= {min_rays} rays and an intersection sigma "
+                "within {max_ratio:g} x the median"), min_rays=min_rays, max_ratio=max_ratio)
+    return ok, Message(QT_TRANSLATE_NOOP(
+        "EngineMessages", "every intersected target (too few with >= {min_rays} rays)"),
+        min_rays=min_rays)

@@ -470,7 +470,8 @@ class ResultsPanel(QWidget):
         datum = datum_label(rep.datum)
         if n is not None:
             datum = self.tr("{0}, defined by {1} targets").format(datum, n)
-        self._set("datum", datum, tip=rep.get("datum_rule") or "")
+        self._set("datum", datum,
+                  tip=localize(rep.get("datum_rule_i18n") or rep.get("datum_rule") or ""))
         nrej = len(rep.rejected)
         self._set("rejected", self.tr("{} observation(s)").format(nrej), bad=nrej > 0)
         self.tabs.setTabText(self.tabs.indexOf(self.warning_list),

@@ -174,6 +174,9 @@ def test_japanese(adjusted):
         assert "冗長度" in labels and "σ0" in labels
         assert p.tabs.tabText(0) == "残差" and p.values["rejected"].text() == "3 観測"
         assert p.title.text().startswith("計測回 ")
+        # the rule that chose the datum's targets, stored with its template
+        assert p.values["datum"].toolTip().startswith("3 枚以上の写真に写り"), \
+            p.values["datum"].toolTip()
         p.close()
     finally:
         QCoreApplication.removeTranslator(tr)
