@@ -1262,7 +1262,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="147"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="174"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
@@ -1307,17 +1307,17 @@ Choose the camera they were taken with, or create it.</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="299"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="332"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="330"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="363"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="341"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="374"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
@@ -1417,7 +1417,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="383"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="416"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
@@ -2562,12 +2562,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="164"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="192"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{name}&apos; already; it was left out</source>
         <translation>{path}：計測回 '{epoch}' にはすでに '{name}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="371"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="404"/>
         <source>photo &apos;{name}&apos;: {msg}</source>
         <translation>写真 '{name}'：{msg}</translation>
     </message>
@@ -3182,7 +3182,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>焦点距離は正の数（mm）で指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="199"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="232"/>
         <source>{photo}: the photo&apos;s EXIF gives no camera (no focal length or pixel size): choose or create its camera</source>
         <translation>{photo}：写真の EXIF からカメラが分かりません（焦点距離・画素サイズがありません）：カメラを選ぶか作成してください</translation>
     </message>
@@ -3325,6 +3325,11 @@ Choose the camera they were taken with, or create it.</source>
         <location filename="../rockphoto_plugin/core/datum.py" line="167"/>
         <source>every intersected target (too few with &gt;= {min_rays} rays)</source>
         <translation>前方交会できたすべてのターゲット（{min_rays} 枚以上の写真に写るものが少なすぎるため）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="204"/>
+        <source>{path}: named &apos;{name}&apos; (another photo of epoch &apos;{epoch}&apos; has the file name &apos;{file}&apos;)</source>
+        <translation>{path}: '{name}' と命名しました（計測回 '{epoch}' の別の写真のファイル名が '{file}' のため）</translation>
     </message>
 </context>
 <context>

@@ -126,6 +126,31 @@ def _match_camera(cameras, details, proposal, exif, series=""):
     return None
 
 
+def _same_file(a, b):
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return os.path.abspath(a) == os.path.abspath(b)
+
+
+def _photo_name(path, taken):
+    """The name of the photo file ``path`` in an epoch whose photos are
+    ``taken`` ({name: path}): its file name without extension; when another
+    file of the epoch has that name (two bodies both counting DSC_0001), its
+    folder's name in front ("B_DSC_0001"); None when the file itself is in
+    the epoch already or both names are taken."""
+    stem = os.path.splitext(os.path.basename(path))[0]
+    if stem not in taken:
+        return stem
+    if _same_file(path, taken[stem]):
+        return None
+    folder = os.path.basename(os.path.dirname(os.path.abspath(path)))
+    name = "%s_%s" % (folder, stem) if folder else None
+    if name is None or name in taken:
+        return None
+    return name
+
+
 def add_photos(store, epoch, paths, camera=None, feedback=None, focal_mm=None):
     """Add photo files to an epoch of an open site: each is read (a corrupt,
     truncated or unreadable one is named in ``warnings`` and left out), its
@@ -138,7 +163,9 @@ def add_photos(store, epoch, paths, camera=None, feedback=None, focal_mm=None):
     ``UniqueCameraModel``) take ``focal_mm``; without it they are left out,
     named in ``need_focal`` and in one line of ``warnings`` per body.  A photo
     whose camera cannot be found or proposed otherwise is named and left out.
-    The photo's name is its file name without extension.  One transaction,
+    The photo's name is its file name without extension (with its folder's
+    name in front when another photo of the epoch has that file name, said
+    in ``notes``; the same file twice is left out).  One transaction,
     at the end (a cancel writes nothing)."""
     feedback = feedback or NoFeedback()
     out = AddPhotosResult()
@@ -153,26 +180,32 @@ def add_photos(store, epoch, paths, camera=None, feedback=None, focal_mm=None):
             "EngineMessages", "the focal length must be a positive number of millimetres")),
             field="focal_mm")
     details = store.camera_details()
-    taken = {p.name for p in store.photos(epoch)}
+    taken = {p.name: store.photo_path(p) for p in store.photos(epoch)}
     read = []                                   # (name, path, photo, proposal)
     paths = [os.fspath(p) for p in paths]
     for k, path in enumerate(paths):
         _check_cancel(feedback)
         feedback.progress(k / max(len(paths), 1), os.path.basename(path))
-        name = os.path.splitext(os.path.basename(path))[0]
-        if name in taken:
+        name = _photo_name(path, taken)
+        if name is None:
+            stem = os.path.splitext(os.path.basename(path))[0]
             out.warnings.append(Message(QT_TRANSLATE_NOOP(
                                         "EngineMessages",
                                         "{path}: epoch '{epoch}' has a photo named '{name}' "
                                         "already; it was left out"),
-                                        path=path, epoch=epoch, name=name))
+                                        path=path, epoch=epoch, name=stem))
             continue
         try:
             photo = read_photo(path)
         except InputError as exc:
             out.warnings.append(message_of(exc))
             continue
-        taken.add(name)
+        if name != os.path.splitext(os.path.basename(path))[0]:
+            out.notes.append(Message(QT_TRANSLATE_NOOP(
+                "EngineMessages", "{path}: named '{name}' (another photo of epoch '{epoch}' "
+                "has the file name '{file}')"), path=path, name=name, epoch=epoch,
+                file=os.path.basename(path)))
+        taken[name] = path
         read.append((name, path, photo, propose_camera(photo)))
     _check_cancel(feedback)
     plan = {"camera_of": {}, "series": {}, "no_focal": []}

@@ -137,3 +137,28 @@ def test_two_file_name_series_in_one_folder(site, tmp_path):
                              "DSC_0002": "Nikon D5600 (DSC_*) 18mm",
                              "DSCN0007": "Nikon D5600 (DSCN*) 18mm"}
     assert "DSCN*: 1 photo(s), DSC_*: 2 photo(s)" in out.notes[0]
+
+
+def test_two_bodies_counting_the_same_file_names_keep_every_photo(site, tmp_path):
+    """Two bodies both write DSC_0001…: the second card's photos were left
+    out as "a photo named 'DSC_0001' already"; they are added under their
+    folder's name, said once per photo, and adding the same files again
+    leaves every one out (nothing doubled)."""
+    tags = dict(BODY, FocalLength=18.0)
+    a = _photos(tmp_path / "card_A", ["DSC_0001", "DSC_0002"], **tags)
+    b = _photos(tmp_path / "card_B", ["DSC_0001", "DSC_0002", "DSC_0003"], **tags)
+    out = add_photos(site, EPOCH, a + b)
+    assert sorted(out.added) == ["DSC_0001", "DSC_0002", "DSC_0003", "card_B_DSC_0001",
+                                 "card_B_DSC_0002"], out.warnings
+    assert out.warnings == []
+    renamed = [n for n in out.notes if n.template.startswith("{path}: named")]
+    assert [n.values["name"] for n in renamed] == ["card_B_DSC_0001", "card_B_DSC_0002"]
+    assert str(renamed[0]) == ("%s: named 'card_B_DSC_0001' (another photo of epoch '%s' has "
+                               "the file name 'DSC_0001.jpg')" % (b[0], EPOCH))
+    assert out.camera_of["card_B_DSC_0001"] == out.camera_of["DSC_0003"] != \
+        out.camera_of["DSC_0001"]
+    stored = {p.name: site.photo_path(p) for p in site.photos(EPOCH)}
+    assert stored["card_B_DSC_0001"] == str(b[0]) and stored["DSC_0001"] == str(a[0])
+    again = add_photos(site, EPOCH, a + b)
+    assert again.added == [] and len(again.warnings) == 5
+    assert len(site.photos(EPOCH)) == 5
