@@ -1222,7 +1222,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>新しい ID が元の ID と同じです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/run_report.py" line="271"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="275"/>
         <source>epoch &apos;{epoch}&apos; has no adjustment run yet</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
@@ -2517,7 +2517,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真 '{photo}' にはすでに '{new_target}' があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/run_report.py" line="280"/>
+        <location filename="../rockphoto_plugin/app/run_report.py" line="284"/>
         <source>epoch &apos;{epoch}&apos; has no run {run_id}</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
@@ -4806,7 +4806,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="555"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="558"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
@@ -4876,12 +4876,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="589"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="592"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="589"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="592"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
@@ -4956,82 +4956,82 @@ Choose the camera they were taken with, or create it.</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="466"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="469"/>
         <source>{}, converged</source>
         <translation>{}、収束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="466"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="469"/>
         <source>{}, NOT converged</source>
         <translation>{}、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="475"/>
         <source>{0}, defined by {1} targets</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="479"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="477"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="480"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="512"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="515"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="512"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="515"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="541"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="544"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="545"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="548"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="555"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="558"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="583"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="586"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="583"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="586"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="589"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="592"/>
         <source>Scale bars: none in this run</source>
         <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="589"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="592"/>
         <source>Control points: none in this run</source>
         <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="667"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="670"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="687"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="690"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
     </message>
@@ -5061,64 +5061,69 @@ Choose the camera they were taken with, or create it.</source>
         <translation>レンズ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="619"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="622"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
         <source>Lens model &apos;{0}&apos;: added parameter groups kept: {1}.</source>
         <translation>レンズモデル '{0}'：採用した追加パラメータのグループ：{1}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="609"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="612"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="610"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="613"/>
         <source>too correlated</source>
         <translation>相関が高すぎる</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="612"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="615"/>
         <source>  {0}: {1} (F = {2}, p = {3}, largest correlation {4})</source>
         <translation>  {0}：{1}（F = {2}、p = {3}、最大の相関 {4}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="619"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="622"/>
         <source>Estimated: {0}</source>
         <translation>推定した要素：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="622"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="625"/>
         <source>Camera {0}: a systematic pattern of {1} px remains in {2} image cell(s).</source>
         <translation>カメラ {0}：{2} 個の画像セルに {1} px の系統的なパターンが残っています。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="626"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="629"/>
         <source>Camera {0}: no systematic residual pattern.</source>
         <translation>カメラ {0}：系統的な残差パターンはありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="630"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="633"/>
         <source>  residuals of neighbouring targets: correlation {0}</source>
         <translation>  隣接ターゲットの残差の相関：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="634"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="637"/>
         <source>External precision check (split by {0}): the two independent parts agree on {1} targets to {2} times their stated σ (X {3}, Y {4}, Z {5}). About 1: the stated precision holds; above it, the stated σ is optimistic by about that factor.</source>
         <translation>外部精度の検査（{0} で分割）：独立な二つの部分は {1} 個のターゲットで示された σ の {2} 倍で一致しました（X {3}、Y {4}、Z {5}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="642"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="645"/>
         <source>No split check in this run (adjust with --split-check camera, series or station to measure the external precision).</source>
         <translation>この計算には分割検査がありません（外部精度を測るには --split-check camera、series または station で調整してください）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="467"/>
+        <source>not recorded (imported run)</source>
+        <translation>記録なし（取り込んだ計算）</translation>
     </message>
 </context>
 <context>

@@ -219,8 +219,12 @@ class RunReport:
 
     def sigma_text(self, axis):
         """"X", "Y", "Z" or "XYZ": the run's mean point sigma, in mm or µm
-        (a bare number when the run has no scale)."""
-        return self.length_text(self.get("sigma_" + axis))
+        (a bare number when the run has no scale); X, Y, Z also of a run
+        imported from an adjust folder that lists them (:func:`run_sigmas`)."""
+        if axis in ("X", "Y", "Z"):
+            return self.length_text(run_sigmas(self.summary)["XYZ".index(axis)])
+        value = self.get("sigma_" + axis)
+        return self.length_text(None if isinstance(value, (list, tuple)) else value)
 
     @property
     def datum(self):

@@ -463,9 +463,12 @@ class ResultsPanel(QWidget):
         self._set("rms", self.tr("{} px").format(_px(rep.get("rms_px"))))
         self._set("redundancy", str(rep.get("redundancy", "—")))
         conv = rep.get("converged")
-        self._set("iterations", (self.tr("{}, converged") if conv else
-                                 self.tr("{}, NOT converged")).format(
-                                     rep.get("iterations", "—")), bad=not conv)
+        if rep.get("iterations") is None:     # a run imported from an adjust folder
+            self._set("iterations", self.tr("not recorded (imported run)"))
+        else:
+            self._set("iterations", (self.tr("{}, converged") if conv else
+                                     self.tr("{}, NOT converged")).format(
+                                         rep.get("iterations")), bad=not conv)
         n = rep.datum_count
         datum = datum_label(rep.datum)
         if n is not None:

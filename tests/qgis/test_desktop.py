@@ -425,3 +425,6 @@ def test_the_last_run_line_of_a_site_made_from_adjust_folders(dock, slope_site):
         else:
             assert "σX = %s," % format_number(sx) in line, line
             assert "scale arbitrary" in line and " mm" not in line and "µm" not in line
+        panel = dock.open_results()                   # the panel says the same
+        assert panel is not None and "—" not in panel.values["sigma"].text()
+        assert panel.values["iterations"].text() == "not recorded (imported run)"
