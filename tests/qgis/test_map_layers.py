@@ -202,3 +202,32 @@ def _description(path, name):
                           (name,)).fetchone()[0]
     finally:
         db.close()
+
+
+def test_processing_export_of_a_free_epoch_warns_scale_arbitrary(rockphoto_provider, exported,
+                                                                 tmp_path):
+    """rockphoto:export of an epoch without scale (issue 17.3): the log says
+    its layers' lengths are not mm, and the layers say it themselves."""
+    import processing
+    from qgis.core import QgsLayerNotesUtils, QgsProcessingContext, QgsProcessingFeedback, \
+        QgsProject
+
+    class Recorder(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.warnings = []
+
+        def pushWarning(self, text):
+            self.warnings.append(text)
+            super().pushWarning(text)
+
+    sc, _out, _res = exported
+    out = str(tmp_path / "free.gpkg")
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    feedback = Recorder()
+    processing.run("rockphoto:export", {"EPOCHS": sc["epochs"][1], "LOAD": False,
+                                        "OUTPUT": out}, context=context, feedback=feedback)
+    assert any("has no scale" in w and "not in mm" in w for w in feedback.warnings), \
+        feedback.warnings
+    assert "Scale arbitrary" in QgsLayerNotesUtils.layerNotes(_layer(out, "face_targets"))
