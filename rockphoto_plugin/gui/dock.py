@@ -1374,7 +1374,7 @@ class RockPhotoDock(QgsDockWidget):
         view = self.face_view
         if view is not None and not sip.isdeleted(view) and \
                 all(not sip.isdeleted(lay) and lay in self.map_layers.values()
-                    for lay in view.layers):
+                    for lay in view.sources):
             view.parent().show()
             view.parent().raise_()
             return view

@@ -196,6 +196,12 @@ def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_
                                                            monkeypatch, qtbot, qgis_iface):
     from qgis.core import QgsProject
 
+    from qgis.core import QgsApplication
+    # what QGIS's message bar would show: without QGIS's own window, a failed transform
+    # goes to the message log ("Cannot create transform between …")
+    logged = []
+    QgsApplication.messageLog().messageReceived.connect(
+        lambda text, tag, level: logged.append(text))
     sc, path, names = slope_site
     dock.open_site(path)
     _compare_with_ts(dock, monkeypatch, qtbot, sc["ts_georef"], check=sc["ts_check"])
@@ -214,12 +220,34 @@ def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_
     dock.face_button.click()
     view = dock.face_view
     assert view is not None and view.parent().isVisible() and dock.views_row.isVisible()
-    assert view.canvas.mapSettings().destinationCrs() == dock.map_layers["face_targets"].crs()
-    assert set(view.canvas.layers()) == face_layers
+    # the face frame's metres without a CRS on either side (as QGIS's Georeferencer shows
+    # a photo): copies of the face layers, nothing for QGIS to transform
+    assert not view.canvas.mapSettings().destinationCrs().isValid()
+    assert set(view.sources) == face_layers
+    assert len(view.canvas.layers()) == len(face_layers)
+    assert not [lay for lay in view.canvas.layers() if lay.crs().isValid()]
     assert not view.extent().isEmpty()
+    view.canvas.refresh()
     view.canvas.waitWhileRendering()
+    qtbot.wait(100)
     img = view.canvas.grab().toImage()
     assert img.width() > 500
+    # like the map: targets labelled, displacement arrows with their exaggeration, a
+    # legend of each layer's classes and a scale bar
+    kinds = [lay.customProperty("rockphoto/layer") for lay in view.canvas.layers()]
+    assert kinds[:2] == ["face_targets", "face_displacements"] and "face_strain" in kinds
+    targets = view.canvas.layers()[0]
+    assert targets.labelsEnabled()
+    legend = {n.name(): len(view.legend_model.layerLegendNodes(n))
+              for n in view.legend_root.findLayers()}
+    assert len(legend) == len(face_layers)
+    assert legend["Targets"] >= 4 and legend["Area strain"] >= 5, legend
+    exag = view.exaggeration()
+    assert exag and legend["Displacements (×%g)" % exag] >= 2, legend
+    assert "×%g" % exag in view.frame_label.text()
+    length, px = view.scale_bar.last
+    assert 40 <= px <= view.canvas.width() / 2.0
+    assert abs(px * view.canvas.mapUnitsPerPixel() - length) < 1e-9
     assert project.layerTreeRoot().findGroup("RockPhoto — north slope").findGroup(
         "Face view") is None
     # a click on a target in the face view opens its time series, as on the map
@@ -229,6 +257,12 @@ def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_
     p = view.canvas.getCoordinateTransform().transform(t01.x(), t01.y())
     assert view.info_tool.identify_at(int(round(p.x())), int(round(p.y()))) == ("target", "T01")
     assert dock.plot_windows and dock.plot_windows[-1].target == "T01"
+    qtbot.wait(200)
+    view.parent().close()                             # and the face view closed again
+    qtbot.wait(100)
+    assert dock.show_target_series(path, "T02").target == "T02"
+    qtbot.wait(200)
+    assert not [m for m in logged if "transform" in m.lower()], logged
 
     # the total-station check as a table (seed Table 5.2.2)
     t = dock.ts_check
