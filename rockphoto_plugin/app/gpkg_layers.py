@@ -112,13 +112,19 @@ class Srs:
     description: str = ""
 
 
-#: the face frame: a local engineering frame in metres (no map CRS)
-FACE_SRS = Srs(990001, "rockphoto face frame", "NONE", 990001,
-               'LOCAL_CS["rockphoto face frame (X along the face, Y up the dip, Z out of '
-               'the face)",LOCAL_DATUM["face",0],UNIT["metre",1,AUTHORITY["EPSG","9001"]],'
+#: the face frame: a local engineering frame in metres (no map CRS).  Its srs_name and
+#: description read in English and Japanese; the WKT's name stays ASCII, because PROJ
+#: turns any other character of a WKT into "?" (QGIS shows that name, the face view and
+#: the dock show the face frame's name in the user's language)
+FACE_SRS = Srs(990001, "RockPhoto face frame / 法面座標系", "NONE", 990001,
+               'LOCAL_CS["RockPhoto face frame (X along the face, Y up the dip, Z out of '
+               'the face)",'
+               'LOCAL_DATUM["face",0],UNIT["metre",1,AUTHORITY["EPSG","9001"]],'
                'AXIS["X",EAST],AXIS["Y",NORTH]]',
                "local engineering frame on the face: origin at the targets' centroid, "
-               "X horizontal along the face, Y up the dip, Z out of the face (m)")
+               "X horizontal along the face, Y up the dip, Z out of the face (m) / "
+               "法面の局所座標系：原点はターゲットの重心、X は法面に沿って水平、Y は傾斜の上向き、"
+               "Z は法面の外向き（m）")
 
 
 @dataclass
@@ -263,6 +269,11 @@ def write_layers_into(db, layers):
                        "organization_coordsys_id, definition, description) "
                        "VALUES (?, ?, ?, ?, ?, ?)",
                        (s.name, s.srs_id, s.organization, s.code, s.wkt, s.description))
+        elif s.srs_id == FACE_SRS.srs_id and row[0] != s.wkt:
+            # the face frame is RockPhoto's own: a site written before gets today's name
+            db.execute("UPDATE gpkg_spatial_ref_sys SET srs_name = ?, definition = ?, "
+                       "description = ? WHERE srs_id = ?",
+                       (s.name, s.wkt, s.description, s.srs_id))
         _drop_layer(db, layer.name)
         cols = ", ".join('"%s" %s' % (f, t) for f, t in layer.fields)
         db.execute('CREATE TABLE "%s" (fid INTEGER PRIMARY KEY AUTOINCREMENT, geom %s%s)'

@@ -100,7 +100,9 @@ def _epoch_dates(site):
 def target_series(site, target, face=False):
     """A target's displacement from the reference per epoch, oldest first:
     dicts with epoch, date, reference, reference_date, d_mm, sigma_mm,
-    mdd_mm, significant, level and the components (de_mm, dn_mm, du_mm:
+    mdd_mm (the MDD of the decision: family-wise when the targets were tested
+    as a family), mdd_single_mm (one target tested alone), significant, level
+    and the components (de_mm, dn_mm, du_mm:
     east/north/up on the map; along the face, up the face and out of it in
     the face view)."""
     layer = "face_displacements" if face else "displacements"
@@ -110,6 +112,7 @@ def target_series(site, target, face=False):
         out.append(dict(epoch=r["epoch_to"], date=r.get("epoch_date") or dates.get(r["epoch_to"]),
                         reference=r["epoch_from"], reference_date=dates.get(r["epoch_from"]),
                         d_mm=r["d_mm"], sigma_mm=r.get("sigma_mm"), mdd_mm=r.get("mdd_mm"),
+                        mdd_single_mm=r.get("mdd_single_mm"),
                         significant=bool(r.get("significant")), level=r.get("level"),
                         de_mm=1e3 * r["dx_m"], dn_mm=1e3 * r["dy_m"], du_mm=1e3 * r["dz_m"]))
     return out

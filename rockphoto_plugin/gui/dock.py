@@ -38,6 +38,7 @@ from rockphoto_plugin.app.run_report import format_model_length
 
 from . import tasks
 from .engine_messages import localize
+from .flow_layout import FlowLayout
 from .message_line import MessageLine
 from .run_list import RunList
 from rockphoto_plugin.paths import resource
@@ -271,7 +272,7 @@ class RockPhotoDock(QgsDockWidget):
         outer = QVBoxLayout(content)
         outer.setContentsMargins(6, 6, 6, 0)
 
-        top = QHBoxLayout()
+        top = FlowLayout()
         self.new_button = QPushButton(_icon("mActionNewGeoPackageLayer.svg"),
                                       self.tr("New site…"))
         self.new_button.clicked.connect(self.new_site)
@@ -283,8 +284,7 @@ class RockPhotoDock(QgsDockWidget):
         self.settings_button.clicked.connect(self.edit_settings)
         top.addWidget(self.new_button)
         top.addWidget(self.open_button)
-        top.addStretch(1)
-        top.addWidget(self.settings_button)
+        top.addWidget(self.settings_button, right_aligned=True)
         outer.addLayout(top)
         self.site_label = QLabel()
         self.site_label.setTextFormat(Qt.PlainText)
@@ -302,15 +302,14 @@ class RockPhotoDock(QgsDockWidget):
         epochs = QWidget()
         el = QVBoxLayout(epochs)
         el.setContentsMargins(0, 0, 0, 0)
-        eh = QHBoxLayout()
+        eh = FlowLayout()
         eh.addWidget(QLabel(self.tr("Epochs")))
-        eh.addStretch(1)
         self.add_epoch_button = QPushButton(self.tr("Add epoch…"))
         self.add_epoch_button.clicked.connect(self.add_epoch)
         self.edit_epoch_button = QPushButton(self.tr("Edit epoch…"))
         self.edit_epoch_button.clicked.connect(self.edit_epoch)
-        eh.addWidget(self.add_epoch_button)
-        eh.addWidget(self.edit_epoch_button)
+        eh.addWidget(self.add_epoch_button, right_aligned=True)
+        eh.addWidget(self.edit_epoch_button, right_aligned=True)
         el.addLayout(eh)
         self.epoch_list = QListWidget()
         self.epoch_list.currentItemChanged.connect(lambda *_: self._epoch_changed())
@@ -319,6 +318,8 @@ class RockPhotoDock(QgsDockWidget):
         split.addWidget(epochs)
 
         self.tabs = QTabWidget()
+        self.tabs.setUsesScrollButtons(True)     # a narrow dock scrolls its tab row
+        self.tabs.setElideMode(Qt.ElideNone)
         self.tabs.addTab(self._photos_tab(), self.tr("Photos"))
         self.tabs.addTab(self._control_tab(), self.tr("Control points"))
         self.tabs.addTab(self._bars_tab(), self.tr("Scale bars"))
@@ -330,6 +331,8 @@ class RockPhotoDock(QgsDockWidget):
         outer.addWidget(split, 1)
         self.scroll = QScrollArea()
         self.scroll.setWidgetResizable(True)
+        # the rows wrap and the tables scroll themselves: never sideways (issue 17)
+        self.scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
         self.scroll.setFrameShape(QScrollArea.NoFrame)
         self.scroll.setWidget(content)
         content.setMinimumHeight(360)
@@ -343,7 +346,7 @@ class RockPhotoDock(QgsDockWidget):
         outer.addLayout(bottom)
         outer = bottom
 
-        run = QHBoxLayout()
+        run = FlowLayout()
         self.detect_button = QPushButton(_icon("detect.svg"), self.tr("Detect targets"))
         self.detect_button.setToolTip(self.tr("Find the targets in the epoch's photos "
                                               "(clicked and edited targets are kept)"))
@@ -383,21 +386,19 @@ class RockPhotoDock(QgsDockWidget):
         self.ts_check_button.setToolTip(self.tr("The total-station check points of the last "
                                                 "comparison (ΔE ΔN ΔH, RMS, outliers)"))
         self.ts_check_button.clicked.connect(lambda: self.show_ts_check())
-        more = QHBoxLayout()
+        more = FlowLayout()
         more.addWidget(self.names_button)
-        more.addWidget(self.inspect_button, 1)
+        more.addWidget(self.inspect_button)
         outer.addLayout(more)
         # shown once a comparison has given face layers or a total-station check
         self.views_row = QWidget()
-        views = QHBoxLayout(self.views_row)
-        views.setContentsMargins(0, 0, 0, 0)
-        views.addWidget(self.face_button, 1)
-        views.addWidget(self.ts_check_button, 1)
+        views = FlowLayout(self.views_row)
+        views.addWidget(self.face_button)
+        views.addWidget(self.ts_check_button)
         self.views_row.setVisible(False)
         outer.addWidget(self.views_row)
-        report_row = QHBoxLayout()               # its own row: the dock stays narrow
-        report_row.addStretch(1)
-        report_row.addWidget(self.report_button)
+        report_row = FlowLayout()               # its own row: the dock stays narrow
+        report_row.addWidget(self.report_button, right_aligned=True)
         outer.addLayout(report_row)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
@@ -418,15 +419,14 @@ class RockPhotoDock(QgsDockWidget):
         w = QWidget()
         lay = QVBoxLayout(w)
         lay.setContentsMargins(2, 4, 2, 2)
-        row = QHBoxLayout()
+        row = FlowLayout()
         self.add_photos_button = QPushButton(self.tr("Add photos…"))
         self.add_photos_button.clicked.connect(self.add_photos_dialog)
         self.cameras_button = QPushButton(self.tr("Cameras…"))
         self.cameras_button.clicked.connect(self.edit_cameras)
         row.addWidget(self.add_photos_button)
         row.addWidget(self.cameras_button)
-        row.addStretch(1)
-        row.addWidget(self.view_button)
+        row.addWidget(self.view_button, right_aligned=True)
         lay.addLayout(row)
         self.photo_table = PhotoTable()
         heads = [self.tr("Photo"), self.tr("Name"), self.tr("Targets"), self.tr("Status"),
@@ -457,12 +457,11 @@ class RockPhotoDock(QgsDockWidget):
         w = QWidget()
         lay = QVBoxLayout(w)
         lay.setContentsMargins(2, 4, 2, 2)
-        row = QHBoxLayout()
-        row.addStretch(1)
+        row = FlowLayout()
         self.results_button = QPushButton(_icon("mActionOpenTable.svg"), self.tr("Results…"))
         self.results_button.setToolTip(self.tr("Open the selected run in the results panel"))
         self.results_button.clicked.connect(lambda: self.open_results())
-        row.addWidget(self.results_button)
+        row.addWidget(self.results_button, right_aligned=True)
         lay.addLayout(row)
         self.run_list = RunList()
         self.run_list.setMinimumHeight(self.run_list.height())
@@ -476,7 +475,7 @@ class RockPhotoDock(QgsDockWidget):
         w = QWidget()
         lay = QVBoxLayout(w)
         lay.setContentsMargins(2, 4, 2, 2)
-        row = QHBoxLayout()
+        row = FlowLayout()
         table = QTableWidget(0, len(heads))
         table.setHorizontalHeaderLabels(heads)
         table.verticalHeader().setVisible(False)
@@ -486,14 +485,9 @@ class RockPhotoDock(QgsDockWidget):
         remove = QPushButton(self.tr("Delete rows"))
         row.addWidget(add)
         row.addWidget(remove)
-        row.addStretch(1)
+        for b in import_buttons:             # wrapped onto a second row when narrow
+            row.addWidget(b, right_aligned=True)
         lay.addLayout(row)
-        if len(import_buttons) > 1:         # a second row keeps the dock narrow
-            row = QHBoxLayout()
-            row.addStretch(1)
-            lay.addLayout(row)
-        for b in import_buttons:
-            row.addWidget(b)
         lay.addWidget(table)
         return w, table, remove
 

@@ -24,7 +24,7 @@ from qgis.PyQt.QtCore import Qt, pyqtSignal
 from qgis.PyQt.QtGui import QBrush, QColor, QFont
 from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QFormLayout, QHBoxLayout,
                                  QHeaderView, QLabel, QListWidget, QListWidgetItem,
-                                 QPushButton, QSizePolicy, QSplitter, QTableWidget,
+                                 QPushButton, QScrollArea, QSizePolicy, QSplitter, QTableWidget,
                                  QTableWidgetItem, QTabWidget, QVBoxLayout, QWidget)
 
 from rockphoto_plugin.app.run_report import (format_created, format_length, format_number,
@@ -231,16 +231,21 @@ class ResultsPanel(QWidget):
     def _build(self):
         self.setWindowTitle(self.tr("RockPhoto results"))
         lay = QVBoxLayout(self)
-        top = QHBoxLayout()
+        # the title on a row of its own, the run and Refresh below it: the panel fits the
+        # ~300 px of QGIS's default docks at 1366×768 (issue 17)
         self.title = QLabel()
         f = self.title.font()
         f.setBold(True)
         self.title.setFont(f)
-        top.addWidget(self.title, 1)
+        self.title.setWordWrap(True)
+        lay.addWidget(self.title)
+        top = QHBoxLayout()
         self.run_box = QComboBox()
         self.run_box.setToolTip(self.tr("Adjustment run of this epoch"))
+        self.run_box.setSizeAdjustPolicy(QComboBox.AdjustToMinimumContentsLengthWithIcon)
+        self.run_box.setMinimumContentsLength(10)
         self.run_box.activated.connect(self._run_chosen)
-        top.addWidget(self.run_box)
+        top.addWidget(self.run_box, 1)
         self.refresh_button = QPushButton(self.tr("Refresh"))
         self.refresh_button.clicked.connect(self.refresh)
         top.addWidget(self.refresh_button)
@@ -253,6 +258,9 @@ class ResultsPanel(QWidget):
 
         self.form = QFormLayout()
         self.form.setLabelAlignment(Qt.AlignRight)
+        # a value too long beside its label goes below it
+        self.form.setRowWrapPolicy(QFormLayout.WrapLongRows)
+        self.form.setFieldGrowthPolicy(QFormLayout.AllNonFixedFieldsGrow)
         self.values = {}
         for key, label in (("sigma0", self.tr("σ0")),
                            ("sigma", self.tr("σX σY σZ")),
@@ -272,6 +280,8 @@ class ResultsPanel(QWidget):
         lay.addWidget(self.summary_box)
 
         self.tabs = QTabWidget()
+        self.tabs.setUsesScrollButtons(True)     # a narrow panel scrolls its tab row
+        self.tabs.setElideMode(Qt.ElideNone)
         lay.addWidget(self.tabs, 1)
 
         # residuals: rejected, then the largest kept
@@ -340,7 +350,13 @@ class ResultsPanel(QWidget):
         self.lens_label.setWordWrap(True)
         self.lens_label.setTextFormat(Qt.PlainText)
         self.lens_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
-        lens.addWidget(self._titled(self.tr("Lens model and precision checks"), self.lens_label))
+        lens_scroll = QScrollArea()             # the lines scroll, none is cut off
+        lens_scroll.setWidgetResizable(True)
+        lens_scroll.setFrameShape(QScrollArea.NoFrame)
+        lens_scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
+        lens_scroll.setWidget(self.lens_label)
+        self.lens_label.setAlignment(Qt.AlignLeft | Qt.AlignTop)
+        lens.addWidget(self._titled(self.tr("Lens model and precision checks"), lens_scroll))
         pat = QWidget()
         pat_lay = QVBoxLayout(pat)
         pat_lay.setContentsMargins(0, 0, 0, 0)
@@ -383,6 +399,7 @@ class ResultsPanel(QWidget):
         lay = QVBoxLayout(box)
         lay.setContentsMargins(0, 4, 0, 0)
         lab = QLabel(title)
+        lab.setWordWrap(True)
         f = lab.font()
         f.setBold(True)
         lab.setFont(f)
@@ -733,6 +750,7 @@ def open_results_panel(iface, store_path, epoch, run_id=None, opener=None, besid
     scroll = QScrollArea()
     scroll.setWidgetResizable(True)
     scroll.setFrameShape(QScrollArea.NoFrame)
+    scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)   # it fits the dock's width
     scroll.setWidget(panel)
     dock.setWidget(scroll)
     panel.dock = dock

@@ -59,10 +59,21 @@ class TimeSeriesDialog(_PlotDialog):
         d = [0.0] + [r["d_mm"] for r in self.rows]
         s = [0.0] + [r.get("sigma_mm") or 0.0 for r in self.rows]
         ax.axhline(0.0, color="#9e9e9e", lw=0.8)
+        # the MDD of the decision (family-wise when the targets were tested as a family)
+        # as a band, one target's own MDD as a line: both named, so a significant point
+        # below an MDD reads as what it is (detected, though not sure to be detected)
         mdd = [r.get("mdd_mm") for r in self.rows]
+        single = [r.get("mdd_single_mm") for r in self.rows]
+        self.mdd_labels = []
         if self.rows and all(m is not None for m in mdd):
-            ax.fill_between(allx, 0, [mdd[0]] + mdd, color="#bdbdbd", alpha=0.35,
-                            label=self.tr("smallest detectable (MDD)"))
+            label = self.tr("MDD of the decision (all targets tested together)")
+            ax.fill_between(allx, 0, [mdd[0]] + mdd, color="#bdbdbd", alpha=0.35, label=label)
+            self.mdd_labels.append(label)
+        if self.rows and all(m is not None for m in single) and \
+                any(abs(a - b) > 1e-6 for a, b in zip(single, mdd) if b is not None):
+            label = self.tr("MDD of this target tested alone")
+            ax.plot(allx, [single[0]] + single, ":", color="#757575", lw=1.2, label=label)
+            self.mdd_labels.append(label)
         ax.errorbar(allx, d, yerr=[2 * v for v in s], fmt="-", color="#37474f", lw=1.4,
                     capsize=4, label=self.tr("|d| ± 2σ"), zorder=3)
         ax.plot([x0], [0.0], "s", color="#616161", ms=6, zorder=4)
@@ -77,10 +88,7 @@ class TimeSeriesDialog(_PlotDialog):
             if self.rows and all(v is not None for v in vals):
                 ax.plot(allx, [0.0] + vals, "--", lw=1.0, color=colour, label=label)
         if not isinstance(x0, int):
-            import matplotlib.dates as mdates
-            loc = mdates.AutoDateLocator(maxticks=7)
-            ax.xaxis.set_major_locator(loc)
-            ax.xaxis.set_major_formatter(mdates.ConciseDateFormatter(loc))
+            self._date_axis(ax, allx)
         else:
             ax.set_xticks(allx)
             ax.set_xticklabels([self.rows[0].get("reference", "")] +
@@ -99,7 +107,42 @@ class TimeSeriesDialog(_PlotDialog):
                 e=last["epoch"], d=last["d_mm"], s=last.get("sigma_mm") or 0.0,
                 sig=self.tr("significant") if last.get("significant")
                 else self.tr("not significant"), lvl=last.get("level") or "–"))
+            if self.mdd_labels:
+                self.caption.setText(self.caption.text() + " " + self.tr(
+                    "MDD: the displacement the test detects with 80 % certainty in the "
+                    "least favourable direction; a smaller one can still be significant."))
         self.canvas.draw()
+
+    def _date_axis(self, ax, dates):
+        """Ticks at the epochs (a few) or at months (many), labelled in the
+        user's language ("1 Nov 2026" / "2026年11月1日")."""
+        import matplotlib.dates as mdates
+        if len(dates) <= 8:
+            ticks = list(dates)
+            pattern = self.tr("d MMM yyyy", "a Qt date pattern: 1 Nov 2026")
+        else:
+            nums = mdates.AutoDateLocator(minticks=3, maxticks=7).tick_values(
+                min(dates), max(dates))
+            ticks = [mdates.num2date(x).replace(tzinfo=None) for x in nums]
+            pattern = self.tr("MMM yyyy", "a Qt date pattern: Nov 2026")
+        ax.set_xticks(ticks)
+        ax.set_xticklabels([date_label(t, pattern) for t in ticks], fontfamily=PLOT_FONTS)
+        if len(ticks) > 4:
+            self.figure.autofmt_xdate()
+        self.date_pattern = pattern
+
+
+def _user_locale():
+    from qgis.core import QgsSettings
+    from qgis.PyQt.QtCore import QLocale
+    return QLocale(str(QgsSettings().value("locale/userLocale", QLocale().name()) or "C"))
+
+
+def date_label(when, pattern):
+    """``when`` (datetime) as text in the user's locale, by a Qt date pattern
+    ("d MMM yyyy"; translated, e.g. "yyyy年M月d日")."""
+    from qgis.PyQt.QtCore import QDate
+    return _user_locale().toString(QDate(when.year, when.month, when.day), pattern)
 
 
 class StrainDialog(_PlotDialog):

@@ -212,6 +212,15 @@ def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_
     # looks for a transform between it and EPSG:6677 (which it reports as an error even for
     # unchecked layers)
     assert face_layers and not any(project.mapLayer(lay.id()) for lay in face_layers)
+    # the face frame's name in the site file reads in English and Japanese (the WKT's
+    # name, which QGIS shows, stays ASCII: PROJ turns other characters into "?")
+    import sqlite3
+    with sqlite3.connect(path) as db:
+        srs_name, wkt = db.execute("SELECT s.srs_name, s.definition FROM gpkg_spatial_ref_sys s"
+                                   " JOIN gpkg_geometry_columns g ON g.srs_id = s.srs_id"
+                                   " WHERE g.table_name = 'face_targets'").fetchone()
+    assert srs_name == "RockPhoto face frame / 法面座標系" and wkt.isascii()
+    assert "face frame" in dock.map_layers["face_targets"].crs().description()
     assert not set(qgis_iface.mapCanvas().layers()) & face_layers
     assert not [m for m in qgis_iface.messageBar().messages.get(2, []) if "transform" in m]
 
