@@ -212,57 +212,57 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="124"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="125"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="127"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="168"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
     </message>
@@ -977,7 +977,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="858"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="857"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
@@ -1227,37 +1227,37 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="470"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="469"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="476"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="475"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="498"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="497"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="511"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="510"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="527"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="526"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="533"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="532"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="537"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="536"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
@@ -1267,42 +1267,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="752"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="751"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="790"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="789"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="795"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="794"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="853"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="852"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="878"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="877"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="902"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="901"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="914"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="913"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="941"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="940"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1462,7 +1462,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="317"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="328"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
@@ -1532,7 +1532,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1020"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1019"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -2432,7 +2432,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>破壊時刻予測：行いません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="342"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="353"/>
         <source>cannot write the GeoPackage: {msg}</source>
         <translation>GeoPackage に書き込めません：{msg}</translation>
     </message>
@@ -2522,42 +2522,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="553"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="552"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="652"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="651"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="673"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="672"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="693"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="692"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="783"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="782"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="933"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="932"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1032"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1031"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1045"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1044"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -3172,7 +3172,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="547"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="546"/>
         <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
         <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
     </message>
@@ -3277,7 +3277,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>データベースに接続できません: {msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="328"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="334"/>
         <source>the database holds a site &apos;{site}&apos; already; open it or choose another key</source>
         <translation>このデータベースには現場 '{site}' がすでにあります。それを開くか、別のキーを選んでください</translation>
     </message>
@@ -3315,47 +3315,47 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="66"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="69"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="70"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="79"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="86"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="66"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -3526,29 +3526,34 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>FaceView</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="33"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="97"/>
         <source>RockPhoto face view</source>
         <translation>RockPhoto 正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="38"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="106"/>
         <source>Zoom to the face</source>
         <translation>法面全体を表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="40"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="108"/>
         <source>Time series</source>
         <translation>経時変化</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="42"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="110"/>
         <source>Click a target or a strain triangle to see it over the epochs</source>
         <translation>ターゲットまたはひずみ三角形をクリックすると計測回ごとの経時変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="61"/>
-        <source>CRS: {}</source>
-        <translation>座標系：{}</translation>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="159"/>
+        <source>Coordinates: {}</source>
+        <translation>座標：{}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="162"/>
+        <source>displacement arrows exaggerated ×{}</source>
+        <translation>変位の矢印は ×{} に拡大</translation>
     </message>
 </context>
 <context>
@@ -4621,467 +4626,467 @@ Choose the camera they were taken with, or create it.</source>
         <translation>RockPhoto 調整結果</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
         <source>Adjustment run of this epoch</source>
         <translation>この計測回の調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
         <source>Refresh</source>
         <translation>更新</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σ0</source>
         <translation>σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σX σY σZ</source>
         <translation>σX σY σZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σXYZ</source>
         <translation>σXYZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>RMS of residuals</source>
         <translation>残差の RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Redundancy</source>
         <translation>冗長度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Iterations</source>
         <translation>反復回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Datum</source>
         <translation>データム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="291"/>
         <source>Rejected observations</source>
         <translation>棄却された観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="283"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="293"/>
         <source>w: normalised residual (data snooping); a rejected observation is left out of the adjustment.</source>
         <translation>w: 正規化残差 (データスヌーピング)。棄却された観測は調整から除外されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="289"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="299"/>
         <source>Largest residuals (kept observations)</source>
         <translation>大きい残差 (採用された観測)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="293"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="303"/>
         <source>Double-click: show the target in its photo</source>
         <translation>ダブルクリック: 写真上でターゲットを表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="304"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>Obs.</source>
         <translation>観測数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>RMS (px)</source>
         <translation>RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>max |v| (px)</source>
         <translation>最大 |v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="303"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="313"/>
         <source>Double-click: open the photo</source>
         <translation>ダブルクリック: 写真を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="306"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="316"/>
         <source>Residual vectors in the photo</source>
         <translation>写真上の残差ベクトル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="318"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="331"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>|value|/σ</source>
         <translation>|値|/σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>Parameters</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>Correlation</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="554"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="571"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="319"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="329"/>
         <source>Interior orientation</source>
         <translation>内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>Adjusted (m)</source>
         <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>v</source>
         <translation>v</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>w</source>
         <translation>w</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dX</source>
         <translation>dX</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dY</source>
         <translation>dY</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dZ</source>
         <translation>dZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Test</source>
         <translation>検定量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Limit</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="345"/>
         <source>Checks</source>
         <translation>検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="359"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="375"/>
         <source>Warnings</source>
         <translation>警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>v col (px)</source>
         <translation>v 列 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>v row (px)</source>
         <translation>v 行 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>|v| (px)</source>
         <translation>|v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="441"/>
         <source>Epoch {}</source>
         <translation>計測回 {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="442"/>
         <source>No result to show: {}</source>
         <translation>表示する結果がありません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="429"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="446"/>
         <source>Epoch {0} — run {1}</source>
         <translation>計測回 {0} — 計算 {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="431"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="448"/>
         <source>Run {0} · {1}</source>
         <translation>計算 {0} · {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="467"/>
         <source>{0}  ({1} px)</source>
         <translation>{0}  ({1} px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="467"/>
         <source>A posteriori standard deviation of unit weight; about 1 when the a-priori image sigma was right</source>
         <translation>単位重みの事後標準偏差。事前の画像σが適切なら約 1</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="458"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="475"/>
         <source>Mean standard deviations of the target coordinates</source>
         <translation>ターゲット座標の標準偏差の平均</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="480"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="466"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="483"/>
         <source>{}, converged</source>
         <translation>{}、収束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="466"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="483"/>
         <source>{}, NOT converged</source>
         <translation>{}、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="489"/>
         <source>{0}, defined by {1} targets</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="492"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="493"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="511"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="528"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="511"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="528"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="540"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="557"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="544"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="561"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="554"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="571"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="582"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="599"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="582"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="599"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
         <source>Scale bars: none in this run</source>
         <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
         <source>Control points: none in this run</source>
         <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="666"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="683"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="686"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="703"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="454"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="471"/>
         <source>(scale arbitrary)</source>
         <translation>（縮尺は任意）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="455"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
         <source>No scale bar or control point: the network has no metric scale, its lengths are in an arbitrary unit.</source>
         <translation>スケールバーも基準点もありません：このネットワークには実寸の縮尺がなく、長さの単位は任意です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="343"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="359"/>
         <source>Lens model and precision checks</source>
         <translation>レンズモデルと精度の検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
         <source>Residual pattern per camera</source>
         <translation>カメラごとの残差パターン</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="370"/>
         <source>Lens</source>
         <translation>レンズ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="635"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="604"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="621"/>
         <source>Lens model &apos;{0}&apos;: added parameter groups kept: {1}.</source>
         <translation>レンズモデル '{0}'：採用した追加パラメータのグループ：{1}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="607"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="624"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="625"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="609"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="626"/>
         <source>too correlated</source>
         <translation>相関が高すぎる</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="628"/>
         <source>  {0}: {1} (F = {2}, p = {3}, largest correlation {4})</source>
         <translation>  {0}：{1}（F = {2}、p = {3}、最大の相関 {4}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="635"/>
         <source>Estimated: {0}</source>
         <translation>推定した要素：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="621"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="638"/>
         <source>Camera {0}: a systematic pattern of {1} px remains in {2} image cell(s).</source>
         <translation>カメラ {0}：{2} 個の画像セルに {1} px の系統的なパターンが残っています。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="625"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="642"/>
         <source>Camera {0}: no systematic residual pattern.</source>
         <translation>カメラ {0}：系統的な残差パターンはありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="629"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="646"/>
         <source>  residuals of neighbouring targets: correlation {0}</source>
         <translation>  隣接ターゲットの残差の相関：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="650"/>
         <source>External precision check (split by {0}): the two independent parts agree on {1} targets to {2} times their stated σ (X {3}, Y {4}, Z {5}). About 1: the stated precision holds; above it, the stated σ is optimistic by about that factor.</source>
         <translation>外部精度の検査（{0} で分割）：独立な二つの部分は {1} 個のターゲットで示された σ の {2} 倍で一致しました（X {3}、Y {4}、Z {5}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="641"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="658"/>
         <source>No split check in this run (adjust with --split-check camera, series or station to measure the external precision).</source>
         <translation>この計算には分割検査がありません（外部精度を測るには --split-check camera、series または station で調整してください）。</translation>
     </message>
@@ -5089,22 +5094,22 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="242"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="243"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="276"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="279"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="282"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="283"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
@@ -5114,62 +5119,62 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="307"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="310"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="309"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="325"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="350"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="348"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="406"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="407"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
@@ -5194,7 +5199,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="968"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="962"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
@@ -5214,237 +5219,237 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="484"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="483"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="486"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="485"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="512"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="506"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="503"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="497"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="500"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="514"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="508"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="542"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="536"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="546"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="540"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="552"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="546"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="563"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="565"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="559"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="563"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="580"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="574"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="848"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="842"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="850"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="859"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="853"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="890"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="884"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="891"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="885"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="903"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="940"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="951"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="945"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="950"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1052"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1046"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1095"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1089"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1113"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1113"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1121"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1140"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1134"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1143"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1137"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1191"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1185"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1195"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1189"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1199"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1193"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1211"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1205"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="701"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="695"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1222"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1216"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1174"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1168"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -5454,7 +5459,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="547"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="541"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
@@ -5466,172 +5471,172 @@ File: {file}</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1315"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1309"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1319"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1313"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="779"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="773"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
         <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="368"/>
         <source>Time series on the map</source>
         <translation>地図上で経時変化を見る</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="368"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
         <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1290"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1284"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1325"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1319"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1405"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1399"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1411"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="374"/>
         <source>Name targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
         <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1248"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1242"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1252"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1246"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="361"/>
         <source>Report…</source>
         <translation>報告書…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="359"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
         <source>The client report of the site (PDF, or a print layout to edit)</source>
         <translation>現場の報告書（PDF、または編集できる印刷レイアウト）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="684"/>
         <source>Runs</source>
         <translation>計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="379"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="378"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="381"/>
         <source>The compared epochs on the face (X along the face, Y up the dip) in a window of their own</source>
         <translation>比較した計測回を正面図（X は法面に沿って水平、Y は傾斜の上向き）として別ウィンドウに表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="381"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
         <source>TS check…</source>
         <translation>TS 検証…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="386"/>
         <source>The total-station check points of the last comparison (ΔE ΔN ΔH, RMS, outliers)</source>
         <translation>直前の比較のトータルステーション検証点（ΔE ΔN ΔH、RMS、外れ値）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="462"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="461"/>
         <source>Results…</source>
         <translation>結果…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="462"/>
         <source>Open the selected run in the results panel</source>
         <translation>選んだ計算を結果パネルで開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="684"/>
         <source>Runs ({})</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="694"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="706"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="916"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="910"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="916"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="910"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="948"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="942"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="968"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="962"/>
         <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
         <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1267"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1261"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1317"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1332"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1326"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
     </message>
@@ -6545,32 +6550,32 @@ File: {file}</source>
 <context>
     <name>StrainDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="112"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="155"/>
         <source>Triangle {0} ({1}) — strain</source>
         <translation>三角形 {0}（{1}）— ひずみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="120"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="163"/>
         <source>area strain ± 2σ</source>
         <translation>面積ひずみ ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="171"/>
         <source>strain (10⁻⁶)</source>
         <translation>ひずみ (10⁻⁶)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="178"/>
         <source>Latest ({e}): area strain {a:.0f} × 10⁻⁶ (σ {s:.0f}), {sig}.</source>
         <translation>最新 ({e}): 面積ひずみ {a:.0f} × 10⁻⁶（σ {s:.0f}）、{sig}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="178"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="178"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
@@ -6583,54 +6588,74 @@ File: {file}</source>
         <translation>ターゲット {} — 変位の経時変化</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="64"/>
-        <source>smallest detectable (MDD)</source>
-        <translation>最小検出変位 (MDD)</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="66"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="77"/>
         <source>|d| ± 2σ</source>
         <translation>|d| ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>east</source>
         <translation>東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>north</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>up</source>
         <translation>上</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="88"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
         <source>displacement (mm)</source>
         <translation>変位 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="89"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="97"/>
         <source>{t}: from reference epoch {r}</source>
         <translation>{t}: 基準計測回 {r} からの変位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="104"/>
         <source>Latest ({e}): |d| = {d:.2f} mm, σ = {s:.2f} mm, {sig}; management level {lvl}. Filled markers: significant.</source>
         <translation>最新 ({e}): |d| = {d:.2f} mm、σ = {s:.2f} mm、{sig}、管理レベル {lvl}。塗りつぶしの印は有意。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="104"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="104"/>
         <source>not significant</source>
         <translation>有意でない</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="69"/>
+        <source>MDD of the decision (all targets tested together)</source>
+        <translation>判定の最小検出変位（MDD、全ターゲットをまとめて検定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="74"/>
+        <source>MDD of this target tested alone</source>
+        <translation>このターゲット単独の最小検出変位（MDD）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="111"/>
+        <source>MDD: the displacement the test detects with 80 % certainty in the least favourable direction; a smaller one can still be significant.</source>
+        <translation>MDD：最も不利な方向でも検定が 80 % の確かさで検出する変位です。これより小さい変位でも有意になることがあります。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="122"/>
+        <source>d MMM yyyy</source>
+        <translation>yyyy年M月d日</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="127"/>
+        <source>MMM yyyy</source>
+        <translation>yyyy年M月</translation>
     </message>
 </context>
 <context>
@@ -6850,7 +6875,7 @@ File: {file}</source>
 <context>
     <name>view</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="117"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="231"/>
         <source>Face view — {}</source>
         <translation>正面図 — {}</translation>
     </message>

@@ -119,12 +119,12 @@ class TimeSeriesDialog(_PlotDialog):
         import matplotlib.dates as mdates
         if len(dates) <= 8:
             ticks = list(dates)
-            pattern = self.tr("d MMM yyyy", "a Qt date pattern: 1 Nov 2026")
+            pattern = self.tr("d MMM yyyy")
         else:
             nums = mdates.AutoDateLocator(minticks=3, maxticks=7).tick_values(
                 min(dates), max(dates))
             ticks = [mdates.num2date(x).replace(tzinfo=None) for x in nums]
-            pattern = self.tr("MMM yyyy", "a Qt date pattern: Nov 2026")
+            pattern = self.tr("MMM yyyy")
         ax.set_xticks(ticks)
         ax.set_xticklabels([date_label(t, pattern) for t in ticks], fontfamily=PLOT_FONTS)
         if len(ticks) > 4:

@@ -3,6 +3,8 @@ dock and the results panel in QGIS's default ~300 px wide dock, every
 button's and label's text inside its widget and nothing that needs a
 horizontal scroll bar, in English and Japanese; the time series' dates in the
 user's language and its MDDs named."""
+import re
+
 import pytest
 
 from test_desktop import SCREEN, _site, _wait, window  # noqa: F401 - a fixture
@@ -54,8 +56,10 @@ def _too_narrow(root):
         fm = lab.fontMetrics()
         width = lab.contentsRect().width()
         lines = lab.text().split("\n")
-        if lab.wordWrap():          # wrapped: each word must fit, and all its lines
-            words = [w for line in lines for w in line.split()]
+        if lab.wordWrap():
+            # wrapped: every unbreakable run must fit (Latin words; Japanese breaks between
+            # any two characters), and the label must be tall enough for all its lines
+            words = [w for w in re.split(r"[\s\u3000-\u9fff\uff00-\uffef]+", lab.text()) if w]
             need = max((fm.horizontalAdvance(w) for w in words), default=0)
             if need > width or lab.heightForWidth(width) > lab.height() + 1:
                 bad.append(("wrapped label", lab.text(), need, width))
@@ -104,6 +108,10 @@ def test_site_dock_and_results_panel_fit_a_default_dock(window, language, qgis_i
         panel = dock.results_panel
         assert panel is not None and panel.dock.isVisible()
         window.resizeDocks([panel.dock], [DOCK_WIDTH], Qt.Horizontal)
+        # the datum by its name in the user's language, not the engine's "inner-points"
+        datum = {"en": "inner (datum targets)", "ja": "内部（基準ターゲット）"}[language]
+        assert dock.run_list.item(0, 3).text() == datum
+        assert panel.values["datum"].text().startswith(datum)
         # the comparison's buttons shown, as after a comparison
         dock.views_row.setVisible(True)
         qtbot.wait(200)
