@@ -115,8 +115,11 @@ def run():
     QFileDialog.getOpenFileNames = staticmethod(lambda *a, **k: (photos, ""))
     dock.add_photos_button.click()
     _wait(lambda: dock.task is None, 120)
+    # the render's bars.csv is a bar library (bars between coded targets): its own button
     _answer_file_dialogs(open_path=render["bars"])
-    dock.import_bars_button.click()
+    dock.tabs.setCurrentIndex(2)
+    dock.import_library_button.click()
+    dock.tabs.setCurrentIndex(0)
     dock.photo_table.selectRow(0)
     shoot("photos_added")
 
@@ -203,17 +206,42 @@ def run():
         series.move(win.geometry().center() - series.rect().center())
         shoot("time_series")
         series.close()
-    # 9. the temporal controller, stepping by epoch
+    # 9. the temporal controller (QGIS's clock button), stepping by epoch on the map
     try:
-        from qgis.PyQt.QtWidgets import QDockWidget
-        temporal = next((d for d in win.findChildren(QDockWidget)
-                         if d.objectName() == "TemporalControllerDockWidget"), None)
-        if temporal is not None:
-            temporal.show()
-            shoot("temporal_controller")
+        temporal_shots(win, iface, shoot)
     except Exception:  # noqa: BLE001 - a shot less, not a failure
         traceback.print_exc()
     QgsProject.instance().setDirty(False)
+
+
+def temporal_shots(win, iface, shoot):
+    """Open QGIS's temporal controller as a user does (its button on the map
+    navigation toolbar), animate, and shoot the map at each epoch's frame."""
+    from qgis.core import QgsTemporalNavigationObject
+    from qgis.PyQt.QtWidgets import QAction, QDockWidget
+    action = next((a for a in win.findChildren(QAction)
+                   if a.objectName() == "mActionTemporalController"), None)
+    if action is None:
+        print("screenshots: Error: no temporal controller action in QGIS's window", flush=True)
+        return
+    if not action.isChecked():
+        action.trigger()
+    _pump(0.5)
+    dock = next((d for d in win.findChildren(QDockWidget)
+                 if d.isVisible() and "emporal" in d.objectName()), None)
+    if dock is None:
+        print("screenshots: Error: the temporal controller did not open: %s"
+              % sorted(d.objectName() for d in win.findChildren(QDockWidget)), flush=True)
+        return
+    nav = iface.mapCanvas().temporalController()
+    nav.setNavigationMode(QgsTemporalNavigationObject.Animated)
+    _pump(0.5)
+    frames = nav.totalFrameCount()
+    for k in range(frames):
+        nav.setCurrentFrameNumber(k)
+        iface.mapCanvas().refresh()
+        _wait(lambda: not iface.mapCanvas().isDrawing(), 30)
+        shoot("temporal_controller_frame%d_of_%d" % (k + 1, frames))
 
 
 def main():

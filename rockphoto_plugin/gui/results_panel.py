@@ -472,7 +472,9 @@ class ResultsPanel(QWidget):
         no_scale = "" if rep.scale_defined else "\n" + self.tr(
             "No scale bar or control point: the network has no metric scale, its lengths "
             "are in an arbitrary unit.")
-        self._set("sigma", "   ".join(rep.sigma_text(a) for a in ("X", "Y", "Z")) + arbitrary,
+        # each value with its unit on one line; a narrow panel wraps between the values
+        self._set("sigma", "   ".join(rep.sigma_text(a).replace(" ", "\u00a0")
+                                      for a in ("X", "Y", "Z")) + arbitrary,
                   bad=not rep.scale_defined,
                   tip=self.tr("Mean standard deviations of the target coordinates") + no_scale)
         self._set("sigma_xyz", rep.sigma_text("XYZ") + arbitrary, bad=not rep.scale_defined,

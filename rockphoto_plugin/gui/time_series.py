@@ -29,8 +29,8 @@ class _PlotDialog(QDialog):
         from matplotlib.backends.backend_qt5agg import FigureCanvasQTAgg
         from matplotlib.figure import Figure
         self.setWindowTitle(title)
-        self.resize(640, 440)
-        self.figure = Figure(figsize=(6.4, 4.0), dpi=100)
+        self.resize(660, 500)
+        self.figure = Figure(figsize=(6.6, 4.4), dpi=100)
         self.canvas = FigureCanvasQTAgg(self.figure)
         self.caption = QLabel()
         self.caption.setWordWrap(True)
@@ -97,7 +97,9 @@ class TimeSeriesDialog(_PlotDialog):
         ax.set_title(self.tr("{t}: from reference epoch {r}").format(t=target, r=reference)
                      if reference else target, fontsize=10, fontfamily=PLOT_FONTS)
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", prop={"family": PLOT_FONTS, "size": 8})
+        # the legend below the plot: it never hides a line
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=3,
+                  prop={"family": PLOT_FONTS, "size": 8}, frameon=False)
         self.figure.tight_layout()
         if self.rows:
             last = self.rows[-1]

@@ -67,7 +67,9 @@ def test_summary_numbers(panel, adjusted):
     s = out.summary
     v = {k: lab.text() for k, lab in panel.values.items()}
     assert v["sigma0"].startswith("%.3f" % s["sigma0"]) and "px" in v["sigma0"]
-    assert v["sigma"].split("   ") == [format_length(s["sigma_" + a]) for a in "XYZ"]
+    # each value keeps its unit on its line (a no-break space): the panel wraps between values
+    assert v["sigma"].split("   ") == [format_length(s["sigma_" + a]).replace(" ", "\u00a0")
+                                      for a in "XYZ"]
     assert v["sigma_xyz"] == format_length(s["sigma_XYZ"]) and v["sigma_xyz"].endswith(" mm")
     assert v["redundancy"] == str(s["redundancy"])
     assert "converged" in v["iterations"] and "NOT" not in v["iterations"]
