@@ -362,9 +362,6 @@ class RockPhotoDock(QgsDockWidget):
         self.report_button.setToolTip(self.tr("The client report of the site (PDF, or a print "
                                               "layout to edit)"))
         self.report_button.clicked.connect(lambda: self.report())
-        for b in (self.detect_button, self.adjust_button, self.compare_button):
-            run.addWidget(b)
-        outer.addLayout(run)
         self.inspect_button = QPushButton(self.tr("Time series on the map"))
         self.inspect_button.setCheckable(True)
         self.inspect_button.setEnabled(False)
@@ -386,20 +383,17 @@ class RockPhotoDock(QgsDockWidget):
         self.ts_check_button.setToolTip(self.tr("The total-station check points of the last "
                                                 "comparison (ΔE ΔN ΔH, RMS, outliers)"))
         self.ts_check_button.clicked.connect(lambda: self.show_ts_check())
-        more = FlowLayout()
-        more.addWidget(self.names_button)
-        more.addWidget(self.inspect_button)
-        outer.addLayout(more)
-        # shown once a comparison has given face layers or a total-station check
-        self.views_row = QWidget()
-        views = FlowLayout(self.views_row)
-        views.addWidget(self.face_button)
-        views.addWidget(self.ts_check_button)
-        self.views_row.setVisible(False)
-        outer.addWidget(self.views_row)
-        report_row = FlowLayout()               # its own row: the dock stays narrow
-        report_row.addWidget(self.report_button, right_aligned=True)
-        outer.addLayout(report_row)
+        # one flow of job buttons: as many on a row as its width holds (two rows in English,
+        # three in Japanese in QGIS's ~300 px dock); the face view and the TS check are shown
+        # once a comparison has given face layers or a total-station check
+        for w in (self.detect_button, self.adjust_button, self.compare_button,
+                  self.names_button, self.inspect_button, self.face_button,
+                  self.ts_check_button):
+            run.addWidget(w)
+        run.addWidget(self.report_button, right_aligned=True)
+        self.face_button.setVisible(False)
+        self.ts_check_button.setVisible(False)
+        outer.addLayout(run)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
@@ -646,8 +640,8 @@ class RockPhotoDock(QgsDockWidget):
         self.results_button.setEnabled(self.run_list.selected_run() is not None)
         self.face_button.setEnabled(self._has_face_layers())
         self.ts_check_button.setEnabled(self.ts_check is not None)
-        self.views_row.setVisible(self.face_button.isEnabled() or
-                                  self.ts_check_button.isEnabled())
+        self.show_comparison_views(self.face_button.isEnabled() or
+                                   self.ts_check_button.isEnabled())
         for b in (self.import_control_button, self.import_bars_button,
                   self.import_library_button):
             b.setEnabled(site)
@@ -1338,6 +1332,14 @@ class RockPhotoDock(QgsDockWidget):
             result.layers.exaggeration, canvas=canvas)
         self.inspect_button.setEnabled(bool(self.map_layers) and canvas is not None)
         self.face_button.setEnabled(self._has_face_layers())
+
+    def show_comparison_views(self, shown=True):
+        """Show (or hide) the buttons of a comparison's views (Face view, TS check…)."""
+        self.face_button.setVisible(shown)
+        self.ts_check_button.setVisible(shown)
+
+    def comparison_views_shown(self):
+        return self.face_button.isVisibleTo(self) and self.ts_check_button.isVisibleTo(self)
 
     def _has_face_layers(self):
         from .monitoring_map import FACE_LAYERS

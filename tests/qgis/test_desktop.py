@@ -228,7 +228,7 @@ def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_
     assert dock.face_button.isEnabled()
     dock.face_button.click()
     view = dock.face_view
-    assert view is not None and view.parent().isVisible() and dock.views_row.isVisible()
+    assert view is not None and view.parent().isVisible() and dock.comparison_views_shown()
     # the face frame's metres without a CRS on either side (as QGIS's Georeferencer shows
     # a photo): copies of the face layers, nothing for QGIS to transform
     assert not view.canvas.mapSettings().destinationCrs().isValid()

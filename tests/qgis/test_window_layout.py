@@ -113,7 +113,7 @@ def test_site_dock_and_results_panel_fit_a_default_dock(window, language, qgis_i
         assert dock.run_list.item(0, 3).text() == datum
         assert panel.values["datum"].text().startswith(datum)
         # the comparison's buttons shown, as after a comparison
-        dock.views_row.setVisible(True)
+        dock.show_comparison_views(True)
         qtbot.wait(200)
         assert (window.width(), window.height()) == SCREEN
         assert abs(dock.width() - DOCK_WIDTH) <= 12, dock.width()
