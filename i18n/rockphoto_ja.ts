@@ -3526,34 +3526,44 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>FaceView</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="97"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="98"/>
         <source>RockPhoto face view</source>
         <translation>RockPhoto 正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="106"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="107"/>
         <source>Zoom to the face</source>
         <translation>法面全体を表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="108"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="109"/>
         <source>Time series</source>
         <translation>経時変化</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="111"/>
         <source>Click a target or a strain triangle to see it over the epochs</source>
         <translation>ターゲットまたはひずみ三角形をクリックすると計測回ごとの経時変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="159"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="160"/>
         <source>Coordinates: {}</source>
         <translation>座標：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="162"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="163"/>
         <source>displacement arrows exaggerated ×{}</source>
         <translation>変位の矢印は ×{} に拡大</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="33"/>
+        <source>Face frame (local: X along the face, Y up the dip, m)</source>
+        <translation>法面座標系（局所：X は法面に沿って水平、Y は傾斜の上向き、m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="232"/>
+        <source>Face view — {}</source>
+        <translation>正面図 — {}</translation>
     </message>
 </context>
 <context>
@@ -4776,7 +4786,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="571"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="573"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
@@ -4846,12 +4856,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="607"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="607"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
@@ -4916,92 +4926,92 @@ Choose the camera they were taken with, or create it.</source>
         <translation>単位重みの事後標準偏差。事前の画像σが適切なら約 1</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
         <source>Mean standard deviations of the target coordinates</source>
         <translation>ターゲット座標の標準偏差の平均</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="480"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="482"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="483"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="485"/>
         <source>{}, converged</source>
         <translation>{}、収束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="483"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="485"/>
         <source>{}, NOT converged</source>
         <translation>{}、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="489"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="491"/>
         <source>{0}, defined by {1} targets</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="492"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="494"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="493"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="495"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="528"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="530"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="528"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="530"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="557"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="559"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="561"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="563"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="571"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="573"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="599"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="601"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="599"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="601"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="607"/>
         <source>Scale bars: none in this run</source>
         <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="607"/>
         <source>Control points: none in this run</source>
         <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="683"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="685"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="703"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="705"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
     </message>
@@ -5031,62 +5041,62 @@ Choose the camera they were taken with, or create it.</source>
         <translation>レンズ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="635"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="637"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="621"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="623"/>
         <source>Lens model &apos;{0}&apos;: added parameter groups kept: {1}.</source>
         <translation>レンズモデル '{0}'：採用した追加パラメータのグループ：{1}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="624"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="626"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="625"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="627"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="626"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="628"/>
         <source>too correlated</source>
         <translation>相関が高すぎる</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="628"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="630"/>
         <source>  {0}: {1} (F = {2}, p = {3}, largest correlation {4})</source>
         <translation>  {0}：{1}（F = {2}、p = {3}、最大の相関 {4}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="635"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="637"/>
         <source>Estimated: {0}</source>
         <translation>推定した要素：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="638"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="640"/>
         <source>Camera {0}: a systematic pattern of {1} px remains in {2} image cell(s).</source>
         <translation>カメラ {0}：{2} 個の画像セルに {1} px の系統的なパターンが残っています。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="642"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="644"/>
         <source>Camera {0}: no systematic residual pattern.</source>
         <translation>カメラ {0}：系統的な残差パターンはありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="646"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="648"/>
         <source>  residuals of neighbouring targets: correlation {0}</source>
         <translation>  隣接ターゲットの残差の相関：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="650"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="652"/>
         <source>External precision check (split by {0}): the two independent parts agree on {1} targets to {2} times their stated σ (X {3}, Y {4}, Z {5}). About 1: the stated precision holds; above it, the stated σ is optimistic by about that factor.</source>
         <translation>外部精度の検査（{0} で分割）：独立な二つの部分は {1} 個のターゲットで示された σ の {2} 倍で一致しました（X {3}、Y {4}、Z {5}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="658"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="660"/>
         <source>No split check in this run (adjust with --split-check camera, series or station to measure the external precision).</source>
         <translation>この計算には分割検査がありません（外部精度を測るには --split-check camera、series または station で調整してください）。</translation>
     </message>
@@ -5164,292 +5174,292 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="407"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="401"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="423"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="419"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="426"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="426"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="962"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="426"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="426"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="444"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="483"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="485"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="479"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="500"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="497"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="491"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="500"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="494"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="508"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="502"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="510"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="536"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="530"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="540"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="534"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="546"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="540"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="563"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="559"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="553"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="563"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="574"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="568"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="832"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="834"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="842"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="838"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="853"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="847"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="884"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="878"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="885"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="879"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="897"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="891"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="940"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="934"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="945"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="939"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="950"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="944"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1046"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1040"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1089"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1083"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1099"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1105"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1099"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1103"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1103"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1107"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1107"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1121"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1134"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1128"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1137"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1131"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1185"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1179"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1189"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1183"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1193"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1187"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1205"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1199"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="695"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="689"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1216"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1210"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1168"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1162"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -5459,7 +5469,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="541"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="535"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
@@ -5476,17 +5486,17 @@ File: {file}</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1309"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1303"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1313"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1307"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="773"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="767"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
@@ -5496,52 +5506,52 @@ File: {file}</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="368"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
         <source>Time series on the map</source>
         <translation>地図上で経時変化を見る</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="368"/>
         <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1284"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1278"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1319"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1313"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1399"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1401"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1411"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1413"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="374"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
         <source>Name targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="372"/>
         <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1242"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1236"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1246"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1240"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
@@ -5556,87 +5566,87 @@ File: {file}</source>
         <translation>現場の報告書（PDF、または編集できる印刷レイアウト）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="684"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="678"/>
         <source>Runs</source>
         <translation>計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="379"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="381"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="378"/>
         <source>The compared epochs on the face (X along the face, Y up the dip) in a window of their own</source>
         <translation>比較した計測回を正面図（X は法面に沿って水平、Y は傾斜の上向き）として別ウィンドウに表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="381"/>
         <source>TS check…</source>
         <translation>TS 検証…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="386"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
         <source>The total-station check points of the last comparison (ΔE ΔN ΔH, RMS, outliers)</source>
         <translation>直前の比較のトータルステーション検証点（ΔE ΔN ΔH、RMS、外れ値）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="461"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="455"/>
         <source>Results…</source>
         <translation>結果…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="462"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="456"/>
         <source>Open the selected run in the results panel</source>
         <translation>選んだ計算を結果パネルで開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="684"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="678"/>
         <source>Runs ({})</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="694"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="688"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="694"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="910"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="904"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="910"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="904"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="942"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="936"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="962"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
         <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
         <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1261"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1255"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1317"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1311"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1326"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1320"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
     </message>
@@ -6550,32 +6560,32 @@ File: {file}</source>
 <context>
     <name>StrainDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="155"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="157"/>
         <source>Triangle {0} ({1}) — strain</source>
         <translation>三角形 {0}（{1}）— ひずみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="163"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="165"/>
         <source>area strain ± 2σ</source>
         <translation>面積ひずみ ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="171"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="173"/>
         <source>strain (10⁻⁶)</source>
         <translation>ひずみ (10⁻⁶)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="178"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>Latest ({e}): area strain {a:.0f} × 10⁻⁶ (σ {s:.0f}), {sig}.</source>
         <translation>最新 ({e}): 面積ひずみ {a:.0f} × 10⁻⁶（σ {s:.0f}）、{sig}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="178"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="178"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
@@ -6618,17 +6628,17 @@ File: {file}</source>
         <translation>{t}: 基準計測回 {r} からの変位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>Latest ({e}): |d| = {d:.2f} mm, σ = {s:.2f} mm, {sig}; management level {lvl}. Filled markers: significant.</source>
         <translation>最新 ({e}): |d| = {d:.2f} mm、σ = {s:.2f} mm、{sig}、管理レベル {lvl}。塗りつぶしの印は有意。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
@@ -6643,17 +6653,17 @@ File: {file}</source>
         <translation>このターゲット単独の最小検出変位（MDD）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="113"/>
         <source>MDD: the displacement the test detects with 80 % certainty in the least favourable direction; a smaller one can still be significant.</source>
         <translation>MDD：最も不利な方向でも検定が 80 % の確かさで検出する変位です。これより小さい変位でも有意になることがあります。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="122"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
         <source>d MMM yyyy</source>
         <translation>yyyy年M月d日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="127"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="129"/>
         <source>MMM yyyy</source>
         <translation>yyyy年M月</translation>
     </message>
@@ -6870,14 +6880,6 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/gui/report_dialog.py" line="166"/>
         <source>Report written: {0} ({1} pages).</source>
         <translation>報告書を書き出しました：{0}（{1} ページ）。</translation>
-    </message>
-</context>
-<context>
-    <name>view</name>
-    <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="231"/>
-        <source>Face view — {}</source>
-        <translation>正面図 — {}</translation>
     </message>
 </context>
 </TS>

@@ -16,7 +16,7 @@ series, as on the map.
 from qgis.core import (QgsCoordinateReferenceSystem, QgsLayerTree, QgsLayerTreeModel,
                        QgsRectangle, QgsSettings)
 from qgis.gui import QgsDockWidget, QgsLayerTreeView, QgsMapCanvas, QgsMapToolPan
-from qgis.PyQt.QtCore import QPointF, Qt, pyqtSignal
+from qgis.PyQt.QtCore import QCoreApplication, QPointF, Qt, pyqtSignal
 from qgis.PyQt.QtGui import QColor, QFont, QPen
 from qgis.PyQt.QtWidgets import (QAction, QLabel, QSplitter, QToolBar, QVBoxLayout,
                                  QWidget)
@@ -30,7 +30,8 @@ DRAW_ORDER = ("face_targets", "face_displacements", "face_ellipses", "face_strai
 
 def face_frame_name():
     """The face frame's name in the user's language."""
-    return FaceView.tr_static("Face frame (local: X along the face, Y up the dip, m)")
+    return QCoreApplication.translate("FaceView",
+                                      "Face frame (local: X along the face, Y up the dip, m)")
 
 
 def nice_length(metres):
@@ -163,11 +164,6 @@ class FaceView(QWidget):
                 "%g" % exag)
         return text
 
-    @staticmethod
-    def tr_static(text):
-        from qgis.PyQt.QtCore import QCoreApplication
-        return QCoreApplication.translate("FaceView", text)
-
     def extent(self):
         ext = QgsRectangle()
         for layer in self.layers:
@@ -228,7 +224,8 @@ def open_face_view(iface, layers, site_name=""):
     if not any(n in layers for n in FACE_LAYERS):
         return None
     view = FaceView(layers)
-    title = view.tr("Face view — {}").format(site_name) if site_name else view.windowTitle()
+    title = QCoreApplication.translate("FaceView", "Face view — {}").format(site_name) \
+        if site_name else view.windowTitle()
     main = iface.mainWindow()
     dock = QgsDockWidget(title, main)
     dock.setObjectName("RockPhotoFaceView")

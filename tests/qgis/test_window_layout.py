@@ -8,6 +8,7 @@ import re
 import pytest
 
 from test_desktop import SCREEN, _site, _wait, window  # noqa: F401 - a fixture
+from test_monitoring_map import slope_site  # noqa: F401 - a fixture
 
 #: the width QGIS 3.22 gives a dock on the right at 1366×768 (seen in its window)
 DOCK_WIDTH = 300
@@ -158,3 +159,28 @@ def test_time_series_dates_in_the_users_language_and_the_mdds_named(language, qt
     assert list(single.get_ydata()) == [17.2, 17.2]
     # the caption says why a significant point can sit below an MDD
     assert "MDD" in dlg.caption.text() and "18.07" in dlg.caption.text()
+
+
+def test_face_view_says_its_frame_and_arrows_in_the_users_language(language, slope_site,  # noqa: F811
+                                                                    qtbot):
+    from qgis.core import QgsProject
+
+    from rockphoto_plugin.app.monitoring_job import MonitoringRequest, monitor_epochs
+    from rockphoto_plugin.gui.face_view import FaceView
+    from rockphoto_plugin.gui.monitoring_map import add_monitoring_layers
+
+    sc, path, names = slope_site
+    res = monitor_epochs(MonitoringRequest(path, names[0], names[1:], crs="EPSG:6677",
+                                           georef=sc["ts_georef"], exaggeration=150))
+    project = QgsProject()
+    layers = add_monitoring_layers(path, "north slope", res.layers.exaggeration, project)
+    view = FaceView(layers)
+    qtbot.addWidget(view)
+    text = view.frame_label.text()
+    legend = [n.name() for n in view.legend_root.findLayers()]
+    if language == "ja":
+        assert "法面座標系" in text and "×150" in text and "拡大" in text, text
+        assert "ターゲット" in legend and "変位 (×150)" in legend, legend
+    else:
+        assert "Face frame" in text and "exaggerated ×150" in text, text
+        assert "Targets" in legend and "Displacements (×150)" in legend, legend
