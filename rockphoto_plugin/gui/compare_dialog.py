@@ -16,7 +16,8 @@ from qgis.gui import QgsFieldComboBox, QgsFileWidget, QgsMapLayerComboBox
 from qgis.PyQt.QtCore import Qt
 from qgis.PyQt.QtWidgets import (QButtonGroup, QCheckBox, QComboBox, QDialog, QDialogButtonBox,
                                  QDoubleSpinBox, QFormLayout, QGroupBox, QLabel,
-                                 QListWidget, QListWidgetItem, QRadioButton, QVBoxLayout)
+                                 QListWidget, QListWidgetItem, QRadioButton, QScrollArea,
+                                 QVBoxLayout, QWidget)
 
 from rockphoto_plugin.core.deformation.displacement import FAMILYWISE
 from rockphoto_plugin.core.errors import InputError
@@ -48,12 +49,32 @@ class CompareDialog(QDialog):
     oldest first; ``targets``: the reference run's targets (for a chosen
     stable set); ``crs``: the site's CRS (preselected)."""
 
+    def showEvent(self, event):  # noqa: N802 - Qt API
+        """As tall as its groups, but never taller than the screen it opens on."""
+        super().showEvent(event)
+        screen = self.screen() if hasattr(self, "screen") else None
+        room = screen.availableGeometry() if screen is not None else None
+        want = self.body.sizeHint().height() + self.buttons.sizeHint().height() + \
+            self.problem.sizeHint().height() + 48
+        if room is not None:
+            height = min(want, room.height() - 40)
+            width = min(max(self.width(), self.body.sizeHint().width() + 40), room.width())
+            self.resize(width, height)
+            frame = self.frameGeometry()
+            left = min(max(frame.x(), room.left()), room.right() + 1 - frame.width())
+            top = min(max(frame.y(), room.top()), room.bottom() + 1 - frame.height())
+            self.move(max(left, room.left()), max(top, room.top()))
+
     def __init__(self, epochs, targets=(), crs="", parent=None):
         super().__init__(parent)
         self.setWindowTitle(self.tr("Compare epochs"))
         self.setMinimumWidth(520)
         self._epochs = list(epochs)
-        layout = QVBoxLayout(self)
+        # the groups scroll; the problem line and the buttons stay below them, so the
+        # dialog fits a 1366×768 screen (its OK button was below the screen's edge)
+        self.body = QWidget()
+        layout = QVBoxLayout(self.body)
+        layout.setContentsMargins(0, 0, 0, 0)
 
         what = QGroupBox(self.tr("Epochs"))
         form = QFormLayout(what)
@@ -172,6 +193,13 @@ class CompareDialog(QDialog):
         gf.addRow(self.heights_note)
         layout.addWidget(geo)
 
+        self.scroll = QScrollArea()
+        self.scroll.setWidgetResizable(True)
+        self.scroll.setFrameShape(QScrollArea.NoFrame)
+        self.scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
+        self.scroll.setWidget(self.body)
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.scroll, 1)
         self.problem = QLabel()
         self.problem.setStyleSheet("color: #b00020")
         self.problem.setWordWrap(True)

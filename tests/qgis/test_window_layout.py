@@ -184,3 +184,25 @@ def test_face_view_says_its_frame_and_arrows_in_the_users_language(language, slo
     else:
         assert "Face frame" in text and "exaggerated ×150" in text, text
         assert "Targets" in legend and "Displacements (×150)" in legend, legend
+
+
+def test_compare_dialog_keeps_its_buttons_on_the_screen(language, qtbot):
+    """The comparison dialog (its groups grew with the total-station and check
+    rows) opened with its Compare button below a 768 px screen's edge: its
+    groups scroll, the buttons stay on the screen."""
+    from qgis.PyQt.QtCore import QPoint, QRect
+    from qgis.PyQt.QtWidgets import QDialogButtonBox
+
+    from rockphoto_plugin.gui.compare_dialog import CompareDialog
+
+    epochs = [("2026-%02d" % m, "2026-%02d-01" % m) for m in range(1, 13)]
+    dlg = CompareDialog(epochs, ["T%02d" % k for k in range(1, 41)], "EPSG:6677")
+    qtbot.addWidget(dlg)
+    dlg.show()
+    qtbot.waitExposed(dlg)
+    qtbot.wait(50)
+    room = dlg.screen().availableGeometry()
+    assert dlg.frameGeometry().height() <= room.height()
+    ok = dlg.buttons.button(QDialogButtonBox.Ok)
+    assert room.contains(QRect(ok.mapToGlobal(QPoint(0, 0)), ok.size())), (room, ok.geometry())
+    assert dlg.scroll.widget() is dlg.body and dlg.body.isAncestorOf(dlg.crs)
