@@ -200,8 +200,10 @@ def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_
     # what QGIS's message bar would show: without QGIS's own window, a failed transform
     # goes to the message log ("Cannot create transform between …")
     logged = []
-    QgsApplication.messageLog().messageReceived.connect(
-        lambda text, tag, level: logged.append(text))
+
+    def record(text, tag, level):
+        logged.append(text)
+    QgsApplication.messageLog().messageReceived.connect(record)
     sc, path, names = slope_site
     dock.open_site(path)
     _compare_with_ts(dock, monkeypatch, qtbot, sc["ts_georef"], check=sc["ts_check"])
@@ -271,6 +273,7 @@ def test_face_view_in_its_own_window_and_the_ts_check_table(dock, window, slope_
     qtbot.wait(100)
     assert dock.show_target_series(path, "T02").target == "T02"
     qtbot.wait(200)
+    QgsApplication.messageLog().messageReceived.disconnect(record)
     assert not [m for m in logged if "transform" in m.lower()], logged
 
     # the total-station check as a table (seed Table 5.2.2)
