@@ -212,57 +212,57 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="110"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="124"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="125"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="127"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="168"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
     </message>
@@ -471,247 +471,247 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CompareDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="53"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="70"/>
         <source>Compare epochs</source>
         <translation>計測回の比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="58"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="79"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="63"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="84"/>
         <source>The epoch every other one is compared with (usually the first survey)</source>
         <translation>他のすべての計測回を比較する基準の計測回（通常は初回計測）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="86"/>
         <source>Reference epoch:</source>
         <translation>基準計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="68"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="89"/>
         <source>Compared epochs:</source>
         <translation>比較する計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="71"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="92"/>
         <source>Stable points (datum of the comparison)</source>
         <translation>不動点（比較の座標基準）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="94"/>
         <source>Found automatically (targets that did not move significantly)</source>
         <translation>自動で選ぶ（有意に動いていないターゲット）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="75"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="96"/>
         <source>Chosen:</source>
         <translation>指定:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="94"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="115"/>
         <source>Tests and management levels</source>
         <translation>検定と管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="101"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="122"/>
         <source>Significance level α:</source>
         <translation>有意水準 α:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="124"/>
         <source>Holm (recommended)</source>
         <translation>Holm（推奨）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="124"/>
         <source>Bonferroni</source>
         <translation>Bonferroni</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="125"/>
         <source>None (each target alone)</source>
         <translation>なし（ターゲットごとに検定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="107"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="128"/>
         <source>Family-wise control:</source>
         <translation>多重検定の補正:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="130"/>
         <source>Rules (*.json)</source>
         <translation>規則 (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
         <source>Empty: the seed&apos;s Tables 5.1.1 and 5.1.2</source>
         <translation>空欄: 表5.1.1・表5.1.2の規則</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="132"/>
         <source>Level rules (JSON):</source>
         <translation>管理レベルの規則 (JSON):</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="135"/>
         <source>Map (georeferencing)</source>
         <translation>地図（座標変換）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="117"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="138"/>
         <source>Face view only (no georeferencing)</source>
         <translation>法面座標のみ（座標変換なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="119"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="140"/>
         <source>JGD2011 / Japan Plane Rectangular CS {}</source>
         <translation>JGD2011 / 平面直角座標系 第{}系</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="147"/>
         <source>Map CRS:</source>
         <translation>地図の座標系:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="133"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="154"/>
         <source>Total-station file:</source>
         <translation>トータルステーションのファイル:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="137"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="158"/>
         <source>From the column names (X,Y = north,east in the Japan Plane CSs)</source>
         <translation>列名から判断（平面直角座標系では X,Y = 北,東）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="139"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="160"/>
         <source>X = east, Y = north</source>
         <translation>X = 東、Y = 北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="140"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="161"/>
         <source>X = north, Y = east</source>
         <translation>X = 北、Y = 東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="141"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="162"/>
         <source>Columns X, Y:</source>
         <translation>X・Y 列:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="143"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="164"/>
         <source>Similarity (7 parameters, scale from the total station)</source>
         <translation>相似変換（7パラメータ、縮尺はトータルステーションから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="145"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="166"/>
         <source>Rigid (6 parameters, scale from the scale bars)</source>
         <translation>剛体変換（6パラメータ、縮尺はスケールバーから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="147"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="168"/>
         <source>Transformation:</source>
         <translation>変換:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="164"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="185"/>
         <source>Displacement arrows are drawn this many times their length</source>
         <translation>変位の矢印をこの倍率で描きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="166"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="187"/>
         <source>Arrow exaggeration:</source>
         <translation>矢印の拡大率:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="169"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="190"/>
         <source>Heights stay as the total station gives them (no geoid model is applied).</source>
         <translation>高さはトータルステーションの値のままです（ジオイドモデルは適用しません）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="180"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="208"/>
         <source>Compare</source>
         <translation>比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="269"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="297"/>
         <source>Choose at least one epoch to compare with the reference.</source>
         <translation>基準と比較する計測回を1つ以上選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="271"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="299"/>
         <source>Choose at least three stable targets (or let them be found automatically).</source>
         <translation>不動点のターゲットを3つ以上選んでください（または自動で選びます）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="303"/>
         <source>Choose the map CRS of the total-station file.</source>
         <translation>トータルステーションのファイルの座標系を選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="181"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="209"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="149"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="170"/>
         <source>Check points (optional):</source>
         <translation>検査点（任意）:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="188"/>
         <source>Error ellipses (95 %) as a layer</source>
         <translation>誤差楕円（95 %）をレイヤにする</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="149"/>
         <source>Total-station points:</source>
         <translation>トータルステーション点:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="151"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="172"/>
         <source>Total-station points (*.csv *.txt *.sim *.SIM)</source>
         <translation>トータルステーション点 (*.csv *.txt *.sim *.SIM)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="152"/>
         <source>Targets measured by total station in the map CRS (at least three): CSV or SIMA</source>
         <translation>地図の座標系でトータルステーションにより測ったターゲット（3点以上）：CSV または SIMA</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="156"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="177"/>
         <source>Name field:</source>
         <translation>点名のフィールド:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="157"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="178"/>
         <source>Height:</source>
         <translation>高さ:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="152"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="173"/>
         <source>Targets measured by total station to check the photogrammetry against (not used for the transformation): CSV or SIMA</source>
         <translation>写真測量の結果を照合するためにトータルステーションで測ったターゲット（座標変換には使いません）：CSV または SIMA</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="155"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="176"/>
         <source>Check point file:</source>
         <translation>検査点のファイル:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="203"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="231"/>
         <source>A point layer of the project with the total-station points, or none to read a file</source>
         <translation>トータルステーション点を持つプロジェクトのポイントレイヤ（なしにするとファイルから読みます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="206"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="234"/>
         <source>The field that holds the target names</source>
         <translation>ターゲット名を持つフィールド</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="210"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="238"/>
         <source>The field that holds the heights; empty: the Z of the geometry</source>
         <translation>高さを持つフィールド（空欄：ジオメトリの Z）</translation>
     </message>
@@ -1462,7 +1462,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="317"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="328"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
@@ -2432,7 +2432,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>破壊時刻予測：行いません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="342"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="353"/>
         <source>cannot write the GeoPackage: {msg}</source>
         <translation>GeoPackage に書き込めません：{msg}</translation>
     </message>
@@ -3350,47 +3350,47 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="66"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="69"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="70"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="79"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="86"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="66"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -3561,29 +3561,44 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>FaceView</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="33"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="98"/>
         <source>RockPhoto face view</source>
         <translation>RockPhoto 正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="38"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="107"/>
         <source>Zoom to the face</source>
         <translation>法面全体を表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="40"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="109"/>
         <source>Time series</source>
         <translation>経時変化</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="42"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="111"/>
         <source>Click a target or a strain triangle to see it over the epochs</source>
         <translation>ターゲットまたはひずみ三角形をクリックすると計測回ごとの経時変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="61"/>
-        <source>CRS: {}</source>
-        <translation>座標系：{}</translation>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="33"/>
+        <source>Face frame (local: X along the face, Y up the dip, m)</source>
+        <translation>法面座標系（局所：X は法面に沿って水平、Y は傾斜の上向き、m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="160"/>
+        <source>Coordinates: {}</source>
+        <translation>座標：{}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="163"/>
+        <source>displacement arrows exaggerated ×{}</source>
+        <translation>変位の矢印は ×{} に拡大</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="227"/>
+        <source>Face view — {}</source>
+        <translation>正面図 — {}</translation>
     </message>
 </context>
 <context>
@@ -4656,472 +4671,472 @@ Choose the camera they were taken with, or create it.</source>
         <translation>RockPhoto 調整結果</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
         <source>Adjustment run of this epoch</source>
         <translation>この計測回の調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
         <source>Refresh</source>
         <translation>更新</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σ0</source>
         <translation>σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σX σY σZ</source>
         <translation>σX σY σZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σXYZ</source>
         <translation>σXYZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>RMS of residuals</source>
         <translation>残差の RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Redundancy</source>
         <translation>冗長度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Iterations</source>
         <translation>反復回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Datum</source>
         <translation>データム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="291"/>
         <source>Rejected observations</source>
         <translation>棄却された観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="283"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="293"/>
         <source>w: normalised residual (data snooping); a rejected observation is left out of the adjustment.</source>
         <translation>w: 正規化残差 (データスヌーピング)。棄却された観測は調整から除外されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="289"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="299"/>
         <source>Largest residuals (kept observations)</source>
         <translation>大きい残差 (採用された観測)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="293"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="303"/>
         <source>Double-click: show the target in its photo</source>
         <translation>ダブルクリック: 写真上でターゲットを表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="304"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>Obs.</source>
         <translation>観測数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>RMS (px)</source>
         <translation>RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>max |v| (px)</source>
         <translation>最大 |v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="303"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="313"/>
         <source>Double-click: open the photo</source>
         <translation>ダブルクリック: 写真を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="306"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="316"/>
         <source>Residual vectors in the photo</source>
         <translation>写真上の残差ベクトル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="318"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="331"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>|value|/σ</source>
         <translation>|値|/σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>Parameters</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>Correlation</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="558"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="577"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="319"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="329"/>
         <source>Interior orientation</source>
         <translation>内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>Adjusted (m)</source>
         <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>v</source>
         <translation>v</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>w</source>
         <translation>w</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dX</source>
         <translation>dX</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dY</source>
         <translation>dY</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dZ</source>
         <translation>dZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Test</source>
         <translation>検定量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Limit</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="592"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="592"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="345"/>
         <source>Checks</source>
         <translation>検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="359"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="375"/>
         <source>Warnings</source>
         <translation>警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>v col (px)</source>
         <translation>v 列 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>v row (px)</source>
         <translation>v 行 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>|v| (px)</source>
         <translation>|v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="441"/>
         <source>Epoch {}</source>
         <translation>計測回 {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="442"/>
         <source>No result to show: {}</source>
         <translation>表示する結果がありません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="429"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="446"/>
         <source>Epoch {0} — run {1}</source>
         <translation>計測回 {0} — 計算 {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="431"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="448"/>
         <source>Run {0} · {1}</source>
         <translation>計算 {0} · {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="467"/>
         <source>{0}  ({1} px)</source>
         <translation>{0}  ({1} px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="467"/>
         <source>A posteriori standard deviation of unit weight; about 1 when the a-priori image sigma was right</source>
         <translation>単位重みの事後標準偏差。事前の画像σが適切なら約 1</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="458"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
         <source>Mean standard deviations of the target coordinates</source>
         <translation>ターゲット座標の標準偏差の平均</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="482"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="469"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="488"/>
         <source>{}, converged</source>
         <translation>{}、収束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="469"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="488"/>
         <source>{}, NOT converged</source>
         <translation>{}、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="494"/>
         <source>{0}, defined by {1} targets</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="479"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="498"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="480"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="499"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="515"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="534"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="515"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="534"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="544"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="563"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="548"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="567"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="558"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="577"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="586"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="586"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="605"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="592"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
         <source>Scale bars: none in this run</source>
         <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="592"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
         <source>Control points: none in this run</source>
         <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="670"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="689"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="709"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="454"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="471"/>
         <source>(scale arbitrary)</source>
         <translation>（縮尺は任意）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="455"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
         <source>No scale bar or control point: the network has no metric scale, its lengths are in an arbitrary unit.</source>
         <translation>スケールバーも基準点もありません：このネットワークには実寸の縮尺がなく、長さの単位は任意です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="343"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="359"/>
         <source>Lens model and precision checks</source>
         <translation>レンズモデルと精度の検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
         <source>Residual pattern per camera</source>
         <translation>カメラごとの残差パターン</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="370"/>
         <source>Lens</source>
         <translation>レンズ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="622"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="641"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="627"/>
         <source>Lens model &apos;{0}&apos;: added parameter groups kept: {1}.</source>
         <translation>レンズモデル '{0}'：採用した追加パラメータのグループ：{1}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="630"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="612"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="631"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="613"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="632"/>
         <source>too correlated</source>
         <translation>相関が高すぎる</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="615"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="634"/>
         <source>  {0}: {1} (F = {2}, p = {3}, largest correlation {4})</source>
         <translation>  {0}：{1}（F = {2}、p = {3}、最大の相関 {4}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="622"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="641"/>
         <source>Estimated: {0}</source>
         <translation>推定した要素：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="625"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="644"/>
         <source>Camera {0}: a systematic pattern of {1} px remains in {2} image cell(s).</source>
         <translation>カメラ {0}：{2} 個の画像セルに {1} px の系統的なパターンが残っています。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="629"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="648"/>
         <source>Camera {0}: no systematic residual pattern.</source>
         <translation>カメラ {0}：系統的な残差パターンはありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="652"/>
         <source>  residuals of neighbouring targets: correlation {0}</source>
         <translation>  隣接ターゲットの残差の相関：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="637"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="656"/>
         <source>External precision check (split by {0}): the two independent parts agree on {1} targets to {2} times their stated σ (X {3}, Y {4}, Z {5}). About 1: the stated precision holds; above it, the stated σ is optimistic by about that factor.</source>
         <translation>外部精度の検査（{0} で分割）：独立な二つの部分は {1} 個のターゲットで示された σ の {2} 倍で一致しました（X {3}、Y {4}、Z {5}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="645"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="664"/>
         <source>No split check in this run (adjust with --split-check camera, series or station to measure the external precision).</source>
         <translation>この計算には分割検査がありません（外部精度を測るには --split-check camera、series または station で調整してください）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="467"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="486"/>
         <source>not recorded (imported run)</source>
         <translation>記録なし（取り込んだ計算）</translation>
     </message>
@@ -5129,22 +5144,22 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="242"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="243"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="276"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="279"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="282"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="283"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
@@ -5154,337 +5169,337 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="307"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="310"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="309"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="325"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="350"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="348"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="406"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="401"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="417"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="419"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="426"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="426"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="976"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="964"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="426"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="426"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="444"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="484"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="477"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="486"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="479"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="512"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="500"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="503"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="491"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="494"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="514"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="502"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="504"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="542"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="530"/>
         <source>No site open: create one or open a site file (.gpkg).</source>
         <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="546"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="534"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="552"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="540"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="565"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="553"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="580"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="568"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="852"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="840"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="854"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="842"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="856"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="858"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="867"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="855"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="898"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="886"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="899"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="887"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="911"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="899"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="954"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="942"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="959"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="947"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="964"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="952"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1060"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1048"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1103"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1091"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1107"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1107"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1123"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1123"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1135"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1123"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1148"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1136"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1151"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1139"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1199"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1187"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1203"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1191"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1207"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1195"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1219"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1207"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="703"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="691"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1230"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1218"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1182"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1170"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
@@ -5494,7 +5509,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="547"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="535"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
@@ -5506,27 +5521,27 @@ File: {file}</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="357"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1311"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1327"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1315"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="787"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="775"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
         <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
@@ -5541,22 +5556,22 @@ File: {file}</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1298"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1286"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1333"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1321"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1413"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1409"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1425"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1421"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
@@ -5571,27 +5586,27 @@ File: {file}</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1256"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1244"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1260"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1248"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="361"/>
         <source>Report…</source>
         <translation>報告書…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="359"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="362"/>
         <source>The client report of the site (PDF, or a print layout to edit)</source>
         <translation>現場の報告書（PDF、または編集できる印刷レイアウト）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="678"/>
         <source>Runs</source>
         <translation>計算</translation>
     </message>
@@ -5616,77 +5631,77 @@ File: {file}</source>
         <translation>直前の比較のトータルステーション検証点（ΔE ΔN ΔH、RMS、外れ値）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="462"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="455"/>
         <source>Results…</source>
         <translation>結果…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="456"/>
         <source>Open the selected run in the results panel</source>
         <translation>選んだ計算を結果パネルで開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="678"/>
         <source>Runs ({})</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="714"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="702"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="924"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="912"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="924"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="912"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="944"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="976"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="964"/>
         <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
         <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1275"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1263"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1331"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1319"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1340"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1328"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="705"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="693"/>
         <source>{it} iterations{conv}</source>
         <translation>反復 {it} 回{conv}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="707"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="695"/>
         <source>imported run: iterations not recorded</source>
         <translation>取り込んだ計算：反復回数の記録なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="708"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="696"/>
         <source>Run {run}: σ0 = {s0} ({steps}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0}（{steps}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="712"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
         <source>(the run does not give its targets' σ)</source>
         <translation>（この計算にはターゲットの σ がありません）</translation>
     </message>
@@ -6610,32 +6625,32 @@ File: {file}</source>
 <context>
     <name>StrainDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="112"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="157"/>
         <source>Triangle {0} ({1}) — strain</source>
         <translation>三角形 {0}（{1}）— ひずみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="120"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="165"/>
         <source>area strain ± 2σ</source>
         <translation>面積ひずみ ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="173"/>
         <source>strain (10⁻⁶)</source>
         <translation>ひずみ (10⁻⁶)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>Latest ({e}): area strain {a:.0f} × 10⁻⁶ (σ {s:.0f}), {sig}.</source>
         <translation>最新 ({e}): 面積ひずみ {a:.0f} × 10⁻⁶（σ {s:.0f}）、{sig}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
@@ -6648,54 +6663,74 @@ File: {file}</source>
         <translation>ターゲット {} — 変位の経時変化</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="64"/>
-        <source>smallest detectable (MDD)</source>
-        <translation>最小検出変位 (MDD)</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="66"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="77"/>
         <source>|d| ± 2σ</source>
         <translation>|d| ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>east</source>
         <translation>東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>north</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>up</source>
         <translation>上</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="88"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
         <source>displacement (mm)</source>
         <translation>変位 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="89"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="97"/>
         <source>{t}: from reference epoch {r}</source>
         <translation>{t}: 基準計測回 {r} からの変位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>Latest ({e}): |d| = {d:.2f} mm, σ = {s:.2f} mm, {sig}; management level {lvl}. Filled markers: significant.</source>
         <translation>最新 ({e}): |d| = {d:.2f} mm、σ = {s:.2f} mm、{sig}、管理レベル {lvl}。塗りつぶしの印は有意。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>not significant</source>
         <translation>有意でない</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="69"/>
+        <source>MDD of the decision (all targets tested together)</source>
+        <translation>判定の最小検出変位（MDD、全ターゲットをまとめて検定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="74"/>
+        <source>MDD of this target tested alone</source>
+        <translation>このターゲット単独の最小検出変位（MDD）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="113"/>
+        <source>MDD: the displacement the test detects with 80 % certainty in the least favourable direction; a smaller one can still be significant.</source>
+        <translation>MDD：最も不利な方向でも検定が 80 % の確かさで検出する変位です。これより小さい変位でも有意になることがあります。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
+        <source>d MMM yyyy</source>
+        <translation>yyyy年M月d日</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="129"/>
+        <source>MMM yyyy</source>
+        <translation>yyyy年M月</translation>
     </message>
 </context>
 <context>
@@ -6910,14 +6945,6 @@ File: {file}</source>
         <location filename="../rockphoto_plugin/gui/report_dialog.py" line="166"/>
         <source>Report written: {0} ({1} pages).</source>
         <translation>報告書を書き出しました：{0}（{1} ページ）。</translation>
-    </message>
-</context>
-<context>
-    <name>view</name>
-    <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="117"/>
-        <source>Face view — {}</source>
-        <translation>正面図 — {}</translation>
     </message>
 </context>
 </TS>
