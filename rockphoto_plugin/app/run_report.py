@@ -31,11 +31,19 @@ _CORRELATION = re.compile(r"camera '(.*)': parameters (\w+) and (\w+) are correl
 WORST_RESIDUALS = 15
 
 
-def sigma_columns(values):
+#: what a length of a run without scale is written with instead of a unit
+SCALE_ARBITRARY = "(scale arbitrary: no scale bar or control)"
+
+
+def sigma_columns(values, scale_defined=True):
     """σ values (m) printed side by side in one unit: three significant digits
     (trailing zeros kept), in mm, or in µm when the largest is below 0.1 mm
     (a panel's 0.004 mm is not '0.00'); "–" for a missing one.  Returns
-    (texts, unit)."""
+    (texts, unit).  Without scale (``scale_defined`` False: a free network
+    with no scale bar or control) the values are the network's own arbitrary
+    units and the unit is None: the caller says "scale arbitrary" instead."""
+    if not scale_defined:
+        return ["%#.3g" % v if _finite(v) is not None else "–" for v in values], None
     finite = [v for v in values if _finite(v) is not None]
     unit, f = ("mm", 1e3) if not finite or max(finite) >= 1e-4 else ("µm", 1e6)
     return ["%#.3g" % (v * f) if _finite(v) is not None else "–" for v in values], unit
@@ -84,6 +92,29 @@ def format_model_length(metres, scale_defined=True, digits=3):
     if scale_defined:
         return format_length(metres, digits)
     return format_number(metres, digits)
+
+
+def run_sigmas(summary, points=None):
+    """(σX, σY, σZ) of a run in metres (None where not known): the summary's
+    own ``sigma_X``…, else a run imported from an ``adjust`` folder written by
+    the deformation tools (``sigma_XYZ`` as a list of the three), else the
+    RMS of the targets' σ from their covariances (``points``: the store's
+    ``result_points``, {target: (xyz, 3×3 covariance)})."""
+    own = [_finite(summary.get("sigma_" + a)) for a in "XYZ"]
+    if all(v is not None for v in own):
+        return tuple(own)
+    listed = summary.get("sigma_XYZ")
+    if isinstance(listed, (list, tuple)) and len(listed) == 3:
+        values = [_finite(v) for v in listed]
+        if all(v is not None for v in values):
+            return tuple(values)
+    if points:
+        cov = np.array([np.asarray(c, float) for _xyz, c in points.values()])
+        if cov.ndim == 3 and cov.shape[1:] == (3, 3):
+            var = np.mean(cov[:, [0, 1, 2], [0, 1, 2]], axis=0)
+            if np.all(np.isfinite(var)) and np.all(var >= 0):
+                return tuple(float(v) for v in np.sqrt(var))
+    return tuple(own)
 
 
 @dataclass
@@ -188,8 +219,12 @@ class RunReport:
 
     def sigma_text(self, axis):
         """"X", "Y", "Z" or "XYZ": the run's mean point sigma, in mm or µm
-        (a bare number when the run has no scale)."""
-        return self.length_text(self.get("sigma_" + axis))
+        (a bare number when the run has no scale); X, Y, Z also of a run
+        imported from an adjust folder that lists them (:func:`run_sigmas`)."""
+        if axis in ("X", "Y", "Z"):
+            return self.length_text(run_sigmas(self.summary)["XYZ".index(axis)])
+        value = self.get("sigma_" + axis)
+        return self.length_text(None if isinstance(value, (list, tuple)) else value)
 
     @property
     def datum(self):
