@@ -159,6 +159,8 @@ class RockPhotoPlugin:
                     self.iface.removeDockWidget(self.dock)
                 self.dock.deleteLater()
             self.dock = None
+            from rockphoto_plugin.gui import pg_connections
+            pg_connections.uninstall()          # credentials read stay in no memory
         self.dock_action = None
         for dialog in self._dialogs:
             if _alive(dialog):

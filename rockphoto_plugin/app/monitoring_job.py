@@ -20,6 +20,7 @@ from rockphoto_plugin.core.feedback import ProgressPart
 from .compare_job import CompareEpochsRequest, CompareEpochsResult, compare_epochs
 from .export_job import ExportLayersResult, SiteLayersRequest, site_layers
 from .jobs import NoFeedback
+from .site_names import is_postgres_name
 from .site_store import open_site
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
@@ -40,6 +41,7 @@ class MonitoringRequest:
     exaggeration: Optional[float] = None
     check: Optional[str] = None         # total-station check points (seed Table 5.2.2)
     ellipses: bool = False              # 95 % error ellipses as a layer
+    report: Optional[str] = None        # georef.json (default: beside the site file)
 
 
 @dataclass
@@ -74,11 +76,13 @@ def monitor_epochs(request, feedback=None):
         request.site, [request.reference] + list(request.epochs), compare=cmp.report,
         crs=request.crs or None, georef=request.georef, transform=request.transform,
         ts=request.check, ts_xy=request.ts_xy, exaggeration=request.exaggeration,
-        ellipses=request.ellipses), ProgressPart(feedback, 0.5, 1.0))
+        ellipses=request.ellipses, report=request.report), ProgressPart(feedback, 0.5, 1.0))
     return MonitoringResult(request.site, cmp, layers, georef)
 
 
 def _rows(site, layer, where, args, order="epoch_date, epoch_to"):
+    if is_postgres_name(site):
+        return _pg_rows(site, layer, where, args, order)
     db = sqlite3.connect(site)
     db.row_factory = sqlite3.Row
     try:
@@ -90,6 +94,24 @@ def _rows(site, layer, where, args, order="epoch_date, epoch_to"):
                                             % (layer, where, order), args)]
     finally:
         db.close()
+
+
+def _pg_rows(site, layer, where, args, order):
+    """The rows of a monitoring layer of a PostGIS site, dates as ISO text
+    (as the GeoPackage's)."""
+    from .postgis_layers import layer_tables
+    with open_site(site) as store:
+        if layer not in layer_tables(store):
+            return []
+        cur = store._db.execute('SELECT * FROM "%s"."%s" WHERE %s ORDER BY %s'
+                                % (store.schema, layer, where, order), args)
+        cols = [d[0] for d in cur.description]
+        rows = [dict(zip(cols, r)) for r in cur.fetchall()]
+    for r in rows:
+        for k, v in r.items():
+            if hasattr(v, "isoformat"):
+                r[k] = v.isoformat()
+    return rows
 
 
 def _epoch_dates(site):

@@ -87,5 +87,13 @@ def write_layers_into(db, schema, layers):
                         "rockphoto default style of %s" % layer.name))
 
 
+def layer_tables(store):
+    """The names of the monitoring layers in an open PostGIS site's schema
+    (the tables with a geometry column), sorted."""
+    return [r[0] for r in store._db.execute(
+        "SELECT f_table_name FROM public.geometry_columns WHERE f_table_schema = ? "
+        "ORDER BY f_table_name", (store.schema,)).fetchall()]
+
+
 def _literal(text):
     return "'" + str(text).replace("'", "''") + "'"

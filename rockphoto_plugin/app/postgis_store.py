@@ -34,10 +34,10 @@ from urllib.parse import parse_qsl, quote, urlsplit
 
 from rockphoto_plugin.core.messages import Message, QT_TRANSLATE_NOOP
 
-from .site_names import is_postgres_name, masked  # noqa: F401  (named here too)
+from .site_names import (QGIS_CONNECTION, SITE_KEY, is_postgres_name, keyword_values,  # noqa: F401
+                         masked, quoted, site_key, with_site)
 from .site_store import _SCHEMA, SiteError, SqlSiteStore
 
-SITE_KEY = re.compile(r"^[A-Za-z0-9_-]{1,40}$")
 REGISTRY = "public.rockphoto_sites"
 #: tables whose ``INSERT OR REPLACE`` replaces on this key
 _UPSERT_KEYS = {"rockphoto_site": ("key",), "rockphoto_cameras": ("name",),
@@ -46,6 +46,38 @@ _UPSERT_KEYS = {"rockphoto_site": ("key",), "rockphoto_cameras": ("name",),
 _ID_TABLES = {"rockphoto_site", "rockphoto_cameras", "rockphoto_control", "rockphoto_epochs",
               "rockphoto_photos", "rockphoto_observations", "rockphoto_scalebars",
               "rockphoto_runs"}
+
+
+#: how a QGIS connection becomes a libpq connection string (set by the plugin's
+#: GUI, which alone can read QGIS's settings and authentication configurations)
+_connection_resolver = None
+#: the surveyor's local folder of a site's photos (set by the plugin's GUI)
+_photo_root_resolver = None
+
+
+def set_connection_resolver(resolve):
+    """``resolve(connection name)`` -> libpq connection string (keywords,
+    with the user and password of the connection's authentication
+    configuration); None: QGIS connections cannot be used (the command line)."""
+    global _connection_resolver
+    _connection_resolver = resolve
+
+
+def set_photo_root_resolver(resolve):
+    """``resolve(site name)`` -> the local folder of the site's photos, or ''
+    for the site's own photo root; None: always the site's own."""
+    global _photo_root_resolver
+    _photo_root_resolver = resolve
+
+
+def _qgis_connection_dsn(connection, name):
+    if _connection_resolver is None:
+        raise SiteError(Message(QT_TRANSLATE_NOOP(
+                                "EngineMessages",
+                                "the QGIS connection '{value}' is known only inside QGIS; "
+                                "name the site with postgresql://… or service=… here"),
+                                value=connection), path=masked(name), field="qgis-connection")
+    return _connection_resolver(connection)
 
 
 def parse_site_name(name):
@@ -60,9 +92,13 @@ def parse_site_name(name):
         dsn = "%s://%s%s%s" % (parts.scheme, parts.netloc, parts.path,
                                "?" + rest if rest else "")
     else:
-        words = re.findall(r"(\w+)=('(?:[^'\\]|\\.)*'|\S*)", name)
-        ours = {k: v.strip("'") for k, v in words if k in ("site", "photo_root")}
-        dsn = " ".join("%s=%s" % (k, v) for k, v in words if k not in ("site", "photo_root"))
+        words = keyword_values(name)
+        ours = {k: v for k, v in words.items() if k in ("site", "photo_root")}
+        if QGIS_CONNECTION in words:
+            dsn = _qgis_connection_dsn(words[QGIS_CONNECTION], name)
+        else:
+            dsn = " ".join("%s=%s" % (k, quoted(v)) for k, v in words.items()
+                           if k not in ("site", "photo_root"))
     site = ours.get("site", "")
     if not SITE_KEY.match(site):
         raise SiteError(Message(QT_TRANSLATE_NOOP(
@@ -266,8 +302,7 @@ def list_sites(name):
     """[(site key, site name)] of the database a site name (or a URL
     without site=) points to."""
     label = masked(name)
-    dsn = parse_site_name(name if "site=" in str(name) else
-                          str(name) + ("&" if "?" in str(name) else "?") + "site=_")[0]
+    dsn = parse_site_name(name if site_key(name) else with_site(name, "_"))[0]
     conn = _connect(dsn, label)
     try:
         cur = conn.cursor()
@@ -432,8 +467,11 @@ class PostgisSiteStore(SqlSiteStore):
         except BaseException:
             conn.close()
             raise
-        store = cls(label, conn, site, photo_root if photo_root is not None else
-                    opts.get("photo_root", ""))
+        if photo_root is None:
+            photo_root = opts.get("photo_root", "")
+        if not photo_root and _photo_root_resolver is not None:
+            photo_root = _photo_root_resolver(label) or ""
+        store = cls(label, conn, site, photo_root)
         if not store.photo_root:
             store.photo_root = store.info().get("photo_root", "")
         return store

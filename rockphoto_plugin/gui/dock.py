@@ -17,7 +17,7 @@ from qgis.PyQt.QtGui import QIcon, QPixmap
 from qgis.PyQt.QtWidgets import (QAbstractItemView, QComboBox, QDateTimeEdit, QDialog,
                                  QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
                                  QHeaderView, QInputDialog, QLabel, QLineEdit, QListWidget,
-                                 QListWidgetItem,
+                                 QListWidgetItem, QMenu, QMessageBox,
                                  QPlainTextEdit, QProgressBar, QPushButton, QScrollArea,
                                  QSplitter, QStyledItemDelegate, QTableWidget, QTableWidgetItem,
                                  QTabWidget, QToolButton, QVBoxLayout, QWidget)
@@ -36,7 +36,9 @@ from rockphoto_plugin.core.photos import IMAGE_EXTENSIONS
 
 from rockphoto_plugin.app.run_report import format_model_length
 
-from . import tasks
+from rockphoto_plugin.app.site_names import is_postgres_name, site_key
+
+from . import pg_connections, tasks
 from .engine_messages import localize
 from .message_line import MessageLine
 from .run_list import RunList
@@ -258,7 +260,13 @@ class RockPhotoDock(QgsDockWidget):
         self.results_panel = None            # the results panel opened from here
         self._open_results_after = None      # (epoch, run) to show once a run is kept
         self._no_camera = []                 # photo files to add once a camera is chosen
+        self._offer_copy = None              # the site just copied: offer to open it
+        self._not_found_said = None          # (site, missing photos) said last
+        self._not_found_text = ""
         self.report_dialog = None
+        self.copy_task = None                # the running copy of the site
+        self.site_dialog = None              # the last Open/New/Copy site dialog
+        pg_connections.install()             # sites in QGIS's PostgreSQL connections
         self._build()
         self._set_site_label()
         self._update_buttons()
@@ -281,8 +289,21 @@ class RockPhotoDock(QgsDockWidget):
         self.settings_button.setIcon(_icon("settings.svg"))
         self.settings_button.setToolTip(self.tr("RockPhoto settings…"))
         self.settings_button.clicked.connect(self.edit_settings)
+        self.site_button = QToolButton()
+        self.site_button.setText(self.tr("Site"))
+        self.site_button.setToolTip(self.tr("Copy the site, see where it is kept and set "
+                                            "its photo folder"))
+        self.site_button.setPopupMode(QToolButton.InstantPopup)
+        self.site_button.setToolButtonStyle(Qt.ToolButtonTextOnly)
+        menu = QMenu(self.site_button)
+        self.copy_action = menu.addAction(self.tr("Copy site to…"))
+        self.copy_action.triggered.connect(lambda: self.copy_site_dialog())
+        self.properties_action = menu.addAction(self.tr("Site properties…"))
+        self.properties_action.triggered.connect(lambda: self.edit_site_properties())
+        self.site_button.setMenu(menu)
         top.addWidget(self.new_button)
         top.addWidget(self.open_button)
+        top.addWidget(self.site_button)
         top.addStretch(1)
         top.addWidget(self.settings_button)
         outer.addLayout(top)
@@ -540,32 +561,84 @@ class RockPhotoDock(QgsDockWidget):
     def _set_site_label(self):
         if self.store is None:
             self.site_label.setText(self.tr("No site open: create one or open a site file "
-                                            "(.gpkg)."))
+                                            "(.gpkg) or a site in a PostgreSQL database."))
             return
         info = self.store.info()
         crs = info.get("crs") or self.tr("local (face view)")
-        self.site_label.setText(self.tr("Site: {name}   CRS: {crs}\nFile: {file}").format(
-            name=info.get("name", ""), crs=crs, file=os.path.basename(self.store.path)))
+        if self.is_shared_site():
+            text = self.tr("Site: {name}   CRS: {crs}\nDatabase: {where}").format(
+                name=info.get("name", ""), crs=crs, where=self.site_place())
+        else:
+            text = self.tr("Site: {name}   CRS: {crs}\nFile: {file}").format(
+                name=info.get("name", ""), crs=crs, file=self.site_place())
+        if self.store.read_only:
+            text += "\n" + (self.tr("Read-only: this database role may read the site but "
+                                     "not change it.") if self.is_shared_site() else
+                             self.tr("Read-only: the site file cannot be written."))
+        self.site_label.setText(text)
         self.site_label.setToolTip(self.store.path)
 
+    def is_shared_site(self):
+        """True when the open site lives in a PostgreSQL database."""
+        return self.store is not None and is_postgres_name(self.store.path)
+
+    def site_place(self, name=None):
+        """Where a site is kept, short: its file's name, or 'connection ›
+        key' (the masked URL) of a site in a database."""
+        from .site_dialogs import where_stored
+        name = name if name is not None else self.store.path
+        return where_stored(self.tr, name)
+
+    def saved_connections(self):
+        """The names of the PostgreSQL connections saved in QGIS."""
+        return list(pg_connections.saved_connections())
+
+    def site_dialog_for(self, mode, title="", files=True):
+        """The Open/New/Copy site dialog (a hook for tests)."""
+        from .site_dialogs import SiteDialog
+        self.site_dialog = SiteDialog(mode, self.saved_connections(), title, files, self)
+        return self.site_dialog
+
     def new_site(self):
-        path, _ = QFileDialog.getSaveFileName(self, self.tr("New site"), "",
-                                              self.tr("Site GeoPackage (*.gpkg)"))
-        if not path:
-            return None
-        if not path.lower().endswith(".gpkg"):
-            path += ".gpkg"
-        name = os.path.splitext(os.path.basename(path))[0]
+        """A new site: a GeoPackage file (the file dialog when QGIS has no
+        PostgreSQL connection saved), or a site in a connection's database."""
+        photo_root = ""
+        if self.saved_connections():
+            dlg = self.site_dialog_for("new")
+            if dlg.exec_() != QDialog.Accepted or not dlg.site_name():
+                return None
+            path, name, photo_root = dlg.site_name(), dlg.site_title(), dlg.photo_folder()
+        else:
+            path, _ = QFileDialog.getSaveFileName(self, self.tr("New site"), "",
+                                                  self.tr("Site GeoPackage (*.gpkg)"))
+            if not path:
+                return None
+            if not path.lower().endswith(".gpkg"):
+                path += ".gpkg"
+            name = ""
+        name = name or (site_key(path) if is_postgres_name(path)
+                        else os.path.splitext(os.path.basename(path))[0])
         try:
             store = create_site(path, name)
+            if photo_root:
+                store.set_info("photo_root", photo_root)
+                store.photo_root = photo_root
         except (SiteError, OSError) as exc:
             self._error(exc)
             return None
         self._set_store(store)
-        self.show_message(self.tr("Site created: {}").format(os.path.basename(store.path)))
+        self.show_message(self.tr("Site created: {}").format(self.site_place()))
         return store.path
 
     def open_site_dialog(self):
+        """Open a site: a GeoPackage file (the file dialog when QGIS has no
+        PostgreSQL connection saved), or one of the sites in the database of
+        a saved connection."""
+        if self.saved_connections():
+            dlg = self.site_dialog_for("open")
+            if dlg.exec_() != QDialog.Accepted or not dlg.site_name():
+                return None
+            return self.open_site(dlg.site_name())
         path, _ = QFileDialog.getOpenFileName(self, self.tr("Open site"), "",
                                               self.tr("Site GeoPackage (*.gpkg)"))
         return self.open_site(path) if path else None
@@ -576,9 +649,90 @@ class RockPhotoDock(QgsDockWidget):
         except (SiteError, OSError) as exc:
             self._error(exc)
             return None
+        self._not_found_text = ""
         self._set_store(store)
-        self.show_message(self.tr("Site opened: {}").format(os.path.basename(store.path)))
+        text = self.tr("Site opened: {}").format(self.site_place())
+        if store.read_only:
+            text += " " + self.tr("(read-only)")
+        if self._not_found_text:          # said while filling the photos: say it again
+            self.show_message(text + "\n" + self._not_found_text, Qgis.MessageLevel.Warning)
+        else:
+            self.show_message(text)
         return store.path
+
+    # -- copying the site, its properties ---------------------------------------------------
+    def copy_site_dialog(self):
+        """Copy the open site: a GeoPackage site into a site of a saved
+        PostgreSQL connection, a site in a database into a GeoPackage file."""
+        if self.store is None:
+            return None
+        info = self.store.info()
+        if self.is_shared_site():
+            dlg = self.site_dialog_for("copy", info.get("name", ""), files=True)
+            dlg.place.setEnabled(False)          # a database site goes to a file
+        else:
+            if not self.saved_connections():
+                self.show_message(self.tr("Copying a site into a database needs a PostgreSQL "
+                                          "connection saved in QGIS (Browser › PostgreSQL › "
+                                          "New Connection…)."), Qgis.MessageLevel.Warning)
+                return None
+            dlg = self.site_dialog_for("copy", info.get("name") or os.path.splitext(
+                os.path.basename(self.store.path))[0], files=False)
+            dlg.photo_root.setFilePath(os.path.dirname(self.store.path))
+        if dlg.exec_() != QDialog.Accepted or not dlg.site_name():
+            return None
+        return self.copy_site(dlg.site_name(), dlg.site_title() or None,
+                              dlg.photo_folder() or None)
+
+    def copy_site(self, destination, name=None, photo_root=None):
+        """Copy the open site into the new site ``destination`` in a task
+        (progress, cancel; nothing of a failed or cancelled copy is kept),
+        then offer to open the copy."""
+        from rockphoto_plugin.app.site_copy import CopySiteRequest, copy_site_job
+        if self.store is None:
+            return None
+        req = CopySiteRequest(self.store.path, destination, name, photo_root)
+        return self._start(copy_site_job, req, self._copied, self.tr("Copying the site"))
+
+    def _copied(self, result):
+        n = sum(result.counts.values())
+        self.show_message(self.tr("Site copied to {where}: {n} rows ({epochs} epoch(s), "
+                                  "{photos} photo(s), {runs} run(s)).").format(
+            where=self.site_place(result.destination), n=n,
+            epochs=result.counts.get("rockphoto_epochs", 0),
+            photos=result.counts.get("rockphoto_photos", 0),
+            runs=result.counts.get("rockphoto_runs", 0)), Qgis.MessageLevel.Success)
+        self._offer_copy = result.destination
+
+    def open_copy_question(self, destination):
+        """Whether to open the copy just made (a hook for tests)."""
+        answer = QMessageBox.question(
+            self, self.tr("Copy site to"),
+            self.tr("The site was copied to {}. Open the copy now?").format(
+                self.site_place(destination)))
+        return answer == QMessageBox.Yes
+
+    def edit_site_properties(self):
+        """The site's properties: where it is kept, read-only or not, and for
+        a site in a database this computer's folder of its photos."""
+        from . import photo_roots
+        from .site_dialogs import SitePropertiesDialog
+        if self.store is None:
+            return None
+        dlg = self.properties_dialog = SitePropertiesDialog(self.store, self)
+        if dlg.exec_() != QDialog.Accepted:
+            return None
+        if self.is_shared_site():
+            folder = dlg.local_folder()
+            photo_roots.set_local_photo_root(self.store.path, folder)
+            self.store.photo_root = folder or self.store.info().get("photo_root", "")
+            self._thumbs.clear()
+            self.fill_photos()
+            for view in self._live_photo_views():
+                view.store.photo_root = self.store.photo_root
+                view.refresh()
+            return folder
+        return None
 
     def _set_store(self, store):
         self.close_site()
@@ -659,6 +813,8 @@ class RockPhotoDock(QgsDockWidget):
             b.setEnabled(site)
         self.new_button.setEnabled(not busy)
         self.open_button.setEnabled(not busy)
+        self.copy_action.setEnabled(site and not busy)
+        self.properties_action.setEnabled(site)
         self.cancel_button.setEnabled(busy)
         self.progress.setVisible(busy)
         self.cancel_button.setVisible(busy)
@@ -821,7 +977,7 @@ class RockPhotoDock(QgsDockWidget):
         if self.store is not None and epoch is not None:
             cams = {c.name: c for c in self.store.cameras()}
             counts = self.store.observation_counts(epoch)
-            missing = []
+            missing, not_found = [], []
             for p in self.store.photos(epoch):
                 r = self.photo_table.rowCount()
                 self.photo_table.insertRow(r)
@@ -861,8 +1017,33 @@ class RockPhotoDock(QgsDockWidget):
                     cells[k].setTextAlignment(Qt.AlignRight | Qt.AlignVCenter)
                 if not exists:
                     cells[COL_STATUS].setForeground(Qt.red)
+                    not_found.append((p.name, path))
             self._start_thumbnails(missing)
+            self._say_photos_not_found(not_found)
         self._filling = False
+
+    def _say_photos_not_found(self, not_found):
+        """For a site in a database: which photo was looked for where, and
+        the setting that says where (once per set of missing photos)."""
+        if not not_found or not self.is_shared_site():
+            return
+        said = (self.store.path, tuple(p for _, p in not_found))
+        if said == self._not_found_said:
+            return
+        self._not_found_said = said
+        from . import photo_roots
+        local = photo_roots.local_photo_root(self.store.path)
+        root = self.store.photo_root or self.tr("(none)")
+        origin = self.tr("this computer's photo folder for the site") if local else \
+            self.tr("the site's photo root")
+        name, path = not_found[0]
+        self._not_found_text = self.tr("Photo {photo} not found at {path} ({n} photo(s) of the "
+                                  "epoch missing); photos are looked for under {root} "
+                                  "({origin}): set the folder in Site › Site "
+                                  "properties….").format(photo=name, path=path or "-",
+                                                         n=len(not_found), root=root,
+                                                         origin=origin)
+        self.show_message(self._not_found_text, Qgis.MessageLevel.Warning)
 
     def photo_names(self):
         t = self.photo_table
@@ -1152,6 +1333,11 @@ class RockPhotoDock(QgsDockWidget):
             elif self._no_camera:
                 paths, self._no_camera = self._no_camera, []
                 self.ask_camera_for(paths)
+            elif self._offer_copy:
+                copy, self._offer_copy = self._offer_copy, None
+                if self.open_copy_question(copy):
+                    self.open_site(copy)
+                    return
             elif self.results_panel is not None and not sip.isdeleted(self.results_panel):
                 self.results_panel.refresh()
             for view in self._live_photo_views():     # their run and residuals
@@ -1311,8 +1497,17 @@ class RockPhotoDock(QgsDockWidget):
             alpha=choices.alpha, familywise=choices.familywise, rules=choices.rules,
             crs=choices.crs or None, georef=choices.georef, ts_xy=choices.axis_order,
             transform=choices.transform, exaggeration=choices.exaggeration,
-            check=choices.check, ellipses=choices.ellipses)
+            check=choices.check, ellipses=choices.ellipses,
+            report=self._georef_report_path())
         return self._start(monitor_epochs, req, self._compared, self.tr("Comparing"))
+
+    def _georef_report_path(self):
+        """georef.json beside the site file; for a site in a database in the
+        home folder under the site's key (as the report's PDF)."""
+        if not self.is_shared_site():
+            return None
+        return os.path.join(os.path.expanduser("~"), (site_key(self.store.path) or "site")
+                            + "_georef.json")
 
     def _compared(self, result):
         cmp = result.compare
@@ -1444,7 +1639,7 @@ class RockPhotoDock(QgsDockWidget):
         photo = self.selected_photo()
         for view in self.photo_views:     # one view per epoch: bring it up
             if view.epoch == epoch and view.store is not None and \
-                    os.path.samefile(view.store.path, self.store.path):
+                    self._same_site(view.store.path, self.store.path):
                 if photo and photo != view.photo:
                     view.show_photo(photo)
                 dock = view.parent()
@@ -1456,6 +1651,12 @@ class RockPhotoDock(QgsDockWidget):
         view = open_photo_view(self.iface, self.store.path, epoch, photo)
         self.photo_views.append(view)
         return view
+
+    @staticmethod
+    def _same_site(a, b):
+        if is_postgres_name(a) or is_postgres_name(b):
+            return a == b
+        return os.path.samefile(a, b)
 
     def _live_photo_views(self):
         return [v for v in self.photo_views if isinstance(v, QWidget) and not sip.isdeleted(v)

@@ -16,6 +16,7 @@ from qgis.gui import QgsMapToolIdentify
 from qgis.PyQt.QtCore import QCoreApplication, Qt, QTimer, pyqtSignal
 
 from rockphoto_plugin.app.gpkg_layers import layer_names
+from rockphoto_plugin.app.site_names import is_postgres_name
 
 #: layer name in the site file -> its name on the map (translated in layer_title)
 MAP_LAYERS = ("displacements", "strain", "targets", "stations", "ts_points", "ts_distances",
@@ -102,6 +103,36 @@ def translate_legend(layer):
             r.updateRangeLabel(k, tr(rng.label()))
 
 
+def site_id(site_path):
+    """How a layer names its site: the site file's absolute path, or the
+    name of a site in a database (which holds no password)."""
+    return site_path if is_postgres_name(site_path) else os.path.abspath(site_path)
+
+
+def site_layer_names(site_path):
+    """The monitoring layers a site holds (a GeoPackage's feature tables,
+    a PostGIS site's geometry tables)."""
+    if not is_postgres_name(site_path):
+        return layer_names(site_path)
+    from rockphoto_plugin.app.postgis_layers import layer_tables
+    from rockphoto_plugin.app.site_store import open_site
+    with open_site(site_path) as store:
+        return layer_tables(store)
+
+
+def site_layer(site_path, name, title):
+    """A monitoring layer of a site as a QgsVectorLayer: from the GeoPackage
+    (ogr), or from the site's schema through QGIS's postgres provider (a
+    QGIS connection's authentication configuration, never a password)."""
+    if not is_postgres_name(site_path):
+        return QgsVectorLayer("%s|layername=%s" % (site_path, name), title, "ogr")
+    from rockphoto_plugin.app.postgis_store import _schema, parse_site_name
+
+    from .pg_connections import layer_uri
+    schema = _schema(parse_site_name(site_path)[1])
+    return QgsVectorLayer(layer_uri(site_path, schema, name), title, "postgres")
+
+
 def _group(parent, name):
     g = parent.findGroup(name)
     return g if g is not None else parent.addGroup(name)
@@ -119,11 +150,11 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
     available" for each) even with their group unchecked.  They are returned
     with the others, for the face view's own canvas (:mod:`.face_view`)."""
     project = project or QgsProject.instance()
-    present = set(layer_names(site_path))
+    present = set(site_layer_names(site_path))
     root = project.layerTreeRoot()
     # drop this site's layers of an earlier run (the file's layers were replaced)
     for layer in list(project.mapLayers().values()):
-        if layer.customProperty(PROP_SITE) == os.path.abspath(site_path):
+        if layer.customProperty(PROP_SITE) == site_id(site_path):
             project.removeMapLayer(layer.id())
     site_group = _group(root, translate("MonitoringMap", "RockPhoto — {}").format(site_name))
     for child in list(site_group.children()):
@@ -140,13 +171,12 @@ def add_monitoring_layers(site_path, site_name, exaggeration=None, project=None,
         on_map = title == map_title or not georeferenced
         group = _group(site_group, title) if on_map else None
         for name in names:
-            layer = QgsVectorLayer("%s|layername=%s" % (site_path, name),
-                                   layer_title(name, exaggeration), "ogr")
+            layer = site_layer(site_path, name, layer_title(name, exaggeration))
             if not layer.isValid():
                 continue
             layer.loadDefaultStyle()          # renderer, labels and temporal settings
             translate_legend(layer)
-            layer.setCustomProperty(PROP_SITE, os.path.abspath(site_path))
+            layer.setCustomProperty(PROP_SITE, site_id(site_path))
             layer.setCustomProperty(PROP_NAME, name)
             if group is not None:
                 project.addMapLayer(layer, False)

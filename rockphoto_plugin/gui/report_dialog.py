@@ -58,7 +58,7 @@ class ReportDialog(QDialog):
         self.output = QgsFileWidget()
         self.output.setStorageMode(QgsFileWidget.SaveFile)
         self.output.setFilter("PDF (*.pdf)")
-        self.output.setFilePath(os.path.splitext(site_path)[0] + "_report.pdf")
+        self.output.setFilePath(default_report_path(site_path))
         self.output.fileChanged.connect(self._check)
         form.addRow(self.tr("PDF:"), self.output)
         self.problem = QLabel()
@@ -110,6 +110,16 @@ class ReportDialog(QDialog):
                              template=self.template.filePath() or None,
                              client=self.client.text().strip(),
                              surveyor=self.surveyor.text().strip())
+
+
+def default_report_path(site_path):
+    """Beside the site file; for a site in a database, in the home folder
+    under the site's key."""
+    from rockphoto_plugin.app.site_names import is_postgres_name, site_key
+    if is_postgres_name(site_path):
+        return os.path.join(os.path.expanduser("~"), (site_key(site_path) or "site")
+                            + "_report.pdf")
+    return os.path.splitext(site_path)[0] + "_report.pdf"
 
 
 def open_pdf(path):

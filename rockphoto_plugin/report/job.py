@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from typing import Optional, Sequence
 
 from rockphoto_plugin.app.jobs import Cancelled, NoFeedback
+from rockphoto_plugin.app.site_names import is_postgres_name
 from rockphoto_plugin.core.errors import InputError
 from rockphoto_plugin.core.feedback import ProgressPart
 from rockphoto_plugin.core.messages import QT_TRANSLATE_NOOP, Message
@@ -59,7 +60,7 @@ def check_request(req):
     if req.template and not os.path.isfile(req.template):
         raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")),
                          path=req.template, field="--template")
-    if req.site and not os.path.isfile(req.site):
+    if req.site and not is_postgres_name(req.site) and not os.path.isfile(req.site):
         raise InputError(Message(QT_TRANSLATE_NOOP("EngineMessages", "file missing")),
                          path=req.site, field="--site")
     check_output(req.out, "file")

@@ -314,3 +314,107 @@ def test_geopackage_schema_change_needs_a_postgis_migration():
     assert hashlib.sha256(_SCHEMA.encode()).hexdigest() == \
         "1e73e87888d934d9ab4d71cdf2354fc668d25618edc4fd3eff69646db3936253"
     assert postgis_store.PG_SCHEMA_VERSION == 2
+
+
+class _CancelAfter:
+    """A job feedback that cancels once ``n`` tables were announced."""
+
+    def __init__(self, n):
+        self.n, self.seen = n, []
+
+    def progress(self, fraction, text=None):
+        self.seen.append((fraction, text))
+
+    def is_canceled(self):
+        return len(self.seen) >= self.n
+
+
+def test_copy_cancelled_or_failed_midway_leaves_no_destination(db, tmp_path):
+    from rockphoto_plugin.app.jobs import Cancelled
+    from rockphoto_plugin.app.site_copy import TABLES, CopySiteRequest, copy_site_job
+    cluster, name = db
+    src = tmp_path / "a.gpkg"
+    with _adjusted_site(src):
+        pass
+    for cut in (1, 5, len(TABLES)):       # before anything, mid-way, after the last table
+        feedback = _CancelAfter(cut)
+        with pytest.raises(Cancelled):
+            copy_site_to(str(src), cluster.url(name, "cut"), feedback=feedback)
+        assert [t for _, t in feedback.seen] == list(TABLES[:cut])
+        assert list_sites(cluster.url(name)) == []
+    admin = cluster.connect(name)
+    cur = admin.cursor()
+    cur.execute("SELECT count(*) FROM pg_namespace WHERE nspname = 'site_cut'")
+    assert cur.fetchone()[0] == 0
+    admin.close()
+    # the job: progress up to 1, the photo root kept as the destination's
+    seen = _CancelAfter(10 ** 6)
+    result = copy_site_job(CopySiteRequest(str(src), cluster.url(name, "ok"),
+                                           photo_root=str(tmp_path)), seen)
+    assert result.counts["rockphoto_observations"] > 100
+    fractions = [f for f, _ in seen.seen]
+    assert fractions == sorted(fractions) and fractions[-1] == 1.0
+    with open_site(cluster.url(name, "ok")) as s:
+        assert s.info()["photo_root"] == str(tmp_path) and s.photo_root == str(tmp_path)
+    # back into a GeoPackage: cancelled, no file (nor its temporary) is left
+    back = tmp_path / "back.gpkg"
+    with pytest.raises(Cancelled):
+        copy_site_to(cluster.url(name, "ok"), str(back), feedback=_CancelAfter(4))
+    assert sorted(os.listdir(tmp_path)) == ["a.gpkg"]
+
+
+def test_qgis_connection_names_need_the_plugins_resolver(db, tmp_path):
+    from rockphoto_plugin.app.site_names import qgis_connection_site
+    cluster, name = db
+    site = qgis_connection_site("Office 'A' server", "north")
+    assert site == r"qgis-connection='Office \'A\' server' site=north"
+    with pytest.raises(SiteError) as err:          # the command line: no QGIS
+        open_site(site)
+    assert "known only inside QGIS" in str(err.value) and "\n" not in str(err.value)
+    asked = []
+    postgis_store.set_connection_resolver(
+        lambda conn: asked.append(conn) or cluster.dsn(name) + " password=hunter2")
+    postgis_store.set_photo_root_resolver(lambda site: str(tmp_path) if "north" in site else "")
+    try:
+        with create_site(site, "北") as s:
+            s.add_epoch(Epoch("e1"))
+            assert s.path == site                  # the name the jobs reopen it by
+            assert s.photo_root == str(tmp_path)
+        assert list_sites(qgis_connection_site("Office 'A' server")) == [("north", "北")]
+        with open_site(site) as s:
+            assert [e.name for e in s.epochs()] == ["e1"]
+        assert set(asked) == {"Office 'A' server"}
+        with pytest.raises(SiteError) as err:
+            open_site(qgis_connection_site("Office 'A' server", "west"))
+        assert "hunter2" not in str(err.value) and "no site 'west'" in str(err.value)
+    finally:
+        postgis_store.set_connection_resolver(None)
+        postgis_store.set_photo_root_resolver(None)
+
+
+def test_every_epoch_writing_method_checks_the_epochs_version():
+    """A store method that looks an epoch (or a photo of one) up and writes
+    must be in EPOCH_WRITES, which runs it in one transaction that claims
+    the epoch's version: a new such method cannot skip the conflict check."""
+    import inspect
+    import re
+
+    from rockphoto_plugin.app.site_store import GeoPackageSiteStore, SqlSiteStore
+    exempt = {"_write"}                  # the helper every write goes through
+    writing = set()
+    for cls in (SqlSiteStore, GeoPackageSiteStore, postgis_store.PostgisSiteStore):
+        for n, f in vars(cls).items():
+            if not inspect.isfunction(f) or n in exempt or hasattr(f, "__wrapped__"):
+                continue
+            src = inspect.getsource(f)
+            looks_up = re.search(r"_epoch_id\(|_photo_id\(", src) and n not in (
+                "_epoch_id", "_photo_id")
+            writes = re.search(r"_write\(|\b(INSERT|UPDATE|DELETE)\b|executemany|"
+                               r"self\.(%s)\(" % "|".join(postgis_store.EPOCH_WRITES), src)
+            if looks_up and writes:
+                writing.add(n)
+    assert writing >= {"update_epoch", "add_photo", "save_adjustment", "rename_targets"}
+    assert writing - set(postgis_store.EPOCH_WRITES) == set()
+    for n in postgis_store.EPOCH_WRITES:
+        method = getattr(postgis_store.PostgisSiteStore, n)
+        assert method.__wrapped__ is getattr(SqlSiteStore, n), n
