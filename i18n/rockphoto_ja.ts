@@ -212,57 +212,57 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="113"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="117"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="124"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="126"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="128"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="169"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
     </message>
@@ -977,7 +977,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="858"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="857"/>
         <source>a scale bar needs two different targets</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
@@ -1227,37 +1227,37 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' はまだ調整計算されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="470"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="469"/>
         <source>the file exists already; open it or choose another name</source>
         <translation>ファイルはすでにあります。それを開くか、別の名前を選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="476"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="475"/>
         <source>the folder does not exist</source>
         <translation>フォルダーがありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="498"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="497"/>
         <source>cannot create the site file: {msg}</source>
         <translation>現場ファイルを作成できません：{msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="511"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="510"/>
         <source>no such site file</source>
         <translation>その現場ファイルはありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="527"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="526"/>
         <source>not a GeoPackage ({msg})</source>
         <translation>GeoPackage ではありません（{msg}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="533"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="532"/>
         <source>not a GeoPackage</source>
         <translation>GeoPackage ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="537"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="536"/>
         <source>a GeoPackage, but not a rockphoto site (no rockphoto_site table)</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
@@ -1267,42 +1267,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="752"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="751"/>
         <source>no photo &apos;{photo}&apos; in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 '{photo}' はありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="790"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="789"/>
         <source>pixel coordinates must be finite numbers</source>
         <translation>画素座標は有限の数値である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="795"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="794"/>
         <source>sigma_px must be positive</source>
         <translation>sigma_px は正の値が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="853"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="852"/>
         <source>a scale bar needs a positive length and sigma</source>
         <translation>スケールバーには正の長さと標準偏差が必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="878"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="877"/>
         <source>control point &apos;{target}&apos;: coordinates must be finite and sigmas &gt;= 0</source>
         <translation>基準点 '{target}'：座標は有限、標準偏差は0以上である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="902"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="901"/>
         <source>epoch &apos;{epoch}&apos; has no photo</source>
         <translation>計測回 '{epoch}' には写真がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="914"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="913"/>
         <source>epoch &apos;{epoch}&apos; has no observation</source>
         <translation>計測回 '{epoch}' には観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="941"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="940"/>
         <source>control point &apos;{target}&apos; is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
@@ -1522,7 +1522,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>  不使用</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/monitoring_job.py" line="65"/>
+        <location filename="../rockphoto_plugin/app/monitoring_job.py" line="67"/>
         <source>choose the map CRS of the total-station file</source>
         <translation>トータルステーションのファイルの地図座標系を選んでください</translation>
     </message>
@@ -1532,7 +1532,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{reference}' と '{epoch}' に共通のコードターゲットが 3 点未満のため、コードなしターゲットの名前が一致しているかを確認できませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1020"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1019"/>
         <source>two targets of epoch &apos;{epoch}&apos; would get the same name</source>
         <translation>計測回 '{epoch}' の 2 つのターゲットが同じ名前になってしまいます</translation>
     </message>
@@ -2522,42 +2522,42 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には計算結果 {run_id} がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="553"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="552"/>
         <source>made by a newer rockphoto (site schema {version}, this one reads up to {SCHEMA_VERSION})</source>
         <translation>新しい rockphoto で作られています（現場スキーマ {version}。このバージョンが読めるのは {SCHEMA_VERSION} まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="652"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="651"/>
         <source>camera &apos;{name}&apos; is used by {n} photo(s); give them another camera first</source>
         <translation>カメラ '{name}' は {n} 枚の写真で使われています。先にそれらの写真に別のカメラを割り当ててください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="673"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="672"/>
         <source>&apos;{date}&apos; is not an ISO 8601 date/time</source>
         <translation>'{date}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="693"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="692"/>
         <source>no epoch &apos;{name}&apos; in this site</source>
         <translation>この現場には計測回 '{name}' がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="783"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="782"/>
         <source>unknown source &apos;{source}&apos; (use {value})</source>
         <translation>不明な出所 '{source}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="933"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="932"/>
         <source>scale bar {start}-{end}: a target is in no photo of epoch &apos;{epoch}&apos;; it was left out</source>
         <translation>スケールバー {start}-{end}：ターゲットが計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1032"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1031"/>
         <source>run {run_id} is not a run of epoch &apos;{epoch}&apos;</source>
         <translation>計算結果 {run_id} は計測回 '{epoch}' のものではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="1045"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="1044"/>
         <source>epoch &apos;{epoch}&apos; already holds target(s) {value}, which are not renamed</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
@@ -2802,7 +2802,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>書き出し：{n} 個のレイヤーを {path} に書き込みました（{layers}）。矢印 ×{factor:g}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/job.py" line="51"/>
+        <location filename="../rockphoto_plugin/report/job.py" line="52"/>
         <source>ja or en, not &apos;{value}&apos;</source>
         <translation>ja か en を指定してください（'{value}' は不可）</translation>
     </message>
@@ -2812,7 +2812,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>a4 か a3 を指定してください（'{value}' は不可）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/report/job.py" line="57"/>
+        <location filename="../rockphoto_plugin/report/job.py" line="58"/>
         <source>give --site or --epochs</source>
         <translation>現場（--site）か計測回（--epochs）を指定してください</translation>
     </message>
@@ -3172,7 +3172,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場をスキーマ {old} から {new} へ更新できません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_store.py" line="547"/>
+        <location filename="../rockphoto_plugin/app/site_store.py" line="546"/>
         <source>field &apos;schema_version&apos;: &apos;{value}&apos; is not a whole number (the site&apos;s table rockphoto_site is damaged)</source>
         <translation>項目 'schema_version': '{value}' は整数ではありません（現場ファイルの rockphoto_site テーブルが壊れています）</translation>
     </message>
@@ -3247,62 +3247,62 @@ Choose the camera they were taken with, or create it.</source>
         <translation>tscheck：相似変換の RMS {rms:.2f} mm（{n} 点）{left}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="68"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="104"/>
         <source>a PostgreSQL site name needs site=KEY (letters, digits, _ or -, at most 40)</source>
         <translation>PostgreSQL の現場名には site=キー が必要です（英字・数字・_・- で 40 文字まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="175"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="211"/>
         <source>the connection to the database was lost ({msg}); nothing of the unfinished change was saved</source>
         <translation>データベースとの接続が切れました（{msg}）。途中の変更は何も保存されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="181"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="217"/>
         <source>the database refused the request: {msg}</source>
         <translation>データベースが要求を拒否しました: {msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="187"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="223"/>
         <source>read-only: this database role may read the site but not change it; nothing was changed</source>
         <translation>読み取り専用: このデータベースロールは現場を読めますが変更できません。何も変更していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="239"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="275"/>
         <source>PostgreSQL sites need psycopg2 (Debian: python3-psycopg2)</source>
         <translation>PostgreSQL の現場には psycopg2 が必要です（Debian: python3-psycopg2）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="248"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="284"/>
         <source>cannot connect to the database: {msg}</source>
         <translation>データベースに接続できません: {msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="328"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="369"/>
         <source>the database holds a site &apos;{site}&apos; already; open it or choose another key</source>
         <translation>このデータベースには現場 '{site}' がすでにあります。それを開くか、別のキーを選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="382"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="417"/>
         <source>this database holds no rockphoto site</source>
         <translation>このデータベースには rockphoto の現場がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="390"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="425"/>
         <source>no site &apos;{site}&apos; in this database (it holds: {value})</source>
         <translation>このデータベースに現場 '{site}' はありません（あるのは: {value}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="412"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="447"/>
         <source>read-only: the site&apos;s schema {version} needs an upgrade to {SCHEMA_VERSION}, which this role may not do</source>
         <translation>読み取り専用: 現場スキーマ {version} は {SCHEMA_VERSION} への更新が必要ですが、このロールには更新の権限がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="507"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="545"/>
         <source>epoch &apos;{epoch}&apos; was changed by {user} at {time}; reload the site and do it again (nothing of this change was saved)</source>
         <translation>計測回 '{epoch}' は {user} が {time} に変更しました。現場を読み込み直してからやり直してください（この変更は何も保存されていません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_copy.py" line="32"/>
+        <location filename="../rockphoto_plugin/app/site_copy.py" line="40"/>
         <source>the destination site is not empty; copy into a new site</source>
         <translation>コピー先の現場が空ではありません。新しい現場にコピーしてください</translation>
     </message>
@@ -3311,51 +3311,66 @@ Choose the camera they were taken with, or create it.</source>
         <source>copied {n} rows into {site} ({tables})</source>
         <translation>{site} に {n} 行をコピーしました（{tables}）</translation>
     </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/pg_connections.py" line="46"/>
+        <source>the authentication configuration &apos;{value}&apos; of the QGIS connection &apos;{name}&apos; cannot be read (is the master password set?)</source>
+        <translation>QGIS の接続 '{name}' の認証設定 '{value}' を読めません（マスターパスワードは設定されていますか？）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/pg_connections.py" line="68"/>
+        <source>no PostgreSQL connection '{name}' is saved in QGIS (Browser › PostgreSQL)</source>
+        <translation>PostgreSQL の接続 '{name}' は QGIS に保存されていません（ブラウザ › PostgreSQL）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="75"/>
+        <source>the QGIS connection '{value}' is known only inside QGIS; name the site with postgresql://… or service=… here</source>
+        <translation>QGIS の接続 '{value}' は QGIS の中でしか使えません。ここでは postgresql://… か service=… で現場を指定してください</translation>
+    </message>
 </context>
 <context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="67"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="69"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="71"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="78"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="82"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="86"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="87"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="67"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -3688,72 +3703,72 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>MonitoringLegend</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="51"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="52"/>
         <source>level I stable</source>
         <translation>管理レベル I 安定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="52"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="53"/>
         <source>level II caution</source>
         <translation>管理レベル II 注意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="53"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="54"/>
         <source>level III abnormal</source>
         <translation>管理レベル III 異常</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="54"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="55"/>
         <source>level IV limit</source>
         <translation>管理レベル IV 限界</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="57"/>
         <source>reference epoch / no level</source>
         <translation>基準計測回／管理レベルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="57"/>
         <source>area strain &lt; −1000 µε (shortening)</source>
         <translation>面積ひずみ &lt; −1000 µε（縮み）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="57"/>
         <source>area strain &gt; +1000 µε (extension)</source>
         <translation>面積ひずみ &gt; +1000 µε（伸び）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="57"/>
         <source>total station: georeferencing target</source>
         <translation>トータルステーション: 座標変換に使うターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="57"/>
         <source>total station: target left out (does not fit)</source>
         <translation>トータルステーション: 除外したターゲット（整合しない）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="57"/>
         <source>total station: check point</source>
         <translation>トータルステーション: 検査点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="57"/>
         <source>photogrammetry − total station within 3σ</source>
         <translation>写真測量 − トータルステーション 3σ 以内</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="56"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="57"/>
         <source>outlier (&gt; 3σ)</source>
         <translation>外れ値（&gt; 3σ）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="87"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="88"/>
         <source>not significant (arrows ×{})</source>
         <translation>有意でない（矢印 ×{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="89"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="90"/>
         <source>significant, {level} (arrows ×{x})</source>
         <translation>有意、{level}（矢印 ×{x}）</translation>
     </message>
@@ -3761,52 +3776,52 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>MonitoringMap</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="33"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="34"/>
         <source>Displacements</source>
         <translation>変位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="34"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="35"/>
         <source>Area strain</source>
         <translation>面積ひずみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="35"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="36"/>
         <source>Targets</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="36"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="37"/>
         <source>Camera stations</source>
         <translation>カメラ位置</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="37"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="38"/>
         <source>Total-station points</source>
         <translation>トータルステーション点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="38"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="39"/>
         <source>Total-station distances</source>
         <translation>トータルステーション距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="39"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="40"/>
         <source>Error ellipses</source>
         <translation>誤差楕円</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="159"/>
         <source>RockPhoto — {}</source>
         <translation>RockPhoto — {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="133"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="164"/>
         <source>Map</source>
         <translation>地図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="134"/>
+        <location filename="../rockphoto_plugin/gui/monitoring_map.py" line="165"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>
@@ -5089,551 +5104,638 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="242"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="244"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="283"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="278"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="286"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="282"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="290"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="306"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="327"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="329"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="310"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="331"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="322"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="343"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="344"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="324"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="345"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="368"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="348"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="369"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="351"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="372"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="373"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="406"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="422"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="443"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="445"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="454"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="433"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="454"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="968"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1149"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="432"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="471"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="484"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="486"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="512"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="533"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="503"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="524"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="506"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="527"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="514"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="535"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="516"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="542"/>
-        <source>No site open: create one or open a site file (.gpkg).</source>
-        <translation>現場が開かれていません。新しい現場を作るか、現場ファイル (.gpkg) を開いてください。</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="546"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="567"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="552"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="612"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="642"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="565"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="630"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="642"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="580"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="654"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="844"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1000"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="848"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1004"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="850"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1006"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="859"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1015"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="890"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1071"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="891"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1072"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="903"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1084"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="946"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="951"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1132"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="956"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1137"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1052"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1233"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1095"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1276"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1292"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1292"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1296"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1296"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1300"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1300"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1308"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1140"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1321"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1143"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1324"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1191"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1377"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1195"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1381"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1199"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1385"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1211"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1397"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="701"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="857"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1222"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1408"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1174"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1360"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="296"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="317"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="547"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="572"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="295"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="316"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1315"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1502"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1319"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1514"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="779"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="935"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="355"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
         <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="365"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="386"/>
         <source>Time series on the map</source>
         <translation>地図上で経時変化を見る</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="368"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="389"/>
         <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1290"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1476"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1325"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1520"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1405"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1600"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1417"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1612"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="371"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="392"/>
         <source>Name targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="393"/>
         <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1248"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1434"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1252"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1438"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="358"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="379"/>
         <source>Report…</source>
         <translation>報告書…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="359"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="380"/>
         <source>The client report of the site (PDF, or a print layout to edit)</source>
         <translation>現場の報告書（PDF、または編集できる印刷レイアウト）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
         <source>Runs</source>
         <translation>計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="397"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="378"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="399"/>
         <source>The compared epochs on the face (X along the face, Y up the dip) in a window of their own</source>
         <translation>比較した計測回を正面図（X は法面に沿って水平、Y は傾斜の上向き）として別ウィンドウに表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="381"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="402"/>
         <source>TS check…</source>
         <translation>TS 検証…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="383"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="404"/>
         <source>The total-station check points of the last comparison (ΔE ΔN ΔH, RMS, outliers)</source>
         <translation>直前の比較のトータルステーション検証点（ΔE ΔN ΔH、RMS、外れ値）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="462"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="483"/>
         <source>Results…</source>
         <translation>結果…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="484"/>
         <source>Open the selected run in the results panel</source>
         <translation>選んだ計算を結果パネルで開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="690"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
         <source>Runs ({})</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="700"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="856"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="706"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="862"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="916"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1097"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="916"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1097"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="948"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1129"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="968"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1149"/>
         <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
         <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1267"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1453"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1323"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1518"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1332"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1527"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="293"/>
+        <source>Site</source>
+        <translation>現場</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
+        <source>Copy the site, see where it is kept and set its photo folder</source>
+        <translation>現場のコピー、保存場所の確認、写真フォルダーの設定</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="299"/>
+        <source>Copy site to…</source>
+        <translation>現場をコピー…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="301"/>
+        <source>Site properties…</source>
+        <translation>現場のプロパティ…</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="563"/>
+        <source>No site open: create one or open a site file (.gpkg) or a site in a PostgreSQL database.</source>
+        <translation>現場が開かれていません。新しく作るか、現場ファイル（.gpkg）または PostgreSQL データベースの現場を開いてください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
+        <source>Site: {name}   CRS: {crs}
+Database: {where}</source>
+        <translation>現場：{name}   座標系：{crs}
+データベース：{where}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="575"/>
+        <source>Read-only: this database role may read the site but not change it.</source>
+        <translation>読み取り専用：このデータベースロールは現場を読めますが変更できません。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="575"/>
+        <source>Read-only: the site file cannot be written.</source>
+        <translation>読み取り専用：現場ファイルに書き込めません。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="656"/>
+        <source>(read-only)</source>
+        <translation>（読み取り専用）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="675"/>
+        <source>Copying a site into a database needs a PostgreSQL connection saved in QGIS (Browser › PostgreSQL › New Connection…).</source>
+        <translation>現場をデータベースにコピーするには、QGIS に保存した PostgreSQL の接続が必要です（ブラウザ › PostgreSQL › 新しい接続…）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="695"/>
+        <source>Copying the site</source>
+        <translation>現場をコピー中</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="699"/>
+        <source>Site copied to {where}: {n} rows ({epochs} epoch(s), {photos} photo(s), {runs} run(s)).</source>
+        <translation>現場を {where} にコピーしました：{n} 行（計測回 {epochs}、写真 {photos}、計算 {runs}）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="709"/>
+        <source>Copy site to</source>
+        <translation>現場をコピー</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="709"/>
+        <source>The site was copied to {}. Open the copy now?</source>
+        <translation>現場を {} にコピーしました。コピーを開きますか？</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1036"/>
+        <source>(none)</source>
+        <translation>（なし）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1037"/>
+        <source>this computer&apos;s photo folder for the site</source>
+        <translation>この現場のこのコンピューターでの写真フォルダー</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1038"/>
+        <source>the site&apos;s photo root</source>
+        <translation>現場の写真ルート</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1040"/>
+        <source>Photo {photo} not found at {path} ({n} photo(s) of the epoch missing); photos are looked for under {root} ({origin}): set the folder in Site › Site properties….</source>
+        <translation>写真 {photo} が {path} にありません（この計測回で見つからない写真 {n} 枚）。写真は {root}（{origin}）の下で探しています。現場 › 現場のプロパティ… でフォルダーを設定してください。</translation>
     </message>
 </context>
 <context>
@@ -6543,6 +6645,207 @@ File: {file}</source>
     </message>
 </context>
 <context>
+    <name>SiteDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="43"/>
+        <source>Open site</source>
+        <translation>現場を開く</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="43"/>
+        <source>New site</source>
+        <translation>新しい現場</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="43"/>
+        <source>Copy site to</source>
+        <translation>現場をコピー</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="50"/>
+        <source>GeoPackage file</source>
+        <translation>GeoPackage ファイル</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="52"/>
+        <source>PostgreSQL: {}</source>
+        <translation>PostgreSQL：{}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="53"/>
+        <source>Site in:</source>
+        <translation>現場の場所：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="61"/>
+        <source>Site GeoPackage (*.gpkg)</source>
+        <translation>現場 GeoPackage (*.gpkg)</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="65"/>
+        <source>File:</source>
+        <translation>ファイル：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="74"/>
+        <source>Sites in this database:</source>
+        <translation>このデータベースの現場：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="74"/>
+        <source>Sites already there:</source>
+        <translation>既にある現場：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="78"/>
+        <source>letters, digits, _ or -, e.g. north_slope</source>
+        <translation>英字・数字・_・-（例 north_slope）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="83"/>
+        <source>The shared folder of the site&apos;s photos as this computer sees it; photo paths are kept relative to it</source>
+        <translation>このコンピューターから見た現場の共有写真フォルダー。写真のパスはここからの相対パスで保存されます</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="87"/>
+        <source>Site key:</source>
+        <translation>現場キー：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="88"/>
+        <source>Site name:</source>
+        <translation>現場名：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="89"/>
+        <source>Photo root:</source>
+        <translation>写真ルート：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="101"/>
+        <source>Open</source>
+        <translation>開く</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="101"/>
+        <source>Create</source>
+        <translation>作成</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="101"/>
+        <source>Copy</source>
+        <translation>コピー</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="146"/>
+        <source>This database holds no RockPhoto site yet: create one with New site… or Copy site to….</source>
+        <translation>このデータベースにはまだ RockPhoto の現場がありません。新しい現場… か 現場をコピー… で作ってください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="189"/>
+        <source>No such file: {}</source>
+        <translation>ファイルがありません：{}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="191"/>
+        <source>The file exists already; choose another name.</source>
+        <translation>ファイルが既にあります。別の名前を選んでください。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="197"/>
+        <source>The site key takes letters, digits, _ and - (at most 40).</source>
+        <translation>現場キーには英字・数字・_・- を使えます（40 文字まで）。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="201"/>
+        <source>The database holds a site &apos;{}&apos; already; choose another key.</source>
+        <translation>このデータベースには現場 '{}' が既にあります。別のキーを選んでください。</translation>
+    </message>
+</context>
+<context>
+    <name>SitePropertiesDialog</name>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="226"/>
+        <source>Site properties</source>
+        <translation>現場のプロパティ</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="231"/>
+        <source>Site name:</source>
+        <translation>現場名：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="236"/>
+        <source>Database:</source>
+        <translation>データベース：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="236"/>
+        <source>File:</source>
+        <translation>ファイル：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="237"/>
+        <source>CRS:</source>
+        <translation>座標系：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="237"/>
+        <source>local (face view)</source>
+        <translation>ローカル（正面図）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="238"/>
+        <source>Access:</source>
+        <translation>アクセス：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="238"/>
+        <source>read-only: this database role may read the site but not change it</source>
+        <translation>読み取り専用：このデータベースロールは現場を読めますが変更できません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="238"/>
+        <source>read-only: the file cannot be written</source>
+        <translation>読み取り専用：ファイルに書き込めません</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="238"/>
+        <source>read and write</source>
+        <translation>読み書き可</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="246"/>
+        <source>(none: photo paths are absolute)</source>
+        <translation>（なし：写真のパスは絶対パス）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="250"/>
+        <source>Photo root of the site:</source>
+        <translation>現場の写真ルート：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="252"/>
+        <source>Photo folder on this computer:</source>
+        <translation>このコンピューターの写真フォルダー：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="253"/>
+        <source>Where this computer sees the site&apos;s shared photo folder (another drive letter or mount point). Empty: the site&apos;s photo root. Kept in your QGIS settings, for this site only.</source>
+        <translation>このコンピューターから見た現場の共有写真フォルダー（別のドライブ文字やマウント先）。空欄なら現場の写真ルートを使います。この現場についてだけ、あなたの QGIS の設定に保存されます。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="259"/>
+        <source>Photo folder:</source>
+        <translation>写真フォルダー：</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="259"/>
+        <source>photo paths are relative to the site file&apos;s folder</source>
+        <translation>写真のパスは現場ファイルのフォルダーからの相対パスです</translation>
+    </message>
+</context>
+<context>
     <name>StrainDialog</name>
     <message>
         <location filename="../rockphoto_plugin/gui/time_series.py" line="112"/>
@@ -6827,22 +7130,22 @@ File: {file}</source>
 <context>
     <name>dock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="138"/>
         <source>The report needs an adjusted epoch: adjust one first.</source>
         <translation>報告書には調整計算済みの計測回が必要です：先に調整計算を行ってください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="146"/>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="156"/>
         <source>Writing the report</source>
         <translation>報告書を作成中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="159"/>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="169"/>
         <source>Report opened as the layout &apos;{0}&apos;.</source>
         <translation>報告書をレイアウト '{0}' として開きました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="166"/>
+        <location filename="../rockphoto_plugin/gui/report_dialog.py" line="176"/>
         <source>Report written: {0} ({1} pages).</source>
         <translation>報告書を書き出しました：{0}（{1} ページ）。</translation>
     </message>

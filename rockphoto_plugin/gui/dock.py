@@ -303,7 +303,6 @@ class RockPhotoDock(QgsDockWidget):
         self.site_button.setMenu(menu)
         top.addWidget(self.new_button)
         top.addWidget(self.open_button)
-        top.addWidget(self.site_button)
         top.addStretch(1)
         top.addWidget(self.settings_button)
         outer.addLayout(top)
@@ -311,7 +310,10 @@ class RockPhotoDock(QgsDockWidget):
         self.site_label.setTextFormat(Qt.PlainText)
         self.site_label.setWordWrap(True)
         self.site_label.setTextInteractionFlags(Qt.TextSelectableByMouse)
-        outer.addWidget(self.site_label)
+        site_row = QHBoxLayout()                 # the site's menu beside its name
+        site_row.addWidget(self.site_label, 1)
+        site_row.addWidget(self.site_button, 0, Qt.AlignTop)
+        outer.addLayout(site_row)
 
         self.view_button = QPushButton(_icon("photo.svg"), self.tr("Photo view…"))
         self.view_button.setToolTip(self.tr("Measure and edit the targets of the selected "

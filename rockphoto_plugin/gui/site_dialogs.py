@@ -224,7 +224,7 @@ class SitePropertiesDialog(QDialog):
         super().__init__(parent)
         self.store = store
         self.setWindowTitle(self.tr("Site properties"))
-        self.setMinimumWidth(560)
+        self.setMinimumWidth(600)
         info = store.info()
         form = QFormLayout(self)
         shared = is_postgres_name(store.path)
@@ -254,7 +254,8 @@ class SitePropertiesDialog(QDialog):
                                   "(another drive letter or mount point). Empty: the site's "
                                   "photo root. Kept in your QGIS settings, for this site only."))
             note.setWordWrap(True)
-            form.addRow("", note)
+            note.setMinimumWidth(440)
+            form.addRow(note)
         else:
             form.addRow(self.tr("Photo folder:"), QLabel(self.tr("photo paths are relative "
                                                               "to the site file's folder")))

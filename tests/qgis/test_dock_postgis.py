@@ -405,3 +405,26 @@ def test_compare_a_site_in_the_database_puts_its_postgis_layers_on_the_map(
     dock.select_epoch("2024-04")
     panel = dock.open_results()
     assert panel is not None and panel.store_path == name
+    panel.dock.close()
+
+    # the client report of the site in the database, from the dock
+    from qgis.PyQt.QtWidgets import QDialog
+
+    from rockphoto_plugin.gui import report_dialog
+    opened = []
+    monkeypatch.setattr(report_dialog, "open_pdf", opened.append)
+    out = str(tmp_path / "north.pdf")
+
+    def exec_(dlg):
+        assert dlg.output.filePath() == os.path.join(os.path.expanduser("~"),
+                                                     "north_report.pdf")
+        dlg.language.setCurrentIndex(dlg.language.findData("en"))
+        dlg.output.setFilePath(out)
+        assert dlg.buttons.button(dlg.buttons.Ok).isEnabled(), dlg.problem.text()
+        return QDialog.Accepted
+    monkeypatch.setattr(report_dialog.ReportDialog, "exec_", exec_)
+    dock.report_button.click()
+    assert dock.task is not None
+    qtbot.waitUntil(lambda: dock.task is None, timeout=90000)
+    assert opened == [out], dock.message.text()
+    assert os.path.getsize(out) > 10000
