@@ -504,25 +504,38 @@ class PostgisSiteStore(SqlSiteStore):
 
     @contextlib.contextmanager
     def transaction(self):
-        """All or nothing (nested calls join the outer transaction); at the
-        outer end the epochs this transaction changed are checked against
-        the versions this store read and get a new version."""
+        """All or nothing; at the outer end the epochs this transaction
+        changed are checked against the versions this store read and get a
+        new version.  A nested call is a savepoint: when it raises, its part
+        alone is undone (its epoch claims and row locks too) and the outer
+        transaction may go on."""
+        savepoint = None
         if self._depth == 0:
             self._db.wrote = False
             self._tx_epochs, self._tx_claimed = set(), {}
             self._db.execute(self._begin_sql)
+        else:
+            savepoint = ("rockphoto_%d" % self._depth, set(self._tx_epochs),
+                         dict(self._tx_claimed))
+            self._db.execute("SAVEPOINT " + savepoint[0])
         self._depth += 1
         try:
             yield self
         except BaseException:
             self._depth -= 1
-            if self._depth == 0:
+            if savepoint is not None:
+                with contextlib.suppress(Exception):
+                    self._db.conn.cursor().execute("ROLLBACK TO SAVEPOINT " + savepoint[0])
+                self._tx_epochs, self._tx_claimed = savepoint[1], savepoint[2]
+            elif self._depth == 0:
                 with contextlib.suppress(Exception):
                     self._db.conn.cursor().execute("ROLLBACK")
                 self._tx_epochs, self._tx_claimed = set(), {}
             raise
         self._depth -= 1
-        if self._depth == 0:
+        if savepoint is not None:
+            self._db.execute("RELEASE SAVEPOINT " + savepoint[0])
+        elif self._depth == 0:
             self._db.execute("COMMIT")
             self._seen.update((k, v) for k, v in self._tx_claimed.items() if v is not None)
             self._tx_epochs, self._tx_claimed = set(), {}

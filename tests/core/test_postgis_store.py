@@ -418,3 +418,29 @@ def test_every_epoch_writing_method_checks_the_epochs_version():
     for n in postgis_store.EPOCH_WRITES:
         method = getattr(postgis_store.PostgisSiteStore, n)
         assert method.__wrapped__ is getattr(SqlSiteStore, n), n
+
+
+def test_nested_transaction_is_a_savepoint(db):
+    """A failed inner change is undone alone (its epoch claim too); the outer
+    transaction goes on and commits the rest."""
+    cluster, name = db
+    url = cluster.url(name, "s")
+    _epoch_site(url)
+    with open_site(url) as s:
+        v1, v2 = s.epoch_version("e1")[0], s.epoch_version("e2")[0]
+        with s.transaction():
+            s.add_epoch(Epoch("e3"))
+            with pytest.raises(SiteError):
+                s.add_epoch(Epoch("e1"))                    # taken: the database refuses
+            with pytest.raises(RuntimeError):
+                with s.transaction():                       # claims e2, then fails
+                    s.set_observation(Observation("e2", "P1", "T7", 1.0, 1.0))
+                    raise RuntimeError("stop")
+            s.set_observation(Observation("e1", "P1", "T8", 3.0, 4.0))
+        assert [e.name for e in s.epochs()] == ["e1", "e2", "e3"]
+        assert [o.target for o in s.observations("e1")] == ["T1", "T8"]
+        assert [o.target for o in s.observations("e2")] == ["T1"]
+        assert s.epoch_version("e1")[0] == v1 + 1 and s.epoch_version("e2")[0] == v2
+    with open_site(url) as other:                           # and it was committed
+        assert [o.target for o in other.observations("e1")] == ["T1", "T8"]
+        other.set_observation(Observation("e2", "P1", "T9", 1.0, 1.0))   # no conflict
