@@ -39,6 +39,8 @@ from .site_names import (QGIS_CONNECTION, SITE_KEY, is_postgres_name, keyword_va
 from .site_store import _SCHEMA, SiteError, SqlSiteStore
 
 REGISTRY = "public.rockphoto_sites"
+#: seconds to wait for a server that does not answer (the dock lists sites in the UI thread)
+CONNECT_TIMEOUT_S = 10
 #: tables whose ``INSERT OR REPLACE`` replaces on this key
 _UPSERT_KEYS = {"rockphoto_site": ("key",), "rockphoto_cameras": ("name",),
                 "rockphoto_control": ("target",)}
@@ -278,8 +280,9 @@ def _connect(dsn, label):
                         path=label) from None
     _register_numpy()
     try:
+        extra = {} if "connect_timeout" in dsn else {"connect_timeout": CONNECT_TIMEOUT_S}
         conn = psycopg2.connect(dsn, application_name="rockphoto %s@%s" % (
-            getpass.getuser(), socket.gethostname()))
+            getpass.getuser(), socket.gethostname()), **extra)
     except psycopg2.Error as exc:
         raise SiteError(Message(QT_TRANSLATE_NOOP(
                                 "EngineMessages",

@@ -32,18 +32,24 @@ def _save_connection(name, cluster, db, user="", authcfg=""):
                       QgsDataSourceUri.SslPrefer, authcfg)
     md = QgsProviderRegistry.instance().providerMetadata("postgres")
     md.saveConnection(md.createConnection(uri.uri(False), {"saveUsername": bool(user)}), name)
+    _SAVED.append(name)
+
+
+_SAVED = []       # the connections the tests saved
 
 
 @pytest.fixture
 def connections():
-    """Saved PostgreSQL connections made by the test, removed afterwards."""
+    """Saved PostgreSQL connections made by the test, removed afterwards
+    (the other dock tests expect none: New site… would ask where)."""
     from qgis.core import QgsProviderRegistry
 
     md = QgsProviderRegistry.instance().providerMetadata("postgres")
-    before = set(md.connections())
     yield md
-    for name in set(md.connections()) - before:
-        md.deleteConnection(name)
+    while _SAVED:
+        name = _SAVED.pop()
+        if name in md.connections():
+            md.deleteConnection(name)
 
 
 @pytest.fixture
