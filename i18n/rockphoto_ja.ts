@@ -212,57 +212,57 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CameraDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="112"/>
         <source>Cameras of the site</source>
         <translation>現場のカメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
         <source>Width (px)</source>
         <translation>幅 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="115"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
         <source>Height (px)</source>
         <translation>高さ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="117"/>
         <source>Pixel size (mm)</source>
         <translation>画素寸法 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="117"/>
         <source>c (mm)</source>
         <translation>c (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="116"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="117"/>
         <source>xp (mm)</source>
         <translation>xp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="117"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="118"/>
         <source>yp (mm)</source>
         <translation>yp (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="127"/>
         <source>Add camera</source>
         <translation>カメラを追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="129"/>
         <source>Remove camera</source>
         <translation>カメラを削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="169"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="170"/>
         <source>row {}: a name and positive width, height, pixel size and c are needed</source>
         <translation>{} 行目：名前と、正の幅・高さ・画素寸法・c が必要です</translation>
     </message>
@@ -471,247 +471,247 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>CompareDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="53"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="70"/>
         <source>Compare epochs</source>
         <translation>計測回の比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="58"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="79"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="63"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="84"/>
         <source>The epoch every other one is compared with (usually the first survey)</source>
         <translation>他のすべての計測回を比較する基準の計測回（通常は初回計測）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="65"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="86"/>
         <source>Reference epoch:</source>
         <translation>基準計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="68"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="89"/>
         <source>Compared epochs:</source>
         <translation>比較する計測回:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="71"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="92"/>
         <source>Stable points (datum of the comparison)</source>
         <translation>不動点（比較の座標基準）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="94"/>
         <source>Found automatically (targets that did not move significantly)</source>
         <translation>自動で選ぶ（有意に動いていないターゲット）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="75"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="96"/>
         <source>Chosen:</source>
         <translation>指定:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="94"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="115"/>
         <source>Tests and management levels</source>
         <translation>検定と管理レベル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="101"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="122"/>
         <source>Significance level α:</source>
         <translation>有意水準 α:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="124"/>
         <source>Holm (recommended)</source>
         <translation>Holm（推奨）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="103"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="124"/>
         <source>Bonferroni</source>
         <translation>Bonferroni</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="104"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="125"/>
         <source>None (each target alone)</source>
         <translation>なし（ターゲットごとに検定）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="107"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="128"/>
         <source>Family-wise control:</source>
         <translation>多重検定の補正:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="109"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="130"/>
         <source>Rules (*.json)</source>
         <translation>規則 (*.json)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="110"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
         <source>Empty: the seed&apos;s Tables 5.1.1 and 5.1.2</source>
         <translation>空欄: 表5.1.1・表5.1.2の規則</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="111"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="132"/>
         <source>Level rules (JSON):</source>
         <translation>管理レベルの規則 (JSON):</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="114"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="135"/>
         <source>Map (georeferencing)</source>
         <translation>地図（座標変換）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="117"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="138"/>
         <source>Face view only (no georeferencing)</source>
         <translation>法面座標のみ（座標変換なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="119"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="140"/>
         <source>JGD2011 / Japan Plane Rectangular CS {}</source>
         <translation>JGD2011 / 平面直角座標系 第{}系</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="126"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="147"/>
         <source>Map CRS:</source>
         <translation>地図の座標系:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="133"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="154"/>
         <source>Total-station file:</source>
         <translation>トータルステーションのファイル:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="137"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="158"/>
         <source>From the column names (X,Y = north,east in the Japan Plane CSs)</source>
         <translation>列名から判断（平面直角座標系では X,Y = 北,東）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="139"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="160"/>
         <source>X = east, Y = north</source>
         <translation>X = 東、Y = 北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="140"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="161"/>
         <source>X = north, Y = east</source>
         <translation>X = 北、Y = 東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="141"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="162"/>
         <source>Columns X, Y:</source>
         <translation>X・Y 列:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="143"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="164"/>
         <source>Similarity (7 parameters, scale from the total station)</source>
         <translation>相似変換（7パラメータ、縮尺はトータルステーションから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="145"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="166"/>
         <source>Rigid (6 parameters, scale from the scale bars)</source>
         <translation>剛体変換（6パラメータ、縮尺はスケールバーから）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="147"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="168"/>
         <source>Transformation:</source>
         <translation>変換:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="164"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="185"/>
         <source>Displacement arrows are drawn this many times their length</source>
         <translation>変位の矢印をこの倍率で描きます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="166"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="187"/>
         <source>Arrow exaggeration:</source>
         <translation>矢印の拡大率:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="169"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="190"/>
         <source>Heights stay as the total station gives them (no geoid model is applied).</source>
         <translation>高さはトータルステーションの値のままです（ジオイドモデルは適用しません）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="180"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="208"/>
         <source>Compare</source>
         <translation>比較</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="269"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="297"/>
         <source>Choose at least one epoch to compare with the reference.</source>
         <translation>基準と比較する計測回を1つ以上選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="271"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="299"/>
         <source>Choose at least three stable targets (or let them be found automatically).</source>
         <translation>不動点のターゲットを3つ以上選んでください（または自動で選びます）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="275"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="303"/>
         <source>Choose the map CRS of the total-station file.</source>
         <translation>トータルステーションのファイルの座標系を選んでください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="181"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="209"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="149"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="170"/>
         <source>Check points (optional):</source>
         <translation>検査点（任意）:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="167"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="188"/>
         <source>Error ellipses (95 %) as a layer</source>
         <translation>誤差楕円（95 %）をレイヤにする</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="149"/>
         <source>Total-station points:</source>
         <translation>トータルステーション点:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="151"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="172"/>
         <source>Total-station points (*.csv *.txt *.sim *.SIM)</source>
         <translation>トータルステーション点 (*.csv *.txt *.sim *.SIM)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="131"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="152"/>
         <source>Targets measured by total station in the map CRS (at least three): CSV or SIMA</source>
         <translation>地図の座標系でトータルステーションにより測ったターゲット（3点以上）：CSV または SIMA</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="156"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="177"/>
         <source>Name field:</source>
         <translation>点名のフィールド:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="157"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="178"/>
         <source>Height:</source>
         <translation>高さ:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="152"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="173"/>
         <source>Targets measured by total station to check the photogrammetry against (not used for the transformation): CSV or SIMA</source>
         <translation>写真測量の結果を照合するためにトータルステーションで測ったターゲット（座標変換には使いません）：CSV または SIMA</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="155"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="176"/>
         <source>Check point file:</source>
         <translation>検査点のファイル:</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="203"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="231"/>
         <source>A point layer of the project with the total-station points, or none to read a file</source>
         <translation>トータルステーション点を持つプロジェクトのポイントレイヤ（なしにするとファイルから読みます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="206"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="234"/>
         <source>The field that holds the target names</source>
         <translation>ターゲット名を持つフィールド</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="210"/>
+        <location filename="../rockphoto_plugin/gui/compare_dialog.py" line="238"/>
         <source>The field that holds the heights; empty: the Z of the geometry</source>
         <translation>高さを持つフィールド（空欄：ジオメトリの Z）</translation>
     </message>
@@ -817,12 +817,12 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>EngineMessages</name>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="777"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="780"/>
         <source>the scale rests on one scale bar, {bar}: nothing checks its length (a second bar would)</source>
         <translation>縮尺はスケールバー {bar} の1本だけで決まっています：その長さを検査するものがありません（2本目があれば検査できます）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="205"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="206"/>
         <source>value missing</source>
         <translation>値がありません</translation>
     </message>
@@ -852,12 +852,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真を読み込めません（JPEG/TIFF/PNG 画像でないか、壊れています）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="235"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="238"/>
         <source>the control datum needs control points (--control)</source>
         <translation>control データムには基準点が必要です（--control）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="239"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="242"/>
         <source>control points only place the free network; they do not constrain it with datum &apos;{datum}&apos;</source>
         <translation>データム '{datum}' では基準点は自由網の位置決めにのみ使われ、拘束しません</translation>
     </message>
@@ -962,7 +962,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>事前解析は内部データム（inner）のみに対応しています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="234"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="235"/>
         <source>no camera listed</source>
         <translation>カメラが1台も記載されていません</translation>
     </message>
@@ -972,7 +972,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>写真が1枚も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="404"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="405"/>
         <source>no observation listed</source>
         <translation>観測が1つも記載されていません</translation>
     </message>
@@ -982,22 +982,22 @@ Choose the camera they were taken with, or create it.</source>
         <translation>スケールバーには異なる2点のターゲットが必要です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="443"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="444"/>
         <source>no scale bar listed</source>
         <translation>スケールバーが1本も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="468"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="469"/>
         <source>a sigma cannot be negative</source>
         <translation>標準偏差は負にできません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="484"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="485"/>
         <source>no control point listed</source>
         <translation>基準点が1点も記載されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="487"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="488"/>
         <source>none of the control points is in a photo</source>
         <translation>どの基準点も写真に写っていません</translation>
     </message>
@@ -1262,7 +1262,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>GeoPackage ですが rockphoto の現場ではありません（rockphoto_site テーブルがありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="147"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="174"/>
         <source>camera &apos;{camera}&apos; is not in this site</source>
         <translation>カメラ '{camera}' はこの現場にありません</translation>
     </message>
@@ -1307,17 +1307,17 @@ Choose the camera they were taken with, or create it.</source>
         <translation>基準点 '{target}' は計測回 '{epoch}' のどの写真にも写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="299"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="332"/>
         <source>uncoded targets not matched across the photos ({msg}); they keep their provisional ids</source>
         <translation>コードなしターゲットを写真間で対応付けられませんでした（{msg}）。仮の ID のままです</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="330"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="363"/>
         <source>polarity must be bright or dark</source>
         <translation>極性は bright か dark である必要があります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="341"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="374"/>
         <source>no photo {photo} in epoch &apos;{epoch}&apos;</source>
         <translation>計測回 '{epoch}' に写真 {photo} はありません</translation>
     </message>
@@ -1347,7 +1347,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>--ts の座標と、測定距離付きの --pairs の一方または両方を指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="831"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="834"/>
         <source> and {n} more</source>
         <translation> ほか {n} 点</translation>
     </message>
@@ -1387,12 +1387,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>不明</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="317"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="320"/>
         <source>approximate values</source>
         <translation>近似値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="466"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="469"/>
         <source>precision</source>
         <translation>精度</translation>
     </message>
@@ -1417,7 +1417,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>対応付け</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="383"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="416"/>
         <source>writing</source>
         <translation>書き込み中</translation>
     </message>
@@ -1462,7 +1462,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>現場に座標系がありません：座標系を選んでください（例：EPSG:6677）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="317"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="328"/>
         <source>exists and is not a GeoPackage: give a new file or a GeoPackage (a site)</source>
         <translation>既にあるファイルで GeoPackage ではありません：新しいファイルか GeoPackage（現場ファイル）を指定してください</translation>
     </message>
@@ -1582,87 +1582,87 @@ Choose the camera they were taken with, or create it.</source>
         <translation>項は最大 15 個です</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="146"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="149"/>
         <source>photo &apos;{image_names}&apos; has only {per_img} target(s) (at least {MIN_POINTS_PER_PHOTO} needed) and was left out</source>
         <translation>写真 '{image_names}' のターゲットは {per_img} 点だけです（{MIN_POINTS_PER_PHOTO} 点以上必要）。この写真を除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="158"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="161"/>
         <source>target &apos;{target_names}&apos; is seen in one photo only and was left out</source>
         <translation>ターゲット '{target_names}' は1枚の写真にしか写っていないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="230"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="233"/>
         <source>unknown datum &apos;{datum}&apos; (use {value})</source>
         <translation>不明なデータム '{datum}' です（{value} のいずれかを指定してください）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="267"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="270"/>
         <source>control point &apos;{target_names}&apos; is not intersected by the photos alone (fewer than two rays); it cannot be checked</source>
         <translation>基準点 '{target_names}' は写真だけでは前方交会できません（光線が2本未満）。検査できません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="310"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="313"/>
         <source>no usable observation is left (every photo has fewer than {MIN_POINTS_PER_PHOTO} targets or every target fewer than two rays)</source>
         <translation>使える観測が残っていません（どの写真もターゲットが {MIN_POINTS_PER_PHOTO} 点未満か、どのターゲットも光線が2本未満です）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="432"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="435"/>
         <source>data snooping stopped after {rounds} rounds with observations still above its level |w| &gt; {level:.2f} (the round limit)</source>
         <translation>データスヌーピングは {rounds} 回で打ち切りました（回数の上限）。棄却水準 |w| &gt; {level:.2f} を超える観測がまだ残っています</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="441"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="444"/>
         <source>target &apos;{target_names}&apos;: its rays do not intersect (nearly parallel); it was left out</source>
         <translation>ターゲット '{target_names}'：光線がほぼ平行で交わらないため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="458"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="461"/>
         <source>target &apos;{target_names}&apos; could not be intersected and was left out</source>
         <translation>ターゲット '{target_names}' は前方交会できなかったため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="471"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="474"/>
         <source>the adjustment did not converge in {iterations} iterations</source>
         <translation>調整計算は {iterations} 回の反復で収束しませんでした</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="476"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="479"/>
         <source>sigma0 is {sigma0:.1f}: the residuals are that many times the image sigma; either that sigma is too optimistic or the adjustment has not found the solution (start values far from it, a lens far from its nominal values, blunders): check the residuals before using the coordinates</source>
         <translation>σ0 が {sigma0:.1f} です（残差が画像座標の標準偏差のその倍の大きさです）。その標準偏差が小さすぎるか、調整計算が解に達していません（初期値が解から遠い、レンズが公称値から大きく外れている、過誤がある）。座標を使う前に残差を確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="485"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="488"/>
         <source>camera &apos;{cam}&apos;: parameters {p} and {q} are correlated ({rho:.3f})</source>
         <translation>カメラ '{cam}'：内部標定要素 {p} と {q} の相関が高い（{rho:.3f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="734"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="737"/>
         <source>scale bar {bar} was left out: its target {target_names} has no usable ray</source>
         <translation>スケールバー {bar} を除外しました：そのターゲット {target_names} に使える光線がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="752"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="755"/>
         <source>the scale bars {value} contradict each other (scale bar {bar}: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m, w = {w:.1f}) and the data cannot tell which is wrong: check their lengths and end targets</source>
         <translation>スケールバー {value} が互いに矛盾しています（スケールバー {bar}：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m、w = {w:.1f}）。どちらが誤りかデータからは判断できません：長さと両端のターゲットを確認してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="760"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="763"/>
         <source>scale bar {bar} disagrees with the network: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f}); it was rejected</source>
         <translation>スケールバー {bar} はネットワークと合いません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）。棄却しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="784"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="787"/>
         <source>scale bar {bar} fails its test: adjusted {adjusted_m:.6g} m, residual {v_m:.4g} m (w = {w:.1f})</source>
         <translation>スケールバー {bar} は検定に合格しません：調整値 {adjusted_m:.6g} m、残差 {v_m:.4g} m（w = {w:.1f}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="807"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="810"/>
         <source>{n} target(s) are far less precise than the others (3D sigma more than {ratio:g} x the median {value}) and are left out of the datum and of the summary&apos;s sigma: {names}{more}</source>
         <translation>{n} 点のターゲットは他よりはるかに精度が低く（3次元標準偏差が中央値 {value} の {ratio:g} 倍超）、データムと集計の標準偏差から除外しました：{names}{more}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="833"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="836"/>
         <source>{n} target(s) are seen under an intersection angle below {min_angle_deg:.0f}° (weak geometry): {names}{more}</source>
         <translation>{n} 点のターゲットは交会角が {min_angle_deg:.0f}° 未満です（弱い幾何条件）：{names}{more}</translation>
     </message>
@@ -1997,67 +1997,67 @@ Choose the camera they were taken with, or create it.</source>
         <translation>'{text}' は有限の数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="195"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="196"/>
         <source>must be positive, got {text}</source>
         <translation>正の値が必要です（{text}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="217"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="218"/>
         <source>camera &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>カメラ '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="246"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="247"/>
         <source>image &apos;{name}&apos; listed twice (first on line {seen})</source>
         <translation>写真 '{name}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="254"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="255"/>
         <source>camera &apos;{cam}&apos; is not in the cameras file</source>
         <translation>カメラ '{cam}' はカメラファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="265"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="266"/>
         <source>&apos;{epoch}&apos; is not an ISO 8601 date/time</source>
         <translation>'{epoch}' は ISO 8601 の日付・時刻ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="362"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="363"/>
         <source>image &apos;{img}&apos; is not in the images file</source>
         <translation>写真 '{img}' は写真ファイルにありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="374"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="375"/>
         <source>column {col:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>列座標 {col:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="381"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="382"/>
         <source>row {row:.2f} is outside photo '{img}' (0 … {n})</source>
         <translation>行座標 {row:.2f} が写真 '{img}' の範囲外です（0 … {n}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="392"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="393"/>
         <source>target &apos;{tgt}&apos; measured twice in photo &apos;{img}&apos; (first on line {seen})</source>
         <translation>ターゲット '{tgt}' が写真 '{img}' で2回測定されています（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="418"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="419"/>
         <source>target &apos;{t}&apos; has no image observation</source>
         <translation>ターゲット '{t}' には画像観測がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="433"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="434"/>
         <source>the scale bar {a}-{b} of {length:g} m is listed twice (first on line {seen})</source>
         <translation>長さ {length:g} m のスケールバー {a}-{b} が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="458"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="459"/>
         <source>control target &apos;{t}&apos; listed twice (first on line {seen})</source>
         <translation>基準点 '{t}' が2回あります（最初は {seen} 行目）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="474"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="475"/>
         <source>{path}, line {line}: control point &apos;{t}&apos; is in no photo; it was left out</source>
         <translation>{path}、{line} 行目：基準点 '{t}' はどの写真にも写っていないため除外しました</translation>
     </message>
@@ -2432,7 +2432,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>破壊時刻予測：行いません：{reason}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="342"/>
+        <location filename="../rockphoto_plugin/app/gpkg_layers.py" line="353"/>
         <source>cannot write the GeoPackage: {msg}</source>
         <translation>GeoPackage に書き込めません：{msg}</translation>
     </message>
@@ -2562,12 +2562,12 @@ Choose the camera they were taken with, or create it.</source>
         <translation>計測回 '{epoch}' には名前を変更しないターゲット {value} が既にあります</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="164"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="192"/>
         <source>{path}: epoch &apos;{epoch}&apos; has a photo named &apos;{name}&apos; already; it was left out</source>
         <translation>{path}：計測回 '{epoch}' にはすでに '{name}' という名前の写真があるため除外しました</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="371"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="404"/>
         <source>photo &apos;{name}&apos;: {msg}</source>
         <translation>写真 '{name}'：{msg}</translation>
     </message>
@@ -2872,7 +2872,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>QGIS が必要です：PyQGIS のある Python（Debian では /usr/bin/python3）で実行してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/adjustment.py" line="543"/>
+        <location filename="../rockphoto_plugin/core/adjustment.py" line="546"/>
         <source>robust start</source>
         <translation>ロバスト推定による過誤の事前除去</translation>
     </message>
@@ -3002,7 +3002,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>カメラ「{camera}」の写真 {n} 枚（{first}…）の EXIF に焦点距離がありません。レンズの焦点距離（mm）を入力してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/core/project_files.py" line="168"/>
+        <location filename="../rockphoto_plugin/core/project_files.py" line="169"/>
         <source>cannot be read as CSV ({reason}): not a rockphoto table?</source>
         <translation>CSV として読めません（{reason}）。rockphoto の表ではないのでは？</translation>
     </message>
@@ -3182,7 +3182,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>焦点距離は正の数（mm）で指定してください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/site_workflow.py" line="199"/>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="232"/>
         <source>{photo}: the photo&apos;s EXIF gives no camera (no focal length or pixel size): choose or create its camera</source>
         <translation>{photo}：写真の EXIF からカメラが分かりません（焦点距離・画素サイズがありません）：カメラを選ぶか作成してください</translation>
     </message>
@@ -3247,57 +3247,57 @@ Choose the camera they were taken with, or create it.</source>
         <translation>tscheck：相似変換の RMS {rms:.2f} mm（{n} 点）{left}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="104"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="106"/>
         <source>a PostgreSQL site name needs site=KEY (letters, digits, _ or -, at most 40)</source>
         <translation>PostgreSQL の現場名には site=キー が必要です（英字・数字・_・- で 40 文字まで）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="211"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="213"/>
         <source>the connection to the database was lost ({msg}); nothing of the unfinished change was saved</source>
         <translation>データベースとの接続が切れました（{msg}）。途中の変更は何も保存されていません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="217"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="219"/>
         <source>the database refused the request: {msg}</source>
         <translation>データベースが要求を拒否しました: {msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="223"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="225"/>
         <source>read-only: this database role may read the site but not change it; nothing was changed</source>
         <translation>読み取り専用: このデータベースロールは現場を読めますが変更できません。何も変更していません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="275"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="277"/>
         <source>PostgreSQL sites need psycopg2 (Debian: python3-psycopg2)</source>
         <translation>PostgreSQL の現場には psycopg2 が必要です（Debian: python3-psycopg2）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="284"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="287"/>
         <source>cannot connect to the database: {msg}</source>
         <translation>データベースに接続できません: {msg}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="369"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="372"/>
         <source>the database holds a site &apos;{site}&apos; already; open it or choose another key</source>
         <translation>このデータベースには現場 '{site}' がすでにあります。それを開くか、別のキーを選んでください</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="417"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="420"/>
         <source>this database holds no rockphoto site</source>
         <translation>このデータベースには rockphoto の現場がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="425"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="428"/>
         <source>no site &apos;{site}&apos; in this database (it holds: {value})</source>
         <translation>このデータベースに現場 '{site}' はありません（あるのは: {value}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="447"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="450"/>
         <source>read-only: the site&apos;s schema {version} needs an upgrade to {SCHEMA_VERSION}, which this role may not do</source>
         <translation>読み取り専用: 現場スキーマ {version} は {SCHEMA_VERSION} への更新が必要ですが、このロールには更新の権限がありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="545"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="561"/>
         <source>epoch &apos;{epoch}&apos; was changed by {user} at {time}; reload the site and do it again (nothing of this change was saved)</source>
         <translation>計測回 '{epoch}' は {user} が {time} に変更しました。現場を読み込み直してからやり直してください（この変更は何も保存されていません）</translation>
     </message>
@@ -3312,6 +3312,26 @@ Choose the camera they were taken with, or create it.</source>
         <translation>{site} に {n} 行をコピーしました（{tables}）</translation>
     </message>
     <message>
+        <location filename="../rockphoto_plugin/core/jobs.py" line="68"/>
+        <source>holds an adjustment&apos;s result ({files}) that this pre-analysis would not replace, so the folder would mix two runs: give another --out</source>
+        <translation>調整計算の結果（{files}）があり、この事前解析では置き換えられないため、フォルダー内に二つの計算結果が混在します。別の --out を指定してください</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/datum.py" line="164"/>
+        <source>targets with &gt;= {min_rays} rays and an intersection sigma within {max_ratio:g} x the median</source>
+        <translation>{min_rays} 枚以上の写真に写り、前方交会の標準偏差が中央値の {max_ratio:g} 倍以内のターゲット</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/core/datum.py" line="167"/>
+        <source>every intersected target (too few with &gt;= {min_rays} rays)</source>
+        <translation>前方交会できたすべてのターゲット（{min_rays} 枚以上の写真に写るものが少なすぎるため）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/app/site_workflow.py" line="204"/>
+        <source>{path}: named &apos;{name}&apos; (another photo of epoch &apos;{epoch}&apos; has the file name &apos;{file}&apos;)</source>
+        <translation>{path}: '{name}' と命名しました（計測回 '{epoch}' の別の写真のファイル名が '{file}' のため）</translation>
+    </message>
+    <message>
         <location filename="../rockphoto_plugin/gui/pg_connections.py" line="46"/>
         <source>the authentication configuration &apos;{value}&apos; of the QGIS connection &apos;{name}&apos; cannot be read (is the master password set?)</source>
         <translation>QGIS の接続 '{name}' の認証設定 '{value}' を読めません（マスターパスワードは設定されていますか？）</translation>
@@ -3322,7 +3342,7 @@ Choose the camera they were taken with, or create it.</source>
         <translation>PostgreSQL の接続 '{name}' は QGIS に保存されていません（ブラウザ › PostgreSQL）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/app/postgis_store.py" line="75"/>
+        <location filename="../rockphoto_plugin/app/postgis_store.py" line="77"/>
         <source>the QGIS connection '{value}' is known only inside QGIS; name the site with postgresql://… or service=… here</source>
         <translation>QGIS の接続 '{value}' は QGIS の中でしか使えません。ここでは postgresql://… か service=… で現場を指定してください</translation>
     </message>
@@ -3330,47 +3350,47 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>EpochDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="67"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="68"/>
         <source>Edit epoch</source>
         <translation>計測回の編集</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="71"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="72"/>
         <source>e.g. 2026-10 or 1st survey</source>
         <translation>例：2026-10、第1回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="80"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="81"/>
         <source>e.g. overcast, 12 °C</source>
         <translation>例：曇り、12 °C</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="83"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
         <source>Name:</source>
         <translation>名前：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="84"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
         <source>Date and time:</source>
         <translation>日時：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="85"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="86"/>
         <source>Operator:</source>
         <translation>計測者：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="86"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="87"/>
         <source>Weather:</source>
         <translation>天候：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="87"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="88"/>
         <source>Notes:</source>
         <translation>備考：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="67"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="68"/>
         <source>New epoch</source>
         <translation>新しい計測回</translation>
     </message>
@@ -3541,29 +3561,44 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>FaceView</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="33"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="98"/>
         <source>RockPhoto face view</source>
         <translation>RockPhoto 正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="38"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="107"/>
         <source>Zoom to the face</source>
         <translation>法面全体を表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="40"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="109"/>
         <source>Time series</source>
         <translation>経時変化</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="42"/>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="111"/>
         <source>Click a target or a strain triangle to see it over the epochs</source>
         <translation>ターゲットまたはひずみ三角形をクリックすると計測回ごとの経時変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="61"/>
-        <source>CRS: {}</source>
-        <translation>座標系：{}</translation>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="33"/>
+        <source>Face frame (local: X along the face, Y up the dip, m)</source>
+        <translation>法面座標系（局所：X は法面に沿って水平、Y は傾斜の上向き、m）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="160"/>
+        <source>Coordinates: {}</source>
+        <translation>座標：{}</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="163"/>
+        <source>displacement arrows exaggerated ×{}</source>
+        <translation>変位の矢印は ×{} に拡大</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/face_view.py" line="227"/>
+        <source>Face view — {}</source>
+        <translation>正面図 — {}</translation>
     </message>
 </context>
 <context>
@@ -4636,467 +4671,467 @@ Choose the camera they were taken with, or create it.</source>
         <translation>RockPhoto 調整結果</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="241"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
         <source>Adjustment run of this epoch</source>
         <translation>この計測回の調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="244"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="249"/>
         <source>Refresh</source>
         <translation>更新</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σ0</source>
         <translation>σ0</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σX σY σZ</source>
         <translation>σX σY σZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>σXYZ</source>
         <translation>σXYZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>RMS of residuals</source>
         <translation>残差の RMS</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Redundancy</source>
         <translation>冗長度</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Iterations</source>
         <translation>反復回数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="257"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="265"/>
         <source>Datum</source>
         <translation>データム</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Rejected</source>
         <translation>棄却</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="281"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="291"/>
         <source>Rejected observations</source>
         <translation>棄却された観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="283"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="293"/>
         <source>w: normalised residual (data snooping); a rejected observation is left out of the adjustment.</source>
         <translation>w: 正規化残差 (データスヌーピング)。棄却された観測は調整から除外されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="289"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="299"/>
         <source>Largest residuals (kept observations)</source>
         <translation>大きい残差 (採用された観測)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="293"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="303"/>
         <source>Double-click: show the target in its photo</source>
         <translation>ダブルクリック: 写真上でターゲットを表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="304"/>
         <source>Residuals</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>Obs.</source>
         <translation>観測数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>RMS (px)</source>
         <translation>RMS (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="298"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
         <source>max |v| (px)</source>
         <translation>最大 |v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="303"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="313"/>
         <source>Double-click: open the photo</source>
         <translation>ダブルクリック: 写真を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="306"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="316"/>
         <source>Residual vectors in the photo</source>
         <translation>写真上の残差ベクトル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="308"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="318"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="321"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="331"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Parameter</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Value</source>
         <translation>値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>σ</source>
         <translation>σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>|value|/σ</source>
         <translation>|値|/σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="312"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="322"/>
         <source>Unit</source>
         <translation>単位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>Parameters</source>
         <translation>パラメータ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="315"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
         <source>Correlation</source>
         <translation>相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="554"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="574"/>
         <source>High correlations</source>
         <translation>高い相関</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="319"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="329"/>
         <source>Interior orientation</source>
         <translation>内部標定要素</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>Adjusted (m)</source>
         <translation>調整値 (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="325"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
         <source>v</source>
         <translation>v</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>w</source>
         <translation>w</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Control point</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dX</source>
         <translation>dX</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dY</source>
         <translation>dY</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>dZ</source>
         <translation>dZ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Test</source>
         <translation>検定量</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="328"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="338"/>
         <source>Limit</source>
         <translation>限界値</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="335"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="345"/>
         <source>Checks</source>
         <translation>検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="359"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="375"/>
         <source>Warnings</source>
         <translation>警告</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="362"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="378"/>
         <source>v col (px)</source>
         <translation>v 列 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>v row (px)</source>
         <translation>v 行 (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="363"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="379"/>
         <source>|v| (px)</source>
         <translation>|v| (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="424"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="441"/>
         <source>Epoch {}</source>
         <translation>計測回 {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="425"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="442"/>
         <source>No result to show: {}</source>
         <translation>表示する結果がありません: {}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="429"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="446"/>
         <source>Epoch {0} — run {1}</source>
         <translation>計測回 {0} — 計算 {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="431"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="448"/>
         <source>Run {0} · {1}</source>
         <translation>計算 {0} · {1}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="467"/>
         <source>{0}  ({1} px)</source>
         <translation>{0}  ({1} px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="450"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="467"/>
         <source>A posteriori standard deviation of unit weight; about 1 when the a-priori image sigma was right</source>
         <translation>単位重みの事後標準偏差。事前の画像σが適切なら約 1</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="458"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
         <source>Mean standard deviations of the target coordinates</source>
         <translation>ターゲット座標の標準偏差の平均</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="463"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="482"/>
         <source>{} px</source>
         <translation>{} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="466"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="485"/>
         <source>{}, converged</source>
         <translation>{}、収束</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="466"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="485"/>
         <source>{}, NOT converged</source>
         <translation>{}、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="491"/>
         <source>{0}, defined by {1} targets</source>
         <translation>{0}、{1} 点のターゲットで定義</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="475"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="495"/>
         <source>{} observation(s)</source>
         <translation>{} 観測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="476"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="496"/>
         <source>Warnings ({})</source>
         <translation>警告 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="511"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="531"/>
         <source>Rejected observations ({})</source>
         <translation>棄却された観測 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="511"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="531"/>
         <source>Rejected observations: none</source>
         <translation>棄却された観測: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="540"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="560"/>
         <source>fixed</source>
         <translation>固定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="544"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="564"/>
         <source>Not significant: |value| &lt; 3 σ</source>
         <translation>有意でない: |値| &lt; 3σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="554"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="574"/>
         <source>High correlations: none</source>
         <translation>高い相関: なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="582"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="602"/>
         <source>yes</source>
         <translation>はい</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="582"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="602"/>
         <source>no</source>
         <translation>いいえ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
         <source>Scale bars: none in this run</source>
         <translation>スケールバー: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="588"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
         <source>Control points: none in this run</source>
         <translation>基準点: この計算にはなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="666"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="686"/>
         <source>No warnings.</source>
         <translation>警告はありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="686"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="706"/>
         <source>{0}: RMS {1} px</source>
         <translation>{0}: RMS {1} px</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="454"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="471"/>
         <source>(scale arbitrary)</source>
         <translation>（縮尺は任意）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="455"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="472"/>
         <source>No scale bar or control point: the network has no metric scale, its lengths are in an arbitrary unit.</source>
         <translation>スケールバーも基準点もありません：このネットワークには実寸の縮尺がなく、長さの単位は任意です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="343"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="359"/>
         <source>Lens model and precision checks</source>
         <translation>レンズモデルと精度の検査</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="352"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="368"/>
         <source>Residual pattern per camera</source>
         <translation>カメラごとの残差パターン</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="354"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="370"/>
         <source>Lens</source>
         <translation>レンズ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="638"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="604"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="624"/>
         <source>Lens model &apos;{0}&apos;: added parameter groups kept: {1}.</source>
         <translation>レンズモデル '{0}'：採用した追加パラメータのグループ：{1}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="607"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="627"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="608"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="628"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="609"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="629"/>
         <source>too correlated</source>
         <translation>相関が高すぎる</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="611"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="631"/>
         <source>  {0}: {1} (F = {2}, p = {3}, largest correlation {4})</source>
         <translation>  {0}：{1}（F = {2}、p = {3}、最大の相関 {4}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="618"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="638"/>
         <source>Estimated: {0}</source>
         <translation>推定した要素：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="621"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="641"/>
         <source>Camera {0}: a systematic pattern of {1} px remains in {2} image cell(s).</source>
         <translation>カメラ {0}：{2} 個の画像セルに {1} px の系統的なパターンが残っています。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="625"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="645"/>
         <source>Camera {0}: no systematic residual pattern.</source>
         <translation>カメラ {0}：系統的な残差パターンはありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="629"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="649"/>
         <source>  residuals of neighbouring targets: correlation {0}</source>
         <translation>  隣接ターゲットの残差の相関：{0}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="633"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="653"/>
         <source>External precision check (split by {0}): the two independent parts agree on {1} targets to {2} times their stated σ (X {3}, Y {4}, Z {5}). About 1: the stated precision holds; above it, the stated σ is optimistic by about that factor.</source>
         <translation>外部精度の検査（{0} で分割）：独立な二つの部分は {1} 個のターゲットで示された σ の {2} 倍で一致しました（X {3}、Y {4}、Z {5}）。約 1 なら示された精度は妥当で、それより大きければ示された σ はほぼその倍率だけ楽観的です。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/results_panel.py" line="641"/>
+        <location filename="../rockphoto_plugin/gui/results_panel.py" line="661"/>
         <source>No split check in this run (adjust with --split-check camera, series or station to measure the external precision).</source>
         <translation>この計算には分割検査がありません（外部精度を測るには --split-check camera、series または station で調整してください）。</translation>
     </message>
@@ -5104,636 +5139,636 @@ Choose the camera they were taken with, or create it.</source>
 <context>
     <name>RockPhotoDock</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="244"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="245"/>
         <source>RockPhoto site</source>
         <translation>RockPhoto 現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="283"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="284"/>
         <source>New site…</source>
         <translation>新しい現場…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="286"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="287"/>
         <source>Open site…</source>
         <translation>現場を開く…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="290"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="291"/>
         <source>RockPhoto settings…</source>
         <translation>RockPhoto の設定…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="327"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="329"/>
         <source>Epochs</source>
         <translation>計測回</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="329"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="330"/>
         <source>Add epoch…</source>
         <translation>計測回を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="331"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="332"/>
         <source>Edit epoch…</source>
         <translation>計測回を編集…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="343"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="346"/>
         <source>Photos</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="344"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="347"/>
         <source>Control points</source>
         <translation>基準点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="345"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="348"/>
         <source>Scale bars</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="368"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="373"/>
         <source>Detect targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="369"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="374"/>
         <source>Find the targets in the epoch&apos;s photos (clicked and edited targets are kept)</source>
         <translation>計測回の写真からターゲットを検出します（クリック・編集したターゲットは残ります）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="372"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="377"/>
         <source>Adjust</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="373"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="378"/>
         <source>Bundle adjustment of the epoch (kept as a new run)</source>
         <translation>計測回のバンドル調整計算（新しい計算結果として保存）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="427"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="424"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="443"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="440"/>
         <source>Add photos…</source>
         <translation>写真を追加…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="445"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="442"/>
         <source>Cameras…</source>
         <translation>カメラ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="449"/>
         <source>Photo</source>
         <translation>写真</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="449"/>
         <source>Name</source>
         <translation>名前</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="454"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
         <source>Camera</source>
         <translation>カメラ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="454"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="450"/>
         <source>Size (px)</source>
         <translation>サイズ (px)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1149"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1139"/>
         <source>Focal length</source>
         <translation>焦点距離</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="449"/>
         <source>Targets</source>
         <translation>ターゲット数</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="453"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="449"/>
         <source>Status</source>
         <translation>状態</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="471"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="467"/>
         <source>Drop photo files here to add them to the epoch</source>
         <translation>写真ファイルをここにドロップすると計測回に追加されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="505"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="500"/>
         <source>Add row</source>
         <translation>行を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="507"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="502"/>
         <source>Delete rows</source>
         <translation>行を削除</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="533"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="523"/>
         <source>Import CSV…</source>
         <translation>CSV を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="524"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="514"/>
         <source>Target</source>
         <translation>ターゲット</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="527"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="517"/>
         <source>A sigma of 0 holds that coordinate fixed</source>
         <translation>σ = 0 の座標は固定されます</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="535"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="525"/>
         <source>Import bar library…</source>
         <translation>スケールバー台帳を読み込む…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="527"/>
         <source>Bar</source>
         <translation>スケールバー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="527"/>
         <source>From</source>
         <translation>始点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="527"/>
         <source>To</source>
         <translation>終点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="527"/>
         <source>Length (m)</source>
         <translation>長さ (m)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="537"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="527"/>
         <source>σ (mm)</source>
         <translation>σ (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="567"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="557"/>
         <source>local (face view)</source>
         <translation>ローカル（正面図）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="612"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="602"/>
         <source>New site</source>
         <translation>新しい現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="642"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="632"/>
         <source>Site GeoPackage (*.gpkg)</source>
         <translation>現場 GeoPackage (*.gpkg)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="630"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="620"/>
         <source>Site created: {}</source>
         <translation>現場を作成しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="642"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="632"/>
         <source>Open site</source>
         <translation>現場を開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="654"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="644"/>
         <source>Site opened: {}</source>
         <translation>現場を開きました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1000"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="990"/>
         <source>file missing</source>
         <translation>ファイルなし</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1002"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="992"/>
         <source>not measured</source>
         <translation>未計測</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1004"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="994"/>
         <source>too few targets</source>
         <translation>ターゲット不足</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1006"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="996"/>
         <source>measured</source>
         <translation>計測済み</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1015"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1005"/>
         <source>Double-click to choose another camera</source>
         <translation>ダブルクリックでカメラを変更</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1071"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1061"/>
         <source>Photos ({})</source>
         <translation>写真 ({})</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1072"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1062"/>
         <source>Add photos to the epoch</source>
         <translation>計測回に写真を追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1084"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1074"/>
         <source>Adding photos</source>
         <translation>写真の追加</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1117"/>
         <source>{n} photo(s) added.</source>
         <translation>写真を {n} 枚追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1132"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1122"/>
         <source>New camera(s) from EXIF: {}. Check them in Cameras….</source>
         <translation>EXIF から新しいカメラ：{}。「カメラ…」で確認してください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1137"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1127"/>
         <source>Left out:</source>
         <translation>追加されなかったもの：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1233"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1223"/>
         <source>row {}, {}: &apos;{}&apos; is not a number</source>
         <translation>{} 行目、{}：「{}」は数値ではありません</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1276"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1266"/>
         <source>CSV files (*.csv)</source>
         <translation>CSV ファイル (*.csv)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1292"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1282"/>
         <source>Import control points</source>
         <translation>基準点を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1292"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1282"/>
         <source>{n} control point(s) imported.</source>
         <translation>基準点を {n} 点読み込みました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1296"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1286"/>
         <source>Import scale bars</source>
         <translation>スケールバーを読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1296"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1286"/>
         <source>{n} scale bar(s) added.</source>
         <translation>スケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1300"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1290"/>
         <source>Import a scale-bar library</source>
         <translation>スケールバー台帳を読み込む</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1300"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1290"/>
         <source>{n} scale bar(s) added from the library.</source>
         <translation>台帳からスケールバーを {n} 本追加しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1308"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1298"/>
         <source>Another job is running; wait for it or cancel it.</source>
         <translation>別の処理が実行中です。終わるまで待つか、キャンセルしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1321"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1311"/>
         <source>{} cancelled: nothing was written.</source>
         <translation>{}をキャンセルしました。何も書き込まれていません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1324"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1314"/>
         <source>{} failed: {}</source>
         <translation>{}に失敗しました：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1377"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1367"/>
         <source>Detecting targets</source>
         <translation>ターゲット検出</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1381"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1371"/>
         <source>{total} target(s) detected in {n} photo(s).</source>
         <translation>写真 {n} 枚でターゲットを {total} 個検出しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1385"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1375"/>
         <source>{} clicked or edited target(s) kept.</source>
         <translation>クリック・編集したターゲット {} 個はそのまま残しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1397"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1387"/>
         <source>Adjusting</source>
         <translation>調整計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="857"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="847"/>
         <source>, not converged</source>
         <translation>、収束せず</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1408"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1398"/>
         <source>Adjustment kept as run {}.</source>
         <translation>調整計算の結果を計算 {} として保存しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1360"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1350"/>
         <source>writing to the site</source>
         <translation>現場ファイルに書き込み中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="317"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="319"/>
         <source>Measure and edit the targets of the selected photo</source>
         <translation>選択した写真のターゲットを計測・編集します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="572"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="562"/>
         <source>Site: {name}   CRS: {crs}
 File: {file}</source>
         <translation>現場：{name}   座標系：{crs}
 ファイル：{file}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="316"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="318"/>
         <source>Photo view…</source>
         <translation>写真ビュー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="375"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="380"/>
         <source>Compare…</source>
         <translation>比較…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1502"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1492"/>
         <source>Comparing</source>
         <translation>比較中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1514"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1504"/>
         <source>Management level {0}: {1} target(s) moved significantly{2}</source>
         <translation>管理レベル {0}：有意に変位したターゲット {1} 点{2}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="935"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="925"/>
         <source>Photo thumbnails</source>
         <translation>写真のサムネイル</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="376"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="381"/>
         <source>Displacements, strain and management levels between epochs (latest runs), as map layers</source>
         <translation>計測回間の変位・ひずみ・管理レベル（最新の調整計算どうし）を地図レイヤとして表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="386"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="388"/>
         <source>Time series on the map</source>
         <translation>地図上で経時変化を見る</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="389"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="391"/>
         <source>Click a target or a strain triangle of the monitoring layers to see it over the epochs</source>
         <translation>計測レイヤのターゲットやひずみ三角形をクリックすると計測回ごとの変化を表示します</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1476"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1466"/>
         <source>Comparing needs two adjusted epochs: adjust the epochs first.</source>
         <translation>比較には調整計算済みの計測回が2つ必要です。先に計測回の調整計算をしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1520"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1510"/>
         <source>Georeferenced: residual RMS {:.1f} mm.</source>
         <translation>座標変換済み: 残差 RMS {:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1600"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1598"/>
         <source>Click a target, an arrow or a strain triangle of the RockPhoto layers.</source>
         <translation>RockPhoto レイヤのターゲット、矢印またはひずみ三角形をクリックしてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1612"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1610"/>
         <source>Target {} has no displacement in the site&apos;s layers.</source>
         <translation>ターゲット {} の変位は現場のレイヤにありません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="392"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="394"/>
         <source>Name targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="393"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="395"/>
         <source>Give the epoch&apos;s uncoded targets the names they have in the reference epoch (done after each adjustment of a later epoch)</source>
         <translation>この計測回のコードなしターゲットに基準計測回での名前を付けます（後続計測回の調整計算のたびに自動で行います）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1434"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1424"/>
         <source>Naming targets</source>
         <translation>ターゲット名の引継ぎ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1438"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1428"/>
         <source>Targets of {e} named after {r}: {m} carried over, {n} new ({new}); alignment RMS {rms:.1f} mm.</source>
         <translation>{e} のターゲットに {r} の名前を付けました: 引継ぎ {m} 個、新規 {n} 個（{new}）、位置合わせ RMS {rms:.1f} mm。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="379"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="384"/>
         <source>Report…</source>
         <translation>報告書…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="380"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="385"/>
         <source>The client report of the site (PDF, or a print layout to edit)</source>
         <translation>現場の報告書（PDF、または編集できる印刷レイアウト）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
         <source>Runs</source>
         <translation>計算</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="397"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="399"/>
         <source>Face view</source>
         <translation>正面図</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="399"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="401"/>
         <source>The compared epochs on the face (X along the face, Y up the dip) in a window of their own</source>
         <translation>比較した計測回を正面図（X は法面に沿って水平、Y は傾斜の上向き）として別ウィンドウに表示</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="402"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="404"/>
         <source>TS check…</source>
         <translation>TS 検証…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="404"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="406"/>
         <source>The total-station check points of the last comparison (ΔE ΔN ΔH, RMS, outliers)</source>
         <translation>直前の比較のトータルステーション検証点（ΔE ΔN ΔH、RMS、外れ値）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="483"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="478"/>
         <source>Results…</source>
         <translation>結果…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="484"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="479"/>
         <source>Open the selected run in the results panel</source>
         <translation>選んだ計算を結果パネルで開く</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="836"/>
         <source>Runs ({})</source>
         <translation>計算（{}）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="856"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="846"/>
         <source>Run {run}: σ0 = {s0:.2f} ({it} iterations{conv}); σX = {sx}, σY = {sy}, σZ = {sz}</source>
         <translation>計算 {run}：σ0 = {s0:.2f}（反復 {it} 回{conv}）；σX = {sx}、σY = {sy}、σZ = {sz}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="862"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="852"/>
         <source>(scale arbitrary: no scale bar or control point)</source>
         <translation>（縮尺は任意：スケールバーも基準点もありません）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1097"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1087"/>
         <source>Date of the epoch</source>
         <translation>計測日</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1097"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1087"/>
         <source>The photos were taken on {taken} (EXIF). Use this as the date of epoch &apos;{epoch}&apos;?</source>
         <translation>写真の撮影日時は {taken} です（EXIF）。計測回 '{epoch}' の計測日にしますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1129"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1119"/>
         <source>{n} photo(s) added, {k} left out.</source>
         <translation>{n} 枚の写真を追加し、{k} 件を除外しました。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1149"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1139"/>
         <source>Focal length of the lens for the {n} photo(s) without one in their EXIF (mm):</source>
         <translation>EXIF に焦点距離がない写真 {n} 枚のレンズの焦点距離（mm）：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1453"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1443"/>
         <source>… and {n} more</source>
         <translation>… ほか {n} 点</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1518"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1508"/>
         <source>Moved significantly: {}</source>
         <translation>有意に変位したターゲット：{}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1527"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1517"/>
         <source>Total-station check: {n} point(s), RMS {rms} mm (3D), {k} outlier(s) — see TS check….</source>
         <translation>トータルステーション検証：{n} 点、RMS {rms} mm（3次元）、外れ値 {k} 点 — 「TS 検証…」を参照。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="293"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
         <source>Site</source>
         <translation>現場</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="294"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="295"/>
         <source>Copy the site, see where it is kept and set its photo folder</source>
         <translation>現場のコピー、保存場所の確認、写真フォルダーの設定</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="299"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="300"/>
         <source>Copy site to…</source>
         <translation>現場をコピー…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="301"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="302"/>
         <source>Site properties…</source>
         <translation>現場のプロパティ…</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="563"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="553"/>
         <source>No site open: create one or open a site file (.gpkg) or a site in a PostgreSQL database.</source>
         <translation>現場が開かれていません。新しく作るか、現場ファイル（.gpkg）または PostgreSQL データベースの現場を開いてください。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="569"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="559"/>
         <source>Site: {name}   CRS: {crs}
 Database: {where}</source>
         <translation>現場：{name}   座標系：{crs}
 データベース：{where}</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="575"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="565"/>
         <source>Read-only: this database role may read the site but not change it.</source>
         <translation>読み取り専用：このデータベースロールは現場を読めますが変更できません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="575"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="565"/>
         <source>Read-only: the site file cannot be written.</source>
         <translation>読み取り専用：現場ファイルに書き込めません。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="656"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="646"/>
         <source>(read-only)</source>
         <translation>（読み取り専用）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="675"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="665"/>
         <source>Copying a site into a database needs a PostgreSQL connection saved in QGIS (Browser › PostgreSQL › New Connection…).</source>
         <translation>現場をデータベースにコピーするには、QGIS に保存した PostgreSQL の接続が必要です（ブラウザ › PostgreSQL › 新しい接続…）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="695"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="685"/>
         <source>Copying the site</source>
         <translation>現場をコピー中</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="699"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="689"/>
         <source>Site copied to {where}: {n} rows ({epochs} epoch(s), {photos} photo(s), {runs} run(s)).</source>
         <translation>現場を {where} にコピーしました：{n} 行（計測回 {epochs}、写真 {photos}、計算 {runs}）。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="709"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="699"/>
         <source>Copy site to</source>
         <translation>現場をコピー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="709"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="699"/>
         <source>The site was copied to {}. Open the copy now?</source>
         <translation>現場を {} にコピーしました。コピーを開きますか？</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1036"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1026"/>
         <source>(none)</source>
         <translation>（なし）</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1037"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1027"/>
         <source>this computer&apos;s photo folder for the site</source>
         <translation>この現場のこのコンピューターでの写真フォルダー</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1038"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1028"/>
         <source>the site&apos;s photo root</source>
         <translation>現場の写真ルート</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/dock.py" line="1040"/>
+        <location filename="../rockphoto_plugin/gui/dock.py" line="1030"/>
         <source>Photo {photo} not found at {path} ({n} photo(s) of the epoch missing); photos are looked for under {root} ({origin}): set the folder in Site › Site properties….</source>
         <translation>写真 {photo} が {path} にありません（この計測回で見つからない写真 {n} 枚）。写真は {root}（{origin}）の下で探しています。現場 › 現場のプロパティ… でフォルダーを設定してください。</translation>
     </message>
@@ -6835,12 +6870,12 @@ Database: {where}</source>
         <translation>このコンピューターから見た現場の共有写真フォルダー（別のドライブ文字やマウント先）。空欄なら現場の写真ルートを使います。この現場についてだけ、あなたの QGIS の設定に保存されます。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="259"/>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="260"/>
         <source>Photo folder:</source>
         <translation>写真フォルダー：</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="259"/>
+        <location filename="../rockphoto_plugin/gui/site_dialogs.py" line="260"/>
         <source>photo paths are relative to the site file&apos;s folder</source>
         <translation>写真のパスは現場ファイルのフォルダーからの相対パスです</translation>
     </message>
@@ -6848,32 +6883,32 @@ Database: {where}</source>
 <context>
     <name>StrainDialog</name>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="112"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="157"/>
         <source>Triangle {0} ({1}) — strain</source>
         <translation>三角形 {0}（{1}）— ひずみ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="120"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="165"/>
         <source>area strain ± 2σ</source>
         <translation>面積ひずみ ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="128"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="173"/>
         <source>strain (10⁻⁶)</source>
         <translation>ひずみ (10⁻⁶)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>Latest ({e}): area strain {a:.0f} × 10⁻⁶ (σ {s:.0f}), {sig}.</source>
         <translation>最新 ({e}): 面積ひずみ {a:.0f} × 10⁻⁶（σ {s:.0f}）、{sig}。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="135"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="180"/>
         <source>not significant</source>
         <translation>有意でない</translation>
     </message>
@@ -6886,54 +6921,74 @@ Database: {where}</source>
         <translation>ターゲット {} — 変位の経時変化</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="64"/>
-        <source>smallest detectable (MDD)</source>
-        <translation>最小検出変位 (MDD)</translation>
-    </message>
-    <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="66"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="77"/>
         <source>|d| ± 2σ</source>
         <translation>|d| ± 2σ</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>east</source>
         <translation>東</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>north</source>
         <translation>北</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="73"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="84"/>
         <source>up</source>
         <translation>上</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="88"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
         <source>displacement (mm)</source>
         <translation>変位 (mm)</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="89"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="97"/>
         <source>{t}: from reference epoch {r}</source>
         <translation>{t}: 基準計測回 {r} からの変位</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>Latest ({e}): |d| = {d:.2f} mm, σ = {s:.2f} mm, {sig}; management level {lvl}. Filled markers: significant.</source>
         <translation>最新 ({e}): |d| = {d:.2f} mm、σ = {s:.2f} mm、{sig}、管理レベル {lvl}。塗りつぶしの印は有意。</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>significant</source>
         <translation>有意</translation>
     </message>
     <message>
-        <location filename="../rockphoto_plugin/gui/time_series.py" line="96"/>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="106"/>
         <source>not significant</source>
         <translation>有意でない</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="69"/>
+        <source>MDD of the decision (all targets tested together)</source>
+        <translation>判定の最小検出変位（MDD、全ターゲットをまとめて検定）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="74"/>
+        <source>MDD of this target tested alone</source>
+        <translation>このターゲット単独の最小検出変位（MDD）</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="113"/>
+        <source>MDD: the displacement the test detects with 80 % certainty in the least favourable direction; a smaller one can still be significant.</source>
+        <translation>MDD：最も不利な方向でも検定が 80 % の確かさで検出する変位です。これより小さい変位でも有意になることがあります。</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="124"/>
+        <source>d MMM yyyy</source>
+        <translation>yyyy年M月d日</translation>
+    </message>
+    <message>
+        <location filename="../rockphoto_plugin/gui/time_series.py" line="129"/>
+        <source>MMM yyyy</source>
+        <translation>yyyy年M月</translation>
     </message>
 </context>
 <context>
@@ -7148,14 +7203,6 @@ Database: {where}</source>
         <location filename="../rockphoto_plugin/gui/report_dialog.py" line="176"/>
         <source>Report written: {0} ({1} pages).</source>
         <translation>報告書を書き出しました：{0}（{1} ページ）。</translation>
-    </message>
-</context>
-<context>
-    <name>view</name>
-    <message>
-        <location filename="../rockphoto_plugin/gui/face_view.py" line="117"/>
-        <source>Face view — {}</source>
-        <translation>正面図 — {}</translation>
     </message>
 </context>
 </TS>

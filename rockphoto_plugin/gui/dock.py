@@ -40,6 +40,7 @@ from rockphoto_plugin.app.site_names import is_postgres_name, site_key
 
 from . import pg_connections, tasks
 from .engine_messages import localize
+from .flow_layout import FlowLayout
 from .message_line import MessageLine
 from .run_list import RunList
 from rockphoto_plugin.paths import resource
@@ -279,7 +280,7 @@ class RockPhotoDock(QgsDockWidget):
         outer = QVBoxLayout(content)
         outer.setContentsMargins(6, 6, 6, 0)
 
-        top = QHBoxLayout()
+        top = FlowLayout()
         self.new_button = QPushButton(_icon("mActionNewGeoPackageLayer.svg"),
                                       self.tr("New site…"))
         self.new_button.clicked.connect(self.new_site)
@@ -303,8 +304,7 @@ class RockPhotoDock(QgsDockWidget):
         self.site_button.setMenu(menu)
         top.addWidget(self.new_button)
         top.addWidget(self.open_button)
-        top.addStretch(1)
-        top.addWidget(self.settings_button)
+        top.addWidget(self.settings_button, right_aligned=True)
         outer.addLayout(top)
         self.site_label = QLabel()
         self.site_label.setTextFormat(Qt.PlainText)
@@ -325,15 +325,14 @@ class RockPhotoDock(QgsDockWidget):
         epochs = QWidget()
         el = QVBoxLayout(epochs)
         el.setContentsMargins(0, 0, 0, 0)
-        eh = QHBoxLayout()
+        eh = FlowLayout()
         eh.addWidget(QLabel(self.tr("Epochs")))
-        eh.addStretch(1)
         self.add_epoch_button = QPushButton(self.tr("Add epoch…"))
         self.add_epoch_button.clicked.connect(self.add_epoch)
         self.edit_epoch_button = QPushButton(self.tr("Edit epoch…"))
         self.edit_epoch_button.clicked.connect(self.edit_epoch)
-        eh.addWidget(self.add_epoch_button)
-        eh.addWidget(self.edit_epoch_button)
+        eh.addWidget(self.add_epoch_button, right_aligned=True)
+        eh.addWidget(self.edit_epoch_button, right_aligned=True)
         el.addLayout(eh)
         self.epoch_list = QListWidget()
         self.epoch_list.currentItemChanged.connect(lambda *_: self._epoch_changed())
@@ -342,6 +341,8 @@ class RockPhotoDock(QgsDockWidget):
         split.addWidget(epochs)
 
         self.tabs = QTabWidget()
+        self.tabs.setUsesScrollButtons(True)     # a narrow dock scrolls its tab row
+        self.tabs.setElideMode(Qt.ElideNone)
         self.tabs.addTab(self._photos_tab(), self.tr("Photos"))
         self.tabs.addTab(self._control_tab(), self.tr("Control points"))
         self.tabs.addTab(self._bars_tab(), self.tr("Scale bars"))
@@ -353,6 +354,8 @@ class RockPhotoDock(QgsDockWidget):
         outer.addWidget(split, 1)
         self.scroll = QScrollArea()
         self.scroll.setWidgetResizable(True)
+        # the rows wrap and the tables scroll themselves: never sideways (issue 17)
+        self.scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
         self.scroll.setFrameShape(QScrollArea.NoFrame)
         self.scroll.setWidget(content)
         content.setMinimumHeight(360)
@@ -366,7 +369,7 @@ class RockPhotoDock(QgsDockWidget):
         outer.addLayout(bottom)
         outer = bottom
 
-        run = QHBoxLayout()
+        run = FlowLayout()
         self.detect_button = QPushButton(_icon("detect.svg"), self.tr("Detect targets"))
         self.detect_button.setToolTip(self.tr("Find the targets in the epoch's photos "
                                               "(clicked and edited targets are kept)"))
@@ -382,9 +385,6 @@ class RockPhotoDock(QgsDockWidget):
         self.report_button.setToolTip(self.tr("The client report of the site (PDF, or a print "
                                               "layout to edit)"))
         self.report_button.clicked.connect(lambda: self.report())
-        for b in (self.detect_button, self.adjust_button, self.compare_button):
-            run.addWidget(b)
-        outer.addLayout(run)
         self.inspect_button = QPushButton(self.tr("Time series on the map"))
         self.inspect_button.setCheckable(True)
         self.inspect_button.setEnabled(False)
@@ -406,22 +406,17 @@ class RockPhotoDock(QgsDockWidget):
         self.ts_check_button.setToolTip(self.tr("The total-station check points of the last "
                                                 "comparison (ΔE ΔN ΔH, RMS, outliers)"))
         self.ts_check_button.clicked.connect(lambda: self.show_ts_check())
-        more = QHBoxLayout()
-        more.addWidget(self.names_button)
-        more.addWidget(self.inspect_button, 1)
-        outer.addLayout(more)
-        # shown once a comparison has given face layers or a total-station check
-        self.views_row = QWidget()
-        views = QHBoxLayout(self.views_row)
-        views.setContentsMargins(0, 0, 0, 0)
-        views.addWidget(self.face_button, 1)
-        views.addWidget(self.ts_check_button, 1)
-        self.views_row.setVisible(False)
-        outer.addWidget(self.views_row)
-        report_row = QHBoxLayout()               # its own row: the dock stays narrow
-        report_row.addStretch(1)
-        report_row.addWidget(self.report_button)
-        outer.addLayout(report_row)
+        # one flow of job buttons: as many on a row as its width holds (two rows in English,
+        # three in Japanese in QGIS's ~300 px dock); the face view and the TS check are shown
+        # once a comparison has given face layers or a total-station check
+        for w in (self.detect_button, self.adjust_button, self.compare_button,
+                  self.names_button, self.inspect_button, self.face_button,
+                  self.ts_check_button):
+            run.addWidget(w)
+        run.addWidget(self.report_button, right_aligned=True)
+        self.face_button.setVisible(False)
+        self.ts_check_button.setVisible(False)
+        outer.addLayout(run)
         prog = QHBoxLayout()
         self.progress = QProgressBar()
         self.progress.setRange(0, 100)
@@ -441,15 +436,14 @@ class RockPhotoDock(QgsDockWidget):
         w = QWidget()
         lay = QVBoxLayout(w)
         lay.setContentsMargins(2, 4, 2, 2)
-        row = QHBoxLayout()
+        row = FlowLayout()
         self.add_photos_button = QPushButton(self.tr("Add photos…"))
         self.add_photos_button.clicked.connect(self.add_photos_dialog)
         self.cameras_button = QPushButton(self.tr("Cameras…"))
         self.cameras_button.clicked.connect(self.edit_cameras)
         row.addWidget(self.add_photos_button)
         row.addWidget(self.cameras_button)
-        row.addStretch(1)
-        row.addWidget(self.view_button)
+        row.addWidget(self.view_button, right_aligned=True)
         lay.addLayout(row)
         self.photo_table = PhotoTable()
         heads = [self.tr("Photo"), self.tr("Name"), self.tr("Targets"), self.tr("Status"),
@@ -480,12 +474,11 @@ class RockPhotoDock(QgsDockWidget):
         w = QWidget()
         lay = QVBoxLayout(w)
         lay.setContentsMargins(2, 4, 2, 2)
-        row = QHBoxLayout()
-        row.addStretch(1)
+        row = FlowLayout()
         self.results_button = QPushButton(_icon("mActionOpenTable.svg"), self.tr("Results…"))
         self.results_button.setToolTip(self.tr("Open the selected run in the results panel"))
         self.results_button.clicked.connect(lambda: self.open_results())
-        row.addWidget(self.results_button)
+        row.addWidget(self.results_button, right_aligned=True)
         lay.addLayout(row)
         self.run_list = RunList()
         self.run_list.setMinimumHeight(self.run_list.height())
@@ -499,7 +492,7 @@ class RockPhotoDock(QgsDockWidget):
         w = QWidget()
         lay = QVBoxLayout(w)
         lay.setContentsMargins(2, 4, 2, 2)
-        row = QHBoxLayout()
+        row = FlowLayout()
         table = QTableWidget(0, len(heads))
         table.setHorizontalHeaderLabels(heads)
         table.verticalHeader().setVisible(False)
@@ -509,14 +502,9 @@ class RockPhotoDock(QgsDockWidget):
         remove = QPushButton(self.tr("Delete rows"))
         row.addWidget(add)
         row.addWidget(remove)
-        row.addStretch(1)
+        for b in import_buttons:             # wrapped onto a second row when narrow
+            row.addWidget(b, right_aligned=True)
         lay.addLayout(row)
-        if len(import_buttons) > 1:         # a second row keeps the dock narrow
-            row = QHBoxLayout()
-            row.addStretch(1)
-            lay.addLayout(row)
-        for b in import_buttons:
-            row.addWidget(b)
         lay.addWidget(table)
         return w, table, remove
 
@@ -808,8 +796,8 @@ class RockPhotoDock(QgsDockWidget):
         self.results_button.setEnabled(self.run_list.selected_run() is not None)
         self.face_button.setEnabled(self._has_face_layers())
         self.ts_check_button.setEnabled(self.ts_check is not None)
-        self.views_row.setVisible(self.face_button.isEnabled() or
-                                  self.ts_check_button.isEnabled())
+        self.show_comparison_views(self.face_button.isEnabled() or
+                                   self.ts_check_button.isEnabled())
         for b in (self.import_control_button, self.import_bars_button,
                   self.import_library_button):
             b.setEnabled(site)
@@ -1542,6 +1530,14 @@ class RockPhotoDock(QgsDockWidget):
         self.inspect_button.setEnabled(bool(self.map_layers) and canvas is not None)
         self.face_button.setEnabled(self._has_face_layers())
 
+    def show_comparison_views(self, shown=True):
+        """Show (or hide) the buttons of a comparison's views (Face view, TS check…)."""
+        self.face_button.setVisible(shown)
+        self.ts_check_button.setVisible(shown)
+
+    def comparison_views_shown(self):
+        return self.face_button.isVisibleTo(self) and self.ts_check_button.isVisibleTo(self)
+
     def _has_face_layers(self):
         from .monitoring_map import FACE_LAYERS
         return self.iface is not None and any(n in self.map_layers for n in FACE_LAYERS)
@@ -1571,7 +1567,7 @@ class RockPhotoDock(QgsDockWidget):
         view = self.face_view
         if view is not None and not sip.isdeleted(view) and \
                 all(not sip.isdeleted(lay) and lay in self.map_layers.values()
-                    for lay in view.layers):
+                    for lay in view.sources):
             view.parent().show()
             view.parent().raise_()
             return view
