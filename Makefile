@@ -90,19 +90,13 @@ i18n/%.qm: i18n/%.ts | system-deps
 i18n-update: | system-deps
 	QT_SELECT=5 $(PYLUPDATE) -noobsolete $(I18N_SOURCES) -ts $(TS_FILES)
 
-# QGIS tests run in a process of their own: the dock on PostGIS sites (postgres-provider
-# layers, an auth database) passes alone and beside the report and panel tests; the QGIS
-# suite with it ends in a segfault at QGIS's exit after every test passed (cause not found)
-QGIS_OWN_PROCESS = tests/qgis/test_dock_postgis.py
-
 ## test: engine tests without QGIS, then QGIS tests (pytest exit 5 = no tests is fine)
 test: setup
 	@rc_core=0; rc_qgis=0; \
 	$(PY) -m pytest -p no:qgis -p no:pytest-qt tests/core || rc_core=$$?; \
 	[ $$rc_core -eq 5 ] && rc_core=0; \
-	$(PY) -m pytest tests/qgis --ignore=$(QGIS_OWN_PROCESS) || rc_qgis=$$?; \
+	$(PY) -m pytest tests/qgis || rc_qgis=$$?; \
 	[ $$rc_qgis -eq 5 ] && rc_qgis=0; \
-	$(PY) -m pytest $(QGIS_OWN_PROCESS) || { rc=$$?; [ $$rc -eq 5 ] || rc_qgis=$$rc; }; \
 	echo "make test: tests/core exit $$rc_core, tests/qgis exit $$rc_qgis"; \
 	[ $$rc_core -eq 0 ] && [ $$rc_qgis -eq 0 ]
 
