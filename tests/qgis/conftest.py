@@ -16,6 +16,20 @@ if os.path.isdir(QGIS_PLUGINS_DIR) and QGIS_PLUGINS_DIR not in sys.path:
 from rockphoto_qgis_helpers import PLUGIN_DIR, REPO_ROOT, process_deferred_deletes  # noqa: E402
 
 
+@pytest.fixture(scope="module", autouse=True)
+def collect_qt_garbage_while_qgis_lives():
+    """Each test file's cyclic garbage collected while QGIS still runs: Qt
+    wrappers left in reference cycles (a dock's layers, dialogs, tasks) were
+    otherwise collected by some later allocation after QGIS had exited —
+    a segfault at the end of the session after every test had passed."""
+    yield
+    import gc
+
+    process_deferred_deletes()
+    gc.collect()
+    process_deferred_deletes()
+
+
 @pytest.fixture(scope="session")
 def repo_root():
     return REPO_ROOT
