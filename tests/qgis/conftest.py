@@ -30,6 +30,25 @@ def collect_qt_garbage_while_qgis_lives():
     process_deferred_deletes()
 
 
+def pytest_sessionfinish(session, exitstatus):
+    session.config._rockphoto_exitstatus = int(exitstatus)
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_unconfigure(config):
+    """Leave without the interpreter's own teardown once pytest is done (its
+    summary printed, QGIS exited by pytest-qgis): PyQt/PyQGIS wrappers freed
+    in arbitrary order after exitQgis crashed the whole QGIS suite with
+    SIGSEGV after every test had passed (as tools/screenshots_window.py
+    leaves by os._exit for the same reason).  The exit status is pytest's."""
+    status = getattr(config, "_rockphoto_exitstatus", None)
+    if status is None:
+        return
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)
+
+
 @pytest.fixture(scope="session")
 def repo_root():
     return REPO_ROOT
